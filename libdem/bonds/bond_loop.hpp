@@ -1,0 +1,22 @@
+// The loop over bonds, written once: evaluate every beam into the per-bond buffers, then
+// let each element gather its bonds in the fixed CSR order (DESIGN §5). The result does not
+// depend on the thread count.
+#pragma once
+
+#include "core/bond_store.hpp"
+#include "core/element_store.hpp"
+
+namespace dem {
+
+// Evaluates all bonds at temperature offset dT = T - T0 (free lengths l0 (1 + alpha dT),
+// eq. 16-17). Broken bonds write zeros. Parallel over bonds.
+void evaluate_bonds(const ElementStore& el, BondStore& bonds, double dT, int threads);
+
+// Sums each element's bond forces and torques into el.force / el.torque. Parallel over elements.
+void gather_bond_forces(ElementStore& el, const BondStore& bonds, const Adjacency& adj,
+                        int threads);
+
+// Total elastic energy of the intact bonds at dT [J], summed in bond order.
+double bond_energy(const ElementStore& el, const BondStore& bonds, double dT);
+
+}  // namespace dem

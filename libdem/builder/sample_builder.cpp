@@ -1,0 +1,151 @@
+// build_sample: packing (packing.cpp), Hilbert renumbering, Delaunay bonds, face sets.
+#include "builder/sample_builder.hpp"
+
+#include "builder/cell_grid.hpp"
+#include "builder/delaunay_bonds.hpp"
+#include "builder/packing.hpp"
+#include "builder/space_filling_curve.hpp"
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+namespace dem {
+namespace {
+
+// Face sets: an element is on the wall when its surface is within tol of it.
+std::array<std::vector<Index>, kFaceCount> face_sets(const SampleGeometry& s, double tol) {
+  std::array<std::vector<Index>, kFaceCount> faces;
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    const Vec3& p = s.position[k];
+    const double r = s.radius[k];
+    for (int a = 0; a < 3; ++a) {
+      if (p[a] - r <= s.box_min[a] + tol) faces[2 * a].push_back(static_cast<Index>(k));
+      if (p[a] + r >= s.box_max[a] - tol) faces[2 * a + 1].push_back(static_cast<Index>(k));
+    }
+  }
+  return faces;  // ids pushed in increasing order: already sorted
+}
+
+// Largest pair overlap r_i + r_j - d_ij over all pairs (cell list), 0 when none.
+double max_pair_overlap(const SampleGeometry& s) {
+  if (s.size() == 0) return 0;
+  const double rmax = *std::max_element(s.radius.begin(), s.radius.end());
+  builder::CellList cells;
+  cells.build(builder::CellGrid::make(s.box_min, s.box_max, 2 * rmax), s.position, s.size());
+  double worst = 0;
+  for (std::size_t i = 0; i < s.size(); ++i)
+    cells.for_each_near(s.position[i], [&](Index j) {
+      if (j <= i) return;
+      const double sum = s.radius[i] + s.radius[j];
+      const double d2 = (s.position[i] - s.position[j]).squaredNorm();
+      if (d2 < sum * sum) worst = std::max(worst, sum - std::sqrt(d2));
+    });
+  return worst;
+}
+
+// Call the progress callback if there is one.
+void report(const BuildProgress& progress, const char* phase, double fraction) {
+  if (progress) progress(phase, fraction);
+}
+
+}  // namespace
+
+// Packs, renumbers along a Hilbert curve, bonds by Delaunay and lists the faces.
+SampleGeometry build_sample(const PackingSpec& spec, SampleStats* stats,
+                            const BuildProgress& progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const builder::PackingParams params;
+  builder::PackResult pk = builder::pack_spheres(spec, params, progress);
+  const double pack_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  SampleGeometry s;
+  s.box_min = Vec3::Zero();
+  s.box_max = Vec3::Constant(spec.box_side_m);
+  s.seed = spec.seed;
+
+  // Renumber along the Hilbert curve of the centres (bonds are built on the new ids).
+  report(progress, "reorder", 0.0);
+  const std::vector<Index> order = hilbert_order(pk.position, s.box_min, s.box_max);
+  s.position.resize(order.size());
+  s.radius.resize(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    s.position[k] = pk.position[order[k]];
+    s.radius[k] = pk.radius[order[k]];
+  }
+  s.phase.assign(s.size(), Phase::matrix);
+  report(progress, "reorder", 1.0);
+
+  report(progress, "delaunay", 0.0);
+  const builder::BondRule rule;
+  builder::BondSelection sel = builder::select_bonds(s.position, s.radius, rule);
+  s.bonds = std::move(sel.bonds);  // i < j, sorted by (i, j)
+  report(progress, "delaunay", 1.0);
+
+  s.faces = face_sets(s, spec.face_tolerance * pk.nominal_mean_radius);
+
+  std::ostringstream prov;
+  prov.precision(17);
+  prov << "thermodem sample builder (paper 4.3): elements=" << spec.elements
+       << " box_side_m=" << spec.box_side_m << " radius_range=" << spec.radius_range
+       << " solid_fraction=" << spec.solid_fraction << " seed=" << spec.seed
+       << " face_tolerance=" << spec.face_tolerance
+       << "; random sequential filling (max " << params.fill_max_failures
+       << " failures in a row) placed " << pk.filled << ", " << pk.batches
+       << " forced-insertion batches of " << params.batch_fraction << " N (best of "
+       << params.insert_candidates << " places), FIRE relaxation to max overlap "
+       << params.overlap_tolerance << " r_mean (" << pk.relax_iterations
+       << " iterations, final max overlap " << pk.max_overlap_ratio << ")"
+       << "; Delaunay bonds, gap rule ratio " << rule.max_gap_ratio << ", min bonds "
+       << rule.min_bonds << " (" << sel.delaunay_edges << " edges, " << sel.dropped_edges
+       << " dropped, " << sel.restored_edges << " restored); Hilbert order";
+  s.provenance = prov.str();
+
+  if (stats) {
+    *stats = compute_stats(s);
+    stats->delaunay_edges = sel.delaunay_edges;
+    stats->dropped_edges = sel.dropped_edges;
+    stats->packing_seconds = pack_seconds;
+  }
+  return s;
+}
+
+// Coordination, solid fraction, mean radius, bond fabric, overlap and weakest element.
+SampleStats compute_stats(const SampleGeometry& s) {
+  SampleStats st;
+  st.elements = s.size();
+  st.bonds = s.bonds.size();
+  if (st.elements == 0) return st;
+  st.coordination = 2.0 * st.bonds / st.elements;
+  const double pi = 3.14159265358979323846;
+  double volume = 0, rsum = 0;
+  for (const double r : s.radius) {
+    volume += 4.0 / 3.0 * pi * r * r * r;
+    rsum += r;
+  }
+  st.solid_fraction = volume / (s.box_max - s.box_min).prod();
+  st.mean_radius_m = rsum / st.elements;
+
+  Mat3 fabric = Mat3::Zero();
+  std::vector<std::size_t> degree(st.elements, 0);
+  for (const BondPair& b : s.bonds) {
+    const Vec3 n = (s.position[b.j] - s.position[b.i]).normalized();
+    fabric += n * n.transpose();
+    ++degree[b.i];
+    ++degree[b.j];
+  }
+  if (st.bonds > 0) {
+    fabric /= static_cast<double>(st.bonds);
+    const Eigen::SelfAdjointEigenSolver<Mat3> eig(fabric, Eigen::EigenvaluesOnly);
+    for (int k = 0; k < 3; ++k) st.fabric_eigenvalues[k] = eig.eigenvalues()[k];
+  }
+  st.min_element_bonds = *std::min_element(degree.begin(), degree.end());
+  st.max_overlap_ratio = max_pair_overlap(s) / st.mean_radius_m;
+  return st;
+}
+
+}  // namespace dem

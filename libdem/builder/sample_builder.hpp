@@ -1,0 +1,47 @@
+// Builds a packed, Delaunay-bonded cubic sample (paper section 4.3).
+#pragma once
+
+#include "core/sample_geometry.hpp"
+
+#include <cstdint>
+#include <functional>
+#include <string>
+
+namespace dem {
+
+struct PackingSpec {
+  std::size_t elements = 10000;        // target element count
+  double box_side_m = 2.2e-3;          // cube side [m]
+  double radius_range = 0.25;          // radii uniform in [r_mean (1 - range/2), r_mean (1 + range/2)]
+  double solid_fraction = 0.60;        // target solid fraction, sets the mean radius
+  std::uint64_t seed = 1;
+  double face_tolerance = 0.25;        // an element is on a face when its surface is within
+                                       // face_tolerance * r_mean of the box wall
+};
+
+// Statistics of a built sample, for reports and tests.
+struct SampleStats {
+  std::size_t elements = 0;
+  std::size_t bonds = 0;
+  double coordination = 0;             // 2 bonds / elements
+  double solid_fraction = 0;           // sphere volume / box volume
+  double mean_radius_m = 0;
+  std::array<double, 3> fabric_eigenvalues{};  // of (1/Nb) sum n (x) n over bonds, ascending
+  std::size_t delaunay_edges = 0;      // before dropping
+  std::size_t dropped_edges = 0;
+  double max_overlap_ratio = 0;        // max (r_i + r_j - d_ij) / r_mean after packing
+  std::size_t min_element_bonds = 0;   // fewest bonds of any element (0: an isolated element)
+  double packing_seconds = 0;
+};
+
+// Progress callback: phase name and fraction done in [0, 1]. May be empty.
+using BuildProgress = std::function<void(const std::string& phase, double fraction)>;
+
+// Packs, bonds and reorders a sample. Deterministic for a given spec (seed included).
+SampleGeometry build_sample(const PackingSpec& spec, SampleStats* stats = nullptr,
+                            const BuildProgress& progress = {});
+
+// Statistics of an existing sample (coordination, fabric, solid fraction).
+SampleStats compute_stats(const SampleGeometry& sample);
+
+}  // namespace dem

@@ -1,0 +1,143 @@
+#include "engine/engine.hpp"
+
+#include "bonds/bond_loop.hpp"
+#include "bonds/cohesive_beam.hpp"
+
+#include <omp.h>
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace dem {
+
+Engine::Engine(const SampleGeometry& sample, std::vector<Material> materials,
+               const EngineSettings& settings)
+    : settings_(settings), materials_(std::move(materials)), faces_(sample.faces),
+      box_min_(sample.box_min), box_max_(sample.box_max),
+      temperature_K_(settings.reference_temperature_K) {
+  if (materials_.empty()) throw std::invalid_argument("engine: no material given");
+  threads_ = settings.threads > 0 ? settings.threads : omp_get_max_threads();
+  init_elements(sample);
+  init_bonds(sample);
+  adjacency_ = Adjacency::build(el_.size(), bonds_.i, bonds_.j);
+  critical_ = critical_time_step(el_, bonds_, settings.safety_factor_k);
+  double& dt = settings_.integrator.time_step_s;
+  if (dt <= 0) {
+    dt = critical_.dt_s;
+  } else if (dt > critical_.dt_s) {
+    std::ostringstream msg;
+    msg << "requested time step " << dt << " s exceeds the critical time step " << critical_.dt_s
+        << " s (eq. 10: min t_os = " << critical_.t_os_min_s << " s, " << critical_.governing
+        << " mode, k = " << settings.safety_factor_k << ")";
+    throw std::invalid_argument(msg.str());
+  }
+  refresh_forces();
+}
+
+void Engine::init_elements(const SampleGeometry& sample) {
+  const std::size_t n = sample.size();
+  if (sample.radius.size() != n || sample.phase.size() != n)
+    throw std::invalid_argument("engine: sample arrays of different lengths");
+  el_.resize(n);
+  for (std::size_t e = 0; e < n; ++e) {
+    const auto p = static_cast<std::size_t>(sample.phase[e]);
+    if (p >= materials_.size())
+      throw std::invalid_argument("engine: element " + std::to_string(e) + " has phase " +
+                                  std::to_string(p) + " but no material for it");
+    const double r = sample.radius[e];
+    el_.position.set(e, sample.position[e]);
+    el_.radius[e] = r;
+    el_.phase[e] = static_cast<std::uint8_t>(p);
+    el_.mass[e] = materials_[p].density_kg_per_m3 * 4.0 / 3.0 * M_PI * r * r * r;
+    el_.inertia[e] = 0.4 * el_.mass[e] * r * r;
+  }
+}
+
+void Engine::init_bonds(const SampleGeometry& sample) {
+  const std::size_t nb = sample.bonds.size();
+  BondStore& B = bonds_;
+  B.i.resize(nb);
+  B.j.resize(nb);
+  B.type.resize(nb);
+  B.material.resize(nb);
+  B.broken.assign(nb, 0);
+  B.l0.resize(nb);
+  B.alpha.resize(nb);
+  B.k_axial.resize(nb);
+  B.k_bend.resize(nb);
+  B.k_twist.resize(nb);
+  B.frame0.resize_identity(nb);
+  B.force_j.resize(nb);
+  B.torque_i.resize(nb);
+  B.torque_j.resize(nb);
+  B.virial.assign(nb, 0.0);
+  for (std::size_t b = 0; b < nb; ++b) {
+    const Index i = sample.bonds[b].i, j = sample.bonds[b].j;
+    if (!(i < j && j < el_.size()))
+      throw std::invalid_argument("engine: bond " + std::to_string(b) + " joins " +
+                                  std::to_string(i) + " and " + std::to_string(j) +
+                                  ", expected i < j < elements");
+    const bool inc_i = el_.phase[i] == static_cast<std::uint8_t>(Phase::inclusion);
+    const bool inc_j = el_.phase[j] == static_cast<std::uint8_t>(Phase::inclusion);
+    // Section 6: a bond between the phases is a matrix bond (no interphase).
+    const BondType type = inc_i && inc_j ? BondType::inclusion
+                          : inc_i || inc_j ? BondType::interface
+                                           : BondType::matrix;
+    const std::uint8_t mat = type == BondType::inclusion ? 1 : 0;
+    const Material& m = materials_.at(mat);
+    const Vec3 xi = el_.position.get(i), xj = el_.position.get(j);
+    const double l0 = (xj - xi).norm();
+    const double beam_r = m.R_mu * 0.5 * (el_.radius[i] + el_.radius[j]);
+    const BeamStiffness s = beam_stiffness(m.E_mu_Pa, m.shear_modulus(), beam_r, l0);
+    B.i[b] = i;
+    B.j[b] = j;
+    B.type[b] = static_cast<std::uint8_t>(type);
+    B.material[b] = mat;
+    B.l0[b] = l0;
+    B.alpha[b] = m.alpha_mu_per_K;
+    B.k_axial[b] = s.k_axial;
+    B.k_bend[b] = s.k_bend;
+    B.k_twist[b] = s.k_twist;
+    B.frame0.set(b, beam_frame0(xi, xj));
+  }
+}
+
+void Engine::refresh_forces() {
+  evaluate_bonds(el_, bonds_, temperature_K_ - settings_.reference_temperature_K, threads_);
+  gather_bond_forces(el_, bonds_, adjacency_, threads_);
+}
+
+void Engine::iterate(std::size_t n) {
+  for (std::size_t k = 0; k < n; ++k) {
+    integrate_predict(el_, settings_.integrator, threads_);
+    refresh_forces();
+    integrate_correct(el_, settings_.integrator, threads_);
+    ++iteration_;
+  }
+}
+
+void Engine::impose_face_velocity(Face face, int axis, double v) {
+  const std::uint8_t bit = static_cast<std::uint8_t>(1u << axis);
+  double* vel = el_.velocity.component(axis);
+  for (Index e : faces_[static_cast<int>(face)]) {
+    el_.fixed[e] |= bit;
+    vel[e] = v;
+  }
+}
+
+void Engine::release_constraints() { std::fill(el_.fixed.begin(), el_.fixed.end(), kFreeDofs); }
+
+double Engine::kinetic_energy() const {
+  double k = 0;
+  for (std::size_t e = 0; e < el_.size(); ++e)
+    k += 0.5 * el_.mass[e] * el_.velocity.get(e).squaredNorm() +
+         0.5 * el_.inertia[e] * el_.angular_velocity.get(e).squaredNorm();
+  return k;
+}
+
+double Engine::elastic_energy() const {
+  return bond_energy(el_, bonds_, temperature_K_ - settings_.reference_temperature_K);
+}
+
+}  // namespace dem

@@ -1,0 +1,33 @@
+#include "integrator/critical_time_step.hpp"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace dem {
+
+CriticalTimeStep critical_time_step(const ElementStore& el, const BondStore& bonds, double k) {
+  if (!(k >= 2.0 * M_PI))
+    throw std::invalid_argument("time-step safety factor k must be >= 2 pi (eq. 10), got " +
+                                std::to_string(k));
+  const double inf = std::numeric_limits<double>::infinity();
+  double axial = inf, bend = inf, twist = inf;
+  for (std::size_t b = 0; b < bonds.size(); ++b) {
+    const Index i = bonds.i[b], j = bonds.j[b];
+    const double m_red = el.mass[i] * el.mass[j] / (el.mass[i] + el.mass[j]);
+    const double I_red = el.inertia[i] * el.inertia[j] / (el.inertia[i] + el.inertia[j]);
+    const double I_min = std::min(el.inertia[i], el.inertia[j]);
+    axial = std::min(axial, std::sqrt(m_red / bonds.k_axial[b]));
+    bend = std::min(bend, std::sqrt(I_min / (6.0 * bonds.k_bend[b])));
+    twist = std::min(twist, std::sqrt(I_red / bonds.k_twist[b]));
+  }
+  CriticalTimeStep c;
+  c.axial_s = axial;
+  c.rotational_s = std::min(bend, twist);
+  c.t_os_min_s = std::min(axial, c.rotational_s);
+  c.governing = c.t_os_min_s == axial ? "axial" : (bend <= twist ? "bending" : "twist");
+  c.dt_s = c.t_os_min_s / k;
+  return c;
+}
+
+}  // namespace dem

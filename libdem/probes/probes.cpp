@@ -1,0 +1,59 @@
+#include "probes/probes.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace dem {
+namespace {
+
+// Mean of component `axis` of the position over one face set, in face order.
+double face_mean(const ElementStore& el, const std::vector<Index>& face, int axis) {
+  const double* p = el.position.component(axis);
+  double s = 0;
+  for (Index e : face) s += p[e];
+  return face.empty() ? 0.0 : s / static_cast<double>(face.size());
+}
+
+// Sum of component `axis` of the bond force over one face set.
+double face_force(const ElementStore& el, const std::vector<Index>& face, int axis) {
+  const double* f = el.force.component(axis);
+  double s = 0;
+  for (Index e : face) s += f[e];
+  return s;
+}
+
+}  // namespace
+
+BoxProbe probe_box(const Engine& engine) {
+  const ElementStore& el = engine.elements();
+  const auto& faces = engine.faces();
+  BoxProbe p;
+  for (int a = 0; a < 3; ++a) {
+    const auto& minus = faces[2 * a];
+    const auto& plus = faces[2 * a + 1];
+    p.length[a] = face_mean(el, plus, a) - face_mean(el, minus, a);
+    p.force_minus[a] = face_force(el, minus, a);
+    p.force_plus[a] = face_force(el, plus, a);
+  }
+  for (int a = 0; a < 3; ++a) {
+    const double area = p.length[(a + 1) % 3] * p.length[(a + 2) % 3];
+    p.stress[a] = 0.5 * (p.force_minus[a] - p.force_plus[a]) / area;
+  }
+  return p;
+}
+
+double max_element_force(const Engine& engine) {
+  const ElementStore& el = engine.elements();
+  double m = 0;
+  for (std::size_t e = 0; e < el.size(); ++e) m = std::max(m, el.force.get(e).norm());
+  return m;
+}
+
+double max_bond_force(const Engine& engine) {
+  const BondStore& b = engine.bonds();
+  double m = 0;
+  for (std::size_t k = 0; k < b.size(); ++k) m = std::max(m, b.force_j.get(k).norm());
+  return m;
+}
+
+}  // namespace dem

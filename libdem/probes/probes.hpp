@@ -1,0 +1,24 @@
+// Macroscopic measurements on a cubic sample (paper section 4.6.1 and 5.1).
+#pragma once
+
+#include "engine/engine.hpp"
+
+namespace dem {
+
+struct BoxProbe {
+  Vec3 length;       // L_x, L_y, L_z from the face sets, eq. (18)-(20) [m]
+  Vec3 force_minus;  // F_a- = sum over S_a- of f_i . a, eq. (25) [N]
+  Vec3 force_plus;   // F_a+, eq. (26) [N]
+  Vec3 stress;       // sigma_aa = (F_a- - F_a+) / 2 / (area normal to a), eq. (28)-(29) [Pa]
+};
+
+// Box lengths, face forces and normal stresses of the current state.
+BoxProbe probe_box(const Engine& engine);
+
+// Largest bond-force magnitude sum |f_i| over the elements [N] (zero at equilibrium).
+double max_element_force(const Engine& engine);
+
+// Largest axial bond force magnitude [N].
+double max_bond_force(const Engine& engine);
+
+}  // namespace dem

@@ -1,0 +1,65 @@
+// Validated scenario: what the YAML file says, as spec structs. Read by the CLI and the FMU;
+// the engine itself never sees YAML. All numbers are SI; a key names its unit.
+#pragma once
+
+#include "builder/sample_builder.hpp"
+#include "core/material.hpp"
+#include "integrator/integrator.hpp"
+#include "virtual_tests/stages.hpp"
+
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace dem {
+
+// Thrown for any invalid scenario: the message names the file, the key and what was expected.
+struct ScenarioError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct IntegratorSpec {
+  Scheme scheme = Scheme::velocity_verlet;
+  double phi = 1.0;                     // Tchamwa-Wielgosz parameter, >= 1
+  double safety_factor_k = 6.283185307179586;  // eq. (10): dt = min(t_os) / k, k >= 2 pi
+  std::optional<double> time_step_s;    // requested time step; default: the critical one
+  double local_damping = 0.0;           // Cundall's non-viscous local damping in [0, 1)
+};
+
+// Sample: built from a packing spec, or loaded from a sample file.
+struct SampleSpec {
+  std::optional<PackingSpec> build;
+  std::optional<std::filesystem::path> load;  // resolved relative to the scenario file
+};
+
+using Stage = std::variant<DilatometryStage, TensileStage, RelaxStage>;
+
+struct OutputSpec {
+  std::size_t every_iterations = 100;  // time-series sampling period
+};
+
+struct Scenario {
+  std::string name;
+  std::filesystem::path file;           // where it was read from (empty for a string)
+  std::string text;                     // the YAML text as read
+  std::uint64_t seed = 1;
+  int threads = 0;                      // 0: OpenMP default
+  SampleSpec sample;
+  Material matrix;                      // phase 0
+  std::optional<Material> inclusion;    // phase 1 (issue 3)
+  IntegratorSpec integrator;
+  double initial_temperature_K = 293.15;
+  std::vector<Stage> stages;
+  OutputSpec output;
+};
+
+// Reads and validates a scenario file. Throws ScenarioError.
+Scenario read_scenario(const std::filesystem::path& file);
+// Same from YAML text; `origin` names it in messages, `base_dir` resolves relative paths.
+Scenario parse_scenario(const std::string& yaml_text, const std::string& origin,
+                        const std::filesystem::path& base_dir);
+
+}  // namespace dem

@@ -1,0 +1,234 @@
+// Scenario YAML -> validated spec structs (scenario.hpp). Every key is checked (unknown
+// keys, types, ranges, required keys) and every message names the origin, the dotted key
+// path, the value found and what was expected.
+#include "scenario/scenario.hpp"
+#include "scenario/yaml_fields.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <fstream>
+#include <iterator>
+#include <system_error>
+
+namespace dem {
+
+namespace {
+
+using namespace scenario_detail;
+namespace fs = std::filesystem;
+
+constexpr double kTwoPi = 2.0 * 3.14159265358979323846;
+
+Material read_material(const Context& ctx, const Field& f, const std::string& default_name) {
+  const Map m(ctx, f,
+              {"name", "E_mu_Pa", "R_mu", "nu_mu", "alpha_mu_per_K", "density_kg_per_m3",
+               "sigma_f_mu_Pa"},
+              /*null_is_empty=*/false);
+  Material mat;
+  mat.name = default_name;
+  if (auto x = m.optional("name")) mat.name = read_string(ctx, *x);
+  mat.E_mu_Pa = read_number(ctx, m.required("E_mu_Pa"), greater_than(0));
+  mat.R_mu = read_number(ctx, m.required("R_mu"), interval(0, true, 2, false));
+  if (auto x = m.optional("nu_mu")) mat.nu_mu = read_number(ctx, *x, interval(-1, true, 0.5, true));
+  mat.alpha_mu_per_K = read_number(ctx, m.required("alpha_mu_per_K"), any_finite());
+  mat.density_kg_per_m3 = read_number(ctx, m.required("density_kg_per_m3"), greater_than(0));
+  if (auto x = m.optional("sigma_f_mu_Pa")) mat.sigma_f_mu_Pa = read_positive_or_inf(ctx, *x);
+  return mat;
+}
+
+PackingSpec read_build(const Context& ctx, const Field& f, std::uint64_t default_seed) {
+  const Map m(ctx, f,
+              {"elements", "box_side_m", "radius_range", "solid_fraction", "seed",
+               "face_tolerance"},
+              /*null_is_empty=*/false);
+  PackingSpec p;
+  p.elements = static_cast<std::size_t>(read_integer(ctx, m.required("elements"), 8));
+  p.box_side_m = read_number(ctx, m.required("box_side_m"), greater_than(0));
+  p.radius_range = read_number(ctx, m.required("radius_range"), interval(0, false, 1, true));
+  p.solid_fraction = read_number(ctx, m.required("solid_fraction"), interval(0, true, 0.74, true));
+  p.seed = default_seed;
+  if (auto x = m.optional("seed")) p.seed = read_uint64(ctx, *x);
+  if (auto x = m.optional("face_tolerance")) p.face_tolerance = read_number(ctx, *x, greater_than(0));
+  return p;
+}
+
+SampleSpec read_sample(const Context& ctx, const Field& f, std::uint64_t default_seed,
+                       const fs::path& base_dir) {
+  const Map m(ctx, f, {"build", "load"}, /*null_is_empty=*/false);
+  const auto build = m.optional("build");
+  const auto load = m.optional("load");
+  if (build.has_value() == load.has_value())
+    fail(ctx, f.node,
+         f.path + " must have exactly one of build, load; got " + (build ? "both" : "neither"));
+  SampleSpec s;
+  if (build) s.build = read_build(ctx, *build, default_seed);
+  if (load) {
+    const fs::path given = read_string(ctx, *load);
+    const fs::path resolved = given.is_absolute() ? given : base_dir / given;
+    std::error_code ec;
+    if (!fs::is_regular_file(resolved, ec))
+      fail(ctx, load->node,
+           load->path + " must name an existing sample file, got " + describe(load->node) +
+               " (" + (fs::exists(resolved, ec) ? "not a regular file: " : "not found: ") +
+               resolved.string() + ")");
+    s.load = resolved;
+  }
+  return s;
+}
+
+IntegratorSpec read_integrator(const Context& ctx, const Field& f) {
+  const Map m(ctx, f, {"scheme", "phi", "safety_factor_k", "time_step_s", "local_damping"});
+  IntegratorSpec spec;
+  if (auto x = m.optional("scheme"))
+    spec.scheme = read_choice(ctx, *x, {"velocity_verlet", "tchamwa_wielgosz"}) == 0
+                      ? Scheme::velocity_verlet
+                      : Scheme::tchamwa_wielgosz;
+  if (auto x = m.optional("phi")) spec.phi = read_number(ctx, *x, at_least(1));
+  if (auto x = m.optional("safety_factor_k")) {
+    Range r = at_least(kTwoPi);
+    r.text = ">= 2*pi = " + format_number(kTwoPi) + " (eq. 10 of the paper)";
+    spec.safety_factor_k = read_number(ctx, *x, r);
+  }
+  if (auto x = m.optional("time_step_s")) spec.time_step_s = read_number(ctx, *x, greater_than(0));
+  if (auto x = m.optional("local_damping"))
+    spec.local_damping = read_number(ctx, *x, interval(0, false, 1, true));
+  return spec;
+}
+
+std::size_t read_count(const Context& ctx, const Field& f, long long min) {
+  return static_cast<std::size_t>(read_integer(ctx, f, min));
+}
+
+// Reads the stage list; `temperature_K` follows the dilatometry ramps, which must keep it > 0.
+std::vector<Stage> read_stages(const Context& ctx, const Field& f, double temperature_K) {
+  const std::vector<std::string> kinds = {"dilatometry", "tensile", "relax"};
+  if (!f.node.IsSequence())
+    fail(ctx, f.node, f.path + " must be a list of stages, got " + describe(f.node));
+  if (f.node.size() == 0)
+    fail(ctx, f.node, f.path + " must list at least one stage (dilatometry, tensile, relax)");
+  std::vector<Stage> stages;
+  for (std::size_t k = 0; k < f.node.size(); ++k) {
+    const Field item{f.node[k], f.path + "[" + std::to_string(k) + "]"};
+    if (!item.node.IsMap() || item.node.size() != 1)
+      fail(ctx, item.node,
+           item.path + " must be a map with one key (dilatometry, tensile or relax), got " +
+               (item.node.IsMap() ? "a map with " + std::to_string(item.node.size()) + " keys"
+                                  : describe(item.node)));
+    const Map outer(ctx, item, kinds);
+    const auto& [kind, body] = outer.entries().front();
+    if (kind == "dilatometry") {
+      const Map m(ctx, body, {"delta_T_K", "dT_per_iteration_K", "relax_iterations"}, false);
+      DilatometryStage s;
+      const Field delta = m.required("delta_T_K");
+      s.delta_T_K = read_number(ctx, delta, any_finite());
+      if (s.delta_T_K == 0)
+        fail(ctx, delta.node,
+             delta.path + " must be a non-zero number (negative for cooling), got " +
+                 describe(delta.node));
+      s.dT_per_iteration_K = read_number(ctx, m.required("dT_per_iteration_K"), greater_than(0));
+      if (auto x = m.optional("relax_iterations")) s.relax_iterations = read_count(ctx, *x, 0);
+      temperature_K += s.delta_T_K;
+      if (!(temperature_K > 0))
+        fail(ctx, delta.node,
+             delta.path + " = " + describe(delta.node) + " takes the temperature to " +
+                 format_number(temperature_K) + " K; it must stay > 0 K");
+      stages.emplace_back(s);
+    } else if (kind == "tensile") {
+      const Map m(ctx, body, {"displacement_per_iteration_m", "max_strain", "hold_iterations"},
+                  false);
+      TensileStage s;
+      s.displacement_per_iteration_m =
+          read_number(ctx, m.required("displacement_per_iteration_m"), greater_than(0));
+      s.max_strain = read_number(ctx, m.required("max_strain"), greater_than(0));
+      if (auto x = m.optional("hold_iterations")) s.hold_iterations = read_count(ctx, *x, 0);
+      stages.emplace_back(s);
+    } else {
+      const Map m(ctx, body, {"iterations"}, false);
+      RelaxStage s;
+      s.iterations = read_count(ctx, m.required("iterations"), 1);
+      stages.emplace_back(s);
+    }
+  }
+  return stages;
+}
+
+Scenario read_root(const Context& ctx, const YAML::Node& root, const fs::path& base_dir) {
+  const Map m(ctx, Field{root, ""},
+              {"name", "seed", "threads", "sample", "materials", "integrator", "temperature",
+               "stages", "output"},
+              /*null_is_empty=*/false);
+  Scenario s;
+  s.name = read_string(ctx, m.required("name"));
+  if (auto x = m.optional("seed")) s.seed = read_uint64(ctx, *x);
+  if (auto x = m.optional("threads")) {
+    const long long threads = read_integer(ctx, *x, 0);
+    if (threads > 4096) fail(ctx, x->node, x->path + " must be <= 4096, got " + describe(x->node));
+    s.threads = static_cast<int>(threads);
+  }
+  s.sample = read_sample(ctx, m.required("sample"), s.seed, base_dir);
+
+  const Map materials(ctx, m.required("materials"), {"matrix", "inclusion"}, false);
+  s.matrix = read_material(ctx, materials.required("matrix"), "matrix");
+  if (auto x = materials.optional("inclusion")) s.inclusion = read_material(ctx, *x, "inclusion");
+
+  if (auto x = m.optional("integrator")) s.integrator = read_integrator(ctx, *x);
+  if (auto x = m.optional("temperature")) {
+    const Map t(ctx, *x, {"initial_K"});
+    if (auto y = t.optional("initial_K"))
+      s.initial_temperature_K = read_number(ctx, *y, greater_than(0));
+  }
+  s.stages = read_stages(ctx, m.required("stages"), s.initial_temperature_K);
+  if (auto x = m.optional("output")) {
+    const Map o(ctx, *x, {"every_iterations"});
+    if (auto y = o.optional("every_iterations")) s.output.every_iterations = read_count(ctx, *y, 1);
+  }
+  return s;
+}
+
+}  // namespace
+
+Scenario parse_scenario(const std::string& yaml_text, const std::string& origin,
+                        const fs::path& base_dir) {
+  const Context ctx{origin};
+  std::vector<YAML::Node> docs;
+  try {
+    docs = YAML::LoadAll(yaml_text);
+  } catch (const YAML::Exception& e) {
+    std::string where;
+    if (!e.mark.is_null())
+      where = " at line " + std::to_string(e.mark.line + 1) + ", column " +
+              std::to_string(e.mark.column + 1);
+    throw ScenarioError(origin + ": YAML syntax error" + where + ": " + e.msg);
+  }
+  if (docs.empty()) throw ScenarioError(origin + ": the scenario is empty; expected a YAML map");
+  if (docs.size() > 1)
+    throw ScenarioError(origin + ": contains " + std::to_string(docs.size()) +
+                        " YAML documents; expected one");
+  Scenario s;
+  try {
+    s = read_root(ctx, docs.front(), base_dir);
+  } catch (const ScenarioError&) {
+    throw;
+  } catch (const YAML::Exception& e) {  // not expected: the reader never converts blindly
+    throw ScenarioError(origin + ": " + e.what());
+  }
+  s.text = yaml_text;
+  return s;
+}
+
+Scenario read_scenario(const fs::path& file) {
+  std::error_code ec;
+  if (!fs::exists(file, ec))
+    throw ScenarioError(file.string() + ": scenario file not found");
+  if (fs::is_directory(file, ec))
+    throw ScenarioError(file.string() + ": is a directory, expected a scenario file");
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw ScenarioError(file.string() + ": cannot open the scenario file");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw ScenarioError(file.string() + ": error reading the scenario file");
+  Scenario s = parse_scenario(text, file.string(), file.parent_path());
+  s.file = file;
+  return s;
+}
+
+}  // namespace dem

@@ -1,0 +1,263 @@
+#include "scenario/yaml_fields.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <system_error>
+
+namespace dem::scenario_detail {
+
+namespace {
+
+std::string line_suffix(const YAML::Node& where) {
+  if (!where.IsDefined()) return {};
+  const YAML::Mark mark = where.Mark();
+  if (mark.is_null()) return {};
+  return " (line " + std::to_string(mark.line + 1) + ")";
+}
+
+// Quoted scalars (and explicit !!str) are strings, never numbers.
+bool is_quoted(const YAML::Node& node) {
+  const std::string& tag = node.Tag();
+  return tag == "!" || tag == "tag:yaml.org,2002:str";
+}
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return s;
+}
+
+// Parses the whole of `s` as a decimal floating-point number (YAML's .inf/.nan included).
+// Locale-independent.
+std::optional<double> parse_double(const std::string& s) {
+  const std::string l = lower(s);
+  if (l == ".inf" || l == "+.inf") return std::numeric_limits<double>::infinity();
+  if (l == "-.inf") return -std::numeric_limits<double>::infinity();
+  if (l == ".nan") return std::numeric_limits<double>::quiet_NaN();
+  const char* first = s.data();
+  const char* last = s.data() + s.size();
+  const bool plus = first != last && *first == '+';
+  if (plus) ++first;
+  if (first == last || (plus && *first == '-')) return std::nullopt;
+  double v = 0;
+  const auto [ptr, ec] = std::from_chars(first, last, v);
+  if (ec == std::errc::result_out_of_range) return std::nullopt;
+  if (ec != std::errc() || ptr != last) return std::nullopt;
+  return v;
+}
+
+// The scalar text of a plain scalar, or an error naming the expected kind.
+const std::string& plain_scalar(const Context& ctx, const Field& f, const std::string& expected) {
+  if (!f.node.IsScalar() || is_quoted(f.node))
+    fail(ctx, f.node, f.path + " must be " + expected + ", got " + describe(f.node));
+  return f.node.Scalar();
+}
+
+}  // namespace
+
+void fail(const Context& ctx, const YAML::Node& where, const std::string& message) {
+  throw ScenarioError(ctx.origin + ": " + message + line_suffix(where));
+}
+
+std::string describe(const YAML::Node& node) {
+  if (!node.IsDefined()) return "nothing";
+  switch (node.Type()) {
+    case YAML::NodeType::Null:
+      return "null (no value)";
+    case YAML::NodeType::Sequence:
+      return "a list";
+    case YAML::NodeType::Map:
+      return "a map";
+    case YAML::NodeType::Scalar: {
+      std::string s = node.Scalar();
+      if (s.size() > 80) s = s.substr(0, 77) + "...";
+      return is_quoted(node) ? "\"" + s + "\"" : s;
+    }
+    default:
+      return "nothing";
+  }
+}
+
+std::string format_number(double v) {
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  if (std::isnan(v)) return "nan";
+  char buf[64];
+  const auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, v);
+  return ec == std::errc() ? std::string(buf, ptr) : std::to_string(v);
+}
+
+bool Range::contains(double v) const {
+  const bool lo_ok = lo_open ? v > lo : v >= lo;
+  const bool hi_ok = hi_open ? v < hi : v <= hi;
+  return lo_ok && hi_ok;
+}
+
+Range any_finite() { return Range{}; }
+
+Range greater_than(double lo) {
+  Range r;
+  r.lo = lo;
+  r.lo_open = true;
+  r.text = "> " + format_number(lo);
+  return r;
+}
+
+Range at_least(double lo) {
+  Range r;
+  r.lo = lo;
+  r.text = ">= " + format_number(lo);
+  return r;
+}
+
+Range interval(double lo, bool lo_open, double hi, bool hi_open) {
+  Range r;
+  r.lo = lo;
+  r.hi = hi;
+  r.lo_open = lo_open;
+  r.hi_open = hi_open;
+  r.text = std::string("in ") + (lo_open ? "(" : "[") + format_number(lo) + ", " +
+           format_number(hi) + (hi_open ? ")" : "]");
+  return r;
+}
+
+Map::Map(const Context& ctx, const Field& field, std::vector<std::string> allowed,
+         bool null_is_empty)
+    : ctx_(ctx), field_(field), allowed_(std::move(allowed)) {
+  const std::string what = field_.path.empty() ? std::string("the scenario") : field_.path;
+  if (field_.node.IsNull() && null_is_empty) return;
+  if (!field_.node.IsMap())
+    fail(ctx_, field_.node,
+         what + " must be a map with keys " + allowed_list() + ", got " + describe(field_.node));
+  for (const auto& entry : field_.node) {
+    const YAML::Node key = entry.first;  // copies: iterator values are temporaries
+    const YAML::Node value = entry.second;
+    if (!key.IsScalar())
+      fail(ctx_, key, what + " has a key that is " + describe(key) + "; keys must be names");
+    const std::string name = key.Scalar();
+    const std::string path = child_path(name);
+    if (std::find(allowed_.begin(), allowed_.end(), name) == allowed_.end())
+      fail(ctx_, key, path + ": unknown key; allowed keys " +
+                          (field_.path.empty() ? std::string("at top level") : "in " + field_.path) +
+                          ": " + allowed_list());
+    for (const auto& [seen, seen_field] : entries_)
+      if (seen == name) fail(ctx_, key, path + " is given twice");
+    entries_.emplace_back(name, Field{value, path});
+  }
+}
+
+std::optional<Field> Map::optional(const std::string& key) const {
+  for (const auto& [name, f] : entries_)
+    if (name == key) return f;
+  return std::nullopt;
+}
+
+Field Map::required(const std::string& key) const {
+  if (auto f = optional(key)) return *f;
+  fail(ctx_, field_.node, child_path(key) + " is required but missing");
+}
+
+std::string Map::child_path(const std::string& key) const {
+  return field_.path.empty() ? key : field_.path + "." + key;
+}
+
+std::string Map::allowed_list() const {
+  std::string out;
+  for (std::size_t k = 0; k < allowed_.size(); ++k) out += (k ? ", " : "") + allowed_[k];
+  return out;
+}
+
+double read_number(const Context& ctx, const Field& f, const Range& range) {
+  const std::string expected = range.text.empty() ? "a number" : "a number " + range.text;
+  const std::string& s = plain_scalar(ctx, f, expected);
+  const std::optional<double> v = parse_double(s);
+  if (!v) fail(ctx, f.node, f.path + " must be " + expected + ", got " + describe(f.node));
+  if (!std::isfinite(*v))
+    fail(ctx, f.node, f.path + " must be a finite number, got " + describe(f.node));
+  if (!range.contains(*v))
+    fail(ctx, f.node, f.path + " must be " + range.text + ", got " + describe(f.node));
+  return *v;
+}
+
+double read_positive_or_inf(const Context& ctx, const Field& f) {
+  const std::string expected = "a number > 0 or \"inf\"";
+  if (f.node.IsScalar()) {
+    const std::string l = lower(f.node.Scalar());
+    if (l == "inf" || l == "+inf" || l == ".inf" || l == "+.inf")
+      return std::numeric_limits<double>::infinity();
+  }
+  const std::string& s = plain_scalar(ctx, f, expected);
+  const std::optional<double> v = parse_double(s);
+  if (!v || std::isnan(*v) || !(*v > 0))
+    fail(ctx, f.node, f.path + " must be " + expected + ", got " + describe(f.node));
+  return *v;
+}
+
+long long read_integer(const Context& ctx, const Field& f, long long min, long long max) {
+  const std::string range = max == std::numeric_limits<long long>::max()
+                                ? ">= " + std::to_string(min)
+                                : "in [" + std::to_string(min) + ", " + std::to_string(max) + "]";
+  const std::string expected = "an integer " + range;
+  const std::string& s = plain_scalar(ctx, f, expected);
+  const char* first = s.data();
+  const char* last = s.data() + s.size();
+  if (first != last && *first == '+') ++first;
+  long long v = 0;
+  const auto [ptr, ec] = std::from_chars(first, last, v);
+  bool ok = ec == std::errc() && ptr == last && first != last && *first != '+' &&
+            !(s[0] == '+' && *first == '-');
+  if (!ok && ec != std::errc::result_out_of_range) {
+    // Also accept an integral number written in exponent form, e.g. 1e4.
+    const std::optional<double> d = parse_double(s);
+    if (d && std::isfinite(*d) && std::floor(*d) == *d && std::fabs(*d) < 9.0e15) {
+      v = static_cast<long long>(*d);
+      ok = true;
+    }
+  }
+  if (!ok || v < min || v > max)
+    fail(ctx, f.node, f.path + " must be " + expected + ", got " + describe(f.node));
+  return v;
+}
+
+std::uint64_t read_uint64(const Context& ctx, const Field& f) {
+  const std::string expected = "an unsigned integer (>= 0)";
+  const std::string& s = plain_scalar(ctx, f, expected);
+  const char* first = s.data();
+  const char* last = s.data() + s.size();
+  if (first != last && *first == '+') ++first;
+  std::uint64_t v = 0;
+  const auto [ptr, ec] = std::from_chars(first, last, v);
+  bool ok = ec == std::errc() && ptr == last && first != last && *first != '+' && *first != '-';
+  if (!ok && ec != std::errc::result_out_of_range) {
+    const std::optional<double> d = parse_double(s);
+    if (d && std::isfinite(*d) && std::floor(*d) == *d && *d >= 0 && *d < 9.0e15) {
+      v = static_cast<std::uint64_t>(*d);
+      ok = true;
+    }
+  }
+  if (!ok) fail(ctx, f.node, f.path + " must be " + expected + ", got " + describe(f.node));
+  return v;
+}
+
+std::string read_string(const Context& ctx, const Field& f, bool allow_empty) {
+  if (!f.node.IsScalar())
+    fail(ctx, f.node, f.path + " must be a string, got " + describe(f.node));
+  const std::string& s = f.node.Scalar();
+  if (s.empty() && !allow_empty)
+    fail(ctx, f.node, f.path + " must be a non-empty string, got \"\"");
+  return s;
+}
+
+std::size_t read_choice(const Context& ctx, const Field& f,
+                        const std::vector<std::string>& choices) {
+  std::string list;
+  for (std::size_t k = 0; k < choices.size(); ++k) list += (k ? ", " : "") + choices[k];
+  if (f.node.IsScalar()) {
+    const auto it = std::find(choices.begin(), choices.end(), f.node.Scalar());
+    if (it != choices.end()) return static_cast<std::size_t>(it - choices.begin());
+  }
+  fail(ctx, f.node, f.path + " must be one of " + list + ", got " + describe(f.node));
+}
+
+}  // namespace dem::scenario_detail

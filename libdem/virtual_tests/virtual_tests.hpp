@@ -1,0 +1,48 @@
+// Virtual dilatometry and tensile tests on an engine (paper sections 4.6.1 and 5.1).
+#pragma once
+
+#include "engine/engine.hpp"
+#include "probes/probes.hpp"
+#include "virtual_tests/stages.hpp"
+
+#include <functional>
+
+namespace dem {
+
+// Called after every iteration of a stage with the stage name, so a driver can sample.
+using StageObserver = std::function<void(const char* stage)>;
+
+struct DilatometryResult {
+  double T_start_K = 0, T_end_K = 0;
+  Vec3 length_start, length_end;   // [m]
+  Vec3 alpha_M;                    // eq. (21)-(23) [1/K]
+  double residual_force_ratio = 0; // max element force / (mean k_axial l0 |alpha dT|), after relaxing
+  std::size_t iterations = 0;
+};
+
+// Ramps the temperature by stage.delta_T_K, one dT_per_iteration_K per iteration, relaxes,
+// and measures alpha_M = dL / (dT L_start) along x, y, z.
+DilatometryResult run_dilatometry(Engine& engine, const DilatometryStage& stage,
+                                  const StageObserver& observe = {});
+
+struct TensileResult {
+  double strain_xx = 0, strain_yy = 0, strain_zz = 0;  // eq. (30), relative to the stage start
+  double stress_xx_Pa = 0;                              // eq. (29)
+  double E_M_Pa = 0;                                    // eq. (31) at the end of loading
+  double nu_M = 0, nu_My = 0, nu_Mz = 0;                // eq. (32)-(33)
+  double E_M_fit_Pa = 0;    // least-squares slope of sigma_xx against eps_xx over the loading
+  std::size_t iterations = 0;
+};
+
+// Strains of the current state relative to reference box lengths.
+Vec3 strain_from(const BoxProbe& p, const Vec3& reference_length);
+
+// Pulls S_x- and S_x+ apart along x at stage.displacement_per_iteration_m each until
+// eps_xx reaches stage.max_strain, holds, then frees the faces.
+TensileResult run_tensile(Engine& engine, const TensileStage& stage,
+                          const StageObserver& observe = {});
+
+// Free relaxation for a number of iterations.
+void run_relax(Engine& engine, const RelaxStage& stage, const StageObserver& observe = {});
+
+}  // namespace dem

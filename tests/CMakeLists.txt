@@ -1,0 +1,11 @@
+include(Catch)
+file(GLOB_RECURSE TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
+add_executable(thermodem_tests main.cpp ${TEST_SOURCES})
+target_link_libraries(thermodem_tests PRIVATE dem dem_scenario dem_checkpoints Catch2::Catch2)
+target_compile_definitions(thermodem_tests PRIVATE
+  THERMODEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  THERMODEM_BINARY="$<TARGET_FILE:thermodem>")
+# ctest runs two tests at once (one per core); each runs its engine on one thread unless the
+# test itself asks for more (the thread-determinism tests), so the cores are not oversubscribed.
+catch_discover_tests(thermodem_tests PROPERTIES TIMEOUT 900
+  ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")

@@ -1,0 +1,60 @@
+// Small hand-made samples for tests: a cubic lattice with face-diagonal bonds, and a pair.
+#pragma once
+
+#include "core/material.hpp"
+#include "core/sample_geometry.hpp"
+
+#include <algorithm>
+
+namespace dem::testing {
+
+// n x n x n simple cubic lattice of spacing a (radius a/2), bonded to its 6 nearest and
+// 12 face-diagonal neighbours, with the six face sets.
+inline SampleGeometry cubic_lattice(int n, double a) {
+  SampleGeometry g;
+  auto id = [n](int x, int y, int z) { return static_cast<Index>((x * n + y) * n + z); };
+  for (int x = 0; x < n; ++x)
+    for (int y = 0; y < n; ++y)
+      for (int z = 0; z < n; ++z) {
+        g.position.emplace_back(a * (x + 0.5), a * (y + 0.5), a * (z + 0.5));
+        g.radius.push_back(0.5 * a);
+        g.phase.push_back(Phase::matrix);
+        const int c[3] = {x, y, z};
+        for (int f = 0; f < 3; ++f) {
+          if (c[f] == 0) g.faces[2 * f].push_back(id(x, y, z));
+          if (c[f] == n - 1) g.faces[2 * f + 1].push_back(id(x, y, z));
+        }
+      }
+  for (int x = 0; x < n; ++x)
+    for (int y = 0; y < n; ++y)
+      for (int z = 0; z < n; ++z)
+        for (int dx = -1; dx <= 1; ++dx)
+          for (int dy = -1; dy <= 1; ++dy)
+            for (int dz = -1; dz <= 1; ++dz) {
+              const int nz = (dx != 0) + (dy != 0) + (dz != 0);
+              if (nz == 0 || nz == 3) continue;
+              const int X = x + dx, Y = y + dy, Z = z + dz;
+              if (X < 0 || Y < 0 || Z < 0 || X >= n || Y >= n || Z >= n) continue;
+              const Index i = id(x, y, z), j = id(X, Y, Z);
+              if (i < j) g.bonds.push_back({i, j});
+            }
+  std::sort(g.bonds.begin(), g.bonds.end(),
+            [](const BondPair& p, const BondPair& q) { return p.i != q.i ? p.i < q.i : p.j < q.j; });
+  g.box_min = Vec3::Zero();
+  g.box_max = Vec3::Constant(n * a);
+  return g;
+}
+
+// Glass-like micro parameters (paper Table 3).
+inline Material glass() {
+  Material m;
+  m.name = "glass";
+  m.E_mu_Pa = 5.2e12;
+  m.R_mu = 0.1;
+  m.nu_mu = 0.3;
+  m.alpha_mu_per_K = 11.6e-6;
+  m.density_kg_per_m3 = 2570;
+  return m;
+}
+
+}  // namespace dem::testing

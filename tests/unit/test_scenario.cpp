@@ -1,0 +1,336 @@
+// The scenario reader: a full scenario, defaults, and one case per class of error.
+#include "scenario/scenario.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace fs = std::filesystem;
+using Catch::Matchers::Contains;
+using dem::parse_scenario;
+using dem::ScenarioError;
+
+namespace {
+
+const char* const kOrigin = "scenarios/x.yaml";
+
+const std::string kFull = R"(name: free_expansion
+seed: 7
+threads: 2
+sample:
+  build:
+    elements: 10000
+    box_side_m: 2.2e-3
+    radius_range: 0.25
+    solid_fraction: 0.60
+    seed: 3
+    face_tolerance: 0.3
+materials:
+  matrix:
+    name: glass
+    E_mu_Pa: 5.2e12
+    R_mu: 0.1
+    nu_mu: 0.25
+    alpha_mu_per_K: 11.6e-6
+    density_kg_per_m3: 2570
+    sigma_f_mu_Pa: 60e6
+  inclusion:
+    E_mu_Pa: 4.0e11
+    R_mu: 0.2
+    alpha_mu_per_K: -1e-6
+    density_kg_per_m3: 3900
+    sigma_f_mu_Pa: inf
+integrator:
+  scheme: tchamwa_wielgosz
+  phi: 1.05
+  safety_factor_k: 6.283185307179586
+  time_step_s: 1e-9
+  local_damping: 0.1
+temperature:
+  initial_K: 300
+stages:
+  - dilatometry: {delta_T_K: 500, dT_per_iteration_K: 0.05, relax_iterations: 2000}
+  - tensile: {displacement_per_iteration_m: 2e-11, max_strain: 2e-4, hold_iterations: 10}
+  - relax: {iterations: 1000}
+  - dilatometry: {delta_T_K: -400, dT_per_iteration_K: 0.1}
+output:
+  every_iterations: 50
+)";
+
+const std::string kMinimal = R"(name: minimal
+sample:
+  build: {elements: 8, box_side_m: 1e-3, radius_range: 0, solid_fraction: 0.5}
+materials:
+  matrix: {E_mu_Pa: 1e9, R_mu: 2, alpha_mu_per_K: 0, density_kg_per_m3: 1000}
+stages:
+  - relax: {iterations: 1}
+)";
+
+// `text` with `from` (which must occur) replaced by `to`.
+std::string edit(const std::string& text, const std::string& from, const std::string& to) {
+  const auto pos = text.find(from);
+  REQUIRE(pos != std::string::npos);
+  return text.substr(0, pos) + to + text.substr(pos + from.size());
+}
+
+dem::Scenario parse(const std::string& text) { return parse_scenario(text, kOrigin, "."); }
+
+// A temporary folder, removed at the end of the test.
+struct TempDir {
+  fs::path path;
+  explicit TempDir(const std::string& tag)
+      : path(fs::temp_directory_path() /
+             ("thermodem-test-scenario-" + tag + "-" + std::to_string(::getpid()))) {
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+};
+
+void write_text(const fs::path& file, const std::string& text) {
+  std::ofstream out(file, std::ios::binary);
+  out << text;
+}
+
+}  // namespace
+
+TEST_CASE("scenario: a full scenario is read with every field", "[scenario]") {
+  const dem::Scenario s = parse(kFull);
+  CHECK(s.name == "free_expansion");
+  CHECK(s.text == kFull);
+  CHECK(s.file.empty());
+  CHECK(s.seed == 7);
+  CHECK(s.threads == 2);
+  REQUIRE(s.sample.build);
+  CHECK_FALSE(s.sample.load);
+  CHECK(s.sample.build->elements == 10000);
+  CHECK(s.sample.build->box_side_m == 2.2e-3);
+  CHECK(s.sample.build->radius_range == 0.25);
+  CHECK(s.sample.build->solid_fraction == 0.60);
+  CHECK(s.sample.build->seed == 3);
+  CHECK(s.sample.build->face_tolerance == 0.3);
+
+  CHECK(s.matrix.name == "glass");
+  CHECK(s.matrix.E_mu_Pa == 5.2e12);
+  CHECK(s.matrix.R_mu == 0.1);
+  CHECK(s.matrix.nu_mu == 0.25);
+  CHECK(s.matrix.alpha_mu_per_K == 11.6e-6);
+  CHECK(s.matrix.density_kg_per_m3 == 2570);
+  CHECK(s.matrix.sigma_f_mu_Pa == 60e6);
+  REQUIRE(s.inclusion);
+  CHECK(s.inclusion->name == "inclusion");
+  CHECK(s.inclusion->E_mu_Pa == 4.0e11);
+  CHECK(s.inclusion->alpha_mu_per_K == -1e-6);
+  CHECK(s.inclusion->nu_mu == 0.3);
+  CHECK(std::isinf(s.inclusion->sigma_f_mu_Pa));
+
+  CHECK(s.integrator.scheme == dem::Scheme::tchamwa_wielgosz);
+  CHECK(s.integrator.phi == 1.05);
+  CHECK(s.integrator.safety_factor_k == 6.283185307179586);
+  REQUIRE(s.integrator.time_step_s);
+  CHECK(*s.integrator.time_step_s == 1e-9);
+  CHECK(s.integrator.local_damping == 0.1);
+  CHECK(s.initial_temperature_K == 300);
+  CHECK(s.output.every_iterations == 50);
+
+  REQUIRE(s.stages.size() == 4);
+  const auto& d = std::get<dem::DilatometryStage>(s.stages[0]);
+  CHECK(d.delta_T_K == 500);
+  CHECK(d.dT_per_iteration_K == 0.05);
+  CHECK(d.relax_iterations == 2000);
+  const auto& t = std::get<dem::TensileStage>(s.stages[1]);
+  CHECK(t.displacement_per_iteration_m == 2e-11);
+  CHECK(t.max_strain == 2e-4);
+  CHECK(t.hold_iterations == 10);
+  CHECK(std::get<dem::RelaxStage>(s.stages[2]).iterations == 1000);
+  const auto& cool = std::get<dem::DilatometryStage>(s.stages[3]);
+  CHECK(cool.delta_T_K == -400);
+  CHECK(cool.relax_iterations == 0);
+}
+
+TEST_CASE("scenario: defaults are filled in", "[scenario]") {
+  const dem::Scenario s = parse(kMinimal);
+  CHECK(s.seed == 1);
+  CHECK(s.threads == 0);
+  REQUIRE(s.sample.build);
+  CHECK(s.sample.build->seed == 1);
+  CHECK(s.sample.build->face_tolerance == 0.25);
+  CHECK(s.matrix.name == "matrix");
+  CHECK(s.matrix.nu_mu == 0.3);
+  CHECK(std::isinf(s.matrix.sigma_f_mu_Pa));
+  CHECK_FALSE(s.inclusion);
+  CHECK(s.integrator.scheme == dem::Scheme::velocity_verlet);
+  CHECK(s.integrator.phi == 1.0);
+  CHECK(s.integrator.safety_factor_k == 6.283185307179586);
+  CHECK_FALSE(s.integrator.time_step_s);
+  CHECK(s.integrator.local_damping == 0.0);
+  CHECK(s.initial_temperature_K == 293.15);
+  CHECK(s.output.every_iterations == 100);
+
+  // The packing seed defaults to the top-level seed, wherever that is written.
+  const dem::Scenario seeded = parse(kMinimal + "seed: 42\n");
+  CHECK(seeded.seed == 42);
+  CHECK(seeded.sample.build->seed == 42);
+  // Empty optional sections are allowed.
+  CHECK_NOTHROW(parse(kMinimal + "integrator:\noutput: {}\n"));
+  // Integers may be written in exponent form; sigma_f may be the string "inf".
+  const dem::Scenario alt = parse(edit(edit(kMinimal, "elements: 8", "elements: 1e4"),
+                                       "density_kg_per_m3: 1000",
+                                       "density_kg_per_m3: 1000, sigma_f_mu_Pa: \"inf\""));
+  CHECK(alt.sample.build->elements == 10000);
+  CHECK(std::isinf(alt.matrix.sigma_f_mu_Pa));
+}
+
+TEST_CASE("scenario: unknown keys are errors that list the allowed keys", "[scenario]") {
+  CHECK_THROWS_WITH(parse(edit(kFull, "    R_mu: 0.1\n", "    R_mu: 0.1\n    E_Pa: 1\n")),
+                    Contains(kOrigin) && Contains("materials.matrix.E_Pa: unknown key") &&
+                        Contains("E_mu_Pa, R_mu"));
+  CHECK_THROWS_WITH(parse(kFull + "colour: red\n"),
+                    Contains(kOrigin) && Contains("colour: unknown key") && Contains("stages"));
+  CHECK_THROWS_WITH(parse(edit(kFull, "max_strain:", "max_strian:")),
+                    Contains(kOrigin) && Contains("stages[1].tensile.max_strian"));
+  CHECK_THROWS_WITH(parse(edit(kFull, "- relax:", "- compress:")),
+                    Contains(kOrigin) && Contains("stages[2].compress") && Contains("relax"));
+  CHECK_THROWS_WITH(parse(edit(kFull, "  initial_K: 300", "  initial_K: 300\n  final_K: 3")),
+                    Contains(kOrigin) && Contains("temperature.final_K"));
+  CHECK_THROWS_WITH(parse(edit(kFull, "    seed: 3\n", "    seed: 3\n    seed: 4\n")),
+                    Contains(kOrigin) && Contains("sample.build.seed is given twice"));
+}
+
+TEST_CASE("scenario: wrong types are errors", "[scenario]") {
+  CHECK_THROWS_WITH(parse(edit(kFull, "E_mu_Pa: 5.2e12", "E_mu_Pa: abc")),
+                    Contains(kOrigin) && Contains("materials.matrix.E_mu_Pa must be a number") &&
+                        Contains("got abc"));
+  CHECK_THROWS_WITH(parse(edit(kFull, "E_mu_Pa: 5.2e12", "E_mu_Pa: \"5.2e12\"")),
+                    Contains(kOrigin) && Contains("materials.matrix.E_mu_Pa must be a number") &&
+                        Contains("got \"5.2e12\""));
+  CHECK_THROWS_WITH(parse(edit(kFull, "local_damping: 0.1", "local_damping: [0.1]")),
+                    Contains(kOrigin) && Contains("integrator.local_damping") && Contains("a list"));
+  CHECK_THROWS_WITH(parse(edit(kMinimal, "materials:\n  matrix:", "materials:\n  - matrix:")),
+                    Contains(kOrigin) && Contains("materials must be a map") && Contains("a list"));
+  CHECK_THROWS_WITH(parse(edit(kFull, "elements: 10000", "elements: 2.5")),
+                    Contains(kOrigin) && Contains("sample.build.elements must be an integer") &&
+                        Contains("got 2.5"));
+  CHECK_THROWS_WITH(parse(edit(kFull, "threads: 2", "threads: true")),
+                    Contains(kOrigin) && Contains("threads must be an integer"));
+  CHECK_THROWS_WITH(parse(edit(kFull, "stages:\n", "stages:\n  - relax\n")),
+                    Contains(kOrigin) && Contains("stages[0] must be a map with one key"));
+  CHECK_THROWS_WITH(parse(edit(kFull, "name: free_expansion", "name: {a: 1}")),
+                    Contains(kOrigin) && Contains("name must be a string"));
+  CHECK_THROWS_WITH(parse(edit(kFull, "scheme: tchamwa_wielgosz", "scheme: leapfrog")),
+                    Contains(kOrigin) && Contains("integrator.scheme must be one of") &&
+                        Contains("velocity_verlet") && Contains("got leapfrog"));
+  CHECK_THROWS_WITH(parse(edit(kFull, "R_mu: 0.1", "R_mu:")),
+                    Contains(kOrigin) && Contains("materials.matrix.R_mu") && Contains("null"));
+}
+
+TEST_CASE("scenario: negative sizes are errors", "[scenario]") {
+  CHECK_THROWS_WITH(parse(edit(kFull, "E_mu_Pa: 5.2e12", "E_mu_Pa: -3")),
+                    Contains("scenarios/x.yaml: materials.matrix.E_mu_Pa must be > 0, got -3"));
+  CHECK_THROWS_WITH(parse(edit(kFull, "box_side_m: 2.2e-3", "box_side_m: -2.2e-3")),
+                    Contains(kOrigin) && Contains("sample.build.box_side_m must be > 0") &&
+                        Contains("got -2.2e-3"));
+  CHECK_THROWS_WITH(parse(edit(kFull, "elements: 10000", "elements: -10")),
+                    Contains(kOrigin) && Contains("sample.build.elements must be an integer >= 8"));
+  CHECK_THROWS_WITH(parse(edit(kFull, "displacement_per_iteration_m: 2e-11",
+                               "displacement_per_iteration_m: -2e-11")),
+                    Contains(kOrigin) && Contains("stages[1].tensile.displacement_per_iteration_m"));
+  CHECK_THROWS_WITH(parse(edit(kFull, "seed: 7", "seed: -1")),
+                    Contains(kOrigin) && Contains("seed must be an unsigned integer"));
+}
+
+TEST_CASE("scenario: out-of-range values are errors", "[scenario]") {
+  const auto bad = [](const std::string& from, const std::string& to, const std::string& path,
+                      const std::string& expected) {
+    CHECK_THROWS_WITH(parse(edit(kFull, from, to)),
+                      Contains(kOrigin) && Contains(path) && Contains(expected));
+  };
+  bad("R_mu: 0.1", "R_mu: 2.5", "materials.matrix.R_mu must be in (0, 2], got 2.5", "");
+  bad("nu_mu: 0.25", "nu_mu: 0.5", "materials.matrix.nu_mu", "in (-1, 0.5)");
+  bad("alpha_mu_per_K: 11.6e-6", "alpha_mu_per_K: .inf", "materials.matrix.alpha_mu_per_K",
+      "finite");
+  bad("sigma_f_mu_Pa: 60e6", "sigma_f_mu_Pa: 0", "materials.matrix.sigma_f_mu_Pa", "\"inf\"");
+  bad("radius_range: 0.25", "radius_range: 1", "sample.build.radius_range", "in [0, 1)");
+  bad("solid_fraction: 0.60", "solid_fraction: 0.8", "sample.build.solid_fraction",
+      "in (0, 0.74)");
+  bad("face_tolerance: 0.3", "face_tolerance: 0", "sample.build.face_tolerance", "> 0");
+  bad("safety_factor_k: 6.283185307179586", "safety_factor_k: 6.28",
+      "integrator.safety_factor_k", "2*pi");
+  bad("phi: 1.05", "phi: 0.9", "integrator.phi", ">= 1");
+  bad("local_damping: 0.1", "local_damping: 1", "integrator.local_damping", "in [0, 1)");
+  bad("time_step_s: 1e-9", "time_step_s: 0", "integrator.time_step_s", "> 0");
+  bad("threads: 2", "threads: -1", "threads", ">= 0");
+  bad("initial_K: 300", "initial_K: 0", "temperature.initial_K", "> 0");
+  bad("every_iterations: 50", "every_iterations: 0", "output.every_iterations", ">= 1");
+  bad("delta_T_K: 500", "delta_T_K: 0", "stages[0].dilatometry.delta_T_K", "non-zero");
+  bad("dT_per_iteration_K: 0.05", "dT_per_iteration_K: -0.05",
+      "stages[0].dilatometry.dT_per_iteration_K", "> 0");
+  bad("delta_T_K: -400", "delta_T_K: -900", "stages[3].dilatometry.delta_T_K", "> 0 K");
+  bad("iterations: 1000", "iterations: 0", "stages[2].relax.iterations", ">= 1");
+  bad("max_strain: 2e-4", "max_strain: 0", "stages[1].tensile.max_strain", "> 0");
+}
+
+TEST_CASE("scenario: missing required keys are errors", "[scenario]") {
+  const auto missing = [](const std::string& text, const std::string& path) {
+    CHECK_THROWS_WITH(parse(text), Contains(kOrigin) && Contains(path + " is required"));
+  };
+  missing(edit(kFull, "name: free_expansion\n", ""), "name");
+  missing(edit(kFull, "    R_mu: 0.1\n", ""), "materials.matrix.R_mu");
+  missing(edit(kFull, "    alpha_mu_per_K: -1e-6\n", ""), "materials.inclusion.alpha_mu_per_K");
+  missing(edit(kFull, "max_strain: 2e-4, ", ""), "stages[1].tensile.max_strain");
+  missing(edit(kMinimal, "  - relax: {iterations: 1}", "  - relax: {}"), "stages[0].relax.iterations");
+  missing(edit(kMinimal, "  matrix: {", "  inclusion: {"), "materials.matrix");
+  missing(edit(kMinimal, "sample:\n  build: {elements: 8, box_side_m: 1e-3, radius_range: 0, "
+                         "solid_fraction: 0.5}\n",
+               ""),
+          "sample");
+  missing(kMinimal.substr(0, kMinimal.find("stages:")), "stages");
+  CHECK_THROWS_WITH(parse(edit(kMinimal, "  - relax: {iterations: 1}\n", "") + "  []\n"),
+                    Contains(kOrigin) && Contains("stages must list at least one stage"));
+  CHECK_THROWS_WITH(parse(edit(kMinimal, "  build:", "  load: a.h5\n  build:")),
+                    Contains(kOrigin) && Contains("sample must have exactly one of build, load"));
+  CHECK_THROWS_WITH(parse(""), Contains(kOrigin) && Contains("empty"));
+}
+
+TEST_CASE("scenario: a sample file to load must exist", "[scenario]") {
+  TempDir dir("load");
+  const std::string text = edit(kMinimal,
+                                "  build: {elements: 8, box_side_m: 1e-3, radius_range: 0, "
+                                "solid_fraction: 0.5}",
+                                "  load: samples/s.h5");
+  write_text(dir.path / "x.yaml", text);
+  const std::string origin = (dir.path / "x.yaml").string();
+  CHECK_THROWS_WITH(dem::read_scenario(dir.path / "x.yaml"),
+                    Contains(origin) && Contains("sample.load") && Contains("samples/s.h5") &&
+                        Contains("not found"));
+
+  fs::create_directories(dir.path / "samples");
+  write_text(dir.path / "samples" / "s.h5", "placeholder");
+  const dem::Scenario s = dem::read_scenario(dir.path / "x.yaml");
+  CHECK(s.file == dir.path / "x.yaml");
+  CHECK(s.text == text);
+  CHECK_FALSE(s.sample.build);
+  REQUIRE(s.sample.load);
+  CHECK(*s.sample.load == dir.path / "samples" / "s.h5");
+}
+
+TEST_CASE("scenario: YAML syntax errors are reported with the line", "[scenario]") {
+  const std::string text = "name: x\nseed: 1\nsample: [1, 2\nthreads: 0\n";
+  CHECK_THROWS_WITH(parse(text), Contains(kOrigin) && Contains("YAML syntax error at line"));
+  CHECK_THROWS_WITH(parse("name: x\nseed: 1\n  threads: 0\n"),
+                    Contains(kOrigin) && Contains("YAML syntax error at line 3"));
+}
+
+TEST_CASE("scenario: a missing scenario file is an error naming it", "[scenario]") {
+  const fs::path missing = fs::temp_directory_path() / "thermodem-no-such-scenario.yaml";
+  CHECK_THROWS_WITH(dem::read_scenario(missing),
+                    Contains(missing.string()) && Contains("not found"));
+}

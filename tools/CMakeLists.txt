@@ -1,0 +1,12 @@
+# The thermodem command-line driver.
+find_package(nlohmann_json 3 REQUIRED)
+
+# The bundled default scenario is compiled in, so `thermodem run` works from any folder.
+file(READ ${PROJECT_SOURCE_DIR}/scenarios/default.yaml THERMODEM_DEFAULT_SCENARIO)
+configure_file(cli/default_scenario.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/default_scenario.hpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/default.yaml)
+
+file(GLOB CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+add_executable(thermodem ${CLI_SOURCES})
+target_include_directories(thermodem PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(thermodem PRIVATE dem dem_scenario dem_checkpoints CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -1,0 +1,47 @@
+// thermodem: the command-line driver of the DEM engine.
+#include "cli/commands.hpp"
+
+#include "checkpoints/sample_file.hpp"
+#include "scenario/scenario.hpp"
+
+#include <iostream>
+
+namespace thermodem {
+
+int guarded(const std::function<void()>& body) {
+  try {
+    body();
+    return kExitOk;
+  } catch (const dem::ScenarioError& e) {
+    std::cerr << "thermodem: error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const dem::SampleFileError& e) {
+    std::cerr << "thermodem: error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "thermodem: error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "thermodem: run failed: " << e.what() << "\n";
+    return kExitFailed;
+  }
+}
+
+}  // namespace thermodem
+
+int main(int argc, char** argv) {
+  CLI::App app{"thermodem: discrete-element thermo-mechanical damage of two-phase brittle materials"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("thermodem ") + THERMODEM_VERSION);
+  int exit_code = thermodem::kExitOk;
+  thermodem::add_run_command(app, exit_code);
+  thermodem::add_pack_command(app, exit_code);
+  thermodem::add_bench_command(app, exit_code);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? 0 : thermodem::kExitBadInput;
+  }
+  return exit_code;
+}

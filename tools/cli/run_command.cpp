@@ -1,0 +1,29 @@
+// `thermodem run [SCENARIO] [--out DIR] [--threads N]`.
+#include "cli/commands.hpp"
+#include "cli/run.hpp"
+#include "default_scenario.hpp"
+
+namespace thermodem {
+
+void add_run_command(CLI::App& app, int& exit_code) {
+  auto* cmd = app.add_subcommand("run", "run a scenario (the bundled default when none is given)");
+  auto scenario = std::make_shared<std::string>();
+  auto out = std::make_shared<std::string>();
+  auto threads = std::make_shared<int>(-1);
+  cmd->add_option("scenario", *scenario, "scenario YAML file");
+  cmd->add_option("--out", *out, "output folder (default: out/<scenario name>)");
+  cmd->add_option("--threads", *threads, "OpenMP threads (default: the scenario's, else all)");
+  cmd->callback([&exit_code, scenario, out, threads] {
+    exit_code = guarded([&] {
+      const dem::Scenario sc = scenario->empty()
+                                   ? dem::parse_scenario(kDefaultScenario, kDefaultScenarioName, ".")
+                                   : dem::read_scenario(*scenario);
+      RunOptions opt;
+      opt.out_dir = out->empty() ? std::filesystem::path("out") / sc.name : std::filesystem::path(*out);
+      opt.threads = *threads;
+      run_scenario(sc, opt);
+    });
+  });
+}
+
+}  // namespace thermodem

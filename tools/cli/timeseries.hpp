@@ -1,0 +1,38 @@
+// timeseries.csv: one row every N iterations, units in the header. Strains and the derived
+// alpha_M, E_M and nu_M are relative to the start of the current stage.
+#pragma once
+
+#include "cli/atomic_file.hpp"
+#include "engine/engine.hpp"
+#include "probes/probes.hpp"
+
+#include <string>
+
+namespace thermodem {
+
+class TimeSeries {
+ public:
+  TimeSeries(const std::filesystem::path& file, std::size_t every);
+
+  // Records the reference state of a new stage and writes its first row.
+  void begin_stage(const dem::Engine& engine, const std::string& stage);
+  // Called every iteration; writes a row every `every` iterations.
+  void observe(const dem::Engine& engine, const char* stage);
+  void commit() { file_.commit(); }
+
+  const dem::BoxProbe& last_probe() const { return probe_; }
+  dem::Vec3 stage_strain() const { return strain_; }
+
+ private:
+  void write_row(const dem::Engine& engine, const std::string& stage);
+
+  AtomicFile file_;
+  std::size_t every_;
+  std::string stage_;
+  dem::Vec3 L_start_ = dem::Vec3::Ones();
+  double T_start_ = 0;
+  dem::BoxProbe probe_{};
+  dem::Vec3 strain_ = dem::Vec3::Zero();
+};
+
+}  // namespace thermodem
