@@ -8,9 +8,18 @@ file(GLOB_RECURSE DEM_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/builder/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/engine/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/virtual_tests/*.cpp)
+# The Delaunay step is the only CGAL user; compiled apart so that CGAL's flags
+# (-frounding-math) stay out of the rest of the engine.
+set(DELAUNAY_SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/builder/delaunay_bonds.cpp)
+list(REMOVE_ITEM DEM_SOURCES ${DELAUNAY_SOURCE})
+add_library(dem_delaunay OBJECT ${DELAUNAY_SOURCE})
+target_include_directories(dem_delaunay PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(dem_delaunay PRIVATE Eigen3::Eigen CGAL::CGAL)
+
 add_library(dem STATIC ${DEM_SOURCES})
 target_include_directories(dem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(dem PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX PRIVATE CGAL::CGAL)
+# Linking the object library brings its objects and, link-only, CGAL's libraries.
+target_link_libraries(dem PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX PRIVATE dem_delaunay)
 target_compile_definitions(dem PUBLIC THERMODEM_VERSION="${PROJECT_VERSION}")
 
 file(GLOB SCENARIO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scenario/*.cpp)

@@ -1,6 +1,7 @@
 include(Catch)
 file(GLOB_RECURSE TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
 add_executable(thermodem_tests main.cpp ${TEST_SOURCES})
+target_include_directories(thermodem_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(thermodem_tests PRIVATE dem dem_scenario dem_checkpoints Catch2::Catch2)
 target_compile_definitions(thermodem_tests PRIVATE
   THERMODEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

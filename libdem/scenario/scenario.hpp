@@ -56,8 +56,10 @@ struct Scenario {
   OutputSpec output;
 };
 
-// Reads and validates a scenario file. Throws ScenarioError.
-Scenario read_scenario(const std::filesystem::path& file);
+// Reads and validates a scenario file, after applying KEY=VALUE overrides (overrides.hpp).
+// Throws ScenarioError.
+Scenario read_scenario(const std::filesystem::path& file,
+                       const std::vector<std::string>& overrides = {});
 // Same from YAML text; `origin` names it in messages, `base_dir` resolves relative paths.
 Scenario parse_scenario(const std::string& yaml_text, const std::string& origin,
                         const std::filesystem::path& base_dir);

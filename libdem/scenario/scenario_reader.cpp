@@ -1,6 +1,7 @@
 // Scenario YAML -> validated spec structs (scenario.hpp). Every key is checked (unknown
 // keys, types, ranges, required keys) and every message names the origin, the dotted key
 // path, the value found and what was expected.
+#include "scenario/overrides.hpp"
 #include "scenario/scenario.hpp"
 #include "scenario/yaml_fields.hpp"
 
@@ -216,7 +217,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& origin,
   return s;
 }
 
-Scenario read_scenario(const fs::path& file) {
+Scenario read_scenario(const fs::path& file, const std::vector<std::string>& overrides) {
   std::error_code ec;
   if (!fs::exists(file, ec))
     throw ScenarioError(file.string() + ": scenario file not found");
@@ -226,7 +227,8 @@ Scenario read_scenario(const fs::path& file) {
   if (!in) throw ScenarioError(file.string() + ": cannot open the scenario file");
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (in.bad()) throw ScenarioError(file.string() + ": error reading the scenario file");
-  Scenario s = parse_scenario(text, file.string(), file.parent_path());
+  Scenario s = parse_scenario(apply_overrides(text, overrides, file.string()), file.string(),
+                              file.parent_path());
   s.file = file;
   return s;
 }

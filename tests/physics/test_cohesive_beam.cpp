@@ -64,7 +64,7 @@ TEST_CASE("cantilever tip deflection F L^3/(3EI) and rotation F L^2/(2EI)", "[be
   }
 }
 
-TEST_CASE("single end rotation reproduces the beam stiffness rows 6, 4, 2 EI/L^2", "[beam]") {
+TEST_CASE("single end rotation reproduces the beam stiffness rows 6 4 2 EI/L^2", "[beam]") {
   const double th = 1e-5;
   const BeamResult r = along_x(Vec3::Zero(), th * Vec3::UnitZ());
   CHECK(r.force_j.y() == Approx(6 * EI() / (kL * kL) * th).epsilon(1e-6));

@@ -90,7 +90,7 @@ TEST_CASE("an undamped bonded sample oscillates without energy drift", "[integra
   CHECK(std::abs(second_half - first_half) / (0.5 * steps) / E0 < 2e-4);  // no drift
 }
 
-TEST_CASE("Tchamwa-Wielgosz with phi = 1 follows the Stormer-Verlet trajectory; phi > 1 dissipates", "[integrator]") {
+TEST_CASE("Tchamwa-Wielgosz with phi = 1 follows the Stormer-Verlet trajectory and phi > 1 dissipates", "[integrator]") {
   const SampleGeometry g = testing::cubic_lattice(4, 1e-4);
   EngineSettings vv;
   Engine a(g, {testing::glass()}, vv);

@@ -60,7 +60,7 @@ bool same_sample(const SampleGeometry& a, const SampleGeometry& b) {
 
 }  // namespace
 
-TEST_CASE("uniform01 maps a draw into [0, 1)", "[builder]") {
+TEST_CASE("uniform01 maps a draw into the half-open unit interval", "[builder]") {
   std::mt19937_64 rng(3);
   double lo = 1, hi = 0;
   for (int k = 0; k < 100000; ++k) {
@@ -144,7 +144,7 @@ TEST_CASE("compute_stats on a hand-made sample", "[builder]") {
   CHECK(st.fabric_eigenvalues[2] == Approx(0.5));
 }
 
-TEST_CASE("small sample: inside the box, little overlap, sane network", "[builder]") {
+TEST_CASE("small sample: inside the box with little overlap and a sane network", "[builder]") {
   const SampleGeometry& s = small_sample();
   const PackingSpec spec = small_spec();
   REQUIRE(s.size() == spec.elements);
@@ -172,7 +172,7 @@ TEST_CASE("small sample: inside the box, little overlap, sane network", "[builde
   for (const double e : st.fabric_eigenvalues) CHECK(e == Approx(1.0 / 3.0).margin(0.02));
 }
 
-TEST_CASE("small sample: bonds sorted, unique, i < j", "[builder]") {
+TEST_CASE("small sample: bonds sorted and unique with i < j", "[builder]") {
   const SampleGeometry& s = small_sample();
   REQUIRE_FALSE(s.bonds.empty());
   for (std::size_t k = 0; k < s.bonds.size(); ++k) {
@@ -220,7 +220,7 @@ TEST_CASE("small sample: Hilbert order keeps bond ends close in index", "[builde
   CHECK(ordered < 0.1 * random);
 }
 
-TEST_CASE("build is deterministic for a seed, thread count included", "[builder]") {
+TEST_CASE("build is deterministic for a seed and any thread count", "[builder]") {
   PackingSpec spec = small_spec(21);
   spec.elements = 800;
   spec.box_side_m = 0.8e-3;
@@ -239,7 +239,7 @@ TEST_CASE("build is deterministic for a seed, thread count included", "[builder]
   CHECK_FALSE(same_sample(a, build_sample(spec)));
 }
 
-TEST_CASE("FIRE relaxation: overlaps shrink, result independent of threads", "[builder]") {
+TEST_CASE("FIRE relaxation: overlaps shrink and the result is independent of threads", "[builder]") {
   // 3,000 random (overlapping) spheres of mean radius 1 at phi ~ 0.45, normalised units.
   const std::size_t n = 3000;
   const double side = std::cbrt(n * 4.0 / 3.0 * M_PI / 0.45);
@@ -309,7 +309,7 @@ TEST_CASE("build_sample rejects bad specs", "[builder]") {
   CHECK_THROWS_AS(build_sample(spec), std::invalid_argument);
 }
 
-TEST_CASE("10,000 elements: coordination and isotropy as in the paper", "[builder][.slow]") {
+TEST_CASE("10000 elements: coordination and isotropy as in the paper", "[builder][.slow]") {
   PackingSpec spec;  // defaults: 10,000 elements in a 2.2 mm cube, phi = 0.60
   SampleStats st;
   const SampleGeometry s = build_sample(spec, &st);

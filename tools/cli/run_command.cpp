@@ -2,6 +2,7 @@
 #include "cli/commands.hpp"
 #include "cli/run.hpp"
 #include "default_scenario.hpp"
+#include "scenario/overrides.hpp"
 
 namespace thermodem {
 
@@ -13,11 +14,14 @@ void add_run_command(CLI::App& app, int& exit_code) {
   cmd->add_option("scenario", *scenario, "scenario YAML file");
   cmd->add_option("--out", *out, "output folder (default: out/<scenario name>)");
   cmd->add_option("--threads", *threads, "OpenMP threads (default: the scenario's, else all)");
-  cmd->callback([&exit_code, scenario, out, threads] {
+  auto sets = std::make_shared<std::vector<std::string>>();
+  cmd->add_option("--set", *sets, "override a scenario value, e.g. --set sample.build.elements=2000");
+  cmd->callback([&exit_code, scenario, out, threads, sets] {
     exit_code = guarded([&] {
       const dem::Scenario sc = scenario->empty()
-                                   ? dem::parse_scenario(kDefaultScenario, kDefaultScenarioName, ".")
-                                   : dem::read_scenario(*scenario);
+                                   ? dem::parse_scenario(dem::apply_overrides(kDefaultScenario, *sets, kDefaultScenarioName),
+                                                         kDefaultScenarioName, ".")
+                                   : dem::read_scenario(*scenario, *sets);
       RunOptions opt;
       opt.out_dir = out->empty() ? std::filesystem::path("out") / sc.name : std::filesystem::path(*out);
       opt.threads = *threads;
