@@ -2,7 +2,8 @@ include(Catch)
 file(GLOB_RECURSE TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
 add_executable(thermodem_tests main.cpp ${TEST_SOURCES})
 target_include_directories(thermodem_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(thermodem_tests PRIVATE dem dem_scenario dem_checkpoints Catch2::Catch2)
+find_package(nlohmann_json 3 REQUIRED)
+target_link_libraries(thermodem_tests PRIVATE dem dem_scenario dem_checkpoints Catch2::Catch2 nlohmann_json::nlohmann_json)
 target_compile_definitions(thermodem_tests PRIVATE
   THERMODEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   THERMODEM_BINARY="$<TARGET_FILE:thermodem>")

@@ -45,8 +45,10 @@ PackingSpec read_build(const Context& ctx, const Field& f, std::uint64_t default
   PackingSpec p;
   p.elements = static_cast<std::size_t>(read_integer(ctx, m.required("elements"), 8));
   p.box_side_m = read_number(ctx, m.required("box_side_m"), greater_than(0));
-  p.radius_range = read_number(ctx, m.required("radius_range"), interval(0, false, 1, true));
-  p.solid_fraction = read_number(ctx, m.required("solid_fraction"), interval(0, true, 0.74, true));
+  if (auto x = m.optional("radius_range"))  // default 0.25 (paper section 4.3)
+    p.radius_range = read_number(ctx, *x, interval(0, false, 1, true));
+  if (auto x = m.optional("solid_fraction"))
+    p.solid_fraction = read_number(ctx, *x, interval(0, true, 0.74, true));
   p.seed = default_seed;
   if (auto x = m.optional("seed")) p.seed = read_uint64(ctx, *x);
   if (auto x = m.optional("face_tolerance")) p.face_tolerance = read_number(ctx, *x, greater_than(0));

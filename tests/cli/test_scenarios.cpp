@@ -1,0 +1,55 @@
+// Every bundled scenario runs under ctest, the validation ones in a short variant (smaller
+// sample, fewer iterations through --set), and their summaries carry the expected physics.
+#include "support/cli.hpp"
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+using namespace dem::testing;
+using Catch::Contains;
+using nlohmann::json;
+
+namespace {
+
+json run_scenario(const std::string& name, const std::string& args) {
+  const auto dir = scratch_dir(name);
+  const CliResult r = run_cli("run " + args + " --out res", dir);
+  INFO(r.out << r.err);
+  REQUIRE(r.exit_code == 0);
+  const std::string header = slurp(dir / "res" / "timeseries.csv").substr(0, 400);
+  CHECK_THAT(header, Contains("T [K]") && Contains("sigma_xx [Pa]") && Contains("eps_xx [1]"));
+  return json::parse(slurp(dir / "res" / "summary.json"));
+}
+
+const std::string kValidation = THERMODEM_SOURCE_DIR "/scenarios/validation/";
+
+}  // namespace
+
+TEST_CASE("the bundled default runs and reports alpha_M, E_M and nu_M", "[cli][scenario]") {
+  const json s = run_scenario("default", "");
+  CHECK(s["name"] == "default");
+  CHECK(s["elements"] == 2000);
+  // Free expansion: alpha_M = alpha_mu of the glass (eq. 24), within 1 %.
+  for (const char* a : {"x", "y", "z"}) CHECK(s["alpha_M_per_K"][a].get<double>() == Approx(11.6e-6).epsilon(0.01));
+  // Table 3's micro parameters give the paper's glass, E_M = 72 GPa and nu_M = 0.23 (Fig. 10),
+  // on GranOO's beam; this formulation lands within the scatter of Fig. 11 (10 %, 0.03).
+  CHECK(s["E_M_Pa"].get<double>() == Approx(72e9).epsilon(0.10));
+  CHECK(s["nu_M"].get<double>() == Approx(0.23).margin(0.03));
+  CHECK(s["coordination"].get<double>() > 12.5);
+}
+
+TEST_CASE("free_expansion, short: alpha_M = alpha_mu within 1 percent on each axis", "[cli][scenario]") {
+  const json s = run_scenario("free-expansion", kValidation + "free_expansion.yaml --set sample.build.elements=1500 "
+                              "--set sample.build.box_side_m=1.0e-3 --set sample.build.solid_fraction=0.58 "
+                              "--set 'stages[0].dilatometry.delta_T_K=100'");
+  for (const char* a : {"x", "y", "z"}) CHECK(s["alpha_M_per_K"][a].get<double>() == Approx(7.6e-6).epsilon(0.01));
+  CHECK(s["stages"][0]["residual_force_ratio"].get<double>() < 1e-3);
+}
+
+TEST_CASE("tensile_glass, short: E_M and nu_M near the paper's glass", "[cli][scenario]") {
+  const json s = run_scenario("tensile", kValidation + "tensile_glass.yaml --set sample.build.elements=2000 "
+                              "--set sample.build.box_side_m=1.2866e-3 --set 'stages[0].tensile.max_strain=1.0e-4'");
+  CHECK(s["E_M_Pa"].get<double>() == Approx(72e9).epsilon(0.10));
+  CHECK(s["nu_M"].get<double>() == Approx(0.23).margin(0.03));
+  CHECK(s["stages"][0]["E_M_fit_Pa"].get<double>() == Approx(s["E_M_Pa"].get<double>()).epsilon(0.05));
+}
