@@ -5,9 +5,11 @@ file(GLOB_RECURSE DEM_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/integrator/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/thermal/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/probes/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/failure/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/builder/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/engine/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/virtual_tests/*.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/virtual_tests/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/analysis/*.cpp)
 # The Delaunay step is the only CGAL user; compiled apart so that CGAL's flags
 # (-frounding-math) stay out of the rest of the engine.
 set(DELAUNAY_SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/builder/delaunay_bonds.cpp)

@@ -32,11 +32,11 @@ void evaluate_bonds(const ElementStore& el, BondStore& bonds, double dT, int thr
 }
 
 void gather_bond_forces(ElementStore& el, const BondStore& bonds, const Adjacency& adj,
-                        int threads) {
+                        double* virial_sum, int threads) {
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(el.size());
 #pragma omp parallel for schedule(static) num_threads(threads) if (n >= kParallelMinimum)
   for (std::ptrdiff_t e = 0; e < n; ++e) {
-    double fx = 0, fy = 0, fz = 0, tx = 0, ty = 0, tz = 0;
+    double fx = 0, fy = 0, fz = 0, tx = 0, ty = 0, tz = 0, w = 0;
     for (std::uint32_t k = adj.offset[e]; k < adj.offset[e + 1]; ++k) {
       const std::uint32_t b = adj.entry[k] >> 1;
       const bool j_end = adj.entry[k] & 1u;
@@ -48,7 +48,9 @@ void gather_bond_forces(ElementStore& el, const BondStore& bonds, const Adjacenc
       tx += t.x[b];
       ty += t.y[b];
       tz += t.z[b];
+      w += bonds.virial[b];
     }
+    virial_sum[e] = w;
     el.force.x[e] = fx;
     el.force.y[e] = fy;
     el.force.z[e] = fz;

@@ -12,9 +12,11 @@ namespace dem {
 // eq. 16-17). Broken bonds write zeros. Parallel over bonds.
 void evaluate_bonds(const ElementStore& el, BondStore& bonds, double dT, int threads);
 
-// Sums each element's bond forces and torques into el.force / el.torque. Parallel over elements.
+// Sums each element's bond forces and torques into el.force / el.torque, and its bonds'
+// virials r_ij . f_ij into virial_sum[e] (3 Omega_i times its hydrostatic stress, eq. 13-14).
+// Parallel over elements.
 void gather_bond_forces(ElementStore& el, const BondStore& bonds, const Adjacency& adj,
-                        int threads);
+                        double* virial_sum, int threads);
 
 // Total elastic energy of the intact bonds at dT [J], summed in bond order.
 double bond_energy(const ElementStore& el, const BondStore& bonds, double dT);

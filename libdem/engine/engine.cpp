@@ -21,6 +21,7 @@ Engine::Engine(const SampleGeometry& sample, std::vector<Material> materials,
   init_elements(sample);
   init_bonds(sample);
   adjacency_ = Adjacency::build(el_.size(), bonds_.i, bonds_.j);
+  init_failure();
   critical_ = critical_time_step(el_, bonds_, settings.safety_factor_k);
   double& dt = settings_.integrator.time_step_s;
   if (dt <= 0) {
@@ -103,15 +104,63 @@ void Engine::init_bonds(const SampleGeometry& sample) {
   }
 }
 
-void Engine::refresh_forces() {
-  evaluate_bonds(el_, bonds_, temperature_K_ - settings_.reference_temperature_K, threads_);
-  gather_bond_forces(el_, bonds_, adjacency_, threads_);
+void Engine::init_failure() {
+  const std::size_t n = el_.size();
+  double solid = 0;
+  for (std::size_t e = 0; e < n; ++e) solid += el_.mass[e] / materials_[el_.phase[e]].density_kg_per_m3;
+  const double box = (box_max_ - box_min_).prod();
+  const double fraction = box > 0 && solid > 0 ? solid / box : 1.0;
+  volume_.resize(n);
+  virial_limit_.resize(n);
+  for (std::size_t e = 0; e < n; ++e) {
+    volume_[e] = el_.mass[e] / materials_[el_.phase[e]].density_kg_per_m3 / fraction;
+    const double sigma_f = materials_[el_.phase[e]].sigma_f_mu_Pa;
+    virial_limit_[e] = 6.0 * volume_[e] * sigma_f;  // infinite when unbreakable
+    any_breakable_ = any_breakable_ || std::isfinite(sigma_f);
+  }
+  virial_sum_.assign(n, 0.0);
+  triggered_.reserve(n);
+  directions_.reserve(n);
 }
 
+Mat3 Engine::element_stress(Index e) const {
+  return equivalent_stress(el_, bonds_, adjacency_, e, volume_[e]);
+}
+
+void Engine::check_failure() {
+  if (!breaking_ || !any_breakable_) return;
+  triggered_.clear();
+  for (std::size_t e = 0; e < el_.size(); ++e)  // eq. (14): (1/3) tr sigma_i >= sigma_f
+    if (virial_sum_[e] >= virial_limit_[e]) triggered_.push_back(static_cast<Index>(e));
+  if (triggered_.empty()) return;
+  // Every triggered element's direction comes from the same, unbroken state, so the outcome
+  // does not depend on the order in which they break.
+  directions_.clear();
+  for (Index e : triggered_) directions_.push_back(principal_direction(element_stress(e)));
+  for (std::size_t k = 0; k < triggered_.size(); ++k) {
+    const Index e = triggered_[k];
+    BreakEvent ev;
+    ev.iteration = iteration_;
+    ev.temperature_K = temperature_K_;
+    ev.element = e;
+    ev.position = el_.position.get(e);
+    ev.hydrostatic_Pa = virial_sum_[e] / (6.0 * volume_[e]);
+    broken_count_ += break_tensile_half(el_, bonds_, adjacency_, e, directions_[k], ev, break_log_);
+  }
+}
+
+void Engine::refresh_forces() {
+  evaluate_bonds(el_, bonds_, temperature_K_ - settings_.reference_temperature_K, threads_);
+  gather_bond_forces(el_, bonds_, adjacency_, virial_sum_.data(), threads_);
+}
+
+// Bonds broken here stop carrying load from the next force evaluation on: the forces already
+// gathered in this iteration still include them.
 void Engine::iterate(std::size_t n) {
   for (std::size_t k = 0; k < n; ++k) {
     integrate_predict(el_, settings_.integrator, threads_);
     refresh_forces();
+    check_failure();
     integrate_correct(el_, settings_.integrator, threads_);
     ++iteration_;
   }

@@ -6,6 +6,7 @@
 #include "core/element_store.hpp"
 #include "core/material.hpp"
 #include "core/sample_geometry.hpp"
+#include "failure/failure.hpp"
 #include "integrator/critical_time_step.hpp"
 #include "integrator/integrator.hpp"
 
@@ -42,6 +43,17 @@ class Engine {
   // Frees every imposed component (velocities are kept).
   void release_constraints();
 
+  // Failure (section 4.5): on by default for materials with a finite sigma_f_mu; a frozen
+  // sample (breaking off) behaves as if every sigma_f were infinite.
+  void set_breaking(bool enabled) { breaking_ = enabled; }
+  bool breaking() const { return breaking_; }
+  std::size_t broken_bonds() const { return broken_count_; }
+  const std::vector<BreakEvent>& break_log() const { return break_log_; }
+  // Omega_i of eq. (13): sphere volume / solid fraction [m^3].
+  double element_volume(Index e) const { return volume_[e]; }
+  // Equivalent Cauchy stress of element e from the last force evaluation (eq. 13) [Pa].
+  Mat3 element_stress(Index e) const;
+
   std::uint64_t iteration() const { return iteration_; }
   double time_step() const { return settings_.integrator.time_step_s; }
   const CriticalTimeStep& critical() const { return critical_; }
@@ -65,12 +77,24 @@ class Engine {
  private:
   void init_elements(const SampleGeometry& sample);
   void init_bonds(const SampleGeometry& sample);
+  void init_failure();
+  // Applies the failure criterion to the last force evaluation; breaks bonds.
+  void check_failure();
 
   EngineSettings settings_;
   std::vector<Material> materials_;
   ElementStore el_;
   BondStore bonds_;
   Adjacency adjacency_;
+  std::vector<double> volume_;          // Omega_i [m^3]
+  std::vector<double> virial_limit_;    // 6 Omega_i sigma_f_i: eq. (14) as sum r.f >= limit [N m]
+  std::vector<double> virial_sum_;      // per element, from the last gather [N m]
+  std::vector<Index> triggered_;        // scratch, reserved once
+  std::vector<Vec3> directions_;        // scratch, reserved once
+  std::vector<BreakEvent> break_log_;
+  std::size_t broken_count_ = 0;
+  bool breaking_ = true;
+  bool any_breakable_ = false;
   std::array<std::vector<Index>, kFaceCount> faces_;
   Vec3 box_min_, box_max_;
   CriticalTimeStep critical_;

@@ -12,12 +12,21 @@ namespace dem {
 // Called after every iteration of a stage with the stage name, so a driver can sample.
 using StageObserver = std::function<void(const char* stage)>;
 
+struct AlphaFitResult {
+  AlphaFit fit;
+  Vec3 alpha_M;            // slope of (L - L_start) / L_start against T [1/K]
+  std::size_t points = 0;  // iterations inside the range
+};
+
 struct DilatometryResult {
   double T_start_K = 0, T_end_K = 0;
   Vec3 length_start, length_end;   // [m]
   Vec3 alpha_M;                    // eq. (21)-(23) [1/K]
   double residual_force_ratio = 0; // max element force / (mean k_axial l0 |alpha dT|), after relaxing
   std::size_t iterations = 0;
+  std::size_t broken_start = 0, broken_end = 0;  // broken-bond counts
+  double first_break_T_K = 0;                    // temperature of the first break, if any
+  std::vector<AlphaFitResult> fits;
 };
 
 // Ramps the temperature by stage.delta_T_K, one dT_per_iteration_K per iteration, relaxes,
@@ -32,13 +41,18 @@ struct TensileResult {
   double nu_M = 0, nu_My = 0, nu_Mz = 0;                // eq. (32)-(33)
   double E_M_fit_Pa = 0;    // least-squares slope of sigma_xx against eps_xx over the loading
   std::size_t iterations = 0;
+  bool failed = false;         // a sudden stress drop was seen (Figure 10c)
+  double sigma_f_M_Pa = 0;     // peak sigma_xx before the drop (when failed)
+  double strain_at_peak = 0;
+  std::size_t broken_bonds = 0;  // broken during the test
 };
 
 // Strains of the current state relative to reference box lengths.
 Vec3 strain_from(const BoxProbe& p, const Vec3& reference_length);
 
 // Pulls S_x- and S_x+ apart along x at stage.displacement_per_iteration_m each until
-// eps_xx reaches stage.max_strain, holds, then frees the faces.
+// eps_xx reaches stage.max_strain (or failure, when stop_at_failure), holds, then frees
+// the faces. E_M and nu_M are taken at the end of loading, or at the peak when it failed.
 TensileResult run_tensile(Engine& engine, const TensileStage& stage,
                           const StageObserver& observe = {});
 

@@ -1,6 +1,6 @@
 # Figure 9 of the paper: free thermal expansion of a ~10,000-element glass-like sample with
 # alpha_mu = 7.6e-6 /K, heated by 500 K at 1/20 K per iteration (10,000 iterations), then
-# relaxed. alpha_Mx, alpha_My, alpha_Mz must each equal alpha_mu within 1 %.
+# relaxed (15,000 iterations bring the residual bond forces to round-off). alpha_Mx, alpha_My, alpha_Mz must each equal alpha_mu within 1 %.
 name: free_expansion
 seed: 1
 sample:
@@ -23,6 +23,6 @@ integrator:
 temperature:
   initial_K: 293.15
 stages:
-  - dilatometry: {delta_T_K: 500, dT_per_iteration_K: 0.05, relax_iterations: 3000}
+  - dilatometry: {delta_T_K: 500, dT_per_iteration_K: 0.05, relax_iterations: 15000}
 output:
   every_iterations: 100

@@ -15,7 +15,11 @@ TEST_CASE("a free lattice expands by alpha dT and carries no force once relaxed"
     EngineSettings s;
     s.integrator.local_damping = 0.3;
     Engine engine(testing::cubic_lattice(6, 1e-4), {m}, s);
-    const DilatometryResult r = run_dilatometry(engine, {200.0, 0.05, 6000});
+    DilatometryStage stage;
+    stage.delta_T_K = 200.0;
+    stage.dT_per_iteration_K = 0.05;
+    stage.relax_iterations = 6000;
+    const DilatometryResult r = run_dilatometry(engine, stage);
     for (int a = 0; a < 3; ++a) CHECK(r.alpha_M[a] == Approx(alpha).epsilon(1e-6));
     // Bond forces vanish to round-off: relative to the force of a fully blocked expansion.
     CHECK(r.residual_force_ratio < 1e-9);

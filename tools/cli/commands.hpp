@@ -13,6 +13,8 @@ inline constexpr int kExitBadInput = 2;
 void add_run_command(CLI::App& app, int& exit_code);
 void add_pack_command(CLI::App& app, int& exit_code);
 void add_bench_command(CLI::App& app, int& exit_code);
+void add_bounds_command(CLI::App& app, int& exit_code);
+void add_calibrate_command(CLI::App& app, int& exit_code);
 
 // Runs `body`, mapping exceptions to an exit code and a message on stderr.
 int guarded(const std::function<void()>& body);

@@ -60,7 +60,14 @@ json run_stage(dem::Engine& engine, const dem::Stage& stage, TimeSeries& ts, Pro
     j = {{"type", "dilatometry"},   {"T_start_K", r.T_start_K},
          {"T_end_K", r.T_end_K},    {"alpha_M_per_K", vec3_json(r.alpha_M)},
          {"L_start_m", vec3_json(r.length_start)}, {"L_end_m", vec3_json(r.length_end)},
-         {"residual_force_ratio", r.residual_force_ratio}, {"iterations", r.iterations}};
+         {"residual_force_ratio", r.residual_force_ratio}, {"iterations", r.iterations},
+         {"broken_bonds", r.broken_end - r.broken_start}};
+    if (r.broken_end > r.broken_start) j["first_break_T_K"] = r.first_break_T_K;
+    json fits = json::array();
+    for (const dem::AlphaFitResult& f : r.fits)
+      fits.push_back({{"key", f.fit.key}, {"from_K", f.fit.from_K}, {"to_K", f.fit.to_K},
+                      {"alpha_M_per_K", vec3_json(f.alpha_M)}, {"points", f.points}});
+    j["fits"] = fits;
   } else if (const auto* t = std::get_if<dem::TensileStage>(&stage)) {
     ts.begin_stage(engine, "tensile");
     const dem::TensileResult r = dem::run_tensile(engine, *t, observe);
@@ -68,7 +75,12 @@ json run_stage(dem::Engine& engine, const dem::Stage& stage, TimeSeries& ts, Pro
          {"E_M_fit_Pa", r.E_M_fit_Pa}, {"nu_M", r.nu_M},
          {"nu_M_y", r.nu_My},          {"nu_M_z", r.nu_Mz},
          {"strain_xx", r.strain_xx},   {"stress_xx_Pa", r.stress_xx_Pa},
-         {"iterations", r.iterations}};
+         {"iterations", r.iterations}, {"frozen", t->frozen},
+         {"failed", r.failed},         {"broken_bonds", r.broken_bonds}};
+    if (r.failed) {
+      j["sigma_f_M_Pa"] = r.sigma_f_M_Pa;
+      j["strain_at_peak"] = r.strain_at_peak;
+    }
   } else {
     const auto& rs = std::get<dem::RelaxStage>(stage);
     ts.begin_stage(engine, "relax");
@@ -77,6 +89,17 @@ json run_stage(dem::Engine& engine, const dem::Stage& stage, TimeSeries& ts, Pro
   }
   progress.finish();
   return j;
+}
+
+// breaks.csv: every bond break, in the order they happened.
+void write_breaks(const dem::Engine& engine, const std::filesystem::path& file) {
+  AtomicFile out(file);
+  out.stream() << "iteration,T [K],element,bond,x [m],y [m],z [m],hydrostatic_stress [Pa]\n";
+  for (const dem::BreakEvent& b : engine.break_log())
+    out.stream() << b.iteration << ',' << b.temperature_K << ',' << b.element << ',' << b.bond << ','
+                 << b.position.x() << ',' << b.position.y() << ',' << b.position.z() << ','
+                 << b.hydrostatic_Pa << '\n';
+  out.commit();
 }
 
 }  // namespace
@@ -121,14 +144,19 @@ json run_scenario(const dem::Scenario& sc, const RunOptions& opt) {
   json summary;
   for (const dem::Stage& stage : sc.stages) {
     json r = run_stage(*engine, stage, ts, progress);
-    if (r["type"] == "dilatometry") summary["alpha_M_per_K"] = r["alpha_M_per_K"];
+    if (r["type"] == "dilatometry") {
+      summary["alpha_M_per_K"] = r["alpha_M_per_K"];
+      for (const json& f : r["fits"]) summary[f["key"].get<std::string>()] = f["alpha_M_per_K"];
+    }
     if (r["type"] == "tensile") {
       summary["E_M_Pa"] = r["E_M_Pa"];
       summary["nu_M"] = r["nu_M"];
+      if (r.contains("sigma_f_M_Pa")) summary["sigma_f_M_Pa"] = r["sigma_f_M_Pa"];
     }
     stages.push_back(std::move(r));
   }
   ts.commit();
+  write_breaks(*engine, opt.out_dir / "breaks.csv");
 
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   summary["name"] = sc.name;
@@ -138,13 +166,14 @@ json run_scenario(const dem::Scenario& sc, const RunOptions& opt) {
   summary["coordination"] = stats.coordination;
   summary["solid_fraction"] = stats.solid_fraction;
   summary["fabric_eigenvalues"] = stats.fabric_eigenvalues;
-  summary["broken_bonds"] = 0;  // no failure model before issue 3
+  summary["broken_bonds"] = engine->broken_bonds();
   summary["iterations"] = engine->iteration();
   summary["time_step_s"] = engine->time_step();
   summary["critical_time_step_s"] = engine->critical().dt_s;
   summary["threads"] = engine->threads();
   summary["wall_s"] = wall;
   summary["stages"] = stages;
+  summary["damage"] = stats.bonds ? static_cast<double>(engine->broken_bonds()) / static_cast<double>(stats.bonds) : 0.0;
   write_file_atomically(opt.out_dir / "summary.json", summary.dump(2) + "\n");
 
   if (!opt.quiet) {
@@ -154,11 +183,24 @@ json run_scenario(const dem::Scenario& sc, const RunOptions& opt) {
                     r["T_end_K"].get<double>() - r["T_start_K"].get<double>(),
                     r["alpha_M_per_K"]["x"].get<double>(), r["alpha_M_per_K"]["y"].get<double>(),
                     r["alpha_M_per_K"]["z"].get<double>(), r["residual_force_ratio"].get<double>());
+      if (r["type"] == "dilatometry")
+        for (const json& f : r["fits"])
+          std::printf("  %s: regression %.1f -> %.1f K: alpha_M = %.5e 1/K (x %.5e, y %.5e, z %.5e)\n",
+                      f["key"].get<std::string>().c_str(), f["from_K"].get<double>(), f["to_K"].get<double>(),
+                      f["alpha_M_per_K"]["mean"].get<double>(), f["alpha_M_per_K"]["x"].get<double>(),
+                      f["alpha_M_per_K"]["y"].get<double>(), f["alpha_M_per_K"]["z"].get<double>());
+      if (r["type"] == "dilatometry" && r["broken_bonds"].get<std::size_t>() > 0)
+        std::printf("  %zu bonds broke, the first at T = %.2f K\n", r["broken_bonds"].get<std::size_t>(),
+                    r["first_break_T_K"].get<double>());
       if (r["type"] == "tensile")
-        std::printf("tensile to eps_xx = %.3e: E_M = %.4g GPa (fit %.4g GPa), nu_M = %.4f (y %.4f, z %.4f)\n",
-                    r["strain_xx"].get<double>(), r["E_M_Pa"].get<double>() / 1e9,
-                    r["E_M_fit_Pa"].get<double>() / 1e9, r["nu_M"].get<double>(),
+        std::printf("tensile%s to eps_xx = %.3e: E_M = %.4g GPa (fit %.4g GPa), nu_M = %.4f (y %.4f, z %.4f)\n",
+                    r["frozen"].get<bool>() ? " (frozen)" : "", r["strain_xx"].get<double>(),
+                    r["E_M_Pa"].get<double>() / 1e9, r["E_M_fit_Pa"].get<double>() / 1e9, r["nu_M"].get<double>(),
                     r["nu_M_y"].get<double>(), r["nu_M_z"].get<double>());
+      if (r["type"] == "tensile" && r["failed"].get<bool>())
+        std::printf("  failure: sigma_f_M = %.4g MPa at eps_xx = %.3e, %zu bonds broken\n",
+                    r["sigma_f_M_Pa"].get<double>() / 1e6, r["strain_at_peak"].get<double>(),
+                    r["broken_bonds"].get<std::size_t>());
     }
     std::printf("%llu iterations in %.1f s; results in %s\n",
                 static_cast<unsigned long long>(engine->iteration()), wall, opt.out_dir.string().c_str());

@@ -40,7 +40,7 @@ void TimeSeries::write_row(const dem::Engine& engine, const std::string& stage) 
     o << probe_.stress.x() / strain_.x() << ',' << -0.5 * (strain_.y() + strain_.z()) / strain_.x() << ',';
   else
     o << ",,";
-  o << engine.kinetic_energy() << ",0\n";
+  o << engine.kinetic_energy() << ',' << engine.broken_bonds() << '\n';
 }
 
 }  // namespace thermodem

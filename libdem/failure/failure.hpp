@@ -1,0 +1,46 @@
+// Brittle failure (paper section 4.5): each element's equivalent Cauchy stress (eq. 13), the
+// tensile hydrostatic criterion (eq. 14) and the breaking of the half of its bonds on the
+// tensile side of the crack plane (eq. 15). Broken bonds stay broken (no contact, no closure).
+//
+// Element volume Omega_i: the sphere volume divided by the sample's solid fraction, so that
+// the volumes tile the sample and the mean of sigma_i over the elements is the macroscopic
+// stress. This choice sets sigma_mu_f: with the bare sphere volume the same criterion would
+// trigger at a macroscopic stress lower by the solid fraction (about 0.6).
+//
+// d_i is the eigenvector of the largest principal stress; an eigenvector's sign is arbitrary,
+// and it decides which half of the bonds breaks, so it is fixed deterministically: the
+// component of largest magnitude is made positive (the first such component on a tie).
+#pragma once
+
+#include "core/bond_store.hpp"
+#include "core/element_store.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace dem {
+
+struct BreakEvent {
+  std::uint64_t iteration = 0;
+  double temperature_K = 0;
+  Index element = 0;   // the element whose criterion triggered
+  Index bond = 0;      // the bond broken
+  Vec3 position;       // the element's centre [m]
+  double hydrostatic_Pa = 0;  // (1/3) trace sigma_i when it broke
+};
+
+// Equivalent Cauchy stress tensor of element e from the last bond evaluation, eq. (13):
+// sigma = 1/(2 Omega) sum_j 1/2 (r_ij (x) f_ij + f_ij (x) r_ij), tension positive [Pa].
+Mat3 equivalent_stress(const ElementStore& el, const BondStore& bonds, const Adjacency& adj,
+                       Index e, double volume);
+
+// Direction of the largest principal stress with the sign rule above.
+Vec3 principal_direction(const Mat3& sigma);
+
+// Breaks, for one triggered element, its intact bonds with r_ij . d > 0 (eq. 15); appends
+// one event per broken bond. Returns the number broken.
+std::size_t break_tensile_half(const ElementStore& el, BondStore& bonds, const Adjacency& adj,
+                               Index e, const Vec3& d, BreakEvent event,
+                               std::vector<BreakEvent>& log);
+
+}  // namespace dem
