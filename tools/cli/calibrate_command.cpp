@@ -1,0 +1,114 @@
+// `thermodem calibrate`: micro parameters for macro targets, the Figure 11 table, and a
+// material file with its calibration record.
+#include "cli/atomic_file.hpp"
+#include "cli/calibration.hpp"
+#include "cli/commands.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <sstream>
+
+namespace thermodem {
+namespace {
+
+struct CalibrateArgs {
+  std::string name = "glass";
+  CalibrationTargets targets;
+  dem::Material start;
+  CalibrationSettings settings;
+  std::vector<std::size_t> table_elements{2000, 10000, 20000};
+  std::string out;
+};
+
+std::string number(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.9g", v);
+  return b;
+}
+
+// The material file: the calibrated set, then the record of how it was obtained.
+std::string material_yaml(const CalibrateArgs& a, const dem::Material& m, const std::vector<MacroResponse>& table) {
+  std::ostringstream y;
+  const std::time_t now = std::time(nullptr);
+  char date[32];
+  std::strftime(date, sizeof date, "%Y-%m-%d", std::gmtime(&now));
+  y << "# " << a.name << ": micro parameters from `thermodem calibrate` (" << date << ").\n"
+    << "# Procedure (paper section 5.3): R_mu for nu_M, then E_mu for E_M (frozen tensile tests to\n"
+    << "# eps_xx = " << number(a.settings.elastic_strain) << "), then sigma_f_mu for sigma_M_f (destructive tests),\n"
+    << "# averaged over seeds on refined samples of one " << number(a.settings.box_side_m) << " m cube.\n"
+    << "material:\n"
+    << "  name: " << a.name << "\n"
+    << "  E_mu_Pa: " << number(m.E_mu_Pa) << "\n"
+    << "  R_mu: " << number(m.R_mu) << "\n"
+    << "  nu_mu: " << number(m.nu_mu) << "\n"
+    << "  alpha_mu_per_K: " << number(m.alpha_mu_per_K) << "\n"
+    << "  density_kg_per_m3: " << number(m.density_kg_per_m3) << "\n"
+    << "  sigma_f_mu_Pa: " << number(m.sigma_f_mu_Pa) << "\n"
+    << "calibration:\n"
+    << "  targets: {E_M_Pa: " << number(a.targets.E_M_Pa) << ", nu_M: " << number(a.targets.nu_M)
+    << ", sigma_f_M_Pa: " << number(a.targets.sigma_f_M_Pa) << "}\n"
+    << "  search_elements: [";
+  for (std::size_t k = 0; k < a.settings.search_elements.size(); ++k) y << (k ? ", " : "") << a.settings.search_elements[k];
+  y << "]\n  seeds: [";
+  for (std::size_t k = 0; k < a.settings.seeds.size(); ++k) y << (k ? ", " : "") << a.settings.seeds[k];
+  y << "]\n  achieved:\n";
+  for (const MacroResponse& r : table)
+    y << "    - {elements: " << r.elements << ", seed: " << r.seed << ", E_M_Pa: " << number(r.E_M_Pa)
+      << ", nu_M: " << number(r.nu_M) << ", sigma_f_M_Pa: " << number(r.sigma_f_M_Pa) << "}\n";
+  return y.str();
+}
+
+void print_table(const std::vector<MacroResponse>& table) {
+  std::printf("%8s %5s %10s %8s %14s\n", "elements", "seed", "E_M [GPa]", "nu_M", "sigma_M_f [MPa]");
+  for (const MacroResponse& r : table)
+    std::printf("%8zu %5llu %10.3f %8.4f %14.3f\n", r.elements, static_cast<unsigned long long>(r.seed),
+                r.E_M_Pa / 1e9, r.nu_M, r.sigma_f_M_Pa / 1e6);
+}
+
+}  // namespace
+
+void add_calibrate_command(CLI::App& app, int& exit_code) {
+  auto* cmd = app.add_subcommand("calibrate", "find E_mu, R_mu, sigma_f_mu for macro targets (E_M, nu_M, sigma_M_f)");
+  auto a = std::make_shared<CalibrateArgs>();
+  a->start.E_mu_Pa = 5.2e12;
+  a->start.R_mu = 0.1;
+  a->start.alpha_mu_per_K = 11.6e-6;
+  a->start.density_kg_per_m3 = 2570;
+  a->start.sigma_f_mu_Pa = 60e6;
+  cmd->add_option("--name", a->name, "material name")->capture_default_str();
+  cmd->add_option("--E", a->targets.E_M_Pa, "target E_M [Pa]")->capture_default_str()->check(CLI::PositiveNumber);
+  cmd->add_option("--nu", a->targets.nu_M, "target nu_M")->capture_default_str()->check(CLI::Range(0.0, 0.5));
+  cmd->add_option("--sigma-f", a->targets.sigma_f_M_Pa, "target sigma_M_f [Pa]")->capture_default_str()->check(CLI::PositiveNumber);
+  cmd->add_option("--alpha", a->start.alpha_mu_per_K, "alpha_mu [1/K] (not calibrated: eq. 24)")->capture_default_str();
+  cmd->add_option("--density", a->start.density_kg_per_m3, "density [kg/m^3]")->capture_default_str()->check(CLI::PositiveNumber);
+  cmd->add_option("--start-E-mu", a->start.E_mu_Pa, "initial E_mu [Pa]")->capture_default_str()->check(CLI::PositiveNumber);
+  cmd->add_option("--start-R-mu", a->start.R_mu, "initial R_mu")->capture_default_str()->check(CLI::Range(0.01, 2.0));
+  cmd->add_option("--start-sigma-f-mu", a->start.sigma_f_mu_Pa, "initial sigma_f_mu [Pa]")->capture_default_str()->check(CLI::PositiveNumber);
+  cmd->add_option("--search-elements", a->settings.search_elements, "sample sizes of the search, coarse to fine")->capture_default_str();
+  cmd->add_option("--seeds", a->settings.seeds, "packing seeds averaged at each step")->capture_default_str();
+  cmd->add_option("--table-elements", a->table_elements, "sizes of the final convergence table (Figure 11)")->capture_default_str();
+  cmd->add_option("--threads", a->settings.threads, "OpenMP threads (0: all)")->capture_default_str();
+  cmd->add_option("--out", a->out, "material file to write (YAML)");
+  cmd->callback([&exit_code, a] {
+    exit_code = guarded([&] {
+      const auto t0 = std::chrono::steady_clock::now();
+      a->start.name = a->name;
+      SampleCache cache(a->settings.box_side_m);
+      const dem::Material m = calibrate(cache, a->start, a->targets, a->settings, [](const std::string& line) {
+        std::printf("%s\n", line.c_str());
+        std::fflush(stdout);
+      });
+      std::printf("calibrated %s: E_mu = %.5g Pa, R_mu = %.5f, sigma_f_mu = %.5g Pa\n", a->name.c_str(), m.E_mu_Pa,
+                  m.R_mu, m.sigma_f_mu_Pa);
+      std::vector<MacroResponse> table;
+      for (std::size_t n : a->table_elements) mean_response(cache, m, n, a->settings, true, &table);
+      print_table(table);
+      if (!a->out.empty()) write_file_atomically(a->out, material_yaml(*a, m, table));
+      std::printf("calibration took %.0f s\n",
+                  std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    });
+  });
+}
+
+}  // namespace thermodem
