@@ -6,6 +6,7 @@ file(GLOB_RECURSE DEM_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/thermal/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/probes/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/failure/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/stepper/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/builder/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/engine/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/virtual_tests/*.cpp

@@ -5,6 +5,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -34,6 +35,71 @@ Engine::Engine(const SampleGeometry& sample, std::vector<Material> materials,
     throw std::invalid_argument(msg.str());
   }
   refresh_forces();
+}
+
+Engine::Engine(EngineState st, int threads)
+    : settings_(st.settings), materials_(std::move(st.materials)), el_(std::move(st.elements)),
+      bonds_(std::move(st.bonds)), break_log_(std::move(st.break_log)), breaking_(st.breaking),
+      faces_(std::move(st.faces)), box_min_(st.box_min), box_max_(st.box_max),
+      temperature_K_(st.temperature_K), iteration_(st.iteration) {
+  if (threads > 0) settings_.threads = threads;
+  threads_ = settings_.threads > 0 ? settings_.threads : omp_get_max_threads();
+  const std::size_t n = el_.size(), nb = bonds_.size();
+  auto sized = [](std::size_t have, std::size_t want, const char* what) {
+    if (have != want)
+      throw std::invalid_argument(std::string("engine state: ") + what + " has " + std::to_string(have) +
+                                  " entries, expected " + std::to_string(want));
+  };
+  for (const auto* v : {&el_.mass, &el_.inertia, &el_.radius}) sized(v->size(), n, "an element array");
+  sized(el_.phase.size(), n, "elements.phase");
+  sized(el_.fixed.size(), n, "elements.fixed");
+  for (const auto* a : {&el_.position, &el_.velocity, &el_.angular_velocity, &el_.force, &el_.torque})
+    sized(a->size(), n, "an element vector array");
+  sized(el_.orientation.size(), n, "elements.orientation");
+  sized(bonds_.j.size(), nb, "bonds.j");
+  for (const auto* v : {&bonds_.l0, &bonds_.alpha, &bonds_.k_axial, &bonds_.k_bend, &bonds_.k_twist})
+    sized(v->size(), nb, "a bond array");
+  for (const auto* v : {&bonds_.type, &bonds_.material, &bonds_.broken}) sized(v->size(), nb, "a bond flag array");
+  sized(bonds_.frame0.size(), nb, "bonds.frame0");
+  for (std::size_t b = 0; b < nb; ++b) {
+    if (!(bonds_.i[b] < bonds_.j[b] && bonds_.j[b] < n))
+      throw std::invalid_argument("engine state: bond " + std::to_string(b) + " has bad ends");
+    if (bonds_.material[b] >= materials_.size())
+      throw std::invalid_argument("engine state: bond " + std::to_string(b) + " has no material");
+  }
+  for (std::size_t e = 0; e < n; ++e)
+    if (el_.phase[e] >= materials_.size())
+      throw std::invalid_argument("engine state: element " + std::to_string(e) + " has no material");
+  for (const auto& f : faces_)
+    for (Index e : f)
+      if (e >= n) throw std::invalid_argument("engine state: a face set names a missing element");
+  bonds_.force_j.resize(nb);
+  bonds_.torque_i.resize(nb);
+  bonds_.torque_j.resize(nb);
+  bonds_.virial.assign(nb, 0.0);
+  adjacency_ = Adjacency::build(n, bonds_.i, bonds_.j);
+  init_failure();
+  broken_count_ = static_cast<std::size_t>(std::count(bonds_.broken.begin(), bonds_.broken.end(), 1));
+  critical_ = critical_time_step(el_, bonds_, settings_.safety_factor_k);
+  if (!(settings_.integrator.time_step_s > 0))
+    throw std::invalid_argument("engine state: the time step must be > 0");
+}
+
+EngineState Engine::state() const {
+  EngineState s;
+  s.settings = settings_;
+  s.settings.threads = settings_.threads;
+  s.materials = materials_;
+  s.elements = el_;
+  s.bonds = bonds_;
+  s.faces = faces_;
+  s.box_min = box_min_;
+  s.box_max = box_max_;
+  s.temperature_K = temperature_K_;
+  s.iteration = iteration_;
+  s.breaking = breaking_;
+  s.break_log = break_log_;
+  return s;
 }
 
 void Engine::init_elements(const SampleGeometry& sample) {

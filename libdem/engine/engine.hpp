@@ -23,12 +23,34 @@ struct EngineSettings {
   int threads = 0;                     // 0: OpenMP's default
 };
 
+// Everything an engine's future depends on: an engine rebuilt from it continues bit for bit.
+// The per-bond result buffers of `bonds` are not part of it (each iteration overwrites them
+// before reading them); the element force and torque sums are.
+struct EngineState {
+  EngineSettings settings;  // time_step_s as in use
+  std::vector<Material> materials;
+  ElementStore elements;
+  BondStore bonds;
+  std::array<std::vector<Index>, kFaceCount> faces;
+  Vec3 box_min = Vec3::Zero(), box_max = Vec3::Zero();
+  double temperature_K = 0;
+  std::uint64_t iteration = 0;
+  bool breaking = true;
+  std::vector<BreakEvent> break_log;
+};
+
 class Engine {
  public:
   // materials[p] is the material of phase p (0 matrix, 1 inclusion). Throws
   // std::invalid_argument for inconsistent input or a time step above the critical one.
   Engine(const SampleGeometry& sample, std::vector<Material> materials,
          const EngineSettings& settings);
+
+  // Rebuilds an engine from a state (a checkpoint); `threads` > 0 overrides the stored count.
+  // Throws std::invalid_argument for an inconsistent state.
+  explicit Engine(EngineState state, int threads = 0);
+  // A copy of the full state.
+  EngineState state() const;
 
   // Advances n iterations: integrate, evaluate bonds, gather, finish the step.
   void iterate(std::size_t n = 1);

@@ -49,6 +49,18 @@ double max_element_force(const Engine& engine) {
   return m;
 }
 
+double mean_hydrostatic_stress(const Engine& engine, Phase phase) {
+  const ElementStore& el = engine.elements();
+  double sum = 0;
+  std::size_t n = 0;
+  for (std::size_t e = 0; e < el.size(); ++e)
+    if (el.phase[e] == static_cast<std::uint8_t>(phase)) {
+      sum += engine.element_stress(static_cast<Index>(e)).trace() / 3.0;
+      ++n;
+    }
+  return n ? sum / static_cast<double>(n) : 0.0;
+}
+
 double max_bond_force(const Engine& engine) {
   const BondStore& b = engine.bonds();
   double m = 0;

@@ -18,6 +18,10 @@ BoxProbe probe_box(const Engine& engine);
 // Largest bond-force magnitude sum |f_i| over the elements [N] (zero at equilibrium).
 double max_element_force(const Engine& engine);
 
+// Mean over the elements of one phase of their hydrostatic stress (1/3) tr sigma_i (eq. 13),
+// tension positive [Pa]; 0 when the phase has no element.
+double mean_hydrostatic_stress(const Engine& engine, Phase phase);
+
 // Largest axial bond force magnitude [N].
 double max_bond_force(const Engine& engine);
 

@@ -2,6 +2,8 @@
 // the engine itself never sees YAML. All numbers are SI; a key names its unit.
 #pragma once
 
+#include "analysis/bounds.hpp"
+#include "builder/inclusions.hpp"
 #include "builder/sample_builder.hpp"
 #include "core/material.hpp"
 #include "integrator/integrator.hpp"
@@ -33,9 +35,18 @@ struct IntegratorSpec {
 struct SampleSpec {
   std::optional<PackingSpec> build;
   std::optional<std::filesystem::path> load;  // resolved relative to the scenario file
+  // Random spherical inclusions placed after building or loading (paper section 6);
+  // `sample.inclusions` in the YAML. Needs materials.inclusion when it places any.
+  std::optional<InclusionSpec> inclusions;
 };
 
 using Stage = std::variant<DilatometryStage, TensileStage, RelaxStage>;
+
+// Macroscopic phase properties (Table 1) for the Hashin-Shtrikman bounds and Selsing's
+// pressure reported beside the results.
+struct ReferencePhases {
+  IsotropicPhase matrix, inclusion;
+};
 
 struct OutputSpec {
   std::size_t every_iterations = 100;  // time-series sampling period
@@ -54,6 +65,7 @@ struct Scenario {
   double initial_temperature_K = 293.15;
   std::vector<Stage> stages;
   OutputSpec output;
+  std::optional<ReferencePhases> reference;
 };
 
 // Reads and validates a scenario file, after applying KEY=VALUE overrides (overrides.hpp).

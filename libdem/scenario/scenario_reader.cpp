@@ -20,19 +20,42 @@ namespace fs = std::filesystem;
 
 constexpr double kTwoPi = 2.0 * 3.14159265358979323846;
 
-Material read_material(const Context& ctx, const Field& f, const std::string& default_name) {
+// A material: its keys, or `file:` naming a calibrated material file (its `material:` map,
+// see scenarios/materials/) whose values the other keys given here override.
+Material read_material(const Context& ctx, const Field& f, const std::string& default_name,
+                       const fs::path& base_dir) {
   const Map m(ctx, f,
-              {"name", "E_mu_Pa", "R_mu", "nu_mu", "alpha_mu_per_K", "density_kg_per_m3",
+              {"file", "name", "E_mu_Pa", "R_mu", "nu_mu", "alpha_mu_per_K", "density_kg_per_m3",
                "sigma_f_mu_Pa"},
               /*null_is_empty=*/false);
   Material mat;
   mat.name = default_name;
+  const auto file = m.optional("file");
+  if (file) {
+    const fs::path path = base_dir / read_string(ctx, *file);
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec))
+      fail(ctx, file->node, file->path + ": material file " + path.string() + " not found");
+    YAML::Node root;
+    try {
+      root = YAML::LoadFile(path.string());
+    } catch (const YAML::Exception& e) {
+      fail(ctx, file->node, file->path + ": cannot read " + path.string() + ": " + e.what());
+    }
+    const Context inner{path.string()};
+    const Map top(inner, Field{root, ""}, {"material", "calibration"}, false);
+    mat = read_material(inner, top.required("material"), default_name, path.parent_path());
+  }
+  // Required unless a file gave them.
+  auto number = [&](const char* key, const Range& range, double& out) {
+    if (auto x = file ? m.optional(key) : std::optional<Field>(m.required(key))) out = read_number(ctx, *x, range);
+  };
   if (auto x = m.optional("name")) mat.name = read_string(ctx, *x);
-  mat.E_mu_Pa = read_number(ctx, m.required("E_mu_Pa"), greater_than(0));
-  mat.R_mu = read_number(ctx, m.required("R_mu"), interval(0, true, 2, false));
+  number("E_mu_Pa", greater_than(0), mat.E_mu_Pa);
+  number("R_mu", interval(0, true, 2, false), mat.R_mu);
   if (auto x = m.optional("nu_mu")) mat.nu_mu = read_number(ctx, *x, interval(-1, true, 0.5, true));
-  mat.alpha_mu_per_K = read_number(ctx, m.required("alpha_mu_per_K"), any_finite());
-  mat.density_kg_per_m3 = read_number(ctx, m.required("density_kg_per_m3"), greater_than(0));
+  number("alpha_mu_per_K", any_finite(), mat.alpha_mu_per_K);
+  number("density_kg_per_m3", greater_than(0), mat.density_kg_per_m3);
   if (auto x = m.optional("sigma_f_mu_Pa")) mat.sigma_f_mu_Pa = read_positive_or_inf(ctx, *x);
   return mat;
 }
@@ -55,9 +78,29 @@ PackingSpec read_build(const Context& ctx, const Field& f, std::uint64_t default
   return p;
 }
 
+// Random spherical inclusions (paper section 6). volume_fraction is required unless
+// centred_single (one inclusion at the box centre) is true.
+InclusionSpec read_inclusions(const Context& ctx, const Field& f, std::uint64_t default_seed) {
+  const Map m(ctx, f,
+              {"volume_fraction", "mean_radius_m", "radius_spread", "seed", "centred_single"},
+              /*null_is_empty=*/false);
+  InclusionSpec spec;
+  if (auto x = m.optional("centred_single"))
+    spec.centred_single = read_choice(ctx, *x, {"false", "true"}) == 1;
+  const auto fraction = spec.centred_single ? m.optional("volume_fraction")
+                                            : std::optional<Field>(m.required("volume_fraction"));
+  if (fraction) spec.volume_fraction = read_number(ctx, *fraction, interval(0, false, 0.6, false));
+  if (auto x = m.optional("mean_radius_m")) spec.mean_radius_m = read_number(ctx, *x, greater_than(0));
+  if (auto x = m.optional("radius_spread"))
+    spec.radius_spread = read_number(ctx, *x, interval(0, false, 1, true));
+  spec.seed = default_seed;
+  if (auto x = m.optional("seed")) spec.seed = read_uint64(ctx, *x);
+  return spec;
+}
+
 SampleSpec read_sample(const Context& ctx, const Field& f, std::uint64_t default_seed,
                        const fs::path& base_dir) {
-  const Map m(ctx, f, {"build", "load"}, /*null_is_empty=*/false);
+  const Map m(ctx, f, {"build", "load", "inclusions"}, /*null_is_empty=*/false);
   const auto build = m.optional("build");
   const auto load = m.optional("load");
   if (build.has_value() == load.has_value())
@@ -76,6 +119,7 @@ SampleSpec read_sample(const Context& ctx, const Field& f, std::uint64_t default
                resolved.string() + ")");
     s.load = resolved;
   }
+  if (auto x = m.optional("inclusions")) s.inclusions = read_inclusions(ctx, *x, default_seed);
   return s;
 }
 
@@ -102,6 +146,45 @@ std::size_t read_count(const Context& ctx, const Field& f, long long min) {
   return static_cast<std::size_t>(read_integer(ctx, f, min));
 }
 
+// Macroscopic properties of one phase (paper Table 1), for the analytic references.
+IsotropicPhase read_phase(const Context& ctx, const Field& f) {
+  const Map m(ctx, f, {"E_Pa", "nu", "alpha_per_K"}, false);
+  IsotropicPhase p;
+  p.E_Pa = read_number(ctx, m.required("E_Pa"), greater_than(0));
+  p.nu = read_number(ctx, m.required("nu"), interval(-1, true, 0.5, true));
+  p.alpha_per_K = read_number(ctx, m.required("alpha_per_K"), any_finite());
+  return p;
+}
+
+// A YAML boolean (true/false), strictly.
+bool read_flag(const Context& ctx, const Field& f) {
+  const std::string text = f.node.IsScalar() ? f.node.Scalar() : "";
+  if (text == "true") return true;
+  if (text == "false") return false;
+  fail(ctx, f.node, f.path + " must be true or false, got " + describe(f.node));
+}
+
+// The CTE regressions of a dilatometry stage: a list of {key, from_K, to_K}.
+std::vector<AlphaFit> read_fits(const Context& ctx, const Field& f) {
+  if (!f.node.IsSequence()) fail(ctx, f.node, f.path + " must be a list of {key, from_K, to_K}, got " + describe(f.node));
+  std::vector<AlphaFit> fits;
+  for (std::size_t k = 0; k < f.node.size(); ++k) {
+    const Field item{f.node[k], f.path + "[" + std::to_string(k) + "]"};
+    const Map m(ctx, item, {"key", "from_K", "to_K"}, false);
+    AlphaFit fit;
+    const Field key = m.required("key");
+    fit.key = read_string(ctx, key);
+    if (fit.key.size() < 7 || fit.key.compare(fit.key.size() - 6, 6, "_per_K") != 0)
+      fail(ctx, key.node, key.path + " must end in _per_K (it names a summary value in 1/K), got " + describe(key.node));
+    fit.from_K = read_number(ctx, m.required("from_K"), greater_than(0));
+    const Field to = m.required("to_K");
+    fit.to_K = read_number(ctx, to, greater_than(0));
+    if (fit.to_K == fit.from_K) fail(ctx, to.node, to.path + " must differ from from_K");
+    fits.push_back(fit);
+  }
+  return fits;
+}
+
 // Reads the stage list; `temperature_K` follows the dilatometry ramps, which must keep it > 0.
 std::vector<Stage> read_stages(const Context& ctx, const Field& f, double temperature_K) {
   const std::vector<std::string> kinds = {"dilatometry", "tensile", "relax"};
@@ -120,7 +203,7 @@ std::vector<Stage> read_stages(const Context& ctx, const Field& f, double temper
     const Map outer(ctx, item, kinds);
     const auto& [kind, body] = outer.entries().front();
     if (kind == "dilatometry") {
-      const Map m(ctx, body, {"delta_T_K", "dT_per_iteration_K", "relax_iterations"}, false);
+      const Map m(ctx, body, {"delta_T_K", "dT_per_iteration_K", "relax_iterations", "fits"}, false);
       DilatometryStage s;
       const Field delta = m.required("delta_T_K");
       s.delta_T_K = read_number(ctx, delta, any_finite());
@@ -130,6 +213,7 @@ std::vector<Stage> read_stages(const Context& ctx, const Field& f, double temper
                  describe(delta.node));
       s.dT_per_iteration_K = read_number(ctx, m.required("dT_per_iteration_K"), greater_than(0));
       if (auto x = m.optional("relax_iterations")) s.relax_iterations = read_count(ctx, *x, 0);
+      if (auto x = m.optional("fits")) s.fits = read_fits(ctx, *x);
       temperature_K += s.delta_T_K;
       if (!(temperature_K > 0))
         fail(ctx, delta.node,
@@ -137,13 +221,18 @@ std::vector<Stage> read_stages(const Context& ctx, const Field& f, double temper
                  format_number(temperature_K) + " K; it must stay > 0 K");
       stages.emplace_back(s);
     } else if (kind == "tensile") {
-      const Map m(ctx, body, {"displacement_per_iteration_m", "max_strain", "hold_iterations"},
+      const Map m(ctx, body,
+                  {"displacement_per_iteration_m", "max_strain", "hold_iterations", "frozen",
+                   "failure_drop", "stop_at_failure"},
                   false);
       TensileStage s;
       s.displacement_per_iteration_m =
           read_number(ctx, m.required("displacement_per_iteration_m"), greater_than(0));
       s.max_strain = read_number(ctx, m.required("max_strain"), greater_than(0));
       if (auto x = m.optional("hold_iterations")) s.hold_iterations = read_count(ctx, *x, 0);
+      if (auto x = m.optional("frozen")) s.frozen = read_flag(ctx, *x);
+      if (auto x = m.optional("failure_drop")) s.failure_drop = read_number(ctx, *x, interval(0, true, 1, true));
+      if (auto x = m.optional("stop_at_failure")) s.stop_at_failure = read_flag(ctx, *x);
       stages.emplace_back(s);
     } else {
       const Map m(ctx, body, {"iterations"}, false);
@@ -158,7 +247,7 @@ std::vector<Stage> read_stages(const Context& ctx, const Field& f, double temper
 Scenario read_root(const Context& ctx, const YAML::Node& root, const fs::path& base_dir) {
   const Map m(ctx, Field{root, ""},
               {"name", "seed", "threads", "sample", "materials", "integrator", "temperature",
-               "stages", "output"},
+               "stages", "output", "reference"},
               /*null_is_empty=*/false);
   Scenario s;
   s.name = read_string(ctx, m.required("name"));
@@ -171,8 +260,15 @@ Scenario read_root(const Context& ctx, const YAML::Node& root, const fs::path& b
   s.sample = read_sample(ctx, m.required("sample"), s.seed, base_dir);
 
   const Map materials(ctx, m.required("materials"), {"matrix", "inclusion"}, false);
-  s.matrix = read_material(ctx, materials.required("matrix"), "matrix");
-  if (auto x = materials.optional("inclusion")) s.inclusion = read_material(ctx, *x, "inclusion");
+  s.matrix = read_material(ctx, materials.required("matrix"), "matrix", base_dir);
+  if (auto x = materials.optional("inclusion")) s.inclusion = read_material(ctx, *x, "inclusion", base_dir);
+  if (const auto& inc = s.sample.inclusions;
+      inc && (inc->centred_single || inc->volume_fraction > 0) && !s.inclusion)
+    fail(ctx, materials.field().node,
+         "materials.inclusion is required when sample.inclusions places inclusions (" +
+             (inc->centred_single ? std::string("centred_single: true")
+                                  : "volume_fraction " + format_number(inc->volume_fraction)) +
+             ")");
 
   if (auto x = m.optional("integrator")) s.integrator = read_integrator(ctx, *x);
   if (auto x = m.optional("temperature")) {
@@ -181,6 +277,10 @@ Scenario read_root(const Context& ctx, const YAML::Node& root, const fs::path& b
       s.initial_temperature_K = read_number(ctx, *y, greater_than(0));
   }
   s.stages = read_stages(ctx, m.required("stages"), s.initial_temperature_K);
+  if (auto x = m.optional("reference")) {
+    const Map r(ctx, *x, {"matrix", "inclusion"}, false);
+    s.reference = ReferencePhases{read_phase(ctx, r.required("matrix")), read_phase(ctx, r.required("inclusion"))};
+  }
   if (auto x = m.optional("output")) {
     const Map o(ctx, *x, {"every_iterations"});
     if (auto y = o.optional("every_iterations")) s.output.every_iterations = read_count(ctx, *y, 1);

@@ -78,6 +78,8 @@ DilatometryResult run_dilatometry(Engine& engine, const DilatometryStage& stage,
   r.residual_force_ratio = scale > 0 ? max_element_force(engine) / scale : 0.0;
   r.iterations = engine.iteration() - first;
   r.broken_end = engine.broken_bonds();
+  r.hydrostatic_matrix_Pa = mean_hydrostatic_stress(engine, Phase::matrix);
+  r.hydrostatic_inclusion_Pa = mean_hydrostatic_stress(engine, Phase::inclusion);
   for (std::size_t f = 0; f < fits.size(); ++f)
     r.fits.push_back({stage.fits[f], fits[f].slope(), fits[f].n});
   return r;

@@ -26,6 +26,8 @@ struct DilatometryResult {
   std::size_t iterations = 0;
   std::size_t broken_start = 0, broken_end = 0;  // broken-bond counts
   double first_break_T_K = 0;                    // temperature of the first break, if any
+  double hydrostatic_matrix_Pa = 0;              // mean (1/3) tr sigma_i per phase at the end
+  double hydrostatic_inclusion_Pa = 0;
   std::vector<AlphaFitResult> fits;
 };
 

@@ -334,3 +334,87 @@ TEST_CASE("scenario: a missing scenario file is an error naming it", "[scenario]
   CHECK_THROWS_WITH(dem::read_scenario(missing),
                     Contains(missing.string()) && Contains("not found"));
 }
+
+TEST_CASE("scenario: sample inclusions are read with defaults and checks", "[scenario]") {
+  const std::string with_inclusion = edit(
+      kMinimal, "materials:\n  matrix: {E_mu_Pa: 1e9, R_mu: 2, alpha_mu_per_K: 0, density_kg_per_m3: 1000}\n",
+      "materials:\n  matrix: {E_mu_Pa: 1e9, R_mu: 2, alpha_mu_per_K: 0, density_kg_per_m3: 1000}\n"
+      "  inclusion: {E_mu_Pa: 5e9, R_mu: 2, alpha_mu_per_K: 0, density_kg_per_m3: 3900}\n");
+  const auto with = [&](const std::string& inclusions) {
+    return edit(with_inclusion, "sample:\n", "sample:\n  inclusions: " + inclusions + "\n");
+  };
+  // Absent: no inclusions.
+  CHECK_FALSE(parse(kMinimal).sample.inclusions);
+
+  // Every key.
+  const dem::Scenario full = parse(with(
+      "{volume_fraction: 0.45, mean_radius_m: 2.0e-4, radius_spread: 0.2, seed: 9, centred_single: false}"));
+  REQUIRE(full.sample.inclusions);
+  CHECK(full.sample.inclusions->volume_fraction == 0.45);
+  CHECK(full.sample.inclusions->mean_radius_m == 2.0e-4);
+  CHECK(full.sample.inclusions->radius_spread == 0.2);
+  CHECK(full.sample.inclusions->seed == 9);
+  CHECK_FALSE(full.sample.inclusions->centred_single);
+
+  // Defaults: radius 250 um, spread 0.1, the top-level seed.
+  const dem::Scenario defaults = parse(with("{volume_fraction: 0.3}") + "seed: 42\n");
+  REQUIRE(defaults.sample.inclusions);
+  CHECK(defaults.sample.inclusions->volume_fraction == 0.3);
+  CHECK(defaults.sample.inclusions->mean_radius_m == 250e-6);
+  CHECK(defaults.sample.inclusions->radius_spread == 0.1);
+  CHECK(defaults.sample.inclusions->seed == 42);
+  CHECK_FALSE(defaults.sample.inclusions->centred_single);
+
+  // centred_single needs no volume_fraction.
+  const dem::Scenario single = parse(with("{centred_single: true, mean_radius_m: 3e-4}"));
+  REQUIRE(single.sample.inclusions);
+  CHECK(single.sample.inclusions->centred_single);
+  CHECK(single.sample.inclusions->mean_radius_m == 3e-4);
+
+  // Works with a loaded sample too (the key sits beside load).
+  TempDir dir("inclusions");
+  write_text(dir.path / "s.h5", "placeholder");
+  const std::string loaded = edit(with("{volume_fraction: 0.15}"),
+                                  "  build: {elements: 8, box_side_m: 1e-3, radius_range: 0, "
+                                  "solid_fraction: 0.5}",
+                                  "  load: s.h5");
+  write_text(dir.path / "x.yaml", loaded);
+  const dem::Scenario l = dem::read_scenario(dir.path / "x.yaml");
+  REQUIRE(l.sample.load);
+  REQUIRE(l.sample.inclusions);
+  CHECK(l.sample.inclusions->volume_fraction == 0.15);
+
+  // Errors name the key path.
+  CHECK_THROWS_WITH(parse(with("{volume_fraction: 0.3, colour: red}")),
+                    Contains(kOrigin) && Contains("sample.inclusions.colour: unknown key") &&
+                        Contains("volume_fraction"));
+  CHECK_THROWS_WITH(parse(with("{mean_radius_m: 2e-4}")),
+                    Contains(kOrigin) && Contains("sample.inclusions.volume_fraction is required"));
+  CHECK_THROWS_WITH(parse(with("{volume_fraction: 0.7}")),
+                    Contains(kOrigin) && Contains("sample.inclusions.volume_fraction must be in [0, 0.6]") &&
+                        Contains("got 0.7"));
+  CHECK_THROWS_WITH(parse(with("{volume_fraction: -0.1}")),
+                    Contains(kOrigin) && Contains("sample.inclusions.volume_fraction"));
+  CHECK_THROWS_WITH(parse(with("{volume_fraction: 0.3, mean_radius_m: 0}")),
+                    Contains(kOrigin) && Contains("sample.inclusions.mean_radius_m must be > 0"));
+  CHECK_THROWS_WITH(parse(with("{volume_fraction: 0.3, radius_spread: 1}")),
+                    Contains(kOrigin) && Contains("sample.inclusions.radius_spread must be in [0, 1)"));
+  CHECK_THROWS_WITH(parse(with("{volume_fraction: 0.3, seed: -2}")),
+                    Contains(kOrigin) && Contains("sample.inclusions.seed must be an unsigned integer"));
+  CHECK_THROWS_WITH(parse(with("{centred_single: yes please}")),
+                    Contains(kOrigin) && Contains("sample.inclusions.centred_single") &&
+                        Contains("true") && Contains("got yes please"));
+  CHECK_THROWS_WITH(parse(with("0.3")),
+                    Contains(kOrigin) && Contains("sample.inclusions must be a map"));
+
+  // Inclusions that place anything need the inclusion material.
+  const auto without = [&](const std::string& inclusions) {
+    return edit(kMinimal, "sample:\n", "sample:\n  inclusions: " + inclusions + "\n");
+  };
+  CHECK_THROWS_WITH(parse(without("{volume_fraction: 0.3}")),
+                    Contains(kOrigin) && Contains("materials.inclusion is required"));
+  CHECK_THROWS_WITH(parse(without("{centred_single: true}")),
+                    Contains(kOrigin) && Contains("materials.inclusion is required"));
+  // A zero fraction places none: no inclusion material needed.
+  CHECK_NOTHROW(parse(without("{volume_fraction: 0}")));
+}

@@ -61,7 +61,8 @@ json run_stage(dem::Engine& engine, const dem::Stage& stage, TimeSeries& ts, Pro
          {"T_end_K", r.T_end_K},    {"alpha_M_per_K", vec3_json(r.alpha_M)},
          {"L_start_m", vec3_json(r.length_start)}, {"L_end_m", vec3_json(r.length_end)},
          {"residual_force_ratio", r.residual_force_ratio}, {"iterations", r.iterations},
-         {"broken_bonds", r.broken_end - r.broken_start}};
+         {"broken_bonds", r.broken_end - r.broken_start},
+         {"hydrostatic_stress_Pa", {{"matrix", r.hydrostatic_matrix_Pa}, {"inclusion", r.hydrostatic_inclusion_Pa}}}};
     if (r.broken_end > r.broken_start) j["first_break_T_K"] = r.first_break_T_K;
     json fits = json::array();
     for (const dem::AlphaFitResult& f : r.fits)
@@ -104,20 +105,31 @@ void write_breaks(const dem::Engine& engine, const std::filesystem::path& file) 
 
 }  // namespace
 
-dem::SampleGeometry obtain_sample(const dem::Scenario& sc, dem::SampleStats& stats) {
+dem::SampleGeometry obtain_sample(const dem::Scenario& sc, dem::SampleStats& stats,
+                                  std::optional<dem::InclusionReport>* inclusions) {
+  dem::SampleGeometry g;
   if (sc.sample.load) {
-    dem::SampleGeometry g = dem::read_sample(*sc.sample.load);
+    g = dem::read_sample(*sc.sample.load);
     stats = dem::compute_stats(g);
-    return g;
+  } else {
+    Progress progress;
+    g = dem::build_sample(
+        *sc.sample.build, &stats, [&](const std::string& phase, double fraction) {
+          char status[64];
+          std::snprintf(status, sizeof status, "%.0f %%", 100.0 * fraction);
+          progress.update("pack: " + phase, 0, status);
+        });
+    progress.finish();
   }
-  Progress progress;
-  dem::SampleGeometry g = dem::build_sample(
-      *sc.sample.build, &stats, [&](const std::string& phase, double fraction) {
-        char status[64];
-        std::snprintf(status, sizeof status, "%.0f %%", 100.0 * fraction);
-        progress.update("pack: " + phase, 0, status);
-      });
-  progress.finish();
+  if (inclusions) inclusions->reset();
+  if (sc.sample.inclusions) {
+    try {
+      dem::InclusionReport report = dem::add_inclusions(g, *sc.sample.inclusions);
+      if (inclusions) *inclusions = std::move(report);
+    } catch (const std::invalid_argument& e) {
+      throw dem::ScenarioError(origin_of(sc) + ": sample.inclusions: " + e.what());
+    }
+  }
   return g;
 }
 
@@ -125,7 +137,8 @@ json run_scenario(const dem::Scenario& sc, const RunOptions& opt) {
   const auto wall0 = std::chrono::steady_clock::now();
   std::filesystem::create_directories(opt.out_dir);
   dem::SampleStats stats;
-  const dem::SampleGeometry sample = obtain_sample(sc, stats);
+  std::optional<dem::InclusionReport> inclusions;
+  const dem::SampleGeometry sample = obtain_sample(sc, stats, &inclusions);
 
   std::unique_ptr<dem::Engine> engine;
   try {
@@ -137,6 +150,10 @@ json run_scenario(const dem::Scenario& sc, const RunOptions& opt) {
     std::printf("%s: %zu elements, %zu bonds, coordination %.3f, solid fraction %.4f, dt = %.4g s (critical %.4g s, %s)\n",
                 sc.name.c_str(), stats.elements, stats.bonds, stats.coordination, stats.solid_fraction,
                 engine->time_step(), engine->critical().dt_s, engine->critical().governing.c_str());
+  if (!opt.quiet && inclusions)
+    std::printf("inclusions: %zu, volume fraction %.4f (target %.4f, elements %.4f), %zu inclusion elements, %.1f per inclusion\n",
+                inclusions->inclusions.size(), inclusions->geometric_fraction, inclusions->target_fraction,
+                inclusions->element_fraction, inclusions->inclusion_elements, inclusions->elements_per_inclusion);
 
   TimeSeries ts(opt.out_dir / "timeseries.csv", sc.output.every_iterations);
   Progress progress;
@@ -147,6 +164,8 @@ json run_scenario(const dem::Scenario& sc, const RunOptions& opt) {
     if (r["type"] == "dilatometry") {
       summary["alpha_M_per_K"] = r["alpha_M_per_K"];
       for (const json& f : r["fits"]) summary[f["key"].get<std::string>()] = f["alpha_M_per_K"];
+      summary["inclusion_hydrostatic_stress_Pa"] = r["hydrostatic_stress_Pa"]["inclusion"];
+      summary["matrix_hydrostatic_stress_Pa"] = r["hydrostatic_stress_Pa"]["matrix"];
     }
     if (r["type"] == "tensile") {
       summary["E_M_Pa"] = r["E_M_Pa"];
@@ -165,6 +184,14 @@ json run_scenario(const dem::Scenario& sc, const RunOptions& opt) {
   summary["bonds"] = stats.bonds;
   summary["coordination"] = stats.coordination;
   summary["solid_fraction"] = stats.solid_fraction;
+  if (inclusions) {  // sample.inclusions (paper section 6)
+    summary["volume_fraction"] = inclusions->geometric_fraction;
+    summary["volume_fraction_target"] = inclusions->target_fraction;
+    summary["volume_fraction_elements"] = inclusions->element_fraction;
+    summary["inclusions"] = inclusions->inclusions.size();
+    summary["elements_per_inclusion"] = inclusions->elements_per_inclusion;
+    summary["inclusion_elements"] = inclusions->inclusion_elements;
+  }
   summary["fabric_eigenvalues"] = stats.fabric_eigenvalues;
   summary["broken_bonds"] = engine->broken_bonds();
   summary["iterations"] = engine->iteration();

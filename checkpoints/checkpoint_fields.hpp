@@ -1,0 +1,248 @@
+// The one field list of the checkpoint model (DESIGN §4). The HDF5 writer and reader and the
+// Boost archive (both directions) all walk `visit`, so a field cannot be written and then
+// forgotten on reading. Layout and names: checkpoints/FORMAT.md, section "Checkpoint".
+//
+// A visitor V provides, for C = Checkpoint (reading) or const Checkpoint (writing):
+//   static constexpr bool reading;
+//   group(name)                          following fields belong to /name
+//   root_string(name, string)            a string attribute of the root
+//   scalar(name, T, unit)                T: double, uint8, int32, uint64
+//   array(name, double*, n, unit)        exactly n doubles (a Vec3, a double[3])
+//   string(name, string)
+//   column(name, vector<T>, unit, Extent)  T: double, uint8, uint32, uint64, string
+//   fail(name, what)                     throws CheckpointError naming the file or buffer
+//                                        and the field (name within the current group)
+// `unit` is nullptr where none applies. Columns of one Extent must have one length.
+#pragma once
+
+#include "checkpoints/checkpoint.hpp"
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+namespace dem::checkpoint_fields {
+
+// What a column's length counts; columns of the same extent must agree.
+enum class Extent { free, elements, bonds, materials, breaks, history };
+inline constexpr int kExtentCount = 6;
+
+// Remembers the first column of each extent and names both columns on a mismatch.
+class Extents {
+ public:
+  // An empty string when `n` agrees with the extent's first column, else the reason.
+  std::string check(Extent e, const std::string& path, std::size_t n) {
+    const auto k = static_cast<std::size_t>(e);
+    if (e == Extent::free) return {};
+    if (first_[k].empty()) {
+      first_[k] = path;
+      size_[k] = n;
+      return {};
+    }
+    if (size_[k] == n) return {};
+    return "inconsistent sizes: " + path + " has " + std::to_string(n) + " rows but " + first_[k] +
+           " has " + std::to_string(size_[k]);
+  }
+
+ private:
+  std::array<std::size_t, kExtentCount> size_{};
+  std::array<std::string, kExtentCount> first_{};
+};
+
+// FNV-1a, 64 bit (Fowler, Noll, Vo): the checksum of both encodings.
+inline constexpr std::uint64_t kFnvOffset = 14695981039346656037ull;
+inline std::uint64_t fnv1a(const void* data, std::size_t n, std::uint64_t h = kFnvOffset) {
+  const auto* p = static_cast<const unsigned char*>(data);
+  for (std::size_t k = 0; k < n; ++k) {
+    h ^= p[k];
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+// An enum or bool as a uint8 in [0, count), checked on reading.
+template <class V, class E>
+void small_integer(V& v, const char* name, E& value, unsigned count) {
+  if constexpr (V::reading) {
+    std::uint8_t x = 0;
+    v.scalar(name, x, nullptr);
+    if (x >= count)
+      v.fail(name, "is " + std::to_string(x) + ", not a known value (0.." + std::to_string(count - 1) + ")");
+    value = static_cast<std::remove_cv_t<E>>(x);
+  } else {
+    const auto x = static_cast<std::uint8_t>(value);
+    v.scalar(name, x, nullptr);
+  }
+}
+
+// One member of an array of structs as a column: get(row) returns a reference to it.
+template <class V, class Rows, class Get>
+void member_column(V& v, const char* name, Rows& rows, Get get, const char* unit, Extent e) {
+  using T = std::remove_cv_t<std::remove_reference_t<decltype(get(rows[0]))>>;
+  std::vector<T> col;
+  if constexpr (!V::reading) {
+    col.reserve(rows.size());
+    for (const auto& r : rows) col.push_back(get(r));
+  }
+  v.column(name, col, unit, e);
+  if constexpr (V::reading) {
+    rows.resize(col.size());
+    for (std::size_t k = 0; k < col.size(); ++k) get(rows[k]) = col[k];
+  }
+}
+
+// A Vec3Array (or the x, y, z of a QuatArray) as columns <name>_x, _y, _z.
+template <class V, class A>
+void xyz_columns(V& v, const std::string& name, A& a, const char* unit, Extent e) {
+  v.column((name + "_x").c_str(), a.x, unit, e);
+  v.column((name + "_y").c_str(), a.y, unit, e);
+  v.column((name + "_z").c_str(), a.z, unit, e);
+}
+
+template <class V, class C>
+void visit_elements(V& v, C& el) {
+  constexpr Extent N = Extent::elements;
+  v.group("elements");
+  xyz_columns(v, "position", el.position, "m", N);
+  xyz_columns(v, "velocity", el.velocity, "m/s", N);
+  v.column("orientation_w", el.orientation.w, nullptr, N);
+  xyz_columns(v, "orientation", el.orientation, nullptr, N);
+  xyz_columns(v, "angular_velocity", el.angular_velocity, "rad/s", N);
+  xyz_columns(v, "force", el.force, "N", N);
+  xyz_columns(v, "torque", el.torque, "N m", N);
+  v.column("fixed", el.fixed, nullptr, N);
+  v.column("mass", el.mass, "kg", N);
+  v.column("inertia", el.inertia, "kg m^2", N);
+  v.column("radius", el.radius, "m", N);
+  v.column("phase", el.phase, nullptr, N);
+}
+
+// The per-bond result buffers (force_j, torque_i, torque_j, virial) are not state.
+template <class V, class C>
+void visit_bonds(V& v, C& b) {
+  constexpr Extent N = Extent::bonds;
+  v.group("bonds");
+  v.column("i", b.i, nullptr, N);
+  v.column("j", b.j, nullptr, N);
+  v.column("type", b.type, nullptr, N);
+  v.column("material", b.material, nullptr, N);
+  v.column("broken", b.broken, nullptr, N);
+  v.column("l0", b.l0, "m", N);
+  v.column("alpha", b.alpha, "1/K", N);
+  v.column("k_axial", b.k_axial, "N/m", N);
+  v.column("k_bend", b.k_bend, "N m", N);
+  v.column("k_twist", b.k_twist, "N m", N);
+  v.column("frame0_w", b.frame0.w, nullptr, N);
+  xyz_columns(v, "frame0", b.frame0, nullptr, N);
+}
+
+template <class V, class C>
+void visit_engine(V& v, C& s) {
+  v.group("engine");
+  v.scalar("time_step_s", s.settings.integrator.time_step_s, "s");
+  small_integer(v, "scheme", s.settings.integrator.scheme, 2);
+  v.scalar("phi", s.settings.integrator.phi, nullptr);
+  v.scalar("local_damping", s.settings.integrator.local_damping, nullptr);
+  v.scalar("safety_factor_k", s.settings.safety_factor_k, nullptr);
+  v.scalar("reference_temperature_K", s.settings.reference_temperature_K, "K");
+  v.scalar("threads", s.settings.threads, nullptr);
+  v.array("box_min", s.box_min.data(), 3, "m");
+  v.array("box_max", s.box_max.data(), 3, "m");
+  v.scalar("temperature_K", s.temperature_K, "K");
+  v.scalar("iteration", s.iteration, nullptr);
+}
+
+template <class V, class C>
+void visit_materials(V& v, C& s) {
+  constexpr Extent M = Extent::materials;
+  v.group("materials");
+  auto& m = s.materials;
+  member_column(v, "name", m, [](auto& r) -> auto& { return r.name; }, nullptr, M);
+  member_column(v, "E_mu_Pa", m, [](auto& r) -> auto& { return r.E_mu_Pa; }, "Pa", M);
+  member_column(v, "R_mu", m, [](auto& r) -> auto& { return r.R_mu; }, nullptr, M);
+  member_column(v, "nu_mu", m, [](auto& r) -> auto& { return r.nu_mu; }, nullptr, M);
+  member_column(v, "alpha_mu_per_K", m, [](auto& r) -> auto& { return r.alpha_mu_per_K; }, "1/K", M);
+  member_column(v, "density_kg_per_m3", m, [](auto& r) -> auto& { return r.density_kg_per_m3; }, "kg/m^3", M);
+  member_column(v, "sigma_f_mu_Pa", m, [](auto& r) -> auto& { return r.sigma_f_mu_Pa; }, "Pa", M);
+}
+
+template <class V, class C>
+void visit_failure(V& v, C& s) {
+  constexpr Extent B = Extent::breaks;
+  v.group("failure");
+  small_integer(v, "breaking", s.breaking, 2);
+  auto& log = s.break_log;
+  member_column(v, "iteration", log, [](auto& r) -> auto& { return r.iteration; }, nullptr, B);
+  member_column(v, "temperature_K", log, [](auto& r) -> auto& { return r.temperature_K; }, "K", B);
+  member_column(v, "element", log, [](auto& r) -> auto& { return r.element; }, nullptr, B);
+  member_column(v, "bond", log, [](auto& r) -> auto& { return r.bond; }, nullptr, B);
+  member_column(v, "position_x", log, [](auto& r) -> auto& { return r.position.data()[0]; }, "m", B);
+  member_column(v, "position_y", log, [](auto& r) -> auto& { return r.position.data()[1]; }, "m", B);
+  member_column(v, "position_z", log, [](auto& r) -> auto& { return r.position.data()[2]; }, "m", B);
+  member_column(v, "hydrostatic_Pa", log, [](auto& r) -> auto& { return r.hydrostatic_Pa; }, "Pa", B);
+}
+
+template <class V, class C>
+void visit_stepper(V& v, C& s) {
+  v.group("stepper");
+  v.scalar("max_dT_per_iteration_K", s.settings.max_dT_per_iteration_K, "K");
+  v.scalar("relax_kinetic_ratio", s.settings.relax_kinetic_ratio, nullptr);
+  v.scalar("relax_max_iterations", s.settings.relax_max_iterations, nullptr);
+  small_integer(v, "boundary", s.settings.boundary, 2);
+  v.scalar("master_time_s", s.master_time_s, "s");
+  v.scalar("input_T_K", s.input_T_K, "K");
+  v.array("input_eps", s.input_eps, 3, nullptr);
+  v.array("reference_length", s.reference_length.data(), 3, "m");
+
+  constexpr Extent H = Extent::history;
+  v.group("history");
+  auto& h = s.history;
+  member_column(v, "master_dt_s", h, [](auto& r) -> auto& { return r.master_dt_s; }, "s", H);
+  member_column(v, "input_T_K", h, [](auto& r) -> auto& { return r.input_T_K; }, "K", H);
+  member_column(v, "input_eps_xx", h, [](auto& r) -> auto& { return r.input_eps[0]; }, nullptr, H);
+  member_column(v, "input_eps_yy", h, [](auto& r) -> auto& { return r.input_eps[1]; }, nullptr, H);
+  member_column(v, "input_eps_zz", h, [](auto& r) -> auto& { return r.input_eps[2]; }, nullptr, H);
+  member_column(v, "master_time_s", h, [](auto& r) -> auto& { return r.outputs.master_time_s; }, "s", H);
+  member_column(v, "iteration", h, [](auto& r) -> auto& { return r.outputs.iteration; }, nullptr, H);
+  member_column(v, "T_K", h, [](auto& r) -> auto& { return r.outputs.T_K; }, "K", H);
+  member_column(v, "sigma_xx_Pa", h, [](auto& r) -> auto& { return r.outputs.sigma_Pa[0]; }, "Pa", H);
+  member_column(v, "sigma_yy_Pa", h, [](auto& r) -> auto& { return r.outputs.sigma_Pa[1]; }, "Pa", H);
+  member_column(v, "sigma_zz_Pa", h, [](auto& r) -> auto& { return r.outputs.sigma_Pa[2]; }, "Pa", H);
+  member_column(v, "eps_xx", h, [](auto& r) -> auto& { return r.outputs.eps[0]; }, nullptr, H);
+  member_column(v, "eps_yy", h, [](auto& r) -> auto& { return r.outputs.eps[1]; }, nullptr, H);
+  member_column(v, "eps_zz", h, [](auto& r) -> auto& { return r.outputs.eps[2]; }, nullptr, H);
+  member_column(v, "broken_bonds", h, [](auto& r) -> auto& { return r.outputs.broken_bonds; }, nullptr, H);
+  member_column(v, "bonds", h, [](auto& r) -> auto& { return r.outputs.bonds; }, nullptr, H);
+}
+
+// Every field of a checkpoint but format_version (the encodings' own header), in file order.
+template <class V, class C>
+void visit(V& v, C& c) {
+  static_assert(std::is_same_v<std::remove_const_t<C>, Checkpoint>);
+  v.root_string("code_version", c.code_version);
+  visit_elements(v, c.engine.elements);
+  visit_bonds(v, c.engine.bonds);
+  visit_engine(v, c.engine);
+  visit_materials(v, c.engine);
+  v.group("faces");
+  for (int f = 0; f < kFaceCount; ++f)
+    v.column(kFaceNames[f], c.engine.faces[static_cast<std::size_t>(f)], nullptr, Extent::free);
+  visit_failure(v, c.engine);
+  visit_stepper(v, c.stepper);
+  v.group("scenario");
+  v.string("name", c.scenario_name);
+  v.string("text", c.scenario_text);
+  v.group("meta");
+  v.string("created_utc", c.meta.created_utc);
+  v.string("host", c.meta.host);
+  v.string("run_directory", c.meta.run_directory);
+  v.scalar("wall_seconds", c.meta.wall_seconds, "s");
+}
+
+// The cross references of a checkpoint (bond ends, material and face indices, flags): an
+// empty string when they hold, else the first violation, named by its dataset path.
+std::string find_inconsistency(const Checkpoint& c);
+
+}  // namespace dem::checkpoint_fields

@@ -1,0 +1,39 @@
+// The stepper (DESIGN §2): the co-simulation face of the engine. Temperature (and optionally
+// imposed strains) in; stresses, strains and crack counts out; master time advanced by
+// advance(h), which maps it to DEM iterations: ramp the temperature toward the input at no
+// more than max_dT_per_iteration, then relax until the kinetic energy has decayed.
+#pragma once
+
+#include "engine/engine.hpp"
+#include "stepper/stepper_state.hpp"
+
+namespace dem {
+
+class Stepper {
+ public:
+  // A new stepper: the engine's current box lengths become the strain reference, and the
+  // input temperature starts at the engine's temperature.
+  Stepper(Engine engine, const StepperSettings& settings);
+  // A stepper restored from a checkpoint (engine state and stepper state).
+  Stepper(Engine engine, StepperState state);
+
+  void set_temperature(double kelvin);            // input [K]; throws for a non-finite or <= 0 value
+  void set_imposed_strain(const double eps[3]);   // input [1]; used when boundary = imposed_strain
+  // Advances master time by dt >= 0 [s]; records the inputs and the outputs in the history.
+  void advance(double master_dt_s);
+
+  StepperOutputs outputs() const;
+  const StepperState& state() const { return state_; }
+  const Engine& engine() const { return engine_; }
+  Engine& engine() { return engine_; }
+
+ private:
+  void impose_boundary(std::uint64_t ramp_iterations);
+  std::uint64_t ramp(double target_K);  // returns the ramp iterations
+  void relax(double kinetic_peak);
+
+  Engine engine_;
+  StepperState state_;
+};
+
+}  // namespace dem

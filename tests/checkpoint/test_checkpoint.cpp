@@ -1,0 +1,530 @@
+// Checkpoints (DESIGN §4): bit-exact round trips through HDF5 files and Boost buffers, restarts
+// that continue bit for bit, atomic writes, and CheckpointError for every damaged input.
+#include "builder/sample_builder.hpp"
+#include "checkpoints/checkpoint.hpp"
+#include "checkpoints/checkpoint_testing.hpp"
+#include "support/lattice.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <limits>
+#include <random>
+#include <thread>
+
+namespace fs = std::filesystem;
+using namespace dem;
+using Catch::Matchers::Contains;
+
+namespace {
+
+constexpr double kA = 1e-4;          // lattice spacing [m]
+constexpr double kPull = 2.0;        // face velocity [m/s]: stretches x fast enough to break
+constexpr double kSigmaF = 5.15e7;    // failure threshold [Pa], reached within 200 iterations
+
+struct TempDir {
+  fs::path path;
+  explicit TempDir(const std::string& tag)
+      : path(fs::temp_directory_path() / ("thermodem-test-checkpoint-" + tag + "-" + std::to_string(::getpid()))) {
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::permissions(path, fs::perms::owner_all, ec);
+    fs::remove_all(path, ec);
+  }
+  std::vector<std::string> names() const {
+    std::vector<std::string> out;
+    for (const auto& e : fs::directory_iterator(path)) out.push_back(e.path().filename().string());
+    return out;
+  }
+};
+
+std::vector<char> bytes_of(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return std::vector<char>(std::istreambuf_iterator<char>(in), {});
+}
+void put_bytes(const fs::path& file, const std::vector<char>& bytes) {
+  std::ofstream(file, std::ios::binary | std::ios::trunc).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+}
+
+// A 6x6x6 glass lattice pulled apart along x, warmed, with random velocities: 200 iterations
+// in, some bonds are broken and every state array holds non-trivial values.
+Engine make_engine() {
+  Material glass = testing::glass();
+  glass.sigma_f_mu_Pa = kSigmaF;
+  Material unused = testing::glass();  // phase 1, no element: keeps an infinite sigma_f
+  unused.name = "alumina (unused)";
+  EngineSettings s;
+  s.integrator.local_damping = 0.05;
+  s.threads = 1;
+  Engine e(testing::cubic_lattice(6, kA), {glass, unused}, s);
+  std::mt19937_64 rng(20240611);
+  std::normal_distribution<double> v(0.0, 0.2), w(0.0, 1e3);
+  ElementStore& el = e.mutable_elements();
+  for (std::size_t k = 0; k < el.size(); ++k) {
+    el.velocity.set(k, Vec3(v(rng), v(rng), v(rng)));
+    el.angular_velocity.set(k, Vec3(w(rng), w(rng), w(rng)));
+  }
+  e.impose_face_velocity(Face::x_minus, 0, -kPull);
+  e.impose_face_velocity(Face::x_plus, 0, kPull);
+  e.set_temperature(350.0);
+  e.iterate(200);
+  return e;
+}
+
+StepperState make_stepper() {
+  StepperState s;
+  s.settings.max_dT_per_iteration_K = 0.025;
+  s.settings.relax_kinetic_ratio = 1.0 / 3.0e7;
+  s.settings.relax_max_iterations = 1234;
+  s.settings.boundary = Boundary::imposed_strain;
+  s.master_time_s = 0.3;
+  s.input_T_K = 351.0 / 7.0 + 300;
+  s.input_eps[0] = 1e-4 / 3;
+  s.input_eps[1] = -0.0;
+  s.input_eps[2] = 4.9e-324;
+  s.reference_length = Vec3(6e-4, 6e-4 + 1e-19, 1.0 / 3.0);
+  for (int k = 0; k < 3; ++k) {
+    HistoryRecord r;
+    r.master_dt_s = 0.1 + k / 7.0;
+    r.input_T_K = 300 + k / 3.0;
+    r.input_eps[0] = k * 1e-5 / 3;
+    r.input_eps[2] = -r.input_eps[0];
+    r.outputs.master_time_s = 0.1 * (k + 1);
+    r.outputs.iteration = 100u * k + 7;
+    r.outputs.T_K = 300 + k / 9.0;
+    r.outputs.sigma_Pa[0] = 1e6 / (k + 3.0);
+    r.outputs.sigma_Pa[1] = -2e5 / 3.0;
+    r.outputs.eps[2] = 1e-4 / (k + 1.0);
+    r.outputs.broken_bonds = k;
+    r.outputs.bonds = 1000 + k;
+    s.history.push_back(r);
+  }
+  return s;
+}
+
+Checkpoint make_checkpoint(const Engine& e) {
+  Checkpoint c;
+  c.code_version = THERMODEM_VERSION;
+  c.scenario_name = "checkpoint-test";
+  c.scenario_text = "# a scenario\nsample:\n  lattice: 6\nmaterials: {glass: {E_mu: 5.2e12 Pa}}\n  é ü\n";
+  c.engine = e.state();
+  c.stepper = make_stepper();
+  c.meta = {"2024-06-11T12:00:00Z", "testhost", "/tmp/run", 12.5};
+  return c;
+}
+
+// --- bit-for-bit comparison, written independently of the field list -----------------------
+
+bool same(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+template <class T>
+bool same(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
+}
+bool same(const Vec3& a, const Vec3& b) { return std::memcmp(a.data(), b.data(), 3 * sizeof(double)) == 0; }
+bool same(const Vec3Array& a, const Vec3Array& b) { return same(a.x, b.x) && same(a.y, b.y) && same(a.z, b.z); }
+bool same(const QuatArray& a, const QuatArray& b) { return same(a.w, b.w) && same(a.x, b.x) && same(a.y, b.y) && same(a.z, b.z); }
+bool same(const double (&a)[3], const double (&b)[3]) { return std::memcmp(a, b, sizeof a) == 0; }
+
+#define CHECK_SAME(field) CHECK(same(a.field, b.field))
+
+void check_same(const Checkpoint& a, const Checkpoint& b) {
+  CHECK(a.format_version == b.format_version);
+  CHECK(a.code_version == b.code_version);
+  CHECK(a.scenario_text == b.scenario_text);
+  CHECK(a.scenario_name == b.scenario_name);
+  CHECK(a.meta.created_utc == b.meta.created_utc);
+  CHECK(a.meta.host == b.meta.host);
+  CHECK(a.meta.run_directory == b.meta.run_directory);
+  CHECK_SAME(meta.wall_seconds);
+
+  CHECK(a.engine.settings.integrator.scheme == b.engine.settings.integrator.scheme);
+  CHECK_SAME(engine.settings.integrator.phi);
+  CHECK_SAME(engine.settings.integrator.local_damping);
+  CHECK_SAME(engine.settings.integrator.time_step_s);
+  CHECK_SAME(engine.settings.safety_factor_k);
+  CHECK_SAME(engine.settings.reference_temperature_K);
+  CHECK(a.engine.settings.threads == b.engine.settings.threads);
+  REQUIRE(a.engine.materials.size() == b.engine.materials.size());
+  for (std::size_t k = 0; k < a.engine.materials.size(); ++k) {
+    const Material &p = a.engine.materials[k], &q = b.engine.materials[k];
+    CHECK(p.name == q.name);
+    CHECK((same(p.E_mu_Pa, q.E_mu_Pa) && same(p.R_mu, q.R_mu) && same(p.nu_mu, q.nu_mu) &&
+           same(p.alpha_mu_per_K, q.alpha_mu_per_K) && same(p.density_kg_per_m3, q.density_kg_per_m3) &&
+           same(p.sigma_f_mu_Pa, q.sigma_f_mu_Pa)));
+  }
+  CHECK_SAME(engine.elements.position);
+  CHECK_SAME(engine.elements.velocity);
+  CHECK_SAME(engine.elements.orientation);
+  CHECK_SAME(engine.elements.angular_velocity);
+  CHECK_SAME(engine.elements.force);
+  CHECK_SAME(engine.elements.torque);
+  CHECK_SAME(engine.elements.fixed);
+  CHECK_SAME(engine.elements.mass);
+  CHECK_SAME(engine.elements.inertia);
+  CHECK_SAME(engine.elements.radius);
+  CHECK_SAME(engine.elements.phase);
+  CHECK_SAME(engine.bonds.i);
+  CHECK_SAME(engine.bonds.j);
+  CHECK_SAME(engine.bonds.type);
+  CHECK_SAME(engine.bonds.material);
+  CHECK_SAME(engine.bonds.broken);
+  CHECK_SAME(engine.bonds.l0);
+  CHECK_SAME(engine.bonds.alpha);
+  CHECK_SAME(engine.bonds.k_axial);
+  CHECK_SAME(engine.bonds.k_bend);
+  CHECK_SAME(engine.bonds.k_twist);
+  CHECK_SAME(engine.bonds.frame0);
+  for (std::size_t f = 0; f < a.engine.faces.size(); ++f) CHECK_SAME(engine.faces[f]);
+  CHECK_SAME(engine.box_min);
+  CHECK_SAME(engine.box_max);
+  CHECK_SAME(engine.temperature_K);
+  CHECK(a.engine.iteration == b.engine.iteration);
+  CHECK(a.engine.breaking == b.engine.breaking);
+  REQUIRE(a.engine.break_log.size() == b.engine.break_log.size());
+  for (std::size_t k = 0; k < a.engine.break_log.size(); ++k) {
+    const BreakEvent &p = a.engine.break_log[k], &q = b.engine.break_log[k];
+    CHECK((p.iteration == q.iteration && same(p.temperature_K, q.temperature_K) && p.element == q.element &&
+           p.bond == q.bond && same(p.position, q.position) && same(p.hydrostatic_Pa, q.hydrostatic_Pa)));
+  }
+
+  CHECK_SAME(stepper.settings.max_dT_per_iteration_K);
+  CHECK_SAME(stepper.settings.relax_kinetic_ratio);
+  CHECK(a.stepper.settings.relax_max_iterations == b.stepper.settings.relax_max_iterations);
+  CHECK(a.stepper.settings.boundary == b.stepper.settings.boundary);
+  CHECK_SAME(stepper.master_time_s);
+  CHECK_SAME(stepper.input_T_K);
+  CHECK_SAME(stepper.input_eps);
+  CHECK_SAME(stepper.reference_length);
+  REQUIRE(a.stepper.history.size() == b.stepper.history.size());
+  for (std::size_t k = 0; k < a.stepper.history.size(); ++k) {
+    const HistoryRecord &p = a.stepper.history[k], &q = b.stepper.history[k];
+    CHECK((same(p.master_dt_s, q.master_dt_s) && same(p.input_T_K, q.input_T_K) && same(p.input_eps, q.input_eps)));
+    CHECK((same(p.outputs.master_time_s, q.outputs.master_time_s) && p.outputs.iteration == q.outputs.iteration &&
+           same(p.outputs.T_K, q.outputs.T_K) && same(p.outputs.sigma_Pa, q.outputs.sigma_Pa) &&
+           same(p.outputs.eps, q.outputs.eps) && p.outputs.broken_bonds == q.outputs.broken_bonds &&
+           p.outputs.bonds == q.outputs.bonds));
+  }
+}
+
+// Iterates both engines n more steps and requires the same motion and damage, bit for bit.
+void check_same_continuation(Engine& original, Engine& restarted, std::size_t n) {
+  original.iterate(n);
+  restarted.iterate(n);
+  const ElementStore &a = original.elements(), &b = restarted.elements();
+  CHECK(original.iteration() == restarted.iteration());
+  CHECK(same(a.position, b.position));
+  CHECK(same(a.velocity, b.velocity));
+  CHECK(same(a.orientation, b.orientation));
+  CHECK(same(a.angular_velocity, b.angular_velocity));
+  CHECK(same(original.bonds().broken, restarted.bonds().broken));
+  CHECK(original.break_log().size() == restarted.break_log().size());
+}
+
+// A damaged checkpoint must be refused, or read back unchanged when the damage hit only
+// unused bytes (space HDF5 freed while the file grew); anything else is a failure. Returns
+// whether it was refused. (After an HDF5 1.10 read of a corrupted object header, the library
+// prints "infinite loop closing library" at exit: h5dump does the same on that file.)
+bool refused_or_unchanged(const fs::path& file, const Checkpoint& original) {
+  try {
+    check_same(read_checkpoint(file), original);
+    return false;
+  } catch (const CheckpointError&) {
+    return true;
+  }
+}
+
+}  // namespace
+
+TEST_CASE("the checkpoint fixture has broken bonds and a history", "[checkpoint]") {
+  const Engine e = make_engine();
+  CHECK(e.broken_bonds() > 0);
+  CHECK(e.broken_bonds() < e.bonds().size());
+  CHECK(e.break_log().size() == e.broken_bonds());
+  CHECK(make_stepper().history.size() == 3);
+}
+
+TEST_CASE("HDF5 checkpoint round trip is bit-exact and a restart continues bit for bit", "[checkpoint]") {
+  TempDir dir("hdf5");
+  Engine original = make_engine();
+  const Checkpoint c = make_checkpoint(original);
+  const fs::path file = dir.path / "state.h5";
+  write_checkpoint(c, file);
+  const Checkpoint r = read_checkpoint(file);
+  check_same(c, r);
+  CHECK(r.engine.bonds.force_j.size() == 0);  // result buffers are not state
+  Engine restarted(r.engine);
+  check_same_continuation(original, restarted, 100);
+}
+
+TEST_CASE("Boost buffer checkpoint round trip is bit-exact and a restart continues bit for bit", "[checkpoint]") {
+  Engine original = make_engine();
+  const Checkpoint c = make_checkpoint(original);
+  const std::vector<std::byte> buf = serialize_checkpoint(c);
+  REQUIRE(buf.size() > 28);
+  CHECK(std::memcmp(buf.data(), "TDMSTATE", 8) == 0);
+  const Checkpoint r = deserialize_checkpoint(buf.data(), buf.size());
+  check_same(c, r);
+  Engine restarted(r.engine);
+  check_same_continuation(original, restarted, 100);
+  CHECK(serialize_checkpoint(r) == buf);
+}
+
+// Every scalar away from its default, so that a field left out of the field list shows here.
+TEST_CASE("an empty checkpoint with zero-length datasets and set scalars round trips", "[checkpoint]") {
+  TempDir dir("empty");
+  Checkpoint c;  // no elements, bonds, materials, breaks or history
+  c.code_version = "0.0.0-test";
+  EngineState& e = c.engine;
+  e.settings.integrator = {Scheme::tchamwa_wielgosz, 1.5, 0.25, 1.0 / 3.0e9};
+  e.settings.safety_factor_k = 7.5;
+  e.settings.reference_temperature_K = 280.125;
+  e.settings.threads = 3;
+  e.box_min = Vec3(-1.0 / 3.0, -0.0, 1e-300);
+  e.box_max = Vec3(1, 2, std::numeric_limits<double>::max());
+  e.temperature_K = 1234.5;
+  e.iteration = (std::uint64_t{1} << 40) + 1;
+  e.breaking = false;
+  c.stepper.settings = {0.125, 1e-9, 77, Boundary::imposed_strain};
+  c.stepper.master_time_s = 1.0 / 7.0;
+  c.stepper.input_T_K = 310;
+  c.stepper.input_eps[1] = 1e-5;
+  c.stepper.reference_length = Vec3(1e-3, 2e-3, 3e-3);
+  c.meta = {"2024-01-01T00:00:00Z", "", "", std::numeric_limits<double>::infinity()};
+  write_checkpoint(c, dir.path / "empty.h5");
+  check_same(c, read_checkpoint(dir.path / "empty.h5"));
+  const auto buf = serialize_checkpoint(c);
+  check_same(c, deserialize_checkpoint(buf.data(), buf.size()));
+}
+
+TEST_CASE("the same checkpoint writes the same bytes and h5diff excluding meta sees no difference", "[checkpoint]") {
+  TempDir dir("same-bytes");
+  Checkpoint c = make_checkpoint(make_engine());
+  write_checkpoint(c, dir.path / "a.h5");
+  std::this_thread::sleep_for(std::chrono::milliseconds(1100));  // a timestamp would differ now
+  write_checkpoint(c, dir.path / "b.h5");
+  CHECK(bytes_of(dir.path / "a.h5") == bytes_of(dir.path / "b.h5"));
+  c.meta = {"2025-01-01T00:00:00Z", "otherhost", "/elsewhere", 99.0};
+  write_checkpoint(c, dir.path / "c.h5");
+  if (std::system("command -v h5diff >/dev/null 2>&1") != 0) {
+    WARN("h5diff not found: the /meta exclusion is not checked");
+    return;
+  }
+  const std::string a = (dir.path / "a.h5").string(), b = (dir.path / "c.h5").string();
+  CHECK(WEXITSTATUS(std::system(("h5diff -q " + a + " " + b + " >/dev/null 2>&1").c_str())) == 1);
+  CHECK(WEXITSTATUS(std::system(("h5diff -q --exclude-path /meta " + a + " " + b + " >/dev/null 2>&1").c_str())) == 0);
+}
+
+TEST_CASE("unreadable checkpoint files raise CheckpointError naming the fault", "[checkpoint]") {
+  TempDir dir("errors");
+  const Checkpoint c = make_checkpoint(make_engine());
+  const fs::path good = dir.path / "good.h5", bad = dir.path / "bad.h5";
+  write_checkpoint(c, good);
+  const std::vector<char> bytes = bytes_of(good);
+
+  SECTION("missing") {
+    CHECK_THROWS_WITH(read_checkpoint(dir.path / "nope.h5"), Contains("nope.h5") && Contains("not found"));
+  }
+  SECTION("text") {
+    std::ofstream(bad) << "format: thermodem-checkpoint\n";
+    CHECK_THROWS_WITH(read_checkpoint(bad), Contains("bad.h5") && Contains("not an HDF5 file"));
+  }
+  SECTION("truncated") {
+    put_bytes(bad, std::vector<char>(bytes.begin(), bytes.begin() + bytes.size() / 2));
+    CHECK_THROWS_WITH(read_checkpoint(bad), Contains("bad.h5") && Contains("truncated"));
+  }
+  SECTION("one flipped byte in the raw data of a dataset") {
+    // Locate /elements/position_x by its bytes (random velocities make them unique).
+    const auto& x = c.engine.elements.position.x;
+    const char* image = reinterpret_cast<const char*>(x.data());
+    const auto at = std::search(bytes.begin(), bytes.end(), image, image + x.size() * sizeof(double));
+    REQUIRE(at != bytes.end());
+    std::vector<char> damaged = bytes;
+    damaged[static_cast<std::size_t>(at - bytes.begin()) + x.size() * sizeof(double) / 2 + 3] ^= 0x10;
+    put_bytes(bad, damaged);
+    CHECK_THROWS_WITH(read_checkpoint(bad), Contains("/elements/position_x") && Contains("checksum"));
+  }
+  SECTION("a flipped byte anywhere is refused or harmless and never a crash") {
+    std::size_t refused = 0, trials = 0;
+    const std::size_t stride = bytes.size() / 400 + 1;
+    for (std::size_t k = 0; k < bytes.size(); k += stride, ++trials) {
+      std::vector<char> damaged = bytes;
+      damaged[k] ^= 0x5a;
+      put_bytes(bad, damaged);
+      if (refused_or_unchanged(bad, c)) ++refused;
+    }
+    INFO(refused << " of " << trials << " flips refused");
+    CHECK(refused > trials / 2);
+  }
+  SECTION("format version") {
+    detail::CheckpointDefects d;
+    d.format_version = 2;
+    detail::write_checkpoint_for_test(c, bad, d);
+    CHECK_THROWS_WITH(read_checkpoint(bad), Contains("bad.h5") && Contains("version 2") && Contains("reads version 1"));
+  }
+  SECTION("format") {
+    detail::CheckpointDefects d;
+    d.format = "thermodem-sample";
+    detail::write_checkpoint_for_test(c, bad, d);
+    CHECK_THROWS_WITH(read_checkpoint(bad), Contains("/format") && Contains("thermodem-sample"));
+  }
+  SECTION("missing dataset or group") {
+    detail::CheckpointDefects d;
+    d.omit_path = "/bonds/l0";
+    detail::write_checkpoint_for_test(c, bad, d);
+    CHECK_THROWS_WITH(read_checkpoint(bad), Contains("missing dataset /bonds/l0"));
+    d.omit_path = "/history";
+    detail::write_checkpoint_for_test(c, bad, d);
+    CHECK_THROWS_WITH(read_checkpoint(bad), Contains("missing group /history"));
+  }
+  SECTION("inconsistent sizes") {
+    Checkpoint short_l0 = c;
+    short_l0.engine.bonds.l0.pop_back();
+    CHECK_THROWS_WITH(write_checkpoint(short_l0, bad), Contains("cannot write") && Contains("/bonds/l0"));
+    CHECK_FALSE(fs::exists(bad));
+    detail::CheckpointDefects d;
+    d.check_sizes = false;
+    detail::write_checkpoint_for_test(short_l0, bad, d);
+    CHECK_THROWS_WITH(read_checkpoint(bad), Contains("inconsistent sizes") && Contains("/bonds/l0") && Contains("/bonds/i"));
+  }
+  SECTION("a bond naming a missing element") {
+    Checkpoint wrong = c;
+    wrong.engine.bonds.j.back() = static_cast<Index>(wrong.engine.elements.size());
+    write_checkpoint(wrong, bad);
+    CHECK_THROWS_WITH(read_checkpoint(bad), Contains("/bonds/i, j"));
+  }
+}
+
+TEST_CASE("damaged checkpoint state buffers raise CheckpointError", "[checkpoint]") {
+  const Checkpoint c = make_checkpoint(make_engine());
+  const std::vector<std::byte> good = serialize_checkpoint(c);
+  std::vector<std::byte> b = good;
+  const auto read = [&b] { return deserialize_checkpoint(b.data(), b.size()); };
+
+  SECTION("magic") {
+    b[0] ^= std::byte{1};
+    CHECK_THROWS_WITH(read(), Contains("buffer") && Contains("not a thermodem state"));
+    CHECK_THROWS_WITH(deserialize_checkpoint(b.data(), 3), Contains("not a thermodem state"));
+  }
+  SECTION("version") {
+    b[8] = std::byte{2};
+    CHECK_THROWS_WITH(read(), Contains("version 2") && Contains("reads version 1"));
+  }
+  SECTION("truncated") {
+    b.resize(b.size() / 2);
+    CHECK_THROWS_WITH(read(), Contains("truncated"));
+    b.resize(24);
+    CHECK_THROWS_WITH(read(), Contains("truncated"));
+  }
+  SECTION("one flipped byte") {
+    b[b.size() / 2] ^= std::byte{0x10};
+    CHECK_THROWS_WITH(read(), Contains("checksum"));
+  }
+  SECTION("inconsistent sizes are refused on writing") {
+    Checkpoint short_l0 = c;
+    short_l0.engine.bonds.l0.pop_back();
+    CHECK_THROWS_WITH(serialize_checkpoint(short_l0), Contains("cannot write") && Contains("/bonds/l0"));
+  }
+  SECTION("any flipped byte") {
+    const std::size_t stride = good.size() / 500 + 1;
+    std::size_t refused = 0, trials = 0;
+    for (std::size_t k = 0; k < good.size(); k += stride, ++trials) {
+      b = good;
+      b[k] ^= std::byte{0x5a};
+      try {
+        read();
+      } catch (const CheckpointError&) {
+        ++refused;
+      }
+    }
+    CHECK(refused == trials);
+  }
+}
+
+TEST_CASE("a checkpoint write leaves no temporary file and a failed one keeps the old file", "[checkpoint]") {
+  TempDir dir("atomic");
+  const fs::path file = dir.path / "state.h5";
+  Checkpoint c = make_checkpoint(make_engine());
+  write_checkpoint(c, file);
+  CHECK(dir.names() == std::vector<std::string>{"state.h5"});
+  const std::vector<char> before = bytes_of(file);
+
+  Checkpoint next = c;
+  next.engine.iteration += 1;
+  SECTION("the temporary file cannot be created") {
+    fs::create_directories(dir.path / ("state.h5.tmp-" + std::to_string(::getpid())) / "occupied");
+    CHECK_THROWS_WITH(write_checkpoint(next, file), Contains("state.h5") && Contains("cannot write"));
+  }
+  SECTION("the folder is not writable") {
+    if (::geteuid() == 0) {
+      WARN("running as root: permissions do not stop writes, folder case not checked");
+      return;
+    }
+    fs::permissions(dir.path, fs::perms::owner_read | fs::perms::owner_exec);
+    CHECK_THROWS_AS(write_checkpoint(next, file), CheckpointError);
+    fs::permissions(dir.path, fs::perms::owner_all);
+  }
+  SECTION("the folder does not exist") {
+    CHECK_THROWS_AS(write_checkpoint(next, dir.path / "missing" / "state.h5"), CheckpointError);
+    CHECK_FALSE(fs::exists(dir.path / "missing"));
+  }
+  CHECK(bytes_of(file) == before);
+  CHECK(read_checkpoint(file).engine.iteration == c.engine.iteration);
+}
+
+TEST_CASE("checkpoint size and speed for 10000 elements", "[.bench]") {
+  using Clock = std::chrono::steady_clock;
+  const auto seconds = [](Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); };
+  TempDir dir("bench");
+  {
+    const Checkpoint small = make_checkpoint(make_engine());
+    write_checkpoint(small, dir.path / "small.h5");
+    WARN("6x6x6 lattice: " << small.engine.elements.size() << " elements, " << small.engine.bonds.size()
+                           << " bonds, HDF5 " << fs::file_size(dir.path / "small.h5") << " bytes, buffer "
+                           << serialize_checkpoint(small).size() << " bytes");
+  }
+  PackingSpec spec;
+  spec.elements = 10000;
+  auto t0 = Clock::now();
+  const SampleGeometry sample = build_sample(spec);
+  const double build_s = seconds(t0);
+  EngineSettings settings;
+  settings.threads = 1;
+  Material glass = testing::glass();
+  glass.sigma_f_mu_Pa = kSigmaF;
+  Engine e(sample, {glass, glass}, settings);
+  e.iterate(2);
+  Checkpoint c = make_checkpoint(e);
+  const fs::path file = dir.path / "big.h5";
+  constexpr int kRepeats = 5;
+  t0 = Clock::now();
+  for (int k = 0; k < kRepeats; ++k) write_checkpoint(c, file);
+  const double write_s = seconds(t0) / kRepeats;
+  Checkpoint back;
+  t0 = Clock::now();
+  for (int k = 0; k < kRepeats; ++k) back = read_checkpoint(file);
+  const double read_s = seconds(t0) / kRepeats;
+  check_same(c, back);
+  std::vector<std::byte> buf;
+  t0 = Clock::now();
+  for (int k = 0; k < kRepeats; ++k) buf = serialize_checkpoint(c);
+  const double ser_s = seconds(t0) / kRepeats;
+  t0 = Clock::now();
+  for (int k = 0; k < kRepeats; ++k) back = deserialize_checkpoint(buf.data(), buf.size());
+  const double de_s = seconds(t0) / kRepeats;
+  check_same(c, back);
+  WARN(c.engine.elements.size() << " elements, " << c.engine.bonds.size() << " bonds (built in " << build_s
+                                << " s): HDF5 " << fs::file_size(file) << " bytes, write " << write_s << " s, read "
+                                << read_s << " s; buffer " << buf.size() << " bytes, serialize " << ser_s
+                                << " s, deserialize " << de_s << " s");
+}
