@@ -5,12 +5,19 @@
 #include "cli/timeseries.hpp"
 #include "probes/probes.hpp"
 #include "checkpoints/sample_file.hpp"
+#include "stepper/stepper.hpp"
 #include "virtual_tests/virtual_tests.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <ctime>
+#include <iomanip>
 #include <iostream>
+#include <limits>
+#include <map>
 #include <sstream>
+#include <unistd.h>
 
 namespace thermodem {
 namespace {
@@ -41,6 +48,189 @@ std::vector<dem::Material> materials_of(const dem::Scenario& sc) {
 
 std::string origin_of(const dem::Scenario& sc) {
   return sc.file.empty() ? sc.name : sc.file.string();
+}
+
+using Clock = std::chrono::steady_clock;
+
+std::string utc_now() {
+  const std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+std::string host_name() {
+  char buf[256] = {};
+  return gethostname(buf, sizeof buf - 1) == 0 ? std::string(buf) : std::string();
+}
+
+// Writes the checkpoints of a schedule stage and prunes the numbered ones to the newest K.
+class Checkpointer {
+ public:
+  Checkpointer(const dem::Scenario& sc, const RunOptions& opt, std::size_t stage_index, Clock::time_point wall0,
+               std::uint64_t iteration)
+      : sc_(sc), opt_(opt), index_(stage_index), wall0_(wall0), last_write_(Clock::now()),
+        dir_(opt.out_dir / "checkpoints") {
+    std::filesystem::create_directories(dir_);
+    const std::uint64_t n = opt.checkpoints.every_iterations;
+    if (n > 0) next_iteration_ = (iteration / n + 1) * n;
+  }
+
+  // Called after every advance: a numbered checkpoint when one is due.
+  void after_advance(const dem::Stepper& st, double t) {
+    const CheckpointOptions& o = opt_.checkpoints;
+    const std::uint64_t it = st.engine().iteration();
+    bool due = false;
+    if (o.every_iterations > 0 && it >= next_iteration_) {
+      due = true;
+      next_iteration_ = (it / o.every_iterations + 1) * o.every_iterations;
+    }
+    if (o.every_seconds > 0 && std::chrono::duration<double>(Clock::now() - last_write_).count() >= o.every_seconds)
+      due = true;
+    if (due) numbered(st, t);
+  }
+
+  void numbered(const dem::Stepper& st, double t) {
+    write(st, t, dir_ / (std::to_string(st.engine().iteration()) + ".h5"));
+    prune();
+  }
+  void final(const dem::Stepper& st, double t) { write(st, t, dir_ / "final.h5"); }
+  std::size_t written() const { return written_; }
+
+ private:
+  void write(const dem::Stepper& st, double t, const std::filesystem::path& file) {
+    dem::Checkpoint c;
+    c.code_version = THERMODEM_VERSION;
+    c.scenario_text = sc_.text;
+    c.scenario_name = sc_.name;
+    c.engine = st.engine().state();
+    c.stepper = st.state();
+    c.run.stage_index = index_;
+    c.run.stage_time_s = t;
+    c.meta.created_utc = utc_now();
+    c.meta.host = host_name();
+    std::error_code ec;
+    c.meta.run_directory = std::filesystem::absolute(opt_.out_dir, ec).string();
+    c.meta.wall_seconds = std::chrono::duration<double>(Clock::now() - wall0_).count();
+    c.meta.scenario_directory = opt_.scenario_directory.string();
+    dem::write_checkpoint(c, file);
+    last_write_ = Clock::now();
+    ++written_;
+  }
+
+  // Removes the oldest numbered checkpoints beyond `keep`.
+  void prune() {
+    std::map<std::uint64_t, std::filesystem::path> numbered;
+    for (const auto& e : std::filesystem::directory_iterator(dir_)) {
+      const std::string stem = e.path().stem().string();
+      if (e.path().extension() != ".h5" || stem.empty() ||
+          stem.find_first_not_of("0123456789") != std::string::npos)
+        continue;
+      numbered[std::stoull(stem)] = e.path();
+    }
+    while (numbered.size() > std::max<std::size_t>(opt_.checkpoints.keep, 1)) {
+      std::filesystem::remove(numbered.begin()->second);
+      numbered.erase(numbered.begin());
+    }
+  }
+
+  const dem::Scenario& sc_;
+  const RunOptions& opt_;
+  std::size_t index_;
+  Clock::time_point wall0_, last_write_;
+  std::filesystem::path dir_;
+  std::uint64_t next_iteration_ = std::numeric_limits<std::uint64_t>::max();
+  std::size_t written_ = 0;
+};
+
+// history.csv: the stepper's recorded outputs of every schedule stage run, in full precision.
+class HistoryCsv {
+ public:
+  explicit HistoryCsv(const std::filesystem::path& file) : file_(file) {
+    file_.stream() << std::setprecision(17)
+                   << "stage,master_dt [s],input_T [K],master time [s],iteration,T [K],sigma_xx [Pa],"
+                      "sigma_yy [Pa],sigma_zz [Pa],eps_xx [1],eps_yy [1],eps_zz [1],broken_bonds [1],bonds [1]\n";
+  }
+  void add(std::size_t stage, const dem::StepperState& s) {
+    used_ = true;
+    for (const dem::HistoryRecord& r : s.history) {
+      const dem::StepperOutputs& o = r.outputs;
+      file_.stream() << stage << ',' << r.master_dt_s << ',' << r.input_T_K << ',' << o.master_time_s << ','
+                     << o.iteration << ',' << o.T_K << ',' << o.sigma_Pa[0] << ',' << o.sigma_Pa[1] << ','
+                     << o.sigma_Pa[2] << ',' << o.eps[0] << ',' << o.eps[1] << ',' << o.eps[2] << ','
+                     << o.broken_bonds << ',' << o.bonds << '\n';
+    }
+  }
+  void commit() {
+    if (used_) file_.commit();
+  }
+
+ private:
+  AtomicFile file_;
+  bool used_ = false;
+};
+
+// A schedule stage through a Stepper wrapping the engine (moved in and back). `from` (a
+// checkpoint of this stage) gives the stepper state and the master time to continue from.
+json run_schedule(std::unique_ptr<dem::Engine>& engine, const dem::ScheduleStage& st, std::size_t index,
+                  const dem::Checkpoint* from, const dem::Scenario& sc, const RunOptions& opt,
+                  Clock::time_point wall0, TimeSeries& ts, Progress& progress, HistoryCsv& history) {
+  dem::StepperSettings settings;
+  settings.max_dT_per_iteration_K = st.max_dT_per_iteration_K;
+  settings.relax_kinetic_ratio = st.relax_kinetic_ratio;
+  settings.relax_max_iterations = st.relax_max_iterations;
+  std::unique_ptr<dem::Stepper> stepper;
+  double t = st.t_begin();
+  if (from) {
+    dem::StepperState state = from->stepper;
+    settings.boundary = state.settings.boundary;
+    state.settings = settings;
+    stepper = std::make_unique<dem::Stepper>(std::move(*engine), std::move(state));
+    t = from->run.stage_time_s;
+  } else {
+    stepper = std::make_unique<dem::Stepper>(std::move(*engine), settings);
+  }
+  engine.reset();
+  const double T_start = stepper->engine().temperature();
+  const std::uint64_t it_start = stepper->engine().iteration();
+  const std::size_t broken_start = stepper->engine().broken_bonds();
+  const std::size_t records_start = stepper->state().history.size();
+
+  Checkpointer ck(sc, opt, index, wall0, it_start);
+  ts.begin_stage(stepper->engine(), "schedule");
+  if (opt.checkpoints.enabled() && (!from || t == st.t_begin())) ck.numbered(*stepper, t);
+  while (t < st.t_end()) {
+    const double next = st.next_time(t);
+    stepper->set_temperature(st.temperature_at(next));
+    stepper->advance(next - t);
+    t = next;
+    ts.write(stepper->engine(), "schedule");
+    const dem::StepperOutputs o = stepper->outputs();
+    char status[160];
+    std::snprintf(status, sizeof status, "t = %.1f s  T = %.2f K  eps_xx = %.3e  broken %llu", t, o.T_K, o.eps[0],
+                  static_cast<unsigned long long>(o.broken_bonds));
+    progress.update("schedule", o.iteration, status);
+    ck.after_advance(*stepper, t);
+  }
+  ck.final(*stepper, t);
+  progress.finish();
+  history.add(index, stepper->state());
+
+  const dem::StepperOutputs o = stepper->outputs();
+  json j = {{"type", "schedule"},
+            {"T_start_K", T_start},
+            {"T_end_K", o.T_K},
+            {"master_time_s", t},
+            {"advances", stepper->state().history.size() - records_start},
+            {"iterations", o.iteration - it_start},
+            {"broken_bonds", o.broken_bonds - broken_start},
+            {"strain_end", {{"x", o.eps[0]}, {"y", o.eps[1]}, {"z", o.eps[2]}}},
+            {"checkpoints", ck.written()}};
+  if (from) j["resumed_at_s"] = from->run.stage_time_s;
+  engine = std::make_unique<dem::Engine>(std::move(stepper->engine()));
+  return j;
 }
 
 // Runs one stage with the time-series writer and the progress line as observers.
@@ -82,6 +272,8 @@ json run_stage(dem::Engine& engine, const dem::Stage& stage, TimeSeries& ts, Pro
       j["sigma_f_M_Pa"] = r.sigma_f_M_Pa;
       j["strain_at_peak"] = r.strain_at_peak;
     }
+  } else if (std::holds_alternative<dem::ScheduleStage>(stage)) {
+    throw std::logic_error("run_stage: schedule stages run through run_schedule");
   } else {
     const auto& rs = std::get<dem::RelaxStage>(stage);
     ts.begin_stage(engine, "relax");
@@ -90,6 +282,39 @@ json run_stage(dem::Engine& engine, const dem::Stage& stage, TimeSeries& ts, Pro
   }
   progress.finish();
   return j;
+}
+
+// The analytic references of section 2-3 for the scenario's reference phases: Hashin-Shtrikman
+// bounds at the achieved inclusion fraction and Selsing's pressure for the total cooling.
+void add_references(const dem::Scenario& sc, double fraction, json& summary) {
+  if (!sc.reference) return;
+  const dem::HashinShtrikman hs = dem::hashin_shtrikman(sc.reference->matrix, sc.reference->inclusion, fraction);
+  summary["E_lower_Pa"] = hs.E_lower_Pa;
+  summary["E_upper_Pa"] = hs.E_upper_Pa;
+  summary["alpha_lower_per_K"] = hs.alpha_lower_per_K;
+  summary["alpha_upper_per_K"] = hs.alpha_upper_per_K;
+  double T = sc.initial_temperature_K, T_min = T;
+  for (const dem::Stage& st : sc.stages)
+    if (const auto* d = std::get_if<dem::DilatometryStage>(&st)) T_min = std::min(T_min, T += d->delta_T_K);
+    else if (const auto* sch = std::get_if<dem::ScheduleStage>(&st))
+      for (const dem::SchedulePoint& p : sch->points) T_min = std::min(T_min, T = p.T_K);
+  summary["selsing_pressure_Pa"] =
+      dem::selsing_pressure(sc.reference->matrix, sc.reference->inclusion, sc.initial_temperature_K - T_min);
+}
+
+// One line per measured macro value beside its Hashin-Shtrikman bounds.
+void print_references(const json& s) {
+  if (!s.contains("E_lower_Pa")) return;
+  if (s.contains("E_M_Pa"))
+    std::printf("E_M = %.2f GPa; Hashin-Shtrikman bounds [%.2f, %.2f] GPa\n", s["E_M_Pa"].get<double>() / 1e9,
+                s["E_lower_Pa"].get<double>() / 1e9, s["E_upper_Pa"].get<double>() / 1e9);
+  if (s.contains("alpha_M_per_K"))
+    std::printf("alpha_M = %.4e 1/K; Hashin-Shtrikman (Levin) bounds [%.4e, %.4e] 1/K\n",
+                s["alpha_M_per_K"]["mean"].get<double>(), s["alpha_lower_per_K"].get<double>(),
+                s["alpha_upper_per_K"].get<double>());
+  std::printf("broken bonds %llu of %llu (damage %.4f); Selsing pressure for this cooling %.2f MPa\n",
+              s["broken_bonds"].get<unsigned long long>(), s["bonds"].get<unsigned long long>(),
+              s["damage"].get<double>(), s["selsing_pressure_Pa"].get<double>() / 1e6);
 }
 
 // breaks.csv: every bond break, in the order they happened.
@@ -133,6 +358,16 @@ dem::SampleGeometry obtain_sample(const dem::Scenario& sc, dem::SampleStats& sta
   return g;
 }
 
+namespace {
+
+// Stages first_stage.. of the scenario on `engine` (from: the checkpoint of stage first_stage
+// to continue), then the output files and the summary. `stats` is null on resume.
+json run_from(const dem::Scenario& sc, RunOptions opt, std::unique_ptr<dem::Engine> engine,
+              std::size_t first_stage, const dem::Checkpoint* from, const dem::SampleStats* stats,
+              const std::optional<dem::InclusionReport>& inclusions, Clock::time_point wall0);
+
+}  // namespace
+
 json run_scenario(const dem::Scenario& sc, const RunOptions& opt) {
   const auto wall0 = std::chrono::steady_clock::now();
   std::filesystem::create_directories(opt.out_dir);
@@ -155,12 +390,62 @@ json run_scenario(const dem::Scenario& sc, const RunOptions& opt) {
                 inclusions->inclusions.size(), inclusions->geometric_fraction, inclusions->target_fraction,
                 inclusions->element_fraction, inclusions->inclusion_elements, inclusions->elements_per_inclusion);
 
+  return run_from(sc, opt, std::move(engine), 0, nullptr, &stats, inclusions, wall0);
+}
+
+dem::Scenario scenario_of(const dem::Checkpoint& c, const std::filesystem::path& file) {
+  const std::filesystem::path base =
+      c.meta.scenario_directory.empty() ? file.parent_path() : std::filesystem::path(c.meta.scenario_directory);
+  return dem::parse_scenario(c.scenario_text, file.string(), base);
+}
+
+bool same_physics(dem::Checkpoint a, dem::Checkpoint b) {
+  a.meta = {};
+  b.meta = {};
+  a.engine.settings.threads = b.engine.settings.threads = 0;
+  return dem::serialize_checkpoint(a) == dem::serialize_checkpoint(b);
+}
+
+json resume_scenario(const dem::Scenario& sc, const dem::Checkpoint& c, const RunOptions& opt_in) {
+  const auto wall0 = Clock::now();
+  RunOptions opt = opt_in;
+  if (opt.scenario_directory.empty()) opt.scenario_directory = c.meta.scenario_directory;
+  if (c.run.stage_index >= sc.stages.size() ||
+      !std::holds_alternative<dem::ScheduleStage>(sc.stages[c.run.stage_index]))
+    throw dem::CheckpointError("checkpoint: /run/stage_index " + std::to_string(c.run.stage_index) +
+                               " is not a schedule stage of its scenario (" + std::to_string(sc.stages.size()) +
+                               " stages)");
+  std::filesystem::create_directories(opt.out_dir);
+  auto engine = std::make_unique<dem::Engine>(c.engine, opt.threads > 0 ? opt.threads : 0);
+  if (!opt.quiet)
+    std::printf("%s: resumed at iteration %llu, stage %llu, master time %.6g s: %zu elements, %zu bonds, %zu broken\n",
+                sc.name.c_str(), static_cast<unsigned long long>(engine->iteration()),
+                static_cast<unsigned long long>(c.run.stage_index), c.run.stage_time_s, engine->elements().size(),
+                engine->bonds().size(), engine->broken_bonds());
+  return run_from(sc, opt, std::move(engine), c.run.stage_index, &c, nullptr, std::nullopt, wall0);
+}
+
+namespace {
+
+json run_from(const dem::Scenario& sc, RunOptions opt, std::unique_ptr<dem::Engine> engine,
+              std::size_t first_stage, const dem::Checkpoint* from, const dem::SampleStats* stats,
+              const std::optional<dem::InclusionReport>& inclusions, Clock::time_point wall0) {
+  if (opt.scenario_directory.empty()) {
+    std::error_code ec;
+    opt.scenario_directory = sc.file.empty() ? std::filesystem::current_path(ec)
+                                             : std::filesystem::absolute(sc.file, ec).parent_path();
+  }
   TimeSeries ts(opt.out_dir / "timeseries.csv", sc.output.every_iterations);
   Progress progress;
   json stages = json::array();
   json summary;
-  for (const dem::Stage& stage : sc.stages) {
-    json r = run_stage(*engine, stage, ts, progress);
+  HistoryCsv history(opt.out_dir / "history.csv");
+  for (std::size_t k = first_stage; k < sc.stages.size(); ++k) {
+    const dem::Stage& stage = sc.stages[k];
+    const auto* schedule = std::get_if<dem::ScheduleStage>(&stage);
+    json r = schedule ? run_schedule(engine, *schedule, k, k == first_stage ? from : nullptr, sc, opt, wall0, ts,
+                                     progress, history)
+                      : run_stage(*engine, stage, ts, progress);
     if (r["type"] == "dilatometry") {
       summary["alpha_M_per_K"] = r["alpha_M_per_K"];
       for (const json& f : r["fits"]) summary[f["key"].get<std::string>()] = f["alpha_M_per_K"];
@@ -175,15 +460,24 @@ json run_scenario(const dem::Scenario& sc, const RunOptions& opt) {
     stages.push_back(std::move(r));
   }
   ts.commit();
+  history.commit();
   write_breaks(*engine, opt.out_dir / "breaks.csv");
 
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   summary["name"] = sc.name;
   summary["seed"] = sc.seed;
-  summary["elements"] = stats.elements;
-  summary["bonds"] = stats.bonds;
-  summary["coordination"] = stats.coordination;
-  summary["solid_fraction"] = stats.solid_fraction;
+  const std::size_t bond_count = engine->bonds().size();
+  summary["elements"] = engine->elements().size();
+  summary["bonds"] = bond_count;
+  if (stats) {
+    summary["coordination"] = stats->coordination;
+    summary["solid_fraction"] = stats->solid_fraction;
+  }
+  if (from) {
+    summary["resumed_from_iteration"] = from->engine.iteration;
+    summary["resumed_from_stage"] = from->run.stage_index;
+    summary["resumed_from_master_time_s"] = from->run.stage_time_s;
+  }
   if (inclusions) {  // sample.inclusions (paper section 6)
     summary["volume_fraction"] = inclusions->geometric_fraction;
     summary["volume_fraction_target"] = inclusions->target_fraction;
@@ -192,7 +486,8 @@ json run_scenario(const dem::Scenario& sc, const RunOptions& opt) {
     summary["elements_per_inclusion"] = inclusions->elements_per_inclusion;
     summary["inclusion_elements"] = inclusions->inclusion_elements;
   }
-  summary["fabric_eigenvalues"] = stats.fabric_eigenvalues;
+  add_references(sc, inclusions ? inclusions->geometric_fraction : 0.0, summary);
+  if (stats) summary["fabric_eigenvalues"] = stats->fabric_eigenvalues;
   summary["broken_bonds"] = engine->broken_bonds();
   summary["iterations"] = engine->iteration();
   summary["time_step_s"] = engine->time_step();
@@ -200,7 +495,7 @@ json run_scenario(const dem::Scenario& sc, const RunOptions& opt) {
   summary["threads"] = engine->threads();
   summary["wall_s"] = wall;
   summary["stages"] = stages;
-  summary["damage"] = stats.bonds ? static_cast<double>(engine->broken_bonds()) / static_cast<double>(stats.bonds) : 0.0;
+  summary["damage"] = bond_count ? static_cast<double>(engine->broken_bonds()) / static_cast<double>(bond_count) : 0.0;
   write_file_atomically(opt.out_dir / "summary.json", summary.dump(2) + "\n");
 
   if (!opt.quiet) {
@@ -224,15 +519,24 @@ json run_scenario(const dem::Scenario& sc, const RunOptions& opt) {
                     r["frozen"].get<bool>() ? " (frozen)" : "", r["strain_xx"].get<double>(),
                     r["E_M_Pa"].get<double>() / 1e9, r["E_M_fit_Pa"].get<double>() / 1e9, r["nu_M"].get<double>(),
                     r["nu_M_y"].get<double>(), r["nu_M_z"].get<double>());
+      if (r["type"] == "schedule")
+        std::printf("schedule to t = %.6g s: T %.2f -> %.2f K, %llu advances, %llu iterations, %llu bonds broke, "
+                    "eps_xx = %.4e, %zu checkpoints\n",
+                    r["master_time_s"].get<double>(), r["T_start_K"].get<double>(), r["T_end_K"].get<double>(),
+                    r["advances"].get<unsigned long long>(), r["iterations"].get<unsigned long long>(),
+                    r["broken_bonds"].get<unsigned long long>(), r["strain_end"]["x"].get<double>(),
+                    r["checkpoints"].get<std::size_t>());
       if (r["type"] == "tensile" && r["failed"].get<bool>())
         std::printf("  failure: sigma_f_M = %.4g MPa at eps_xx = %.3e, %zu bonds broken\n",
                     r["sigma_f_M_Pa"].get<double>() / 1e6, r["strain_at_peak"].get<double>(),
                     r["broken_bonds"].get<std::size_t>());
     }
+    print_references(summary);
     std::printf("%llu iterations in %.1f s; results in %s\n",
                 static_cast<unsigned long long>(engine->iteration()), wall, opt.out_dir.string().c_str());
   }
   return summary;
 }
 
+}  // namespace
 }  // namespace thermodem
