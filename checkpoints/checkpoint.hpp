@@ -27,6 +27,14 @@ struct CheckpointMeta {
   std::string host;
   std::string run_directory;
   double wall_seconds = 0;     // of the run so far
+  std::string scenario_directory;  // resolves the scenario's relative paths on resume
+};
+
+// Where a `thermodem run` was when the checkpoint was written: the index of the scenario
+// stage being run (a schedule stage) and the schedule's master time reached in it.
+struct RunPosition {
+  std::uint64_t stage_index = 0;
+  double stage_time_s = 0;     // master time of the schedule [s]
 };
 
 struct Checkpoint {
@@ -36,6 +44,7 @@ struct Checkpoint {
   std::string scenario_name;
   EngineState engine;
   StepperState stepper;
+  RunPosition run;
   CheckpointMeta meta;
 };
 

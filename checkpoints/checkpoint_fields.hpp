@@ -234,11 +234,15 @@ void visit(V& v, C& c) {
   v.group("scenario");
   v.string("name", c.scenario_name);
   v.string("text", c.scenario_text);
+  v.group("run");
+  v.scalar("stage_index", c.run.stage_index, nullptr);
+  v.scalar("stage_time_s", c.run.stage_time_s, "s");
   v.group("meta");
   v.string("created_utc", c.meta.created_utc);
   v.string("host", c.meta.host);
   v.string("run_directory", c.meta.run_directory);
   v.scalar("wall_seconds", c.meta.wall_seconds, "s");
+  v.string("scenario_directory", c.meta.scenario_directory);
 }
 
 // The cross references of a checkpoint (bond ends, material and face indices, flags): an

@@ -119,22 +119,12 @@ class Writer {
 
   void string_attribute(hid_t loc, const std::string& p, const char* name, const std::string& value) const {
     no_nul(name, value);
-    const Hid type = string_type(value.size() + 1);
-    check(type.valid(), "string type for " + p);
-    Hid space(H5Screate(H5S_SCALAR), H5Sclose);
-    check(space.valid(), "dataspace for " + p);
-    Hid attr(H5Acreate2(loc, name, type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
-    check(attr.valid(), "creating attribute " + p);
-    check(H5Awrite(attr.get(), type.get(), value.c_str()) >= 0, "writing attribute " + p);
+    write_string_attribute(*this, loc, p, name, value);
   }
 
   void scalar_attribute(hid_t loc, const std::string& p, const char* name, hid_t file_type,
                         hid_t mem_type, const void* value) const {
-    Hid space(H5Screate(H5S_SCALAR), H5Sclose);
-    check(space.valid(), "dataspace for " + p);
-    Hid attr(H5Acreate2(loc, name, file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
-    check(attr.valid(), "creating attribute " + p);
-    check(H5Awrite(attr.get(), mem_type, value) >= 0, "writing attribute " + p);
+    write_scalar_attribute(*this, loc, p, name, file_type, mem_type, value);
   }
 
   // A scalar (`simple` false) or 1-D dataset of n elements from `bytes` bytes at `data`, with

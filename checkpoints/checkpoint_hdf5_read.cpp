@@ -120,38 +120,11 @@ class Reader {
   }
 
   Hid open_attribute(hid_t loc, const std::string& p, const char* name, H5T_class_t cls) const {
-    const htri_t has = H5Aexists(loc, name);
-    if (has < 0) bad("cannot look up attribute " + p);
-    if (has == 0) bad("missing attribute " + p + " (incomplete file?)");
-    Hid attr(H5Aopen(loc, name, H5P_DEFAULT), H5Aclose);
-    if (!attr.valid()) bad("cannot open attribute " + p);
-    Hid type(H5Aget_type(attr.get()), H5Tclose);
-    Hid space(H5Aget_space(attr.get()), H5Sclose);
-    if (!type.valid() || !space.valid()) bad("cannot inspect attribute " + p);
-    if (H5Tget_class(type.get()) != cls)
-      bad("attribute " + p + " has the wrong type (expected " + (cls == H5T_STRING ? "a string" : "an integer") + ")");
-    if (H5Sget_simple_extent_type(space.get()) != H5S_SCALAR) bad("attribute " + p + " must be a scalar");
-    return attr;
+    return hdf5::open_attribute(*this, loc, p, name, cls, OneValue::scalar);
   }
 
   std::string string_attribute(hid_t loc, const std::string& p, const char* name) const {
-    const Hid attr = open_attribute(loc, p, name, H5T_STRING);
-    Hid type(H5Aget_type(attr.get()), H5Tclose);
-    if (!type.valid()) bad("cannot inspect attribute " + p);
-    const htri_t variable = H5Tis_variable_str(type.get());
-    if (variable < 0) bad("cannot inspect attribute " + p);
-    if (variable > 0) {
-      char* text = nullptr;
-      if (H5Aread(attr.get(), type.get(), &text) < 0) bad("cannot read attribute " + p);
-      std::string out = text ? text : "";
-      H5free_memory(text);
-      return out;
-    }
-    const std::size_t size = H5Tget_size(type.get());
-    if (size == 0) bad("cannot inspect attribute " + p);
-    std::vector<char> buf(size + 1, '\0');
-    if (H5Aread(attr.get(), type.get(), buf.data()) < 0) bad("cannot read attribute " + p);
-    return std::string(buf.data(), strnlen(buf.data(), size));
+    return read_string_attribute(*this, loc, p, name, OneValue::scalar);
   }
 
   // Opens a dataset and checks it is scalar (`simple` false) or 1-D; `rows` gets its length.

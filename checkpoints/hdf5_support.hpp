@@ -1,13 +1,15 @@
-// HDF5 C API helpers shared by the checkpoint writer and reader: owned identifiers, quiet
-// error handling, the file and memory types of the stored numbers. Include only from .cpp
-// files of dem_checkpoints (hdf5 is a private dependency).
+// HDF5 C API helpers shared by the sample file and checkpoint writers and readers: owned
+// identifiers, quiet error handling, the file and memory types of the stored numbers, scalar
+// attributes. Include only from .cpp files of dem_checkpoints (hdf5 is a private dependency).
 #pragma once
 
 #include <hdf5.h>
 
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <string>
+#include <vector>
 
 namespace dem::hdf5 {
 
@@ -117,6 +119,85 @@ inline Hid string_type(std::size_t width) {
       H5Tset_cset(t.get(), H5T_CSET_UTF8) < 0)
     return Hid();
   return t;
+}
+
+// --- scalar attributes ----------------------------------------------------------------------
+// These report through the caller `r`, which adds its file name and context to the message:
+// `r.check(ok, what)` throws unless `ok`, naming the step `what` that failed; `r.bad(what)`
+// throws. `p` is the attribute's path as shown in messages.
+
+// Writes the attribute `name` of `loc`: one value of `mem_type` at `value`, stored as `file_type`.
+template <class Reporter>
+void write_scalar_attribute(const Reporter& r, hid_t loc, const std::string& p, const char* name,
+                            hid_t file_type, hid_t mem_type, const void* value) {
+  Hid space(H5Screate(H5S_SCALAR), H5Sclose);
+  r.check(space.valid(), "dataspace for " + p);
+  Hid attr(H5Acreate2(loc, name, file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+  r.check(attr.valid(), "creating attribute " + p);
+  r.check(H5Awrite(attr.get(), mem_type, value) >= 0, "writing attribute " + p);
+}
+
+// Writes `value` as a fixed-length string attribute just wide enough for it and its terminator
+// (string_type); a reader sees it end at its first NUL.
+template <class Reporter>
+void write_string_attribute(const Reporter& r, hid_t loc, const std::string& p, const char* name,
+                            const std::string& value) {
+  const Hid type = string_type(value.size() + 1);
+  r.check(type.valid(), "string type for " + p);
+  write_scalar_attribute(r, loc, p, name, type.get(), type.get(), value.c_str());
+}
+
+// The dataspace an attribute's one value must have.
+enum class OneValue {
+  scalar,     // a scalar dataspace ("... must be a scalar")
+  any_shape,  // any dataspace of one element ("... must hold a single value")
+};
+
+// Opens the attribute `name` of `loc`, which must exist, be of class `cls` (H5T_STRING or
+// H5T_INTEGER) and hold one value as `one` says.
+template <class Reporter>
+Hid open_attribute(const Reporter& r, hid_t loc, const std::string& p, const char* name, H5T_class_t cls,
+                   OneValue one) {
+  const htri_t has = H5Aexists(loc, name);
+  if (has < 0) r.bad("cannot look up attribute " + p);
+  if (has == 0) r.bad("missing attribute " + p + " (incomplete file?)");
+  Hid attr(H5Aopen(loc, name, H5P_DEFAULT), H5Aclose);
+  if (!attr.valid()) r.bad("cannot open attribute " + p);
+  Hid type(H5Aget_type(attr.get()), H5Tclose);
+  Hid space(H5Aget_space(attr.get()), H5Sclose);
+  if (!type.valid() || !space.valid()) r.bad("cannot inspect attribute " + p);
+  if (H5Tget_class(type.get()) != cls)
+    r.bad("attribute " + p + " has the wrong type (expected " + (cls == H5T_STRING ? "a string" : "an integer") +
+          ")");
+  if (one == OneValue::scalar && H5Sget_simple_extent_type(space.get()) != H5S_SCALAR)
+    r.bad("attribute " + p + " must be a scalar");
+  if (one == OneValue::any_shape && H5Sget_simple_extent_npoints(space.get()) != 1)
+    r.bad("attribute " + p + " must hold a single value");
+  return attr;
+}
+
+// The text of the string attribute `name` of `loc` (see open_attribute), of fixed or variable
+// length; a fixed-length one ends at its first NUL.
+template <class Reporter>
+std::string read_string_attribute(const Reporter& r, hid_t loc, const std::string& p, const char* name,
+                                  OneValue one) {
+  const Hid attr = open_attribute(r, loc, p, name, H5T_STRING, one);
+  Hid type(H5Aget_type(attr.get()), H5Tclose);
+  if (!type.valid()) r.bad("cannot inspect attribute " + p);
+  const htri_t variable = H5Tis_variable_str(type.get());
+  if (variable < 0) r.bad("cannot inspect attribute " + p);
+  if (variable > 0) {
+    char* text = nullptr;
+    if (H5Aread(attr.get(), type.get(), &text) < 0) r.bad("cannot read attribute " + p);
+    std::string out = text ? text : "";
+    H5free_memory(text);
+    return out;
+  }
+  const std::size_t size = H5Tget_size(type.get());
+  if (size == 0) r.bad("cannot inspect attribute " + p);
+  std::vector<char> buf(size + 1, '\0');
+  if (H5Aread(attr.get(), type.get(), buf.data()) < 0) r.bad("cannot read attribute " + p);
+  return std::string(buf.data(), strnlen(buf.data(), size));
 }
 
 }  // namespace dem::hdf5

@@ -1,14 +1,13 @@
 #include "checkpoints/sample_file.hpp"
-
-#include <hdf5.h>
+#include "checkpoints/hdf5_support.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>
 
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <system_error>
+#include <type_traits>
 #include <vector>
 
 namespace dem {
@@ -16,65 +15,9 @@ namespace dem {
 namespace {
 
 namespace fs = std::filesystem;
+using namespace hdf5;
 
 constexpr const char* kFormatName = "thermodem-sample";
-
-// Owns an HDF5 identifier and closes it with the matching H5?close.
-class Hid {
- public:
-  using Closer = herr_t (*)(hid_t);
-  Hid(hid_t id, Closer closer) : id_(id), closer_(closer) {}
-  Hid(const Hid&) = delete;
-  Hid& operator=(const Hid&) = delete;
-  Hid(Hid&& other) noexcept : id_(other.id_), closer_(other.closer_) { other.id_ = -1; }
-  Hid& operator=(Hid&&) = delete;
-  ~Hid() { close(); }
-  hid_t get() const { return id_; }
-  bool valid() const { return id_ >= 0; }
-  herr_t close() {
-    herr_t r = 0;
-    if (id_ >= 0) r = closer_(id_);
-    id_ = -1;
-    return r;
-  }
-
- private:
-  hid_t id_;
-  Closer closer_;
-};
-
-// Silences HDF5's automatic error printing for its lifetime; errors are reported by us.
-class QuietHdf5 {
- public:
-  QuietHdf5() {
-    if (H5Eget_auto2(H5E_DEFAULT, &func_, &data_) < 0) {
-      func_ = nullptr;
-      data_ = nullptr;
-    }
-    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  }
-  ~QuietHdf5() { H5Eset_auto2(H5E_DEFAULT, func_, data_); }
-  QuietHdf5(const QuietHdf5&) = delete;
-  QuietHdf5& operator=(const QuietHdf5&) = delete;
-
- private:
-  H5E_auto2_t func_ = nullptr;
-  void* data_ = nullptr;
-};
-
-// The innermost message on HDF5's error stack (e.g. "truncated file: eof = ..."), then clears it.
-std::string hdf5_reason() {
-  std::string out;
-  H5Ewalk2(
-      H5E_DEFAULT, H5E_WALK_UPWARD,
-      [](unsigned n, const H5E_error2_t* e, void* data) -> herr_t {
-        if (n == 0 && e && e->desc) *static_cast<std::string*>(data) = e->desc;
-        return 0;
-      },
-      &out);
-  H5Eclear2(H5E_DEFAULT);
-  return out.empty() ? std::string() : " (HDF5: " + out + ")";
-}
 
 [[noreturn]] void fail(const fs::path& file, const std::string& what) {
   throw SampleFileError(file.string() + ": " + what);
@@ -148,34 +91,19 @@ class Writer {
 
   void string_attribute(hid_t loc, const std::string& loc_path, const char* name,
                         const std::string& value) const {
-    const std::string path = (loc_path == "/" ? "/" : loc_path + "/") + name;
-    if (skip(path)) return;
-    Hid type(H5Tcopy(H5T_C_S1), H5Tclose);
-    check(type.valid() && H5Tset_size(type.get(), value.size() + 1) >= 0 &&
-              H5Tset_strpad(type.get(), H5T_STR_NULLTERM) >= 0 &&
-              H5Tset_cset(type.get(), H5T_CSET_UTF8) >= 0,
-          "string type for " + path);
-    Hid space(H5Screate(H5S_SCALAR), H5Sclose);
-    check(space.valid(), "dataspace for " + path);
-    Hid attr(H5Acreate2(loc, name, type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
-    check(attr.valid(), "creating attribute " + path);
-    check(H5Awrite(attr.get(), type.get(), value.c_str()) >= 0, "writing attribute " + path);
+    const std::string path = child(loc_path, name);
+    if (!skip(path)) write_string_attribute(*this, loc, path, name, value);
   }
 
-  void scalar_attribute(hid_t loc, const std::string& loc_path, const char* name, hid_t file_type,
-                        hid_t mem_type, const void* value) const {
-    const std::string path = (loc_path == "/" ? "/" : loc_path + "/") + name;
-    if (skip(path)) return;
-    Hid space(H5Screate(H5S_SCALAR), H5Sclose);
-    check(space.valid(), "dataspace for " + path);
-    Hid attr(H5Acreate2(loc, name, file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
-    check(attr.valid(), "creating attribute " + path);
-    check(H5Awrite(attr.get(), mem_type, value) >= 0, "writing attribute " + path);
+  template <class T>
+  void scalar_attribute(hid_t loc, const std::string& loc_path, const char* name, T value) const {
+    const std::string path = child(loc_path, name);
+    if (!skip(path)) write_scalar_attribute(*this, loc, path, name, H5Type<T>::file(), H5Type<T>::mem(), &value);
   }
 
   // A group, or an invalid Hid when omitted.
   Hid group(hid_t file, const std::string& path) const {
-    if (skip(path)) return Hid(-1, H5Gclose);
+    if (skip(path)) return Hid();
     Hid gcpl(H5Pcreate(H5P_GROUP_CREATE), H5Pclose);
     check(gcpl.valid() && H5Pset_obj_track_times(gcpl.get(), 0) >= 0, "group properties");
     Hid g(H5Gcreate2(file, path.c_str(), H5P_DEFAULT, gcpl.get(), H5P_DEFAULT), H5Gclose);
@@ -183,22 +111,23 @@ class Writer {
     return g;
   }
 
-  void dataset(const Hid& group, const std::string& group_path, const char* name, hid_t file_type,
-               hid_t mem_type, std::vector<hsize_t> dims, const void* data, bool metres) const {
+  template <class T>
+  void dataset(const Hid& group, const std::string& group_path, const char* name,
+               std::vector<hsize_t> dims, const T* data, bool metres) const {
     const std::string path = group_path + "/" + name;
     if (!group.valid() || skip(path)) return;
     Hid space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), H5Sclose);
     check(space.valid(), "dataspace for " + path);
     Hid dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
     check(dcpl.valid() && H5Pset_obj_track_times(dcpl.get(), 0) >= 0, "dataset properties");
-    Hid dset(H5Dcreate2(group.get(), name, file_type, space.get(), H5P_DEFAULT, dcpl.get(),
+    Hid dset(H5Dcreate2(group.get(), name, H5Type<T>::file(), space.get(), H5P_DEFAULT, dcpl.get(),
                         H5P_DEFAULT),
              H5Dclose);
     check(dset.valid(), "creating dataset " + path);
     hsize_t total = 1;
     for (hsize_t d : dims) total *= d;
     if (total > 0)
-      check(H5Dwrite(dset.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) >= 0,
+      check(H5Dwrite(dset.get(), H5Type<T>::mem(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data) >= 0,
             "writing dataset " + path);
     if (metres) string_attribute(dset.get(), path, "units", "m");
   }
@@ -214,8 +143,8 @@ class Writer {
       const std::int32_t v = version;
       const std::uint64_t seed = s.seed;
       string_attribute(f.get(), "/", "format", kFormatName);
-      scalar_attribute(f.get(), "/", "format_version", H5T_STD_I32LE, H5T_NATIVE_INT32, &v);
-      scalar_attribute(f.get(), "/", "seed", H5T_STD_U64LE, H5T_NATIVE_UINT64, &seed);
+      scalar_attribute(f.get(), "/", "format_version", v);
+      scalar_attribute(f.get(), "/", "seed", seed);
       string_attribute(f.get(), "/", "provenance", s.provenance);
 
       const hsize_t n = s.position.size();
@@ -227,34 +156,30 @@ class Writer {
       for (Phase p : s.phase) phase.push_back(static_cast<std::uint8_t>(p));
       {
         const Hid g = group(f.get(), "/elements");
-        dataset(g, "/elements", "position", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {n, 3}, xyz.data(), true);
-        dataset(g, "/elements", "radius", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {s.radius.size()},
-                s.radius.data(), true);
-        dataset(g, "/elements", "phase", H5T_STD_U8LE, H5T_NATIVE_UINT8, {phase.size()},
-                phase.data(), false);
+        dataset(g, "/elements", "position", {n, 3}, xyz.data(), true);
+        dataset(g, "/elements", "radius", {s.radius.size()}, s.radius.data(), true);
+        dataset(g, "/elements", "phase", {phase.size()}, phase.data(), false);
       }
       {
         std::vector<std::uint32_t> pairs;
         pairs.reserve(2 * s.bonds.size());
         for (const BondPair& b : s.bonds) pairs.insert(pairs.end(), {b.i, b.j});
         const Hid g = group(f.get(), "/bonds");
-        dataset(g, "/bonds", "pairs", H5T_STD_U32LE, H5T_NATIVE_UINT32, {s.bonds.size(), 2},
-                pairs.data(), false);
+        dataset(g, "/bonds", "pairs", {s.bonds.size(), 2}, pairs.data(), false);
       }
       {
         const Hid g = group(f.get(), "/faces");
         for (int k = 0; k < kFaceCount; ++k) {
           const auto& ids = s.faces[static_cast<std::size_t>(k)];
-          dataset(g, "/faces", kFaceNames[k], H5T_STD_U32LE, H5T_NATIVE_UINT32, {ids.size()},
-                  ids.data(), false);
+          dataset(g, "/faces", kFaceNames[k], {ids.size()}, ids.data(), false);
         }
       }
       {
         const Hid g = group(f.get(), "/box");
         const double lo[3] = {s.box_min.x(), s.box_min.y(), s.box_min.z()};
         const double hi[3] = {s.box_max.x(), s.box_max.y(), s.box_max.z()};
-        dataset(g, "/box", "min", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {3}, lo, true);
-        dataset(g, "/box", "max", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, {3}, hi, true);
+        dataset(g, "/box", "min", {3}, lo, true);
+        dataset(g, "/box", "max", {3}, hi, true);
       }
     }
     check(H5Fflush(f.get(), H5F_SCOPE_GLOBAL) >= 0, "flushing");
@@ -262,6 +187,11 @@ class Writer {
   }
 
  private:
+  // The path of attribute `name` of the object at `loc_path`.
+  static std::string child(const std::string& loc_path, const char* name) {
+    return (loc_path == "/" ? "/" : loc_path + "/") + name;
+  }
+
   fs::path target_;
   std::string omit_;
 };
@@ -282,59 +212,24 @@ class Reader {
     return H5Lexists(f_, path.c_str(), H5P_DEFAULT) > 0;
   }
 
-  Hid open_attribute(hid_t loc, const std::string& path, const char* name,
-                     H5T_class_t cls) const {
-    const htri_t has = H5Aexists(loc, name);
-    if (has < 0) bad("cannot look up attribute " + path);
-    if (has == 0) bad("missing attribute " + path + " (incomplete file?)");
-    Hid attr(H5Aopen(loc, name, H5P_DEFAULT), H5Aclose);
-    if (!attr.valid()) bad("cannot open attribute " + path);
-    Hid type(H5Aget_type(attr.get()), H5Tclose);
-    Hid space(H5Aget_space(attr.get()), H5Sclose);
-    if (!type.valid() || !space.valid()) bad("cannot inspect attribute " + path);
-    if (H5Tget_class(type.get()) != cls)
-      bad("attribute " + path + " has the wrong type (expected " +
-          (cls == H5T_STRING ? "a string" : "an integer") + ")");
-    if (H5Sget_simple_extent_npoints(space.get()) != 1)
-      bad("attribute " + path + " must hold a single value");
-    return attr;
-  }
-
   std::string string_attribute(hid_t loc, const std::string& path, const char* name) const {
-    const Hid attr = open_attribute(loc, path, name, H5T_STRING);
-    Hid type(H5Aget_type(attr.get()), H5Tclose);
-    if (!type.valid()) bad("cannot inspect attribute " + path);
-    Hid mem(H5Tget_native_type(type.get(), H5T_DIR_ASCEND), H5Tclose);
-    if (!mem.valid()) bad("cannot inspect attribute " + path);
-    const htri_t variable = H5Tis_variable_str(type.get());
-    if (variable < 0) bad("cannot inspect attribute " + path);
-    if (variable > 0) {
-      char* text = nullptr;
-      if (H5Aread(attr.get(), mem.get(), &text) < 0) bad("cannot read attribute " + path);
-      std::string out = text ? text : "";
-      H5free_memory(text);
-      return out;
-    }
-    const std::size_t size = H5Tget_size(type.get());
-    if (size == 0) bad("cannot inspect attribute " + path);
-    std::vector<char> buf(size + 1, '\0');
-    if (H5Aread(attr.get(), mem.get(), buf.data()) < 0) bad("cannot read attribute " + path);
-    return std::string(buf.data(), strnlen(buf.data(), size));
+    return read_string_attribute(*this, loc, path, name, OneValue::any_shape);
   }
 
   template <class T>
-  T integer_attribute(hid_t loc, const std::string& path, const char* name, hid_t mem) const {
-    const Hid attr = open_attribute(loc, path, name, H5T_INTEGER);
+  T integer_attribute(hid_t loc, const std::string& path, const char* name) const {
+    const Hid attr = open_attribute(*this, loc, path, name, H5T_INTEGER, OneValue::any_shape);
     T value{};
-    if (H5Aread(attr.get(), mem, &value) < 0) bad("cannot read attribute " + path);
+    if (H5Aread(attr.get(), H5Type<T>::mem(), &value) < 0) bad("cannot read attribute " + path);
     return value;
   }
 
   // Reads a dataset of `rank` dimensions (the second, if any, must equal `width`) into a flat
   // vector; `rows` receives the first dimension.
   template <class T>
-  std::vector<T> dataset(const std::string& path, H5T_class_t cls, hid_t mem, int rank,
-                         hsize_t width, hsize_t& rows, bool metres = false) const {
+  std::vector<T> dataset(const std::string& path, int rank, hsize_t width, hsize_t& rows,
+                         bool metres = false) const {
+    constexpr H5T_class_t cls = std::is_floating_point_v<T> ? H5T_FLOAT : H5T_INTEGER;
     if (!exists(path)) bad("missing dataset " + path + " (incomplete file?)");
     Hid dset(H5Dopen2(f_, path.c_str(), H5P_DEFAULT), H5Dclose);
     if (!dset.valid()) bad("cannot open dataset " + path);
@@ -358,7 +253,7 @@ class Reader {
     rows = dims[0];
     std::vector<T> out(static_cast<std::size_t>(rank == 2 ? dims[0] * width : dims[0]));
     if (!out.empty() &&
-        H5Dread(dset.get(), mem, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) < 0)
+        H5Dread(dset.get(), H5Type<T>::mem(), H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) < 0)
       bad("cannot read dataset " + path + " (truncated or corrupt file?)");
     if (metres && H5Aexists(dset.get(), "units") > 0) {
       const std::string units = string_attribute(dset.get(), path + "/units", "units");
@@ -422,35 +317,35 @@ SampleGeometry read_sample(const fs::path& file) {
   if (format != kFormatName)
     r.bad("attribute /format is \"" + format + "\", expected \"" + kFormatName + "\"");
   const int version =
-      r.integer_attribute<int>(root.get(), "/format_version", "format_version", H5T_NATIVE_INT);
+      r.integer_attribute<std::int32_t>(root.get(), "/format_version", "format_version");
   if (version != kSampleFormatVersion)
     r.bad("sample format version " + std::to_string(version) + " is not supported (this build reads version " +
           std::to_string(kSampleFormatVersion) + ")");
 
   SampleGeometry s;
-  s.seed = r.integer_attribute<std::uint64_t>(root.get(), "/seed", "seed", H5T_NATIVE_UINT64);
+  s.seed = r.integer_attribute<std::uint64_t>(root.get(), "/seed", "seed");
   s.provenance = r.string_attribute(root.get(), "/provenance", "provenance");
 
   hsize_t n = 0, rows = 0;
-  const auto xyz = r.dataset<double>("/elements/position", H5T_FLOAT, H5T_NATIVE_DOUBLE, 2, 3, n, true);
+  const auto xyz = r.dataset<double>("/elements/position", 2, 3, n, true);
   s.position.resize(n);
   for (std::size_t k = 0; k < n; ++k) s.position[k] = Vec3(xyz[3 * k], xyz[3 * k + 1], xyz[3 * k + 2]);
-  s.radius = r.dataset<double>("/elements/radius", H5T_FLOAT, H5T_NATIVE_DOUBLE, 1, 0, rows, true);
-  const auto phase = r.dataset<std::uint8_t>("/elements/phase", H5T_INTEGER, H5T_NATIVE_UINT8, 1, 0, rows);
+  s.radius = r.dataset<double>("/elements/radius", 1, 0, rows, true);
+  const auto phase = r.dataset<std::uint8_t>("/elements/phase", 1, 0, rows);
   s.phase.reserve(phase.size());
   for (std::uint8_t p : phase) s.phase.push_back(static_cast<Phase>(p));
 
-  const auto pairs = r.dataset<std::uint32_t>("/bonds/pairs", H5T_INTEGER, H5T_NATIVE_UINT32, 2, 2, rows);
+  const auto pairs = r.dataset<std::uint32_t>("/bonds/pairs", 2, 2, rows);
   s.bonds.resize(rows);
   for (std::size_t k = 0; k < rows; ++k) s.bonds[k] = BondPair{pairs[2 * k], pairs[2 * k + 1]};
 
   for (int k = 0; k < kFaceCount; ++k)
     s.faces[static_cast<std::size_t>(k)] = r.dataset<std::uint32_t>(
-        std::string("/faces/") + kFaceNames[k], H5T_INTEGER, H5T_NATIVE_UINT32, 1, 0, rows);
+        std::string("/faces/") + kFaceNames[k], 1, 0, rows);
 
   for (const char* name : {"min", "max"}) {
     const std::string path = std::string("/box/") + name;
-    const auto v = r.dataset<double>(path, H5T_FLOAT, H5T_NATIVE_DOUBLE, 1, 0, rows, true);
+    const auto v = r.dataset<double>(path, 1, 0, rows, true);
     if (v.size() != 3) r.bad("dataset " + path + " must hold 3 values, found " + std::to_string(v.size()));
     (std::string(name) == "min" ? s.box_min : s.box_max) = Vec3(v[0], v[1], v[2]);
   }

@@ -40,7 +40,7 @@ struct SampleSpec {
   std::optional<InclusionSpec> inclusions;
 };
 
-using Stage = std::variant<DilatometryStage, TensileStage, RelaxStage>;
+using Stage = std::variant<DilatometryStage, TensileStage, RelaxStage, ScheduleStage>;
 
 // Macroscopic phase properties (Table 1) for the Hashin-Shtrikman bounds and Selsing's
 // pressure reported beside the results.
@@ -75,5 +75,14 @@ Scenario read_scenario(const std::filesystem::path& file,
 // Same from YAML text; `origin` names it in messages, `base_dir` resolves relative paths.
 Scenario parse_scenario(const std::string& yaml_text, const std::string& origin,
                         const std::filesystem::path& base_dir);
+
+// A thermal schedule on its own (thermodem branch): a CSV file (`time [s],T [K]` header) or a
+// YAML file with a `schedule:` map (the keys of a scenario's schedule stage). Throws
+// ScenarioError naming the file and the line or key.
+ScheduleStage read_schedule_file(const std::filesystem::path& file);
+// The scenario text with its stage list replaced by one schedule stage (points written out),
+// so that a branched run's checkpoints carry a scenario that resumes. Throws ScenarioError.
+std::string scenario_with_schedule(const std::string& yaml_text, const ScheduleStage& schedule,
+                                   const std::string& origin);
 
 }  // namespace dem

@@ -7,6 +7,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <fstream>
 #include <iterator>
 #include <system_error>
@@ -185,19 +186,138 @@ std::vector<AlphaFit> read_fits(const Context& ctx, const Field& f) {
   return fits;
 }
 
+// One line of a schedule CSV split at commas, surrounding blanks removed.
+std::vector<std::string> csv_cells(const std::string& line) {
+  std::vector<std::string> cells;
+  std::string cell;
+  auto trim = [](std::string x) {
+    const auto b = x.find_first_not_of(" \t\r");
+    const auto e = x.find_last_not_of(" \t\r");
+    return b == std::string::npos ? std::string() : x.substr(b, e - b + 1);
+  };
+  std::size_t start = 0;
+  for (;;) {
+    const auto comma = line.find(',', start);
+    cells.push_back(trim(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start)));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return cells;
+}
+
+// A schedule CSV: a header `time [s],T [K]` (time also in min or h, T also in C), then one
+// point per line; blank lines and lines starting with # are skipped.
+std::vector<SchedulePoint> read_schedule_csv(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ScenarioError(path.string() + ": cannot open the schedule file");
+  std::string line;
+  std::size_t number = 0;
+  double time_scale = 0, T_offset = 0;
+  bool header = false;
+  std::vector<SchedulePoint> points;
+  auto where = [&] { return path.string() + ": line " + std::to_string(number) + ": "; };
+  while (std::getline(in, line)) {
+    ++number;
+    const auto cells = csv_cells(line);
+    if (cells.size() == 1 && (cells[0].empty() || cells[0][0] == '#')) continue;
+    if (!header) {
+      if (cells.size() != 2)
+        throw ScenarioError(where() + "the header must name two columns with units, e.g. `time [s],T [K]`, got `" + line + "`");
+      if (cells[0] == "time [s]") time_scale = 1;
+      else if (cells[0] == "time [min]") time_scale = 60;
+      else if (cells[0] == "time [h]") time_scale = 3600;
+      else throw ScenarioError(where() + "the first column must be `time [s]` (or [min], [h]), got `" + cells[0] + "`");
+      if (cells[1] == "T [K]") T_offset = 0;
+      else if (cells[1] == "T [C]" || cells[1] == "T [degC]" || cells[1] == "T [\u00b0C]") T_offset = 273.15;
+      else throw ScenarioError(where() + "the second column must be `T [K]` (or `T [C]`), got `" + cells[1] + "`");
+      header = true;
+      continue;
+    }
+    if (cells.size() != 2)
+      throw ScenarioError(where() + "expected two values (time, T), got " + std::to_string(cells.size()) + ": `" + line + "`");
+    double v[2];
+    for (int k = 0; k < 2; ++k) {
+      const std::string& c = cells[static_cast<std::size_t>(k)];
+      std::size_t used = 0;
+      try {
+        v[k] = std::stod(c, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (c.empty() || used != c.size() || !std::isfinite(v[k]))
+        throw ScenarioError(where() + (k == 0 ? "time" : "T") + " must be a finite number, got `" + c + "`");
+    }
+    SchedulePoint p{v[0] * time_scale, v[1] + T_offset};
+    if (!(p.T_K > 0)) throw ScenarioError(where() + "T must be > 0 K, got " + format_number(p.T_K) + " K");
+    if (!points.empty() && !(p.t_s > points.back().t_s))
+      throw ScenarioError(where() + "times must increase strictly, got " + format_number(p.t_s) + " s after " +
+                          format_number(points.back().t_s) + " s");
+    points.push_back(p);
+  }
+  if (!header) throw ScenarioError(path.string() + ": empty schedule file; expected a header `time [s],T [K]` and points");
+  if (points.size() < 2)
+    throw ScenarioError(path.string() + ": a schedule needs at least two points, got " + std::to_string(points.size()));
+  return points;
+}
+
+// The body of a schedule stage (or of a schedule file's `schedule:` map).
+ScheduleStage read_schedule(const Context& ctx, const Field& body, const fs::path& base_dir) {
+  const Map m(ctx, body,
+              {"points", "file", "master_step_s", "max_dT_per_iteration_K", "relax_kinetic_ratio",
+               "relax_max_iterations"},
+              false);
+  const auto points = m.optional("points");
+  const auto file = m.optional("file");
+  if (points.has_value() == file.has_value())
+    fail(ctx, body.node, body.path + " must have exactly one of points, file; got " + (points ? "both" : "neither"));
+  ScheduleStage s;
+  if (points) {
+    if (!points->node.IsSequence() || points->node.size() < 2)
+      fail(ctx, points->node, points->path + " must be a list of at least two [t_s, T_K] pairs, got " + describe(points->node));
+    for (std::size_t k = 0; k < points->node.size(); ++k) {
+      const Field item{points->node[k], points->path + "[" + std::to_string(k) + "]"};
+      if (!item.node.IsSequence() || item.node.size() != 2)
+        fail(ctx, item.node, item.path + " must be a pair [t_s, T_K], got " + describe(item.node));
+      SchedulePoint p;
+      p.t_s = read_number(ctx, Field{item.node[0], item.path + "[0]"}, any_finite());
+      p.T_K = read_number(ctx, Field{item.node[1], item.path + "[1]"}, greater_than(0));
+      if (!s.points.empty() && !(p.t_s > s.points.back().t_s))
+        fail(ctx, item.node, item.path + "[0] must be greater than the previous time " +
+                                 format_number(s.points.back().t_s) + " s (times increase strictly), got " +
+                                 format_number(p.t_s));
+      s.points.push_back(p);
+    }
+  } else {
+    const fs::path given = read_string(ctx, *file);
+    const fs::path path = given.is_absolute() ? given : base_dir / given;
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec))
+      fail(ctx, file->node, file->path + ": schedule file " + path.string() + " not found");
+    s.points = read_schedule_csv(path);
+    s.file = path.string();
+  }
+  if (auto x = m.optional("master_step_s")) s.master_step_s = read_number(ctx, *x, greater_than(0));
+  if (auto x = m.optional("max_dT_per_iteration_K")) s.max_dT_per_iteration_K = read_number(ctx, *x, greater_than(0));
+  if (auto x = m.optional("relax_kinetic_ratio"))
+    s.relax_kinetic_ratio = read_number(ctx, *x, interval(0, true, 1, true));
+  if (auto x = m.optional("relax_max_iterations")) s.relax_max_iterations = read_count(ctx, *x, 0);
+  return s;
+}
+
 // Reads the stage list; `temperature_K` follows the dilatometry ramps, which must keep it > 0.
-std::vector<Stage> read_stages(const Context& ctx, const Field& f, double temperature_K) {
-  const std::vector<std::string> kinds = {"dilatometry", "tensile", "relax"};
+std::vector<Stage> read_stages(const Context& ctx, const Field& f, double temperature_K,
+                               const fs::path& base_dir) {
+  const std::vector<std::string> kinds = {"dilatometry", "tensile", "relax", "schedule"};
   if (!f.node.IsSequence())
     fail(ctx, f.node, f.path + " must be a list of stages, got " + describe(f.node));
   if (f.node.size() == 0)
-    fail(ctx, f.node, f.path + " must list at least one stage (dilatometry, tensile, relax)");
+    fail(ctx, f.node, f.path + " must list at least one stage (dilatometry, tensile, relax, schedule)");
   std::vector<Stage> stages;
   for (std::size_t k = 0; k < f.node.size(); ++k) {
     const Field item{f.node[k], f.path + "[" + std::to_string(k) + "]"};
     if (!item.node.IsMap() || item.node.size() != 1)
       fail(ctx, item.node,
-           item.path + " must be a map with one key (dilatometry, tensile or relax), got " +
+           item.path + " must be a map with one key (dilatometry, tensile, relax or schedule), got " +
                (item.node.IsMap() ? "a map with " + std::to_string(item.node.size()) + " keys"
                                   : describe(item.node)));
     const Map outer(ctx, item, kinds);
@@ -234,6 +354,10 @@ std::vector<Stage> read_stages(const Context& ctx, const Field& f, double temper
       if (auto x = m.optional("failure_drop")) s.failure_drop = read_number(ctx, *x, interval(0, true, 1, true));
       if (auto x = m.optional("stop_at_failure")) s.stop_at_failure = read_flag(ctx, *x);
       stages.emplace_back(s);
+    } else if (kind == "schedule") {
+      ScheduleStage s = read_schedule(ctx, body, base_dir);
+      temperature_K = s.points.back().T_K;
+      stages.emplace_back(std::move(s));
     } else {
       const Map m(ctx, body, {"iterations"}, false);
       RelaxStage s;
@@ -276,7 +400,7 @@ Scenario read_root(const Context& ctx, const YAML::Node& root, const fs::path& b
     if (auto y = t.optional("initial_K"))
       s.initial_temperature_K = read_number(ctx, *y, greater_than(0));
   }
-  s.stages = read_stages(ctx, m.required("stages"), s.initial_temperature_K);
+  s.stages = read_stages(ctx, m.required("stages"), s.initial_temperature_K, base_dir);
   if (auto x = m.optional("reference")) {
     const Map r(ctx, *x, {"matrix", "inclusion"}, false);
     s.reference = ReferencePhases{read_phase(ctx, r.required("matrix")), read_phase(ctx, r.required("inclusion"))};
@@ -317,6 +441,59 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& origin,
   }
   s.text = yaml_text;
   return s;
+}
+
+ScheduleStage read_schedule_file(const fs::path& file) {
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec)) throw ScenarioError(file.string() + ": schedule file not found");
+  ScheduleStage s;
+  if (file.extension() == ".csv" || file.extension() == ".CSV") {
+    s.points = read_schedule_csv(file);
+    s.file = file.string();
+    return s;
+  }
+  const Context ctx{file.string()};
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file.string());
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(file.string() + ": cannot read the schedule: " + e.what());
+  }
+  const Map top(ctx, Field{root, ""}, {"schedule"}, false);
+  return read_schedule(ctx, top.required("schedule"), file.parent_path());
+}
+
+std::string scenario_with_schedule(const std::string& yaml_text, const ScheduleStage& schedule,
+                                   const std::string& origin) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(origin + ": YAML syntax error: " + e.msg);
+  }
+  if (!root.IsMap()) throw ScenarioError(origin + ": the scenario is not a YAML map");
+  YAML::Node body(YAML::NodeType::Map);
+  YAML::Node points(YAML::NodeType::Sequence);
+  for (const SchedulePoint& p : schedule.points) {
+    YAML::Node pair(YAML::NodeType::Sequence);
+    pair.SetStyle(YAML::EmitterStyle::Flow);
+    pair.push_back(format_number(p.t_s));
+    pair.push_back(format_number(p.T_K));
+    points.push_back(pair);
+  }
+  body["points"] = points;
+  body["master_step_s"] = format_number(schedule.master_step_s);
+  body["max_dT_per_iteration_K"] = format_number(schedule.max_dT_per_iteration_K);
+  body["relax_kinetic_ratio"] = format_number(schedule.relax_kinetic_ratio);
+  body["relax_max_iterations"] = std::to_string(schedule.relax_max_iterations);
+  YAML::Node stage(YAML::NodeType::Map);
+  stage["schedule"] = body;
+  YAML::Node stages(YAML::NodeType::Sequence);
+  stages.push_back(stage);
+  root["stages"] = stages;
+  YAML::Emitter out;
+  out << root;
+  return std::string(out.c_str()) + "\n";
 }
 
 Scenario read_scenario(const fs::path& file, const std::vector<std::string>& overrides) {

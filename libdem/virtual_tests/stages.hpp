@@ -34,6 +34,43 @@ struct TensileStage {
   bool stop_at_failure = true; // end the loading once failure is detected
 };
 
+// A thermal schedule run through the Stepper (DESIGN §2): piecewise-linear T(t) [K] against
+// master time t [s]; points strictly increasing in t (several cycles allowed). Master time
+// advances by master_step_s (the last step shortened to land on the end); before each
+// advance the input temperature is T at the end of that step.
+struct SchedulePoint {
+  double t_s = 0;
+  double T_K = 0;
+};
+struct ScheduleStage {
+  std::vector<SchedulePoint> points;   // at least two
+  std::string file;                    // the CSV it was read from, if any (for messages)
+  double master_step_s = 10;
+  double max_dT_per_iteration_K = 0.05;
+  double relax_kinetic_ratio = 1e-3;
+  std::size_t relax_max_iterations = 2000;
+
+  double t_begin() const { return points.front().t_s; }
+  double t_end() const { return points.back().t_s; }
+  // T(t), linear between points, held constant outside [t_begin, t_end].
+  double temperature_at(double t) const {
+    if (t <= points.front().t_s) return points.front().T_K;
+    for (std::size_t k = 1; k < points.size(); ++k)
+      if (t <= points[k].t_s) {
+        const SchedulePoint& a = points[k - 1];
+        const SchedulePoint& b = points[k];
+        return a.T_K + (b.T_K - a.T_K) * ((t - a.t_s) / (b.t_s - a.t_s));
+      }
+    return points.back().T_K;
+  }
+  // The master time after a step from t: t + master_step_s, or t_end when that reaches or
+  // (to within 1e-9 of a step) nearly reaches the end.
+  double next_time(double t) const {
+    const double n = t + master_step_s;
+    return n >= t_end() - 1e-9 * master_step_s ? t_end() : n;
+  }
+};
+
 // Free relaxation at constant temperature.
 struct RelaxStage {
   std::size_t iterations = 1000;

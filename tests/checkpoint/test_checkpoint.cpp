@@ -120,7 +120,7 @@ Checkpoint make_checkpoint(const Engine& e) {
   c.scenario_text = "# a scenario\nsample:\n  lattice: 6\nmaterials: {glass: {E_mu: 5.2e12 Pa}}\n  é ü\n";
   c.engine = e.state();
   c.stepper = make_stepper();
-  c.meta = {"2024-06-11T12:00:00Z", "testhost", "/tmp/run", 12.5};
+  c.meta = {"2024-06-11T12:00:00Z", "testhost", "/tmp/run", 12.5, "/tmp/scenarios"};
   return c;
 }
 
@@ -300,7 +300,7 @@ TEST_CASE("an empty checkpoint with zero-length datasets and set scalars round t
   c.stepper.input_T_K = 310;
   c.stepper.input_eps[1] = 1e-5;
   c.stepper.reference_length = Vec3(1e-3, 2e-3, 3e-3);
-  c.meta = {"2024-01-01T00:00:00Z", "", "", std::numeric_limits<double>::infinity()};
+  c.meta = {"2024-01-01T00:00:00Z", "", "", std::numeric_limits<double>::infinity(), ""};
   write_checkpoint(c, dir.path / "empty.h5");
   check_same(c, read_checkpoint(dir.path / "empty.h5"));
   const auto buf = serialize_checkpoint(c);
@@ -314,7 +314,7 @@ TEST_CASE("the same checkpoint writes the same bytes and h5diff excluding meta s
   std::this_thread::sleep_for(std::chrono::milliseconds(1100));  // a timestamp would differ now
   write_checkpoint(c, dir.path / "b.h5");
   CHECK(bytes_of(dir.path / "a.h5") == bytes_of(dir.path / "b.h5"));
-  c.meta = {"2025-01-01T00:00:00Z", "otherhost", "/elsewhere", 99.0};
+  c.meta = {"2025-01-01T00:00:00Z", "otherhost", "/elsewhere", 99.0, "/elsewhere"};
   write_checkpoint(c, dir.path / "c.h5");
   if (std::system("command -v h5diff >/dev/null 2>&1") != 0) {
     WARN("h5diff not found: the /meta exclusion is not checked");

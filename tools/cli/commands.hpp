@@ -15,6 +15,10 @@ void add_pack_command(CLI::App& app, int& exit_code);
 void add_bench_command(CLI::App& app, int& exit_code);
 void add_bounds_command(CLI::App& app, int& exit_code);
 void add_calibrate_command(CLI::App& app, int& exit_code);
+void add_resume_command(CLI::App& app, int& exit_code);
+void add_inspect_command(CLI::App& app, int& exit_code);
+void add_replay_command(CLI::App& app, int& exit_code);
+void add_branch_command(CLI::App& app, int& exit_code);
 
 // Runs `body`, mapping exceptions to an exit code and a message on stderr.
 int guarded(const std::function<void()>& body);

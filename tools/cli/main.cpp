@@ -1,6 +1,7 @@
 // thermodem: the command-line driver of the DEM engine.
 #include "cli/commands.hpp"
 
+#include "checkpoints/checkpoint.hpp"
 #include "checkpoints/sample_file.hpp"
 #include "scenario/scenario.hpp"
 
@@ -13,6 +14,9 @@ int guarded(const std::function<void()>& body) {
     body();
     return kExitOk;
   } catch (const dem::ScenarioError& e) {
+    std::cerr << "thermodem: error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const dem::CheckpointError& e) {
     std::cerr << "thermodem: error: " << e.what() << "\n";
     return kExitBadInput;
   } catch (const dem::SampleFileError& e) {
@@ -39,6 +43,10 @@ int main(int argc, char** argv) {
   thermodem::add_bench_command(app, exit_code);
   thermodem::add_bounds_command(app, exit_code);
   thermodem::add_calibrate_command(app, exit_code);
+  thermodem::add_resume_command(app, exit_code);
+  thermodem::add_inspect_command(app, exit_code);
+  thermodem::add_replay_command(app, exit_code);
+  thermodem::add_branch_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,18 +1,35 @@
 // `thermodem run`: a scenario's sample, stages, time series and summary.
 #pragma once
 
+#include "checkpoints/checkpoint.hpp"
 #include "scenario/scenario.hpp"
 
 #include <filesystem>
 #include <optional>
 #include <nlohmann/json.hpp>
+#include <CLI/CLI.hpp>
 
 namespace thermodem {
 
+// Checkpoints of schedule stages (the only stages that checkpoint): DIR/checkpoints/
+// <iteration>.h5 at the start of the stage and at the first advance boundary after every
+// `every_iterations` iterations or `every_seconds` of wall time, the newest `keep` kept;
+// DIR/checkpoints/final.h5 at the end of every schedule stage.
+struct CheckpointOptions {
+  std::uint64_t every_iterations = 0;  // 0: none by iteration count
+  double every_seconds = 0;            // 0: none by wall time
+  std::size_t keep = 3;
+  bool enabled() const { return every_iterations > 0 || every_seconds > 0; }
+};
+
 struct RunOptions {
   std::filesystem::path out_dir;  // created if missing
-  int threads = -1;               // -1: the scenario's setting
+  int threads = -1;               // -1: the scenario's setting (resume: the checkpoint's)
   bool quiet = false;             // no result lines on stdout
+  CheckpointOptions checkpoints;
+  // Resolves the scenario's relative paths on resume (stored in the checkpoints' /meta);
+  // empty: the scenario file's folder (the current folder for the bundled default).
+  std::filesystem::path scenario_directory;
 };
 
 // Builds or loads the scenario's sample (with a progress line) and its statistics, then
@@ -23,5 +40,23 @@ dem::SampleGeometry obtain_sample(const dem::Scenario& scenario, dem::SampleStat
 
 // Runs every stage; writes timeseries.csv and summary.json into out_dir; returns the summary.
 nlohmann::json run_scenario(const dem::Scenario& scenario, const RunOptions& options);
+
+// --checkpoint-every, --checkpoint-seconds, --keep on `cmd`.
+void add_checkpoint_options(CLI::App& cmd, CheckpointOptions& ck);
+
+// Continues a run from a checkpoint: rebuilds the engine and the stepper from it, finishes
+// the schedule stage it was written in (from its master time), then runs the later stages.
+// `scenario` is the checkpoint's scenario text, parsed.
+nlohmann::json resume_scenario(const dem::Scenario& scenario, const dem::Checkpoint& checkpoint,
+                               const RunOptions& options);
+
+// Reads a checkpoint and parses its scenario (origin: the checkpoint's path; relative paths
+// from /meta/scenario_directory, else the checkpoint's folder). Throws CheckpointError or
+// ScenarioError.
+dem::Scenario scenario_of(const dem::Checkpoint& checkpoint, const std::filesystem::path& file);
+
+// Stepper and engine states must agree bitwise; `threads` and /meta are not physics.
+// Returns true when a and b are the same state.
+bool same_physics(dem::Checkpoint a, dem::Checkpoint b);
 
 }  // namespace thermodem

@@ -6,6 +6,16 @@
 
 namespace thermodem {
 
+void add_checkpoint_options(CLI::App& cmd, CheckpointOptions& ck) {
+  cmd.add_option("--checkpoint-every", ck.every_iterations,
+                 "schedule stages: a checkpoint at the first advance boundary after every N iterations")
+      ->check(CLI::PositiveNumber);
+  cmd.add_option("--checkpoint-seconds", ck.every_seconds,
+                 "schedule stages: a checkpoint after every M seconds of wall time")
+      ->check(CLI::PositiveNumber);
+  cmd.add_option("--keep", ck.keep, "numbered checkpoints kept (the newest K; default 3)")->check(CLI::PositiveNumber);
+}
+
 void add_run_command(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand("run", "run a scenario (the bundled default when none is given)");
   auto scenario = std::make_shared<std::string>();
@@ -16,7 +26,9 @@ void add_run_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--threads", *threads, "OpenMP threads (default: the scenario's, else all)");
   auto sets = std::make_shared<std::vector<std::string>>();
   cmd->add_option("--set", *sets, "override a scenario value, e.g. --set sample.build.elements=2000");
-  cmd->callback([&exit_code, scenario, out, threads, sets] {
+  auto ck = std::make_shared<CheckpointOptions>();
+  add_checkpoint_options(*cmd, *ck);
+  cmd->callback([&exit_code, scenario, out, threads, sets, ck] {
     exit_code = guarded([&] {
       const dem::Scenario sc = scenario->empty()
                                    ? dem::parse_scenario(dem::apply_overrides(kDefaultScenario, *sets, kDefaultScenarioName),
@@ -25,6 +37,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
       RunOptions opt;
       opt.out_dir = out->empty() ? std::filesystem::path("out") / sc.name : std::filesystem::path(*out);
       opt.threads = *threads;
+      opt.checkpoints = *ck;
       run_scenario(sc, opt);
     });
   });

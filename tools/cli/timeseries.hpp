@@ -18,6 +18,8 @@ class TimeSeries {
   void begin_stage(const dem::Engine& engine, const std::string& stage);
   // Called every iteration; writes a row every `every` iterations.
   void observe(const dem::Engine& engine, const char* stage);
+  // Writes a row now (a schedule stage writes one per advance).
+  void write(const dem::Engine& engine, const std::string& stage) { write_row(engine, stage); }
   void commit() { file_.commit(); }
 
   const dem::BoxProbe& last_probe() const { return probe_; }
