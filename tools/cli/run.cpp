@@ -2,6 +2,7 @@
 
 #include "cli/atomic_file.hpp"
 #include "cli/progress.hpp"
+#include "cli/run_report.hpp"
 #include "cli/timeseries.hpp"
 #include "probes/probes.hpp"
 #include "checkpoints/sample_file.hpp"
@@ -284,50 +285,6 @@ json run_stage(dem::Engine& engine, const dem::Stage& stage, TimeSeries& ts, Pro
   return j;
 }
 
-// The analytic references of section 2-3 for the scenario's reference phases: Hashin-Shtrikman
-// bounds at the achieved inclusion fraction and Selsing's pressure for the total cooling.
-void add_references(const dem::Scenario& sc, double fraction, json& summary) {
-  if (!sc.reference) return;
-  const dem::HashinShtrikman hs = dem::hashin_shtrikman(sc.reference->matrix, sc.reference->inclusion, fraction);
-  summary["E_lower_Pa"] = hs.E_lower_Pa;
-  summary["E_upper_Pa"] = hs.E_upper_Pa;
-  summary["alpha_lower_per_K"] = hs.alpha_lower_per_K;
-  summary["alpha_upper_per_K"] = hs.alpha_upper_per_K;
-  double T = sc.initial_temperature_K, T_min = T;
-  for (const dem::Stage& st : sc.stages)
-    if (const auto* d = std::get_if<dem::DilatometryStage>(&st)) T_min = std::min(T_min, T += d->delta_T_K);
-    else if (const auto* sch = std::get_if<dem::ScheduleStage>(&st))
-      for (const dem::SchedulePoint& p : sch->points) T_min = std::min(T_min, T = p.T_K);
-  summary["selsing_pressure_Pa"] =
-      dem::selsing_pressure(sc.reference->matrix, sc.reference->inclusion, sc.initial_temperature_K - T_min);
-}
-
-// One line per measured macro value beside its Hashin-Shtrikman bounds.
-void print_references(const json& s) {
-  if (!s.contains("E_lower_Pa")) return;
-  if (s.contains("E_M_Pa"))
-    std::printf("E_M = %.2f GPa; Hashin-Shtrikman bounds [%.2f, %.2f] GPa\n", s["E_M_Pa"].get<double>() / 1e9,
-                s["E_lower_Pa"].get<double>() / 1e9, s["E_upper_Pa"].get<double>() / 1e9);
-  if (s.contains("alpha_M_per_K"))
-    std::printf("alpha_M = %.4e 1/K; Hashin-Shtrikman (Levin) bounds [%.4e, %.4e] 1/K\n",
-                s["alpha_M_per_K"]["mean"].get<double>(), s["alpha_lower_per_K"].get<double>(),
-                s["alpha_upper_per_K"].get<double>());
-  std::printf("broken bonds %llu of %llu (damage %.4f); Selsing pressure for this cooling %.2f MPa\n",
-              s["broken_bonds"].get<unsigned long long>(), s["bonds"].get<unsigned long long>(),
-              s["damage"].get<double>(), s["selsing_pressure_Pa"].get<double>() / 1e6);
-}
-
-// breaks.csv: every bond break, in the order they happened.
-void write_breaks(const dem::Engine& engine, const std::filesystem::path& file) {
-  AtomicFile out(file);
-  out.stream() << "iteration,T [K],element,bond,x [m],y [m],z [m],hydrostatic_stress [Pa]\n";
-  for (const dem::BreakEvent& b : engine.break_log())
-    out.stream() << b.iteration << ',' << b.temperature_K << ',' << b.element << ',' << b.bond << ','
-                 << b.position.x() << ',' << b.position.y() << ',' << b.position.z() << ','
-                 << b.hydrostatic_Pa << '\n';
-  out.commit();
-}
-
 }  // namespace
 
 dem::SampleGeometry obtain_sample(const dem::Scenario& sc, dem::SampleStats& stats,
@@ -446,17 +403,7 @@ json run_from(const dem::Scenario& sc, RunOptions opt, std::unique_ptr<dem::Engi
     json r = schedule ? run_schedule(engine, *schedule, k, k == first_stage ? from : nullptr, sc, opt, wall0, ts,
                                      progress, history)
                       : run_stage(*engine, stage, ts, progress);
-    if (r["type"] == "dilatometry") {
-      summary["alpha_M_per_K"] = r["alpha_M_per_K"];
-      for (const json& f : r["fits"]) summary[f["key"].get<std::string>()] = f["alpha_M_per_K"];
-      summary["inclusion_hydrostatic_stress_Pa"] = r["hydrostatic_stress_Pa"]["inclusion"];
-      summary["matrix_hydrostatic_stress_Pa"] = r["hydrostatic_stress_Pa"]["matrix"];
-    }
-    if (r["type"] == "tensile") {
-      summary["E_M_Pa"] = r["E_M_Pa"];
-      summary["nu_M"] = r["nu_M"];
-      if (r.contains("sigma_f_M_Pa")) summary["sigma_f_M_Pa"] = r["sigma_f_M_Pa"];
-    }
+    summarise_stage(r, summary);
     stages.push_back(std::move(r));
   }
   ts.commit();
@@ -499,38 +446,7 @@ json run_from(const dem::Scenario& sc, RunOptions opt, std::unique_ptr<dem::Engi
   write_file_atomically(opt.out_dir / "summary.json", summary.dump(2) + "\n");
 
   if (!opt.quiet) {
-    for (const json& r : stages) {
-      if (r["type"] == "dilatometry")
-        std::printf("dilatometry %+.1f K: alpha_M = (%.5e, %.5e, %.5e) 1/K, residual force ratio %.2e\n",
-                    r["T_end_K"].get<double>() - r["T_start_K"].get<double>(),
-                    r["alpha_M_per_K"]["x"].get<double>(), r["alpha_M_per_K"]["y"].get<double>(),
-                    r["alpha_M_per_K"]["z"].get<double>(), r["residual_force_ratio"].get<double>());
-      if (r["type"] == "dilatometry")
-        for (const json& f : r["fits"])
-          std::printf("  %s: regression %.1f -> %.1f K: alpha_M = %.5e 1/K (x %.5e, y %.5e, z %.5e)\n",
-                      f["key"].get<std::string>().c_str(), f["from_K"].get<double>(), f["to_K"].get<double>(),
-                      f["alpha_M_per_K"]["mean"].get<double>(), f["alpha_M_per_K"]["x"].get<double>(),
-                      f["alpha_M_per_K"]["y"].get<double>(), f["alpha_M_per_K"]["z"].get<double>());
-      if (r["type"] == "dilatometry" && r["broken_bonds"].get<std::size_t>() > 0)
-        std::printf("  %zu bonds broke, the first at T = %.2f K\n", r["broken_bonds"].get<std::size_t>(),
-                    r["first_break_T_K"].get<double>());
-      if (r["type"] == "tensile")
-        std::printf("tensile%s to eps_xx = %.3e: E_M = %.4g GPa (fit %.4g GPa), nu_M = %.4f (y %.4f, z %.4f)\n",
-                    r["frozen"].get<bool>() ? " (frozen)" : "", r["strain_xx"].get<double>(),
-                    r["E_M_Pa"].get<double>() / 1e9, r["E_M_fit_Pa"].get<double>() / 1e9, r["nu_M"].get<double>(),
-                    r["nu_M_y"].get<double>(), r["nu_M_z"].get<double>());
-      if (r["type"] == "schedule")
-        std::printf("schedule to t = %.6g s: T %.2f -> %.2f K, %llu advances, %llu iterations, %llu bonds broke, "
-                    "eps_xx = %.4e, %zu checkpoints\n",
-                    r["master_time_s"].get<double>(), r["T_start_K"].get<double>(), r["T_end_K"].get<double>(),
-                    r["advances"].get<unsigned long long>(), r["iterations"].get<unsigned long long>(),
-                    r["broken_bonds"].get<unsigned long long>(), r["strain_end"]["x"].get<double>(),
-                    r["checkpoints"].get<std::size_t>());
-      if (r["type"] == "tensile" && r["failed"].get<bool>())
-        std::printf("  failure: sigma_f_M = %.4g MPa at eps_xx = %.3e, %zu bonds broken\n",
-                    r["sigma_f_M_Pa"].get<double>() / 1e6, r["strain_at_peak"].get<double>(),
-                    r["broken_bonds"].get<std::size_t>());
-    }
+    print_stage_results(stages);
     print_references(summary);
     std::printf("%llu iterations in %.1f s; results in %s\n",
                 static_cast<unsigned long long>(engine->iteration()), wall, opt.out_dir.string().c_str());
