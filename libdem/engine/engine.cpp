@@ -88,7 +88,6 @@ Engine::Engine(EngineState st, int threads)
 EngineState Engine::state() const {
   EngineState s;
   s.settings = settings_;
-  s.settings.threads = settings_.threads;
   s.materials = materials_;
   s.elements = el_;
   s.bonds = bonds_;

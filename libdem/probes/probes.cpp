@@ -61,6 +61,23 @@ double mean_hydrostatic_stress(const Engine& engine, Phase phase) {
   return n ? sum / static_cast<double>(n) : 0.0;
 }
 
+double mean_core_hydrostatic_stress(const Engine& engine, Phase phase) {
+  const ElementStore& el = engine.elements();
+  const BondStore& b = engine.bonds();
+  const auto p = static_cast<std::uint8_t>(phase);
+  std::vector<std::uint8_t> rim(el.size(), 0);  // touches a bond leaving the phase
+  for (std::size_t k = 0; k < b.size(); ++k)
+    if (el.phase[b.i[k]] != el.phase[b.j[k]]) rim[b.i[k]] = rim[b.j[k]] = 1;
+  double sum = 0;
+  std::size_t n = 0;
+  for (std::size_t e = 0; e < el.size(); ++e)
+    if (el.phase[e] == p && !rim[e]) {
+      sum += engine.element_stress(static_cast<Index>(e)).trace() / 3.0;
+      ++n;
+    }
+  return n ? sum / static_cast<double>(n) : 0.0;
+}
+
 double max_bond_force(const Engine& engine) {
   const BondStore& b = engine.bonds();
   double m = 0;

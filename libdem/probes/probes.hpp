@@ -22,6 +22,11 @@ double max_element_force(const Engine& engine);
 // tension positive [Pa]; 0 when the phase has no element.
 double mean_hydrostatic_stress(const Engine& engine, Phase phase);
 
+// The same over the core of a phase: its elements all of whose bonds join two elements of
+// that phase (no interface bond), away from the rim where the field changes across the
+// interface; 0 when there is none.
+double mean_core_hydrostatic_stress(const Engine& engine, Phase phase);
+
 // Largest axial bond force magnitude [N].
 double max_bond_force(const Engine& engine);
 

@@ -80,6 +80,7 @@ DilatometryResult run_dilatometry(Engine& engine, const DilatometryStage& stage,
   r.broken_end = engine.broken_bonds();
   r.hydrostatic_matrix_Pa = mean_hydrostatic_stress(engine, Phase::matrix);
   r.hydrostatic_inclusion_Pa = mean_hydrostatic_stress(engine, Phase::inclusion);
+  r.hydrostatic_inclusion_core_Pa = mean_core_hydrostatic_stress(engine, Phase::inclusion);
   for (std::size_t f = 0; f < fits.size(); ++f)
     r.fits.push_back({stage.fits[f], fits[f].slope(), fits[f].n});
   return r;

@@ -28,6 +28,7 @@ struct DilatometryResult {
   double first_break_T_K = 0;                    // temperature of the first break, if any
   double hydrostatic_matrix_Pa = 0;              // mean (1/3) tr sigma_i per phase at the end
   double hydrostatic_inclusion_Pa = 0;
+  double hydrostatic_inclusion_core_Pa = 0;      // over inclusion elements with no interface bond
   std::vector<AlphaFitResult> fits;
 };
 

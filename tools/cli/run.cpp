@@ -253,7 +253,8 @@ json run_stage(dem::Engine& engine, const dem::Stage& stage, TimeSeries& ts, Pro
          {"L_start_m", vec3_json(r.length_start)}, {"L_end_m", vec3_json(r.length_end)},
          {"residual_force_ratio", r.residual_force_ratio}, {"iterations", r.iterations},
          {"broken_bonds", r.broken_end - r.broken_start},
-         {"hydrostatic_stress_Pa", {{"matrix", r.hydrostatic_matrix_Pa}, {"inclusion", r.hydrostatic_inclusion_Pa}}}};
+         {"hydrostatic_stress_Pa", {{"matrix", r.hydrostatic_matrix_Pa}, {"inclusion", r.hydrostatic_inclusion_Pa},
+                                     {"inclusion_core", r.hydrostatic_inclusion_core_Pa}}}};
     if (r.broken_end > r.broken_start) j["first_break_T_K"] = r.first_break_T_K;
     json fits = json::array();
     for (const dem::AlphaFitResult& f : r.fits)
