@@ -53,3 +53,19 @@ TEST_CASE("tensile_glass, short: E_M and nu_M near the paper's glass", "[cli][sc
   CHECK(s["nu_M"].get<double>() == Approx(0.23).margin(0.03));
   CHECK(s["stages"][0]["E_M_fit_Pa"].get<double>() == Approx(s["E_M_Pa"].get<double>()).epsilon(0.05));
 }
+
+TEST_CASE("undamaged_vf30, short: a cooled two-phase sample lies between its phases", "[cli][scenario]") {
+  const json s = run_scenario("undamaged", kValidation + "undamaged_vf30.yaml --set sample.build.elements=2000 "
+                              "--set sample.build.box_side_m=1.2866e-3 --set 'stages[0].dilatometry.delta_T_K=-100' "
+                              "--set 'stages[0].dilatometry.fits[0].to_K=623.15'");
+  CHECK(s["broken_bonds"] == 0);
+  CHECK(s["volume_fraction"].get<double>() == Approx(0.30).margin(0.01));
+  // A composite's modulus and CTE lie between those of its phases (the calibrated glass and
+  // alumina give 72 and 340 GPa, 11.6e-6 and 7.6e-6 /K).
+  CHECK(s["E_M_Pa"].get<double>() > 72e9);
+  CHECK(s["E_M_Pa"].get<double>() < 340e9);
+  CHECK(s["alpha_M_per_K"]["mean"].get<double>() < 11.6e-6);
+  CHECK(s["alpha_M_per_K"]["mean"].get<double>() > 7.6e-6);
+  CHECK(s["E_lower_Pa"].get<double>() < s["E_upper_Pa"].get<double>());
+  CHECK(s.contains("selsing_pressure_Pa"));
+}

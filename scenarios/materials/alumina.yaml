@@ -1,0 +1,21 @@
+# alumina (paper Table 2 targets: E_M = 340 GPa, nu_M = 0.24, sigma_M_f = 380 MPa), for this
+# code's beam. Calibrated with `thermodem calibrate` on 10,000-element samples of the 2.2 mm
+# cube, seeds 1-4, frozen tensile tests to eps_xx = 1e-4:
+#   R_mu 0.1 -> nu_M 0.2394 (within the 0.002 search tolerance: no R_mu step needed)
+#   E_mu 2.5603e13 Pa -> E_M 340.0 GPa (the paper's Table 3: 24,560 GPa, R_mu 0.1)
+# sigma_f_mu is PROVISIONAL: one destructive step, sigma_f_mu 127 MPa -> sigma_M_f 203.17 MPa
+# (mean of seeds 1-4), scaled linearly to the 380 MPa target; not yet verified.
+material:
+  name: alumina
+  E_mu_Pa: 2.5603e13
+  R_mu: 0.1
+  nu_mu: 0.3
+  alpha_mu_per_K: 7.6e-6
+  density_kg_per_m3: 3970
+  sigma_f_mu_Pa: 237.5e6
+calibration:
+  targets: {E_M_Pa: 340.0e9, nu_M: 0.24, sigma_f_M_Pa: 380.0e6}
+  search_elements: [10000]
+  seeds: [1, 2, 3, 4]
+  achieved: [{elements: 10000, E_M_Pa: 340.0e9, nu_M: 0.2394}]
+  status: E_mu and R_mu calibrated; sigma_f_mu provisional (one linear step)

@@ -1,0 +1,24 @@
+# glass (paper Table 2 targets: E_M = 72 GPa, nu_M = 0.23, sigma_M_f = 50 MPa), for this
+# code's beam (ARCHITECTURE.md). Calibrated with `thermodem calibrate` (paper section 5.3) on
+# 10,000-element samples of the 2.2 mm cube, seeds 1-4, frozen tensile tests to eps_xx = 1e-4:
+#   R_mu 0.1     -> nu_M 0.2395 (E_mu 5.2e12 Pa: E_M 69.1 GPa, the paper's Table 3 set)
+#   R_mu 0.20271 -> nu_M 0.2338
+#   R_mu 0.23312 -> nu_M 0.2314 (within the 0.002 search tolerance; target within 0.01)
+#   E_mu 9.6282e11 Pa -> E_M 72.0 GPa (E_M is exactly linear in E_mu)
+# sigma_f_mu is PROVISIONAL: one destructive step, sigma_f_mu 17 MPa -> sigma_M_f 28.08 MPa
+# (mean of seeds 1-4), scaled linearly to the 50 MPa target; not yet verified by a second
+# step, and the Figure 11 table after calibration is still to be run.
+material:
+  name: glass
+  E_mu_Pa: 9.6282e11
+  R_mu: 0.23312
+  nu_mu: 0.3
+  alpha_mu_per_K: 11.6e-6
+  density_kg_per_m3: 2570
+  sigma_f_mu_Pa: 30.27e6
+calibration:
+  targets: {E_M_Pa: 72.0e9, nu_M: 0.23, sigma_f_M_Pa: 50.0e6}
+  search_elements: [10000]
+  seeds: [1, 2, 3, 4]
+  achieved: [{elements: 10000, E_M_Pa: 72.0e9, nu_M: 0.2314}]
+  status: E_mu and R_mu calibrated; sigma_f_mu provisional (one linear step)

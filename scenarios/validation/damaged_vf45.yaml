@@ -1,0 +1,28 @@
+# Damaged two-phase sample (paper Figures 15-16): 45 % alumina inclusions in glass whose
+# bonds break (alumina stays intact). Cooled 450 -> 20 C at 0.05 K per iteration: cracks
+# start during the cooling and the strain-temperature curve bends where they do. CTE by
+# regression over 450 -> 300 C (undamaged) and 300 -> 20 C (damaged, as the paper); then a
+# frozen tensile test gives the damaged E_M. Both fall below the lower Hashin-Shtrikman bounds.
+name: damaged_vf45
+seed: 1
+sample:
+  build: {elements: 10000, box_side_m: 2.2e-3}
+  inclusions: {volume_fraction: 0.45, mean_radius_m: 250.0e-6, radius_spread: 0.10}
+materials:
+  matrix: {file: ../materials/glass.yaml}
+  inclusion: {file: ../materials/alumina.yaml, sigma_f_mu_Pa: inf}
+reference:
+  matrix: {E_Pa: 72.0e9, nu: 0.23, alpha_per_K: 11.6e-6}
+  inclusion: {E_Pa: 340.0e9, nu: 0.24, alpha_per_K: 7.6e-6}
+integrator: {local_damping: 0.3}
+temperature: {initial_K: 723.15}
+stages:
+  - dilatometry:
+      delta_T_K: -430
+      dT_per_iteration_K: 0.05
+      relax_iterations: 2000
+      fits:
+        - {key: alpha_M_undamaged_per_K, from_K: 723.15, to_K: 573.15}
+        - {key: alpha_M_per_K, from_K: 573.15, to_K: 293.15}
+  - tensile: {displacement_per_iteration_m: 2.0e-11, max_strain: 1.0e-4, frozen: true}
+output: {every_iterations: 200}

@@ -1,0 +1,24 @@
+# Undamaged two-phase sample (paper Figure 14): 00 % alumina inclusions in glass, both
+# unbreakable. Cooled 450 -> 20 C at 0.05 K per iteration (alpha_M by regression over the
+# whole range), then a frozen tensile test (E_M). Each must lie inside the Hashin-Shtrikman
+# bounds or within 3 % of the nearer one.
+name: undamaged_vf00
+seed: 1
+sample:
+  build: {elements: 10000, box_side_m: 2.2e-3}
+materials:
+  matrix: {file: ../materials/glass.yaml, sigma_f_mu_Pa: inf}
+  inclusion: {file: ../materials/alumina.yaml, sigma_f_mu_Pa: inf}
+reference:
+  matrix: {E_Pa: 72.0e9, nu: 0.23, alpha_per_K: 11.6e-6}
+  inclusion: {E_Pa: 340.0e9, nu: 0.24, alpha_per_K: 7.6e-6}
+integrator: {local_damping: 0.3}
+temperature: {initial_K: 723.15}
+stages:
+  - dilatometry:
+      delta_T_K: -430
+      dT_per_iteration_K: 0.05
+      relax_iterations: 2000
+      fits: [{key: alpha_M_per_K, from_K: 723.15, to_K: 293.15}]
+  - tensile: {displacement_per_iteration_m: 2.0e-11, max_strain: 1.0e-4, frozen: true}
+output: {every_iterations: 200}
