@@ -5,9 +5,10 @@
 #   R_mu 0.20271 -> nu_M 0.2338
 #   R_mu 0.23312 -> nu_M 0.2314 (within the 0.002 search tolerance; target within 0.01)
 #   E_mu 9.6282e11 Pa -> E_M 72.0 GPa (E_M is exactly linear in E_mu)
-# sigma_f_mu is PROVISIONAL: one destructive step, sigma_f_mu 17 MPa -> sigma_M_f 28.08 MPa
-# (mean of seeds 1-4), scaled linearly to the 50 MPa target; not yet verified by a second
-# step, and the Figure 11 table after calibration is still to be run.
+# sigma_f_mu, destructive tensile tests (faces at 1e-10 m per iteration), means of seeds 1-4:
+#   sigma_f_mu 17 MPa    -> sigma_M_f 28.08 MPa; scaled linearly to the 50 MPa target:
+#   sigma_f_mu 30.27 MPa -> sigma_M_f 49.15 MPa (1.7 % below the target, within 5 %)
+# The Figure 11 table on 2,000-20,000 elements after calibration is still to be run.
 material:
   name: glass
   E_mu_Pa: 9.6282e11
@@ -20,5 +21,5 @@ calibration:
   targets: {E_M_Pa: 72.0e9, nu_M: 0.23, sigma_f_M_Pa: 50.0e6}
   search_elements: [10000]
   seeds: [1, 2, 3, 4]
-  achieved: [{elements: 10000, E_M_Pa: 72.0e9, nu_M: 0.2314}]
-  status: E_mu and R_mu calibrated; sigma_f_mu provisional (one linear step)
+  achieved: [{elements: 10000, E_M_Pa: 72.0e9, nu_M: 0.2314, sigma_f_M_Pa: 49.15e6}]
+  status: calibrated on 10,000 elements (means of four seeds); per-seed table still to be run
