@@ -3,8 +3,10 @@
 # cube, seeds 1-4, frozen tensile tests to eps_xx = 1e-4:
 #   R_mu 0.1 -> nu_M 0.2394 (within the 0.002 search tolerance: no R_mu step needed)
 #   E_mu 2.5603e13 Pa -> E_M 340.0 GPa (the paper's Table 3: 24,560 GPa, R_mu 0.1)
-# sigma_f_mu is PROVISIONAL: one destructive step, sigma_f_mu 127 MPa -> sigma_M_f 203.17 MPa
-# (mean of seeds 1-4), scaled linearly to the 380 MPa target; not yet verified.
+# sigma_f_mu, destructive tensile tests (faces at 1e-10 m per iteration), means of seeds 1-4:
+#   sigma_f_mu 127 MPa   -> sigma_M_f 203.17 MPa; scaled linearly to the 380 MPa target:
+#   sigma_f_mu 237.5 MPa -> sigma_M_f 375.50 MPa (1.2 % below the target, within 5 %)
+# The Figure 11 table on 2,000-20,000 elements after calibration is still to be run.
 material:
   name: alumina
   E_mu_Pa: 2.5603e13
@@ -17,5 +19,5 @@ calibration:
   targets: {E_M_Pa: 340.0e9, nu_M: 0.24, sigma_f_M_Pa: 380.0e6}
   search_elements: [10000]
   seeds: [1, 2, 3, 4]
-  achieved: [{elements: 10000, E_M_Pa: 340.0e9, nu_M: 0.2394}]
-  status: E_mu and R_mu calibrated; sigma_f_mu provisional (one linear step)
+  achieved: [{elements: 10000, E_M_Pa: 340.0e9, nu_M: 0.2394, sigma_f_M_Pa: 375.50e6}]
+  status: calibrated on 10,000 elements (means of four seeds); per-seed table still to be run
