@@ -21,6 +21,9 @@ namespace fs = std::filesystem;
 
 constexpr double kTwoPi = 2.0 * 3.14159265358979323846;
 
+// A YAML boolean, strictly: true or false.
+bool read_flag(const Context& ctx, const Field& f) { return read_choice(ctx, f, {"false", "true"}) == 1; }
+
 // A material: its keys, or `file:` naming a calibrated material file (its `material:` map,
 // see scenarios/materials/) whose values the other keys given here override.
 Material read_material(const Context& ctx, const Field& f, const std::string& default_name,
@@ -87,7 +90,7 @@ InclusionSpec read_inclusions(const Context& ctx, const Field& f, std::uint64_t 
               /*null_is_empty=*/false);
   InclusionSpec spec;
   if (auto x = m.optional("centred_single"))
-    spec.centred_single = read_choice(ctx, *x, {"false", "true"}) == 1;
+    spec.centred_single = read_flag(ctx, *x);
   const auto fraction = spec.centred_single ? m.optional("volume_fraction")
                                             : std::optional<Field>(m.required("volume_fraction"));
   if (fraction) spec.volume_fraction = read_number(ctx, *fraction, interval(0, false, 0.6, false));
@@ -155,14 +158,6 @@ IsotropicPhase read_phase(const Context& ctx, const Field& f) {
   p.nu = read_number(ctx, m.required("nu"), interval(-1, true, 0.5, true));
   p.alpha_per_K = read_number(ctx, m.required("alpha_per_K"), any_finite());
   return p;
-}
-
-// A YAML boolean (true/false), strictly.
-bool read_flag(const Context& ctx, const Field& f) {
-  const std::string text = f.node.IsScalar() ? f.node.Scalar() : "";
-  if (text == "true") return true;
-  if (text == "false") return false;
-  fail(ctx, f.node, f.path + " must be true or false, got " + describe(f.node));
 }
 
 // The CTE regressions of a dilatometry stage: a list of {key, from_K, to_K}.
