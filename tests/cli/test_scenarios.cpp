@@ -25,17 +25,20 @@ const std::string kValidation = THERMODEM_SOURCE_DIR "/scenarios/validation/";
 
 }  // namespace
 
-TEST_CASE("the bundled default runs and reports alpha_M, E_M and nu_M", "[cli][scenario]") {
+TEST_CASE("the bundled default cools a two-phase sample that cracks and softens", "[cli][scenario]") {
   const json s = run_scenario("default", "");
   CHECK(s["name"] == "default");
   CHECK(s["elements"] == 2000);
-  // Free expansion: alpha_M = alpha_mu of the glass (eq. 24), within 1 %.
-  for (const char* a : {"x", "y", "z"}) CHECK(s["alpha_M_per_K"][a].get<double>() == Approx(11.6e-6).epsilon(0.01));
-  // Table 3's micro parameters give the paper's glass, E_M = 72 GPa and nu_M = 0.23 (Fig. 10),
-  // on GranOO's beam; this formulation lands within the scatter of Fig. 11 (10 %, 0.03).
-  CHECK(s["E_M_Pa"].get<double>() == Approx(72e9).epsilon(0.10));
-  CHECK(s["nu_M"].get<double>() == Approx(0.23).margin(0.03));
-  CHECK(s["coordination"].get<double>() > 12.5);
+  CHECK(s["volume_fraction"].get<double>() == Approx(0.30).margin(1e-6));
+  // Cracks start during the cooling (section 7), not at its start ...
+  REQUIRE(s["broken_bonds"].get<long>() > 0);
+  const json& cooling = s["stages"][0];
+  CHECK(cooling["first_break_T_K"].get<double>() < 723.15 - 10.0);
+  // ... and bend the strain-temperature curve: the damaged-range CTE is the lower one.
+  CHECK(s["alpha_M_per_K"]["mean"].get<double>() < s["alpha_M_undamaged_per_K"]["mean"].get<double>());
+  // The frozen damaged sample is softer than the lower Hashin-Shtrikman bound (Figure 15).
+  CHECK(s["E_M_Pa"].get<double>() < s["E_lower_Pa"].get<double>());
+  CHECK(s.contains("selsing_pressure_Pa"));
 }
 
 TEST_CASE("free_expansion, short: alpha_M = alpha_mu within 1 percent on each axis", "[cli][scenario]") {
