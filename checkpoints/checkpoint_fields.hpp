@@ -148,6 +148,7 @@ void visit_engine(V& v, C& s) {
   v.scalar("safety_factor_k", s.settings.safety_factor_k, nullptr);
   v.scalar("reference_temperature_K", s.settings.reference_temperature_K, "K");
   v.scalar("threads", s.settings.threads, nullptr);
+  small_integer(v, "interface_bonds", s.settings.interface_bonds, 2);
   v.array("box_min", s.box_min.data(), 3, "m");
   v.array("box_max", s.box_max.data(), 3, "m");
   v.scalar("temperature_K", s.temperature_K, "K");

@@ -151,17 +151,27 @@ void Engine::init_bonds(const SampleGeometry& sample) {
                           : inc_i || inc_j ? BondType::interface
                                            : BondType::matrix;
     const std::uint8_t mat = type == BondType::inclusion ? 1 : 0;
-    const Material& m = materials_.at(mat);
     const Vec3 xi = el_.position.get(i), xj = el_.position.get(j);
     const double l0 = (xj - xi).norm();
-    const double beam_r = m.R_mu * 0.5 * (el_.radius[i] + el_.radius[j]);
-    const BeamStiffness s = beam_stiffness(m.E_mu_Pa, m.shear_modulus(), beam_r, l0);
+    auto stiffness_of = [&](const Material& m) {
+      return beam_stiffness(m.E_mu_Pa, m.shear_modulus(), m.R_mu * 0.5 * (el_.radius[i] + el_.radius[j]), l0);
+    };
+    BeamStiffness s = stiffness_of(materials_.at(mat));
+    double alpha = materials_.at(mat).alpha_mu_per_K;
+    if (type == BondType::interface && settings_.interface_bonds == InterfaceBonds::series) {
+      const BeamStiffness p = stiffness_of(materials_.at(1));
+      auto series = [](double a, double b) { return 2.0 * a * b / (a + b); };
+      s.k_axial = series(s.k_axial, p.k_axial);
+      s.k_bend = series(s.k_bend, p.k_bend);
+      s.k_twist = series(s.k_twist, p.k_twist);
+      alpha = 0.5 * (alpha + materials_[1].alpha_mu_per_K);
+    }
     B.i[b] = i;
     B.j[b] = j;
     B.type[b] = static_cast<std::uint8_t>(type);
     B.material[b] = mat;
     B.l0[b] = l0;
-    B.alpha[b] = m.alpha_mu_per_K;
+    B.alpha[b] = alpha;
     B.k_axial[b] = s.k_axial;
     B.k_bend[b] = s.k_bend;
     B.k_twist[b] = s.k_twist;

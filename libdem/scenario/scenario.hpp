@@ -6,6 +6,7 @@
 #include "builder/inclusions.hpp"
 #include "builder/sample_builder.hpp"
 #include "core/material.hpp"
+#include "engine/engine.hpp"
 #include "integrator/integrator.hpp"
 #include "virtual_tests/stages.hpp"
 
@@ -60,7 +61,8 @@ struct Scenario {
   int threads = 0;                      // 0: OpenMP default
   SampleSpec sample;
   Material matrix;                      // phase 0
-  std::optional<Material> inclusion;    // phase 1 (issue 3)
+  std::optional<Material> inclusion;    // phase 1
+  InterfaceBonds interface_bonds = InterfaceBonds::matrix;  // materials.interface_bonds
   IntegratorSpec integrator;
   double initial_temperature_K = 293.15;
   std::vector<Stage> stages;

@@ -378,7 +378,9 @@ Scenario read_root(const Context& ctx, const YAML::Node& root, const fs::path& b
   }
   s.sample = read_sample(ctx, m.required("sample"), s.seed, base_dir);
 
-  const Map materials(ctx, m.required("materials"), {"matrix", "inclusion"}, false);
+  const Map materials(ctx, m.required("materials"), {"matrix", "inclusion", "interface_bonds"}, false);
+  if (auto x = materials.optional("interface_bonds"))
+    s.interface_bonds = read_choice(ctx, *x, {"matrix", "series"}) == 1 ? InterfaceBonds::series : InterfaceBonds::matrix;
   s.matrix = read_material(ctx, materials.required("matrix"), "matrix", base_dir);
   if (auto x = materials.optional("inclusion")) s.inclusion = read_material(ctx, *x, "inclusion", base_dir);
   if (const auto& inc = s.sample.inclusions;

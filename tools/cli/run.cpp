@@ -38,6 +38,7 @@ dem::EngineSettings engine_settings(const dem::Scenario& sc, int threads) {
   s.safety_factor_k = sc.integrator.safety_factor_k;
   s.reference_temperature_K = sc.initial_temperature_K;
   s.threads = threads >= 0 ? threads : sc.threads;
+  s.interface_bonds = sc.interface_bonds;
   return s;
 }
 
