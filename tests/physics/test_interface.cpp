@@ -9,14 +9,9 @@ using namespace dem;
 namespace {
 
 Engine pair_engine(InterfaceBonds rule, const Material& m, const Material& p) {
-  SampleGeometry g;
-  g.position = {Vec3::Zero(), Vec3(1e-4, 0, 0)};
-  g.radius = {5e-5, 5e-5};
-  g.phase = {Phase::matrix, Phase::inclusion};
-  g.bonds = {{0, 1}};
   EngineSettings s;
   s.interface_bonds = rule;
-  return Engine(g, {m, p}, s);
+  return Engine(testing::bonded_pair(Phase::matrix, Phase::inclusion), {m, p}, s);
 }
 
 }  // namespace

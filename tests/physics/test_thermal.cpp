@@ -27,14 +27,9 @@ TEST_CASE("a free lattice expands by alpha dT and carries no force once relaxed"
 }
 
 TEST_CASE("the free length follows l0 (1 + alpha dT) with no force in a free pair", "[thermal]") {
-  SampleGeometry g;
-  g.position = {Vec3::Zero(), Vec3(1e-4, 0, 0)};
-  g.radius = {5e-5, 5e-5};
-  g.phase = {Phase::matrix, Phase::matrix};
-  g.bonds = {{0, 1}};
   EngineSettings s;
   s.integrator.local_damping = 0.5;
-  Engine engine(g, {testing::glass()}, s);
+  Engine engine(testing::bonded_pair(), {testing::glass()}, s);
   engine.set_temperature(s.reference_temperature_K - 430.0);
   engine.iterate(4000);
   const double L = (engine.elements().position.get(1) - engine.elements().position.get(0)).norm();

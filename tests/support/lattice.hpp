@@ -45,6 +45,16 @@ inline SampleGeometry cubic_lattice(int n, double a) {
   return g;
 }
 
+// Two elements of radius 5e-5 m, 1e-4 m apart along x, bonded; phases as given.
+inline SampleGeometry bonded_pair(Phase a = Phase::matrix, Phase b = Phase::matrix) {
+  SampleGeometry g;
+  g.position = {Vec3::Zero(), Vec3(1e-4, 0, 0)};
+  g.radius = {5e-5, 5e-5};
+  g.phase = {a, b};
+  g.bonds = {{0, 1}};
+  return g;
+}
+
 // Glass-like micro parameters (paper Table 3).
 inline Material glass() {
   Material m;
