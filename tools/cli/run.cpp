@@ -1,6 +1,7 @@
 #include "cli/run.hpp"
 
 #include "cli/atomic_file.hpp"
+#include "cli/checkpoint_files.hpp"
 #include "cli/progress.hpp"
 #include "cli/run_report.hpp"
 #include "cli/timeseries.hpp"
@@ -76,6 +77,7 @@ class Checkpointer {
       : sc_(sc), opt_(opt), index_(stage_index), wall0_(wall0), last_write_(Clock::now()),
         dir_(opt.out_dir / "checkpoints") {
     std::filesystem::create_directories(dir_);
+    remove_stale_temporaries(dir_);  // of a write this folder's previous run did not finish
     const std::uint64_t n = opt.checkpoints.every_iterations;
     if (n > 0) next_iteration_ = (iteration / n + 1) * n;
   }
@@ -124,14 +126,7 @@ class Checkpointer {
 
   // Removes the oldest numbered checkpoints beyond `keep`.
   void prune() {
-    std::map<std::uint64_t, std::filesystem::path> numbered;
-    for (const auto& e : std::filesystem::directory_iterator(dir_)) {
-      const std::string stem = e.path().stem().string();
-      if (e.path().extension() != ".h5" || stem.empty() ||
-          stem.find_first_not_of("0123456789") != std::string::npos)
-        continue;
-      numbered[std::stoull(stem)] = e.path();
-    }
+    auto numbered = numbered_checkpoints(dir_);
     while (numbered.size() > std::max<std::size_t>(opt_.checkpoints.keep, 1)) {
       std::filesystem::remove(numbered.begin()->second);
       numbered.erase(numbered.begin());
