@@ -10,6 +10,13 @@ sample:
 materials:
   matrix: {file: ../materials/glass.yaml, sigma_f_mu_Pa: inf}
   inclusion: {file: ../materials/alumina.yaml, sigma_f_mu_Pa: inf}
+  # Interface bonds as two half-beams in series (glass half, alumina half), not the paper's
+  # all-glass bond: with ~50 elements per inclusion here (the paper: ~200) a third of an
+  # inclusion's bonds are interface bonds, and all-glass ones make each inclusion a softer,
+  # smaller one (E_M 5-10 % below the lower bound, Selsing's pressure 56 %). README
+  # "Interface bonds" has both sets of figures; `--set materials.interface_bonds=matrix`
+  # restores the paper's rule.
+  interface_bonds: series
 reference:
   matrix: {E_Pa: 72.0e9, nu: 0.23, alpha_per_K: 11.6e-6}
   inclusion: {E_Pa: 340.0e9, nu: 0.24, alpha_per_K: 7.6e-6}

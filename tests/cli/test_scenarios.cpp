@@ -72,3 +72,21 @@ TEST_CASE("undamaged_vf30, short: a cooled two-phase sample lies between its pha
   CHECK(s["E_lower_Pa"].get<double>() < s["E_upper_Pa"].get<double>());
   CHECK(s.contains("selsing_pressure_Pa"));
 }
+
+TEST_CASE("selsing: the inclusion's mean hydrostatic stress is -p of eq. (2) within 10 percent", "[cli][scenario][selsing]") {
+  // The committed scenario as it is (10,000 elements, one inclusion, cooled by 430 K).
+  const json s = run_scenario("selsing", kValidation + "selsing.yaml");
+  CHECK(s["inclusions"] == 1);
+  CHECK(s["volume_fraction"].get<double>() <= 0.02);
+  CHECK(s["broken_bonds"] == 0);
+  // Selsing's pressure, eq. (2), from the Table 1 phases (glass matrix m, alumina sphere i):
+  // p = (alpha_m - alpha_i) dT / ((1 + nu_m) / (2 E_m) + (1 - 2 nu_i) / E_i).
+  const double E_m = 72e9, nu_m = 0.23, alpha_m = 11.6e-6;
+  const double E_i = 340e9, nu_i = 0.24, alpha_i = 7.6e-6;
+  const double dT = 723.15 - 293.15;
+  const double p = (alpha_m - alpha_i) * dT / ((1 + nu_m) / (2 * E_m) + (1 - 2 * nu_i) / E_i);
+  CHECK(s["selsing_pressure_Pa"].get<double>() == Approx(p).epsilon(1e-12));
+  const double sigma_h = s["inclusion_hydrostatic_stress_Pa"].get<double>();
+  INFO("inclusion mean hydrostatic stress " << sigma_h << " Pa, -p = " << -p << " Pa");
+  CHECK(sigma_h == Approx(-p).epsilon(0.10));
+}

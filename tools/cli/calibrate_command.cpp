@@ -3,8 +3,12 @@
 #include "cli/atomic_file.hpp"
 #include "cli/calibration.hpp"
 #include "cli/commands.hpp"
+#include "scenario/scenario.hpp"
 
 #include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <map>
 #include <cstdio>
 #include <ctime>
 #include <sstream>
@@ -19,6 +23,7 @@ struct CalibrateArgs {
   CalibrationSettings settings;
   std::vector<std::size_t> table_elements{2000, 10000, 20000};
   std::string out;
+  std::string check;  // a material file: only its table, no search
 };
 
 std::string number(double v) {
@@ -59,11 +64,61 @@ std::string material_yaml(const CalibrateArgs& a, const dem::Material& m, const 
   return y.str();
 }
 
-void print_table(const std::vector<MacroResponse>& table) {
-  std::printf("%8s %5s %10s %8s %14s\n", "elements", "seed", "E_M [GPa]", "nu_M", "sigma_M_f [MPa]");
-  for (const MacroResponse& r : table)
-    std::printf("%8zu %5llu %10.3f %8.4f %14.3f\n", r.elements, static_cast<unsigned long long>(r.seed),
-                r.E_M_Pa / 1e9, r.nu_M, r.sigma_f_M_Pa / 1e6);
+void print_header() {
+  std::printf("%8s %5s %10s %8s %15s\n", "elements", "seed", "E_M [GPa]", "nu_M", "sigma_M_f [MPa]");
+}
+void print_row(const MacroResponse& r) {
+  std::printf("%8zu %5llu %10.3f %8.4f %15.3f\n", r.elements, static_cast<unsigned long long>(r.seed),
+              r.E_M_Pa / 1e9, r.nu_M, r.sigma_f_M_Pa / 1e6);
+  std::fflush(stdout);
+}
+
+// Per size: mean, sample standard deviation, and the mean's deviation from the targets.
+void print_means(const std::vector<MacroResponse>& table, const CalibrationTargets& t) {
+  std::map<std::size_t, std::vector<const MacroResponse*>> by_size;
+  for (const MacroResponse& r : table) by_size[r.elements].push_back(&r);
+  std::printf("%8s %10s %8s %15s   %s\n", "elements", "E_M [GPa]", "nu_M", "sigma_M_f [MPa]",
+              "(sd; mean - target)");
+  for (const auto& [n, rows] : by_size) {
+    auto stat = [&](double MacroResponse::*field) {
+      double mean = 0, sq = 0;
+      for (const MacroResponse* r : rows) mean += r->*field / static_cast<double>(rows.size());
+      for (const MacroResponse* r : rows) sq += (r->*field - mean) * (r->*field - mean);
+      const double sd = rows.size() > 1 ? std::sqrt(sq / static_cast<double>(rows.size() - 1)) : 0.0;
+      return std::pair<double, double>{mean, sd};
+    };
+    const auto [E, sE] = stat(&MacroResponse::E_M_Pa);
+    const auto [nu, snu] = stat(&MacroResponse::nu_M);
+    const auto [sf, ssf] = stat(&MacroResponse::sigma_f_M_Pa);
+    std::printf("%8zu %10.3f %8.4f %15.3f   (sd %.2f GPa, %.4f, %.2f MPa; %+.2f %%, %+.4f, %+.2f %%)\n", n, E / 1e9,
+                nu, sf / 1e6, sE / 1e9, snu, ssf / 1e6, 100 * (E / t.E_M_Pa - 1), nu - t.nu_M,
+                100 * (sf / t.sigma_f_M_Pa - 1));
+  }
+}
+
+// The table of `m` on every size and seed, printed row by row as it is computed.
+std::vector<MacroResponse> convergence_table(const CalibrateArgs& a, const dem::Material& m) {
+  std::vector<MacroResponse> table;
+  print_header();
+  for (std::size_t n : a.table_elements) {
+    SampleCache cache(a.settings.box_side_m);  // one size at a time in memory
+    for (std::uint64_t seed : a.settings.seeds) {
+      CalibrationSettings one = a.settings;
+      one.seeds = {seed};
+      mean_response(cache, m, n, one, std::isfinite(m.sigma_f_mu_Pa), &table);
+      print_row(table.back());
+    }
+  }
+  print_means(table, a.targets);
+  return table;
+}
+
+// The `material:` map of a material file, read and validated by the scenario reader.
+dem::Material material_file(const std::string& file) {
+  const std::filesystem::path p = std::filesystem::absolute(file);
+  const std::string yaml = "name: check\nsample: {build: {elements: 100, box_side_m: 1.0e-3}}\nmaterials: {matrix: {file: '" +
+                           p.string() + "'}}\nstages: [{relax: {iterations: 1}}]\n";
+  return dem::parse_scenario(yaml, file, p.parent_path()).matrix;
 }
 
 }  // namespace
@@ -90,9 +145,20 @@ void add_calibrate_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--table-elements", a->table_elements, "sizes of the final convergence table (Figure 11)")->capture_default_str();
   cmd->add_option("--threads", a->settings.threads, "OpenMP threads (0: all)")->capture_default_str();
   cmd->add_option("--out", a->out, "material file to write (YAML)");
+  cmd->add_option("--check", a->check,
+                  "a material file: no search, only its Figure 11 table on --table-elements x --seeds "
+                  "against the targets")->check(CLI::ExistingFile);
   cmd->callback([&exit_code, a] {
     exit_code = guarded([&] {
       const auto t0 = std::chrono::steady_clock::now();
+      if (!a->check.empty()) {
+        const dem::Material m = material_file(a->check);
+        std::printf("%s (%s): E_mu = %.5g Pa, R_mu = %.5f, sigma_f_mu = %.5g Pa\n", m.name.c_str(), a->check.c_str(),
+                    m.E_mu_Pa, m.R_mu, m.sigma_f_mu_Pa);
+        convergence_table(*a, m);
+        std::printf("table took %.0f s\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+        return;
+      }
       a->start.name = a->name;
       SampleCache cache(a->settings.box_side_m);
       const dem::Material m = calibrate(cache, a->start, a->targets, a->settings, [](const std::string& line) {
@@ -101,9 +167,7 @@ void add_calibrate_command(CLI::App& app, int& exit_code) {
       });
       std::printf("calibrated %s: E_mu = %.5g Pa, R_mu = %.5f, sigma_f_mu = %.5g Pa\n", a->name.c_str(), m.E_mu_Pa,
                   m.R_mu, m.sigma_f_mu_Pa);
-      std::vector<MacroResponse> table;
-      for (std::size_t n : a->table_elements) mean_response(cache, m, n, a->settings, true, &table);
-      print_table(table);
+      const std::vector<MacroResponse> table = convergence_table(*a, m);
       if (!a->out.empty()) write_file_atomically(a->out, material_yaml(*a, m, table));
       std::printf("calibration took %.0f s\n",
                   std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
