@@ -153,6 +153,30 @@ TEST_CASE("branch continues a checkpoint under a CSV schedule and the branch rep
   CHECK_THAT(r.err, Contains("sched.yaml") && Contains("schedule.points[2]") && Contains("increase strictly"));
 }
 
+TEST_CASE("checkpoint-at writes a kept checkpoint at given master times to branch from", "[cli][checkpoint]") {
+  const fs::path dir = scratch_dir("checkpoint-at");
+  write_text(dir / "tiny.yaml", kTiny);
+  CliResult r = run_cli("run tiny.yaml --out a --threads 1 --checkpoint-at 45,70 --keep 1", dir);
+  INFO(r.out << r.err);
+  REQUIRE(r.exit_code == 0);
+  const fs::path ck = dir / "a" / "checkpoints";
+  // Master steps of 10 s: the first boundaries at or after 45 s and 70 s.
+  REQUIRE(fs::exists(ck / "t50.h5"));
+  REQUIRE(fs::exists(ck / "t70.h5"));
+  const dem::Checkpoint c = dem::read_checkpoint(ck / "t50.h5");
+  CHECK(c.stepper.master_time_s == 50.0);
+  CHECK(c.stepper.history.size() == 5);
+  CHECK(c.stepper.history.back().input_T_K == Approx(293.15 - 10.0).epsilon(1e-12));
+  // Resuming from it ends with the run's final state, and it does not write t50 again.
+  r = run_cli("resume a/checkpoints/t50.h5 --out b --threads 1 --checkpoint-at 45,70", dir);
+  REQUIRE(r.exit_code == 0);
+  CHECK(same_state(ck / "final.h5", dir / "b" / "checkpoints" / "final.h5"));
+  CHECK_FALSE(fs::exists(dir / "b" / "checkpoints" / "t50.h5"));
+  CHECK(fs::exists(dir / "b" / "checkpoints" / "t70.h5"));
+  r = run_cli("run tiny.yaml --out c --checkpoint-at=-1", dir);
+  CHECK(r.exit_code != 0);
+}
+
 TEST_CASE("a scenario schedule may come from a CSV file next to the scenario", "[cli][checkpoint]") {
   const fs::path dir = scratch_dir("schedule-file");
   std::string text = kTiny;

@@ -18,10 +18,19 @@ void add_resume_command(CLI::App& app, int& exit_code) {
   cmd->add_option("checkpoint", *file, "checkpoint file (DIR/checkpoints/<iteration>.h5), or a run folder DIR: its newest complete checkpoint")->required();
   cmd->add_option("--out", *out, "output folder")->required();
   cmd->add_option("--threads", *threads, "OpenMP threads (default: the checkpoint's setting)");
+  auto via_buffer = std::make_shared<bool>(false);
+  cmd->add_flag("--via-buffer", *via_buffer,
+                "pass the state through a Boost.Serialization buffer (the FMU's state encoding) before "
+                "resuming: a check that both encodings carry the same state");
   add_checkpoint_options(*cmd, *ck);
-  cmd->callback([&exit_code, file, out, threads, ck] {
+  cmd->callback([&exit_code, file, out, threads, ck, via_buffer] {
     exit_code = guarded([&] {
-      const FoundCheckpoint found = find_checkpoint(*file);
+      FoundCheckpoint found = find_checkpoint(*file);
+      if (*via_buffer) {
+        const std::vector<std::byte> buffer = dem::serialize_checkpoint(found.checkpoint);
+        found.checkpoint = dem::deserialize_checkpoint(buffer.data(), buffer.size());
+        std::printf("state passed through a %zu-byte Boost.Serialization buffer\n", buffer.size());
+      }
       const dem::Checkpoint& c = found.checkpoint;
       if (found.file != *file) std::printf("resuming from %s\n", found.file.c_str());
       const dem::Scenario sc = scenario_of(c, found.file);

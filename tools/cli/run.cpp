@@ -73,11 +73,13 @@ std::string host_name() {
 class Checkpointer {
  public:
   Checkpointer(const dem::Scenario& sc, const RunOptions& opt, std::size_t stage_index, Clock::time_point wall0,
-               std::uint64_t iteration)
+               std::uint64_t iteration, double master_time_s)
       : sc_(sc), opt_(opt), index_(stage_index), wall0_(wall0), last_write_(Clock::now()),
         dir_(opt.out_dir / "checkpoints") {
     std::filesystem::create_directories(dir_);
-    remove_stale_temporaries(dir_);  // of a write this folder's previous run did not finish
+    remove_stale_temporaries(dir_);
+    for (double at : opt.checkpoints.at_master_times_s)
+      if (at > master_time_s) pending_times_.push_back(at);  // a resumed stage is past the others  // of a write this folder's previous run did not finish
     const std::uint64_t n = opt.checkpoints.every_iterations;
     if (n > 0) next_iteration_ = (iteration / n + 1) * n;
   }
@@ -94,6 +96,13 @@ class Checkpointer {
     if (o.every_seconds > 0 && std::chrono::duration<double>(Clock::now() - last_write_).count() >= o.every_seconds)
       due = true;
     if (due) numbered(st, t);
+    for (double& at : pending_times_)
+      if (t >= at) {
+        char name[48];
+        std::snprintf(name, sizeof name, "t%.10g.h5", t);
+        write(st, t, dir_ / name);
+        at = std::numeric_limits<double>::infinity();  // written
+      }
   }
 
   void numbered(const dem::Stepper& st, double t) {
@@ -102,6 +111,7 @@ class Checkpointer {
   }
   void final(const dem::Stepper& st, double t) { write(st, t, dir_ / "final.h5"); }
   std::size_t written() const { return written_; }
+  double write_seconds() const { return write_seconds_; }  // wall time spent writing them
 
  private:
   void write(const dem::Stepper& st, double t, const std::filesystem::path& file) {
@@ -119,8 +129,10 @@ class Checkpointer {
     c.meta.run_directory = std::filesystem::absolute(opt_.out_dir, ec).string();
     c.meta.wall_seconds = std::chrono::duration<double>(Clock::now() - wall0_).count();
     c.meta.scenario_directory = opt_.scenario_directory.string();
+    const auto t0 = Clock::now();
     dem::write_checkpoint(c, file);
     last_write_ = Clock::now();
+    write_seconds_ += std::chrono::duration<double>(last_write_ - t0).count();
     ++written_;
   }
 
@@ -140,6 +152,8 @@ class Checkpointer {
   std::filesystem::path dir_;
   std::uint64_t next_iteration_ = std::numeric_limits<std::uint64_t>::max();
   std::size_t written_ = 0;
+  double write_seconds_ = 0;
+  std::vector<double> pending_times_;  // of --checkpoint-at, +inf once written
 };
 
 // history.csv: the stepper's recorded outputs of every schedule stage run, in full precision.
@@ -195,7 +209,8 @@ json run_schedule(std::unique_ptr<dem::Engine>& engine, const dem::ScheduleStage
   const std::size_t broken_start = stepper->engine().broken_bonds();
   const std::size_t records_start = stepper->state().history.size();
 
-  Checkpointer ck(sc, opt, index, wall0, it_start);
+  const auto stage_wall0 = Clock::now();
+  Checkpointer ck(sc, opt, index, wall0, it_start, t);
   ts.begin_stage(stepper->engine(), "schedule");
   if (opt.checkpoints.enabled() && (!from || t == st.t_begin())) ck.numbered(*stepper, t);
   while (t < st.t_end()) {
@@ -213,6 +228,7 @@ json run_schedule(std::unique_ptr<dem::Engine>& engine, const dem::ScheduleStage
   }
   ck.final(*stepper, t);
   progress.finish();
+  const double stage_seconds = std::chrono::duration<double>(Clock::now() - stage_wall0).count();
   history.add(index, stepper->state());
 
   const dem::StepperOutputs o = stepper->outputs();
@@ -224,7 +240,9 @@ json run_schedule(std::unique_ptr<dem::Engine>& engine, const dem::ScheduleStage
             {"iterations", o.iteration - it_start},
             {"broken_bonds", o.broken_bonds - broken_start},
             {"strain_end", {{"x", o.eps[0]}, {"y", o.eps[1]}, {"z", o.eps[2]}}},
-            {"checkpoints", ck.written()}};
+            {"checkpoints", ck.written()},
+            {"checkpoint_write_s", ck.write_seconds()},
+            {"wall_s", stage_seconds}};
   if (from) j["resumed_at_s"] = from->run.stage_time_s;
   engine = std::make_unique<dem::Engine>(std::move(stepper->engine()));
   return j;

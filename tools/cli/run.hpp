@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <optional>
+#include <vector>
 #include <nlohmann/json.hpp>
 #include <CLI/CLI.hpp>
 
@@ -19,7 +20,10 @@ struct CheckpointOptions {
   std::uint64_t every_iterations = 0;  // 0: none by iteration count
   double every_seconds = 0;            // 0: none by wall time
   std::size_t keep = 3;
-  bool enabled() const { return every_iterations > 0 || every_seconds > 0; }
+  // Master times [s]: a checkpoint DIR/checkpoints/t<time>.h5 at the first advance boundary at
+  // or after each (the turning points of a thermal cycle, to branch from); never pruned.
+  std::vector<double> at_master_times_s;
+  bool enabled() const { return every_iterations > 0 || every_seconds > 0 || !at_master_times_s.empty(); }
 };
 
 struct RunOptions {

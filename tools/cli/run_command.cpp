@@ -14,6 +14,11 @@ void add_checkpoint_options(CLI::App& cmd, CheckpointOptions& ck) {
                  "schedule stages: a checkpoint after every M seconds of wall time")
       ->check(CLI::PositiveNumber);
   cmd.add_option("--keep", ck.keep, "numbered checkpoints kept (the newest K; default 3)")->check(CLI::PositiveNumber);
+  cmd.add_option("--checkpoint-at", ck.at_master_times_s,
+                 "schedule stages: a checkpoint t<time>.h5 at the first advance boundary at or after each of "
+                 "these master times [s] (kept)")
+      ->delimiter(',')
+      ->check(CLI::NonNegativeNumber);
 }
 
 void add_run_command(CLI::App& app, int& exit_code) {

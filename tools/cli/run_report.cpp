@@ -93,11 +93,13 @@ void print_stage_results(const json& stages) {
                   r["nu_M_y"].get<double>(), r["nu_M_z"].get<double>());
     if (r["type"] == "schedule")
       std::printf("schedule to t = %.6g s: T %.2f -> %.2f K, %llu advances, %llu iterations, %llu bonds broke, "
-                  "eps_xx = %.4e, %zu checkpoints\n",
+                  "eps_xx = %.4e, %zu checkpoints (%.2f s writing, %.2f %% of the stage's %.1f s)\n",
                   r["master_time_s"].get<double>(), r["T_start_K"].get<double>(), r["T_end_K"].get<double>(),
                   r["advances"].get<unsigned long long>(), r["iterations"].get<unsigned long long>(),
                   r["broken_bonds"].get<unsigned long long>(), r["strain_end"]["x"].get<double>(),
-                  r["checkpoints"].get<std::size_t>());
+                  r["checkpoints"].get<std::size_t>(), r["checkpoint_write_s"].get<double>(),
+                  100.0 * r["checkpoint_write_s"].get<double>() / std::max(r["wall_s"].get<double>(), 1e-9),
+                  r["wall_s"].get<double>());
     if (r["type"] == "tensile" && r["failed"].get<bool>())
       std::printf("  failure: sigma_f_M = %.4g MPa at eps_xx = %.3e, %zu bonds broken\n",
                   r["sigma_f_M_Pa"].get<double>() / 1e6, r["strain_at_peak"].get<double>(),
