@@ -1,5 +1,6 @@
 // `thermodem branch CHECKPOINT SCHEDULE --out DIR`: continues a checkpoint's state under
-// another thermal schedule (a CSV `time [s],T [K]`, or a YAML file with a `schedule:` map).
+// another thermal schedule (a CSV `time [s],T [K]`, stepped as the checkpoint's own schedule
+// stage was, or a YAML file with a `schedule:` map and its own stepping keys).
 // The branch's scenario is the checkpoint's with its stages replaced by that one schedule, so
 // the branch's own checkpoints resume and replay like a run's; the stepper history goes on
 // from the checkpoint's (a thermal-cycle history is a checkpoint chain).
@@ -8,6 +9,28 @@
 #include "cli/run.hpp"
 
 namespace thermodem {
+namespace {
+
+bool is_csv(const std::string& file) {
+  const std::string ext = std::filesystem::path(file).extension().string();
+  return ext == ".csv" || ext == ".CSV";
+}
+
+// A CSV schedule carries only the points: the branch steps as the stage the checkpoint was
+// written in did (master step, ramp limit, relaxation), so a branch of a run continues the
+// way the run went. A YAML schedule file sets these itself.
+void inherit_stepping(dem::ScheduleStage& st, const dem::Checkpoint& c, const std::filesystem::path& file) {
+  const dem::Scenario sc = scenario_of(c, file);
+  if (c.run.stage_index >= sc.stages.size()) return;
+  const auto* from = std::get_if<dem::ScheduleStage>(&sc.stages[c.run.stage_index]);
+  if (!from) return;
+  st.master_step_s = from->master_step_s;
+  st.max_dT_per_iteration_K = from->max_dT_per_iteration_K;
+  st.relax_kinetic_ratio = from->relax_kinetic_ratio;
+  st.relax_max_iterations = from->relax_max_iterations;
+}
+
+}  // namespace
 
 void add_branch_command(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand("branch", "continue a checkpoint's state under another thermal schedule");
@@ -25,7 +48,8 @@ void add_branch_command(CLI::App& app, int& exit_code) {
     exit_code = guarded([&] {
       FoundCheckpoint found = find_checkpoint(*file);
       dem::Checkpoint& c = found.checkpoint;
-      const dem::ScheduleStage st = dem::read_schedule_file(*schedule);
+      dem::ScheduleStage st = dem::read_schedule_file(*schedule);
+      if (is_csv(*schedule)) inherit_stepping(st, c, found.file);
       c.scenario_text = dem::scenario_with_schedule(c.scenario_text, st, found.file);
       const dem::Scenario sc = scenario_of(c, found.file);
       c.scenario_text = sc.text;
