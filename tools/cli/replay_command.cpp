@@ -3,6 +3,7 @@
 // and compares every recorded output, and the final state, bit for bit with
 // DIR/checkpoints/final.h5. Exit 0 only if all match; 1 naming the first differing record
 // and field; 2 for missing or unreadable checkpoints.
+#include "cli/checkpoint_files.hpp"
 #include "cli/commands.hpp"
 #include "cli/run.hpp"
 #include "checkpoints/checkpoint.hpp"
@@ -56,13 +57,7 @@ std::string first_difference(const dem::HistoryRecord& rec, const dem::HistoryRe
 
 // The numbered checkpoint with the smallest iteration in `dir`.
 fs::path oldest_checkpoint(const fs::path& dir) {
-  std::map<std::uint64_t, fs::path> numbered;
-  std::error_code ec;
-  for (const auto& e : fs::directory_iterator(dir, ec)) {
-    const std::string stem = e.path().stem().string();
-    if (e.path().extension() == ".h5" && !stem.empty() && stem.find_first_not_of("0123456789") == std::string::npos)
-      numbered[std::stoull(stem)] = e.path();
-  }
+  const auto numbered = numbered_checkpoints(dir);
   if (numbered.empty())
     throw dem::CheckpointError(dir.string() + ": no numbered checkpoint (<iteration>.h5) to replay from; run with "
                                "--checkpoint-every or --checkpoint-seconds");
