@@ -51,6 +51,7 @@ struct ReferencePhases {
 
 struct OutputSpec {
   std::size_t every_iterations = 100;  // time-series sampling period
+  std::size_t snapshots_every_iterations = 0;  // ParaView snapshots (0: none)
 };
 
 struct Scenario {

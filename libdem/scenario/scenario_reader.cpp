@@ -403,8 +403,10 @@ Scenario read_root(const Context& ctx, const YAML::Node& root, const fs::path& b
     s.reference = ReferencePhases{read_phase(ctx, r.required("matrix")), read_phase(ctx, r.required("inclusion"))};
   }
   if (auto x = m.optional("output")) {
-    const Map o(ctx, *x, {"every_iterations"});
+    const Map o(ctx, *x, {"every_iterations", "snapshots_every_iterations"});
     if (auto y = o.optional("every_iterations")) s.output.every_iterations = read_count(ctx, *y, 1);
+    if (auto y = o.optional("snapshots_every_iterations"))
+      s.output.snapshots_every_iterations = read_count(ctx, *y, 1);
   }
   return s;
 }

@@ -408,6 +408,8 @@ json run_from(const dem::Scenario& sc, RunOptions opt, std::unique_ptr<dem::Engi
                                              : std::filesystem::absolute(sc.file, ec).parent_path();
   }
   TimeSeries ts(opt.out_dir / "timeseries.csv", sc.output.every_iterations);
+  Snapshots snapshots(opt.out_dir, sc.output.snapshots_every_iterations);
+  if (snapshots.enabled()) ts.attach(snapshots);
   Progress progress;
   json stages = json::array();
   json summary;
@@ -421,6 +423,7 @@ json run_from(const dem::Scenario& sc, RunOptions opt, std::unique_ptr<dem::Engi
     summarise_stage(r, summary);
     stages.push_back(std::move(r));
   }
+  snapshots.maybe_write(*engine, true);  // the final state
   ts.commit();
   history.commit();
   write_breaks(*engine, opt.out_dir / "breaks.csv");

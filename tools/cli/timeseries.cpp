@@ -1,15 +1,38 @@
 #include "cli/timeseries.hpp"
 
+#include "checkpoints/table_file.hpp"
 #include "virtual_tests/virtual_tests.hpp"
+
+#include <cmath>
+#include <limits>
 
 namespace thermodem {
 
+namespace {
+
+// The numeric columns after `iteration`, `time` and `stage`: name and unit, the one source of
+// the CSV header and the HDF5 datasets.
+struct Column {
+  const char* name;
+  const char* unit;
+};
+constexpr Column kColumns[] = {
+    {"T", "K"},          {"L_x", "m"},          {"L_y", "m"},          {"L_z", "m"},
+    {"eps_xx", "1"},     {"eps_yy", "1"},       {"eps_zz", "1"},       {"sigma_xx", "Pa"},
+    {"sigma_yy", "Pa"},  {"sigma_zz", "Pa"},    {"alpha_Mx", "1/K"},   {"alpha_My", "1/K"},
+    {"alpha_Mz", "1/K"}, {"E_M", "Pa"},         {"nu_M", "1"},         {"kinetic_energy", "J"},
+    {"broken_bonds", "1"}};
+constexpr std::size_t kNumeric = sizeof kColumns / sizeof kColumns[0];
+
+}  // namespace
+
 TimeSeries::TimeSeries(const std::filesystem::path& file, std::size_t every)
-    : file_(file), every_(every ? every : 1) {
-  file_.stream() << "iteration,time [s],stage,T [K],L_x [m],L_y [m],L_z [m],"
-                    "eps_xx [1],eps_yy [1],eps_zz [1],sigma_xx [Pa],sigma_yy [Pa],sigma_zz [Pa],"
-                    "alpha_Mx [1/K],alpha_My [1/K],alpha_Mz [1/K],E_M [Pa],nu_M [1],"
-                    "kinetic_energy [J],broken_bonds [1]\n";
+    : file_(file), h5_file_(std::filesystem::path(file).replace_extension(".h5")), every_(every ? every : 1),
+      columns_(kNumeric) {
+  std::ostream& o = file_.stream();
+  o << "iteration,time [s],stage";
+  for (const Column& c : kColumns) o << ',' << c.name << " [" << c.unit << ']';
+  o << '\n';
 }
 
 void TimeSeries::begin_stage(const dem::Engine& engine, const std::string& stage) {
@@ -17,30 +40,61 @@ void TimeSeries::begin_stage(const dem::Engine& engine, const std::string& stage
   L_start_ = dem::probe_box(engine).length;
   T_start_ = engine.temperature();
   write_row(engine, stage);
+  if (snapshots_) snapshots_->maybe_write(engine, true);
 }
 
 void TimeSeries::observe(const dem::Engine& engine, const char* stage) {
   if (engine.iteration() % every_ == 0) write_row(engine, stage);
+  if (snapshots_) snapshots_->maybe_write(engine);
+}
+
+void TimeSeries::commit() {
+  file_.commit();
+  std::vector<dem::TableColumn> numeric{{"iteration", "1", iteration_}, {"time", "s", time_}};
+  for (std::size_t c = 0; c < kNumeric; ++c) numeric.push_back({kColumns[c].name, kColumns[c].unit, columns_[c]});
+  dem::write_table_hdf5(h5_file_, "thermodem time series (the rows of timeseries.csv)", numeric,
+                        {{"stage", stages_}});
 }
 
 void TimeSeries::write_row(const dem::Engine& engine, const std::string& stage) {
   probe_ = dem::probe_box(engine);
   strain_ = dem::strain_from(probe_, L_start_);
-  std::ostream& o = file_.stream();
+  constexpr double none = std::numeric_limits<double>::quiet_NaN();  // an empty CSV field
   const double dT = engine.temperature() - T_start_;
-  o << engine.iteration() << ',' << engine.iteration() * engine.time_step() << ',' << stage << ','
-    << engine.temperature() << ',' << probe_.length.x() << ',' << probe_.length.y() << ','
-    << probe_.length.z() << ',' << strain_.x() << ',' << strain_.y() << ',' << strain_.z() << ','
-    << probe_.stress.x() << ',' << probe_.stress.y() << ',' << probe_.stress.z() << ',';
-  if (stage_ == "dilatometry" && dT != 0)
-    o << strain_.x() / dT << ',' << strain_.y() / dT << ',' << strain_.z() / dT << ',';
-  else
-    o << ",,,";
-  if (stage_ == "tensile" && strain_.x() != 0)
-    o << probe_.stress.x() / strain_.x() << ',' << -0.5 * (strain_.y() + strain_.z()) / strain_.x() << ',';
-  else
-    o << ",,";
-  o << engine.kinetic_energy() << ',' << engine.broken_bonds() << '\n';
+  const bool alpha = stage_ == "dilatometry" && dT != 0;
+  const bool tensile = stage_ == "tensile" && strain_.x() != 0;
+  const double row[kNumeric] = {engine.temperature(),
+                                probe_.length.x(),
+                                probe_.length.y(),
+                                probe_.length.z(),
+                                strain_.x(),
+                                strain_.y(),
+                                strain_.z(),
+                                probe_.stress.x(),
+                                probe_.stress.y(),
+                                probe_.stress.z(),
+                                alpha ? strain_.x() / dT : none,
+                                alpha ? strain_.y() / dT : none,
+                                alpha ? strain_.z() / dT : none,
+                                tensile ? probe_.stress.x() / strain_.x() : none,
+                                tensile ? -0.5 * (strain_.y() + strain_.z()) / strain_.x() : none,
+                                engine.kinetic_energy(),
+                                static_cast<double>(engine.broken_bonds())};
+  std::ostream& o = file_.stream();
+  o << engine.iteration() << ',' << engine.iteration() * engine.time_step() << ',' << stage;
+  for (std::size_t c = 0; c < kNumeric; ++c) {
+    o << ',';
+    if (!std::isnan(row[c])) {
+      if (c + 1 == kNumeric) o << engine.broken_bonds();  // an integer, written as one
+      else o << row[c];
+    }
+    columns_[c].push_back(row[c]);
+  }
+  o << '\n';
+  iteration_.push_back(static_cast<double>(engine.iteration()));
+  time_.push_back(engine.iteration() * engine.time_step());
+  stages_.push_back(stage);
+  if (snapshots_) snapshots_->maybe_write(engine);
 }
 
 }  // namespace thermodem
