@@ -28,6 +28,7 @@ find_package(Catch2 2 REQUIRED)
 add_subdirectory(libdem)
 add_subdirectory(checkpoints)
 add_subdirectory(tools)
+add_subdirectory(fmi_wrapper)
 
 option(THERMODEM_TESTS "Build the Catch2 tests and register them with ctest" ON)
 if(THERMODEM_TESTS)

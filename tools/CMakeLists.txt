@@ -6,7 +6,12 @@ file(READ ${PROJECT_SOURCE_DIR}/scenarios/default.yaml THERMODEM_DEFAULT_SCENARI
 configure_file(cli/default_scenario.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/default_scenario.hpp @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/default.yaml)
 
+# Scenario -> sample, materials, engine settings: shared by the driver and the FMU.
+add_library(dem_setup STATIC setup/scenario_setup.cpp)
+target_include_directories(dem_setup PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(dem_setup PUBLIC dem dem_scenario dem_checkpoints)
+
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(thermodem ${CLI_SOURCES})
 target_include_directories(thermodem PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(thermodem PRIVATE dem dem_scenario dem_checkpoints CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(thermodem PRIVATE fmi_master dem_setup dem dem_scenario dem_checkpoints CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -47,6 +47,7 @@ int main(int argc, char** argv) {
   thermodem::add_inspect_command(app, exit_code);
   thermodem::add_replay_command(app, exit_code);
   thermodem::add_branch_command(app, exit_code);
+  thermodem::add_cosim_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -7,6 +7,7 @@
 #include "cli/timeseries.hpp"
 #include "probes/probes.hpp"
 #include "checkpoints/sample_file.hpp"
+#include "setup/scenario_setup.hpp"
 #include "stepper/stepper.hpp"
 #include "virtual_tests/virtual_tests.hpp"
 
@@ -30,28 +31,9 @@ json vec3_json(const dem::Vec3& v) {
   return {{"x", v.x()}, {"y", v.y()}, {"z", v.z()}, {"mean", v.mean()}};
 }
 
-dem::EngineSettings engine_settings(const dem::Scenario& sc, int threads) {
-  dem::EngineSettings s;
-  s.integrator.scheme = sc.integrator.scheme;
-  s.integrator.phi = sc.integrator.phi;
-  s.integrator.local_damping = sc.integrator.local_damping;
-  s.integrator.time_step_s = sc.integrator.time_step_s.value_or(0.0);
-  s.safety_factor_k = sc.integrator.safety_factor_k;
-  s.reference_temperature_K = sc.initial_temperature_K;
-  s.threads = threads >= 0 ? threads : sc.threads;
-  s.interface_bonds = sc.interface_bonds;
-  return s;
-}
-
-std::vector<dem::Material> materials_of(const dem::Scenario& sc) {
-  std::vector<dem::Material> m{sc.matrix};
-  if (sc.inclusion) m.push_back(*sc.inclusion);
-  return m;
-}
-
-std::string origin_of(const dem::Scenario& sc) {
-  return sc.file.empty() ? sc.name : sc.file.string();
-}
+using dem::engine_settings;
+using dem::materials_of;
+using dem::origin_of;
 
 using Clock = std::chrono::steady_clock;
 
@@ -286,29 +268,14 @@ json run_stage(dem::Engine& engine, const dem::Stage& stage, TimeSeries& ts, Pro
 
 dem::SampleGeometry obtain_sample(const dem::Scenario& sc, dem::SampleStats& stats,
                                   std::optional<dem::InclusionReport>* inclusions) {
-  dem::SampleGeometry g;
-  if (sc.sample.load) {
-    g = dem::read_sample(*sc.sample.load);
-    stats = dem::compute_stats(g);
-  } else {
-    Progress progress;
-    g = dem::build_sample(
-        *sc.sample.build, &stats, [&](const std::string& phase, double fraction) {
-          char status[64];
-          std::snprintf(status, sizeof status, "%.0f %%", 100.0 * fraction);
-          progress.update("pack: " + phase, 0, status);
-        });
-    progress.finish();
-  }
-  if (inclusions) inclusions->reset();
-  if (sc.sample.inclusions) {
-    try {
-      dem::InclusionReport report = dem::add_inclusions(g, *sc.sample.inclusions);
-      if (inclusions) *inclusions = std::move(report);
-    } catch (const std::invalid_argument& e) {
-      throw dem::ScenarioError(origin_of(sc) + ": sample.inclusions: " + e.what());
-    }
-  }
+  if (sc.sample.load) return dem::make_sample(sc, stats, inclusions);
+  Progress progress;
+  dem::SampleGeometry g = dem::make_sample(sc, stats, inclusions, [&](const std::string& phase, double fraction) {
+    char status[64];
+    std::snprintf(status, sizeof status, "%.0f %%", 100.0 * fraction);
+    progress.update("pack: " + phase, 0, status);
+  });
+  progress.finish();
   return g;
 }
 

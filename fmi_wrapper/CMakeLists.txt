@@ -1,0 +1,71 @@
+# The FMU (FMI 2.0 and 3.0 Co-Simulation over dem::Stepper) and the master library.
+#
+#   thermodem_fmu      the shared library both FMUs carry (binaries/<platform>/thermodem.so);
+#                      exports the fmi2*/fmi3* functions only (fmu/exports.map)
+#   thermodem_fmu_gen  writes modelDescription.xml (FMI 2, FMI 3) and documentation/index.html
+#                      from the one variable table, at build time
+#   fmu                ${CMAKE_BINARY_DIR}/fmu/thermodem.fmu and thermodem-fmi3.fmu
+#   fmi_master         loads any Co-Simulation FMU (unzip, modelDescription, dlopen); used by
+#                      `thermodem cosim` and the FMI tests
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
+pkg_check_modules(PUGIXML REQUIRED IMPORTED_TARGET pugixml)
+
+add_library(thermodem_fmu_table STATIC fmu/variables.cpp)
+target_include_directories(thermodem_fmu_table PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(thermodem_fmu_table PUBLIC THERMODEM_VERSION="${PROJECT_VERSION}")
+
+add_executable(thermodem_fmu_gen generator/generate.cpp)
+target_link_libraries(thermodem_fmu_gen PRIVATE thermodem_fmu_table)
+
+add_library(thermodem_fmu SHARED fmu/instance.cpp fmu/resources.cpp fmu/fmi2_api.cpp fmu/fmi3_api.cpp)
+target_link_libraries(thermodem_fmu PRIVATE thermodem_fmu_table dem_setup dem_checkpoints dem_scenario dem)
+set_target_properties(thermodem_fmu PROPERTIES
+  PREFIX "" OUTPUT_NAME thermodem
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fmu/lib
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+target_link_options(thermodem_fmu PRIVATE
+  -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/fmu/exports.map -Wl,--no-undefined -Wl,--exclude-libs,ALL)
+set_property(TARGET thermodem_fmu APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fmu/exports.map)
+
+# The two archives. Each stage folder is the FMU's tree; cmake -E tar zips it.
+set(FMU_DIR ${CMAKE_BINARY_DIR}/fmu)
+set(FMU_SAMPLE ${FMU_DIR}/resources/sample.h5)
+add_custom_command(OUTPUT ${FMU_SAMPLE}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${FMU_DIR}/resources
+  COMMAND $<TARGET_FILE:thermodem> pack --elements 2000 --side 1.2866e-3 --seed 1 --out ${FMU_SAMPLE}
+  DEPENDS thermodem
+  COMMENT "Packing the FMU's 2,000-element sample (resources/sample.h5)")
+
+set(FMU_ARCHIVES)
+foreach(version 2 3)
+  if(version EQUAL 2)
+    set(platform linux64)
+    set(archive ${FMU_DIR}/thermodem.fmu)
+  else()
+    set(platform x86_64-linux)
+    set(archive ${FMU_DIR}/thermodem-fmi3.fmu)
+  endif()
+  set(stage ${FMU_DIR}/stage-fmi${version})
+  add_custom_command(OUTPUT ${archive}
+    COMMAND ${CMAKE_COMMAND} -E rm -rf ${stage}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${stage}/binaries/${platform} ${stage}/resources ${stage}/documentation
+    COMMAND $<TARGET_FILE:thermodem_fmu_gen> fmi${version} ${stage}/modelDescription.xml
+    COMMAND $<TARGET_FILE:thermodem_fmu_gen> doc ${stage}/documentation/index.html
+    COMMAND ${CMAKE_COMMAND} -E copy $<TARGET_FILE:thermodem_fmu> ${stage}/binaries/${platform}/thermodem.so
+    COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/resources/scenario.yaml ${FMU_SAMPLE} ${stage}/resources/
+    COMMAND ${CMAKE_COMMAND} -E rm -f ${archive}
+    COMMAND ${CMAKE_COMMAND} -E chdir ${stage} ${CMAKE_COMMAND} -E tar cf ${archive} --format=zip
+            modelDescription.xml binaries resources documentation
+    DEPENDS thermodem_fmu thermodem_fmu_gen ${FMU_SAMPLE} ${CMAKE_CURRENT_SOURCE_DIR}/resources/scenario.yaml
+    COMMENT "FMI ${version}.0 archive ${archive}")
+  list(APPEND FMU_ARCHIVES ${archive})
+endforeach()
+add_custom_target(fmu ALL DEPENDS ${FMU_ARCHIVES})
+
+add_library(fmi_master STATIC master/fmu_archive.cpp master/model_description.cpp master/fmu.cpp master/cosim.cpp)
+target_include_directories(fmi_master PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(fmi_master PUBLIC PkgConfig::LIBZIP PkgConfig::PUGIXML ${CMAKE_DL_LIBS})
+# fmi2Status and fmi3Status share their numbers (0 OK ... 4 Fatal); the loader's
+# `version == 2 ? fmi2Call() : fmi3Call()` mixes the two enums on purpose.
+set_source_files_properties(master/fmu.cpp PROPERTIES COMPILE_OPTIONS -Wno-enum-compare)

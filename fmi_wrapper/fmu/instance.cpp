@@ -1,0 +1,665 @@
+#include "fmu/instance.hpp"
+
+#include "scenario/scenario.hpp"
+#include "setup/scenario_setup.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace thermodem::fmu {
+namespace fs = std::filesystem;
+
+const char* mode_name(Mode m) {
+  switch (m) {
+    case Mode::instantiated: return "Instantiated";
+    case Mode::initialization: return "InitializationMode";
+    case Mode::step: return "StepMode";
+    case Mode::terminated: return "Terminated";
+    case Mode::error: return "Error";
+  }
+  return "?";
+}
+
+namespace {
+
+std::string number(double x) {
+  std::ostringstream s;
+  s.precision(17);
+  s << x;
+  return s.str();
+}
+
+// ---- serialized state: a small explicit binary layout (little-endian host, x86_64) ----
+
+constexpr char kStateMagic[16] = {'t', 'h', 'e', 'r', 'm', 'o', 'd', 'e', 'm', '-', 'f', 'm', 'u', 's', 't', '\0'};
+
+std::uint64_t fnv1a(const std::byte* p, std::size_t n) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (std::size_t k = 0; k < n; ++k) {
+    h ^= static_cast<std::uint8_t>(p[k]);
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+class Writer {
+ public:
+  void raw(const void* p, std::size_t n) {
+    const auto* b = static_cast<const std::byte*>(p);
+    out.insert(out.end(), b, b + n);
+  }
+  template <class T>
+  void put(T v) {
+    raw(&v, sizeof v);
+  }
+  void str(const std::string& s) {
+    put<std::uint64_t>(s.size());
+    raw(s.data(), s.size());
+  }
+  std::vector<std::byte> out;
+};
+
+class Reader {
+ public:
+  Reader(const std::byte* p, std::size_t n) : p_(p), n_(n) {}
+  void raw(void* dst, std::size_t n) {
+    if (n > n_ - at_) throw std::runtime_error("truncated FMU state (" + std::to_string(n_) + " bytes)");
+    std::memcpy(dst, p_ + at_, n);
+    at_ += n;
+  }
+  template <class T>
+  T get() {
+    T v;
+    raw(&v, sizeof v);
+    return v;
+  }
+  std::string str() {
+    const auto n = get<std::uint64_t>();
+    if (n > n_ - at_) throw std::runtime_error("truncated FMU state: a string runs past the end");
+    std::string s(reinterpret_cast<const char*>(p_ + at_), n);
+    at_ += n;
+    return s;
+  }
+  const std::byte* here() const { return p_ + at_; }
+  void skip(std::size_t n) {
+    if (n > n_ - at_) throw std::runtime_error("truncated FMU state: the checkpoint runs past the end");
+    at_ += n;
+  }
+  std::size_t left() const { return n_ - at_; }
+
+ private:
+  const std::byte* p_;
+  std::size_t n_, at_ = 0;
+};
+
+}  // namespace
+
+std::vector<std::byte> serialize_snapshot(const Snapshot& s) {
+  Writer w;
+  w.raw(kStateMagic, sizeof kStateMagic);
+  w.put<std::uint32_t>(kStateFormatVersion);
+  w.put<std::uint8_t>(static_cast<std::uint8_t>(s.mode));
+  const Parameters& p = s.parameters;
+  w.str(p.scenario);
+  w.str(p.boundary);
+  w.put<std::int32_t>(p.seed);
+  w.put<double>(p.max_dT_per_iteration_K);
+  w.put<double>(p.relax_kinetic_ratio);
+  w.put<std::int32_t>(p.relax_max_iterations);
+  w.put<std::int32_t>(p.threads);
+  w.put<double>(s.inputs.T_K);
+  for (double e : s.inputs.eps) w.put<double>(e);
+  w.put<double>(s.start_time_s);
+  w.put<std::uint8_t>(s.stop_defined ? 1 : 0);
+  w.put<double>(s.stop_time_s);
+  w.put<std::uint8_t>(s.checkpoint ? 1 : 0);
+  if (s.checkpoint) {
+    const std::vector<std::byte> c = dem::serialize_checkpoint(*s.checkpoint);
+    w.put<std::uint64_t>(c.size());
+    w.raw(c.data(), c.size());
+  }
+  w.put<std::uint64_t>(fnv1a(w.out.data(), w.out.size()));
+  return std::move(w.out);
+}
+
+Snapshot deserialize_snapshot(const std::byte* data, std::size_t size) {
+  if (!data) throw std::runtime_error("no bytes (null pointer)");
+  if (size < sizeof kStateMagic + 4 + 8 || std::memcmp(data, kStateMagic, sizeof kStateMagic) != 0)
+    throw std::runtime_error("not a thermodem FMU state (" + std::to_string(size) + " bytes, no 'thermodem-fmust' tag)");
+  std::uint64_t stored;
+  std::memcpy(&stored, data + size - 8, 8);
+  Reader r(data, size - 8);
+  char magic[sizeof kStateMagic];
+  r.raw(magic, sizeof magic);
+  const auto version = r.get<std::uint32_t>();
+  if (version != kStateFormatVersion)
+    throw std::runtime_error("FMU state format version " + std::to_string(version) + ", this FMU reads version " +
+                             std::to_string(kStateFormatVersion));
+  if (fnv1a(data, size - 8) != stored) throw std::runtime_error("damaged FMU state: checksum mismatch");
+  Snapshot s;
+  const auto mode = r.get<std::uint8_t>();
+  if (mode > static_cast<std::uint8_t>(Mode::terminated))
+    throw std::runtime_error("FMU state with an invalid lifecycle state " + std::to_string(mode));
+  s.mode = static_cast<Mode>(mode);
+  Parameters& p = s.parameters;
+  p.scenario = r.str();
+  p.boundary = r.str();
+  p.seed = r.get<std::int32_t>();
+  p.max_dT_per_iteration_K = r.get<double>();
+  p.relax_kinetic_ratio = r.get<double>();
+  p.relax_max_iterations = r.get<std::int32_t>();
+  p.threads = r.get<std::int32_t>();
+  s.inputs.T_K = r.get<double>();
+  for (double& e : s.inputs.eps) e = r.get<double>();
+  s.start_time_s = r.get<double>();
+  s.stop_defined = r.get<std::uint8_t>() != 0;
+  s.stop_time_s = r.get<double>();
+  if (r.get<std::uint8_t>()) {
+    const auto n = r.get<std::uint64_t>();
+    const std::byte* c = r.here();
+    r.skip(n);
+    try {
+      s.checkpoint = dem::deserialize_checkpoint(c, n);
+    } catch (const dem::CheckpointError& e) {
+      throw std::runtime_error(std::string("FMU state: ") + e.what());
+    }
+  }
+  if (r.left() != 0) throw std::runtime_error("FMU state: " + std::to_string(r.left()) + " unexpected trailing bytes");
+  if ((s.mode == Mode::step || s.mode == Mode::terminated) && !s.checkpoint)
+    throw std::runtime_error("FMU state in " + std::string(mode_name(s.mode)) + " without a sample");
+  return s;
+}
+
+// ---------------------------------------------------------------------------------------
+
+Instance::Instance(std::string name, fs::path resources, Logger logger, bool logging_on)
+    : name_(std::move(name)), resources_(std::move(resources)), logger_(std::move(logger)), logging_on_(logging_on) {}
+
+void Instance::log(Status status, const std::string& category, const std::string& message) {
+  if (!logger_) return;
+  const bool always = status == Status::error || status == Status::fatal || status == Status::warning;
+  if (!always) {
+    if (!logging_on_) return;
+    if (!enabled_categories_.empty() &&
+        std::find(enabled_categories_.begin(), enabled_categories_.end(), category) == enabled_categories_.end() &&
+        std::find(enabled_categories_.begin(), enabled_categories_.end(), "logAll") == enabled_categories_.end())
+      return;
+  }
+  logger_(status, category, message);
+}
+
+Status Instance::error(const char* fn, const std::string& message) {
+  log(Status::error, "logStatusError", std::string(fn) + ": " + message);
+  return Status::error;
+}
+
+Status Instance::unsupported(const char* fn, const std::string& why) { return error(fn, why); }
+
+bool Instance::require_mode(const char* fn, std::initializer_list<Mode> allowed) {
+  if (std::find(allowed.begin(), allowed.end(), mode_) != allowed.end()) return true;
+  std::string list;
+  for (Mode m : allowed) list += (list.empty() ? "" : ", ") + std::string(mode_name(m));
+  error(fn, std::string("not allowed in state ") + mode_name(mode_) + " (allowed in: " + list + ")");
+  return false;
+}
+
+double Instance::time() const { return start_time_s_ + (stepper_ ? stepper_->state().master_time_s : 0.0); }
+
+Status Instance::set_debug_logging(bool on, std::size_t n, const char* const categories[]) {
+  std::vector<std::string> enabled;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (!categories || !categories[k]) return error("SetDebugLogging", "null category");
+    const auto& known = log_categories();
+    if (std::find(known.begin(), known.end(), categories[k]) == known.end())
+      return error("SetDebugLogging", std::string("unknown log category '") + categories[k] + "'");
+    enabled.emplace_back(categories[k]);
+  }
+  logging_on_ = on;
+  enabled_categories_ = std::move(enabled);
+  return Status::ok;
+}
+
+Status Instance::setup_experiment(double start_s, bool stop_defined, double stop_s) {
+  const char* fn = "fmi2SetupExperiment";
+  if (!require_mode(fn, {Mode::instantiated})) return Status::error;
+  if (!std::isfinite(start_s)) return error(fn, "startTime must be finite, got " + number(start_s));
+  if (stop_defined && !(stop_s >= start_s)) return error(fn, "stopTime " + number(stop_s) + " before startTime");
+  start_time_s_ = start_s;
+  stop_defined_ = stop_defined;
+  stop_time_s_ = stop_s;
+  experiment_set_ = true;
+  return Status::ok;
+}
+
+Status Instance::enter_initialization(const char* fn) {
+  if (!require_mode(fn, {Mode::instantiated})) return Status::error;
+  mode_ = Mode::initialization;
+  log(Status::ok, "logEvents", std::string(fn) + ": -> InitializationMode");
+  return Status::ok;
+}
+
+Status Instance::enter_initialization(const char* fn, double start_s, bool stop_defined, double stop_s) {
+  if (!require_mode(fn, {Mode::instantiated})) return Status::error;
+  if (!std::isfinite(start_s)) return error(fn, "startTime must be finite, got " + number(start_s));
+  if (stop_defined && !(stop_s >= start_s)) return error(fn, "stopTime " + number(stop_s) + " before startTime");
+  start_time_s_ = start_s;
+  stop_defined_ = stop_defined;
+  stop_time_s_ = stop_s;
+  return enter_initialization(fn);
+}
+
+void Instance::build() {
+  fs::path file = parameters_.scenario;
+  if (file.is_relative()) {
+    if (resources_.empty())
+      throw std::runtime_error("the master gave no resource location, so the relative scenario '" +
+                               parameters_.scenario + "' cannot be found");
+    file = resources_ / file;
+  }
+  std::vector<std::string> overrides;
+  if (parameters_.seed > 0) overrides.push_back("seed=" + std::to_string(parameters_.seed));
+  const dem::Scenario sc = dem::read_scenario(file, overrides);
+  dem::SampleStats stats;
+  const dem::SampleGeometry g = dem::make_sample(sc, stats);
+  dem::Engine engine(g, dem::materials_of(sc), dem::engine_settings(sc, parameters_.threads));
+  dem::StepperSettings st;
+  st.max_dT_per_iteration_K = parameters_.max_dT_per_iteration_K;
+  st.relax_kinetic_ratio = parameters_.relax_kinetic_ratio;
+  st.relax_max_iterations = static_cast<std::uint64_t>(parameters_.relax_max_iterations);
+  st.boundary = parameters_.boundary == "imposed_strain" ? dem::Boundary::imposed_strain : dem::Boundary::free;
+  stepper_ = std::make_unique<dem::Stepper>(std::move(engine), st);
+  scenario_text_ = sc.text;
+  scenario_name_ = sc.name;
+  stale_ = false;
+  refresh_outputs();
+  log(Status::ok, "logEvents",
+      "built '" + file.string() + "': " + std::to_string(outputs_.bonds) + " bonds, " +
+          std::to_string(stepper_->engine().elements().size()) + " elements, T = " + number(outputs_.T_K) + " K");
+}
+
+void Instance::refresh_outputs() { outputs_ = stepper_ ? stepper_->outputs() : dem::StepperOutputs{}; }
+
+Status Instance::exit_initialization(const char* fn) {
+  if (!require_mode(fn, {Mode::initialization})) return Status::error;
+  try {
+    if (stale_ || !stepper_) build();
+  } catch (const std::exception& e) {
+    stepper_.reset();
+    stale_ = true;
+    return error(fn, std::string("cannot build the sample: ") + e.what());
+  }
+  mode_ = Mode::step;
+  log(Status::ok, "logEvents", std::string(fn) + ": -> StepMode at t = " + number(time()) + " s");
+  return Status::ok;
+}
+
+Status Instance::do_step(const char* fn, double t, double h) {
+  if (!require_mode(fn, {Mode::step})) return Status::error;
+  if (!std::isfinite(h) || h < 0) return error(fn, "communicationStepSize must be finite and >= 0, got " + number(h));
+  if (!std::isfinite(t)) return error(fn, "currentCommunicationPoint must be finite, got " + number(t));
+  const double now = time();
+  if (std::fabs(t - now) > 1e-9 * std::max({1.0, std::fabs(now), h}))
+    return error(fn, "currentCommunicationPoint " + number(t) + " s is not the FMU's time " + number(now) + " s");
+  try {
+    stepper_->set_temperature(inputs_.T_K);
+    stepper_->set_imposed_strain(inputs_.eps);
+    stepper_->advance(h);
+    refresh_outputs();
+  } catch (const std::exception& e) {
+    mode_ = Mode::error;
+    return error(fn, std::string("the step failed: ") + e.what());
+  }
+  log(Status::ok, "logAll",
+      std::string(fn) + ": t = " + number(time()) + " s, T = " + number(outputs_.T_K) + " K, broken " +
+          std::to_string(outputs_.broken_bonds));
+  return Status::ok;
+}
+
+Status Instance::terminate(const char* fn) {
+  if (!require_mode(fn, {Mode::initialization, Mode::step, Mode::error})) return Status::error;
+  mode_ = Mode::terminated;
+  log(Status::ok, "logEvents", std::string(fn) + ": -> Terminated");
+  return Status::ok;
+}
+
+Status Instance::reset(const char* fn) {
+  mode_ = Mode::instantiated;
+  parameters_ = Parameters{};
+  inputs_ = Inputs{};
+  start_time_s_ = stop_time_s_ = 0;
+  stop_defined_ = experiment_set_ = false;
+  stepper_.reset();
+  stale_ = true;
+  outputs_ = {};
+  log(Status::ok, "logEvents", std::string(fn) + ": -> Instantiated");
+  return Status::ok;
+}
+
+// ---- values ----
+
+std::optional<double> Instance::real_value(std::uint32_t r) const {
+  switch (r) {
+    case vr::T: return inputs_.T_K;
+    case vr::eps_xx_imposed: return inputs_.eps[0];
+    case vr::eps_yy_imposed: return inputs_.eps[1];
+    case vr::eps_zz_imposed: return inputs_.eps[2];
+    case vr::max_dT_per_iteration: return parameters_.max_dT_per_iteration_K;
+    case vr::relax_kinetic_ratio: return parameters_.relax_kinetic_ratio;
+    case vr::sigma_xx: return outputs_.sigma_Pa[0];
+    case vr::sigma_yy: return outputs_.sigma_Pa[1];
+    case vr::sigma_zz: return outputs_.sigma_Pa[2];
+    case vr::eps_xx: return outputs_.eps[0];
+    case vr::eps_yy: return outputs_.eps[1];
+    case vr::eps_zz: return outputs_.eps[2];
+    case vr::damage:
+      return outputs_.bonds ? static_cast<double>(outputs_.broken_bonds) / static_cast<double>(outputs_.bonds) : 0.0;
+    case vr::T_sample: return outputs_.T_K;
+    default: return std::nullopt;
+  }
+}
+
+std::optional<std::int32_t> Instance::integer_value(std::uint32_t r) const {
+  auto clamp = [](std::uint64_t x) {
+    return static_cast<std::int32_t>(std::min<std::uint64_t>(x, std::numeric_limits<std::int32_t>::max()));
+  };
+  switch (r) {
+    case vr::seed: return parameters_.seed;
+    case vr::relax_max_iterations: return parameters_.relax_max_iterations;
+    case vr::threads: return parameters_.threads;
+    case vr::broken_bonds: return clamp(outputs_.broken_bonds);
+    case vr::bonds: return clamp(outputs_.bonds);
+    case vr::iterations: return clamp(outputs_.iteration);
+    default: return std::nullopt;
+  }
+}
+
+namespace {
+const char* type_name(Type t) { return t == Type::real ? "Real/Float64" : t == Type::integer ? "Integer/Int32" : "String"; }
+}  // namespace
+
+#define THERMODEM_CHECK_GET(TYPE)                                                                         \
+  if (!require_mode(fn, {Mode::initialization, Mode::step, Mode::terminated, Mode::error})) return Status::error; \
+  if (n > 0 && (!vrs || !out)) return error(fn, "null value reference or value array");                  \
+  for (std::size_t k = 0; k < n; ++k) {                                                                   \
+    const Variable* v = find_variable(vrs[k]);                                                            \
+    if (!v) return error(fn, "unknown value reference " + std::to_string(vrs[k]));                        \
+    if (v->type != TYPE)                                                                                  \
+      return error(fn, "value reference " + std::to_string(vrs[k]) + " (" + v->name + ") is of type " +   \
+                           type_name(v->type) + ", not " + type_name(TYPE));                              \
+    if (v->causality == Causality::output && mode_ == Mode::initialization && (stale_ || !stepper_)) {    \
+      try {                                                                                               \
+        build();                                                                                          \
+      } catch (const std::exception& e) {                                                                 \
+        stepper_.reset();                                                                                 \
+        stale_ = true;                                                                                    \
+        return error(fn, std::string("cannot build the sample for output ") + v->name + ": " + e.what()); \
+      }                                                                                                   \
+    }                                                                                                     \
+  }
+
+Status Instance::get_real(const char* fn, const std::uint32_t vrs[], std::size_t n, double out[]) {
+  THERMODEM_CHECK_GET(Type::real)
+  for (std::size_t k = 0; k < n; ++k) out[k] = *real_value(vrs[k]);
+  return Status::ok;
+}
+
+Status Instance::get_integer(const char* fn, const std::uint32_t vrs[], std::size_t n, std::int32_t out[]) {
+  THERMODEM_CHECK_GET(Type::integer)
+  for (std::size_t k = 0; k < n; ++k) out[k] = *integer_value(vrs[k]);
+  return Status::ok;
+}
+
+Status Instance::get_string(const char* fn, const std::uint32_t vrs[], std::size_t n, const char* out[]) {
+  THERMODEM_CHECK_GET(Type::string)
+  string_buffer_.clear();
+  string_buffer_.reserve(n);
+  for (std::size_t k = 0; k < n; ++k)
+    string_buffer_.push_back(vrs[k] == vr::scenario ? parameters_.scenario : parameters_.boundary);
+  for (std::size_t k = 0; k < n; ++k) out[k] = string_buffer_[k].c_str();
+  return Status::ok;
+}
+#undef THERMODEM_CHECK_GET
+
+Status Instance::check_set(const char* fn, const Variable& v) {
+  if (v.causality == Causality::output)
+    return error(fn, std::string("'") + v.name + "' is an output and cannot be set");
+  if (v.causality == Causality::parameter) {
+    if (!require_mode(fn, {Mode::instantiated, Mode::initialization})) return Status::error;
+  } else if (!require_mode(fn, {Mode::instantiated, Mode::initialization, Mode::step})) {
+    return Status::error;
+  }
+  return Status::ok;
+}
+
+#define THERMODEM_CHECK_SET(TYPE)                                                                       \
+  if (n > 0 && (!vrs || !in)) return error(fn, "null value reference or value array");                 \
+  for (std::size_t k = 0; k < n; ++k) {                                                                 \
+    const Variable* v = find_variable(vrs[k]);                                                          \
+    if (!v) return error(fn, "unknown value reference " + std::to_string(vrs[k]));                      \
+    if (v->type != TYPE)                                                                                \
+      return error(fn, "value reference " + std::to_string(vrs[k]) + " (" + v->name + ") is of type " + \
+                           type_name(v->type) + ", not " + type_name(TYPE));                            \
+    if (check_set(fn, *v) != Status::ok) return Status::error;                                          \
+  }
+
+Status Instance::set_real(const char* fn, const std::uint32_t vrs[], std::size_t n, const double in[]) {
+  THERMODEM_CHECK_SET(Type::real)
+  for (std::size_t k = 0; k < n; ++k) {
+    const double x = in[k];
+    const std::uint32_t r = vrs[k];
+    const std::string name = find_variable(r)->name;
+    if (!std::isfinite(x)) return error(fn, name + " must be finite, got " + number(x));
+    switch (r) {
+      case vr::T:
+        if (!(x > 0)) return error(fn, "T must be > 0 K, got " + number(x));
+        inputs_.T_K = x;
+        break;
+      case vr::eps_xx_imposed:
+      case vr::eps_yy_imposed:
+      case vr::eps_zz_imposed:
+        if (!(std::fabs(x) < 0.1)) return error(fn, name + " must be below 0.1 in magnitude, got " + number(x));
+        inputs_.eps[r - vr::eps_xx_imposed] = x;
+        break;
+      case vr::max_dT_per_iteration:
+        if (!(x > 0)) return error(fn, "max_dT_per_iteration must be > 0 K, got " + number(x));
+        parameters_.max_dT_per_iteration_K = x;
+        stale_ = true;
+        break;
+      case vr::relax_kinetic_ratio:
+        if (!(x > 0 && x < 1)) return error(fn, "relax_kinetic_ratio must be in (0, 1), got " + number(x));
+        parameters_.relax_kinetic_ratio = x;
+        stale_ = true;
+        break;
+      default: return error(fn, "value reference " + std::to_string(r) + " cannot be set");
+    }
+  }
+  return Status::ok;
+}
+
+Status Instance::set_integer(const char* fn, const std::uint32_t vrs[], std::size_t n, const std::int32_t in[]) {
+  THERMODEM_CHECK_SET(Type::integer)
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::int32_t x = in[k];
+    switch (vrs[k]) {
+      case vr::seed:
+        if (x < 0) return error(fn, "seed must be >= 0, got " + std::to_string(x));
+        parameters_.seed = x;
+        break;
+      case vr::relax_max_iterations:
+        if (x < 0) return error(fn, "relax_max_iterations must be >= 0, got " + std::to_string(x));
+        parameters_.relax_max_iterations = x;
+        break;
+      case vr::threads:
+        if (x < 0 || x > 4096) return error(fn, "threads must be in [0, 4096], got " + std::to_string(x));
+        parameters_.threads = x;
+        break;
+      default: return error(fn, "value reference " + std::to_string(vrs[k]) + " cannot be set");
+    }
+    stale_ = true;
+  }
+  return Status::ok;
+}
+
+Status Instance::set_string(const char* fn, const std::uint32_t vrs[], std::size_t n, const char* const in[]) {
+  THERMODEM_CHECK_SET(Type::string)
+  for (std::size_t k = 0; k < n; ++k) {
+    if (!in[k]) return error(fn, std::string("null string for ") + find_variable(vrs[k])->name);
+    const std::string x = in[k];
+    if (vrs[k] == vr::boundary) {
+      if (x != "free" && x != "imposed_strain")
+        return error(fn, "boundary must be 'free' or 'imposed_strain', got '" + x + "'");
+      parameters_.boundary = x;
+    } else {
+      if (x.empty()) return error(fn, "scenario must not be empty");
+      parameters_.scenario = x;
+    }
+    stale_ = true;
+  }
+  return Status::ok;
+}
+#undef THERMODEM_CHECK_SET
+
+// ---- FMU states ----
+
+Snapshot Instance::snapshot() const {
+  Snapshot s;
+  s.mode = mode_;
+  s.parameters = parameters_;
+  s.inputs = inputs_;
+  s.start_time_s = start_time_s_;
+  s.stop_defined = stop_defined_;
+  s.stop_time_s = stop_time_s_;
+  if (stepper_ && !stale_) {
+    dem::Checkpoint c;
+    c.code_version = THERMODEM_VERSION;
+    c.scenario_text = scenario_text_;
+    c.scenario_name = scenario_name_;
+    c.engine = stepper_->engine().state();
+    c.stepper = stepper_->state();
+    c.run.stage_time_s = stepper_->state().master_time_s;
+    s.checkpoint = std::move(c);
+  }
+  return s;
+}
+
+void Instance::restore(const Snapshot& s) {
+  std::unique_ptr<dem::Stepper> stepper;
+  if (s.checkpoint) {
+    dem::Engine engine(s.checkpoint->engine, s.parameters.threads);
+    stepper = std::make_unique<dem::Stepper>(std::move(engine), s.checkpoint->stepper);
+  }
+  mode_ = s.mode;
+  parameters_ = s.parameters;
+  inputs_ = s.inputs;
+  start_time_s_ = s.start_time_s;
+  stop_defined_ = s.stop_defined;
+  stop_time_s_ = s.stop_time_s;
+  stepper_ = std::move(stepper);
+  stale_ = !stepper_;
+  if (s.checkpoint) {
+    scenario_text_ = s.checkpoint->scenario_text;
+    scenario_name_ = s.checkpoint->scenario_name;
+  }
+  refresh_outputs();
+}
+
+StateHandle* Instance::handle_of(const char* fn, void* state) {
+  auto* h = static_cast<StateHandle*>(state);
+  if (!h) {
+    error(fn, "null FMU state");
+    return nullptr;
+  }
+  if (h->magic != StateHandle::kMagic) {
+    error(fn, "not an FMU state of this FMU");
+    return nullptr;
+  }
+  return h;
+}
+
+Status Instance::get_state(const char* fn, void** state) {
+  if (!require_mode(fn, {Mode::instantiated, Mode::initialization, Mode::step, Mode::terminated}))
+    return Status::error;
+  if (!state) return error(fn, "null FMU state pointer");
+  try {
+    if (*state) {
+      StateHandle* h = handle_of(fn, *state);
+      if (!h) return Status::error;
+      h->snapshot = snapshot();
+      h->bytes.reset();
+    } else {
+      auto h = std::make_unique<StateHandle>();
+      h->snapshot = snapshot();
+      *state = h.release();
+    }
+  } catch (const std::exception& e) {
+    return error(fn, e.what());
+  }
+  return Status::ok;
+}
+
+Status Instance::set_state(const char* fn, void* state) {
+  if (!require_mode(fn, {Mode::instantiated, Mode::initialization, Mode::step, Mode::terminated}))
+    return Status::error;
+  StateHandle* h = handle_of(fn, state);
+  if (!h) return Status::error;
+  try {
+    restore(h->snapshot);
+  } catch (const std::exception& e) {
+    return error(fn, std::string("cannot restore the state: ") + e.what());
+  }
+  log(Status::ok, "logEvents", std::string(fn) + ": restored, " + mode_name(mode_) + " at t = " + number(time()) + " s");
+  return Status::ok;
+}
+
+Status Instance::free_state(const char* fn, void** state) {
+  if (!state || !*state) return Status::ok;
+  StateHandle* h = handle_of(fn, *state);
+  if (!h) return Status::error;
+  h->magic = 0;
+  delete h;
+  *state = nullptr;
+  return Status::ok;
+}
+
+Status Instance::serialized_size(const char* fn, void* state, std::size_t* size) {
+  StateHandle* h = handle_of(fn, state);
+  if (!h) return Status::error;
+  if (!size) return error(fn, "null size pointer");
+  try {
+    if (!h->bytes) h->bytes = serialize_snapshot(h->snapshot);
+  } catch (const std::exception& e) {
+    return error(fn, e.what());
+  }
+  *size = h->bytes->size();
+  return Status::ok;
+}
+
+Status Instance::serialize(const char* fn, void* state, std::byte* out, std::size_t size) {
+  std::size_t need = 0;
+  if (serialized_size(fn, state, &need) != Status::ok) return Status::error;
+  if (!out) return error(fn, "null buffer");
+  if (size < need)
+    return error(fn, "buffer of " + std::to_string(size) + " bytes, the state needs " + std::to_string(need));
+  const auto& bytes = *static_cast<StateHandle*>(state)->bytes;
+  std::copy(bytes.begin(), bytes.end(), out);
+  return Status::ok;
+}
+
+Status Instance::deserialize(const char* fn, const std::byte* in, std::size_t size, void** state) {
+  if (!state) return error(fn, "null FMU state pointer");
+  try {
+    auto h = std::make_unique<StateHandle>();
+    h->snapshot = deserialize_snapshot(in, size);
+    h->bytes = std::vector<std::byte>(in, in + size);
+    *state = h.release();
+  } catch (const std::exception& e) {
+    return error(fn, e.what());
+  }
+  return Status::ok;
+}
+
+}  // namespace thermodem::fmu

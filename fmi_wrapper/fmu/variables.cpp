@@ -1,0 +1,103 @@
+#include "fmu/variables.hpp"
+
+#include <cstdio>
+
+namespace thermodem::fmu {
+
+const std::vector<Variable>& variables() {
+  using C = Causality;
+  using V = Variability;
+  using I = Initial;
+  using Y = Type;
+  static const std::vector<Variable> table = {
+      {vr::T, "T", C::input, V::continuous, I::none, Y::real, "K", "723.15",
+       "Temperature the sample is ramped to during the next step (at most max_dT_per_iteration per DEM iteration)"},
+      {vr::eps_xx_imposed, "eps_xx_imposed", C::input, V::continuous, I::none, Y::real, "1", "0",
+       "Imposed macroscopic strain xx (boundary = imposed_strain), |eps| < 0.1"},
+      {vr::eps_yy_imposed, "eps_yy_imposed", C::input, V::continuous, I::none, Y::real, "1", "0",
+       "Imposed macroscopic strain yy (boundary = imposed_strain), |eps| < 0.1"},
+      {vr::eps_zz_imposed, "eps_zz_imposed", C::input, V::continuous, I::none, Y::real, "1", "0",
+       "Imposed macroscopic strain zz (boundary = imposed_strain), |eps| < 0.1"},
+      {vr::scenario, "scenario", C::parameter, V::fixed, I::exact, Y::string, "", "scenario.yaml",
+       "Scenario YAML (sample, materials, integrator); a relative path is resolved in the FMU's resources folder"},
+      {vr::boundary, "boundary", C::parameter, V::fixed, I::exact, Y::string, "", "free",
+       "Faces: free (traction-free) or imposed_strain (eps_*_imposed displace the face sets)"},
+      {vr::seed, "seed", C::parameter, V::fixed, I::exact, Y::integer, "", "0",
+       "Scenario seed (packing and inclusion placement); 0 keeps the scenario's own seed"},
+      {vr::max_dT_per_iteration, "max_dT_per_iteration", C::parameter, V::fixed, I::exact, Y::real, "K", "0.05",
+       "Largest temperature change per DEM iteration while ramping to T"},
+      {vr::relax_kinetic_ratio, "relax_kinetic_ratio", C::parameter, V::fixed, I::exact, Y::real, "1", "0.001",
+       "Relaxation tolerance: relax after the ramp until kinetic energy / its peak falls below this"},
+      {vr::relax_max_iterations, "relax_max_iterations", C::parameter, V::fixed, I::exact, Y::integer, "", "2000",
+       "Cap on the relaxation iterations of one step"},
+      {vr::threads, "threads", C::parameter, V::fixed, I::exact, Y::integer, "", "1",
+       "OpenMP threads of this instance's engine (0: OpenMP default); results do not depend on it"},
+      {vr::sigma_xx, "sigma_xx", C::output, V::continuous, I::calculated, Y::real, "Pa", "",
+       "Macroscopic stress xx from the face forces"},
+      {vr::sigma_yy, "sigma_yy", C::output, V::continuous, I::calculated, Y::real, "Pa", "",
+       "Macroscopic stress yy from the face forces"},
+      {vr::sigma_zz, "sigma_zz", C::output, V::continuous, I::calculated, Y::real, "Pa", "",
+       "Macroscopic stress zz from the face forces"},
+      {vr::eps_xx, "eps_xx", C::output, V::continuous, I::calculated, Y::real, "1", "",
+       "Macroscopic strain xx from the box lengths, against the state at initialization"},
+      {vr::eps_yy, "eps_yy", C::output, V::continuous, I::calculated, Y::real, "1", "",
+       "Macroscopic strain yy from the box lengths, against the state at initialization"},
+      {vr::eps_zz, "eps_zz", C::output, V::continuous, I::calculated, Y::real, "1", "",
+       "Macroscopic strain zz from the box lengths, against the state at initialization"},
+      {vr::broken_bonds, "broken_bonds", C::output, V::discrete, I::calculated, Y::integer, "", "",
+       "Number of broken bonds"},
+      {vr::bonds, "bonds", C::output, V::discrete, I::calculated, Y::integer, "", "", "Number of bonds"},
+      {vr::damage, "damage", C::output, V::continuous, I::calculated, Y::real, "1", "",
+       "Damage: broken bonds / bonds"},
+      {vr::T_sample, "T_sample", C::output, V::continuous, I::calculated, Y::real, "K", "",
+       "Temperature of the sample at the end of the step"},
+      {vr::iterations, "iterations", C::output, V::discrete, I::calculated, Y::integer, "", "",
+       "DEM iterations run since the sample was built"},
+  };
+  return table;
+}
+
+const Variable* find_variable(std::uint32_t r) {
+  for (const Variable& v : variables())
+    if (v.vr == r) return &v;
+  return nullptr;
+}
+
+const std::vector<UnitDefinition>& units() {
+  static const std::vector<UnitDefinition> u = {{"K", 0, 0, 0, 1}, {"Pa", 1, -1, -2, 0}, {"1", 0, 0, 0, 0}};
+  return u;
+}
+
+const std::vector<std::string>& log_categories() {
+  static const std::vector<std::string> c = {"logStatusError", "logStatusWarning", "logEvents", "logAll"};
+  return c;
+}
+
+std::string instantiation_token() {
+  std::uint64_t h = 1469598103934665603ull;  // FNV-1a 64
+  auto mix = [&](const std::string& s) {
+    for (unsigned char ch : s) {
+      h ^= ch;
+      h *= 1099511628211ull;
+    }
+    h ^= 0xff;
+    h *= 1099511628211ull;
+  };
+  mix(THERMODEM_VERSION);
+  for (const Variable& v : variables()) {
+    mix(std::to_string(v.vr));
+    mix(v.name);
+    mix(std::to_string(static_cast<int>(v.causality)) + std::to_string(static_cast<int>(v.variability)) +
+        std::to_string(static_cast<int>(v.initial)) + std::to_string(static_cast<int>(v.type)));
+    mix(v.unit);
+    mix(v.start);
+  }
+  const std::uint64_t h2 = h * 0x9E3779B97F4A7C15ull ^ (h >> 29);
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "{%08x-%04x-%04x-%04x-%012llx}", static_cast<unsigned>(h >> 32),
+                static_cast<unsigned>((h >> 16) & 0xffff), static_cast<unsigned>(h & 0xffff),
+                static_cast<unsigned>(h2 >> 48), static_cast<unsigned long long>(h2 & 0xffffffffffffull));
+  return buf;
+}
+
+}  // namespace thermodem::fmu

@@ -1,0 +1,60 @@
+// The FMU's one variable table: the FMI 2 and FMI 3 modelDescription.xml are generated from
+// it (generator/), and the FMU's get/set functions dispatch on it, so names, value
+// references, causality, variability, units and start values cannot drift apart.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace thermodem::fmu {
+
+enum class Type { real, integer, string };  // FMI 2 Real/Integer/String, FMI 3 Float64/Int32/String
+enum class Causality { parameter, input, output };
+enum class Variability { fixed, discrete, continuous };
+enum class Initial { none, exact, calculated };  // none: the attribute is omitted
+
+// Value references (stable: a serialized state or a master's configuration refers to them).
+namespace vr {
+inline constexpr std::uint32_t T = 1, eps_xx_imposed = 2, eps_yy_imposed = 3, eps_zz_imposed = 4;
+inline constexpr std::uint32_t scenario = 10, boundary = 11, seed = 12, max_dT_per_iteration = 13,
+                               relax_kinetic_ratio = 14, relax_max_iterations = 15, threads = 16;
+inline constexpr std::uint32_t sigma_xx = 20, sigma_yy = 21, sigma_zz = 22, eps_xx = 23, eps_yy = 24, eps_zz = 25,
+                               broken_bonds = 26, bonds = 27, damage = 28, T_sample = 29, iterations = 30;
+}  // namespace vr
+
+struct Variable {
+  std::uint32_t vr;
+  const char* name;
+  Causality causality;
+  Variability variability;
+  Initial initial;
+  Type type;
+  const char* unit;   // "" for none (integers and strings)
+  const char* start;  // "" for none (calculated outputs); the value as written in the XML
+  const char* description;
+};
+
+const std::vector<Variable>& variables();
+const Variable* find_variable(std::uint32_t vr);  // nullptr for an unknown reference
+
+// Units the table uses, with their SI base-unit exponents (kg, m, s, K) for UnitDefinitions.
+struct UnitDefinition {
+  const char* name;
+  int kg, m, s, K;
+};
+const std::vector<UnitDefinition>& units();
+
+// Log categories the FMU declares and uses.
+const std::vector<std::string>& log_categories();
+
+// The FMI 2 GUID / FMI 3 instantiationToken: a hash of the table and the code version, so an
+// FMU and its modelDescription.xml must come from the same build.
+std::string instantiation_token();
+
+inline constexpr const char* kModelIdentifier = "thermodem";
+inline constexpr const char* kModelName = "thermodem";
+// The default experiment: the bundled default cooling (723.15 K -> 293.15 K over 8600 s).
+inline constexpr double kDefaultStart = 0, kDefaultStop = 8600, kDefaultStep = 10;
+
+}  // namespace thermodem::fmu

@@ -1,0 +1,263 @@
+#include "master/cosim.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+namespace fmi_master {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string trim(std::string s) {
+  const auto a = s.find_first_not_of(" \t\r\n");
+  if (a == std::string::npos) return "";
+  const auto b = s.find_last_not_of(" \t\r\n");
+  return s.substr(a, b - a + 1);
+}
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream s(line);
+  std::string cell;
+  while (std::getline(s, cell, ',')) out.push_back(trim(cell));
+  if (!line.empty() && line.back() == ',') out.emplace_back();
+  return out;
+}
+
+// "T [K]" -> ("T", "K"); "T" -> ("T", "")
+std::pair<std::string, std::string> name_and_unit(const std::string& h) {
+  const auto open = h.find('[');
+  if (open == std::string::npos) return {trim(h), ""};
+  const auto close = h.find(']', open);
+  return {trim(h.substr(0, open)), trim(h.substr(open + 1, close == std::string::npos ? std::string::npos : close - open - 1))};
+}
+
+std::string num(double x) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%.17g", x);
+  return b;
+}
+
+}  // namespace
+
+double InputSchedule::value(std::size_t c, double t) const {
+  const std::vector<double>& v = columns[c];
+  if (t <= t_s.front()) return v.front();
+  for (std::size_t k = 1; k < t_s.size(); ++k)
+    if (t <= t_s[k]) return v[k - 1] + (v[k] - v[k - 1]) * ((t - t_s[k - 1]) / (t_s[k] - t_s[k - 1]));
+  return v.back();
+}
+
+InputSchedule read_input_schedule(const fs::path& csv) {
+  std::ifstream in(csv);
+  if (!in) throw MasterError(csv.string() + ": cannot read the schedule");
+  std::string line;
+  std::size_t line_no = 0;
+  std::vector<std::string> header;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (!trim(line).empty() && trim(line)[0] != '#') {
+      header = split(line);
+      break;
+    }
+  }
+  if (header.size() < 2) throw MasterError(csv.string() + ": a header `time [s],NAME [unit],...` is needed");
+  const auto [tname, tunit] = name_and_unit(header[0]);
+  if (tname != "time") throw MasterError(csv.string() + ":" + std::to_string(line_no) + ": the first column must be `time [s]`, got '" + header[0] + "'");
+  double t_scale = 1;
+  if (tunit == "min") t_scale = 60;
+  else if (tunit == "h") t_scale = 3600;
+  else if (!tunit.empty() && tunit != "s") throw MasterError(csv.string() + ": time unit '" + tunit + "' (s, min or h)");
+  InputSchedule s;
+  std::vector<double> scale(header.size(), 1.0), offset(header.size(), 0.0);
+  for (std::size_t k = 1; k < header.size(); ++k) {
+    auto [n, u] = name_and_unit(header[k]);
+    if (n.empty()) throw MasterError(csv.string() + ": column " + std::to_string(k + 1) + " has no name");
+    if (n == "T" && u == "C") offset[k] = 273.15;
+    s.names.push_back(n);
+  }
+  s.columns.resize(s.names.size());
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (trim(line).empty() || trim(line)[0] == '#') continue;
+    const auto cells = split(line);
+    if (cells.size() != header.size())
+      throw MasterError(csv.string() + ":" + std::to_string(line_no) + ": " + std::to_string(cells.size()) +
+                        " values, the header has " + std::to_string(header.size()));
+    std::vector<double> row;
+    for (const std::string& c : cells) {
+      std::size_t used = 0;
+      double x = 0;
+      try {
+        x = std::stod(c, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used == 0 || used != c.size() || !std::isfinite(x))
+        throw MasterError(csv.string() + ":" + std::to_string(line_no) + ": '" + c + "' is not a finite number");
+      row.push_back(x);
+    }
+    const double t = row[0] * t_scale;
+    if (!s.t_s.empty() && !(t > s.t_s.back()))
+      throw MasterError(csv.string() + ":" + std::to_string(line_no) + ": times must increase strictly");
+    s.t_s.push_back(t);
+    for (std::size_t k = 1; k < row.size(); ++k) s.columns[k - 1].push_back(row[k] + offset[k]);
+  }
+  if (s.t_s.size() < 2) throw MasterError(csv.string() + ": at least two rows are needed");
+  return s;
+}
+
+namespace {
+
+void check(Instance& in, Status s, const std::string& what) {
+  if (s >= kError)
+    throw MasterError(what + " failed (" + status_name(s) + "): " + in.last_error());
+}
+
+bool reached(double t, double at, double h) { return std::fabs(t - at) <= 1e-9 * std::max(1.0, h); }
+
+}  // namespace
+
+CosimResult run_cosim(const CosimOptions& o, std::ostream& log) {
+  if (!(o.step_s > 0) || !std::isfinite(o.step_s)) throw MasterError("--step must be a finite value > 0");
+  const InputSchedule schedule = read_input_schedule(o.schedule);
+  std::unique_ptr<Fmu> fmu = Fmu::open(o.fmu);
+  const ModelDescription& md = fmu->model();
+
+  std::vector<const ModelVariable*> inputs;  // per schedule column
+  for (const std::string& n : schedule.names) {
+    const ModelVariable* v = md.find(n);
+    if (!v || v->causality != "input")
+      throw MasterError(o.schedule.string() + ": column '" + n + "' is not an input of " + md.model_name);
+    if (v->type != VarType::real && v->type != VarType::integer)
+      throw MasterError(o.schedule.string() + ": input '" + n + "' is not numeric");
+    inputs.push_back(v);
+  }
+  std::vector<const ModelVariable*> outputs;
+  for (std::uint32_t r : md.outputs)
+    for (const ModelVariable& v : md.variables)
+      if (v.vr == r && v.causality == "output" && v.type != VarType::other) {
+        outputs.push_back(&v);
+        break;
+      }
+
+  auto instance = fmu->instantiate("cosim", o.logging, [&](const LogRecord& r) {
+    if (o.logging || r.status >= kWarning)
+      log << "[" << status_name(r.status) << "] " << r.category << ": " << r.message << "\n";
+  });
+  Instance& in = *instance;
+  for (const auto& [name, value] : o.set) {
+    const ModelVariable* v = md.find(name);
+    if (!v) throw MasterError("--set " + name + ": no such variable in " + md.model_name);
+    check(in, in.set_from_text(*v, value), "setting " + name);
+  }
+
+  double t = schedule.t_s.front();
+  const double stop = o.stop_s.value_or(schedule.t_s.back());
+  auto set_inputs = [&](double at) {
+    for (std::size_t k = 0; k < inputs.size(); ++k)
+      check(in, in.set_from_text(*inputs[k], num(schedule.value(k, at))), "setting input " + inputs[k]->name);
+  };
+  set_inputs(t);
+  check(in, in.enter_initialization(t, stop), "entering initialization");
+  check(in, in.exit_initialization(), "exiting initialization");
+
+  if (o.restore_from) {
+    std::ifstream f(*o.restore_from, std::ios::binary);
+    if (!f) throw MasterError(o.restore_from->string() + ": cannot read the serialized state");
+    std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    std::ifstream tf(o.restore_from->string() + ".time");
+    if (!(tf >> t)) throw MasterError(o.restore_from->string() + ".time: missing (the state's master time)");
+    void* s = nullptr;
+    check(in, in.deserialize_state(bytes, &s), "deserializing " + o.restore_from->string());
+    check(in, in.set_state(s), "restoring the deserialized state");
+    in.free_state(&s);
+    log << "restored " << o.restore_from->string() << " (" << bytes.size() << " bytes) at t = " << t << " s\n";
+  }
+
+  fs::create_directories(o.out_dir);
+  std::ofstream csv(o.out_dir / "outputs.csv");
+  if (!csv) throw MasterError((o.out_dir / "outputs.csv").string() + ": cannot write");
+  auto column = [](const ModelVariable& v) {
+    if (!v.unit.empty()) return v.name + " [" + v.unit + "]";
+    if (v.type == VarType::integer || v.type == VarType::boolean) return v.name + " [1]";
+    return v.name;
+  };
+  csv << "time [s]";
+  for (const ModelVariable* v : inputs) csv << ',' << column(*v);
+  for (const ModelVariable* v : outputs) csv << ',' << column(*v);
+  csv << '\n';
+  CosimResult result;
+  std::vector<double> last_inputs(inputs.size());
+  for (std::size_t k = 0; k < inputs.size(); ++k) last_inputs[k] = schedule.value(k, t);
+  auto row = [&]() {
+    csv << num(t);
+    for (double x : last_inputs) csv << ',' << num(x);
+    for (const ModelVariable* v : outputs) {
+      std::string text;
+      check(in, in.get_as_text(*v, text), "reading " + v->name);
+      csv << ',' << text;
+    }
+    csv << '\n';
+    ++result.rows;
+  };
+  row();
+
+  void* saved = nullptr;
+  double saved_t = 0;
+  std::vector<bool> restored(o.restore_at.size(), false);
+  std::vector<bool> saved_done(o.save_at.size(), false), serialized(o.serialize_at.size(), false);
+  while (t < stop - 1e-9 * o.step_s) {
+    double next = t + o.step_s;
+    if (next >= stop - 1e-9 * o.step_s) next = stop;
+    const double at = o.inputs_at_step_end ? next : t;
+    for (std::size_t k = 0; k < inputs.size(); ++k) last_inputs[k] = schedule.value(k, at);
+    set_inputs(at);
+    check(in, in.do_step(t, next - t), "doStep at t = " + num(t) + " s");
+    t = next;
+    ++result.steps;
+    row();
+    for (std::size_t k = 0; k < o.save_at.size(); ++k)
+      if (!saved_done[k] && reached(t, o.save_at[k], o.step_s)) {
+        check(in, in.get_state(&saved), "getting the FMU state");
+        saved_t = t;
+        saved_done[k] = true;
+        log << "saved the FMU state at t = " << t << " s\n";
+      }
+    for (std::size_t k = 0; k < o.serialize_at.size(); ++k)
+      if (!serialized[k] && reached(t, o.serialize_at[k].first, o.step_s)) {
+        void* s = nullptr;
+        check(in, in.get_state(&s), "getting the FMU state");
+        std::vector<std::uint8_t> bytes;
+        check(in, in.serialize_state(s, bytes), "serializing the FMU state");
+        in.free_state(&s);
+        const fs::path& file = o.serialize_at[k].second;
+        std::ofstream(file, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()),
+                                                    static_cast<std::streamsize>(bytes.size()));
+        std::ofstream(file.string() + ".time") << num(t) << "\n";
+        serialized[k] = true;
+        log << "serialized the FMU state at t = " << t << " s to " << file.string() << " (" << bytes.size()
+            << " bytes)\n";
+      }
+    for (std::size_t k = 0; k < o.restore_at.size(); ++k)
+      if (!restored[k] && reached(t, o.restore_at[k], o.step_s)) {
+        restored[k] = true;
+        if (!saved) throw MasterError("--restore-at " + num(o.restore_at[k]) + ": no state saved before it");
+        check(in, in.set_state(saved), "restoring the FMU state");
+        log << "restored the FMU state of t = " << saved_t << " s at t = " << t << " s\n";
+        t = saved_t;
+      }
+  }
+  if (saved) in.free_state(&saved);
+  check(in, in.terminate(), "terminating");
+  result.end_time_s = t;
+  csv.flush();
+  if (!csv) throw MasterError((o.out_dir / "outputs.csv").string() + ": write failed");
+  return result;
+}
+
+}  // namespace fmi_master

@@ -1,0 +1,34 @@
+// From a validated scenario to an engine: the sample (built or loaded, inclusions placed),
+// the materials and the engine settings. Shared by the `thermodem` driver and the FMU.
+#pragma once
+
+#include "scenario/scenario.hpp"
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace dem {
+
+// Engine settings of a scenario; `threads` >= 0 overrides the scenario's thread count.
+EngineSettings engine_settings(const Scenario& scenario, int threads);
+
+// The materials by phase: matrix, then the inclusion if any.
+std::vector<Material> materials_of(const Scenario& scenario);
+
+// "file" of the scenario, or its name for a scenario from a string.
+std::string origin_of(const Scenario& scenario);
+
+// Progress of a sample build: phase name and fraction done.
+using BuildProgress = std::function<void(const std::string& phase, double fraction)>;
+
+// Builds (with `progress`, may be empty) or loads the scenario's sample and its statistics,
+// then places the scenario's inclusions (sample.inclusions) if any; their report goes to
+// `inclusions` when given. Throws SampleFileError, or ScenarioError for inclusions that do
+// not fit.
+SampleGeometry make_sample(const Scenario& scenario, SampleStats& stats,
+                           std::optional<InclusionReport>* inclusions = nullptr,
+                           const BuildProgress& progress = {});
+
+}  // namespace dem
