@@ -69,3 +69,7 @@ target_link_libraries(fmi_master PUBLIC PkgConfig::LIBZIP PkgConfig::PUGIXML ${C
 # fmi2Status and fmi3Status share their numbers (0 OK ... 4 Fatal); the loader's
 # `version == 2 ? fmi2Call() : fmi3Call()` mixes the two enums on purpose.
 set_source_files_properties(master/fmu.cpp PROPERTIES COMPILE_OPTIONS -Wno-enum-compare)
+
+# Timing of doStep and SerializeFMUstate through dlopen (a benchmark, not a test).
+add_executable(thermodem_fmu_bench bench/fmu_bench.cpp)
+target_link_libraries(thermodem_fmu_bench PRIVATE fmi_master)

@@ -55,6 +55,6 @@ std::string instantiation_token();
 inline constexpr const char* kModelIdentifier = "thermodem";
 inline constexpr const char* kModelName = "thermodem";
 // The default experiment: the bundled default cooling (723.15 K -> 293.15 K over 8600 s).
-inline constexpr double kDefaultStart = 0, kDefaultStop = 8600, kDefaultStep = 10;
+inline constexpr double kDefaultStart = 0, kDefaultStop = 8600, kDefaultStep = 100;
 
 }  // namespace thermodem::fmu

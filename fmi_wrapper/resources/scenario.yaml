@@ -19,5 +19,5 @@ materials:
 integrator: {scheme: velocity_verlet, local_damping: 0.3}
 temperature: {initial_K: 723.15}
 stages:
-  - schedule: {points: [[0, 723.15], [8600, 293.15]], master_step_s: 10}
+  - schedule: {points: [[0, 723.15], [8600, 293.15]], master_step_s: 100}
 output: {every_iterations: 100}

@@ -1,0 +1,84 @@
+// Cost of the FMU's calls through dlopen (not a test): doStep of a given temperature change,
+// and GetFMUstate + SerializeFMUstate (size and time).
+// Usage: thermodem_fmu_bench FMU [--scenario FILE] [--dT K] [--steps N] [--threads T]
+#include "master/fmu.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: thermodem_fmu_bench FMU [--scenario FILE] [--dT K] [--steps N] [--threads T]\n");
+    return 2;
+  }
+  std::string scenario;
+  double dT = 1.0;
+  int steps = 3, threads = 1;
+  for (int k = 2; k + 1 < argc; k += 2) {
+    const std::string a = argv[k];
+    if (a == "--scenario") scenario = argv[k + 1];
+    else if (a == "--dT") dT = std::atof(argv[k + 1]);
+    else if (a == "--steps") steps = std::atoi(argv[k + 1]);
+    else if (a == "--threads") threads = std::atoi(argv[k + 1]);
+  }
+  using Clock = std::chrono::steady_clock;
+  auto seconds = [](Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); };
+  try {
+    auto fmu = fmi_master::Fmu::open(argv[1]);
+    auto in = fmu->instantiate("bench");
+    auto vr = [&](const char* n) { return fmu->model().find(n)->vr; };
+    auto ok = [&](int s, const char* what) {
+      if (s >= fmi_master::kError) {
+        std::fprintf(stderr, "%s failed: %s\n", what, in->last_error().c_str());
+        std::exit(1);
+      }
+    };
+    if (!scenario.empty()) ok(in->set_string(vr("scenario"), scenario), "scenario");
+    ok(in->set_integer(vr("threads"), threads), "threads");
+    const auto t0 = Clock::now();
+    ok(in->enter_initialization(0, std::nullopt), "enter initialization");
+    ok(in->exit_initialization(), "exit initialization (sample load and engine setup)");
+    const auto t1 = Clock::now();
+    std::int32_t bonds = 0, it0 = 0, it1 = 0;
+    ok(in->get_integer(vr("bonds"), bonds), "bonds");
+    double T = 0;
+    ok(in->get_real(vr("T_sample"), T), "T");
+    std::printf("initialization: %.3f s (%d bonds, T = %.2f K)\n", seconds(t0, t1), bonds, T);
+    double t = 0;
+    for (int k = 0; k < steps; ++k) {
+      T -= dT;
+      ok(in->set_real(vr("T"), T), "T");
+      ok(in->get_integer(vr("iterations"), it0), "iterations");
+      const auto a = Clock::now();
+      ok(in->do_step(t, 1.0), "doStep");
+      const auto b = Clock::now();
+      t += 1.0;
+      ok(in->get_integer(vr("iterations"), it1), "iterations");
+      std::printf("doStep %d of %.3g K: %.3f s, %d DEM iterations (%.3f ms per iteration)\n", k + 1, dT, seconds(a, b),
+                  it1 - it0, 1e3 * seconds(a, b) / std::max(1, it1 - it0));
+    }
+    void* s = nullptr;
+    const auto a = Clock::now();
+    ok(in->get_state(&s), "GetFMUstate");
+    const auto b = Clock::now();
+    std::vector<std::uint8_t> bytes;
+    ok(in->serialize_state(s, bytes), "SerializeFMUstate");
+    const auto c = Clock::now();
+    void* r = nullptr;
+    ok(in->deserialize_state(bytes, &r), "DeSerializeFMUstate");
+    ok(in->set_state(r), "SetFMUstate");
+    const auto d = Clock::now();
+    std::printf("GetFMUstate: %.3f s; SerializedFMUstateSize + SerializeFMUstate: %.3f s, %zu bytes (%.1f MB); "
+                "DeSerialize + SetFMUstate: %.3f s\n",
+                seconds(a, b), seconds(b, c), bytes.size(), bytes.size() / 1e6, seconds(c, d));
+    in->free_state(&s);
+    in->free_state(&r);
+    ok(in->terminate(), "terminate");
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "thermodem_fmu_bench: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
