@@ -271,6 +271,7 @@ TEST_CASE("modelDescription.xml of both FMUs follows the FMI rules and comes fro
 
 TEST_CASE("FMU unzipped outside the build tree runs its bundled scenario and links Debian libraries only", "[fmi]") {
   const fs::path dir = dem::testing::scratch_dir("fmi-outside");
+  std::set<std::string> libraries;
   for (const fs::path& file : {kFmu2, kFmu3}) {
     const fs::path copy = dir / file.filename();
     fs::copy_file(file, copy);
@@ -295,12 +296,11 @@ TEST_CASE("FMU unzipped outside the build tree runs its bundled scenario and lin
     CHECK(so.find(THERMODEM_BUILD_DIR) == std::string::npos);
     CHECK(so.find(THERMODEM_SOURCE_DIR "/") == std::string::npos);
 
-    // ldd: every library resolved, each owned by an installed Debian package.
+    // ldd: every library resolved, none from the build tree or /usr/local.
     const std::string cmd = "ldd '" + fmu->binary().string() + "'";
     FILE* p = popen(cmd.c_str(), "r");
     REQUIRE(p);
     char line[1024];
-    std::vector<std::string> libs;
     while (std::fgets(line, sizeof line, p)) {
       const std::string l = line;
       INFO(l);
@@ -308,18 +308,40 @@ TEST_CASE("FMU unzipped outside the build tree runs its bundled scenario and lin
       const auto arrow = l.find("=> ");
       if (arrow == std::string::npos) continue;
       const std::string path = l.substr(arrow + 3, l.find(" (", arrow) - arrow - 3);
-      libs.push_back(path);
+      CHECK(path.rfind("/work", 0) != 0);
+      CHECK(path.find("/local/") == std::string::npos);
+      libraries.insert(path);
     }
     pclose(p);
-    CHECK(libs.size() > 5);
-    for (const std::string& lib : libs) {
-      INFO(lib);
-      CHECK(lib.rfind("/work", 0) != 0);
-      CHECK(lib.find("/local/") == std::string::npos);
-      const std::string q = "dpkg -S '" + lib + "' >/dev/null 2>&1 || dpkg -S '/usr" + lib +
-                            "' >/dev/null 2>&1 || dpkg -S \"$(readlink -f '" + lib + "')\" >/dev/null 2>&1";
-      CHECK(std::system(q.c_str()) == 0);
-    }
+  }
+  // Each library belongs to an installed Debian package (the packages tools/install-deps.sh
+  // installs and their dependencies): one dpkg -S over every library, its /usr twin (merged
+  // /usr) and its resolved path.
+  CHECK(libraries.size() > 5);
+  std::string query = "dpkg -S";
+  std::map<std::string, std::vector<std::string>> candidates;
+  for (const std::string& lib : libraries) {
+    std::vector<std::string> c{lib, fs::canonical(lib).string()};
+    if (lib.rfind("/lib", 0) == 0) c.push_back("/usr" + lib);
+    for (const std::string& x : c) query += " '" + x + "'";
+    candidates[lib] = c;
+  }
+  FILE* p = popen((query + " 2>/dev/null").c_str(), "r");
+  REQUIRE(p);
+  std::set<std::string> owned;
+  char line[2048];
+  while (std::fgets(line, sizeof line, p)) {
+    std::string l = line;
+    const auto colon = l.find(": ");
+    if (colon == std::string::npos) continue;
+    l = l.substr(colon + 2);
+    while (!l.empty() && (l.back() == '\n' || l.back() == ' ')) l.pop_back();
+    owned.insert(l);
+  }
+  pclose(p);
+  for (const auto& [lib, c] : candidates) {
+    INFO(lib);
+    CHECK(std::any_of(c.begin(), c.end(), [&](const std::string& x) { return owned.count(x) > 0; }));
   }
 }
 
