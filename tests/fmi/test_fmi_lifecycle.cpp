@@ -279,3 +279,25 @@ TEST_CASE("Two FMU instances in one process with different seeds stay independen
     CHECK(oa.back().ints[1] != ob.back().ints[1]);  // another packing: another bond count
   }
 }
+
+TEST_CASE("FMU as a constitutive point: imposed strain in and stress out", "[fmi]") {
+  for (const fs::path& file : {kFmu2, kFmu3}) {
+    auto fmu = Fmu::open(file);
+    auto in = instantiate(*fmu, "strain");
+    REQUIRE(in->set_string(vr_of(*fmu, "boundary"), "imposed_strain") == kOK);
+    REQUIRE(in->enter_initialization(0.0, 10.0) == kOK);
+    REQUIRE(in->exit_initialization() == kOK);
+    REQUIRE(in->set_real(vr_of(*fmu, "eps_xx_imposed"), 1e-4) == kOK);
+    REQUIRE(in->do_step(0.0, 1.0) == kOK);
+    double eps_xx = 0, eps_yy = 0, sigma_xx = 0, sigma_yy = 0;
+    REQUIRE(in->get_real(vr_of(*fmu, "eps_xx"), eps_xx) == kOK);
+    REQUIRE(in->get_real(vr_of(*fmu, "eps_yy"), eps_yy) == kOK);
+    REQUIRE(in->get_real(vr_of(*fmu, "sigma_xx"), sigma_xx) == kOK);
+    REQUIRE(in->get_real(vr_of(*fmu, "sigma_yy"), sigma_yy) == kOK);
+    CHECK(eps_xx == Approx(1e-4).epsilon(0.02));
+    CHECK(std::fabs(eps_yy) < 1e-6);
+    CHECK(sigma_xx > 1e6);                          // pulled along x: tension of the order of E eps
+    CHECK(std::fabs(sigma_yy) < 0.5 * sigma_xx);    // held faces across: smaller lateral stress
+    REQUIRE(in->terminate() == kOK);
+  }
+}
