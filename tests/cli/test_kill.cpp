@@ -1,13 +1,14 @@
 // A run killed with SIGKILL (at random moments, and in the middle of a checkpoint write)
 // resumes from the newest complete checkpoint of its folder and ends with the same bits as
-// an uninterrupted run. The moments are drawn at random and printed, so a failure names the
-// moment that caused it; whatever the moment, the final state must be the same.
+// an uninterrupted run. The moments are drawn at random and reported on failure; whatever the
+// moment, the final state must be the same.
 #include "support/cli.hpp"
 
 #include "checkpoints/checkpoint.hpp"
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <fcntl.h>
@@ -94,9 +95,21 @@ std::vector<std::byte> physics(const fs::path& file) {
   return dem::serialize_checkpoint(c);
 }
 
+// The iterations of the numbered checkpoints in `folder`, ascending.
+std::vector<std::uint64_t> numbered_iterations(const fs::path& folder) {
+  std::vector<std::uint64_t> out;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(folder, ec)) {
+    const std::string stem = e.path().stem().string();
+    if (e.path().extension() == ".h5" && !stem.empty() && stem.find_first_not_of("0123456789") == std::string::npos)
+      out.push_back(std::stoull(stem));
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
 struct Reference {
   fs::path dir;
-  double seconds_after_first_checkpoint = 0;
 };
 
 // The uninterrupted run, once per test process.
@@ -106,12 +119,9 @@ const Reference& reference() {
     r.dir = scratch_dir("kill-reference");
     write_text(r.dir / "kill.yaml", kScenario);
     const pid_t pid = spawn_run(r.dir);
-    REQUIRE(wait_for(pid, r.dir / "a" / "checkpoints" / "0.h5", 120));
-    const auto t0 = Clock::now();
     int status = 0;
     ::waitpid(pid, &status, 0);
     REQUIRE((WIFEXITED(status) && WEXITSTATUS(status) == 0));
-    r.seconds_after_first_checkpoint = std::chrono::duration<double>(Clock::now() - t0).count();
     return r;
   }();
   return ref;
@@ -132,22 +142,34 @@ void resume_and_compare(const fs::path& dir) {
 }  // namespace
 
 TEST_CASE("a run killed with SIGKILL at random moments resumes to the same bits", "[cli][checkpoint][kill]") {
-  const Reference& ref = reference();
-  REQUIRE(ref.seconds_after_first_checkpoint > 0.5);
+  reference();
+  // The moments are placed by the run's progress, not by wall time, so a loaded machine does
+  // not let the run finish first: wait until a checkpoint at or past a random iteration of the
+  // first, middle or last third exists, then a random 0-40 ms more, then SIGKILL.
+  constexpr std::uint64_t kIterations = 10200;
   std::mt19937_64 rng(std::random_device{}());
   for (int k = 0; k < 3; ++k) {
-    // Moments spread over the run: the first third, the middle third, the last third.
-    const double lo = ref.seconds_after_first_checkpoint * (0.05 + 0.3 * k);
-    const double delay = lo + std::uniform_real_distribution<double>(0.0, 0.25)(rng) * ref.seconds_after_first_checkpoint;
+    const std::uint64_t target = static_cast<std::uint64_t>(
+        kIterations * (0.05 + 0.3 * k + std::uniform_real_distribution<double>(0.0, 0.25)(rng)));
+    const double extra_s = std::uniform_real_distribution<double>(0.0, 0.04)(rng);
     const fs::path dir = scratch_dir("kill-" + std::to_string(k));
     write_text(dir / "kill.yaml", kScenario);
+    const fs::path folder = dir / "a" / "checkpoints";
     const pid_t pid = spawn_run(dir);
-    REQUIRE(wait_for(pid, dir / "a" / "checkpoints" / "0.h5", 120));
-    std::this_thread::sleep_for(std::chrono::duration<double>(delay));
+    REQUIRE(wait_for(pid, folder / "0.h5", 120));
+    bool reached = false;
+    for (int polls = 0; polls < 120000 && !reached; ++polls) {
+      const auto numbered = numbered_iterations(folder);
+      reached = !numbered.empty() && numbered.back() >= target;
+      if (!reached) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    std::this_thread::sleep_for(std::chrono::duration<double>(extra_s));
     const bool killed = kill_and_reap(pid);
-    INFO("kill " << k << " at " << delay << " s after the first checkpoint (run takes "
-                 << ref.seconds_after_first_checkpoint << " s); killed: " << killed);
-    CHECK_FALSE(fs::exists(dir / "a" / "checkpoints" / "final.h5"));
+    INFO("kill " << k << " after the checkpoint at iteration >= " << target << " + " << extra_s
+                 << " s; killed: " << killed);
+    REQUIRE(reached);
+    REQUIRE(killed);
+    CHECK_FALSE(fs::exists(folder / "final.h5"));
     resume_and_compare(dir);
   }
 }
