@@ -5,7 +5,8 @@
 namespace dem {
 namespace {
 
-BeamKinematics kinematics(const ElementStore& el, const BondStore& bonds, std::size_t b) {
+__attribute__((always_inline)) inline BeamKinematics kinematics(const ElementStore& el, const BondStore& bonds,
+                                                              std::size_t b) {
   const Index i = bonds.i[b], j = bonds.j[b];
   return {el.position.get(i), el.position.get(j), el.orientation.get(i), el.orientation.get(j),
           bonds.frame0.get(b)};

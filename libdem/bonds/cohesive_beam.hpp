@@ -47,9 +47,24 @@ inline BeamStiffness beam_stiffness(double E, double G, double beam_radius, doub
   return {l0, E * S / l0, E * I / l0, G * J / l0};
 }
 
+// 2 atan2(y, x) for x > 0, |y| <= x: the twist angle of a swing-twist decomposition. Twist
+// angles between bonded elements are tiny, so for |y/x| <= 0.05 an odd Taylor polynomial of
+// atan to t^15 is used (first term left out: t^17/17 <= 4.5e-24, far below the last bit);
+// beyond that, std::atan2. Both are deterministic; the polynomial also avoids libm's cost and
+// any libm difference between machines for the common case.
+inline double twist_angle(double y, double x) {
+  const double t = y / x;
+  if (!(std::fabs(t) <= 0.05)) return 2.0 * std::atan2(y, x);  // also 0/0 (a half-turn swing)
+  const double t2 = t * t;
+  const double p = 1.0 + t2 * (-1.0 / 3 + t2 * (1.0 / 5 + t2 * (-1.0 / 7 + t2 * (1.0 / 9 + t2 * (-1.0 / 11 +
+                             t2 * (1.0 / 13 + t2 * (-1.0 / 15)))))));
+  return 2.0 * t * p;
+}
+
 // Force and moments of one beam. Moment balance M_i + M_j + L e x F_j = 0 holds to round-off
 // because the shear force is 6 E I / (l0 L) (phi_i + phi_j) x e with the current length L.
-inline BeamResult cohesive_beam(const BeamKinematics& k, const BeamStiffness& s) {
+// Always inlined, so that a caller that does not read `energy` does not compute it.
+__attribute__((always_inline)) inline BeamResult cohesive_beam(const BeamKinematics& k, const BeamStiffness& s) {
   const Vec3 d = k.xj - k.xi;
   const double L = d.norm();
   const Vec3 e = d / L;
@@ -63,7 +78,7 @@ inline BeamResult cohesive_beam(const BeamKinematics& k, const BeamStiffness& s)
   // Twist about the beam axis: swing-twist decomposition of the relative rotation.
   Quat rel = Ai.conjugate() * Aj;
   if (rel.w() < 0) rel.coeffs() = -rel.coeffs();
-  const double psi = 2.0 * std::atan2(rel.x(), rel.w());
+  const double psi = twist_angle(rel.x(), rel.w());
 
   const double delta = L - s.l0;
   const Vec3 phi_sum = phi_i + phi_j;

@@ -198,6 +198,31 @@ void Engine::init_failure() {
   directions_.reserve(n);
 }
 
+namespace {
+template <class T>
+std::size_t bytes(const std::vector<T>& v) {
+  return v.capacity() * sizeof(T);
+}
+std::size_t bytes(const Vec3Array& a) { return bytes(a.x) + bytes(a.y) + bytes(a.z); }
+std::size_t bytes(const QuatArray& a) { return bytes(a.w) + bytes(a.x) + bytes(a.y) + bytes(a.z); }
+}  // namespace
+
+std::size_t Engine::memory_bytes() const {
+  const ElementStore& e = el_;
+  const BondStore& b = bonds_;
+  std::size_t n = bytes(e.position) + bytes(e.velocity) + bytes(e.orientation) + bytes(e.angular_velocity) +
+                  bytes(e.force) + bytes(e.torque) + bytes(e.fixed) + bytes(e.mass) + bytes(e.inertia) +
+                  bytes(e.radius) + bytes(e.phase);
+  n += bytes(b.i) + bytes(b.j) + bytes(b.type) + bytes(b.material) + bytes(b.broken) + bytes(b.l0) + bytes(b.alpha) +
+       bytes(b.k_axial) + bytes(b.k_bend) + bytes(b.k_twist) + bytes(b.frame0) + bytes(b.force_j) +
+       bytes(b.torque_i) + bytes(b.torque_j) + bytes(b.virial);
+  n += bytes(adjacency_.offset) + bytes(adjacency_.entry);
+  n += bytes(volume_) + bytes(virial_limit_) + bytes(virial_sum_) + bytes(triggered_) + bytes(directions_) +
+       bytes(break_log_);
+  for (const auto& f : faces_) n += bytes(f);
+  return n;
+}
+
 Mat3 Engine::element_stress(Index e) const {
   return equivalent_stress(el_, bonds_, adjacency_, e, volume_[e]);
 }

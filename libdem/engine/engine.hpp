@@ -87,6 +87,9 @@ class Engine {
   double time_step() const { return settings_.integrator.time_step_s; }
   const CriticalTimeStep& critical() const { return critical_; }
   int threads() const { return threads_; }
+  // Bytes the engine's arrays hold (capacities: elements, bonds with their result buffers,
+  // adjacency, failure scratch, break log), for memory-per-element figures.
+  std::size_t memory_bytes() const;
 
   const ElementStore& elements() const { return el_; }
   const BondStore& bonds() const { return bonds_; }

@@ -113,3 +113,14 @@ TEST_CASE("a large rigid rotation of a bonded pair produces no force", "[beam]")
     CHECK(r.torque_j.norm() < f_scale * kL);
   }
 }
+
+TEST_CASE("the twist angle polynomial agrees with 2 atan2 to the last bits", "[beam]") {
+  for (double t : {0.0, 1e-12, -3e-7, 1e-4, -2.5e-3, 0.01, -0.0377, 0.0499, 0.05, -0.05}) {
+    const double x = 0.9, y = t * x;
+    CHECK(dem::twist_angle(y, x) == Approx(2.0 * std::atan2(y, x)).epsilon(4e-16).margin(1e-300));
+  }
+  // Outside the polynomial's range, and the 0/0 of a half-turn swing: std::atan2 itself.
+  CHECK(dem::twist_angle(0.3, 0.5) == 2.0 * std::atan2(0.3, 0.5));
+  CHECK(dem::twist_angle(0.0, 0.0) == 0.0);
+  CHECK(dem::twist_angle(1.0, 0.0) == Approx(M_PI).epsilon(1e-15));
+}

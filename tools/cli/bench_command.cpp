@@ -2,6 +2,8 @@
 #include "cli/commands.hpp"
 #include "cli/run.hpp"
 #include "engine/engine.hpp"
+#include "checkpoints/checkpoint.hpp"
+#include "checkpoints/sample_file.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -10,7 +12,9 @@
 #include <cstdio>
 #include <cstring>
 #include <iostream>
+#include <filesystem>
 #include <sys/resource.h>
+#include <unistd.h>
 
 namespace thermodem {
 namespace {
@@ -49,26 +53,8 @@ dem::Material bench_glass() {  // paper Table 3
 struct BenchResult {
   double iterations_per_s = 0;
   std::uint64_t hash = 0;
+  std::size_t broken = 0;
 };
-
-// Warm-up, then `repeats` timed blocks of `iterations`; median rate. The sample is heated
-// by 10 K at the start so that every bond carries load.
-BenchResult bench_engine(const dem::SampleGeometry& g, int threads, std::size_t iterations, int repeats) {
-  dem::EngineSettings s;
-  s.threads = threads;
-  dem::Engine engine(g, {bench_glass()}, s);
-  engine.set_temperature(s.reference_temperature_K + 10.0);
-  engine.iterate(std::max<std::size_t>(iterations / 5, 10));
-  std::vector<double> rates;
-  for (int r = 0; r < repeats; ++r) {
-    const auto t0 = Clock::now();
-    engine.iterate(iterations);
-    const double dt = std::chrono::duration<double>(Clock::now() - t0).count();
-    rates.push_back(static_cast<double>(iterations) / dt);
-  }
-  std::sort(rates.begin(), rates.end());
-  return {rates[rates.size() / 2], state_hash(engine.elements())};
-}
 
 long peak_rss_bytes() {
   rusage u{};
@@ -76,21 +62,99 @@ long peak_rss_bytes() {
   return u.ru_maxrss * 1024L;
 }
 
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+// Warm-up, then `repeats` timed blocks of `iterations`; median rate. The sample is heated by
+// 10 K at the start so that every bond carries load (glass of Table 3; breaking: its finite
+// sigma_f, so the failure check runs on every element each iteration; frozen: no check).
+// `engine_bytes` gets the bytes of the engine's arrays.
+BenchResult bench_engine(const dem::SampleGeometry& g, int threads, bool breaking, std::size_t iterations,
+                         int repeats, long* engine_bytes = nullptr) {
+  dem::EngineSettings s;
+  s.threads = threads;
+  dem::Engine engine(g, {bench_glass()}, s);
+  engine.set_breaking(breaking);
+  engine.set_temperature(s.reference_temperature_K + 10.0);
+  engine.iterate(std::max<std::size_t>(iterations / 5, 10));
+  if (engine_bytes) *engine_bytes = static_cast<long>(engine.memory_bytes());
+  std::vector<double> rates;
+  for (int r = 0; r < repeats; ++r) {
+    const auto t0 = Clock::now();
+    engine.iterate(iterations);
+    const double dt = std::chrono::duration<double>(Clock::now() - t0).count();
+    rates.push_back(static_cast<double>(iterations) / dt);
+  }
+  return {median(rates), state_hash(engine.elements()), engine.broken_bonds()};
+}
+
+struct CheckpointSpeed {
+  std::size_t hdf5_bytes = 0, buffer_bytes = 0;
+  double write_s = 0, read_s = 0, serialize_s = 0, deserialize_s = 0;  // medians
+};
+
+// Full-state checkpoint of the sample's engine: HDF5 file (write includes the fsync) and
+// Boost.Serialization buffer, `repeats` times each.
+CheckpointSpeed bench_checkpoint(const dem::SampleGeometry& g, int repeats, const std::filesystem::path& dir) {
+  dem::Engine engine(g, {bench_glass()}, dem::EngineSettings{});
+  engine.iterate(10);
+  dem::Checkpoint c;
+  c.code_version = THERMODEM_VERSION;
+  c.engine = engine.state();
+  const std::filesystem::path file = dir / ("thermodem-bench-" + std::to_string(::getpid()) + ".h5");
+  std::vector<double> w, r, se, de;
+  CheckpointSpeed out;
+  for (int k = 0; k < repeats; ++k) {
+    auto t0 = Clock::now();
+    dem::write_checkpoint(c, file);
+    w.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
+    t0 = Clock::now();
+    const dem::Checkpoint back = dem::read_checkpoint(file);
+    r.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
+    t0 = Clock::now();
+    const std::vector<std::byte> buffer = dem::serialize_checkpoint(c);
+    se.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
+    t0 = Clock::now();
+    const dem::Checkpoint restored = dem::deserialize_checkpoint(buffer.data(), buffer.size());
+    de.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
+    out.buffer_bytes = buffer.size();
+  }
+  out.hdf5_bytes = std::filesystem::file_size(file);
+  std::filesystem::remove(file);
+  out.write_s = median(w);
+  out.read_s = median(r);
+  out.serialize_s = median(se);
+  out.deserialize_s = median(de);
+  return out;
+}
+
 }  // namespace
 
 void add_bench_command(CLI::App& app, int& exit_code) {
-  auto* cmd = app.add_subcommand("bench", "print performance figures (packing, iterations/s, bond-updates/s)");
+  auto* cmd = app.add_subcommand(
+      "bench", "performance figures: packing, iterations/s and bond-updates/s (breaking and frozen), checkpoint "
+               "throughput, memory per element, thread determinism");
   auto sizes = std::make_shared<std::vector<std::size_t>>(std::vector<std::size_t>{2000, 10000});
   auto threads = std::make_shared<std::vector<int>>(std::vector<int>{1, 2});
   auto iterations = std::make_shared<std::size_t>(500);
   auto repeats = std::make_shared<int>(5);
   auto json_out = std::make_shared<bool>(false);
-  cmd->add_option("--elements", *sizes, "sample sizes")->capture_default_str();
+  auto no_checkpoint = std::make_shared<bool>(false);
+  auto sample_dir = std::make_shared<std::string>();
+  cmd->add_option("--elements", *sizes, "sample sizes (glass cubes of the 10,000-in-2.2-mm element size)")
+      ->capture_default_str();
   cmd->add_option("--threads", *threads, "thread counts")->capture_default_str();
   cmd->add_option("--iterations", *iterations, "iterations per timed block")->capture_default_str();
-  cmd->add_option("--repeats", *repeats, "timed blocks (median quoted)")->capture_default_str()->check(CLI::PositiveNumber);
-  cmd->add_flag("--json", *json_out, "one JSON object per line");
-  cmd->callback([&exit_code, sizes, threads, iterations, repeats, json_out] {
+  cmd->add_option("--repeats", *repeats, "timed blocks after a warm-up (median quoted)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--samples", *sample_dir,
+                  "folder of reusable sample files bench_<N>.h5: loaded when present, written when not");
+  cmd->add_flag("--no-checkpoint", *no_checkpoint, "skip the checkpoint throughput figures");
+  cmd->add_flag("--json", *json_out, "one JSON object per size and thread count");
+  cmd->callback([&exit_code, sizes, threads, iterations, repeats, json_out, no_checkpoint, sample_dir] {
     exit_code = guarded([&] {
       for (std::size_t n : *sizes) {
         dem::Scenario sc;
@@ -98,33 +162,77 @@ void add_bench_command(CLI::App& app, int& exit_code) {
         spec.elements = n;
         spec.box_side_m = 2.2e-3 * std::cbrt(static_cast<double>(n) / 10000.0);  // same element size
         sc.sample.build = spec;
+        std::filesystem::path cached;
+        if (!sample_dir->empty()) {
+          cached = std::filesystem::path(*sample_dir) / ("bench_" + std::to_string(n) + ".h5");
+          if (std::filesystem::exists(cached)) {
+            sc.sample.build.reset();
+            sc.sample.load = cached;
+          }
+        }
         dem::SampleStats stats;
+        const auto t_sample = Clock::now();
         const dem::SampleGeometry g = obtain_sample(sc, stats);
+        const double sample_s = std::chrono::duration<double>(Clock::now() - t_sample).count();
+        if (!cached.empty() && !sc.sample.load) {
+          std::filesystem::create_directories(cached.parent_path());
+          dem::write_sample(g, cached);
+        }
         if (!*json_out)
-          std::printf("elements %zu: bonds %zu, packing %.3f s\n", stats.elements, stats.bonds, stats.packing_seconds);
-        std::uint64_t first_hash = 0;
+          std::printf("elements %zu: bonds %zu, coordination %.3f, %s\n", stats.elements, stats.bonds, stats.coordination,
+                      sc.sample.load ? ("sample loaded in " + std::to_string(sample_s) + " s").c_str()
+                                     : ("packing " + std::to_string(stats.packing_seconds) + " s, sample built in " +
+                                        std::to_string(sample_s) + " s").c_str());
+        std::uint64_t first_hash[2] = {0, 0};
         bool identical = true;
         for (int t : *threads) {
-          const BenchResult r = bench_engine(g, t, *iterations, *repeats);
-          if (t == threads->front()) first_hash = r.hash;
-          identical = identical && r.hash == first_hash;
-          const double bups = r.iterations_per_s * static_cast<double>(stats.bonds);
-          const double eips = r.iterations_per_s * static_cast<double>(stats.elements);
+          long engine_bytes = 0;
+          const BenchResult br = bench_engine(g, t, true, *iterations, *repeats, &engine_bytes);
+          const BenchResult fr = bench_engine(g, t, false, *iterations, *repeats);
+          if (t == threads->front()) first_hash[0] = br.hash, first_hash[1] = fr.hash;
+          identical = identical && br.hash == first_hash[0] && fr.hash == first_hash[1];
+          const double nb = static_cast<double>(stats.bonds), ne = static_cast<double>(stats.elements);
           if (*json_out) {
-            nlohmann::json j = {{"elements", stats.elements}, {"bonds", stats.bonds}, {"threads", t},
-                                {"iterations", *iterations * *repeats}, {"iterations_per_s", r.iterations_per_s},
-                                {"bond_updates_per_s", bups}, {"element_iterations_per_s", eips},
-                                {"packing_s", stats.packing_seconds}, {"peak_rss_bytes", peak_rss_bytes()},
-                                {"state_hash", r.hash}};
-            std::cout << j.dump() << "\n";
+            nlohmann::json j = {{"elements", stats.elements},
+                                {"bonds", stats.bonds},
+                                {"threads", t},
+                                {"iterations", *iterations * static_cast<std::size_t>(*repeats)},
+                                {"iterations_per_s", br.iterations_per_s},
+                                {"bond_updates_per_s", br.iterations_per_s * nb},
+                                {"element_iterations_per_s", br.iterations_per_s * ne},
+                                {"frozen_bond_updates_per_s", fr.iterations_per_s * nb},
+                                {"frozen_element_iterations_per_s", fr.iterations_per_s * ne},
+                                {"packing_s", stats.packing_seconds},
+                                {"sample_s", sample_s},
+                                {"sample_loaded", sc.sample.load.has_value()},
+                                {"engine_bytes_per_element", static_cast<double>(engine_bytes) / ne},
+                                {"peak_rss_bytes", peak_rss_bytes()},
+                                {"state_hash", br.hash}};
+            std::cout << j.dump() << std::endl;
           } else {
-            std::printf("  threads %d: %.1f iterations/s, %.3e bond-updates/s, %.3e element-iterations/s, state hash %016llx\n",
-                        t, r.iterations_per_s, bups, eips, static_cast<unsigned long long>(r.hash));
+            std::printf("  threads %d, breaking: %.1f iterations/s, %.3e bond-updates/s, %.3e element-iterations/s\n", t,
+                        br.iterations_per_s, br.iterations_per_s * nb, br.iterations_per_s * ne);
+            std::printf("  threads %d, frozen:   %.1f iterations/s, %.3e bond-updates/s, %.3e element-iterations/s\n", t,
+                        fr.iterations_per_s, fr.iterations_per_s * nb, fr.iterations_per_s * ne);
+            std::printf("  threads %d: engine memory %.0f bytes per element (%.1f MiB), state hash %016llx\n", t,
+                        static_cast<double>(engine_bytes) / ne, engine_bytes / 1048576.0,
+                        static_cast<unsigned long long>(br.hash));
+            std::fflush(stdout);
           }
         }
         if (!*json_out && threads->size() > 1)
-          std::printf("  final state bit-identical across thread counts: %s\n", identical ? "yes" : "NO");
+          std::printf("  final states bit-identical across thread counts: %s\n", identical ? "yes" : "NO");
         if (!identical) throw std::runtime_error("thread counts gave different states");
+        if (!*no_checkpoint && !*json_out) {
+          const CheckpointSpeed c = bench_checkpoint(g, std::min(*repeats, 5), std::filesystem::temp_directory_path());
+          const double mb = 1e-6;
+          std::printf("  checkpoint HDF5 %.2f MB: write %.1f MB/s (%.3f s, fsync included), read %.1f MB/s (%.3f s)\n",
+                      c.hdf5_bytes * mb, c.hdf5_bytes * mb / c.write_s, c.write_s, c.hdf5_bytes * mb / c.read_s,
+                      c.read_s);
+          std::printf("  checkpoint buffer %.2f MB: serialize %.1f MB/s (%.3f s), deserialize %.1f MB/s (%.3f s)\n",
+                      c.buffer_bytes * mb, c.buffer_bytes * mb / c.serialize_s, c.serialize_s,
+                      c.buffer_bytes * mb / c.deserialize_s, c.deserialize_s);
+        }
       }
       if (!*json_out) std::printf("peak RSS %.1f MiB\n", peak_rss_bytes() / 1048576.0);
     });
