@@ -25,6 +25,7 @@ inline constexpr const char* kFaceNames[kFaceCount] = {"x_minus", "x_plus", "y_m
 
 namespace dem {
 // Loops shorter than this run on one thread: below it, OpenMP's fork and barrier cost more
-// than the work. Results are the same either way (every item is computed independently).
-inline constexpr std::ptrdiff_t kParallelMinimum = 4096;
+// than the work (1024: the 2,000-element sample on two threads gains 25-33 % over 4096).
+// Results are the same either way (every item is computed independently).
+inline constexpr std::ptrdiff_t kParallelMinimum = 1024;
 }  // namespace dem
