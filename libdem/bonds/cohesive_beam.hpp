@@ -61,6 +61,13 @@ inline double twist_angle(double y, double x) {
   return 2.0 * t * p;
 }
 
+// The first axis of a unit quaternion's frame, q e_x q^-1: the first column of its rotation
+// matrix (12 flops, against 30 for a general rotation of e_x).
+inline Vec3 first_axis(const Quat& q) {
+  const double w = q.w(), x = q.x(), y = q.y(), z = q.z();
+  return {1.0 - 2.0 * (y * y + z * z), 2.0 * (x * y + w * z), 2.0 * (x * z - w * y)};
+}
+
 // Force and moments of one beam. Moment balance M_i + M_j + L e x F_j = 0 holds to round-off
 // because the shear force is 6 E I / (l0 L) (phi_i + phi_j) x e with the current length L.
 // Always inlined, so that a caller that does not read `energy` does not compute it.
@@ -70,8 +77,8 @@ __attribute__((always_inline)) inline BeamResult cohesive_beam(const BeamKinemat
   const Vec3 e = d / L;
   const Quat Ai = k.qi * k.frame0;
   const Quat Aj = k.qj * k.frame0;
-  const Vec3 ai = Ai * Vec3::UnitX();
-  const Vec3 aj = Aj * Vec3::UnitX();
+  const Vec3 ai = first_axis(Ai);
+  const Vec3 aj = first_axis(Aj);
   const Vec3 phi_i = e.cross(ai);
   const Vec3 phi_j = e.cross(aj);
 
