@@ -79,6 +79,11 @@ Scenario read_scenario(const std::filesystem::path& file,
 Scenario parse_scenario(const std::string& yaml_text, const std::string& origin,
                         const std::filesystem::path& base_dir);
 
+// A calibrated material file on its own (scenarios/materials/*.yaml: a `material:` map and
+// its `calibration:` record), validated as a scenario's `file:` material is. Throws
+// ScenarioError naming the file and the key.
+Material read_material_file(const std::filesystem::path& file);
+
 // A thermal schedule on its own (thermodem branch): a CSV file (`time [s],T [K]` header) or a
 // YAML file with a `schedule:` map (the keys of a scenario's schedule stage). Throws
 // ScenarioError naming the file and the line or key.

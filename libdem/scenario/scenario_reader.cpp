@@ -24,6 +24,16 @@ constexpr double kTwoPi = 2.0 * 3.14159265358979323846;
 // A YAML boolean, strictly: true or false.
 bool read_flag(const Context& ctx, const Field& f) { return read_choice(ctx, f, {"false", "true"}) == 1; }
 
+Material read_material(const Context& ctx, const Field& f, const std::string& default_name,
+                       const fs::path& base_dir);
+
+// The `material:` map of a material file's document (`calibration:` beside it is a record).
+Material read_material_document(const fs::path& path, const YAML::Node& root, const std::string& default_name) {
+  const Context inner{path.string()};
+  const Map top(inner, Field{root, ""}, {"material", "calibration"}, false);
+  return read_material(inner, top.required("material"), default_name, path.parent_path());
+}
+
 // A material: its keys, or `file:` naming a calibrated material file (its `material:` map,
 // see scenarios/materials/) whose values the other keys given here override.
 Material read_material(const Context& ctx, const Field& f, const std::string& default_name,
@@ -46,9 +56,7 @@ Material read_material(const Context& ctx, const Field& f, const std::string& de
     } catch (const YAML::Exception& e) {
       fail(ctx, file->node, file->path + ": cannot read " + path.string() + ": " + e.what());
     }
-    const Context inner{path.string()};
-    const Map top(inner, Field{root, ""}, {"material", "calibration"}, false);
-    mat = read_material(inner, top.required("material"), default_name, path.parent_path());
+    mat = read_material_document(path, root, default_name);
   }
   // Required unless a file gave them.
   auto number = [&](const char* key, const Range& range, double& out) {
@@ -493,6 +501,18 @@ std::string scenario_with_schedule(const std::string& yaml_text, const ScheduleS
   YAML::Emitter out;
   out << root;
   return std::string(out.c_str()) + "\n";
+}
+
+Material read_material_file(const fs::path& file) {
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec)) throw ScenarioError(file.string() + ": material file not found");
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file.string());
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(file.string() + ": cannot read the material file: " + e.what());
+  }
+  return read_material_document(file, root, file.stem().string());
 }
 
 Scenario read_scenario(const fs::path& file, const std::vector<std::string>& overrides) {

@@ -418,3 +418,25 @@ TEST_CASE("scenario: sample inclusions are read with defaults and checks", "[sce
   // A zero fraction places none: no inclusion material needed.
   CHECK_NOTHROW(parse(without("{volume_fraction: 0}")));
 }
+
+TEST_CASE("scenario: a material file reads on its own as it does under file:", "[scenario]") {
+  const fs::path glass = fs::path(THERMODEM_SOURCE_DIR) / "scenarios" / "materials" / "glass.yaml";
+  const dem::Material alone = dem::read_material_file(glass);
+  const dem::Scenario s = parse_scenario(
+      "name: m\nsample: {build: {elements: 100, box_side_m: 1.0e-3}}\nmaterials: {matrix: {file: '" + glass.string() +
+          "'}}\nstages: [{relax: {iterations: 1}}]\n",
+      "inline", fs::current_path());
+  CHECK(alone.name == s.matrix.name);
+  CHECK(alone.E_mu_Pa == s.matrix.E_mu_Pa);
+  CHECK(alone.R_mu == s.matrix.R_mu);
+  CHECK(alone.sigma_f_mu_Pa == s.matrix.sigma_f_mu_Pa);
+  CHECK(alone.alpha_mu_per_K == s.matrix.alpha_mu_per_K);
+
+  const fs::path dir = fs::temp_directory_path() / ("thermodem-material-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / "bad.yaml") << "material: {name: x, E_mu_Pa: -1, R_mu: 0.1, alpha_mu_per_K: 1e-6, "
+                                     "density_kg_per_m3: 2000}\n";
+  CHECK_THROWS_WITH(dem::read_material_file(dir / "bad.yaml"), Contains("bad.yaml") && Contains("E_mu_Pa"));
+  CHECK_THROWS_WITH(dem::read_material_file(dir / "none.yaml"), Contains("none.yaml") && Contains("not found"));
+  fs::remove_all(dir);
+}

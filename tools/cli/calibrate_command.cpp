@@ -7,7 +7,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <filesystem>
 #include <map>
 #include <cstdio>
 #include <ctime>
@@ -113,13 +112,6 @@ std::vector<MacroResponse> convergence_table(const CalibrateArgs& a, const dem::
   return table;
 }
 
-// The `material:` map of a material file, read and validated by the scenario reader.
-dem::Material material_file(const std::string& file) {
-  const std::filesystem::path p = std::filesystem::absolute(file);
-  const std::string yaml = "name: check\nsample: {build: {elements: 100, box_side_m: 1.0e-3}}\nmaterials: {matrix: {file: '" +
-                           p.string() + "'}}\nstages: [{relax: {iterations: 1}}]\n";
-  return dem::parse_scenario(yaml, file, p.parent_path()).matrix;
-}
 
 }  // namespace
 
@@ -152,7 +144,7 @@ void add_calibrate_command(CLI::App& app, int& exit_code) {
     exit_code = guarded([&] {
       const auto t0 = std::chrono::steady_clock::now();
       if (!a->check.empty()) {
-        const dem::Material m = material_file(a->check);
+        const dem::Material m = dem::read_material_file(a->check);
         std::printf("%s (%s): E_mu = %.5g Pa, R_mu = %.5f, sigma_f_mu = %.5g Pa\n", m.name.c_str(), a->check.c_str(),
                     m.E_mu_Pa, m.R_mu, m.sigma_f_mu_Pa);
         convergence_table(*a, m);
