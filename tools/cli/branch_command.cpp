@@ -34,19 +34,13 @@ void inherit_stepping(dem::ScheduleStage& st, const dem::Checkpoint& c, const st
 
 void add_branch_command(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand("branch", "continue a checkpoint's state under another thermal schedule");
-  auto file = std::make_shared<std::string>();
+  auto a = std::make_shared<ContinueArgs>();
   auto schedule = std::make_shared<std::string>();
-  auto out = std::make_shared<std::string>();
-  auto threads = std::make_shared<int>(-1);
-  auto ck = std::make_shared<CheckpointOptions>();
-  cmd->add_option("checkpoint", *file, "checkpoint file, or a run folder: its newest complete checkpoint")->required();
+  add_continue_options(*cmd, *a);
   cmd->add_option("schedule", *schedule, "schedule: CSV (time [s],T [K]) or YAML with a schedule: map")->required();
-  cmd->add_option("--out", *out, "output folder")->required();
-  cmd->add_option("--threads", *threads, "OpenMP threads (default: the checkpoint's setting)");
-  add_checkpoint_options(*cmd, *ck);
-  cmd->callback([&exit_code, file, schedule, out, threads, ck] {
+  cmd->callback([&exit_code, a, schedule] {
     exit_code = guarded([&] {
-      FoundCheckpoint found = find_checkpoint(*file);
+      FoundCheckpoint found = find_checkpoint(a->checkpoint);
       dem::Checkpoint& c = found.checkpoint;
       dem::ScheduleStage st = dem::read_schedule_file(*schedule);
       if (is_csv(*schedule)) inherit_stepping(st, c, found.file);
@@ -55,11 +49,7 @@ void add_branch_command(CLI::App& app, int& exit_code) {
       c.scenario_text = sc.text;
       c.run.stage_index = 0;
       c.run.stage_time_s = st.t_begin();
-      RunOptions opt;
-      opt.out_dir = *out;
-      opt.threads = *threads;
-      opt.checkpoints = *ck;
-      resume_scenario(sc, c, opt);
+      resume_scenario(sc, c, a->run_options());
     });
   });
 }

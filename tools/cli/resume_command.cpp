@@ -11,34 +11,22 @@ namespace thermodem {
 
 void add_resume_command(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand("resume", "continue a run from a checkpoint to the end of its schedule");
-  auto file = std::make_shared<std::string>();
-  auto out = std::make_shared<std::string>();
-  auto threads = std::make_shared<int>(-1);
-  auto ck = std::make_shared<CheckpointOptions>();
-  cmd->add_option("checkpoint", *file, "checkpoint file (DIR/checkpoints/<iteration>.h5), or a run folder DIR: its newest complete checkpoint")->required();
-  cmd->add_option("--out", *out, "output folder")->required();
-  cmd->add_option("--threads", *threads, "OpenMP threads (default: the checkpoint's setting)");
+  auto a = std::make_shared<ContinueArgs>();
   auto via_buffer = std::make_shared<bool>(false);
+  add_continue_options(*cmd, *a);
   cmd->add_flag("--via-buffer", *via_buffer,
                 "pass the state through a Boost.Serialization buffer (the FMU's state encoding) before "
                 "resuming: a check that both encodings carry the same state");
-  add_checkpoint_options(*cmd, *ck);
-  cmd->callback([&exit_code, file, out, threads, ck, via_buffer] {
+  cmd->callback([&exit_code, a, via_buffer] {
     exit_code = guarded([&] {
-      FoundCheckpoint found = find_checkpoint(*file);
+      FoundCheckpoint found = find_checkpoint(a->checkpoint);
       if (*via_buffer) {
         const std::vector<std::byte> buffer = dem::serialize_checkpoint(found.checkpoint);
         found.checkpoint = dem::deserialize_checkpoint(buffer.data(), buffer.size());
         std::printf("state passed through a %zu-byte Boost.Serialization buffer\n", buffer.size());
       }
-      const dem::Checkpoint& c = found.checkpoint;
-      if (found.file != *file) std::printf("resuming from %s\n", found.file.c_str());
-      const dem::Scenario sc = scenario_of(c, found.file);
-      RunOptions opt;
-      opt.out_dir = *out;
-      opt.threads = *threads;
-      opt.checkpoints = *ck;
-      resume_scenario(sc, c, opt);
+      if (found.file != a->checkpoint) std::printf("resuming from %s\n", found.file.c_str());
+      resume_scenario(scenario_of(found.checkpoint, found.file), found.checkpoint, a->run_options());
     });
   });
 }

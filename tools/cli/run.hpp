@@ -48,6 +48,18 @@ nlohmann::json run_scenario(const dem::Scenario& scenario, const RunOptions& opt
 // --checkpoint-every, --checkpoint-seconds, --keep on `cmd`.
 void add_checkpoint_options(CLI::App& cmd, CheckpointOptions& ck);
 
+// What `resume` and `branch` share: the checkpoint (a file, or a run folder: its newest
+// complete checkpoint), --out, --threads and the checkpoint options.
+struct ContinueArgs {
+  std::string checkpoint;
+  std::string out;
+  int threads = -1;  // -1: the checkpoint's setting
+  CheckpointOptions checkpoints;
+  RunOptions run_options() const;
+};
+// Declares them on `cmd`, the checkpoint as its first positional argument.
+void add_continue_options(CLI::App& cmd, ContinueArgs& a);
+
 // Continues a run from a checkpoint: rebuilds the engine and the stepper from it, finishes
 // the schedule stage it was written in (from its master time), then runs the later stages.
 // `scenario` is the checkpoint's scenario text, parsed.

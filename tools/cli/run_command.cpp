@@ -21,6 +21,24 @@ void add_checkpoint_options(CLI::App& cmd, CheckpointOptions& ck) {
       ->check(CLI::NonNegativeNumber);
 }
 
+RunOptions ContinueArgs::run_options() const {
+  RunOptions opt;
+  opt.out_dir = out;
+  opt.threads = threads;
+  opt.checkpoints = checkpoints;
+  return opt;
+}
+
+void add_continue_options(CLI::App& cmd, ContinueArgs& a) {
+  cmd.add_option("checkpoint", a.checkpoint,
+                 "checkpoint file (DIR/checkpoints/<iteration>.h5), or a run folder DIR: its newest complete "
+                 "checkpoint")
+      ->required();
+  cmd.add_option("--out", a.out, "output folder")->required();
+  cmd.add_option("--threads", a.threads, "OpenMP threads (default: the checkpoint's setting)");
+  add_checkpoint_options(cmd, a.checkpoints);
+}
+
 void add_run_command(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand("run", "run a scenario (the bundled default when none is given)");
   auto scenario = std::make_shared<std::string>();
