@@ -80,8 +80,9 @@ void TimeSeries::write_row(const dem::Engine& engine, const std::string& stage) 
                                 tensile ? -0.5 * (strain_.y() + strain_.z()) / strain_.x() : none,
                                 engine.kinetic_energy(),
                                 static_cast<double>(engine.broken_bonds())};
+  const double time_s = engine.iteration() * engine.time_step();
   std::ostream& o = file_.stream();
-  o << engine.iteration() << ',' << engine.iteration() * engine.time_step() << ',' << stage;
+  o << engine.iteration() << ',' << time_s << ',' << stage;
   for (std::size_t c = 0; c < kNumeric; ++c) {
     o << ',';
     if (!std::isnan(row[c])) {
@@ -92,7 +93,7 @@ void TimeSeries::write_row(const dem::Engine& engine, const std::string& stage) 
   }
   o << '\n';
   iteration_.push_back(static_cast<double>(engine.iteration()));
-  time_.push_back(engine.iteration() * engine.time_step());
+  time_.push_back(time_s);
   stages_.push_back(stage);
   if (snapshots_) snapshots_->maybe_write(engine);
 }
