@@ -23,8 +23,10 @@ TEST_CASE("thermodem bounds prints one JSON object for one fraction", "[cli][bou
   CHECK(j["fraction"].get<double>() == 0.3);
   CHECK(j["E_lower_Pa"].get<double>() <= j["E_upper_Pa"].get<double>());
   CHECK(j["alpha_lower_per_K"].get<double>() <= j["alpha_upper_per_K"].get<double>());
-  // Default 430 K cooling of Table 1: 170.79 MPa.
-  CHECK(j["selsing_pressure_Pa"].get<double>() == Approx(170.786e6).epsilon(1e-4));
+  // Default 430 K cooling of Table 1's glass matrix and alumina sphere, eq. (2):
+  // p = (alpha_m - alpha_i) dT / ((1 + nu_m) / (2 E_m) + (1 - 2 nu_i) / E_i) = 170.79 MPa.
+  const double p = (11.6e-6 - 7.6e-6) * 430.0 / ((1 + 0.23) / (2 * 72e9) + (1 - 2 * 0.24) / 340e9);
+  CHECK(j["selsing_pressure_Pa"].get<double>() == Approx(p).epsilon(1e-12));
   CHECK(j["selsing_pressure_Pa"].get<double>() ==
         Approx(430.0 * j["selsing_pressure_per_K_Pa"].get<double>()).epsilon(1e-12));
 }
