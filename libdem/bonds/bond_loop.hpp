@@ -8,9 +8,18 @@
 
 namespace dem {
 
+// Instruction sets the beam loop is compiled for; all give the same bits (IEEE operations in
+// one fixed order, no contraction), the wider ones in fewer instructions.
+enum class BeamLoopIsa { baseline, x86_64_v3, x86_64_v4 };
+bool beam_loop_isa_available(BeamLoopIsa isa);
+BeamLoopIsa widest_beam_loop_isa();  // what evaluate_bonds() uses
+const char* beam_loop_isa_name(BeamLoopIsa isa);
+
 // Evaluates all bonds at temperature offset dT = T - T0 (free lengths l0 (1 + alpha dT),
-// eq. 16-17). Broken bonds write zeros. Parallel over bonds.
+// eq. 16-17), vectorised across bonds. Broken bonds write zeros. Parallel over bonds.
 void evaluate_bonds(const ElementStore& el, BondStore& bonds, double dT, int threads);
+// The same with a given instruction set (for tests and benchmarks); throws if the CPU lacks it.
+void evaluate_bonds(const ElementStore& el, BondStore& bonds, double dT, int threads, BeamLoopIsa isa);
 
 // Sums each element's bond forces and torques into el.force / el.torque, and its bonds'
 // virials r_ij . f_ij into virial_sum[e] (3 Omega_i times its hydrostatic stress, eq. 13-14).

@@ -47,56 +47,146 @@ inline BeamStiffness beam_stiffness(double E, double G, double beam_radius, doub
   return {l0, E * S / l0, E * I / l0, G * J / l0};
 }
 
-// 2 atan2(y, x) for x > 0, |y| <= x: the twist angle of a swing-twist decomposition. Twist
-// angles between bonded elements are tiny, so for |y/x| <= 0.05 an odd Taylor polynomial of
-// atan to t^15 is used (first term left out: t^17/17 <= 4.5e-24, far below the last bit);
-// beyond that, std::atan2. Both are deterministic; the polynomial also avoids libm's cost and
-// any libm difference between machines for the common case.
-inline double twist_angle(double y, double x) {
-  const double t = y / x;
-  if (!(std::fabs(t) <= 0.05)) return 2.0 * std::atan2(y, x);  // also 0/0 (a half-turn swing)
+// The odd Taylor polynomial of 2 atan(t) to t^15, for |t| <= 0.05 (the next term,
+// t^17/17 <= 4.5e-24, lies far below the last bit).
+__attribute__((always_inline)) inline double twist_polynomial(double t) {
   const double t2 = t * t;
   const double p = 1.0 + t2 * (-1.0 / 3 + t2 * (1.0 / 5 + t2 * (-1.0 / 7 + t2 * (1.0 / 9 + t2 * (-1.0 / 11 +
                              t2 * (1.0 / 13 + t2 * (-1.0 / 15)))))));
   return 2.0 * t * p;
 }
 
-// The first axis of a unit quaternion's frame, q e_x q^-1: the first column of its rotation
-// matrix (12 flops, against 30 for a general rotation of e_x).
-inline Vec3 first_axis(const Quat& q) {
-  const double w = q.w(), x = q.x(), y = q.y(), z = q.z();
-  return {1.0 - 2.0 * (y * y + z * z), 2.0 * (x * y + w * z), 2.0 * (x * z - w * y)};
+// Where twist_polynomial(y / x) is used for 2 atan2(y, x). False also for 0/0 (a half-turn).
+__attribute__((always_inline)) inline bool twist_polynomial_applies(double t) { return std::fabs(t) <= 0.05; }
+
+// 2 atan2(y, x) for x > 0, |y| <= x: the twist angle of a swing-twist decomposition. Twist
+// angles between bonded elements are tiny, so the polynomial serves |y/x| <= 0.05 and
+// std::atan2 the rest. Both are deterministic; the polynomial also avoids libm's cost and any
+// libm difference between machines for the common case.
+inline double twist_angle(double y, double x) {
+  const double t = y / x;
+  if (!twist_polynomial_applies(t)) return 2.0 * std::atan2(y, x);
+  return twist_polynomial(t);
 }
+
+// The beam law on plain numbers: the one formulation that both cohesive_beam() (one beam, Eigen
+// types) and the bond loop (all bonds, vectorised across them) compile. Every operation is an
+// IEEE-rounded +, -, *, / or sqrt in a fixed order, so a vector lane gives the bits of the
+// scalar code (with -ffp-contract=off). The quaternion products keep the operation order of
+// Eigen's SSE2 product, which the engine used before this form existed, so results did not move.
+namespace beam_law {
+
+struct Q {
+  double w, x, y, z;
+};
+
+// a b, in the order of Eigen's SSE2 quat_product for double.
+__attribute__((always_inline)) inline Q mul(const Q& a, const Q& b) {
+  return {(a.w * b.w - a.y * b.y) - (a.z * b.z + a.x * b.x), (a.w * b.x + a.y * b.z) - (a.z * b.y - a.x * b.w),
+          (a.w * b.y + a.y * b.w) + (a.z * b.x - a.x * b.z), (a.w * b.z - a.y * b.x) + (a.z * b.w + a.x * b.y)};
+}
+
+struct In {
+  double dx, dy, dz;  // x_j - x_i [m]
+  Q qi, qj;           // orientations
+  Q frame0;           // beam triad at bonding
+  double l0;          // current free length [m]
+  double k_axial, k_bend, k_twist;
+};
+
+// The kinematics of a beam: chord, bending rotations and the relative rotation's twist part.
+struct Kinematics {
+  double L;              // current length [m]
+  double ex, ey, ez;     // unit chord
+  double pix, piy, piz;  // phi_i = e x a_i
+  double pjx, pjy, pjz;  // phi_j = e x a_j
+  double rel_x, rel_w;   // x and w of the relative rotation A_i^-1 A_j
+};
+
+struct Out {
+  double fx, fy, fz;     // force on j [N]
+  double tix, tiy, tiz;  // moment on i [N m]
+  double tjx, tjy, tjz;  // moment on j [N m]
+  double virial;         // r_ij . f_i [N m]
+  double delta, psi;     // elongation [m] and twist [rad], for the energy
+};
+
+// Everything is passed and returned by value: inside an OpenMP simd loop, a local whose address
+// is taken becomes an array per lane, and the loop no longer vectorises.
+__attribute__((always_inline)) inline Kinematics kinematics(const In in) {
+  Kinematics k;
+  k.L = std::sqrt((in.dx * in.dx + in.dy * in.dy) + in.dz * in.dz);
+  k.ex = in.dx / k.L;
+  k.ey = in.dy / k.L;
+  k.ez = in.dz / k.L;
+  const Q Ai = mul(in.qi, in.frame0);
+  const Q Aj = mul(in.qj, in.frame0);
+  // First axes of the end frames: the first columns of their rotation matrices.
+  const double aix = 1.0 - 2.0 * (Ai.y * Ai.y + Ai.z * Ai.z), aiy = 2.0 * (Ai.x * Ai.y + Ai.w * Ai.z),
+               aiz = 2.0 * (Ai.x * Ai.z - Ai.w * Ai.y);
+  const double ajx = 1.0 - 2.0 * (Aj.y * Aj.y + Aj.z * Aj.z), ajy = 2.0 * (Aj.x * Aj.y + Aj.w * Aj.z),
+               ajz = 2.0 * (Aj.x * Aj.z - Aj.w * Aj.y);
+  k.pix = k.ey * aiz - k.ez * aiy;
+  k.piy = k.ez * aix - k.ex * aiz;
+  k.piz = k.ex * aiy - k.ey * aix;
+  k.pjx = k.ey * ajz - k.ez * ajy;
+  k.pjy = k.ez * ajx - k.ex * ajz;
+  k.pjz = k.ex * ajy - k.ey * ajx;
+  const Q rel = mul({Ai.w, -Ai.x, -Ai.y, -Ai.z}, Aj);
+  k.rel_x = rel.x;
+  k.rel_w = rel.w;
+  return k;
+}
+
+// The twist ratio t, psi = 2 atan(t); the same for rel and -rel, so no sign flip is needed.
+__attribute__((always_inline)) inline double twist_ratio(const Kinematics k) { return k.rel_x / k.rel_w; }
+
+// The exact twist angle: rel taken with w >= 0, then the polynomial or atan2.
+inline double exact_twist(const Kinematics k) {
+  return k.rel_w < 0 ? twist_angle(-k.rel_x, -k.rel_w) : twist_angle(k.rel_x, k.rel_w);
+}
+
+// Forces, moments and virial from the kinematics and the twist angle psi.
+__attribute__((always_inline)) inline Out forces(const In in, const Kinematics k, double psi) {
+  Out o;
+  o.psi = psi;
+  o.delta = k.L - in.l0;
+  const double sx = k.pix + k.pjx, sy = k.piy + k.pjy, sz = k.piz + k.pjz;  // phi_i + phi_j
+  const double ca = -in.k_axial * o.delta, cb = 6.0 * in.k_bend / k.L;
+  o.fx = ca * k.ex + cb * (sy * k.ez - sz * k.ey);
+  o.fy = ca * k.ey + cb * (sz * k.ex - sx * k.ez);
+  o.fz = ca * k.ez + cb * (sx * k.ey - sy * k.ex);
+  const double cm = -2.0 * in.k_bend, ct = in.k_twist * psi;
+  o.tix = cm * (2.0 * k.pix + k.pjx) + ct * k.ex;
+  o.tiy = cm * (2.0 * k.piy + k.pjy) + ct * k.ey;
+  o.tiz = cm * (2.0 * k.piz + k.pjz) + ct * k.ez;
+  o.tjx = cm * (k.pix + 2.0 * k.pjx) - ct * k.ex;
+  o.tjy = cm * (k.piy + 2.0 * k.pjy) - ct * k.ey;
+  o.tjz = cm * (k.piz + 2.0 * k.pjz) - ct * k.ez;
+  o.virial = -((in.dx * o.fx + in.dy * o.fy) + in.dz * o.fz);
+  return o;
+}
+
+}  // namespace beam_law
 
 // Force and moments of one beam. Moment balance M_i + M_j + L e x F_j = 0 holds to round-off
 // because the shear force is 6 E I / (l0 L) (phi_i + phi_j) x e with the current length L.
 // Always inlined, so that a caller that does not read `energy` does not compute it.
 __attribute__((always_inline)) inline BeamResult cohesive_beam(const BeamKinematics& k, const BeamStiffness& s) {
   const Vec3 d = k.xj - k.xi;
-  const double L = d.norm();
-  const Vec3 e = d / L;
-  const Quat Ai = k.qi * k.frame0;
-  const Quat Aj = k.qj * k.frame0;
-  const Vec3 ai = first_axis(Ai);
-  const Vec3 aj = first_axis(Aj);
-  const Vec3 phi_i = e.cross(ai);
-  const Vec3 phi_j = e.cross(aj);
-
-  // Twist about the beam axis: swing-twist decomposition of the relative rotation.
-  Quat rel = Ai.conjugate() * Aj;
-  if (rel.w() < 0) rel.coeffs() = -rel.coeffs();
-  const double psi = twist_angle(rel.x(), rel.w());
-
-  const double delta = L - s.l0;
-  const Vec3 phi_sum = phi_i + phi_j;
+  auto q = [](const Quat& a) { return beam_law::Q{a.w(), a.x(), a.y(), a.z()}; };
+  const beam_law::In in{d.x(), d.y(), d.z(), q(k.qi), q(k.qj), q(k.frame0), s.l0, s.k_axial, s.k_bend, s.k_twist};
+  const beam_law::Kinematics kin = beam_law::kinematics(in);
+  const beam_law::Out o = beam_law::forces(in, kin, beam_law::exact_twist(kin));
   BeamResult r;
-  r.force_j = -s.k_axial * delta * e + (6.0 * s.k_bend / L) * phi_sum.cross(e);
-  r.torque_i = -2.0 * s.k_bend * (2.0 * phi_i + phi_j) + s.k_twist * psi * e;
-  r.torque_j = -2.0 * s.k_bend * (phi_i + 2.0 * phi_j) - s.k_twist * psi * e;
-  r.virial = -d.dot(r.force_j);
-  r.energy = 0.5 * s.k_axial * delta * delta +
+  r.force_j = Vec3(o.fx, o.fy, o.fz);
+  r.torque_i = Vec3(o.tix, o.tiy, o.tiz);
+  r.torque_j = Vec3(o.tjx, o.tjy, o.tjz);
+  r.virial = o.virial;
+  const Vec3 phi_i(kin.pix, kin.piy, kin.piz), phi_j(kin.pjx, kin.pjy, kin.pjz);
+  r.energy = 0.5 * s.k_axial * o.delta * o.delta +
              2.0 * s.k_bend * (phi_i.squaredNorm() + phi_i.dot(phi_j) + phi_j.squaredNorm()) +
-             0.5 * s.k_twist * psi * psi;
+             0.5 * s.k_twist * o.psi * o.psi;
   return r;
 }
 

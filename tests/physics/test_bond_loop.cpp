@@ -1,0 +1,93 @@
+// The vectorised bond loop against the one-beam evaluator, bit for bit: every instruction set,
+// one and two threads, intact and broken bonds, small twists (polynomial) and large ones (the
+// exact fallback).
+#include "bonds/bond_loop.hpp"
+#include "bonds/cohesive_beam.hpp"
+#include "engine/engine.hpp"
+#include "integrator/integrator.hpp"
+#include "support/lattice.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cstring>
+#include <random>
+
+using namespace dem;
+
+namespace {
+
+bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+}
+
+// What the loop must write for bond b: the one-beam result, or exact zeros when broken.
+BeamResult expected(const ElementStore& el, const BondStore& bonds, std::size_t b, double dT) {
+  if (bonds.broken[b]) return BeamResult{Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), 0.0, 0.0};
+  const Index i = bonds.i[b], j = bonds.j[b];
+  return cohesive_beam({el.position.get(i), el.position.get(j), el.orientation.get(i), el.orientation.get(j),
+                        bonds.frame0.get(b)},
+                       {bonds.l0[b] * (1.0 + bonds.alpha[b] * dT), bonds.k_axial[b], bonds.k_bend[b],
+                        bonds.k_twist[b]});
+}
+
+}  // namespace
+
+TEST_CASE("the vectorised bond loop gives the one-beam evaluator's bits on every ISA and thread count",
+          "[bonds][determinism]") {
+  const double a = 1e-4;
+  Engine engine(testing::cubic_lattice(12, a), {testing::glass()}, EngineSettings{});
+  ElementStore el = engine.elements();
+  BondStore bonds = engine.bonds();
+  REQUIRE(bonds.size() >= 2 * static_cast<std::size_t>(kParallelMinimum));  // both threads get work
+
+  // Displacements of 1e-3 a and rotations of 1e-3 rad: the polynomial's range...
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (std::size_t e = 0; e < el.size(); ++e) {
+    el.position.set(e, el.position.get(e) + 1e-3 * a * Vec3(u(rng), u(rng), u(rng)));
+    el.orientation.set(e, rotate_by(Quat::Identity(), 1e-3 * Vec3(u(rng), u(rng), u(rng))));
+  }
+  // ... and a few elements turned by 0.3 to 3 rad, so that their bonds need the exact twist.
+  std::size_t turned = 0;
+  for (std::size_t e = 5; e < el.size(); e += 97, ++turned)
+    el.orientation.set(e, rotate_by(Quat::Identity(), Vec3(0.3 * (1 + turned % 10), 0.2, -0.1)));
+  for (std::size_t b = 3; b < bonds.size(); b += 11) bonds.broken[b] = 1;
+  const double dT = -37.5;
+
+  // The reference, and how many intact bonds lie outside the polynomial's range.
+  BondStore ref = bonds;
+  std::size_t outside = 0;
+  for (std::size_t b = 0; b < bonds.size(); ++b) {
+    const BeamResult r = expected(el, bonds, b, dT);
+    ref.force_j.set(b, r.force_j);
+    ref.torque_i.set(b, r.torque_i);
+    ref.torque_j.set(b, r.torque_j);
+    ref.virial[b] = r.virial;
+    if (!bonds.broken[b]) {
+      Quat rel = (el.orientation.get(bonds.i[b]) * bonds.frame0.get(b)).conjugate() *
+                 (el.orientation.get(bonds.j[b]) * bonds.frame0.get(b));
+      outside += !twist_polynomial_applies(rel.x() / rel.w());
+    }
+  }
+  INFO("intact bonds beyond the twist polynomial: " << outside);
+  REQUIRE(outside >= 20);
+
+  int isas = 0;
+  for (BeamLoopIsa isa : {BeamLoopIsa::baseline, BeamLoopIsa::x86_64_v3, BeamLoopIsa::x86_64_v4}) {
+    if (!beam_loop_isa_available(isa)) continue;
+    ++isas;
+    for (int threads : {1, 2}) {
+      INFO(beam_loop_isa_name(isa) << ", " << threads << " thread(s)");
+      BondStore out = bonds;
+      evaluate_bonds(el, out, dT, threads, isa);
+      using Component = std::vector<double> Vec3Array::*;
+      for (Component c : {&Vec3Array::x, &Vec3Array::y, &Vec3Array::z}) {
+        CHECK(same_bits(out.force_j.*c, ref.force_j.*c));
+        CHECK(same_bits(out.torque_i.*c, ref.torque_i.*c));
+        CHECK(same_bits(out.torque_j.*c, ref.torque_j.*c));
+      }
+      CHECK(same_bits(out.virial, ref.virial));
+    }
+  }
+  CHECK(isas >= 1);
+}
