@@ -106,6 +106,7 @@ void visit_elements(V& v, C& el) {
   constexpr Extent N = Extent::elements;
   v.group("elements");
   xyz_columns(v, "position", el.position, "m", N);
+  xyz_columns(v, "reference_position", el.reference_position, "m", N);
   xyz_columns(v, "velocity", el.velocity, "m/s", N);
   v.column("orientation_w", el.orientation.w, nullptr, N);
   xyz_columns(v, "orientation", el.orientation, nullptr, N);
@@ -119,7 +120,9 @@ void visit_elements(V& v, C& el) {
   v.column("phase", el.phase, nullptr, N);
 }
 
-// The per-bond result buffers (force_j, torque_i, torque_j, virial) are not state.
+// The per-bond result buffers (force_j, torque_i, torque_j, virial) and the class table are
+// not state; a bond's constants derive from its ends' reference positions and radii and the
+// materials (format version 2; version 1 stored them per bond).
 template <class V, class C>
 void visit_bonds(V& v, C& b) {
   constexpr Extent N = Extent::bonds;
@@ -129,13 +132,6 @@ void visit_bonds(V& v, C& b) {
   v.column("type", b.type, nullptr, N);
   v.column("material", b.material, nullptr, N);
   v.column("broken", b.broken, nullptr, N);
-  v.column("l0", b.l0, "m", N);
-  v.column("alpha", b.alpha, "1/K", N);
-  v.column("k_axial", b.k_axial, "N/m", N);
-  v.column("k_bend", b.k_bend, "N m", N);
-  v.column("k_twist", b.k_twist, "N m", N);
-  v.column("frame0_w", b.frame0.w, nullptr, N);
-  xyz_columns(v, "frame0", b.frame0, nullptr, N);
 }
 
 template <class V, class C>

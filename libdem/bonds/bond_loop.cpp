@@ -12,43 +12,53 @@ namespace {
 // Raw views of the arrays the beam loop reads and writes: a loop over plain pointers is what
 // the compiler vectorises (gathers for the element data, unit-stride for the bond data).
 struct BeamArrays {
-  const Index* __restrict i;
-  const Index* __restrict j;
-  const std::uint8_t* __restrict broken;
-  const double *__restrict px, *__restrict py, *__restrict pz;
-  const double *__restrict qw, *__restrict qx, *__restrict qy, *__restrict qz;
-  const double *__restrict f0w, *__restrict f0x, *__restrict f0y, *__restrict f0z;
-  const double *__restrict l0, *__restrict alpha, *__restrict k_axial, *__restrict k_bend, *__restrict k_twist;
-  double *__restrict fx, *__restrict fy, *__restrict fz;
-  double *__restrict tix, *__restrict tiy, *__restrict tiz;
-  double *__restrict tjx, *__restrict tjy, *__restrict tjz;
-  double* __restrict virial;
+  const Index *i, *j;
+  const std::uint8_t *type, *material, *broken;
+  const double *px, *py, *pz;     // positions
+  const double *rx, *ry, *rz;     // reference positions
+  const double* radius;
+  const double *qw, *qx, *qy, *qz;
+  const BondClasses* classes;
+  const ElementStore* el;  // for the scalar reference of the fix-up pass
+  const BondStore* bonds;
+  double *fx, *fy, *fz;
+  double *tix, *tiy, *tiz;
+  double *tjx, *tjy, *tjz;
+  double* virial;
   double dT;
 };
 
 BeamArrays arrays_of(const ElementStore& el, BondStore& b, double dT) {
-  return {b.i.data(),          b.j.data(),          b.broken.data(),    el.position.x.data(),
-          el.position.y.data(), el.position.z.data(), el.orientation.w.data(), el.orientation.x.data(),
-          el.orientation.y.data(), el.orientation.z.data(), b.frame0.w.data(), b.frame0.x.data(),
-          b.frame0.y.data(),   b.frame0.z.data(),   b.l0.data(),        b.alpha.data(),
-          b.k_axial.data(),    b.k_bend.data(),     b.k_twist.data(),   b.force_j.x.data(),
-          b.force_j.y.data(),  b.force_j.z.data(),  b.torque_i.x.data(), b.torque_i.y.data(),
-          b.torque_i.z.data(), b.torque_j.x.data(), b.torque_j.y.data(), b.torque_j.z.data(),
-          b.virial.data(),     dT};
-}
-
-__attribute__((always_inline)) inline beam_law::In beam_input(const BeamArrays& a, std::ptrdiff_t b) {
-  const Index i = a.i[b], j = a.j[b];
-  return {a.px[j] - a.px[i],
-          a.py[j] - a.py[i],
-          a.pz[j] - a.pz[i],
-          {a.qw[i], a.qx[i], a.qy[i], a.qz[i]},
-          {a.qw[j], a.qx[j], a.qy[j], a.qz[j]},
-          {a.f0w[b], a.f0x[b], a.f0y[b], a.f0z[b]},
-          a.l0[b] * (1.0 + a.alpha[b] * a.dT),
-          a.k_axial[b],
-          a.k_bend[b],
-          a.k_twist[b]};
+  return {b.i.data(),
+          b.j.data(),
+          b.type.data(),
+          b.material.data(),
+          b.broken.data(),
+          el.position.x.data(),
+          el.position.y.data(),
+          el.position.z.data(),
+          el.reference_position.x.data(),
+          el.reference_position.y.data(),
+          el.reference_position.z.data(),
+          el.radius.data(),
+          el.orientation.w.data(),
+          el.orientation.x.data(),
+          el.orientation.y.data(),
+          el.orientation.z.data(),
+          &b.classes,
+          &el,
+          &b,
+          b.force_j.x.data(),
+          b.force_j.y.data(),
+          b.force_j.z.data(),
+          b.torque_i.x.data(),
+          b.torque_i.y.data(),
+          b.torque_i.z.data(),
+          b.torque_j.x.data(),
+          b.torque_j.y.data(),
+          b.torque_j.z.data(),
+          b.virial.data(),
+          dT};
 }
 
 // v where the mask is all ones, +0 where it is zero.
@@ -56,61 +66,130 @@ __attribute__((always_inline)) inline double masked(double v, std::uint64_t mask
   return __builtin_bit_cast(double, __builtin_bit_cast(std::uint64_t, v) & mask);
 }
 
-__attribute__((always_inline)) inline void store(const BeamArrays& a, std::ptrdiff_t b, const beam_law::Out& o,
-                                                 bool intact) {
-  // Broken bonds write exact zeros (not 0 * result, which may be -0 or NaN).
-  a.fx[b] = intact ? o.fx : 0.0;
-  a.fy[b] = intact ? o.fy : 0.0;
-  a.fz[b] = intact ? o.fz : 0.0;
-  a.tix[b] = intact ? o.tix : 0.0;
-  a.tiy[b] = intact ? o.tiy : 0.0;
-  a.tiz[b] = intact ? o.tiz : 0.0;
-  a.tjx[b] = intact ? o.tjx : 0.0;
-  a.tjy[b] = intact ? o.tjy : 0.0;
-  a.tjz[b] = intact ? o.tjz : 0.0;
-  a.virial[b] = intact ? o.virial : 0.0;
+// A bond's stiffness and expansion from its class, its ends' radii and its initial length: a
+// whole beam, or two half-beams in series, chosen by a mask (no branch on the class). The class
+// table's entries are picked by selects among the three classes (gathers from a three-entry
+// table do not vectorise with GCC 12).
+struct ClassConstants {
+  double alpha;
+  beam_law::Stiffness k;
+};
+// v[cls] by bit masks: loads that do not depend on cls (hoisted out of the loop), no branch.
+__attribute__((always_inline)) inline std::uint64_t pick3_bits(int cls, std::uint64_t v0, std::uint64_t v1,
+                                                              std::uint64_t v2) {
+  const std::uint64_t m0 = -static_cast<std::uint64_t>(cls == 0), m1 = -static_cast<std::uint64_t>(cls == 1),
+                      m2 = -static_cast<std::uint64_t>(cls == 2);
+  return (v0 & m0) | (v1 & m1) | (v2 & m2);
+}
+__attribute__((always_inline)) inline double pick3(int cls, const double (&v)[kBondClasses]) {
+  return __builtin_bit_cast(double, pick3_bits(cls, __builtin_bit_cast(std::uint64_t, v[0]),
+                                               __builtin_bit_cast(std::uint64_t, v[1]),
+                                               __builtin_bit_cast(std::uint64_t, v[2])));
+}
+__attribute__((always_inline)) inline double bits_or(double a, std::uint64_t ma, double b, std::uint64_t mb) {
+  return __builtin_bit_cast(double, (__builtin_bit_cast(std::uint64_t, a) & ma) | (__builtin_bit_cast(std::uint64_t, b) & mb));
+}
+__attribute__((always_inline)) inline ClassConstants class_constants(const BondClasses& c, int cls, double radius_sum,
+                                                                     double l0) {
+  const beam_law::Stiffness a = beam_law::stiffness(pick3(cls, c.E_a), pick3(cls, c.G_a), pick3(cls, c.half_R_a) * radius_sum, l0);
+  const beam_law::Stiffness b = beam_law::stiffness(pick3(cls, c.E_b), pick3(cls, c.G_b), pick3(cls, c.half_R_b) * radius_sum, l0);
+  const std::uint64_t s = pick3_bits(cls, c.series[0], c.series[1], c.series[2]);
+  return {pick3(cls, c.alpha),
+          {bits_or(beam_law::series(a.k_axial, b.k_axial), s, a.k_axial, ~s),
+           bits_or(beam_law::series(a.k_bend, b.k_bend), s, a.k_bend, ~s),
+           bits_or(beam_law::series(a.k_twist, b.k_twist), s, a.k_twist, ~s)}};
 }
 
-// Bonds [begin, end): the beam law with the twist polynomial, vectorised across bonds. An
-// intact bond whose twist ratio lies outside the polynomial's range (|t| > 0.05, a twist of
-// more than 5.7 degrees: rare) is evaluated again, afterwards, with the exact twist. The vector
-// lanes and the scalar code give the same bits, so the split of the range between threads and
-// vector lanes does not show in the result.
+// The scalar reference for one bond: its constants by bond_constants() (the triad by Eigen's
+// FromTwoVectors), then cohesive_beam() with the exact twist.
+BeamResult reference_beam(const ElementStore& el, const BondStore& bonds, std::size_t b, double dT) {
+  const BondConstants k = bond_constants(el, bonds, b);
+  const Index i = bonds.i[b], j = bonds.j[b];
+  return cohesive_beam({el.position.get(i), el.position.get(j), el.orientation.get(i), el.orientation.get(j), k.frame0},
+                       {k.l0 * (1.0 + k.alpha * dT), k.k_axial, k.k_bend, k.k_twist});
+}
+
+// Re-evaluates, with the scalar reference, the intact bonds of [begin, end) that the vector pass
+// could not finish: a twist ratio beyond the polynomial's range, or the triad's other branch.
+void fix_up_range(const BeamArrays& a, std::ptrdiff_t begin, std::ptrdiff_t end) {
+  const ElementStore& el = *a.el;
+  const BondStore& bonds = *a.bonds;
+  for (std::ptrdiff_t b = begin; b < end; ++b) {
+    if (bonds.broken[b]) continue;
+    const BondConstants k = bond_constants(el, bonds, static_cast<std::size_t>(b));
+    const Index i = bonds.i[b], j = bonds.j[b];
+    const Vec3 d0 = el.reference_position.get(j) - el.reference_position.get(i);
+    double c;
+    beam_law::frame0(d0.x(), d0.y(), d0.z(), k.l0, c);
+    auto q = [](const Quat& v) { return beam_law::Q{v.w(), v.x(), v.y(), v.z()}; };
+    const Vec3 d = el.position.get(j) - el.position.get(i);
+    const beam_law::In in{d.x(), d.y(), d.z(), q(el.orientation.get(i)), q(el.orientation.get(j)), q(k.frame0),
+                          k.l0 * (1.0 + k.alpha * a.dT), k.k_axial, k.k_bend, k.k_twist};
+    if (twist_polynomial_applies(beam_law::twist_ratio(beam_law::kinematics(in))) && beam_law::frame0_applies(c))
+      continue;
+    const BeamResult r = reference_beam(el, bonds, static_cast<std::size_t>(b), a.dT);
+    a.fx[b] = r.force_j.x();
+    a.fy[b] = r.force_j.y();
+    a.fz[b] = r.force_j.z();
+    a.tix[b] = r.torque_i.x();
+    a.tiy[b] = r.torque_i.y();
+    a.tiz[b] = r.torque_i.z();
+    a.tjx[b] = r.torque_j.x();
+    a.tjy[b] = r.torque_j.y();
+    a.tjz[b] = r.torque_j.z();
+    a.virial[b] = r.virial;
+  }
+}
+
+// Bonds [begin, end): constants, then the beam law with the twist polynomial, vectorised across
+// bonds. An intact bond outside the polynomial's range (|t| > 0.05, a twist of more than 5.7
+// degrees: rare), or whose chord points within 1.4e-6 rad of -x at bonding (where the triad
+// takes Eigen's other branch), is evaluated again afterwards, one at a time, by the scalar
+// reference. Vector lanes and scalar code give the same bits, so neither the split between
+// threads nor the one between vector lanes shows in the result.
 __attribute__((always_inline)) inline void beam_range(const BeamArrays& a, std::ptrdiff_t begin, std::ptrdiff_t end) {
   // Every pointer in a local of its own: the vectoriser then sees plain arrays (through the
   // struct, each access reloads the pointer, and the loop stays scalar).
   const Index *__restrict I = a.i, *__restrict J = a.j;
-  const std::uint8_t* __restrict broken = a.broken;
+  const std::uint8_t *__restrict type = a.type, *__restrict material = a.material, *__restrict broken = a.broken;
   const double *__restrict px = a.px, *__restrict py = a.py, *__restrict pz = a.pz;
+  const double *__restrict rx = a.rx, *__restrict ry = a.ry, *__restrict rz = a.rz;
+  const double* __restrict radius = a.radius;
   const double *__restrict qw = a.qw, *__restrict qx = a.qx, *__restrict qy = a.qy, *__restrict qz = a.qz;
-  const double *__restrict f0w = a.f0w, *__restrict f0x = a.f0x, *__restrict f0y = a.f0y, *__restrict f0z = a.f0z;
-  const double *__restrict l0 = a.l0, *__restrict alpha = a.alpha, *__restrict ka = a.k_axial,
-               *__restrict kb = a.k_bend, *__restrict kt = a.k_twist;
   double *__restrict fx = a.fx, *__restrict fy = a.fy, *__restrict fz = a.fz;
   double *__restrict tix = a.tix, *__restrict tiy = a.tiy, *__restrict tiz = a.tiz;
   double *__restrict tjx = a.tjx, *__restrict tjy = a.tjy, *__restrict tjz = a.tjz;
   double* __restrict virial = a.virial;
+  const BondClasses classes = *a.classes;
   const double dT = a.dT;
   int outside = 0;
+  // ivdep, not omp simd: under omp simd, GCC 12 turns the beam law's local structs into
+  // per-lane arrays and gives up; ivdep only lifts the gathers' alias doubt.
 #pragma GCC ivdep
   for (std::ptrdiff_t b = begin; b < end; ++b) {
     // Signed 32-bit indices: the form the gather instructions take (element counts < 2^31).
     const std::int32_t i = static_cast<std::int32_t>(I[b]), j = static_cast<std::int32_t>(J[b]);
+    const int cls = classes.class_of(type[b], material[b]);
+    const double d0x = rx[j] - rx[i], d0y = ry[j] - ry[i], d0z = rz[j] - rz[i];
+    const double l0 = std::sqrt((d0x * d0x + d0y * d0y) + d0z * d0z);
+    double c;
+    const beam_law::Q f0 = beam_law::frame0(d0x, d0y, d0z, l0, c);
+    const ClassConstants k = class_constants(classes, cls, radius[i] + radius[j], l0);
     const beam_law::In in{px[j] - px[i],
                           py[j] - py[i],
                           pz[j] - pz[i],
                           {qw[i], qx[i], qy[i], qz[i]},
                           {qw[j], qx[j], qy[j], qz[j]},
-                          {f0w[b], f0x[b], f0y[b], f0z[b]},
-                          l0[b] * (1.0 + alpha[b] * dT),
-                          ka[b],
-                          kb[b],
-                          kt[b]};
-    const beam_law::Kinematics k = beam_law::kinematics(in);
-    const double t = beam_law::twist_ratio(k);
-    const beam_law::Out o = beam_law::forces(in, k, twist_polynomial(t));
+                          f0,
+                          l0 * (1.0 + k.alpha * dT),
+                          k.k.k_axial,
+                          k.k.k_bend,
+                          k.k.k_twist};
+    const beam_law::Kinematics kin = beam_law::kinematics(in);
+    const double t = beam_law::twist_ratio(kin);
+    const beam_law::Out o = beam_law::forces(in, kin, twist_polynomial(t));
     const bool intact = broken[b] == 0;
-    outside |= static_cast<int>(intact & !twist_polynomial_applies(t));
+    outside |= static_cast<int>(intact & !(twist_polynomial_applies(t) & beam_law::frame0_applies(c)));
     // Broken bonds write exact +0 (not 0 * result, which may be -0 or NaN). A bit mask rather
     // than a conditional: with a conditional, the compiler branches around the whole beam law
     // and the loop no longer vectorises.
@@ -126,14 +205,7 @@ __attribute__((always_inline)) inline void beam_range(const BeamArrays& a, std::
     tjz[b] = masked(o.tjz, keep);
     virial[b] = masked(o.virial, keep);
   }
-  if (!outside) return;
-  for (std::ptrdiff_t b = begin; b < end; ++b) {
-    if (a.broken[b]) continue;
-    const beam_law::In in = beam_input(a, b);
-    const beam_law::Kinematics k = beam_law::kinematics(in);
-    if (twist_polynomial_applies(beam_law::twist_ratio(k))) continue;
-    store(a, b, beam_law::forces(in, k, beam_law::exact_twist(k)), true);
-  }
+  if (outside) fix_up_range(a, begin, end);
 }
 
 // One copy of the loop per instruction set; the widest the CPU has is picked at run time.
@@ -158,19 +230,45 @@ BeamRange beam_range_for(BeamLoopIsa isa) {
   return beam_range_base;
 }
 
-__attribute__((always_inline)) inline BeamKinematics kinematics(const ElementStore& el, const BondStore& bonds,
-                                                              std::size_t b) {
-  const Index i = bonds.i[b], j = bonds.j[b];
-  return {el.position.get(i), el.position.get(j), el.orientation.get(i), el.orientation.get(j),
-          bonds.frame0.get(b)};
-}
-
-BeamStiffness stiffness(const BondStore& bonds, std::size_t b, double dT) {
-  return {bonds.l0[b] * (1.0 + bonds.alpha[b] * dT), bonds.k_axial[b], bonds.k_bend[b],
-          bonds.k_twist[b]};
-}
-
 }  // namespace
+
+BondClasses bond_classes(const std::vector<Material>& materials, bool series_interfaces) {
+  if (materials.empty()) throw std::invalid_argument("bond classes: no material given");
+  const Material& m = materials[0];
+  const Material& p = materials.size() > 1 ? materials[1] : materials[0];
+  BondClasses c;
+  auto set = [&c](int cls, const Material& a, const Material& b, double alpha, bool series) {
+    c.E_a[cls] = a.E_mu_Pa;
+    c.G_a[cls] = a.shear_modulus();
+    c.half_R_a[cls] = a.R_mu * 0.5;
+    c.E_b[cls] = b.E_mu_Pa;
+    c.G_b[cls] = b.shear_modulus();
+    c.half_R_b[cls] = b.R_mu * 0.5;
+    c.alpha[cls] = alpha;
+    c.series[cls] = series ? ~std::uint64_t{0} : 0;
+  };
+  set(0, m, m, m.alpha_mu_per_K, false);
+  set(1, p, p, p.alpha_mu_per_K, false);
+  set(2, m, p, 0.5 * (m.alpha_mu_per_K + p.alpha_mu_per_K), true);
+  c.interface_offset = series_interfaces ? 2 : 0;
+  return c;
+}
+
+BondConstants bond_constants(const ElementStore& el, const BondStore& bonds, std::size_t b) {
+  const Index i = bonds.i[b], j = bonds.j[b];
+  const Vec3 xi = el.reference_position.get(i), xj = el.reference_position.get(j);
+  const Vec3 d0 = xj - xi;
+  BondConstants k;
+  k.l0 = std::sqrt((d0.x() * d0.x() + d0.y() * d0.y()) + d0.z() * d0.z());
+  const ClassConstants c = class_constants(bonds.classes, bonds.classes.class_of(bonds.type[b], bonds.material[b]),
+                                           el.radius[i] + el.radius[j], k.l0);
+  k.alpha = c.alpha;
+  k.k_axial = c.k.k_axial;
+  k.k_bend = c.k.k_bend;
+  k.k_twist = c.k.k_twist;
+  k.frame0 = beam_frame0(xi, xj);
+  return k;
+}
 
 bool beam_loop_isa_available(BeamLoopIsa isa) {
   switch (isa) {
@@ -248,7 +346,7 @@ void gather_bond_forces(ElementStore& el, const BondStore& bonds, const Adjacenc
 double bond_energy(const ElementStore& el, const BondStore& bonds, double dT) {
   double u = 0;
   for (std::size_t b = 0; b < bonds.size(); ++b)
-    if (!bonds.broken[b]) u += cohesive_beam(kinematics(el, bonds, b), stiffness(bonds, b, dT)).energy;
+    if (!bonds.broken[b]) u += reference_beam(el, bonds, b, dT).energy;
   return u;
 }
 

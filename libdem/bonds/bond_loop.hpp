@@ -5,8 +5,27 @@
 
 #include "core/bond_store.hpp"
 #include "core/element_store.hpp"
+#include "core/material.hpp"
+
+#include <vector>
 
 namespace dem {
+
+// The class table of materials[0] (matrix) and materials[1] (inclusion, if given), with
+// interface bonds as matrix beams or (series_interfaces) as series beams.
+BondClasses bond_classes(const std::vector<Material>& materials, bool series_interfaces);
+
+// A bond's constants, as the bond loop derives them: the initial chord's length and the triad
+// at bonding from the ends' reference positions, the stiffness from the class and the radii.
+struct BondConstants {
+  double l0 = 0;       // free length at the reference temperature [m]
+  double alpha = 0;    // free-length expansion coefficient [1/K]
+  double k_axial = 0;  // E S / l0 [N/m]
+  double k_bend = 0;   // E I / l0 [N m]
+  double k_twist = 0;  // G J / l0 [N m]
+  Quat frame0 = Quat::Identity();  // lab axes -> beam triad at bonding
+};
+BondConstants bond_constants(const ElementStore& el, const BondStore& bonds, std::size_t b);
 
 // Instruction sets the beam loop is compiled for; all give the same bits (IEEE operations in
 // one fixed order, no contraction), the wider ones in fewer instructions.

@@ -38,15 +38,6 @@ struct BeamResult {
   double energy;  // elastic energy [J]
 };
 
-// Beam stiffness coefficients for a beam of radius r and initial length l0 (see header).
-inline BeamStiffness beam_stiffness(double E, double G, double beam_radius, double l0) {
-  const double r2 = beam_radius * beam_radius;
-  const double S = M_PI * r2;
-  const double I = M_PI * r2 * r2 / 4.0;
-  const double J = 2.0 * I;
-  return {l0, E * S / l0, E * I / l0, G * J / l0};
-}
-
 // The odd Taylor polynomial of 2 atan(t) to t^15, for |t| <= 0.05 (the next term,
 // t^17/17 <= 4.5e-24, lies far below the last bit).
 __attribute__((always_inline)) inline double twist_polynomial(double t) {
@@ -93,6 +84,39 @@ struct In {
   double l0;          // current free length [m]
   double k_axial, k_bend, k_twist;
 };
+
+// Beam stiffness of a beam of radius r and initial length l0 (see the header's conventions).
+struct Stiffness {
+  double k_axial, k_bend, k_twist;
+};
+__attribute__((always_inline)) inline Stiffness stiffness(double E, double G, double r, double l0) {
+  const double r2 = r * r;
+  const double S = M_PI * r2;
+  const double I = M_PI * r2 * r2 / 4.0;
+  const double J = 2.0 * I;
+  return {E * S / l0, E * I / l0, G * J / l0};
+}
+
+// Two beams end to end, each half as long: 2 a b / (a + b).
+__attribute__((always_inline)) inline double series(double a, double b) { return 2.0 * a * b / (a + b); }
+
+// The beam triad at bonding from the initial chord d0 of length l0: the shortest rotation taking
+// the lab x axis onto the chord, operation by operation as Eigen's
+// Quaternion::FromTwoVectors(UnitX, d0.normalized()) computes it (which normalises once more).
+// `c` is the cosine of the angle between x and the chord: where c < -1 + 1e-12, Eigen takes
+// another branch (an SVD), which the callers leave to beam_frame0().
+__attribute__((always_inline)) inline Q frame0(double d0x, double d0y, double d0z, double l0, double& c) {
+  const double bx = d0x / l0, by = d0y / l0, bz = d0z / l0;  // d0.normalized()
+  const double n = std::sqrt((bx * bx + by * by) + bz * bz);
+  const double v1x = bx / n, v1y = by / n, v1z = bz / n;
+  c = (v1x * 1.0 + v1y * 0.0) + v1z * 0.0;
+  // (1, 0, 0) x v1, with Eigen's products by 0 and 1 kept (they fix the signs of zeros).
+  const double ax = 0.0 * v1z - 0.0 * v1y, ay = 0.0 * v1x - 1.0 * v1z, az = 1.0 * v1y - 0.0 * v1x;
+  const double sq = std::sqrt((1.0 + c) * 2.0);
+  const double invs = 1.0 / sq;
+  return {sq * 0.5, ax * invs, ay * invs, az * invs};
+}
+__attribute__((always_inline)) inline bool frame0_applies(double c) { return !(c < -1.0 + 1e-12); }
 
 // The kinematics of a beam: chord, bending rotations and the relative rotation's twist part.
 struct Kinematics {
@@ -188,6 +212,12 @@ __attribute__((always_inline)) inline BeamResult cohesive_beam(const BeamKinemat
              2.0 * s.k_bend * (phi_i.squaredNorm() + phi_i.dot(phi_j) + phi_j.squaredNorm()) +
              0.5 * s.k_twist * o.psi * o.psi;
   return r;
+}
+
+// Beam stiffness coefficients for a beam of radius r and initial length l0 (see header).
+inline BeamStiffness beam_stiffness(double E, double G, double beam_radius, double l0) {
+  const beam_law::Stiffness k = beam_law::stiffness(E, G, beam_radius, l0);
+  return {l0, k.k_axial, k.k_bend, k.k_twist};
 }
 
 // The beam triad at bonding: the shortest rotation taking the lab x axis onto the chord.

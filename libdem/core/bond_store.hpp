@@ -12,19 +12,37 @@ namespace dem {
 // Which phases a bond joins (paper section 6). Interface bonds take matrix properties.
 enum class BondType : std::uint8_t { matrix = 0, inclusion = 1, interface = 2 };
 
+// What a bond's beam is made of, by class: 0 a matrix beam, 1 an inclusion beam, 2 a series
+// interface beam (a matrix half and an inclusion half end to end). A bond's class is its
+// material index, plus `interface_offset` (2 with series interface bonds, else 0) when it is an
+// interface bond. Derived from the materials and the interface rule; not state.
+inline constexpr int kBondClasses = 3;
+struct BondClasses {
+  // Per class: E [Pa], G [Pa] and R_mu / 2 of the (first) beam, the same of the second half of a
+  // series beam (equal to the first for the other classes), the expansion coefficient [1/K], and
+  // all ones where the class is a series beam.
+  double E_a[kBondClasses] = {}, G_a[kBondClasses] = {}, half_R_a[kBondClasses] = {};
+  double E_b[kBondClasses] = {}, G_b[kBondClasses] = {}, half_R_b[kBondClasses] = {};
+  double alpha[kBondClasses] = {};
+  std::uint64_t series[kBondClasses] = {};
+  std::uint8_t interface_offset = 0;
+
+  int class_of(std::uint8_t type, std::uint8_t material) const {
+    return material + (type == static_cast<std::uint8_t>(BondType::interface)) * interface_offset;  // no branch
+  }
+};
+
 struct BondStore {
   std::vector<Index> i, j;            // end elements, i < j
   std::vector<std::uint8_t> type;     // BondType
   std::vector<std::uint8_t> material; // index into the material table
   std::vector<std::uint8_t> broken;   // 1 once broken; broken bonds carry nothing
 
-  // Constant per bond, set at bonding.
-  std::vector<double> l0;             // free length at the reference temperature [m]
-  std::vector<double> alpha;          // free-length expansion coefficient [1/K]
-  std::vector<double> k_axial;        // E S / l0 [N/m]
-  std::vector<double> k_bend;         // E I / l0 [N m]
-  std::vector<double> k_twist;        // G J / l0 [N m]
-  QuatArray frame0;                   // lab axes -> beam triad (e0, f0, g0) at bonding
+  // A bond's constants (free length, stiffness, expansion, triad at bonding) are not stored:
+  // the bond loop derives them, each iteration, from its ends' reference positions and radii
+  // and its class (bond_constants() in bonds/bond_loop.hpp). That saves 72 bytes per bond, a
+  // third of the engine's memory, and the bond loop streams less.
+  BondClasses classes;                // derived from the materials; not state
 
   // Results of the last force evaluation (per-bond buffers, gathered in a fixed order).
   Vec3Array force_j;                  // force on j [N]; the force on i is its opposite

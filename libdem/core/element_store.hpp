@@ -22,6 +22,7 @@ struct ElementStore {
   std::vector<std::uint8_t> fixed;  // DofMask bits: imposed translation components
 
   // Constant per element.
+  Vec3Array reference_position; // centre at bonding [m]: the bonds' initial chords
   std::vector<double> mass;     // [kg]
   std::vector<double> inertia;  // rotational inertia of a solid sphere, 2/5 m r^2 [kg m^2]
   std::vector<double> radius;   // [m]
@@ -31,6 +32,7 @@ struct ElementStore {
 
   void resize(std::size_t n) {
     position.resize(n);
+    reference_position.resize(n);
     velocity.resize(n);
     orientation.resize_identity(n);
     angular_velocity.resize(n);

@@ -53,14 +53,12 @@ Engine::Engine(EngineState st, int threads)
   for (const auto* v : {&el_.mass, &el_.inertia, &el_.radius}) sized(v->size(), n, "an element array");
   sized(el_.phase.size(), n, "elements.phase");
   sized(el_.fixed.size(), n, "elements.fixed");
-  for (const auto* a : {&el_.position, &el_.velocity, &el_.angular_velocity, &el_.force, &el_.torque})
+  for (const auto* a : {&el_.position, &el_.reference_position, &el_.velocity, &el_.angular_velocity, &el_.force,
+                        &el_.torque})
     sized(a->size(), n, "an element vector array");
   sized(el_.orientation.size(), n, "elements.orientation");
   sized(bonds_.j.size(), nb, "bonds.j");
-  for (const auto* v : {&bonds_.l0, &bonds_.alpha, &bonds_.k_axial, &bonds_.k_bend, &bonds_.k_twist})
-    sized(v->size(), nb, "a bond array");
   for (const auto* v : {&bonds_.type, &bonds_.material, &bonds_.broken}) sized(v->size(), nb, "a bond flag array");
-  sized(bonds_.frame0.size(), nb, "bonds.frame0");
   for (std::size_t b = 0; b < nb; ++b) {
     if (!(bonds_.i[b] < bonds_.j[b] && bonds_.j[b] < n))
       throw std::invalid_argument("engine state: bond " + std::to_string(b) + " has bad ends");
@@ -73,6 +71,7 @@ Engine::Engine(EngineState st, int threads)
   for (const auto& f : faces_)
     for (Index e : f)
       if (e >= n) throw std::invalid_argument("engine state: a face set names a missing element");
+  bonds_.classes = bond_classes(materials_, settings_.interface_bonds == InterfaceBonds::series);
   bonds_.force_j.resize(nb);
   bonds_.torque_i.resize(nb);
   bonds_.torque_j.resize(nb);
@@ -113,6 +112,7 @@ void Engine::init_elements(const SampleGeometry& sample) {
                                   std::to_string(p) + " but no material for it");
     const double r = sample.radius[e];
     el_.position.set(e, sample.position[e]);
+    el_.reference_position.set(e, sample.position[e]);
     el_.radius[e] = r;
     el_.phase[e] = static_cast<std::uint8_t>(p);
     el_.mass[e] = materials_[p].density_kg_per_m3 * 4.0 / 3.0 * M_PI * r * r * r;
@@ -128,12 +128,7 @@ void Engine::init_bonds(const SampleGeometry& sample) {
   B.type.resize(nb);
   B.material.resize(nb);
   B.broken.assign(nb, 0);
-  B.l0.resize(nb);
-  B.alpha.resize(nb);
-  B.k_axial.resize(nb);
-  B.k_bend.resize(nb);
-  B.k_twist.resize(nb);
-  B.frame0.resize_identity(nb);
+  B.classes = bond_classes(materials_, settings_.interface_bonds == InterfaceBonds::series);
   B.force_j.resize(nb);
   B.torque_i.resize(nb);
   B.torque_j.resize(nb);
@@ -146,36 +141,16 @@ void Engine::init_bonds(const SampleGeometry& sample) {
                                   ", expected i < j < elements");
     const bool inc_i = el_.phase[i] == static_cast<std::uint8_t>(Phase::inclusion);
     const bool inc_j = el_.phase[j] == static_cast<std::uint8_t>(Phase::inclusion);
-    // Section 6: a bond between the phases is a matrix bond (no interphase).
+    // Section 6: a bond between the phases is a matrix bond (no interphase), or a series beam
+    // with `interface_bonds: series` (its class, BondClasses).
     const BondType type = inc_i && inc_j ? BondType::inclusion
                           : inc_i || inc_j ? BondType::interface
                                            : BondType::matrix;
     const std::uint8_t mat = type == BondType::inclusion ? 1 : 0;
-    const Vec3 xi = el_.position.get(i), xj = el_.position.get(j);
-    const double l0 = (xj - xi).norm();
-    auto stiffness_of = [&](const Material& m) {
-      return beam_stiffness(m.E_mu_Pa, m.shear_modulus(), m.R_mu * 0.5 * (el_.radius[i] + el_.radius[j]), l0);
-    };
-    BeamStiffness s = stiffness_of(materials_.at(mat));
-    double alpha = materials_.at(mat).alpha_mu_per_K;
-    if (type == BondType::interface && settings_.interface_bonds == InterfaceBonds::series) {
-      const BeamStiffness p = stiffness_of(materials_.at(1));
-      auto series = [](double a, double b) { return 2.0 * a * b / (a + b); };
-      s.k_axial = series(s.k_axial, p.k_axial);
-      s.k_bend = series(s.k_bend, p.k_bend);
-      s.k_twist = series(s.k_twist, p.k_twist);
-      alpha = 0.5 * (alpha + materials_[1].alpha_mu_per_K);
-    }
     B.i[b] = i;
     B.j[b] = j;
     B.type[b] = static_cast<std::uint8_t>(type);
     B.material[b] = mat;
-    B.l0[b] = l0;
-    B.alpha[b] = alpha;
-    B.k_axial[b] = s.k_axial;
-    B.k_bend[b] = s.k_bend;
-    B.k_twist[b] = s.k_twist;
-    B.frame0.set(b, beam_frame0(xi, xj));
   }
 }
 
@@ -210,11 +185,10 @@ std::size_t bytes(const QuatArray& a) { return bytes(a.w) + bytes(a.x) + bytes(a
 std::size_t Engine::memory_bytes() const {
   const ElementStore& e = el_;
   const BondStore& b = bonds_;
-  std::size_t n = bytes(e.position) + bytes(e.velocity) + bytes(e.orientation) + bytes(e.angular_velocity) +
+  std::size_t n = bytes(e.position) + bytes(e.reference_position) + bytes(e.velocity) + bytes(e.orientation) + bytes(e.angular_velocity) +
                   bytes(e.force) + bytes(e.torque) + bytes(e.fixed) + bytes(e.mass) + bytes(e.inertia) +
                   bytes(e.radius) + bytes(e.phase);
-  n += bytes(b.i) + bytes(b.j) + bytes(b.type) + bytes(b.material) + bytes(b.broken) + bytes(b.l0) + bytes(b.alpha) +
-       bytes(b.k_axial) + bytes(b.k_bend) + bytes(b.k_twist) + bytes(b.frame0) + bytes(b.force_j) +
+  n += bytes(b.i) + bytes(b.j) + bytes(b.type) + bytes(b.material) + bytes(b.broken) + bytes(b.force_j) +
        bytes(b.torque_i) + bytes(b.torque_j) + bytes(b.virial);
   n += bytes(adjacency_.offset) + bytes(adjacency_.entry);
   n += bytes(volume_) + bytes(virial_limit_) + bytes(virial_sum_) + bytes(triggered_) + bytes(directions_) +

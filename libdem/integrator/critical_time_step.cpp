@@ -1,5 +1,7 @@
 #include "integrator/critical_time_step.hpp"
 
+#include "bonds/bond_loop.hpp"
+
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -17,9 +19,10 @@ CriticalTimeStep critical_time_step(const ElementStore& el, const BondStore& bon
     const double m_red = el.mass[i] * el.mass[j] / (el.mass[i] + el.mass[j]);
     const double I_red = el.inertia[i] * el.inertia[j] / (el.inertia[i] + el.inertia[j]);
     const double I_min = std::min(el.inertia[i], el.inertia[j]);
-    axial = std::min(axial, std::sqrt(m_red / bonds.k_axial[b]));
-    bend = std::min(bend, std::sqrt(I_min / (6.0 * bonds.k_bend[b])));
-    twist = std::min(twist, std::sqrt(I_red / bonds.k_twist[b]));
+    const BondConstants k = bond_constants(el, bonds, b);
+    axial = std::min(axial, std::sqrt(m_red / k.k_axial));
+    bend = std::min(bend, std::sqrt(I_min / (6.0 * k.k_bend)));
+    twist = std::min(twist, std::sqrt(I_red / k.k_twist));
   }
   CriticalTimeStep c;
   c.axial_s = axial;

@@ -1,5 +1,7 @@
 #include "virtual_tests/virtual_tests.hpp"
 
+#include "bonds/bond_loop.hpp"
+
 #include <cmath>
 #include <stdexcept>
 
@@ -32,7 +34,10 @@ void notify(const StageObserver& observe, const char* stage) {
 double blocked_thermal_force(const Engine& engine, double dT) {
   const BondStore& b = engine.bonds();
   double s = 0;
-  for (std::size_t k = 0; k < b.size(); ++k) s += b.k_axial[k] * b.l0[k] * std::fabs(b.alpha[k] * dT);
+  for (std::size_t k = 0; k < b.size(); ++k) {
+    const BondConstants c = bond_constants(engine.elements(), b, k);
+    s += c.k_axial * c.l0 * std::fabs(c.alpha * dT);
+  }
   return b.size() ? s / static_cast<double>(b.size()) : 0.0;
 }
 

@@ -164,6 +164,7 @@ void check_same(const Checkpoint& a, const Checkpoint& b) {
            same(p.sigma_f_mu_Pa, q.sigma_f_mu_Pa)));
   }
   CHECK_SAME(engine.elements.position);
+  CHECK_SAME(engine.elements.reference_position);
   CHECK_SAME(engine.elements.velocity);
   CHECK_SAME(engine.elements.orientation);
   CHECK_SAME(engine.elements.angular_velocity);
@@ -179,12 +180,6 @@ void check_same(const Checkpoint& a, const Checkpoint& b) {
   CHECK_SAME(engine.bonds.type);
   CHECK_SAME(engine.bonds.material);
   CHECK_SAME(engine.bonds.broken);
-  CHECK_SAME(engine.bonds.l0);
-  CHECK_SAME(engine.bonds.alpha);
-  CHECK_SAME(engine.bonds.k_axial);
-  CHECK_SAME(engine.bonds.k_bend);
-  CHECK_SAME(engine.bonds.k_twist);
-  CHECK_SAME(engine.bonds.frame0);
   for (std::size_t f = 0; f < a.engine.faces.size(); ++f) CHECK_SAME(engine.faces[f]);
   CHECK_SAME(engine.box_min);
   CHECK_SAME(engine.box_max);
@@ -368,9 +363,9 @@ TEST_CASE("unreadable checkpoint files raise CheckpointError naming the fault", 
   }
   SECTION("format version") {
     detail::CheckpointDefects d;
-    d.format_version = 2;
+    d.format_version = kCheckpointFormatVersion + 1;
     detail::write_checkpoint_for_test(c, bad, d);
-    CHECK_THROWS_WITH(read_checkpoint(bad), Contains("bad.h5") && Contains("version 2") && Contains("reads version 1"));
+    CHECK_THROWS_WITH(read_checkpoint(bad), Contains("bad.h5") && Contains("version 3") && Contains("reads version 2"));
   }
   SECTION("format") {
     detail::CheckpointDefects d;
@@ -380,22 +375,23 @@ TEST_CASE("unreadable checkpoint files raise CheckpointError naming the fault", 
   }
   SECTION("missing dataset or group") {
     detail::CheckpointDefects d;
-    d.omit_path = "/bonds/l0";
+    d.omit_path = "/elements/reference_position_x";
     detail::write_checkpoint_for_test(c, bad, d);
-    CHECK_THROWS_WITH(read_checkpoint(bad), Contains("missing dataset /bonds/l0"));
+    CHECK_THROWS_WITH(read_checkpoint(bad), Contains("missing dataset /elements/reference_position_x"));
     d.omit_path = "/history";
     detail::write_checkpoint_for_test(c, bad, d);
     CHECK_THROWS_WITH(read_checkpoint(bad), Contains("missing group /history"));
   }
   SECTION("inconsistent sizes") {
-    Checkpoint short_l0 = c;
-    short_l0.engine.bonds.l0.pop_back();
-    CHECK_THROWS_WITH(write_checkpoint(short_l0, bad), Contains("cannot write") && Contains("/bonds/l0"));
+    Checkpoint short_broken = c;
+    short_broken.engine.bonds.broken.pop_back();
+    CHECK_THROWS_WITH(write_checkpoint(short_broken, bad), Contains("cannot write") && Contains("/bonds/broken"));
     CHECK_FALSE(fs::exists(bad));
     detail::CheckpointDefects d;
     d.check_sizes = false;
-    detail::write_checkpoint_for_test(short_l0, bad, d);
-    CHECK_THROWS_WITH(read_checkpoint(bad), Contains("inconsistent sizes") && Contains("/bonds/l0") && Contains("/bonds/i"));
+    detail::write_checkpoint_for_test(short_broken, bad, d);
+    CHECK_THROWS_WITH(read_checkpoint(bad),
+                      Contains("inconsistent sizes") && Contains("/bonds/broken") && Contains("/bonds/i"));
   }
   SECTION("a bond naming a missing element") {
     Checkpoint wrong = c;
@@ -417,8 +413,8 @@ TEST_CASE("damaged checkpoint state buffers raise CheckpointError", "[checkpoint
     CHECK_THROWS_WITH(deserialize_checkpoint(b.data(), 3), Contains("not a thermodem state"));
   }
   SECTION("version") {
-    b[8] = std::byte{2};
-    CHECK_THROWS_WITH(read(), Contains("version 2") && Contains("reads version 1"));
+    b[8] = std::byte{1};  // a version-1 buffer (per-bond constants, no reference positions)
+    CHECK_THROWS_WITH(read(), Contains("version 1") && Contains("reads version 2"));
   }
   SECTION("truncated") {
     b.resize(b.size() / 2);
@@ -431,9 +427,9 @@ TEST_CASE("damaged checkpoint state buffers raise CheckpointError", "[checkpoint
     CHECK_THROWS_WITH(read(), Contains("checksum"));
   }
   SECTION("inconsistent sizes are refused on writing") {
-    Checkpoint short_l0 = c;
-    short_l0.engine.bonds.l0.pop_back();
-    CHECK_THROWS_WITH(serialize_checkpoint(short_l0), Contains("cannot write") && Contains("/bonds/l0"));
+    Checkpoint short_broken = c;
+    short_broken.engine.bonds.broken.pop_back();
+    CHECK_THROWS_WITH(serialize_checkpoint(short_broken), Contains("cannot write") && Contains("/bonds/broken"));
   }
   SECTION("any flipped byte") {
     const std::size_t stride = good.size() / 500 + 1;

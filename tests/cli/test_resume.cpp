@@ -203,7 +203,7 @@ TEST_CASE("inspect summarises a checkpoint and refuses bad files with exit code 
   CHECK(r.exit_code == 0);
   CHECK_THAT(r.out, Contains("elements:        400") && Contains("iteration:       2400") &&
                         Contains("history:         10 records") && Contains("scenario:        tiny") &&
-                        Contains("format version:  1") && Contains("temperature:") && Contains("broken:"));
+                        Contains("format version:  2") && Contains("temperature:") && Contains("broken:"));
 
   const std::string bytes = slurp(good);
   auto refused = [&](const std::string& file, const std::string& what) {
@@ -228,7 +228,7 @@ TEST_CASE("inspect summarises a checkpoint and refuses bad files with exit code 
   write_text(dir / "corrupted.h5", damaged);
   refused("corrupted.h5", "checksum");
   dem::detail::CheckpointDefects d;
-  d.format_version = 2;
+  d.format_version = dem::kCheckpointFormatVersion + 1;
   dem::detail::write_checkpoint_for_test(c, dir / "version.h5", d);
-  refused("version.h5", "version 2");
+  refused("version.h5", "version 3");
 }

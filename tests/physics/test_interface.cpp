@@ -1,4 +1,5 @@
 // Bonds between the phases: matrix properties (the paper) or a series of two half-beams.
+#include "bonds/bond_loop.hpp"
 #include "engine/engine.hpp"
 #include "support/lattice.hpp"
 
@@ -28,11 +29,13 @@ TEST_CASE("interface bonds take matrix properties or the series of both halves",
   const double kp = p.E_mu_Pa * M_PI * std::pow(p.R_mu * 5e-5, 2) / 1e-4;
   const Engine a = pair_engine(InterfaceBonds::matrix, m, p);
   CHECK(a.bonds().type[0] == static_cast<std::uint8_t>(BondType::interface));
-  CHECK(a.bonds().k_axial[0] == Approx(km).epsilon(1e-12));
-  CHECK(a.bonds().alpha[0] == m.alpha_mu_per_K);
+  const BondConstants ka = bond_constants(a.elements(), a.bonds(), 0);
+  CHECK(ka.k_axial == Approx(km).epsilon(1e-12));
+  CHECK(ka.alpha == m.alpha_mu_per_K);
   const Engine b = pair_engine(InterfaceBonds::series, m, p);
   // Two half-beams of stiffness 2 k each, end to end: 1 / k = 1 / (2 km) + 1 / (2 kp).
-  CHECK(b.bonds().k_axial[0] == Approx(1.0 / (0.5 / km + 0.5 / kp)).epsilon(1e-12));
-  CHECK(b.bonds().alpha[0] == Approx(0.5 * (11.6e-6 + 7.6e-6)).epsilon(1e-12));
+  const BondConstants kb = bond_constants(b.elements(), b.bonds(), 0);
+  CHECK(kb.k_axial == Approx(1.0 / (0.5 / km + 0.5 / kp)).epsilon(1e-12));
+  CHECK(kb.alpha == Approx(0.5 * (11.6e-6 + 7.6e-6)).epsilon(1e-12));
   CHECK(b.bonds().material[0] == 0);  // it breaks, and reports, as a matrix bond
 }

@@ -1,5 +1,6 @@
 // Free thermal expansion by the free-length update (eq. 16-17): a free sample grows by
 // alpha dT L with no residual force once relaxed.
+#include "bonds/bond_loop.hpp"
 #include "probes/probes.hpp"
 #include "support/lattice.hpp"
 #include "virtual_tests/virtual_tests.hpp"
@@ -34,5 +35,5 @@ TEST_CASE("the free length follows l0 (1 + alpha dT) with no force in a free pai
   engine.iterate(4000);
   const double L = (engine.elements().position.get(1) - engine.elements().position.get(0)).norm();
   CHECK(L == Approx(1e-4 * (1 - 11.6e-6 * 430.0)).epsilon(1e-12));
-  CHECK(max_bond_force(engine) < 1e-9 * engine.bonds().k_axial[0] * 1e-4 * 11.6e-6 * 430.0);
+  CHECK(max_bond_force(engine) < 1e-9 * bond_constants(engine.elements(), engine.bonds(), 0).k_axial * 1e-4 * 11.6e-6 * 430.0);
 }
