@@ -89,9 +89,13 @@ __attribute__((always_inline)) inline double pick3(int cls, const double (&v)[kB
 __attribute__((always_inline)) inline double bits_or(double a, std::uint64_t ma, double b, std::uint64_t mb) {
   return __builtin_bit_cast(double, (__builtin_bit_cast(std::uint64_t, a) & ma) | (__builtin_bit_cast(std::uint64_t, b) & mb));
 }
+// Series = false leaves out the second half-beam: right whenever no bond can be of class 2
+// (interface_offset 0), and six divisions fewer per bond.
+template <bool Series = true>
 __attribute__((always_inline)) inline ClassConstants class_constants(const BondClasses& c, int cls, double radius_sum,
                                                                      double l0) {
   const beam_law::Stiffness a = beam_law::stiffness(pick3(cls, c.E_a), pick3(cls, c.G_a), pick3(cls, c.half_R_a) * radius_sum, l0);
+  if constexpr (!Series) return {pick3(cls, c.alpha), a};
   const beam_law::Stiffness b = beam_law::stiffness(pick3(cls, c.E_b), pick3(cls, c.G_b), pick3(cls, c.half_R_b) * radius_sum, l0);
   const std::uint64_t s = pick3_bits(cls, c.series[0], c.series[1], c.series[2]);
   return {pick3(cls, c.alpha),
@@ -147,6 +151,7 @@ void fix_up_range(const BeamArrays& a, std::ptrdiff_t begin, std::ptrdiff_t end)
 // takes Eigen's other branch), is evaluated again afterwards, one at a time, by the scalar
 // reference. Vector lanes and scalar code give the same bits, so neither the split between
 // threads nor the one between vector lanes shows in the result.
+template <bool Series>
 __attribute__((always_inline)) inline void beam_range(const BeamArrays& a, std::ptrdiff_t begin, std::ptrdiff_t end) {
   // Every pointer in a local of its own: the vectoriser then sees plain arrays (through the
   // struct, each access reloads the pointer, and the loop stays scalar).
@@ -174,7 +179,7 @@ __attribute__((always_inline)) inline void beam_range(const BeamArrays& a, std::
     const double l0 = std::sqrt((d0x * d0x + d0y * d0y) + d0z * d0z);
     double c;
     const beam_law::Q f0 = beam_law::frame0(d0x, d0y, d0z, l0, c);
-    const ClassConstants k = class_constants(classes, cls, radius[i] + radius[j], l0);
+    const ClassConstants k = class_constants<Series>(classes, cls, radius[i] + radius[j], l0);
     const beam_law::In in{px[j] - px[i],
                           py[j] - py[i],
                           pz[j] - pz[i],
@@ -208,16 +213,24 @@ __attribute__((always_inline)) inline void beam_range(const BeamArrays& a, std::
   if (outside) fix_up_range(a, begin, end);
 }
 
-// One copy of the loop per instruction set; the widest the CPU has is picked at run time.
+// One copy of the loop per instruction set; the widest the CPU has is picked at run time. Each
+// has a variant without series beams, for runs where no bond is one.
+__attribute__((always_inline)) inline void beam_range_any(const BeamArrays& a, std::ptrdiff_t begin,
+                                                          std::ptrdiff_t end) {
+  if (a.classes->interface_offset != 0)
+    beam_range<true>(a, begin, end);
+  else
+    beam_range<false>(a, begin, end);
+}
 __attribute__((target("arch=x86-64-v4"))) void beam_range_v4(const BeamArrays& a, std::ptrdiff_t begin,
                                                              std::ptrdiff_t end) {
-  beam_range(a, begin, end);
+  beam_range_any(a, begin, end);
 }
 __attribute__((target("arch=x86-64-v3"))) void beam_range_v3(const BeamArrays& a, std::ptrdiff_t begin,
                                                              std::ptrdiff_t end) {
-  beam_range(a, begin, end);
+  beam_range_any(a, begin, end);
 }
-void beam_range_base(const BeamArrays& a, std::ptrdiff_t begin, std::ptrdiff_t end) { beam_range(a, begin, end); }
+void beam_range_base(const BeamArrays& a, std::ptrdiff_t begin, std::ptrdiff_t end) { beam_range_any(a, begin, end); }
 
 using BeamRange = void (*)(const BeamArrays&, std::ptrdiff_t, std::ptrdiff_t);
 

@@ -9,6 +9,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cstring>
 #include <random>
 
@@ -34,9 +35,22 @@ BeamResult expected(const ElementStore& el, const BondStore& bonds, std::size_t 
 TEST_CASE("the vectorised bond loop gives the one-beam evaluator's bits on every ISA and thread count",
           "[bonds][determinism]") {
   const double a = 1e-4;
-  Engine engine(testing::cubic_lattice(12, a), {testing::glass()}, EngineSettings{});
+  // Half the lattice alumina-like, so that there are matrix, inclusion and interface bonds; with
+  // the paper's rule (interface = matrix beam) and with series interface beams.
+  SampleGeometry lattice = testing::cubic_lattice(12, a);
+  for (std::size_t e = 0; e < lattice.size(); ++e)
+    if (lattice.position[e].x() < 6 * a) lattice.phase[e] = Phase::inclusion;
+  Material inclusion = testing::glass();
+  inclusion.E_mu_Pa = 2.5e13;
+  inclusion.alpha_mu_per_K = 7.6e-6;
+  const auto rule = GENERATE(InterfaceBonds::matrix, InterfaceBonds::series);
+  EngineSettings settings;
+  settings.interface_bonds = rule;
+  INFO("interface bonds " << (rule == InterfaceBonds::series ? "series" : "matrix"));
+  Engine engine(lattice, {testing::glass(), inclusion}, settings);
   ElementStore el = engine.elements();
   BondStore bonds = engine.bonds();
+  REQUIRE(std::count(bonds.type.begin(), bonds.type.end(), static_cast<std::uint8_t>(BondType::interface)) > 100);
   REQUIRE(bonds.size() >= 2 * static_cast<std::size_t>(kParallelMinimum));  // both threads get work
 
   // Displacements of 1e-3 a and rotations of 1e-3 rad: the polynomial's range...
