@@ -1,12 +1,11 @@
 // build_sample: packing (packing.cpp), Hilbert renumbering, Delaunay bonds, face sets.
 #include "builder/sample_builder.hpp"
 
+#include "analysis/fabric.hpp"
 #include "builder/cell_grid.hpp"
 #include "builder/delaunay_bonds.hpp"
 #include "builder/packing.hpp"
 #include "builder/space_filling_curve.hpp"
-
-#include <Eigen/Eigenvalues>
 
 #include <algorithm>
 #include <chrono>
@@ -130,18 +129,11 @@ SampleStats compute_stats(const SampleGeometry& s) {
   st.solid_fraction = volume / (s.box_max - s.box_min).prod();
   st.mean_radius_m = rsum / st.elements;
 
-  Mat3 fabric = Mat3::Zero();
+  st.fabric_eigenvalues = bond_fabric(s.position, s.bonds).eigenvalues;
   std::vector<std::size_t> degree(st.elements, 0);
   for (const BondPair& b : s.bonds) {
-    const Vec3 n = (s.position[b.j] - s.position[b.i]).normalized();
-    fabric += n * n.transpose();
     ++degree[b.i];
     ++degree[b.j];
-  }
-  if (st.bonds > 0) {
-    fabric /= static_cast<double>(st.bonds);
-    const Eigen::SelfAdjointEigenSolver<Mat3> eig(fabric, Eigen::EigenvaluesOnly);
-    for (int k = 0; k < 3; ++k) st.fabric_eigenvalues[k] = eig.eigenvalues()[k];
   }
   st.min_element_bonds = *std::min_element(degree.begin(), degree.end());
   st.max_overlap_ratio = max_pair_overlap(s) / st.mean_radius_m;
