@@ -1,6 +1,7 @@
 // `thermodem bench`: packing time, iterations and bond-updates per second, thread determinism.
 #include "cli/commands.hpp"
 #include "cli/run.hpp"
+#include "analysis/fabric.hpp"
 #include "engine/engine.hpp"
 #include "checkpoints/checkpoint.hpp"
 #include "checkpoints/sample_file.hpp"
@@ -178,11 +179,21 @@ void add_bench_command(CLI::App& app, int& exit_code) {
           std::filesystem::create_directories(cached.parent_path());
           dem::write_sample(g, cached);
         }
-        if (!*json_out)
+        const dem::SampleFabric fabric = dem::sample_fabric(g);  // isotropy of the bond network
+        if (!*json_out) {
           std::printf("elements %zu: bonds %zu, coordination %.3f, %s\n", stats.elements, stats.bonds, stats.coordination,
                       sc.sample.load ? ("sample loaded in " + std::to_string(sample_s) + " s").c_str()
                                      : ("packing " + std::to_string(stats.packing_seconds) + " s, sample built in " +
                                         std::to_string(sample_s) + " s").c_str());
+          std::printf("  fabric eigenvalues %.5f %.5f %.5f, spread %.2e, |F - I/3| %.2e; interior (%zu bonds, ends "
+                      "> %.1f um from the faces): %.5f %.5f %.5f, spread %.2e, |F - I/3| %.2e\n",
+                      fabric.all.eigenvalues[0], fabric.all.eigenvalues[1], fabric.all.eigenvalues[2],
+                      fabric.all.eigenvalue_spread, fabric.all.deviatoric_norm, fabric.interior.bonds,
+                      fabric.margin_m * 1e6, fabric.interior.eigenvalues[0], fabric.interior.eigenvalues[1],
+                      fabric.interior.eigenvalues[2], fabric.interior.eigenvalue_spread,
+                      fabric.interior.deviatoric_norm);
+          std::fflush(stdout);
+        }
         std::uint64_t first_hash[2] = {0, 0};
         bool identical = true;
         for (int t : *threads) {
@@ -207,7 +218,15 @@ void add_bench_command(CLI::App& app, int& exit_code) {
                                 {"sample_loaded", sc.sample.load.has_value()},
                                 {"engine_bytes_per_element", static_cast<double>(engine_bytes) / ne},
                                 {"peak_rss_bytes", peak_rss_bytes()},
-                                {"state_hash", br.hash}};
+                                {"state_hash", br.hash},
+                                {"coordination", stats.coordination},
+                                {"fabric_eigenvalues", fabric.all.eigenvalues},
+                                {"fabric_spread", fabric.all.eigenvalue_spread},
+                                {"fabric_deviatoric_norm", fabric.all.deviatoric_norm},
+                                {"interior_bonds", fabric.interior.bonds},
+                                {"interior_fabric_eigenvalues", fabric.interior.eigenvalues},
+                                {"interior_fabric_spread", fabric.interior.eigenvalue_spread},
+                                {"interior_fabric_deviatoric_norm", fabric.interior.deviatoric_norm}};
             std::cout << j.dump() << std::endl;
           } else {
             std::printf("  threads %d, breaking: %.1f iterations/s, %.3e bond-updates/s, %.3e element-iterations/s\n", t,

@@ -1,6 +1,7 @@
 // `thermodem pack`: build a sample and write it to a reusable sample file.
 #include "cli/commands.hpp"
 #include "cli/run.hpp"
+#include "analysis/fabric.hpp"
 #include "checkpoints/sample_file.hpp"
 
 #include <nlohmann/json.hpp>
@@ -11,13 +12,19 @@
 namespace thermodem {
 namespace {
 
-nlohmann::json stats_json(const dem::SampleStats& s) {
+nlohmann::json stats_json(const dem::SampleStats& s, const dem::SampleFabric& f) {
   return {{"elements", s.elements},
           {"bonds", s.bonds},
           {"coordination", s.coordination},
           {"solid_fraction", s.solid_fraction},
           {"mean_radius_m", s.mean_radius_m},
           {"fabric_eigenvalues", s.fabric_eigenvalues},
+          {"fabric_spread", f.all.eigenvalue_spread},
+          {"fabric_deviatoric_norm", f.all.deviatoric_norm},
+          {"interior_bonds", f.interior.bonds},
+          {"interior_fabric_eigenvalues", f.interior.eigenvalues},
+          {"interior_fabric_spread", f.interior.eigenvalue_spread},
+          {"interior_fabric_deviatoric_norm", f.interior.deviatoric_norm},
           {"delaunay_edges", s.delaunay_edges},
           {"dropped_edges", s.dropped_edges},
           {"max_overlap_ratio", s.max_overlap_ratio},
@@ -47,8 +54,9 @@ void add_pack_command(CLI::App& app, int& exit_code) {
       dem::SampleStats stats;
       const dem::SampleGeometry g = obtain_sample(sc, stats);
       dem::write_sample(g, *out);
+      const dem::SampleFabric fabric = dem::sample_fabric(g);
       if (*json_out) {
-        std::cout << stats_json(stats).dump(2) << "\n";
+        std::cout << stats_json(stats, fabric).dump(2) << "\n";
       } else {
         std::printf("%s: %zu elements, %zu bonds (%zu Delaunay edges, %zu dropped), coordination %.3f,\n"
                     "  solid fraction %.4f, fabric eigenvalues %.4f %.4f %.4f, max overlap %.3g r_mean, packed in %.2f s\n",
@@ -56,6 +64,11 @@ void add_pack_command(CLI::App& app, int& exit_code) {
                     stats.coordination, stats.solid_fraction, stats.fabric_eigenvalues[0],
                     stats.fabric_eigenvalues[1], stats.fabric_eigenvalues[2], stats.max_overlap_ratio,
                     stats.packing_seconds);
+        std::printf("  fabric spread %.2e, |F - I/3| %.2e; interior (%zu bonds, ends > %.1f um from the faces): "
+                    "eigenvalues %.4f %.4f %.4f, spread %.2e, |F - I/3| %.2e\n",
+                    fabric.all.eigenvalue_spread, fabric.all.deviatoric_norm, fabric.interior.bonds, fabric.margin_m * 1e6,
+                    fabric.interior.eigenvalues[0], fabric.interior.eigenvalues[1], fabric.interior.eigenvalues[2],
+                    fabric.interior.eigenvalue_spread, fabric.interior.deviatoric_norm);
       }
     });
   });
