@@ -52,9 +52,12 @@ SampleFabric sample_fabric(const SampleGeometry& s, double margin_radii) {
     inside[k] = in;
     out.interior_elements += in;
   }
-  out.interior = bond_fabric(s.position, s.bonds, [&](const BondPair& b) {
-    return b.i < inside.size() && b.j < inside.size() && inside[b.i] && inside[b.j];
-  });
+  std::size_t interior_ends = 0;  // bond ends at interior elements
+  for (const BondPair& b : s.bonds) interior_ends += std::size_t(inside[b.i]) + std::size_t(inside[b.j]);
+  if (out.interior_elements > 0)
+    out.interior_coordination = static_cast<double>(interior_ends) / static_cast<double>(out.interior_elements);
+  // (bond_fabric above has checked every end against the element count)
+  out.interior = bond_fabric(s.position, s.bonds, [&](const BondPair& b) { return inside[b.i] && inside[b.j]; });
   return out;
 }
 

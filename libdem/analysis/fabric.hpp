@@ -40,6 +40,8 @@ struct SampleFabric {
   Fabric interior;               // bonds whose both centres lie farther than margin_m from every box face
   double margin_m = 0;           // margin_radii x the sample's mean radius
   std::size_t interior_elements = 0;  // elements farther than margin_m from every face
+  double interior_coordination = 0;   // mean bond count of those elements (bonds to any element):
+                                      // the bulk coordination, without the faces' missing bonds
 };
 
 // Fabric of a sample's bonds, all and interior ones (margin in mean radii; default 2).

@@ -101,6 +101,7 @@ TEST_CASE("fabric: interior bonds exclude those with an end near a face", "[fabr
   const SampleFabric f = sample_fabric(s);
   CHECK(f.margin_m == 2.0);
   CHECK(f.interior_elements == 3);
+  CHECK(f.interior_coordination == Approx(5.0 / 3.0));  // bonds of elements 1, 2, 3: 3 + 1 + 1
   CHECK(f.all.bonds == 3);
   CHECK(f.all.tensor(0, 0) == Approx(2.0 / 3.0));
   CHECK(f.all.tensor(1, 1) == Approx(1.0 / 3.0));

@@ -185,11 +185,13 @@ void add_bench_command(CLI::App& app, int& exit_code) {
                       sc.sample.load ? ("sample loaded in " + std::to_string(sample_s) + " s").c_str()
                                      : ("packing " + std::to_string(stats.packing_seconds) + " s, sample built in " +
                                         std::to_string(sample_s) + " s").c_str());
-          std::printf("  fabric eigenvalues %.5f %.5f %.5f, spread %.2e, |F - I/3| %.2e; interior (%zu bonds, ends "
-                      "> %.1f um from the faces): %.5f %.5f %.5f, spread %.2e, |F - I/3| %.2e\n",
+          std::printf("  fabric eigenvalues %.5f %.5f %.5f, spread %.2e, |F - I/3| %.2e; interior (%zu elements "
+                      "> %.1f um from the faces, coordination %.3f; %zu bonds): %.5f %.5f %.5f, spread %.2e, "
+                      "|F - I/3| %.2e\n",
                       fabric.all.eigenvalues[0], fabric.all.eigenvalues[1], fabric.all.eigenvalues[2],
-                      fabric.all.eigenvalue_spread, fabric.all.deviatoric_norm, fabric.interior.bonds,
-                      fabric.margin_m * 1e6, fabric.interior.eigenvalues[0], fabric.interior.eigenvalues[1],
+                      fabric.all.eigenvalue_spread, fabric.all.deviatoric_norm, fabric.interior_elements,
+                      fabric.margin_m * 1e6, fabric.interior_coordination, fabric.interior.bonds,
+                      fabric.interior.eigenvalues[0], fabric.interior.eigenvalues[1],
                       fabric.interior.eigenvalues[2], fabric.interior.eigenvalue_spread,
                       fabric.interior.deviatoric_norm);
           std::fflush(stdout);
@@ -223,6 +225,8 @@ void add_bench_command(CLI::App& app, int& exit_code) {
                                 {"fabric_eigenvalues", fabric.all.eigenvalues},
                                 {"fabric_spread", fabric.all.eigenvalue_spread},
                                 {"fabric_deviatoric_norm", fabric.all.deviatoric_norm},
+                                {"interior_elements", fabric.interior_elements},
+                                {"interior_coordination", fabric.interior_coordination},
                                 {"interior_bonds", fabric.interior.bonds},
                                 {"interior_fabric_eigenvalues", fabric.interior.eigenvalues},
                                 {"interior_fabric_spread", fabric.interior.eigenvalue_spread},

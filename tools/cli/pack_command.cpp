@@ -21,6 +21,8 @@ nlohmann::json stats_json(const dem::SampleStats& s, const dem::SampleFabric& f)
           {"fabric_eigenvalues", s.fabric_eigenvalues},
           {"fabric_spread", f.all.eigenvalue_spread},
           {"fabric_deviatoric_norm", f.all.deviatoric_norm},
+          {"interior_elements", f.interior_elements},
+          {"interior_coordination", f.interior_coordination},
           {"interior_bonds", f.interior.bonds},
           {"interior_fabric_eigenvalues", f.interior.eigenvalues},
           {"interior_fabric_spread", f.interior.eigenvalue_spread},
@@ -64,9 +66,10 @@ void add_pack_command(CLI::App& app, int& exit_code) {
                     stats.coordination, stats.solid_fraction, stats.fabric_eigenvalues[0],
                     stats.fabric_eigenvalues[1], stats.fabric_eigenvalues[2], stats.max_overlap_ratio,
                     stats.packing_seconds);
-        std::printf("  fabric spread %.2e, |F - I/3| %.2e; interior (%zu bonds, ends > %.1f um from the faces): "
-                    "eigenvalues %.4f %.4f %.4f, spread %.2e, |F - I/3| %.2e\n",
-                    fabric.all.eigenvalue_spread, fabric.all.deviatoric_norm, fabric.interior.bonds, fabric.margin_m * 1e6,
+        std::printf("  fabric spread %.2e, |F - I/3| %.2e; interior (%zu elements > %.1f um from the faces, "
+                    "coordination %.3f; %zu bonds): eigenvalues %.4f %.4f %.4f, spread %.2e, |F - I/3| %.2e\n",
+                    fabric.all.eigenvalue_spread, fabric.all.deviatoric_norm, fabric.interior_elements,
+                    fabric.margin_m * 1e6, fabric.interior_coordination, fabric.interior.bonds,
                     fabric.interior.eigenvalues[0], fabric.interior.eigenvalues[1], fabric.interior.eigenvalues[2],
                     fabric.interior.eigenvalue_spread, fabric.interior.deviatoric_norm);
       }
