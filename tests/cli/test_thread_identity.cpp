@@ -17,7 +17,8 @@ namespace {
 
 const std::string kScript = THERMODEM_SOURCE_DIR "/tools/check_thread_identity.sh";
 const std::string kScenario = THERMODEM_SOURCE_DIR "/scenarios/benchmarks/damaged_vf45_100k.yaml";
-// The 2,000-element bench cube (same element size); 30 s of the schedule: 3 advances of 10 K.
+// The 2,000-element bench cube (same element size; above kParallelMinimum, so the element
+// loops run on both threads too); 30 s of the schedule: 3 advances of 10 K, 120 iterations.
 const std::string kShort =
     " -- --set sample.build.elements=2000 --set sample.build.box_side_m=1.2866e-3"
     " --set 'stages[0].schedule.points=[[0, 723.15], [30, 693.15]]'";
@@ -62,7 +63,8 @@ TEST_CASE("check_thread_identity: a difference is named and fails", "[cli][threa
                    "'" THERMODEM_BINARY "' \"$@\" || exit $?\n"
                    "case \" $* \" in *' --threads 2 '*) sed -i '$ s/.*/1,2,3/' \"$out/timeseries.csv\";; esac\n");
   ::chmod(fake.c_str(), 0755);
-  const std::string shorter = " -- --set sample.build.elements=2000 --set sample.build.box_side_m=1.2866e-3"
+  // Only the comparison is under test here: 500 elements, one advance.
+  const std::string shorter = " -- --set sample.build.elements=500 --set sample.build.box_side_m=0.8105e-3"
                               " --set 'stages[0].schedule.points=[[0, 723.15], [10, 713.15]]'";
   const CliResult r = run_script("'" + kScenario + "' runs" + shorter, dir, fake.string());
   INFO(r.out << r.err);
