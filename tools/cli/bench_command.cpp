@@ -2,6 +2,7 @@
 #include "cli/commands.hpp"
 #include "cli/run.hpp"
 #include "analysis/fabric.hpp"
+#include "bonds/bond_loop.hpp"
 #include "engine/engine.hpp"
 #include "checkpoints/checkpoint.hpp"
 #include "checkpoints/sample_file.hpp"
@@ -157,6 +158,8 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--json", *json_out, "one JSON object per size and thread count");
   cmd->callback([&exit_code, sizes, threads, iterations, repeats, json_out, no_checkpoint, sample_dir] {
     exit_code = guarded([&] {
+      const char* isa = dem::beam_loop_isa_name(dem::widest_beam_loop_isa());
+      if (!*json_out) std::printf("bond loop compiled for %s\n", isa);
       for (std::size_t n : *sizes) {
         dem::Scenario sc;
         dem::PackingSpec spec;
@@ -221,6 +224,7 @@ void add_bench_command(CLI::App& app, int& exit_code) {
                                 {"engine_bytes_per_element", static_cast<double>(engine_bytes) / ne},
                                 {"peak_rss_bytes", peak_rss_bytes()},
                                 {"state_hash", br.hash},
+                                {"bond_loop_isa", isa},
                                 {"coordination", stats.coordination},
                                 {"fabric_eigenvalues", fabric.all.eigenvalues},
                                 {"fabric_spread", fabric.all.eigenvalue_spread},
