@@ -4,6 +4,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace dem {
@@ -327,32 +328,80 @@ void evaluate_bonds(const ElementStore& el, BondStore& bonds, double dT, int thr
   evaluate_bonds(el, bonds, dT, threads, widest_beam_loop_isa());
 }
 
+namespace {
+
+// One element's gather: its bonds' buffers summed in CSR (bond-index) order.
+__attribute__((always_inline)) inline void gather_element(ElementStore& el, const BondStore& bonds,
+                                                          const Adjacency& adj, double* virial_sum, std::ptrdiff_t e) {
+  double fx = 0, fy = 0, fz = 0, tx = 0, ty = 0, tz = 0, w = 0;
+  for (std::uint32_t k = adj.offset[e]; k < adj.offset[e + 1]; ++k) {
+    const std::uint32_t b = adj.entry[k] >> 1;
+    const bool j_end = adj.entry[k] & 1u;
+    const double sign = j_end ? 1.0 : -1.0;
+    fx += sign * bonds.force_j.x[b];
+    fy += sign * bonds.force_j.y[b];
+    fz += sign * bonds.force_j.z[b];
+    const Vec3Array& t = j_end ? bonds.torque_j : bonds.torque_i;
+    tx += t.x[b];
+    ty += t.y[b];
+    tz += t.z[b];
+    w += bonds.virial[b];
+  }
+  virial_sum[e] = w;
+  el.force.x[e] = fx;
+  el.force.y[e] = fy;
+  el.force.z[e] = fz;
+  el.torque.x[e] = tx;
+  el.torque.y[e] = ty;
+  el.torque.z[e] = tz;
+}
+
+// Elements per block of evaluate_and_gather: a block's bond results (80 bytes per bond, about
+// seven bonds per element) and element data stay within a core's 1 MiB L2.
+constexpr std::ptrdiff_t kGatherBlock = 1024;
+
+}  // namespace
+
 void gather_bond_forces(ElementStore& el, const BondStore& bonds, const Adjacency& adj,
                         double* virial_sum, int threads) {
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(el.size());
 #pragma omp parallel for schedule(static) num_threads(threads) if (n >= kParallelMinimum)
-  for (std::ptrdiff_t e = 0; e < n; ++e) {
-    double fx = 0, fy = 0, fz = 0, tx = 0, ty = 0, tz = 0, w = 0;
-    for (std::uint32_t k = adj.offset[e]; k < adj.offset[e + 1]; ++k) {
-      const std::uint32_t b = adj.entry[k] >> 1;
-      const bool j_end = adj.entry[k] & 1u;
-      const double sign = j_end ? 1.0 : -1.0;
-      fx += sign * bonds.force_j.x[b];
-      fy += sign * bonds.force_j.y[b];
-      fz += sign * bonds.force_j.z[b];
-      const Vec3Array& t = j_end ? bonds.torque_j : bonds.torque_i;
-      tx += t.x[b];
-      ty += t.y[b];
-      tz += t.z[b];
-      w += bonds.virial[b];
+  for (std::ptrdiff_t e = 0; e < n; ++e) gather_element(el, bonds, adj, virial_sum, e);
+}
+
+void evaluate_and_gather(ElementStore& el, BondStore& bonds, const Adjacency& adj, double* virial_sum, double dT,
+                         int threads) {
+  if (adj.first_bond.size() != el.size() + 1) {
+    evaluate_bonds(el, bonds, dT, threads);
+    gather_bond_forces(el, bonds, adj, virial_sum, threads);
+    return;
+  }
+  const BeamArrays a = arrays_of(el, bonds, dT);
+  const BeamRange range = beam_range_for(widest_beam_loop_isa());
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(el.size());
+  const int team = static_cast<std::ptrdiff_t>(bonds.size()) >= kParallelMinimum ? threads : 1;
+#pragma omp parallel num_threads(team)
+  {
+    const std::ptrdiff_t t = omp_get_thread_num(), nt = omp_get_num_threads();
+    const std::ptrdiff_t e_begin = n * t / nt, e_end = n * (t + 1) / nt;
+    const std::uint32_t mine = adj.first_bond[e_begin];  // this thread's bonds: [mine, first_bond[e_end])
+    // An element's first bond (entries are sorted by bond index); elements without bonds never wait.
+    auto first = [&adj](std::ptrdiff_t e) {
+      return adj.offset[e] < adj.offset[e + 1] ? adj.entry[adj.offset[e]] >> 1 : ~std::uint32_t{0};
+    };
+    // Block by block: the bonds whose i end is in the block, then the block's elements whose
+    // bonds are all among this thread's bonds evaluated so far (the j-end bonds of element e
+    // have their i end before e, so lie in this block or an earlier one).
+    for (std::ptrdiff_t e0 = e_begin; e0 < e_end; e0 += kGatherBlock) {
+      const std::ptrdiff_t e1 = std::min(e0 + kGatherBlock, e_end);
+      range(a, adj.first_bond[e0], adj.first_bond[e1]);
+      for (std::ptrdiff_t e = e0; e < e1; ++e)
+        if (first(e) >= mine) gather_element(el, bonds, adj, virial_sum, e);
     }
-    virial_sum[e] = w;
-    el.force.x[e] = fx;
-    el.force.y[e] = fy;
-    el.force.z[e] = fz;
-    el.torque.x[e] = tx;
-    el.torque.y[e] = ty;
-    el.torque.z[e] = tz;
+#pragma omp barrier
+    // The elements with a bond from an earlier thread's range.
+    for (std::ptrdiff_t e = e_begin; e < e_end; ++e)
+      if (first(e) < mine) gather_element(el, bonds, adj, virial_sum, e);
   }
 }
 

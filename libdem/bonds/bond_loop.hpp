@@ -46,6 +46,14 @@ void evaluate_bonds(const ElementStore& el, BondStore& bonds, double dT, int thr
 void gather_bond_forces(ElementStore& el, const BondStore& bonds, const Adjacency& adj,
                         double* virial_sum, int threads);
 
+// evaluate_bonds() and then gather_bond_forces(), with the same bits, in one pass over blocks of
+// elements: each block's bonds (those whose i end is in it), then the gather of its elements,
+// while their bonds' results are still in cache. An element with a bond evaluated by another
+// thread is gathered after a barrier. Falls back to the two passes where the bonds are not
+// sorted by their i end.
+void evaluate_and_gather(ElementStore& el, BondStore& bonds, const Adjacency& adj, double* virial_sum, double dT,
+                         int threads);
+
 // Total elastic energy of the intact bonds at dT [J], summed in bond order.
 double bond_energy(const ElementStore& el, const BondStore& bonds, double dT);
 

@@ -57,6 +57,9 @@ struct BondStore {
 struct Adjacency {
   std::vector<std::uint32_t> offset;  // size elements + 1
   std::vector<std::uint32_t> entry;
+  // Where the bonds are sorted by their i end (as the builder makes them): the bonds with i == e
+  // are [first_bond[e], first_bond[e + 1]) (size elements + 1). Empty otherwise.
+  std::vector<std::uint32_t> first_bond;
 
   static Adjacency build(std::size_t elements, const std::vector<Index>& i,
                          const std::vector<Index>& j);

@@ -190,7 +190,7 @@ std::size_t Engine::memory_bytes() const {
                   bytes(e.radius) + bytes(e.phase);
   n += bytes(b.i) + bytes(b.j) + bytes(b.type) + bytes(b.material) + bytes(b.broken) + bytes(b.force_j) +
        bytes(b.torque_i) + bytes(b.torque_j) + bytes(b.virial);
-  n += bytes(adjacency_.offset) + bytes(adjacency_.entry);
+  n += bytes(adjacency_.offset) + bytes(adjacency_.entry) + bytes(adjacency_.first_bond);
   n += bytes(volume_) + bytes(virial_limit_) + bytes(virial_sum_) + bytes(triggered_) + bytes(directions_) +
        bytes(break_log_);
   for (const auto& f : faces_) n += bytes(f);
@@ -224,8 +224,8 @@ void Engine::check_failure() {
 }
 
 void Engine::refresh_forces() {
-  evaluate_bonds(el_, bonds_, temperature_K_ - settings_.reference_temperature_K, threads_);
-  gather_bond_forces(el_, bonds_, adjacency_, virial_sum_.data(), threads_);
+  evaluate_and_gather(el_, bonds_, adjacency_, virial_sum_.data(), temperature_K_ - settings_.reference_temperature_K,
+                      threads_);
 }
 
 // Bonds broken here stop carrying load from the next force evaluation on: the forces already

@@ -136,3 +136,42 @@ TEST_CASE("the bond loop's triad at bonding is Eigen's FromTwoVectors bit for bi
   beam_law::frame0(-1.0, 1e-9, 0.0, std::sqrt(1.0 + 1e-18), c);
   CHECK_FALSE(beam_law::frame0_applies(c));  // the SVD branch: left to beam_frame0()
 }
+
+TEST_CASE("the blocked evaluate-and-gather pass gives the two passes' bits on 1, 2 and 3 threads",
+          "[bonds][determinism]") {
+  // 16^3 elements: four blocks of the blocked pass, and thread ranges that split blocks.
+  const double a = 1e-4;
+  Engine engine(testing::cubic_lattice(16, a), {testing::glass()}, EngineSettings{});
+  ElementStore el = engine.elements();
+  BondStore bonds = engine.bonds();
+  const Adjacency adj = Adjacency::build(el.size(), bonds.i, bonds.j);
+  REQUIRE(adj.first_bond.size() == el.size() + 1);
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (std::size_t e = 0; e < el.size(); ++e) {
+    el.position.set(e, el.position.get(e) + 1e-3 * a * Vec3(u(rng), u(rng), u(rng)));
+    el.orientation.set(e, rotate_by(Quat::Identity(), 1e-3 * Vec3(u(rng), u(rng), u(rng))));
+  }
+  for (std::size_t b = 1; b < bonds.size(); b += 13) bonds.broken[b] = 1;
+  const double dT = 12.0;
+
+  ElementStore ref_el = el;
+  BondStore ref_bonds = bonds;
+  std::vector<double> ref_virial(el.size());
+  evaluate_bonds(ref_el, ref_bonds, dT, 1);
+  gather_bond_forces(ref_el, ref_bonds, adj, ref_virial.data(), 1);
+  using Component = std::vector<double> Vec3Array::*;
+  for (int threads : {1, 2, 3}) {
+    INFO(threads << " thread(s)");
+    ElementStore out_el = el;
+    BondStore out_bonds = bonds;
+    std::vector<double> virial(el.size(), -1.0);
+    evaluate_and_gather(out_el, out_bonds, adj, virial.data(), dT, threads);
+    for (Component c : {&Vec3Array::x, &Vec3Array::y, &Vec3Array::z}) {
+      CHECK(same_bits(out_el.force.*c, ref_el.force.*c));
+      CHECK(same_bits(out_el.torque.*c, ref_el.torque.*c));
+      CHECK(same_bits(out_bonds.force_j.*c, ref_bonds.force_j.*c));
+    }
+    CHECK(same_bits(virial, ref_virial));
+  }
+}
