@@ -185,9 +185,9 @@ std::size_t bytes(const QuatArray& a) { return bytes(a.w) + bytes(a.x) + bytes(a
 std::size_t Engine::memory_bytes() const {
   const ElementStore& e = el_;
   const BondStore& b = bonds_;
-  std::size_t n = bytes(e.position) + bytes(e.reference_position) + bytes(e.velocity) + bytes(e.orientation) + bytes(e.angular_velocity) +
-                  bytes(e.force) + bytes(e.torque) + bytes(e.fixed) + bytes(e.mass) + bytes(e.inertia) +
-                  bytes(e.radius) + bytes(e.phase);
+  std::size_t n = bytes(e.position) + bytes(e.reference_position) + bytes(e.velocity) + bytes(e.orientation) +
+                  bytes(e.angular_velocity) + bytes(e.force) + bytes(e.torque) + bytes(e.fixed) + bytes(e.mass) +
+                  bytes(e.inertia) + bytes(e.radius) + bytes(e.phase);
   n += bytes(b.i) + bytes(b.j) + bytes(b.type) + bytes(b.material) + bytes(b.broken) + bytes(b.force_j) +
        bytes(b.torque_i) + bytes(b.torque_j) + bytes(b.virial);
   n += bytes(adjacency_.offset) + bytes(adjacency_.entry) + bytes(adjacency_.first_bond);
