@@ -88,16 +88,19 @@ __attribute__((always_inline)) inline double pick3(int cls, const double (&v)[kB
                                                __builtin_bit_cast(std::uint64_t, v[2])));
 }
 __attribute__((always_inline)) inline double bits_or(double a, std::uint64_t ma, double b, std::uint64_t mb) {
-  return __builtin_bit_cast(double, (__builtin_bit_cast(std::uint64_t, a) & ma) | (__builtin_bit_cast(std::uint64_t, b) & mb));
+  const std::uint64_t bits = (__builtin_bit_cast(std::uint64_t, a) & ma) | (__builtin_bit_cast(std::uint64_t, b) & mb);
+  return __builtin_bit_cast(double, bits);
 }
 // Series = false leaves out the second half-beam: right whenever no bond can be of class 2
 // (interface_offset 0), and six divisions fewer per bond.
 template <bool Series = true>
 __attribute__((always_inline)) inline ClassConstants class_constants(const BondClasses& c, int cls, double radius_sum,
                                                                      double l0) {
-  const beam_law::Stiffness a = beam_law::stiffness(pick3(cls, c.E_a), pick3(cls, c.G_a), pick3(cls, c.half_R_a) * radius_sum, l0);
+  const beam_law::Stiffness a =
+      beam_law::stiffness(pick3(cls, c.E_a), pick3(cls, c.G_a), pick3(cls, c.half_R_a) * radius_sum, l0);
   if constexpr (!Series) return {pick3(cls, c.alpha), a};
-  const beam_law::Stiffness b = beam_law::stiffness(pick3(cls, c.E_b), pick3(cls, c.G_b), pick3(cls, c.half_R_b) * radius_sum, l0);
+  const beam_law::Stiffness b =
+      beam_law::stiffness(pick3(cls, c.E_b), pick3(cls, c.G_b), pick3(cls, c.half_R_b) * radius_sum, l0);
   const std::uint64_t s = pick3_bits(cls, c.series[0], c.series[1], c.series[2]);
   return {pick3(cls, c.alpha),
           {bits_or(beam_law::series(a.k_axial, b.k_axial), s, a.k_axial, ~s),
