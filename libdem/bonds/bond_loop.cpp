@@ -19,8 +19,7 @@ struct BeamArrays {
   const double *rx, *ry, *rz;     // reference positions
   const double* radius;
   const double *qw, *qx, *qy, *qz;
-  const BondClasses* classes;
-  const ElementStore* el;  // for the scalar reference of the fix-up pass
+  const ElementStore* el;  // for the class table and the scalar reference of the fix-up pass
   const BondStore* bonds;
   double *fx, *fy, *fz;
   double *tix, *tiy, *tiz;
@@ -46,7 +45,6 @@ BeamArrays arrays_of(const ElementStore& el, BondStore& b, double dT) {
           el.orientation.x.data(),
           el.orientation.y.data(),
           el.orientation.z.data(),
-          &b.classes,
           &el,
           &b,
           b.force_j.x.data(),
@@ -62,10 +60,14 @@ BeamArrays arrays_of(const ElementStore& el, BondStore& b, double dT) {
           dT};
 }
 
-// v where the mask is all ones, +0 where it is zero.
-__attribute__((always_inline)) inline double masked(double v, std::uint64_t mask) {
-  return __builtin_bit_cast(double, __builtin_bit_cast(std::uint64_t, v) & mask);
+
+// a where ma is all ones, or b where mb is: a select by bit masks (no branch).
+__attribute__((always_inline)) inline double bits_or(double a, std::uint64_t ma, double b, std::uint64_t mb) {
+  const std::uint64_t bits = (__builtin_bit_cast(std::uint64_t, a) & ma) | (__builtin_bit_cast(std::uint64_t, b) & mb);
+  return __builtin_bit_cast(double, bits);
 }
+// v where the mask is all ones, +0 where it is zero.
+__attribute__((always_inline)) inline double masked(double v, std::uint64_t mask) { return bits_or(v, mask, 0.0, 0); }
 
 // A bond's stiffness and expansion from its class, its ends' radii and its initial length: a
 // whole beam, or two half-beams in series, chosen by a mask (no branch on the class). The class
@@ -87,10 +89,6 @@ __attribute__((always_inline)) inline double pick3(int cls, const double (&v)[kB
                                                __builtin_bit_cast(std::uint64_t, v[1]),
                                                __builtin_bit_cast(std::uint64_t, v[2])));
 }
-__attribute__((always_inline)) inline double bits_or(double a, std::uint64_t ma, double b, std::uint64_t mb) {
-  const std::uint64_t bits = (__builtin_bit_cast(std::uint64_t, a) & ma) | (__builtin_bit_cast(std::uint64_t, b) & mb);
-  return __builtin_bit_cast(double, bits);
-}
 // Series = false leaves out the second half-beam: right whenever no bond can be of class 2
 // (interface_offset 0), and six divisions fewer per bond.
 template <bool Series = true>
@@ -108,13 +106,21 @@ __attribute__((always_inline)) inline ClassConstants class_constants(const BondC
            bits_or(beam_law::series(a.k_twist, b.k_twist), s, a.k_twist, ~s)}};
 }
 
-// The scalar reference for one bond: its constants by bond_constants() (the triad by Eigen's
-// FromTwoVectors), then cohesive_beam() with the exact twist.
-BeamResult reference_beam(const ElementStore& el, const BondStore& bonds, std::size_t b, double dT) {
-  const BondConstants k = bond_constants(el, bonds, b);
+// The scalar reference for one bond: its constants k (bond_constants(), the triad by Eigen's
+// FromTwoVectors) as cohesive_beam()'s arguments, and cohesive_beam()'s result (exact twist).
+struct ReferenceBeam {
+  BeamKinematics kinematics;
+  BeamStiffness stiffness;
+};
+ReferenceBeam reference_beam(const ElementStore& el, const BondStore& bonds, std::size_t b, const BondConstants& k,
+                             double dT) {
   const Index i = bonds.i[b], j = bonds.j[b];
-  return cohesive_beam({el.position.get(i), el.position.get(j), el.orientation.get(i), el.orientation.get(j), k.frame0},
-                       {k.l0 * (1.0 + k.alpha * dT), k.k_axial, k.k_bend, k.k_twist});
+  return {{el.position.get(i), el.position.get(j), el.orientation.get(i), el.orientation.get(j), k.frame0},
+          {k.l0 * (1.0 + k.alpha * dT), k.k_axial, k.k_bend, k.k_twist}};
+}
+BeamResult reference_result(const ElementStore& el, const BondStore& bonds, std::size_t b, double dT) {
+  const ReferenceBeam r = reference_beam(el, bonds, b, bond_constants(el, bonds, b), dT);
+  return cohesive_beam(r.kinematics, r.stiffness);
 }
 
 // Re-evaluates, with the scalar reference, the intact bonds of [begin, end) that the vector pass
@@ -125,17 +131,14 @@ void fix_up_range(const BeamArrays& a, std::ptrdiff_t begin, std::ptrdiff_t end)
   for (std::ptrdiff_t b = begin; b < end; ++b) {
     if (bonds.broken[b]) continue;
     const BondConstants k = bond_constants(el, bonds, static_cast<std::size_t>(b));
-    const Index i = bonds.i[b], j = bonds.j[b];
-    const Vec3 d0 = el.reference_position.get(j) - el.reference_position.get(i);
+    const Vec3 d0 = el.reference_position.get(bonds.j[b]) - el.reference_position.get(bonds.i[b]);
     double c;
     beam_law::frame0(d0.x(), d0.y(), d0.z(), k.l0, c);
-    auto q = [](const Quat& v) { return beam_law::Q{v.w(), v.x(), v.y(), v.z()}; };
-    const Vec3 d = el.position.get(j) - el.position.get(i);
-    const beam_law::In in{d.x(), d.y(), d.z(), q(el.orientation.get(i)), q(el.orientation.get(j)), q(k.frame0),
-                          k.l0 * (1.0 + k.alpha * a.dT), k.k_axial, k.k_bend, k.k_twist};
+    const ReferenceBeam ref = reference_beam(el, bonds, static_cast<std::size_t>(b), k, a.dT);
+    const beam_law::In in = beam_input(ref.kinematics, ref.stiffness);
     if (twist_polynomial_applies(beam_law::twist_ratio(beam_law::kinematics(in))) && beam_law::frame0_applies(c))
       continue;
-    const BeamResult r = reference_beam(el, bonds, static_cast<std::size_t>(b), a.dT);
+    const BeamResult r = cohesive_beam(ref.kinematics, ref.stiffness);
     a.fx[b] = r.force_j.x();
     a.fy[b] = r.force_j.y();
     a.fz[b] = r.force_j.z();
@@ -169,7 +172,7 @@ __attribute__((always_inline)) inline void beam_range(const BeamArrays& a, std::
   double *__restrict tix = a.tix, *__restrict tiy = a.tiy, *__restrict tiz = a.tiz;
   double *__restrict tjx = a.tjx, *__restrict tjy = a.tjy, *__restrict tjz = a.tjz;
   double* __restrict virial = a.virial;
-  const BondClasses classes = *a.classes;
+  const BondClasses classes = a.bonds->classes;
   const double dT = a.dT;
   int outside = 0;
   // ivdep, not omp simd: under omp simd, GCC 12 turns the beam law's local structs into
@@ -180,7 +183,7 @@ __attribute__((always_inline)) inline void beam_range(const BeamArrays& a, std::
     const std::int32_t i = static_cast<std::int32_t>(I[b]), j = static_cast<std::int32_t>(J[b]);
     const int cls = classes.class_of(type[b], material[b]);
     const double d0x = rx[j] - rx[i], d0y = ry[j] - ry[i], d0z = rz[j] - rz[i];
-    const double l0 = std::sqrt((d0x * d0x + d0y * d0y) + d0z * d0z);
+    const double l0 = beam_law::length(d0x, d0y, d0z);
     double c;
     const beam_law::Q f0 = beam_law::frame0(d0x, d0y, d0z, l0, c);
     const ClassConstants k = class_constants<Series>(classes, cls, radius[i] + radius[j], l0);
@@ -221,7 +224,7 @@ __attribute__((always_inline)) inline void beam_range(const BeamArrays& a, std::
 // has a variant without series beams, for runs where no bond is one.
 __attribute__((always_inline)) inline void beam_range_any(const BeamArrays& a, std::ptrdiff_t begin,
                                                           std::ptrdiff_t end) {
-  if (a.classes->interface_offset != 0)
+  if (a.bonds->classes.interface_offset != 0)
     beam_range<true>(a, begin, end);
   else
     beam_range<false>(a, begin, end);
@@ -276,7 +279,7 @@ BondConstants bond_constants(const ElementStore& el, const BondStore& bonds, std
   const Vec3 xi = el.reference_position.get(i), xj = el.reference_position.get(j);
   const Vec3 d0 = xj - xi;
   BondConstants k;
-  k.l0 = std::sqrt((d0.x() * d0.x() + d0.y() * d0.y()) + d0.z() * d0.z());
+  k.l0 = beam_law::length(d0.x(), d0.y(), d0.z());
   const ClassConstants c = class_constants(bonds.classes, bonds.classes.class_of(bonds.type[b], bonds.material[b]),
                                            el.radius[i] + el.radius[j], k.l0);
   k.alpha = c.alpha;
@@ -411,7 +414,7 @@ void evaluate_and_gather(ElementStore& el, BondStore& bonds, const Adjacency& ad
 double bond_energy(const ElementStore& el, const BondStore& bonds, double dT) {
   double u = 0;
   for (std::size_t b = 0; b < bonds.size(); ++b)
-    if (!bonds.broken[b]) u += reference_beam(el, bonds, b, dT).energy;
+    if (!bonds.broken[b]) u += reference_result(el, bonds, b, dT).energy;
   return u;
 }
 

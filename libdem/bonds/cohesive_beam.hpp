@@ -85,6 +85,11 @@ struct In {
   double k_axial, k_bend, k_twist;
 };
 
+// |(x, y, z)| in the one order every length of the beam law uses.
+__attribute__((always_inline)) inline double length(double x, double y, double z) {
+  return std::sqrt((x * x + y * y) + z * z);
+}
+
 // Beam stiffness of a beam of radius r and initial length l0 (see the header's conventions).
 struct Stiffness {
   double k_axial, k_bend, k_twist;
@@ -107,7 +112,7 @@ __attribute__((always_inline)) inline double series(double a, double b) { return
 // another branch (an SVD), which the callers leave to beam_frame0().
 __attribute__((always_inline)) inline Q frame0(double d0x, double d0y, double d0z, double l0, double& c) {
   const double bx = d0x / l0, by = d0y / l0, bz = d0z / l0;  // d0.normalized()
-  const double n = std::sqrt((bx * bx + by * by) + bz * bz);
+  const double n = length(bx, by, bz);
   const double v1x = bx / n, v1y = by / n, v1z = bz / n;
   c = (v1x * 1.0 + v1y * 0.0) + v1z * 0.0;
   // (1, 0, 0) x v1, with Eigen's products by 0 and 1 kept (they fix the signs of zeros).
@@ -139,7 +144,7 @@ struct Out {
 // is taken becomes an array per lane, and the loop no longer vectorises.
 __attribute__((always_inline)) inline Kinematics kinematics(const In in) {
   Kinematics k;
-  k.L = std::sqrt((in.dx * in.dx + in.dy * in.dy) + in.dz * in.dz);
+  k.L = length(in.dx, in.dy, in.dz);
   k.ex = in.dx / k.L;
   k.ey = in.dy / k.L;
   k.ez = in.dz / k.L;
@@ -196,10 +201,15 @@ __attribute__((always_inline)) inline Out forces(const In in, const Kinematics k
 // Force and moments of one beam. Moment balance M_i + M_j + L e x F_j = 0 holds to round-off
 // because the shear force is 6 E I / (l0 L) (phi_i + phi_j) x e with the current length L.
 // Always inlined, so that a caller that does not read `energy` does not compute it.
-__attribute__((always_inline)) inline BeamResult cohesive_beam(const BeamKinematics& k, const BeamStiffness& s) {
+// One beam's kinematics and stiffness as the plain numbers of the beam law.
+inline beam_law::In beam_input(const BeamKinematics& k, const BeamStiffness& s) {
   const Vec3 d = k.xj - k.xi;
   auto q = [](const Quat& a) { return beam_law::Q{a.w(), a.x(), a.y(), a.z()}; };
-  const beam_law::In in{d.x(), d.y(), d.z(), q(k.qi), q(k.qj), q(k.frame0), s.l0, s.k_axial, s.k_bend, s.k_twist};
+  return {d.x(), d.y(), d.z(), q(k.qi), q(k.qj), q(k.frame0), s.l0, s.k_axial, s.k_bend, s.k_twist};
+}
+
+__attribute__((always_inline)) inline BeamResult cohesive_beam(const BeamKinematics& k, const BeamStiffness& s) {
+  const beam_law::In in = beam_input(k, s);
   const beam_law::Kinematics kin = beam_law::kinematics(in);
   const beam_law::Out o = beam_law::forces(in, kin, beam_law::exact_twist(kin));
   BeamResult r;
