@@ -26,15 +26,7 @@ const std::string kShort =
 // Runs the script (ARGS shell-quoted) in `cwd` with THERMODEM=`driver`.
 CliResult run_script(const std::string& args, const std::filesystem::path& cwd,
                      const std::string& driver = THERMODEM_BINARY) {
-  const auto out = cwd / "script.stdout", err = cwd / "script.stderr";
-  const std::string cmd = "cd '" + cwd.string() + "' && THERMODEM='" + driver + "' '" + kScript + "' " + args +
-                          " >'" + out.string() + "' 2>'" + err.string() + "' </dev/null";
-  const int status = std::system(cmd.c_str());
-  CliResult r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
+  return run_command("THERMODEM='" + driver + "' '" + kScript + "' " + args, cwd, "script");
 }
 
 }  // namespace

@@ -32,17 +32,23 @@ inline std::filesystem::path scratch_dir(const std::string& name) {
   return d;
 }
 
-// Runs `thermodem ARGS` (ARGS already shell-quoted) in folder `cwd`.
-inline CliResult run_cli(const std::string& args, const std::filesystem::path& cwd) {
-  const auto out = cwd / "cli.stdout", err = cwd / "cli.stderr";
-  const std::string cmd = "cd '" + cwd.string() + "' && '" THERMODEM_BINARY "' " + args + " >'" +
-                          out.string() + "' 2>'" + err.string() + "' </dev/null";
+// Runs the shell command COMMAND (already quoted) in folder `cwd`, without standard input; its
+// output goes through <tag>.stdout and <tag>.stderr in `cwd`.
+inline CliResult run_command(const std::string& command, const std::filesystem::path& cwd, const std::string& tag) {
+  const auto out = cwd / (tag + ".stdout"), err = cwd / (tag + ".stderr");
+  const std::string cmd = "cd '" + cwd.string() + "' && " + command + " >'" + out.string() + "' 2>'" +
+                          err.string() + "' </dev/null";
   const int status = std::system(cmd.c_str());
   CliResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   r.out = slurp(out);
   r.err = slurp(err);
   return r;
+}
+
+// Runs `thermodem ARGS` (ARGS already shell-quoted) in folder `cwd`.
+inline CliResult run_cli(const std::string& args, const std::filesystem::path& cwd) {
+  return run_command("'" THERMODEM_BINARY "' " + args, cwd, "cli");
 }
 
 inline void write_text(const std::filesystem::path& p, const std::string& text) {
