@@ -381,15 +381,26 @@ namespace {
 const char* type_name(Type t) { return t == Type::real ? "Real/Float64" : t == Type::integer ? "Integer/Int32" : "String"; }
 }  // namespace
 
+const Variable* Instance::typed_variable(const char* fn, std::uint32_t vr, Type type) {
+  const Variable* v = find_variable(vr);
+  if (!v) {
+    error(fn, "unknown value reference " + std::to_string(vr));
+    return nullptr;
+  }
+  if (v->type != type) {
+    error(fn, "value reference " + std::to_string(vr) + " (" + v->name + ") is of type " + type_name(v->type) +
+                  ", not " + type_name(type));
+    return nullptr;
+  }
+  return v;
+}
+
 #define THERMODEM_CHECK_GET(TYPE)                                                                         \
   if (!require_mode(fn, {Mode::initialization, Mode::step, Mode::terminated, Mode::error})) return Status::error; \
   if (n > 0 && (!vrs || !out)) return error(fn, "null value reference or value array");                  \
   for (std::size_t k = 0; k < n; ++k) {                                                                   \
-    const Variable* v = find_variable(vrs[k]);                                                            \
-    if (!v) return error(fn, "unknown value reference " + std::to_string(vrs[k]));                        \
-    if (v->type != TYPE)                                                                                  \
-      return error(fn, "value reference " + std::to_string(vrs[k]) + " (" + v->name + ") is of type " +   \
-                           type_name(v->type) + ", not " + type_name(TYPE));                              \
+    const Variable* v = typed_variable(fn, vrs[k], TYPE);                                                 \
+    if (!v) return Status::error;                                                                         \
     if (v->causality == Causality::output && mode_ == Mode::initialization && (stale_ || !stepper_)) {    \
       try {                                                                                               \
         build();                                                                                          \
@@ -438,11 +449,8 @@ Status Instance::check_set(const char* fn, const Variable& v) {
 #define THERMODEM_CHECK_SET(TYPE)                                                                       \
   if (n > 0 && (!vrs || !in)) return error(fn, "null value reference or value array");                 \
   for (std::size_t k = 0; k < n; ++k) {                                                                 \
-    const Variable* v = find_variable(vrs[k]);                                                          \
-    if (!v) return error(fn, "unknown value reference " + std::to_string(vrs[k]));                      \
-    if (v->type != TYPE)                                                                                \
-      return error(fn, "value reference " + std::to_string(vrs[k]) + " (" + v->name + ") is of type " + \
-                           type_name(v->type) + ", not " + type_name(TYPE));                            \
+    const Variable* v = typed_variable(fn, vrs[k], TYPE);                                               \
+    if (!v) return Status::error;                                                                       \
     if (check_set(fn, *v) != Status::ok) return Status::error;                                          \
   }
 

@@ -121,6 +121,9 @@ class Instance {
  private:
   bool require_mode(const char* fn, std::initializer_list<Mode> allowed);
   Status check_set(const char* fn, const Variable& v);
+  // The variable of value reference vr if it exists and is of `type`; otherwise logs why and
+  // returns nullptr.
+  const Variable* typed_variable(const char* fn, std::uint32_t vr, Type type);
   void build();  // the scenario's sample, engine and stepper (throws on failure)
   void refresh_outputs();
   std::optional<double> real_value(std::uint32_t vr) const;
