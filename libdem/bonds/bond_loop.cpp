@@ -152,6 +152,24 @@ void fix_up_range(const BeamArrays& a, std::ptrdiff_t begin, std::ptrdiff_t end)
   }
 }
 
+// Bonds are evaluated in chunks of kPrefetchChunk; while one chunk runs, the element data of the
+// next chunk's far j ends is prefetched. The i ends, the bond arrays and the j ends within
+// kNearEnd elements of i are streams or recently touched lines, which the hardware prefetcher
+// covers. The rest (3 bonds in 10; at 1M elements, 1 in 8 has its j end more than 1,024
+// elements ahead along the Hilbert curve) would miss in each of its 11 arrays. Prefetches
+// change no result.
+constexpr std::ptrdiff_t kPrefetchChunk = 256;
+constexpr Index kNearEnd = 64;
+__attribute__((always_inline)) inline void prefetch_far_ends(const BeamArrays& a, std::ptrdiff_t begin,
+                                                             std::ptrdiff_t end) {
+  for (std::ptrdiff_t b = begin; b < end; ++b) {
+    const Index j = a.j[b];
+    if (j - a.i[b] < kNearEnd) continue;
+    for (const double* v : {a.px, a.py, a.pz, a.qw, a.qx, a.qy, a.qz, a.rx, a.ry, a.rz, a.radius})
+      __builtin_prefetch(v + j);
+  }
+}
+
 // Bonds [begin, end): constants, then the beam law with the twist polynomial, vectorised across
 // bonds. An intact bond outside the polynomial's range (|t| > 0.05, a twist of more than 5.7
 // degrees: rare), or whose chord points within 1.4e-6 rad of -x at bonding (where the triad
@@ -175,47 +193,51 @@ __attribute__((always_inline)) inline void beam_range(const BeamArrays& a, std::
   const BondClasses classes = a.bonds->classes;
   const double dT = a.dT;
   int outside = 0;
-  // ivdep, not omp simd: under omp simd, GCC 12 turns the beam law's local structs into
-  // per-lane arrays and gives up; ivdep only lifts the gathers' alias doubt.
+  for (std::ptrdiff_t c0 = begin; c0 < end; c0 += kPrefetchChunk) {
+    const std::ptrdiff_t c1 = std::min(c0 + kPrefetchChunk, end);
+    prefetch_far_ends(a, c1, std::min(c1 + kPrefetchChunk, end));
+    // ivdep, not omp simd: under omp simd, GCC 12 turns the beam law's local structs into
+    // per-lane arrays and gives up; ivdep only lifts the gathers' alias doubt.
 #pragma GCC ivdep
-  for (std::ptrdiff_t b = begin; b < end; ++b) {
-    // Signed 32-bit indices: the form the gather instructions take (element counts < 2^31).
-    const std::int32_t i = static_cast<std::int32_t>(I[b]), j = static_cast<std::int32_t>(J[b]);
-    const int cls = classes.class_of(type[b], material[b]);
-    const double d0x = rx[j] - rx[i], d0y = ry[j] - ry[i], d0z = rz[j] - rz[i];
-    const double l0 = beam_law::length(d0x, d0y, d0z);
-    double c;
-    const beam_law::Q f0 = beam_law::frame0(d0x, d0y, d0z, l0, c);
-    const ClassConstants k = class_constants<Series>(classes, cls, radius[i] + radius[j], l0);
-    const beam_law::In in{px[j] - px[i],
-                          py[j] - py[i],
-                          pz[j] - pz[i],
-                          {qw[i], qx[i], qy[i], qz[i]},
-                          {qw[j], qx[j], qy[j], qz[j]},
-                          f0,
-                          l0 * (1.0 + k.alpha * dT),
-                          k.k.k_axial,
-                          k.k.k_bend,
-                          k.k.k_twist};
-    const beam_law::Kinematics kin = beam_law::kinematics(in);
-    const double t = beam_law::twist_ratio(kin);
-    const beam_law::Out o = beam_law::forces(in, kin, twist_polynomial(t));
-    const bool intact = broken[b] == 0;
-    outside |= static_cast<int>(intact & !(twist_polynomial_applies(t) & beam_law::frame0_applies(c)));
-    // Broken bonds write exact +0 (not 0 * result, which may be -0 or NaN). A bit mask rather
-    // than a conditional: with a conditional, the compiler branches around the whole beam law
-    // and the loop no longer vectorises.
-    const std::uint64_t keep = -static_cast<std::uint64_t>(intact);
-    fx[b] = masked(o.fx, keep);
-    fy[b] = masked(o.fy, keep);
-    fz[b] = masked(o.fz, keep);
-    tix[b] = masked(o.tix, keep);
-    tiy[b] = masked(o.tiy, keep);
-    tiz[b] = masked(o.tiz, keep);
-    tjx[b] = masked(o.tjx, keep);
-    tjy[b] = masked(o.tjy, keep);
-    tjz[b] = masked(o.tjz, keep);
-    virial[b] = masked(o.virial, keep);
+    for (std::ptrdiff_t b = c0; b < c1; ++b) {
+      // Signed 32-bit indices: the form the gather instructions take (element counts < 2^31).
+      const std::int32_t i = static_cast<std::int32_t>(I[b]), j = static_cast<std::int32_t>(J[b]);
+      const int cls = classes.class_of(type[b], material[b]);
+      const double d0x = rx[j] - rx[i], d0y = ry[j] - ry[i], d0z = rz[j] - rz[i];
+      const double l0 = beam_law::length(d0x, d0y, d0z);
+      double c;
+      const beam_law::Q f0 = beam_law::frame0(d0x, d0y, d0z, l0, c);
+      const ClassConstants k = class_constants<Series>(classes, cls, radius[i] + radius[j], l0);
+      const beam_law::In in{px[j] - px[i],
+                            py[j] - py[i],
+                            pz[j] - pz[i],
+                            {qw[i], qx[i], qy[i], qz[i]},
+                            {qw[j], qx[j], qy[j], qz[j]},
+                            f0,
+                            l0 * (1.0 + k.alpha * dT),
+                            k.k.k_axial,
+                            k.k.k_bend,
+                            k.k.k_twist};
+      const beam_law::Kinematics kin = beam_law::kinematics(in);
+      const double t = beam_law::twist_ratio(kin);
+      const beam_law::Out o = beam_law::forces(in, kin, twist_polynomial(t));
+      const bool intact = broken[b] == 0;
+      outside |= static_cast<int>(intact & !(twist_polynomial_applies(t) & beam_law::frame0_applies(c)));
+      // Broken bonds write exact +0 (not 0 * result, which may be -0 or NaN). A bit mask rather
+      // than a conditional: with a conditional, the compiler branches around the whole beam law
+      // and the loop no longer vectorises.
+      const std::uint64_t keep = -static_cast<std::uint64_t>(intact);
+      fx[b] = masked(o.fx, keep);
+      fy[b] = masked(o.fy, keep);
+      fz[b] = masked(o.fz, keep);
+      tix[b] = masked(o.tix, keep);
+      tiy[b] = masked(o.tiy, keep);
+      tiz[b] = masked(o.tiz, keep);
+      tjx[b] = masked(o.tjx, keep);
+      tjy[b] = masked(o.tjy, keep);
+      tjz[b] = masked(o.tjz, keep);
+      virial[b] = masked(o.virial, keep);
+    }
   }
   if (outside) fix_up_range(a, begin, end);
 }
@@ -365,6 +387,21 @@ __attribute__((always_inline)) inline void gather_element(ElementStore& el, cons
 // Elements per block of evaluate_and_gather: a block's bond results (80 bytes per bond, about
 // seven bonds per element) and element data stay within a core's 1 MiB L2.
 constexpr std::ptrdiff_t kGatherBlock = 1024;
+// The gather of element e prefetches the results of element e + kGatherAhead's bonds evaluated
+// before its block (its far j-end bonds, listed first since entries are in bond order): those
+// left L2 long ago. The bonds of the block itself were just written and are still there.
+constexpr std::ptrdiff_t kGatherAhead = 8;
+__attribute__((always_inline)) inline void prefetch_far_results(const BondStore& bonds, const Adjacency& adj,
+                                                                std::ptrdiff_t e, std::uint32_t block_first) {
+  for (std::uint32_t k = adj.offset[e]; k < adj.offset[e + 1]; ++k) {
+    const std::uint32_t b = adj.entry[k] >> 1;
+    if (b >= block_first) break;
+    for (const double* v : {bonds.force_j.x.data(), bonds.force_j.y.data(), bonds.force_j.z.data(),
+                            bonds.torque_j.x.data(), bonds.torque_j.y.data(), bonds.torque_j.z.data(),
+                            bonds.virial.data()})
+      __builtin_prefetch(v + b);
+  }
+}
 
 }  // namespace
 
@@ -401,8 +438,10 @@ void evaluate_and_gather(ElementStore& el, BondStore& bonds, const Adjacency& ad
     for (std::ptrdiff_t e0 = e_begin; e0 < e_end; e0 += kGatherBlock) {
       const std::ptrdiff_t e1 = std::min(e0 + kGatherBlock, e_end);
       range(a, adj.first_bond[e0], adj.first_bond[e1]);
-      for (std::ptrdiff_t e = e0; e < e1; ++e)
+      for (std::ptrdiff_t e = e0; e < e1; ++e) {
+        if (e + kGatherAhead < e1) prefetch_far_results(bonds, adj, e + kGatherAhead, adj.first_bond[e0]);
         if (first(e) >= mine) gather_element(el, bonds, adj, virial_sum, e);
+      }
     }
 #pragma omp barrier
     // The elements with a bond from an earlier thread's range.
