@@ -14,6 +14,8 @@
 #include <cstdio>
 #include <cstring>
 #include <iostream>
+#include <memory>
+#include <cmath>
 #include <filesystem>
 #include <sys/resource.h>
 #include <unistd.h>
@@ -132,6 +134,56 @@ CheckpointSpeed bench_checkpoint(const dem::SampleGeometry& g, int repeats, cons
   return out;
 }
 
+// Per-element cost across sample sizes, measured on all the sizes in turn: one engine per size
+// (breaking, 10 K above the reference, as bench_engine), then `rounds` rounds that each run every
+// size for about kScalingWork element-iterations (one second or so). The machine's speed drifts
+// between minutes (up to 1.5x on this VM), and back-to-back blocks see the same speed, so the
+// ratio within a round is the figure to trust; its median over rounds is quoted. Ratios are to
+// the first size given.
+constexpr double kScalingWork = 3e6;  // element-iterations per size and round
+
+struct ScalingResult {
+  std::vector<double> ns_per_element_iteration;  // median over rounds, per size
+  std::vector<double> ratio;                     // median over rounds of (cost / smallest size's cost)
+  std::vector<double> ratio_min, ratio_max;
+};
+
+ScalingResult bench_scaling(const std::vector<dem::SampleGeometry>& samples, int threads, int rounds) {
+  dem::EngineSettings s;
+  s.threads = threads;
+  std::vector<std::unique_ptr<dem::Engine>> engines;
+  std::vector<std::size_t> block;
+  for (const dem::SampleGeometry& g : samples) {
+    engines.push_back(std::make_unique<dem::Engine>(g, std::vector<dem::Material>{bench_glass()}, s));
+    engines.back()->set_breaking(true);
+    engines.back()->set_temperature(s.reference_temperature_K + 10.0);
+    const double n = static_cast<double>(g.size());
+    block.push_back(static_cast<std::size_t>(std::max(3.0, std::round(kScalingWork / n))));
+    engines.back()->iterate(block.back());  // warm-up
+  }
+  const std::size_t k = samples.size();
+  std::vector<std::vector<double>> ns(k), ratio(k);
+  for (int r = 0; r < rounds; ++r) {
+    std::vector<double> round(k);
+    for (std::size_t m = 0; m < k; ++m) {
+      const auto t0 = Clock::now();
+      engines[m]->iterate(block[m]);
+      const double dt = std::chrono::duration<double>(Clock::now() - t0).count();
+      round[m] = dt * 1e9 / (static_cast<double>(block[m]) * static_cast<double>(samples[m].size()));
+      ns[m].push_back(round[m]);
+    }
+    for (std::size_t m = 0; m < k; ++m) ratio[m].push_back(round[m] / round[0]);
+  }
+  ScalingResult out;
+  for (std::size_t m = 0; m < k; ++m) {
+    out.ns_per_element_iteration.push_back(median(ns[m]));
+    out.ratio.push_back(median(ratio[m]));
+    out.ratio_min.push_back(*std::min_element(ratio[m].begin(), ratio[m].end()));
+    out.ratio_max.push_back(*std::max_element(ratio[m].begin(), ratio[m].end()));
+  }
+  return out;
+}
+
 }  // namespace
 
 void add_bench_command(CLI::App& app, int& exit_code) {
@@ -145,6 +197,7 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   auto json_out = std::make_shared<bool>(false);
   auto no_checkpoint = std::make_shared<bool>(false);
   auto sample_dir = std::make_shared<std::string>();
+  auto scaling_rounds = std::make_shared<int>(0);
   cmd->add_option("--elements", *sizes, "sample sizes (glass cubes of the 10,000-in-2.2-mm element size)")
       ->capture_default_str();
   cmd->add_option("--threads", *threads, "thread counts")->capture_default_str();
@@ -155,9 +208,14 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--samples", *sample_dir,
                   "folder of reusable sample files bench_<N>.h5: loaded when present, written when not");
   cmd->add_flag("--no-checkpoint", *no_checkpoint, "skip the checkpoint throughput figures");
+  cmd->add_option("--scaling", *scaling_rounds,
+                  "then this many rounds over all sizes in turn, each thread count: per-element cost of each size "
+                  "relative to the smallest, measured back to back (0: skip)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--json", *json_out, "one JSON object per size and thread count");
-  cmd->callback([&exit_code, sizes, threads, iterations, repeats, json_out, no_checkpoint, sample_dir] {
+  cmd->callback([&exit_code, sizes, threads, iterations, repeats, json_out, no_checkpoint, sample_dir, scaling_rounds] {
     exit_code = guarded([&] {
+      std::vector<dem::SampleGeometry> kept;  // for --scaling
       const char* isa = dem::beam_loop_isa_name(dem::widest_beam_loop_isa());
       if (!*json_out) std::printf("bond loop compiled for %s\n", isa);
       for (std::size_t n : *sizes) {
@@ -182,6 +240,7 @@ void add_bench_command(CLI::App& app, int& exit_code) {
           std::filesystem::create_directories(cached.parent_path());
           dem::write_sample(g, cached);
         }
+        if (*scaling_rounds > 0) kept.push_back(g);
         const dem::SampleFabric fabric = dem::sample_fabric(g);  // isotropy of the bond network
         if (!*json_out) {
           std::printf("elements %zu: bonds %zu, coordination %.3f, %s\n", stats.elements, stats.bonds, stats.coordination,
@@ -262,6 +321,35 @@ void add_bench_command(CLI::App& app, int& exit_code) {
         }
       }
       if (!*json_out) std::printf("peak RSS %.1f MiB\n", peak_rss_bytes() / 1048576.0);
+      if (*scaling_rounds > 0 && kept.size() > 1) {
+        for (int t : *threads) {
+          const ScalingResult sr = bench_scaling(kept, t, *scaling_rounds);
+          const double spread = *std::max_element(sr.ratio.begin(), sr.ratio.end()) /
+                                *std::min_element(sr.ratio.begin(), sr.ratio.end());
+          if (*json_out) {
+            std::vector<std::size_t> elements;
+            for (const auto& g : kept) elements.push_back(g.size());
+            nlohmann::json j = {{"scaling_rounds", *scaling_rounds},
+                                {"threads", t},
+                                {"elements", elements},
+                                {"ns_per_element_iteration", sr.ns_per_element_iteration},
+                                {"cost_ratio_to_smallest", sr.ratio},
+                                {"cost_ratio_min", sr.ratio_min},
+                                {"cost_ratio_max", sr.ratio_max},
+                                {"cost_spread", spread}};
+            std::cout << j.dump() << std::endl;
+            continue;
+          }
+          std::printf("scaling, threads %d, %d rounds over the sizes in turn (breaking):\n", t, *scaling_rounds);
+          for (std::size_t m = 0; m < kept.size(); ++m)
+            std::printf("  elements %zu: %.1f ns per element-iteration, cost relative to %zu elements %.3f "
+                        "(rounds %.3f to %.3f)\n",
+                        kept[m].size(), sr.ns_per_element_iteration[m], kept[0].size(),
+                        sr.ratio[m], sr.ratio_min[m], sr.ratio_max[m]);
+          std::printf("  per-element cost spread across sizes: %.3f (largest over smallest of these ratios)\n", spread);
+          std::fflush(stdout);
+        }
+      }
     });
   });
 }

@@ -1,0 +1,80 @@
+// `thermodem bench --json`: the agreed keys (issue 6) on two small cubes, thread determinism
+// across processes and runs, the cached samples, and the interleaved --scaling figures.
+#include "support/cli.hpp"
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include <sstream>
+#include <vector>
+
+using namespace dem::testing;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::vector<nlohmann::json> json_lines(const std::string& out) {
+  std::vector<nlohmann::json> v;
+  std::istringstream in(out);
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty()) v.push_back(nlohmann::json::parse(line));
+  return v;
+}
+
+}  // namespace
+
+TEST_CASE("bench --json prints the agreed keys, the same state on 1 and 2 threads, and --scaling ratios",
+          "[cli][bench]") {
+  const fs::path dir = scratch_dir("bench");
+  const std::string args =
+      "bench --elements 400 800 --threads 1 2 --iterations 20 --repeats 2 --no-checkpoint --json --scaling 2 "
+      "--samples samples";
+  const CliResult first = run_cli(args, dir);
+  INFO(first.err);
+  REQUIRE(first.exit_code == 0);
+  const std::vector<nlohmann::json> a = json_lines(first.out);
+  REQUIRE(a.size() == 6);  // 2 sizes x 2 thread counts, then one scaling object per thread count
+  for (int k = 0; k < 4; ++k) {
+    const nlohmann::json& j = a[k];
+    CHECK(j["elements"].get<int>() == (k < 2 ? 400 : 800));
+    CHECK(j["threads"].get<int>() == 1 + k % 2);
+    CHECK(j["iterations"].get<int>() == 40);
+    CHECK(j["bonds"].get<double>() > 5.0 * j["elements"].get<double>());  // coordination > 10
+    for (const char* key : {"bond_updates_per_s", "element_iterations_per_s", "peak_rss_bytes"})
+      CHECK(j[key].get<double>() > 0);
+    CHECK(j["bond_updates_per_s"].get<double>() ==
+          Approx(j["element_iterations_per_s"].get<double>() * j["bonds"].get<double>() /
+                 j["elements"].get<double>()));
+    CHECK(j["sample_loaded"].get<bool>() == false);
+  }
+  CHECK(a[0]["state_hash"] == a[1]["state_hash"]);  // bit-identical on 1 and 2 threads
+  CHECK(a[2]["state_hash"] == a[3]["state_hash"]);
+  CHECK(a[0]["state_hash"] != a[2]["state_hash"]);
+  for (int k = 4; k < 6; ++k) {
+    const nlohmann::json& s = a[k];
+    CHECK(s["threads"].get<int>() == k - 3);
+    CHECK(s["scaling_rounds"].get<int>() == 2);
+    REQUIRE(s["elements"].size() == 2);
+    CHECK(s["elements"][1].get<int>() == 800);
+    CHECK(s["cost_ratio_to_smallest"][0].get<double>() == 1.0);
+    const double r = s["cost_ratio_to_smallest"][1].get<double>();
+    CHECK(r > 0);
+    CHECK(s["cost_ratio_min"][1].get<double>() <= r);
+    CHECK(s["cost_ratio_max"][1].get<double>() >= r);
+    CHECK(s["cost_spread"].get<double>() >= 1.0);
+    CHECK(s["ns_per_element_iteration"][1].get<double>() > 0);
+  }
+  CHECK(fs::exists(dir / "samples" / "bench_400.h5"));
+  CHECK(fs::exists(dir / "samples" / "bench_800.h5"));
+
+  // A second run loads the cached samples and ends in the same states.
+  const CliResult second =
+      run_cli("bench --elements 400 --threads 1 --iterations 20 --repeats 2 --no-checkpoint --json --samples samples",
+              dir);
+  REQUIRE(second.exit_code == 0);
+  const std::vector<nlohmann::json> b = json_lines(second.out);
+  REQUIRE(b.size() == 1);
+  CHECK(b[0]["sample_loaded"].get<bool>());
+  CHECK(b[0]["state_hash"] == a[0]["state_hash"]);
+  fs::remove_all(dir);
+}
