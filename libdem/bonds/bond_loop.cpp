@@ -78,13 +78,13 @@ struct ClassConstants {
   beam_law::Stiffness k;
 };
 // v[cls] by bit masks: loads that do not depend on cls (hoisted out of the loop), no branch.
-__attribute__((always_inline)) inline std::uint64_t pick3_bits(int cls, std::uint64_t v0, std::uint64_t v1,
+__attribute__((always_inline)) inline std::uint64_t pick3_bits(std::int64_t cls, std::uint64_t v0, std::uint64_t v1,
                                                               std::uint64_t v2) {
   const std::uint64_t m0 = -static_cast<std::uint64_t>(cls == 0), m1 = -static_cast<std::uint64_t>(cls == 1),
                       m2 = -static_cast<std::uint64_t>(cls == 2);
   return (v0 & m0) | (v1 & m1) | (v2 & m2);
 }
-__attribute__((always_inline)) inline double pick3(int cls, const double (&v)[kBondClasses]) {
+__attribute__((always_inline)) inline double pick3(std::int64_t cls, const double (&v)[kBondClasses]) {
   return __builtin_bit_cast(double, pick3_bits(cls, __builtin_bit_cast(std::uint64_t, v[0]),
                                                __builtin_bit_cast(std::uint64_t, v[1]),
                                                __builtin_bit_cast(std::uint64_t, v[2])));
@@ -92,7 +92,7 @@ __attribute__((always_inline)) inline double pick3(int cls, const double (&v)[kB
 // Series = false leaves out the second half-beam: right whenever no bond can be of class 2
 // (interface_offset 0), and six divisions fewer per bond.
 template <bool Series = true>
-__attribute__((always_inline)) inline ClassConstants class_constants(const BondClasses& c, int cls, double radius_sum,
+__attribute__((always_inline)) inline ClassConstants class_constants(const BondClasses& c, std::int64_t cls, double radius_sum,
                                                                      double l0) {
   const beam_law::Stiffness a =
       beam_law::stiffness(pick3(cls, c.E_a), pick3(cls, c.G_a), pick3(cls, c.half_R_a) * radius_sum, l0);
@@ -192,17 +192,29 @@ __attribute__((always_inline)) inline void beam_range(const BeamArrays& a, std::
   double* __restrict virial = a.virial;
   const BondClasses classes = a.bonds->classes;
   const double dT = a.dT;
-  int outside = 0;
+  std::uint64_t outside = 0;
+  // Each chunk's end indices, class and keep mask are first staged as 64-bit values, so that
+  // every value in the vector loop is 64 bits wide and GCC picks 8 lanes, one zmm register per
+  // value. Reading the 8-bit flags and 32-bit indices in the loop made it pick 64 lanes: a
+  // 55 KB loop body, 3,500 stack spills per pass, that did not fit the 32 KB instruction cache
+  // and was evicted from L2 by the data streams of the big samples. Staged, the body is 5 KB.
+  alignas(64) std::int64_t chunk_i[kPrefetchChunk], chunk_j[kPrefetchChunk], chunk_class[kPrefetchChunk];
+  alignas(64) std::uint64_t chunk_keep[kPrefetchChunk];
   for (std::ptrdiff_t c0 = begin; c0 < end; c0 += kPrefetchChunk) {
     const std::ptrdiff_t c1 = std::min(c0 + kPrefetchChunk, end);
+    for (std::ptrdiff_t b = c0; b < c1; ++b) {
+      chunk_i[b - c0] = I[b];
+      chunk_j[b - c0] = J[b];
+      chunk_class[b - c0] = classes.class_of(type[b], material[b]);
+      chunk_keep[b - c0] = -static_cast<std::uint64_t>(broken[b] == 0);
+    }
     prefetch_far_ends(a, c1, std::min(c1 + kPrefetchChunk, end));
     // ivdep, not omp simd: under omp simd, GCC 12 turns the beam law's local structs into
     // per-lane arrays and gives up; ivdep only lifts the gathers' alias doubt.
 #pragma GCC ivdep
     for (std::ptrdiff_t b = c0; b < c1; ++b) {
-      // Signed 32-bit indices: the form the gather instructions take (element counts < 2^31).
-      const std::int32_t i = static_cast<std::int32_t>(I[b]), j = static_cast<std::int32_t>(J[b]);
-      const int cls = classes.class_of(type[b], material[b]);
+      const std::int64_t i = chunk_i[b - c0], j = chunk_j[b - c0];
+      const std::int64_t cls = chunk_class[b - c0];
       const double d0x = rx[j] - rx[i], d0y = ry[j] - ry[i], d0z = rz[j] - rz[i];
       const double l0 = beam_law::length(d0x, d0y, d0z);
       double c;
@@ -221,12 +233,11 @@ __attribute__((always_inline)) inline void beam_range(const BeamArrays& a, std::
       const beam_law::Kinematics kin = beam_law::kinematics(in);
       const double t = beam_law::twist_ratio(kin);
       const beam_law::Out o = beam_law::forces(in, kin, twist_polynomial(t));
-      const bool intact = broken[b] == 0;
-      outside |= static_cast<int>(intact & !(twist_polynomial_applies(t) & beam_law::frame0_applies(c)));
+      const std::uint64_t keep = chunk_keep[b - c0];
+      outside |= keep & -static_cast<std::uint64_t>(!(twist_polynomial_applies(t) & beam_law::frame0_applies(c)));
       // Broken bonds write exact +0 (not 0 * result, which may be -0 or NaN). A bit mask rather
       // than a conditional: with a conditional, the compiler branches around the whole beam law
       // and the loop no longer vectorises.
-      const std::uint64_t keep = -static_cast<std::uint64_t>(intact);
       fx[b] = masked(o.fx, keep);
       fy[b] = masked(o.fy, keep);
       fz[b] = masked(o.fz, keep);
