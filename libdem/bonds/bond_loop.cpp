@@ -395,6 +395,61 @@ __attribute__((always_inline)) inline void gather_element(ElementStore& el, cons
   el.torque.z[e] = tz;
 }
 
+// gather_element's sums where the bonds are sorted by their i end (Adjacency::first_bond), on
+// raw pointers. Element e's entries are then its j-end bonds, all below first_bond[e], followed
+// by its i-end bonds, exactly [first_bond[e], first_bond[e + 1]): the second part needs neither
+// the entries nor a select between the torque arrays. The order of the sums is the same, and
+// f + (-1 * v) is f - v bit for bit, so the result has gather_element's bits.
+struct GatherArrays {
+  const std::uint32_t *offset, *entry, *first_bond;
+  const double *fx, *fy, *fz, *tix, *tiy, *tiz, *tjx, *tjy, *tjz, *virial;
+  double *force_x, *force_y, *force_z, *torque_x, *torque_y, *torque_z, *virial_sum;
+};
+
+GatherArrays gather_arrays_of(ElementStore& el, const BondStore& b, const Adjacency& adj, double* virial_sum) {
+  return {adj.offset.data(),     adj.entry.data(),      adj.first_bond.data(), b.force_j.x.data(),
+          b.force_j.y.data(),    b.force_j.z.data(),    b.torque_i.x.data(),   b.torque_i.y.data(),
+          b.torque_i.z.data(),   b.torque_j.x.data(),   b.torque_j.y.data(),   b.torque_j.z.data(),
+          b.virial.data(),       el.force.x.data(),     el.force.y.data(),     el.force.z.data(),
+          el.torque.x.data(),    el.torque.y.data(),    el.torque.z.data(),    virial_sum};
+}
+
+__attribute__((always_inline)) inline void gather_element_sorted(const GatherArrays& g, std::ptrdiff_t e) {
+  const double *__restrict fx = g.fx, *__restrict fy = g.fy, *__restrict fz = g.fz;
+  const double *__restrict tix = g.tix, *__restrict tiy = g.tiy, *__restrict tiz = g.tiz;
+  const double *__restrict tjx = g.tjx, *__restrict tjy = g.tjy, *__restrict tjz = g.tjz;
+  const double* __restrict virial = g.virial;
+  const std::uint32_t i_begin = g.first_bond[e], i_end = g.first_bond[e + 1];
+  const std::uint32_t j_entries_end = g.offset[e + 1] - (i_end - i_begin);
+  double sx = 0, sy = 0, sz = 0, tx = 0, ty = 0, tz = 0, w = 0;
+  for (std::uint32_t k = g.offset[e]; k < j_entries_end; ++k) {  // e is the bond's j end
+    const std::uint32_t b = g.entry[k] >> 1;
+    sx += fx[b];
+    sy += fy[b];
+    sz += fz[b];
+    tx += tjx[b];
+    ty += tjy[b];
+    tz += tjz[b];
+    w += virial[b];
+  }
+  for (std::uint32_t b = i_begin; b < i_end; ++b) {  // e is the bond's i end
+    sx -= fx[b];
+    sy -= fy[b];
+    sz -= fz[b];
+    tx += tix[b];
+    ty += tiy[b];
+    tz += tiz[b];
+    w += virial[b];
+  }
+  g.virial_sum[e] = w;
+  g.force_x[e] = sx;
+  g.force_y[e] = sy;
+  g.force_z[e] = sz;
+  g.torque_x[e] = tx;
+  g.torque_y[e] = ty;
+  g.torque_z[e] = tz;
+}
+
 // Elements per block of evaluate_and_gather: a block's bond results (80 bytes per bond, about
 // seven bonds per element) and element data stay within a core's 1 MiB L2.
 constexpr std::ptrdiff_t kGatherBlock = 1024;
@@ -431,6 +486,7 @@ void evaluate_and_gather(ElementStore& el, BondStore& bonds, const Adjacency& ad
     return;
   }
   const BeamArrays a = arrays_of(el, bonds, dT);
+  const GatherArrays g = gather_arrays_of(el, bonds, adj, virial_sum);
   const BeamRange range = beam_range_for(widest_beam_loop_isa());
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(el.size());
   const int team = static_cast<std::ptrdiff_t>(bonds.size()) >= kParallelMinimum ? threads : 1;
@@ -451,13 +507,13 @@ void evaluate_and_gather(ElementStore& el, BondStore& bonds, const Adjacency& ad
       range(a, adj.first_bond[e0], adj.first_bond[e1]);
       for (std::ptrdiff_t e = e0; e < e1; ++e) {
         if (e + kGatherAhead < e1) prefetch_far_results(bonds, adj, e + kGatherAhead, adj.first_bond[e0]);
-        if (first(e) >= mine) gather_element(el, bonds, adj, virial_sum, e);
+        if (first(e) >= mine) gather_element_sorted(g, e);
       }
     }
 #pragma omp barrier
     // The elements with a bond from an earlier thread's range.
     for (std::ptrdiff_t e = e_begin; e < e_end; ++e)
-      if (first(e) < mine) gather_element(el, bonds, adj, virial_sum, e);
+      if (first(e) < mine) gather_element_sorted(g, e);
   }
 }
 
