@@ -27,7 +27,7 @@ TEST_CASE("bench --json prints the agreed keys, the same state on 1 and 2 thread
           "[cli][bench]") {
   const fs::path dir = scratch_dir("bench");
   const std::string args =
-      "bench --elements 400 800 --threads 1 2 --iterations 20 --repeats 2 --no-checkpoint --json --scaling 2 "
+      "bench --elements 800 400 --threads 1 2 --iterations 20 --repeats 2 --no-checkpoint --json --scaling 2 "
       "--samples samples";
   const CliResult first = run_cli(args, dir);
   INFO(first.err);
@@ -36,7 +36,7 @@ TEST_CASE("bench --json prints the agreed keys, the same state on 1 and 2 thread
   REQUIRE(a.size() == 6);  // 2 sizes x 2 thread counts, then one scaling object per thread count
   for (int k = 0; k < 4; ++k) {
     const nlohmann::json& j = a[k];
-    CHECK(j["elements"].get<int>() == (k < 2 ? 400 : 800));
+    CHECK(j["elements"].get<int>() == (k < 2 ? 800 : 400));  // in the order given
     CHECK(j["threads"].get<int>() == 1 + k % 2);
     CHECK(j["iterations"].get<int>() == 40);
     CHECK(j["bonds"].get<double>() > 5.0 * j["elements"].get<double>());  // coordination > 10
@@ -55,6 +55,7 @@ TEST_CASE("bench --json prints the agreed keys, the same state on 1 and 2 thread
     CHECK(s["threads"].get<int>() == k - 3);
     CHECK(s["scaling_rounds"].get<int>() == 2);
     REQUIRE(s["elements"].size() == 2);
+    CHECK(s["elements"][0].get<int>() == 400);  // sorted: ratios are to the smallest
     CHECK(s["elements"][1].get<int>() == 800);
     CHECK(s["cost_ratio_to_smallest"][0].get<double>() == 1.0);
     const double r = s["cost_ratio_to_smallest"][1].get<double>();
@@ -75,6 +76,6 @@ TEST_CASE("bench --json prints the agreed keys, the same state on 1 and 2 thread
   const std::vector<nlohmann::json> b = json_lines(second.out);
   REQUIRE(b.size() == 1);
   CHECK(b[0]["sample_loaded"].get<bool>());
-  CHECK(b[0]["state_hash"] == a[0]["state_hash"]);
+  CHECK(b[0]["state_hash"] == a[2]["state_hash"]);
   fs::remove_all(dir);
 }

@@ -139,7 +139,7 @@ CheckpointSpeed bench_checkpoint(const dem::SampleGeometry& g, int repeats, cons
 // size for about kScalingWork element-iterations (one second or so). The machine's speed drifts
 // between minutes (up to 1.5x on this VM), and back-to-back blocks see the same speed, so the
 // ratio within a round is the figure to trust; its median over rounds is quoted. Ratios are to
-// the first size given.
+// the smallest size (`samples` is sorted by size). All the engines are held at once.
 constexpr double kScalingWork = 3e6;  // element-iterations per size and round
 
 struct ScalingResult {
@@ -321,7 +321,12 @@ void add_bench_command(CLI::App& app, int& exit_code) {
         }
       }
       if (!*json_out) std::printf("peak RSS %.1f MiB\n", peak_rss_bytes() / 1048576.0);
+      if (*scaling_rounds > 0 && kept.size() < 2)
+        std::fprintf(stderr, "bench: --scaling needs two sizes or more in --elements; skipped\n");
       if (*scaling_rounds > 0 && kept.size() > 1) {
+        std::sort(kept.begin(), kept.end(), [](const dem::SampleGeometry& a, const dem::SampleGeometry& b) {
+          return a.size() < b.size();
+        });
         for (int t : *threads) {
           const ScalingResult sr = bench_scaling(kept, t, *scaling_rounds);
           const double spread = *std::max_element(sr.ratio.begin(), sr.ratio.end()) /
