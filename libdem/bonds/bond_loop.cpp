@@ -152,13 +152,13 @@ void fix_up_range(const BeamArrays& a, std::ptrdiff_t begin, std::ptrdiff_t end)
   }
 }
 
-// Bonds are evaluated in chunks of kPrefetchChunk; while one chunk runs, the element data of the
+// Bonds are evaluated in chunks of kBondChunk; before one chunk runs, the element data of the
 // next chunk's far j ends is prefetched. The i ends, the bond arrays and the j ends within
 // kNearEnd elements of i are streams or recently touched lines, which the hardware prefetcher
 // covers. The rest (3 bonds in 10; at 1M elements, 1 in 8 has its j end more than 1,024
 // elements ahead along the Hilbert curve) would miss in each of its 11 arrays. Prefetches
 // change no result.
-constexpr std::ptrdiff_t kPrefetchChunk = 256;
+constexpr std::ptrdiff_t kBondChunk = 256;
 constexpr Index kNearEnd = 64;
 __attribute__((always_inline)) inline void prefetch_far_ends(const BeamArrays& a, std::ptrdiff_t begin,
                                                              std::ptrdiff_t end) {
@@ -196,19 +196,19 @@ __attribute__((always_inline)) inline void beam_range(const BeamArrays& a, std::
   // Each chunk's end indices, class and keep mask are first staged as 64-bit values, so that
   // every value in the vector loop is 64 bits wide and GCC picks 8 lanes, one zmm register per
   // value. Reading the 8-bit flags and 32-bit indices in the loop made it pick 64 lanes: a
-  // 55 KB loop body, 3,500 stack spills per pass, that did not fit the 32 KB instruction cache
-  // and was evicted from L2 by the data streams of the big samples. Staged, the body is 5 KB.
-  alignas(64) std::int64_t chunk_i[kPrefetchChunk], chunk_j[kPrefetchChunk], chunk_class[kPrefetchChunk];
-  alignas(64) std::uint64_t chunk_keep[kPrefetchChunk];
-  for (std::ptrdiff_t c0 = begin; c0 < end; c0 += kPrefetchChunk) {
-    const std::ptrdiff_t c1 = std::min(c0 + kPrefetchChunk, end);
+  // 55 KB loop body, 3,500 stack spills per pass, twice the 32 KB instruction cache. Staged,
+  // the body is 5 KB.
+  alignas(64) std::int64_t chunk_i[kBondChunk], chunk_j[kBondChunk], chunk_class[kBondChunk];
+  alignas(64) std::uint64_t chunk_keep[kBondChunk];
+  for (std::ptrdiff_t c0 = begin; c0 < end; c0 += kBondChunk) {
+    const std::ptrdiff_t c1 = std::min(c0 + kBondChunk, end);
     for (std::ptrdiff_t b = c0; b < c1; ++b) {
       chunk_i[b - c0] = I[b];
       chunk_j[b - c0] = J[b];
       chunk_class[b - c0] = classes.class_of(type[b], material[b]);
       chunk_keep[b - c0] = -static_cast<std::uint64_t>(broken[b] == 0);
     }
-    prefetch_far_ends(a, c1, std::min(c1 + kPrefetchChunk, end));
+    prefetch_far_ends(a, c1, std::min(c1 + kBondChunk, end));
     // ivdep, not omp simd: under omp simd, GCC 12 turns the beam law's local structs into
     // per-lane arrays and gives up; ivdep only lifts the gathers' alias doubt.
 #pragma GCC ivdep
