@@ -137,7 +137,11 @@ class Writer {
     // The 1.8 object format: readable by HDF5 >= 1.8 and allows attributes > 64 KiB.
     check(fapl.valid() && H5Pset_libver_bounds(fapl.get(), H5F_LIBVER_V18, H5F_LIBVER_V18) >= 0,
           "file access properties");
-    Hid f(H5Fcreate(file.string().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), H5Fclose);
+    // No timestamp on the root group either (groups and datasets get theirs switched off
+    // where they are made): the same sample gives the same bytes.
+    Hid fcpl(H5Pcreate(H5P_FILE_CREATE), H5Pclose);
+    check(fcpl.valid() && H5Pset_obj_track_times(fcpl.get(), 0) >= 0, "file creation properties");
+    Hid f(H5Fcreate(file.string().c_str(), H5F_ACC_TRUNC, fcpl.get(), fapl.get()), H5Fclose);
     check(f.valid(), "creating " + file.string());
     {
       const std::int32_t v = version;

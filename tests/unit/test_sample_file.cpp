@@ -3,6 +3,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <chrono>
+#include <thread>
+
 #include <unistd.h>
 
 #include <cmath>
@@ -101,8 +104,10 @@ TEST_CASE("sample file: round trip is bit-exact and leaves no temporary", "[samp
   CHECK(dir.names() == std::vector<std::string>{"s.h5"});
   check_equal(t, dem::read_sample(file));
 
-  // Two writes of the same sample give the same bytes (no timestamps in the file).
+  // Two writes of the same sample give the same bytes (no timestamps in the file): HDF5's
+  // timestamps have a resolution of one second, so the second write waits longer than that.
   const fs::path again = dir.path / "again.h5";
+  std::this_thread::sleep_for(std::chrono::milliseconds(1100));
   dem::write_sample(t, again);
   std::ifstream a(file, std::ios::binary), b(again, std::ios::binary);
   const std::string bytes_a((std::istreambuf_iterator<char>(a)), std::istreambuf_iterator<char>());
