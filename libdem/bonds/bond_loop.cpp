@@ -457,15 +457,12 @@ constexpr std::ptrdiff_t kGatherBlock = 1024;
 // before its block (its far j-end bonds, listed first since entries are in bond order): those
 // left L2 long ago. The bonds of the block itself were just written and are still there.
 constexpr std::ptrdiff_t kGatherAhead = 8;
-__attribute__((always_inline)) inline void prefetch_far_results(const BondStore& bonds, const Adjacency& adj,
-                                                                std::ptrdiff_t e, std::uint32_t block_first) {
-  for (std::uint32_t k = adj.offset[e]; k < adj.offset[e + 1]; ++k) {
-    const std::uint32_t b = adj.entry[k] >> 1;
+__attribute__((always_inline)) inline void prefetch_far_results(const GatherArrays& g, std::ptrdiff_t e,
+                                                                std::uint32_t block_first) {
+  for (std::uint32_t k = g.offset[e]; k < g.offset[e + 1]; ++k) {
+    const std::uint32_t b = g.entry[k] >> 1;
     if (b >= block_first) break;
-    for (const double* v : {bonds.force_j.x.data(), bonds.force_j.y.data(), bonds.force_j.z.data(),
-                            bonds.torque_j.x.data(), bonds.torque_j.y.data(), bonds.torque_j.z.data(),
-                            bonds.virial.data()})
-      __builtin_prefetch(v + b);
+    for (const double* v : {g.fx, g.fy, g.fz, g.tjx, g.tjy, g.tjz, g.virial}) __builtin_prefetch(v + b);
   }
 }
 
@@ -506,7 +503,7 @@ void evaluate_and_gather(ElementStore& el, BondStore& bonds, const Adjacency& ad
       const std::ptrdiff_t e1 = std::min(e0 + kGatherBlock, e_end);
       range(a, adj.first_bond[e0], adj.first_bond[e1]);
       for (std::ptrdiff_t e = e0; e < e1; ++e) {
-        if (e + kGatherAhead < e1) prefetch_far_results(bonds, adj, e + kGatherAhead, adj.first_bond[e0]);
+        if (e + kGatherAhead < e1) prefetch_far_results(g, e + kGatherAhead, adj.first_bond[e0]);
         if (first(e) >= mine) gather_element_sorted(g, e);
       }
     }

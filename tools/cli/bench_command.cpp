@@ -71,17 +71,24 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
-// Warm-up, then `repeats` timed blocks of `iterations`; median rate. The sample is heated by
-// 10 K at the start so that every bond carries load (glass of Table 3; breaking: its finite
-// sigma_f, so the failure check runs on every element each iteration; frozen: no check).
-// `engine_bytes` gets the bytes of the engine's arrays.
-BenchResult bench_engine(const dem::SampleGeometry& g, int threads, bool breaking, std::size_t iterations,
-                         int repeats, long* engine_bytes = nullptr) {
+// The bench's engine: the Table 3 glass, heated 10 K above the reference temperature so that
+// every bond carries load. Breaking: its finite sigma_f, so the failure check runs on every
+// element each iteration; frozen: no check.
+std::unique_ptr<dem::Engine> bench_engine_for(const dem::SampleGeometry& g, int threads, bool breaking) {
   dem::EngineSettings s;
   s.threads = threads;
-  dem::Engine engine(g, {bench_glass()}, s);
-  engine.set_breaking(breaking);
-  engine.set_temperature(s.reference_temperature_K + 10.0);
+  auto engine = std::make_unique<dem::Engine>(g, std::vector<dem::Material>{bench_glass()}, s);
+  engine->set_breaking(breaking);
+  engine->set_temperature(s.reference_temperature_K + 10.0);
+  return engine;
+}
+
+// Warm-up, then `repeats` timed blocks of `iterations`; median rate. `engine_bytes` gets the
+// bytes of the engine's arrays.
+BenchResult bench_engine(const dem::SampleGeometry& g, int threads, bool breaking, std::size_t iterations,
+                         int repeats, long* engine_bytes = nullptr) {
+  const std::unique_ptr<dem::Engine> owned = bench_engine_for(g, threads, breaking);
+  dem::Engine& engine = *owned;
   engine.iterate(std::max<std::size_t>(iterations / 5, 10));
   if (engine_bytes) *engine_bytes = static_cast<long>(engine.memory_bytes());
   std::vector<double> rates;
@@ -135,7 +142,7 @@ CheckpointSpeed bench_checkpoint(const dem::SampleGeometry& g, int repeats, cons
 }
 
 // Per-element cost across sample sizes, measured on all the sizes in turn: one engine per size
-// (breaking, 10 K above the reference, as bench_engine), then `rounds` rounds that each run every
+// (bench_engine_for, breaking), then `rounds` rounds that each run every
 // size for about kScalingWork element-iterations (one second or so). The machine's speed drifts
 // between minutes (up to 1.5x on this VM), and back-to-back blocks see the same speed, so the
 // ratio within a round is the figure to trust; its median over rounds is quoted. Ratios are to
@@ -149,14 +156,10 @@ struct ScalingResult {
 };
 
 ScalingResult bench_scaling(const std::vector<dem::SampleGeometry>& samples, int threads, int rounds) {
-  dem::EngineSettings s;
-  s.threads = threads;
   std::vector<std::unique_ptr<dem::Engine>> engines;
   std::vector<std::size_t> block;
   for (const dem::SampleGeometry& g : samples) {
-    engines.push_back(std::make_unique<dem::Engine>(g, std::vector<dem::Material>{bench_glass()}, s));
-    engines.back()->set_breaking(true);
-    engines.back()->set_temperature(s.reference_temperature_K + 10.0);
+    engines.push_back(bench_engine_for(g, threads, true));
     const double n = static_cast<double>(g.size());
     block.push_back(static_cast<std::size_t>(std::max(3.0, std::round(kScalingWork / n))));
     engines.back()->iterate(block.back());  // warm-up
@@ -284,16 +287,8 @@ void add_bench_command(CLI::App& app, int& exit_code) {
                                 {"peak_rss_bytes", peak_rss_bytes()},
                                 {"state_hash", br.hash},
                                 {"bond_loop_isa", isa},
-                                {"coordination", stats.coordination},
-                                {"fabric_eigenvalues", fabric.all.eigenvalues},
-                                {"fabric_spread", fabric.all.eigenvalue_spread},
-                                {"fabric_deviatoric_norm", fabric.all.deviatoric_norm},
-                                {"interior_elements", fabric.interior_elements},
-                                {"interior_coordination", fabric.interior_coordination},
-                                {"interior_bonds", fabric.interior.bonds},
-                                {"interior_fabric_eigenvalues", fabric.interior.eigenvalues},
-                                {"interior_fabric_spread", fabric.interior.eigenvalue_spread},
-                                {"interior_fabric_deviatoric_norm", fabric.interior.deviatoric_norm}};
+                                {"coordination", stats.coordination}};
+            j.update(fabric_json(fabric));
             std::cout << j.dump() << std::endl;
           } else {
             std::printf("  threads %d, breaking: %.1f iterations/s, %.3e bond-updates/s, %.3e element-iterations/s\n", t,

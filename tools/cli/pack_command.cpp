@@ -13,24 +13,17 @@ namespace thermodem {
 namespace {
 
 nlohmann::json stats_json(const dem::SampleStats& s, const dem::SampleFabric& f) {
-  return {{"elements", s.elements},
+  nlohmann::json j = {{"elements", s.elements},
           {"bonds", s.bonds},
           {"coordination", s.coordination},
           {"solid_fraction", s.solid_fraction},
           {"mean_radius_m", s.mean_radius_m},
-          {"fabric_eigenvalues", s.fabric_eigenvalues},
-          {"fabric_spread", f.all.eigenvalue_spread},
-          {"fabric_deviatoric_norm", f.all.deviatoric_norm},
-          {"interior_elements", f.interior_elements},
-          {"interior_coordination", f.interior_coordination},
-          {"interior_bonds", f.interior.bonds},
-          {"interior_fabric_eigenvalues", f.interior.eigenvalues},
-          {"interior_fabric_spread", f.interior.eigenvalue_spread},
-          {"interior_fabric_deviatoric_norm", f.interior.deviatoric_norm},
           {"delaunay_edges", s.delaunay_edges},
           {"dropped_edges", s.dropped_edges},
           {"max_overlap_ratio", s.max_overlap_ratio},
           {"packing_s", s.packing_seconds}};
+  j.update(fabric_json(f));
+  return j;
 }
 
 }  // namespace

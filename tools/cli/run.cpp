@@ -284,6 +284,18 @@ json run_stage(dem::Engine& engine, const dem::Stage& stage, TimeSeries& ts, Pro
 
 }  // namespace
 
+nlohmann::json fabric_json(const dem::SampleFabric& f) {
+  return {{"fabric_eigenvalues", f.all.eigenvalues},
+          {"fabric_spread", f.all.eigenvalue_spread},
+          {"fabric_deviatoric_norm", f.all.deviatoric_norm},
+          {"interior_elements", f.interior_elements},
+          {"interior_coordination", f.interior_coordination},
+          {"interior_bonds", f.interior.bonds},
+          {"interior_fabric_eigenvalues", f.interior.eigenvalues},
+          {"interior_fabric_spread", f.interior.eigenvalue_spread},
+          {"interior_fabric_deviatoric_norm", f.interior.deviatoric_norm}};
+}
+
 dem::SampleGeometry obtain_sample(const dem::Scenario& sc, dem::SampleStats& stats,
                                   std::optional<dem::InclusionReport>* inclusions) {
   if (sc.sample.load) return dem::make_sample(sc, stats, inclusions);

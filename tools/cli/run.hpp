@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <optional>
 #include <vector>
+#include "analysis/fabric.hpp"
+
 #include <nlohmann/json.hpp>
 #include <CLI/CLI.hpp>
 
@@ -41,6 +43,11 @@ struct RunOptions {
 // `inclusions` when given (left empty without sample.inclusions).
 dem::SampleGeometry obtain_sample(const dem::Scenario& scenario, dem::SampleStats& stats,
                                   std::optional<dem::InclusionReport>* inclusions = nullptr);
+
+// The fabric keys of `thermodem pack --json` and `thermodem bench --json`: fabric_eigenvalues,
+// fabric_spread, fabric_deviatoric_norm and their interior_* twins, interior_elements,
+// interior_coordination, interior_bonds.
+nlohmann::json fabric_json(const dem::SampleFabric& f);
 
 // Runs every stage; writes timeseries.csv and summary.json into out_dir; returns the summary.
 nlohmann::json run_scenario(const dem::Scenario& scenario, const RunOptions& options);
