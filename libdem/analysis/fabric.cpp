@@ -4,6 +4,7 @@
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <stdexcept>
 #include <string>
@@ -52,6 +53,12 @@ SampleFabric sample_fabric(const SampleGeometry& s, double margin_radii) {
     inside[k] = in;
     out.interior_elements += in;
   }
+  double interior_volume = 0;
+  for (std::size_t k = 0; k < s.size(); ++k)
+    if (inside[k]) interior_volume += 4.0 / 3.0 * 3.14159265358979323846 * std::pow(s.radius[k], 3);
+  double region = 1;
+  for (int a = 0; a < 3; ++a) region *= std::max(0.0, s.box_max[a] - s.box_min[a] - 2 * out.margin_m);
+  if (region > 0) out.interior_solid_fraction = interior_volume / region;
   std::size_t interior_ends = 0;  // bond ends at interior elements
   for (const BondPair& b : s.bonds) interior_ends += std::size_t(inside[b.i]) + std::size_t(inside[b.j]);
   if (out.interior_elements > 0)

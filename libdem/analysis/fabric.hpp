@@ -42,6 +42,8 @@ struct SampleFabric {
   std::size_t interior_elements = 0;  // elements farther than margin_m from every face
   double interior_coordination = 0;   // mean bond count of those elements (bonds to any element):
                                       // the bulk coordination, without the faces' missing bonds
+  double interior_solid_fraction = 0; // sphere volume of those elements over the volume their
+                                      // centres fill, (side - 2 margin)^3: the bulk packing density
 };
 
 // Fabric of a sample's bonds, all and interior ones (margin in mean radii; default 2).

@@ -6,17 +6,20 @@
 #include "core/types.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <limits>
 #include <vector>
 
 namespace dem::builder {
 
-// Geometry of a uniform grid of cubic cells covering the box [lo, lo + cell * n].
+// Geometry of a uniform grid of cubic cells covering the box [lo, lo + cell * n]. A periodic
+// grid tiles the cube [lo, lo + side]^3 exactly and its neighbour cells wrap around.
 struct CellGrid {
   Vec3 lo = Vec3::Zero();
   double cell = 1.0;
   int n[3] = {1, 1, 1};
+  bool periodic = false;
 
   // A grid over [lo, hi] whose cells are at least min_cell wide (at most 1024 per axis).
   static CellGrid make(const Vec3& lo, const Vec3& hi, double min_cell) {
@@ -27,6 +30,16 @@ struct CellGrid {
     g.cell = std::max(span / cells, min_cell);
     for (int a = 0; a < 3; ++a)
       g.n[a] = std::clamp(static_cast<int>((hi[a] - lo[a]) / g.cell), 1, 1024);
+    return g;
+  }
+  // A periodic grid over the cube [0, side)^3 with cells at least min_cell wide (at most 1024
+  // per axis): side is an exact multiple of the cell, so the cells tile the period.
+  static CellGrid make_periodic(double side, double min_cell) {
+    CellGrid g;
+    g.periodic = true;
+    const int cells = std::clamp(static_cast<int>(side / min_cell), 1, 1024);
+    g.cell = side / cells;
+    for (int a = 0; a < 3; ++a) g.n[a] = cells;
     return g;
   }
   // Number of cells.
@@ -44,14 +57,56 @@ struct CellGrid {
   std::size_t cell_of(const Vec3& p) const {
     return index(coord(p[0], 0), coord(p[1], 1), coord(p[2], 2));
   }
-  // Calls f(cell index) for the (up to 27) cells around the cell of p, in a fixed order.
+  // Calls f(cell index) for the (up to 27) cells around the cell of p, in a fixed order; on a
+  // periodic grid each distinct cell once (an axis of fewer than 3 cells is visited whole).
   template <class F>
   void for_each_neighbour_cell(const Vec3& p, F&& f) const {
     const int c[3] = {coord(p[0], 0), coord(p[1], 1), coord(p[2], 2)};
+    if (periodic) {
+      int cand[3][3], count[3];
+      for (int a = 0; a < 3; ++a) {
+        count[a] = std::min(n[a], 3);
+        for (int k = 0; k < count[a]; ++k)
+          cand[a][k] = n[a] < 3 ? k : (c[a] + k - 1 + n[a]) % n[a];
+      }
+      for (int z = 0; z < count[2]; ++z)
+        for (int y = 0; y < count[1]; ++y)
+          for (int x = 0; x < count[0]; ++x) f(index(cand[0][x], cand[1][y], cand[2][z]));
+      return;
+    }
     for (int z = std::max(c[2] - 1, 0); z <= std::min(c[2] + 1, n[2] - 1); ++z)
       for (int y = std::max(c[1] - 1, 0); y <= std::min(c[1] + 1, n[1] - 1); ++y)
         for (int x = std::max(c[0] - 1, 0); x <= std::min(c[0] + 1, n[0] - 1); ++x)
           f(index(x, y, z));
+  }
+};
+
+// The packing's cube [0, side]^3: six walls, or periodic (a sphere near one face sees the
+// spheres near the opposite face as neighbours).
+struct PackBox {
+  double side = 1.0;
+  bool periodic = false;
+
+  // The grid for neighbour searches up to min_cell.
+  CellGrid grid(double min_cell) const {
+    return periodic ? CellGrid::make_periodic(side, min_cell)
+                    : CellGrid::make(Vec3::Zero(), Vec3::Constant(side), min_cell);
+  }
+  // a - b, by the nearest periodic image when periodic (right for separations below side / 2).
+  Vec3 separation(const Vec3& a, const Vec3& b) const {
+    Vec3 d = a - b;
+    if (periodic)
+      for (int k = 0; k < 3; ++k) d[k] -= side * std::round(d[k] / side);
+    return d;
+  }
+  // p brought back into [0, side) when periodic, unchanged otherwise.
+  Vec3 wrap(Vec3 p) const {
+    if (periodic)
+      for (int k = 0; k < 3; ++k) {
+        p[k] -= side * std::floor(p[k] / side);
+        if (!(p[k] < side)) p[k] = 0;  // -tiny + side rounds to side
+      }
+    return p;
   }
 };
 

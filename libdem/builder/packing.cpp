@@ -10,6 +10,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 namespace dem::builder {
 namespace {
@@ -26,20 +27,22 @@ void validate(const PackingSpec& spec) {
     throw std::invalid_argument("build_sample: solid_fraction must be in (0, 0.66]");
 }
 
-// Random centre keeping a sphere of radius r inside [0, side]^3.
-Vec3 random_centre(std::mt19937_64& rng, double r, double side) {
+// Random centre keeping a sphere of radius r inside [0, side]^3 (walls), or anywhere in the
+// periodic cube.
+Vec3 random_centre(std::mt19937_64& rng, double r, const PackBox& box) {
   Vec3 p;
-  for (int a = 0; a < 3; ++a) p[a] = r + (side - 2 * r) * uniform01(rng);
-  return p;
+  const double lo = box.periodic ? 0.0 : r, span = box.periodic ? box.side : box.side - 2 * r;
+  for (int a = 0; a < 3; ++a) p[a] = lo + span * uniform01(rng);
+  return box.wrap(p);
 }
 
 // Largest overlap r + r_j - d_j of a sphere (p, r) with the spheres in the grid.
-double worst_overlap(const LinkedCells& grid, const std::vector<Vec3>& pos,
+double worst_overlap(const LinkedCells& grid, const PackBox& box, const std::vector<Vec3>& pos,
                      const std::vector<double>& rad, const Vec3& p, double r, double stop_above) {
   double worst = -std::numeric_limits<double>::infinity();
   grid.for_each_near(p, [&](Index j) {
     const double s = r + rad[j];
-    const double d2 = (p - pos[j]).squaredNorm();
+    const double d2 = box.separation(p, pos[j]).squaredNorm();
     if (d2 < s * s) worst = std::max(worst, s - std::sqrt(d2));
     return worst < stop_above;
   });
@@ -83,6 +86,14 @@ PackResult pack_spheres(const PackingSpec& spec, const PackingParams& params,
   const double side = spec.box_side_m / r_mean;  // normalised box side
   const double h = 0.5 * spec.radius_range;
   if (side < 2 * (1 + h)) throw std::invalid_argument("build_sample: box too small");
+  const PackBox box{side, spec.boundary == PackingBoundary::periodic};
+  RelaxParams relax;
+  // The nearest image is the only one within the relaxation's neighbour cut-off.
+  if (box.periodic && side < 2 * (2 * (1 + h) + relax.skin))
+    throw std::invalid_argument("build_sample: a periodic packing needs a box side of at least " +
+                                std::to_string(2 * (2 * (1 + h) + relax.skin)) +
+                                " mean radii; this one is " + std::to_string(side) +
+                                " (use more elements)");
   res.nominal_mean_radius = r_mean;
 
   std::mt19937_64 rng(spec.seed);
@@ -90,7 +101,7 @@ PackResult pack_spheres(const PackingSpec& spec, const PackingParams& params,
   for (double& r : rad) r = (1 - h) + 2 * h * uniform01(rng);
   const double rmax = 1 + h;
   std::vector<Vec3> pos(n, Vec3::Zero());
-  const CellGrid grid_shape = CellGrid::make(Vec3::Zero(), Vec3::Constant(side), 2 * rmax);
+  const CellGrid grid_shape = box.grid(2 * rmax);
   LinkedCells grid;
 
   // Step 1: random sequential filling without overlap while free places are found.
@@ -98,8 +109,8 @@ PackResult pack_spheres(const PackingSpec& spec, const PackingParams& params,
   std::size_t placed = 0, failures = 0;
   const std::size_t fill_report = std::max<std::size_t>(1, n / 20);
   while (placed < n && failures < params.fill_max_failures) {
-    const Vec3 p = random_centre(rng, rad[placed], side);
-    if (worst_overlap(grid, pos, rad, p, rad[placed], 0.0) > 0) {
+    const Vec3 p = random_centre(rng, rad[placed], box);
+    if (worst_overlap(grid, box, pos, rad, p, rad[placed], 0.0) > 0) {
       ++failures;
       continue;
     }
@@ -112,7 +123,7 @@ PackResult pack_spheres(const PackingSpec& spec, const PackingParams& params,
   report(progress, "fill", 1.0);
 
   // Step 2: forced insertions in batches (overlaps allowed), each followed by a relaxation.
-  RelaxParams relax;
+  relax.periodic = box.periodic;
   relax.tolerance = params.overlap_tolerance;
   relax.max_iterations = params.batch_relax_iterations;
   const std::size_t batch =
@@ -128,8 +139,8 @@ PackResult pack_spheres(const PackingSpec& spec, const PackingParams& params,
       double best = std::numeric_limits<double>::infinity();
       Vec3 best_p = Vec3::Zero();
       for (std::size_t c = 0; c < params.insert_candidates; ++c) {
-        const Vec3 p = random_centre(rng, r, side);
-        const double w = worst_overlap(grid, pos, rad, p, r, best);
+        const Vec3 p = random_centre(rng, r, box);
+        const double w = worst_overlap(grid, box, pos, rad, p, r, best);
         if (w < best) {
           best = w;
           best_p = p;
@@ -152,15 +163,17 @@ PackResult pack_spheres(const PackingSpec& spec, const PackingParams& params,
   res.relax_iterations += fin.iterations;
   report(progress, "relax", 1.0);
 
-  // Back to SI; centres clamped so that every sphere lies inside the box.
+  // Back to SI; with walls, centres clamped so that every sphere lies inside the box; periodic,
+  // the centres lie in the box (the packing is cut along the faces).
   res.position.resize(n);
   res.radius.resize(n);
   const double side_si = spec.box_side_m;
   for (std::size_t k = 0; k < n; ++k) {
     const double r = rad[k] * r_mean;
+    const double lo = box.periodic ? 0.0 : r;
     res.radius[k] = r;
     for (int a = 0; a < 3; ++a)
-      res.position[k][a] = std::clamp(pos[k][a] * r_mean, r, side_si - r);
+      res.position[k][a] = std::clamp(pos[k][a] * r_mean, lo, side_si - lo);
   }
   res.max_overlap_ratio = fin.max_overlap;
   res.converged = fin.converged;

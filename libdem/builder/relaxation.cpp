@@ -20,10 +20,10 @@ struct NeighbourList {
   // Rebuilds the lists of the first n spheres with cut-off r_i + r_j + skin (one pass; the
   // stride grows and the pass is redone if a list overflows).
   void build(const std::vector<Vec3>& pos, const std::vector<double>& rad, std::size_t n,
-             double side, double skin, bool par) {
+             const PackBox& box, double skin, bool par) {
     const double rmax = *std::max_element(rad.begin(), rad.begin() + n);
     CellList cells;
-    cells.build(CellGrid::make(Vec3::Zero(), Vec3::Constant(side), 2 * rmax + skin), pos, n);
+    cells.build(box.grid(2 * rmax + skin), pos, n);
     count.assign(n, 0);
     for (;;) {
       items.resize(n * stride);
@@ -36,7 +36,7 @@ struct NeighbourList {
         const double ri = rad[i] + skin;
         cells.for_each_near(xi, [&](Index j) {
           const double cut = ri + rad[j];
-          if (j != i && (xi - pos[j]).squaredNorm() < cut * cut) {
+          if (j != i && box.separation(xi, pos[j]).squaredNorm() < cut * cut) {
             if (c < stride) out[c] = j;
             ++c;
           }
@@ -53,14 +53,14 @@ struct NeighbourList {
 
 // Force on sphere i (pairs of its list, then walls); updates the max overlap seen.
 inline Vec3 force_on(std::size_t i, const std::vector<Vec3>& pos, const std::vector<double>& rad,
-                     const NeighbourList& nl, double side, double& max_ov) {
+                     const NeighbourList& nl, const PackBox& box, double& max_ov) {
   Vec3 f = Vec3::Zero();
   const Vec3 xi = pos[i];
   const double ri = rad[i];
   const Index* list = nl.items.data() + i * nl.stride;
   for (Index k = 0; k < nl.count[i]; ++k) {
     const Index j = list[k];
-    const Vec3 d = xi - pos[j];
+    const Vec3 d = box.separation(xi, pos[j]);
     const double s = ri + rad[j];
     const double d2 = d.squaredNorm();
     if (d2 >= s * s) continue;
@@ -73,9 +73,10 @@ inline Vec3 force_on(std::size_t i, const std::vector<Vec3>& pos, const std::vec
       f[0] += i < j ? -ov : ov;
     }
   }
+  if (box.periodic) return f;
   for (int a = 0; a < 3; ++a) {
     const double lo = ri - xi[a];
-    const double hi = xi[a] + ri - side;
+    const double hi = xi[a] + ri - box.side;
     if (lo > 0) { f[a] += lo; max_ov = std::max(max_ov, lo); }
     if (hi > 0) { f[a] -= hi; max_ov = std::max(max_ov, hi); }
   }
@@ -106,9 +107,10 @@ RelaxResult relax_overlaps(std::vector<Vec3>& pos, const std::vector<double>& ra
   constexpr int kDelay = 5;
   const bool par = n >= params.parallel_min_elements;
   const std::size_t chunks = (n + kChunk - 1) / kChunk;
+  const PackBox box{side, params.periodic};
   const auto chunk_end = [&](std::size_t c) { return std::min(n, (c + 1) * kChunk); };
   NeighbourList nl;
-  nl.build(pos, rad, n, side, params.skin, par);
+  nl.build(pos, rad, n, box, params.skin, par);
   std::vector<Vec3> v(n, Vec3::Zero()), f(n);
   std::vector<double> part_p(chunks), part_fv(2 * chunks);
   // Forces and max overlap; the power F.v goes to power.
@@ -118,7 +120,7 @@ RelaxResult relax_overlaps(std::vector<Vec3>& pos, const std::vector<double>& ra
     for (std::size_t c = 0; c < chunks; ++c) {
       double p = 0;
       for (std::size_t i = c * kChunk; i < chunk_end(c); ++i) {
-        f[i] = force_on(i, pos, rad, nl, side, m);
+        f[i] = force_on(i, pos, rad, nl, box, m);
         p += f[i].dot(v[i]);
       }
       part_p[c] = p;
@@ -162,23 +164,25 @@ RelaxResult relax_overlaps(std::vector<Vec3>& pos, const std::vector<double>& ra
       part_fv[2 * c + 1] = vv;
     }
     const double ff = ordered_sum(part_fv, 2, 0), vv = ordered_sum(part_fv, 2, 1);
-    // FIRE mixing v <- (1 - alpha) v + alpha |v| F / |F|, then positions, projected in the box.
+    // FIRE mixing v <- (1 - alpha) v + alpha |v| F / |F|, then positions, projected in the box
+    // (or brought back into it through the periodic faces).
     const double mix = ff > 0 ? alpha * std::sqrt(vv / ff) : 0.0;
     double max_move2 = 0;
 #pragma omp parallel for schedule(static) reduction(max : max_move2) if (par)
     for (std::size_t i = 0; i < n; ++i) {
       v[i] = (1 - alpha) * v[i] + mix * f[i];
       pos[i] += dt * v[i];
-      for (int a = 0; a < 3; ++a) {
+      if (box.periodic) pos[i] = box.wrap(pos[i]);
+      for (int a = 0; a < 3 && !box.periodic; ++a) {
         const double lo = rad[i], hi = side - rad[i];
         if (pos[i][a] < lo || pos[i][a] > hi) {
           pos[i][a] = std::clamp(pos[i][a], lo, hi);
           v[i][a] = 0;
         }
       }
-      max_move2 = std::max(max_move2, (pos[i] - nl.built_at[i]).squaredNorm());
+      max_move2 = std::max(max_move2, box.separation(pos[i], nl.built_at[i]).squaredNorm());
     }
-    if (max_move2 > half_skin2) nl.build(pos, rad, n, side, params.skin, par);
+    if (max_move2 > half_skin2) nl.build(pos, rad, n, box, params.skin, par);
     res.max_overlap = forces(power);
     // Jammed: the target density cannot be reached without overlap; stop when the max
     // overlap decreased by less than stall_ratio over the last stall_window iterations.
@@ -197,12 +201,13 @@ RelaxResult relax_overlaps(std::vector<Vec3>& pos, const std::vector<double>& ra
 
 // Max overlap through a cell list over all pairs and the walls.
 double max_overlap(const std::vector<Vec3>& pos, const std::vector<double>& rad,
-                   std::size_t count, double side) {
+                   std::size_t count, double side, bool periodic) {
   if (count == 0) return 0;
+  const PackBox box{side, periodic};
   NeighbourList nl;
-  nl.build(pos, rad, count, side, 0.0, false);
+  nl.build(pos, rad, count, box, 0.0, false);
   double m = 0;
-  for (std::size_t i = 0; i < count; ++i) force_on(i, pos, rad, nl, side, m);
+  for (std::size_t i = 0; i < count; ++i) force_on(i, pos, rad, nl, box, m);
   return m;
 }
 

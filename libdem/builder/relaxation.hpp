@@ -23,6 +23,7 @@ struct RelaxParams {
   double stall_ratio = 0.002;       // less than this fraction over a window of iterations
   std::size_t parallel_min_elements = 50000;  // OpenMP only above this size (below, the
                                               // per-iteration work is too small to share)
+  bool periodic = false;            // periodic cube instead of walls
 };
 
 struct RelaxResult {
@@ -33,14 +34,17 @@ struct RelaxResult {
 };
 
 // Relaxes the first count spheres (pos, rad) in place. Besides the soft wall repulsion,
-// every position update is projected into the box, so no sphere ever crosses a wall. Deterministic and independent of the
+// every position update is projected into the box, so no sphere ever crosses a wall; in a
+// periodic cube there are no walls, pairs interact through the faces by the nearest image and
+// a centre leaving through a face comes back through the opposite one. Deterministic and independent of the
 // number of OpenMP threads: every force is summed over a neighbour list in a fixed order,
 // and global sums are taken over fixed chunks in a fixed order.
 RelaxResult relax_overlaps(std::vector<Vec3>& pos, const std::vector<double>& rad,
                            std::size_t count, double side, const RelaxParams& params);
 
-// Largest overlap (pair or wall) of the first count spheres, normalised units.
+// Largest overlap (pair or wall; pairs through the faces when periodic) of the first count
+// spheres, normalised units.
 double max_overlap(const std::vector<Vec3>& pos, const std::vector<double>& rad,
-                   std::size_t count, double side);
+                   std::size_t count, double side, bool periodic = false);
 
 }  // namespace dem::builder

@@ -53,6 +53,10 @@ void report(const BuildProgress& progress, const char* phase, double fraction) {
 
 }  // namespace
 
+const char* packing_boundary_name(PackingBoundary b) {
+  return b == PackingBoundary::periodic ? "periodic" : "walls";
+}
+
 // Packs, renumbers along a Hilbert curve, bonds by Delaunay and lists the faces.
 SampleGeometry build_sample(const PackingSpec& spec, SampleStats* stats,
                             const BuildProgress& progress) {
@@ -93,6 +97,7 @@ SampleGeometry build_sample(const PackingSpec& spec, SampleStats* stats,
        << " box_side_m=" << spec.box_side_m << " radius_range=" << spec.radius_range
        << " solid_fraction=" << spec.solid_fraction << " seed=" << spec.seed
        << " face_tolerance=" << spec.face_tolerance
+       << " boundary=" << packing_boundary_name(spec.boundary)
        << "; random sequential filling (max " << params.fill_max_failures
        << " failures in a row) placed " << pk.filled << ", " << pk.batches
        << " forced-insertion batches of " << params.batch_fraction << " N (best of "

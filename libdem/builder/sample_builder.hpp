@@ -9,6 +9,15 @@
 
 namespace dem {
 
+// How the packing treats the cube's faces.
+enum class PackingBoundary {
+  walls,     // six rigid walls (paper section 4.3): the spheres lie inside the cube, and the
+             // layers along the walls pack looser than the bulk
+  periodic,  // a periodic cube, cut along its faces: the bulk packing of an unbounded sample,
+             // the same at every size; the spheres' centres lie inside the cube, the spheres
+             // cut by a face stick out of it
+};
+
 struct PackingSpec {
   std::size_t elements = 10000;        // target element count
   double box_side_m = 2.2e-3;          // cube side [m]
@@ -17,7 +26,11 @@ struct PackingSpec {
   std::uint64_t seed = 1;
   double face_tolerance = 0.25;        // an element is on a face when its surface is within
                                        // face_tolerance * r_mean of the box wall
+  PackingBoundary boundary = PackingBoundary::periodic;
 };
+
+// "walls" or "periodic".
+const char* packing_boundary_name(PackingBoundary b);
 
 // Statistics of a built sample, for reports and tests.
 struct SampleStats {

@@ -75,7 +75,7 @@ Material read_material(const Context& ctx, const Field& f, const std::string& de
 PackingSpec read_build(const Context& ctx, const Field& f, std::uint64_t default_seed) {
   const Map m(ctx, f,
               {"elements", "box_side_m", "radius_range", "solid_fraction", "seed",
-               "face_tolerance"},
+               "face_tolerance", "boundary"},
               /*null_is_empty=*/false);
   PackingSpec p;
   p.elements = static_cast<std::size_t>(read_integer(ctx, m.required("elements"), 8));
@@ -87,6 +87,8 @@ PackingSpec read_build(const Context& ctx, const Field& f, std::uint64_t default
   p.seed = default_seed;
   if (auto x = m.optional("seed")) p.seed = read_uint64(ctx, *x);
   if (auto x = m.optional("face_tolerance")) p.face_tolerance = read_number(ctx, *x, greater_than(0));
+  if (auto x = m.optional("boundary"))
+    p.boundary = read_choice(ctx, *x, {"walls", "periodic"}) == 1 ? PackingBoundary::periodic : PackingBoundary::walls;
   return p;
 }
 

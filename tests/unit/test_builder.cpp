@@ -1,6 +1,8 @@
 // Sample builder (paper section 4.3): packing, Delaunay bonds, face sets, Hilbert order.
 #include <catch2/catch.hpp>
 
+#include "analysis/fabric.hpp"
+#include "builder/cell_grid.hpp"
 #include "builder/delaunay_bonds.hpp"
 #include "builder/packing.hpp"
 #include "builder/relaxation.hpp"
@@ -12,6 +14,7 @@
 #include <cstdlib>
 #include <random>
 #include <set>
+#include <string>
 #include <vector>
 
 #ifdef _OPENMP
@@ -22,9 +25,9 @@ using namespace dem;
 
 namespace {
 
-// The spec of the small test sample (~1,500 elements). A box only ~22 mean radii wide loses
-// much density along its walls, so phi = 0.60 would jam the bulk (max overlap ~2 %):
-// the small samples use a slightly lower solid fraction.
+// The spec of the small test sample (~1,500 elements), packed periodically (the default). With
+// walls, a box only ~22 mean radii wide loses much density along them, so phi = 0.60 would jam
+// the bulk (max overlap ~2 %): the small samples use a slightly lower solid fraction.
 PackingSpec small_spec(std::uint64_t seed = 7) {
   PackingSpec spec;
   spec.elements = 1500;
@@ -33,11 +36,50 @@ PackingSpec small_spec(std::uint64_t seed = 7) {
   spec.seed = seed;
   return spec;
 }
+PackingSpec small_walls_spec() {
+  PackingSpec spec = small_spec();
+  spec.boundary = PackingBoundary::walls;
+  return spec;
+}
 
 // Built once and shared by the test cases below.
 const SampleGeometry& small_sample() {
   static const SampleGeometry s = build_sample(small_spec());
   return s;
+}
+const SampleGeometry& small_walls_sample() {
+  static const SampleGeometry s = build_sample(small_walls_spec());
+  return s;
+}
+
+// Radii within the spec's distribution; with walls every sphere inside the box, periodic every
+// centre inside it; little overlap, the target solid fraction, a sane and isotropic network.
+void check_small_sample(const SampleGeometry& s, const PackingSpec& spec) {
+  REQUIRE(s.size() == spec.elements);
+  REQUIRE(s.radius.size() == s.size());
+  REQUIRE(s.phase.size() == s.size());
+  CHECK(s.seed == spec.seed);
+  CHECK_FALSE(s.provenance.empty());
+  const double r_mean = builder::nominal_mean_radius(spec);
+  const double eps = 1e-12 * spec.box_side_m;
+  const bool walls = spec.boundary == PackingBoundary::walls;
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    INFO("element " << k);
+    REQUIRE(s.radius[k] >= r_mean * (1 - spec.radius_range / 2) * (1 - 1e-12));
+    REQUIRE(s.radius[k] <= r_mean * (1 + spec.radius_range / 2) * (1 + 1e-12));
+    const double reach = walls ? s.radius[k] : 0.0;
+    for (int a = 0; a < 3; ++a) {
+      REQUIRE(s.position[k][a] - reach >= s.box_min[a] - eps);
+      REQUIRE(s.position[k][a] + reach <= s.box_max[a] + eps);
+    }
+  }
+  const SampleStats st = compute_stats(s);
+  CHECK(st.max_overlap_ratio < 0.011);
+  CHECK(st.solid_fraction == Approx(spec.solid_fraction).margin(0.015));
+  CHECK(st.coordination > 12.0);
+  CHECK(st.coordination < 14.5);
+  CHECK(st.min_element_bonds >= 4);
+  for (const double e : st.fabric_eigenvalues) CHECK(e == Approx(1.0 / 3.0).margin(0.02));
 }
 
 // Median of |i - j| over bonds.
@@ -144,32 +186,50 @@ TEST_CASE("compute_stats on a hand-made sample", "[builder]") {
   CHECK(st.fabric_eigenvalues[2] == Approx(0.5));
 }
 
-TEST_CASE("small sample: inside the box with little overlap and a sane network", "[builder]") {
-  const SampleGeometry& s = small_sample();
-  const PackingSpec spec = small_spec();
-  REQUIRE(s.size() == spec.elements);
-  REQUIRE(s.radius.size() == s.size());
-  REQUIRE(s.phase.size() == s.size());
-  CHECK(s.seed == spec.seed);
-  CHECK_FALSE(s.provenance.empty());
-  const double r_mean = builder::nominal_mean_radius(spec);
-  const double eps = 1e-12 * spec.box_side_m;
-  for (std::size_t k = 0; k < s.size(); ++k) {
-    INFO("element " << k);
-    REQUIRE(s.radius[k] >= r_mean * (1 - spec.radius_range / 2) * (1 - 1e-12));
-    REQUIRE(s.radius[k] <= r_mean * (1 + spec.radius_range / 2) * (1 + 1e-12));
-    for (int a = 0; a < 3; ++a) {
-      REQUIRE(s.position[k][a] - s.radius[k] >= s.box_min[a] - eps);
-      REQUIRE(s.position[k][a] + s.radius[k] <= s.box_max[a] + eps);
-    }
-  }
-  const SampleStats st = compute_stats(s);
-  CHECK(st.max_overlap_ratio < 0.011);
-  CHECK(st.solid_fraction == Approx(spec.solid_fraction).margin(0.015));
-  CHECK(st.coordination > 12.0);
-  CHECK(st.coordination < 14.5);
-  CHECK(st.min_element_bonds >= 4);
-  for (const double e : st.fabric_eigenvalues) CHECK(e == Approx(1.0 / 3.0).margin(0.02));
+TEST_CASE("small sample: centres inside the box with little overlap and a sane network", "[builder]") {
+  check_small_sample(small_sample(), small_spec());
+}
+
+TEST_CASE("small sample packed against walls: inside the box with little overlap and a sane network",
+          "[builder]") {
+  check_small_sample(small_walls_sample(), small_walls_spec());
+  const std::string& prov = small_walls_sample().provenance;
+  CHECK(prov.find("boundary=walls") != std::string::npos);
+  CHECK(small_sample().provenance.find("boundary=periodic") != std::string::npos);
+}
+
+// The point of the periodic packing: its bulk (the elements more than 2 mean radii from every
+// face) has the target solid fraction and the same coordination at every size, where the walls
+// leave a small sample's bulk denser than a large one's (the walls' layers pack looser, and the
+// whole box holds the target). Measured: periodic, interior solid fraction 0.595-0.608 over five
+// 2,000-element seeds and 0.600 at 10,000 and 100,000 elements, interior coordination 14.45 +-
+// 0.035 (2,000, five seeds), 14.46 (10,000), 14.50 (100,000); with walls the interior solid
+// fraction is 0.655 at 2,000 elements and 0.607 at 1,000,000, the coordination 14.28 and 14.48.
+TEST_CASE("periodic packing: the bulk density and coordination do not depend on the size", "[builder]") {
+  PackingSpec spec;
+  spec.solid_fraction = 0.60;
+  spec.elements = 1500;
+  spec.box_side_m = 1.0e-3;
+  spec.seed = 3;
+  const SampleFabric small = sample_fabric(build_sample(spec));
+  spec.elements = 6000;
+  spec.box_side_m = 1.0e-3 * std::cbrt(4.0);  // the same element size
+  const SampleFabric large = sample_fabric(build_sample(spec));
+  INFO("interior solid fraction " << small.interior_solid_fraction << " (1,500) and "
+       << large.interior_solid_fraction << " (6,000); interior coordination " << small.interior_coordination
+       << " and " << large.interior_coordination);
+  // Sampling noise: about +-0.005 on the fraction at 1,500 elements (~900 interior elements).
+  CHECK(small.interior_solid_fraction == Approx(0.60).margin(0.015));
+  CHECK(large.interior_solid_fraction == Approx(0.60).margin(0.008));
+  // The seed-to-seed standard deviation is 0.035 at 2,000 elements: 4 of them.
+  CHECK(std::abs(small.interior_coordination - large.interior_coordination) < 0.14);
+
+  spec.boundary = PackingBoundary::walls;
+  spec.elements = 1500;
+  spec.box_side_m = 1.0e-3;
+  const SampleFabric walls = sample_fabric(build_sample(spec));
+  INFO("with walls: interior solid fraction " << walls.interior_solid_fraction);
+  CHECK(walls.interior_solid_fraction > 0.63);
 }
 
 TEST_CASE("small sample: bonds sorted and unique with i < j", "[builder]") {
@@ -275,6 +335,52 @@ TEST_CASE("FIRE relaxation: overlaps shrink and the result is independent of thr
       REQUIRE(a[k][d] >= rad[k]);
       REQUIRE(a[k][d] <= side - rad[k]);
     }
+}
+
+TEST_CASE("FIRE relaxation in a periodic cube: pairs through the faces, centres wrapped", "[builder]") {
+  const std::size_t n = 2000;
+  const double side = std::cbrt(n * 4.0 / 3.0 * M_PI / 0.50);
+  std::mt19937_64 rng(9);
+  std::vector<Vec3> pos(n);
+  std::vector<double> rad(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    rad[k] = 0.875 + 0.25 * builder::uniform01(rng);
+    for (int a = 0; a < 3; ++a) pos[k][a] = side * builder::uniform01(rng);
+  }
+  // Two spheres overlapping only through the x faces.
+  pos[0] = Vec3(0.1, 0.5 * side, 0.5 * side);
+  pos[1] = Vec3(side - 0.2, 0.5 * side, 0.5 * side);
+  CHECK(builder::max_overlap(pos, rad, n, side, true) >= rad[0] + rad[1] - 0.3 - 1e-12);
+  builder::RelaxParams params;
+  params.periodic = true;
+  params.max_iterations = 20000;
+  const builder::RelaxResult r = builder::relax_overlaps(pos, rad, n, side, params);
+  CHECK(r.converged);
+  CHECK(r.max_overlap == builder::max_overlap(pos, rad, n, side, true));
+  const builder::PackBox box{side, true};
+  CHECK(box.separation(pos[0], pos[1]).norm() >= rad[0] + rad[1] - params.tolerance);
+  for (std::size_t k = 0; k < n; ++k)
+    for (int d = 0; d < 3; ++d) {
+      REQUIRE(pos[k][d] >= 0);
+      REQUIRE(pos[k][d] < side);
+    }
+}
+
+TEST_CASE("periodic cell grid: the neighbour cells wrap, each visited once", "[builder]") {
+  for (const double side : {10.0, 2.5, 1.2}) {  // 10, 2 and 1 cells per axis
+    const builder::CellGrid g = builder::CellGrid::make_periodic(side, 1.0);
+    INFO("side " << side << ", " << g.n[0] << " cells per axis");
+    CHECK(g.cell * g.n[0] == Approx(side).epsilon(1e-15));
+    std::vector<std::size_t> cells;
+    g.for_each_neighbour_cell(Vec3(0.01, 0.5 * side, side - 0.01), [&](std::size_t c) { cells.push_back(c); });
+    const std::size_t per_axis = std::min(g.n[0], 3);
+    CHECK(cells.size() == per_axis * per_axis * per_axis);
+    CHECK(std::set<std::size_t>(cells.begin(), cells.end()).size() == cells.size());
+    if (g.n[0] >= 3) {  // the corner cell across all three faces is among them
+      const std::size_t across = g.index(g.n[0] - 1, g.n[1] / 2 - 1, 0);
+      CHECK(std::count(cells.begin(), cells.end(), across) == 1);
+    }
+  }
 }
 
 TEST_CASE("build_sample reports progress and stats", "[builder]") {

@@ -8,6 +8,8 @@
 
 #include <cstdio>
 #include <iostream>
+#include <map>
+#include <string>
 
 namespace thermodem {
 namespace {
@@ -40,6 +42,13 @@ void add_pack_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--solid-fraction", spec->solid_fraction, "target solid fraction")
       ->capture_default_str()->check(CLI::Range(0.05, 0.72));
   cmd->add_option("--seed", spec->seed, "random seed")->capture_default_str();
+  cmd->add_option("--boundary", spec->boundary,
+                  "walls: six rigid walls (paper 4.3); periodic: a periodic cube cut along its faces")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, dem::PackingBoundary>{
+                                              {"walls", dem::PackingBoundary::walls},
+                                              {"periodic", dem::PackingBoundary::periodic}},
+                                          CLI::ignore_case))
+      ->default_str("periodic");
   cmd->add_option("--out", *out, "sample file to write (.h5)")->required();
   cmd->add_flag("--json", *json_out, "print the statistics as JSON");
   cmd->callback([&exit_code, spec, out, json_out] {
@@ -60,9 +69,10 @@ void add_pack_command(CLI::App& app, int& exit_code) {
                     stats.fabric_eigenvalues[1], stats.fabric_eigenvalues[2], stats.max_overlap_ratio,
                     stats.packing_seconds);
         std::printf("  fabric spread %.2e, |F - I/3| %.2e; interior (%zu elements > %.1f um from the faces, "
-                    "coordination %.3f; %zu bonds): eigenvalues %.4f %.4f %.4f, spread %.2e, |F - I/3| %.2e\n",
+                    "coordination %.3f, solid fraction %.4f; %zu bonds): eigenvalues %.4f %.4f %.4f, spread %.2e, |F - I/3| %.2e\n",
                     fabric.all.eigenvalue_spread, fabric.all.deviatoric_norm, fabric.interior_elements,
-                    fabric.margin_m * 1e6, fabric.interior_coordination, fabric.interior.bonds,
+                    fabric.margin_m * 1e6, fabric.interior_coordination, fabric.interior_solid_fraction,
+                    fabric.interior.bonds,
                     fabric.interior.eigenvalues[0], fabric.interior.eigenvalues[1], fabric.interior.eigenvalues[2],
                     fabric.interior.eigenvalue_spread, fabric.interior.deviatoric_norm);
       }

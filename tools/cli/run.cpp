@@ -290,6 +290,7 @@ nlohmann::json fabric_json(const dem::SampleFabric& f) {
           {"fabric_deviatoric_norm", f.all.deviatoric_norm},
           {"interior_elements", f.interior_elements},
           {"interior_coordination", f.interior_coordination},
+          {"interior_solid_fraction", f.interior_solid_fraction},
           {"interior_bonds", f.interior.bonds},
           {"interior_fabric_eigenvalues", f.interior.eigenvalues},
           {"interior_fabric_spread", f.interior.eigenvalue_spread},
