@@ -10,9 +10,9 @@ sample:
   build: {elements: 2000, box_side_m: 1.2866e-3}   # the element size of 10,000 in 2.2 mm
   inclusions: {volume_fraction: 0.30, mean_radius_m: 250.0e-6, radius_spread: 0.10}
 materials:
-  matrix: {name: glass, E_mu_Pa: 9.6282e11, R_mu: 0.23312, nu_mu: 0.3, alpha_mu_per_K: 11.6e-6,
-           density_kg_per_m3: 2570, sigma_f_mu_Pa: 30.27e6}
-  inclusion: {name: alumina, E_mu_Pa: 2.5603e13, R_mu: 0.1, nu_mu: 0.3, alpha_mu_per_K: 7.6e-6,
+  matrix: {name: glass, E_mu_Pa: 7.60123451e11, R_mu: 0.268088, nu_mu: 0.3, alpha_mu_per_K: 11.6e-6,
+           density_kg_per_m3: 2570, sigma_f_mu_Pa: 34.3628872e6}
+  inclusion: {name: alumina, E_mu_Pa: 2.70917356e13, R_mu: 0.1, nu_mu: 0.3, alpha_mu_per_K: 7.6e-6,
               density_kg_per_m3: 3970, sigma_f_mu_Pa: inf}
 reference:   # paper Table 1
   matrix: {E_Pa: 72.0e9, nu: 0.23, alpha_per_K: 11.6e-6}

@@ -1,6 +1,14 @@
 // Packing of a cubic box with polydisperse spheres (paper section 4.3, steps 1 and 2):
 // random sequential filling without overlap while free places are found, then forced
 // insertions in batches, each followed by a FIRE relaxation of the overlaps.
+//
+// The cube is periodic by default (PackingSpec::boundary), and the sample is that periodic
+// packing cut along the cube's faces, as a specimen is cut from a block. Packed against six
+// walls instead (the paper's box), the layers along the walls pack looser than the bulk; since
+// the whole cube holds the target fraction, the bulk of a small sample packs denser than a
+// large one's (0.655 at 2,000 elements, 0.607 at 1,000,000, for 0.60), and micro parameters
+// calibrated on one size would carry that size's bulk. Periodic, the bulk holds the target at
+// every size, with the same coordination (BENCHMARKS.md, "Packing").
 #pragma once
 
 #include "builder/sample_builder.hpp"

@@ -7,9 +7,9 @@ sample:
   build: {elements: 300, box_side_m: 6.836e-4}
   inclusions: {volume_fraction: 0.30, mean_radius_m: 150.0e-6, radius_spread: 0.10}
 materials:
-  matrix: {name: glass, E_mu_Pa: 9.6282e11, R_mu: 0.23312, nu_mu: 0.3, alpha_mu_per_K: 11.6e-6,
-           density_kg_per_m3: 2570, sigma_f_mu_Pa: 30.27e6}
-  inclusion: {name: alumina, E_mu_Pa: 2.5603e13, R_mu: 0.1, nu_mu: 0.3, alpha_mu_per_K: 7.6e-6,
+  matrix: {name: glass, E_mu_Pa: 7.60123451e11, R_mu: 0.268088, nu_mu: 0.3, alpha_mu_per_K: 11.6e-6,
+           density_kg_per_m3: 2570, sigma_f_mu_Pa: 34.3628872e6}
+  inclusion: {name: alumina, E_mu_Pa: 2.70917356e13, R_mu: 0.1, nu_mu: 0.3, alpha_mu_per_K: 7.6e-6,
               density_kg_per_m3: 3970, sigma_f_mu_Pa: inf}
 integrator: {scheme: velocity_verlet, local_damping: 0.3}
 temperature: {initial_K: 723.15}
