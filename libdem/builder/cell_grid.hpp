@@ -92,18 +92,26 @@ struct PackBox {
     return periodic ? CellGrid::make_periodic(side, min_cell)
                     : CellGrid::make(Vec3::Zero(), Vec3::Constant(side), min_cell);
   }
-  // a - b, by the nearest periodic image when periodic (right for separations below side / 2).
+  // a - b, by the nearest periodic image when periodic, for a and b in the cube (then
+  // |a - b| < side, and one shift by side is enough). Comparisons, not std::round or
+  // std::floor: those are library calls on baseline x86-64, and this is the packer's
+  // innermost operation.
   Vec3 separation(const Vec3& a, const Vec3& b) const {
     Vec3 d = a - b;
     if (periodic)
-      for (int k = 0; k < 3; ++k) d[k] -= side * std::round(d[k] / side);
+      for (int k = 0; k < 3; ++k) {
+        if (d[k] > 0.5 * side) d[k] -= side;
+        else if (d[k] < -0.5 * side) d[k] += side;
+      }
     return d;
   }
-  // p brought back into [0, side) when periodic, unchanged otherwise.
+  // p brought back into [0, side) when periodic (p at most one side outside), unchanged
+  // otherwise.
   Vec3 wrap(Vec3 p) const {
     if (periodic)
       for (int k = 0; k < 3; ++k) {
-        p[k] -= side * std::floor(p[k] / side);
+        if (p[k] < 0) p[k] += side;
+        else if (p[k] >= side) p[k] -= side;
         if (!(p[k] < side)) p[k] = 0;  // -tiny + side rounds to side
       }
     return p;
