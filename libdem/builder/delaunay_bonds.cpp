@@ -1,23 +1,27 @@
 // Delaunay bond network.
 //
 // Dropping rule. The raw Delaunay triangulation of the packed sample has a coordination
-// of about 14.3 (14.4 in the bulk). Its convex hull, though, is covered with flat
-// tetrahedra (slivers) whose edges join elements of the outer layer far apart along the
-// face, across gaps where another element could sit: such an edge is no cohesive contact.
-// An edge (i, j) is therefore dropped when the gap between the two surfaces is larger than
-// the mean diameter of the pair:
+// of about 14.5 in the bulk. Its convex hull, though, is covered with flat tetrahedra
+// (slivers) whose edges join elements of the outer layer far apart along the face, across
+// gaps where another element could sit: such an edge is no cohesive contact. An edge (i, j)
+// is therefore dropped when the gap between the two surfaces is larger than the mean
+// diameter of the pair:
 //     g_ij = d_ij - r_i - r_j  >  max_gap_ratio * (r_i + r_j) / 2,   max_gap_ratio = 2,
-// i.e. d_ij > 2 (r_i + r_j). Measured on 10,000-element samples, no bulk edge is that long
-// (bulk gaps stay below ~1.5 mean radii): the rule removes only hull-sliver edges of the
-// boundary layer (about 5 % of the edges), the bulk coordination stays the Delaunay one
-// (14.4) and the overall coordination comes to ~13.6 (paper: 13.6). Being purely radial
-// and the same on the six faces, the rule leaves the fabric isotropic (eigenvalues
-// 1/3 +- 0.001). Smaller ratios would start cutting bulk edges, i.e. an arbitrary part of
-// the second neighbour shell. Since only the boundary layer is affected, the coordination
-// depends on the sample size: ~13.0 for 1,500 elements, 13.6 for 10,000, 14.1 for 100,000.
+// i.e. d_ij > 2 (r_i + r_j). No bulk edge is that long (bulk gaps stay below ~1.5 mean
+// radii): the rule removes only hull-sliver edges of the boundary layer (4 % of the edges
+// at 10,000 elements, 1 % at 1,000,000), and the bulk coordination stays the Delaunay one.
+// Being purely radial and the same on the six faces, the rule leaves the fabric isotropic
+// (eigenvalues 1/3 +- 0.001). Smaller ratios would start cutting bulk edges, i.e. an
+// arbitrary part of the second neighbour shell. Since only the boundary layer is affected,
+// the coordination depends on the sample size through the faces' share: on the periodic
+// packing cut along the faces (the default), 13.31 at 2,000 elements, 13.79 at 10,000 (the
+// paper reports 13.6 for its 10,000), 14.19 at 100,000 and 14.37 at 1,000,000, while the
+// elements more than 3 mean radii from every face have 14.51-14.52 at every size from 10,000
+// to 1,000,000 (14.53-14.60 over three seeds at 2,000).
 // As a safeguard against weakly connected elements, a dropped edge is restored when one of
 // its ends would otherwise keep fewer than min_bonds (4) bonds, by increasing gap; these
-// are counted in restored_edges (none in practice: every element keeps 5 bonds or more).
+// are counted in restored_edges (none in practice: none restored at 2,000, 10,000 and
+// 1,000,000 elements, whose fewest bonds per element are 6, 5 and 4).
 #include "builder/delaunay_bonds.hpp"
 
 #include <CGAL/Delaunay_triangulation_3.h>

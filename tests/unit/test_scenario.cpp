@@ -30,6 +30,7 @@ sample:
     solid_fraction: 0.60
     seed: 3
     face_tolerance: 0.3
+    boundary: walls
 materials:
   matrix:
     name: glass
@@ -117,6 +118,7 @@ TEST_CASE("scenario: a full scenario is read with every field", "[scenario]") {
   CHECK(s.sample.build->solid_fraction == 0.60);
   CHECK(s.sample.build->seed == 3);
   CHECK(s.sample.build->face_tolerance == 0.3);
+  CHECK(s.sample.build->boundary == dem::PackingBoundary::walls);
 
   CHECK(s.matrix.name == "glass");
   CHECK(s.matrix.E_mu_Pa == 5.2e12);
@@ -163,6 +165,7 @@ TEST_CASE("scenario: defaults are filled in", "[scenario]") {
   REQUIRE(s.sample.build);
   CHECK(s.sample.build->seed == 1);
   CHECK(s.sample.build->face_tolerance == 0.25);
+  CHECK(s.sample.build->boundary == dem::PackingBoundary::periodic);
   CHECK(s.matrix.name == "matrix");
   CHECK(s.matrix.nu_mu == 0.3);
   CHECK(std::isinf(s.matrix.sigma_f_mu_Pa));
@@ -262,6 +265,8 @@ TEST_CASE("scenario: out-of-range values are errors", "[scenario]") {
   bad("solid_fraction: 0.60", "solid_fraction: 0.8", "sample.build.solid_fraction",
       "in (0, 0.74)");
   bad("face_tolerance: 0.3", "face_tolerance: 0", "sample.build.face_tolerance", "> 0");
+  bad("boundary: walls", "boundary: open", "sample.build.boundary", "walls");
+  bad("boundary: walls", "boundary: open", "sample.build.boundary", "periodic");
   bad("safety_factor_k: 6.283185307179586", "safety_factor_k: 6.28",
       "integrator.safety_factor_k", "2*pi");
   bad("phi: 1.05", "phi: 0.9", "integrator.phi", ">= 1");

@@ -251,12 +251,12 @@ void add_bench_command(CLI::App& app, int& exit_code) {
                                      : ("packing " + std::to_string(stats.packing_seconds) + " s, sample built in " +
                                         std::to_string(sample_s) + " s").c_str());
           std::printf("  fabric eigenvalues %.5f %.5f %.5f, spread %.2e, |F - I/3| %.2e; interior (%zu elements "
-                      "> %.1f um from the faces, coordination %.3f; %zu bonds): %.5f %.5f %.5f, spread %.2e, "
-                      "|F - I/3| %.2e\n",
+                      "> %.1f um from the faces, coordination %.3f, solid fraction %.4f; %zu bonds): %.5f %.5f %.5f, "
+                      "spread %.2e, |F - I/3| %.2e\n",
                       fabric.all.eigenvalues[0], fabric.all.eigenvalues[1], fabric.all.eigenvalues[2],
                       fabric.all.eigenvalue_spread, fabric.all.deviatoric_norm, fabric.interior_elements,
-                      fabric.margin_m * 1e6, fabric.interior_coordination, fabric.interior.bonds,
-                      fabric.interior.eigenvalues[0], fabric.interior.eigenvalues[1],
+                      fabric.margin_m * 1e6, fabric.interior_coordination, fabric.interior_solid_fraction,
+                      fabric.interior.bonds, fabric.interior.eigenvalues[0], fabric.interior.eigenvalues[1],
                       fabric.interior.eigenvalues[2], fabric.interior.eigenvalue_spread,
                       fabric.interior.deviatoric_norm);
           std::fflush(stdout);
