@@ -7,7 +7,7 @@
 # per iteration and relaxed for at most 20 iterations (600 iterations in all; the validation
 # scenarios ramp at 0.05 K per iteration). Not a physics result: this ramp is far from
 # quasi-static, bonds start to break after 10 K (at 0.05 K per iteration: after ~100 K) and
-# about a third of them are broken at the end (10,000 elements: 22,572 of 68,148).
+# about a third of them are broken at the end (10,000 elements: 21,929 of 68,955).
 name: damaged_vf45_1M
 seed: 1
 sample:
