@@ -14,8 +14,9 @@
 namespace thermodem {
 namespace {
 
-nlohmann::json stats_json(const dem::SampleStats& s, const dem::SampleFabric& f) {
-  nlohmann::json j = {{"elements", s.elements},
+nlohmann::json stats_json(const dem::PackingSpec& spec, const dem::SampleStats& s, const dem::SampleFabric& f) {
+  nlohmann::json j = {{"boundary", dem::packing_boundary_name(spec.boundary)},
+          {"elements", s.elements},
           {"bonds", s.bonds},
           {"coordination", s.coordination},
           {"solid_fraction", s.solid_fraction},
@@ -60,7 +61,7 @@ void add_pack_command(CLI::App& app, int& exit_code) {
       dem::write_sample(g, *out);
       const dem::SampleFabric fabric = dem::sample_fabric(g);
       if (*json_out) {
-        std::cout << stats_json(stats, fabric).dump(2) << "\n";
+        std::cout << stats_json(*spec, stats, fabric).dump(2) << "\n";
       } else {
         std::printf("%s: %zu elements, %zu bonds (%zu Delaunay edges, %zu dropped), coordination %.3f,\n"
                     "  solid fraction %.4f, fabric eigenvalues %.4f %.4f %.4f, max overlap %.3g r_mean, packed in %.2f s\n",

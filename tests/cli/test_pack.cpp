@@ -1,0 +1,53 @@
+// `thermodem pack`: a sample file and its statistics for both packing boundaries, and a bad
+// --boundary refused with the choices named.
+#include "support/cli.hpp"
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+using namespace dem::testing;
+namespace fs = std::filesystem;
+
+TEST_CASE("pack --json writes the sample and its statistics, periodic by default or against walls",
+          "[cli][pack]") {
+  const fs::path dir = scratch_dir("pack");
+  const CliResult periodic = run_cli("pack --elements 600 --side 0.9e-3 --seed 4 --json --out p.h5", dir);
+  INFO(periodic.err);
+  REQUIRE(periodic.exit_code == 0);
+  const CliResult walls =
+      run_cli("pack --elements 600 --side 0.9e-3 --seed 4 --boundary walls --json --out w.h5", dir);
+  INFO(walls.err);
+  REQUIRE(walls.exit_code == 0);
+  CHECK(fs::file_size(dir / "p.h5") > 0);
+  CHECK(fs::file_size(dir / "w.h5") > 0);
+  const nlohmann::json p = nlohmann::json::parse(periodic.out), w = nlohmann::json::parse(walls.out);
+  CHECK(p["boundary"] == "periodic");
+  CHECK(w["boundary"] == "walls");
+  for (const nlohmann::json* j : {&p, &w}) {
+    CHECK((*j)["elements"].get<int>() == 600);
+    CHECK((*j)["solid_fraction"].get<double>() == Approx(0.60).margin(0.015));
+    CHECK((*j)["coordination"].get<double>() > 11.0);
+    CHECK((*j)["interior_elements"].get<int>() > 0);
+  }
+  // The periodic relaxation reaches its overlap tolerance (0.01 r_mean); against walls a box of
+  // 600 elements jams at 0.60 (max overlap 0.079 with this seed), hence the lower fraction of
+  // the small wall-packed samples of the builder tests.
+  CHECK(p["max_overlap_ratio"].get<double>() < 0.011);
+  CHECK(w["max_overlap_ratio"].get<double>() > p["max_overlap_ratio"].get<double>());
+  // 600 elements leave a bulk of a few hundred: the periodic one holds the target within the
+  // sampling noise, the walls' one is denser (the wall layers pack looser, BENCHMARKS.md).
+  INFO("interior solid fraction: periodic " << p["interior_solid_fraction"] << ", walls "
+                                            << w["interior_solid_fraction"]);
+  CHECK(p["interior_solid_fraction"].get<double>() == Approx(0.60).margin(0.025));
+  CHECK(w["interior_solid_fraction"].get<double>() > p["interior_solid_fraction"].get<double>() + 0.02);
+}
+
+TEST_CASE("pack refuses an unknown --boundary and names the choices", "[cli][pack]") {
+  const fs::path dir = scratch_dir("pack-bad");
+  const CliResult r = run_cli("pack --elements 600 --side 0.9e-3 --boundary open --out x.h5", dir);
+  CHECK(r.exit_code != 0);
+  CHECK(r.err.find("--boundary") != std::string::npos);
+  CHECK(r.err.find("walls") != std::string::npos);
+  CHECK(r.err.find("periodic") != std::string::npos);
+  CHECK_FALSE(fs::exists(dir / "x.h5"));
+}
