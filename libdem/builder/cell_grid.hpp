@@ -6,7 +6,6 @@
 #include "core/types.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <cstddef>
 #include <limits>
 #include <vector>
