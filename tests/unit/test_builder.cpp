@@ -337,7 +337,7 @@ TEST_CASE("FIRE relaxation: overlaps shrink and the result is independent of thr
     }
 }
 
-TEST_CASE("FIRE relaxation in a periodic cube: pairs through the faces, centres wrapped", "[builder]") {
+TEST_CASE("FIRE relaxation in a periodic cube: pairs through the faces, centres wrapped, any thread count", "[builder]") {
   const std::size_t n = 2000;
   const double side = std::cbrt(n * 4.0 / 3.0 * M_PI / 0.50);
   std::mt19937_64 rng(9);
@@ -354,7 +354,19 @@ TEST_CASE("FIRE relaxation in a periodic cube: pairs through the faces, centres 
   builder::RelaxParams params;
   params.periodic = true;
   params.max_iterations = 20000;
+  params.parallel_min_elements = 0;  // the OpenMP path, compared with another thread count below
+  std::vector<Vec3> other = pos;
   const builder::RelaxResult r = builder::relax_overlaps(pos, rad, n, side, params);
+#ifdef _OPENMP
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(threads > 1 ? 1 : 2);
+#endif
+  const builder::RelaxResult r_other = builder::relax_overlaps(other, rad, n, side, params);
+#ifdef _OPENMP
+  omp_set_num_threads(threads);
+#endif
+  CHECK(r.iterations == r_other.iterations);
+  CHECK(pos == other);
   CHECK(r.converged);
   CHECK(r.max_overlap == builder::max_overlap(pos, rad, n, side, true));
   const builder::PackBox box{side, true};
