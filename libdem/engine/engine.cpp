@@ -6,6 +6,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -231,11 +232,24 @@ void Engine::refresh_forces() {
 // Bonds broken here stop carrying load from the next force evaluation on: the forces already
 // gathered in this iteration still include them.
 void Engine::iterate(std::size_t n) {
+  using Clock = std::chrono::steady_clock;
+  Clock::time_point last = phases_ ? Clock::now() : Clock::time_point{};
+  // With a phase timer set, adds the time since the previous lap to one of its parts.
+  const auto lap = [&](double IterationPhases::*part) {
+    if (!phases_) return;
+    const Clock::time_point now = Clock::now();
+    phases_->*part += std::chrono::duration<double>(now - last).count();
+    last = now;
+  };
   for (std::size_t k = 0; k < n; ++k) {
     integrate_predict(el_, settings_.integrator, threads_);
+    lap(&IterationPhases::predict_s);
     refresh_forces();
+    lap(&IterationPhases::forces_s);
     check_failure();
+    lap(&IterationPhases::failure_s);
     integrate_correct(el_, settings_.integrator, threads_);
+    lap(&IterationPhases::correct_s);
     ++iteration_;
   }
 }

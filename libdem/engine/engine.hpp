@@ -46,6 +46,15 @@ struct EngineState {
   std::vector<BreakEvent> break_log;
 };
 
+// Wall time spent in each part of Engine::iterate() [s], accumulated while a timer is set (for
+// `thermodem bench`; no effect on results).
+struct IterationPhases {
+  double predict_s = 0;  // integrate_predict: first half kick and drift
+  double forces_s = 0;   // the bond pass: every beam, then each element's sums
+  double failure_s = 0;  // the failure check (and the breaks)
+  double correct_s = 0;  // integrate_correct: second half kick
+};
+
 class Engine {
  public:
   // materials[p] is the material of phase p (0 matrix, 1 inclusion). Throws
@@ -61,6 +70,8 @@ class Engine {
 
   // Advances n iterations: integrate, evaluate bonds, gather, finish the step.
   void iterate(std::size_t n = 1);
+  // From now on, adds iterate()'s wall time per part to *phases (nullptr: no timing).
+  void set_phase_timer(IterationPhases* phases) { phases_ = phases; }
 
   // Homogeneous temperature [K]; beam free lengths follow on the next force evaluation.
   void set_temperature(double kelvin) { temperature_K_ = kelvin; }
@@ -133,6 +144,7 @@ class Engine {
   double temperature_K_ = 0;
   std::uint64_t iteration_ = 0;
   int threads_ = 1;
+  IterationPhases* phases_ = nullptr;  // not state: a measurement's accumulator
 };
 
 }  // namespace dem

@@ -64,6 +64,20 @@ TEST_CASE("bench --json prints the agreed keys, the same state on 1 and 2 thread
     CHECK(s["cost_ratio_max"][1].get<double>() >= r);
     CHECK(s["cost_spread"].get<double>() >= 1.0);
     CHECK(s["ns_per_element_iteration"][1].get<double>() > 0);
+    // The parts of the iteration: all timed (the bench glass breaks, so the failure check runs),
+    // and together no more than the whole (medians over rounds, so not exactly its sum).
+    for (int m = 0; m < 2; ++m) {
+      double parts = 0;
+      for (const char* part : {"predict", "forces", "failure_check", "correct"}) {
+        INFO(part);
+        const double v = s["phase_ns_per_element_iteration"][part][m].get<double>();
+        CHECK(v > 0);
+        parts += v;
+      }
+      CHECK(parts <= 1.2 * s["ns_per_element_iteration"][m].get<double>());
+      CHECK(s["phase_ns_per_element_iteration"]["forces"][m].get<double>() >
+            s["phase_ns_per_element_iteration"]["failure_check"][m].get<double>());
+    }
   }
   CHECK(fs::exists(dir / "samples" / "bench_400.h5"));
   CHECK(fs::exists(dir / "samples" / "bench_800.h5"));

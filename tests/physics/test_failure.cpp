@@ -129,3 +129,29 @@ TEST_CASE("the principal direction sign rule is deterministic", "[failure]") {
   CHECK(d.x() > 0);
   CHECK(std::abs(d.x() - d.y()) < 1e-12);
 }
+
+TEST_CASE("the phase timer of iterate() times every part and changes no bit", "[failure][engine]") {
+  // A stretched star that breaks: the timed and the untimed runs must end in the same state.
+  Engine probe = make_star(std::numeric_limits<double>::infinity());
+  stretch_x(probe, 1e-3);
+  const double hydro = probe.element_stress(0).trace() / 3.0;
+  Engine timed = make_star(0.5 * hydro), plain = make_star(0.5 * hydro);
+  stretch_x(timed, 1e-3);
+  stretch_x(plain, 1e-3);
+  IterationPhases phases;
+  timed.set_phase_timer(&phases);
+  timed.iterate(50);
+  timed.set_phase_timer(nullptr);
+  timed.iterate(5);  // untimed again: phases stay as they were
+  plain.iterate(55);
+  CHECK(timed.broken_bonds() > 0);
+  CHECK(timed.broken_bonds() == plain.broken_bonds());
+  for (std::size_t e = 0; e < timed.elements().size(); ++e) {
+    CHECK(timed.elements().position.get(e) == plain.elements().position.get(e));
+    CHECK(timed.elements().velocity.get(e) == plain.elements().velocity.get(e));
+  }
+  for (const double s : {phases.predict_s, phases.forces_s, phases.failure_s, phases.correct_s}) {
+    CHECK(s > 0);
+    CHECK(s < 1.0);  // 50 iterations of a 7-element star
+  }
+}

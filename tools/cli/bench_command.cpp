@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -44,13 +45,18 @@ std::uint64_t state_hash(const dem::ElementStore& el) {
   return h;
 }
 
-dem::Material bench_glass() {  // paper Table 3
+// Paper Table 3's glass. Its finite strength makes the failure check run on every element in
+// the "breaking" runs (with sigma_f_mu = inf, the default, the engine skips the check: the
+// figures before 2026-12-14 had no failure check in either run). The 10 K heating of a free
+// single-phase cube loads every bond but breaks none.
+dem::Material bench_glass() {
   dem::Material m;
   m.name = "glass";
   m.E_mu_Pa = 5.2e12;
   m.R_mu = 0.1;
   m.alpha_mu_per_K = 11.6e-6;
   m.density_kg_per_m3 = 2570;
+  m.sigma_f_mu_Pa = 60e6;
   return m;
 }
 
@@ -153,7 +159,14 @@ struct ScalingResult {
   std::vector<double> ns_per_element_iteration;  // median over rounds, per size
   std::vector<double> ratio;                     // median over rounds of (cost / smallest size's cost)
   std::vector<double> ratio_min, ratio_max;
+  // The parts of the iteration (Engine's IterationPhases), ns per element-iteration, median over
+  // rounds, per size: predict, forces, failure check, correct.
+  std::array<std::vector<double>, 4> phase_ns;
 };
+constexpr std::array<const char*, 4> kPhaseNames = {"predict", "forces", "failure_check", "correct"};
+constexpr std::array<double dem::IterationPhases::*, 4> kPhaseParts = {
+    &dem::IterationPhases::predict_s, &dem::IterationPhases::forces_s, &dem::IterationPhases::failure_s,
+    &dem::IterationPhases::correct_s};
 
 ScalingResult bench_scaling(const std::vector<dem::SampleGeometry>& samples, int threads, int rounds) {
   std::vector<std::unique_ptr<dem::Engine>> engines;
@@ -166,19 +179,26 @@ ScalingResult bench_scaling(const std::vector<dem::SampleGeometry>& samples, int
   }
   const std::size_t k = samples.size();
   std::vector<std::vector<double>> ns(k), ratio(k);
+  std::vector<std::array<std::vector<double>, 4>> phase_ns(k);
   for (int r = 0; r < rounds; ++r) {
     std::vector<double> round(k);
     for (std::size_t m = 0; m < k; ++m) {
+      dem::IterationPhases phases;
+      engines[m]->set_phase_timer(&phases);
       const auto t0 = Clock::now();
       engines[m]->iterate(block[m]);
       const double dt = std::chrono::duration<double>(Clock::now() - t0).count();
-      round[m] = dt * 1e9 / (static_cast<double>(block[m]) * static_cast<double>(samples[m].size()));
+      engines[m]->set_phase_timer(nullptr);
+      const double per = 1e9 / (static_cast<double>(block[m]) * static_cast<double>(samples[m].size()));
+      round[m] = dt * per;
       ns[m].push_back(round[m]);
+      for (std::size_t p = 0; p < kPhaseParts.size(); ++p) phase_ns[m][p].push_back(phases.*kPhaseParts[p] * per);
     }
     for (std::size_t m = 0; m < k; ++m) ratio[m].push_back(round[m] / round[0]);
   }
   ScalingResult out;
   for (std::size_t m = 0; m < k; ++m) {
+    for (std::size_t p = 0; p < kPhaseParts.size(); ++p) out.phase_ns[p].push_back(median(phase_ns[m][p]));
     out.ns_per_element_iteration.push_back(median(ns[m]));
     out.ratio.push_back(median(ratio[m]));
     out.ratio_min.push_back(*std::min_element(ratio[m].begin(), ratio[m].end()));
@@ -337,6 +357,8 @@ void add_bench_command(CLI::App& app, int& exit_code) {
                                 {"cost_ratio_min", sr.ratio_min},
                                 {"cost_ratio_max", sr.ratio_max},
                                 {"cost_spread", spread}};
+            for (std::size_t p = 0; p < kPhaseNames.size(); ++p)
+              j["phase_ns_per_element_iteration"][kPhaseNames[p]] = sr.phase_ns[p];
             std::cout << j.dump() << std::endl;
             continue;
           }
@@ -346,6 +368,10 @@ void add_bench_command(CLI::App& app, int& exit_code) {
                         "(rounds %.3f to %.3f)\n",
                         kept[m].size(), sr.ns_per_element_iteration[m], kept[0].size(),
                         sr.ratio[m], sr.ratio_min[m], sr.ratio_max[m]);
+          for (std::size_t m = 0; m < kept.size(); ++m)
+            std::printf("  elements %zu, ns per element-iteration by part: predict %.1f, forces (bonds and "
+                        "gather) %.1f, failure check %.1f, correct %.1f\n",
+                        kept[m].size(), sr.phase_ns[0][m], sr.phase_ns[1][m], sr.phase_ns[2][m], sr.phase_ns[3][m]);
           std::printf("  per-element cost spread across sizes: %.3f (largest over smallest of these ratios)\n", spread);
           std::fflush(stdout);
         }
