@@ -82,6 +82,21 @@ void check_small_sample(const SampleGeometry& s, const PackingSpec& spec) {
   for (const double e : st.fabric_eigenvalues) CHECK(e == Approx(1.0 / 3.0).margin(0.02));
 }
 
+// f() run with another OpenMP thread count than the current one (1 if it is above 1, else 2),
+// which is then restored: for the thread-independence checks.
+template <class F>
+auto with_other_thread_count(F&& f) {
+#ifdef _OPENMP
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(threads > 1 ? 1 : 2);
+  auto result = f();
+  omp_set_num_threads(threads);
+  return result;
+#else
+  return f();
+#endif
+}
+
 // Median of |i - j| over bonds.
 double median_index_span(const std::vector<BondPair>& bonds) {
   std::vector<double> d;
@@ -286,14 +301,7 @@ TEST_CASE("build is deterministic for a seed and any thread count", "[builder]")
   spec.box_side_m = 0.8e-3;
   spec.solid_fraction = 0.55;
   const SampleGeometry a = build_sample(spec);
-#ifdef _OPENMP
-  const int threads = omp_get_max_threads();
-  omp_set_num_threads(threads > 1 ? 1 : 2);
-#endif
-  const SampleGeometry b = build_sample(spec);
-#ifdef _OPENMP
-  omp_set_num_threads(threads);
-#endif
+  const SampleGeometry b = with_other_thread_count([&] { return build_sample(spec); });
   CHECK(same_sample(a, b));
   spec.seed = 22;
   CHECK_FALSE(same_sample(a, build_sample(spec)));
@@ -317,14 +325,8 @@ TEST_CASE("FIRE relaxation: overlaps shrink and the result is independent of thr
   const double before = builder::max_overlap(start, rad, n, side);
   std::vector<Vec3> a = start, b = start;
   const builder::RelaxResult ra = builder::relax_overlaps(a, rad, n, side, params);
-#ifdef _OPENMP
-  const int threads = omp_get_max_threads();
-  omp_set_num_threads(threads > 1 ? 1 : 2);
-#endif
-  const builder::RelaxResult rb = builder::relax_overlaps(b, rad, n, side, params);
-#ifdef _OPENMP
-  omp_set_num_threads(threads);
-#endif
+  const builder::RelaxResult rb =
+      with_other_thread_count([&] { return builder::relax_overlaps(b, rad, n, side, params); });
   CHECK(before > 1.0);
   CHECK(ra.max_overlap < 0.1 * before);
   CHECK(ra.max_overlap == builder::max_overlap(a, rad, n, side));
@@ -357,14 +359,8 @@ TEST_CASE("FIRE relaxation in a periodic cube: pairs through the faces, centres 
   params.parallel_min_elements = 0;  // the OpenMP path, compared with another thread count below
   std::vector<Vec3> other = pos;
   const builder::RelaxResult r = builder::relax_overlaps(pos, rad, n, side, params);
-#ifdef _OPENMP
-  const int threads = omp_get_max_threads();
-  omp_set_num_threads(threads > 1 ? 1 : 2);
-#endif
-  const builder::RelaxResult r_other = builder::relax_overlaps(other, rad, n, side, params);
-#ifdef _OPENMP
-  omp_set_num_threads(threads);
-#endif
+  const builder::RelaxResult r_other =
+      with_other_thread_count([&] { return builder::relax_overlaps(other, rad, n, side, params); });
   CHECK(r.iterations == r_other.iterations);
   CHECK(pos == other);
   CHECK(r.converged);
