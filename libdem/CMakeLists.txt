@@ -29,11 +29,12 @@ file(GLOB SCENARIO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scenari
 add_library(dem_scenario STATIC ${SCENARIO_SOURCES})
 target_link_libraries(dem_scenario PUBLIC dem PRIVATE yaml-cpp)
 
-# The bond loop vectorises sqrt only without errno (results are the same IEEE roots); the
-# report of what it vectorised: -DTHERMODEM_VECTOR_REPORT=ON.
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/bonds/bond_loop.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno")
-option(THERMODEM_VECTOR_REPORT "print the vectoriser's report for the bond loop" OFF)
+# The bond loop and the predict loop vectorise sqrt only without errno (results are the same
+# IEEE roots); the report of what they vectorised: -DTHERMODEM_VECTOR_REPORT=ON.
+set(VECTOR_LOOP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/bonds/bond_loop.cpp ${CMAKE_CURRENT_SOURCE_DIR}/integrator/integrator.cpp)
+set_source_files_properties(${VECTOR_LOOP_SOURCES} PROPERTIES COMPILE_OPTIONS "-fno-math-errno")
+option(THERMODEM_VECTOR_REPORT "print the vectoriser's report for the bond and predict loops" OFF)
 if(THERMODEM_VECTOR_REPORT)
-  set_property(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/bonds/bond_loop.cpp APPEND PROPERTY COMPILE_OPTIONS
+  set_property(SOURCE ${VECTOR_LOOP_SOURCES} APPEND PROPERTY COMPILE_OPTIONS
                "-fopt-info-vec-optimized" "-fopt-info-vec-missed")
 endif()

@@ -30,7 +30,9 @@ void integrate_predict(ElementStore& el, const IntegratorSettings& s, int thread
 // Second part, after the new forces: the second VV half kick (nothing for Tchamwa-Wielgosz).
 void integrate_correct(ElementStore& el, const IntegratorSettings& s, int threads);
 
-// Left-multiplies q by the rotation of rotation vector theta (lab frame) and normalises.
+// Left-multiplies q by the rotation of rotation vector theta (lab frame) and normalises: the
+// scalar reference of integrate_predict's rotation, bit for bit. cos and sin of |theta| / 2 come
+// from Taylor polynomials where |theta| <= 0.2 rad, from the C library beyond.
 Quat rotate_by(const Quat& q, const Vec3& theta);
 
 }  // namespace dem
