@@ -5,7 +5,9 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <stdexcept>
+#include <string>
 
 namespace dem {
 namespace {
@@ -348,6 +350,26 @@ const char* beam_loop_isa_name(BeamLoopIsa isa) {
   return "?";
 }
 
+BeamLoopIsa beam_loop_isa_from_setting(const char* value) {
+  if (value == nullptr || *value == '\0') return widest_beam_loop_isa();
+  const std::string v(value);
+  const BeamLoopIsa isa = v == "x86-64-v4"   ? BeamLoopIsa::x86_64_v4
+                          : v == "x86-64-v3" ? BeamLoopIsa::x86_64_v3
+                          : v == "x86-64"    ? BeamLoopIsa::baseline
+                                             : throw std::invalid_argument("environment variable THERMODEM_ISA is '" + v +
+                                                                           "'; expected x86-64-v4, x86-64-v3 or x86-64");
+  if (!beam_loop_isa_available(isa))
+    throw std::invalid_argument("environment variable THERMODEM_ISA is '" + v + "', but this CPU lacks " +
+                                beam_loop_isa_name(isa) + "; its widest is " +
+                                beam_loop_isa_name(widest_beam_loop_isa()));
+  return isa;
+}
+
+BeamLoopIsa beam_loop_isa() {
+  static const BeamLoopIsa chosen = beam_loop_isa_from_setting(std::getenv("THERMODEM_ISA"));
+  return chosen;
+}
+
 void evaluate_bonds(const ElementStore& el, BondStore& bonds, double dT, int threads, BeamLoopIsa isa) {
   if (!beam_loop_isa_available(isa))
     throw std::invalid_argument(std::string("bond loop: this CPU lacks ") + beam_loop_isa_name(isa));
@@ -364,7 +386,7 @@ void evaluate_bonds(const ElementStore& el, BondStore& bonds, double dT, int thr
 }
 
 void evaluate_bonds(const ElementStore& el, BondStore& bonds, double dT, int threads) {
-  evaluate_bonds(el, bonds, dT, threads, widest_beam_loop_isa());
+  evaluate_bonds(el, bonds, dT, threads, beam_loop_isa());
 }
 
 namespace {
@@ -484,7 +506,7 @@ void evaluate_and_gather(ElementStore& el, BondStore& bonds, const Adjacency& ad
   }
   const BeamArrays a = arrays_of(el, bonds, dT);
   const GatherArrays g = gather_arrays_of(el, bonds, adj, virial_sum);
-  const BeamRange range = beam_range_for(widest_beam_loop_isa());
+  const BeamRange range = beam_range_for(beam_loop_isa());
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(el.size());
   const int team = static_cast<std::ptrdiff_t>(bonds.size()) >= kParallelMinimum ? threads : 1;
 #pragma omp parallel num_threads(team)

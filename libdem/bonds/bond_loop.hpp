@@ -31,8 +31,16 @@ BondConstants bond_constants(const ElementStore& el, const BondStore& bonds, std
 // one fixed order, no contraction), the wider ones in fewer instructions.
 enum class BeamLoopIsa { baseline, x86_64_v3, x86_64_v4 };
 bool beam_loop_isa_available(BeamLoopIsa isa);
-BeamLoopIsa widest_beam_loop_isa();  // what evaluate_bonds() uses
+BeamLoopIsa widest_beam_loop_isa();
 const char* beam_loop_isa_name(BeamLoopIsa isa);
+// What the bond loop and the integrator's loops run (evaluate_bonds() without an isa, and
+// evaluate_and_gather()): the widest the CPU has, unless the environment variable THERMODEM_ISA
+// names one ("x86-64-v4", "x86-64-v3" or "x86-64"), say where the wide copy lowers the clock.
+// Every choice gives the same bits. Read once per process; throws, naming the variable, the
+// value and the choices, for another value or an instruction set this CPU lacks.
+BeamLoopIsa beam_loop_isa();
+// THERMODEM_ISA's value (null: unset) as beam_loop_isa() reads it.
+BeamLoopIsa beam_loop_isa_from_setting(const char* value);
 
 // Evaluates all bonds at temperature offset dT = T - T0 (free lengths l0 (1 + alpha dT),
 // eq. 16-17), vectorised across bonds. Broken bonds write zeros. Parallel over bonds.

@@ -1,6 +1,6 @@
 #include "integrator/integrator.hpp"
 
-#include "bonds/bond_loop.hpp"  // widest_beam_loop_isa(): the predict loop is compiled for the same instruction sets
+#include "bonds/bond_loop.hpp"  // beam_loop_isa(): the integrator's loops run the bond loop's instruction set
 
 #include <omp.h>
 
@@ -197,7 +197,7 @@ void run(ElementStore& el, const IntegratorSettings& s, double kick, double drif
                         el.torque.z.data(),           el.mass.data(),               el.inertia.data(),
                         el.fixed.data(),              s.time_step_s,                kick,
                         drift_a,                      s.local_damping};
-  const BeamLoopIsa isa = widest_beam_loop_isa();
+  const BeamLoopIsa isa = beam_loop_isa();
   auto range = isa == BeamLoopIsa::x86_64_v4   ? range_v4<Correct>
                : isa == BeamLoopIsa::x86_64_v3 ? range_v3<Correct>
                                                : range_base<Correct>;

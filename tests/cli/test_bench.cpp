@@ -93,3 +93,23 @@ TEST_CASE("bench --json prints the agreed keys, the same state on 1 and 2 thread
   CHECK(b[0]["state_hash"] == a[2]["state_hash"]);
   fs::remove_all(dir);
 }
+
+TEST_CASE("bench with THERMODEM_ISA runs the narrower loops and ends in the same state", "[cli][bench]") {
+  // The whole iteration (bond loop, gather, predict, correct) in its SSE2 copies against the
+  // default (the widest the CPU has): the same state hash, on one and two threads.
+  const fs::path dir = scratch_dir("bench_isa");
+  const std::string args = "bench --elements 1500 --threads 1 2 --iterations 30 --repeats 1 --no-checkpoint --json";
+  const CliResult wide = run_cli(args, dir);
+  const CliResult narrow = run_command("THERMODEM_ISA=x86-64 '" THERMODEM_BINARY "' " + args, dir, "isa");
+  INFO(wide.err << narrow.err);
+  REQUIRE(wide.exit_code == 0);
+  REQUIRE(narrow.exit_code == 0);
+  const std::vector<nlohmann::json> a = json_lines(wide.out), b = json_lines(narrow.out);
+  REQUIRE(a.size() == 2);
+  REQUIRE(b.size() == 2);
+  CHECK(b[0]["bond_loop_isa"] == "x86-64 (SSE2)");
+  for (int k = 0; k < 2; ++k) CHECK(a[k]["state_hash"] == b[k]["state_hash"]);
+  const CliResult bad = run_command("THERMODEM_ISA=avx9 '" THERMODEM_BINARY "' " + args, dir, "isa_bad");
+  CHECK(bad.exit_code != 0);
+  CHECK_THAT(bad.err, Catch::Contains("THERMODEM_ISA is 'avx9'") && Catch::Contains("expected x86-64-v4, x86-64-v3 or x86-64"));
+}

@@ -175,3 +175,18 @@ TEST_CASE("the blocked evaluate-and-gather pass gives the two passes' bits on 1,
     CHECK(same_bits(virial, ref_virial));
   }
 }
+
+TEST_CASE("THERMODEM_ISA picks the loops' instruction set, and a bad value is refused with the choices",
+          "[bond_loop]") {
+  CHECK(beam_loop_isa_from_setting(nullptr) == widest_beam_loop_isa());
+  CHECK(beam_loop_isa_from_setting("") == widest_beam_loop_isa());
+  CHECK(beam_loop_isa_from_setting("x86-64") == BeamLoopIsa::baseline);
+  if (beam_loop_isa_available(BeamLoopIsa::x86_64_v3))
+    CHECK(beam_loop_isa_from_setting("x86-64-v3") == BeamLoopIsa::x86_64_v3);
+  if (beam_loop_isa_available(BeamLoopIsa::x86_64_v4))
+    CHECK(beam_loop_isa_from_setting("x86-64-v4") == BeamLoopIsa::x86_64_v4);
+  else
+    CHECK_THROWS_WITH(beam_loop_isa_from_setting("x86-64-v4"), Catch::Contains("this CPU lacks"));
+  CHECK_THROWS_WITH(beam_loop_isa_from_setting("avx512"),
+                    Catch::Contains("THERMODEM_ISA is 'avx512'") && Catch::Contains("x86-64-v4, x86-64-v3 or x86-64"));
+}

@@ -239,8 +239,10 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   cmd->callback([&exit_code, sizes, threads, iterations, repeats, json_out, no_checkpoint, sample_dir, scaling_rounds] {
     exit_code = guarded([&] {
       std::vector<dem::SampleGeometry> kept;  // for --scaling
-      const char* isa = dem::beam_loop_isa_name(dem::widest_beam_loop_isa());
-      if (!*json_out) std::printf("bond loop compiled for %s\n", isa);
+      const char* isa = dem::beam_loop_isa_name(dem::beam_loop_isa());
+      if (!*json_out)
+        std::printf("bond loop compiled for %s%s\n", isa,
+                    dem::beam_loop_isa() == dem::widest_beam_loop_isa() ? "" : " (THERMODEM_ISA; not the widest)");
       for (std::size_t n : *sizes) {
         dem::Scenario sc;
         dem::PackingSpec spec;

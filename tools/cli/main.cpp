@@ -1,6 +1,7 @@
 // thermodem: the command-line driver of the DEM engine.
 #include "cli/commands.hpp"
 
+#include "bonds/bond_loop.hpp"
 #include "checkpoints/checkpoint.hpp"
 #include "checkpoints/sample_file.hpp"
 #include "scenario/scenario.hpp"
@@ -48,6 +49,8 @@ int main(int argc, char** argv) {
   thermodem::add_replay_command(app, exit_code);
   thermodem::add_branch_command(app, exit_code);
   thermodem::add_cosim_command(app, exit_code);
+  // A bad THERMODEM_ISA stops every command before it reads or packs anything.
+  if (const int rc = thermodem::guarded([] { dem::beam_loop_isa(); }); rc != thermodem::kExitOk) return rc;
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
