@@ -5,6 +5,7 @@
 #include "bonds/cohesive_beam.hpp"
 #include "engine/engine.hpp"
 #include "integrator/integrator.hpp"
+#include "support/bits.hpp"
 #include "support/lattice.hpp"
 
 #include <catch2/catch.hpp>
@@ -14,12 +15,9 @@
 #include <random>
 
 using namespace dem;
+using dem::testing::same_bits;
 
 namespace {
-
-bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
-}
 
 // What the loop must write for bond b: the one-beam result, or exact zeros when broken.
 BeamResult expected(const ElementStore& el, const BondStore& bonds, std::size_t b, double dT) {

@@ -1,14 +1,15 @@
 // Time integration: a free spinning element, energy without drift, thread independence,
 // the critical time step, Tchamwa-Wielgosz damping.
 #include "engine/engine.hpp"
+#include "support/bits.hpp"
 #include "support/lattice.hpp"
 
 #include <catch2/catch.hpp>
 
-#include <cstring>
 #include <random>
 
 using namespace dem;
+using dem::testing::same_bits;
 
 namespace {
 
@@ -154,9 +155,8 @@ Quat turned_exactly(const Quat& q, const Vec3& theta) {
               static_cast<double>(z / n));
 }
 
-bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
-}
+// Cundall local damping of one acceleration component, as the integrator applies it.
+double damped_reference(double a, double v, double lambda) { return a - lambda * std::fabs(a) * ((v > 0) - (v < 0)); }
 
 }  // namespace
 
@@ -206,7 +206,7 @@ TEST_CASE("the vectorised predict and correct give the scalar update's bits in e
   int beyond = 0;
   for (std::size_t e = 0; e < n; ++e) {
     const double dt = s.time_step_s, kick = 0.5 * dt, drift_a = 0.5 * dt * dt, lambda = s.local_damping;
-    auto damped = [lambda](double a, double v) { return a - lambda * std::fabs(a) * ((v > 0) - (v < 0)); };
+    auto damped = [lambda](double a, double v) { return damped_reference(a, v, lambda); };
     double* x[3] = {&ref.position.x[e], &ref.position.y[e], &ref.position.z[e]};
     double* v[3] = {&ref.velocity.x[e], &ref.velocity.y[e], &ref.velocity.z[e]};
     double* w[3] = {&ref.angular_velocity.x[e], &ref.angular_velocity.y[e], &ref.angular_velocity.z[e]};
@@ -241,7 +241,7 @@ TEST_CASE("the vectorised predict and correct give the scalar update's bits in e
     ElementStore kicked = ref;
     for (std::size_t e = 0; e < n; ++e) {
       const double half = 0.5 * s.time_step_s, lambda = s.local_damping;
-      auto damped = [lambda](double a, double v) { return a - lambda * std::fabs(a) * ((v > 0) - (v < 0)); };
+      auto damped = [lambda](double a, double v) { return damped_reference(a, v, lambda); };
       double* v[3] = {&kicked.velocity.x[e], &kicked.velocity.y[e], &kicked.velocity.z[e]};
       double* w[3] = {&kicked.angular_velocity.x[e], &kicked.angular_velocity.y[e], &kicked.angular_velocity.z[e]};
       const double f[3] = {kicked.force.x[e], kicked.force.y[e], kicked.force.z[e]};
