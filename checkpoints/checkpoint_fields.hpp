@@ -120,8 +120,7 @@ void visit_elements(V& v, C& el) {
   v.column("phase", el.phase, nullptr, N);
 }
 
-// The per-bond result buffers (force_j, torque_i, torque_j, virial) and the class table are
-// not state; a bond's constants derive from its ends' reference positions and radii and the
+// Bond forces (no array holds them) and the class table are not state; a bond's constants derive from its ends' reference positions and radii and the
 // materials (format version 2; version 1 stored them per bond).
 template <class V, class C>
 void visit_bonds(V& v, C& b) {

@@ -23,14 +23,28 @@ struct BeamArrays {
   const double *qw, *qx, *qy, *qz;
   const ElementStore* el;  // for the class table and the scalar reference of the fix-up pass
   const BondStore* bonds;
+  // Results of bond b go to index b - out_base: the whole bond set (out_base 0) or a block's
+  // scratch (out_base its first bond).
   double *fx, *fy, *fz;
   double *tix, *tiy, *tiz;
   double *tjx, *tjy, *tjz;
   double* virial;
+  std::ptrdiff_t out_base;
   double dT;
 };
 
-BeamArrays arrays_of(const ElementStore& el, BondStore& b, double dT) {
+// Where the beam loop writes: ten arrays of results.
+struct ResultPointers {
+  double *fx, *fy, *fz, *tix, *tiy, *tiz, *tjx, *tjy, *tjz, *virial;
+};
+
+ResultPointers pointers_of(BondResults& r) {
+  return {r.force_j.x.data(),  r.force_j.y.data(),  r.force_j.z.data(),  r.torque_i.x.data(), r.torque_i.y.data(),
+          r.torque_i.z.data(), r.torque_j.x.data(), r.torque_j.y.data(), r.torque_j.z.data(), r.virial.data()};
+}
+
+BeamArrays arrays_of(const ElementStore& el, const BondStore& b, const ResultPointers& out, std::ptrdiff_t out_base,
+                     double dT) {
   return {b.i.data(),
           b.j.data(),
           b.type.data(),
@@ -49,19 +63,19 @@ BeamArrays arrays_of(const ElementStore& el, BondStore& b, double dT) {
           el.orientation.z.data(),
           &el,
           &b,
-          b.force_j.x.data(),
-          b.force_j.y.data(),
-          b.force_j.z.data(),
-          b.torque_i.x.data(),
-          b.torque_i.y.data(),
-          b.torque_i.z.data(),
-          b.torque_j.x.data(),
-          b.torque_j.y.data(),
-          b.torque_j.z.data(),
-          b.virial.data(),
+          out.fx,
+          out.fy,
+          out.fz,
+          out.tix,
+          out.tiy,
+          out.tiz,
+          out.tjx,
+          out.tjy,
+          out.tjz,
+          out.virial,
+          out_base,
           dT};
 }
-
 
 // a where ma is all ones, or b where mb is: a select by bit masks (no branch).
 __attribute__((always_inline)) inline double bits_or(double a, std::uint64_t ma, double b, std::uint64_t mb) {
@@ -141,16 +155,17 @@ void fix_up_range(const BeamArrays& a, std::ptrdiff_t begin, std::ptrdiff_t end)
     if (twist_polynomial_applies(beam_law::twist_ratio(beam_law::kinematics(in))) && beam_law::frame0_applies(c))
       continue;
     const BeamResult r = cohesive_beam(ref.kinematics, ref.stiffness);
-    a.fx[b] = r.force_j.x();
-    a.fy[b] = r.force_j.y();
-    a.fz[b] = r.force_j.z();
-    a.tix[b] = r.torque_i.x();
-    a.tiy[b] = r.torque_i.y();
-    a.tiz[b] = r.torque_i.z();
-    a.tjx[b] = r.torque_j.x();
-    a.tjy[b] = r.torque_j.y();
-    a.tjz[b] = r.torque_j.z();
-    a.virial[b] = r.virial;
+    const std::ptrdiff_t o = b - a.out_base;
+    a.fx[o] = r.force_j.x();
+    a.fy[o] = r.force_j.y();
+    a.fz[o] = r.force_j.z();
+    a.tix[o] = r.torque_i.x();
+    a.tiy[o] = r.torque_i.y();
+    a.tiz[o] = r.torque_i.z();
+    a.tjx[o] = r.torque_j.x();
+    a.tjy[o] = r.torque_j.y();
+    a.tjz[o] = r.torque_j.z();
+    a.virial[o] = r.virial;
   }
 }
 
@@ -194,6 +209,7 @@ __attribute__((always_inline)) inline void beam_range(const BeamArrays& a, std::
   double* __restrict virial = a.virial;
   const BondClasses classes = a.bonds->classes;
   const double dT = a.dT;
+  const std::ptrdiff_t base = a.out_base;
   std::uint64_t outside = 0;
   // Each chunk's end indices, class and keep mask are first staged as 64-bit values, so that
   // every value in the vector loop is 64 bits wide and GCC picks 8 lanes, one zmm register per
@@ -240,16 +256,16 @@ __attribute__((always_inline)) inline void beam_range(const BeamArrays& a, std::
       // Broken bonds write exact +0 (not 0 * result, which may be -0 or NaN). A bit mask rather
       // than a conditional: with a conditional, the compiler branches around the whole beam law
       // and the loop no longer vectorises.
-      fx[b] = masked(o.fx, keep);
-      fy[b] = masked(o.fy, keep);
-      fz[b] = masked(o.fz, keep);
-      tix[b] = masked(o.tix, keep);
-      tiy[b] = masked(o.tiy, keep);
-      tiz[b] = masked(o.tiz, keep);
-      tjx[b] = masked(o.tjx, keep);
-      tjy[b] = masked(o.tjy, keep);
-      tjz[b] = masked(o.tjz, keep);
-      virial[b] = masked(o.virial, keep);
+      fx[b - base] = masked(o.fx, keep);
+      fy[b - base] = masked(o.fy, keep);
+      fz[b - base] = masked(o.fz, keep);
+      tix[b - base] = masked(o.tix, keep);
+      tiy[b - base] = masked(o.tiy, keep);
+      tiz[b - base] = masked(o.tiz, keep);
+      tjx[b - base] = masked(o.tjx, keep);
+      tjy[b - base] = masked(o.tjy, keep);
+      tjz[b - base] = masked(o.tjz, keep);
+      virial[b - base] = masked(o.virial, keep);
     }
   }
   if (outside) fix_up_range(a, begin, end);
@@ -370,10 +386,12 @@ BeamLoopIsa beam_loop_isa() {
   return chosen;
 }
 
-void evaluate_bonds(const ElementStore& el, BondStore& bonds, double dT, int threads, BeamLoopIsa isa) {
+void evaluate_bonds(const ElementStore& el, const BondStore& bonds, BondResults& out, double dT, int threads,
+                    BeamLoopIsa isa) {
   if (!beam_loop_isa_available(isa))
     throw std::invalid_argument(std::string("bond loop: this CPU lacks ") + beam_loop_isa_name(isa));
-  const BeamArrays a = arrays_of(el, bonds, dT);
+  out.resize(bonds.size());
+  const BeamArrays a = arrays_of(el, bonds, pointers_of(out), 0, dT);
   const BeamRange range = beam_range_for(isa);
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(bonds.size());
   const int team = n >= kParallelMinimum ? threads : 1;
@@ -385,28 +403,34 @@ void evaluate_bonds(const ElementStore& el, BondStore& bonds, double dT, int thr
   }
 }
 
-void evaluate_bonds(const ElementStore& el, BondStore& bonds, double dT, int threads) {
-  evaluate_bonds(el, bonds, dT, threads, beam_loop_isa());
+void evaluate_bonds(const ElementStore& el, const BondStore& bonds, BondResults& out, double dT, int threads) {
+  evaluate_bonds(el, bonds, out, dT, threads, beam_loop_isa());
+}
+
+BeamResult bond_result(const ElementStore& el, const BondStore& bonds, std::size_t b, double dT) {
+  if (bonds.broken[b]) return BeamResult{Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), 0.0, 0.0};
+  return reference_result(el, bonds, b, dT);
 }
 
 namespace {
 
-// One element's gather: its bonds' buffers summed in CSR (bond-index) order.
-__attribute__((always_inline)) inline void gather_element(ElementStore& el, const BondStore& bonds,
-                                                          const Adjacency& adj, double* virial_sum, std::ptrdiff_t e) {
+// One element's gather: its bonds' buffers summed in CSR (bond-index) order. This order of the
+// sums is the one every form of the pass keeps.
+__attribute__((always_inline)) inline void gather_element(ElementStore& el, const BondResults& r, const Adjacency& adj,
+                                                          double* virial_sum, std::ptrdiff_t e) {
   double fx = 0, fy = 0, fz = 0, tx = 0, ty = 0, tz = 0, w = 0;
   for (std::uint32_t k = adj.offset[e]; k < adj.offset[e + 1]; ++k) {
     const std::uint32_t b = adj.entry[k] >> 1;
     const bool j_end = adj.entry[k] & 1u;
     const double sign = j_end ? 1.0 : -1.0;
-    fx += sign * bonds.force_j.x[b];
-    fy += sign * bonds.force_j.y[b];
-    fz += sign * bonds.force_j.z[b];
-    const Vec3Array& t = j_end ? bonds.torque_j : bonds.torque_i;
+    fx += sign * r.force_j.x[b];
+    fy += sign * r.force_j.y[b];
+    fz += sign * r.force_j.z[b];
+    const Vec3Array& t = j_end ? r.torque_j : r.torque_i;
     tx += t.x[b];
     ty += t.y[b];
     tz += t.z[b];
-    w += bonds.virial[b];
+    w += r.virial[b];
   }
   virial_sum[e] = w;
   el.force.x[e] = fx;
@@ -417,123 +441,204 @@ __attribute__((always_inline)) inline void gather_element(ElementStore& el, cons
   el.torque.z[e] = tz;
 }
 
-// gather_element's sums where the bonds are sorted by their i end (Adjacency::first_bond), on
-// raw pointers. Element e's entries are then its j-end bonds, all below first_bond[e], followed
-// by its i-end bonds, exactly [first_bond[e], first_bond[e + 1]): the second part needs neither
-// the entries nor a select between the torque arrays. The order of the sums is the same, and
-// f + (-1 * v) is f - v bit for bit, so the result has gather_element's bits.
-struct GatherArrays {
-  const std::uint32_t *offset, *entry, *first_bond;
-  const double *fx, *fy, *fz, *tix, *tiy, *tiz, *tjx, *tjy, *tjz, *virial;
-  double *force_x, *force_y, *force_z, *torque_x, *torque_y, *torque_z, *virial_sum;
+// Elements per block of the bond pass: a block's bond results (80 bytes per bond, about seven
+// bonds per element: 290 KiB of scratch per thread) and element data stay within a core's L2.
+// 128 to 1024 ran within this machine's noise; 512 keeps the scratch off small samples' figures.
+constexpr std::size_t kGatherBlock = 512;
+// Values set aside per slot: the force on j, the end's moment, the virial.
+constexpr std::size_t kSlotValues = 7;
+// The sums of the j end of a bond this many bonds ahead are prefetched for writing when that end
+// lies beyond the block: those lines left the cache long ago (the block's own are in it).
+constexpr std::ptrdiff_t kScatterAhead = 16;
+
+// The element sums the pass writes.
+struct SumPointers {
+  double *fx, *fy, *fz, *tx, *ty, *tz, *w;
 };
-
-GatherArrays gather_arrays_of(ElementStore& el, const BondStore& b, const Adjacency& adj, double* virial_sum) {
-  return {adj.offset.data(),     adj.entry.data(),      adj.first_bond.data(), b.force_j.x.data(),
-          b.force_j.y.data(),    b.force_j.z.data(),    b.torque_i.x.data(),   b.torque_i.y.data(),
-          b.torque_i.z.data(),   b.torque_j.x.data(),   b.torque_j.y.data(),   b.torque_j.z.data(),
-          b.virial.data(),       el.force.x.data(),     el.force.y.data(),     el.force.z.data(),
-          el.torque.x.data(),    el.torque.y.data(),    el.torque.z.data(),    virial_sum};
-}
-
-__attribute__((always_inline)) inline void gather_element_sorted(const GatherArrays& g, std::ptrdiff_t e) {
-  const double *__restrict fx = g.fx, *__restrict fy = g.fy, *__restrict fz = g.fz;
-  const double *__restrict tix = g.tix, *__restrict tiy = g.tiy, *__restrict tiz = g.tiz;
-  const double *__restrict tjx = g.tjx, *__restrict tjy = g.tjy, *__restrict tjz = g.tjz;
-  const double* __restrict virial = g.virial;
-  const std::uint32_t i_begin = g.first_bond[e], i_end = g.first_bond[e + 1];
-  const std::uint32_t j_entries_end = g.offset[e + 1] - (i_end - i_begin);
-  double sx = 0, sy = 0, sz = 0, tx = 0, ty = 0, tz = 0, w = 0;
-  for (std::uint32_t k = g.offset[e]; k < j_entries_end; ++k) {  // e is the bond's j end
-    const std::uint32_t b = g.entry[k] >> 1;
-    sx += fx[b];
-    sy += fy[b];
-    sz += fz[b];
-    tx += tjx[b];
-    ty += tjy[b];
-    tz += tjz[b];
-    w += virial[b];
-  }
-  for (std::uint32_t b = i_begin; b < i_end; ++b) {  // e is the bond's i end
-    sx -= fx[b];
-    sy -= fy[b];
-    sz -= fz[b];
-    tx += tix[b];
-    ty += tiy[b];
-    tz += tiz[b];
-    w += virial[b];
-  }
-  g.virial_sum[e] = w;
-  g.force_x[e] = sx;
-  g.force_y[e] = sy;
-  g.force_z[e] = sz;
-  g.torque_x[e] = tx;
-  g.torque_y[e] = ty;
-  g.torque_z[e] = tz;
-}
-
-// Elements per block of evaluate_and_gather: a block's bond results (80 bytes per bond, about
-// seven bonds per element) and element data stay within a core's 1 MiB L2.
-constexpr std::ptrdiff_t kGatherBlock = 1024;
-// The gather of element e prefetches the results of element e + kGatherAhead's bonds evaluated
-// before its block (its far j-end bonds, listed first since entries are in bond order): those
-// left L2 long ago. The bonds of the block itself were just written and are still there.
-constexpr std::ptrdiff_t kGatherAhead = 8;
-__attribute__((always_inline)) inline void prefetch_far_results(const GatherArrays& g, std::ptrdiff_t e,
-                                                                std::uint32_t block_first) {
-  for (std::uint32_t k = g.offset[e]; k < g.offset[e + 1]; ++k) {
-    const std::uint32_t b = g.entry[k] >> 1;
-    if (b >= block_first) break;
-    for (const double* v : {g.fx, g.fy, g.fz, g.tjx, g.tjy, g.tjz, g.virial}) __builtin_prefetch(v + b);
-  }
-}
 
 }  // namespace
 
-void gather_bond_forces(ElementStore& el, const BondStore& bonds, const Adjacency& adj,
-                        double* virial_sum, int threads) {
+void gather_bond_forces(ElementStore& el, const BondResults& results, const Adjacency& adj, double* virial_sum,
+                        int threads) {
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(el.size());
 #pragma omp parallel for schedule(static) num_threads(threads) if (n >= kParallelMinimum)
-  for (std::ptrdiff_t e = 0; e < n; ++e) gather_element(el, bonds, adj, virial_sum, e);
+  for (std::ptrdiff_t e = 0; e < n; ++e) gather_element(el, results, adj, virial_sum, e);
 }
 
-void evaluate_and_gather(ElementStore& el, BondStore& bonds, const Adjacency& adj, double* virial_sum, double dT,
-                         int threads) {
+// The split of the elements into thread ranges is OpenMP's static one, [n t / nt, n (t + 1) / nt).
+// Element e of thread t is late when one of its bonds has its i end before the range (it was
+// evaluated by an earlier thread); a bond whose j end is beyond the range has a late j end.
+// Each end of a bond at a late element gets a slot; slots are numbered in the order the sums
+// read them (late elements ascending, each element's bonds in CSR order), and listed in the
+// order the pass fills them (bonds ascending, the j end before the i end).
+void BondPass::plan(const BondStore& bonds, const Adjacency& adj, std::size_t elements, int team) {
+  const std::size_t n = elements;
+  const auto nt = static_cast<std::size_t>(team);
+  late_.assign(n, 0);
+  late_elements_.clear();
+  late_offset_.assign(1, 0);
+  late_begin_.assign(nt + 1, 0);
+  std::vector<std::uint32_t> slot_base(n, 0);  // a late element's first slot
+  std::size_t max_block = 0;
+  for (std::size_t t = 0; t < nt; ++t) {
+    const std::size_t e_begin = n * t / nt, e_end = n * (t + 1) / nt;
+    const std::uint32_t mine = adj.first_bond[e_begin];
+    late_begin_[t] = late_elements_.size();
+    for (std::size_t e = e_begin; e < e_end; ++e) {
+      if (adj.offset[e] < adj.offset[e + 1] && (adj.entry[adj.offset[e]] >> 1) < mine) {
+        late_[e] = 1;
+        slot_base[e] = late_offset_.back();
+        late_elements_.push_back(static_cast<Index>(e));
+        late_offset_.push_back(late_offset_.back() + (adj.offset[e + 1] - adj.offset[e]));
+      }
+    }
+    for (std::size_t e0 = e_begin; e0 < e_end; e0 += kGatherBlock)
+      max_block = std::max<std::size_t>(
+          max_block, adj.first_bond[std::min(e0 + kGatherBlock, e_end)] - adj.first_bond[e0]);
+  }
+  late_begin_[nt] = late_elements_.size();
+  // The fill order: a cursor per late element walks its slots in CSR order, which is bond order.
+  std::vector<std::uint32_t> cursor(n, 0);
+  production_slot_.clear();
+  production_begin_.assign(nt + 1, 0);
+  for (std::size_t t = 0; t < nt; ++t) {
+    production_begin_[t] = production_slot_.size();
+    const std::size_t e_begin = n * t / nt, e_end = n * (t + 1) / nt;
+    for (std::uint32_t b = adj.first_bond[e_begin]; b < adj.first_bond[e_end]; ++b) {
+      const Index i = bonds.i[b], j = bonds.j[b];
+      if (late_[j]) production_slot_.push_back(slot_base[j] + cursor[j]++);
+      if (late_[i]) production_slot_.push_back(slot_base[i] + cursor[i]++);
+    }
+  }
+  production_begin_[nt] = production_slot_.size();
+  set_aside_.assign(kSlotValues * late_offset_.back(), 0.0);
+  scratch_stride_ = (max_block + 7) / 8 * 8;
+  scratch_.assign(nt, std::vector<double>(10 * scratch_stride_));
+  team_ = team;
+  elements_ = n;
+  bond_count_ = bonds.size();
+}
+
+void BondPass::evaluate_and_gather(ElementStore& el, const BondStore& bonds, const Adjacency& adj, double* virial_sum,
+                                   double dT, int threads) {
   if (adj.first_bond.size() != el.size() + 1) {
-    evaluate_bonds(el, bonds, dT, threads);
-    gather_bond_forces(el, bonds, adj, virial_sum, threads);
+    evaluate_bonds(el, bonds, fallback_, dT, threads);
+    gather_bond_forces(el, fallback_, adj, virial_sum, threads);
     return;
   }
-  const BeamArrays a = arrays_of(el, bonds, dT);
-  const GatherArrays g = gather_arrays_of(el, bonds, adj, virial_sum);
   const BeamRange range = beam_range_for(beam_loop_isa());
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(el.size());
   const int team = static_cast<std::ptrdiff_t>(bonds.size()) >= kParallelMinimum ? threads : 1;
+  const SumPointers sum{el.force.x.data(),  el.force.y.data(),  el.force.z.data(), el.torque.x.data(),
+                        el.torque.y.data(), el.torque.z.data(), virial_sum};
 #pragma omp parallel num_threads(team)
   {
-    const std::ptrdiff_t t = omp_get_thread_num(), nt = omp_get_num_threads();
+    const int nt = omp_get_num_threads();
+#pragma omp single
+    if (team_ != nt || elements_ != el.size() || bond_count_ != bonds.size()) plan(bonds, adj, el.size(), nt);
+    // (the single's implicit barrier: every thread sees the plan)
+    const std::ptrdiff_t t = omp_get_thread_num();
     const std::ptrdiff_t e_begin = n * t / nt, e_end = n * (t + 1) / nt;
-    const std::uint32_t mine = adj.first_bond[e_begin];  // this thread's bonds: [mine, first_bond[e_end])
-    // An element's first bond (entries are sorted by bond index); elements without bonds never wait.
-    auto first = [&adj](std::ptrdiff_t e) {
-      return adj.offset[e] < adj.offset[e + 1] ? adj.entry[adj.offset[e]] >> 1 : ~std::uint32_t{0};
-    };
-    // Block by block: the bonds whose i end is in the block, then the block's elements whose
-    // bonds are all among this thread's bonds evaluated so far (the j-end bonds of element e
-    // have their i end before e, so lie in this block or an earlier one).
+    double* scratch = scratch_[static_cast<std::size_t>(t)].data();
+    const std::size_t S = scratch_stride_;
+    const ResultPointers out{scratch,         scratch + S,     scratch + 2 * S, scratch + 3 * S, scratch + 4 * S,
+                             scratch + 5 * S, scratch + 6 * S, scratch + 7 * S, scratch + 8 * S, scratch + 9 * S};
+    const Index* __restrict J = bonds.j.data();
+    const std::uint8_t* __restrict late = late_.data();
+    const std::uint32_t* __restrict first_bond = adj.first_bond.data();
+    const std::uint32_t* slot = production_slot_.data() + production_begin_[static_cast<std::size_t>(t)];
+    double* __restrict aside = set_aside_.data();
+    for (std::ptrdiff_t e = e_begin; e < e_end; ++e)
+      sum.fx[e] = sum.fy[e] = sum.fz[e] = sum.tx[e] = sum.ty[e] = sum.tz[e] = sum.w[e] = 0.0;
+    // Block by block: the bonds whose i end is in the block, into the scratch; then, element by
+    // element, each of its bonds' results added to the bond's j end (whose sums so far hold its
+    // bonds of lower index: they all have their i end before this element) and continued into
+    // the element's own sums, which by then hold all its j-end bonds.
     for (std::ptrdiff_t e0 = e_begin; e0 < e_end; e0 += kGatherBlock) {
-      const std::ptrdiff_t e1 = std::min(e0 + kGatherBlock, e_end);
-      range(a, adj.first_bond[e0], adj.first_bond[e1]);
+      const std::ptrdiff_t e1 = std::min<std::ptrdiff_t>(e0 + kGatherBlock, e_end);
+      const std::ptrdiff_t b0 = first_bond[e0], b1 = first_bond[e1];
+      range(arrays_of(el, bonds, out, b0, dT), b0, b1);
       for (std::ptrdiff_t e = e0; e < e1; ++e) {
-        if (e + kGatherAhead < e1) prefetch_far_results(g, e + kGatherAhead, adj.first_bond[e0]);
-        if (first(e) >= mine) gather_element_sorted(g, e);
+        const bool e_late = late[e];
+        double sx = sum.fx[e], sy = sum.fy[e], sz = sum.fz[e], tx = sum.tx[e], ty = sum.ty[e], tz = sum.tz[e],
+               w = sum.w[e];
+        for (std::ptrdiff_t b = first_bond[e]; b < first_bond[e + 1]; ++b) {
+          const std::ptrdiff_t k = b - b0;
+          if (b + kScatterAhead < b1) {
+            const Index ahead = J[b + kScatterAhead];
+            if (ahead >= e1)
+              for (double* v : {sum.fx, sum.fy, sum.fz, sum.tx, sum.ty, sum.tz, sum.w}) __builtin_prefetch(v + ahead, 1);
+          }
+          const double fx = out.fx[k], fy = out.fy[k], fz = out.fz[k], v = out.virial[k];
+          const Index j = J[b];
+          if (late[j]) {
+            double* s = aside + kSlotValues * *slot++;
+            s[0] = fx, s[1] = fy, s[2] = fz, s[3] = out.tjx[k], s[4] = out.tjy[k], s[5] = out.tjz[k], s[6] = v;
+          } else {
+            sum.fx[j] += fx;
+            sum.fy[j] += fy;
+            sum.fz[j] += fz;
+            sum.tx[j] += out.tjx[k];
+            sum.ty[j] += out.tjy[k];
+            sum.tz[j] += out.tjz[k];
+            sum.w[j] += v;
+          }
+          if (e_late) {
+            double* s = aside + kSlotValues * *slot++;
+            s[0] = fx, s[1] = fy, s[2] = fz, s[3] = out.tix[k], s[4] = out.tiy[k], s[5] = out.tiz[k], s[6] = v;
+          } else {
+            sx -= fx;
+            sy -= fy;
+            sz -= fz;
+            tx += out.tix[k];
+            ty += out.tiy[k];
+            tz += out.tiz[k];
+            w += v;
+          }
+        }
+        if (!e_late) {
+          sum.fx[e] = sx, sum.fy[e] = sy, sum.fz[e] = sz, sum.tx[e] = tx, sum.ty[e] = ty, sum.tz[e] = tz;
+          sum.w[e] = w;
+        }
       }
     }
 #pragma omp barrier
-    // The elements with a bond from an earlier thread's range.
-    for (std::ptrdiff_t e = e_begin; e < e_end; ++e)
-      if (first(e) < mine) gather_element_sorted(g, e);
+    // The late elements: their set-aside results, in CSR order.
+    for (std::size_t l = late_begin_[static_cast<std::size_t>(t)]; l < late_begin_[static_cast<std::size_t>(t) + 1];
+         ++l) {
+      const Index e = late_elements_[l];
+      double sx = 0, sy = 0, sz = 0, tx = 0, ty = 0, tz = 0, w = 0;
+      const double* s = aside + kSlotValues * late_offset_[l];
+      for (std::uint32_t k = adj.offset[e]; k < adj.offset[e + 1]; ++k, s += kSlotValues) {
+        if (adj.entry[k] & 1u) {  // e is the bond's j end
+          sx += s[0];
+          sy += s[1];
+          sz += s[2];
+        } else {
+          sx -= s[0];
+          sy -= s[1];
+          sz -= s[2];
+        }
+        tx += s[3];
+        ty += s[4];
+        tz += s[5];
+        w += s[6];
+      }
+      sum.fx[e] = sx, sum.fy[e] = sy, sum.fz[e] = sz, sum.tx[e] = tx, sum.ty[e] = ty, sum.tz[e] = tz;
+      sum.w[e] = w;
+    }
   }
+}
+
+std::size_t BondPass::memory_bytes() const {
+  std::size_t n = late_.capacity() + late_elements_.capacity() * sizeof(Index) +
+                  (late_offset_.capacity() + production_slot_.capacity()) * sizeof(std::uint32_t) +
+                  (late_begin_.capacity() + production_begin_.capacity()) * sizeof(std::size_t) +
+                  set_aside_.capacity() * sizeof(double);
+  for (const auto& s : scratch_) n += s.capacity() * sizeof(double);
+  for (const Vec3Array* a : {&fallback_.force_j, &fallback_.torque_i, &fallback_.torque_j})
+    n += 3 * a->x.capacity() * sizeof(double);
+  return n + fallback_.virial.capacity() * sizeof(double);
 }
 
 double bond_energy(const ElementStore& el, const BondStore& bonds, double dT) {

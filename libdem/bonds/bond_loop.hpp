@@ -3,6 +3,7 @@
 // depend on the thread count.
 #pragma once
 
+#include "bonds/cohesive_beam.hpp"
 #include "core/bond_store.hpp"
 #include "core/element_store.hpp"
 #include "core/material.hpp"
@@ -43,24 +44,55 @@ BeamLoopIsa beam_loop_isa();
 BeamLoopIsa beam_loop_isa_from_setting(const char* value);
 
 // Evaluates all bonds at temperature offset dT = T - T0 (free lengths l0 (1 + alpha dT),
-// eq. 16-17), vectorised across bonds. Broken bonds write zeros. Parallel over bonds.
-void evaluate_bonds(const ElementStore& el, BondStore& bonds, double dT, int threads);
+// eq. 16-17) into `out` (resized to the bond count), vectorised across bonds. Broken bonds
+// write zeros. Parallel over bonds.
+void evaluate_bonds(const ElementStore& el, const BondStore& bonds, BondResults& out, double dT, int threads);
 // The same with a given instruction set (for tests and benchmarks); throws if the CPU lacks it.
-void evaluate_bonds(const ElementStore& el, BondStore& bonds, double dT, int threads, BeamLoopIsa isa);
+void evaluate_bonds(const ElementStore& el, const BondStore& bonds, BondResults& out, double dT, int threads,
+                    BeamLoopIsa isa);
+
+// One bond's results at dT, one at a time, with the bits the bond loop gives it (zeros when
+// broken): for the few bonds whose force is needed after a pass (the failure check, probes).
+BeamResult bond_result(const ElementStore& el, const BondStore& bonds, std::size_t b, double dT);
 
 // Sums each element's bond forces and torques into el.force / el.torque, and its bonds'
 // virials r_ij . f_ij into virial_sum[e] (3 Omega_i times its hydrostatic stress, eq. 13-14).
 // Parallel over elements.
-void gather_bond_forces(ElementStore& el, const BondStore& bonds, const Adjacency& adj,
-                        double* virial_sum, int threads);
+void gather_bond_forces(ElementStore& el, const BondResults& results, const Adjacency& adj, double* virial_sum,
+                        int threads);
 
 // evaluate_bonds() and then gather_bond_forces(), with the same bits, in one pass over blocks of
-// elements: each block's bonds (those whose i end is in it), then the gather of its elements,
-// while their bonds' results are still in cache. An element with a bond evaluated by another
-// thread is gathered after a barrier. Falls back to the two passes where the bonds are not
-// sorted by their i end.
-void evaluate_and_gather(ElementStore& el, BondStore& bonds, const Adjacency& adj, double* virial_sum, double dT,
-                         int threads);
+// elements and without per-bond arrays: each block's bonds (those whose i end is in the block)
+// are evaluated into a per-thread scratch that stays in cache, and each result is at once added
+// to its j end's sums (in bond order, so the sums are gather_bond_forces()'s) and continued
+// into its i end's. The few elements with a bond evaluated by another thread have their bonds'
+// results set aside and are summed after a barrier, in the same order. The plan of that split
+// (which elements, where each result goes) and the scratch are built on the first pass and
+// again when the team size changes. Falls back to the two passes where the bonds are not sorted
+// by their i end.
+class BondPass {
+ public:
+  void evaluate_and_gather(ElementStore& el, const BondStore& bonds, const Adjacency& adj, double* virial_sum,
+                           double dT, int threads);
+  // Bytes held (plan, scratch, set-aside results).
+  std::size_t memory_bytes() const;
+
+ private:
+  void plan(const BondStore& bonds, const Adjacency& adj, std::size_t elements, int team);
+
+  int team_ = 0;  // the plan's team size; 0: no plan yet
+  std::size_t elements_ = 0, bond_count_ = 0;
+  std::vector<std::uint8_t> late_;               // per element: 1 if its sums wait for the barrier
+  std::vector<Index> late_elements_;             // those elements, ascending
+  std::vector<std::uint32_t> late_offset_;       // first slot of each late element (size + 1)
+  std::vector<std::size_t> late_begin_;          // per thread: its first late element (team + 1)
+  std::vector<std::uint32_t> production_slot_;   // slots in the order the pass fills them
+  std::vector<std::size_t> production_begin_;    // per thread: its first production slot
+  std::vector<double> set_aside_;                // 7 values per slot: f_j, the end's torque, virial
+  std::size_t scratch_stride_ = 0;               // bonds per component of a thread's scratch
+  std::vector<std::vector<double>> scratch_;     // per thread: 10 components of scratch_stride_
+  BondResults fallback_;                         // the two passes' buffers (unsorted bonds only)
+};
 
 // Total elastic energy of the intact bonds at dT [J], summed in bond order.
 double bond_energy(const ElementStore& el, const BondStore& bonds, double dT);

@@ -1,4 +1,4 @@
-// Bond (cohesive beam) state and per-bond result buffers, as structure of arrays.
+// Bond (cohesive beam) state as structure of arrays, and the buffers of a two-pass evaluation.
 // Bonds are sorted by (i, j) with i < j; a bond's index never changes.
 #pragma once
 
@@ -44,12 +44,27 @@ struct BondStore {
   // third of the engine's memory, and the bond loop streams less.
   BondClasses classes;                // derived from the materials; not state
 
-  // Results of the last force evaluation (per-bond buffers, gathered in a fixed order).
+  // The bonds' forces are not stored either: the bond pass (bonds/bond_loop.hpp) keeps each
+  // block's results in a per-thread scratch and sums them into the elements at once. Whoever
+  // needs one bond's force evaluates it again (bond_result(), the same bits).
+
+  std::size_t size() const { return i.size(); }
+};
+
+// Every bond's results of one evaluation, for the two-pass form of the bond loop
+// (evaluate_bonds(), gather_bond_forces()): tests, references and whole-sample outputs.
+struct BondResults {
   Vec3Array force_j;                  // force on j [N]; the force on i is its opposite
   Vec3Array torque_i, torque_j;       // moments on each end [N m]
   std::vector<double> virial;         // r_ij . f_i, f_i the force on i, tension positive [N m]
 
-  std::size_t size() const { return i.size(); }
+  void resize(std::size_t n) {
+    force_j.resize(n);
+    torque_i.resize(n);
+    torque_j.resize(n);
+    virial.resize(n);
+  }
+  std::size_t size() const { return virial.size(); }
 };
 
 // Element -> bonds adjacency in CSR form: entries (bond << 1 | side), side 1 when the element

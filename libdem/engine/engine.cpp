@@ -75,16 +75,15 @@ Engine::Engine(EngineState st, int threads)
     for (Index e : f)
       if (e >= n) throw std::invalid_argument("engine state: a face set names a missing element");
   bonds_.classes = bond_classes(materials_, settings_.interface_bonds == InterfaceBonds::series);
-  bonds_.force_j.resize(nb);
-  bonds_.torque_i.resize(nb);
-  bonds_.torque_j.resize(nb);
-  bonds_.virial.assign(nb, 0.0);
   adjacency_ = Adjacency::build(n, bonds_.i, bonds_.j);
   init_failure();
   broken_count_ = static_cast<std::size_t>(std::count(bonds_.broken.begin(), bonds_.broken.end(), 1));
   critical_ = critical_time_step(el_, bonds_, settings_.safety_factor_k);
   if (!(settings_.integrator.time_step_s > 0))
     throw std::invalid_argument("engine state: the time step must be > 0");
+  // The stored force sums were evaluated at the stored temperature (the best guess: forces are
+  // not state).
+  evaluated_dT_ = temperature_K_ - settings_.reference_temperature_K;
 }
 
 EngineState Engine::state() const {
@@ -132,10 +131,6 @@ void Engine::init_bonds(const SampleGeometry& sample) {
   B.material.resize(nb);
   B.broken.assign(nb, 0);
   B.classes = bond_classes(materials_, settings_.interface_bonds == InterfaceBonds::series);
-  B.force_j.resize(nb);
-  B.torque_i.resize(nb);
-  B.torque_j.resize(nb);
-  B.virial.assign(nb, 0.0);
   for (std::size_t b = 0; b < nb; ++b) {
     const Index i = sample.bonds[b].i, j = sample.bonds[b].j;
     if (!(i < j && j < el_.size()))
@@ -191,17 +186,16 @@ std::size_t Engine::memory_bytes() const {
   std::size_t n = bytes(e.position) + bytes(e.reference_position) + bytes(e.velocity) + bytes(e.orientation) +
                   bytes(e.angular_velocity) + bytes(e.force) + bytes(e.torque) + bytes(e.fixed) + bytes(e.mass) +
                   bytes(e.inertia) + bytes(e.radius) + bytes(e.phase);
-  n += bytes(b.i) + bytes(b.j) + bytes(b.type) + bytes(b.material) + bytes(b.broken) + bytes(b.force_j) +
-       bytes(b.torque_i) + bytes(b.torque_j) + bytes(b.virial);
+  n += bytes(b.i) + bytes(b.j) + bytes(b.type) + bytes(b.material) + bytes(b.broken);
   n += bytes(adjacency_.offset) + bytes(adjacency_.entry) + bytes(adjacency_.first_bond);
   n += bytes(volume_) + bytes(virial_limit_) + bytes(virial_sum_) + bytes(triggered_) + bytes(directions_) +
        bytes(break_log_);
   for (const auto& f : faces_) n += bytes(f);
-  return n;
+  return n + pass_.memory_bytes();
 }
 
 Mat3 Engine::element_stress(Index e) const {
-  return equivalent_stress(el_, bonds_, adjacency_, e, volume_[e]);
+  return equivalent_stress(el_, bonds_, adjacency_, e, volume_[e], evaluated_dT_);
 }
 
 void Engine::check_failure() {
@@ -227,8 +221,8 @@ void Engine::check_failure() {
 }
 
 void Engine::refresh_forces() {
-  evaluate_and_gather(el_, bonds_, adjacency_, virial_sum_.data(), temperature_K_ - settings_.reference_temperature_K,
-                      threads_);
+  evaluated_dT_ = temperature_K_ - settings_.reference_temperature_K;
+  pass_.evaluate_and_gather(el_, bonds_, adjacency_, virial_sum_.data(), evaluated_dT_, threads_);
 }
 
 // Bonds broken here stop carrying load from the next force evaluation on: the forces already

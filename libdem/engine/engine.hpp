@@ -2,6 +2,7 @@
 // It knows nothing of files, YAML or FMI.
 #pragma once
 
+#include "bonds/bond_loop.hpp"
 #include "core/bond_store.hpp"
 #include "core/element_store.hpp"
 #include "core/material.hpp"
@@ -31,8 +32,7 @@ struct EngineSettings {
 };
 
 // Everything an engine's future depends on: an engine rebuilt from it continues bit for bit.
-// The per-bond result buffers of `bonds` are not part of it (each iteration overwrites them
-// before reading them); the element force and torque sums are.
+// Bond forces are not part of it (no array holds them); the element force and torque sums are.
 struct EngineState {
   EngineSettings settings;  // time_step_s as in use
   std::vector<Material> materials;
@@ -91,15 +91,19 @@ class Engine {
   const std::vector<BreakEvent>& break_log() const { return break_log_; }
   // Omega_i of eq. (13): sphere volume / solid fraction [m^3].
   double element_volume(Index e) const { return volume_[e]; }
-  // Equivalent Cauchy stress of element e from the last force evaluation (eq. 13) [Pa].
+  // Equivalent Cauchy stress of element e (eq. 13) [Pa]: its intact bonds at the current
+  // positions and the temperature of the last force evaluation.
   Mat3 element_stress(Index e) const;
+  // T - T0 of the last force evaluation [K]: the dT at which bond_result() gives the bond
+  // forces behind the current element sums.
+  double evaluated_temperature_offset() const { return evaluated_dT_; }
 
   std::uint64_t iteration() const { return iteration_; }
   double time_step() const { return settings_.integrator.time_step_s; }
   const CriticalTimeStep& critical() const { return critical_; }
   int threads() const { return threads_; }
-  // Bytes the engine's arrays hold (capacities: elements, bonds with their result buffers,
-  // adjacency, failure scratch, break log), for memory-per-element figures.
+  // Bytes the engine's arrays hold (capacities: elements, bonds, adjacency, the bond pass's
+  // plan and scratch, failure scratch, break log), for memory-per-element figures.
   std::size_t memory_bytes() const;
 
   const ElementStore& elements() const { return el_; }
@@ -129,6 +133,8 @@ class Engine {
   ElementStore el_;
   BondStore bonds_;
   Adjacency adjacency_;
+  BondPass pass_;                       // not state: the bond pass's plan and scratch
+  double evaluated_dT_ = 0;             // T - T0 of the last force evaluation [K]
   std::vector<double> volume_;          // Omega_i [m^3]
   std::vector<double> virial_limit_;    // 6 Omega_i sigma_f_i: eq. (14) as sum r.f >= limit [N m]
   std::vector<double> virial_sum_;      // per element, from the last gather [N m]

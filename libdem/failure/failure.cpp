@@ -1,5 +1,7 @@
 #include "failure/failure.hpp"
 
+#include "bonds/bond_loop.hpp"
+
 #include <Eigen/Eigenvalues>
 
 #include <cmath>
@@ -7,13 +9,14 @@
 namespace dem {
 
 Mat3 equivalent_stress(const ElementStore& el, const BondStore& bonds, const Adjacency& adj,
-                       Index e, double volume) {
+                       Index e, double volume, double dT) {
   Mat3 s = Mat3::Zero();
   for (std::uint32_t k = adj.offset[e]; k < adj.offset[e + 1]; ++k) {
     const std::uint32_t b = adj.entry[k] >> 1;
+    if (bonds.broken[b]) continue;  // it carries nothing (adding its zeros changes no bit)
     // For either end, r_ij (x) f_ij = -(x_j - x_i) (x) F_j of the bond (both signs flip).
     const Vec3 d = el.position.get(bonds.j[b]) - el.position.get(bonds.i[b]);
-    const Vec3 F = bonds.force_j.get(b);
+    const Vec3 F = bond_result(el, bonds, b, dT).force_j;
     const Mat3 rf = -d * F.transpose();
     s += 0.5 * (rf + rf.transpose());
   }

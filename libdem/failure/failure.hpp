@@ -29,10 +29,12 @@ struct BreakEvent {
   double hydrostatic_Pa = 0;  // (1/3) trace sigma_i when it broke
 };
 
-// Equivalent Cauchy stress tensor of element e from the last bond evaluation, eq. (13):
-// sigma = 1/(2 Omega) sum_j 1/2 (r_ij (x) f_ij + f_ij (x) r_ij), tension positive [Pa].
+// Equivalent Cauchy stress tensor of element e, eq. (13), at the current positions and the
+// temperature offset dT = T - T0, over its intact bonds:
+// sigma = 1/(2 Omega) sum_j 1/2 (r_ij (x) f_ij + f_ij (x) r_ij), tension positive [Pa]. The bond
+// forces are evaluated again (bond_result()), with the bits of the bond pass.
 Mat3 equivalent_stress(const ElementStore& el, const BondStore& bonds, const Adjacency& adj,
-                       Index e, double volume);
+                       Index e, double volume, double dT);
 
 // Direction of the largest principal stress with the sign rule above.
 Vec3 principal_direction(const Mat3& sigma);

@@ -1,5 +1,7 @@
 #include "probes/probes.hpp"
 
+#include "bonds/bond_loop.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -79,9 +81,10 @@ double mean_core_hydrostatic_stress(const Engine& engine, Phase phase) {
 }
 
 double max_bond_force(const Engine& engine) {
-  const BondStore& b = engine.bonds();
+  BondResults r;
+  evaluate_bonds(engine.elements(), engine.bonds(), r, engine.evaluated_temperature_offset(), engine.threads());
   double m = 0;
-  for (std::size_t k = 0; k < b.size(); ++k) m = std::max(m, b.force_j.get(k).norm());
+  for (std::size_t k = 0; k < r.size(); ++k) m = std::max(m, r.force_j.get(k).norm());
   return m;
 }
 

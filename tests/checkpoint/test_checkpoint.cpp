@@ -257,7 +257,6 @@ TEST_CASE("HDF5 checkpoint round trip is bit-exact and a restart continues bit f
   write_checkpoint(c, file);
   const Checkpoint r = read_checkpoint(file);
   check_same(c, r);
-  CHECK(r.engine.bonds.force_j.size() == 0);  // result buffers are not state
   Engine restarted(r.engine);
   check_same_continuation(original, restarted, 100);
 }

@@ -66,10 +66,17 @@ TEST_CASE("the vectorised bond loop gives the one-beam evaluator's bits on every
   const double dT = -37.5;
 
   // The reference, and how many intact bonds lie outside the polynomial's range.
-  BondStore ref = bonds;
-  std::size_t outside = 0;
+  BondResults ref;
+  ref.resize(bonds.size());
+  std::size_t outside = 0, one_differs = 0;
   for (std::size_t b = 0; b < bonds.size(); ++b) {
     const BeamResult r = expected(el, bonds, b, dT);
+    const BeamResult one = bond_result(el, bonds, b, dT);  // the one-at-a-time form the pass's users call
+    one_differs += !same_bits(std::vector<double>{one.force_j.x(), one.force_j.y(), one.force_j.z(), one.torque_i.x(),
+                                        one.torque_i.y(), one.torque_i.z(), one.torque_j.x(), one.torque_j.y(),
+                                        one.torque_j.z(), one.virial},
+                    std::vector<double>{r.force_j.x(), r.force_j.y(), r.force_j.z(), r.torque_i.x(), r.torque_i.y(),
+                                        r.torque_i.z(), r.torque_j.x(), r.torque_j.y(), r.torque_j.z(), r.virial});
     ref.force_j.set(b, r.force_j);
     ref.torque_i.set(b, r.torque_i);
     ref.torque_j.set(b, r.torque_j);
@@ -80,6 +87,7 @@ TEST_CASE("the vectorised bond loop gives the one-beam evaluator's bits on every
       outside += !twist_polynomial_applies(rel.x() / rel.w());
     }
   }
+  CHECK(one_differs == 0);
   INFO("intact bonds beyond the twist polynomial: " << outside);
   REQUIRE(outside >= 20);
 
@@ -89,8 +97,8 @@ TEST_CASE("the vectorised bond loop gives the one-beam evaluator's bits on every
     ++isas;
     for (int threads : {1, 2}) {
       INFO(beam_loop_isa_name(isa) << ", " << threads << " thread(s)");
-      BondStore out = bonds;
-      evaluate_bonds(el, out, dT, threads, isa);
+      BondResults out;
+      evaluate_bonds(el, bonds, out, dT, threads, isa);
       using Component = std::vector<double> Vec3Array::*;
       for (Component c : {&Vec3Array::x, &Vec3Array::y, &Vec3Array::z}) {
         CHECK(same_bits(out.force_j.*c, ref.force_j.*c));
@@ -135,9 +143,9 @@ TEST_CASE("the bond loop's triad at bonding is Eigen's FromTwoVectors bit for bi
   CHECK_FALSE(beam_law::frame0_applies(c));  // the SVD branch: left to beam_frame0()
 }
 
-TEST_CASE("the blocked evaluate-and-gather pass gives the two passes' bits on 1, 2 and 3 threads",
+TEST_CASE("the blocked bond pass gives the two passes' bits on every team size, planning again on a change",
           "[bonds][determinism]") {
-  // 16^3 elements: four blocks of the blocked pass, and thread ranges that split blocks.
+  // 16^3 elements: eight blocks of the pass, and thread ranges that split blocks.
   const double a = 1e-4;
   Engine engine(testing::cubic_lattice(16, a), {testing::glass()}, EngineSettings{});
   ElementStore el = engine.elements();
@@ -154,24 +162,35 @@ TEST_CASE("the blocked evaluate-and-gather pass gives the two passes' bits on 1,
   const double dT = 12.0;
 
   ElementStore ref_el = el;
-  BondStore ref_bonds = bonds;
+  BondResults ref_results;
   std::vector<double> ref_virial(el.size());
-  evaluate_bonds(ref_el, ref_bonds, dT, 1);
-  gather_bond_forces(ref_el, ref_bonds, adj, ref_virial.data(), 1);
+  evaluate_bonds(ref_el, bonds, ref_results, dT, 1);
+  gather_bond_forces(ref_el, ref_results, adj, ref_virial.data(), 1);
   using Component = std::vector<double> Vec3Array::*;
-  for (int threads : {1, 2, 3}) {
-    INFO(threads << " thread(s)");
-    ElementStore out_el = el;
-    BondStore out_bonds = bonds;
-    std::vector<double> virial(el.size(), -1.0);
-    evaluate_and_gather(out_el, out_bonds, adj, virial.data(), dT, threads);
-    for (Component c : {&Vec3Array::x, &Vec3Array::y, &Vec3Array::z}) {
-      CHECK(same_bits(out_el.force.*c, ref_el.force.*c));
-      CHECK(same_bits(out_el.torque.*c, ref_el.torque.*c));
-      CHECK(same_bits(out_bonds.force_j.*c, ref_bonds.force_j.*c));
+  // One pass object through every team size and back, as an engine whose thread count changes
+  // (each change plans again), and each size twice (the second pass reuses the plan). Thread
+  // ranges of 4096 / 3 and 4096 / 5 elements cut blocks, and with 16 x 16 x 16 sites a bond's j
+  // end lies up to 272 elements past its i end, so every range has elements that wait for the
+  // barrier and bonds that reach into the next block.
+  BondPass pass;
+  for (int threads : {1, 2, 3, 5, 2}) {
+    for (int repeat = 0; repeat < 2; ++repeat) {
+      INFO(threads << " thread(s), pass " << repeat);
+      ElementStore out_el = el;
+      for (Component c : {&Vec3Array::x, &Vec3Array::y, &Vec3Array::z}) {
+        std::fill((out_el.force.*c).begin(), (out_el.force.*c).end(), -1.0);  // every sum must be written
+        std::fill((out_el.torque.*c).begin(), (out_el.torque.*c).end(), -1.0);
+      }
+      std::vector<double> virial(el.size(), -1.0);
+      pass.evaluate_and_gather(out_el, bonds, adj, virial.data(), dT, threads);
+      for (Component c : {&Vec3Array::x, &Vec3Array::y, &Vec3Array::z}) {
+        CHECK(same_bits(out_el.force.*c, ref_el.force.*c));
+        CHECK(same_bits(out_el.torque.*c, ref_el.torque.*c));
+      }
+      CHECK(same_bits(virial, ref_virial));
     }
-    CHECK(same_bits(virial, ref_virial));
   }
+  CHECK(pass.memory_bytes() > 0);
 }
 
 TEST_CASE("THERMODEM_ISA picks the loops' instruction set, and a bad value is refused with the choices",

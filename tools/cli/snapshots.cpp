@@ -2,6 +2,8 @@
 
 #include "cli/atomic_file.hpp"
 
+#include "bonds/bond_loop.hpp"
+
 #include <cstdint>
 #include <cstdio>
 #include <limits>
@@ -85,9 +87,15 @@ void Snapshots::write(const dem::Engine& engine) {
       ++broken_per_element[b.i[k]];
       ++broken_per_element[b.j[k]];
     }
-    // The force on j along i -> j: positive when the bond pulls j back (tension).
+  }
+  // The force on j along i -> j: positive when the bond pulls j back (tension). Bond forces are
+  // not stored; each is evaluated again, with the bits of the last force evaluation.
+  const double dT = engine.evaluated_temperature_offset();
+  const auto bonds = static_cast<std::ptrdiff_t>(nb);
+#pragma omp parallel for schedule(static) num_threads(engine.threads())
+  for (std::ptrdiff_t k = 0; k < bonds; ++k) {
     const dem::Vec3 d = el.position.get(b.j[k]) - el.position.get(b.i[k]);
-    axial[k] = -b.force_j.get(k).dot(d) / d.norm();
+    axial[k] = -dem::bond_result(el, b, static_cast<std::size_t>(k), dT).force_j.dot(d) / d.norm();
   }
 
   Appended data;
