@@ -21,6 +21,7 @@ struct BeamArrays {
   const double *rx, *ry, *rz;     // reference positions
   const double* radius;
   const double *qw, *qx, *qy, *qz;
+  const double *f0w, *f0x, *f0y, *f0z;  // the bonds' triads at bonding
   const ElementStore* el;  // for the class table and the scalar reference of the fix-up pass
   const BondStore* bonds;
   // Results of bond b go to index b - out_base: the whole bond set (out_base 0) or a block's
@@ -61,6 +62,10 @@ BeamArrays arrays_of(const ElementStore& el, const BondStore& b, const ResultPoi
           el.orientation.x.data(),
           el.orientation.y.data(),
           el.orientation.z.data(),
+          b.frame0.w.data(),
+          b.frame0.x.data(),
+          b.frame0.y.data(),
+          b.frame0.z.data(),
           &el,
           &b,
           out.fx,
@@ -140,20 +145,16 @@ BeamResult reference_result(const ElementStore& el, const BondStore& bonds, std:
 }
 
 // Re-evaluates, with the scalar reference, the intact bonds of [begin, end) that the vector pass
-// could not finish: a twist ratio beyond the polynomial's range, or the triad's other branch.
+// could not finish: a twist ratio beyond the polynomial's range.
 void fix_up_range(const BeamArrays& a, std::ptrdiff_t begin, std::ptrdiff_t end) {
   const ElementStore& el = *a.el;
   const BondStore& bonds = *a.bonds;
   for (std::ptrdiff_t b = begin; b < end; ++b) {
     if (bonds.broken[b]) continue;
     const BondConstants k = bond_constants(el, bonds, static_cast<std::size_t>(b));
-    const Vec3 d0 = el.reference_position.get(bonds.j[b]) - el.reference_position.get(bonds.i[b]);
-    double c;
-    beam_law::frame0(d0.x(), d0.y(), d0.z(), k.l0, c);
     const ReferenceBeam ref = reference_beam(el, bonds, static_cast<std::size_t>(b), k, a.dT);
     const beam_law::In in = beam_input(ref.kinematics, ref.stiffness);
-    if (twist_polynomial_applies(beam_law::twist_ratio(beam_law::kinematics(in))) && beam_law::frame0_applies(c))
-      continue;
+    if (twist_polynomial_applies(beam_law::twist_ratio(beam_law::kinematics(in)))) continue;
     const BeamResult r = cohesive_beam(ref.kinematics, ref.stiffness);
     const std::ptrdiff_t o = b - a.out_base;
     a.fx[o] = r.force_j.x();
@@ -189,9 +190,7 @@ __attribute__((always_inline)) inline void prefetch_far_ends(const BeamArrays& a
 
 // Bonds [begin, end): constants, then the beam law with the twist polynomial, vectorised across
 // bonds. An intact bond outside the polynomial's range (|t| > 0.05, a twist of more than 5.7
-// degrees: rare), or whose chord points within 1.4e-6 rad of -x at bonding (where the triad
-// takes Eigen's other branch), is evaluated again afterwards, one at a time, by the scalar
-// reference. Vector lanes and scalar code give the same bits, so neither the split between
+// degrees: rare) is evaluated again afterwards, one at a time, by the scalar reference. Vector lanes and scalar code give the same bits, so neither the split between
 // threads nor the one between vector lanes shows in the result.
 template <bool Series>
 __attribute__((always_inline)) inline void beam_range(const BeamArrays& a, std::ptrdiff_t begin, std::ptrdiff_t end) {
@@ -203,6 +202,7 @@ __attribute__((always_inline)) inline void beam_range(const BeamArrays& a, std::
   const double *__restrict rx = a.rx, *__restrict ry = a.ry, *__restrict rz = a.rz;
   const double* __restrict radius = a.radius;
   const double *__restrict qw = a.qw, *__restrict qx = a.qx, *__restrict qy = a.qy, *__restrict qz = a.qz;
+  const double *__restrict f0w = a.f0w, *__restrict f0x = a.f0x, *__restrict f0y = a.f0y, *__restrict f0z = a.f0z;
   double *__restrict fx = a.fx, *__restrict fy = a.fy, *__restrict fz = a.fz;
   double *__restrict tix = a.tix, *__restrict tiy = a.tiy, *__restrict tiz = a.tiz;
   double *__restrict tjx = a.tjx, *__restrict tjy = a.tjy, *__restrict tjz = a.tjz;
@@ -235,15 +235,13 @@ __attribute__((always_inline)) inline void beam_range(const BeamArrays& a, std::
       const std::int64_t cls = chunk_class[b - c0];
       const double d0x = rx[j] - rx[i], d0y = ry[j] - ry[i], d0z = rz[j] - rz[i];
       const double l0 = beam_law::length(d0x, d0y, d0z);
-      double c;
-      const beam_law::Q f0 = beam_law::frame0(d0x, d0y, d0z, l0, c);
       const ClassConstants k = class_constants<Series>(classes, cls, radius[i] + radius[j], l0);
       const beam_law::In in{px[j] - px[i],
                             py[j] - py[i],
                             pz[j] - pz[i],
                             {qw[i], qx[i], qy[i], qz[i]},
                             {qw[j], qx[j], qy[j], qz[j]},
-                            f0,
+                            {f0w[b], f0x[b], f0y[b], f0z[b]},
                             l0 * (1.0 + k.alpha * dT),
                             k.k.k_axial,
                             k.k.k_bend,
@@ -252,7 +250,7 @@ __attribute__((always_inline)) inline void beam_range(const BeamArrays& a, std::
       const double t = beam_law::twist_ratio(kin);
       const beam_law::Out o = beam_law::forces(in, kin, twist_polynomial(t));
       const std::uint64_t keep = chunk_keep[b - c0];
-      outside |= keep & -static_cast<std::uint64_t>(!(twist_polynomial_applies(t) & beam_law::frame0_applies(c)));
+      outside |= keep & -static_cast<std::uint64_t>(!twist_polynomial_applies(t));
       // Broken bonds write exact +0 (not 0 * result, which may be -0 or NaN). A bit mask rather
       // than a conditional: with a conditional, the compiler branches around the whole beam law
       // and the loop no longer vectorises.
@@ -341,6 +339,20 @@ BondConstants bond_constants(const ElementStore& el, const BondStore& bonds, std
   return k;
 }
 
+void derive_bond_frames(const ElementStore& el, BondStore& bonds) {
+  bonds.frame0.resize_identity(bonds.size());
+  for (std::size_t b = 0; b < bonds.size(); ++b)
+    bonds.frame0.set(b, beam_frame0(el.reference_position.get(bonds.i[b]), el.reference_position.get(bonds.j[b])));
+}
+
+namespace {
+void require_frames(const BondStore& bonds) {
+  if (bonds.frame0.size() != bonds.size())
+    throw std::invalid_argument("bond loop: " + std::to_string(bonds.frame0.size()) + " triads at bonding for " +
+                                std::to_string(bonds.size()) + " bonds (derive_bond_frames() not called)");
+}
+}  // namespace
+
 bool beam_loop_isa_available(BeamLoopIsa isa) {
   switch (isa) {
     case BeamLoopIsa::x86_64_v4: return __builtin_cpu_supports("x86-64-v4");
@@ -390,6 +402,7 @@ void evaluate_bonds(const ElementStore& el, const BondStore& bonds, BondResults&
                     BeamLoopIsa isa) {
   if (!beam_loop_isa_available(isa))
     throw std::invalid_argument(std::string("bond loop: this CPU lacks ") + beam_loop_isa_name(isa));
+  require_frames(bonds);
   out.resize(bonds.size());
   const BeamArrays a = arrays_of(el, bonds, pointers_of(out), 0, dT);
   const BeamRange range = beam_range_for(isa);
@@ -526,6 +539,7 @@ void BondPass::evaluate_and_gather(ElementStore& el, const BondStore& bonds, con
     gather_bond_forces(el, fallback_, adj, virial_sum, threads);
     return;
   }
+  require_frames(bonds);
   const BeamRange range = beam_range_for(beam_loop_isa());
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(el.size());
   const int team = static_cast<std::ptrdiff_t>(bonds.size()) >= kParallelMinimum ? threads : 1;

@@ -27,6 +27,9 @@ struct BondConstants {
   Quat frame0 = Quat::Identity();  // lab axes -> beam triad at bonding
 };
 BondConstants bond_constants(const ElementStore& el, const BondStore& bonds, std::size_t b);
+// Fills bonds.frame0 (the triads at bonding the bond loop reads) from the ends' reference
+// positions; the loop refuses bonds without them.
+void derive_bond_frames(const ElementStore& el, BondStore& bonds);
 
 // Instruction sets the beam loop is compiled for; all give the same bits (IEEE operations in
 // one fixed order, no contraction), the wider ones in fewer instructions.

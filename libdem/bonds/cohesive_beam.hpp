@@ -105,24 +105,6 @@ __attribute__((always_inline)) inline Stiffness stiffness(double E, double G, do
 // Two beams end to end, each half as long: 2 a b / (a + b).
 __attribute__((always_inline)) inline double series(double a, double b) { return 2.0 * a * b / (a + b); }
 
-// The beam triad at bonding from the initial chord d0 of length l0: the shortest rotation taking
-// the lab x axis onto the chord, operation by operation as Eigen's
-// Quaternion::FromTwoVectors(UnitX, d0.normalized()) computes it (which normalises once more).
-// `c` is the cosine of the angle between x and the chord: where c < -1 + 1e-12, Eigen takes
-// another branch (an SVD), which the callers leave to beam_frame0().
-__attribute__((always_inline)) inline Q frame0(double d0x, double d0y, double d0z, double l0, double& c) {
-  const double bx = d0x / l0, by = d0y / l0, bz = d0z / l0;  // d0.normalized()
-  const double n = length(bx, by, bz);
-  const double v1x = bx / n, v1y = by / n, v1z = bz / n;
-  c = (v1x * 1.0 + v1y * 0.0) + v1z * 0.0;
-  // (1, 0, 0) x v1, with Eigen's products by 0 and 1 kept (they fix the signs of zeros).
-  const double ax = 0.0 * v1z - 0.0 * v1y, ay = 0.0 * v1x - 1.0 * v1z, az = 1.0 * v1y - 0.0 * v1x;
-  const double sq = std::sqrt((1.0 + c) * 2.0);
-  const double invs = 1.0 / sq;
-  return {sq * 0.5, ax * invs, ay * invs, az * invs};
-}
-__attribute__((always_inline)) inline bool frame0_applies(double c) { return !(c < -1.0 + 1e-12); }
-
 // The kinematics of a beam: chord, bending rotations and the relative rotation's twist part.
 struct Kinematics {
   double L;              // current length [m]

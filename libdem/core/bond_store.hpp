@@ -38,11 +38,13 @@ struct BondStore {
   std::vector<std::uint8_t> material; // index into the material table
   std::vector<std::uint8_t> broken;   // 1 once broken; broken bonds carry nothing
 
-  // A bond's constants (free length, stiffness, expansion, triad at bonding) are not stored:
-  // the bond loop derives them, each iteration, from its ends' reference positions and radii
-  // and its class (bond_constants() in bonds/bond_loop.hpp). That saves 72 bytes per bond, a
-  // third of the engine's memory, and the bond loop streams less.
+  // A bond's free length, stiffness and expansion are not stored: the bond loop derives them,
+  // each iteration, from its ends' reference positions and radii and its class
+  // (bond_constants() in bonds/bond_loop.hpp), which saves 40 bytes per bond and streams less.
+  // Its triad at bonding is kept (derive_bond_frames()): deriving it took 7 of the beam law's
+  // 15 divisions and 2 of its 4 square roots, for 32 bytes.
   BondClasses classes;                // derived from the materials; not state
+  QuatArray frame0;                   // lab axes -> beam triad at bonding; derived, not state
 
   // The bonds' forces are not stored either: the bond pass (bonds/bond_loop.hpp) keeps each
   // block's results in a per-thread scratch and sums them into the elements at once. Whoever

@@ -111,38 +111,6 @@ TEST_CASE("the vectorised bond loop gives the one-beam evaluator's bits on every
   CHECK(isas >= 1);
 }
 
-TEST_CASE("the bond loop's triad at bonding is Eigen's FromTwoVectors bit for bit, in every direction",
-          "[bonds][determinism]") {
-  // Chords over the whole sphere, the axes and the near-axis directions included (but not the
-  // 1.4e-6 rad cone about -x, where Eigen takes its SVD branch and the loop defers to it).
-  std::mt19937_64 rng(11);
-  std::normal_distribution<double> n(0.0, 1.0);
-  std::vector<Vec3> chords = {Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ(), -Vec3::UnitY(), -Vec3::UnitZ(),
-                              Vec3(1, 1e-9, 0), Vec3(-1, 1e-3, 0), Vec3(-1, 0, 1e-5)};
-  for (int k = 0; k < 20000; ++k) chords.emplace_back(n(rng), n(rng), n(rng));
-  std::size_t checked = 0;
-  for (const Vec3& dir : chords) {
-    const Vec3 xi(1e-3, 2e-3, 3e-3), xj = xi + 1e-4 * dir;
-    const Vec3 d0 = xj - xi;
-    const double l0 = d0.norm();
-    double c;
-    const beam_law::Q q = beam_law::frame0(d0.x(), d0.y(), d0.z(), l0, c);
-    REQUIRE(beam_law::frame0_applies(c));
-    const Quat e = beam_frame0(xi, xj);
-    INFO("chord " << dir.transpose());
-    CHECK(std::memcmp(&q.w, &e.coeffs()[3], sizeof(double)) == 0);
-    CHECK(std::memcmp(&q.x, &e.coeffs()[0], sizeof(double)) == 0);
-    CHECK(std::memcmp(&q.y, &e.coeffs()[1], sizeof(double)) == 0);
-    CHECK(std::memcmp(&q.z, &e.coeffs()[2], sizeof(double)) == 0);
-    CHECK(std::sqrt((d0.x() * d0.x() + d0.y() * d0.y()) + d0.z() * d0.z()) == l0);
-    ++checked;
-  }
-  CHECK(checked == chords.size());
-  double c;
-  beam_law::frame0(-1.0, 1e-9, 0.0, std::sqrt(1.0 + 1e-18), c);
-  CHECK_FALSE(beam_law::frame0_applies(c));  // the SVD branch: left to beam_frame0()
-}
-
 TEST_CASE("the blocked bond pass gives the two passes' bits on every team size, planning again on a change",
           "[bonds][determinism]") {
   // 16^3 elements: eight blocks of the pass, and thread ranges that split blocks.
