@@ -479,11 +479,15 @@ void gather_bond_forces(ElementStore& el, const BondResults& results, const Adja
 }
 
 // The split of the elements into thread ranges is OpenMP's static one, [n t / nt, n (t + 1) / nt).
+// (A split with the same number of bonds per thread, by their i end, was tried: at 2k, 10k and
+// 100k elements the second thread then took 18-60 % longer than the first, against 8-14 % one
+// way or the other with this split.)
 // Element e of thread t is late when one of its bonds has its i end before the range (it was
 // evaluated by an earlier thread); a bond whose j end is beyond the range has a late j end.
-// Each end of a bond at a late element gets a slot; slots are numbered in the order the sums
-// read them (late elements ascending, each element's bonds in CSR order), and listed in the
-// order the pass fills them (bonds ascending, the j end before the i end).
+// Each end of a bond at a late element gets a slot. Each thread fills its own run of slots in
+// the order it meets them (bonds ascending, the j end before the i end), so that two threads
+// never write one cache line (runs start on a multiple of 8 slots, 448 bytes); the sums read
+// each late element's slots in CSR order through consume_slot_.
 void BondPass::plan(const BondStore& bonds, const Adjacency& adj, std::size_t elements, int team) {
   const std::size_t n = elements;
   const auto nt = static_cast<std::size_t>(team);
@@ -491,7 +495,7 @@ void BondPass::plan(const BondStore& bonds, const Adjacency& adj, std::size_t el
   late_elements_.clear();
   late_offset_.assign(1, 0);
   late_begin_.assign(nt + 1, 0);
-  std::vector<std::uint32_t> slot_base(n, 0);  // a late element's first slot
+  std::vector<std::uint32_t> entry_base(n, 0);  // a late element's first entry in consume_slot_
   std::size_t max_block = 0;
   for (std::size_t t = 0; t < nt; ++t) {
     const std::size_t e_begin = n * t / nt, e_end = n * (t + 1) / nt;
@@ -500,7 +504,7 @@ void BondPass::plan(const BondStore& bonds, const Adjacency& adj, std::size_t el
     for (std::size_t e = e_begin; e < e_end; ++e) {
       if (adj.offset[e] < adj.offset[e + 1] && (adj.entry[adj.offset[e]] >> 1) < mine) {
         late_[e] = 1;
-        slot_base[e] = late_offset_.back();
+        entry_base[e] = late_offset_.back();
         late_elements_.push_back(static_cast<Index>(e));
         late_offset_.push_back(late_offset_.back() + (adj.offset[e + 1] - adj.offset[e]));
       }
@@ -510,21 +514,23 @@ void BondPass::plan(const BondStore& bonds, const Adjacency& adj, std::size_t el
           max_block, adj.first_bond[std::min(e0 + kGatherBlock, e_end)] - adj.first_bond[e0]);
   }
   late_begin_[nt] = late_elements_.size();
-  // The fill order: a cursor per late element walks its slots in CSR order, which is bond order.
+  // The fill order: a cursor per late element walks its entries in CSR order, which is bond order.
   std::vector<std::uint32_t> cursor(n, 0);
-  production_slot_.clear();
+  consume_slot_.assign(late_offset_.back(), 0);
   production_begin_.assign(nt + 1, 0);
+  std::uint32_t slot = 0;
   for (std::size_t t = 0; t < nt; ++t) {
-    production_begin_[t] = production_slot_.size();
+    slot = (slot + 7) / 8 * 8;
+    production_begin_[t] = slot;
     const std::size_t e_begin = n * t / nt, e_end = n * (t + 1) / nt;
     for (std::uint32_t b = adj.first_bond[e_begin]; b < adj.first_bond[e_end]; ++b) {
       const Index i = bonds.i[b], j = bonds.j[b];
-      if (late_[j]) production_slot_.push_back(slot_base[j] + cursor[j]++);
-      if (late_[i]) production_slot_.push_back(slot_base[i] + cursor[i]++);
+      if (late_[j]) consume_slot_[entry_base[j] + cursor[j]++] = slot++;
+      if (late_[i]) consume_slot_[entry_base[i] + cursor[i]++] = slot++;
     }
   }
-  production_begin_[nt] = production_slot_.size();
-  set_aside_.assign(kSlotValues * late_offset_.back(), 0.0);
+  production_begin_[nt] = slot;
+  set_aside_.assign(kSlotValues * slot, 0.0);
   scratch_stride_ = (max_block + 7) / 8 * 8;
   scratch_.assign(nt, std::vector<double>(10 * scratch_stride_));
   team_ = team;
@@ -545,12 +551,15 @@ void BondPass::evaluate_and_gather(ElementStore& el, const BondStore& bonds, con
   const int team = static_cast<std::ptrdiff_t>(bonds.size()) >= kParallelMinimum ? threads : 1;
   const SumPointers sum{el.force.x.data(),  el.force.y.data(),  el.force.z.data(), el.torque.x.data(),
                         el.torque.y.data(), el.torque.z.data(), virial_sum};
+  // Planned outside the parallel region, where an exception (memory) reaches the caller.
+  if (team_ != team || elements_ != el.size() || bond_count_ != bonds.size()) plan(bonds, adj, el.size(), team);
 #pragma omp parallel num_threads(team)
   {
     const int nt = omp_get_num_threads();
+    // Only if OpenMP gives fewer threads than asked (a thread limit); the single's implicit
+    // barrier makes every thread see the new plan.
 #pragma omp single
-    if (team_ != nt || elements_ != el.size() || bond_count_ != bonds.size()) plan(bonds, adj, el.size(), nt);
-    // (the single's implicit barrier: every thread sees the plan)
+    if (team_ != nt) plan(bonds, adj, el.size(), nt);
     const std::ptrdiff_t t = omp_get_thread_num();
     const std::ptrdiff_t e_begin = n * t / nt, e_end = n * (t + 1) / nt;
     double* scratch = scratch_[static_cast<std::size_t>(t)].data();
@@ -560,7 +569,7 @@ void BondPass::evaluate_and_gather(ElementStore& el, const BondStore& bonds, con
     const Index* __restrict J = bonds.j.data();
     const std::uint8_t* __restrict late = late_.data();
     const std::uint32_t* __restrict first_bond = adj.first_bond.data();
-    const std::uint32_t* slot = production_slot_.data() + production_begin_[static_cast<std::size_t>(t)];
+    std::size_t slot = production_begin_[static_cast<std::size_t>(t)];
     double* __restrict aside = set_aside_.data();
     for (std::ptrdiff_t e = e_begin; e < e_end; ++e)
       sum.fx[e] = sum.fy[e] = sum.fz[e] = sum.tx[e] = sum.ty[e] = sum.tz[e] = sum.w[e] = 0.0;
@@ -586,7 +595,7 @@ void BondPass::evaluate_and_gather(ElementStore& el, const BondStore& bonds, con
           const double fx = out.fx[k], fy = out.fy[k], fz = out.fz[k], v = out.virial[k];
           const Index j = J[b];
           if (late[j]) {
-            double* s = aside + kSlotValues * *slot++;
+            double* s = aside + kSlotValues * slot++;
             s[0] = fx, s[1] = fy, s[2] = fz, s[3] = out.tjx[k], s[4] = out.tjy[k], s[5] = out.tjz[k], s[6] = v;
           } else {
             sum.fx[j] += fx;
@@ -598,7 +607,7 @@ void BondPass::evaluate_and_gather(ElementStore& el, const BondStore& bonds, con
             sum.w[j] += v;
           }
           if (e_late) {
-            double* s = aside + kSlotValues * *slot++;
+            double* s = aside + kSlotValues * slot++;
             s[0] = fx, s[1] = fy, s[2] = fz, s[3] = out.tix[k], s[4] = out.tiy[k], s[5] = out.tiz[k], s[6] = v;
           } else {
             sx -= fx;
@@ -622,8 +631,9 @@ void BondPass::evaluate_and_gather(ElementStore& el, const BondStore& bonds, con
          ++l) {
       const Index e = late_elements_[l];
       double sx = 0, sy = 0, sz = 0, tx = 0, ty = 0, tz = 0, w = 0;
-      const double* s = aside + kSlotValues * late_offset_[l];
-      for (std::uint32_t k = adj.offset[e]; k < adj.offset[e + 1]; ++k, s += kSlotValues) {
+      const std::uint32_t* entry_slot = consume_slot_.data() + late_offset_[l];
+      for (std::uint32_t k = adj.offset[e]; k < adj.offset[e + 1]; ++k) {
+        const double* s = aside + kSlotValues * entry_slot[k - adj.offset[e]];
         if (adj.entry[k] & 1u) {  // e is the bond's j end
           sx += s[0];
           sy += s[1];
@@ -646,7 +656,7 @@ void BondPass::evaluate_and_gather(ElementStore& el, const BondStore& bonds, con
 
 std::size_t BondPass::memory_bytes() const {
   std::size_t n = late_.capacity() + late_elements_.capacity() * sizeof(Index) +
-                  (late_offset_.capacity() + production_slot_.capacity()) * sizeof(std::uint32_t) +
+                  (late_offset_.capacity() + consume_slot_.capacity()) * sizeof(std::uint32_t) +
                   (late_begin_.capacity() + production_begin_.capacity()) * sizeof(std::size_t) +
                   set_aside_.capacity() * sizeof(double);
   for (const auto& s : scratch_) n += s.capacity() * sizeof(double);

@@ -87,10 +87,10 @@ class BondPass {
   std::size_t elements_ = 0, bond_count_ = 0;
   std::vector<std::uint8_t> late_;               // per element: 1 if its sums wait for the barrier
   std::vector<Index> late_elements_;             // those elements, ascending
-  std::vector<std::uint32_t> late_offset_;       // first slot of each late element (size + 1)
+  std::vector<std::uint32_t> late_offset_;       // each late element's first entry in consume_slot_
   std::vector<std::size_t> late_begin_;          // per thread: its first late element (team + 1)
-  std::vector<std::uint32_t> production_slot_;   // slots in the order the pass fills them
-  std::vector<std::size_t> production_begin_;    // per thread: its first production slot
+  std::vector<std::uint32_t> consume_slot_;      // per late element, its bonds' slots in CSR order
+  std::vector<std::size_t> production_begin_;    // per thread: the first slot of its run
   std::vector<double> set_aside_;                // 7 values per slot: f_j, the end's torque, virial
   std::size_t scratch_stride_ = 0;               // bonds per component of a thread's scratch
   std::vector<std::vector<double>> scratch_;     // per thread: 10 components of scratch_stride_
