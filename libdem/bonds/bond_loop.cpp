@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace dem {
 namespace {
@@ -33,6 +34,12 @@ struct BeamArrays {
   std::ptrdiff_t out_base;
   double dT;
 };
+
+// Thread t's share [first, second) of n items split among nt threads: OpenMP's static split,
+// written out so that the bond pass's plan and the pass itself cut at the same places.
+std::pair<std::size_t, std::size_t> thread_range(std::size_t n, std::size_t t, std::size_t nt) {
+  return {n * t / nt, n * (t + 1) / nt};
+}
 
 // Where the beam loop writes: ten arrays of results.
 struct ResultPointers {
@@ -190,8 +197,9 @@ __attribute__((always_inline)) inline void prefetch_far_ends(const BeamArrays& a
 
 // Bonds [begin, end): constants, then the beam law with the twist polynomial, vectorised across
 // bonds. An intact bond outside the polynomial's range (|t| > 0.05, a twist of more than 5.7
-// degrees: rare) is evaluated again afterwards, one at a time, by the scalar reference. Vector lanes and scalar code give the same bits, so neither the split between
-// threads nor the one between vector lanes shows in the result.
+// degrees: rare) is evaluated again afterwards, one at a time, by the scalar reference. Vector
+// lanes and scalar code give the same bits, so neither the split between threads nor the one
+// between vector lanes shows in the result.
 template <bool Series>
 __attribute__((always_inline)) inline void beam_range(const BeamArrays& a, std::ptrdiff_t begin, std::ptrdiff_t end) {
   // Every pointer in a local of its own: the vectoriser then sees plain arrays (through the
@@ -412,7 +420,9 @@ void evaluate_bonds(const ElementStore& el, const BondStore& bonds, BondResults&
   {
     // The static schedule's split of [0, n) by hand, so that each thread runs one vector loop.
     const std::ptrdiff_t t = omp_get_thread_num(), nt = omp_get_num_threads();
-    range(a, n * t / nt, n * (t + 1) / nt);
+    const auto [begin, end] =
+        thread_range(static_cast<std::size_t>(n), static_cast<std::size_t>(t), static_cast<std::size_t>(nt));
+    range(a, static_cast<std::ptrdiff_t>(begin), static_cast<std::ptrdiff_t>(end));
   }
 }
 
@@ -464,6 +474,12 @@ constexpr std::size_t kSlotValues = 7;
 // lies beyond the block: those lines left the cache long ago (the block's own are in it).
 constexpr std::ptrdiff_t kScatterAhead = 16;
 
+// One bond end's results into its slot: the force on j, the end's moment, the virial.
+__attribute__((always_inline)) inline void set_aside(double* s, double fx, double fy, double fz, double tx, double ty,
+                                                     double tz, double v) {
+  s[0] = fx, s[1] = fy, s[2] = fz, s[3] = tx, s[4] = ty, s[5] = tz, s[6] = v;
+}
+
 // The element sums the pass writes.
 struct SumPointers {
   double *fx, *fy, *fz, *tx, *ty, *tz, *w;
@@ -498,7 +514,7 @@ void BondPass::plan(const BondStore& bonds, const Adjacency& adj, std::size_t el
   std::vector<std::uint32_t> entry_base(n, 0);  // a late element's first entry in consume_slot_
   std::size_t max_block = 0;
   for (std::size_t t = 0; t < nt; ++t) {
-    const std::size_t e_begin = n * t / nt, e_end = n * (t + 1) / nt;
+    const auto [e_begin, e_end] = thread_range(n, t, nt);
     const std::uint32_t mine = adj.first_bond[e_begin];
     late_begin_[t] = late_elements_.size();
     for (std::size_t e = e_begin; e < e_end; ++e) {
@@ -522,7 +538,7 @@ void BondPass::plan(const BondStore& bonds, const Adjacency& adj, std::size_t el
   for (std::size_t t = 0; t < nt; ++t) {
     slot = (slot + 7) / 8 * 8;
     production_begin_[t] = slot;
-    const std::size_t e_begin = n * t / nt, e_end = n * (t + 1) / nt;
+    const auto [e_begin, e_end] = thread_range(n, t, nt);
     for (std::uint32_t b = adj.first_bond[e_begin]; b < adj.first_bond[e_end]; ++b) {
       const Index i = bonds.i[b], j = bonds.j[b];
       if (late_[j]) consume_slot_[entry_base[j] + cursor[j]++] = slot++;
@@ -547,7 +563,6 @@ void BondPass::evaluate_and_gather(ElementStore& el, const BondStore& bonds, con
   }
   require_frames(bonds);
   const BeamRange range = beam_range_for(beam_loop_isa());
-  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(el.size());
   const int team = static_cast<std::ptrdiff_t>(bonds.size()) >= kParallelMinimum ? threads : 1;
   const SumPointers sum{el.force.x.data(),  el.force.y.data(),  el.force.z.data(), el.torque.x.data(),
                         el.torque.y.data(), el.torque.z.data(), virial_sum};
@@ -561,7 +576,8 @@ void BondPass::evaluate_and_gather(ElementStore& el, const BondStore& bonds, con
 #pragma omp single
     if (team_ != nt) plan(bonds, adj, el.size(), nt);
     const std::ptrdiff_t t = omp_get_thread_num();
-    const std::ptrdiff_t e_begin = n * t / nt, e_end = n * (t + 1) / nt;
+    const auto [first, last] = thread_range(el.size(), static_cast<std::size_t>(t), static_cast<std::size_t>(nt));
+    const auto e_begin = static_cast<std::ptrdiff_t>(first), e_end = static_cast<std::ptrdiff_t>(last);
     double* scratch = scratch_[static_cast<std::size_t>(t)].data();
     const std::size_t S = scratch_stride_;
     const ResultPointers out{scratch,         scratch + S,     scratch + 2 * S, scratch + 3 * S, scratch + 4 * S,
@@ -595,8 +611,7 @@ void BondPass::evaluate_and_gather(ElementStore& el, const BondStore& bonds, con
           const double fx = out.fx[k], fy = out.fy[k], fz = out.fz[k], v = out.virial[k];
           const Index j = J[b];
           if (late[j]) {
-            double* s = aside + kSlotValues * slot++;
-            s[0] = fx, s[1] = fy, s[2] = fz, s[3] = out.tjx[k], s[4] = out.tjy[k], s[5] = out.tjz[k], s[6] = v;
+            set_aside(aside + kSlotValues * slot++, fx, fy, fz, out.tjx[k], out.tjy[k], out.tjz[k], v);
           } else {
             sum.fx[j] += fx;
             sum.fy[j] += fy;
@@ -607,8 +622,7 @@ void BondPass::evaluate_and_gather(ElementStore& el, const BondStore& bonds, con
             sum.w[j] += v;
           }
           if (e_late) {
-            double* s = aside + kSlotValues * slot++;
-            s[0] = fx, s[1] = fy, s[2] = fz, s[3] = out.tix[k], s[4] = out.tiy[k], s[5] = out.tiz[k], s[6] = v;
+            set_aside(aside + kSlotValues * slot++, fx, fy, fz, out.tix[k], out.tiy[k], out.tiz[k], v);
           } else {
             sx -= fx;
             sy -= fy;

@@ -11,7 +11,6 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
-#include <cstring>
 #include <random>
 
 using namespace dem;
@@ -26,6 +25,12 @@ BeamResult expected(const ElementStore& el, const BondStore& bonds, std::size_t 
   const BondConstants k = bond_constants(el, bonds, b);
   return cohesive_beam({el.position.get(i), el.position.get(j), el.orientation.get(i), el.orientation.get(j), k.frame0},
                        {k.l0 * (1.0 + k.alpha * dT), k.k_axial, k.k_bend, k.k_twist});
+}
+
+// A result's ten numbers, for a bitwise comparison.
+std::vector<double> values_of(const BeamResult& r) {
+  return {r.force_j.x(),  r.force_j.y(),  r.force_j.z(),  r.torque_i.x(), r.torque_i.y(),
+          r.torque_i.z(), r.torque_j.x(), r.torque_j.y(), r.torque_j.z(), r.virial};
 }
 
 }  // namespace
@@ -72,11 +77,7 @@ TEST_CASE("the vectorised bond loop gives the one-beam evaluator's bits on every
   for (std::size_t b = 0; b < bonds.size(); ++b) {
     const BeamResult r = expected(el, bonds, b, dT);
     const BeamResult one = bond_result(el, bonds, b, dT);  // the one-at-a-time form the pass's users call
-    one_differs += !same_bits(std::vector<double>{one.force_j.x(), one.force_j.y(), one.force_j.z(), one.torque_i.x(),
-                                        one.torque_i.y(), one.torque_i.z(), one.torque_j.x(), one.torque_j.y(),
-                                        one.torque_j.z(), one.virial},
-                    std::vector<double>{r.force_j.x(), r.force_j.y(), r.force_j.z(), r.torque_i.x(), r.torque_i.y(),
-                                        r.torque_i.z(), r.torque_j.x(), r.torque_j.y(), r.torque_j.z(), r.virial});
+    one_differs += !same_bits(values_of(one), values_of(r));
     ref.force_j.set(b, r.force_j);
     ref.torque_i.set(b, r.torque_i);
     ref.torque_j.set(b, r.torque_j);

@@ -53,7 +53,7 @@ TEST_CASE("equivalent stress of a stretched element: eq. 13 by hand", "[failure]
   Mat3 hand = Mat3::Zero();
   for (std::size_t k = 0; k < b.size(); ++k) {
     const Vec3 r = el.position.get(b.j[k]) - el.position.get(0);  // r_ij from element 0
-    const Vec3 f = -bond_result(el, b, k, e.evaluated_temperature_offset()).force_j;           // force on element 0
+    const Vec3 f = -bond_result(el, b, k, e.evaluated_temperature_offset()).force_j;  // force on element 0
     hand += 0.5 * (r * f.transpose() + f * r.transpose());
   }
   hand /= 2.0 * e.element_volume(0);
