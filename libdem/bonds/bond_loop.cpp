@@ -18,10 +18,8 @@ namespace {
 struct BeamArrays {
   const Index *i, *j;
   const std::uint8_t *type, *material, *broken;
-  const double *px, *py, *pz;     // positions
-  const double *rx, *ry, *rz;     // reference positions
-  const double* radius;
-  const double *qw, *qx, *qy, *qz;
+  const double* rec;                    // the elements' records (ElementRecord), kRecord per element
+  const double* l0;                     // the bonds' lengths at bonding
   const double *f0w, *f0x, *f0y, *f0z;  // the bonds' triads at bonding
   const ElementStore* el;  // for the class table and the scalar reference of the fix-up pass
   const BondStore* bonds;
@@ -34,6 +32,35 @@ struct BeamArrays {
   std::ptrdiff_t out_base;
   double dT;
 };
+
+// What the beam loop reads of an element, packed as one 64-byte record per element (position,
+// orientation, radius), so that a bond's far j end is one cache line, not seven lines of seven
+// arrays. The pass packs the records at its start from the element arrays (a stream over the
+// elements, about 6 ns per element here) and reads nothing else of the elements.
+constexpr std::ptrdiff_t kRecord = 8;
+enum ElementRecord : std::ptrdiff_t { kPx, kPy, kPz, kQw, kQx, kQy, kQz, kRadius };
+
+// Elements [begin, end) into their records.
+void pack_records(const ElementStore& el, double* __restrict rec, std::ptrdiff_t begin, std::ptrdiff_t end) {
+  const double *__restrict px = el.position.x.data(), *__restrict py = el.position.y.data(),
+                           *__restrict pz = el.position.z.data();
+  const double *__restrict qw = el.orientation.w.data(), *__restrict qx = el.orientation.x.data(),
+                           *__restrict qy = el.orientation.y.data(), *__restrict qz = el.orientation.z.data();
+  const double* __restrict radius = el.radius.data();
+  for (std::ptrdiff_t e = begin; e < end; ++e) {
+    double* r = rec + kRecord * e;
+    r[kPx] = px[e], r[kPy] = py[e], r[kPz] = pz[e];
+    r[kQw] = qw[e], r[kQx] = qx[e], r[kQy] = qy[e], r[kQz] = qz[e];
+    r[kRadius] = radius[e];
+  }
+}
+
+// n rows of kRecord doubles in `storage`, the first on a 64-byte boundary (a row per cache line).
+double* rows_in(std::vector<double>& storage, std::size_t n) {
+  if (storage.size() < kRecord * (n + 1)) storage.assign(kRecord * (n + 1), 0.0);
+  const auto address = reinterpret_cast<std::uintptr_t>(storage.data());
+  return storage.data() + ((64 - address % 64) % 64) / sizeof(double);
+}
 
 // Thread t's share [first, second) of n items split among nt threads: OpenMP's static split,
 // written out so that the bond pass's plan and the pass itself cut at the same places.
@@ -51,24 +78,15 @@ ResultPointers pointers_of(BondResults& r) {
           r.torque_i.z.data(), r.torque_j.x.data(), r.torque_j.y.data(), r.torque_j.z.data(), r.virial.data()};
 }
 
-BeamArrays arrays_of(const ElementStore& el, const BondStore& b, const ResultPointers& out, std::ptrdiff_t out_base,
-                     double dT) {
+BeamArrays arrays_of(const ElementStore& el, const BondStore& b, const double* records, const ResultPointers& out,
+                     std::ptrdiff_t out_base, double dT) {
   return {b.i.data(),
           b.j.data(),
           b.type.data(),
           b.material.data(),
           b.broken.data(),
-          el.position.x.data(),
-          el.position.y.data(),
-          el.position.z.data(),
-          el.reference_position.x.data(),
-          el.reference_position.y.data(),
-          el.reference_position.z.data(),
-          el.radius.data(),
-          el.orientation.w.data(),
-          el.orientation.x.data(),
-          el.orientation.y.data(),
-          el.orientation.z.data(),
+          records,
+          b.l0.data(),
           b.frame0.w.data(),
           b.frame0.x.data(),
           b.frame0.y.data(),
@@ -177,12 +195,11 @@ void fix_up_range(const BeamArrays& a, std::ptrdiff_t begin, std::ptrdiff_t end)
   }
 }
 
-// Bonds are evaluated in chunks of kBondChunk; before one chunk runs, the element data of the
-// next chunk's far j ends is prefetched. The i ends, the bond arrays and the j ends within
+// Bonds are evaluated in chunks of kBondChunk; before one chunk runs, the records of the next
+// chunk's far j ends are prefetched. The i ends, the bond arrays and the j ends within
 // kNearEnd elements of i are streams or recently touched lines, which the hardware prefetcher
 // covers. The rest (3 bonds in 10; at 1M elements, 1 in 8 has its j end more than 1,024
-// elements ahead along the Hilbert curve) would miss in each of its 11 arrays. Prefetches
-// change no result.
+// elements ahead along the Hilbert curve) would miss. Prefetches change no result.
 constexpr std::ptrdiff_t kBondChunk = 256;
 constexpr Index kNearEnd = 64;
 __attribute__((always_inline)) inline void prefetch_far_ends(const BeamArrays& a, std::ptrdiff_t begin,
@@ -190,9 +207,21 @@ __attribute__((always_inline)) inline void prefetch_far_ends(const BeamArrays& a
   for (std::ptrdiff_t b = begin; b < end; ++b) {
     const Index j = a.j[b];
     if (j - a.i[b] < kNearEnd) continue;
-    for (const double* v : {a.px, a.py, a.pz, a.qw, a.qx, a.qy, a.qz, a.rx, a.ry, a.rz, a.radius})
-      __builtin_prefetch(v + j);
+    __builtin_prefetch(a.rec + kRecord * j);
   }
+}
+// The bond arrays of bonds [begin, end), a line at a time. They are streams, but eleven at once
+// besides the records and the scratch, more than the hardware prefetcher follows: without this,
+// a quarter of the loop's time at 100k elements was spent waiting on the triads' loads.
+__attribute__((always_inline)) inline void prefetch_bond_data(const BeamArrays& a, std::ptrdiff_t begin,
+                                                              std::ptrdiff_t end) {
+  constexpr std::ptrdiff_t kLine = 64 / sizeof(double);
+  for (std::ptrdiff_t b = begin; b < end; b += kLine)
+    for (const double* v : {a.f0w, a.f0x, a.f0y, a.f0z, a.l0}) __builtin_prefetch(v + b);
+  for (std::ptrdiff_t b = begin; b < end; b += 64 / sizeof(Index))
+    for (const Index* v : {a.i, a.j}) __builtin_prefetch(v + b);
+  for (std::ptrdiff_t b = begin; b < end; b += 64)
+    for (const std::uint8_t* v : {a.type, a.material, a.broken}) __builtin_prefetch(v + b);
 }
 
 // Bonds [begin, end): constants, then the beam law with the twist polynomial, vectorised across
@@ -206,10 +235,7 @@ __attribute__((always_inline)) inline void beam_range(const BeamArrays& a, std::
   // struct, each access reloads the pointer, and the loop stays scalar).
   const Index *__restrict I = a.i, *__restrict J = a.j;
   const std::uint8_t *__restrict type = a.type, *__restrict material = a.material, *__restrict broken = a.broken;
-  const double *__restrict px = a.px, *__restrict py = a.py, *__restrict pz = a.pz;
-  const double *__restrict rx = a.rx, *__restrict ry = a.ry, *__restrict rz = a.rz;
-  const double* __restrict radius = a.radius;
-  const double *__restrict qw = a.qw, *__restrict qx = a.qx, *__restrict qy = a.qy, *__restrict qz = a.qz;
+  const double *__restrict rec = a.rec, *__restrict L0 = a.l0;
   const double *__restrict f0w = a.f0w, *__restrict f0x = a.f0x, *__restrict f0y = a.f0y, *__restrict f0z = a.f0z;
   double *__restrict fx = a.fx, *__restrict fy = a.fy, *__restrict fz = a.fz;
   double *__restrict tix = a.tix, *__restrict tiy = a.tiy, *__restrict tiz = a.tiz;
@@ -234,21 +260,25 @@ __attribute__((always_inline)) inline void beam_range(const BeamArrays& a, std::
       chunk_class[b - c0] = classes.class_of(type[b], material[b]);
       chunk_keep[b - c0] = -static_cast<std::uint64_t>(broken[b] == 0);
     }
-    prefetch_far_ends(a, c1, std::min(c1 + kBondChunk, end));
+    // Past `end` too (the pass's next block): prefetches read nothing the loop depends on.
+    const std::ptrdiff_t bond_count = static_cast<std::ptrdiff_t>(a.bonds->size());
+    prefetch_far_ends(a, c1, std::min(c1 + kBondChunk, bond_count));
+    // Two chunks ahead: prefetch_far_ends() reads the next chunk's ends.
+    prefetch_bond_data(a, std::min(c1 + kBondChunk, bond_count), std::min(c1 + 2 * kBondChunk, bond_count));
     // ivdep, not omp simd: under omp simd, GCC 12 turns the beam law's local structs into
     // per-lane arrays and gives up; ivdep only lifts the gathers' alias doubt.
 #pragma GCC ivdep
     for (std::ptrdiff_t b = c0; b < c1; ++b) {
-      const std::int64_t i = chunk_i[b - c0], j = chunk_j[b - c0];
+      // Indices into the records, not pointers: GCC 12 gathers through the former only.
+      const std::int64_t i = kRecord * chunk_i[b - c0], j = kRecord * chunk_j[b - c0];
       const std::int64_t cls = chunk_class[b - c0];
-      const double d0x = rx[j] - rx[i], d0y = ry[j] - ry[i], d0z = rz[j] - rz[i];
-      const double l0 = beam_law::length(d0x, d0y, d0z);
-      const ClassConstants k = class_constants<Series>(classes, cls, radius[i] + radius[j], l0);
-      const beam_law::In in{px[j] - px[i],
-                            py[j] - py[i],
-                            pz[j] - pz[i],
-                            {qw[i], qx[i], qy[i], qz[i]},
-                            {qw[j], qx[j], qy[j], qz[j]},
+      const double l0 = L0[b];
+      const ClassConstants k = class_constants<Series>(classes, cls, rec[i + kRadius] + rec[j + kRadius], l0);
+      const beam_law::In in{rec[j + kPx] - rec[i + kPx],
+                            rec[j + kPy] - rec[i + kPy],
+                            rec[j + kPz] - rec[i + kPz],
+                            {rec[i + kQw], rec[i + kQx], rec[i + kQy], rec[i + kQz]},
+                            {rec[j + kQw], rec[j + kQx], rec[j + kQy], rec[j + kQz]},
                             {f0w[b], f0x[b], f0y[b], f0z[b]},
                             l0 * (1.0 + k.alpha * dT),
                             k.k.k_axial,
@@ -347,17 +377,23 @@ BondConstants bond_constants(const ElementStore& el, const BondStore& bonds, std
   return k;
 }
 
-void derive_bond_frames(const ElementStore& el, BondStore& bonds) {
+void derive_bond_geometry(const ElementStore& el, BondStore& bonds) {
   bonds.frame0.resize_identity(bonds.size());
-  for (std::size_t b = 0; b < bonds.size(); ++b)
-    bonds.frame0.set(b, beam_frame0(el.reference_position.get(bonds.i[b]), el.reference_position.get(bonds.j[b])));
+  bonds.l0.assign(bonds.size(), 0.0);
+  for (std::size_t b = 0; b < bonds.size(); ++b) {
+    const Vec3 xi = el.reference_position.get(bonds.i[b]), xj = el.reference_position.get(bonds.j[b]);
+    const Vec3 d0 = xj - xi;
+    bonds.frame0.set(b, beam_frame0(xi, xj));
+    bonds.l0[b] = beam_law::length(d0.x(), d0.y(), d0.z());  // bond_constants()'s l0, bit for bit
+  }
 }
 
 namespace {
-void require_frames(const BondStore& bonds) {
-  if (bonds.frame0.size() != bonds.size())
-    throw std::invalid_argument("bond loop: " + std::to_string(bonds.frame0.size()) + " triads at bonding for " +
-                                std::to_string(bonds.size()) + " bonds (derive_bond_frames() not called)");
+void require_geometry(const BondStore& bonds) {
+  if (bonds.frame0.size() != bonds.size() || bonds.l0.size() != bonds.size())
+    throw std::invalid_argument("bond loop: " + std::to_string(bonds.frame0.size()) + " triads and " +
+                                std::to_string(bonds.l0.size()) + " lengths at bonding for " +
+                                std::to_string(bonds.size()) + " bonds (derive_bond_geometry() not called)");
 }
 }  // namespace
 
@@ -406,24 +442,37 @@ BeamLoopIsa beam_loop_isa() {
   return chosen;
 }
 
+namespace {
+// evaluate_bonds() with the records kept in `record_storage`.
 void evaluate_bonds(const ElementStore& el, const BondStore& bonds, BondResults& out, double dT, int threads,
-                    BeamLoopIsa isa) {
+                    BeamLoopIsa isa, std::vector<double>& record_storage) {
   if (!beam_loop_isa_available(isa))
     throw std::invalid_argument(std::string("bond loop: this CPU lacks ") + beam_loop_isa_name(isa));
-  require_frames(bonds);
+  require_geometry(bonds);
   out.resize(bonds.size());
-  const BeamArrays a = arrays_of(el, bonds, pointers_of(out), 0, dT);
+  double* records = rows_in(record_storage, el.size());
+  const BeamArrays a = arrays_of(el, bonds, records, pointers_of(out), 0, dT);
   const BeamRange range = beam_range_for(isa);
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(bonds.size());
   const int team = n >= kParallelMinimum ? threads : 1;
 #pragma omp parallel num_threads(team)
   {
     // The static schedule's split of [0, n) by hand, so that each thread runs one vector loop.
-    const std::ptrdiff_t t = omp_get_thread_num(), nt = omp_get_num_threads();
-    const auto [begin, end] =
-        thread_range(static_cast<std::size_t>(n), static_cast<std::size_t>(t), static_cast<std::size_t>(nt));
+    const std::size_t t = static_cast<std::size_t>(omp_get_thread_num()),
+                      nt = static_cast<std::size_t>(omp_get_num_threads());
+    const auto [e_begin, e_end] = thread_range(el.size(), t, nt);
+    pack_records(el, records, static_cast<std::ptrdiff_t>(e_begin), static_cast<std::ptrdiff_t>(e_end));
+#pragma omp barrier
+    const auto [begin, end] = thread_range(static_cast<std::size_t>(n), t, nt);
     range(a, static_cast<std::ptrdiff_t>(begin), static_cast<std::ptrdiff_t>(end));
   }
+}
+}  // namespace
+
+void evaluate_bonds(const ElementStore& el, const BondStore& bonds, BondResults& out, double dT, int threads,
+                    BeamLoopIsa isa) {
+  std::vector<double> record_storage;
+  evaluate_bonds(el, bonds, out, dT, threads, isa, record_storage);
 }
 
 void evaluate_bonds(const ElementStore& el, const BondStore& bonds, BondResults& out, double dT, int threads) {
@@ -465,9 +514,10 @@ __attribute__((always_inline)) inline void gather_element(ElementStore& el, cons
 }
 
 // Elements per block of the bond pass: a block's bond results (80 bytes per bond, about seven
-// bonds per element: 290 KiB of scratch per thread) and element data stay within a core's L2.
-// 128 to 1024 ran within this machine's noise; 512 keeps the scratch off small samples' figures.
-constexpr std::size_t kGatherBlock = 512;
+// bonds per element: 72 KiB of scratch per thread) stay within a core's L2. 128 to 1024 ran
+// within the noise on both development machines; 128 keeps a small sample's memory per element
+// low (2,000 elements on two threads: 943 bytes per element, 1,164 with 512).
+constexpr std::size_t kGatherBlock = 128;
 // Values set aside per slot: the force on j, the end's moment, the virial.
 constexpr std::size_t kSlotValues = 7;
 // The sums of the j end of a bond this many bonds ahead are prefetched for writing when that end
@@ -480,9 +530,18 @@ __attribute__((always_inline)) inline void set_aside(double* s, double fx, doubl
   s[0] = fx, s[1] = fy, s[2] = fz, s[3] = tx, s[4] = ty, s[5] = tz, s[6] = v;
 }
 
-// The element sums the pass writes.
+// The pass adds each bond's results to its j end's row of partial sums (force, moment, virial:
+// 64 bytes), so that a far j end costs one cache line, not seven of seven arrays. An element's
+// sums are complete at its own turn; they go to the element arrays from there.
+enum SumRow : std::ptrdiff_t { kSx, kSy, kSz, kTx, kTy, kTz, kW };
+
+// The element arrays the pass writes.
 struct SumPointers {
   double *fx, *fy, *fz, *tx, *ty, *tz, *w;
+  __attribute__((always_inline)) void set(std::ptrdiff_t e, double sx, double sy, double sz, double mx, double my,
+                                          double mz, double v) const {
+    fx[e] = sx, fy[e] = sy, fz[e] = sz, tx[e] = mx, ty[e] = my, tz[e] = mz, w[e] = v;
+  }
 };
 
 }  // namespace
@@ -557,17 +616,19 @@ void BondPass::plan(const BondStore& bonds, const Adjacency& adj, std::size_t el
 void BondPass::evaluate_and_gather(ElementStore& el, const BondStore& bonds, const Adjacency& adj, double* virial_sum,
                                    double dT, int threads) {
   if (adj.first_bond.size() != el.size() + 1) {
-    evaluate_bonds(el, bonds, fallback_, dT, threads);
+    evaluate_bonds(el, bonds, fallback_, dT, threads, beam_loop_isa(), record_storage_);
     gather_bond_forces(el, fallback_, adj, virial_sum, threads);
     return;
   }
-  require_frames(bonds);
+  require_geometry(bonds);
   const BeamRange range = beam_range_for(beam_loop_isa());
   const int team = static_cast<std::ptrdiff_t>(bonds.size()) >= kParallelMinimum ? threads : 1;
-  const SumPointers sum{el.force.x.data(),  el.force.y.data(),  el.force.z.data(), el.torque.x.data(),
-                        el.torque.y.data(), el.torque.z.data(), virial_sum};
   // Planned outside the parallel region, where an exception (memory) reaches the caller.
   if (team_ != team || elements_ != el.size() || bond_count_ != bonds.size()) plan(bonds, adj, el.size(), team);
+  double* records = rows_in(record_storage_, el.size());
+  double* rows = rows_in(sum_storage_, el.size());
+  const SumPointers sum{el.force.x.data(),  el.force.y.data(),  el.force.z.data(), el.torque.x.data(),
+                        el.torque.y.data(), el.torque.z.data(), virial_sum};
 #pragma omp parallel num_threads(team)
   {
     const int nt = omp_get_num_threads();
@@ -587,8 +648,9 @@ void BondPass::evaluate_and_gather(ElementStore& el, const BondStore& bonds, con
     const std::uint32_t* __restrict first_bond = adj.first_bond.data();
     std::size_t slot = production_begin_[static_cast<std::size_t>(t)];
     double* __restrict aside = set_aside_.data();
-    for (std::ptrdiff_t e = e_begin; e < e_end; ++e)
-      sum.fx[e] = sum.fy[e] = sum.fz[e] = sum.tx[e] = sum.ty[e] = sum.tz[e] = sum.w[e] = 0.0;
+    std::fill(rows + kRecord * e_begin, rows + kRecord * e_end, 0.0);
+    pack_records(el, records, e_begin, e_end);
+#pragma omp barrier  // every record is packed before any bond reads its ends'
     // Block by block: the bonds whose i end is in the block, into the scratch; then, element by
     // element, each of its bonds' results added to the bond's j end (whose sums so far hold its
     // bonds of lower index: they all have their i end before this element) and continued into
@@ -596,30 +658,31 @@ void BondPass::evaluate_and_gather(ElementStore& el, const BondStore& bonds, con
     for (std::ptrdiff_t e0 = e_begin; e0 < e_end; e0 += kGatherBlock) {
       const std::ptrdiff_t e1 = std::min<std::ptrdiff_t>(e0 + kGatherBlock, e_end);
       const std::ptrdiff_t b0 = first_bond[e0], b1 = first_bond[e1];
-      range(arrays_of(el, bonds, out, b0, dT), b0, b1);
+      range(arrays_of(el, bonds, records, out, b0, dT), b0, b1);
       for (std::ptrdiff_t e = e0; e < e1; ++e) {
         const bool e_late = late[e];
-        double sx = sum.fx[e], sy = sum.fy[e], sz = sum.fz[e], tx = sum.tx[e], ty = sum.ty[e], tz = sum.tz[e],
-               w = sum.w[e];
+        const double* own = rows + kRecord * e;
+        double sx = own[kSx], sy = own[kSy], sz = own[kSz], tx = own[kTx], ty = own[kTy], tz = own[kTz],
+               w = own[kW];
         for (std::ptrdiff_t b = first_bond[e]; b < first_bond[e + 1]; ++b) {
           const std::ptrdiff_t k = b - b0;
           if (b + kScatterAhead < b1) {
             const Index ahead = J[b + kScatterAhead];
-            if (ahead >= e1)
-              for (double* v : {sum.fx, sum.fy, sum.fz, sum.tx, sum.ty, sum.tz, sum.w}) __builtin_prefetch(v + ahead, 1);
+            __builtin_prefetch(rows + kRecord * ahead, 1);
           }
           const double fx = out.fx[k], fy = out.fy[k], fz = out.fz[k], v = out.virial[k];
           const Index j = J[b];
           if (late[j]) {
             set_aside(aside + kSlotValues * slot++, fx, fy, fz, out.tjx[k], out.tjy[k], out.tjz[k], v);
           } else {
-            sum.fx[j] += fx;
-            sum.fy[j] += fy;
-            sum.fz[j] += fz;
-            sum.tx[j] += out.tjx[k];
-            sum.ty[j] += out.tjy[k];
-            sum.tz[j] += out.tjz[k];
-            sum.w[j] += v;
+            double* __restrict r = rows + kRecord * j;
+            r[kSx] += fx;
+            r[kSy] += fy;
+            r[kSz] += fz;
+            r[kTx] += out.tjx[k];
+            r[kTy] += out.tjy[k];
+            r[kTz] += out.tjz[k];
+            r[kW] += v;
           }
           if (e_late) {
             set_aside(aside + kSlotValues * slot++, fx, fy, fz, out.tix[k], out.tiy[k], out.tiz[k], v);
@@ -633,10 +696,7 @@ void BondPass::evaluate_and_gather(ElementStore& el, const BondStore& bonds, con
             w += v;
           }
         }
-        if (!e_late) {
-          sum.fx[e] = sx, sum.fy[e] = sy, sum.fz[e] = sz, sum.tx[e] = tx, sum.ty[e] = ty, sum.tz[e] = tz;
-          sum.w[e] = w;
-        }
+        if (!e_late) sum.set(e, sx, sy, sz, tx, ty, tz, w);
       }
     }
 #pragma omp barrier
@@ -662,8 +722,7 @@ void BondPass::evaluate_and_gather(ElementStore& el, const BondStore& bonds, con
         tz += s[5];
         w += s[6];
       }
-      sum.fx[e] = sx, sum.fy[e] = sy, sum.fz[e] = sz, sum.tx[e] = tx, sum.ty[e] = ty, sum.tz[e] = tz;
-      sum.w[e] = w;
+      sum.set(e, sx, sy, sz, tx, ty, tz, w);
     }
   }
 }
@@ -672,7 +731,7 @@ std::size_t BondPass::memory_bytes() const {
   std::size_t n = late_.capacity() + late_elements_.capacity() * sizeof(Index) +
                   (late_offset_.capacity() + consume_slot_.capacity()) * sizeof(std::uint32_t) +
                   (late_begin_.capacity() + production_begin_.capacity()) * sizeof(std::size_t) +
-                  set_aside_.capacity() * sizeof(double);
+                  (set_aside_.capacity() + record_storage_.capacity() + sum_storage_.capacity()) * sizeof(double);
   for (const auto& s : scratch_) n += s.capacity() * sizeof(double);
   for (const Vec3Array* a : {&fallback_.force_j, &fallback_.torque_i, &fallback_.torque_j})
     n += 3 * a->x.capacity() * sizeof(double);

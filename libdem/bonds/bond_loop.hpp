@@ -27,9 +27,10 @@ struct BondConstants {
   Quat frame0 = Quat::Identity();  // lab axes -> beam triad at bonding
 };
 BondConstants bond_constants(const ElementStore& el, const BondStore& bonds, std::size_t b);
-// Fills bonds.frame0 (the triads at bonding the bond loop reads) from the ends' reference
-// positions; the loop refuses bonds without them.
-void derive_bond_frames(const ElementStore& el, BondStore& bonds);
+// Fills bonds.frame0 and bonds.l0 (the triads and lengths at bonding the bond loop reads) from
+// the ends' reference positions, with bond_constants()'s bits; the loop refuses bonds without
+// them.
+void derive_bond_geometry(const ElementStore& el, BondStore& bonds);
 
 // Instruction sets the beam loop is compiled for; all give the same bits (IEEE operations in
 // one fixed order, no contraction), the wider ones in fewer instructions.
@@ -71,8 +72,10 @@ void gather_bond_forces(ElementStore& el, const BondResults& results, const Adja
 // into its i end's. The few elements with a bond evaluated by another thread have their bonds'
 // results set aside and are summed after a barrier, in the same order. The plan of that split
 // (which elements, where each result goes) and the scratch are built on the first pass and
-// again when the team size changes. Falls back to the two passes where the bonds are not sorted
-// by their i end.
+// again when the team size changes. The beam loop reads the elements through one 64-byte record
+// each (position, orientation, radius), packed at the start of the pass, and the j ends' sums go
+// to one 64-byte row each, so that a far end costs one cache line to read and one to add into.
+// Falls back to the two passes where the bonds are not sorted by their i end.
 class BondPass {
  public:
   void evaluate_and_gather(ElementStore& el, const BondStore& bonds, const Adjacency& adj, double* virial_sum,
@@ -94,6 +97,8 @@ class BondPass {
   std::vector<double> set_aside_;                // 7 values per slot: f_j, the end's torque, virial
   std::size_t scratch_stride_ = 0;               // bonds per component of a thread's scratch
   std::vector<std::vector<double>> scratch_;     // per thread: 10 components of scratch_stride_
+  std::vector<double> record_storage_;           // the elements' records the beam loop reads
+  std::vector<double> sum_storage_;              // the elements' sum rows the pass adds into
   BondResults fallback_;                         // the two passes' buffers (unsorted bonds only)
 };
 

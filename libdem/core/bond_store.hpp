@@ -38,13 +38,15 @@ struct BondStore {
   std::vector<std::uint8_t> material; // index into the material table
   std::vector<std::uint8_t> broken;   // 1 once broken; broken bonds carry nothing
 
-  // A bond's free length, stiffness and expansion are not stored: the bond loop derives them,
-  // each iteration, from its ends' reference positions and radii and its class
-  // (bond_constants() in bonds/bond_loop.hpp), which saves 40 bytes per bond and streams less.
-  // Its triad at bonding is kept (derive_bond_frames()): deriving it took 7 of the beam law's
-  // 15 divisions and 2 of its 4 square roots, for 32 bytes.
+  // A bond's stiffness and expansion are not stored: the bond loop derives them, each
+  // iteration, from its free length, its ends' radii and its class (bond_constants() in
+  // bonds/bond_loop.hpp), which saves 32 bytes per bond and streams less. Its triad and length
+  // at bonding are kept (derive_bond_geometry()): deriving the triad took 7 of the beam law's
+  // 15 divisions and 2 of its 4 square roots, for 32 bytes; deriving the length needed both
+  // ends' reference positions, three arrays gathered at the j end, for 8 bytes.
   BondClasses classes;                // derived from the materials; not state
   QuatArray frame0;                   // lab axes -> beam triad at bonding; derived, not state
+  std::vector<double> l0;             // length at bonding, |x0_j - x0_i| [m]; derived, not state
 
   // The bonds' forces are not stored either: the bond pass (bonds/bond_loop.hpp) keeps each
   // block's results in a per-thread scratch and sums them into the elements at once. Whoever

@@ -75,7 +75,7 @@ Engine::Engine(EngineState st, int threads)
     for (Index e : f)
       if (e >= n) throw std::invalid_argument("engine state: a face set names a missing element");
   bonds_.classes = bond_classes(materials_, settings_.interface_bonds == InterfaceBonds::series);
-  derive_bond_frames(el_, bonds_);
+  derive_bond_geometry(el_, bonds_);
   adjacency_ = Adjacency::build(n, bonds_.i, bonds_.j);
   init_failure();
   broken_count_ = static_cast<std::size_t>(std::count(bonds_.broken.begin(), bonds_.broken.end(), 1));
@@ -94,6 +94,7 @@ EngineState Engine::state() const {
   s.elements = el_;
   s.bonds = bonds_;
   s.bonds.frame0 = {};  // derived, not state
+  s.bonds.l0 = {};
   s.faces = faces_;
   s.box_min = box_min_;
   s.box_max = box_max_;
@@ -152,7 +153,7 @@ void Engine::init_bonds(const SampleGeometry& sample) {
     B.type[b] = static_cast<std::uint8_t>(type);
     B.material[b] = mat;
   }
-  derive_bond_frames(el_, B);
+  derive_bond_geometry(el_, B);
 }
 
 void Engine::init_failure() {
@@ -189,7 +190,8 @@ std::size_t Engine::memory_bytes() const {
   std::size_t n = bytes(e.position) + bytes(e.reference_position) + bytes(e.velocity) + bytes(e.orientation) +
                   bytes(e.angular_velocity) + bytes(e.force) + bytes(e.torque) + bytes(e.fixed) + bytes(e.mass) +
                   bytes(e.inertia) + bytes(e.radius) + bytes(e.phase);
-  n += bytes(b.i) + bytes(b.j) + bytes(b.type) + bytes(b.material) + bytes(b.broken) + bytes(b.frame0);
+  n += bytes(b.i) + bytes(b.j) + bytes(b.type) + bytes(b.material) + bytes(b.broken) + bytes(b.frame0) +
+       bytes(b.l0);
   n += bytes(adjacency_.offset) + bytes(adjacency_.entry) + bytes(adjacency_.first_bond);
   n += bytes(volume_) + bytes(virial_limit_) + bytes(virial_sum_) + bytes(triggered_) + bytes(directions_) +
        bytes(break_log_);

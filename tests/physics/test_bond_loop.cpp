@@ -114,7 +114,7 @@ TEST_CASE("the vectorised bond loop gives the one-beam evaluator's bits on every
 
 TEST_CASE("the blocked bond pass gives the two passes' bits on every team size, planning again on a change",
           "[bonds][determinism]") {
-  // 16^3 elements: eight blocks of the pass, and thread ranges that split blocks.
+  // 16^3 elements: 32 blocks of the pass, and thread ranges that split blocks.
   const double a = 1e-4;
   Engine engine(testing::cubic_lattice(16, a), {testing::glass()}, EngineSettings{});
   ElementStore el = engine.elements();
