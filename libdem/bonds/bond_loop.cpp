@@ -35,8 +35,8 @@ struct BeamArrays {
 
 // What the beam loop reads of an element, packed as one 64-byte record per element (position,
 // orientation, radius), so that a bond's far j end is one cache line, not seven lines of seven
-// arrays. The pass packs the records at its start from the element arrays (a stream over the
-// elements, about 6 ns per element here) and reads nothing else of the elements.
+// arrays. The pass packs the records at its start from the element arrays (one stream over the
+// elements) and reads nothing else of the elements.
 constexpr std::ptrdiff_t kRecord = 8;
 enum ElementRecord : std::ptrdiff_t { kPx, kPy, kPz, kQw, kQx, kQy, kQz, kRadius };
 
@@ -212,7 +212,7 @@ __attribute__((always_inline)) inline void prefetch_far_ends(const BeamArrays& a
 }
 // The bond arrays of bonds [begin, end), a line at a time. They are streams, but eleven at once
 // besides the records and the scratch, more than the hardware prefetcher follows: without this,
-// a quarter of the loop's time at 100k elements was spent waiting on the triads' loads.
+// the triads' loads held about a quarter of the loop's profile samples at 100k elements.
 __attribute__((always_inline)) inline void prefetch_bond_data(const BeamArrays& a, std::ptrdiff_t begin,
                                                               std::ptrdiff_t end) {
   constexpr std::ptrdiff_t kLine = 64 / sizeof(double);
