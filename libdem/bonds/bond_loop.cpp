@@ -381,10 +381,9 @@ void derive_bond_geometry(const ElementStore& el, BondStore& bonds) {
   bonds.frame0.resize_identity(bonds.size());
   bonds.l0.assign(bonds.size(), 0.0);
   for (std::size_t b = 0; b < bonds.size(); ++b) {
-    const Vec3 xi = el.reference_position.get(bonds.i[b]), xj = el.reference_position.get(bonds.j[b]);
-    const Vec3 d0 = xj - xi;
-    bonds.frame0.set(b, beam_frame0(xi, xj));
-    bonds.l0[b] = beam_law::length(d0.x(), d0.y(), d0.z());  // bond_constants()'s l0, bit for bit
+    const BondConstants k = bond_constants(el, bonds, b);  // the scalar reference's own, so the same bits
+    bonds.frame0.set(b, k.frame0);
+    bonds.l0[b] = k.l0;
   }
 }
 

@@ -27,9 +27,8 @@ struct BondConstants {
   Quat frame0 = Quat::Identity();  // lab axes -> beam triad at bonding
 };
 BondConstants bond_constants(const ElementStore& el, const BondStore& bonds, std::size_t b);
-// Fills bonds.frame0 and bonds.l0 (the triads and lengths at bonding the bond loop reads) from
-// the ends' reference positions, with bond_constants()'s bits; the loop refuses bonds without
-// them.
+// Fills bonds.frame0 and bonds.l0 (the triads and lengths at bonding the bond loop reads) with
+// bond_constants()'s (needs bonds.classes); the loop refuses bonds without them.
 void derive_bond_geometry(const ElementStore& el, BondStore& bonds);
 
 // Instruction sets the beam loop is compiled for; all give the same bits (IEEE operations in
