@@ -18,7 +18,7 @@ namespace {
 struct BeamArrays {
   const Index *i, *j;
   const std::uint8_t *type, *material, *broken;
-  const double* rec;                    // the elements' records (ElementRecord), kRecord per element
+  const double* rec;                    // the elements' records (ElementRecord), kRow per element
   const double* l0;                     // the bonds' lengths at bonding
   const double *f0w, *f0x, *f0y, *f0z;  // the bonds' triads at bonding
   const ElementStore* el;  // for the class table and the scalar reference of the fix-up pass
@@ -37,7 +37,9 @@ struct BeamArrays {
 // orientation, radius), so that a bond's far j end is one cache line, not seven lines of seven
 // arrays. The pass packs the records at its start from the element arrays (one stream over the
 // elements) and reads nothing else of the elements.
-constexpr std::ptrdiff_t kRecord = 8;
+constexpr std::ptrdiff_t kCacheLine = 64;  // bytes
+// Doubles per row: an element's record, or its row of partial sums (SumRow, below).
+constexpr std::ptrdiff_t kRow = kCacheLine / sizeof(double);
 enum ElementRecord : std::ptrdiff_t { kPx, kPy, kPz, kQw, kQx, kQy, kQz, kRadius };
 
 // Elements [begin, end) into their records.
@@ -48,18 +50,18 @@ void pack_records(const ElementStore& el, double* __restrict rec, std::ptrdiff_t
                            *__restrict qy = el.orientation.y.data(), *__restrict qz = el.orientation.z.data();
   const double* __restrict radius = el.radius.data();
   for (std::ptrdiff_t e = begin; e < end; ++e) {
-    double* r = rec + kRecord * e;
+    double* r = rec + kRow * e;
     r[kPx] = px[e], r[kPy] = py[e], r[kPz] = pz[e];
     r[kQw] = qw[e], r[kQx] = qx[e], r[kQy] = qy[e], r[kQz] = qz[e];
     r[kRadius] = radius[e];
   }
 }
 
-// n rows of kRecord doubles in `storage`, the first on a 64-byte boundary (a row per cache line).
+// n rows of kRow doubles in `storage`, the first on a cache-line boundary (a row per line).
 double* rows_in(std::vector<double>& storage, std::size_t n) {
-  if (storage.size() < kRecord * (n + 1)) storage.assign(kRecord * (n + 1), 0.0);
+  if (storage.size() < kRow * (n + 1)) storage.assign(kRow * (n + 1), 0.0);
   const auto address = reinterpret_cast<std::uintptr_t>(storage.data());
-  return storage.data() + ((64 - address % 64) % 64) / sizeof(double);
+  return storage.data() + ((kCacheLine - address % kCacheLine) % kCacheLine) / sizeof(double);
 }
 
 // Thread t's share [first, second) of n items split among nt threads: OpenMP's static split,
@@ -207,7 +209,7 @@ __attribute__((always_inline)) inline void prefetch_far_ends(const BeamArrays& a
   for (std::ptrdiff_t b = begin; b < end; ++b) {
     const Index j = a.j[b];
     if (j - a.i[b] < kNearEnd) continue;
-    __builtin_prefetch(a.rec + kRecord * j);
+    __builtin_prefetch(a.rec + kRow * j);
   }
 }
 // The bond arrays of bonds [begin, end), a line at a time. They are streams, but eleven at once
@@ -215,12 +217,11 @@ __attribute__((always_inline)) inline void prefetch_far_ends(const BeamArrays& a
 // the triads' loads held about a quarter of the loop's profile samples at 100k elements.
 __attribute__((always_inline)) inline void prefetch_bond_data(const BeamArrays& a, std::ptrdiff_t begin,
                                                               std::ptrdiff_t end) {
-  constexpr std::ptrdiff_t kLine = 64 / sizeof(double);
-  for (std::ptrdiff_t b = begin; b < end; b += kLine)
+  for (std::ptrdiff_t b = begin; b < end; b += kCacheLine / sizeof(double))
     for (const double* v : {a.f0w, a.f0x, a.f0y, a.f0z, a.l0}) __builtin_prefetch(v + b);
-  for (std::ptrdiff_t b = begin; b < end; b += 64 / sizeof(Index))
+  for (std::ptrdiff_t b = begin; b < end; b += kCacheLine / sizeof(Index))
     for (const Index* v : {a.i, a.j}) __builtin_prefetch(v + b);
-  for (std::ptrdiff_t b = begin; b < end; b += 64)
+  for (std::ptrdiff_t b = begin; b < end; b += kCacheLine)
     for (const std::uint8_t* v : {a.type, a.material, a.broken}) __builtin_prefetch(v + b);
 }
 
@@ -245,6 +246,7 @@ __attribute__((always_inline)) inline void beam_range(const BeamArrays& a, std::
   const double dT = a.dT;
   const std::ptrdiff_t base = a.out_base;
   std::uint64_t outside = 0;
+  const std::ptrdiff_t bond_count = static_cast<std::ptrdiff_t>(a.bonds->size());  // how far the prefetches reach
   // Each chunk's end indices, class and keep mask are first staged as 64-bit values, so that
   // every value in the vector loop is 64 bits wide and GCC picks 8 lanes, one zmm register per
   // value. Reading the 8-bit flags and 32-bit indices in the loop made it pick 64 lanes: a
@@ -261,7 +263,6 @@ __attribute__((always_inline)) inline void beam_range(const BeamArrays& a, std::
       chunk_keep[b - c0] = -static_cast<std::uint64_t>(broken[b] == 0);
     }
     // Past `end` too (the pass's next block): prefetches read nothing the loop depends on.
-    const std::ptrdiff_t bond_count = static_cast<std::ptrdiff_t>(a.bonds->size());
     prefetch_far_ends(a, c1, std::min(c1 + kBondChunk, bond_count));
     // Two chunks ahead: prefetch_far_ends() reads the next chunk's ends.
     prefetch_bond_data(a, std::min(c1 + kBondChunk, bond_count), std::min(c1 + 2 * kBondChunk, bond_count));
@@ -270,7 +271,7 @@ __attribute__((always_inline)) inline void beam_range(const BeamArrays& a, std::
 #pragma GCC ivdep
     for (std::ptrdiff_t b = c0; b < c1; ++b) {
       // Indices into the records, not pointers: GCC 12 gathers through the former only.
-      const std::int64_t i = kRecord * chunk_i[b - c0], j = kRecord * chunk_j[b - c0];
+      const std::int64_t i = kRow * chunk_i[b - c0], j = kRow * chunk_j[b - c0];
       const std::int64_t cls = chunk_class[b - c0];
       const double l0 = L0[b];
       const ClassConstants k = class_constants<Series>(classes, cls, rec[i + kRadius] + rec[j + kRadius], l0);
@@ -647,7 +648,7 @@ void BondPass::evaluate_and_gather(ElementStore& el, const BondStore& bonds, con
     const std::uint32_t* __restrict first_bond = adj.first_bond.data();
     std::size_t slot = production_begin_[static_cast<std::size_t>(t)];
     double* __restrict aside = set_aside_.data();
-    std::fill(rows + kRecord * e_begin, rows + kRecord * e_end, 0.0);
+    std::fill(rows + kRow * e_begin, rows + kRow * e_end, 0.0);
     pack_records(el, records, e_begin, e_end);
 #pragma omp barrier  // every record is packed before any bond reads its ends'
     // Block by block: the bonds whose i end is in the block, into the scratch; then, element by
@@ -660,21 +661,21 @@ void BondPass::evaluate_and_gather(ElementStore& el, const BondStore& bonds, con
       range(arrays_of(el, bonds, records, out, b0, dT), b0, b1);
       for (std::ptrdiff_t e = e0; e < e1; ++e) {
         const bool e_late = late[e];
-        const double* own = rows + kRecord * e;
+        const double* own = rows + kRow * e;
         double sx = own[kSx], sy = own[kSy], sz = own[kSz], tx = own[kTx], ty = own[kTy], tz = own[kTz],
                w = own[kW];
         for (std::ptrdiff_t b = first_bond[e]; b < first_bond[e + 1]; ++b) {
           const std::ptrdiff_t k = b - b0;
           if (b + kScatterAhead < b1) {
             const Index ahead = J[b + kScatterAhead];
-            __builtin_prefetch(rows + kRecord * ahead, 1);
+            __builtin_prefetch(rows + kRow * ahead, 1);
           }
           const double fx = out.fx[k], fy = out.fy[k], fz = out.fz[k], v = out.virial[k];
           const Index j = J[b];
           if (late[j]) {
             set_aside(aside + kSlotValues * slot++, fx, fy, fz, out.tjx[k], out.tjy[k], out.tjz[k], v);
           } else {
-            double* __restrict r = rows + kRecord * j;
+            double* __restrict r = rows + kRow * j;
             r[kSx] += fx;
             r[kSy] += fy;
             r[kSz] += fz;
