@@ -57,7 +57,8 @@ void pack_records(const ElementStore& el, double* __restrict rec, std::ptrdiff_t
   }
 }
 
-// n rows of kRow doubles in `storage`, the first on a cache-line boundary (a row per line).
+// n rows of kRow doubles in `storage`, the first on a cache-line boundary (a row per line), all
+// zero when the storage is (re)allocated.
 double* rows_in(std::vector<double>& storage, std::size_t n) {
   if (storage.size() < kRow * (n + 1)) storage.assign(kRow * (n + 1), 0.0);
   const auto address = reinterpret_cast<std::uintptr_t>(storage.data());
@@ -198,11 +199,14 @@ void fix_up_range(const BeamArrays& a, std::ptrdiff_t begin, std::ptrdiff_t end)
 }
 
 // Bonds are evaluated in chunks of kBondChunk; before one chunk runs, the records of the next
-// chunk's far j ends are prefetched. The i ends, the bond arrays and the j ends within
-// kNearEnd elements of i are streams or recently touched lines, which the hardware prefetcher
-// covers. The rest (3 bonds in 10; at 1M elements, 1 in 8 has its j end more than 1,024
-// elements ahead along the Hilbert curve) would miss. Prefetches change no result.
-constexpr std::ptrdiff_t kBondChunk = 256;
+// chunk's far j ends are prefetched, and the bond arrays two chunks ahead (prefetch_bond_data()).
+// The i ends and the j ends within kNearEnd elements of i are a stream or recently touched
+// lines, which the hardware prefetcher covers. The rest (3 bonds in 10; at 1M elements, 1 in 8
+// has its j end more than 1,024 elements ahead along the Hilbert curve) would miss. Prefetches
+// change no result. 64 bonds rather than 256: the prefetches go out in bursts of a chunk's
+// lines, and a core holds only a few dozen misses at once; at 100k elements, one thread took
+// 3-5 % less time per iteration with 64 than with 256, and the same at 2k (BENCHMARKS.md).
+constexpr std::ptrdiff_t kBondChunk = 64;
 constexpr Index kNearEnd = 64;
 __attribute__((always_inline)) inline void prefetch_far_ends(const BeamArrays& a, std::ptrdiff_t begin,
                                                              std::ptrdiff_t end) {
@@ -648,7 +652,6 @@ void BondPass::evaluate_and_gather(ElementStore& el, const BondStore& bonds, con
     const std::uint32_t* __restrict first_bond = adj.first_bond.data();
     std::size_t slot = production_begin_[static_cast<std::size_t>(t)];
     double* __restrict aside = set_aside_.data();
-    std::fill(rows + kRow * e_begin, rows + kRow * e_end, 0.0);
     pack_records(el, records, e_begin, e_end);
 #pragma omp barrier  // every record is packed before any bond reads its ends'
     // Block by block: the bonds whose i end is in the block, into the scratch; then, element by
@@ -661,9 +664,10 @@ void BondPass::evaluate_and_gather(ElementStore& el, const BondStore& bonds, con
       range(arrays_of(el, bonds, records, out, b0, dT), b0, b1);
       for (std::ptrdiff_t e = e0; e < e1; ++e) {
         const bool e_late = late[e];
-        const double* own = rows + kRow * e;
+        double* own = rows + kRow * e;
         double sx = own[kSx], sy = own[kSy], sz = own[kSz], tx = own[kTx], ty = own[kTy], tz = own[kTz],
                w = own[kW];
+        std::fill(own, own + kRow, 0.0);  // for the next pass (see sum_storage_)
         for (std::ptrdiff_t b = first_bond[e]; b < first_bond[e + 1]; ++b) {
           const std::ptrdiff_t k = b - b0;
           if (b + kScatterAhead < b1) {

@@ -97,7 +97,10 @@ class BondPass {
   std::size_t scratch_stride_ = 0;               // bonds per component of a thread's scratch
   std::vector<std::vector<double>> scratch_;     // per thread: 10 components of scratch_stride_
   std::vector<double> record_storage_;           // the elements' records the beam loop reads
-  std::vector<double> sum_storage_;              // the elements' sum rows the pass adds into
+  // The elements' sum rows the pass adds into. Every row is zero between passes: zero when
+  // allocated, and an element's row is zeroed again at its turn, once read (a late element's is
+  // never written). So the pass needs no zeroing sweep of its own.
+  std::vector<double> sum_storage_;
   BondResults fallback_;                         // the two passes' buffers (unsorted bonds only)
 };
 
