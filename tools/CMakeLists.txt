@@ -15,3 +15,7 @@ file(GLOB CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(thermodem ${CLI_SOURCES})
 target_include_directories(thermodem PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(thermodem PRIVATE fmi_master dem_setup dem dem_scenario dem_checkpoints CLI11::CLI11 nlohmann_json::nlohmann_json)
+
+# One core's bandwidth against the number of streamed arrays (BENCHMARKS.md); not run by CI.
+add_executable(stream_bench microbench/streams.cpp)
+target_compile_options(stream_bench PRIVATE -march=native)
