@@ -11,6 +11,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 
 using namespace dem;
@@ -160,6 +161,80 @@ TEST_CASE("the blocked bond pass gives the two passes' bits on every team size, 
     }
   }
   CHECK(pass.memory_bytes() > 0);
+}
+
+TEST_CASE("the bond pass falls back to the two passes for bonds not sorted by their i end", "[bonds][determinism]") {
+  const double a = 1e-4;
+  Engine engine(testing::cubic_lattice(8, a), {testing::glass()}, EngineSettings{});
+  ElementStore el = engine.elements();
+  const BondStore sorted = engine.bonds();
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (std::size_t e = 0; e < el.size(); ++e) {
+    el.position.set(e, el.position.get(e) + 1e-3 * a * Vec3(u(rng), u(rng), u(rng)));
+    el.orientation.set(e, rotate_by(Quat::Identity(), 1e-3 * Vec3(u(rng), u(rng), u(rng))));
+  }
+  // The same bonds in reverse order: no longer sorted by i, so the adjacency has no first_bond.
+  const std::size_t n = sorted.size();
+  BondStore reversed = sorted;
+  for (std::size_t b = 0; b < n; ++b) {
+    reversed.i[b] = sorted.i[n - 1 - b];
+    reversed.j[b] = sorted.j[n - 1 - b];
+    reversed.type[b] = sorted.type[n - 1 - b];
+    reversed.material[b] = sorted.material[n - 1 - b];
+    reversed.broken[b] = (n - 1 - b) % 11 == 3;  // some broken, the same bonds in both orders
+  }
+  BondStore sorted_broken = sorted;
+  for (std::size_t b = 0; b < n; ++b) sorted_broken.broken[b] = b % 11 == 3;
+  derive_bond_geometry(el, reversed);
+  const Adjacency adj = Adjacency::build(el.size(), reversed.i, reversed.j);
+  REQUIRE(adj.first_bond.empty());
+  const double dT = -40.0;
+
+  // The two passes on the reversed bonds: what the fallback must give, bit for bit.
+  ElementStore ref_el = el;
+  BondResults results;
+  std::vector<double> ref_virial(el.size());
+  evaluate_bonds(ref_el, reversed, results, dT, 1);
+  gather_bond_forces(ref_el, results, adj, ref_virial.data(), 1);
+  // The blocked pass on the sorted bonds: the same sums in another order, so the same to rounding.
+  ElementStore sorted_el = el;
+  std::vector<double> sorted_virial(el.size());
+  BondPass().evaluate_and_gather(sorted_el, sorted_broken, Adjacency::build(el.size(), sorted.i, sorted.j),
+                                 sorted_virial.data(), dT, 1);
+  double force_scale = 0, torque_scale = 0, virial_scale = 0;
+  for (std::size_t e = 0; e < el.size(); ++e) {
+    force_scale = std::max(force_scale, sorted_el.force.get(e).norm());
+    torque_scale = std::max(torque_scale, sorted_el.torque.get(e).norm());
+    virial_scale = std::max(virial_scale, std::fabs(sorted_virial[e]));
+  }
+  REQUIRE(force_scale > 0);
+  REQUIRE(torque_scale > 0);
+
+  using Component = std::vector<double> Vec3Array::*;
+  BondPass pass;
+  for (int threads : {1, 2, 1}) {
+    INFO(threads << " thread(s)");
+    ElementStore out_el = el;
+    std::vector<double> virial(el.size(), -1.0);
+    pass.evaluate_and_gather(out_el, reversed, adj, virial.data(), dT, threads);
+    for (Component c : {&Vec3Array::x, &Vec3Array::y, &Vec3Array::z}) {
+      CHECK(same_bits(out_el.force.*c, ref_el.force.*c));
+      CHECK(same_bits(out_el.torque.*c, ref_el.torque.*c));
+    }
+    CHECK(same_bits(virial, ref_virial));
+    // About 14 terms per sum, each rounded once in either order: 1e-13 of the largest is far
+    // above their rounding (14 x 1.1e-16) and far below any wrong term.
+    double df = 0, dt = 0, dw = 0;
+    for (std::size_t e = 0; e < el.size(); ++e) {
+      df = std::max(df, (out_el.force.get(e) - sorted_el.force.get(e)).norm());
+      dt = std::max(dt, (out_el.torque.get(e) - sorted_el.torque.get(e)).norm());
+      dw = std::max(dw, std::fabs(virial[e] - sorted_virial[e]));
+    }
+    CHECK(df <= 1e-13 * force_scale);
+    CHECK(dt <= 1e-13 * torque_scale);
+    CHECK(dw <= 1e-13 * virial_scale);
+  }
 }
 
 TEST_CASE("THERMODEM_ISA picks the loops' instruction set, and a bad value is refused with the choices",
