@@ -199,22 +199,19 @@ void fix_up_range(const BeamArrays& a, std::ptrdiff_t begin, std::ptrdiff_t end)
 }
 
 // Bonds are evaluated in chunks of kBondChunk; before one chunk runs, the records of the next
-// chunk's far j ends are prefetched, and the bond arrays two chunks ahead (prefetch_bond_data()).
-// The i ends and the j ends within kNearEnd elements of i are a stream or recently touched
-// lines, which the hardware prefetcher covers. The rest (3 bonds in 10; at 1M elements, 1 in 8
-// has its j end more than 1,024 elements ahead along the Hilbert curve) would miss. Prefetches
-// change no result. 64 bonds rather than 256: the prefetches go out in bursts of a chunk's
-// lines, and a core holds only a few dozen misses at once; at 100k elements, one thread took
-// 3-5 % less time per iteration with 64 than with 256, and the same at 2k (BENCHMARKS.md).
+// chunk's j ends are prefetched, and the bond arrays two chunks ahead (prefetch_bond_data()).
+// The i ends are a stream, which the hardware prefetcher covers. Prefetches change no result.
+// 64 bonds rather than 256: the prefetches go out in bursts of a chunk's lines, and a core holds
+// only a few dozen misses at once; at 100k elements, one thread took 3-5 % less time per
+// iteration with 64 than with 256, and the same at 2k (BENCHMARKS.md).
 constexpr std::ptrdiff_t kBondChunk = 64;
-constexpr Index kNearEnd = 64;
-__attribute__((always_inline)) inline void prefetch_far_ends(const BeamArrays& a, std::ptrdiff_t begin,
-                                                             std::ptrdiff_t end) {
-  for (std::ptrdiff_t b = begin; b < end; ++b) {
-    const Index j = a.j[b];
-    if (j - a.i[b] < kNearEnd) continue;
-    __builtin_prefetch(a.rec + kRow * j);
-  }
+// Every j end, with no test: until 5d988db only the ends more than 64 elements past i were
+// prefetched (3 bonds in 10), and that test was a branch the core mispredicted. Without it, one
+// thread takes 3 % less time per iteration at 2k, 9 % at 10k and 14-20 % at 100k and 1M; a
+// prefetch of a line already in L1 costs next to nothing.
+__attribute__((always_inline)) inline void prefetch_ends(const BeamArrays& a, std::ptrdiff_t begin,
+                                                         std::ptrdiff_t end) {
+  for (std::ptrdiff_t b = begin; b < end; ++b) __builtin_prefetch(a.rec + kRow * a.j[b]);
 }
 // The bond arrays of bonds [begin, end), a line at a time. They are streams, but eleven at once
 // besides the records and the scratch, more than the hardware prefetcher follows: without this,
@@ -267,8 +264,8 @@ __attribute__((always_inline)) inline void beam_range(const BeamArrays& a, std::
       chunk_keep[b - c0] = -static_cast<std::uint64_t>(broken[b] == 0);
     }
     // Past `end` too (the pass's next block): prefetches read nothing the loop depends on.
-    prefetch_far_ends(a, c1, std::min(c1 + kBondChunk, bond_count));
-    // Two chunks ahead: prefetch_far_ends() reads the next chunk's ends.
+    prefetch_ends(a, c1, std::min(c1 + kBondChunk, bond_count));
+    // Two chunks ahead: prefetch_ends() reads the next chunk's ends.
     prefetch_bond_data(a, std::min(c1 + kBondChunk, bond_count), std::min(c1 + 2 * kBondChunk, bond_count));
     // ivdep, not omp simd: under omp simd, GCC 12 turns the beam law's local structs into
     // per-lane arrays and gives up; ivdep only lifts the gathers' alias doubt.
