@@ -521,9 +521,11 @@ __attribute__((always_inline)) inline void gather_element(ElementStore& el, cons
 constexpr std::size_t kGatherBlock = 128;
 // Values set aside per slot: the force on j, the end's moment, the virial.
 constexpr std::size_t kSlotValues = 7;
-// The sums of the j end of a bond this many bonds ahead are prefetched for writing when that end
-// lies beyond the block: those lines left the cache long ago (the block's own are in it).
-constexpr std::ptrdiff_t kScatterAhead = 16;
+// The sums of the j end of the bond this many bonds ahead are prefetched for writing, into the
+// next block too. 64 rather than 16 bonds ahead, and past the block's end: at 100k elements the
+// first addition to a j end's row held 22 % of the sums' profile samples with 16 (4 % at 10k),
+// and one thread took 5-8 % less time per iteration at 100k and 1M with 64, the same at 2k.
+constexpr std::ptrdiff_t kScatterAhead = 64;
 
 // One bond end's results into its slot: the force on j, the end's moment, the virial.
 __attribute__((always_inline)) inline void set_aside(double* s, double fx, double fy, double fz, double tx, double ty,
@@ -647,6 +649,7 @@ void BondPass::evaluate_and_gather(ElementStore& el, const BondStore& bonds, con
     const Index* __restrict J = bonds.j.data();
     const std::uint8_t* __restrict late = late_.data();
     const std::uint32_t* __restrict first_bond = adj.first_bond.data();
+    const auto bond_count = static_cast<std::ptrdiff_t>(bonds.size());  // how far the prefetches reach
     std::size_t slot = production_begin_[static_cast<std::size_t>(t)];
     double* __restrict aside = set_aside_.data();
     pack_records(el, records, e_begin, e_end);
@@ -667,7 +670,7 @@ void BondPass::evaluate_and_gather(ElementStore& el, const BondStore& bonds, con
         std::fill(own, own + kRow, 0.0);  // for the next pass (see sum_storage_)
         for (std::ptrdiff_t b = first_bond[e]; b < first_bond[e + 1]; ++b) {
           const std::ptrdiff_t k = b - b0;
-          if (b + kScatterAhead < b1) {
+          if (b + kScatterAhead < bond_count) {
             const Index ahead = J[b + kScatterAhead];
             __builtin_prefetch(rows + kRow * ahead, 1);
           }
