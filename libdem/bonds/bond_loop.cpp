@@ -205,10 +205,11 @@ void fix_up_range(const BeamArrays& a, std::ptrdiff_t begin, std::ptrdiff_t end)
 // only a few dozen misses at once; at 100k elements, one thread took 3-5 % less time per
 // iteration with 64 than with 256, and the same at 2k (BENCHMARKS.md).
 constexpr std::ptrdiff_t kBondChunk = 64;
-// Every j end, with no test: until 5d988db only the ends more than 64 elements past i were
-// prefetched (3 bonds in 10), and that test was a branch the core mispredicted. Without it, one
-// thread takes 3 % less time per iteration at 2k, 9 % at 10k and 14-20 % at 100k and 1M; a
-// prefetch of a line already in L1 costs next to nothing.
+// Every j end, with no test. Once only the ends more than 64 elements past i were prefetched (3
+// bonds in 10), and that test was a branch the core mispredicted. Without it, one thread takes
+// the same time per iteration at 2k, 5 % less at 10k and 10-14 % less at 100k and 1M (medians of
+// four alternating rounds, BENCHMARKS.md); a prefetch of a line already in L1 costs next to
+// nothing.
 __attribute__((always_inline)) inline void prefetch_ends(const BeamArrays& a, std::ptrdiff_t begin,
                                                          std::ptrdiff_t end) {
   for (std::ptrdiff_t b = begin; b < end; ++b) __builtin_prefetch(a.rec + kRow * a.j[b]);
