@@ -34,6 +34,38 @@ std::vector<double> values_of(const BeamResult& r) {
           r.torque_i.z(), r.torque_j.x(), r.torque_j.y(), r.torque_j.z(), r.virial};
 }
 
+// Moves each element of a lattice of spacing a by up to 1e-3 a per axis and turns it by up to
+// 1e-3 rad per axis, drawing from rng: small strains and twists, every bond loaded.
+void perturb(ElementStore& el, double a, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (std::size_t e = 0; e < el.size(); ++e) {
+    el.position.set(e, el.position.get(e) + 1e-3 * a * Vec3(u(rng), u(rng), u(rng)));
+    el.orientation.set(e, rotate_by(Quat::Identity(), 1e-3 * Vec3(u(rng), u(rng), u(rng))));
+  }
+}
+
+using Component = std::vector<double> Vec3Array::*;
+
+// A copy of el whose force and torque sums hold -1, so that a sum the pass does not write shows.
+ElementStore with_unwritten_sums(const ElementStore& el) {
+  ElementStore out = el;
+  for (Component c : {&Vec3Array::x, &Vec3Array::y, &Vec3Array::z}) {
+    std::fill((out.force.*c).begin(), (out.force.*c).end(), -1.0);
+    std::fill((out.torque.*c).begin(), (out.torque.*c).end(), -1.0);
+  }
+  return out;
+}
+
+// A pass's element sums (force, torque, virial) against the reference's, bit for bit.
+void check_same_sums(const ElementStore& out, const std::vector<double>& virial, const ElementStore& ref,
+                     const std::vector<double>& ref_virial) {
+  for (Component c : {&Vec3Array::x, &Vec3Array::y, &Vec3Array::z}) {
+    CHECK(same_bits(out.force.*c, ref.force.*c));
+    CHECK(same_bits(out.torque.*c, ref.torque.*c));
+  }
+  CHECK(same_bits(virial, ref_virial));
+}
+
 }  // namespace
 
 TEST_CASE("the vectorised bond loop gives the one-beam evaluator's bits on every ISA and thread count",
@@ -59,11 +91,7 @@ TEST_CASE("the vectorised bond loop gives the one-beam evaluator's bits on every
 
   // Displacements of 1e-3 a and rotations of 1e-3 rad: the polynomial's range...
   std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  for (std::size_t e = 0; e < el.size(); ++e) {
-    el.position.set(e, el.position.get(e) + 1e-3 * a * Vec3(u(rng), u(rng), u(rng)));
-    el.orientation.set(e, rotate_by(Quat::Identity(), 1e-3 * Vec3(u(rng), u(rng), u(rng))));
-  }
+  perturb(el, a, rng);
   // ... and a few elements turned by 0.3 to 3 rad, so that their bonds need the exact twist.
   std::size_t turned = 0;
   for (std::size_t e = 5; e < el.size(); e += 97, ++turned)
@@ -101,7 +129,6 @@ TEST_CASE("the vectorised bond loop gives the one-beam evaluator's bits on every
       INFO(beam_loop_isa_name(isa) << ", " << threads << " thread(s)");
       BondResults out;
       evaluate_bonds(el, bonds, out, dT, threads, isa);
-      using Component = std::vector<double> Vec3Array::*;
       for (Component c : {&Vec3Array::x, &Vec3Array::y, &Vec3Array::z}) {
         CHECK(same_bits(out.force_j.*c, ref.force_j.*c));
         CHECK(same_bits(out.torque_i.*c, ref.torque_i.*c));
@@ -123,11 +150,7 @@ TEST_CASE("the blocked bond pass gives the two passes' bits on every team size, 
   const Adjacency adj = Adjacency::build(el.size(), bonds.i, bonds.j);
   REQUIRE(adj.first_bond.size() == el.size() + 1);
   std::mt19937_64 rng(3);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  for (std::size_t e = 0; e < el.size(); ++e) {
-    el.position.set(e, el.position.get(e) + 1e-3 * a * Vec3(u(rng), u(rng), u(rng)));
-    el.orientation.set(e, rotate_by(Quat::Identity(), 1e-3 * Vec3(u(rng), u(rng), u(rng))));
-  }
+  perturb(el, a, rng);
   for (std::size_t b = 1; b < bonds.size(); b += 13) bonds.broken[b] = 1;
   const double dT = 12.0;
 
@@ -136,7 +159,6 @@ TEST_CASE("the blocked bond pass gives the two passes' bits on every team size, 
   std::vector<double> ref_virial(el.size());
   evaluate_bonds(ref_el, bonds, ref_results, dT, 1);
   gather_bond_forces(ref_el, ref_results, adj, ref_virial.data(), 1);
-  using Component = std::vector<double> Vec3Array::*;
   // One pass object through every team size and back, as an engine whose thread count changes
   // (each change plans again), and each size twice (the second pass reuses the plan). Thread
   // ranges of 4096 / 3 and 4096 / 5 elements cut blocks, and with 16 x 16 x 16 sites a bond's j
@@ -146,18 +168,10 @@ TEST_CASE("the blocked bond pass gives the two passes' bits on every team size, 
   for (int threads : {1, 2, 3, 5, 2}) {
     for (int repeat = 0; repeat < 2; ++repeat) {
       INFO(threads << " thread(s), pass " << repeat);
-      ElementStore out_el = el;
-      for (Component c : {&Vec3Array::x, &Vec3Array::y, &Vec3Array::z}) {
-        std::fill((out_el.force.*c).begin(), (out_el.force.*c).end(), -1.0);  // every sum must be written
-        std::fill((out_el.torque.*c).begin(), (out_el.torque.*c).end(), -1.0);
-      }
+      ElementStore out_el = with_unwritten_sums(el);
       std::vector<double> virial(el.size(), -1.0);
       pass.evaluate_and_gather(out_el, bonds, adj, virial.data(), dT, threads);
-      for (Component c : {&Vec3Array::x, &Vec3Array::y, &Vec3Array::z}) {
-        CHECK(same_bits(out_el.force.*c, ref_el.force.*c));
-        CHECK(same_bits(out_el.torque.*c, ref_el.torque.*c));
-      }
-      CHECK(same_bits(virial, ref_virial));
+      check_same_sums(out_el, virial, ref_el, ref_virial);
     }
   }
   CHECK(pass.memory_bytes() > 0);
@@ -169,11 +183,7 @@ TEST_CASE("the bond pass falls back to the two passes for bonds not sorted by th
   ElementStore el = engine.elements();
   const BondStore sorted = engine.bonds();
   std::mt19937_64 rng(5);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  for (std::size_t e = 0; e < el.size(); ++e) {
-    el.position.set(e, el.position.get(e) + 1e-3 * a * Vec3(u(rng), u(rng), u(rng)));
-    el.orientation.set(e, rotate_by(Quat::Identity(), 1e-3 * Vec3(u(rng), u(rng), u(rng))));
-  }
+  perturb(el, a, rng);
   // The same bonds in reverse order: no longer sorted by i, so the adjacency has no first_bond.
   const std::size_t n = sorted.size();
   BondStore reversed = sorted;
@@ -211,18 +221,13 @@ TEST_CASE("the bond pass falls back to the two passes for bonds not sorted by th
   REQUIRE(force_scale > 0);
   REQUIRE(torque_scale > 0);
 
-  using Component = std::vector<double> Vec3Array::*;
   BondPass pass;
   for (int threads : {1, 2, 1}) {
     INFO(threads << " thread(s)");
-    ElementStore out_el = el;
+    ElementStore out_el = with_unwritten_sums(el);
     std::vector<double> virial(el.size(), -1.0);
     pass.evaluate_and_gather(out_el, reversed, adj, virial.data(), dT, threads);
-    for (Component c : {&Vec3Array::x, &Vec3Array::y, &Vec3Array::z}) {
-      CHECK(same_bits(out_el.force.*c, ref_el.force.*c));
-      CHECK(same_bits(out_el.torque.*c, ref_el.torque.*c));
-    }
-    CHECK(same_bits(virial, ref_virial));
+    check_same_sums(out_el, virial, ref_el, ref_virial);
     // About 14 terms per sum, each rounded once in either order: 1e-13 of the largest is far
     // above their rounding (14 x 1.1e-16) and far below any wrong term.
     double df = 0, dt = 0, dw = 0;
