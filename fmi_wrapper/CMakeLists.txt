@@ -5,6 +5,7 @@
 #   thermodem_fmu_gen  writes modelDescription.xml (FMI 2, FMI 3) and documentation/index.html
 #                      from the one variable table, at build time
 #   fmu                ${CMAKE_BINARY_DIR}/fmu/thermodem.fmu and thermodem-fmi3.fmu
+#   thermodem_fmu_outputs  the output variables' values (the FMU and the Python module)
 #   fmi_master         loads any Co-Simulation FMU (unzip, modelDescription, dlopen); used by
 #                      `thermodem cosim` and the FMI tests
 find_package(PkgConfig REQUIRED)
@@ -15,11 +16,16 @@ add_library(thermodem_fmu_table STATIC fmu/variables.cpp)
 target_include_directories(thermodem_fmu_table PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(thermodem_fmu_table PUBLIC THERMODEM_VERSION="${PROJECT_VERSION}")
 
+# The output variables' values from the stepper's outputs: the FMU's get functions and the
+# Python module's Stepper.outputs() share it.
+add_library(thermodem_fmu_outputs STATIC fmu/outputs.cpp)
+target_link_libraries(thermodem_fmu_outputs PUBLIC thermodem_fmu_table dem)
+
 add_executable(thermodem_fmu_gen generator/generate.cpp)
 target_link_libraries(thermodem_fmu_gen PRIVATE thermodem_fmu_table)
 
 add_library(thermodem_fmu SHARED fmu/instance.cpp fmu/resources.cpp fmu/fmi2_api.cpp fmu/fmi3_api.cpp)
-target_link_libraries(thermodem_fmu PRIVATE thermodem_fmu_table dem_setup dem_checkpoints dem_scenario dem)
+target_link_libraries(thermodem_fmu PRIVATE thermodem_fmu_outputs thermodem_fmu_table dem_setup dem_checkpoints dem_scenario dem)
 set_target_properties(thermodem_fmu PROPERTIES
   PREFIX "" OUTPUT_NAME thermodem
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fmu/lib

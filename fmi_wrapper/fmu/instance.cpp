@@ -1,5 +1,7 @@
 #include "fmu/instance.hpp"
 
+#include "fmu/outputs.hpp"
+
 #include "scenario/scenario.hpp"
 #include "setup/scenario_setup.hpp"
 
@@ -349,16 +351,9 @@ std::optional<double> Instance::real_value(std::uint32_t r) const {
     case vr::eps_zz_imposed: return inputs_.eps[2];
     case vr::max_dT_per_iteration: return parameters_.max_dT_per_iteration_K;
     case vr::relax_kinetic_ratio: return parameters_.relax_kinetic_ratio;
-    case vr::sigma_xx: return outputs_.sigma_Pa[0];
-    case vr::sigma_yy: return outputs_.sigma_Pa[1];
-    case vr::sigma_zz: return outputs_.sigma_Pa[2];
-    case vr::eps_xx: return outputs_.eps[0];
-    case vr::eps_yy: return outputs_.eps[1];
-    case vr::eps_zz: return outputs_.eps[2];
-    case vr::damage:
-      return outputs_.bonds ? static_cast<double>(outputs_.broken_bonds) / static_cast<double>(outputs_.bonds) : 0.0;
-    case vr::T_sample: return outputs_.T_K;
-    default: return std::nullopt;
+    default:
+      if (const auto v = output_value(r, outputs_); v && v->type == Type::real) return v->real;
+      return std::nullopt;
   }
 }
 
@@ -370,10 +365,9 @@ std::optional<std::int32_t> Instance::integer_value(std::uint32_t r) const {
     case vr::seed: return parameters_.seed;
     case vr::relax_max_iterations: return parameters_.relax_max_iterations;
     case vr::threads: return parameters_.threads;
-    case vr::broken_bonds: return clamp(outputs_.broken_bonds);
-    case vr::bonds: return clamp(outputs_.bonds);
-    case vr::iterations: return clamp(outputs_.iteration);
-    default: return std::nullopt;
+    default:
+      if (const auto v = output_value(r, outputs_); v && v->type == Type::integer) return clamp(v->integer);
+      return std::nullopt;
   }
 }
 
