@@ -11,10 +11,16 @@ add_library(dem_setup STATIC setup/scenario_setup.cpp)
 target_include_directories(dem_setup PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dem_setup PUBLIC dem dem_scenario dem_checkpoints)
 
+# The driver's commands as a library (everything but main.cpp): the `thermodem` executable and
+# the Python module (tools/python: run(), bounds(), snapshots) link it.
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
-add_executable(thermodem ${CLI_SOURCES})
-target_include_directories(thermodem PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(thermodem PRIVATE fmi_master dem_setup dem dem_scenario dem_checkpoints CLI11::CLI11 nlohmann_json::nlohmann_json)
+list(REMOVE_ITEM CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cpp)
+add_library(thermodem_cli STATIC ${CLI_SOURCES})
+target_include_directories(thermodem_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(thermodem_cli PUBLIC fmi_master dem_setup dem dem_scenario dem_checkpoints CLI11::CLI11
+                      nlohmann_json::nlohmann_json)
+add_executable(thermodem cli/main.cpp)
+target_link_libraries(thermodem PRIVATE thermodem_cli)
 
 # One core's bandwidth against the number of streamed arrays (BENCHMARKS.md); not run by CI.
 add_executable(stream_bench microbench/streams.cpp)

@@ -1,7 +1,7 @@
 // `thermodem bounds`: Hashin–Shtrikman bounds (E, K, G, CTE) and Selsing's interface pressure
 // for a two-phase material; defaults to Table 1 (glass matrix, alumina inclusions).
 #include "cli/commands.hpp"
-#include "analysis/bounds.hpp"
+#include "cli/bounds_table.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -20,35 +20,9 @@ struct BoundsArgs {
   dem::IsotropicPhase matrix = dem::table1_glass();
   dem::IsotropicPhase inclusion = dem::table1_alumina();
   std::optional<double> fraction;
-  double delta_T_K = 430.0;  // 450 -> 20 °C cooling
+  double delta_T_K = kBoundsDefaultDeltaT_K;
   bool json = false;
 };
-
-void check_phase(const char* name, const dem::IsotropicPhase& ph) {
-  if (!(std::isfinite(ph.E_Pa) && ph.E_Pa > 0.0))
-    throw std::invalid_argument(std::string("--") + name + "-E must be a positive Young's modulus [Pa], got " +
-                                std::to_string(ph.E_Pa));
-  if (!(ph.nu > -1.0 && ph.nu < 0.5))
-    throw std::invalid_argument(std::string("--") + name + "-nu must lie in (-1, 0.5), got " + std::to_string(ph.nu));
-  if (!std::isfinite(ph.alpha_per_K))
-    throw std::invalid_argument(std::string("--") + name + "-alpha must be finite");
-}
-
-nlohmann::json row_json(const BoundsArgs& a, double f) {
-  const dem::HashinShtrikman hs = dem::hashin_shtrikman(a.matrix, a.inclusion, f);
-  return {{"fraction", f},
-          {"K_lower_Pa", hs.K_lower_Pa},
-          {"K_upper_Pa", hs.K_upper_Pa},
-          {"G_lower_Pa", hs.G_lower_Pa},
-          {"G_upper_Pa", hs.G_upper_Pa},
-          {"E_lower_Pa", hs.E_lower_Pa},
-          {"E_upper_Pa", hs.E_upper_Pa},
-          {"alpha_lower_per_K", hs.alpha_lower_per_K},
-          {"alpha_upper_per_K", hs.alpha_upper_per_K},
-          {"selsing_pressure_per_K_Pa", dem::selsing_pressure(a.matrix, a.inclusion, 1.0)},
-          {"delta_T_K", a.delta_T_K},
-          {"selsing_pressure_Pa", dem::selsing_pressure(a.matrix, a.inclusion, a.delta_T_K)}};
-}
 
 void print_header() {
   std::printf("%8s %10s %10s %10s %10s %10s %10s %12s %12s\n", "fraction", "E- [GPa]", "E+ [GPa]", "K- [GPa]",
@@ -92,13 +66,11 @@ void add_bounds_command(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->callback([&exit_code, a, fraction, fopt] {
     exit_code = guarded([&] {
-      check_phase("matrix", a->matrix);
-      check_phase("inclusion", a->inclusion);
-      if (!std::isfinite(a->delta_T_K)) throw std::invalid_argument("--delta-T must be finite");
+      check_bounds_inputs(a->matrix, a->inclusion, a->delta_T_K, Spelling::cli);
       if (fopt->count() > 0) a->fraction = *fraction;
       if (a->fraction) {
         if (a->json) {
-          std::cout << row_json(*a, *a->fraction).dump(2) << "\n";
+          std::cout << bounds_row(a->matrix, a->inclusion, *a->fraction, a->delta_T_K).dump(2) << "\n";
         } else {
           print_header();
           print_row(a->matrix, a->inclusion, *a->fraction);
@@ -108,10 +80,10 @@ void add_bounds_command(CLI::App& app, int& exit_code) {
       }
       nlohmann::json rows = nlohmann::json::array();
       if (!a->json) print_header();
-      for (int i = 0; i <= 9; ++i) {
-        const double f = 0.05 * i;
+      for (int i = 0; i < kBoundsTableRows; ++i) {
+        const double f = kBoundsTableStep * i;
         if (a->json)
-          rows.push_back(row_json(*a, f));
+          rows.push_back(bounds_row(a->matrix, a->inclusion, f, a->delta_T_K));
         else
           print_row(a->matrix, a->inclusion, f);
       }

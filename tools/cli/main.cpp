@@ -2,37 +2,6 @@
 #include "cli/commands.hpp"
 
 #include "bonds/bond_loop.hpp"
-#include "checkpoints/checkpoint.hpp"
-#include "checkpoints/sample_file.hpp"
-#include "scenario/scenario.hpp"
-
-#include <iostream>
-
-namespace thermodem {
-
-int guarded(const std::function<void()>& body) {
-  try {
-    body();
-    return kExitOk;
-  } catch (const dem::ScenarioError& e) {
-    std::cerr << "thermodem: error: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const dem::CheckpointError& e) {
-    std::cerr << "thermodem: error: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const dem::SampleFileError& e) {
-    std::cerr << "thermodem: error: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "thermodem: error: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    std::cerr << "thermodem: run failed: " << e.what() << "\n";
-    return kExitFailed;
-  }
-}
-
-}  // namespace thermodem
 
 int main(int argc, char** argv) {
   CLI::App app{"thermodem: discrete-element thermo-mechanical damage of two-phase brittle materials"};

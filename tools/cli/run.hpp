@@ -49,6 +49,12 @@ dem::SampleGeometry obtain_sample(const dem::Scenario& scenario, dem::SampleStat
 // interior_coordination, interior_bonds.
 nlohmann::json fabric_json(const dem::SampleFabric& f);
 
+// The scenario `thermodem run [FILE] --set ...` runs: FILE with the KEY=VALUE overrides, or
+// the bundled default (scenarios/default.yaml, compiled in) when FILE is empty.
+dem::Scenario scenario_to_run(const std::string& file, const std::vector<std::string>& sets);
+// Its output folder when --out is not given: out/<name>.
+std::filesystem::path default_out_dir(const dem::Scenario& scenario);
+
 // Runs every stage; writes timeseries.csv and summary.json into out_dir; returns the summary.
 nlohmann::json run_scenario(const dem::Scenario& scenario, const RunOptions& options);
 

@@ -39,6 +39,16 @@ void add_continue_options(CLI::App& cmd, ContinueArgs& a) {
   add_checkpoint_options(cmd, a.checkpoints);
 }
 
+dem::Scenario scenario_to_run(const std::string& file, const std::vector<std::string>& sets) {
+  return file.empty() ? dem::parse_scenario(dem::apply_overrides(kDefaultScenario, sets, kDefaultScenarioName),
+                                            kDefaultScenarioName, ".")
+                      : dem::read_scenario(file, sets);
+}
+
+std::filesystem::path default_out_dir(const dem::Scenario& scenario) {
+  return std::filesystem::path("out") / scenario.name;
+}
+
 void add_run_command(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand("run", "run a scenario (the bundled default when none is given)");
   auto scenario = std::make_shared<std::string>();
@@ -53,12 +63,9 @@ void add_run_command(CLI::App& app, int& exit_code) {
   add_checkpoint_options(*cmd, *ck);
   cmd->callback([&exit_code, scenario, out, threads, sets, ck] {
     exit_code = guarded([&] {
-      const dem::Scenario sc = scenario->empty()
-                                   ? dem::parse_scenario(dem::apply_overrides(kDefaultScenario, *sets, kDefaultScenarioName),
-                                                         kDefaultScenarioName, ".")
-                                   : dem::read_scenario(*scenario, *sets);
+      const dem::Scenario sc = scenario_to_run(*scenario, *sets);
       RunOptions opt;
-      opt.out_dir = out->empty() ? std::filesystem::path("out") / sc.name : std::filesystem::path(*out);
+      opt.out_dir = out->empty() ? default_out_dir(sc) : std::filesystem::path(*out);
       opt.threads = *threads;
       opt.checkpoints = *ck;
       run_scenario(sc, opt);

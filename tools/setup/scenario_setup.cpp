@@ -17,6 +17,14 @@ EngineSettings engine_settings(const Scenario& sc, int threads) {
   return s;
 }
 
+StepperSettings stepper_settings(const ScheduleStage& st) {
+  StepperSettings s;
+  s.max_dT_per_iteration_K = st.max_dT_per_iteration_K;
+  s.relax_kinetic_ratio = st.relax_kinetic_ratio;
+  s.relax_max_iterations = st.relax_max_iterations;
+  return s;
+}
+
 std::vector<Material> materials_of(const Scenario& sc) {
   std::vector<Material> m{sc.matrix};
   if (sc.inclusion) m.push_back(*sc.inclusion);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "scenario/scenario.hpp"
+#include "stepper/stepper_state.hpp"
 
 #include <functional>
 #include <optional>
@@ -13,6 +14,10 @@ namespace dem {
 
 // Engine settings of a scenario; `threads` >= 0 overrides the scenario's thread count.
 EngineSettings engine_settings(const Scenario& scenario, int threads);
+
+// The stepper settings of a schedule stage (ramp limit, relaxation); the boundary stays free.
+// Without a stage: those of a default schedule stage, which are also the FMU's defaults.
+StepperSettings stepper_settings(const ScheduleStage& stage = {});
 
 // The materials by phase: matrix, then the inclusion if any.
 std::vector<Material> materials_of(const Scenario& scenario);
