@@ -40,7 +40,8 @@ struct DataArray {
 };
 
 std::size_t type_size(const std::string& t) {
-  static const std::map<std::string, std::size_t> sizes{{"Float64", 8}, {"Int64", 8}, {"Int32", 4}, {"UInt8", 1}};
+  static const std::map<std::string, std::size_t> sizes{
+      {"Float64", 8}, {"Int64", 8}, {"UInt64", 8}, {"Int32", 4}, {"UInt8", 1}};
   return sizes.at(t);
 }
 
@@ -86,17 +87,31 @@ TEST_CASE("a run writes timeseries.h5 equal to its CSV and ParaView snapshots in
   CHECK(rc == 0);
   CHECK_THAT(slurp(dir / "py.out"), Contains("h5 ok"));
 
-  // snapshots.pvd lists the snapshots in time order; each is a well-formed raw-appended .vtu.
-  const std::string pvd = slurp(dir / "a" / "snapshots.pvd");
-  const std::regex entry("timestep=\"([^\"]+)\"[^>]*file=\"([^\"]+)\"");
-  std::vector<std::pair<double, std::string>> listed;
-  for (auto it = std::sregex_iterator(pvd.begin(), pvd.end(), entry); it != std::sregex_iterator(); ++it)
-    listed.emplace_back(std::stod((*it)[1].str()), (*it)[2].str());
+  // snapshots_by_iteration.pvd lists every snapshot in run order, its iteration as time value;
+  // snapshots.pvd lists them by temperature, each time value the snapshot's T_K.
+  auto collection = [&](const std::string& name) {
+    const std::string pvd = slurp(dir / "a" / name);
+    const std::regex entry("timestep=\"([^\"]+)\"[^>]*file=\"([^\"]+)\"");
+    std::vector<std::pair<double, std::string>> listed;
+    for (auto it = std::sregex_iterator(pvd.begin(), pvd.end(), entry); it != std::sregex_iterator(); ++it)
+      listed.emplace_back(std::stod((*it)[1].str()), (*it)[2].str());
+    return listed;
+  };
+  const auto listed = collection("snapshots_by_iteration.pvd");
   REQUIRE(listed.size() >= 3);  // start, every 400 iterations, end
   for (std::size_t k = 1; k < listed.size(); ++k) CHECK(listed[k].first > listed[k - 1].first);
   std::size_t files = 0;
   for (const auto& e : fs::directory_iterator(dir / "a" / "snapshots")) files += e.path().extension() == ".vtu";
   CHECK(files == listed.size());
+  for (const auto& [iteration, file] : listed)
+    CHECK(file == "snapshots/snapshot_" + std::string(12 - std::to_string(static_cast<std::uint64_t>(iteration)).size(), '0') +
+                      std::to_string(static_cast<std::uint64_t>(iteration)) + ".vtu");
+  const auto by_T = collection("snapshots.pvd");
+  REQUIRE(by_T.size() == listed.size());  // this cooling's snapshots are at distinct temperatures
+  for (std::size_t k = 1; k < by_T.size(); ++k) CHECK(by_T[k].first > by_T[k - 1].first);
+  CHECK(by_T.front().first == Approx(293.15).margin(1e-9));  // the final state, listed at its temperature
+  CHECK(by_T.front().second == listed.back().second);
+  CHECK(by_T.back().first == Approx(393.15).margin(1e-9));   // the start
 
   const std::string vtu = slurp(dir / "a" / listed.back().second);
   REQUIRE_THAT(vtu.substr(0, 200), Contains("type=\"UnstructuredGrid\"") && Contains("header_type=\"UInt64\""));
@@ -117,8 +132,9 @@ TEST_CASE("a run writes timeseries.h5 equal to its CSV and ParaView snapshots in
   const std::map<std::string, std::size_t> tuples{
       {"position_m", elements},  {"radius", elements},       {"phase", elements},   {"displacement_m", elements},
       {"velocity_m_per_s", elements}, {"broken_bonds", elements}, {"broken", bonds}, {"type", bonds},
-      {"axial_force_N", bonds}, {"connectivity", 2 * bonds},  {"offsets", bonds},    {"types", bonds},
-      {"time_s", 1},            {"T_K", 1}};
+      {"axial_force_N", bonds}, {"break_T_K", bonds},        {"break_iteration", bonds},
+      {"connectivity", 2 * bonds}, {"offsets", bonds},        {"types", bonds},      {"time_s", 1},
+      {"T_K", 1},               {"iteration", 1},           {"broken_bonds_total", 1}};
   for (const auto& [name, n] : tuples) {
     INFO(name);
     REQUIRE(arrays.count(name) == 1);

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   thermodem::add_replay_command(app, exit_code);
   thermodem::add_branch_command(app, exit_code);
   thermodem::add_cosim_command(app, exit_code);
+  thermodem::add_export_command(app, exit_code);
   // A bad THERMODEM_ISA stops every command before it reads or packs anything.
   if (const int rc = thermodem::guarded([] { dem::beam_loop_isa(); }); rc != thermodem::kExitOk) return rc;
   try {

@@ -4,9 +4,11 @@
 
 #include "bonds/bond_loop.hpp"
 
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <limits>
+#include <map>
 #include <sstream>
 
 namespace thermodem {
@@ -37,46 +39,45 @@ void array_tag(std::ostream& o, const char* type, const char* name, int componen
     << "\" format=\"appended\" offset=\"" << offset << "\"/>\n";
 }
 
+void field_tag(std::ostream& o, const char* type, const char* name, std::uint64_t offset) {
+  o << "      <DataArray type=\"" << type << "\" Name=\"" << name << "\" NumberOfTuples=\"1\" format=\"appended\" offset=\""
+    << offset << "\"/>\n";
+}
+
+// A collection of `entries` with the given time values, in increasing time order.
+void write_pvd(const std::filesystem::path& file, const std::multimap<double, std::string>& entries) {
+  std::ostringstream o;
+  o.precision(17);
+  o << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+    << "  <Collection>\n";
+  for (const auto& [time, name] : entries)
+    o << "    <DataSet timestep=\"" << time << "\" group=\"\" part=\"0\" file=\"" << name << "\"/>\n";
+  o << "  </Collection>\n</VTKFile>\n";
+  write_file_atomically(file, o.str());
+}
+
 }  // namespace
 
-Snapshots::Snapshots(const std::filesystem::path& run_dir, std::size_t every)
-    : dir_(run_dir / "snapshots"), pvd_(run_dir / "snapshots.pvd"), every_(every) {
-  if (every_ > 0) std::filesystem::create_directories(dir_);
-}
-
-void Snapshots::maybe_write(const dem::Engine& engine, bool force) {
-  if (!enabled()) return;
-  const std::uint64_t it = engine.iteration();
-  if (it == last_) return;
-  if (force || last_ == std::numeric_limits<std::uint64_t>::max() || it >= last_ + every_) write(engine);
-}
-
-void Snapshots::write(const dem::Engine& engine) {
+void write_vtu(const dem::Engine& engine, const std::filesystem::path& file) {
   const dem::ElementStore& el = engine.elements();
   const dem::BondStore& b = engine.bonds();
   const std::size_t n = el.size(), nb = b.size();
-  if (x0_.empty()) {
-    x0_ = el.position.x;
-    y0_ = el.position.y;
-    z0_ = el.position.z;
-  }
   std::vector<double> points(3 * n), displacement(3 * n), velocity(3 * n);
   std::vector<std::int32_t> broken_per_element(n, 0), phase(n);
   for (std::size_t i = 0; i < n; ++i) {
-    const dem::Vec3 x = el.position.get(i), v = el.velocity.get(i);
+    const dem::Vec3 x = el.position.get(i), v = el.velocity.get(i), u = x - el.reference_position.get(i);
     for (int c = 0; c < 3; ++c) {
       points[3 * i + c] = x[c];
       velocity[3 * i + c] = v[c];
+      displacement[3 * i + c] = u[c];
     }
-    displacement[3 * i] = x.x() - x0_[i];
-    displacement[3 * i + 1] = x.y() - y0_[i];
-    displacement[3 * i + 2] = x.z() - z0_[i];
     phase[i] = el.phase[i];
   }
   std::vector<std::int64_t> connectivity(2 * nb), offsets(nb);
   std::vector<std::uint8_t> cell_types(nb, 3);  // VTK_LINE
   std::vector<std::uint8_t> broken(nb), type(nb);
-  std::vector<double> axial(nb);
+  std::vector<double> axial(nb), break_T(nb, std::numeric_limits<double>::quiet_NaN());
+  std::vector<std::int64_t> break_iteration(nb, -1);
   for (std::size_t k = 0; k < nb; ++k) {
     connectivity[2 * k] = b.i[k];
     connectivity[2 * k + 1] = b.j[k];
@@ -87,6 +88,11 @@ void Snapshots::write(const dem::Engine& engine) {
       ++broken_per_element[b.i[k]];
       ++broken_per_element[b.j[k]];
     }
+  }
+  // The break record says when each broken bond broke (a bond breaks once).
+  for (const dem::BreakEvent& e : engine.break_log()) {
+    break_T[e.bond] = e.temperature_K;
+    break_iteration[e.bond] = static_cast<std::int64_t>(e.iteration);
   }
   // The force on j along i -> j: positive when the bond pulls j back (tension). Bond forces are
   // not stored; each is evaluated again, with the bits of the last force evaluation.
@@ -104,12 +110,11 @@ void Snapshots::write(const dem::Engine& engine) {
        << "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
        << "  <UnstructuredGrid>\n"
        << "    <FieldData>\n";
-  const std::vector<double> time{static_cast<double>(engine.iteration()) * engine.time_step()};
-  const std::vector<double> temperature{engine.temperature()};
-  head << "      <DataArray type=\"Float64\" Name=\"time_s\" NumberOfTuples=\"1\" format=\"appended\" offset=\""
-       << data.add(time) << "\"/>\n";
-  head << "      <DataArray type=\"Float64\" Name=\"T_K\" NumberOfTuples=\"1\" format=\"appended\" offset=\""
-       << data.add(temperature) << "\"/>\n";
+  field_tag(head, "Float64", "T_K", data.add(std::vector<double>{engine.temperature()}));
+  field_tag(head, "UInt64", "iteration", data.add(std::vector<std::uint64_t>{engine.iteration()}));
+  field_tag(head, "Float64", "time_s",
+            data.add(std::vector<double>{static_cast<double>(engine.iteration()) * engine.time_step()}));
+  field_tag(head, "UInt64", "broken_bonds_total", data.add(std::vector<std::uint64_t>{engine.broken_bonds()}));
   head << "    </FieldData>\n"
        << "    <Piece NumberOfPoints=\"" << n << "\" NumberOfCells=\"" << nb << "\">\n"
        << "      <Points>\n";
@@ -124,34 +129,49 @@ void Snapshots::write(const dem::Engine& engine) {
   array_tag(head, "UInt8", "broken", 1, data.add(broken));
   array_tag(head, "UInt8", "type", 1, data.add(type));
   array_tag(head, "Float64", "axial_force_N", 1, data.add(axial));
+  array_tag(head, "Float64", "break_T_K", 1, data.add(break_T));
+  array_tag(head, "Int64", "break_iteration", 1, data.add(break_iteration));
   head << "      </CellData>\n      <Cells>\n";
   array_tag(head, "Int64", "connectivity", 1, data.add(connectivity));
   array_tag(head, "Int64", "offsets", 1, data.add(offsets));
   array_tag(head, "UInt8", "types", 1, data.add(cell_types));
   head << "      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n  <AppendedData encoding=\"raw\">\n   _";
 
-  char name[64];
-  std::snprintf(name, sizeof name, "snapshot_%012llu.vtu", static_cast<unsigned long long>(engine.iteration()));
-  AtomicFile f(dir_ / name);
+  AtomicFile f(file);
   f.stream() << head.str();
   f.stream().write(data.bytes().data(), static_cast<std::streamsize>(data.bytes().size()));
   f.stream() << "\n  </AppendedData>\n</VTKFile>\n";
   f.commit();
-  last_ = engine.iteration();
-  written_.push_back({time.front(), std::string("snapshots/") + name});
+}
+
+Snapshots::Snapshots(const std::filesystem::path& run_dir, std::size_t every)
+    : dir_(run_dir / "snapshots"), run_dir_(run_dir), every_(every) {
+  if (every_ > 0) std::filesystem::create_directories(dir_);
+}
+
+void Snapshots::maybe_write(const dem::Engine& engine, bool force) {
+  if (!enabled()) return;
+  const std::uint64_t it = engine.iteration();
+  if (it == last_) return;
+  if (!(force || last_ == std::numeric_limits<std::uint64_t>::max() || it >= last_ + every_)) return;
+  char name[64];
+  std::snprintf(name, sizeof name, "snapshot_%012llu.vtu", static_cast<unsigned long long>(it));
+  write_vtu(engine, dir_ / name);
+  last_ = it;
+  written_.push_back({engine.temperature(), it, std::string("snapshots/") + name});
   write_collection();
 }
 
 void Snapshots::write_collection() const {
   if (!enabled()) return;
-  std::ostringstream o;
-  o.precision(17);
-  o << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
-    << "  <Collection>\n";
-  for (const Entry& e : written_)
-    o << "    <DataSet timestep=\"" << e.time_s << "\" group=\"\" part=\"0\" file=\"" << e.file << "\"/>\n";
-  o << "  </Collection>\n</VTKFile>\n";
-  write_file_atomically(pvd_, o.str());
+  // By temperature: ParaView needs one data set per time value, so at a temperature met more
+  // than once the latest snapshot is listed (the end of a stage at constant temperature).
+  std::map<double, std::string> latest;
+  for (const Entry& e : written_) latest[e.T_K] = e.file;
+  write_pvd(run_dir_ / "snapshots.pvd", {latest.begin(), latest.end()});
+  std::multimap<double, std::string> by_iteration;
+  for (const Entry& e : written_) by_iteration.emplace(static_cast<double>(e.iteration), e.file);
+  write_pvd(run_dir_ / "snapshots_by_iteration.pvd", by_iteration);
 }
 
 }  // namespace thermodem

@@ -1,11 +1,16 @@
 // ParaView snapshots of a run: DIR/snapshots/snapshot_<iteration>.vtu (VTK XML unstructured
-// grid, raw binary appended data) and the collection DIR/snapshots.pvd that ParaView opens as
-// one time series (time = the iteration's physical time [s]). Points are the element centres
-// with radius [m], phase, displacement since the first snapshot [m], velocity [m/s] and the
-// number of broken bonds per element; cells are the bonds as lines with broken (0/1), type
-// (0 matrix, 1 inclusion, 2 interface) and the axial force [N] (tension positive).
-// Show the elements with the Point Gaussian representation scaled by `radius`; the cracks with
-// a Threshold on `broken`.
+// grid, raw binary appended data), listed in two collections ParaView opens as time series:
+// DIR/snapshots.pvd, whose time value is the snapshot's temperature T [K] (the latest snapshot
+// at each temperature: a stage at constant temperature shows its last state), and
+// DIR/snapshots_by_iteration.pvd, every snapshot in run order with the iteration as its time
+// value (tensile stages, thermal cycles). Points are the element centres with radius [m],
+// phase, displacement since bonding [m], velocity [m/s] and the number of broken bonds per
+// element; cells are the bonds as lines with broken (0/1), type (0 matrix, 1 inclusion, 2
+// interface), the axial force [N] (tension positive), and for a broken bond the temperature
+// [K] and iteration at which it broke (NaN and -1 for an intact one). Field data: T_K,
+// iteration, time_s (DEM time), broken_bonds_total. Show the elements with the Point Gaussian
+// representation scaled by `radius`; the cracks with a Threshold on `broken`, coloured by
+// `break_T_K`. `thermodem export` writes a checkpoint in the same form.
 #pragma once
 
 #include "engine/engine.hpp"
@@ -17,6 +22,9 @@
 
 namespace thermodem {
 
+// One snapshot of `engine` in the form above, written atomically to `file`.
+void write_vtu(const dem::Engine& engine, const std::filesystem::path& file);
+
 class Snapshots {
  public:
   // every == 0: no snapshots.
@@ -26,19 +34,17 @@ class Snapshots {
   // Writes a snapshot when one is due (the first call, then `every` iterations after the
   // last one), or when `force`; never twice for one iteration.
   void maybe_write(const dem::Engine& engine, bool force = false);
-  // Rewrites snapshots.pvd (atomically) listing the snapshots written so far.
+  // Rewrites both collections (atomically) listing the snapshots written so far.
   void write_collection() const;
 
  private:
-  void write(const dem::Engine& engine);
-
-  std::filesystem::path dir_, pvd_;
+  std::filesystem::path dir_, run_dir_;
   std::size_t every_;
   std::uint64_t last_ = std::numeric_limits<std::uint64_t>::max();
-  std::vector<double> x0_, y0_, z0_;  // positions at the first snapshot
   struct Entry {
-    double time_s;
-    std::string file;
+    double T_K;
+    std::uint64_t iteration;
+    std::string file;  // relative to the run folder
   };
   std::vector<Entry> written_;
 };
