@@ -163,3 +163,36 @@ TEST_CASE("a bad snapshots_every_iterations names the key", "[cli][outputs]") {
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.err, Contains("s.yaml") && Contains("snapshots_every_iterations"));
 }
+
+TEST_CASE("thermodem export writes a checkpoint as the run's own snapshot of that state", "[cli][outputs]") {
+  const fs::path dir = scratch_dir("export");
+  std::string text = kCracking;
+  text.replace(text.find("  - dilatometry:"), std::string::npos,
+               "  - schedule: {points: [[0, 393.15], [300, 333.15]], master_step_s: 100, max_dT_per_iteration_K: 0.1}\n"
+               "output: {every_iterations: 100, snapshots_every_iterations: 400}\n");
+  write_text(dir / "s.yaml", text);
+  const CliResult r = run_cli("run s.yaml --out a --threads 1", dir);
+  INFO(r.out << r.err);
+  REQUIRE(r.exit_code == 0);
+  const nlohmann::json summary = nlohmann::json::parse(slurp(dir / "a" / "summary.json"));
+  REQUIRE(summary["broken_bonds"].get<std::size_t>() > 0);
+  // final.h5 is the end of the schedule stage, the run's last snapshot: the same bytes.
+  const CliResult e = run_cli("export a/checkpoints/final.h5 --out e/final.vtu", dir);
+  INFO(e.out << e.err);
+  REQUIRE(e.exit_code == 0);
+  char name[64];
+  std::snprintf(name, sizeof name, "snapshot_%012llu.vtu", summary["iterations"].get<unsigned long long>());
+  REQUIRE(fs::exists(dir / "a" / "snapshots" / name));
+  CHECK(slurp(dir / "e" / "final.vtu") == slurp(dir / "a" / "snapshots" / name));
+  // A run folder: its newest complete checkpoint.
+  REQUIRE(run_cli("export a --out e/dir.vtu", dir).exit_code == 0);
+  CHECK(slurp(dir / "e" / "dir.vtu") == slurp(dir / "e" / "final.vtu"));
+
+  const CliResult txt = run_cli("export a/checkpoints/final.h5 --out e/final.txt", dir);
+  CHECK(txt.exit_code == 2);
+  CHECK_THAT(txt.err, Contains("--out must name a .vtu file"));
+  const CliResult missing = run_cli("export nothing.h5 --out e/n.vtu", dir);
+  CHECK(missing.exit_code == 2);
+  CHECK_THAT(missing.err, Contains("nothing.h5"));
+  CHECK_FALSE(fs::exists(dir / "e" / "n.vtu"));
+}
