@@ -30,6 +30,15 @@ add_subdirectory(checkpoints)
 add_subdirectory(tools)
 add_subdirectory(fmi_wrapper)
 
+option(THERMODEM_PYTHON "Build the Python module thermodem (pybind11-dev, python3-dev; docs/python.md)" ON)
+if(THERMODEM_PYTHON)
+  add_subdirectory(tools/python)
+endif()
+
+# `cmake --install build [--prefix DIR]`: the driver and the Python module (tools/python).
+include(GNUInstallDirs)
+install(TARGETS thermodem RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
 option(THERMODEM_TESTS "Build the Catch2 tests and register them with ctest" ON)
 if(THERMODEM_TESTS)
   enable_testing()

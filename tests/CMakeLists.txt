@@ -16,3 +16,29 @@ target_compile_definitions(thermodem_tests PRIVATE
 # test itself asks for more (the thread-determinism tests), so the cores are not oversubscribed.
 catch_discover_tests(thermodem_tests PROPERTIES TIMEOUT 900
   ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
+
+# The Python module's tests (tests/python, one ctest test per test method) and examples, with
+# Debian's Python and the module from build/python.
+if(TARGET thermodem_python)
+  set(PYTHON_TEST_ENV "PYTHONPATH=${CMAKE_BINARY_DIR}/python" "THERMODEM_BINARY=$<TARGET_FILE:thermodem>"
+      "THERMODEM_BUILD_DIR=${CMAKE_BINARY_DIR}" "OMP_NUM_THREADS=1" "OMP_WAIT_POLICY=passive" "MPLBACKEND=Agg")
+  file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_thermodem.py PYTHON_TESTS REGEX "^    def test_")
+  foreach(line IN LISTS PYTHON_TESTS)
+    string(REGEX REPLACE "^    def (test_[a-z0-9_]+).*" "\\1" name "${line}")
+    add_test(NAME python.${name}
+             COMMAND ${THERMODEM_PYTHON_EXECUTABLE} -m unittest -v test_thermodem.ModuleTest.${name}
+             WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    set_tests_properties(python.${name} PROPERTIES ENVIRONMENT "${PYTHON_TEST_ENV}" TIMEOUT 600)
+  endforeach()
+  # `cmake --install` into a fresh prefix, then the module imported from there, away from the tree.
+  add_test(NAME python.installed_module_imports
+           COMMAND sh -c "rm -rf \"$1\" && ${CMAKE_COMMAND} --install \"$2\" --prefix \"$1\" >/dev/null && cd / && PYTHONPATH=\"$1/$3\" \"$4\" -c \"import thermodem, sys; assert thermodem.__file__.startswith(sys.argv[1]), thermodem.__file__; print(thermodem.__file__, thermodem.bounds(0.3)['E_lower_Pa'])\" \"$1\" && test -x \"$1/bin/thermodem\""
+                   sh ${CMAKE_BINARY_DIR}/install-test ${CMAKE_BINARY_DIR} ${THERMODEM_PYTHON_INSTALL_DIR}
+                   ${THERMODEM_PYTHON_EXECUTABLE})
+  foreach(example cooling sweep)
+    add_test(NAME python.example_${example}
+             COMMAND ${THERMODEM_PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/${example}.py
+                     --elements 400 --out ${CMAKE_BINARY_DIR}/examples/${example})
+    set_tests_properties(python.example_${example} PROPERTIES ENVIRONMENT "${PYTHON_TEST_ENV}" TIMEOUT 600)
+  endforeach()
+endif()

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages thermodem needs to build, test and plot, when missing.
+# pybind11-dev, python3-dev: the Python module.
 # Usage: tools/install-deps.sh   (as root, or with sudo available)
 set -euo pipefail
 packages=(
@@ -10,6 +11,7 @@ packages=(
   catch2 libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libzip-dev zip unzip libpugixml-dev
   python3-matplotlib python3-h5py python3-numpy
+  pybind11-dev python3-dev
 )
 missing=()
 for p in "${packages[@]}"; do

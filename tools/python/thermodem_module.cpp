@@ -1,0 +1,505 @@
+// The Python module `thermodem` (docs/python.md): a thin pybind11 layer over dem::Stepper and
+// the driver's run() and bounds. The engine is built as `thermodem run` and the FMU build it
+// (tools/setup), outputs() takes its names, units and values from the FMU's variable table
+// (fmi_wrapper/fmu/outputs.hpp), and the arrays are numpy views of the engine's own memory.
+#include "checkpoints/checkpoint.hpp"
+#include "checkpoints/sample_file.hpp"
+#include "cli/bounds_table.hpp"
+#include "cli/checkpoint_files.hpp"
+#include "cli/run.hpp"
+#include "cli/snapshots.hpp"
+#include "fmu/outputs.hpp"
+#include "fmu/variables.hpp"
+#include "scenario/scenario.hpp"
+#include "setup/scenario_setup.hpp"
+#include "stepper/stepper.hpp"
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
+
+#include <cstring>
+#include <fstream>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace py = pybind11;
+namespace fs = std::filesystem;
+
+namespace {
+
+// The serial HDF5 library is not thread-safe: reading or writing samples, checkpoints and run
+// files happens under this lock (with the GIL released while waiting for it).
+std::mutex& hdf5_mutex() {
+  static std::mutex m;
+  return m;
+}
+
+// Holds `m`, waiting for it without the GIL, so that a thread running the engine (GIL
+// released) can finish and let go of it.
+class Hold {
+ public:
+  explicit Hold(std::mutex& m) : lock_(m, std::defer_lock) {
+    py::gil_scoped_release release;
+    lock_.lock();
+  }
+
+ private:
+  std::unique_lock<std::mutex> lock_;
+};
+
+py::object to_python(const nlohmann::json& j) {
+  using V = nlohmann::json::value_t;
+  switch (j.type()) {
+    case V::boolean: return py::bool_(j.get<bool>());
+    case V::number_integer: return py::int_(j.get<std::int64_t>());
+    case V::number_unsigned: return py::int_(j.get<std::uint64_t>());
+    case V::number_float: return py::float_(j.get<double>());
+    case V::string: return py::str(j.get<std::string>());
+    case V::array: {
+      py::list list;
+      for (const auto& e : j) list.append(to_python(e));
+      return std::move(list);
+    }
+    case V::object: {
+      py::dict dict;
+      for (const auto& [key, value] : j.items()) dict[py::str(key)] = to_python(value);
+      return std::move(dict);
+    }
+    default: return py::none();
+  }
+}
+
+bool is_hdf5_file(const fs::path& file) {
+  static const char kSignature[8] = {'\x89', 'H', 'D', 'F', '\r', '\n', '\x1a', '\n'};
+  std::ifstream in(file, std::ios::binary);
+  char head[8] = {};
+  return in.read(head, sizeof head) && std::memcmp(head, kSignature, sizeof head) == 0;
+}
+
+dem::Boundary boundary_of(const std::string& name) {
+  if (name == "free") return dem::Boundary::free;
+  if (name == "imposed_strain") return dem::Boundary::imposed_strain;
+  throw std::invalid_argument("boundary must be 'free' or 'imposed_strain', got '" + name + "'");
+}
+
+// A Python Stepper: the dem::Stepper and what a checkpoint of it needs besides its state.
+class Stepper {
+ public:
+  struct Settings {
+    std::optional<int> threads;
+    std::vector<std::string> overrides;
+    std::string boundary = "free";
+    std::optional<double> max_dT_per_iteration_K, relax_kinetic_ratio;
+    std::optional<std::uint64_t> relax_max_iterations;
+  };
+
+  Stepper(const std::optional<fs::path>& path, const Settings& s) {
+    Hold io(hdf5_mutex());
+    py::gil_scoped_release release;
+    std::error_code ec;
+    if (path && (fs::is_directory(*path, ec) || is_hdf5_file(*path)))
+      open_checkpoint(*path, s);
+    else
+      open_scenario(path ? path->string() : std::string(), s);
+  }
+
+  void set_temperature(double kelvin) {
+    Hold busy(mutex_);
+    stepper_->set_temperature(kelvin);
+  }
+  void set_imposed_strain(double xx, double yy, double zz) {
+    Hold busy(mutex_);
+    const double eps[3] = {xx, yy, zz};
+    stepper_->set_imposed_strain(eps);
+  }
+  void advance(double master_dt_s) {
+    Hold busy(mutex_);
+    py::gil_scoped_release release;
+    stepper_->advance(master_dt_s);
+  }
+
+  // The FMU's outputs: every output variable of its table, by name.
+  py::dict outputs() {
+    Hold busy(mutex_);
+    const dem::StepperOutputs o = stepper_->outputs();
+    py::dict d;
+    for (const auto& v : thermodem::fmu::variables()) {
+      const auto value = thermodem::fmu::output_value(v.vr, o);
+      if (!value) continue;
+      if (value->type == thermodem::fmu::Type::integer)
+        d[v.name] = py::int_(value->integer);
+      else
+        d[v.name] = py::float_(value->real);
+    }
+    return d;
+  }
+
+  // Read-only numpy views of the engine's arrays; each keeps the engine it views alive.
+  py::tuple positions() {
+    Hold busy(mutex_);
+    const dem::Vec3Array& x = engine().elements().position;
+    return py::make_tuple(view(x.x), view(x.y), view(x.z));
+  }
+  py::array phases() {
+    Hold busy(mutex_);
+    return view(engine().elements().phase);
+  }
+  py::array radii() {
+    Hold busy(mutex_);
+    return view(engine().elements().radius);
+  }
+  py::array broken() {
+    Hold busy(mutex_);
+    return view(engine().bonds().broken);
+  }
+  py::tuple bond_ends() {
+    Hold busy(mutex_);
+    return py::make_tuple(view(engine().bonds().i), view(engine().bonds().j));
+  }
+
+  // The break record (copies: it grows): iteration, temperature [K], element, bond, position [m].
+  py::dict breaks() {
+    Hold busy(mutex_);
+    const auto& log = engine().break_log();
+    const auto n = static_cast<py::ssize_t>(log.size());
+    py::array_t<std::uint64_t> iteration(n);
+    py::array_t<double> T(n), x(n), y(n), z(n), hydrostatic(n);
+    py::array_t<std::uint32_t> element(n), bond(n);
+    for (py::ssize_t k = 0; k < n; ++k) {
+      const dem::BreakEvent& e = log[static_cast<std::size_t>(k)];
+      iteration.mutable_at(k) = e.iteration;
+      T.mutable_at(k) = e.temperature_K;
+      element.mutable_at(k) = e.element;
+      bond.mutable_at(k) = e.bond;
+      x.mutable_at(k) = e.position.x();
+      y.mutable_at(k) = e.position.y();
+      z.mutable_at(k) = e.position.z();
+      hydrostatic.mutable_at(k) = e.hydrostatic_Pa;
+    }
+    py::dict d;
+    d["iteration"] = iteration;
+    d["T_K"] = T;
+    d["element"] = element;
+    d["bond"] = bond;
+    d["x_m"] = x;
+    d["y_m"] = y;
+    d["z_m"] = z;
+    d["hydrostatic_stress_Pa"] = hydrostatic;
+    return d;
+  }
+
+  void save(const fs::path& file) {
+    Hold busy(mutex_);
+    Hold io(hdf5_mutex());
+    py::gil_scoped_release release;
+    dem::write_checkpoint(checkpoint(), file);
+  }
+
+  // Replaces the state by a checkpoint's (a file, or a run folder's newest complete one).
+  void restore(const fs::path& path) {
+    Hold busy(mutex_);
+    Hold io(hdf5_mutex());
+    py::gil_scoped_release release;
+    thermodem::FoundCheckpoint found = thermodem::find_checkpoint(path);
+    replace(std::move(found.checkpoint));
+  }
+
+  // The full state as bytes (the FMU state's checkpoint encoding) and back.
+  py::bytes state_bytes() {
+    Hold busy(mutex_);
+    std::vector<std::byte> b;
+    {
+      py::gil_scoped_release release;
+      b = dem::serialize_checkpoint(checkpoint());
+    }
+    return py::bytes(reinterpret_cast<const char*>(b.data()), b.size());
+  }
+  void restore_bytes(const py::bytes& bytes) {
+    Hold busy(mutex_);
+    const std::string_view b(bytes);  // `bytes` is held by the caller
+    py::gil_scoped_release release;
+    replace(dem::deserialize_checkpoint(reinterpret_cast<const std::byte*>(b.data()), b.size()));
+  }
+
+  void export_vtu(const fs::path& file) {
+    Hold busy(mutex_);
+    py::gil_scoped_release release;
+    thermodem::write_vtu(engine(), file);
+  }
+
+  // Scalars of the state (read under the lock: another thread may be advancing).
+  template <class F>
+  auto read(F f) {
+    Hold busy(mutex_);
+    return f(*stepper_);
+  }
+  py::dict settings() {
+    Hold busy(mutex_);
+    const dem::StepperSettings& s = stepper_->state().settings;
+    py::dict d;
+    d["max_dT_per_iteration_K"] = s.max_dT_per_iteration_K;
+    d["relax_kinetic_ratio"] = s.relax_kinetic_ratio;
+    d["relax_max_iterations"] = s.relax_max_iterations;
+    d["boundary"] = s.boundary == dem::Boundary::imposed_strain ? "imposed_strain" : "free";
+    return d;
+  }
+  std::string scenario_name() {
+    Hold busy(mutex_);
+    return scenario_name_;
+  }
+  std::string scenario_text() {
+    Hold busy(mutex_);
+    return scenario_text_;
+  }
+
+ private:
+  const dem::Engine& engine() const { return stepper_->engine(); }
+
+  void open_scenario(const std::string& file, const Settings& s) {
+    const dem::Scenario sc = thermodem::scenario_to_run(file, s.overrides);
+    dem::SampleStats stats;
+    const dem::SampleGeometry g = dem::make_sample(sc, stats);
+    std::optional<dem::Engine> engine;
+    try {
+      engine.emplace(g, dem::materials_of(sc), dem::engine_settings(sc, s.threads.value_or(-1)));
+    } catch (const std::invalid_argument& e) {
+      throw dem::ScenarioError(dem::origin_of(sc) + ": integrator: " + e.what());
+    }
+    // The settings of the scenario's first schedule stage, as `thermodem run` steps it.
+    dem::ScheduleStage stage;
+    for (const dem::Stage& st : sc.stages)
+      if (const auto* schedule = std::get_if<dem::ScheduleStage>(&st)) {
+        stage = *schedule;
+        break;
+      }
+    dem::StepperSettings settings = dem::stepper_settings(stage);
+    if (s.max_dT_per_iteration_K) settings.max_dT_per_iteration_K = *s.max_dT_per_iteration_K;
+    if (s.relax_kinetic_ratio) settings.relax_kinetic_ratio = *s.relax_kinetic_ratio;
+    if (s.relax_max_iterations) settings.relax_max_iterations = *s.relax_max_iterations;
+    settings.boundary = boundary_of(s.boundary);
+    stepper_ = std::make_shared<dem::Stepper>(std::move(*engine), settings);
+    scenario_text_ = sc.text;
+    scenario_name_ = sc.name;
+    std::error_code ec;
+    scenario_directory_ = sc.file.empty() ? fs::current_path(ec) : fs::absolute(sc.file, ec).parent_path();
+  }
+
+  void open_checkpoint(const fs::path& path, const Settings& s) {
+    if (!s.overrides.empty() || s.boundary != "free" || s.max_dT_per_iteration_K || s.relax_kinetic_ratio ||
+        s.relax_max_iterations)
+      throw std::invalid_argument(path.string() +
+                                  ": a checkpoint carries its own scenario and stepper settings; only threads= "
+                                  "can be given with it");
+    thermodem::FoundCheckpoint found = thermodem::find_checkpoint(path);
+    dem::Checkpoint& c = found.checkpoint;
+    scenario_text_ = c.scenario_text;
+    scenario_name_ = c.scenario_name;
+    scenario_directory_ = c.meta.scenario_directory.empty() ? found.file.parent_path()
+                                                            : fs::path(c.meta.scenario_directory);
+    run_ = c.run;
+    master_time_at_run_ = c.stepper.master_time_s;
+    stepper_ = std::make_shared<dem::Stepper>(dem::Engine(std::move(c.engine), s.threads.value_or(0)),
+                                              std::move(c.stepper));
+  }
+
+  dem::Checkpoint checkpoint() const {
+    dem::Checkpoint c;
+    c.code_version = THERMODEM_VERSION;
+    c.scenario_text = scenario_text_;
+    c.scenario_name = scenario_name_;
+    c.engine = engine().state();
+    c.stepper = stepper_->state();
+    c.run.stage_index = run_.stage_index;
+    c.run.stage_time_s = run_.stage_time_s + (stepper_->state().master_time_s - master_time_at_run_);
+    c.meta.scenario_directory = scenario_directory_.string();
+    return c;
+  }
+
+  // Takes a checkpoint's state. Views handed out so far must not dangle: with the same element
+  // and bond counts the state is copied into the engine's arrays where they are (a vector's copy
+  // assignment keeps its storage when the size fits), so the views show the restored state;
+  // otherwise the stepper is a new one and old views keep the old engine alive.
+  void replace(dem::Checkpoint c) {
+    dem::Engine fresh(std::move(c.engine), engine().threads());
+    scenario_text_ = std::move(c.scenario_text);
+    scenario_name_ = std::move(c.scenario_name);
+    if (!c.meta.scenario_directory.empty()) scenario_directory_ = c.meta.scenario_directory;
+    run_ = c.run;
+    master_time_at_run_ = c.stepper.master_time_s;
+    if (fresh.elements().size() != engine().elements().size() || fresh.bonds().size() != engine().bonds().size()) {
+      stepper_ = std::make_shared<dem::Stepper>(std::move(fresh), std::move(c.stepper));
+      return;
+    }
+    dem::Engine kept = std::move(stepper_->engine());  // moves keep the storage
+    kept = fresh;
+    *stepper_ = dem::Stepper(std::move(kept), std::move(c.stepper));
+  }
+
+  template <class T>
+  py::array view(const std::vector<T>& v) const {
+    auto* owner = new std::shared_ptr<dem::Stepper>(stepper_);
+    py::capsule base(owner, [](void* p) { delete static_cast<std::shared_ptr<dem::Stepper>*>(p); });
+    py::array_t<T> a({static_cast<py::ssize_t>(v.size())}, {static_cast<py::ssize_t>(sizeof(T))}, v.data(), base);
+    a.attr("setflags")(py::arg("write") = false);
+    return std::move(a);
+  }
+
+  std::shared_ptr<dem::Stepper> stepper_;
+  std::string scenario_text_, scenario_name_;
+  fs::path scenario_directory_;
+  dem::RunPosition run_;            // of the checkpoint it was opened from (or restored)
+  double master_time_at_run_ = 0;   // the stepper's master time at that checkpoint
+  std::mutex mutex_;                // one call on the engine at a time
+};
+
+py::dict run(const std::optional<fs::path>& scenario, const std::optional<fs::path>& out,
+             const std::optional<int>& threads, const std::vector<std::string>& overrides, bool quiet,
+             std::uint64_t checkpoint_every, double checkpoint_seconds, std::size_t keep,
+             const std::vector<double>& checkpoint_at) {
+  nlohmann::json summary;
+  {
+    Hold io(hdf5_mutex());
+    py::gil_scoped_release release;
+    const dem::Scenario sc = thermodem::scenario_to_run(scenario ? scenario->string() : std::string(), overrides);
+    thermodem::RunOptions opt;
+    opt.out_dir = out ? *out : thermodem::default_out_dir(sc);
+    opt.threads = threads.value_or(-1);
+    opt.quiet = quiet;
+    opt.checkpoints.every_iterations = checkpoint_every;
+    opt.checkpoints.every_seconds = checkpoint_seconds;
+    opt.checkpoints.keep = keep;
+    opt.checkpoints.at_master_times_s = checkpoint_at;
+    summary = thermodem::run_scenario(sc, opt);
+  }
+  return to_python(summary);
+}
+
+py::object bounds(const std::optional<double>& fraction, double matrix_E, double matrix_nu, double matrix_alpha,
+                  double inclusion_E, double inclusion_nu, double inclusion_alpha, double delta_T) {
+  const dem::IsotropicPhase matrix{matrix_E, matrix_nu, matrix_alpha};
+  const dem::IsotropicPhase inclusion{inclusion_E, inclusion_nu, inclusion_alpha};
+  thermodem::check_bounds_inputs(matrix, inclusion, delta_T, thermodem::Spelling::python);
+  if (fraction)
+    return to_python(thermodem::bounds_row(matrix, inclusion, *fraction, delta_T));
+  py::list rows;
+  for (int i = 0; i < thermodem::kBoundsTableRows; ++i)
+    rows.append(to_python(thermodem::bounds_row(matrix, inclusion, thermodem::kBoundsTableStep * i, delta_T)));
+  return std::move(rows);
+}
+
+py::dict output_variables() {
+  py::dict d;
+  for (const auto& v : thermodem::fmu::variables()) {
+    if (v.causality != thermodem::fmu::Causality::output) continue;
+    py::dict entry;
+    entry["unit"] = v.unit;
+    entry["type"] = v.type == thermodem::fmu::Type::integer ? "Integer" : "Real";
+    entry["value_reference"] = v.vr;
+    entry["description"] = v.description;
+    d[v.name] = entry;
+  }
+  return d;
+}
+
+struct InputErrorTag {};
+
+}  // namespace
+
+PYBIND11_MODULE(thermodem, m) {
+  m.doc() = "thermodem: discrete-element thermo-mechanical damage of two-phase brittle materials "
+            "(docs/python.md). SI units everywhere.";
+  m.attr("__version__") = THERMODEM_VERSION;
+
+  static py::exception<InputErrorTag> input_error(m, "InputError", PyExc_ValueError);
+  py::register_exception<dem::ScenarioError>(m, "ScenarioError", input_error.ptr());
+  py::register_exception<dem::CheckpointError>(m, "CheckpointError", input_error.ptr());
+  py::register_exception<dem::SampleFileError>(m, "SampleFileError", input_error.ptr());
+
+  using S = Stepper;
+  py::class_<S>(m, "Stepper",
+                "A sample and its co-simulation stepper (DESIGN §2), opened on a scenario, a checkpoint or a run "
+                "folder; the same engine as `thermodem run` and the FMU build.")
+      .def(py::init([](const std::optional<fs::path>& path, std::optional<int> threads,
+                       std::vector<std::string> overrides, std::string boundary,
+                       std::optional<double> max_dT_per_iteration, std::optional<double> relax_kinetic_ratio,
+                       std::optional<std::uint64_t> relax_max_iterations) {
+             S::Settings s;
+             s.threads = threads;
+             s.overrides = std::move(overrides);
+             s.boundary = std::move(boundary);
+             s.max_dT_per_iteration_K = max_dT_per_iteration;
+             s.relax_kinetic_ratio = relax_kinetic_ratio;
+             s.relax_max_iterations = relax_max_iterations;
+             return std::make_unique<S>(path, s);
+           }),
+           py::arg("path") = py::none(), py::kw_only(), py::arg("threads") = py::none(),
+           py::arg("overrides") = std::vector<std::string>{}, py::arg("boundary") = "free",
+           py::arg("max_dT_per_iteration") = py::none(), py::arg("relax_kinetic_ratio") = py::none(),
+           py::arg("relax_max_iterations") = py::none())
+      .def("set_temperature", &S::set_temperature, py::arg("kelvin"), "input temperature [K] for the next advance")
+      .def("set_imposed_strain", &S::set_imposed_strain, py::arg("eps_xx"), py::arg("eps_yy"), py::arg("eps_zz"),
+           "imposed macroscopic strains [1] (boundary='imposed_strain'), |eps| < 0.1")
+      .def("advance", &S::advance, py::arg("h"),
+           "advance master time by h >= 0 [s]: ramp to the input temperature, relax (GIL released)")
+      .def("outputs", &S::outputs, "the FMU's outputs by name (units: thermodem.output_variables())")
+      .def_property_readonly("positions", &S::positions, "(x, y, z) element centres [m], read-only views")
+      .def_property_readonly("phases", &S::phases, "element phase (0 matrix, 1 inclusion), read-only view")
+      .def_property_readonly("radii", &S::radii, "element radius [m], read-only view")
+      .def_property_readonly("broken", &S::broken, "per bond 1 once broken, read-only view")
+      .def_property_readonly("bond_ends", &S::bond_ends, "(i, j) element indices of each bond, read-only views")
+      .def("breaks", &S::breaks, "the break record: a dict of arrays (copies)")
+      .def("save", &S::save, py::arg("file"), "write a checkpoint (HDF5, checkpoints/FORMAT.md)")
+      .def("restore", &S::restore, py::arg("path"), "take a checkpoint's state (a file or a run folder)")
+      .def("state_bytes", &S::state_bytes, "the full state as bytes")
+      .def("restore_bytes", &S::restore_bytes, py::arg("state"), "take the state of state_bytes()")
+      .def("export_vtu", &S::export_vtu, py::arg("file"), "write the state as a ParaView snapshot (.vtu)")
+      .def_property_readonly(
+          "temperature", [](S& s) { return s.read([](const dem::Stepper& t) { return t.engine().temperature(); }); },
+          "the sample's temperature [K]")
+      .def_property_readonly(
+          "input_temperature",
+          [](S& s) { return s.read([](const dem::Stepper& t) { return t.state().input_T_K; }); },
+          "the input temperature [K] of the next advance")
+      .def_property_readonly(
+          "master_time", [](S& s) { return s.read([](const dem::Stepper& t) { return t.state().master_time_s; }); },
+          "master time advanced so far [s]")
+      .def_property_readonly(
+          "iteration", [](S& s) { return s.read([](const dem::Stepper& t) { return t.engine().iteration(); }); },
+          "DEM iterations since the sample was built")
+      .def_property_readonly(
+          "time_step", [](S& s) { return s.read([](const dem::Stepper& t) { return t.engine().time_step(); }); },
+          "DEM time step [s]")
+      .def_property_readonly(
+          "elements", [](S& s) { return s.read([](const dem::Stepper& t) { return t.engine().elements().size(); }); },
+          "number of elements")
+      .def_property_readonly(
+          "bonds", [](S& s) { return s.read([](const dem::Stepper& t) { return t.engine().bonds().size(); }); },
+          "number of bonds")
+      .def_property_readonly(
+          "broken_bonds", [](S& s) { return s.read([](const dem::Stepper& t) { return t.engine().broken_bonds(); }); },
+          "number of broken bonds")
+      .def_property_readonly(
+          "threads", [](S& s) { return s.read([](const dem::Stepper& t) { return t.engine().threads(); }); },
+          "OpenMP threads of the engine")
+      .def_property_readonly("scenario_name", &S::scenario_name)
+      .def_property_readonly("scenario_text", &S::scenario_text, "the scenario YAML")
+      .def_property_readonly("settings", &S::settings, "the stepper settings (units in the keys)");
+
+  m.def("run", &run, py::arg("scenario") = py::none(), py::arg("out") = py::none(), py::kw_only(),
+        py::arg("threads") = py::none(), py::arg("overrides") = std::vector<std::string>{}, py::arg("quiet") = true,
+        py::arg("checkpoint_every") = 0, py::arg("checkpoint_seconds") = 0.0, py::arg("keep") = 3,
+        py::arg("checkpoint_at") = std::vector<double>{},
+        "thermodem run: every stage of a scenario (None: the bundled default); returns summary.json as a dict");
+  const dem::IsotropicPhase glass = dem::table1_glass(), alumina = dem::table1_alumina();
+  m.def("bounds", &bounds, py::arg("fraction") = py::none(), py::kw_only(), py::arg("matrix_E") = glass.E_Pa,
+        py::arg("matrix_nu") = glass.nu, py::arg("matrix_alpha") = glass.alpha_per_K,
+        py::arg("inclusion_E") = alumina.E_Pa, py::arg("inclusion_nu") = alumina.nu,
+        py::arg("inclusion_alpha") = alumina.alpha_per_K, py::arg("delta_T") = thermodem::kBoundsDefaultDeltaT_K,
+        "thermodem bounds --json: a dict for one fraction, else the list over 0, 0.05, ..., 0.45");
+  m.def("output_variables", &output_variables, "the FMU's output variables: unit, type, value reference, description");
+}
