@@ -35,9 +35,11 @@ if(THERMODEM_PYTHON)
   add_subdirectory(tools/python)
 endif()
 
-# `cmake --install build [--prefix DIR]`: the driver and the Python module (tools/python).
+# `cmake --install build [--prefix DIR]`: the driver, the Python module (tools/python) and the
+# ParaView script.
 include(GNUInstallDirs)
 install(TARGETS thermodem RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(PROGRAMS tools/paraview/crack_network.py DESTINATION ${CMAKE_INSTALL_DATADIR}/thermodem/paraview)
 
 option(THERMODEM_TESTS "Build the Catch2 tests and register them with ctest" ON)
 if(THERMODEM_TESTS)

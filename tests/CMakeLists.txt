@@ -42,3 +42,17 @@ if(TARGET thermodem_python)
     set_tests_properties(python.example_${example} PROPERTIES ENVIRONMENT "${PYTHON_TEST_ENV}" TIMEOUT 600)
   endforeach()
 endif()
+
+# ParaView (Debian's paraview + python3-paraview, under Xvfb): the default run's snapshots
+# opened by pvbatch, checked against summary.json and breaks.csv, and the crack network drawn.
+find_program(PVBATCH pvbatch)
+find_program(XVFB_RUN xvfb-run)
+if(PVBATCH AND XVFB_RUN)
+  add_test(NAME paraview.crack_network
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paraview/crack_network_test.sh $<TARGET_FILE:thermodem> ${PVBATCH}
+                   ${XVFB_RUN} ${PROJECT_SOURCE_DIR}/tools/paraview/crack_network.py
+                   ${CMAKE_BINARY_DIR}/paraview)
+  set_tests_properties(paraview.crack_network PROPERTIES TIMEOUT 900 ENVIRONMENT "OMP_NUM_THREADS=1")
+else()
+  message(WARNING "pvbatch or xvfb-run not found (tools/install-deps.sh installs them): the ParaView test is not registered")
+endif()

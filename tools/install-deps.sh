@@ -1,6 +1,10 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages thermodem needs to build, test and plot, when missing.
-# pybind11-dev, python3-dev: the Python module.
+# pybind11-dev, python3-dev: the Python module; paraview (pvbatch), python3-paraview, xvfb,
+# xauth, libgl1-mesa-dri: the ParaView test (without Mesa's DRI drivers pvbatch aborts on the
+# X connection). ParaView is the big one: on a Debian 12 VM with the rest installed, 168
+# packages, 154 MB of archives (84 MB of them not yet cached), 834 MB on disk, 2 min 51 s to
+# install on a loaded machine (2026-12-18).
 # Usage: tools/install-deps.sh   (as root, or with sudo available)
 set -euo pipefail
 packages=(
@@ -12,6 +16,7 @@ packages=(
   libzip-dev zip unzip libpugixml-dev
   python3-matplotlib python3-h5py python3-numpy
   pybind11-dev python3-dev
+  paraview python3-paraview xvfb xauth libgl1-mesa-dri
 )
 missing=()
 for p in "${packages[@]}"; do
