@@ -164,11 +164,13 @@ TEST_CASE("a bad snapshots_every_iterations names the key", "[cli][outputs]") {
   CHECK_THAT(r.err, Contains("s.yaml") && Contains("snapshots_every_iterations"));
 }
 
-TEST_CASE("thermodem export writes a checkpoint as the run's own snapshot of that state", "[cli][outputs]") {
+TEST_CASE("a thermal cycle's snapshots by temperature leg, and thermodem export writes a checkpoint as the run's snapshot",
+          "[cli][outputs]") {
   const fs::path dir = scratch_dir("export");
   std::string text = kCracking;
   text.replace(text.find("  - dilatometry:"), std::string::npos,
-               "  - schedule: {points: [[0, 393.15], [300, 333.15]], master_step_s: 100, max_dT_per_iteration_K: 0.1}\n"
+               "  - schedule: {points: [[0, 393.15], [300, 333.15], [600, 393.15]], master_step_s: 100,\n"
+               "               max_dT_per_iteration_K: 0.1}\n"
                "output: {every_iterations: 100, snapshots_every_iterations: 400}\n");
   write_text(dir / "s.yaml", text);
   const CliResult r = run_cli("run s.yaml --out a --threads 1", dir);
@@ -176,6 +178,25 @@ TEST_CASE("thermodem export writes a checkpoint as the run's own snapshot of tha
   REQUIRE(r.exit_code == 0);
   const nlohmann::json summary = nlohmann::json::parse(slurp(dir / "a" / "summary.json"));
   REQUIRE(summary["broken_bonds"].get<std::size_t>() > 0);
+  // Down, then up: two legs by temperature, each in increasing T; snapshots.pvd is the last.
+  auto entries = [&](const std::string& name) {
+    const std::string pvd = slurp(dir / "a" / name);
+    const std::regex entry("timestep=\"([^\"]+)\"[^>]*file=\"([^\"]+)\"");
+    std::vector<std::pair<double, std::string>> listed;
+    for (auto it = std::sregex_iterator(pvd.begin(), pvd.end(), entry); it != std::sregex_iterator(); ++it)
+      listed.emplace_back(std::stod((*it)[1].str()), (*it)[2].str());
+    return listed;
+  };
+  const auto down = entries("snapshots_leg1.pvd"), up = entries("snapshots_leg2.pvd");
+  CHECK_FALSE(fs::exists(dir / "a" / "snapshots_leg3.pvd"));
+  CHECK(slurp(dir / "a" / "snapshots.pvd") == slurp(dir / "a" / "snapshots_leg2.pvd"));
+  REQUIRE(down.size() >= 3);
+  REQUIRE(up.size() >= 3);
+  CHECK(down.back().first == Approx(393.15).margin(1e-9));  // the start
+  CHECK(up.back().first == Approx(393.15).margin(1e-9));    // the end
+  CHECK(down.front().second == up.front().second);           // the turning point is in both
+  CHECK(down.back().second < up.back().second);              // file names carry the iteration
+  CHECK(entries("snapshots_by_iteration.pvd").size() == down.size() + up.size() - 1);
   // final.h5 is the end of the schedule stage, the run's last snapshot: the same bytes.
   const CliResult e = run_cli("export a/checkpoints/final.h5 --out e/final.vtu", dir);
   INFO(e.out << e.err);

@@ -164,11 +164,34 @@ void Snapshots::maybe_write(const dem::Engine& engine, bool force) {
 
 void Snapshots::write_collection() const {
   if (!enabled()) return;
-  // By temperature: ParaView needs one data set per time value, so at a temperature met more
-  // than once the latest snapshot is listed (the end of a stage at constant temperature).
-  std::map<double, std::string> latest;
-  for (const Entry& e : written_) latest[e.T_K] = e.file;
-  write_pvd(run_dir_ / "snapshots.pvd", {latest.begin(), latest.end()});
+  // The legs of the temperature history: runs of snapshots along which T only falls or only
+  // rises (equal temperatures continue a leg); a turning point starts the next leg too.
+  std::vector<std::vector<std::size_t>> legs;
+  int direction = 0;
+  for (std::size_t k = 0; k < written_.size(); ++k) {
+    const int d = k == 0 ? 0 : (written_[k].T_K > written_[k - 1].T_K) - (written_[k].T_K < written_[k - 1].T_K);
+    if (k == 0) {
+      legs.push_back({k});
+    } else if (d == 0 || direction == 0 || d == direction) {
+      legs.back().push_back(k);
+      if (d != 0) direction = d;
+    } else {
+      legs.push_back({k - 1, k});
+      direction = d;
+    }
+  }
+  // By temperature, one leg per collection: ParaView needs one data set per time value, so at
+  // a temperature met more than once in a leg the latest snapshot is listed (the end of a stage
+  // at constant temperature).
+  auto by_temperature = [&](const std::vector<std::size_t>& leg) {
+    std::map<double, std::string> latest;
+    for (std::size_t k : leg) latest[written_[k].T_K] = written_[k].file;
+    return std::multimap<double, std::string>(latest.begin(), latest.end());
+  };
+  write_pvd(run_dir_ / "snapshots.pvd", by_temperature(legs.back()));
+  if (legs.size() > 1)
+    for (std::size_t n = 0; n < legs.size(); ++n)
+      write_pvd(run_dir_ / ("snapshots_leg" + std::to_string(n + 1) + ".pvd"), by_temperature(legs[n]));
   std::multimap<double, std::string> by_iteration;
   for (const Entry& e : written_) by_iteration.emplace(static_cast<double>(e.iteration), e.file);
   write_pvd(run_dir_ / "snapshots_by_iteration.pvd", by_iteration);

@@ -1,9 +1,11 @@
 // ParaView snapshots of a run: DIR/snapshots/snapshot_<iteration>.vtu (VTK XML unstructured
-// grid, raw binary appended data), listed in two collections ParaView opens as time series:
-// DIR/snapshots.pvd, whose time value is the snapshot's temperature T [K] (the latest snapshot
-// at each temperature: a stage at constant temperature shows its last state), and
+// grid, raw binary appended data), listed in collections ParaView opens as time series:
+// DIR/snapshots.pvd, whose time value is the snapshot's temperature T [K], over the run's last
+// leg of falling or rising temperature (the latest snapshot at each temperature: a stage at
+// constant temperature shows its last state); DIR/snapshots_leg<k>.pvd the same for each leg
+// k = 1, 2, ... when the temperature turned (thermal cycles); and
 // DIR/snapshots_by_iteration.pvd, every snapshot in run order with the iteration as its time
-// value (tensile stages, thermal cycles). Points are the element centres with radius [m],
+// value (tensile stages, cycles in one series). Points are the element centres with radius [m],
 // phase, displacement since bonding [m], velocity [m/s] and the number of broken bonds per
 // element; cells are the bonds as lines with broken (0/1), type (0 matrix, 1 inclusion, 2
 // interface), the axial force [N] (tension positive), and for a broken bond the temperature
@@ -34,7 +36,7 @@ class Snapshots {
   // Writes a snapshot when one is due (the first call, then `every` iterations after the
   // last one), or when `force`; never twice for one iteration.
   void maybe_write(const dem::Engine& engine, bool force = false);
-  // Rewrites both collections (atomically) listing the snapshots written so far.
+  // Rewrites the collections (atomically) listing the snapshots written so far.
   void write_collection() const;
 
  private:
