@@ -51,6 +51,16 @@ std::string attribute(const std::string& tag, const std::string& name) {
   return std::regex_search(tag, m, re) ? m[1].str() : std::string();
 }
 
+// A .pvd collection's (time value, file) entries, in the order listed.
+std::vector<std::pair<double, std::string>> pvd_entries(const fs::path& file) {
+  const std::string pvd = slurp(file);
+  const std::regex entry("timestep=\"([^\"]+)\"[^>]*file=\"([^\"]+)\"");
+  std::vector<std::pair<double, std::string>> listed;
+  for (auto it = std::sregex_iterator(pvd.begin(), pvd.end(), entry); it != std::sregex_iterator(); ++it)
+    listed.emplace_back(std::stod((*it)[1].str()), (*it)[2].str());
+  return listed;
+}
+
 }  // namespace
 
 TEST_CASE("a run writes timeseries.h5 equal to its CSV and ParaView snapshots in VTK format", "[cli][outputs]") {
@@ -89,15 +99,7 @@ TEST_CASE("a run writes timeseries.h5 equal to its CSV and ParaView snapshots in
 
   // snapshots_by_iteration.pvd lists every snapshot in run order, its iteration as time value;
   // snapshots.pvd lists them by temperature, each time value the snapshot's T_K.
-  auto collection = [&](const std::string& name) {
-    const std::string pvd = slurp(dir / "a" / name);
-    const std::regex entry("timestep=\"([^\"]+)\"[^>]*file=\"([^\"]+)\"");
-    std::vector<std::pair<double, std::string>> listed;
-    for (auto it = std::sregex_iterator(pvd.begin(), pvd.end(), entry); it != std::sregex_iterator(); ++it)
-      listed.emplace_back(std::stod((*it)[1].str()), (*it)[2].str());
-    return listed;
-  };
-  const auto listed = collection("snapshots_by_iteration.pvd");
+  const auto listed = pvd_entries(dir / "a" / "snapshots_by_iteration.pvd");
   REQUIRE(listed.size() >= 3);  // start, every 400 iterations, end
   for (std::size_t k = 1; k < listed.size(); ++k) CHECK(listed[k].first > listed[k - 1].first);
   std::size_t files = 0;
@@ -106,7 +108,7 @@ TEST_CASE("a run writes timeseries.h5 equal to its CSV and ParaView snapshots in
   for (const auto& [iteration, file] : listed)
     CHECK(file == "snapshots/snapshot_" + std::string(12 - std::to_string(static_cast<std::uint64_t>(iteration)).size(), '0') +
                       std::to_string(static_cast<std::uint64_t>(iteration)) + ".vtu");
-  const auto by_T = collection("snapshots.pvd");
+  const auto by_T = pvd_entries(dir / "a" / "snapshots.pvd");
   REQUIRE(by_T.size() == listed.size());  // this cooling's snapshots are at distinct temperatures
   for (std::size_t k = 1; k < by_T.size(); ++k) CHECK(by_T[k].first > by_T[k - 1].first);
   CHECK(by_T.front().first == Approx(293.15).margin(1e-9));  // the final state, listed at its temperature
@@ -179,15 +181,7 @@ TEST_CASE("a thermal cycle's snapshots by temperature leg, and thermodem export 
   const nlohmann::json summary = nlohmann::json::parse(slurp(dir / "a" / "summary.json"));
   REQUIRE(summary["broken_bonds"].get<std::size_t>() > 0);
   // Down, then up: two legs by temperature, each in increasing T; snapshots.pvd is the last.
-  auto entries = [&](const std::string& name) {
-    const std::string pvd = slurp(dir / "a" / name);
-    const std::regex entry("timestep=\"([^\"]+)\"[^>]*file=\"([^\"]+)\"");
-    std::vector<std::pair<double, std::string>> listed;
-    for (auto it = std::sregex_iterator(pvd.begin(), pvd.end(), entry); it != std::sregex_iterator(); ++it)
-      listed.emplace_back(std::stod((*it)[1].str()), (*it)[2].str());
-    return listed;
-  };
-  const auto down = entries("snapshots_leg1.pvd"), up = entries("snapshots_leg2.pvd");
+  const auto down = pvd_entries(dir / "a" / "snapshots_leg1.pvd"), up = pvd_entries(dir / "a" / "snapshots_leg2.pvd");
   CHECK_FALSE(fs::exists(dir / "a" / "snapshots_leg3.pvd"));
   CHECK(slurp(dir / "a" / "snapshots.pvd") == slurp(dir / "a" / "snapshots_leg2.pvd"));
   REQUIRE(down.size() >= 3);
@@ -196,7 +190,7 @@ TEST_CASE("a thermal cycle's snapshots by temperature leg, and thermodem export 
   CHECK(up.back().first == Approx(393.15).margin(1e-9));    // the end
   CHECK(down.front().second == up.front().second);           // the turning point is in both
   CHECK(down.back().second < up.back().second);              // file names carry the iteration
-  CHECK(entries("snapshots_by_iteration.pvd").size() == down.size() + up.size() - 1);
+  CHECK(pvd_entries(dir / "a" / "snapshots_by_iteration.pvd").size() == down.size() + up.size() - 1);
   // final.h5 is the end of the schedule stage, the run's last snapshot: the same bytes.
   const CliResult e = run_cli("export a/checkpoints/final.h5 --out e/final.vtu", dir);
   INFO(e.out << e.err);
