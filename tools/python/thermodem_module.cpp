@@ -336,7 +336,12 @@ class Stepper {
       return;
     }
     dem::Engine kept = std::move(stepper_->engine());  // moves keep the storage
-    kept = fresh;
+    try {
+      kept = fresh;
+    } catch (...) {
+      stepper_->engine() = std::move(kept);  // as it was
+      throw;
+    }
     *stepper_ = dem::Stepper(std::move(kept), std::move(c.stepper));
   }
 
