@@ -5,7 +5,11 @@ if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "the Python the module thermodem is built for")
 endif()
 set(PYBIND11_FINDPYTHON ON)
-find_package(pybind11 2.6 CONFIG REQUIRED)
+find_package(pybind11 2.6 CONFIG)
+if(NOT pybind11_FOUND)
+  message(FATAL_ERROR "pybind11 not found: tools/install-deps.sh installs pybind11-dev and python3-dev; "
+                      "or configure with -DTHERMODEM_PYTHON=OFF to build without the Python module")
+endif()
 set(THERMODEM_PYTHON_EXECUTABLE ${Python_EXECUTABLE} CACHE INTERNAL "the Python of the module and its tests")
 
 # NO_EXTRAS: no link-time optimisation, so the engine's objects are linked as the driver's are.
