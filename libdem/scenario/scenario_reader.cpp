@@ -44,7 +44,7 @@ Material read_material(const Context& ctx, const Field& f, const std::string& de
               /*null_is_empty=*/false);
   Material mat;
   mat.name = default_name;
-  const auto file = m.optional("file");
+  const auto file = m.optional("file");  // a file key: relocate_input_files() knows it too
   if (file) {
     const fs::path path = base_dir / read_string(ctx, *file);
     std::error_code ec;
@@ -116,7 +116,7 @@ SampleSpec read_sample(const Context& ctx, const Field& f, std::uint64_t default
                        const fs::path& base_dir) {
   const Map m(ctx, f, {"build", "load", "inclusions"}, /*null_is_empty=*/false);
   const auto build = m.optional("build");
-  const auto load = m.optional("load");
+  const auto load = m.optional("load");  // a file key: relocate_input_files() knows it too
   if (build.has_value() == load.has_value())
     fail(ctx, f.node,
          f.path + " must have exactly one of build, load; got " + (build ? "both" : "neither"));
@@ -272,7 +272,7 @@ ScheduleStage read_schedule(const Context& ctx, const Field& body, const fs::pat
                "relax_max_iterations"},
               false);
   const auto points = m.optional("points");
-  const auto file = m.optional("file");
+  const auto file = m.optional("file");  // a file key: relocate_input_files() knows it too
   if (points.has_value() == file.has_value())
     fail(ctx, body.node, body.path + " must have exactly one of points, file; got " + (points ? "both" : "neither"));
   ScheduleStage s;

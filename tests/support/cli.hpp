@@ -2,12 +2,14 @@
 #pragma once
 
 #include <cstdlib>
+#include <fcntl.h>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <vector>
 
 namespace dem::testing {
 
@@ -49,6 +51,31 @@ inline CliResult run_command(const std::string& command, const std::filesystem::
 // Runs `thermodem ARGS` (ARGS already shell-quoted) in folder `cwd`.
 inline CliResult run_cli(const std::string& args, const std::filesystem::path& cwd) {
   return run_command("'" THERMODEM_BINARY "' " + args, cwd, "cli");
+}
+
+// Starts `thermodem ARGS...` in folder `cwd` as a child process, without standard input, its
+// output to <tag>.stdout and <tag>.stderr there; returns its pid (-1 when fork fails).
+inline pid_t spawn_cli(std::vector<std::string> args, const std::filesystem::path& cwd, const std::string& tag) {
+  args.insert(args.begin(), "thermodem");
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const std::string out = tag + ".stdout", err = tag + ".stderr";
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    // Child: only async-signal-safe calls until exec.
+    if (::chdir(cwd.c_str()) != 0) ::_exit(127);
+    const int o = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int e = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int in = ::open("/dev/null", O_RDONLY);
+    if (o < 0 || e < 0 || in < 0) ::_exit(127);
+    ::dup2(in, 0);
+    ::dup2(o, 1);
+    ::dup2(e, 2);
+    ::execv(THERMODEM_BINARY, argv.data());
+    ::_exit(127);
+  }
+  return pid;
 }
 
 inline void write_text(const std::filesystem::path& p, const std::string& text) {

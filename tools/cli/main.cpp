@@ -6,7 +6,11 @@
 #include "checkpoints/sample_file.hpp"
 #include "scenario/scenario.hpp"
 
+#include <csignal>
+#include <cstdlib>
 #include <iostream>
+#include <sys/prctl.h>
+#include <unistd.h>
 
 namespace thermodem {
 
@@ -35,6 +39,12 @@ int guarded(const std::function<void()>& body) {
 }  // namespace thermodem
 
 int main(int argc, char** argv) {
+  // A run started by `thermodem sweep` (tools/cli/sweep_runs.cpp) dies with the sweep.
+  if (const char* parent = std::getenv("THERMODEM_PARENT_PID")) {
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (::getppid() != static_cast<pid_t>(std::atol(parent))) return thermodem::kExitFailed;  // already gone
+    ::unsetenv("THERMODEM_PARENT_PID");
+  }
   CLI::App app{"thermodem: discrete-element thermo-mechanical damage of two-phase brittle materials"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("thermodem ") + THERMODEM_VERSION);
@@ -49,6 +59,7 @@ int main(int argc, char** argv) {
   thermodem::add_replay_command(app, exit_code);
   thermodem::add_branch_command(app, exit_code);
   thermodem::add_cosim_command(app, exit_code);
+  thermodem::add_sweep_command(app, exit_code);
   // A bad THERMODEM_ISA stops every command before it reads or packs anything.
   if (const int rc = thermodem::guarded([] { dem::beam_loop_isa(); }); rc != thermodem::kExitOk) return rc;
   try {

@@ -2,6 +2,7 @@
 
 #include "cli/atomic_file.hpp"
 #include "cli/checkpoint_files.hpp"
+#include "cli/host_time.hpp"
 #include "cli/progress.hpp"
 #include "cli/run_report.hpp"
 #include "cli/timeseries.hpp"
@@ -36,20 +37,6 @@ using dem::materials_of;
 using dem::origin_of;
 
 using Clock = std::chrono::steady_clock;
-
-std::string utc_now() {
-  const std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
-}
-
-std::string host_name() {
-  char buf[256] = {};
-  return gethostname(buf, sizeof buf - 1) == 0 ? std::string(buf) : std::string();
-}
 
 // Writes the checkpoints of a schedule stage and prunes the numbered ones to the newest K.
 class Checkpointer {

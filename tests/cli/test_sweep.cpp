@@ -1,0 +1,259 @@
+// `thermodem sweep`: a study from one file, N runs at a time, its tables the same whatever
+// the job count, a failed run recorded while the others go on, and a sweep killed at any
+// moment finished by the same command without repeating a finished run.
+#include "support/sweep.hpp"
+
+#include "scenario/sweep.hpp"
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <random>
+#include <set>
+#include <sys/wait.h>
+#include <thread>
+
+using namespace dem::testing;
+using Catch::Contains;
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+namespace {
+
+double number(const std::string& field) { return std::stod(field); }
+
+// The pids of the processes whose command line names `needle` (the run processes of a sweep
+// folder).
+std::vector<pid_t> processes_naming(const std::string& needle) {
+  std::vector<pid_t> pids;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator("/proc", ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::string cmd = slurp(e.path() / "cmdline");
+    for (char& c : cmd)
+      if (c == '\0') c = ' ';
+    if (cmd.find(needle) != std::string::npos) pids.push_back(std::stoi(name));
+  }
+  return pids;
+}
+
+// The run folders of `out` whose record says done, with the record's text.
+std::map<std::string, std::string> done_records(const fs::path& out) {
+  std::map<std::string, std::string> done;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(out / "runs", ec)) {
+    const fs::path r = e.path() / "sweep_run.json";
+    if (!fs::exists(r)) continue;
+    const std::string text = slurp(r);
+    if (json::parse(text).at("status") == "done") done[e.path().filename().string()] = text;
+  }
+  return done;
+}
+
+}  // namespace
+
+TEST_CASE("a sweep file is checked whole before any run starts: exit 2 naming the file and the key",
+          "[cli][sweep]") {
+  const fs::path dir = scratch_dir("sweep-errors");
+  write_tiny_study(dir, kTinyVary);
+  struct Case {
+    const char* what;
+    std::string body;
+    std::vector<std::string> expected;
+  };
+  const Case cases[] = {
+      {"an unknown top-level key", "vary: {seed: [1]}\nsett: {seed: 2}\n", {"sett", "scenario, set, vary"}},
+      {"an empty list", "vary: {seed: []}\n", {"vary: seed", "non-empty list"}},
+      {"a value that is not a list", "vary: {seed: 3}\n", {"vary: seed", "non-empty list"}},
+      {"a key the scenario does not have", "vary: {sample.build.elemnts: [100, 200]}\n",
+       {"vary: sample.build.elemnts", "unknown key", "elements"}},
+      {"a bad value to set", "set: {sample.build.elements: -5}\n", {"set: sample.build.elements", ">= 8"}},
+      {"a bad value among good ones", "vary: {sample.inclusions.volume_fraction: [0.1, 1.5]}\n",
+       {"vary: sample.inclusions.volume_fraction[1]", "1.5"}},
+      {"a list index the scenario does not have", "vary: {'stages[5].tensile.max_strain': [1e-4]}\n",
+       {"stages[5].tensile.max_strain", "no list element [5]"}},
+      {"a key both set and varied", "set: {seed: 3}\nvary: {seed: [1, 2]}\n", {"vary: seed", "also under set"}},
+      {"a value twice", "vary: {seed: [1, 2, 1]}\n", {"vary: seed[2]", "repeats"}},
+  };
+  for (const Case& c : cases) {
+    SECTION(c.what) {
+      write_text(dir / "sweep.yaml", "scenario: scen/base.yaml\n" + c.body);
+      const CliResult r = run_cli("sweep sweep.yaml --out out", dir);
+      INFO(r.err);
+      CHECK(r.exit_code == 2);
+      CHECK_THAT(r.err, Contains("sweep.yaml"));
+      for (const std::string& e : c.expected) CHECK_THAT(r.err, Contains(e));
+      CHECK_FALSE(fs::exists(dir / "out" / "runs"));
+    }
+  }
+  SECTION("a base scenario that is not there") {
+    write_text(dir / "sweep.yaml", "scenario: scen/absent.yaml\nvary: {seed: [1]}\n");
+    const CliResult r = run_cli("sweep sweep.yaml --out out", dir);
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Contains("sweep.yaml") && Contains("scen/absent.yaml") && Contains("not found"));
+  }
+}
+
+TEST_CASE("a sweep's runs, rows and groups: the tables are the same for any job count", "[cli][sweep]") {
+  const fs::path dir = scratch_dir("sweep-jobs");
+  write_tiny_study(dir, kTinyVary);
+  const CliResult one = run_cli("sweep sweep.yaml --out one --jobs 1", dir);
+  INFO(one.out << one.err);
+  REQUIRE(one.exit_code == 0);
+  const CliResult two = run_cli("sweep sweep.yaml --out two --jobs 2", dir);
+  INFO(two.out << two.err);
+  REQUIRE(two.exit_code == 0);
+  check_same_tables(dir / "one", dir / "two");
+
+  // results.csv: a row per run in the sweep's order, its varied values, then its summary's scalars.
+  const auto rows = read_csv(dir / "two" / "results.csv");
+  REQUIRE(rows.size() == 5);
+  const std::vector<std::string> ids{"volume_fraction=0.10_seed=1", "volume_fraction=0.10_seed=2",
+                                     "volume_fraction=0.20_seed=1", "volume_fraction=0.20_seed=2"};
+  CHECK(rows[0][0] == "run");
+  CHECK(rows[0][1] == "sample.inclusions.volume_fraction [1]");
+  CHECK(rows[0][2] == "seed [1]");
+  const std::size_t E = column(rows, "E_M_Pa [Pa]"), alpha = column(rows, "alpha_M_per_K.mean [1/K]"),
+                    broken = column(rows, "broken_bonds [1]"), status = column(rows, "status"),
+                    T0 = column(rows, "stages.0.T_start_K [K]"), L = column(rows, "stages.0.L_end_m.x [m]");
+  for (std::size_t r = 0; r < ids.size(); ++r) {
+    INFO(ids[r]);
+    CHECK(rows[r + 1][0] == ids[r]);
+    CHECK(rows[r + 1][status] == "done");
+    const json s = json::parse(slurp(dir / "two" / "runs" / ids[r] / "summary.json"));
+    CHECK(number(rows[r + 1][E]) == s["E_M_Pa"].get<double>());  // the same double, read back
+    CHECK(number(rows[r + 1][alpha]) == s["alpha_M_per_K"]["mean"].get<double>());
+    CHECK(rows[r + 1][broken] == std::to_string(s["broken_bonds"].get<long>()));
+    CHECK(number(rows[r + 1][T0]) == 723.15);
+    CHECK(number(rows[r + 1][L]) == s["stages"][0]["L_end_m"]["x"].get<double>());
+    CHECK(s["seed"] == (r % 2 == 0 ? 1 : 2));
+  }
+  // table.csv: one row per fraction, mean and sample standard deviation over the two seeds.
+  const auto table = read_csv(dir / "two" / "table.csv");
+  REQUIRE(table.size() == 3);
+  CHECK(table[0][0] == "sample.inclusions.volume_fraction [1]");
+  const std::size_t mean = column(table, "E_M_Pa.mean [Pa]"), sd = column(table, "E_M_Pa.sd [Pa]"),
+                    count = column(table, "E_M_Pa.count [1]");
+  for (std::size_t g = 0; g < 2; ++g) {
+    const double a = number(rows[1 + 2 * g][E]), b = number(rows[2 + 2 * g][E]);
+    CHECK(table[g + 1][0] == (g == 0 ? "0.10" : "0.20"));
+    CHECK(number(table[g + 1][mean]) == Approx((a + b) / 2).epsilon(1e-15));
+    CHECK(number(table[g + 1][sd]) == Approx(std::abs(a - b) / std::sqrt(2.0)).epsilon(1e-12));
+    CHECK(table[g + 1][count] == "2");
+  }
+  // timings.csv holds the wall times; results.h5 the rows of results.csv.
+  const auto timings = read_csv(dir / "two" / "timings.csv");
+  REQUIRE(timings.size() == 5);
+  CHECK(number(timings[1][column(timings, "wall [s]")]) > 0);
+  const CliResult h5 = run_command("h5ls -r two/results.h5", dir, "h5ls");
+  CHECK_THAT(h5.out, Contains("/results/E_M_Pa") && Contains("/results/run"));
+}
+
+TEST_CASE("a sweep run's folder holds its exact scenario, which reruns alone", "[cli][sweep]") {
+  const fs::path dir = scratch_dir("sweep-rerun");
+  write_tiny_study(dir, "vary: {seed: [2]}\n");
+  const CliResult r = run_cli("sweep sweep.yaml --out out", dir);
+  INFO(r.out << r.err);
+  REQUIRE(r.exit_code == 0);
+  // From another folder: its material files resolve through the sweep folder's inputs/.
+  const fs::path other = scratch_dir("sweep-rerun-alone");
+  const CliResult alone = run_cli("run " + (dir / "out" / "runs" / "seed=2" / "scenario.yaml").string() + " --out res", other);
+  INFO(alone.out << alone.err);
+  REQUIRE(alone.exit_code == 0);
+  json a = json::parse(slurp(dir / "out" / "runs" / "seed=2" / "summary.json"));
+  json b = json::parse(slurp(other / "res" / "summary.json"));
+  a.erase("wall_s");
+  b.erase("wall_s");
+  CHECK(a == b);
+  CHECK(slurp(dir / "out" / "runs" / "seed=2" / "breaks.csv") == slurp(other / "res" / "breaks.csv"));
+}
+
+TEST_CASE("a sweep's failed run is recorded with its exit code and message, the others go on, exit 1 names it",
+          "[cli][sweep]") {
+  const fs::path dir = scratch_dir("sweep-failure");
+  // A time step of 1 s passes the reader but not the engine's critical time step check.
+  write_tiny_study(dir, "vary:\n  integrator.time_step_s: [5.0e-10, 1.0]\n  seed: [1, 2]\n");
+  const CliResult r = run_cli("sweep sweep.yaml --out out --jobs 2", dir);
+  INFO(r.out << r.err);
+  CHECK(r.exit_code == 1);
+  CHECK_THAT(r.err, Contains("2 run(s) failed") && Contains("time_step_s=1.0_seed=1") &&
+                        Contains("time_step_s=1.0_seed=2") && Contains("critical time step"));
+  const auto rows = read_csv(dir / "out" / "results.csv");
+  REQUIRE(rows.size() == 5);
+  const std::size_t status = column(rows, "status"), code = column(rows, "exit_code [1]");
+  CHECK(rows[1][status] == "done");
+  CHECK(rows[2][status] == "done");
+  CHECK(rows[3][status] == "failed");
+  CHECK(rows[3][code] == "2");
+  const auto failures = read_csv(dir / "out" / "failures.csv");
+  REQUIRE(failures.size() == 3);
+  CHECK_THAT(failures[1][2], Contains("critical time step"));
+  const auto table = read_csv(dir / "out" / "table.csv");
+  REQUIRE(table.size() == 3);
+  CHECK(table[2][column(table, "failed [1]")] == "2");
+  CHECK(table[2][column(table, "E_M_Pa.count [1]")] == "0");
+  // Again: the finished runs are kept, the failed ones tried again (and fail again).
+  const auto before = done_records(dir / "out");
+  CHECK(before.size() == 2);
+  const CliResult again = run_cli("sweep sweep.yaml --out out --jobs 2", dir);
+  CHECK(again.exit_code == 1);
+  CHECK_THAT(again.out, Contains("2 finished before (kept), 2 to run"));
+  CHECK(done_records(dir / "out") == before);
+}
+
+TEST_CASE("a sweep killed at any moment is finished by the same command: no finished run repeated, the same tables",
+          "[cli][sweep][kill]") {
+  const std::string vary = "vary:\n  sample.inclusions.volume_fraction: [0.10, 0.20]\n  seed: [1, 2, 3]\n";
+  const fs::path ref = scratch_dir("sweep-kill-reference");
+  write_tiny_study(ref, vary);
+  const CliResult whole = run_cli("sweep sweep.yaml --out out --jobs 2", ref);
+  INFO(whole.out << whole.err);
+  REQUIRE(whole.exit_code == 0);
+
+  std::mt19937_64 rng(std::random_device{}());
+  for (int round = 0; round < 2; ++round) {
+    // Placed by the sweep's progress, not by wall time: after 1 + 2 * round runs have finished,
+    // then a random 0-1.5 s more (into the next runs, or their records' writing).
+    const std::size_t after = 1 + 2 * static_cast<std::size_t>(round);
+    const double extra_s = std::uniform_real_distribution<double>(0.0, 1.5)(rng);
+    const fs::path dir = scratch_dir("sweep-kill-" + std::to_string(round));
+    write_tiny_study(dir, vary);
+    const pid_t pid = spawn_cli({"sweep", "sweep.yaml", "--out", "out", "--jobs", round == 0 ? "1" : "2"}, dir, "sweep");
+    REQUIRE(pid > 0);
+    bool ended = false;
+    for (int polls = 0; polls < 60000 && done_records(dir / "out").size() < after; ++polls) {
+      int status = 0;
+      if (::waitpid(pid, &status, WNOHANG) == pid) {
+        ended = true;
+        break;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    REQUIRE_FALSE(ended);
+    std::this_thread::sleep_for(std::chrono::duration<double>(extra_s));
+    ::kill(pid, SIGKILL);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    INFO("round " << round << ": killed after " << after << " runs + " << extra_s << " s");
+    REQUIRE(WIFSIGNALED(status));
+    // Its run processes die with it.
+    const std::string needle = (dir / "out" / "runs").string();
+    for (int polls = 0; polls < 400 && !processes_naming(needle).empty(); ++polls)
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    CHECK(processes_naming(needle).empty());
+
+    const auto finished = done_records(dir / "out");
+    CHECK(finished.size() >= after);
+    const CliResult again = run_cli("sweep sweep.yaml --out out --jobs 2", dir);
+    INFO(again.out << again.err);
+    REQUIRE(again.exit_code == 0);
+    CHECK_THAT(again.out, Contains(std::to_string(finished.size()) + " finished before (kept)"));
+    const auto now = done_records(dir / "out");
+    for (const auto& [id, record] : finished) CHECK(now.at(id) == record);  // not run again
+    check_same_tables(ref / "out", dir / "out");
+  }
+}

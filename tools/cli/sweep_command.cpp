@@ -1,0 +1,599 @@
+// `thermodem sweep SWEEP.yaml --out DIR [--jobs N]`: a study from one file (scenario/sweep.hpp),
+// its runs N at a time as child processes (sweep_runs.hpp), resumable, the same under
+// `mpirun -np N` (sweep_comm.hpp), and its tables (sweep_tables.hpp).
+#include "cli/commands.hpp"
+#include "cli/atomic_file.hpp"
+#include "cli/sweep_comm.hpp"
+#include "cli/sweep_runs.hpp"
+#include "cli/sweep_tables.hpp"
+#include "scenario/input_files.hpp"
+#include "scenario/sweep.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <deque>
+#include <fcntl.h>
+#include <map>
+#include <sched.h>
+#include <sys/file.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
+
+namespace thermodem {
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using nlohmann::ordered_json;
+using Clock = std::chrono::steady_clock;
+
+struct SweepOptions {
+  std::string file, out;
+  int jobs = 0;  // 0: the CPUs this process may use / threads per run (1 per rank under MPI)
+  int threads = 1;
+  double checkpoint_seconds = 60;
+  bool force = false, dry_run = false;
+};
+
+volatile std::sig_atomic_t g_signal = 0;
+extern "C" void on_signal(int s) { g_signal = s; }
+
+// SIGINT, SIGTERM and SIGHUP end the sweep in order: its runs stopped (they continue on the
+// next invocation), the tables written, then the signal's default action.
+class SignalGuard {
+ public:
+  SignalGuard() {
+    struct sigaction sa {};
+    sa.sa_handler = on_signal;
+    sigemptyset(&sa.sa_mask);
+    for (int s : kSignals) sigaction(s, &sa, &old_[index(s)]);
+  }
+  ~SignalGuard() {
+    for (int s : kSignals) sigaction(s, &old_[index(s)], nullptr);
+  }
+  [[noreturn]] static void reraise() {
+    const int s = g_signal;
+    std::signal(s, SIG_DFL);
+    std::raise(s);
+    std::_Exit(128 + s);
+  }
+
+ private:
+  static constexpr int kSignals[] = {SIGINT, SIGTERM, SIGHUP};
+  static std::size_t index(int s) { return s == SIGINT ? 0 : s == SIGTERM ? 1 : 2; }
+  struct sigaction old_[3];
+};
+
+// DIR/.lock, held while the sweep runs: a second sweep into the same folder stops at once.
+class FolderLock {
+ public:
+  explicit FolderLock(const fs::path& dir) {
+    const fs::path file = dir / ".lock";
+    fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0) throw std::runtime_error("cannot open " + file.string());
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0)
+      throw std::invalid_argument("--out " + dir.string() + ": another sweep is running in this folder (" +
+                                  file.string() + " is locked)");
+  }
+  ~FolderLock() { ::close(fd_); }
+  FolderLock(const FolderLock&) = delete;
+  FolderLock& operator=(const FolderLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
+int available_cpus() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (sched_getaffinity(0, sizeof set, &set) == 0) return std::max(1, CPU_COUNT(&set));
+  return std::max(1u, std::thread::hardware_concurrency());
+}
+
+std::string minutes(double s) {
+  char buf[32];
+  if (s < 90) std::snprintf(buf, sizeof buf, "%.0f s", s);
+  else if (s < 5400) std::snprintf(buf, sizeof buf, "%.1f min", s / 60);
+  else std::snprintf(buf, sizeof buf, "%.1f h", s / 3600);
+  return buf;
+}
+
+// Runs done/total, failures, running and the time left: a line redrawn on a terminal
+// (stderr), a plain line per finished run on stdout, and off a terminal a plain status line
+// every five minutes in between.
+class SweepProgress {
+ public:
+  SweepProgress(std::size_t total, std::size_t done_before, int slots)
+      : total_(total), done_(done_before), slots_(std::max(slots, 1)), tty_(::isatty(STDERR_FILENO) == 1),
+        start_(Clock::now()), last_(start_) {}
+
+  void finished(const RunRecord& r, std::size_t running) {
+    (r.status == "done" ? done_ : failed_) += 1;
+    ++ended_now_;
+    wall_sum_ += r.wall_s;
+    clear();
+    std::printf("sweep: [%zu/%zu] %s %s in %s%s%s\n", done_ + failed_, total_, r.id.c_str(),
+                r.status == "done" ? "done" : "FAILED", minutes(r.wall_s).c_str(), r.resumed ? " (resumed)" : "",
+                r.status == "done" ? "" : (": exit " + std::to_string(r.exit_code) + ": " + r.message).c_str());
+    if (!tty_) std::printf("sweep: %s\n", status(running).c_str());
+    std::fflush(stdout);
+    draw(running, true);
+  }
+  void tick(std::size_t running) { draw(running, false); }
+  void clear() {
+    if (drawn_) std::fprintf(stderr, "\r\033[K");
+    drawn_ = false;
+  }
+
+ private:
+  std::string status(std::size_t running) const {
+    const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
+    const std::size_t pending = total_ - done_ - failed_ - running;
+    std::string left = "time left unknown";
+    if (ended_now_ > 0) {
+      const double mean = wall_sum_ / static_cast<double>(ended_now_);
+      left = "about " + minutes(mean * (static_cast<double>(pending) + 0.5 * static_cast<double>(running)) / slots_) +
+             " left";
+    }
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "%zu/%zu runs done, %zu failed, %zu running, %s elapsed, %s", done_, total_, failed_,
+                  running, minutes(elapsed).c_str(), left.c_str());
+    return buf;
+  }
+  void draw(std::size_t running, bool now) {
+    const auto t = Clock::now();
+    const double since = std::chrono::duration<double>(t - last_).count();
+    if (tty_) {
+      if (!now && since < 1.0) return;
+      std::fprintf(stderr, "\r\033[Ksweep: %s", status(running).c_str());
+      std::fflush(stderr);
+      drawn_ = true;
+    } else if (!now && since >= 300) {
+      std::printf("sweep: %s\n", status(running).c_str());
+      std::fflush(stdout);
+    } else if (!now) {
+      return;
+    }
+    last_ = t;
+  }
+
+  std::size_t total_, done_, failed_ = 0, ended_now_ = 0;
+  int slots_;
+  bool tty_, drawn_ = false;
+  double wall_sum_ = 0;
+  Clock::time_point start_, last_;
+};
+
+// Up to `jobs` run processes of this rank, each in its own process group (a terminal's ^C
+// reaches the sweep, which stops them itself).
+class LocalRuns {
+ public:
+  LocalRuns(const RunSettings& s, int jobs) : settings_(s), jobs_(jobs) {}
+  bool free_slot() const { return static_cast<int>(running_.size() + failed_to_start_.size()) < jobs_; }
+  std::size_t running() const { return running_.size(); }
+  bool idle() const { return running_.empty() && failed_to_start_.empty(); }
+
+  void start(std::size_t index, const std::string& id) {
+    try {
+      running_.push_back(start_run(settings_, index, id));
+    } catch (const std::exception& e) {
+      FinishedRun f;
+      f.record.id = id;
+      f.record.status = "failed";
+      f.record.exit_code = 127;
+      f.record.message = e.what();
+      f.record.host = host_name();
+      f.record.rank = settings_.rank;
+      f.record.threads = settings_.threads;
+      f.record.finished_utc = utc_now();
+      failed_to_start_.push_back({index, std::move(f)});
+    }
+  }
+
+  // The runs that ended since the last call (a resume that found no checkpoint restarted).
+  std::vector<std::pair<std::size_t, FinishedRun>> reap() {
+    std::vector<std::pair<std::size_t, FinishedRun>> out = std::move(failed_to_start_);
+    failed_to_start_.clear();
+    for (std::size_t k = 0; k < running_.size();) {
+      int status = 0;
+      if (::waitpid(running_[k].pid, &status, WNOHANG) != running_[k].pid) {
+        ++k;
+        continue;
+      }
+      const RunProcess p = running_[k];
+      running_.erase(running_.begin() + static_cast<long>(k));
+      if (std::optional<FinishedRun> f = finish_run(settings_, p, status)) out.push_back({p.index, std::move(*f)});
+      else start_fresh(p);
+    }
+    return out;
+  }
+
+  // Stops every run (SIGTERM, SIGKILL after 10 s) and reaps them; they record nothing.
+  void stop_all() {
+    for (const RunProcess& p : running_) ::kill(p.pid, SIGTERM);
+    const auto deadline = Clock::now() + std::chrono::seconds(10);
+    for (const RunProcess& p : running_) {
+      int status = 0;
+      while (::waitpid(p.pid, &status, WNOHANG) == 0) {
+        if (Clock::now() > deadline) {
+          ::kill(p.pid, SIGKILL);
+          ::waitpid(p.pid, &status, 0);
+          break;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      }
+    }
+    running_.clear();
+  }
+
+ private:
+  void start_fresh(const RunProcess& p) {
+    try {
+      running_.push_back(start_run(settings_, p.index, p.id, /*fresh=*/true));
+    } catch (const std::exception& e) {
+      start(p.index, p.id);  // records the failure to start
+    }
+  }
+
+  RunSettings settings_;
+  int jobs_;
+  std::vector<RunProcess> running_;
+  std::vector<std::pair<std::size_t, FinishedRun>> failed_to_start_;
+};
+
+// Rank 0's knowledge of every run: its record and summary, and the tables made of them.
+struct Ledger {
+  const dem::Sweep& sweep;
+  fs::path dir;
+  std::vector<RunRecord> records;
+  std::vector<ordered_json> summaries;
+
+  void set(std::size_t index, const FinishedRun& f) {
+    records[index] = f.record;
+    summaries[index] = nullptr;
+    if (f.record.status == "done") {
+      try {
+        summaries[index] = ordered_json::parse(f.summary_text);
+      } catch (const json::exception& e) {
+        records[index].status = "failed";
+        records[index].message = std::string("summary.json does not parse: ") + e.what();
+      }
+    }
+  }
+  void write_tables() const { write_sweep_tables(sweep, records, summaries, dir); }
+};
+
+// The files the base scenario names, copied once into DIR/inputs/<stem>-<content hash><ext>,
+// so that every run's scenario names them as ../../inputs/... from its folder.
+class Inputs {
+ public:
+  explicit Inputs(const fs::path& dir) : dir_(dir / "inputs") {}
+  std::string relocate(const std::string& key, const fs::path& file) {
+    if (auto it = names_.find(file); it != names_.end()) return "../../inputs/" + it->second;
+    std::error_code ec;
+    if (!fs::is_regular_file(file, ec)) throw dem::ScenarioError(key + ": file not found: " + file.string());
+    const std::string name = file.stem().string() + "-" + content_hash(read_file(file)) + file.extension().string();
+    fs::create_directories(dir_);
+    if (!fs::is_regular_file(dir_ / name, ec)) {
+      const fs::path tmp = dir_ / (name + ".tmp-" + std::to_string(::getpid()));
+      fs::copy_file(file, tmp, fs::copy_options::overwrite_existing);
+      fs::rename(tmp, dir_ / name);
+    }
+    names_[file] = name;
+    return "../../inputs/" + name;
+  }
+
+ private:
+  fs::path dir_;
+  std::map<fs::path, std::string> names_;
+};
+
+// The message of an `assign` and of a `result`.
+std::string assign_message(std::size_t index, const std::string& id) {
+  return json{{"index", index}, {"id", id}}.dump();
+}
+std::string result_message(std::size_t index, const FinishedRun& f) {
+  return json{{"index", index}, {"record", to_json(f.record)}, {"summary", f.summary_text}}.dump();
+}
+
+// Rank 0: the run folders made or checked, the finished runs kept; returns the runs to do.
+// Throws std::invalid_argument (exit 2) for a folder that holds other scenarios than this
+// sweep's, unless `force`.
+std::deque<std::size_t> prepare(const dem::Sweep& sweep, const SweepOptions& o, Ledger& ledger, std::size_t& kept,
+                                std::size_t& from_checkpoint) {
+  const fs::path& dir = ledger.dir;
+  fs::create_directories(dir / "runs");
+  write_file_atomically(dir / "sweep.yaml", "# the sweep file " + fs::absolute(sweep.file).string() +
+                                                 " as last run into this folder\n" + read_file(sweep.file));
+  Inputs inputs(dir);
+  const fs::path base_dir = sweep.scenario_file.parent_path();
+  std::vector<std::string> conflicts;
+  std::vector<std::string> texts;
+  for (const dem::SweepRun& r : sweep.runs) {
+    std::string text = dem::relocate_input_files(
+        r.scenario_text, sweep.scenario_file.string(), base_dir,
+        [&](const std::string& key, const fs::path& file) { return inputs.relocate(key, file); });
+    const fs::path folder = run_folder(dir, r.id);
+    const std::string old = read_file(folder / "scenario.yaml");
+    if (!old.empty() && old != text) {
+      if (!o.force) conflicts.push_back(r.id);
+      else fs::remove_all(folder);
+    }
+    texts.push_back(std::move(text));
+  }
+  if (!conflicts.empty()) {
+    std::string list;
+    for (std::size_t k = 0; k < conflicts.size() && k < 5; ++k) list += (k ? ", " : "") + conflicts[k];
+    if (conflicts.size() > 5) list += ", ...";
+    throw std::invalid_argument("--out " + dir.string() + ": " + std::to_string(conflicts.size()) +
+                                " run folder(s) hold another scenario than this sweep gives them (" + list +
+                                "): another sweep's runs, or the sweep file changed; use another folder, or "
+                                "--force to run them again");
+  }
+  std::deque<std::size_t> todo;
+  kept = from_checkpoint = 0;
+  for (std::size_t i = 0; i < sweep.runs.size(); ++i) {
+    const dem::SweepRun& r = sweep.runs[i];
+    const fs::path folder = run_folder(dir, r.id);
+    fs::create_directories(folder);
+    if (read_file(folder / "scenario.yaml") != texts[i]) write_file_atomically(folder / "scenario.yaml", texts[i]);
+    // The scenario as the run will read it: from its folder, the inputs beside.
+    dem::parse_scenario(texts[i], (folder / "scenario.yaml").string(), folder);
+    const std::string hash = content_hash(texts[i]);
+    ledger.records[i].id = r.id;
+    ledger.records[i].scenario_hash = hash;
+    if (std::optional<FinishedRun> f = finished_run(dir, r.id, hash)) {
+      ledger.set(i, *f);
+      ++kept;
+    } else {
+      std::error_code ec;
+      if (!fs::is_empty(folder / "checkpoints", ec) && !ec) ++from_checkpoint;
+      todo.push_back(i);
+    }
+  }
+  // Folders of runs this sweep does not have: reported, left alone, not in the tables.
+  std::vector<std::string> strangers;
+  for (const auto& e : fs::directory_iterator(dir / "runs")) {
+    const std::string name = e.path().filename().string();
+    if (std::none_of(sweep.runs.begin(), sweep.runs.end(), [&](const dem::SweepRun& r) { return r.id == name; }))
+      strangers.push_back(name);
+  }
+  if (!strangers.empty())
+    std::printf("sweep: %zu folder(s) in %s are not runs of this sweep (left alone, not in the tables), e.g. %s\n",
+                strangers.size(), (dir / "runs").string().c_str(), strangers.front().c_str());
+  return todo;
+}
+
+// Rank 0: hands out the runs (its own slots and the other ranks' as they become free),
+// records each end, rewrites the tables after each. Returns false when a signal stopped it.
+bool coordinate(Ledger& ledger, std::deque<std::size_t> todo, LocalRuns& local, SweepComm& comm,
+                SweepProgress& progress) {
+  std::deque<int> free_remote;  // one entry per free slot of another rank
+  std::size_t remote_running = 0;
+  auto record = [&](std::size_t index, const FinishedRun& f) {
+    ledger.set(index, f);
+    ledger.write_tables();
+    progress.finished(ledger.records[index], local.running() + remote_running);
+  };
+  while (g_signal == 0) {
+    bool busy = false;
+    while (!todo.empty() && local.free_slot()) {
+      local.start(todo.front(), ledger.sweep.runs[todo.front()].id);
+      todo.pop_front();
+      busy = true;
+    }
+    while (!todo.empty() && !free_remote.empty()) {
+      comm.send(free_remote.front(), SweepTag::assign, assign_message(todo.front(), ledger.sweep.runs[todo.front()].id));
+      free_remote.pop_front();
+      todo.pop_front();
+      ++remote_running;
+      busy = true;
+    }
+    for (auto& [index, f] : local.reap()) {
+      record(index, f);
+      busy = true;
+    }
+    int from = 0;
+    SweepTag tag{};
+    std::string bytes;
+    while (comm.poll(from, tag, bytes)) {
+      busy = true;
+      if (tag == SweepTag::ready) {
+        free_remote.push_back(from);
+      } else if (tag == SweepTag::result) {
+        const json m = json::parse(bytes);
+        FinishedRun f{record_from_json(m.at("record")), m.at("summary").get<std::string>()};
+        --remote_running;
+        free_remote.push_back(from);
+        record(m.at("index").get<std::size_t>(), f);
+      }
+    }
+    if (todo.empty() && local.idle() && remote_running == 0) break;
+    progress.tick(local.running() + remote_running);
+    if (!busy) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  if (g_signal != 0) return false;
+  for (int r = 1; r < comm.size(); ++r) comm.send(r, SweepTag::stop, "");
+  return true;
+}
+
+// Ranks > 0: ask for runs, run them, send each end back, until rank 0 says stop.
+bool work(const RunSettings& settings, int jobs, SweepComm& comm) {
+  LocalRuns local(settings, jobs);
+  for (int k = 0; k < jobs; ++k) comm.send(0, SweepTag::ready, "");
+  bool stop = false;
+  while (g_signal == 0) {
+    bool busy = false;
+    int from = 0;
+    SweepTag tag{};
+    std::string bytes;
+    while (comm.poll(from, tag, bytes)) {
+      busy = true;
+      if (tag == SweepTag::stop) stop = true;
+      if (tag == SweepTag::abort) {
+        local.stop_all();
+        std::_Exit(kExitFailed);
+      }
+      if (tag == SweepTag::assign) {
+        const json m = json::parse(bytes);
+        local.start(m.at("index").get<std::size_t>(), m.at("id").get<std::string>());
+      }
+    }
+    for (auto& [index, f] : local.reap()) {
+      comm.send(0, SweepTag::result, result_message(index, f));
+      busy = true;
+    }
+    if (stop && local.idle()) return true;
+    if (!busy) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  local.stop_all();
+  return false;
+}
+
+// The closing lines; returns the exit code (1 when a run failed).
+int report(const Ledger& ledger, std::size_t kept, double wall_s, int slots) {
+  std::size_t done = 0;
+  std::vector<std::size_t> failed;
+  double it_rate_sum = 0;
+  std::size_t rated = 0;
+  for (std::size_t i = 0; i < ledger.records.size(); ++i) {
+    if (ledger.records[i].status == "done") ++done;
+    if (ledger.records[i].status == "failed") failed.push_back(i);
+  }
+  for (std::size_t i = 0; i < ledger.records.size(); ++i) {
+    const ordered_json& s = ledger.summaries[i];
+    if (s.is_object() && s.contains("iterations") && s["iterations"].is_number() && ledger.records[i].wall_s > 0) {
+      it_rate_sum += s["iterations"].get<double>() / ledger.records[i].wall_s;
+      ++rated;
+    }
+  }
+  std::printf("sweep: %zu runs, %zu done (%zu kept from before), %zu failed, in %s with %d run(s) at a time", ledger.records.size(),
+              done, kept, failed.size(), minutes(wall_s).c_str(), slots);
+  if (rated) std::printf("; %.0f iterations/s per run on average", it_rate_sum / static_cast<double>(rated));
+  std::printf("\nsweep: tables in %s (results.csv, results.h5, table.csv, timings.csv)\n", ledger.dir.string().c_str());
+  if (failed.empty()) return kExitOk;
+  std::fprintf(stderr, "thermodem: sweep: %zu run(s) failed (run the same command again to retry them):\n", failed.size());
+  for (std::size_t i : failed)
+    std::fprintf(stderr, "  %s: exit %d: %s (runs/%s/run.log)\n", ledger.records[i].id.c_str(), ledger.records[i].exit_code,
+                 ledger.records[i].message.c_str(), ledger.records[i].id.c_str());
+  return kExitFailed;
+}
+
+int run_sweep(const SweepOptions& o) {
+  SweepComm comm;
+  if (comm.parallel()) prctl(PR_SET_PDEATHSIG, SIGKILL);  // a rank dies with its launcher
+  const SignalGuard signals;
+  const int jobs = o.jobs > 0 ? o.jobs : comm.parallel() ? 1 : std::max(1, available_cpus() / o.threads);
+  RunSettings settings;
+  if (!o.out.empty()) settings.dir = fs::absolute(o.out);
+  settings.threads = o.threads;
+  settings.checkpoint_seconds = o.checkpoint_seconds;
+  settings.rank = comm.rank();
+
+  if (comm.rank() > 0) {
+    // Wait for rank 0's check of the sweep and its folder: 0 go, else its exit code.
+    const int go = comm.broadcast(0);
+    if (go != 0) return go < 0 ? kExitOk : go;
+    const bool finished = work(settings, jobs, comm);
+    if (!finished) SignalGuard::reraise();
+    return comm.broadcast(0);
+  }
+
+  const auto wall0 = Clock::now();
+  std::optional<dem::Sweep> sweep;
+  std::optional<FolderLock> lock;
+  std::optional<Ledger> ledger;
+  std::deque<std::size_t> todo;
+  std::size_t kept = 0, from_checkpoint = 0;
+  const int setup = guarded([&] {
+    sweep = dem::read_sweep(o.file);
+    if (o.dry_run) return;
+    fs::create_directories(settings.dir);
+    lock.emplace(settings.dir);
+    ledger.emplace(Ledger{*sweep, settings.dir, std::vector<RunRecord>(sweep->runs.size()),
+                          std::vector<ordered_json>(sweep->runs.size())});
+    todo = prepare(*sweep, o, *ledger, kept, from_checkpoint);
+    ledger->write_tables();
+  });
+  comm.broadcast(setup != kExitOk ? setup : o.dry_run ? -1 : 0);  // the other ranks: fail, nothing to do, go
+  if (setup != kExitOk) return setup;
+  if (o.dry_run) {
+    std::printf("sweep %s: %zu runs of %s\n", o.file.c_str(), sweep->runs.size(), sweep->scenario_file.string().c_str());
+    for (const dem::SweepRun& r : sweep->runs) {
+      std::printf("  %s:", r.id.c_str());
+      for (const std::string& a : r.assignments) std::printf(" %s", a.c_str());
+      std::printf("\n");
+    }
+    return kExitOk;
+  }
+  const int slots = jobs * comm.size();
+  std::printf("sweep %s: %zu runs into %s: %zu finished before (kept), %zu to run (%zu with checkpoints), %d at a "
+              "time%s\n",
+              o.file.c_str(), sweep->runs.size(), settings.dir.string().c_str(), kept, todo.size(), from_checkpoint, slots,
+              comm.parallel() ? (" on " + std::to_string(comm.size()) + " MPI ranks").c_str() : "");
+  std::fflush(stdout);
+  SweepProgress progress(sweep->runs.size(), kept, slots);
+  LocalRuns local(settings, jobs);
+  int code = kExitOk;
+  const bool finished = [&] {
+    try {
+      return coordinate(*ledger, todo, local, comm, progress);
+    } catch (const std::exception& e) {
+      local.stop_all();
+      if (!comm.parallel()) throw;
+      std::fprintf(stderr, "thermodem: sweep failed: %s\n", e.what());
+      comm.abort(kExitFailed);
+    }
+  }();
+  progress.clear();
+  if (!finished) {
+    local.stop_all();
+    ledger->write_tables();
+    std::size_t done = 0;
+    for (const RunRecord& r : ledger->records) done += r.status == "done";
+    std::fprintf(stderr, "thermodem: sweep interrupted (signal %d): %zu of %zu runs done; the same command continues it\n",
+                 static_cast<int>(g_signal), done, ledger->records.size());
+    for (int r = 1; r < comm.size(); ++r) comm.send(r, SweepTag::abort, "");
+    SignalGuard::reraise();
+  }
+  code = report(*ledger, kept, std::chrono::duration<double>(Clock::now() - wall0).count(), slots);
+  return comm.broadcast(code);
+}
+
+}  // namespace
+
+void add_sweep_command(CLI::App& app, int& exit_code) {
+  auto* cmd = app.add_subcommand(
+      "sweep", "run a study: a base scenario, fixed overrides and the keys to vary (their Cartesian product), "
+               "N runs at a time or under mpirun; resumable");
+  auto o = std::make_shared<SweepOptions>();
+  cmd->add_option("sweep", o->file, "sweep file (YAML: scenario, set, vary)")->required();
+  cmd->add_option("--out", o->out, "output folder (runs/<id>/, results.csv, results.h5, table.csv, timings.csv)");
+  cmd->add_option("--jobs", o->jobs,
+                  "runs at a time (per MPI rank; default: the CPUs available / --threads-per-run, 1 under MPI)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--threads-per-run", o->threads, "OpenMP threads of each run (default 1)")->check(CLI::Range(1, 4096));
+  cmd->add_option("--checkpoint-seconds", o->checkpoint_seconds,
+                  "each run writes a checkpoint after every M seconds of wall time, to continue from after a kill "
+                  "(default 60; 0: none)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--force", o->force, "run again the run folders that hold another scenario than this sweep's");
+  cmd->add_flag("--dry-run", o->dry_run, "check the sweep file and list its runs; run nothing");
+  cmd->callback([&exit_code, o] {
+    if (o->out.empty() && !o->dry_run) {
+      std::fprintf(stderr, "thermodem: error: sweep: --out DIR is required\n");
+      exit_code = kExitBadInput;
+      return;
+    }
+    exit_code = kExitOk;
+    const int rc = guarded([&] { exit_code = run_sweep(*o); });
+    if (rc != kExitOk) exit_code = rc;
+  });
+}
+
+}  // namespace thermodem
