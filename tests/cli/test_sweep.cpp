@@ -3,6 +3,7 @@
 // moment finished by the same command without repeating a finished run.
 #include "support/sweep.hpp"
 
+#include "checkpoints/checkpoint.hpp"
 #include "scenario/sweep.hpp"
 
 #include <catch2/catch.hpp>
@@ -215,10 +216,11 @@ TEST_CASE("a sweep killed at any moment is finished by the same command: no fini
   REQUIRE(whole.exit_code == 0);
 
   std::mt19937_64 rng(std::random_device{}());
-  for (int round = 0; round < 2; ++round) {
+  for (int round = 0; round < 3; ++round) {
+    const int signal = round < 2 ? SIGKILL : SIGTERM;  // SIGTERM: the sweep stops its runs itself
     // Placed by the sweep's progress, not by wall time: after 1 + 2 * round runs have finished,
     // then a random 0-1.5 s more (into the next runs, or their records' writing).
-    const std::size_t after = 1 + 2 * static_cast<std::size_t>(round);
+    const std::size_t after = 1 + 2 * static_cast<std::size_t>(round % 2);
     const double extra_s = std::uniform_real_distribution<double>(0.0, 1.5)(rng);
     const fs::path dir = scratch_dir("sweep-kill-" + std::to_string(round));
     write_tiny_study(dir, vary);
@@ -235,11 +237,18 @@ TEST_CASE("a sweep killed at any moment is finished by the same command: no fini
     }
     REQUIRE_FALSE(ended);
     std::this_thread::sleep_for(std::chrono::duration<double>(extra_s));
-    ::kill(pid, SIGKILL);
+    ::kill(pid, signal);
     int status = 0;
     ::waitpid(pid, &status, 0);
-    INFO("round " << round << ": killed after " << after << " runs + " << extra_s << " s");
+    INFO("round " << round << ": signal " << signal << " after " << after << " runs + " << extra_s << " s");
     REQUIRE(WIFSIGNALED(status));
+    CHECK(WTERMSIG(status) == signal);
+    if (signal == SIGTERM) {  // it says so, writes the tables, and records no stopped run as failed
+      CHECK_THAT(slurp(dir / "sweep.stderr"), Contains("sweep interrupted"));
+      const auto rows = read_csv(dir / "out" / "results.csv");
+      REQUIRE(rows.size() == 7);
+      for (std::size_t r = 1; r < rows.size(); ++r) CHECK(rows[r][column(rows, "status")] != "failed");
+    }
     // Its run processes die with it.
     const std::string needle = (dir / "out" / "runs").string();
     for (int polls = 0; polls < 400 && !processes_naming(needle).empty(); ++polls)
@@ -256,4 +265,122 @@ TEST_CASE("a sweep killed at any moment is finished by the same command: no fini
     for (const auto& [id, record] : finished) CHECK(now.at(id) == record);  // not run again
     check_same_tables(ref / "out", dir / "out");
   }
+}
+
+namespace {
+
+// 300 elements cooled by 100 K through a schedule of 40 master steps (about 6,000 iterations,
+// a few seconds): the kind of stage that writes checkpoints today.
+const char* kScheduleScenario = R"(name: tiny_schedule
+seed: 1
+sample:
+  build: {elements: 300, box_side_m: 0.7e-3}
+  inclusions: {volume_fraction: 0.2, mean_radius_m: 0.15e-3, radius_spread: 0.10}
+materials:
+  matrix: {file: ../materials/glass.yaml}
+  inclusion: {file: ../materials/alumina.yaml, sigma_f_mu_Pa: inf}
+integrator: {local_damping: 0.3}
+temperature: {initial_K: 723.15}
+stages:
+  - schedule: {points: [[0, 723.15], [400, 623.15]], master_step_s: 10, relax_max_iterations: 100}
+output: {every_iterations: 200}
+)";
+
+std::vector<std::byte> physics(const fs::path& file) {
+  dem::Checkpoint c = dem::read_checkpoint(file);
+  c.meta = {};
+  c.engine.settings.threads = 0;
+  return dem::serialize_checkpoint(c);
+}
+
+}  // namespace
+
+TEST_CASE("a sweep killed mid-run continues that run from its newest checkpoint", "[cli][sweep][kill][checkpoint]") {
+  const std::string vary = "vary: {seed: [1, 2]}\n";
+  const fs::path ref = scratch_dir("sweep-resume-reference");
+  write_tiny_study(ref, vary, kScheduleScenario);
+  const CliResult whole = run_cli("sweep sweep.yaml --out out --jobs 1", ref);
+  INFO(whole.out << whole.err);
+  REQUIRE(whole.exit_code == 0);
+
+  const fs::path dir = scratch_dir("sweep-resume");
+  write_tiny_study(dir, vary, kScheduleScenario);
+  const pid_t pid =
+      spawn_cli({"sweep", "sweep.yaml", "--out", "out", "--jobs", "1", "--checkpoint-seconds", "0.2"}, dir, "sweep");
+  REQUIRE(pid > 0);
+  // Kill once the first run has written a checkpoint past its first (iteration 0).
+  const fs::path checkpoints = dir / "out" / "runs" / "seed=1" / "checkpoints";
+  auto numbered = [&] {
+    std::size_t n = 0;
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(checkpoints, ec)) n += e.path().extension() == ".h5";
+    return n;
+  };
+  bool ended = false;
+  for (int polls = 0; polls < 60000 && numbered() < 2 && !ended; ++polls) {
+    int status = 0;
+    ended = ::waitpid(pid, &status, WNOHANG) == pid;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  REQUIRE_FALSE(ended);
+  ::kill(pid, SIGKILL);
+  ::waitpid(pid, nullptr, 0);
+  REQUIRE_FALSE(fs::exists(checkpoints / "final.h5"));
+  const CliResult again = run_cli("sweep sweep.yaml --out out --jobs 1", dir);
+  INFO(again.out << again.err);
+  REQUIRE(again.exit_code == 0);
+  CHECK_THAT(again.out, Contains("0 finished before (kept), 2 to run (1 with checkpoints)"));
+  const auto timings = read_csv(dir / "out" / "timings.csv");
+  CHECK(timings[1][column(timings, "resumed")] == "true");
+  CHECK(timings[2][column(timings, "resumed")] == "false");
+  CHECK_THAT(slurp(dir / "out" / "runs" / "seed=1" / "run.log"), Contains("resumed at iteration"));
+  // The resumed run ends in the uninterrupted run's state, bit for bit.
+  CHECK(physics(ref / "out" / "runs" / "seed=1" / "checkpoints" / "final.h5") == physics(checkpoints / "final.h5"));
+  // Its summary and so the tables: equal once resume writes the run's own summary (issue 18);
+  // until then the resumed summary differs (resumed_from_* keys, no sample statistics).
+  json a = json::parse(slurp(ref / "out" / "runs" / "seed=1" / "summary.json"));
+  json b = json::parse(slurp(dir / "out" / "runs" / "seed=1" / "summary.json"));
+  for (json* s : {&a, &b}) {
+    s->erase("wall_s");
+    for (json& st : (*s)["stages"])
+      for (const char* k : {"wall_s", "checkpoint_write_s", "checkpoints"}) st.erase(k);
+  }
+  CHECK(a["broken_bonds"] == b["broken_bonds"]);
+  CHECK(a["iterations"] == b["iterations"]);
+  if (a == b) check_same_tables(ref / "out", dir / "out");
+  else WARN("the resumed run's summary.json differs from the uninterrupted run's (issue 18): tables not compared");
+}
+
+TEST_CASE("a sweep folder holds one sweep: another scenario in a run folder is exit 2 unless --force, "
+          "and a second sweep into a busy folder stops at once",
+          "[cli][sweep]") {
+  const fs::path dir = scratch_dir("sweep-folder");
+  write_tiny_study(dir, "vary: {seed: [1, 2]}\n");
+  REQUIRE(run_cli("sweep sweep.yaml --out out", dir).exit_code == 0);
+  const auto before = done_records(dir / "out");
+  REQUIRE(before.size() == 2);
+  // The same sweep again: nothing to run.
+  const CliResult same = run_cli("sweep sweep.yaml --out out", dir);
+  CHECK(same.exit_code == 0);
+  CHECK_THAT(same.out, Contains("2 finished before (kept), 0 to run"));
+  // An edited sweep file gives the runs other scenarios.
+  write_text(dir / "sweep.yaml", "scenario: scen/base.yaml\nset: {sample.build.elements: 320}\nvary: {seed: [1, 2]}\n");
+  const CliResult other = run_cli("sweep sweep.yaml --out out", dir);
+  CHECK(other.exit_code == 2);
+  CHECK_THAT(other.err, Contains("2 run folder(s) hold another scenario") && Contains("seed=1") && Contains("--force"));
+  CHECK(done_records(dir / "out") == before);
+  const CliResult forced = run_cli("sweep sweep.yaml --out out --force", dir);
+  CHECK(forced.exit_code == 0);
+  CHECK_THAT(forced.out, Contains("0 finished before (kept), 2 to run"));
+  CHECK(json::parse(slurp(dir / "out" / "runs" / "seed=1" / "summary.json"))["elements"] == 320);
+  // A second sweep while one runs.
+  const pid_t pid = spawn_cli({"sweep", "sweep.yaml", "--out", "busy"}, dir, "first");
+  REQUIRE(pid > 0);
+  while (!fs::exists(dir / "busy" / "results.csv")) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  const CliResult second = run_cli("sweep sweep.yaml --out busy", dir);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  CHECK(second.exit_code == 2);
+  CHECK_THAT(second.err, Contains("another sweep is running in this folder"));
+  CHECK((WIFEXITED(status) && WEXITSTATUS(status) == 0));
 }

@@ -467,14 +467,17 @@ int report(const Ledger& ledger, std::size_t kept, double wall_s, int slots) {
   }
   for (std::size_t i = 0; i < ledger.records.size(); ++i) {
     const ordered_json& s = ledger.summaries[i];
-    if (s.is_object() && s.contains("iterations") && s["iterations"].is_number() && ledger.records[i].wall_s > 0) {
+    if (s.is_object() && s.contains("iterations") && s["iterations"].is_number() && ledger.records[i].wall_s > 0 &&
+        !ledger.records[i].resumed) {
       it_rate_sum += s["iterations"].get<double>() / ledger.records[i].wall_s;
       ++rated;
     }
   }
   std::printf("sweep: %zu runs, %zu done (%zu kept from before), %zu failed, in %s with %d run(s) at a time", ledger.records.size(),
               done, kept, failed.size(), minutes(wall_s).c_str(), slots);
-  if (rated) std::printf("; %.0f iterations/s per run on average", it_rate_sum / static_cast<double>(rated));
+  if (rated)
+    std::printf("; %.0f iterations/s per run on average (%zu runs not resumed)", it_rate_sum / static_cast<double>(rated),
+                rated);
   std::printf("\nsweep: tables in %s (results.csv, results.h5, table.csv, timings.csv)\n", ledger.dir.string().c_str());
   if (failed.empty()) return kExitOk;
   std::fprintf(stderr, "thermodem: sweep: %zu run(s) failed (run the same command again to retry them):\n", failed.size());

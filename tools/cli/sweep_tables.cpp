@@ -306,7 +306,8 @@ void write_sweep_tables(const dem::Sweep& sweep, const std::vector<RunRecord>& r
                                 summaries[r]["iterations"].is_number();
     const double it = has_iterations ? summaries[r]["iterations"].get<double>() : kNone;
     t_it.cells.push_back(number_cell(it));
-    t_rate.cells.push_back(number_cell(has_iterations && rec.wall_s > 0 ? it / rec.wall_s : kNone));
+    // A resumed run's wall time covers only its last part: no rate.
+    t_rate.cells.push_back(number_cell(has_iterations && rec.wall_s > 0 && !rec.resumed ? it / rec.wall_s : kNone));
     t_utc.cells.push_back(text_cell(rec.finished_utc));
     if (rec.status == "failed")
       fail << csv_field(rec.id) << ',' << rec.exit_code << ',' << csv_field(rec.message) << ','
