@@ -24,6 +24,13 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(Catch2 2 REQUIRED)
+# MPI (Debian's libopenmpi-dev) for `thermodem sweep` under mpirun; without it the build works
+# and a sweep runs its runs N at a time on one machine (--jobs). On by default when found.
+find_package(MPI COMPONENTS C)
+option(THERMODEM_MPI "thermodem sweep under mpirun (needs an MPI, e.g. Open MPI)" ${MPI_C_FOUND})
+if(THERMODEM_MPI AND NOT MPI_C_FOUND)
+  message(FATAL_ERROR "THERMODEM_MPI is ON but no MPI was found (Debian: apt-get install libopenmpi-dev openmpi-bin)")
+endif()
 
 add_subdirectory(libdem)
 add_subdirectory(checkpoints)

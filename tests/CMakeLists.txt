@@ -12,6 +12,9 @@ target_compile_definitions(thermodem_tests PRIVATE
   THERMODEM_BUILD_DIR="${CMAKE_BINARY_DIR}"
   THERMODEM_FMU2="${CMAKE_BINARY_DIR}/fmu/thermodem.fmu"
   THERMODEM_FMU3="${CMAKE_BINARY_DIR}/fmu/thermodem-fmi3.fmu")
+if(THERMODEM_MPI)  # the sweep tests under mpirun
+  target_compile_definitions(thermodem_tests PRIVATE THERMODEM_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()
 # ctest runs two tests at once (one per core); each runs its engine on one thread unless the
 # test itself asks for more (the thread-determinism tests), so the cores are not oversubscribed.
 catch_discover_tests(thermodem_tests PROPERTIES TIMEOUT 900

@@ -15,6 +15,11 @@ file(GLOB CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(thermodem ${CLI_SOURCES})
 target_include_directories(thermodem PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(thermodem PRIVATE fmi_master dem_setup dem dem_scenario dem_checkpoints CLI11::CLI11 nlohmann_json::nlohmann_json)
+# sweep_comm.cpp is the only MPI user.
+if(THERMODEM_MPI)
+  set_property(SOURCE cli/sweep_comm.cpp APPEND PROPERTY COMPILE_DEFINITIONS THERMODEM_HAVE_MPI)
+  target_link_libraries(thermodem PRIVATE MPI::MPI_C)
+endif()
 
 # One core's bandwidth against the number of streamed arrays (BENCHMARKS.md); not run by CI.
 add_executable(stream_bench microbench/streams.cpp)

@@ -9,6 +9,7 @@ packages=(
   libboost-dev libboost-serialization-dev
   catch2 libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libzip-dev zip unzip libpugixml-dev
+  libopenmpi-dev openmpi-bin
   python3-matplotlib python3-h5py python3-numpy
 )
 missing=()

@@ -384,3 +384,50 @@ TEST_CASE("a sweep folder holds one sweep: another scenario in a run folder is e
   CHECK_THAT(second.err, Contains("another sweep is running in this folder"));
   CHECK((WIFEXITED(status) && WEXITSTATUS(status) == 0));
 }
+
+#ifdef THERMODEM_MPIEXEC
+namespace {
+
+// `mpirun -np N thermodem ARGS` in `dir` (as root it needs --allow-run-as-root; on this
+// machine's two cores three ranks need --oversubscribe).
+CliResult run_mpi(int ranks, const std::string& args, const fs::path& dir) {
+  const std::string root = ::geteuid() == 0 ? " --allow-run-as-root" : "";
+  return run_command("'" THERMODEM_MPIEXEC "'" + root + " --oversubscribe -np " + std::to_string(ranks) +
+                         " '" THERMODEM_BINARY "' " + args,
+                     dir, "mpirun-" + std::to_string(ranks));
+}
+
+}  // namespace
+
+TEST_CASE("a sweep under mpirun -np 2 and -np 3 gives the tables of --jobs 2", "[cli][sweep][mpi]") {
+  const fs::path dir = scratch_dir("sweep-mpi");
+  write_tiny_study(dir, kTinyVary);
+  const CliResult jobs = run_cli("sweep sweep.yaml --out jobs --jobs 2", dir);
+  INFO(jobs.out << jobs.err);
+  REQUIRE(jobs.exit_code == 0);
+  for (int ranks : {2, 3}) {
+    const std::string out = "np" + std::to_string(ranks);
+    const CliResult r = run_mpi(ranks, "sweep sweep.yaml --out " + out, dir);
+    INFO(ranks << " ranks: " << r.out << r.err);
+    REQUIRE(r.exit_code == 0);
+    CHECK_THAT(r.out, Contains("on " + std::to_string(ranks) + " MPI ranks"));
+    check_same_tables(dir / "jobs", dir / out);
+    // The runs went to the other ranks too (rank 0 hands them out as ranks become free).
+    const auto timings = read_csv(dir / out / "timings.csv");
+    std::set<std::string> ranks_used;
+    for (std::size_t k = 1; k < timings.size(); ++k) ranks_used.insert(timings[k][column(timings, "rank [1]")]);
+    CHECK(ranks_used.size() > 1);
+  }
+  // A failed run under MPI: recorded the same, and every rank ends with exit code 1.
+  const fs::path failing = scratch_dir("sweep-mpi-failure");
+  write_tiny_study(failing, "vary:\n  integrator.time_step_s: [5.0e-10, 1.0]\n");
+  const CliResult r = run_mpi(2, "sweep sweep.yaml --out out", failing);
+  INFO(r.out << r.err);
+  CHECK(r.exit_code == 1);
+  CHECK_THAT(r.err, Contains("time_step_s=1.0") && Contains("critical time step"));
+  const auto rows = read_csv(failing / "out" / "results.csv");
+  REQUIRE(rows.size() == 3);
+  CHECK(rows[1][column(rows, "status")] == "done");
+  CHECK(rows[2][column(rows, "status")] == "failed");
+}
+#endif

@@ -6,6 +6,8 @@
 #include <vector>
 
 #ifdef THERMODEM_HAVE_MPI
+#define OMPI_SKIP_MPICXX 1  // the C API only (Open MPI's and MPICH's deprecated C++ bindings not wanted)
+#define MPICH_SKIP_MPICXX 1
 #include <mpi.h>
 #endif
 

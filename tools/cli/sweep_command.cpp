@@ -494,6 +494,11 @@ int run_sweep(const SweepOptions& o) {
   const int jobs = o.jobs > 0 ? o.jobs : comm.parallel() ? 1 : std::max(1, available_cpus() / o.threads);
   RunSettings settings;
   if (!o.out.empty()) settings.dir = fs::absolute(o.out);
+  if (comm.parallel() && available_cpus() < jobs * o.threads)  // mpirun binds a rank to a core when ranks <= cores
+    std::fprintf(stderr,
+                 "thermodem: sweep: warning: rank %d may use %d CPU(s) (the launcher's binding) for %d run(s) of %d "
+                 "thread(s) at a time; start it with mpirun --bind-to none\n",
+                 comm.rank(), available_cpus(), jobs, o.threads);
   settings.threads = o.threads;
   settings.checkpoint_seconds = o.checkpoint_seconds;
   settings.rank = comm.rank();
