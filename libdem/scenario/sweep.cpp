@@ -5,6 +5,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cctype>
 #include <fstream>
 #include <map>
@@ -110,7 +111,7 @@ bool is_replicate_key(const std::string& key) {
   return !parts.empty() && parts.back() == "seed";
 }
 
-Sweep read_sweep(const fs::path& file) {
+Sweep read_sweep(const fs::path& file, const std::vector<std::string>& extra_set) {
   Sweep sw;
   sw.file = file;
   const Context ctx{file.string()};
@@ -172,10 +173,29 @@ Sweep read_sweep(const fs::path& file) {
     if (build(set_assignments, error).empty())
       fail(ctx, f->node, f->path + ": the overrides together" + refuses + error);
   }
+  // The command line's (--set), after the file's: a key in both takes the command line's value.
+  for (const std::string& a : extra_set) {
+    const std::size_t eq = a.find('=');
+    if (eq == std::string::npos || eq == 0) throw ScenarioError("--set " + a + ": expected KEY=VALUE");
+    const std::string key = a.substr(0, eq), value = a.substr(eq + 1);
+    std::string error;
+    if (build({a}, error).empty()) throw ScenarioError("--set " + a + refuses + error);
+    const auto same = std::find_if(sw.set.begin(), sw.set.end(), [&](const auto& kv) { return kv.first == key; });
+    if (same != sw.set.end()) same->second = value;
+    else sw.set.push_back({key, value});
+    set_assignments.push_back(a);
+    set_keys.insert(key);
+  }
+  if (!extra_set.empty()) {
+    std::string error;
+    if (build(set_assignments, error).empty())
+      throw ScenarioError(file.string() + ": set: and --set together" + refuses + error);
+  }
 
   if (auto f = top.optional("vary")) {
     for (const auto& [key, list] : override_entries(ctx, *f)) {
-      if (set_keys.count(key)) fail(ctx, list.node, list.path + " is also under set; a key is either set or varied");
+      if (set_keys.count(key))
+        fail(ctx, list.node, list.path + " is also set (under set: or by --set); a key is either set or varied");
       if (!list.node.IsSequence() || list.node.size() == 0)
         fail(ctx, list.node, list.path + " must be a non-empty list of values, got " +
                                  (list.node.IsSequence() ? std::string("an empty list") : describe(list.node)));

@@ -46,7 +46,8 @@ bool is_replicate_key(const std::string& key);
 // naming the sweep file, the key and what was expected: unknown keys, a missing or unreadable
 // base scenario, an empty or non-list `vary` entry, a repeated value, a key both set and
 // varied, and any override the base scenario does not take (an unknown key, a bad value),
-// found by applying it to the base scenario and validating the result.
-Sweep read_sweep(const std::filesystem::path& file);
+// found by applying it to the base scenario and validating the result. `extra_set` (KEY=VALUE,
+// the command line's --set) comes after the file's `set:`, and wins where both set a key.
+Sweep read_sweep(const std::filesystem::path& file, const std::vector<std::string>& extra_set = {});
 
 }  // namespace dem

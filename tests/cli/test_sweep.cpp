@@ -77,7 +77,7 @@ TEST_CASE("a sweep file is checked whole before any run starts: exit 2 naming th
        {"vary: sample.inclusions.volume_fraction[1]", "1.5"}},
       {"a list index the scenario does not have", "vary: {'stages[5].tensile.max_strain': [1e-4]}\n",
        {"stages[5].tensile.max_strain", "no list element [5]"}},
-      {"a key both set and varied", "set: {seed: 3}\nvary: {seed: [1, 2]}\n", {"vary: seed", "also under set"}},
+      {"a key both set and varied", "set: {seed: 3}\nvary: {seed: [1, 2]}\n", {"vary: seed", "also set"}},
       {"a value twice", "vary: {seed: [1, 2, 1]}\n", {"vary: seed[2]", "repeats"}},
   };
   for (const Case& c : cases) {
@@ -91,12 +91,39 @@ TEST_CASE("a sweep file is checked whole before any run starts: exit 2 naming th
       CHECK_FALSE(fs::exists(dir / "out" / "runs"));
     }
   }
+  SECTION("a bad --set on the command line") {
+    write_text(dir / "sweep.yaml", std::string("scenario: scen/base.yaml\n") + kTinyVary);
+    const CliResult r = run_cli("sweep sweep.yaml --out out --set sample.build.elemnts=200", dir);
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Contains("--set sample.build.elemnts=200") && Contains("unknown key"));
+    const CliResult v = run_cli("sweep sweep.yaml --out out --set seed=3", dir);
+    CHECK(v.exit_code == 2);
+    CHECK_THAT(v.err, Contains("vary: seed") && Contains("also set"));
+  }
   SECTION("a base scenario that is not there") {
     write_text(dir / "sweep.yaml", "scenario: scen/absent.yaml\nvary: {seed: [1]}\n");
     const CliResult r = run_cli("sweep sweep.yaml --out out", dir);
     CHECK(r.exit_code == 2);
     CHECK_THAT(r.err, Contains("sweep.yaml") && Contains("scen/absent.yaml") && Contains("not found"));
   }
+}
+
+TEST_CASE("every sweep file under scenarios/ expands and every override applies", "[cli][sweep]") {
+  std::size_t sweeps = 0;
+  for (const auto& e : fs::recursive_directory_iterator(fs::path(THERMODEM_SOURCE_DIR) / "scenarios")) {
+    // A sweep file has a top-level `scenario:` key; a scenario file never has.
+    const std::string text = slurp(e.path());
+    if (e.path().extension() != ".yaml" || (text.rfind("scenario:", 0) != 0 && text.find("\nscenario:") == std::string::npos))
+      continue;
+    INFO(e.path());
+    const dem::Sweep sw = dem::read_sweep(e.path());  // applies every override and validates every run's scenario
+    CHECK_FALSE(sw.runs.empty());
+    std::set<std::string> ids;
+    for (const dem::SweepRun& r : sw.runs) ids.insert(r.id);
+    CHECK(ids.size() == sw.runs.size());
+    ++sweeps;
+  }
+  CHECK(sweeps >= 4);  // scenarios/paper/: Figures 9, 10-11, 14, 15-16
 }
 
 TEST_CASE("a sweep's runs, rows and groups: the tables are the same for any job count", "[cli][sweep]") {

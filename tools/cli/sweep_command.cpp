@@ -38,6 +38,7 @@ struct SweepOptions {
   int threads = 1;
   double checkpoint_seconds = 60;
   bool force = false, dry_run = false;
+  std::vector<std::string> sets;  // --set KEY=VALUE, after the file's set:
 };
 
 volatile std::sig_atomic_t g_signal = 0;
@@ -308,6 +309,12 @@ std::deque<std::size_t> prepare(const dem::Sweep& sweep, const SweepOptions& o, 
                                 std::size_t& from_checkpoint) {
   const fs::path& dir = ledger.dir;
   fs::create_directories(dir / "runs");
+  // What an interrupted write of a sweep before this one left (the lock says none is running).
+  for (const fs::path& folder : {dir, dir / "inputs"}) {
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(folder, ec))
+      if (e.path().filename().string().find(".tmp-") != std::string::npos) fs::remove(e.path(), ec);
+  }
   write_file_atomically(dir / "sweep.yaml", "# the sweep file " + fs::absolute(sweep.file).string() +
                                                  " as last run into this folder\n" + read_file(sweep.file));
   Inputs inputs(dir);
@@ -519,7 +526,7 @@ int run_sweep(const SweepOptions& o) {
   std::deque<std::size_t> todo;
   std::size_t kept = 0, from_checkpoint = 0;
   const int setup = guarded([&] {
-    sweep = dem::read_sweep(o.file);
+    sweep = dem::read_sweep(o.file, o.sets);
     if (o.dry_run) return;
     fs::create_directories(settings.dir);
     lock.emplace(settings.dir);
@@ -590,6 +597,9 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
                   "each run writes a checkpoint after every M seconds of wall time, to continue from after a kill "
                   "(default 60; 0: none)")
       ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--set", o->sets,
+                  "a fixed override after the sweep file's set: (KEY=VALUE, e.g. --set sample.build.elements=2000 "
+                  "for a reduced study; the runs then have other scenarios: use another --out)");
   cmd->add_flag("--force", o->force, "run again the run folders that hold another scenario than this sweep's");
   cmd->add_flag("--dry-run", o->dry_run, "check the sweep file and list its runs; run nothing");
   cmd->callback([&exit_code, o] {

@@ -90,15 +90,9 @@ std::optional<FinishedRun> finished_run(const fs::path& dir, const std::string& 
 
 namespace {
 
-const std::string& self_executable() {
-  static const std::string exe = [] {
-    std::error_code ec;
-    const fs::path p = fs::read_symlink("/proc/self/exe", ec);
-    if (ec) throw std::runtime_error("cannot find the thermodem executable (/proc/self/exe): " + ec.message());
-    return p.string();
-  }();
-  return exe;
-}
+// The running binary itself, even if its file was replaced since (a rebuild during a sweep):
+// every run of a sweep runs the sweep's own code.
+constexpr const char* kSelf = "/proc/self/exe";
 
 // Removes everything in a run folder but its scenario and its log, for a start from scratch.
 void empty_folder(const fs::path& folder) {
@@ -136,6 +130,8 @@ RunProcess start_run(const RunSettings& s, std::size_t index, const std::string&
   const fs::path folder = run_folder(s.dir, id);
   std::error_code ec;
   fs::remove(folder / "sweep_run.json", ec);
+  for (const auto& e : fs::directory_iterator(folder, ec))  // an interrupted write of the record
+    if (e.path().filename().string().rfind("sweep_run.json.tmp-", 0) == 0) fs::remove(e.path(), ec);
   RunProcess p;
   p.index = index;
   p.id = id;
@@ -191,7 +187,7 @@ RunProcess start_run(const RunSettings& s, std::size_t index, const std::string&
   posix_spawnattr_setpgroup(&attr, 0);  // its own process group: a terminal's ^C reaches the sweep, which stops it
   posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF | POSIX_SPAWN_SETPGROUP);
   p.started = std::chrono::steady_clock::now();
-  const int rc = posix_spawn(&p.pid, self_executable().c_str(), &actions, &attr, argv.data(), envp.data());
+  const int rc = posix_spawn(&p.pid, kSelf, &actions, &attr, argv.data(), envp.data());
   posix_spawn_file_actions_destroy(&actions);
   posix_spawnattr_destroy(&attr);
   if (rc != 0) throw std::runtime_error("cannot start run " + id + ": " + std::strerror(rc));
