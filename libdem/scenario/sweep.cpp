@@ -173,29 +173,13 @@ Sweep read_sweep(const fs::path& file, const std::vector<std::string>& extra_set
     if (build(set_assignments, error).empty())
       fail(ctx, f->node, f->path + ": the overrides together" + refuses + error);
   }
-  // The command line's (--set), after the file's: a key in both takes the command line's value.
-  for (const std::string& a : extra_set) {
-    const std::size_t eq = a.find('=');
-    if (eq == std::string::npos || eq == 0) throw ScenarioError("--set " + a + ": expected KEY=VALUE");
-    const std::string key = a.substr(0, eq), value = a.substr(eq + 1);
-    std::string error;
-    if (build({a}, error).empty()) throw ScenarioError("--set " + a + refuses + error);
-    const auto same = std::find_if(sw.set.begin(), sw.set.end(), [&](const auto& kv) { return kv.first == key; });
-    if (same != sw.set.end()) same->second = value;
-    else sw.set.push_back({key, value});
-    set_assignments.push_back(a);
-    set_keys.insert(key);
-  }
-  if (!extra_set.empty()) {
-    std::string error;
-    if (build(set_assignments, error).empty())
-      throw ScenarioError(file.string() + ": set: and --set together" + refuses + error);
-  }
-
+  // An assignment of a varied value; none for null, the base scenario's own value.
+  auto assignment = [](const std::string& key, const std::string& text) {
+    return text.empty() ? std::vector<std::string>{} : std::vector<std::string>{key + "=" + text};
+  };
   if (auto f = top.optional("vary")) {
     for (const auto& [key, list] : override_entries(ctx, *f)) {
-      if (set_keys.count(key))
-        fail(ctx, list.node, list.path + " is also set (under set: or by --set); a key is either set or varied");
+      if (set_keys.count(key)) fail(ctx, list.node, list.path + " is also set; a key is either set or varied");
       if (!list.node.IsSequence() || list.node.size() == 0)
         fail(ctx, list.node, list.path + " must be a non-empty list of values, got " +
                                  (list.node.IsSequence() ? std::string("an empty list") : describe(list.node)));
@@ -204,18 +188,45 @@ Sweep read_sweep(const fs::path& file, const std::vector<std::string>& extra_set
       for (std::size_t k = 0; k < list.node.size(); ++k) {
         const YAML::Node v = list.node[k];
         const std::string where = list.path + "[" + std::to_string(k) + "]";  // "vary: seed[2]"
-        if (v.IsNull()) fail(ctx, v, where + " has no value; expected a value for " + key);
-        const std::string text = value_text(v);
+        const std::string text = v.IsNull() ? std::string() : value_text(v);
         for (std::size_t j = 0; j < values.size(); ++j)
           if (values[j] == text)
-            fail(ctx, v, where + " repeats " + key + "[" + std::to_string(j) + "] (" + text + "); each value once");
+            fail(ctx, v, where + " repeats " + key + "[" + std::to_string(j) + "] (" + (text.empty() ? "~" : text) +
+                             "); each value once");
         std::vector<std::string> a = set_assignments;
-        a.push_back(key + "=" + text);
+        for (const std::string& x : assignment(key, text)) a.push_back(x);
         std::string error;
-        if (build(a, error).empty()) fail(ctx, v, where + " = " + text + refuses + error);
+        if (build(a, error).empty()) fail(ctx, v, where + " = " + (text.empty() ? "~" : text) + refuses + error);
         values.push_back(text);
       }
     }
+  }
+  // The command line's --set, after the file's: it replaces the file's value of a key it sets,
+  // and narrows a varied key to the one value it gives.
+  for (const std::string& a : extra_set) {
+    const std::size_t eq = a.find('=');
+    if (eq == std::string::npos || eq == 0) throw ScenarioError("--set " + a + ": expected KEY=VALUE");
+    const std::string key = a.substr(0, eq), value = a.substr(eq + 1);
+    if (const auto v = std::find(sw.vary_keys.begin(), sw.vary_keys.end(), key); v != sw.vary_keys.end()) {
+      const bool base_value = value == "~" || value == "null" || value.empty();
+      std::vector<std::string> with = set_assignments;
+      if (!base_value) with.push_back(a);
+      std::string error;
+      if (build(with, error).empty()) throw ScenarioError("--set " + a + refuses + error);
+      sw.vary_values[static_cast<std::size_t>(v - sw.vary_keys.begin())] = {base_value ? std::string() : value};
+      continue;
+    }
+    std::string error;
+    if (build({a}, error).empty()) throw ScenarioError("--set " + a + refuses + error);
+    const auto same = std::find_if(sw.set.begin(), sw.set.end(), [&](const auto& kv) { return kv.first == key; });
+    if (same != sw.set.end()) same->second = value;
+    else sw.set.push_back({key, value});
+    set_assignments.push_back(a);
+  }
+  if (!extra_set.empty()) {
+    std::string error;
+    if (build(set_assignments, error).empty())
+      throw ScenarioError(file.string() + ": set: and --set together" + refuses + error);
   }
   for (std::size_t k = 0; k < sw.vary_keys.size(); ++k)
     if (!is_replicate_key(sw.vary_keys[k])) sw.group_keys.push_back(k);
@@ -238,8 +249,8 @@ Sweep read_sweep(const fs::path& file, const std::vector<std::string>& extra_set
     for (std::size_t k = 0; k < sw.vary_keys.size(); ++k) {
       const std::string& v = sw.vary_values[k][position[k]];
       r.values.push_back(v);
-      r.assignments.push_back(sw.vary_keys[k] + "=" + v);
-      r.id += (r.id.empty() ? "" : "_") + names[k] + "=" + id_value(v, position[k]);
+      for (const std::string& x : assignment(sw.vary_keys[k], v)) r.assignments.push_back(x);
+      r.id += (r.id.empty() ? "" : "_") + names[k] + "=" + (v.empty() ? "base" : id_value(v, position[k]));
     }
     if (r.id.empty()) r.id = "base";
     if (auto [it, fresh] = ids.emplace(r.id, index); !fresh)

@@ -22,7 +22,7 @@ namespace dem {
 struct SweepRun {
   std::size_t index = 0;            // in the sweep's order: the first vary key slowest, the last fastest
   std::string id;                   // its folder name, "volume_fraction=0.30_seed=2" ("base" when nothing varies)
-  std::vector<std::string> values;  // the YAML text of its value of each vary key, in their order
+  std::vector<std::string> values;  // the YAML text of its value of each vary key, in their order ("": ~)
   std::vector<std::string> assignments;  // KEY=VALUE: the set overrides, then its vary values
   std::string scenario_text;        // the base scenario with them applied; relative paths as in the base
 };
@@ -32,7 +32,9 @@ struct Sweep {
   std::filesystem::path scenario_file;  // the base scenario, resolved against the sweep file's folder
   std::vector<std::pair<std::string, std::string>> set;  // key, YAML text of the value
   std::vector<std::string> vary_keys;
-  std::vector<std::vector<std::string>> vary_values;     // per vary key, the YAML text of each value
+  // Per vary key, the YAML text of each value; "" for ~ (null), which leaves the key as the
+  // base scenario has it (its run id says `key=base`).
+  std::vector<std::vector<std::string>> vary_values;
   // The vary keys the runs are grouped by in table.csv: all but the replicate keys, those whose
   // last part is `seed` (`seed`, `sample.build.seed`, `sample.inclusions.seed`).
   std::vector<std::size_t> group_keys;
@@ -47,7 +49,8 @@ bool is_replicate_key(const std::string& key);
 // base scenario, an empty or non-list `vary` entry, a repeated value, a key both set and
 // varied, and any override the base scenario does not take (an unknown key, a bad value),
 // found by applying it to the base scenario and validating the result. `extra_set` (KEY=VALUE,
-// the command line's --set) comes after the file's `set:`, and wins where both set a key.
+// the command line's --set) comes after the file's `set:` and wins where both set a key; on a
+// varied key it narrows the list to its one value (a reduced study: --set seed=1).
 Sweep read_sweep(const std::filesystem::path& file, const std::vector<std::string>& extra_set = {});
 
 }  // namespace dem

@@ -1,9 +1,9 @@
 # The two-phase sample of the paper's sections 6-7 (Figures 14-16), the base of
-# fig14_undamaged.yaml and fig15_16_damaged.yaml: alumina inclusions (mean radius 250 um
+# fig14_15_16.yaml: alumina inclusions (mean radius 250 um
 # +- 10 %) in glass, 10,000 elements in the 2.2 mm cube, cooled from 450 C to 20 C at
 # 0.05 K per iteration, relaxed, then a frozen (non-destructive) tensile test for E_M.
-# As given, the glass bonds break (Figures 15-16) and the alumina's do not; Figure 14 sets
-# the glass unbreakable too. The sweeps vary the inclusion fraction and the seed.
+# As given, the glass bonds break (Figures 15-16) and the alumina's do not; for Figure 14 the
+# sweep makes the glass unbreakable too. It varies the inclusion fraction and the seed.
 # Three regressions of the strain against T: over the whole cooling (Figure 14's CTE), over
 # 450 -> 300 C (the undamaged regime of Figure 16) and 300 -> 20 C (the damaged one, the CTE
 # of Figure 15, as the paper takes it). summary.json also holds alpha_M_per_K, the secant
@@ -16,7 +16,7 @@ sample:
 materials:
   matrix: {file: ../materials/glass.yaml}
   inclusion: {file: ../materials/alumina.yaml, sigma_f_mu_Pa: inf}
-  # The interface rule, for both figures' sweeps, in this one place. As in
+  # The interface rule of Figures 14-16, in this one place. As in
   # scenarios/validation/: two half-beams in series (glass half, alumina half), not the
   # paper's all-glass bond (`matrix`), because an inclusion holds ~50 elements here (the
   # paper: ~200), a third of its bonds are interface bonds, and all-glass ones make it a

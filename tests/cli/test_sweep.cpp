@@ -96,9 +96,9 @@ TEST_CASE("a sweep file is checked whole before any run starts: exit 2 naming th
     const CliResult r = run_cli("sweep sweep.yaml --out out --set sample.build.elemnts=200", dir);
     CHECK(r.exit_code == 2);
     CHECK_THAT(r.err, Contains("--set sample.build.elemnts=200") && Contains("unknown key"));
-    const CliResult v = run_cli("sweep sweep.yaml --out out --set seed=3", dir);
+    const CliResult v = run_cli("sweep sweep.yaml --out out --set seed=-3", dir);
     CHECK(v.exit_code == 2);
-    CHECK_THAT(v.err, Contains("vary: seed") && Contains("also set"));
+    CHECK_THAT(v.err, Contains("--set seed=-3") && Contains("seed"));
   }
   SECTION("a base scenario that is not there") {
     write_text(dir / "sweep.yaml", "scenario: scen/absent.yaml\nvary: {seed: [1]}\n");
@@ -123,7 +123,33 @@ TEST_CASE("every sweep file under scenarios/ expands and every override applies"
     CHECK(ids.size() == sw.runs.size());
     ++sweeps;
   }
-  CHECK(sweeps >= 4);  // scenarios/paper/: Figures 9, 10-11, 14, 15-16
+  CHECK(sweeps >= 3);  // scenarios/paper/: Figures 9, 10-11, 14-16
+}
+
+TEST_CASE("a ~ in a vary list is the base scenario's value, and --set narrows a varied key to one value",
+          "[cli][sweep]") {
+  const fs::path dir = scratch_dir("sweep-narrow");
+  write_tiny_study(dir, "vary:\n  sample.inclusions.volume_fraction: [~, 0.10]\n  seed: [1, 2]\n");
+  const dem::Sweep all = dem::read_sweep(dir / "sweep.yaml");
+  REQUIRE(all.runs.size() == 4);
+  CHECK(all.runs[0].id == "volume_fraction=base_seed=1");
+  CHECK(all.runs[3].id == "volume_fraction=0.10_seed=2");
+  // The base's own 0.2 stays in the first runs' scenario; the others have 0.10.
+  const dem::Scenario base_run = dem::parse_scenario(all.runs[0].scenario_text, "run 0", dir / "scen");
+  const dem::Scenario other_run = dem::parse_scenario(all.runs[3].scenario_text, "run 3", dir / "scen");
+  CHECK(base_run.sample.inclusions->volume_fraction == 0.2);
+  CHECK(other_run.sample.inclusions->volume_fraction == 0.10);
+  CHECK(other_run.seed == 2);
+  const dem::Sweep narrowed = dem::read_sweep(dir / "sweep.yaml", {"seed=2", "sample.build.elements=320"});
+  REQUIRE(narrowed.runs.size() == 2);
+  CHECK(narrowed.runs[0].id == "volume_fraction=base_seed=2");
+  CHECK(dem::parse_scenario(narrowed.runs[1].scenario_text, "n", dir / "scen").sample.build->elements == 320);
+  // A run of the full study and the same run of a narrowed one have one scenario text.
+  const dem::Sweep seed2 = dem::read_sweep(dir / "sweep.yaml", {"seed=2"});
+  CHECK(seed2.runs[1].scenario_text == all.runs[3].scenario_text);
+  const dem::Sweep base_only = dem::read_sweep(dir / "sweep.yaml", {"sample.inclusions.volume_fraction=~"});
+  REQUIRE(base_only.runs.size() == 2);
+  CHECK(base_only.runs[1].scenario_text == all.runs[1].scenario_text);
 }
 
 TEST_CASE("a sweep's runs, rows and groups: the tables are the same for any job count", "[cli][sweep]") {

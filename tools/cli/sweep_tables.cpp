@@ -63,6 +63,7 @@ Cell json_cell(const ordered_json& v) {
 // A varied value as written (YAML text); numeric when the whole text is a finite number.
 Cell yaml_cell(const std::string& text) {
   Cell c;
+  if (text.empty()) return c;  // ~: the base scenario's value
   c.text = text;
   c.present = true;
   const char* begin = text.c_str();
