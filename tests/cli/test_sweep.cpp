@@ -155,12 +155,8 @@ TEST_CASE("a ~ in a vary list is the base scenario's value, and --set narrows a 
 TEST_CASE("a sweep's runs, rows and groups: the tables are the same for any job count", "[cli][sweep]") {
   const fs::path dir = scratch_dir("sweep-jobs");
   write_tiny_study(dir, kTinyVary);
-  const CliResult one = run_cli("sweep sweep.yaml --out one --jobs 1", dir);
-  INFO(one.out << one.err);
-  REQUIRE(one.exit_code == 0);
-  const CliResult two = run_cli("sweep sweep.yaml --out two --jobs 2", dir);
-  INFO(two.out << two.err);
-  REQUIRE(two.exit_code == 0);
+  run_ok("sweep sweep.yaml --out one --jobs 1", dir);
+  run_ok("sweep sweep.yaml --out two --jobs 2", dir);
   check_same_tables(dir / "one", dir / "two");
 
   // results.csv: a row per run in the sweep's order, its varied values, then its summary's scalars.
@@ -210,14 +206,10 @@ TEST_CASE("a sweep's runs, rows and groups: the tables are the same for any job 
 TEST_CASE("a sweep run's folder holds its exact scenario, which reruns alone", "[cli][sweep]") {
   const fs::path dir = scratch_dir("sweep-rerun");
   write_tiny_study(dir, "vary: {seed: [2]}\n");
-  const CliResult r = run_cli("sweep sweep.yaml --out out", dir);
-  INFO(r.out << r.err);
-  REQUIRE(r.exit_code == 0);
+  run_ok("sweep sweep.yaml --out out", dir);
   // From another folder: its material files resolve through the sweep folder's inputs/.
   const fs::path other = scratch_dir("sweep-rerun-alone");
-  const CliResult alone = run_cli("run " + (dir / "out" / "runs" / "seed=2" / "scenario.yaml").string() + " --out res", other);
-  INFO(alone.out << alone.err);
-  REQUIRE(alone.exit_code == 0);
+  run_ok("run " + (dir / "out" / "runs" / "seed=2" / "scenario.yaml").string() + " --out res", other);
   json a = json::parse(slurp(dir / "out" / "runs" / "seed=2" / "summary.json"));
   json b = json::parse(slurp(other / "res" / "summary.json"));
   a.erase("wall_s");
@@ -264,9 +256,7 @@ TEST_CASE("a sweep killed at any moment is finished by the same command: no fini
   const std::string vary = "vary:\n  sample.inclusions.volume_fraction: [0.10, 0.20]\n  seed: [1, 2, 3]\n";
   const fs::path ref = scratch_dir("sweep-kill-reference");
   write_tiny_study(ref, vary);
-  const CliResult whole = run_cli("sweep sweep.yaml --out out --jobs 2", ref);
-  INFO(whole.out << whole.err);
-  REQUIRE(whole.exit_code == 0);
+  run_ok("sweep sweep.yaml --out out --jobs 2", ref);
 
   std::mt19937_64 rng(std::random_device{}());
   for (int round = 0; round < 3; ++round) {
@@ -310,9 +300,7 @@ TEST_CASE("a sweep killed at any moment is finished by the same command: no fini
 
     const auto finished = done_records(dir / "out");
     CHECK(finished.size() >= after);
-    const CliResult again = run_cli("sweep sweep.yaml --out out --jobs 2", dir);
-    INFO(again.out << again.err);
-    REQUIRE(again.exit_code == 0);
+    const CliResult again = run_ok("sweep sweep.yaml --out out --jobs 2", dir);
     CHECK_THAT(again.out, Contains(std::to_string(finished.size()) + " finished before (kept)"));
     const auto now = done_records(dir / "out");
     for (const auto& [id, record] : finished) CHECK(now.at(id) == record);  // not run again
@@ -322,22 +310,15 @@ TEST_CASE("a sweep killed at any moment is finished by the same command: no fini
 
 namespace {
 
-// 300 elements cooled by 100 K through a schedule of 40 master steps (about 6,000 iterations,
-// a few seconds): the kind of stage that writes checkpoints today.
-const char* kScheduleScenario = R"(name: tiny_schedule
-seed: 1
-sample:
-  build: {elements: 300, box_side_m: 0.7e-3}
-  inclusions: {volume_fraction: 0.2, mean_radius_m: 0.15e-3, radius_spread: 0.10}
-materials:
-  matrix: {file: ../materials/glass.yaml}
-  inclusion: {file: ../materials/alumina.yaml, sigma_f_mu_Pa: inf}
-integrator: {local_damping: 0.3}
-temperature: {initial_K: 723.15}
-stages:
-  - schedule: {points: [[0, 723.15], [400, 623.15]], master_step_s: 10, relax_max_iterations: 100}
-output: {every_iterations: 200}
-)";
+// kTinyScenario's sample cooled by 100 K through a schedule of 40 master steps instead (about
+// 6,000 iterations, a few seconds): the kind of stage that writes checkpoints today.
+std::string schedule_scenario() {
+  std::string s = kTinyScenario;
+  s = s.substr(0, s.find("reference:"));
+  return s + "integrator: {local_damping: 0.3}\ntemperature: {initial_K: 723.15}\nstages:\n"
+             "  - schedule: {points: [[0, 723.15], [400, 623.15]], master_step_s: 10, relax_max_iterations: 100}\n"
+             "output: {every_iterations: 200}\n";
+}
 
 std::vector<std::byte> physics(const fs::path& file) {
   dem::Checkpoint c = dem::read_checkpoint(file);
@@ -351,13 +332,11 @@ std::vector<std::byte> physics(const fs::path& file) {
 TEST_CASE("a sweep killed mid-run continues that run from its newest checkpoint", "[cli][sweep][kill][checkpoint]") {
   const std::string vary = "vary: {seed: [1, 2]}\n";
   const fs::path ref = scratch_dir("sweep-resume-reference");
-  write_tiny_study(ref, vary, kScheduleScenario);
-  const CliResult whole = run_cli("sweep sweep.yaml --out out --jobs 1", ref);
-  INFO(whole.out << whole.err);
-  REQUIRE(whole.exit_code == 0);
+  write_tiny_study(ref, vary, schedule_scenario());
+  run_ok("sweep sweep.yaml --out out --jobs 1", ref);
 
   const fs::path dir = scratch_dir("sweep-resume");
-  write_tiny_study(dir, vary, kScheduleScenario);
+  write_tiny_study(dir, vary, schedule_scenario());
   const pid_t pid =
       spawn_cli({"sweep", "sweep.yaml", "--out", "out", "--jobs", "1", "--checkpoint-seconds", "0.2"}, dir, "sweep");
   REQUIRE(pid > 0);
@@ -379,9 +358,7 @@ TEST_CASE("a sweep killed mid-run continues that run from its newest checkpoint"
   ::kill(pid, SIGKILL);
   ::waitpid(pid, nullptr, 0);
   REQUIRE_FALSE(fs::exists(checkpoints / "final.h5"));
-  const CliResult again = run_cli("sweep sweep.yaml --out out --jobs 1", dir);
-  INFO(again.out << again.err);
-  REQUIRE(again.exit_code == 0);
+  const CliResult again = run_ok("sweep sweep.yaml --out out --jobs 1", dir);
   CHECK_THAT(again.out, Contains("0 finished before (kept), 2 to run (1 with checkpoints)"));
   const auto timings = read_csv(dir / "out" / "timings.csv");
   CHECK(timings[1][column(timings, "resumed")] == "true");
@@ -409,7 +386,7 @@ TEST_CASE("a sweep folder holds one sweep: another scenario in a run folder is e
           "[cli][sweep]") {
   const fs::path dir = scratch_dir("sweep-folder");
   write_tiny_study(dir, "vary: {seed: [1, 2]}\n");
-  REQUIRE(run_cli("sweep sweep.yaml --out out", dir).exit_code == 0);
+  run_ok("sweep sweep.yaml --out out", dir);
   const auto before = done_records(dir / "out");
   REQUIRE(before.size() == 2);
   // The same sweep again: nothing to run.
@@ -455,9 +432,7 @@ CliResult run_mpi(int ranks, const std::string& args, const fs::path& dir) {
 TEST_CASE("a sweep under mpirun -np 2 and -np 3 gives the tables of --jobs 2", "[cli][sweep][mpi]") {
   const fs::path dir = scratch_dir("sweep-mpi");
   write_tiny_study(dir, kTinyVary);
-  const CliResult jobs = run_cli("sweep sweep.yaml --out jobs --jobs 2", dir);
-  INFO(jobs.out << jobs.err);
-  REQUIRE(jobs.exit_code == 0);
+  run_ok("sweep sweep.yaml --out jobs --jobs 2", dir);
   for (int ranks : {2, 3}) {
     const std::string out = "np" + std::to_string(ranks);
     const CliResult r = run_mpi(ranks, "sweep sweep.yaml --out " + out, dir);

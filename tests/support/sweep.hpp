@@ -50,6 +50,14 @@ inline void write_tiny_study(const std::filesystem::path& dir, const std::string
   write_text(dir / "sweep.yaml", "scenario: scen/base.yaml\n" + sweep_body);
 }
 
+// Runs `thermodem ARGS` in `dir` and requires exit code 0 (its output shown when not).
+inline CliResult run_ok(const std::string& args, const std::filesystem::path& dir) {
+  const CliResult r = run_cli(args, dir);
+  INFO("thermodem " << args << "\n" << r.out << r.err);
+  REQUIRE(r.exit_code == 0);
+  return r;
+}
+
 // The 2 x 2 study of the tests: two inclusion fractions, two seeds.
 inline const char* kTinyVary =
     "set: {sample.build.elements: 300}\n"

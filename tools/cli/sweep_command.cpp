@@ -1,11 +1,11 @@
-// `thermodem sweep SWEEP.yaml --out DIR [--jobs N]`: a study from one file (scenario/sweep.hpp),
-// its runs N at a time as child processes (sweep_runs.hpp), resumable, the same under
-// `mpirun -np N` (sweep_comm.hpp), and its tables (sweep_tables.hpp).
+// `thermodem sweep SWEEP.yaml --out DIR [--jobs N]`: a study from one file (scenario/sweep.hpp):
+// its folder prepared (the finished runs kept), its runs N at a time as child processes
+// (sweep_runs.hpp, sweep_schedule.hpp), the same under `mpirun -np N` (sweep_comm.hpp), its
+// tables (sweep_tables.hpp) and its closing report.
 #include "cli/commands.hpp"
 #include "cli/atomic_file.hpp"
 #include "cli/sweep_comm.hpp"
-#include "cli/sweep_runs.hpp"
-#include "cli/sweep_tables.hpp"
+#include "cli/sweep_schedule.hpp"
 #include "scenario/input_files.hpp"
 #include "scenario/sweep.hpp"
 
@@ -19,7 +19,6 @@
 #include <sched.h>
 #include <sys/file.h>
 #include <sys/prctl.h>
-#include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
 
@@ -41,8 +40,7 @@ struct SweepOptions {
   std::vector<std::string> sets;  // --set KEY=VALUE, after the file's set:
 };
 
-volatile std::sig_atomic_t g_signal = 0;
-extern "C" void on_signal(int s) { g_signal = s; }
+extern "C" void on_signal(int s) { g_sweep_signal = s; }
 
 // SIGINT, SIGTERM and SIGHUP end the sweep in order: its runs stopped (they continue on the
 // next invocation), the tables written, then the signal's default action.
@@ -58,7 +56,7 @@ class SignalGuard {
     for (int s : kSignals) sigaction(s, &old_[index(s)], nullptr);
   }
   [[noreturn]] static void reraise() {
-    const int s = g_signal;
+    const int s = g_sweep_signal;
     std::signal(s, SIG_DFL);
     std::raise(s);
     std::_Exit(128 + s);
@@ -96,179 +94,6 @@ int available_cpus() {
   return std::max(1u, std::thread::hardware_concurrency());
 }
 
-std::string minutes(double s) {
-  char buf[32];
-  if (s < 90) std::snprintf(buf, sizeof buf, "%.0f s", s);
-  else if (s < 5400) std::snprintf(buf, sizeof buf, "%.1f min", s / 60);
-  else std::snprintf(buf, sizeof buf, "%.1f h", s / 3600);
-  return buf;
-}
-
-// Runs done/total, failures, running and the time left: a line redrawn on a terminal
-// (stderr), a plain line per finished run on stdout, and off a terminal a plain status line
-// every five minutes in between.
-class SweepProgress {
- public:
-  SweepProgress(std::size_t total, std::size_t done_before, int slots)
-      : total_(total), done_(done_before), slots_(std::max(slots, 1)), tty_(::isatty(STDERR_FILENO) == 1),
-        start_(Clock::now()), last_(start_) {}
-
-  void finished(const RunRecord& r, std::size_t running) {
-    (r.status == "done" ? done_ : failed_) += 1;
-    ++ended_now_;
-    wall_sum_ += r.wall_s;
-    clear();
-    std::printf("sweep: [%zu/%zu] %s %s in %s%s%s\n", done_ + failed_, total_, r.id.c_str(),
-                r.status == "done" ? "done" : "FAILED", minutes(r.wall_s).c_str(), r.resumed ? " (resumed)" : "",
-                r.status == "done" ? "" : (": exit " + std::to_string(r.exit_code) + ": " + r.message).c_str());
-    if (!tty_) std::printf("sweep: %s\n", status(running).c_str());
-    std::fflush(stdout);
-    draw(running, true);
-  }
-  void tick(std::size_t running) { draw(running, false); }
-  void clear() {
-    if (drawn_) std::fprintf(stderr, "\r\033[K");
-    drawn_ = false;
-  }
-
- private:
-  std::string status(std::size_t running) const {
-    const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
-    const std::size_t pending = total_ - done_ - failed_ - running;
-    std::string left = "time left unknown";
-    if (ended_now_ > 0) {
-      const double mean = wall_sum_ / static_cast<double>(ended_now_);
-      left = "about " + minutes(mean * (static_cast<double>(pending) + 0.5 * static_cast<double>(running)) / slots_) +
-             " left";
-    }
-    char buf[256];
-    std::snprintf(buf, sizeof buf, "%zu/%zu runs done, %zu failed, %zu running, %s elapsed, %s", done_, total_, failed_,
-                  running, minutes(elapsed).c_str(), left.c_str());
-    return buf;
-  }
-  void draw(std::size_t running, bool now) {
-    const auto t = Clock::now();
-    const double since = std::chrono::duration<double>(t - last_).count();
-    if (tty_) {
-      if (!now && since < 1.0) return;
-      std::fprintf(stderr, "\r\033[Ksweep: %s", status(running).c_str());
-      std::fflush(stderr);
-      drawn_ = true;
-    } else if (!now && since >= 300) {
-      std::printf("sweep: %s\n", status(running).c_str());
-      std::fflush(stdout);
-    } else if (!now) {
-      return;
-    }
-    last_ = t;
-  }
-
-  std::size_t total_, done_, failed_ = 0, ended_now_ = 0;
-  int slots_;
-  bool tty_, drawn_ = false;
-  double wall_sum_ = 0;
-  Clock::time_point start_, last_;
-};
-
-// Up to `jobs` run processes of this rank, each in its own process group (a terminal's ^C
-// reaches the sweep, which stops them itself).
-class LocalRuns {
- public:
-  LocalRuns(const RunSettings& s, int jobs) : settings_(s), jobs_(jobs) {}
-  bool free_slot() const { return static_cast<int>(running_.size() + failed_to_start_.size()) < jobs_; }
-  std::size_t running() const { return running_.size(); }
-  bool idle() const { return running_.empty() && failed_to_start_.empty(); }
-
-  void start(std::size_t index, const std::string& id) {
-    try {
-      running_.push_back(start_run(settings_, index, id));
-    } catch (const std::exception& e) {
-      FinishedRun f;
-      f.record.id = id;
-      f.record.status = "failed";
-      f.record.exit_code = 127;
-      f.record.message = e.what();
-      f.record.host = host_name();
-      f.record.rank = settings_.rank;
-      f.record.threads = settings_.threads;
-      f.record.finished_utc = utc_now();
-      failed_to_start_.push_back({index, std::move(f)});
-    }
-  }
-
-  // The runs that ended since the last call (a resume that found no checkpoint restarted).
-  std::vector<std::pair<std::size_t, FinishedRun>> reap() {
-    std::vector<std::pair<std::size_t, FinishedRun>> out = std::move(failed_to_start_);
-    failed_to_start_.clear();
-    for (std::size_t k = 0; k < running_.size();) {
-      int status = 0;
-      if (::waitpid(running_[k].pid, &status, WNOHANG) != running_[k].pid) {
-        ++k;
-        continue;
-      }
-      const RunProcess p = running_[k];
-      running_.erase(running_.begin() + static_cast<long>(k));
-      if (std::optional<FinishedRun> f = finish_run(settings_, p, status)) out.push_back({p.index, std::move(*f)});
-      else start_fresh(p);
-    }
-    return out;
-  }
-
-  // Stops every run (SIGTERM, SIGKILL after 10 s) and reaps them; they record nothing.
-  void stop_all() {
-    for (const RunProcess& p : running_) ::kill(p.pid, SIGTERM);
-    const auto deadline = Clock::now() + std::chrono::seconds(10);
-    for (const RunProcess& p : running_) {
-      int status = 0;
-      while (::waitpid(p.pid, &status, WNOHANG) == 0) {
-        if (Clock::now() > deadline) {
-          ::kill(p.pid, SIGKILL);
-          ::waitpid(p.pid, &status, 0);
-          break;
-        }
-        std::this_thread::sleep_for(std::chrono::milliseconds(20));
-      }
-    }
-    running_.clear();
-  }
-
- private:
-  void start_fresh(const RunProcess& p) {
-    try {
-      running_.push_back(start_run(settings_, p.index, p.id, /*fresh=*/true));
-    } catch (const std::exception& e) {
-      start(p.index, p.id);  // records the failure to start
-    }
-  }
-
-  RunSettings settings_;
-  int jobs_;
-  std::vector<RunProcess> running_;
-  std::vector<std::pair<std::size_t, FinishedRun>> failed_to_start_;
-};
-
-// Rank 0's knowledge of every run: its record and summary, and the tables made of them.
-struct Ledger {
-  const dem::Sweep& sweep;
-  fs::path dir;
-  std::vector<RunRecord> records;
-  std::vector<ordered_json> summaries;
-
-  void set(std::size_t index, const FinishedRun& f) {
-    records[index] = f.record;
-    summaries[index] = nullptr;
-    if (f.record.status == "done") {
-      try {
-        summaries[index] = ordered_json::parse(f.summary_text);
-      } catch (const json::exception& e) {
-        records[index].status = "failed";
-        records[index].message = std::string("summary.json does not parse: ") + e.what();
-      }
-    }
-  }
-  void write_tables() const { write_sweep_tables(sweep, records, summaries, dir); }
-};
-
 // The files the base scenario names, copied once into DIR/inputs/<stem>-<content hash><ext>,
 // so that every run's scenario names them as ../../inputs/... from its folder.
 class Inputs {
@@ -294,18 +119,10 @@ class Inputs {
   std::map<fs::path, std::string> names_;
 };
 
-// The message of an `assign` and of a `result`.
-std::string assign_message(std::size_t index, const std::string& id) {
-  return json{{"index", index}, {"id", id}}.dump();
-}
-std::string result_message(std::size_t index, const FinishedRun& f) {
-  return json{{"index", index}, {"record", to_json(f.record)}, {"summary", f.summary_text}}.dump();
-}
-
 // Rank 0: the run folders made or checked, the finished runs kept; returns the runs to do.
 // Throws std::invalid_argument (exit 2) for a folder that holds other scenarios than this
 // sweep's, unless `force`.
-std::deque<std::size_t> prepare(const dem::Sweep& sweep, const SweepOptions& o, Ledger& ledger, std::size_t& kept,
+std::deque<std::size_t> prepare(const dem::Sweep& sweep, const SweepOptions& o, SweepLedger& ledger, std::size_t& kept,
                                 std::size_t& from_checkpoint) {
   const fs::path& dir = ledger.dir;
   fs::create_directories(dir / "runs");
@@ -376,94 +193,8 @@ std::deque<std::size_t> prepare(const dem::Sweep& sweep, const SweepOptions& o, 
   return todo;
 }
 
-// Rank 0: hands out the runs (its own slots and the other ranks' as they become free),
-// records each end, rewrites the tables after each. Returns false when a signal stopped it.
-bool coordinate(Ledger& ledger, std::deque<std::size_t> todo, LocalRuns& local, SweepComm& comm,
-                SweepProgress& progress) {
-  std::deque<int> free_remote;  // one entry per free slot of another rank
-  std::size_t remote_running = 0;
-  auto record = [&](std::size_t index, const FinishedRun& f) {
-    ledger.set(index, f);
-    ledger.write_tables();
-    progress.finished(ledger.records[index], local.running() + remote_running);
-  };
-  while (g_signal == 0) {
-    bool busy = false;
-    while (!todo.empty() && local.free_slot()) {
-      local.start(todo.front(), ledger.sweep.runs[todo.front()].id);
-      todo.pop_front();
-      busy = true;
-    }
-    while (!todo.empty() && !free_remote.empty()) {
-      comm.send(free_remote.front(), SweepTag::assign, assign_message(todo.front(), ledger.sweep.runs[todo.front()].id));
-      free_remote.pop_front();
-      todo.pop_front();
-      ++remote_running;
-      busy = true;
-    }
-    for (auto& [index, f] : local.reap()) {
-      record(index, f);
-      busy = true;
-    }
-    int from = 0;
-    SweepTag tag{};
-    std::string bytes;
-    while (comm.poll(from, tag, bytes)) {
-      busy = true;
-      if (tag == SweepTag::ready) {
-        free_remote.push_back(from);
-      } else if (tag == SweepTag::result) {
-        const json m = json::parse(bytes);
-        FinishedRun f{record_from_json(m.at("record")), m.at("summary").get<std::string>()};
-        --remote_running;
-        free_remote.push_back(from);
-        record(m.at("index").get<std::size_t>(), f);
-      }
-    }
-    if (todo.empty() && local.idle() && remote_running == 0) break;
-    progress.tick(local.running() + remote_running);
-    if (!busy) std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
-  if (g_signal != 0) return false;
-  for (int r = 1; r < comm.size(); ++r) comm.send(r, SweepTag::stop, "");
-  return true;
-}
-
-// Ranks > 0: ask for runs, run them, send each end back, until rank 0 says stop.
-bool work(const RunSettings& settings, int jobs, SweepComm& comm) {
-  LocalRuns local(settings, jobs);
-  for (int k = 0; k < jobs; ++k) comm.send(0, SweepTag::ready, "");
-  bool stop = false;
-  while (g_signal == 0) {
-    bool busy = false;
-    int from = 0;
-    SweepTag tag{};
-    std::string bytes;
-    while (comm.poll(from, tag, bytes)) {
-      busy = true;
-      if (tag == SweepTag::stop) stop = true;
-      if (tag == SweepTag::abort) {
-        local.stop_all();
-        std::_Exit(kExitFailed);
-      }
-      if (tag == SweepTag::assign) {
-        const json m = json::parse(bytes);
-        local.start(m.at("index").get<std::size_t>(), m.at("id").get<std::string>());
-      }
-    }
-    for (auto& [index, f] : local.reap()) {
-      comm.send(0, SweepTag::result, result_message(index, f));
-      busy = true;
-    }
-    if (stop && local.idle()) return true;
-    if (!busy) std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
-  local.stop_all();
-  return false;
-}
-
 // The closing lines; returns the exit code (1 when a run failed).
-int report(const Ledger& ledger, std::size_t kept, double wall_s, int slots) {
+int report(const SweepLedger& ledger, std::size_t kept, double wall_s, int slots) {
   std::size_t done = 0;
   std::vector<std::size_t> failed;
   double it_rate_sum = 0;
@@ -481,7 +212,7 @@ int report(const Ledger& ledger, std::size_t kept, double wall_s, int slots) {
     }
   }
   std::printf("sweep: %zu runs, %zu done (%zu kept from before), %zu failed, in %s with %d run(s) at a time", ledger.records.size(),
-              done, kept, failed.size(), minutes(wall_s).c_str(), slots);
+              done, kept, failed.size(), duration_text(wall_s).c_str(), slots);
   if (rated)
     std::printf("; %.0f iterations/s per run on average (%zu runs not resumed)", it_rate_sum / static_cast<double>(rated),
                 rated);
@@ -522,7 +253,7 @@ int run_sweep(const SweepOptions& o) {
   const auto wall0 = Clock::now();
   std::optional<dem::Sweep> sweep;
   std::optional<FolderLock> lock;
-  std::optional<Ledger> ledger;
+  std::optional<SweepLedger> ledger;
   std::deque<std::size_t> todo;
   std::size_t kept = 0, from_checkpoint = 0;
   const int setup = guarded([&] {
@@ -530,7 +261,7 @@ int run_sweep(const SweepOptions& o) {
     if (o.dry_run) return;
     fs::create_directories(settings.dir);
     lock.emplace(settings.dir);
-    ledger.emplace(Ledger{*sweep, settings.dir, std::vector<RunRecord>(sweep->runs.size()),
+    ledger.emplace(SweepLedger{*sweep, settings.dir, std::vector<RunRecord>(sweep->runs.size()),
                           std::vector<ordered_json>(sweep->runs.size())});
     todo = prepare(*sweep, o, *ledger, kept, from_checkpoint);
     ledger->write_tables();
@@ -572,7 +303,7 @@ int run_sweep(const SweepOptions& o) {
     std::size_t done = 0;
     for (const RunRecord& r : ledger->records) done += r.status == "done";
     std::fprintf(stderr, "thermodem: sweep interrupted (signal %d): %zu of %zu runs done; the same command continues it\n",
-                 static_cast<int>(g_signal), done, ledger->records.size());
+                 static_cast<int>(g_sweep_signal), done, ledger->records.size());
     for (int r = 1; r < comm.size(); ++r) comm.send(r, SweepTag::abort, "");
     SignalGuard::reraise();
   }
