@@ -21,6 +21,11 @@ target_link_libraries(thermodem_cli PUBLIC fmi_master dem_setup dem dem_scenario
                       nlohmann_json::nlohmann_json)
 add_executable(thermodem cli/main.cpp)
 target_link_libraries(thermodem PRIVATE thermodem_cli)
+# sweep_comm.cpp is the only MPI user.
+if(THERMODEM_MPI)
+  set_property(SOURCE cli/sweep_comm.cpp APPEND PROPERTY COMPILE_DEFINITIONS THERMODEM_HAVE_MPI)
+  target_link_libraries(thermodem_cli PRIVATE MPI::MPI_C)
+endif()
 
 # One core's bandwidth against the number of streamed arrays (BENCHMARKS.md); not run by CI.
 add_executable(stream_bench microbench/streams.cpp)
