@@ -1,12 +1,18 @@
 // Cost of the FMU's calls through dlopen (not a test): doStep of a given temperature change,
 // and GetFMUstate + SerializeFMUstate (size and time).
 // Usage: thermodem_fmu_bench FMU [--scenario FILE] [--dT K] [--steps N] [--threads T]
+//                            [--measure-at N1,N2,...]
+// --measure-at: no line per step; GetFMUstate and SerializeFMUstate (size, time) after each
+// of these numbers of doSteps (e.g. --dT 0 --measure-at 100,10000,100000: the state's cost
+// against the length of the co-simulation).
 #include "master/fmu.hpp"
 
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <sstream>
 #include <string>
+#include <vector>
 
 int main(int argc, char** argv) {
   if (argc < 2) {
@@ -16,12 +22,20 @@ int main(int argc, char** argv) {
   std::string scenario;
   double dT = 1.0;
   int steps = 3, threads = 1;
+  std::vector<long> measure_at;
   for (int k = 2; k + 1 < argc; k += 2) {
     const std::string a = argv[k];
     if (a == "--scenario") scenario = argv[k + 1];
     else if (a == "--dT") dT = std::atof(argv[k + 1]);
     else if (a == "--steps") steps = std::atoi(argv[k + 1]);
     else if (a == "--threads") threads = std::atoi(argv[k + 1]);
+    else if (a == "--measure-at") {
+      std::stringstream list(argv[k + 1]);
+      for (std::string item; std::getline(list, item, ',');) measure_at.push_back(std::atol(item.c_str()));
+    } else {
+      std::fprintf(stderr, "thermodem_fmu_bench: unknown option %s\n", a.c_str());
+      return 2;
+    }
   }
   using Clock = std::chrono::steady_clock;
   auto seconds = [](Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); };
@@ -47,6 +61,30 @@ int main(int argc, char** argv) {
     ok(in->get_real(vr("T_sample"), T), "T");
     std::printf("initialization: %.3f s (%d bonds, T = %.2f K)\n", seconds(t0, t1), bonds, T);
     double t = 0;
+    if (!measure_at.empty()) {
+      std::printf("%10s  %12s  %14s  %14s\n", "doSteps", "GetFMUstate s", "serialized B", "Serialize s");
+      long done = 0;
+      for (long n : measure_at) {
+        for (; done < n; ++done) {
+          T -= dT;
+          ok(in->set_real(vr("T"), T), "T");
+          ok(in->do_step(t, 1.0), "doStep");
+          t += 1.0;
+        }
+        void* s = nullptr;
+        const auto a = Clock::now();
+        ok(in->get_state(&s), "GetFMUstate");
+        const auto b = Clock::now();
+        std::vector<std::uint8_t> bytes;
+        ok(in->serialize_state(s, bytes), "SerializeFMUstate");
+        const auto c = Clock::now();
+        std::printf("%10ld  %12.4f  %14zu  %14.4f\n", n, seconds(a, b), bytes.size(), seconds(b, c));
+        std::fflush(stdout);
+        in->free_state(&s);
+      }
+      ok(in->terminate(), "terminate");
+      return 0;
+    }
     for (int k = 0; k < steps; ++k) {
       T -= dT;
       ok(in->set_real(vr("T"), T), "T");

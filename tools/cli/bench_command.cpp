@@ -6,6 +6,7 @@
 #include "engine/engine.hpp"
 #include "checkpoints/checkpoint.hpp"
 #include "checkpoints/sample_file.hpp"
+#include "stepper/stepper.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -147,6 +148,58 @@ CheckpointSpeed bench_checkpoint(const dem::SampleGeometry& g, int repeats, cons
   return out;
 }
 
+// Cost of a checkpoint and of an in-memory state against the length of the run: a Stepper on
+// the sample (the bench glass, breaking off) advanced by master steps of 1 s at a constant
+// temperature (no ramp, so an advance costs its record and its probes, hardly an iteration),
+// and at each count of `at`: the checkpoint as `thermodem run` assembles and writes it (engine
+// and stepper state; HDF5 file, fsync included) and the state buffer an FMU state serializes
+// (serialize_checkpoint), median of `repeats` each.
+void bench_state_cost(const dem::SampleGeometry& g, const std::vector<std::uint64_t>& at, int repeats,
+                      const std::filesystem::path& dir) {
+  dem::EngineSettings s;
+  s.threads = 1;
+  dem::Engine engine(g, {bench_glass()}, s);
+  engine.set_breaking(false);
+  dem::Stepper stepper(std::move(engine), dem::StepperSettings{});
+  const std::filesystem::path file = dir / ("thermodem-bench-state-" + std::to_string(::getpid()) + ".h5");
+  std::printf("state cost against advances (%zu elements; medians of %d):\n", g.size(), repeats);
+  std::printf("  %10s  %14s  %12s  %14s  %13s\n", "advances", "checkpoint B", "write s", "state buffer B",
+              "serialize s");
+  std::uint64_t done = 0;
+  for (std::uint64_t n : at) {
+    const auto t_adv = Clock::now();
+    for (; done < n; ++done) stepper.advance(1.0);
+    const double adv_s = std::chrono::duration<double>(Clock::now() - t_adv).count();
+    std::vector<double> w, se;
+    std::size_t buffer_bytes = 0;
+    for (int k = 0; k < repeats; ++k) {
+      auto t0 = Clock::now();
+      {
+        dem::Checkpoint c;  // as the run's checkpointer assembles it
+        c.code_version = THERMODEM_VERSION;
+        c.engine = stepper.engine().state();
+        c.stepper = stepper.state();
+        dem::write_checkpoint(c, file);
+      }
+      w.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
+      t0 = Clock::now();
+      {
+        dem::Checkpoint c;  // as an FMU state snapshot takes it
+        c.engine = stepper.engine().state();
+        c.stepper = stepper.state();
+        buffer_bytes = dem::serialize_checkpoint(c).size();
+      }
+      se.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
+    }
+    std::printf("  %10llu  %14llu  %12.4f  %14zu  %13.4f   (advances took %.2f s)\n",
+                static_cast<unsigned long long>(n),
+                static_cast<unsigned long long>(std::filesystem::file_size(file)), median(w), buffer_bytes, median(se),
+                adv_s);
+    std::fflush(stdout);
+  }
+  std::filesystem::remove(file);
+}
+
 // Per-element cost across sample sizes, measured on all the sizes in turn: one engine per size
 // (bench_engine_for, breaking), then `rounds` rounds that each run every
 // size for about kScalingWork element-iterations (one second or so). The machine's speed drifts
@@ -221,6 +274,7 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   auto no_checkpoint = std::make_shared<bool>(false);
   auto sample_dir = std::make_shared<std::string>();
   auto scaling_rounds = std::make_shared<int>(0);
+  auto state_cost = std::make_shared<std::vector<std::uint64_t>>();
   cmd->add_option("--elements", *sizes, "sample sizes (glass cubes of the 10,000-in-2.2-mm element size)")
       ->capture_default_str();
   cmd->add_option("--threads", *threads, "thread counts")->capture_default_str();
@@ -235,9 +289,27 @@ void add_bench_command(CLI::App& app, int& exit_code) {
                   "then this many rounds over all sizes in turn, each thread count: per-element cost of each size "
                   "relative to the smallest, measured back to back (0: skip)")
       ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--state-cost", *state_cost,
+                  "only this: checkpoint and state-buffer size and time after each of these numbers of advances "
+                  "of a Stepper on the first --elements size (e.g. --state-cost 100,10000,100000)")
+      ->delimiter(',')
+      ->check(CLI::PositiveNumber);
   cmd->add_flag("--json", *json_out, "one JSON object per size and thread count");
-  cmd->callback([&exit_code, sizes, threads, iterations, repeats, json_out, no_checkpoint, sample_dir, scaling_rounds] {
+  cmd->callback([&exit_code, sizes, threads, iterations, repeats, json_out, no_checkpoint, sample_dir, scaling_rounds,
+                 state_cost] {
     exit_code = guarded([&] {
+      if (!state_cost->empty()) {
+        std::vector<std::uint64_t> at = *state_cost;
+        std::sort(at.begin(), at.end());
+        dem::Scenario sc;
+        dem::PackingSpec spec;
+        spec.elements = sizes->front();
+        spec.box_side_m = 2.2e-3 * std::cbrt(static_cast<double>(spec.elements) / 10000.0);
+        sc.sample.build = spec;
+        dem::SampleStats stats;
+        bench_state_cost(obtain_sample(sc, stats), at, std::min(*repeats, 3), std::filesystem::temp_directory_path());
+        return;
+      }
       std::vector<dem::SampleGeometry> kept;  // for --scaling
       const char* isa = dem::beam_loop_isa_name(dem::beam_loop_isa());
       if (!*json_out)
