@@ -2,8 +2,10 @@
 // serialization byte buffers. Both round-trip bit-exactly.
 #pragma once
 
+#include "core/fnv1a.hpp"
 #include "engine/engine.hpp"
 #include "stepper/stepper_state.hpp"
+#include "virtual_tests/stage_state.hpp"
 
 #include <cstddef>
 #include <filesystem>
@@ -13,7 +15,7 @@
 
 namespace dem {
 
-inline constexpr std::uint32_t kCheckpointFormatVersion = 2;
+inline constexpr std::uint32_t kCheckpointFormatVersion = 3;
 
 // A checkpoint that cannot be read: missing, not HDF5, truncated, corrupted, incomplete, or
 // of another format version. The message names the file (or "buffer") and what is wrong.
@@ -28,13 +30,25 @@ struct CheckpointMeta {
   std::string run_directory;
   double wall_seconds = 0;     // of the run so far
   std::string scenario_directory;  // resolves the scenario's relative paths on resume
+  std::string run_id;          // the identity of the run that wrote it (its run folder's run.json)
 };
 
-// Where a `thermodem run` was when the checkpoint was written: the index of the scenario
-// stage being run (a schedule stage) and the schedule's master time reached in it.
+// How far a file a run appends to (timeseries.csv, history.csv) had been written when the
+// checkpoint was: its length and the FNV-1a 64 of those bytes, so that a resume keeps exactly
+// that prefix and can tell it is the run's own.
+struct StreamPosition {
+  std::uint64_t bytes = 0;
+  std::uint64_t checksum = kFnvOffset;  // FNV-1a of nothing
+};
+
+// Where a run of a scenario was: the stage being run (stage.kind != none) or about to start
+// (none; stage_index = the number of stages when the run is over), the driver's record of the
+// run so far (JSON text: the sample's figures and the finished stages' results, so that a
+// resumed run reports what the uninterrupted one would), and its output files' lengths.
 struct RunPosition {
   std::uint64_t stage_index = 0;
-  double stage_time_s = 0;     // master time of the schedule [s]
+  std::string results;
+  StreamPosition timeseries, history;
 };
 
 struct Checkpoint {
@@ -43,7 +57,8 @@ struct Checkpoint {
   std::string scenario_text;   // the scenario YAML as run
   std::string scenario_name;
   EngineState engine;
-  StepperState stepper;
+  StepperState stepper;        // of the schedule stage being run; defaults in other stages
+  StageState stage;            // the running stage's own state
   RunPosition run;
   CheckpointMeta meta;
 };

@@ -16,6 +16,7 @@
 #pragma once
 
 #include "checkpoints/checkpoint.hpp"
+#include "core/fnv1a.hpp"
 
 #include <array>
 #include <cstdint>
@@ -26,7 +27,7 @@
 namespace dem::checkpoint_fields {
 
 // What a column's length counts; columns of the same extent must agree.
-enum class Extent { free, elements, bonds, materials, breaks, history };
+enum class Extent { free, elements, bonds, materials, breaks, fits };
 inline constexpr int kExtentCount = 6;
 
 // Remembers the first column of each extent and names both columns on a mismatch.
@@ -51,16 +52,9 @@ class Extents {
   std::array<std::string, kExtentCount> first_{};
 };
 
-// FNV-1a, 64 bit (Fowler, Noll, Vo): the checksum of both encodings.
-inline constexpr std::uint64_t kFnvOffset = 14695981039346656037ull;
-inline std::uint64_t fnv1a(const void* data, std::size_t n, std::uint64_t h = kFnvOffset) {
-  const auto* p = static_cast<const unsigned char*>(data);
-  for (std::size_t k = 0; k < n; ++k) {
-    h ^= p[k];
-    h *= 1099511628211ull;
-  }
-  return h;
-}
+// The checksum of both encodings (core/fnv1a.hpp).
+using dem::fnv1a;
+using dem::kFnvOffset;
 
 // An enum or bool as a uint8 in [0, count), checked on reading.
 template <class V, class E>
@@ -192,25 +186,45 @@ void visit_stepper(V& v, C& s) {
   v.array("input_eps", s.input_eps, 3, nullptr);
   v.array("reference_length", s.reference_length.data(), 3, "m");
 
-  constexpr Extent H = Extent::history;
-  v.group("history");
-  auto& h = s.history;
-  member_column(v, "master_dt_s", h, [](auto& r) -> auto& { return r.master_dt_s; }, "s", H);
-  member_column(v, "input_T_K", h, [](auto& r) -> auto& { return r.input_T_K; }, "K", H);
-  member_column(v, "input_eps_xx", h, [](auto& r) -> auto& { return r.input_eps[0]; }, nullptr, H);
-  member_column(v, "input_eps_yy", h, [](auto& r) -> auto& { return r.input_eps[1]; }, nullptr, H);
-  member_column(v, "input_eps_zz", h, [](auto& r) -> auto& { return r.input_eps[2]; }, nullptr, H);
-  member_column(v, "master_time_s", h, [](auto& r) -> auto& { return r.outputs.master_time_s; }, "s", H);
-  member_column(v, "iteration", h, [](auto& r) -> auto& { return r.outputs.iteration; }, nullptr, H);
-  member_column(v, "T_K", h, [](auto& r) -> auto& { return r.outputs.T_K; }, "K", H);
-  member_column(v, "sigma_xx_Pa", h, [](auto& r) -> auto& { return r.outputs.sigma_Pa[0]; }, "Pa", H);
-  member_column(v, "sigma_yy_Pa", h, [](auto& r) -> auto& { return r.outputs.sigma_Pa[1]; }, "Pa", H);
-  member_column(v, "sigma_zz_Pa", h, [](auto& r) -> auto& { return r.outputs.sigma_Pa[2]; }, "Pa", H);
-  member_column(v, "eps_xx", h, [](auto& r) -> auto& { return r.outputs.eps[0]; }, nullptr, H);
-  member_column(v, "eps_yy", h, [](auto& r) -> auto& { return r.outputs.eps[1]; }, nullptr, H);
-  member_column(v, "eps_zz", h, [](auto& r) -> auto& { return r.outputs.eps[2]; }, nullptr, H);
-  member_column(v, "broken_bonds", h, [](auto& r) -> auto& { return r.outputs.broken_bonds; }, nullptr, H);
-  member_column(v, "bonds", h, [](auto& r) -> auto& { return r.outputs.bonds; }, nullptr, H);
+  // The history itself is not here (its cost would grow with the run): its digest is.
+  v.scalar("history_records", s.history.records, nullptr);
+  v.scalar("history_checksum", s.history.checksum, nullptr);
+}
+
+template <class V, class C>
+void visit_stage(V& v, C& s) {
+  constexpr Extent F = Extent::fits;
+  v.group("stage");
+  small_integer(v, "kind", s.kind, kStageKindCount);
+  v.scalar("step", s.step, nullptr);
+  v.scalar("first_iteration", s.first_iteration, nullptr);
+  v.scalar("T_start_K", s.T_start_K, "K");
+  v.array("length_start", s.length_start.data(), 3, "m");
+  v.scalar("broken_start", s.broken_start, nullptr);
+  auto& f = s.fits;
+  member_column(v, "fit_n", f, [](auto& r) -> auto& { return r.n; }, nullptr, F);
+  member_column(v, "fit_sx", f, [](auto& r) -> auto& { return r.sx; }, nullptr, F);
+  member_column(v, "fit_sxx", f, [](auto& r) -> auto& { return r.sxx; }, nullptr, F);
+  member_column(v, "fit_sy_x", f, [](auto& r) -> auto& { return r.sy.data()[0]; }, nullptr, F);
+  member_column(v, "fit_sy_y", f, [](auto& r) -> auto& { return r.sy.data()[1]; }, nullptr, F);
+  member_column(v, "fit_sy_z", f, [](auto& r) -> auto& { return r.sy.data()[2]; }, nullptr, F);
+  member_column(v, "fit_sxy_x", f, [](auto& r) -> auto& { return r.sxy.data()[0]; }, nullptr, F);
+  member_column(v, "fit_sxy_y", f, [](auto& r) -> auto& { return r.sxy.data()[1]; }, nullptr, F);
+  member_column(v, "fit_sxy_z", f, [](auto& r) -> auto& { return r.sxy.data()[2]; }, nullptr, F);
+  v.scalar("first_break_T_K", s.first_break_T_K, "K");
+  small_integer(v, "holding", s.holding, 2);
+  v.scalar("hold_step", s.hold_step, nullptr);
+  small_integer(v, "breaking_before", s.breaking_before, 2);
+  v.array("eps", s.eps.data(), 3, nullptr);
+  v.array("eps_peak", s.eps_peak.data(), 3, nullptr);
+  v.scalar("peak_Pa", s.peak_Pa, "Pa");
+  small_integer(v, "failed", s.failed, 2);
+  v.scalar("sigma_f_M_Pa", s.sigma_f_M_Pa, "Pa");
+  v.scalar("strain_at_peak", s.strain_at_peak, nullptr);
+  v.scalar("master_time_s", s.master_time_s, "s");
+  v.scalar("T_min_K", s.T_min_K, "K");
+  v.scalar("T_max_K", s.T_max_K, "K");
+  v.scalar("records_start", s.records_start, nullptr);
 }
 
 // Every field of a checkpoint but format_version (the encodings' own header), in file order.
@@ -227,18 +241,24 @@ void visit(V& v, C& c) {
     v.column(kFaceNames[f], c.engine.faces[static_cast<std::size_t>(f)], nullptr, Extent::free);
   visit_failure(v, c.engine);
   visit_stepper(v, c.stepper);
+  visit_stage(v, c.stage);
   v.group("scenario");
   v.string("name", c.scenario_name);
   v.string("text", c.scenario_text);
   v.group("run");
   v.scalar("stage_index", c.run.stage_index, nullptr);
-  v.scalar("stage_time_s", c.run.stage_time_s, "s");
+  v.string("results", c.run.results);
+  v.scalar("timeseries_bytes", c.run.timeseries.bytes, nullptr);
+  v.scalar("timeseries_checksum", c.run.timeseries.checksum, nullptr);
+  v.scalar("history_bytes", c.run.history.bytes, nullptr);
+  v.scalar("history_checksum", c.run.history.checksum, nullptr);
   v.group("meta");
   v.string("created_utc", c.meta.created_utc);
   v.string("host", c.meta.host);
   v.string("run_directory", c.meta.run_directory);
   v.scalar("wall_seconds", c.meta.wall_seconds, "s");
   v.string("scenario_directory", c.meta.scenario_directory);
+  v.string("run_id", c.meta.run_id);
 }
 
 // The cross references of a checkpoint (bond ends, material and face indices, flags): an

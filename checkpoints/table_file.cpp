@@ -20,17 +20,27 @@ struct Reporter {
 };
 
 void write_file(const Reporter& r, const std::filesystem::path& path, const std::string& title,
-                const std::vector<TableColumn>& columns, const std::vector<TextColumn>& text) {
-  Hid f(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
+                const std::vector<TableColumn>& columns, const std::vector<TextColumn>& text,
+                const std::string& group) {
+  // No object timestamps: the same table gives the same bytes.
+  Hid fcpl(H5Pcreate(H5P_FILE_CREATE), H5Pclose);
+  Hid dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+  r.check(fcpl.valid() && dcpl.valid() && H5Pset_obj_track_times(fcpl.get(), 0) >= 0 &&
+              H5Pset_obj_track_times(dcpl.get(), 0) >= 0,
+          "creation properties");
+  Hid f(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl.get(), H5P_DEFAULT), H5Fclose);
   r.check(f.valid(), "creating the file");
-  Hid g(H5Gcreate2(f.get(), "timeseries", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
-  r.check(g.valid(), "creating /timeseries");
-  hdf5::write_string_attribute(r, g.get(), "/timeseries@title", "title", title);
+  Hid gcpl(H5Pcreate(H5P_GROUP_CREATE), H5Pclose);
+  r.check(gcpl.valid() && H5Pset_obj_track_times(gcpl.get(), 0) >= 0, "group properties");
+  const std::string root = "/" + group;
+  Hid g(H5Gcreate2(f.get(), group.c_str(), H5P_DEFAULT, gcpl.get(), H5P_DEFAULT), H5Gclose);
+  r.check(g.valid(), "creating " + root);
+  hdf5::write_string_attribute(r, g.get(), root + "@title", "title", title);
   for (const TableColumn& c : columns) {
     const hsize_t n = c.values.size();
     Hid space(H5Screate_simple(1, &n, nullptr), H5Sclose);
-    const std::string p = "/timeseries/" + c.name;
-    Hid d(H5Dcreate2(g.get(), c.name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+    const std::string p = root + "/" + c.name;
+    Hid d(H5Dcreate2(g.get(), c.name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
           H5Dclose);
     r.check(d.valid(), "creating " + p);
     if (n > 0) r.check(H5Dwrite(d.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, c.values.data()) >= 0,
@@ -45,14 +55,14 @@ void write_file(const Reporter& r, const std::filesystem::path& path, const std:
     const hsize_t n = c.values.size();
     Hid space(H5Screate_simple(1, &n, nullptr), H5Sclose);
     const Hid type = hdf5::string_type(width);
-    const std::string p = "/timeseries/" + c.name;
+    const std::string p = root + "/" + c.name;
     r.check(type.valid(), "string type for " + p);
-    Hid d(H5Dcreate2(g.get(), c.name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+    Hid d(H5Dcreate2(g.get(), c.name.c_str(), type.get(), space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
           H5Dclose);
     r.check(d.valid(), "creating " + p);
     if (n > 0) r.check(H5Dwrite(d.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, packed.data()) >= 0, "writing " + p);
   }
-  r.check(g.close() >= 0, "closing /timeseries");
+  r.check(g.close() >= 0, "closing " + root);
   r.check(H5Fflush(f.get(), H5F_SCOPE_GLOBAL) >= 0, "flushing");
   r.check(f.close() >= 0, "closing");
 }
@@ -60,13 +70,14 @@ void write_file(const Reporter& r, const std::filesystem::path& path, const std:
 }  // namespace
 
 void write_table_hdf5(const std::filesystem::path& file, const std::string& title,
-                      const std::vector<TableColumn>& columns, const std::vector<TextColumn>& text) {
+                      const std::vector<TableColumn>& columns, const std::vector<TextColumn>& text,
+                      const std::string& group) {
   const hdf5::QuietHdf5 quiet;
   std::filesystem::path tmp = file;
   tmp += ".tmp-" + std::to_string(static_cast<long long>(::getpid()));
   std::error_code ec;
   try {
-    write_file(Reporter{file.string()}, tmp, title, columns, text);
+    write_file(Reporter{file.string()}, tmp, title, columns, text, group);
   } catch (...) {
     std::filesystem::remove(tmp, ec);
     throw;

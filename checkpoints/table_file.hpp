@@ -1,6 +1,7 @@
-// A table of columns as an HDF5 file (timeseries.h5): one float64 dataset per numeric column
-// under /timeseries with its unit as the `unit` attribute, and the text columns (the stage
-// names) as fixed-width strings. Readable with h5py, h5dump, ParaView's HDF5 readers.
+// A table of columns as an HDF5 file (timeseries.h5, history.h5): one float64 dataset per
+// numeric column under /<group> with its unit as the `unit` attribute, and the text columns
+// (the stage names) as fixed-width strings. Readable with h5py, h5dump, ParaView's HDF5
+// readers. No object timestamps: the same table gives the same bytes.
 #pragma once
 
 #include <filesystem>
@@ -22,6 +23,7 @@ struct TextColumn {
 // Writes `file` through a temporary file in the same folder and a rename, so a failure never
 // leaves a half-written file in its place. Throws std::runtime_error naming the file.
 void write_table_hdf5(const std::filesystem::path& file, const std::string& title,
-                      const std::vector<TableColumn>& columns, const std::vector<TextColumn>& text);
+                      const std::vector<TableColumn>& columns, const std::vector<TextColumn>& text,
+                      const std::string& group = "timeseries");
 
 }  // namespace dem

@@ -548,7 +548,6 @@ Snapshot Instance::snapshot() const {
     c.scenario_name = scenario_name_;
     c.engine = stepper_->engine().state();
     c.stepper = stepper_->state();
-    c.run.stage_time_s = stepper_->state().master_time_s;
     s.checkpoint = std::move(c);
   }
   return s;

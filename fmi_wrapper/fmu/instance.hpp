@@ -42,7 +42,8 @@ struct Inputs {
 };
 
 // Everything an FMU state holds: lifecycle, parameters, inputs, experiment times, and (once
-// the sample is built) the full checkpoint: engine, stepper (master time, history), scenario.
+// the sample is built) the full checkpoint: engine, stepper (master time, inputs, the history's
+// digest: a state's size does not grow with the number of steps), scenario.
 struct Snapshot {
   Mode mode = Mode::instantiated;
   Parameters parameters;

@@ -92,7 +92,22 @@ void Stepper::advance(double master_dt_s) {
   r.input_T_K = state_.input_T_K;
   std::copy(state_.input_eps, state_.input_eps + 3, r.input_eps);
   r.outputs = outputs();
-  state_.history.push_back(r);
+  state_.history = extended(state_.history, r);
+  last_record_ = r;
+}
+
+HistoryDigest extended(const HistoryDigest& d, const HistoryRecord& r) {
+  const StepperOutputs& o = r.outputs;
+  const double before[5] = {r.master_dt_s, r.input_T_K, r.input_eps[0], r.input_eps[1], r.input_eps[2]};
+  const double after[7] = {o.T_K, o.sigma_Pa[0], o.sigma_Pa[1], o.sigma_Pa[2], o.eps[0], o.eps[1], o.eps[2]};
+  const std::uint64_t counts[2] = {o.broken_bonds, o.bonds};
+  static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "the digest folds in little-endian words");
+  std::uint64_t h = fnv1a(before, sizeof before, d.checksum);
+  h = fnv1a(&o.master_time_s, sizeof o.master_time_s, h);
+  h = fnv1a(&o.iteration, sizeof o.iteration, h);
+  h = fnv1a(after, sizeof after, h);
+  h = fnv1a(counts, sizeof counts, h);
+  return {d.records + 1, h};
 }
 
 StepperOutputs Stepper::outputs() const {

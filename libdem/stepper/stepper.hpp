@@ -19,10 +19,13 @@ class Stepper {
 
   void set_temperature(double kelvin);            // input [K]; throws for a non-finite or <= 0 value
   void set_imposed_strain(const double eps[3]);   // input [1]; used when boundary = imposed_strain
-  // Advances master time by dt >= 0 [s]; records the inputs and the outputs in the history.
+  // Advances master time by dt >= 0 [s]; records the inputs and the outputs in the history
+  // (last_record(), folded into state().history).
   void advance(double master_dt_s);
 
   StepperOutputs outputs() const;
+  // The record of the last advance (zeros before the first advance of this object).
+  const HistoryRecord& last_record() const { return last_record_; }
   const StepperState& state() const { return state_; }
   const Engine& engine() const { return engine_; }
   Engine& engine() { return engine_; }
@@ -34,6 +37,7 @@ class Stepper {
 
   Engine engine_;
   StepperState state_;
+  HistoryRecord last_record_;
 };
 
 }  // namespace dem

@@ -1,8 +1,9 @@
 // The co-simulation face's own state (DESIGN §2): master time, inputs, settings, reference
-// lengths, and the recorded history of inputs and outputs. With EngineState it is the
-// checkpoint model.
+// lengths, and the digest of the recorded history of inputs and outputs. With EngineState it
+// is the checkpoint model.
 #pragma once
 
+#include "core/fnv1a.hpp"
 #include "core/types.hpp"
 
 #include <cstdint>
@@ -40,13 +41,26 @@ struct HistoryRecord {
   StepperOutputs outputs;
 };
 
+// The recorded history as a digest of bounded size: how many advances it holds and an FNV-1a
+// 64 checksum of them, each record folded in as its 16 values (HistoryRecord's fields in
+// order: master_dt_s, input_T_K, input_eps[3], then the outputs' master_time_s, iteration,
+// T_K, sigma_Pa[3], eps[3], broken_bonds, bonds) as 8-byte little-endian words. The records
+// themselves go to whoever keeps them (Stepper::last_record(); the CLI's history.csv), and
+// the digest tells whether a kept history is the one this state went through.
+struct HistoryDigest {
+  std::uint64_t records = 0;
+  std::uint64_t checksum = kFnvOffset;
+};
+// The digest with one more record.
+HistoryDigest extended(const HistoryDigest& d, const HistoryRecord& r);
+
 struct StepperState {
   StepperSettings settings;
   double master_time_s = 0;
   double input_T_K = 0;
   double input_eps[3] = {0, 0, 0};  // imposed strains (Boundary::imposed_strain)
   Vec3 reference_length = Vec3::Zero();  // box lengths of the reference state [m]
-  std::vector<HistoryRecord> history;
+  HistoryDigest history;
 };
 
 }  // namespace dem

@@ -2,29 +2,24 @@
 
 #include "bonds/bond_loop.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 namespace dem {
-namespace {
 
-// Least-squares slopes of three series y (a vector) against one x.
-struct LinearFit {
-  std::size_t n = 0;
-  double sx = 0, sxx = 0;
-  Vec3 sy = Vec3::Zero(), sxy = Vec3::Zero();
-  void add(double x, const Vec3& y) {
-    ++n;
-    sx += x;
-    sxx += x * x;
-    sy += y;
-    sxy += x * y;
+const char* stage_kind_name(StageKind k) {
+  switch (k) {
+    case StageKind::dilatometry: return "dilatometry";
+    case StageKind::tensile: return "tensile";
+    case StageKind::relax: return "relax";
+    case StageKind::schedule: return "schedule";
+    case StageKind::none: break;
   }
-  Vec3 slope() const {
-    const double det = static_cast<double>(n) * sxx - sx * sx;
-    return det > 0 ? Vec3((static_cast<double>(n) * sxy - sx * sy) / det) : Vec3::Zero();
-  }
-};
+  return "none";
+}
+
+namespace {
 
 void notify(const StageObserver& observe, const char* stage) {
   if (observe) observe(stage);
@@ -41,110 +36,175 @@ double blocked_thermal_force(const Engine& engine, double dT) {
   return b.size() ? s / static_cast<double>(b.size()) : 0.0;
 }
 
+// The common start of a stage: where it starts from.
+StageState start_of(const Engine& engine, StageKind kind) {
+  StageState s;
+  s.kind = kind;
+  s.first_iteration = engine.iteration();
+  s.T_start_K = engine.temperature();
+  s.length_start = probe_box(engine).length;
+  s.broken_start = engine.broken_bonds();
+  return s;
+}
+
+// A state to continue from: of this kind, else std::invalid_argument.
+const StageState& continued(const StageState& from, StageKind kind) {
+  if (from.kind != kind)
+    throw std::invalid_argument(std::string("stage state of a ") + stage_kind_name(from.kind) + " stage, not of a " +
+                                stage_kind_name(kind) + " stage");
+  return from;
+}
+
 }  // namespace
 
-DilatometryResult run_dilatometry(Engine& engine, const DilatometryStage& stage,
-                                  const StageObserver& observe) {
+// ---- dilatometry ----
+
+DilatometryRun::DilatometryRun(Engine& engine, const DilatometryStage& stage, const StageState* from)
+    : engine_(engine), stage_(stage) {
   if (stage.delta_T_K == 0 || !(stage.dT_per_iteration_K > 0))
     throw std::invalid_argument("dilatometry: delta_T_K must be non-zero and dT_per_iteration_K > 0");
-  DilatometryResult r;
-  r.T_start_K = engine.temperature();
-  r.T_end_K = r.T_start_K + stage.delta_T_K;
-  r.length_start = probe_box(engine).length;
-  r.broken_start = engine.broken_bonds();
-  std::vector<LinearFit> fits(stage.fits.size());
-  const auto ramp = static_cast<std::size_t>(std::ceil(std::fabs(stage.delta_T_K) / stage.dT_per_iteration_K));
-  const std::uint64_t first = engine.iteration();
-  for (std::size_t k = 1; k <= ramp; ++k) {
-    // Temperature of iteration k computed from k, so no rounding accumulates along the ramp.
-    const double done = std::min(1.0, static_cast<double>(k) * stage.dT_per_iteration_K / std::fabs(stage.delta_T_K));
-    engine.set_temperature(k == ramp ? r.T_end_K : r.T_start_K + done * stage.delta_T_K);
-    engine.iterate();
-    if (r.first_break_T_K == 0 && engine.broken_bonds() > r.broken_start) r.first_break_T_K = engine.temperature();
-    if (!fits.empty()) {
-      const double T = engine.temperature();
-      const Vec3 eps = (probe_box(engine).length - r.length_start).cwiseQuotient(r.length_start);
-      for (std::size_t f = 0; f < fits.size(); ++f) {
-        const AlphaFit& range = stage.fits[f];
-        if (T >= std::min(range.from_K, range.to_K) && T <= std::max(range.from_K, range.to_K))
-          fits[f].add(T, eps);
-      }
+  ramp_ = static_cast<std::uint64_t>(std::ceil(std::fabs(stage.delta_T_K) / stage.dT_per_iteration_K));
+  if (from) {
+    s_ = continued(*from, StageKind::dilatometry);
+    if (s_.fits.size() != stage.fits.size())
+      throw std::invalid_argument("dilatometry: the stage state has " + std::to_string(s_.fits.size()) +
+                                  " fits, the stage " + std::to_string(stage.fits.size()));
+  } else {
+    s_ = start_of(engine, StageKind::dilatometry);
+    s_.fits.resize(stage.fits.size());
+  }
+}
+
+bool DilatometryRun::done() const { return s_.step >= ramp_ + stage_.relax_iterations; }
+
+const char* DilatometryRun::step() {
+  if (s_.step >= ramp_) {  // the relaxation after the ramp
+    engine_.iterate();
+    ++s_.step;
+    return "dilatometry_relax";
+  }
+  const std::uint64_t k = s_.step + 1;
+  const double T_end = s_.T_start_K + stage_.delta_T_K;
+  // Temperature of iteration k computed from k, so no rounding accumulates along the ramp.
+  const double done = std::min(1.0, static_cast<double>(k) * stage_.dT_per_iteration_K / std::fabs(stage_.delta_T_K));
+  engine_.set_temperature(k == ramp_ ? T_end : s_.T_start_K + done * stage_.delta_T_K);
+  engine_.iterate();
+  if (s_.first_break_T_K == 0 && engine_.broken_bonds() > s_.broken_start) s_.first_break_T_K = engine_.temperature();
+  if (!s_.fits.empty()) {
+    const double T = engine_.temperature();
+    const Vec3 eps = (probe_box(engine_).length - s_.length_start).cwiseQuotient(s_.length_start);
+    for (std::size_t f = 0; f < s_.fits.size(); ++f) {
+      const AlphaFit& range = stage_.fits[f];
+      if (T >= std::min(range.from_K, range.to_K) && T <= std::max(range.from_K, range.to_K)) s_.fits[f].add(T, eps);
     }
-    notify(observe, "dilatometry");
   }
-  for (std::size_t k = 0; k < stage.relax_iterations; ++k) {
-    engine.iterate();
-    notify(observe, "dilatometry_relax");
-  }
-  r.length_end = probe_box(engine).length;
+  ++s_.step;
+  return "dilatometry";
+}
+
+DilatometryResult DilatometryRun::result() const {
+  DilatometryResult r;
+  r.T_start_K = s_.T_start_K;
+  r.T_end_K = s_.T_start_K + stage_.delta_T_K;
+  r.length_start = s_.length_start;
+  r.broken_start = s_.broken_start;
+  r.first_break_T_K = s_.first_break_T_K;
+  r.length_end = probe_box(engine_).length;
   const double dT = r.T_end_K - r.T_start_K;
   r.alpha_M = (r.length_end - r.length_start).cwiseQuotient(r.length_start) / dT;
-  const double scale = blocked_thermal_force(engine, engine.temperature() - engine.reference_temperature());
-  r.residual_force_ratio = scale > 0 ? max_element_force(engine) / scale : 0.0;
-  r.iterations = engine.iteration() - first;
-  r.broken_end = engine.broken_bonds();
-  r.hydrostatic_matrix_Pa = mean_hydrostatic_stress(engine, Phase::matrix);
-  r.hydrostatic_inclusion_Pa = mean_hydrostatic_stress(engine, Phase::inclusion);
-  r.hydrostatic_inclusion_core_Pa = mean_core_hydrostatic_stress(engine, Phase::inclusion);
-  for (std::size_t f = 0; f < fits.size(); ++f)
-    r.fits.push_back({stage.fits[f], fits[f].slope(), fits[f].n});
+  const double scale = blocked_thermal_force(engine_, engine_.temperature() - engine_.reference_temperature());
+  r.residual_force_ratio = scale > 0 ? max_element_force(engine_) / scale : 0.0;
+  r.iterations = engine_.iteration() - s_.first_iteration;
+  r.broken_end = engine_.broken_bonds();
+  r.hydrostatic_matrix_Pa = mean_hydrostatic_stress(engine_, Phase::matrix);
+  r.hydrostatic_inclusion_Pa = mean_hydrostatic_stress(engine_, Phase::inclusion);
+  r.hydrostatic_inclusion_core_Pa = mean_core_hydrostatic_stress(engine_, Phase::inclusion);
+  for (std::size_t f = 0; f < s_.fits.size(); ++f)
+    r.fits.push_back({stage_.fits[f], s_.fits[f].slope(), s_.fits[f].n});
   return r;
 }
+
+DilatometryResult run_dilatometry(Engine& engine, const DilatometryStage& stage, const StageObserver& observe) {
+  DilatometryRun run(engine, stage);
+  while (!run.done()) notify(observe, run.step());
+  return run.result();
+}
+
+// ---- tensile ----
 
 Vec3 strain_from(const BoxProbe& p, const Vec3& reference_length) {
   return (p.length - reference_length).cwiseQuotient(reference_length);
 }
 
-TensileResult run_tensile(Engine& engine, const TensileStage& stage, const StageObserver& observe) {
+TensileRun::TensileRun(Engine& engine, const TensileStage& stage, const StageState* from)
+    : engine_(engine), stage_(stage) {
   if (!(stage.displacement_per_iteration_m > 0) || !(stage.max_strain > 0))
     throw std::invalid_argument("tensile: displacement_per_iteration_m and max_strain must be > 0");
-  const bool breaking_before = engine.breaking();
-  if (stage.frozen) engine.set_breaking(false);
-  const std::size_t broken_before = engine.broken_bonds();
-  const Vec3 L_ref = probe_box(engine).length;
-  const double v = stage.displacement_per_iteration_m / engine.time_step();
-  engine.impose_face_velocity(Face::x_minus, 0, -v);
-  engine.impose_face_velocity(Face::x_plus, 0, v);
-  const std::uint64_t first = engine.iteration();
-  TensileResult r;
-  LinearFit fit;  // sigma_xx against eps_xx over the loading up to the peak
+  if (from) {
+    s_ = continued(*from, StageKind::tensile);
+    if (s_.fits.size() != 1) throw std::invalid_argument("tensile: the stage state must hold one fit");
+  } else {
+    const bool breaking_before = engine.breaking();
+    if (stage.frozen) engine.set_breaking(false);
+    s_ = start_of(engine, StageKind::tensile);
+    s_.breaking_before = breaking_before;
+    s_.fits.resize(1);  // sigma_xx against eps_xx over the loading up to the peak
+    const double v = stage.displacement_per_iteration_m / engine.time_step();
+    engine.impose_face_velocity(Face::x_minus, 0, -v);
+    engine.impose_face_velocity(Face::x_plus, 0, v);
+  }
   // Bound on the loading iterations: the faces alone would reach max_strain in half of it.
-  const double needed = stage.max_strain * L_ref.x() / (2.0 * stage.displacement_per_iteration_m);
-  const auto cap = static_cast<std::size_t>(std::ceil(4.0 * needed)) + 100;
-  Vec3 eps = Vec3::Zero(), eps_peak = Vec3::Zero();
-  BoxProbe p = probe_box(engine);
-  double peak = 0;
-  for (std::size_t k = 0; k < cap && eps.x() < stage.max_strain; ++k) {
-    engine.iterate();
-    p = probe_box(engine);
-    eps = strain_from(p, L_ref);
-    if (p.stress.x() > peak) {
-      peak = p.stress.x();
-      eps_peak = eps;
-    }
-    if (!r.failed) fit.add(eps.x(), Vec3::Constant(p.stress.x()));
-    // Figure 10c: a sudden drop of sigma_xx below (1 - failure_drop) of its peak.
-    if (!r.failed && engine.broken_bonds() > broken_before && p.stress.x() < (1.0 - stage.failure_drop) * peak) {
-      r.failed = true;
-      r.sigma_f_M_Pa = peak;
-      r.strain_at_peak = eps_peak.x();
-    }
-    notify(observe, "tensile");
-    if (r.failed && stage.stop_at_failure) break;
+  const double needed = stage.max_strain * s_.length_start.x() / (2.0 * stage.displacement_per_iteration_m);
+  cap_ = static_cast<std::uint64_t>(std::ceil(4.0 * needed)) + 100;
+  done_ = s_.holding && s_.hold_step >= stage.hold_iterations;
+}
+
+const char* TensileRun::step() {
+  if (s_.holding) {
+    engine_.iterate();
+    ++s_.hold_step;
+    done_ = s_.hold_step >= stage_.hold_iterations;
+    return "tensile_hold";
   }
-  engine.impose_face_velocity(Face::x_minus, 0, 0.0);
-  engine.impose_face_velocity(Face::x_plus, 0, 0.0);
-  for (std::size_t k = 0; k < stage.hold_iterations; ++k) {
-    engine.iterate();
-    notify(observe, "tensile_hold");
+  engine_.iterate();
+  const BoxProbe p = probe_box(engine_);
+  s_.eps = strain_from(p, s_.length_start);
+  if (p.stress.x() > s_.peak_Pa) {
+    s_.peak_Pa = p.stress.x();
+    s_.eps_peak = s_.eps;
   }
-  p = probe_box(engine);
-  eps = strain_from(p, L_ref);
-  engine.release_constraints();
-  engine.set_breaking(breaking_before);
+  if (!s_.failed) s_.fits[0].add(s_.eps.x(), Vec3::Constant(p.stress.x()));
+  // Figure 10c: a sudden drop of sigma_xx below (1 - failure_drop) of its peak.
+  if (!s_.failed && engine_.broken_bonds() > s_.broken_start && p.stress.x() < (1.0 - stage_.failure_drop) * s_.peak_Pa) {
+    s_.failed = true;
+    s_.sigma_f_M_Pa = s_.peak_Pa;
+    s_.strain_at_peak = s_.eps_peak.x();
+  }
+  ++s_.step;
+  if ((s_.failed && stage_.stop_at_failure) || !(s_.step < cap_ && s_.eps.x() < stage_.max_strain)) end_loading();
+  return "tensile";
+}
+
+void TensileRun::end_loading() {
+  engine_.impose_face_velocity(Face::x_minus, 0, 0.0);
+  engine_.impose_face_velocity(Face::x_plus, 0, 0.0);
+  s_.holding = true;
+  done_ = s_.hold_step >= stage_.hold_iterations;
+}
+
+TensileResult TensileRun::finish() {
+  if (!done_) throw std::logic_error("TensileRun::finish before the test is done");
+  const BoxProbe p = probe_box(engine_);
+  const Vec3 eps = strain_from(p, s_.length_start);
+  engine_.release_constraints();
+  engine_.set_breaking(s_.breaking_before);
+  TensileResult r;
+  r.failed = s_.failed;
+  r.sigma_f_M_Pa = s_.sigma_f_M_Pa;
+  r.strain_at_peak = s_.strain_at_peak;
   // Moduli from the elastic part: the end of loading, or the peak for a failed sample.
-  const Vec3 e = r.failed ? eps_peak : eps;
-  const double sigma = r.failed ? peak : p.stress.x();
+  const Vec3 e = r.failed ? s_.eps_peak : eps;
+  const double sigma = r.failed ? s_.peak_Pa : p.stress.x();
   r.strain_xx = eps.x();
   r.strain_yy = eps.y();
   r.strain_zz = eps.z();
@@ -153,17 +213,75 @@ TensileResult run_tensile(Engine& engine, const TensileStage& stage, const Stage
   r.nu_My = -e.y() / e.x();
   r.nu_Mz = -e.z() / e.x();
   r.nu_M = 0.5 * (r.nu_My + r.nu_Mz);
-  r.E_M_fit_Pa = fit.slope().x();
-  r.iterations = engine.iteration() - first;
-  r.broken_bonds = engine.broken_bonds() - broken_before;
+  r.E_M_fit_Pa = s_.fits[0].slope().x();
+  r.iterations = engine_.iteration() - s_.first_iteration;
+  r.broken_bonds = engine_.broken_bonds() - s_.broken_start;
   return r;
 }
 
+TensileResult run_tensile(Engine& engine, const TensileStage& stage, const StageObserver& observe) {
+  TensileRun run(engine, stage);
+  while (!run.done()) notify(observe, run.step());
+  return run.finish();
+}
+
+// ---- relax ----
+
+RelaxRun::RelaxRun(Engine& engine, const RelaxStage& stage, const StageState* from) : engine_(engine), stage_(stage) {
+  s_ = from ? continued(*from, StageKind::relax) : start_of(engine, StageKind::relax);
+}
+
+const char* RelaxRun::step() {
+  engine_.iterate();
+  ++s_.step;
+  return "relax";
+}
+
 void run_relax(Engine& engine, const RelaxStage& stage, const StageObserver& observe) {
-  for (std::size_t k = 0; k < stage.iterations; ++k) {
-    engine.iterate();
-    notify(observe, "relax");
+  RelaxRun run(engine, stage);
+  while (!run.done()) notify(observe, run.step());
+}
+
+// ---- schedule ----
+
+ScheduleRun::ScheduleRun(Stepper& stepper, const ScheduleStage& stage, const StageState* from)
+    : stepper_(stepper), stage_(stage) {
+  if (from) {
+    s_ = continued(*from, StageKind::schedule);
+  } else {
+    s_ = start_of(stepper.engine(), StageKind::schedule);
+    s_.master_time_s = stage.t_begin();
+    s_.T_min_K = s_.T_max_K = s_.T_start_K;
+    s_.records_start = stepper.state().history.records;
   }
+}
+
+bool ScheduleRun::done() const { return s_.master_time_s >= stage_.t_end(); }
+
+void ScheduleRun::step() {
+  const double t = s_.master_time_s, next = stage_.next_time(t);
+  stepper_.set_temperature(stage_.temperature_at(next));
+  stepper_.advance(next - t);
+  s_.master_time_s = next;
+  const double T = stepper_.engine().temperature();
+  s_.T_min_K = std::min(s_.T_min_K, T);
+  s_.T_max_K = std::max(s_.T_max_K, T);
+  ++s_.step;
+}
+
+ScheduleResult ScheduleRun::result() const {
+  const StepperOutputs o = stepper_.outputs();
+  ScheduleResult r;
+  r.T_start_K = s_.T_start_K;
+  r.T_end_K = o.T_K;
+  r.T_min_K = s_.T_min_K;
+  r.T_max_K = s_.T_max_K;
+  r.master_time_s = s_.master_time_s;
+  r.advances = stepper_.state().history.records - s_.records_start;
+  r.iterations = o.iteration - s_.first_iteration;
+  r.broken_bonds = o.broken_bonds - s_.broken_start;
+  std::copy(o.eps, o.eps + 3, r.strain_end);
+  return r;
 }
 
 }  // namespace dem

@@ -1,8 +1,14 @@
-// Virtual dilatometry and tensile tests on an engine (paper sections 4.6.1 and 5.1).
+// Virtual dilatometry and tensile tests, relaxation and thermal schedules on an engine (paper
+// sections 4.6.1 and 5.1; DESIGN §2), each as a resumable runner: a runner advances its stage
+// one iteration (a schedule: one advance) per step(), and its state() between two steps is a
+// plain value (StageState) from which another runner continues bit for bit (a checkpoint).
+// The run_* functions run a whole stage.
 #pragma once
 
 #include "engine/engine.hpp"
 #include "probes/probes.hpp"
+#include "stepper/stepper.hpp"
+#include "virtual_tests/stage_state.hpp"
 #include "virtual_tests/stages.hpp"
 
 #include <functional>
@@ -34,8 +40,26 @@ struct DilatometryResult {
 
 // Ramps the temperature by stage.delta_T_K, one dT_per_iteration_K per iteration, relaxes,
 // and measures alpha_M = dL / (dT L_start) along x, y, z.
-DilatometryResult run_dilatometry(Engine& engine, const DilatometryStage& stage,
-                                  const StageObserver& observe = {});
+class DilatometryRun {
+ public:
+  // A new stage on `engine` (its state now is the start), or one continued from `from` (a
+  // dilatometry StageState of this stage). Throws std::invalid_argument for a bad stage.
+  DilatometryRun(Engine& engine, const DilatometryStage& stage, const StageState* from = nullptr);
+  bool done() const;
+  // One iteration (ramp or relax); returns the name of its part ("dilatometry" or
+  // "dilatometry_relax"). Only while !done().
+  const char* step();
+  const StageState& state() const { return s_; }
+  // The results, once done().
+  DilatometryResult result() const;
+
+ private:
+  Engine& engine_;
+  const DilatometryStage& stage_;
+  std::uint64_t ramp_ = 0;
+  StageState s_;
+};
+DilatometryResult run_dilatometry(Engine& engine, const DilatometryStage& stage, const StageObserver& observe = {});
 
 struct TensileResult {
   double strain_xx = 0, strain_yy = 0, strain_zz = 0;  // eq. (30), relative to the stage start
@@ -56,10 +80,64 @@ Vec3 strain_from(const BoxProbe& p, const Vec3& reference_length);
 // Pulls S_x- and S_x+ apart along x at stage.displacement_per_iteration_m each until
 // eps_xx reaches stage.max_strain (or failure, when stop_at_failure), holds, then frees
 // the faces. E_M and nu_M are taken at the end of loading, or at the peak when it failed.
-TensileResult run_tensile(Engine& engine, const TensileStage& stage,
-                          const StageObserver& observe = {});
+class TensileRun {
+ public:
+  // A new test (sets the faces' velocities and, when frozen, stops breaking) or one continued
+  // from `from` (the engine's state then already holds those settings).
+  TensileRun(Engine& engine, const TensileStage& stage, const StageState* from = nullptr);
+  bool done() const { return done_; }
+  const char* step();  // "tensile" (loading) or "tensile_hold"
+  const StageState& state() const { return s_; }
+  // Once done(): frees the faces, restores the breaking flag, returns the results.
+  TensileResult finish();
+
+ private:
+  void end_loading();
+  Engine& engine_;
+  const TensileStage& stage_;
+  std::uint64_t cap_ = 0;  // bound on the loading iterations
+  bool done_ = false;
+  StageState s_;
+};
+TensileResult run_tensile(Engine& engine, const TensileStage& stage, const StageObserver& observe = {});
 
 // Free relaxation for a number of iterations.
+class RelaxRun {
+ public:
+  RelaxRun(Engine& engine, const RelaxStage& stage, const StageState* from = nullptr);
+  bool done() const { return s_.step >= stage_.iterations; }
+  const char* step();  // "relax"
+  const StageState& state() const { return s_; }
+
+ private:
+  Engine& engine_;
+  const RelaxStage& stage_;
+  StageState s_;
+};
 void run_relax(Engine& engine, const RelaxStage& stage, const StageObserver& observe = {});
+
+struct ScheduleResult {
+  double T_start_K = 0, T_end_K = 0;
+  double T_min_K = 0, T_max_K = 0;  // the range the stage went through (its start and advance ends)
+  double master_time_s = 0;         // the schedule's master time at the end
+  std::uint64_t advances = 0, iterations = 0, broken_bonds = 0;  // in the stage
+  double strain_end[3] = {0, 0, 0}; // the stepper's strains at the end
+};
+
+// A thermal schedule through a Stepper: one advance per step(), master steps of
+// stage.master_step_s (the last one shortened), input T at the end of each step.
+class ScheduleRun {
+ public:
+  ScheduleRun(Stepper& stepper, const ScheduleStage& stage, const StageState* from = nullptr);
+  bool done() const;
+  void step();
+  const StageState& state() const { return s_; }
+  ScheduleResult result() const;
+
+ private:
+  Stepper& stepper_;
+  const ScheduleStage& stage_;
+  StageState s_;
+};
 
 }  // namespace dem

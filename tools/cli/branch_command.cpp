@@ -21,7 +21,7 @@ bool is_csv(const std::string& file) {
 // way the run went. A YAML schedule file sets these itself.
 void inherit_stepping(dem::ScheduleStage& st, const dem::Checkpoint& c, const std::filesystem::path& file) {
   const dem::Scenario sc = scenario_of(c, file);
-  if (c.run.stage_index >= sc.stages.size()) return;
+  if (c.run.stage_index >= sc.stages.size()) return;  // (then the last schedule stage's? none ran here)
   const auto* from = std::get_if<dem::ScheduleStage>(&sc.stages[c.run.stage_index]);
   if (!from) return;
   st.master_step_s = from->master_step_s;
@@ -46,10 +46,7 @@ void add_branch_command(CLI::App& app, int& exit_code) {
       if (is_csv(*schedule)) inherit_stepping(st, c, found.file);
       c.scenario_text = dem::scenario_with_schedule(c.scenario_text, st, found.file);
       const dem::Scenario sc = scenario_of(c, found.file);
-      c.scenario_text = sc.text;
-      c.run.stage_index = 0;
-      c.run.stage_time_s = st.t_begin();
-      resume_scenario(sc, c, a->run_options());
+      branch_scenario(sc, c, found.file, a->run_options());
     });
   });
 }

@@ -1,5 +1,7 @@
 #include "cli/checkpoint_files.hpp"
 
+#include "cli/run_folder.hpp"
+
 #include <cstdio>
 #include <optional>
 #include <system_error>
@@ -21,22 +23,13 @@ std::map<std::uint64_t, fs::path> numbered_checkpoints(const fs::path& folder) {
   return numbered;
 }
 
-std::size_t remove_stale_temporaries(const fs::path& folder) {
-  std::size_t removed = 0;
-  std::error_code ec;
-  for (const auto& e : fs::directory_iterator(folder, ec)) {
-    const std::string name = e.path().filename().string();
-    if (name.find(".h5.tmp-") == std::string::npos) continue;
-    std::error_code rm;
-    if (fs::remove(e.path(), rm)) ++removed;
-  }
-  return removed;
-}
-
 FoundCheckpoint find_checkpoint(const fs::path& path) {
   std::error_code ec;
   if (!fs::is_directory(path, ec)) return {path, dem::read_checkpoint(path)};
-  const fs::path folder = fs::is_directory(path / "checkpoints", ec) ? path / "checkpoints" : path;
+  const bool run_dir = fs::is_directory(path / "checkpoints", ec);
+  const fs::path folder = run_dir ? path / "checkpoints" : path;
+  const auto record = read_run_record(run_dir ? path : path.parent_path());
+  const std::string id = record ? (*record)["run_id"].get<std::string>() : std::string();
   std::vector<fs::path> candidates;
   for (const auto& [iteration, file] : numbered_checkpoints(folder)) candidates.push_back(file);
   if (fs::exists(folder / "final.h5", ec)) candidates.push_back(folder / "final.h5");
@@ -48,6 +41,11 @@ FoundCheckpoint find_checkpoint(const fs::path& path) {
     if (best && !is_final && std::stoull(it->stem().string()) < best->checkpoint.engine.iteration) break;
     try {
       dem::Checkpoint c = dem::read_checkpoint(*it);
+      if (!id.empty() && c.meta.run_id != id) {
+        std::fprintf(stderr, "warning: skipping %s: a checkpoint of run %s, not of this folder's run %s\n",
+                     it->c_str(), c.meta.run_id.c_str(), id.c_str());
+        continue;
+      }
       const bool newer = !best || c.engine.iteration > best->checkpoint.engine.iteration ||
                          (is_final && c.engine.iteration == best->checkpoint.engine.iteration);
       if (newer) best = FoundCheckpoint{*it, std::move(c)};
@@ -56,7 +54,8 @@ FoundCheckpoint find_checkpoint(const fs::path& path) {
     }
   }
   if (!best)
-    throw dem::CheckpointError(folder.string() + ": no readable checkpoint (expected <iteration>.h5 or final.h5)");
+    throw dem::CheckpointError(folder.string() + ": no readable checkpoint" + (id.empty() ? "" : " of run " + id) +
+                               " (expected <iteration>.h5 or final.h5)");
   return std::move(*best);
 }
 

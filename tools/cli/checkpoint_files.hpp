@@ -13,18 +13,15 @@ namespace thermodem {
 // among them the temporary files of an interrupted write).
 std::map<std::uint64_t, std::filesystem::path> numbered_checkpoints(const std::filesystem::path& folder);
 
-// Removes the temporary files (<name>.h5.tmp-<pid>) an interrupted checkpoint write left in
-// `folder`. Returns how many were removed.
-std::size_t remove_stale_temporaries(const std::filesystem::path& folder);
-
 struct FoundCheckpoint {
   std::filesystem::path file;
   dem::Checkpoint checkpoint;
 };
 
 // `path` is a checkpoint file (read as is), or a run folder or its checkpoints/ folder: then
-// the newest checkpoint that reads back complete (highest iteration; final.h5 wins a tie),
-// skipping unreadable ones with a warning on stderr. Throws CheckpointError when there is none.
+// the newest checkpoint of the folder's run (run.json's run id) that reads back complete
+// (highest iteration; final.h5 wins a tie), skipping unreadable ones and other runs' with a
+// warning on stderr. Throws CheckpointError when there is none.
 FoundCheckpoint find_checkpoint(const std::filesystem::path& path);
 
 }  // namespace thermodem

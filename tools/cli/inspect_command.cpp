@@ -22,9 +22,22 @@ void add_inspect_command(CLI::App& app, int& exit_code) {
       std::printf("broken:          %zu\n", broken);
       std::printf("temperature:     %.17g K\n", c.engine.temperature_K);
       std::printf("iteration:       %llu\n", static_cast<unsigned long long>(c.engine.iteration));
-      std::printf("master time:     %.17g s (stepper), stage %llu at %.17g s\n", c.stepper.master_time_s,
-                  static_cast<unsigned long long>(c.run.stage_index), c.run.stage_time_s);
-      std::printf("history:         %zu records\n", c.stepper.history.size());
+      std::printf("stage:           %llu, %s", static_cast<unsigned long long>(c.run.stage_index),
+                  c.stage.kind == dem::StageKind::none ? "not started (the stage starts afresh)"
+                                                       : dem::stage_kind_name(c.stage.kind));
+      if (c.stage.kind != dem::StageKind::none)
+        std::printf(" at step %llu (from iteration %llu)", static_cast<unsigned long long>(c.stage.step),
+                    static_cast<unsigned long long>(c.stage.first_iteration));
+      if (c.stage.kind == dem::StageKind::schedule) std::printf(", master time %.17g s", c.stage.master_time_s);
+      std::printf("\n");
+      std::printf("stepper:         master time %.17g s\n", c.stepper.master_time_s);
+      std::printf("history:         %llu records (checksum %016llx; the records are in the run's history.csv)\n",
+                  static_cast<unsigned long long>(c.stepper.history.records),
+                  static_cast<unsigned long long>(c.stepper.history.checksum));
+      std::printf("outputs:         timeseries.csv %llu bytes, history.csv %llu bytes\n",
+                  static_cast<unsigned long long>(c.run.timeseries.bytes),
+                  static_cast<unsigned long long>(c.run.history.bytes));
+      std::printf("run:             %s\n", c.meta.run_id.empty() ? "(no id)" : c.meta.run_id.c_str());
       std::printf("format version:  %u\n", static_cast<unsigned>(c.format_version));
       std::printf("code version:    %s\n", c.code_version.c_str());
       std::printf("written:         %s on %s, %.3f s into the run\n", c.meta.created_utc.c_str(), c.meta.host.c_str(),

@@ -1,6 +1,7 @@
 // `thermodem resume CHECKPOINT|RUN_DIR --out DIR [--threads T]`: continues a run from a
-// checkpoint (given, or the newest complete one of a run folder) to the end of its schedule
-// stage, then runs the scenario's later stages.
+// checkpoint (given, or the newest complete one of a run folder's run) from where it was in
+// its stage, then runs the scenario's later stages; the outputs continue the run folder's (in
+// place when DIR is that folder).
 #include "cli/checkpoint_files.hpp"
 #include "cli/commands.hpp"
 #include "cli/run.hpp"
@@ -10,7 +11,7 @@
 namespace thermodem {
 
 void add_resume_command(CLI::App& app, int& exit_code) {
-  auto* cmd = app.add_subcommand("resume", "continue a run from a checkpoint to the end of its schedule");
+  auto* cmd = app.add_subcommand("resume", "continue a run from a checkpoint to the end of its scenario");
   auto a = std::make_shared<ContinueArgs>();
   auto via_buffer = std::make_shared<bool>(false);
   add_continue_options(*cmd, *a);
@@ -26,7 +27,7 @@ void add_resume_command(CLI::App& app, int& exit_code) {
         std::printf("state passed through a %zu-byte Boost.Serialization buffer\n", buffer.size());
       }
       if (found.file != a->checkpoint) std::printf("resuming from %s\n", found.file.c_str());
-      resume_scenario(scenario_of(found.checkpoint, found.file), found.checkpoint, a->run_options());
+      resume_scenario(scenario_of(found.checkpoint, found.file), found.checkpoint, found.file, a->run_options());
     });
   });
 }

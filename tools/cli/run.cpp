@@ -3,7 +3,10 @@
 #include "cli/atomic_file.hpp"
 #include "cli/checkpoint_files.hpp"
 #include "cli/progress.hpp"
+#include "cli/run_folder.hpp"
 #include "cli/run_report.hpp"
+#include "cli/run_stream.hpp"
+#include "cli/snapshots.hpp"
 #include "cli/timeseries.hpp"
 #include "probes/probes.hpp"
 #include "checkpoints/sample_file.hpp"
@@ -25,17 +28,18 @@
 namespace thermodem {
 namespace {
 
+namespace fs = std::filesystem;
 using nlohmann::json;
+using dem::engine_settings;
+using dem::materials_of;
+using dem::origin_of;
+using Clock = std::chrono::steady_clock;
 
 json vec3_json(const dem::Vec3& v) {
   return {{"x", v.x()}, {"y", v.y()}, {"z", v.z()}, {"mean", v.mean()}};
 }
 
-using dem::engine_settings;
-using dem::materials_of;
-using dem::origin_of;
-
-using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 std::string utc_now() {
   const std::time_t t = std::time(nullptr);
@@ -51,235 +55,503 @@ std::string host_name() {
   return gethostname(buf, sizeof buf - 1) == 0 ? std::string(buf) : std::string();
 }
 
-// Writes the checkpoints of a schedule stage and prunes the numbered ones to the newest K.
-class Checkpointer {
+dem::StageKind kind_of(const dem::Stage& s) {
+  if (std::holds_alternative<dem::DilatometryStage>(s)) return dem::StageKind::dilatometry;
+  if (std::holds_alternative<dem::TensileStage>(s)) return dem::StageKind::tensile;
+  if (std::holds_alternative<dem::RelaxStage>(s)) return dem::StageKind::relax;
+  return dem::StageKind::schedule;
+}
+
+// The stepper of a schedule stage, from its keys.
+dem::StepperSettings stepper_settings(const dem::ScheduleStage& st) {
+  dem::StepperSettings s;
+  s.max_dT_per_iteration_K = st.max_dT_per_iteration_K;
+  s.relax_kinetic_ratio = st.relax_kinetic_ratio;
+  s.relax_max_iterations = st.relax_max_iterations;
+  return s;
+}
+
+// --checkpoint-at counts master time, which only schedule stages have.
+void check_checkpoint_options(const dem::Scenario& sc, const CheckpointOptions& ck) {
+  if (ck.at_master_times_s.empty()) return;
+  std::string kinds;
+  for (const dem::Stage& s : sc.stages) {
+    if (kind_of(s) == dem::StageKind::schedule) return;
+    kinds += (kinds.empty() ? "" : ", ") + std::string(dem::stage_kind_name(kind_of(s)));
+  }
+  throw std::invalid_argument("--checkpoint-at: master times [s] exist only in schedule stages, and scenario " + origin_of(sc) +
+                              " has none (its stages: " + kinds +
+                              "); use --checkpoint-every N (iterations) or --checkpoint-seconds M (wall time)");
+}
+
+// history.csv: the stepper's recorded inputs and outputs of every advance, in full precision
+// (17 digits: the text gives the bits back), one row per advance of every schedule stage.
+class HistoryLog {
  public:
-  Checkpointer(const dem::Scenario& sc, const RunOptions& opt, std::size_t stage_index, Clock::time_point wall0,
-               std::uint64_t iteration, double master_time_s)
-      : sc_(sc), opt_(opt), index_(stage_index), wall0_(wall0), last_write_(Clock::now()),
-        dir_(opt.out_dir / "checkpoints") {
-    std::filesystem::create_directories(dir_);
-    remove_stale_temporaries(dir_);
-    for (double at : opt.checkpoints.at_master_times_s)
-      if (at > master_time_s) pending_times_.push_back(at);  // a resumed stage is past the others  // of a write this folder's previous run did not finish
-    const std::uint64_t n = opt.checkpoints.every_iterations;
-    if (n > 0) next_iteration_ = (iteration / n + 1) * n;
+  explicit HistoryLog(const fs::path& file) : stream_(file) {}
+  RunStream& stream() { return stream_; }
+  void add(std::size_t stage, const dem::HistoryRecord& r) {
+    if (!stream_.started()) stream_.append(header());
+    const dem::StepperOutputs& o = r.outputs;
+    std::ostringstream s;
+    s << std::setprecision(17) << stage << ',' << r.master_dt_s << ',' << r.input_T_K << ',' << o.master_time_s << ','
+      << o.iteration << ',' << o.T_K << ',' << o.sigma_Pa[0] << ',' << o.sigma_Pa[1] << ',' << o.sigma_Pa[2] << ','
+      << o.eps[0] << ',' << o.eps[1] << ',' << o.eps[2] << ',' << o.broken_bonds << ',' << o.bonds << ','
+      << r.input_eps[0] << ',' << r.input_eps[1] << ',' << r.input_eps[2] << '\n';
+    stream_.append(s.str());
   }
-
-  // Called after every advance: a numbered checkpoint when one is due.
-  void after_advance(const dem::Stepper& st, double t) {
-    const CheckpointOptions& o = opt_.checkpoints;
-    const std::uint64_t it = st.engine().iteration();
-    bool due = false;
-    if (o.every_iterations > 0 && it >= next_iteration_) {
-      due = true;
-      next_iteration_ = (it / o.every_iterations + 1) * o.every_iterations;
-    }
-    if (o.every_seconds > 0 && std::chrono::duration<double>(Clock::now() - last_write_).count() >= o.every_seconds)
-      due = true;
-    if (due) numbered(st, t);
-    for (double& at : pending_times_)
-      if (t >= at) {
-        char name[48];
-        std::snprintf(name, sizeof name, "t%.10g.h5", t);
-        write(st, t, dir_ / name);
-        at = std::numeric_limits<double>::infinity();  // written
-      }
+  // history.csv from history.csv.partial, and history.h5 with the same rows.
+  void commit() {
+    if (!stream_.started()) return;
+    stream_.commit();
+    write_csv_as_hdf5(stream_.target(), fs::path(stream_.target()).replace_extension(".h5"), "history",
+                      "thermodem stepper history (the rows of history.csv)", columns());
   }
-
-  void numbered(const dem::Stepper& st, double t) {
-    write(st, t, dir_ / (std::to_string(st.engine().iteration()) + ".h5"));
-    prune();
+  static std::string header() {
+    std::string h;
+    for (const CsvColumn& c : columns()) h += (h.empty() ? "" : ",") + c.csv_name;
+    return h + "\n";
   }
-  void final(const dem::Stepper& st, double t) { write(st, t, dir_ / "final.h5"); }
-  std::size_t written() const { return written_; }
-  double write_seconds() const { return write_seconds_; }  // wall time spent writing them
+  static const std::vector<CsvColumn>& columns() {
+    static const std::vector<CsvColumn> c = {
+        {"stage", "stage", "1"},
+        {"master_dt [s]", "master_dt_s", "s"},
+        {"input_T [K]", "input_T_K", "K"},
+        {"master time [s]", "master_time_s", "s"},
+        {"iteration", "iteration", "1"},
+        {"T [K]", "T_K", "K"},
+        {"sigma_xx [Pa]", "sigma_xx_Pa", "Pa"},
+        {"sigma_yy [Pa]", "sigma_yy_Pa", "Pa"},
+        {"sigma_zz [Pa]", "sigma_zz_Pa", "Pa"},
+        {"eps_xx [1]", "eps_xx", "1"},
+        {"eps_yy [1]", "eps_yy", "1"},
+        {"eps_zz [1]", "eps_zz", "1"},
+        {"broken_bonds [1]", "broken_bonds", "1"},
+        {"bonds [1]", "bonds", "1"},
+        {"input_eps_xx [1]", "input_eps_xx", "1"},
+        {"input_eps_yy [1]", "input_eps_yy", "1"},
+        {"input_eps_zz [1]", "input_eps_zz", "1"}};
+    return c;
+  }
 
  private:
-  void write(const dem::Stepper& st, double t, const std::filesystem::path& file) {
+  RunStream stream_;
+};
+
+// Where a run starts: a fresh sample, a checkpoint to continue (resume) or to branch from.
+struct Start {
+  std::unique_ptr<dem::Engine> engine;
+  std::size_t stage_index = 0;
+  dem::StageState stage;                    // kind none: stage_index starts afresh
+  dem::StepperState stepper;                 // the last schedule stage's stepper (none ran: defaults)
+  bool continue_chain = false;               // a branch: its schedule continues `stepper`'s chain
+  json results;                              // {"sample": {...}, "stages": [...]}
+  std::string run_id;
+  std::string command;                       // run, resume, branch
+  const dem::Checkpoint* from = nullptr;     // the checkpoint continued or branched from
+  fs::path from_file;
+  fs::path source_dir;                       // the run folder of `from` (outputs to continue), if known
+  bool restore_timeseries = false, restore_history = false, restore_snapshots = false;
+};
+
+// What a run carries from stage to stage: options, outputs, checkpoints.
+struct Run {
+  const dem::Scenario& sc;
+  const RunOptions& opt;
+  Clock::time_point wall0;
+  std::string run_id;
+  json results;  // {"sample": ..., "stages": [...]}
+  json timing_stages = json::array();
+  // The stepper of the running schedule stage, or of the last one (defaults when none ran):
+  // carried by every checkpoint, so that a branch from any of them continues its chain.
+  dem::StepperState stepper;
+  TimeSeries& ts;
+  HistoryLog& history;
+  Progress& progress;
+};
+
+// Writes a run's checkpoints and prunes the numbered ones to the newest K.
+class Checkpointer {
+ public:
+  Checkpointer(Run& run, std::uint64_t iteration)
+      : run_(run), last_write_(Clock::now()), dir_(run.opt.out_dir / "checkpoints") {
+    fs::create_directories(dir_);
+    const std::uint64_t n = run.opt.checkpoints.every_iterations;
+    if (n > 0) next_iteration_ = (iteration / n + 1) * n;
+  }
+  bool enabled() const { return run_.opt.checkpoints.enabled(); }
+
+  // At the start of stage k, before anything of it ran.
+  void stage_start(std::size_t k, const dem::Engine& e, double master_time_s) {
+    pending_times_.clear();
+    for (double at : run_.opt.checkpoints.at_master_times_s)
+      if (at > master_time_s) pending_times_.push_back(at);  // a resumed stage is past the others
+    if (!enabled()) return;
+    numbered(k, e, nullptr, dem::StageState{});
+  }
+  // A resumed stage k at master time t: only the at-times after t are still to come.
+  void stage_resumed(double master_time_s) {
+    pending_times_.clear();
+    for (double at : run_.opt.checkpoints.at_master_times_s)
+      if (at > master_time_s) pending_times_.push_back(at);
+  }
+
+  // After an iteration (a schedule stage: an advance) of stage k whose state is now `s`;
+  // `last`: the stage's last one (the next stage's start or final.h5 follows at the same
+  // iteration, so no numbered checkpoint here).
+  void after_step(std::size_t k, const dem::Engine& e, const dem::StepperState* st, const dem::StageState& s,
+                  bool last) {
+    const CheckpointOptions& o = run_.opt.checkpoints;
+    if (!o.enabled()) return;
+    const std::uint64_t it = e.iteration();
+    bool due = false;
+    if (o.every_iterations > 0 && it >= next_iteration_) due = true;
+    if (o.every_seconds > 0 && seconds_since(last_write_) >= o.every_seconds) due = true;
+    if (due && !last) numbered(k, e, st, s);
+    if (s.kind == dem::StageKind::schedule)
+      for (double& at : pending_times_)
+        if (s.master_time_s >= at) {
+          char name[48];
+          std::snprintf(name, sizeof name, "t%.10g.h5", s.master_time_s);
+          write(k, e, st, s, dir_ / name);
+          at = std::numeric_limits<double>::infinity();  // written
+        }
+  }
+
+  // The end of the run: final.h5.
+  void final(const dem::Engine& e) {
+    write(run_.sc.stages.size(), e, nullptr, dem::StageState{}, dir_ / "final.h5");
+  }
+  // Checkpoints written and seconds spent writing them since the last call.
+  std::pair<std::size_t, double> take_counts() {
+    const auto out = std::make_pair(written_, write_seconds_);
+    written_ = 0;
+    write_seconds_ = 0;
+    return out;
+  }
+
+ private:
+  void numbered(std::size_t k, const dem::Engine& e, const dem::StepperState* st, const dem::StageState& s) {
+    write(k, e, st, s, dir_ / (std::to_string(e.iteration()) + ".h5"));
+    const std::uint64_t n = run_.opt.checkpoints.every_iterations;
+    if (n > 0) next_iteration_ = (e.iteration() / n + 1) * n;
+    prune();
+  }
+
+  void write(std::size_t k, const dem::Engine& e, const dem::StepperState* st, const dem::StageState& s,
+             const fs::path& file) {
+    const auto t0 = Clock::now();
     dem::Checkpoint c;
     c.code_version = THERMODEM_VERSION;
-    c.scenario_text = sc_.text;
-    c.scenario_name = sc_.name;
-    c.engine = st.engine().state();
-    c.stepper = st.state();
-    c.run.stage_index = index_;
-    c.run.stage_time_s = t;
+    c.scenario_text = run_.sc.text;
+    c.scenario_name = run_.sc.name;
+    c.engine = e.state();
+    c.stepper = st ? *st : run_.stepper;
+    c.stage = s;
+    c.run.stage_index = k;
+    c.run.results = run_.results.dump();
+    // The outputs on the disk as far as they go now, so that a resume continues exactly them.
+    c.run.timeseries = run_.ts.stream().sync();
+    c.run.history = run_.history.stream().sync();
     c.meta.created_utc = utc_now();
     c.meta.host = host_name();
     std::error_code ec;
-    c.meta.run_directory = std::filesystem::absolute(opt_.out_dir, ec).string();
-    c.meta.wall_seconds = std::chrono::duration<double>(Clock::now() - wall0_).count();
-    c.meta.scenario_directory = opt_.scenario_directory.string();
-    const auto t0 = Clock::now();
+    c.meta.run_directory = fs::absolute(run_.opt.out_dir, ec).string();
+    c.meta.wall_seconds = seconds_since(run_.wall0);
+    c.meta.scenario_directory = run_.opt.scenario_directory.string();
+    c.meta.run_id = run_.run_id;
     dem::write_checkpoint(c, file);
     last_write_ = Clock::now();
     write_seconds_ += std::chrono::duration<double>(last_write_ - t0).count();
     ++written_;
   }
 
-  // Removes the oldest numbered checkpoints beyond `keep`.
+  // Removes the oldest numbered checkpoints beyond `keep`. The folder holds this run's only
+  // (claim_run_folder; a resume in place removed those past its checkpoint).
   void prune() {
     auto numbered = numbered_checkpoints(dir_);
-    while (numbered.size() > std::max<std::size_t>(opt_.checkpoints.keep, 1)) {
+    while (numbered.size() > std::max<std::size_t>(run_.opt.checkpoints.keep, 1)) {
       std::filesystem::remove(numbered.begin()->second);
       numbered.erase(numbered.begin());
     }
   }
 
-  const dem::Scenario& sc_;
-  const RunOptions& opt_;
-  std::size_t index_;
-  Clock::time_point wall0_, last_write_;
-  std::filesystem::path dir_;
+  Run& run_;
+  Clock::time_point last_write_;
+  fs::path dir_;
   std::uint64_t next_iteration_ = std::numeric_limits<std::uint64_t>::max();
   std::size_t written_ = 0;
   double write_seconds_ = 0;
   std::vector<double> pending_times_;  // of --checkpoint-at, +inf once written
 };
 
-// history.csv: the stepper's recorded outputs of every schedule stage run, in full precision.
-class HistoryCsv {
- public:
-  explicit HistoryCsv(const std::filesystem::path& file) : file_(file) {
-    file_.stream() << std::setprecision(17)
-                   << "stage,master_dt [s],input_T [K],master time [s],iteration,T [K],sigma_xx [Pa],"
-                      "sigma_yy [Pa],sigma_zz [Pa],eps_xx [1],eps_yy [1],eps_zz [1],broken_bonds [1],bonds [1]\n";
-  }
-  void add(std::size_t stage, const dem::StepperState& s) {
-    used_ = true;
-    for (const dem::HistoryRecord& r : s.history) {
-      const dem::StepperOutputs& o = r.outputs;
-      file_.stream() << stage << ',' << r.master_dt_s << ',' << r.input_T_K << ',' << o.master_time_s << ','
-                     << o.iteration << ',' << o.T_K << ',' << o.sigma_Pa[0] << ',' << o.sigma_Pa[1] << ','
-                     << o.sigma_Pa[2] << ',' << o.eps[0] << ',' << o.eps[1] << ',' << o.eps[2] << ','
-                     << o.broken_bonds << ',' << o.bonds << '\n';
-    }
-  }
-  void commit() {
-    if (used_) file_.commit();
-  }
+// The time-series row and the progress line after an iteration of a virtual-test stage.
+void observe(Run& run, const dem::Engine& engine, const char* part) {
+  run.ts.observe(engine, part);
+  const dem::BoxProbe& p = run.ts.last_probe();
+  char status[160];
+  std::snprintf(status, sizeof status, "T = %.2f K  eps_xx = %.3e  sigma_xx = %.3e Pa", engine.temperature(),
+                run.ts.stage_strain().x(), p.stress.x());
+  run.progress.update(part, engine.iteration(), status);
+}
 
- private:
-  AtomicFile file_;
-  bool used_ = false;
-};
-
-// A schedule stage through a Stepper wrapping the engine (moved in and back). `from` (a
-// checkpoint of this stage) gives the stepper state and the master time to continue from.
-json run_schedule(std::unique_ptr<dem::Engine>& engine, const dem::ScheduleStage& st, std::size_t index,
-                  const dem::Checkpoint* from, const dem::Scenario& sc, const RunOptions& opt,
-                  Clock::time_point wall0, TimeSeries& ts, Progress& progress, HistoryCsv& history) {
-  dem::StepperSettings settings;
-  settings.max_dT_per_iteration_K = st.max_dT_per_iteration_K;
-  settings.relax_kinetic_ratio = st.relax_kinetic_ratio;
-  settings.relax_max_iterations = st.relax_max_iterations;
-  std::unique_ptr<dem::Stepper> stepper;
-  double t = st.t_begin();
-  if (from) {
-    dem::StepperState state = from->stepper;
-    settings.boundary = state.settings.boundary;
-    state.settings = settings;
-    stepper = std::make_unique<dem::Stepper>(std::move(*engine), std::move(state));
-    t = from->run.stage_time_s;
-  } else {
-    stepper = std::make_unique<dem::Stepper>(std::move(*engine), settings);
-  }
-  engine.reset();
-  const double T_start = stepper->engine().temperature();
-  const std::uint64_t it_start = stepper->engine().iteration();
-  const std::size_t broken_start = stepper->engine().broken_bonds();
-  const std::size_t records_start = stepper->state().history.size();
-
-  const auto stage_wall0 = Clock::now();
-  Checkpointer ck(sc, opt, index, wall0, it_start, t);
-  ts.begin_stage(stepper->engine(), "schedule");
-  if (opt.checkpoints.enabled() && (!from || t == st.t_begin())) ck.numbered(*stepper, t);
-  while (t < st.t_end()) {
-    const double next = st.next_time(t);
-    stepper->set_temperature(st.temperature_at(next));
-    stepper->advance(next - t);
-    t = next;
-    ts.write(stepper->engine(), "schedule");
-    const dem::StepperOutputs o = stepper->outputs();
-    char status[160];
-    std::snprintf(status, sizeof status, "t = %.1f s  T = %.2f K  eps_xx = %.3e  broken %llu", t, o.T_K, o.eps[0],
-                  static_cast<unsigned long long>(o.broken_bonds));
-    progress.update("schedule", o.iteration, status);
-    ck.after_advance(*stepper, t);
-  }
-  ck.final(*stepper, t);
-  progress.finish();
-  const double stage_seconds = std::chrono::duration<double>(Clock::now() - stage_wall0).count();
-  history.add(index, stepper->state());
-
-  const dem::StepperOutputs o = stepper->outputs();
-  json j = {{"type", "schedule"},
-            {"T_start_K", T_start},
-            {"T_end_K", o.T_K},
-            {"master_time_s", t},
-            {"advances", stepper->state().history.size() - records_start},
-            {"iterations", o.iteration - it_start},
-            {"broken_bonds", o.broken_bonds - broken_start},
-            {"strain_end", {{"x", o.eps[0]}, {"y", o.eps[1]}, {"z", o.eps[2]}}},
-            {"checkpoints", ck.written()},
-            {"checkpoint_write_s", ck.write_seconds()},
-            {"wall_s", stage_seconds}};
-  if (from) j["resumed_at_s"] = from->run.stage_time_s;
-  engine = std::make_unique<dem::Engine>(std::move(stepper->engine()));
+json dilatometry_json(const dem::DilatometryResult& r) {
+  json j = {{"type", "dilatometry"},   {"T_start_K", r.T_start_K},
+            {"T_end_K", r.T_end_K},    {"alpha_M_per_K", vec3_json(r.alpha_M)},
+            {"L_start_m", vec3_json(r.length_start)}, {"L_end_m", vec3_json(r.length_end)},
+            {"residual_force_ratio", r.residual_force_ratio}, {"iterations", r.iterations},
+            {"broken_bonds", r.broken_end - r.broken_start},
+            {"hydrostatic_stress_Pa", {{"matrix", r.hydrostatic_matrix_Pa}, {"inclusion", r.hydrostatic_inclusion_Pa},
+                                        {"inclusion_core", r.hydrostatic_inclusion_core_Pa}}}};
+  if (r.broken_end > r.broken_start) j["first_break_T_K"] = r.first_break_T_K;
+  json fits = json::array();
+  for (const dem::AlphaFitResult& f : r.fits)
+    fits.push_back({{"key", f.fit.key}, {"from_K", f.fit.from_K}, {"to_K", f.fit.to_K},
+                    {"alpha_M_per_K", vec3_json(f.alpha_M)}, {"points", f.points}});
+  j["fits"] = fits;
   return j;
 }
 
-// Runs one stage with the time-series writer and the progress line as observers.
-json run_stage(dem::Engine& engine, const dem::Stage& stage, TimeSeries& ts, Progress& progress) {
-  auto observe = [&](const char* name) {
-    ts.observe(engine, name);
-    const dem::BoxProbe& p = ts.last_probe();
-    char status[160];
-    std::snprintf(status, sizeof status, "T = %.2f K  eps_xx = %.3e  sigma_xx = %.3e Pa",
-                  engine.temperature(), ts.stage_strain().x(), p.stress.x());
-    progress.update(name, engine.iteration(), status);
-  };
+json tensile_json(const dem::TensileResult& r, const dem::TensileStage& t) {
+  json j = {{"type", "tensile"},          {"E_M_Pa", r.E_M_Pa},
+            {"E_M_fit_Pa", r.E_M_fit_Pa}, {"nu_M", r.nu_M},
+            {"nu_M_y", r.nu_My},          {"nu_M_z", r.nu_Mz},
+            {"strain_xx", r.strain_xx},   {"stress_xx_Pa", r.stress_xx_Pa},
+            {"iterations", r.iterations}, {"frozen", t.frozen},
+            {"failed", r.failed},         {"broken_bonds", r.broken_bonds}};
+  if (r.failed) {
+    j["sigma_f_M_Pa"] = r.sigma_f_M_Pa;
+    j["strain_at_peak"] = r.strain_at_peak;
+  }
+  return j;
+}
+
+json schedule_json(const dem::ScheduleResult& r) {
+  return {{"type", "schedule"},
+          {"T_start_K", r.T_start_K},
+          {"T_end_K", r.T_end_K},
+          {"T_min_K", r.T_min_K},
+          {"T_max_K", r.T_max_K},
+          {"master_time_s", r.master_time_s},
+          {"advances", r.advances},
+          {"iterations", r.iterations},
+          {"broken_bonds", r.broken_bonds},
+          {"strain_end", {{"x", r.strain_end[0]}, {"y", r.strain_end[1]}, {"z", r.strain_end[2]}}}};
+}
+
+// A virtual-test runner R (dilatometry, tensile, relax) to its end: a row and a checkpoint
+// when due after every iteration.
+template <class R>
+void run_steps(Run& run, Checkpointer& ck, std::size_t k, dem::Engine& engine, R& runner) {
+  while (!runner.done()) {
+    const char* part = runner.step();
+    observe(run, engine, part);
+    ck.after_step(k, engine, nullptr, runner.state(), runner.done());
+  }
+}
+
+// Stage k of the scenario on `engine`, afresh or continued from `resume` (its StageState); a
+// schedule stage continues run.stepper when resumed or when `continue_chain` (a branch).
+json run_stage(Run& run, Checkpointer& ck, std::size_t k, std::unique_ptr<dem::Engine>& engine,
+               const dem::StageState* resume, bool continue_chain) {
+  const dem::Stage& stage = run.sc.stages[k];
+  const dem::StageKind kind = kind_of(stage);
+  const char* name = dem::stage_kind_name(kind);
+  if (resume) {
+    run.ts.resume_stage(name, resume->length_start, resume->T_start_K);
+    ck.stage_resumed(resume->master_time_s);
+  } else {
+    const auto* sch = std::get_if<dem::ScheduleStage>(&stage);
+    ck.stage_start(k, *engine, sch ? sch->t_begin() : 0.0);
+    run.ts.begin_stage(*engine, name);
+  }
   json j;
   if (const auto* d = std::get_if<dem::DilatometryStage>(&stage)) {
-    ts.begin_stage(engine, "dilatometry");
-    const dem::DilatometryResult r = dem::run_dilatometry(engine, *d, observe);
-    j = {{"type", "dilatometry"},   {"T_start_K", r.T_start_K},
-         {"T_end_K", r.T_end_K},    {"alpha_M_per_K", vec3_json(r.alpha_M)},
-         {"L_start_m", vec3_json(r.length_start)}, {"L_end_m", vec3_json(r.length_end)},
-         {"residual_force_ratio", r.residual_force_ratio}, {"iterations", r.iterations},
-         {"broken_bonds", r.broken_end - r.broken_start},
-         {"hydrostatic_stress_Pa", {{"matrix", r.hydrostatic_matrix_Pa}, {"inclusion", r.hydrostatic_inclusion_Pa},
-                                     {"inclusion_core", r.hydrostatic_inclusion_core_Pa}}}};
-    if (r.broken_end > r.broken_start) j["first_break_T_K"] = r.first_break_T_K;
-    json fits = json::array();
-    for (const dem::AlphaFitResult& f : r.fits)
-      fits.push_back({{"key", f.fit.key}, {"from_K", f.fit.from_K}, {"to_K", f.fit.to_K},
-                      {"alpha_M_per_K", vec3_json(f.alpha_M)}, {"points", f.points}});
-    j["fits"] = fits;
+    dem::DilatometryRun r(*engine, *d, resume);
+    run_steps(run, ck, k, *engine, r);
+    j = dilatometry_json(r.result());
   } else if (const auto* t = std::get_if<dem::TensileStage>(&stage)) {
-    ts.begin_stage(engine, "tensile");
-    const dem::TensileResult r = dem::run_tensile(engine, *t, observe);
-    j = {{"type", "tensile"},          {"E_M_Pa", r.E_M_Pa},
-         {"E_M_fit_Pa", r.E_M_fit_Pa}, {"nu_M", r.nu_M},
-         {"nu_M_y", r.nu_My},          {"nu_M_z", r.nu_Mz},
-         {"strain_xx", r.strain_xx},   {"stress_xx_Pa", r.stress_xx_Pa},
-         {"iterations", r.iterations}, {"frozen", t->frozen},
-         {"failed", r.failed},         {"broken_bonds", r.broken_bonds}};
-    if (r.failed) {
-      j["sigma_f_M_Pa"] = r.sigma_f_M_Pa;
-      j["strain_at_peak"] = r.strain_at_peak;
-    }
-  } else if (std::holds_alternative<dem::ScheduleStage>(stage)) {
-    throw std::logic_error("run_stage: schedule stages run through run_schedule");
+    dem::TensileRun r(*engine, *t, resume);
+    run_steps(run, ck, k, *engine, r);
+    j = tensile_json(r.finish(), *t);
+  } else if (const auto* rs = std::get_if<dem::RelaxStage>(&stage)) {
+    dem::RelaxRun r(*engine, *rs, resume);
+    run_steps(run, ck, k, *engine, r);
+    j = {{"type", "relax"}, {"iterations", rs->iterations}};
   } else {
-    const auto& rs = std::get<dem::RelaxStage>(stage);
-    ts.begin_stage(engine, "relax");
-    dem::run_relax(engine, rs, observe);
-    j = {{"type", "relax"}, {"iterations", rs.iterations}};
+    const auto& st = std::get<dem::ScheduleStage>(stage);
+    dem::StepperSettings settings = stepper_settings(st);
+    std::unique_ptr<dem::Stepper> stepper;
+    if (resume || continue_chain) {  // the stage's own settings; the boundary mode is the state's
+      dem::StepperState state = run.stepper;
+      settings.boundary = state.settings.boundary;
+      state.settings = settings;
+      stepper = std::make_unique<dem::Stepper>(std::move(*engine), std::move(state));
+    } else {
+      stepper = std::make_unique<dem::Stepper>(std::move(*engine), settings);
+    }
+    engine.reset();
+    dem::ScheduleRun r(*stepper, st, resume);
+    while (!r.done()) {
+      r.step();
+      run.ts.write(stepper->engine(), name);
+      run.history.add(k, stepper->last_record());
+      const dem::StepperOutputs o = stepper->outputs();
+      char status[160];
+      std::snprintf(status, sizeof status, "t = %.1f s  T = %.2f K  eps_xx = %.3e  broken %llu", r.state().master_time_s,
+                    o.T_K, o.eps[0], static_cast<unsigned long long>(o.broken_bonds));
+      run.progress.update(name, o.iteration, status);
+      ck.after_step(k, stepper->engine(), &stepper->state(), r.state(), r.done());
+    }
+    j = schedule_json(r.result());
+    run.stepper = stepper->state();
+    engine = std::make_unique<dem::Engine>(std::move(stepper->engine()));
   }
-  progress.finish();
+  run.progress.finish();
   return j;
+}
+
+// The summary's figures of the sample and its references, fixed at the start of a run (and
+// carried by its checkpoints, so that a resumed run reports them as the uninterrupted one).
+json sample_json(const dem::Scenario& sc, const dem::Engine& engine, const dem::SampleStats& stats,
+                 const std::optional<dem::InclusionReport>& inclusions) {
+  json s;
+  s["name"] = sc.name;
+  s["seed"] = sc.seed;
+  s["elements"] = engine.elements().size();
+  s["bonds"] = engine.bonds().size();
+  s["coordination"] = stats.coordination;
+  s["solid_fraction"] = stats.solid_fraction;
+  s["fabric_eigenvalues"] = stats.fabric_eigenvalues;
+  if (inclusions) {  // sample.inclusions (paper section 6)
+    s["volume_fraction"] = inclusions->geometric_fraction;
+    s["volume_fraction_target"] = inclusions->target_fraction;
+    s["volume_fraction_elements"] = inclusions->element_fraction;
+    s["inclusions"] = inclusions->inclusions.size();
+    s["elements_per_inclusion"] = inclusions->elements_per_inclusion;
+    s["inclusion_elements"] = inclusions->inclusion_elements;
+  }
+  return s;
+}
+
+// The references of a run whose stages start at T_start_K (bounds at the sample's inclusion
+// fraction, Selsing's pressure for the cooling the stages do).
+void set_references(const dem::Scenario& sc, double T_start_K, json& sample) {
+  for (const char* k : {"E_lower_Pa", "E_upper_Pa", "alpha_lower_per_K", "alpha_upper_per_K", "selsing_pressure_Pa",
+                        "selsing_cooling_K"})
+    sample.erase(k);
+  add_references(sc, sample.value("volume_fraction", 0.0), T_start_K, sample);
+}
+
+json run_from(const dem::Scenario& sc, RunOptions opt, Start start, Clock::time_point wall0) {
+  if (opt.scenario_directory.empty()) {
+    std::error_code ec;
+    opt.scenario_directory = sc.file.empty() ? fs::current_path(ec) : fs::absolute(sc.file, ec).parent_path();
+  }
+  const fs::path& out = opt.out_dir;
+  json record = {{"run_id", start.run_id}, {"scenario", sc.name}, {"command", start.command},
+                 {"created_utc", utc_now()}, {"host", host_name()}};
+  if (const auto old = read_run_record(out); old && (*old)["run_id"] == start.run_id) {  // in place
+    record = *old;
+    record["resumed_utc"] = utc_now();
+  }
+  write_run_record(out, record);
+  TimeSeries ts(out / "timeseries.csv", sc.output.every_iterations);
+  HistoryLog history(out / "history.csv");
+  Snapshots snapshots(out, sc.output.snapshots_every_iterations);
+  json incomplete = json::array();
+  const dem::Checkpoint* from = start.from;
+  auto restore = [&](RunStream& s, const dem::StreamPosition& p) {
+    std::string why;
+    if (start.source_dir.empty()) why = "the checkpoint's run folder is not known";
+    if (!why.empty() || !s.restore(start.source_dir, p, why)) {
+      std::fprintf(stderr, "warning: %s starts at the checkpoint, without the rows before it: %s\n",
+                   s.target().filename().c_str(), why.c_str());
+      incomplete.push_back(s.target().filename().string());
+      return false;
+    }
+    return true;
+  };
+  if (!(start.restore_timeseries && restore(ts.stream(), from->run.timeseries))) ts.start();
+  if (start.restore_history && from->run.history.bytes > 0) restore(history.stream(), from->run.history);
+  if (snapshots.enabled()) {
+    if (start.restore_snapshots && !start.source_dir.empty())
+      snapshots.restore(start.source_dir, start.engine->iteration(), start.engine->time_step());
+    ts.attach(snapshots);
+  }
+
+  Progress progress;
+  Run run{sc, opt, wall0, start.run_id, start.results, json::array(), start.stepper, ts, history, progress};
+  Checkpointer ck(run, start.engine->iteration());
+  std::unique_ptr<dem::Engine> engine = std::move(start.engine);
+  for (std::size_t k = start.stage_index; k < sc.stages.size(); ++k) {
+    const auto stage_wall0 = Clock::now();
+    const bool continued = k == start.stage_index && start.stage.kind != dem::StageKind::none;
+    json r = run_stage(run, ck, k, engine, continued ? &start.stage : nullptr,
+                       k == start.stage_index && start.continue_chain);
+    run.results["stages"].push_back(r);
+    const auto [written, write_s] = ck.take_counts();
+    run.timing_stages.push_back({{"stage", k}, {"type", r["type"]}, {"wall_s", seconds_since(stage_wall0)},
+                                 {"checkpoints", written}, {"checkpoint_write_s", write_s}});
+  }
+  snapshots.maybe_write(*engine, true);  // the final state
+  ck.final(*engine);
+  const auto [final_written, final_s] = ck.take_counts();
+  ts.commit();
+  history.commit();
+  write_breaks(*engine, out / "breaks.csv");
+
+  json summary = run.results["sample"];
+  for (const json& r : run.results["stages"]) summarise_stage(r, summary);
+  const std::size_t bond_count = engine->bonds().size();
+  summary["broken_bonds"] = engine->broken_bonds();
+  summary["iterations"] = engine->iteration();
+  summary["time_step_s"] = engine->time_step();
+  summary["critical_time_step_s"] = engine->critical().dt_s;
+  summary["stages"] = run.results["stages"];
+  summary["damage"] = bond_count ? static_cast<double>(engine->broken_bonds()) / static_cast<double>(bond_count) : 0.0;
+  write_file_atomically(out / "summary.json", summary.dump(2) + "\n");
+
+  // What differs between two runs of the same physics: timings.json.
+  const double wall = seconds_since(wall0);
+  json timings = {{"run_id", start.run_id}, {"command", start.command}, {"host", host_name()},
+                  {"finished_utc", utc_now()}, {"threads", engine->threads()}, {"wall_s", wall},
+                  {"stages", run.timing_stages}, {"final_checkpoint_write_s", final_s}};
+  (void)final_written;
+  if (from) {
+    json f = {{"checkpoint", fs::absolute(start.from_file).string()}, {"run_id", from->meta.run_id},
+              {"iteration", from->engine.iteration}, {"stage", from->run.stage_index},
+              {"stage_type", dem::stage_kind_name(from->stage.kind)}, {"previous_wall_s", from->meta.wall_seconds}};
+    if (from->stage.kind == dem::StageKind::schedule) f["master_time_s"] = from->stage.master_time_s;
+    timings[start.command == "branch" ? "branched_from" : "resumed_from"] = f;
+  }
+  if (!incomplete.empty()) timings["incomplete_outputs"] = incomplete;
+  write_file_atomically(out / "timings.json", timings.dump(2) + "\n");
+
+  if (!opt.quiet) {
+    print_stage_results(summary["stages"], run.timing_stages);
+    print_references(summary);
+    std::printf("%llu iterations in %.1f s; results in %s\n", static_cast<unsigned long long>(engine->iteration()),
+                wall, out.string().c_str());
+  }
+  return summary;
+}
+
+// The run folder a checkpoint file belongs to: DIR for DIR/checkpoints/<name>.h5, else its
+// /meta/run_directory when that folder holds the same run; empty when not known.
+fs::path run_folder_of(const dem::Checkpoint& c, const fs::path& file) {
+  std::error_code ec;
+  const fs::path parent = fs::absolute(file, ec).parent_path();
+  if (parent.filename() == "checkpoints" && fs::is_directory(parent.parent_path(), ec)) return parent.parent_path();
+  const fs::path dir = c.meta.run_directory;
+  if (!dir.empty() && fs::is_directory(dir, ec))
+    if (const auto record = read_run_record(dir); record && (*record)["run_id"] == c.meta.run_id) return dir;
+  return {};
+}
+
+bool same_folder(const fs::path& a, const fs::path& b) {
+  std::error_code ec;
+  return !a.empty() && !b.empty() && fs::equivalent(a, b, ec);
 }
 
 }  // namespace
@@ -310,39 +582,37 @@ dem::SampleGeometry obtain_sample(const dem::Scenario& sc, dem::SampleStats& sta
   return g;
 }
 
-namespace {
-
-// Stages first_stage.. of the scenario on `engine` (from: the checkpoint of stage first_stage
-// to continue), then the output files and the summary. `stats` is null on resume.
-json run_from(const dem::Scenario& sc, RunOptions opt, std::unique_ptr<dem::Engine> engine,
-              std::size_t first_stage, const dem::Checkpoint* from, const dem::SampleStats* stats,
-              const std::optional<dem::InclusionReport>& inclusions, Clock::time_point wall0);
-
-}  // namespace
-
 json run_scenario(const dem::Scenario& sc, const RunOptions& opt) {
-  const auto wall0 = std::chrono::steady_clock::now();
-  std::filesystem::create_directories(opt.out_dir);
+  const auto wall0 = Clock::now();
+  check_checkpoint_options(sc, opt.checkpoints);
+  fs::create_directories(opt.out_dir);
+  const RunFolderLock lock(opt.out_dir);
+  claim_run_folder(opt.out_dir, opt.force);
+  remove_dead_temporaries(opt.out_dir);
   dem::SampleStats stats;
   std::optional<dem::InclusionReport> inclusions;
   const dem::SampleGeometry sample = obtain_sample(sc, stats, &inclusions);
 
-  std::unique_ptr<dem::Engine> engine;
+  Start start;
   try {
-    engine = std::make_unique<dem::Engine>(sample, materials_of(sc), engine_settings(sc, opt.threads));
+    start.engine = std::make_unique<dem::Engine>(sample, materials_of(sc), engine_settings(sc, opt.threads));
   } catch (const std::invalid_argument& e) {
     throw dem::ScenarioError(origin_of(sc) + ": integrator: " + e.what());
   }
+  const dem::Engine& engine = *start.engine;
   if (!opt.quiet)
     std::printf("%s: %zu elements, %zu bonds, coordination %.3f, solid fraction %.4f, dt = %.4g s (critical %.4g s, %s)\n",
                 sc.name.c_str(), stats.elements, stats.bonds, stats.coordination, stats.solid_fraction,
-                engine->time_step(), engine->critical().dt_s, engine->critical().governing.c_str());
+                engine.time_step(), engine.critical().dt_s, engine.critical().governing.c_str());
   if (!opt.quiet && inclusions)
     std::printf("inclusions: %zu, volume fraction %.4f (target %.4f, elements %.4f), %zu inclusion elements, %.1f per inclusion\n",
                 inclusions->inclusions.size(), inclusions->geometric_fraction, inclusions->target_fraction,
                 inclusions->element_fraction, inclusions->inclusion_elements, inclusions->elements_per_inclusion);
-
-  return run_from(sc, opt, std::move(engine), 0, nullptr, &stats, inclusions, wall0);
+  start.results = {{"sample", sample_json(sc, engine, stats, inclusions)}, {"stages", json::array()}};
+  set_references(sc, sc.initial_temperature_K, start.results["sample"]);
+  start.run_id = new_run_id();
+  start.command = "run";
+  return run_from(sc, opt, std::move(start), wall0);
 }
 
 dem::Scenario scenario_of(const dem::Checkpoint& c, const std::filesystem::path& file) {
@@ -358,99 +628,142 @@ bool same_physics(dem::Checkpoint a, dem::Checkpoint b) {
   return dem::serialize_checkpoint(a) == dem::serialize_checkpoint(b);
 }
 
-json resume_scenario(const dem::Scenario& sc, const dem::Checkpoint& c, const RunOptions& opt_in) {
-  const auto wall0 = Clock::now();
-  RunOptions opt = opt_in;
-  if (opt.scenario_directory.empty()) opt.scenario_directory = c.meta.scenario_directory;
-  if (c.run.stage_index >= sc.stages.size() ||
-      !std::holds_alternative<dem::ScheduleStage>(sc.stages[c.run.stage_index]))
-    throw dem::CheckpointError("checkpoint: /run/stage_index " + std::to_string(c.run.stage_index) +
-                               " is not a schedule stage of its scenario (" + std::to_string(sc.stages.size()) +
-                               " stages)");
-  std::filesystem::create_directories(opt.out_dir);
-  auto engine = std::make_unique<dem::Engine>(c.engine, opt.threads > 0 ? opt.threads : 0);
-  if (!opt.quiet)
-    std::printf("%s: resumed at iteration %llu, stage %llu, master time %.6g s: %zu elements, %zu bonds, %zu broken\n",
-                sc.name.c_str(), static_cast<unsigned long long>(engine->iteration()),
-                static_cast<unsigned long long>(c.run.stage_index), c.run.stage_time_s, engine->elements().size(),
-                engine->bonds().size(), engine->broken_bonds());
-  return run_from(sc, opt, std::move(engine), c.run.stage_index, &c, nullptr, std::nullopt, wall0);
-}
-
 namespace {
 
-json run_from(const dem::Scenario& sc, RunOptions opt, std::unique_ptr<dem::Engine> engine,
-              std::size_t first_stage, const dem::Checkpoint* from, const dem::SampleStats* stats,
-              const std::optional<dem::InclusionReport>& inclusions, Clock::time_point wall0) {
-  if (opt.scenario_directory.empty()) {
+// The run record of a checkpoint: its JSON, or a CheckpointError naming the file.
+json results_of(const dem::Checkpoint& c, const fs::path& file) {
+  try {
+    json j = json::parse(c.run.results);
+    if (j.is_object() && j.contains("sample") && j["sample"].is_object() && j.contains("stages") &&
+        j["stages"].is_array())
+      return j;
+  } catch (const json::exception&) {
+  }
+  throw dem::CheckpointError(file.string() + ": /run/results is not the record of a run (a JSON object with "
+                             "\"sample\" and \"stages\")");
+}
+
+// Prepares out_dir for a run continuing checkpoint `c` (in place, or elsewhere).
+void claim_for(const dem::Checkpoint& c, const fs::path& source, const RunOptions& opt, bool in_place) {
+  if (!in_place) {
+    claim_run_folder(opt.out_dir, opt.force);
+  } else {
+    const auto record = read_run_record(opt.out_dir);
+    if (record && (*record)["run_id"] != c.meta.run_id)
+      throw std::invalid_argument(opt.out_dir.string() + " holds run " + (*record)["run_id"].get<std::string>() +
+                                  ", not the checkpoint's run " + c.meta.run_id);
+    // Back to where the checkpoint was: the end of the run and the checkpoints past it go (a
+    // resume writes them again, the same).
     std::error_code ec;
-    opt.scenario_directory = sc.file.empty() ? std::filesystem::current_path(ec)
-                                             : std::filesystem::absolute(sc.file, ec).parent_path();
+    for (const char* f : {"summary.json", "timings.json", "breaks.csv", "timeseries.h5", "history.h5"})
+      fs::remove(opt.out_dir / f, ec);
+    fs::remove(opt.out_dir / "checkpoints" / "final.h5", ec);
+    for (const auto& [iteration, file] : numbered_checkpoints(opt.out_dir / "checkpoints"))
+      if (iteration > c.engine.iteration) fs::remove(file, ec);
   }
-  TimeSeries ts(opt.out_dir / "timeseries.csv", sc.output.every_iterations);
-  Snapshots snapshots(opt.out_dir, sc.output.snapshots_every_iterations);
-  if (snapshots.enabled()) ts.attach(snapshots);
-  Progress progress;
-  json stages = json::array();
-  json summary;
-  HistoryCsv history(opt.out_dir / "history.csv");
-  for (std::size_t k = first_stage; k < sc.stages.size(); ++k) {
-    const dem::Stage& stage = sc.stages[k];
-    const auto* schedule = std::get_if<dem::ScheduleStage>(&stage);
-    json r = schedule ? run_schedule(engine, *schedule, k, k == first_stage ? from : nullptr, sc, opt, wall0, ts,
-                                     progress, history)
-                      : run_stage(*engine, stage, ts, progress);
-    summarise_stage(r, summary);
-    stages.push_back(std::move(r));
-  }
-  snapshots.maybe_write(*engine, true);  // the final state
-  ts.commit();
-  history.commit();
-  write_breaks(*engine, opt.out_dir / "breaks.csv");
-
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  summary["name"] = sc.name;
-  summary["seed"] = sc.seed;
-  const std::size_t bond_count = engine->bonds().size();
-  summary["elements"] = engine->elements().size();
-  summary["bonds"] = bond_count;
-  if (stats) {
-    summary["coordination"] = stats->coordination;
-    summary["solid_fraction"] = stats->solid_fraction;
-  }
-  if (from) {
-    summary["resumed_from_iteration"] = from->engine.iteration;
-    summary["resumed_from_stage"] = from->run.stage_index;
-    summary["resumed_from_master_time_s"] = from->run.stage_time_s;
-  }
-  if (inclusions) {  // sample.inclusions (paper section 6)
-    summary["volume_fraction"] = inclusions->geometric_fraction;
-    summary["volume_fraction_target"] = inclusions->target_fraction;
-    summary["volume_fraction_elements"] = inclusions->element_fraction;
-    summary["inclusions"] = inclusions->inclusions.size();
-    summary["elements_per_inclusion"] = inclusions->elements_per_inclusion;
-    summary["inclusion_elements"] = inclusions->inclusion_elements;
-  }
-  add_references(sc, inclusions ? inclusions->geometric_fraction : 0.0, summary);
-  if (stats) summary["fabric_eigenvalues"] = stats->fabric_eigenvalues;
-  summary["broken_bonds"] = engine->broken_bonds();
-  summary["iterations"] = engine->iteration();
-  summary["time_step_s"] = engine->time_step();
-  summary["critical_time_step_s"] = engine->critical().dt_s;
-  summary["threads"] = engine->threads();
-  summary["wall_s"] = wall;
-  summary["stages"] = stages;
-  summary["damage"] = bond_count ? static_cast<double>(engine->broken_bonds()) / static_cast<double>(bond_count) : 0.0;
-  write_file_atomically(opt.out_dir / "summary.json", summary.dump(2) + "\n");
-
-  if (!opt.quiet) {
-    print_stage_results(stages);
-    print_references(summary);
-    std::printf("%llu iterations in %.1f s; results in %s\n",
-                static_cast<unsigned long long>(engine->iteration()), wall, opt.out_dir.string().c_str());
-  }
-  return summary;
+  remove_dead_temporaries(opt.out_dir);
+  // The killed run's temporary files (its pid is gone); a replay (no outputs restored) reads only.
+  if (!source.empty() && !in_place && opt.restore_outputs) remove_dead_temporaries(source);
 }
 
 }  // namespace
+
+json resume_scenario(const dem::Scenario& sc, const dem::Checkpoint& c, const fs::path& file, const RunOptions& opt_in) {
+  const auto wall0 = Clock::now();
+  RunOptions opt = opt_in;
+  if (opt.scenario_directory.empty()) opt.scenario_directory = c.meta.scenario_directory;
+  check_checkpoint_options(sc, opt.checkpoints);
+  const std::size_t n = sc.stages.size();
+  if (c.run.stage_index > n || (c.run.stage_index == n && c.stage.kind != dem::StageKind::none))
+    throw dem::CheckpointError(file.string() + ": /run/stage_index " + std::to_string(c.run.stage_index) +
+                               " is not a stage of its scenario (" + std::to_string(n) + " stages)");
+  if (c.stage.kind != dem::StageKind::none && c.stage.kind != kind_of(sc.stages[c.run.stage_index]))
+    throw dem::CheckpointError(file.string() + ": /stage/kind is " + dem::stage_kind_name(c.stage.kind) +
+                               " but stage " + std::to_string(c.run.stage_index) + " of its scenario is a " +
+                               dem::stage_kind_name(kind_of(sc.stages[c.run.stage_index])) + " stage");
+  const fs::path source = run_folder_of(c, file);
+  fs::create_directories(opt.out_dir);
+  const bool in_place = same_folder(source, opt.out_dir);
+  const RunFolderLock lock(opt.out_dir);
+  claim_for(c, source, opt, in_place);
+
+  Start start;
+  start.engine = std::make_unique<dem::Engine>(c.engine, opt.threads > 0 ? opt.threads : 0);
+  start.stage_index = c.run.stage_index;
+  start.stage = c.stage;
+  start.stepper = c.stepper;
+  start.results = results_of(c, file);
+  start.run_id = c.meta.run_id.empty() ? new_run_id() : c.meta.run_id;
+  start.command = "resume";
+  start.from = &c;
+  start.from_file = file;
+  start.source_dir = source;
+  start.restore_timeseries = start.restore_history = start.restore_snapshots = opt.restore_outputs;
+  if (!opt.quiet) {
+    std::printf("%s: resumed from %s (run %s), iteration %llu, ", sc.name.c_str(), file.string().c_str(),
+                start.run_id.c_str(), static_cast<unsigned long long>(c.engine.iteration));
+    if (c.run.stage_index == n) std::printf("after the last stage");
+    else if (c.stage.kind == dem::StageKind::none) std::printf("at the start of stage %llu (%s)", static_cast<unsigned long long>(c.run.stage_index), dem::stage_kind_name(kind_of(sc.stages[c.run.stage_index])));
+    else std::printf("stage %llu (%s) at step %llu", static_cast<unsigned long long>(c.run.stage_index),
+                     dem::stage_kind_name(c.stage.kind), static_cast<unsigned long long>(c.stage.step));
+    if (c.stage.kind == dem::StageKind::schedule) std::printf(", master time %.6g s", c.stage.master_time_s);
+    std::printf("; %zu elements, %zu bonds, %zu broken%s\n", start.engine->elements().size(),
+                start.engine->bonds().size(), start.engine->broken_bonds(), in_place ? "; in place" : "");
+  }
+  return run_from(sc, opt, std::move(start), wall0);
+}
+
+json branch_scenario(const dem::Scenario& sc, const dem::Checkpoint& c, const fs::path& file, const RunOptions& opt_in) {
+  const auto wall0 = Clock::now();
+  RunOptions opt = opt_in;
+  if (opt.scenario_directory.empty()) opt.scenario_directory = c.meta.scenario_directory;
+  check_checkpoint_options(sc, opt.checkpoints);
+  const fs::path source = run_folder_of(c, file);
+  fs::create_directories(opt.out_dir);
+  if (same_folder(source, opt.out_dir))
+    throw std::invalid_argument("--out " + opt.out_dir.string() + " is the folder of the run branched from; a branch "
+                                "is a run of its own: choose another --out");
+  const RunFolderLock lock(opt.out_dir);
+  claim_for(c, source, opt, false);
+
+  Start start;
+  start.engine = std::make_unique<dem::Engine>(c.engine, opt.threads > 0 ? opt.threads : 0);
+  start.stepper = c.stepper;
+  start.continue_chain = c.stepper.history.records > 0;  // the chain of the last schedule goes on
+  if (c.stage.kind == dem::StageKind::tensile) {  // from a test's middle: the faces freed, as its end would
+    start.engine->release_constraints();
+    start.engine->set_breaking(c.stage.breaking_before);
+  }
+  start.results = {{"sample", results_of(c, file)["sample"]}, {"stages", json::array()}};
+  set_references(sc, c.engine.temperature_K, start.results["sample"]);
+  start.run_id = new_run_id();
+  start.command = "branch";
+  start.from = &c;
+  start.from_file = file;
+  start.source_dir = source;
+  start.restore_history = true;  // the chain's records before the branch
+  if (!opt.quiet) {
+    const auto& st = std::get<dem::ScheduleStage>(sc.stages.front());
+    double lo = st.points.front().T_K, hi = lo;
+    for (const dem::SchedulePoint& p : st.points) lo = std::min(lo, p.T_K), hi = std::max(hi, p.T_K);
+    const dem::Scenario parent = scenario_of(c, file);
+    std::string where = c.run.stage_index >= parent.stages.size()
+                            ? "at the end of the run"
+                            : "stage " + std::to_string(c.run.stage_index) + " (" +
+                                  dem::stage_kind_name(kind_of(parent.stages[c.run.stage_index])) + ", " +
+                                  (c.stage.kind == dem::StageKind::none ? "at its start"
+                                                                         : "step " + std::to_string(c.stage.step)) +
+                                  ")";
+    std::printf("%s: branched from %s (run %s, %s, iteration %llu", sc.name.c_str(), file.string().c_str(),
+                c.meta.run_id.c_str(), where.c_str(), static_cast<unsigned long long>(c.engine.iteration));
+    if (c.stage.kind == dem::StageKind::schedule) std::printf(", master time %.6g s", c.stage.master_time_s);
+    std::printf(", T = %.2f K): new run %s, schedule %.6g -> %.6g s over T %.2f .. %.2f K%s; %zu elements, %zu bonds, "
+                "%zu broken\n",
+                c.engine.temperature_K, start.run_id.c_str(), st.t_begin(), st.t_end(), lo, hi,
+                start.continue_chain ? ", the stepper history continued" : "", start.engine->elements().size(),
+                start.engine->bonds().size(), start.engine->broken_bonds());
+  }
+  return run_from(sc, opt, std::move(start), wall0);
+}
+
 }  // namespace thermodem

@@ -1,4 +1,6 @@
-// `thermodem run`: a scenario's sample, stages, time series and summary.
+// `thermodem run`, `resume` and `branch`: a scenario's sample, its stages as resumable runners,
+// checkpoints in every stage kind, and the run folder's outputs (summary.json, timings.json,
+// timeseries.csv/.h5, history.csv/.h5, breaks.csv, snapshots).
 #pragma once
 
 #include "checkpoints/checkpoint.hpp"
@@ -14,28 +16,32 @@
 
 namespace thermodem {
 
-// Checkpoints of schedule stages (the only stages that checkpoint): DIR/checkpoints/
-// <iteration>.h5 at the start of the stage and at the first advance boundary after every
-// `every_iterations` iterations or `every_seconds` of wall time, the newest `keep` kept;
-// DIR/checkpoints/final.h5 at the end of every schedule stage.
+// Checkpoints of a run, in every stage kind, at iteration boundaries (a schedule stage's are its
+// advance boundaries): DIR/checkpoints/<iteration>.h5 at the start of each stage and at the first
+// boundary after every `every_iterations` iterations or `every_seconds` of wall time, the newest
+// `keep` kept; DIR/checkpoints/t<time>.h5 at the first advance boundary of a schedule stage at or
+// after each master time of `at_master_times_s` (master time exists only in schedule stages; a
+// scenario without one refuses them); DIR/checkpoints/final.h5 at the end of every run.
 struct CheckpointOptions {
   std::uint64_t every_iterations = 0;  // 0: none by iteration count
   double every_seconds = 0;            // 0: none by wall time
   std::size_t keep = 3;
-  // Master times [s]: a checkpoint DIR/checkpoints/t<time>.h5 at the first advance boundary at
-  // or after each (the turning points of a thermal cycle, to branch from); never pruned.
-  std::vector<double> at_master_times_s;
+  std::vector<double> at_master_times_s;  // never pruned: the turning points of a cycle, to branch from
   bool enabled() const { return every_iterations > 0 || every_seconds > 0 || !at_master_times_s.empty(); }
 };
 
 struct RunOptions {
-  std::filesystem::path out_dir;  // created if missing
+  std::filesystem::path out_dir;  // created if missing; must not hold another run's files
   int threads = -1;               // -1: the scenario's setting (resume: the checkpoint's)
   bool quiet = false;             // no result lines on stdout
+  bool force = false;             // clear another run's files from out_dir first
   CheckpointOptions checkpoints;
   // Resolves the scenario's relative paths on resume (stored in the checkpoints' /meta);
   // empty: the scenario file's folder (the current folder for the bundled default).
   std::filesystem::path scenario_directory;
+  // resume: continue the outputs written up to the checkpoint (false: the outputs start at the
+  // checkpoint, as replay compares them)
+  bool restore_outputs = true;
 };
 
 // Builds or loads the scenario's sample (with a progress line) and its statistics, then
@@ -49,29 +55,36 @@ dem::SampleGeometry obtain_sample(const dem::Scenario& scenario, dem::SampleStat
 // interior_coordination, interior_bonds.
 nlohmann::json fabric_json(const dem::SampleFabric& f);
 
-// Runs every stage; writes timeseries.csv and summary.json into out_dir; returns the summary.
+// Runs every stage into out_dir; returns the summary.
 nlohmann::json run_scenario(const dem::Scenario& scenario, const RunOptions& options);
 
-// --checkpoint-every, --checkpoint-seconds, --keep on `cmd`.
+// --checkpoint-every, --checkpoint-seconds, --keep, --checkpoint-at on `cmd`.
 void add_checkpoint_options(CLI::App& cmd, CheckpointOptions& ck);
 
 // What `resume` and `branch` share: the checkpoint (a file, or a run folder: its newest
-// complete checkpoint), --out, --threads and the checkpoint options.
+// complete checkpoint), --out, --threads, --force and the checkpoint options.
 struct ContinueArgs {
   std::string checkpoint;
   std::string out;
   int threads = -1;  // -1: the checkpoint's setting
+  bool force = false;
   CheckpointOptions checkpoints;
   RunOptions run_options() const;
 };
 // Declares them on `cmd`, the checkpoint as its first positional argument.
 void add_continue_options(CLI::App& cmd, ContinueArgs& a);
 
-// Continues a run from a checkpoint: rebuilds the engine and the stepper from it, finishes
-// the schedule stage it was written in (from its master time), then runs the later stages.
-// `scenario` is the checkpoint's scenario text, parsed.
+// Continues a run from its checkpoint `file` (read as `checkpoint`): the stage it was written
+// in from where it was, then the later stages; the outputs continue those of the checkpoint's
+// run folder (in place when options.out_dir is that folder). `scenario` is the checkpoint's
+// scenario text, parsed.
 nlohmann::json resume_scenario(const dem::Scenario& scenario, const dem::Checkpoint& checkpoint,
-                               const RunOptions& options);
+                               const std::filesystem::path& file, const RunOptions& options);
+
+// A new run from a checkpoint's state under `scenario` (the checkpoint's with its stages
+// replaced by a schedule): its stepper history continues the checkpoint's chain.
+nlohmann::json branch_scenario(const dem::Scenario& scenario, const dem::Checkpoint& checkpoint,
+                               const std::filesystem::path& file, const RunOptions& options);
 
 // Reads a checkpoint and parses its scenario (origin: the checkpoint's path; relative paths
 // from /meta/scenario_directory, else the checkpoint's folder). Throws CheckpointError or

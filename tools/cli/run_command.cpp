@@ -8,15 +8,16 @@ namespace thermodem {
 
 void add_checkpoint_options(CLI::App& cmd, CheckpointOptions& ck) {
   cmd.add_option("--checkpoint-every", ck.every_iterations,
-                 "schedule stages: a checkpoint at the first advance boundary after every N iterations")
+                 "a checkpoint <iteration>.h5 at the start of each stage and at the first iteration boundary (a "
+                 "schedule stage: advance boundary) after every N iterations")
       ->check(CLI::PositiveNumber);
   cmd.add_option("--checkpoint-seconds", ck.every_seconds,
-                 "schedule stages: a checkpoint after every M seconds of wall time")
+                 "the same, after every M seconds of wall time")
       ->check(CLI::PositiveNumber);
   cmd.add_option("--keep", ck.keep, "numbered checkpoints kept (the newest K; default 3)")->check(CLI::PositiveNumber);
   cmd.add_option("--checkpoint-at", ck.at_master_times_s,
-                 "schedule stages: a checkpoint t<time>.h5 at the first advance boundary at or after each of "
-                 "these master times [s] (kept)")
+                 "schedule stages (the only ones with master time): a checkpoint t<time>.h5 at the first advance "
+                 "boundary at or after each of these master times [s] (kept)")
       ->delimiter(',')
       ->check(CLI::NonNegativeNumber);
 }
@@ -25,6 +26,7 @@ RunOptions ContinueArgs::run_options() const {
   RunOptions opt;
   opt.out_dir = out;
   opt.threads = threads;
+  opt.force = force;
   opt.checkpoints = checkpoints;
   return opt;
 }
@@ -36,6 +38,7 @@ void add_continue_options(CLI::App& cmd, ContinueArgs& a) {
       ->required();
   cmd.add_option("--out", a.out, "output folder")->required();
   cmd.add_option("--threads", a.threads, "OpenMP threads (default: the checkpoint's setting)");
+  cmd.add_flag("--force", a.force, "clear another run's files from the --out folder first");
   add_checkpoint_options(cmd, a.checkpoints);
 }
 
@@ -49,9 +52,12 @@ void add_run_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--threads", *threads, "OpenMP threads (default: the scenario's, else all)");
   auto sets = std::make_shared<std::vector<std::string>>();
   cmd->add_option("--set", *sets, "override a scenario value, e.g. --set sample.build.elements=2000");
+  auto force = std::make_shared<bool>(false);
+  cmd->add_flag("--force", *force,
+                "the --out folder may hold another run's files: they are removed first (a run folder holds one run)");
   auto ck = std::make_shared<CheckpointOptions>();
   add_checkpoint_options(*cmd, *ck);
-  cmd->callback([&exit_code, scenario, out, threads, sets, ck] {
+  cmd->callback([&exit_code, scenario, out, threads, sets, ck, force] {
     exit_code = guarded([&] {
       const dem::Scenario sc = scenario->empty()
                                    ? dem::parse_scenario(dem::apply_overrides(kDefaultScenario, *sets, kDefaultScenarioName),
@@ -60,6 +66,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
       RunOptions opt;
       opt.out_dir = out->empty() ? std::filesystem::path("out") / sc.name : std::filesystem::path(*out);
       opt.threads = *threads;
+      opt.force = *force;
       opt.checkpoints = *ck;
       run_scenario(sc, opt);
     });

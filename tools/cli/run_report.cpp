@@ -10,21 +10,23 @@ namespace thermodem {
 using nlohmann::json;
 
 // The analytic references of section 2-3 for the scenario's reference phases: Hashin-Shtrikman
-// bounds at the achieved inclusion fraction and Selsing's pressure for the total cooling.
-void add_references(const dem::Scenario& sc, double fraction, json& summary) {
+// bounds at the achieved inclusion fraction and Selsing's pressure for the cooling the stages
+// do below their start (none when they do not cool below it).
+void add_references(const dem::Scenario& sc, double fraction, double T_start_K, json& summary) {
   if (!sc.reference) return;
   const dem::HashinShtrikman hs = dem::hashin_shtrikman(sc.reference->matrix, sc.reference->inclusion, fraction);
   summary["E_lower_Pa"] = hs.E_lower_Pa;
   summary["E_upper_Pa"] = hs.E_upper_Pa;
   summary["alpha_lower_per_K"] = hs.alpha_lower_per_K;
   summary["alpha_upper_per_K"] = hs.alpha_upper_per_K;
-  double T = sc.initial_temperature_K, T_min = T;
+  double T = T_start_K, T_min = T;
   for (const dem::Stage& st : sc.stages)
     if (const auto* d = std::get_if<dem::DilatometryStage>(&st)) T_min = std::min(T_min, T += d->delta_T_K);
     else if (const auto* sch = std::get_if<dem::ScheduleStage>(&st))
       for (const dem::SchedulePoint& p : sch->points) T_min = std::min(T_min, T = p.T_K);
-  summary["selsing_pressure_Pa"] =
-      dem::selsing_pressure(sc.reference->matrix, sc.reference->inclusion, sc.initial_temperature_K - T_min);
+  if (!(T_min < T_start_K)) return;
+  summary["selsing_cooling_K"] = T_start_K - T_min;
+  summary["selsing_pressure_Pa"] = dem::selsing_pressure(sc.reference->matrix, sc.reference->inclusion, T_start_K - T_min);
 }
 
 // One line per measured macro value beside its Hashin-Shtrikman bounds.
@@ -37,9 +39,12 @@ void print_references(const json& s) {
     std::printf("alpha_M = %.4e 1/K; Hashin-Shtrikman (Levin) bounds [%.4e, %.4e] 1/K\n",
                 s["alpha_M_per_K"]["mean"].get<double>(), s["alpha_lower_per_K"].get<double>(),
                 s["alpha_upper_per_K"].get<double>());
-  std::printf("broken bonds %llu of %llu (damage %.4f); Selsing pressure for this cooling %.2f MPa\n",
-              s["broken_bonds"].get<unsigned long long>(), s["bonds"].get<unsigned long long>(),
-              s["damage"].get<double>(), s["selsing_pressure_Pa"].get<double>() / 1e6);
+  std::printf("broken bonds %llu of %llu (damage %.4f)", s["broken_bonds"].get<unsigned long long>(),
+              s["bonds"].get<unsigned long long>(), s["damage"].get<double>());
+  if (s.contains("selsing_pressure_Pa"))
+    std::printf("; Selsing pressure for the %.1f K cooling %.2f MPa", s["selsing_cooling_K"].get<double>(),
+                s["selsing_pressure_Pa"].get<double>() / 1e6);
+  std::printf("\n");
 }
 
 // breaks.csv: every bond break, in the order they happened.
@@ -70,8 +75,12 @@ void summarise_stage(const json& r, json& summary) {
 }
 
 // One or two lines per stage with its measured values.
-void print_stage_results(const json& stages) {
-  for (const json& r : stages) {
+void print_stage_results(const json& stages, const json& timings) {
+  for (std::size_t k = 0; k < stages.size(); ++k) {
+    const json& r = stages[k];
+    json timing;
+    for (const json& t : timings)
+      if (t["stage"] == k) timing = t;
     if (r["type"] == "dilatometry")
       std::printf("dilatometry %+.1f K: alpha_M = (%.5e, %.5e, %.5e) 1/K, residual force ratio %.2e\n",
                   r["T_end_K"].get<double>() - r["T_start_K"].get<double>(),
@@ -92,18 +101,23 @@ void print_stage_results(const json& stages) {
                   r["E_M_Pa"].get<double>() / 1e9, r["E_M_fit_Pa"].get<double>() / 1e9, r["nu_M"].get<double>(),
                   r["nu_M_y"].get<double>(), r["nu_M_z"].get<double>());
     if (r["type"] == "schedule")
-      std::printf("schedule to t = %.6g s: T %.2f -> %.2f K, %llu advances, %llu iterations, %llu bonds broke, "
-                  "eps_xx = %.4e, %zu checkpoints (%.2f s writing, %.2f %% of the stage's %.1f s)\n",
+      std::printf("schedule to t = %.6g s: T %.2f -> %.2f K (range %.2f .. %.2f K), %llu advances, %llu iterations, "
+                  "%llu bonds broke, eps_xx = %.4e\n",
                   r["master_time_s"].get<double>(), r["T_start_K"].get<double>(), r["T_end_K"].get<double>(),
-                  r["advances"].get<unsigned long long>(), r["iterations"].get<unsigned long long>(),
-                  r["broken_bonds"].get<unsigned long long>(), r["strain_end"]["x"].get<double>(),
-                  r["checkpoints"].get<std::size_t>(), r["checkpoint_write_s"].get<double>(),
-                  100.0 * r["checkpoint_write_s"].get<double>() / std::max(r["wall_s"].get<double>(), 1e-9),
-                  r["wall_s"].get<double>());
+                  r["T_min_K"].get<double>(), r["T_max_K"].get<double>(), r["advances"].get<unsigned long long>(),
+                  r["iterations"].get<unsigned long long>(), r["broken_bonds"].get<unsigned long long>(),
+                  r["strain_end"]["x"].get<double>());
+    if (r["type"] == "relax") std::printf("relax: %llu iterations\n", r["iterations"].get<unsigned long long>());
     if (r["type"] == "tensile" && r["failed"].get<bool>())
       std::printf("  failure: sigma_f_M = %.4g MPa at eps_xx = %.3e, %zu bonds broken\n",
                   r["sigma_f_M_Pa"].get<double>() / 1e6, r["strain_at_peak"].get<double>(),
                   r["broken_bonds"].get<std::size_t>());
+    if (!timing.is_null() && timing["checkpoints"].get<std::size_t>() > 0)
+      std::printf("  %zu checkpoint%s (%.2f s writing, %.2f %% of the stage's %.1f s)\n",
+                  timing["checkpoints"].get<std::size_t>(), timing["checkpoints"].get<std::size_t>() == 1 ? "" : "s",
+                  timing["checkpoint_write_s"].get<double>(),
+                  100.0 * timing["checkpoint_write_s"].get<double>() / std::max(timing["wall_s"].get<double>(), 1e-9),
+                  timing["wall_s"].get<double>());
   }
 }
 

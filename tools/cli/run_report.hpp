@@ -10,12 +10,14 @@
 
 namespace thermodem {
 
-// Hashin-Shtrikman bounds at `fraction` and Selsing's pressure for the scenario's total
-// cooling, when the scenario gives reference phases.
-void add_references(const dem::Scenario& sc, double fraction, nlohmann::json& summary);
+// Hashin-Shtrikman bounds at `fraction` and, when the scenario's stages starting at T_start_K
+// cool below it, Selsing's pressure for that cooling (selsing_cooling_K), when the scenario
+// gives reference phases.
+void add_references(const dem::Scenario& sc, double fraction, double T_start_K, nlohmann::json& summary);
 void print_references(const nlohmann::json& summary);
 void summarise_stage(const nlohmann::json& stage_result, nlohmann::json& summary);
-void print_stage_results(const nlohmann::json& stages);
+// `timings`: the timings.json entries ("stage": index) of the stages run by this process.
+void print_stage_results(const nlohmann::json& stages, const nlohmann::json& timings);
 void write_breaks(const dem::Engine& engine, const std::filesystem::path& file);
 
 }  // namespace thermodem

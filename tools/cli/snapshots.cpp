@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <limits>
+#include <map>
 #include <sstream>
 
 namespace thermodem {
@@ -32,6 +33,12 @@ class Appended {
   std::vector<char> bytes_;
 };
 
+std::string file_name(std::uint64_t iteration) {
+  char name[64];
+  std::snprintf(name, sizeof name, "snapshot_%012llu.vtu", static_cast<unsigned long long>(iteration));
+  return name;
+}
+
 void array_tag(std::ostream& o, const char* type, const char* name, int components, std::uint64_t offset) {
   o << "        <DataArray type=\"" << type << "\" Name=\"" << name << "\" NumberOfComponents=\"" << components
     << "\" format=\"appended\" offset=\"" << offset << "\"/>\n";
@@ -55,11 +62,6 @@ void Snapshots::write(const dem::Engine& engine) {
   const dem::ElementStore& el = engine.elements();
   const dem::BondStore& b = engine.bonds();
   const std::size_t n = el.size(), nb = b.size();
-  if (x0_.empty()) {
-    x0_ = el.position.x;
-    y0_ = el.position.y;
-    z0_ = el.position.z;
-  }
   std::vector<double> points(3 * n), displacement(3 * n), velocity(3 * n);
   std::vector<std::int32_t> broken_per_element(n, 0), phase(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -68,9 +70,9 @@ void Snapshots::write(const dem::Engine& engine) {
       points[3 * i + c] = x[c];
       velocity[3 * i + c] = v[c];
     }
-    displacement[3 * i] = x.x() - x0_[i];
-    displacement[3 * i + 1] = x.y() - y0_[i];
-    displacement[3 * i + 2] = x.z() - z0_[i];
+    displacement[3 * i] = x.x() - el.reference_position.x[i];  // since bonding
+    displacement[3 * i + 1] = x.y() - el.reference_position.y[i];
+    displacement[3 * i + 2] = x.z() - el.reference_position.z[i];
     phase[i] = el.phase[i];
   }
   std::vector<std::int64_t> connectivity(2 * nb), offsets(nb);
@@ -130,8 +132,7 @@ void Snapshots::write(const dem::Engine& engine) {
   array_tag(head, "UInt8", "types", 1, data.add(cell_types));
   head << "      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n  <AppendedData encoding=\"raw\">\n   _";
 
-  char name[64];
-  std::snprintf(name, sizeof name, "snapshot_%012llu.vtu", static_cast<unsigned long long>(engine.iteration()));
+  const std::string name = file_name(engine.iteration());
   AtomicFile f(dir_ / name);
   f.stream() << head.str();
   f.stream().write(data.bytes().data(), static_cast<std::streamsize>(data.bytes().size()));
@@ -139,6 +140,39 @@ void Snapshots::write(const dem::Engine& engine) {
   f.commit();
   last_ = engine.iteration();
   written_.push_back({time.front(), std::string("snapshots/") + name});
+  write_collection();
+}
+
+void Snapshots::restore(const std::filesystem::path& from_dir, std::uint64_t iteration, double dt_s) {
+  if (!enabled()) return;
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path from = from_dir / "snapshots";
+  const bool here = fs::equivalent(from, dir_, ec);
+  std::map<std::uint64_t, fs::path> found;  // by iteration
+  for (const auto& e : fs::directory_iterator(from, ec)) {
+    const std::string n = e.path().filename().string();
+    if (n.size() != 25 || n.rfind("snapshot_", 0) != 0 || e.path().extension() != ".vtu") continue;
+    const std::string digits = n.substr(9, 12);
+    if (digits.find_first_not_of("0123456789") != std::string::npos) continue;
+    found[std::stoull(digits)] = e.path();
+  }
+  written_.clear();
+  last_ = std::numeric_limits<std::uint64_t>::max();
+  for (const auto& [it, file] : found) {
+    if (it > iteration) {  // written after the checkpoint
+      if (here) fs::remove(file, ec);
+      continue;
+    }
+    if (!here) {
+      const fs::path to = dir_ / file.filename();
+      fs::remove(to, ec);
+      fs::create_hard_link(file, to, ec);
+      if (ec) fs::copy_file(file, to, fs::copy_options::overwrite_existing);
+    }
+    written_.push_back({static_cast<double>(it) * dt_s, "snapshots/" + file_name(it)});
+    last_ = it;
+  }
   write_collection();
 }
 

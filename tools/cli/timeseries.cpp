@@ -1,10 +1,10 @@
 #include "cli/timeseries.hpp"
 
-#include "checkpoints/table_file.hpp"
 #include "virtual_tests/virtual_tests.hpp"
 
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 namespace thermodem {
 
@@ -24,15 +24,24 @@ constexpr Column kColumns[] = {
     {"broken_bonds", "1"}};
 constexpr std::size_t kNumeric = sizeof kColumns / sizeof kColumns[0];
 
+// The file's columns as written: iteration, time, stage (text), then kColumns.
+std::vector<CsvColumn> csv_columns() {
+  std::vector<CsvColumn> c = {{"iteration", "iteration", "1"}, {"time [s]", "time", "s"}, {"stage", "stage", "", true}};
+  for (const Column& k : kColumns)
+    c.push_back({std::string(k.name) + " [" + k.unit + "]", k.name, k.unit});
+  return c;
+}
+
 }  // namespace
 
 TimeSeries::TimeSeries(const std::filesystem::path& file, std::size_t every)
-    : file_(file), h5_file_(std::filesystem::path(file).replace_extension(".h5")), every_(every ? every : 1),
-      columns_(kNumeric) {
-  std::ostream& o = file_.stream();
-  o << "iteration,time [s],stage";
-  for (const Column& c : kColumns) o << ',' << c.name << " [" << c.unit << ']';
-  o << '\n';
+    : stream_(file), every_(every ? every : 1) {}
+
+void TimeSeries::start() {
+  stream_.start();
+  std::string header;
+  for (const CsvColumn& c : csv_columns()) header += (header.empty() ? "" : ",") + c.csv_name;
+  stream_.append(header + "\n");
 }
 
 void TimeSeries::begin_stage(const dem::Engine& engine, const std::string& stage) {
@@ -43,17 +52,21 @@ void TimeSeries::begin_stage(const dem::Engine& engine, const std::string& stage
   if (snapshots_) snapshots_->maybe_write(engine, true);
 }
 
+void TimeSeries::resume_stage(const std::string& stage, const dem::Vec3& length_start, double T_start_K) {
+  stage_ = stage;
+  L_start_ = length_start;
+  T_start_ = T_start_K;
+}
+
 void TimeSeries::observe(const dem::Engine& engine, const char* stage) {
   if (engine.iteration() % every_ == 0) write_row(engine, stage);
   if (snapshots_) snapshots_->maybe_write(engine);
 }
 
 void TimeSeries::commit() {
-  file_.commit();
-  std::vector<dem::TableColumn> numeric{{"iteration", "1", iteration_}, {"time", "s", time_}};
-  for (std::size_t c = 0; c < kNumeric; ++c) numeric.push_back({kColumns[c].name, kColumns[c].unit, columns_[c]});
-  dem::write_table_hdf5(h5_file_, "thermodem time series (the rows of timeseries.csv)", numeric,
-                        {{"stage", stages_}});
+  stream_.commit();
+  write_csv_as_hdf5(stream_.target(), std::filesystem::path(stream_.target()).replace_extension(".h5"), "timeseries",
+                    "thermodem time series (the rows of timeseries.csv)", csv_columns());
 }
 
 void TimeSeries::write_row(const dem::Engine& engine, const std::string& stage) {
@@ -81,7 +94,8 @@ void TimeSeries::write_row(const dem::Engine& engine, const std::string& stage) 
                                 engine.kinetic_energy(),
                                 static_cast<double>(engine.broken_bonds())};
   const double time_s = engine.iteration() * engine.time_step();
-  std::ostream& o = file_.stream();
+  std::ostringstream o;
+  o.precision(17);
   o << engine.iteration() << ',' << time_s << ',' << stage;
   for (std::size_t c = 0; c < kNumeric; ++c) {
     o << ',';
@@ -89,12 +103,9 @@ void TimeSeries::write_row(const dem::Engine& engine, const std::string& stage) 
       if (c + 1 == kNumeric) o << engine.broken_bonds();  // an integer, written as one
       else o << row[c];
     }
-    columns_[c].push_back(row[c]);
   }
   o << '\n';
-  iteration_.push_back(static_cast<double>(engine.iteration()));
-  time_.push_back(time_s);
-  stages_.push_back(stage);
+  stream_.append(o.str());
   if (snapshots_) snapshots_->maybe_write(engine);
 }
 
