@@ -1,11 +1,10 @@
 #!/usr/bin/env bash
 # Runs a scenario on 1 and on 2 threads and checks that both give the same bits: the final
 # checkpoints (h5diff, excluding /meta and /engine/threads, which legitimately differ:
-# checkpoints/FORMAT.md), timeseries.csv, breaks.csv and history.csv (cmp).
+# checkpoints/FORMAT.md), summary.json, timeseries.csv, breaks.csv and history.csv (cmp).
 #
 # Usage: tools/check_thread_identity.sh SCENARIO [OUTDIR] [-- EXTRA RUN ARGUMENTS...]
-#   SCENARIO  a scenario with a schedule stage (only schedule stages write checkpoints/final.h5),
-#             e.g. scenarios/benchmarks/damaged_vf45_100k.yaml
+#   SCENARIO  a scenario, e.g. scenarios/benchmarks/damaged_vf45_100k.yaml
 #   OUTDIR    where the two runs go, as OUTDIR/threads1 and OUTDIR/threads2
 #             (default: out/thread_identity/<scenario file name>); both are replaced
 #   after --  passed to both `thermodem run`s, e.g. -- --set sample.build.elements=10000
@@ -65,11 +64,12 @@ report() {
   local t=$1 dir=$outdir/threads$1 wall_var=wall_$1
   local s=$dir/summary.json
   [ -f "$s" ] || { echo "check_thread_identity: no $s" >&2; exit 1; }
-  python3 - "$s" "$t" "${!wall_var}" <<'PY'
+  python3 - "$s" "$t" "${!wall_var}" "$dir/timings.json" <<'PY'
 import json, sys
 s = json.load(open(sys.argv[1]))
+w = json.load(open(sys.argv[4]))
 print(f"{sys.argv[2]} thread(s): {s['elements']} elements, {s['bonds']} bonds, {s['broken_bonds']} broken, "
-      f"{s['iterations']} iterations, wall {sys.argv[3]} s (summary wall_s {s['wall_s']:.1f} s, packing included)")
+      f"{s['iterations']} iterations, wall {sys.argv[3]} s (timings.json wall_s {w['wall_s']:.1f} s, packing included)")
 PY
 }
 
@@ -96,7 +96,7 @@ else
   printf '%s\n' "$h5out" | grep -v 'not comparable' | head -n 20
   status=1
 fi
-files=(timeseries.csv breaks.csv)
+files=(summary.json timeseries.csv breaks.csv)
 [ -f "$a/history.csv" ] && files+=(history.csv)
 for f in "${files[@]}"; do
   if out=$(cmp "$a/$f" "$b/$f" 2>&1); then

@@ -1,10 +1,10 @@
 #!/usr/bin/python3
-"""Plots the stepper history a checkpoint carries (its /history group, read with h5py): the
-mean strain and the broken bonds against temperature, one colour per leg of the thermal
-schedule (a leg ends where the temperature turns), and prints one line per leg.
-A checkpoint of a branch carries the whole chain: the run it branched from, then the branch.
-Usage: /usr/bin/python3 tools/plot_history.py CHECKPOINT.h5 [OUT.png]
-(default OUT: CHECKPOINT with .h5 replaced by _history.png)"""
+"""Plots the stepper history of a run (its history.h5, /history group, read with h5py; the rows
+of history.csv): the mean strain and the broken bonds against temperature, one colour per leg
+of the thermal schedule (a leg ends where the temperature turns), and prints one line per leg.
+A branch's history holds the whole chain: the run it branched from, then the branch.
+Usage: /usr/bin/python3 tools/plot_history.py RUN_DIR|HISTORY.h5 [OUT.png]
+(default OUT: RUN_DIR/history.png, or HISTORY.h5 with .h5 replaced by .png)"""
 import pathlib
 import sys
 
@@ -38,7 +38,9 @@ def main(argv):
         print(__doc__, file=sys.stderr)
         sys.exit(2)
     src = pathlib.Path(argv[1])
-    out = pathlib.Path(argv[2]) if len(argv) == 3 else src.with_name(src.stem + "_history.png")
+    if src.is_dir():
+        src = src / "history.h5"
+    out = pathlib.Path(argv[2]) if len(argv) == 3 else src.with_suffix(".png")
     try:
         with h5py.File(src, "r") as f:
             h = f["history"]
@@ -48,7 +50,7 @@ def main(argv):
             broken = h["broken_bonds"][()].astype(float)
             bonds = h["bonds"][()]
     except (OSError, KeyError) as e:
-        print(f"plot_history.py: {src}: not a thermodem checkpoint with a /history group ({e})", file=sys.stderr)
+        print(f"plot_history.py: {src}: not a thermodem history.h5 with a /history group ({e})", file=sys.stderr)
         sys.exit(2)
     if len(T) == 0:
         print(f"plot_history.py: {src}: the history is empty", file=sys.stderr)

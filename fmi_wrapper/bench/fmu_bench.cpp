@@ -61,6 +61,14 @@ int main(int argc, char** argv) {
     ok(in->get_real(vr("T_sample"), T), "T");
     std::printf("initialization: %.3f s (%d bonds, T = %.2f K)\n", seconds(t0, t1), bonds, T);
     double t = 0;
+    // GetFMUstate, then SerializeFMUstate into `bytes`; their times [s].
+    auto get_and_serialize = [&](void*& s, std::vector<std::uint8_t>& bytes) {
+      const auto a = Clock::now();
+      ok(in->get_state(&s), "GetFMUstate");
+      const auto b = Clock::now();
+      ok(in->serialize_state(s, bytes), "SerializeFMUstate");
+      return std::make_pair(seconds(a, b), seconds(b, Clock::now()));
+    };
     if (!measure_at.empty()) {
       std::printf("%10s  %12s  %14s  %14s\n", "doSteps", "GetFMUstate s", "serialized B", "Serialize s");
       long done = 0;
@@ -72,13 +80,9 @@ int main(int argc, char** argv) {
           t += 1.0;
         }
         void* s = nullptr;
-        const auto a = Clock::now();
-        ok(in->get_state(&s), "GetFMUstate");
-        const auto b = Clock::now();
         std::vector<std::uint8_t> bytes;
-        ok(in->serialize_state(s, bytes), "SerializeFMUstate");
-        const auto c = Clock::now();
-        std::printf("%10ld  %12.4f  %14zu  %14.4f\n", n, seconds(a, b), bytes.size(), seconds(b, c));
+        const auto [get_s, serialize_s] = get_and_serialize(s, bytes);
+        std::printf("%10ld  %12.4f  %14zu  %14.4f\n", n, get_s, bytes.size(), serialize_s);
         std::fflush(stdout);
         in->free_state(&s);
       }
@@ -98,11 +102,8 @@ int main(int argc, char** argv) {
                   it1 - it0, 1e3 * seconds(a, b) / std::max(1, it1 - it0));
     }
     void* s = nullptr;
-    const auto a = Clock::now();
-    ok(in->get_state(&s), "GetFMUstate");
-    const auto b = Clock::now();
     std::vector<std::uint8_t> bytes;
-    ok(in->serialize_state(s, bytes), "SerializeFMUstate");
+    const auto [get_s, serialize_s] = get_and_serialize(s, bytes);
     const auto c = Clock::now();
     void* r = nullptr;
     ok(in->deserialize_state(bytes, &r), "DeSerializeFMUstate");
@@ -110,7 +111,7 @@ int main(int argc, char** argv) {
     const auto d = Clock::now();
     std::printf("GetFMUstate: %.3f s; SerializedFMUstateSize + SerializeFMUstate: %.3f s, %zu bytes (%.1f MB); "
                 "DeSerialize + SetFMUstate: %.3f s\n",
-                seconds(a, b), seconds(b, c), bytes.size(), bytes.size() / 1e6, seconds(c, d));
+                get_s, serialize_s, bytes.size(), bytes.size() / 1e6, seconds(c, d));
     in->free_state(&s);
     in->free_state(&r);
     ok(in->terminate(), "terminate");

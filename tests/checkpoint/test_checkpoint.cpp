@@ -3,6 +3,7 @@
 #include "builder/sample_builder.hpp"
 #include "checkpoints/checkpoint.hpp"
 #include "checkpoints/checkpoint_testing.hpp"
+#include "stepper/stepper.hpp"
 #include "support/lattice.hpp"
 
 #include <catch2/catch.hpp>
@@ -11,6 +12,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -94,7 +96,7 @@ StepperState make_stepper() {
   s.input_eps[1] = -0.0;
   s.input_eps[2] = 4.9e-324;
   s.reference_length = Vec3(6e-4, 6e-4 + 1e-19, 1.0 / 3.0);
-  for (int k = 0; k < 3; ++k) {
+  for (int k = 0; k < 3; ++k) {  // three advances' records, folded into the digest
     HistoryRecord r;
     r.master_dt_s = 0.1 + k / 7.0;
     r.input_T_K = 300 + k / 3.0;
@@ -108,8 +110,39 @@ StepperState make_stepper() {
     r.outputs.eps[2] = 1e-4 / (k + 1.0);
     r.outputs.broken_bonds = k;
     r.outputs.bonds = 1000 + k;
-    s.history.push_back(r);
+    s.history = extended(s.history, r);
   }
+  return s;
+}
+
+// A tensile test's state mid-way, every field away from its default.
+StageState make_stage() {
+  StageState s;
+  s.kind = StageKind::tensile;
+  s.step = 1234;
+  s.first_iteration = 99;
+  s.T_start_K = 293.15 + 1.0 / 3.0;
+  s.length_start = Vec3(6e-4, 6e-4 - 1e-19, 5.9e-4);
+  s.broken_start = 17;
+  for (int k = 0; k < 2; ++k) {
+    FitSums f;
+    for (int m = 0; m < 5 + k; ++m) f.add(1e-6 * (m + 1) / 3.0, Vec3(m / 7.0, -m / 9.0, 1e9 * m));
+    s.fits.push_back(f);
+  }
+  s.first_break_T_K = 611.25;
+  s.holding = true;
+  s.hold_step = 5;
+  s.breaking_before = false;
+  s.eps = Vec3(1e-4 / 3, -2e-5, -0.0);
+  s.eps_peak = Vec3(9e-5, -1.9e-5, 4.9e-324);
+  s.peak_Pa = 1.0e7 / 3.0;
+  s.failed = true;
+  s.sigma_f_M_Pa = 1.0e7 / 3.0;
+  s.strain_at_peak = 9e-5;
+  s.master_time_s = 8600.0 / 7.0;
+  s.T_min_K = 293.15;
+  s.T_max_K = 493.15;
+  s.records_start = 3;
   return s;
 }
 
@@ -120,7 +153,12 @@ Checkpoint make_checkpoint(const Engine& e) {
   c.scenario_text = "# a scenario\nsample:\n  lattice: 6\nmaterials: {glass: {E_mu: 5.2e12 Pa}}\n  é ü\n";
   c.engine = e.state();
   c.stepper = make_stepper();
-  c.meta = {"2024-06-11T12:00:00Z", "testhost", "/tmp/run", 12.5, "/tmp/scenarios"};
+  c.stage = make_stage();
+  c.run.stage_index = 2;
+  c.run.results = R"({"sample": {"name": "checkpoint-test", "E_lower_Pa": 1.0689e11}, "stages": [{"type": "relax"}]})";
+  c.run.timeseries = {12345, 0x0123456789abcdefull};
+  c.run.history = {678, 0xfedcba9876543210ull};
+  c.meta = {"2024-06-11T12:00:00Z", "testhost", "/tmp/run", 12.5, "/tmp/scenarios", "0123456789abcdef"};
   return c;
 }
 
@@ -147,6 +185,12 @@ void check_same(const Checkpoint& a, const Checkpoint& b) {
   CHECK(a.meta.host == b.meta.host);
   CHECK(a.meta.run_directory == b.meta.run_directory);
   CHECK_SAME(meta.wall_seconds);
+  CHECK(a.meta.scenario_directory == b.meta.scenario_directory);
+  CHECK(a.meta.run_id == b.meta.run_id);
+  CHECK(a.run.stage_index == b.run.stage_index);
+  CHECK(a.run.results == b.run.results);
+  CHECK((a.run.timeseries.bytes == b.run.timeseries.bytes && a.run.timeseries.checksum == b.run.timeseries.checksum));
+  CHECK((a.run.history.bytes == b.run.history.bytes && a.run.history.checksum == b.run.history.checksum));
 
   CHECK(a.engine.settings.integrator.scheme == b.engine.settings.integrator.scheme);
   CHECK_SAME(engine.settings.integrator.phi);
@@ -201,15 +245,34 @@ void check_same(const Checkpoint& a, const Checkpoint& b) {
   CHECK_SAME(stepper.input_T_K);
   CHECK_SAME(stepper.input_eps);
   CHECK_SAME(stepper.reference_length);
-  REQUIRE(a.stepper.history.size() == b.stepper.history.size());
-  for (std::size_t k = 0; k < a.stepper.history.size(); ++k) {
-    const HistoryRecord &p = a.stepper.history[k], &q = b.stepper.history[k];
-    CHECK((same(p.master_dt_s, q.master_dt_s) && same(p.input_T_K, q.input_T_K) && same(p.input_eps, q.input_eps)));
-    CHECK((same(p.outputs.master_time_s, q.outputs.master_time_s) && p.outputs.iteration == q.outputs.iteration &&
-           same(p.outputs.T_K, q.outputs.T_K) && same(p.outputs.sigma_Pa, q.outputs.sigma_Pa) &&
-           same(p.outputs.eps, q.outputs.eps) && p.outputs.broken_bonds == q.outputs.broken_bonds &&
-           p.outputs.bonds == q.outputs.bonds));
+  CHECK(a.stepper.history.records == b.stepper.history.records);
+  CHECK(a.stepper.history.checksum == b.stepper.history.checksum);
+
+  CHECK(a.stage.kind == b.stage.kind);
+  CHECK(a.stage.step == b.stage.step);
+  CHECK(a.stage.first_iteration == b.stage.first_iteration);
+  CHECK_SAME(stage.T_start_K);
+  CHECK_SAME(stage.length_start);
+  CHECK(a.stage.broken_start == b.stage.broken_start);
+  REQUIRE(a.stage.fits.size() == b.stage.fits.size());
+  for (std::size_t k = 0; k < a.stage.fits.size(); ++k) {
+    const FitSums &p = a.stage.fits[k], &q = b.stage.fits[k];
+    CHECK((p.n == q.n && same(p.sx, q.sx) && same(p.sxx, q.sxx) && same(p.sy, q.sy) && same(p.sxy, q.sxy)));
   }
+  CHECK_SAME(stage.first_break_T_K);
+  CHECK(a.stage.holding == b.stage.holding);
+  CHECK(a.stage.hold_step == b.stage.hold_step);
+  CHECK(a.stage.breaking_before == b.stage.breaking_before);
+  CHECK_SAME(stage.eps);
+  CHECK_SAME(stage.eps_peak);
+  CHECK_SAME(stage.peak_Pa);
+  CHECK(a.stage.failed == b.stage.failed);
+  CHECK_SAME(stage.sigma_f_M_Pa);
+  CHECK_SAME(stage.strain_at_peak);
+  CHECK_SAME(stage.master_time_s);
+  CHECK_SAME(stage.T_min_K);
+  CHECK_SAME(stage.T_max_K);
+  CHECK(a.stage.records_start == b.stage.records_start);
 }
 
 // Iterates both engines n more steps and requires the same motion and damage, bit for bit.
@@ -246,7 +309,72 @@ TEST_CASE("the checkpoint fixture has broken bonds and a history", "[checkpoint]
   CHECK(e.broken_bonds() > 0);
   CHECK(e.broken_bonds() < e.bonds().size());
   CHECK(e.break_log().size() == e.broken_bonds());
-  CHECK(make_stepper().history.size() == 3);
+  CHECK(make_stepper().history.records == 3);
+  CHECK(make_stage().fits.size() == 2);
+}
+
+// The digest folds each record's 16 words, little-endian, in the documented order
+// (FORMAT.md): written out here by hand, independently of extended().
+TEST_CASE("the history digest is FNV-1a over each record's 16 words in order", "[checkpoint]") {
+  HistoryRecord r;
+  r.master_dt_s = 10;
+  r.input_T_K = 283.15;
+  r.input_eps[1] = 1e-5;
+  r.outputs.master_time_s = 20;
+  r.outputs.iteration = 123456789;
+  r.outputs.T_K = 283.15 - 1e-13;
+  r.outputs.sigma_Pa[2] = -4.5e6;
+  r.outputs.eps[0] = -1.9e-4;
+  r.outputs.broken_bonds = 42;
+  r.outputs.bonds = 13311;
+  unsigned char words[16 * 8];
+  const auto put = [&](int k, const void* v) { std::memcpy(words + 8 * k, v, 8); };
+  put(0, &r.master_dt_s);
+  put(1, &r.input_T_K);
+  for (int a = 0; a < 3; ++a) put(2 + a, &r.input_eps[a]);
+  put(5, &r.outputs.master_time_s);
+  put(6, &r.outputs.iteration);
+  put(7, &r.outputs.T_K);
+  for (int a = 0; a < 3; ++a) put(8 + a, &r.outputs.sigma_Pa[a]);
+  for (int a = 0; a < 3; ++a) put(11 + a, &r.outputs.eps[a]);
+  put(14, &r.outputs.broken_bonds);
+  put(15, &r.outputs.bonds);
+  std::uint64_t h = 14695981039346656037ull;  // FNV-1a 64 by its definition
+  for (unsigned char b : words) h = (h ^ b) * 1099511628211ull;
+  const HistoryDigest one = extended(HistoryDigest{}, r);
+  CHECK(one.records == 1);
+  CHECK(one.checksum == h);
+  // Order matters: two records in the other order give another digest; one ulp changes it.
+  HistoryRecord s = r;
+  s.outputs.iteration += 1;
+  CHECK(extended(extended({}, r), s).checksum != extended(extended({}, s), r).checksum);
+  s = r;
+  s.outputs.eps[0] = std::nextafter(s.outputs.eps[0], 0.0);
+  CHECK(extended({}, s).checksum != one.checksum);
+}
+
+// DESIGN §4: a checkpoint's cost does not grow with the length of the history. A stepper
+// advanced 10 and 2,000 times (at a constant temperature: no ramp) gives checkpoints and state
+// buffers of the same size.
+TEST_CASE("a checkpoint's size does not grow with the number of advances", "[checkpoint]") {
+  TempDir dir("bounded");
+  EngineSettings settings;
+  settings.threads = 1;
+  Stepper st(Engine(testing::cubic_lattice(5, kA), {testing::glass()}, settings), StepperSettings{});
+  auto sizes = [&] {
+    Checkpoint c;
+    c.engine = st.engine().state();
+    c.stepper = st.state();
+    write_checkpoint(c, dir.path / "c.h5");
+    return std::make_pair(fs::file_size(dir.path / "c.h5"), serialize_checkpoint(c).size());
+  };
+  for (int k = 0; k < 10; ++k) st.advance(1.0);
+  const auto few = sizes();
+  for (int k = 0; k < 1990; ++k) st.advance(1.0);
+  REQUIRE(st.state().history.records == 2000);
+  const auto many = sizes();
+  CHECK(many.first == few.first);
+  CHECK(many.second == few.second);
 }
 
 TEST_CASE("HDF5 checkpoint round trip is bit-exact and a restart continues bit for bit", "[checkpoint]") {
@@ -294,7 +422,12 @@ TEST_CASE("an empty checkpoint with zero-length datasets and set scalars round t
   c.stepper.input_T_K = 310;
   c.stepper.input_eps[1] = 1e-5;
   c.stepper.reference_length = Vec3(1e-3, 2e-3, 3e-3);
-  c.meta = {"2024-01-01T00:00:00Z", "", "", std::numeric_limits<double>::infinity(), ""};
+  c.stepper.history = {5, 0x1122334455667788ull};
+  c.stage.kind = StageKind::schedule;
+  c.stage.step = 4;
+  c.stage.master_time_s = 40;
+  c.run.stage_index = 1;
+  c.meta = {"2024-01-01T00:00:00Z", "", "", std::numeric_limits<double>::infinity(), "", "fedcba9876543210"};
   write_checkpoint(c, dir.path / "empty.h5");
   check_same(c, read_checkpoint(dir.path / "empty.h5"));
   const auto buf = serialize_checkpoint(c);
@@ -308,7 +441,7 @@ TEST_CASE("the same checkpoint writes the same bytes and h5diff excluding meta s
   std::this_thread::sleep_for(std::chrono::milliseconds(1100));  // a timestamp would differ now
   write_checkpoint(c, dir.path / "b.h5");
   CHECK(bytes_of(dir.path / "a.h5") == bytes_of(dir.path / "b.h5"));
-  c.meta = {"2025-01-01T00:00:00Z", "otherhost", "/elsewhere", 99.0, "/elsewhere"};
+  c.meta = {"2025-01-01T00:00:00Z", "otherhost", "/elsewhere", 99.0, "/elsewhere", "another run"};
   write_checkpoint(c, dir.path / "c.h5");
   if (std::system("command -v h5diff >/dev/null 2>&1") != 0) {
     WARN("h5diff not found: the /meta exclusion is not checked");
@@ -364,7 +497,10 @@ TEST_CASE("unreadable checkpoint files raise CheckpointError naming the fault", 
     detail::CheckpointDefects d;
     d.format_version = kCheckpointFormatVersion + 1;
     detail::write_checkpoint_for_test(c, bad, d);
-    CHECK_THROWS_WITH(read_checkpoint(bad), Contains("bad.h5") && Contains("version 3") && Contains("reads version 2"));
+    CHECK_THROWS_WITH(read_checkpoint(bad), Contains("bad.h5") && Contains("version 4") && Contains("reads version 3"));
+    d.format_version = 2;  // with the whole history in every file
+    detail::write_checkpoint_for_test(c, bad, d);
+    CHECK_THROWS_WITH(read_checkpoint(bad), Contains("version 2") && Contains("reads version 3"));
   }
   SECTION("format") {
     detail::CheckpointDefects d;
@@ -377,9 +513,12 @@ TEST_CASE("unreadable checkpoint files raise CheckpointError naming the fault", 
     d.omit_path = "/elements/reference_position_x";
     detail::write_checkpoint_for_test(c, bad, d);
     CHECK_THROWS_WITH(read_checkpoint(bad), Contains("missing dataset /elements/reference_position_x"));
-    d.omit_path = "/history";
+    d.omit_path = "/stage";
     detail::write_checkpoint_for_test(c, bad, d);
-    CHECK_THROWS_WITH(read_checkpoint(bad), Contains("missing group /history"));
+    CHECK_THROWS_WITH(read_checkpoint(bad), Contains("missing group /stage"));
+    d.omit_path = "/run/results";
+    detail::write_checkpoint_for_test(c, bad, d);
+    CHECK_THROWS_WITH(read_checkpoint(bad), Contains("missing dataset /run/results"));
   }
   SECTION("inconsistent sizes") {
     Checkpoint short_broken = c;
@@ -391,6 +530,12 @@ TEST_CASE("unreadable checkpoint files raise CheckpointError naming the fault", 
     detail::write_checkpoint_for_test(short_broken, bad, d);
     CHECK_THROWS_WITH(read_checkpoint(bad),
                       Contains("inconsistent sizes") && Contains("/bonds/broken") && Contains("/bonds/i"));
+  }
+  SECTION("an unknown stage kind") {
+    Checkpoint wrong = c;
+    wrong.stage.kind = static_cast<StageKind>(kStageKindCount);
+    write_checkpoint(wrong, bad);
+    CHECK_THROWS_WITH(read_checkpoint(bad), Contains("/stage/kind") && Contains("not a known value"));
   }
   SECTION("a bond naming a missing element") {
     Checkpoint wrong = c;
@@ -412,8 +557,8 @@ TEST_CASE("damaged checkpoint state buffers raise CheckpointError", "[checkpoint
     CHECK_THROWS_WITH(deserialize_checkpoint(b.data(), 3), Contains("not a thermodem state"));
   }
   SECTION("version") {
-    b[8] = std::byte{1};  // a version-1 buffer (per-bond constants, no reference positions)
-    CHECK_THROWS_WITH(read(), Contains("version 1") && Contains("reads version 2"));
+    b[8] = std::byte{2};  // a version-2 buffer (the whole history in it)
+    CHECK_THROWS_WITH(read(), Contains("version 2") && Contains("reads version 3"));
   }
   SECTION("truncated") {
     b.resize(b.size() / 2);

@@ -113,3 +113,19 @@ TEST_CASE("bench with THERMODEM_ISA runs the narrower loops and ends in the same
   CHECK(bad.exit_code != 0);
   CHECK_THAT(bad.err, Catch::Contains("THERMODEM_ISA is 'avx9'") && Catch::Contains("expected x86-64-v4, x86-64-v3 or x86-64"));
 }
+
+// DESIGN §4: a checkpoint's cost does not grow with the length of the history (issue 18): the
+// checkpoint file and the state buffer are as large after 600 advances as after 5.
+TEST_CASE("bench --state-cost: the checkpoint and the state buffer do not grow with the advances", "[cli][bench]") {
+  const fs::path dir = scratch_dir("bench_state_cost");
+  const CliResult r = run_cli("bench --elements 300 --state-cost 600,5 --json", dir);
+  INFO(r.out << r.err);
+  REQUIRE(r.exit_code == 0);
+  const std::vector<nlohmann::json> a = json_lines(r.out);
+  REQUIRE(a.size() == 2);
+  CHECK(a[0]["advances"] == 5);  // sorted
+  CHECK(a[1]["advances"] == 600);
+  CHECK(a[0]["checkpoint_bytes"].get<long>() > 10000);
+  CHECK(a[1]["checkpoint_bytes"] == a[0]["checkpoint_bytes"]);
+  CHECK(a[1]["state_buffer_bytes"] == a[0]["state_buffer_bytes"]);
+}

@@ -40,8 +40,10 @@ TEST_CASE("check_thread_identity: 1 and 2 threads break the same bonds on a dama
                         Contains("breaks.csv: identical") && Contains("\nidentical\n"));
   const auto s1 = nlohmann::json::parse(slurp(dir / "runs" / "threads1" / "summary.json"));
   const auto s2 = nlohmann::json::parse(slurp(dir / "runs" / "threads2" / "summary.json"));
-  CHECK(s1["threads"] == 1);
-  CHECK(s2["threads"] == 2);
+  // The thread count is not physics: it is in timings.json, and the summaries are the same bytes.
+  CHECK(nlohmann::json::parse(slurp(dir / "runs" / "threads1" / "timings.json"))["threads"] == 1);
+  CHECK(nlohmann::json::parse(slurp(dir / "runs" / "threads2" / "timings.json"))["threads"] == 2);
+  CHECK(slurp(dir / "runs" / "threads1" / "summary.json") == slurp(dir / "runs" / "threads2" / "summary.json"));
   CHECK(s1["broken_bonds"].get<long>() > 0);  // the short variant breaks bonds too
   CHECK(s1["broken_bonds"] == s2["broken_bonds"]);
   CHECK_THAT(r.out, Contains("1 thread(s): 2000 elements") && Contains("2 thread(s): 2000 elements"));

@@ -35,7 +35,7 @@ StepperOutputs cool(double h, StepperSettings s) {
     st.set_temperature(723.15 - 100.0 * k / steps);
     st.advance(h);
   }
-  REQUIRE(st.state().history.size() == static_cast<std::size_t>(steps));
+  REQUIRE(st.state().history.records == static_cast<std::uint64_t>(steps));
   return st.outputs();
 }
 

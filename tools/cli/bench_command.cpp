@@ -155,16 +155,18 @@ CheckpointSpeed bench_checkpoint(const dem::SampleGeometry& g, int repeats, cons
 // and stepper state; HDF5 file, fsync included) and the state buffer an FMU state serializes
 // (serialize_checkpoint), median of `repeats` each.
 void bench_state_cost(const dem::SampleGeometry& g, const std::vector<std::uint64_t>& at, int repeats,
-                      const std::filesystem::path& dir) {
+                      const std::filesystem::path& dir, bool json) {
   dem::EngineSettings s;
   s.threads = 1;
   dem::Engine engine(g, {bench_glass()}, s);
   engine.set_breaking(false);
   dem::Stepper stepper(std::move(engine), dem::StepperSettings{});
   const std::filesystem::path file = dir / ("thermodem-bench-state-" + std::to_string(::getpid()) + ".h5");
-  std::printf("state cost against advances (%zu elements; medians of %d):\n", g.size(), repeats);
-  std::printf("  %10s  %14s  %12s  %14s  %13s\n", "advances", "checkpoint B", "write s", "state buffer B",
-              "serialize s");
+  if (!json) {
+    std::printf("state cost against advances (%zu elements; medians of %d):\n", g.size(), repeats);
+    std::printf("  %10s  %14s  %12s  %14s  %13s\n", "advances", "checkpoint B", "write s", "state buffer B",
+                "serialize s");
+  }
   std::uint64_t done = 0;
   for (std::uint64_t n : at) {
     const auto t_adv = Clock::now();
@@ -191,10 +193,16 @@ void bench_state_cost(const dem::SampleGeometry& g, const std::vector<std::uint6
       }
       se.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
     }
-    std::printf("  %10llu  %14llu  %12.4f  %14zu  %13.4f   (advances took %.2f s)\n",
-                static_cast<unsigned long long>(n),
-                static_cast<unsigned long long>(std::filesystem::file_size(file)), median(w), buffer_bytes, median(se),
-                adv_s);
+    const auto file_bytes = static_cast<unsigned long long>(std::filesystem::file_size(file));
+    if (json)
+      std::cout << nlohmann::json{{"elements", g.size()},         {"advances", n},
+                                  {"checkpoint_bytes", file_bytes}, {"checkpoint_write_s", median(w)},
+                                  {"state_buffer_bytes", buffer_bytes}, {"serialize_s", median(se)}}
+                       .dump()
+                << std::endl;
+    else
+      std::printf("  %10llu  %14llu  %12.4f  %14zu  %13.4f   (advances took %.2f s)\n",
+                  static_cast<unsigned long long>(n), file_bytes, median(w), buffer_bytes, median(se), adv_s);
     std::fflush(stdout);
   }
   std::filesystem::remove(file);
@@ -307,7 +315,8 @@ void add_bench_command(CLI::App& app, int& exit_code) {
         spec.box_side_m = 2.2e-3 * std::cbrt(static_cast<double>(spec.elements) / 10000.0);
         sc.sample.build = spec;
         dem::SampleStats stats;
-        bench_state_cost(obtain_sample(sc, stats), at, std::min(*repeats, 3), std::filesystem::temp_directory_path());
+        bench_state_cost(obtain_sample(sc, stats), at, std::min(*repeats, 3), std::filesystem::temp_directory_path(),
+                         *json_out);
         return;
       }
       std::vector<dem::SampleGeometry> kept;  // for --scaling

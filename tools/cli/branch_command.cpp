@@ -8,6 +8,8 @@
 #include "cli/commands.hpp"
 #include "cli/run.hpp"
 
+#include <algorithm>
+
 namespace thermodem {
 namespace {
 
@@ -16,13 +18,18 @@ bool is_csv(const std::string& file) {
   return ext == ".csv" || ext == ".CSV";
 }
 
-// A CSV schedule carries only the points: the branch steps as the stage the checkpoint was
-// written in did (master step, ramp limit, relaxation), so a branch of a run continues the
-// way the run went. A YAML schedule file sets these itself.
+// A CSV schedule carries only the points: the branch steps as the schedule stage the
+// checkpoint was written in, or the last one before it, did (master step, ramp limit,
+// relaxation), so a branch of a run continues the way the run went (the defaults when no
+// schedule stage ran). A YAML schedule file sets these itself.
 void inherit_stepping(dem::ScheduleStage& st, const dem::Checkpoint& c, const std::filesystem::path& file) {
   const dem::Scenario sc = scenario_of(c, file);
-  if (c.run.stage_index >= sc.stages.size()) return;  // (then the last schedule stage's? none ran here)
-  const auto* from = std::get_if<dem::ScheduleStage>(&sc.stages[c.run.stage_index]);
+  const dem::ScheduleStage* from = nullptr;
+  const std::size_t last = std::min<std::size_t>(c.run.stage_index + 1, sc.stages.size());
+  for (std::size_t k = 0; k < last; ++k)
+    if (const auto* s = std::get_if<dem::ScheduleStage>(&sc.stages[k]);
+        s && (k < c.run.stage_index || c.stage.kind == dem::StageKind::schedule))
+      from = s;
   if (!from) return;
   st.master_step_s = from->master_step_s;
   st.max_dT_per_iteration_K = from->max_dT_per_iteration_K;

@@ -1,5 +1,6 @@
 // `thermodem inspect CHECKPOINT`: a summary of a checkpoint file.
 #include "cli/commands.hpp"
+#include "cli/run.hpp"
 #include "checkpoints/checkpoint.hpp"
 
 #include <cstdio>
@@ -22,9 +23,15 @@ void add_inspect_command(CLI::App& app, int& exit_code) {
       std::printf("broken:          %zu\n", broken);
       std::printf("temperature:     %.17g K\n", c.engine.temperature_K);
       std::printf("iteration:       %llu\n", static_cast<unsigned long long>(c.engine.iteration));
+      std::size_t stages = 0;  // of its scenario, when the text parses here
+      try {
+        stages = scenario_of(c, *file).stages.size();
+      } catch (const std::exception&) {
+      }
       std::printf("stage:           %llu, %s", static_cast<unsigned long long>(c.run.stage_index),
-                  c.stage.kind == dem::StageKind::none ? "not started (the stage starts afresh)"
-                                                       : dem::stage_kind_name(c.stage.kind));
+                  c.stage.kind != dem::StageKind::none ? dem::stage_kind_name(c.stage.kind)
+                  : stages > 0 && c.run.stage_index >= stages ? "after the last: the run is over"
+                                                              : "not started (the stage starts afresh)");
       if (c.stage.kind != dem::StageKind::none)
         std::printf(" at step %llu (from iteration %llu)", static_cast<unsigned long long>(c.stage.step),
                     static_cast<unsigned long long>(c.stage.first_iteration));

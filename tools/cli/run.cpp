@@ -144,7 +144,6 @@ struct Start {
   std::size_t stage_index = 0;
   dem::StageState stage;                    // kind none: stage_index starts afresh
   dem::StepperState stepper;                 // the last schedule stage's stepper (none ran: defaults)
-  bool continue_chain = false;               // a branch: its schedule continues `stepper`'s chain
   json results;                              // {"sample": {...}, "stages": [...]}
   std::string run_id;
   std::string command;                       // run, resume, branch
@@ -350,10 +349,12 @@ void run_steps(Run& run, Checkpointer& ck, std::size_t k, dem::Engine& engine, R
   }
 }
 
-// Stage k of the scenario on `engine`, afresh or continued from `resume` (its StageState); a
-// schedule stage continues run.stepper when resumed or when `continue_chain` (a branch).
+// Stage k of the scenario on `engine`, afresh or continued from `resume` (its StageState). A
+// schedule stage continues run.stepper when resumed, and when it is the first stage and a
+// chain is carried in (a branch's schedule: its history goes on from the run it branched
+// from); otherwise it starts a stepper of its own (strains from its start).
 json run_stage(Run& run, Checkpointer& ck, std::size_t k, std::unique_ptr<dem::Engine>& engine,
-               const dem::StageState* resume, bool continue_chain) {
+               const dem::StageState* resume) {
   const dem::Stage& stage = run.sc.stages[k];
   const dem::StageKind kind = kind_of(stage);
   const char* name = dem::stage_kind_name(kind);
@@ -382,7 +383,7 @@ json run_stage(Run& run, Checkpointer& ck, std::size_t k, std::unique_ptr<dem::E
     const auto& st = std::get<dem::ScheduleStage>(stage);
     dem::StepperSettings settings = stepper_settings(st);
     std::unique_ptr<dem::Stepper> stepper;
-    if (resume || continue_chain) {  // the stage's own settings; the boundary mode is the state's
+    if (resume || (k == 0 && run.stepper.history.records > 0)) {  // the stage's settings, the state's boundary mode
       dem::StepperState state = run.stepper;
       settings.boundary = state.settings.boundary;
       state.settings = settings;
@@ -487,8 +488,7 @@ json run_from(const dem::Scenario& sc, RunOptions opt, Start start, Clock::time_
   for (std::size_t k = start.stage_index; k < sc.stages.size(); ++k) {
     const auto stage_wall0 = Clock::now();
     const bool continued = k == start.stage_index && start.stage.kind != dem::StageKind::none;
-    json r = run_stage(run, ck, k, engine, continued ? &start.stage : nullptr,
-                       k == start.stage_index && start.continue_chain);
+    json r = run_stage(run, ck, k, engine, continued ? &start.stage : nullptr);
     run.results["stages"].push_back(r);
     const auto [written, write_s] = ck.take_counts();
     run.timing_stages.push_back({{"stage", k}, {"type", r["type"]}, {"wall_s", seconds_since(stage_wall0)},
@@ -728,8 +728,7 @@ json branch_scenario(const dem::Scenario& sc, const dem::Checkpoint& c, const fs
 
   Start start;
   start.engine = std::make_unique<dem::Engine>(c.engine, opt.threads > 0 ? opt.threads : 0);
-  start.stepper = c.stepper;
-  start.continue_chain = c.stepper.history.records > 0;  // the chain of the last schedule goes on
+  start.stepper = c.stepper;  // the chain of the last schedule stage goes on (run_stage)
   if (c.stage.kind == dem::StageKind::tensile) {  // from a test's middle: the faces freed, as its end would
     start.engine->release_constraints();
     start.engine->set_breaking(c.stage.breaking_before);
@@ -760,7 +759,7 @@ json branch_scenario(const dem::Scenario& sc, const dem::Checkpoint& c, const fs
     std::printf(", T = %.2f K): new run %s, schedule %.6g -> %.6g s over T %.2f .. %.2f K%s; %zu elements, %zu bonds, "
                 "%zu broken\n",
                 c.engine.temperature_K, start.run_id.c_str(), st.t_begin(), st.t_end(), lo, hi,
-                start.continue_chain ? ", the stepper history continued" : "", start.engine->elements().size(),
+                c.stepper.history.records > 0 ? ", the stepper history continued" : "", start.engine->elements().size(),
                 start.engine->bonds().size(), start.engine->broken_bonds());
   }
   return run_from(sc, opt, std::move(start), wall0);
