@@ -78,6 +78,17 @@ void check_same_outputs(const fs::path& a, const fs::path& b) {
     CHECK(fs::exists(a / f) == fs::exists(b / f));
     CHECK(slurp(a / f) == slurp(b / f));
   }
+  if (fs::exists(a / "snapshots.pvd")) {  // the ParaView snapshots: the same list, the same files
+    CHECK(slurp(a / "snapshots.pvd") == slurp(b / "snapshots.pvd"));
+    std::size_t n = 0;
+    for (const auto& e : fs::directory_iterator(a / "snapshots")) {
+      INFO(e.path().filename());
+      CHECK(slurp(e.path()) == slurp(b / "snapshots" / e.path().filename()));
+      ++n;
+    }
+    for (const auto& e : fs::directory_iterator(b / "snapshots")) n -= e.path().extension() == ".vtu";
+    CHECK(n == 0);
+  }
   for (const auto& e : fs::recursive_directory_iterator(b)) {  // nothing half-written left behind
     const std::string name = e.path().filename().string();
     CHECK(name.find(".tmp-") == std::string::npos);
@@ -118,7 +129,7 @@ TEST_CASE("run with checkpoints then resume from a middle checkpoint ends with t
 }
 
 // The tiny sample cooled by 40 K (with both CTE regressions), relaxed, then a frozen tensile
-// test: a checkpoint every 100 iterations in each.
+// test: a checkpoint every 100 iterations in each; ParaView snapshots every 150.
 std::string stages_scenario() {
   std::string text = kTiny;
   const std::string sch = "  - schedule: {points: [[0, 293.15], [100, 273.15]], master_step_s: 10, relax_max_iterations: 200}\n"
@@ -129,6 +140,8 @@ std::string stages_scenario() {
                "                         {key: alpha_M_per_K, from_K: 313.15, to_K: 293.15}]}\n"
                "  - tensile: {displacement_per_iteration_m: 5.0e-11, max_strain: 1.0e-4, frozen: true}\n");
   text.replace(text.find("integrator:"), 0, "temperature: {initial_K: 333.15}\n");
+  text.replace(text.find("output: {every_iterations: 50}"), 30,
+               "output: {every_iterations: 50, snapshots_every_iterations: 150}");
   return text;
 }
 
