@@ -22,14 +22,16 @@ struct Reporter {
 void write_file(const Reporter& r, const std::filesystem::path& path, const std::string& title,
                 const std::vector<TableColumn>& columns, const std::vector<TextColumn>& text,
                 const std::string& group) {
-  Hid f(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
-  r.check(f.valid(), "creating the file");
-  // No modification times in the object headers, so that a table's file is its bytes alone.
-  Hid gcpl(H5Pcreate(H5P_GROUP_CREATE), H5Pclose);
+  // No object timestamps: the same table gives the same bytes.
+  Hid fcpl(H5Pcreate(H5P_FILE_CREATE), H5Pclose);
   Hid dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
-  r.check(gcpl.valid() && dcpl.valid() && H5Pset_obj_track_times(gcpl.get(), false) >= 0 &&
-              H5Pset_obj_track_times(dcpl.get(), false) >= 0,
-          "creating property lists");
+  r.check(fcpl.valid() && dcpl.valid() && H5Pset_obj_track_times(fcpl.get(), 0) >= 0 &&
+              H5Pset_obj_track_times(dcpl.get(), 0) >= 0,
+          "creation properties");
+  Hid f(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl.get(), H5P_DEFAULT), H5Fclose);
+  r.check(f.valid(), "creating the file");
+  Hid gcpl(H5Pcreate(H5P_GROUP_CREATE), H5Pclose);
+  r.check(gcpl.valid() && H5Pset_obj_track_times(gcpl.get(), 0) >= 0, "group properties");
   const std::string root = "/" + group;
   Hid g(H5Gcreate2(f.get(), group.c_str(), H5P_DEFAULT, gcpl.get(), H5P_DEFAULT), H5Gclose);
   r.check(g.valid(), "creating " + root);

@@ -1,8 +1,7 @@
-// A table of columns as an HDF5 file (timeseries.h5, a sweep's results.h5): one float64 dataset
-// per numeric column under one group (/timeseries, /results) with its unit as the `unit`
-// attribute, and the text columns (the stage names) as fixed-width strings. Readable with
-// h5py, h5dump, ParaView's HDF5 readers. No object times are stored: the same table gives the
-// same bytes.
+// A table of columns as an HDF5 file (timeseries.h5, history.h5, a sweep's results.h5): one
+// float64 dataset per numeric column under /<group> with its unit as the `unit` attribute, and
+// the text columns (the stage names) as fixed-width strings. Readable with h5py, h5dump,
+// ParaView's HDF5 readers. No object timestamps: the same table gives the same bytes.
 #pragma once
 
 #include <filesystem>

@@ -7,6 +7,10 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <sstream>
@@ -33,6 +37,35 @@ class Appended {
  private:
   std::vector<char> bytes_;
 };
+
+std::string file_name(std::uint64_t iteration) {
+  char name[64];
+  std::snprintf(name, sizeof name, "snapshot_%012llu.vtu", static_cast<unsigned long long>(iteration));
+  return name;
+}
+
+std::string file_name(std::uint64_t iteration) {
+  char name[64];
+  std::snprintf(name, sizeof name, "snapshot_%012llu.vtu", static_cast<unsigned long long>(iteration));
+  return name;
+}
+
+// The temperature T_K [K] a snapshot written by write_vtu() holds (its field data's first
+// appended array: a UInt64 byte count, then the value); NaN when the file is not one.
+double snapshot_temperature(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string tag = "Name=\"T_K\" NumberOfTuples=\"1\" format=\"appended\" offset=\"";
+  const std::string marker = "<AppendedData encoding=\"raw\">\n   _";
+  const std::size_t t = text.find(tag), a = text.find(marker);
+  if (t == std::string::npos || a == std::string::npos) return std::numeric_limits<double>::quiet_NaN();
+  const std::uint64_t offset = std::strtoull(text.c_str() + t + tag.size(), nullptr, 10);
+  const std::size_t at = a + marker.size() + offset + sizeof(std::uint64_t);
+  if (at + sizeof(double) > text.size()) return std::numeric_limits<double>::quiet_NaN();
+  double T;
+  std::memcpy(&T, text.data() + at, sizeof T);
+  return T;
+}
 
 void array_tag(std::ostream& o, const char* type, const char* name, int components, std::uint64_t offset) {
   o << "        <DataArray type=\"" << type << "\" Name=\"" << name << "\" NumberOfComponents=\"" << components
@@ -154,11 +187,43 @@ void Snapshots::maybe_write(const dem::Engine& engine, bool force) {
   const std::uint64_t it = engine.iteration();
   if (it == last_) return;
   if (!(force || last_ == std::numeric_limits<std::uint64_t>::max() || it >= last_ + every_)) return;
-  char name[64];
-  std::snprintf(name, sizeof name, "snapshot_%012llu.vtu", static_cast<unsigned long long>(it));
+  const std::string name = file_name(it);
   write_vtu(engine, dir_ / name);
   last_ = it;
-  written_.push_back({engine.temperature(), it, std::string("snapshots/") + name});
+  written_.push_back({engine.temperature(), it, "snapshots/" + name});
+  write_collection();
+}
+
+void Snapshots::restore(const std::filesystem::path& from_dir, std::uint64_t iteration) {
+  if (!enabled()) return;
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path from = from_dir / "snapshots";
+  const bool here = fs::equivalent(from, dir_, ec);
+  std::map<std::uint64_t, fs::path> found;  // by iteration
+  for (const auto& e : fs::directory_iterator(from, ec)) {
+    const std::string n = e.path().filename().string();
+    if (n.size() != 25 || n.rfind("snapshot_", 0) != 0 || e.path().extension() != ".vtu") continue;
+    const std::string digits = n.substr(9, 12);
+    if (digits.find_first_not_of("0123456789") != std::string::npos) continue;
+    found[std::stoull(digits)] = e.path();
+  }
+  written_.clear();
+  last_ = std::numeric_limits<std::uint64_t>::max();
+  for (const auto& [it, file] : found) {
+    if (it > iteration) {  // written after the checkpoint
+      if (here) fs::remove(file, ec);
+      continue;
+    }
+    if (!here) {
+      const fs::path to = dir_ / file.filename();
+      fs::remove(to, ec);
+      fs::create_hard_link(file, to, ec);
+      if (ec) fs::copy_file(file, to, fs::copy_options::overwrite_existing);
+    }
+    written_.push_back({snapshot_temperature(dir_ / file.filename()), it, "snapshots/" + file_name(it)});
+    last_ = it;
+  }
   write_collection();
 }
 

@@ -38,6 +38,10 @@ class Snapshots {
   void maybe_write(const dem::Engine& engine, bool force = false);
   // Rewrites the collections (atomically) listing the snapshots written so far.
   void write_collection() const;
+  // A resumed run at `iteration`: continues the snapshots of the run folder
+  // `from_dir` up to that iteration (in place: those after it are removed; another folder:
+  // they are linked or copied here), as if this object had written them.
+  void restore(const std::filesystem::path& from_dir, std::uint64_t iteration);
 
  private:
   std::filesystem::path dir_, run_dir_;
