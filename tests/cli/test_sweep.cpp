@@ -366,19 +366,10 @@ TEST_CASE("a sweep killed mid-run continues that run from its newest checkpoint"
   CHECK_THAT(slurp(dir / "out" / "runs" / "seed=1" / "run.log"), Contains("resumed at iteration"));
   // The resumed run ends in the uninterrupted run's state, bit for bit.
   CHECK(physics(ref / "out" / "runs" / "seed=1" / "checkpoints" / "final.h5") == physics(checkpoints / "final.h5"));
-  // Its summary and so the tables: equal once resume writes the run's own summary (issue 18);
-  // until then the resumed summary differs (resumed_from_* keys, no sample statistics).
-  json a = json::parse(slurp(ref / "out" / "runs" / "seed=1" / "summary.json"));
-  json b = json::parse(slurp(dir / "out" / "runs" / "seed=1" / "summary.json"));
-  for (json* s : {&a, &b}) {
-    s->erase("wall_s");
-    for (json& st : (*s)["stages"])
-      for (const char* k : {"wall_s", "checkpoint_write_s", "checkpoints"}) st.erase(k);
-  }
-  CHECK(a["broken_bonds"] == b["broken_bonds"]);
-  CHECK(a["iterations"] == b["iterations"]);
-  if (a == b) check_same_tables(ref / "out", dir / "out");
-  else WARN("the resumed run's summary.json differs from the uninterrupted run's (issue 18): tables not compared");
+  // Its summary (issue 18: a resumed run writes the uninterrupted run's summary, wall times in
+  // timings.json) and so the tables, byte for byte.
+  CHECK(slurp(ref / "out" / "runs" / "seed=1" / "summary.json") == slurp(dir / "out" / "runs" / "seed=1" / "summary.json"));
+  check_same_tables(ref / "out", dir / "out");
 }
 
 TEST_CASE("a sweep folder holds one sweep: another scenario in a run folder is exit 2 unless --force, "

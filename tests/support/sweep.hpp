@@ -101,40 +101,13 @@ inline std::size_t column(const std::vector<std::vector<std::string>>& rows, con
   return 0;
 }
 
-// Today summary.json holds the run's wall time (`wall_s`, and per schedule stage `wall_s` and
-// `checkpoint_write_s`), which no two executions share; issue 18 moves them out of it. While a
-// summary has them, the tables are compared without their columns; once none has, byte for byte.
-inline bool summaries_hold_wall_times(const std::filesystem::path& sweep_dir) {
-  for (const auto& e : std::filesystem::directory_iterator(sweep_dir / "runs")) {
-    const std::filesystem::path s = e.path() / "summary.json";
-    if (std::filesystem::exists(s) && nlohmann::json::parse(slurp(s)).contains("wall_s")) return true;
-  }
-  return false;
-}
-
-inline std::string table_text(const std::filesystem::path& file, bool drop_wall_times) {
-  if (!drop_wall_times) return slurp(file);
-  const auto rows = read_csv(file);
-  std::string out;
-  for (const auto& row : rows) {
-    std::string line;
-    for (std::size_t c = 0; c < row.size(); ++c) {
-      const std::string& h = rows[0][c];
-      if (h.find("wall_s") != std::string::npos || h.find("checkpoint_write_s") != std::string::npos) continue;
-      line += (line.empty() ? "" : ",") + row[c];
-    }
-    out += line + "\n";
-  }
-  return out;
-}
-
-// results.csv and table.csv of two sweep folders are the same (see summaries_hold_wall_times).
+// results.csv and table.csv of two sweep folders are the same, byte for byte (summary.json is
+// deterministic: wall times go to each run's timings.json and the sweep's timings.csv).
 inline void check_same_tables(const std::filesystem::path& a, const std::filesystem::path& b) {
-  const bool drop = summaries_hold_wall_times(a) || summaries_hold_wall_times(b);
   for (const char* t : {"results.csv", "table.csv"}) {
-    INFO(t << " of " << a << " and " << b << (drop ? " (without the wall-time columns)" : " (byte for byte)"));
+    INFO(t << " of " << a << " and " << b);
     CHECK(std::filesystem::exists(a / t));
-    CHECK(table_text(a / t, drop) == table_text(b / t, drop));
+    CHECK(slurp(a / t) == slurp(b / t));
   }
 }
 

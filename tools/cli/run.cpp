@@ -34,6 +34,7 @@ using nlohmann::json;
 using dem::engine_settings;
 using dem::materials_of;
 using dem::origin_of;
+using dem::stepper_settings;
 using Clock = std::chrono::steady_clock;
 
 json vec3_json(const dem::Vec3& v) {
@@ -47,15 +48,6 @@ dem::StageKind kind_of(const dem::Stage& s) {
   if (std::holds_alternative<dem::TensileStage>(s)) return dem::StageKind::tensile;
   if (std::holds_alternative<dem::RelaxStage>(s)) return dem::StageKind::relax;
   return dem::StageKind::schedule;
-}
-
-// The stepper of a schedule stage, from its keys.
-dem::StepperSettings stepper_settings(const dem::ScheduleStage& st) {
-  dem::StepperSettings s;
-  s.max_dT_per_iteration_K = st.max_dT_per_iteration_K;
-  s.relax_kinetic_ratio = st.relax_kinetic_ratio;
-  s.relax_max_iterations = st.relax_max_iterations;
-  return s;
 }
 
 // --checkpoint-at counts master time, which only schedule stages have.

@@ -44,12 +44,6 @@ std::string file_name(std::uint64_t iteration) {
   return name;
 }
 
-std::string file_name(std::uint64_t iteration) {
-  char name[64];
-  std::snprintf(name, sizeof name, "snapshot_%012llu.vtu", static_cast<unsigned long long>(iteration));
-  return name;
-}
-
 // The temperature T_K [K] a snapshot written by write_vtu() holds (its field data's first
 // appended array: a UInt64 byte count, then the value); NaN when the file is not one.
 double snapshot_temperature(const std::filesystem::path& file) {

@@ -301,8 +301,7 @@ class Stepper {
     scenario_name_ = c.scenario_name;
     scenario_directory_ = c.meta.scenario_directory.empty() ? found.file.parent_path()
                                                             : fs::path(c.meta.scenario_directory);
-    run_ = c.run;
-    master_time_at_run_ = c.stepper.master_time_s;
+    stage_index_ = c.run.stage_index;
     stepper_ = std::make_shared<dem::Stepper>(dem::Engine(std::move(c.engine), s.threads.value_or(0)),
                                               std::move(c.stepper));
   }
@@ -314,8 +313,9 @@ class Stepper {
     c.scenario_name = scenario_name_;
     c.engine = engine().state();
     c.stepper = stepper_->state();
-    c.run.stage_index = run_.stage_index;
-    c.run.stage_time_s = run_.stage_time_s + (stepper_->state().master_time_s - master_time_at_run_);
+    // Between stages (no stage state): `thermodem resume` starts the stage it was opened at
+    // (stage 0 for a scenario) afresh from this state.
+    c.run.stage_index = stage_index_;
     c.meta.scenario_directory = scenario_directory_.string();
     return c;
   }
@@ -329,8 +329,7 @@ class Stepper {
     scenario_text_ = std::move(c.scenario_text);
     scenario_name_ = std::move(c.scenario_name);
     if (!c.meta.scenario_directory.empty()) scenario_directory_ = c.meta.scenario_directory;
-    run_ = c.run;
-    master_time_at_run_ = c.stepper.master_time_s;
+    stage_index_ = c.run.stage_index;
     if (fresh.elements().size() != engine().elements().size() || fresh.bonds().size() != engine().bonds().size()) {
       stepper_ = std::make_shared<dem::Stepper>(std::move(fresh), std::move(c.stepper));
       return;
@@ -357,8 +356,7 @@ class Stepper {
   std::shared_ptr<dem::Stepper> stepper_;
   std::string scenario_text_, scenario_name_;
   fs::path scenario_directory_;
-  dem::RunPosition run_;            // of the checkpoint it was opened from (or restored)
-  double master_time_at_run_ = 0;   // the stepper's master time at that checkpoint
+  std::uint64_t stage_index_ = 0;   // the stage of the checkpoint it was opened from (or restored)
   std::mutex mutex_;                // one call on the engine at a time
 };
 
