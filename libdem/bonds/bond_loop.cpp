@@ -2,7 +2,6 @@
 
 #include "bonds/cohesive_beam.hpp"
 
-#include <omp.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -446,8 +445,8 @@ BeamLoopIsa beam_loop_isa() {
 
 namespace {
 // evaluate_bonds() with the records kept in `record_storage`.
-void evaluate_bonds(const ElementStore& el, const BondStore& bonds, BondResults& out, double dT, int threads,
-                    BeamLoopIsa isa, std::vector<double>& record_storage) {
+void evaluate_bonds(const ElementStore& el, const BondStore& bonds, BondResults& out, double dT, ThreadTeam& team,
+                    int threads, BeamLoopIsa isa, std::vector<double>& record_storage) {
   if (!beam_loop_isa_available(isa))
     throw std::invalid_argument(std::string("bond loop: this CPU lacks ") + beam_loop_isa_name(isa));
   require_geometry(bonds);
@@ -456,25 +455,22 @@ void evaluate_bonds(const ElementStore& el, const BondStore& bonds, BondResults&
   const BeamArrays a = arrays_of(el, bonds, records, pointers_of(out), 0, dT);
   const BeamRange range = beam_range_for(isa);
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(bonds.size());
-  const int team = n >= kParallelMinimum ? threads : 1;
-#pragma omp parallel num_threads(team)
-  {
-    // The static schedule's split of [0, n) by hand, so that each thread runs one vector loop.
-    const std::size_t t = static_cast<std::size_t>(omp_get_thread_num()),
-                      nt = static_cast<std::size_t>(omp_get_num_threads());
+  team.run(n >= kParallelMinimum ? threads : 1, [&](std::size_t t, std::size_t nt) {
+    // The static schedule's split of [0, n), so that each thread runs one vector loop.
     const auto [e_begin, e_end] = thread_range(el.size(), t, nt);
     pack_records(el, records, static_cast<std::ptrdiff_t>(e_begin), static_cast<std::ptrdiff_t>(e_end));
-#pragma omp barrier
+    team.barrier();
     const auto [begin, end] = thread_range(static_cast<std::size_t>(n), t, nt);
     range(a, static_cast<std::ptrdiff_t>(begin), static_cast<std::ptrdiff_t>(end));
-  }
+  });
 }
 }  // namespace
 
 void evaluate_bonds(const ElementStore& el, const BondStore& bonds, BondResults& out, double dT, int threads,
                     BeamLoopIsa isa) {
   std::vector<double> record_storage;
-  evaluate_bonds(el, bonds, out, dT, threads, isa, record_storage);
+  ThreadTeam team;
+  evaluate_bonds(el, bonds, out, dT, team, threads, isa, record_storage);
 }
 
 void evaluate_bonds(const ElementStore& el, const BondStore& bonds, BondResults& out, double dT, int threads) {
@@ -551,10 +547,17 @@ struct SumPointers {
 }  // namespace
 
 void gather_bond_forces(ElementStore& el, const BondResults& results, const Adjacency& adj, double* virial_sum,
-                        int threads) {
+                        ThreadTeam& team, int threads) {
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(el.size());
-#pragma omp parallel for schedule(static) num_threads(threads) if (n >= kParallelMinimum)
-  for (std::ptrdiff_t e = 0; e < n; ++e) gather_element(el, results, adj, virial_sum, e);
+  team.run(n >= kParallelMinimum ? threads : 1, [&](std::ptrdiff_t t, std::ptrdiff_t nt) {
+    for (std::ptrdiff_t e = n * t / nt; e < n * (t + 1) / nt; ++e) gather_element(el, results, adj, virial_sum, e);
+  });
+}
+
+void gather_bond_forces(ElementStore& el, const BondResults& results, const Adjacency& adj, double* virial_sum,
+                        int threads) {
+  ThreadTeam team;
+  gather_bond_forces(el, results, adj, virial_sum, team, threads);
 }
 
 // The split of the elements into thread ranges is OpenMP's static one, [n t / nt, n (t + 1) / nt).
@@ -618,10 +621,10 @@ void BondPass::plan(const BondStore& bonds, const Adjacency& adj, std::size_t el
 }
 
 void BondPass::evaluate_and_gather(ElementStore& el, const BondStore& bonds, const Adjacency& adj, double* virial_sum,
-                                   double dT, int threads) {
+                                   double dT, ThreadTeam& threads_team, int threads) {
   if (adj.first_bond.size() != el.size() + 1) {
-    evaluate_bonds(el, bonds, fallback_, dT, threads, beam_loop_isa(), record_storage_);
-    gather_bond_forces(el, fallback_, adj, virial_sum, threads);
+    evaluate_bonds(el, bonds, fallback_, dT, threads_team, threads, beam_loop_isa(), record_storage_);
+    gather_bond_forces(el, fallback_, adj, virial_sum, threads_team, threads);
     return;
   }
   require_geometry(bonds);
@@ -633,14 +636,7 @@ void BondPass::evaluate_and_gather(ElementStore& el, const BondStore& bonds, con
   double* rows = rows_in(sum_storage_, el.size());
   const SumPointers sum{el.force.x.data(),  el.force.y.data(),  el.force.z.data(), el.torque.x.data(),
                         el.torque.y.data(), el.torque.z.data(), virial_sum};
-#pragma omp parallel num_threads(team)
-  {
-    const int nt = omp_get_num_threads();
-    // Only if OpenMP gives fewer threads than asked (a thread limit); the single's implicit
-    // barrier makes every thread see the new plan.
-#pragma omp single
-    if (team_ != nt) plan(bonds, adj, el.size(), nt);
-    const std::ptrdiff_t t = omp_get_thread_num();
+  threads_team.run(team, [&](std::ptrdiff_t t, int nt) {
     const auto [first, last] = thread_range(el.size(), static_cast<std::size_t>(t), static_cast<std::size_t>(nt));
     const auto e_begin = static_cast<std::ptrdiff_t>(first), e_end = static_cast<std::ptrdiff_t>(last);
     double* scratch = scratch_[static_cast<std::size_t>(t)].data();
@@ -654,7 +650,7 @@ void BondPass::evaluate_and_gather(ElementStore& el, const BondStore& bonds, con
     std::size_t slot = production_begin_[static_cast<std::size_t>(t)];
     double* __restrict aside = set_aside_.data();
     pack_records(el, records, e_begin, e_end);
-#pragma omp barrier  // every record is packed before any bond reads its ends'
+    threads_team.barrier();  // every record is packed before any bond reads its ends'
     // Block by block: the bonds whose i end is in the block, into the scratch; then, element by
     // element, each of its bonds' results added to the bond's j end (whose sums so far hold its
     // bonds of lower index: they all have their i end before this element) and continued into
@@ -704,7 +700,7 @@ void BondPass::evaluate_and_gather(ElementStore& el, const BondStore& bonds, con
         if (!e_late) sum.set(e, sx, sy, sz, tx, ty, tz, w);
       }
     }
-#pragma omp barrier
+    threads_team.barrier();
     // The late elements: their set-aside results, in CSR order.
     for (std::size_t l = late_begin_[static_cast<std::size_t>(t)]; l < late_begin_[static_cast<std::size_t>(t) + 1];
          ++l) {
@@ -729,7 +725,7 @@ void BondPass::evaluate_and_gather(ElementStore& el, const BondStore& bonds, con
       }
       sum.set(e, sx, sy, sz, tx, ty, tz, w);
     }
-  }
+  });
 }
 
 std::size_t BondPass::memory_bytes() const {

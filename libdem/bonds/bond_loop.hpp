@@ -7,6 +7,7 @@
 #include "core/bond_store.hpp"
 #include "core/element_store.hpp"
 #include "core/material.hpp"
+#include "core/thread_team.hpp"
 
 #include <vector>
 
@@ -48,7 +49,7 @@ BeamLoopIsa beam_loop_isa_from_setting(const char* value);
 
 // Evaluates all bonds at temperature offset dT = T - T0 (free lengths l0 (1 + alpha dT),
 // eq. 16-17) into `out` (resized to the bond count), vectorised across bonds. Broken bonds
-// write zeros. Parallel over bonds.
+// write zeros. Parallel over bonds (on a team of its own: tests and references).
 void evaluate_bonds(const ElementStore& el, const BondStore& bonds, BondResults& out, double dT, int threads);
 // The same with a given instruction set (for tests and benchmarks); throws if the CPU lacks it.
 void evaluate_bonds(const ElementStore& el, const BondStore& bonds, BondResults& out, double dT, int threads,
@@ -61,6 +62,9 @@ BeamResult bond_result(const ElementStore& el, const BondStore& bonds, std::size
 // Sums each element's bond forces and torques into el.force / el.torque, and its bonds'
 // virials r_ij . f_ij into virial_sum[e] (3 Omega_i times its hydrostatic stress, eq. 13-14).
 // Parallel over elements.
+void gather_bond_forces(ElementStore& el, const BondResults& results, const Adjacency& adj, double* virial_sum,
+                        ThreadTeam& team, int threads);
+// The same on a team of its own (tests and references).
 void gather_bond_forces(ElementStore& el, const BondResults& results, const Adjacency& adj, double* virial_sum,
                         int threads);
 
@@ -77,8 +81,9 @@ void gather_bond_forces(ElementStore& el, const BondResults& results, const Adja
 // Falls back to the two passes where the bonds are not sorted by their i end.
 class BondPass {
  public:
+  // On `threads` members of `team` (the engine's).
   void evaluate_and_gather(ElementStore& el, const BondStore& bonds, const Adjacency& adj, double* virial_sum,
-                           double dT, int threads);
+                           double dT, ThreadTeam& team, int threads);
   // Bytes held (plan, scratch, set-aside results).
   std::size_t memory_bytes() const;
 

@@ -227,7 +227,7 @@ void Engine::check_failure() {
 
 void Engine::refresh_forces() {
   evaluated_dT_ = temperature_K_ - settings_.reference_temperature_K;
-  pass_.evaluate_and_gather(el_, bonds_, adjacency_, virial_sum_.data(), evaluated_dT_, threads_);
+  pass_.evaluate_and_gather(el_, bonds_, adjacency_, virial_sum_.data(), evaluated_dT_, team_, threads_);
 }
 
 // Bonds broken here stop carrying load from the next force evaluation on: the forces already
@@ -243,13 +243,13 @@ void Engine::iterate(std::size_t n) {
     last = now;
   };
   for (std::size_t k = 0; k < n; ++k) {
-    integrate_predict(el_, settings_.integrator, threads_);
+    integrate_predict(el_, settings_.integrator, team_, threads_);
     lap(&IterationPhases::predict_s);
     refresh_forces();
     lap(&IterationPhases::forces_s);
     check_failure();
     lap(&IterationPhases::failure_s);
-    integrate_correct(el_, settings_.integrator, threads_);
+    integrate_correct(el_, settings_.integrator, team_, threads_);
     lap(&IterationPhases::correct_s);
     ++iteration_;
   }

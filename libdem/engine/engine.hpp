@@ -7,6 +7,7 @@
 #include "core/element_store.hpp"
 #include "core/material.hpp"
 #include "core/sample_geometry.hpp"
+#include "core/thread_team.hpp"
 #include "failure/failure.hpp"
 #include "integrator/critical_time_step.hpp"
 #include "integrator/integrator.hpp"
@@ -150,6 +151,7 @@ class Engine {
   double temperature_K_ = 0;
   std::uint64_t iteration_ = 0;
   int threads_ = 1;
+  ThreadTeam team_;                    // not state: the threads of the parallel loops
   IterationPhases* phases_ = nullptr;  // not state: a measurement's accumulator
 };
 

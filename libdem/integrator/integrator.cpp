@@ -2,7 +2,6 @@
 
 #include "bonds/bond_loop.hpp"  // beam_loop_isa(): the integrator's loops run the bond loop's instruction set
 
-#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
@@ -187,7 +186,7 @@ void range_base(const PredictArrays& a, std::ptrdiff_t begin, std::ptrdiff_t end
 // Runs the loop over all elements, split evenly over the threads (each element's update is its
 // own, so the split changes no bit).
 template <bool Correct>
-void run(ElementStore& el, const IntegratorSettings& s, double kick, double drift_a, int threads) {
+void run(ElementStore& el, const IntegratorSettings& s, double kick, double drift_a, ThreadTeam& team, int threads) {
   const PredictArrays a{el.position.x.data(),         el.position.y.data(),         el.position.z.data(),
                         el.velocity.x.data(),         el.velocity.y.data(),         el.velocity.z.data(),
                         el.angular_velocity.x.data(), el.angular_velocity.y.data(), el.angular_velocity.z.data(),
@@ -202,12 +201,9 @@ void run(ElementStore& el, const IntegratorSettings& s, double kick, double drif
                : isa == BeamLoopIsa::x86_64_v3 ? range_v3<Correct>
                                                : range_base<Correct>;
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(el.size());
-  const int team = n >= kParallelMinimum ? threads : 1;
-#pragma omp parallel num_threads(team)
-  {
-    const std::ptrdiff_t t = omp_get_thread_num(), nt = omp_get_num_threads();
+  team.run(n >= kParallelMinimum ? threads : 1, [&](std::ptrdiff_t t, std::ptrdiff_t nt) {
     range(a, n * t / nt, n * (t + 1) / nt);
-  }
+  });
 }
 
 }  // namespace
@@ -226,18 +222,28 @@ Quat rotate_by(const Quat& q, const Vec3& theta) {
   return Quat(r.w, r.x, r.y, r.z);
 }
 
-void integrate_predict(ElementStore& el, const IntegratorSettings& s, int threads) {
+void integrate_predict(ElementStore& el, const IntegratorSettings& s, ThreadTeam& team, int threads) {
   const double dt = s.time_step_s;
   const bool tw = s.scheme == Scheme::tchamwa_wielgosz;
   // Position weight of the acceleration, and the velocity kick, of this part of the step.
   const double kick = tw ? dt : 0.5 * dt;
   const double drift_a = tw ? s.phi * dt * dt : 0.5 * dt * dt;
-  run<false>(el, s, kick, drift_a, threads);
+  run<false>(el, s, kick, drift_a, team, threads);
+}
+
+void integrate_predict(ElementStore& el, const IntegratorSettings& s, int threads) {
+  ThreadTeam team;
+  integrate_predict(el, s, team, threads);
+}
+
+void integrate_correct(ElementStore& el, const IntegratorSettings& s, ThreadTeam& team, int threads) {
+  if (s.scheme == Scheme::tchamwa_wielgosz) return;
+  run<true>(el, s, 0.5 * s.time_step_s, 0.0, team, threads);
 }
 
 void integrate_correct(ElementStore& el, const IntegratorSettings& s, int threads) {
-  if (s.scheme == Scheme::tchamwa_wielgosz) return;
-  run<true>(el, s, 0.5 * s.time_step_s, 0.0, threads);
+  ThreadTeam team;
+  integrate_correct(el, s, team, threads);
 }
 
 }  // namespace dem

@@ -11,6 +11,7 @@
 #pragma once
 
 #include "core/element_store.hpp"
+#include "core/thread_team.hpp"
 
 namespace dem {
 
@@ -25,9 +26,12 @@ struct IntegratorSettings {
 
 // First part of an iteration, from the forces at the current positions: VV half kick and
 // drift, or the whole Tchamwa-Wielgosz update. Imposed components move at their velocity.
+// On `threads` members of `team` (the engine's); without a team, on a team of its own.
+void integrate_predict(ElementStore& el, const IntegratorSettings& s, ThreadTeam& team, int threads);
 void integrate_predict(ElementStore& el, const IntegratorSettings& s, int threads);
 
 // Second part, after the new forces: the second VV half kick (nothing for Tchamwa-Wielgosz).
+void integrate_correct(ElementStore& el, const IntegratorSettings& s, ThreadTeam& team, int threads);
 void integrate_correct(ElementStore& el, const IntegratorSettings& s, int threads);
 
 // Left-multiplies q by the rotation of rotation vector theta (lab frame) and normalises: the

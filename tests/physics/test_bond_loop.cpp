@@ -165,12 +165,13 @@ TEST_CASE("the blocked bond pass gives the two passes' bits on every team size, 
   // end lies up to 272 elements past its i end, so every range has elements that wait for the
   // barrier and bonds that reach into the next block.
   BondPass pass;
+  ThreadTeam team;
   for (int threads : {1, 2, 3, 5, 2}) {
     for (int repeat = 0; repeat < 2; ++repeat) {
       INFO(threads << " thread(s), pass " << repeat);
       ElementStore out_el = with_unwritten_sums(el);
       std::vector<double> virial(el.size(), -1.0);
-      pass.evaluate_and_gather(out_el, bonds, adj, virial.data(), dT, threads);
+      pass.evaluate_and_gather(out_el, bonds, adj, virial.data(), dT, team, threads);
       check_same_sums(out_el, virial, ref_el, ref_virial);
     }
   }
@@ -210,8 +211,9 @@ TEST_CASE("the bond pass falls back to the two passes for bonds not sorted by th
   // The blocked pass on the sorted bonds: the same sums in another order, so the same to rounding.
   ElementStore sorted_el = el;
   std::vector<double> sorted_virial(el.size());
+  ThreadTeam team;
   BondPass().evaluate_and_gather(sorted_el, sorted_broken, Adjacency::build(el.size(), sorted.i, sorted.j),
-                                 sorted_virial.data(), dT, 1);
+                                 sorted_virial.data(), dT, team, 1);
   double force_scale = 0, torque_scale = 0, virial_scale = 0;
   for (std::size_t e = 0; e < el.size(); ++e) {
     force_scale = std::max(force_scale, sorted_el.force.get(e).norm());
@@ -226,7 +228,7 @@ TEST_CASE("the bond pass falls back to the two passes for bonds not sorted by th
     INFO(threads << " thread(s)");
     ElementStore out_el = with_unwritten_sums(el);
     std::vector<double> virial(el.size(), -1.0);
-    pass.evaluate_and_gather(out_el, reversed, adj, virial.data(), dT, threads);
+    pass.evaluate_and_gather(out_el, reversed, adj, virial.data(), dT, team, threads);
     check_same_sums(out_el, virial, ref_el, ref_virial);
     // About 14 terms per sum, each rounded once in either order: 1e-13 of the largest is far
     // above their rounding (14 x 1.1e-16) and far below any wrong term.

@@ -1,0 +1,155 @@
+#include "core/thread_team.hpp"
+
+#include <immintrin.h>
+#include <linux/futex.h>
+#include <pthread.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <climits>
+#include <string>
+#include <stdexcept>
+#include <thread>
+#include <vector>
+
+namespace dem {
+namespace {
+
+using Word = std::atomic<std::uint32_t>;
+static_assert(sizeof(Word) == sizeof(std::uint32_t) && Word::is_always_lock_free, "a futex word is 32 bits");
+
+void futex_wait(Word& w, std::uint32_t value) {
+  syscall(SYS_futex, reinterpret_cast<std::uint32_t*>(&w), FUTEX_WAIT_PRIVATE, value, nullptr, nullptr, 0);
+}
+void futex_wake(Word& w, int count) {
+  syscall(SYS_futex, reinterpret_cast<std::uint32_t*>(&w), FUTEX_WAKE_PRIVATE, count, nullptr, nullptr, 0);
+}
+
+// Returns once `w` no longer holds `value`: spins kSpinLimit pauses, then sleeps on the futex
+// (counted in `sleepers`, so that the writer wakes it only when someone sleeps). The writer
+// changes `w`, then reads `sleepers`, both sequentially consistent, as this side increments
+// `sleepers`, then reads `w`: one of the two sees the other.
+void wait_while(Word& w, std::uint32_t value, Word& sleepers) {
+  for (std::uint32_t k = 0; k < ThreadTeam::kSpinLimit; ++k) {
+    if (w.load(std::memory_order_acquire) != value) return;
+    _mm_pause();
+  }
+  sleepers.fetch_add(1);
+  while (w.load() == value) futex_wait(w, value);
+  sleepers.fetch_sub(1);
+}
+
+// Changes nothing; wakes the sleepers of `w` after its writer changed it.
+void wake(Word& w, Word& sleepers, int count) {
+  if (sleepers.load() != 0) futex_wake(w, count);
+}
+
+// One worker's mailbox, on its own cache line.
+struct alignas(64) Mailbox {
+  Word go{0};        // bumped by member 0 to start a run (or to stop)
+  Word sleeping{0};  // the worker sleeps on `go`
+};
+
+}  // namespace
+
+struct ThreadTeam::Impl {
+  std::vector<std::thread> workers;                // worker k is member k + 1
+  std::vector<std::unique_ptr<Mailbox>> mailboxes;
+  // The run under way (written by member 0 before it bumps the mailboxes).
+  void (*call)(void*, int, int) = nullptr;
+  void* body = nullptr;
+  int nt = 0;
+  bool stop = false;
+  bool running = false;
+  alignas(64) Word pending{0};  // workers still in the run's body
+  Word member0_sleeping{0};
+  alignas(64) Word arrived{0};  // members at the barrier
+  alignas(64) Word phase{0};    // bumped when the last member arrives
+  Word phase_sleepers{0};
+
+  ~Impl() {
+    stop = true;
+    for (auto& m : mailboxes) {
+      m->go.fetch_add(1);
+      futex_wake(m->go, 1);
+    }
+    for (auto& w : workers) w.join();
+  }
+
+  void work(std::size_t k) {
+    Mailbox& m = *mailboxes[k];
+    std::uint32_t seen = 0;
+    for (;;) {
+      wait_while(m.go, seen, m.sleeping);
+      seen = m.go.load(std::memory_order_acquire);
+      if (stop) return;
+      call(body, static_cast<int>(k) + 1, nt);
+      if (pending.fetch_sub(1) == 1) wake(pending, member0_sleeping, 1);
+    }
+  }
+
+  void grow(std::size_t workers_needed) {
+    while (workers.size() < workers_needed) {
+      const std::size_t k = workers.size();
+      mailboxes.push_back(std::make_unique<Mailbox>());
+      workers.emplace_back([this, k] { work(k); });
+      const std::string name = ("thermodem-" + std::to_string(k + 1)).substr(0, 15);  // 16 bytes with the NUL
+      pthread_setname_np(workers.back().native_handle(), name.c_str());
+    }
+  }
+};
+
+ThreadTeam::ThreadTeam() : impl_(std::make_unique<Impl>()) {}
+ThreadTeam::~ThreadTeam() = default;
+ThreadTeam::ThreadTeam(const ThreadTeam&) : ThreadTeam() {}
+ThreadTeam& ThreadTeam::operator=(const ThreadTeam&) { return *this; }
+ThreadTeam::ThreadTeam(ThreadTeam&&) noexcept = default;
+ThreadTeam& ThreadTeam::operator=(ThreadTeam&&) noexcept = default;
+
+void ThreadTeam::run_erased(int nt, void (*call)(void*, int, int), void* body) {
+  if (!impl_) impl_ = std::make_unique<Impl>();  // moved from
+  Impl& s = *impl_;
+  if (s.running) throw std::logic_error("ThreadTeam::run: a run inside a run");
+  if (nt <= 1) {
+    s.nt = 1;
+    s.running = true;
+    call(body, 0, 1);
+    s.running = false;
+    return;
+  }
+  s.grow(static_cast<std::size_t>(nt - 1));
+  s.call = call;
+  s.body = body;
+  s.nt = nt;
+  s.running = true;
+  s.arrived.store(0);
+  s.pending.store(static_cast<std::uint32_t>(nt - 1));
+  for (int k = 0; k + 1 < nt; ++k) {
+    Mailbox& m = *s.mailboxes[static_cast<std::size_t>(k)];
+    m.go.fetch_add(1);
+    wake(m.go, m.sleeping, 1);
+  }
+  call(body, 0, nt);
+  for (;;) {
+    const std::uint32_t left = s.pending.load(std::memory_order_acquire);
+    if (left == 0) break;
+    wait_while(s.pending, left, s.member0_sleeping);
+  }
+  s.running = false;
+}
+
+void ThreadTeam::barrier() {
+  Impl& s = *impl_;
+  if (s.nt <= 1) return;
+  const std::uint32_t phase = s.phase.load(std::memory_order_acquire);
+  if (s.arrived.fetch_add(1) + 1 == static_cast<std::uint32_t>(s.nt)) {
+    s.arrived.store(0);
+    s.phase.fetch_add(1);
+    wake(s.phase, s.phase_sleepers, INT_MAX);
+  } else {
+    wait_while(s.phase, phase, s.phase_sleepers);
+  }
+}
+
+}  // namespace dem
