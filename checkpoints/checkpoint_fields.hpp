@@ -184,13 +184,27 @@ template <class V, class C>
 void visit_stepper(V& v, C& s) {
   v.group("stepper");
   v.scalar("max_dT_per_iteration_K", s.settings.max_dT_per_iteration_K, "K");
-  v.scalar("relax_kinetic_ratio", s.settings.relax_kinetic_ratio, nullptr);
+  small_integer(v, "relaxation", s.settings.relaxation, kRelaxationCount);
+  v.scalar("relax_sigma_tolerance_Pa", s.settings.relax_sigma_tolerance_Pa, "Pa");
+  v.scalar("relax_eps_tolerance", s.settings.relax_eps_tolerance, nullptr);
   v.scalar("relax_max_iterations", s.settings.relax_max_iterations, nullptr);
   small_integer(v, "boundary", s.settings.boundary, 2);
   v.scalar("master_time_s", s.master_time_s, "s");
   v.scalar("input_T_K", s.input_T_K, "K");
   v.array("input_eps", s.input_eps, 3, nullptr);
   v.array("reference_length", s.reference_length.data(), 3, "m");
+  // The ramp under way (issue 19): it continues across advances and restarts.
+  v.scalar("ramp_anchor_K", s.ramp_anchor_K, "K");
+  v.scalar("ramp_increments", s.ramp_increments, nullptr);
+  if constexpr (V::reading) {
+    std::int32_t d = 0;
+    v.scalar("ramp_direction", d, nullptr);
+    if (d < -1 || d > 1) v.fail("ramp_direction", "is " + std::to_string(d) + ", not -1, 0 or 1");
+    s.ramp_direction = static_cast<std::int8_t>(d);
+  } else {
+    const std::int32_t d = s.ramp_direction;
+    v.scalar("ramp_direction", d, nullptr);
+  }
 
   constexpr Extent H = Extent::history;
   v.group("history");

@@ -18,8 +18,14 @@ target_compile_definitions(thermodem_fmu_table PUBLIC THERMODEM_VERSION="${PROJE
 add_executable(thermodem_fmu_gen generator/generate.cpp)
 target_link_libraries(thermodem_fmu_gen PRIVATE thermodem_fmu_table)
 
+# An FMU state as a value and its serialized form: the FMU's, and tools' that read a state.
+add_library(thermodem_fmu_state STATIC fmu/snapshot.cpp)
+target_include_directories(thermodem_fmu_state PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(thermodem_fmu_state PUBLIC dem_checkpoints dem)
+
 add_library(thermodem_fmu SHARED fmu/instance.cpp fmu/resources.cpp fmu/fmi2_api.cpp fmu/fmi3_api.cpp)
-target_link_libraries(thermodem_fmu PRIVATE thermodem_fmu_table dem_setup dem_checkpoints dem_scenario dem)
+target_link_libraries(thermodem_fmu PRIVATE thermodem_fmu_state thermodem_fmu_table dem_setup dem_checkpoints
+                      dem_scenario dem)
 set_target_properties(thermodem_fmu PROPERTIES
   PREFIX "" OUTPUT_NAME thermodem
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fmu/lib
@@ -73,3 +79,8 @@ set_source_files_properties(master/fmu.cpp PROPERTIES COMPILE_OPTIONS -Wno-enum-
 # Timing of doStep and SerializeFMUstate through dlopen (a benchmark, not a test).
 add_executable(thermodem_fmu_bench bench/fmu_bench.cpp)
 target_link_libraries(thermodem_fmu_bench PRIVATE fmi_master)
+# A cooling through the FMU against the direct run: iterations, wall time, damage, E_M and the
+# outputs' distance from the relaxed ones (issue 19; a study, not a test).
+add_executable(thermodem_cosim_study bench/cosim_study.cpp)
+target_link_libraries(thermodem_cosim_study PRIVATE fmi_master thermodem_fmu_state dem_setup dem_checkpoints
+                      dem_scenario dem)

@@ -23,5 +23,6 @@ stages:
   - schedule:
       points: [[0, 723.15], [4300, 293.15], [8600, 723.15], [12900, 293.15]]
       master_step_s: 50
+      relaxation: every_step
       relax_max_iterations: 100
 output: {every_iterations: 500}

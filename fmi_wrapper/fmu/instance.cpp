@@ -13,17 +13,6 @@
 namespace thermodem::fmu {
 namespace fs = std::filesystem;
 
-const char* mode_name(Mode m) {
-  switch (m) {
-    case Mode::instantiated: return "Instantiated";
-    case Mode::initialization: return "InitializationMode";
-    case Mode::step: return "StepMode";
-    case Mode::terminated: return "Terminated";
-    case Mode::error: return "Error";
-  }
-  return "?";
-}
-
 namespace {
 
 std::string number(double x) {
@@ -33,146 +22,7 @@ std::string number(double x) {
   return s.str();
 }
 
-// ---- serialized state: a small explicit binary layout (little-endian host, x86_64) ----
-
-constexpr char kStateMagic[16] = {'t', 'h', 'e', 'r', 'm', 'o', 'd', 'e', 'm', '-', 'f', 'm', 'u', 's', 't', '\0'};
-
-std::uint64_t fnv1a(const std::byte* p, std::size_t n) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (std::size_t k = 0; k < n; ++k) {
-    h ^= static_cast<std::uint8_t>(p[k]);
-    h *= 1099511628211ull;
-  }
-  return h;
-}
-
-class Writer {
- public:
-  void raw(const void* p, std::size_t n) {
-    const auto* b = static_cast<const std::byte*>(p);
-    out.insert(out.end(), b, b + n);
-  }
-  template <class T>
-  void put(T v) {
-    raw(&v, sizeof v);
-  }
-  void str(const std::string& s) {
-    put<std::uint64_t>(s.size());
-    raw(s.data(), s.size());
-  }
-  std::vector<std::byte> out;
-};
-
-class Reader {
- public:
-  Reader(const std::byte* p, std::size_t n) : p_(p), n_(n) {}
-  void raw(void* dst, std::size_t n) {
-    if (n > n_ - at_) throw std::runtime_error("truncated FMU state (" + std::to_string(n_) + " bytes)");
-    std::memcpy(dst, p_ + at_, n);
-    at_ += n;
-  }
-  template <class T>
-  T get() {
-    T v;
-    raw(&v, sizeof v);
-    return v;
-  }
-  std::string str() {
-    const auto n = get<std::uint64_t>();
-    if (n > n_ - at_) throw std::runtime_error("truncated FMU state: a string runs past the end");
-    std::string s(reinterpret_cast<const char*>(p_ + at_), n);
-    at_ += n;
-    return s;
-  }
-  const std::byte* here() const { return p_ + at_; }
-  void skip(std::size_t n) {
-    if (n > n_ - at_) throw std::runtime_error("truncated FMU state: the checkpoint runs past the end");
-    at_ += n;
-  }
-  std::size_t left() const { return n_ - at_; }
-
- private:
-  const std::byte* p_;
-  std::size_t n_, at_ = 0;
-};
-
 }  // namespace
-
-std::vector<std::byte> serialize_snapshot(const Snapshot& s) {
-  Writer w;
-  w.raw(kStateMagic, sizeof kStateMagic);
-  w.put<std::uint32_t>(kStateFormatVersion);
-  w.put<std::uint8_t>(static_cast<std::uint8_t>(s.mode));
-  const Parameters& p = s.parameters;
-  w.str(p.scenario);
-  w.str(p.boundary);
-  w.put<std::int32_t>(p.seed);
-  w.put<double>(p.max_dT_per_iteration_K);
-  w.put<double>(p.relax_kinetic_ratio);
-  w.put<std::int32_t>(p.relax_max_iterations);
-  w.put<std::int32_t>(p.threads);
-  w.put<double>(s.inputs.T_K);
-  for (double e : s.inputs.eps) w.put<double>(e);
-  w.put<double>(s.start_time_s);
-  w.put<std::uint8_t>(s.stop_defined ? 1 : 0);
-  w.put<double>(s.stop_time_s);
-  w.put<std::uint8_t>(s.checkpoint ? 1 : 0);
-  if (s.checkpoint) {
-    const std::vector<std::byte> c = dem::serialize_checkpoint(*s.checkpoint);
-    w.put<std::uint64_t>(c.size());
-    w.raw(c.data(), c.size());
-  }
-  w.put<std::uint64_t>(fnv1a(w.out.data(), w.out.size()));
-  return std::move(w.out);
-}
-
-Snapshot deserialize_snapshot(const std::byte* data, std::size_t size) {
-  if (!data) throw std::runtime_error("no bytes (null pointer)");
-  if (size < sizeof kStateMagic + 4 + 8 || std::memcmp(data, kStateMagic, sizeof kStateMagic) != 0)
-    throw std::runtime_error("not a thermodem FMU state (" + std::to_string(size) + " bytes, no 'thermodem-fmust' tag)");
-  std::uint64_t stored;
-  std::memcpy(&stored, data + size - 8, 8);
-  Reader r(data, size - 8);
-  char magic[sizeof kStateMagic];
-  r.raw(magic, sizeof magic);
-  const auto version = r.get<std::uint32_t>();
-  if (version != kStateFormatVersion)
-    throw std::runtime_error("FMU state format version " + std::to_string(version) + ", this FMU reads version " +
-                             std::to_string(kStateFormatVersion));
-  if (fnv1a(data, size - 8) != stored) throw std::runtime_error("damaged FMU state: checksum mismatch");
-  Snapshot s;
-  const auto mode = r.get<std::uint8_t>();
-  if (mode > static_cast<std::uint8_t>(Mode::terminated))
-    throw std::runtime_error("FMU state with an invalid lifecycle state " + std::to_string(mode));
-  s.mode = static_cast<Mode>(mode);
-  Parameters& p = s.parameters;
-  p.scenario = r.str();
-  p.boundary = r.str();
-  p.seed = r.get<std::int32_t>();
-  p.max_dT_per_iteration_K = r.get<double>();
-  p.relax_kinetic_ratio = r.get<double>();
-  p.relax_max_iterations = r.get<std::int32_t>();
-  p.threads = r.get<std::int32_t>();
-  s.inputs.T_K = r.get<double>();
-  for (double& e : s.inputs.eps) e = r.get<double>();
-  s.start_time_s = r.get<double>();
-  s.stop_defined = r.get<std::uint8_t>() != 0;
-  s.stop_time_s = r.get<double>();
-  if (r.get<std::uint8_t>()) {
-    const auto n = r.get<std::uint64_t>();
-    const std::byte* c = r.here();
-    r.skip(n);
-    try {
-      s.checkpoint = dem::deserialize_checkpoint(c, n);
-    } catch (const dem::CheckpointError& e) {
-      throw std::runtime_error(std::string("FMU state: ") + e.what());
-    }
-  }
-  if (r.left() != 0) throw std::runtime_error("FMU state: " + std::to_string(r.left()) + " unexpected trailing bytes");
-  if ((s.mode == Mode::step || s.mode == Mode::terminated) && !s.checkpoint)
-    throw std::runtime_error("FMU state in " + std::string(mode_name(s.mode)) + " without a sample");
-  return s;
-}
 
 // ---------------------------------------------------------------------------------------
 
@@ -268,7 +118,9 @@ void Instance::build() {
   dem::Engine engine(g, dem::materials_of(sc), dem::engine_settings(sc, parameters_.threads));
   dem::StepperSettings st;
   st.max_dT_per_iteration_K = parameters_.max_dT_per_iteration_K;
-  st.relax_kinetic_ratio = parameters_.relax_kinetic_ratio;
+  st.relaxation = parameters_.relaxation;
+  st.relax_sigma_tolerance_Pa = parameters_.relax_sigma_tolerance_Pa;
+  st.relax_eps_tolerance = parameters_.relax_eps_tolerance;
   st.relax_max_iterations = static_cast<std::uint64_t>(parameters_.relax_max_iterations);
   st.boundary = parameters_.boundary == "imposed_strain" ? dem::Boundary::imposed_strain : dem::Boundary::free;
   stepper_ = std::make_unique<dem::Stepper>(std::move(engine), st);
@@ -348,7 +200,8 @@ std::optional<double> Instance::real_value(std::uint32_t r) const {
     case vr::eps_yy_imposed: return inputs_.eps[1];
     case vr::eps_zz_imposed: return inputs_.eps[2];
     case vr::max_dT_per_iteration: return parameters_.max_dT_per_iteration_K;
-    case vr::relax_kinetic_ratio: return parameters_.relax_kinetic_ratio;
+    case vr::relax_sigma_tolerance: return parameters_.relax_sigma_tolerance_Pa;
+    case vr::relax_eps_tolerance: return parameters_.relax_eps_tolerance;
     case vr::sigma_xx: return outputs_.sigma_Pa[0];
     case vr::sigma_yy: return outputs_.sigma_Pa[1];
     case vr::sigma_zz: return outputs_.sigma_Pa[2];
@@ -429,7 +282,9 @@ Status Instance::get_string(const char* fn, const std::uint32_t vrs[], std::size
   string_buffer_.clear();
   string_buffer_.reserve(n);
   for (std::size_t k = 0; k < n; ++k)
-    string_buffer_.push_back(vrs[k] == vr::scenario ? parameters_.scenario : parameters_.boundary);
+    string_buffer_.push_back(vrs[k] == vr::scenario   ? parameters_.scenario
+                             : vrs[k] == vr::boundary ? parameters_.boundary
+                                                      : std::string(dem::relaxation_name(parameters_.relaxation)));
   for (std::size_t k = 0; k < n; ++k) out[k] = string_buffer_[k].c_str();
   return Status::ok;
 }
@@ -477,9 +332,14 @@ Status Instance::set_real(const char* fn, const std::uint32_t vrs[], std::size_t
         parameters_.max_dT_per_iteration_K = x;
         stale_ = true;
         break;
-      case vr::relax_kinetic_ratio:
-        if (!(x > 0 && x < 1)) return error(fn, "relax_kinetic_ratio must be in (0, 1), got " + number(x));
-        parameters_.relax_kinetic_ratio = x;
+      case vr::relax_sigma_tolerance:
+        if (!(x > 0)) return error(fn, "relax_sigma_tolerance must be > 0 Pa, got " + number(x));
+        parameters_.relax_sigma_tolerance_Pa = x;
+        stale_ = true;
+        break;
+      case vr::relax_eps_tolerance:
+        if (!(x > 0)) return error(fn, "relax_eps_tolerance must be > 0, got " + number(x));
+        parameters_.relax_eps_tolerance = x;
         stale_ = true;
         break;
       default: return error(fn, "value reference " + std::to_string(r) + " cannot be set");
@@ -521,6 +381,9 @@ Status Instance::set_string(const char* fn, const std::uint32_t vrs[], std::size
       if (x != "free" && x != "imposed_strain")
         return error(fn, "boundary must be 'free' or 'imposed_strain', got '" + x + "'");
       parameters_.boundary = x;
+    } else if (vrs[k] == vr::relaxation) {
+      if (!dem::relaxation_from_name(x, parameters_.relaxation))
+        return error(fn, "relaxation must be 'none', 'hold' or 'every_step', got '" + x + "'");
     } else {
       if (x.empty()) return error(fn, "scenario must not be empty");
       parameters_.scenario = x;
@@ -575,17 +438,44 @@ void Instance::restore(const Snapshot& s) {
   refresh_outputs();
 }
 
-StateHandle* Instance::handle_of(const char* fn, void* state) {
-  auto* h = static_cast<StateHandle*>(state);
-  if (!h) {
+StateHandle* Instance::live_state(const char* fn, const void* state) {
+  if (!state) {
     error(fn, "null FMU state");
     return nullptr;
   }
-  if (h->magic != StateHandle::kMagic) {
-    error(fn, "not an FMU state of this FMU");
+  const auto it = states_.find(state);
+  if (it == states_.end()) {
+    std::ostringstream why;
+    why << "FMU state " << state;
+    if (was_freed(state))
+      why << " was freed already; it was not used";
+    else
+      why << " is not a live state of instance '" << name_
+          << "' (a state of another instance or a foreign pointer); it was not used";
+    error(fn, why.str());
     return nullptr;
   }
-  return h;
+  return it->second.get();
+}
+
+bool Instance::was_freed(const void* state) const {
+  return std::any_of(freed_.begin(), freed_.end(), [&](const auto& h) { return h.get() == state; });
+}
+
+void* Instance::add_state(std::unique_ptr<StateHandle> h) {
+  void* p = h.get();
+  states_.emplace(p, std::move(h));
+  return p;
+}
+
+void Instance::free_live_state(const void* state) {
+  const auto it = states_.find(state);
+  std::unique_ptr<StateHandle> shell = std::move(it->second);
+  states_.erase(it);
+  shell->snapshot = Snapshot{};  // releases the checkpoint and the bytes; the shell stays
+  shell->bytes.reset();
+  freed_.push_back(std::move(shell));
+  if (freed_.size() > kFreedRemembered) freed_.pop_front();
 }
 
 Status Instance::get_state(const char* fn, void** state) {
@@ -593,15 +483,15 @@ Status Instance::get_state(const char* fn, void** state) {
     return Status::error;
   if (!state) return error(fn, "null FMU state pointer");
   try {
-    if (*state) {
-      StateHandle* h = handle_of(fn, *state);
+    if (*state) {  // overwrite a state handed out before
+      StateHandle* h = live_state(fn, *state);
       if (!h) return Status::error;
       h->snapshot = snapshot();
       h->bytes.reset();
     } else {
       auto h = std::make_unique<StateHandle>();
       h->snapshot = snapshot();
-      *state = h.release();
+      *state = add_state(std::move(h));
     }
   } catch (const std::exception& e) {
     return error(fn, e.what());
@@ -612,7 +502,7 @@ Status Instance::get_state(const char* fn, void** state) {
 Status Instance::set_state(const char* fn, void* state) {
   if (!require_mode(fn, {Mode::instantiated, Mode::initialization, Mode::step, Mode::terminated}))
     return Status::error;
-  StateHandle* h = handle_of(fn, state);
+  StateHandle* h = live_state(fn, state);
   if (!h) return Status::error;
   try {
     restore(h->snapshot);
@@ -623,18 +513,31 @@ Status Instance::set_state(const char* fn, void* state) {
   return Status::ok;
 }
 
+// The standard passes the address of the master's state variable. Some masters (fmusim
+// 0.0.39) pass the state itself: the argument is looked up first, and only when it is not a
+// live state is it read as an address.
 Status Instance::free_state(const char* fn, void** state) {
-  if (!state || !*state) return Status::ok;
-  StateHandle* h = handle_of(fn, *state);
-  if (!h) return Status::error;
-  h->magic = 0;
-  delete h;
+  if (!state) return Status::ok;  // nothing to free
+  if (was_freed(state))
+    return error(fn, "given the FMU state itself instead of its address, and that state was freed already");
+  if (states_.count(state)) {
+    free_live_state(state);
+    log(Status::warning, "logStatusWarning",
+        std::string(fn) + ": given the FMU state itself instead of the address of the variable that holds it; "
+                          "freed it (the master's variable still holds the freed pointer)");
+    // OK, not Warning: such masters (fmusim 0.0.39) stop at any status above OK, and the
+    // state is freed as they meant it to be.
+    return Status::ok;
+  }
+  if (!*state) return Status::ok;  // a null state: ignored, as the standard says
+  if (!live_state(fn, *state)) return Status::error;
+  free_live_state(*state);
   *state = nullptr;
   return Status::ok;
 }
 
 Status Instance::serialized_size(const char* fn, void* state, std::size_t* size) {
-  StateHandle* h = handle_of(fn, state);
+  StateHandle* h = live_state(fn, state);
   if (!h) return Status::error;
   if (!size) return error(fn, "null size pointer");
   try {
@@ -652,7 +555,7 @@ Status Instance::serialize(const char* fn, void* state, std::byte* out, std::siz
   if (!out) return error(fn, "null buffer");
   if (size < need)
     return error(fn, "buffer of " + std::to_string(size) + " bytes, the state needs " + std::to_string(need));
-  const auto& bytes = *static_cast<StateHandle*>(state)->bytes;
+  const auto& bytes = *states_.at(state)->bytes;
   std::copy(bytes.begin(), bytes.end(), out);
   return Status::ok;
 }
@@ -663,7 +566,7 @@ Status Instance::deserialize(const char* fn, const std::byte* in, std::size_t si
     auto h = std::make_unique<StateHandle>();
     h->snapshot = deserialize_snapshot(in, size);
     h->bytes = std::vector<std::byte>(in, in + size);
-    *state = h.release();
+    *state = add_state(std::move(h));
   } catch (const std::exception& e) {
     return error(fn, e.what());
   }

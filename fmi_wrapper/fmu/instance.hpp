@@ -4,66 +4,28 @@
 // No globals: every instance owns everything it uses.
 #pragma once
 
-#include "checkpoints/checkpoint.hpp"
+#include "fmu/snapshot.hpp"
 #include "fmu/variables.hpp"
 #include "stepper/stepper.hpp"
 
 #include <cstddef>
+#include <deque>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <memory>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace thermodem::fmu {
 
 enum class Status { ok, warning, discard, error, fatal };
 
-// Lifecycle (FMI 2 Co-Simulation names in brackets): instantiated, initialization mode,
-// step mode [stepComplete], terminated, error (after a failed step: terminate, reset, free).
-enum class Mode : std::uint8_t { instantiated = 0, initialization = 1, step = 2, terminated = 3, error = 4 };
-const char* mode_name(Mode m);
-
-struct Parameters {
-  std::string scenario = "scenario.yaml";
-  std::string boundary = "free";
-  std::int32_t seed = 0;
-  double max_dT_per_iteration_K = 0.05;
-  double relax_kinetic_ratio = 1e-3;
-  std::int32_t relax_max_iterations = 2000;
-  std::int32_t threads = 1;
-};
-
-struct Inputs {
-  double T_K = 723.15;
-  double eps[3] = {0, 0, 0};
-};
-
-// Everything an FMU state holds: lifecycle, parameters, inputs, experiment times, and (once
-// the sample is built) the full checkpoint: engine, stepper (master time, history), scenario.
-struct Snapshot {
-  Mode mode = Mode::instantiated;
-  Parameters parameters;
-  Inputs inputs;
-  double start_time_s = 0;
-  bool stop_defined = false;
-  double stop_time_s = 0;
-  std::optional<dem::Checkpoint> checkpoint;
-};
-
-// Serialized FMU state: magic tag, format version, the snapshot's own fields, the checkpoint
-// as serialize_checkpoint() encodes it, and a checksum of everything before it.
-inline constexpr std::uint32_t kStateFormatVersion = 1;
-std::vector<std::byte> serialize_snapshot(const Snapshot& s);
-// Throws std::runtime_error naming what is wrong for foreign, truncated or damaged bytes.
-Snapshot deserialize_snapshot(const std::byte* data, std::size_t size);
-
-// An FMU state handle (fmi2FMUstate / fmi3FMUState points at one).
+// An FMU state (fmi2FMUstate / fmi3FMUState points at one). Its instance owns it and keeps
+// the set of the states it handed out: a state argument is looked up there before it is used.
 struct StateHandle {
-  static constexpr std::uint64_t kMagic = 0x54444d4653544154ull;  // "TDMFSTAT"
-  std::uint64_t magic = kMagic;
   Snapshot snapshot;
   std::optional<std::vector<std::byte>> bytes;  // cached serialization
 };
@@ -130,7 +92,15 @@ class Instance {
   std::optional<std::int32_t> integer_value(std::uint32_t vr) const;
   Snapshot snapshot() const;
   void restore(const Snapshot& s);
-  StateHandle* handle_of(const char* fn, void* state);
+  // The live state `state` is, or nullptr (logged) for null, a foreign pointer, another
+  // instance's state or a freed one; `state` is never dereferenced before it is found.
+  StateHandle* live_state(const char* fn, const void* state);
+  bool was_freed(const void* state) const;
+  // Puts a new state into the set; returns the handle for the master.
+  void* add_state(std::unique_ptr<StateHandle> h);
+  // Takes a live state out of the set and frees it.
+  void free_live_state(const void* state);
+  static constexpr std::size_t kFreedRemembered = 64;
 
   std::string name_;
   std::filesystem::path resources_;
@@ -151,6 +121,11 @@ class Instance {
   bool stale_ = true;  // a parameter changed since the stepper was built
   dem::StepperOutputs outputs_;
   std::vector<std::string> string_buffer_;
+  // The FMU states this instance handed out and has not freed (freed with the instance).
+  std::unordered_map<const void*, std::unique_ptr<StateHandle>> states_;
+  // The last states it freed, emptied but still allocated, so their addresses cannot belong to
+  // anything else: a second free or a use after free is recognised without reading them.
+  std::deque<std::unique_ptr<StateHandle>> freed_;
 };
 
 }  // namespace thermodem::fmu

@@ -25,10 +25,17 @@ const std::vector<Variable>& variables() {
       {vr::seed, "seed", C::parameter, V::fixed, I::exact, Y::integer, "", "0",
        "Scenario seed (packing and inclusion placement); 0 keeps the scenario's own seed"},
       {vr::max_dT_per_iteration, "max_dT_per_iteration", C::parameter, V::fixed, I::exact, Y::real, "K", "0.05",
-       "Largest temperature change per DEM iteration while ramping to T"},
-      {vr::relax_kinetic_ratio, "relax_kinetic_ratio", C::parameter, V::fixed, I::exact, Y::real, "1", "0.001",
-       "Relaxation tolerance: relax after the ramp until kinetic energy / its peak falls below this"},
-      {vr::relax_max_iterations, "relax_max_iterations", C::parameter, V::fixed, I::exact, Y::integer, "", "2000",
+       "Temperature increment per DEM iteration of the ramp to T; the ramp goes on across steps, so a schedule costs "
+       "|dT| / max_dT_per_iteration iterations whatever the step size"},
+      {vr::relaxation, "relaxation", C::parameter, V::fixed, I::exact, Y::string, "", "hold",
+       "When a step relaxes after its ramp: none (outputs along the ramp, the direct run's), hold (only in a step "
+       "that holds T: a dwell), every_step (after every ramp); until sigma and eps change per iteration by at most "
+       "relax_sigma_tolerance and relax_eps_tolerance in 30 iterations in a row, at most relax_max_iterations"},
+      {vr::relax_sigma_tolerance, "relax_sigma_tolerance", C::parameter, V::fixed, I::exact, Y::real, "Pa", "1000",
+       "Relaxation criterion: largest change of sigma_xx, sigma_yy, sigma_zz per DEM iteration"},
+      {vr::relax_eps_tolerance, "relax_eps_tolerance", C::parameter, V::fixed, I::exact, Y::real, "1", "1e-09",
+       "Relaxation criterion: largest change of eps_xx, eps_yy, eps_zz per DEM iteration"},
+      {vr::relax_max_iterations, "relax_max_iterations", C::parameter, V::fixed, I::exact, Y::integer, "", "5000",
        "Cap on the relaxation iterations of one step"},
       {vr::threads, "threads", C::parameter, V::fixed, I::exact, Y::integer, "", "1",
        "OpenMP threads of this instance's engine (0: OpenMP default); results do not depend on it"},

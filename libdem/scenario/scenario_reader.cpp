@@ -267,9 +267,14 @@ std::vector<SchedulePoint> read_schedule_csv(const fs::path& path) {
 
 // The body of a schedule stage (or of a schedule file's `schedule:` map).
 ScheduleStage read_schedule(const Context& ctx, const Field& body, const fs::path& base_dir) {
+  const YAML::Node& node = body.node;
+  if (node.IsMap() && node["relax_kinetic_ratio"])
+    fail(ctx, node["relax_kinetic_ratio"],
+         body.path + ".relax_kinetic_ratio is no longer read: relaxation stops on the outputs' change per "
+                     "iteration (relaxation: none|hold|every_step, relax_sigma_tolerance_Pa, relax_eps_tolerance)");
   const Map m(ctx, body,
-              {"points", "file", "master_step_s", "max_dT_per_iteration_K", "relax_kinetic_ratio",
-               "relax_max_iterations"},
+              {"points", "file", "master_step_s", "max_dT_per_iteration_K", "relaxation", "relax_sigma_tolerance_Pa",
+               "relax_eps_tolerance", "relax_max_iterations"},
               false);
   const auto points = m.optional("points");
   const auto file = m.optional("file");
@@ -302,10 +307,16 @@ ScheduleStage read_schedule(const Context& ctx, const Field& body, const fs::pat
     s.file = path.string();
   }
   if (auto x = m.optional("master_step_s")) s.master_step_s = read_number(ctx, *x, greater_than(0));
-  if (auto x = m.optional("max_dT_per_iteration_K")) s.max_dT_per_iteration_K = read_number(ctx, *x, greater_than(0));
-  if (auto x = m.optional("relax_kinetic_ratio"))
-    s.relax_kinetic_ratio = read_number(ctx, *x, interval(0, true, 1, true));
-  if (auto x = m.optional("relax_max_iterations")) s.relax_max_iterations = read_count(ctx, *x, 0);
+  StepperSettings& st = s.stepper;
+  if (auto x = m.optional("max_dT_per_iteration_K")) st.max_dT_per_iteration_K = read_number(ctx, *x, greater_than(0));
+  if (auto x = m.optional("relaxation")) {
+    std::vector<std::string> names;
+    for (unsigned k = 0; k < kRelaxationCount; ++k) names.emplace_back(relaxation_name(static_cast<Relaxation>(k)));
+    st.relaxation = static_cast<Relaxation>(read_choice(ctx, *x, names));
+  }
+  if (auto x = m.optional("relax_sigma_tolerance_Pa")) st.relax_sigma_tolerance_Pa = read_number(ctx, *x, greater_than(0));
+  if (auto x = m.optional("relax_eps_tolerance")) st.relax_eps_tolerance = read_number(ctx, *x, greater_than(0));
+  if (auto x = m.optional("relax_max_iterations")) st.relax_max_iterations = read_count(ctx, *x, 0);
   return s;
 }
 
@@ -492,9 +503,12 @@ std::string scenario_with_schedule(const std::string& yaml_text, const ScheduleS
   }
   body["points"] = points;
   body["master_step_s"] = format_number(schedule.master_step_s);
-  body["max_dT_per_iteration_K"] = format_number(schedule.max_dT_per_iteration_K);
-  body["relax_kinetic_ratio"] = format_number(schedule.relax_kinetic_ratio);
-  body["relax_max_iterations"] = std::to_string(schedule.relax_max_iterations);
+  const StepperSettings& st = schedule.stepper;
+  body["max_dT_per_iteration_K"] = format_number(st.max_dT_per_iteration_K);
+  body["relaxation"] = relaxation_name(st.relaxation);
+  body["relax_sigma_tolerance_Pa"] = format_number(st.relax_sigma_tolerance_Pa);
+  body["relax_eps_tolerance"] = format_number(st.relax_eps_tolerance);
+  body["relax_max_iterations"] = std::to_string(st.relax_max_iterations);
   YAML::Node stage(YAML::NodeType::Map);
   stage["schedule"] = body;
   YAML::Node stages(YAML::NodeType::Sequence);

@@ -1,5 +1,6 @@
 #include "stepper/stepper.hpp"
 
+#include "core/temperature_ramp.hpp"
 #include "probes/probes.hpp"
 
 #include <algorithm>
@@ -8,17 +9,45 @@
 
 namespace dem {
 
+const char* relaxation_name(Relaxation r) {
+  switch (r) {
+    case Relaxation::none: return "none";
+    case Relaxation::hold: return "hold";
+    case Relaxation::every_step: return "every_step";
+  }
+  return "?";
+}
+
+bool relaxation_from_name(const std::string& name, Relaxation& out) {
+  for (unsigned k = 0; k < kRelaxationCount; ++k)
+    if (name == relaxation_name(static_cast<Relaxation>(k))) {
+      out = static_cast<Relaxation>(k);
+      return true;
+    }
+  return false;
+}
+
+void validate(const StepperSettings& s) {
+  if (!(s.max_dT_per_iteration_K > 0) || !std::isfinite(s.max_dT_per_iteration_K))
+    throw std::invalid_argument("stepper: max_dT_per_iteration_K must be finite and > 0");
+  if (!(s.relax_sigma_tolerance_Pa > 0) || !std::isfinite(s.relax_sigma_tolerance_Pa))
+    throw std::invalid_argument("stepper: relax_sigma_tolerance_Pa must be finite and > 0");
+  if (!(s.relax_eps_tolerance > 0) || !std::isfinite(s.relax_eps_tolerance))
+    throw std::invalid_argument("stepper: relax_eps_tolerance must be finite and > 0");
+  if (static_cast<unsigned>(s.relaxation) >= kRelaxationCount)
+    throw std::invalid_argument("stepper: unknown relaxation mode");
+}
+
 Stepper::Stepper(Engine engine, const StepperSettings& settings) : engine_(std::move(engine)) {
-  if (!(settings.max_dT_per_iteration_K > 0))
-    throw std::invalid_argument("stepper: max_dT_per_iteration_K must be > 0");
-  if (!(settings.relax_kinetic_ratio > 0 && settings.relax_kinetic_ratio < 1))
-    throw std::invalid_argument("stepper: relax_kinetic_ratio must be in (0, 1)");
+  validate(settings);
   state_.settings = settings;
   state_.input_T_K = engine_.temperature();
   state_.reference_length = probe_box(engine_).length;
 }
 
-Stepper::Stepper(Engine engine, StepperState state) : engine_(std::move(engine)), state_(std::move(state)) {}
+Stepper::Stepper(Engine engine, StepperState state) : engine_(std::move(engine)), state_(std::move(state)) {
+  validate(state_.settings);
+}
 
 void Stepper::set_temperature(double kelvin) {
   if (!std::isfinite(kelvin) || kelvin <= 0)
@@ -33,22 +62,45 @@ void Stepper::set_imposed_strain(const double eps[3]) {
   std::copy(eps, eps + 3, state_.input_eps);
 }
 
-// Ramps the engine temperature to target_K in equal steps of at most max_dT_per_iteration;
-// returns the number of ramp iterations.
+// Continues the ramp toward target_K (core/temperature_ramp.hpp): whole increments of
+// max_dT_per_iteration from the ramp's anchor, then, if the target lies between two of them,
+// one iteration at the target. A target within the snap of the sample's temperature is a
+// hold: no iteration, and the next ramp starts from there; so does a reversal. Returns the
+// ramp iterations.
 std::uint64_t Stepper::ramp(double target_K) {
-  const double T0 = engine_.temperature();
-  const double dT = target_K - T0;
-  const auto n = static_cast<std::uint64_t>(std::ceil(std::fabs(dT) / state_.settings.max_dT_per_iteration_K));
+  StepperState& s = state_;
+  const double dT = s.settings.max_dT_per_iteration_K;
+  const double T = engine_.temperature();
+  if (std::fabs(target_K - T) <= kRampSnap * dT) {
+    s.ramp_direction = 0;
+    impose_boundary(0);
+    return 0;
+  }
+  const std::int8_t direction = target_K > T ? 1 : -1;
+  if (direction != s.ramp_direction) {
+    s.ramp_anchor_K = T;
+    s.ramp_increments = 0;
+    s.ramp_direction = direction;
+  }
+  std::uint64_t n = 0;  // the iterations of this ramp, counted first for the faces' velocity
+  for (std::uint64_t k = s.ramp_increments + 1;; ++k) {
+    ++n;
+    if (ramp_increment(s.ramp_anchor_K, target_K, dT, k).last) break;
+  }
   impose_boundary(n);
-  for (std::uint64_t k = 1; k <= n; ++k) {
-    engine_.set_temperature(k == n ? target_K : T0 + dT * (static_cast<double>(k) / static_cast<double>(n)));
+  for (std::uint64_t k = s.ramp_increments + 1;; ++k) {
+    const RampIncrement step = ramp_increment(s.ramp_anchor_K, target_K, dT, k);
+    engine_.set_temperature(step.T_K);
     engine_.iterate();
+    if (step.whole) s.ramp_increments = k;
+    if (step.last) break;
   }
   return n;
 }
 
 // In imposed-strain mode, moves S_a- and S_a+ (component a) so that the box lengths reach
-// L_ref (1 + eps_a) over `iterations` iterations (at least one); the faces then stay put.
+// L_ref (1 + eps_a) over `iterations` iterations (at least one: a hold moves them in one).
+// The faces then stay put (see advance()).
 void Stepper::impose_boundary(std::uint64_t iterations) {
   if (state_.settings.boundary != Boundary::imposed_strain) return;
   const std::uint64_t n = std::max<std::uint64_t>(iterations, 1);
@@ -61,31 +113,37 @@ void Stepper::impose_boundary(std::uint64_t iterations) {
     engine_.impose_face_velocity(static_cast<Face>(2 * a + 1), a, v);
   }
   if (iterations == 0) engine_.iterate();
-  // The velocities are cleared before relaxing (see advance()).
 }
 
-// Iterates until the kinetic energy falls below relax_kinetic_ratio times its peak in this
-// advance, or the cap.
-void Stepper::relax(double kinetic_peak) {
-  const double limit = state_.settings.relax_kinetic_ratio * kinetic_peak;
-  for (std::uint64_t k = 0; k < state_.settings.relax_max_iterations; ++k) {
-    const double ke = engine_.kinetic_energy();
-    if (ke <= limit) break;
+// Iterates until, in kRelaxCalmIterations iterations in a row, no sigma changed by more than
+// relax_sigma_tolerance_Pa and no eps by more than relax_eps_tolerance, or the cap.
+void Stepper::relax() {
+  const StepperSettings& st = state_.settings;
+  StepperOutputs before = outputs();
+  unsigned calm = 0;
+  for (std::uint64_t k = 0; k < st.relax_max_iterations && calm < kRelaxCalmIterations; ++k) {
     engine_.iterate();
+    const StepperOutputs now = outputs();
+    bool still = true;
+    for (int a = 0; a < 3; ++a)
+      still = still && std::fabs(now.sigma_Pa[a] - before.sigma_Pa[a]) <= st.relax_sigma_tolerance_Pa &&
+              std::fabs(now.eps[a] - before.eps[a]) <= st.relax_eps_tolerance;
+    calm = still ? calm + 1 : 0;
+    before = now;
   }
 }
 
 void Stepper::advance(double master_dt_s) {
   if (!std::isfinite(master_dt_s) || master_dt_s < 0)
     throw std::invalid_argument("stepper: the master step must be finite and >= 0, got " + std::to_string(master_dt_s));
-  const double ke_before = engine_.kinetic_energy();
-  ramp(state_.input_T_K);
+  const std::uint64_t ramped = ramp(state_.input_T_K);
   if (state_.settings.boundary == Boundary::imposed_strain)
     for (int a = 0; a < 3; ++a) {  // hold the faces where the ramp left them
       engine_.impose_face_velocity(static_cast<Face>(2 * a), a, 0.0);
       engine_.impose_face_velocity(static_cast<Face>(2 * a + 1), a, 0.0);
     }
-  relax(std::max(ke_before, engine_.kinetic_energy()));
+  const Relaxation mode = state_.settings.relaxation;
+  if (mode == Relaxation::every_step || (mode == Relaxation::hold && ramped == 0)) relax();
   state_.master_time_s += master_dt_s;
   HistoryRecord r;
   r.master_dt_s = master_dt_s;

@@ -1,7 +1,9 @@
 // The stepper (DESIGN §2): the co-simulation face of the engine. Temperature (and optionally
 // imposed strains) in; stresses, strains and crack counts out; master time advanced by
-// advance(h), which maps it to DEM iterations: ramp the temperature toward the input at no
-// more than max_dT_per_iteration, then relax until the kinetic energy has decayed.
+// advance(h), which maps it to DEM iterations: the temperature ramp toward the input goes on
+// from the previous advance at max_dT_per_iteration (so a schedule cut into master steps of
+// any size costs the direct ramp's iterations and, with steps of whole increments, gives its
+// bits), then the relaxation the settings choose (StepperSettings::relaxation).
 #pragma once
 
 #include "engine/engine.hpp"
@@ -30,7 +32,7 @@ class Stepper {
  private:
   void impose_boundary(std::uint64_t ramp_iterations);
   std::uint64_t ramp(double target_K);  // returns the ramp iterations
-  void relax(double kinetic_peak);
+  void relax();
 
   Engine engine_;
   StepperState state_;

@@ -14,12 +14,37 @@ namespace dem {
 // How the faces are held: free (traction-free), or imposed macroscopic strains.
 enum class Boundary : std::uint8_t { free = 0, imposed_strain = 1 };
 
+// When advance() relaxes after its ramp, and so what the master reads after a step:
+//  none        never: the outputs along the ramp, the direct ramp's bits (a `dilatometry`
+//              stage's); a step that holds the temperature does no DEM work
+//  hold        only in a step that holds the temperature (a dwell: no ramp in the step);
+//              a cooling or heating runs as the direct ramp
+//  every_step  after every step's ramp: each communication point is relaxed to the criterion
+//              (costs iterations in every step, and moves the trajectory off the direct ramp)
+// Relaxing stops when, per iteration, every sigma changes by at most relax_sigma_tolerance_Pa
+// and every eps by at most relax_eps_tolerance, kRelaxCalmIterations iterations in a row, or
+// after relax_max_iterations. In a row: the sample's slowest mode (a breathing of the whole
+// sample, about 400 iterations at 2,000 elements) slows to nothing at each of its turns; with
+// 3 or 10 calm iterations a 2,000-element dwell stopped at such a turn 1,330 iterations in,
+// 1.6e-6 in strain from the relaxed state, with 30 after 2,085, at 4.3e-7 (issue 19's figures,
+// fmi_wrapper/README.md "Ramp and relaxation").
+enum class Relaxation : std::uint8_t { none = 0, hold = 1, every_step = 2 };
+inline constexpr unsigned kRelaxCalmIterations = 30;
+inline constexpr unsigned kRelaxationCount = 3;
+const char* relaxation_name(Relaxation r);
+// The mode of a name ("none", "hold", "every_step"); false for another name.
+bool relaxation_from_name(const std::string& name, Relaxation& out);
+
 struct StepperSettings {
-  double max_dT_per_iteration_K = 0.05;   // ramp limit (the paper's 1/20 K per iteration)
-  double relax_kinetic_ratio = 1e-6;      // relax until kinetic / elastic energy falls below
-  std::uint64_t relax_max_iterations = 2000;  // cap on relaxation iterations per advance()
+  double max_dT_per_iteration_K = 0.05;        // ramp limit (the paper's 1/20 K per iteration)
+  Relaxation relaxation = Relaxation::hold;
+  double relax_sigma_tolerance_Pa = 1e3;       // per iteration, on each of sigma_xx, _yy, _zz
+  double relax_eps_tolerance = 1e-9;           // per iteration, on each of eps_xx, _yy, _zz
+  std::uint64_t relax_max_iterations = 5000;   // cap on relaxation iterations per advance()
   Boundary boundary = Boundary::free;
 };
+// Throws std::invalid_argument naming the setting for a value out of range.
+void validate(const StepperSettings& s);
 
 // Outputs of the stepper after an advance (units in the names).
 struct StepperOutputs {
@@ -46,6 +71,12 @@ struct StepperState {
   double input_T_K = 0;
   double input_eps[3] = {0, 0, 0};  // imposed strains (Boundary::imposed_strain)
   Vec3 reference_length = Vec3::Zero();  // box lengths of the reference state [m]
+  // The ramp under way (it continues across advances): the temperature it started from, the
+  // whole increments done since, and its direction (+1 heating, -1 cooling, 0 none: the next
+  // ramp starts from the sample's temperature).
+  double ramp_anchor_K = 0;
+  std::uint64_t ramp_increments = 0;
+  std::int8_t ramp_direction = 0;
   std::vector<HistoryRecord> history;
 };
 

@@ -1,6 +1,8 @@
 // Parameters of the virtual tests a scenario chains (paper section 4.6.1 and 5.1).
 #pragma once
 
+#include "stepper/stepper_state.hpp"
+
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -46,9 +48,7 @@ struct ScheduleStage {
   std::vector<SchedulePoint> points;   // at least two
   std::string file;                    // the CSV it was read from, if any (for messages)
   double master_step_s = 10;
-  double max_dT_per_iteration_K = 0.05;
-  double relax_kinetic_ratio = 1e-3;
-  std::size_t relax_max_iterations = 2000;
+  StepperSettings stepper;  // ramp and relaxation (boundary: free)
 
   double t_begin() const { return points.front().t_s; }
   double t_end() const { return points.back().t_s; }

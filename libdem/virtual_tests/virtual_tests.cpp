@@ -1,6 +1,7 @@
 #include "virtual_tests/virtual_tests.hpp"
 
 #include "bonds/bond_loop.hpp"
+#include "core/temperature_ramp.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -53,12 +54,11 @@ DilatometryResult run_dilatometry(Engine& engine, const DilatometryStage& stage,
   r.length_start = probe_box(engine).length;
   r.broken_start = engine.broken_bonds();
   std::vector<LinearFit> fits(stage.fits.size());
-  const auto ramp = static_cast<std::size_t>(std::ceil(std::fabs(stage.delta_T_K) / stage.dT_per_iteration_K));
   const std::uint64_t first = engine.iteration();
-  for (std::size_t k = 1; k <= ramp; ++k) {
-    // Temperature of iteration k computed from k, so no rounding accumulates along the ramp.
-    const double done = std::min(1.0, static_cast<double>(k) * stage.dT_per_iteration_K / std::fabs(stage.delta_T_K));
-    engine.set_temperature(k == ramp ? r.T_end_K : r.T_start_K + done * stage.delta_T_K);
+  for (std::uint64_t k = 1;; ++k) {
+    // The Stepper's ramp (core/temperature_ramp.hpp): the same temperatures however it is cut.
+    const RampIncrement step = ramp_increment(r.T_start_K, r.T_end_K, stage.dT_per_iteration_K, k);
+    engine.set_temperature(step.T_K);
     engine.iterate();
     if (r.first_break_T_K == 0 && engine.broken_bonds() > r.broken_start) r.first_break_T_K = engine.temperature();
     if (!fits.empty()) {
@@ -71,6 +71,7 @@ DilatometryResult run_dilatometry(Engine& engine, const DilatometryStage& stage,
       }
     }
     notify(observe, "dilatometry");
+    if (step.last) break;
   }
   for (std::size_t k = 0; k < stage.relax_iterations; ++k) {
     engine.iterate();

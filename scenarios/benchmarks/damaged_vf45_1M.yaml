@@ -24,4 +24,5 @@ stages:
       points: [[0, 723.15], [150, 573.15]]
       master_step_s: 10
       max_dT_per_iteration_K: 0.5
+      relaxation: every_step
       relax_max_iterations: 20

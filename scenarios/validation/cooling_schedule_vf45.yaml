@@ -23,5 +23,6 @@ stages:
       points: [[0, 723.15], [4300, 293.15]]
       master_step_s: 50
       max_dT_per_iteration_K: 0.05
+      relaxation: every_step
       relax_max_iterations: 100
 output: {every_iterations: 200}

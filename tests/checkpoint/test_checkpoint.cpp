@@ -85,8 +85,13 @@ Engine make_engine() {
 StepperState make_stepper() {
   StepperState s;
   s.settings.max_dT_per_iteration_K = 0.025;
-  s.settings.relax_kinetic_ratio = 1.0 / 3.0e7;
+  s.settings.relaxation = Relaxation::every_step;
+  s.settings.relax_sigma_tolerance_Pa = 1.0 / 3.0e-3;
+  s.settings.relax_eps_tolerance = 1.0 / 3.0e9;
   s.settings.relax_max_iterations = 1234;
+  s.ramp_anchor_K = 700.0 / 3.0 + 400;
+  s.ramp_increments = 4321;
+  s.ramp_direction = -1;
   s.settings.boundary = Boundary::imposed_strain;
   s.master_time_s = 0.3;
   s.input_T_K = 351.0 / 7.0 + 300;
@@ -194,7 +199,12 @@ void check_same(const Checkpoint& a, const Checkpoint& b) {
   }
 
   CHECK_SAME(stepper.settings.max_dT_per_iteration_K);
-  CHECK_SAME(stepper.settings.relax_kinetic_ratio);
+  CHECK(a.stepper.settings.relaxation == b.stepper.settings.relaxation);
+  CHECK_SAME(stepper.settings.relax_sigma_tolerance_Pa);
+  CHECK_SAME(stepper.settings.relax_eps_tolerance);
+  CHECK_SAME(stepper.ramp_anchor_K);
+  CHECK(a.stepper.ramp_increments == b.stepper.ramp_increments);
+  CHECK(a.stepper.ramp_direction == b.stepper.ramp_direction);
   CHECK(a.stepper.settings.relax_max_iterations == b.stepper.settings.relax_max_iterations);
   CHECK(a.stepper.settings.boundary == b.stepper.settings.boundary);
   CHECK_SAME(stepper.master_time_s);
@@ -289,7 +299,7 @@ TEST_CASE("an empty checkpoint with zero-length datasets and set scalars round t
   e.temperature_K = 1234.5;
   e.iteration = (std::uint64_t{1} << 40) + 1;
   e.breaking = false;
-  c.stepper.settings = {0.125, 1e-9, 77, Boundary::imposed_strain};
+  c.stepper.settings = {0.125, Relaxation::none, 1e-3, 1e-9, 77, Boundary::imposed_strain};
   c.stepper.master_time_s = 1.0 / 7.0;
   c.stepper.input_T_K = 310;
   c.stepper.input_eps[1] = 1e-5;

@@ -33,7 +33,8 @@ materials:
   inclusion: {name: alumina, E_mu_Pa: 2.0e13, R_mu: 0.1, alpha_mu_per_K: 2.0e-6, density_kg_per_m3: 3900, sigma_f_mu_Pa: 1.0e9}
 integrator: {local_damping: 0.3}
 stages:
-  - schedule: {points: [[0, 293.15], [300, 233.15]], master_step_s: 10, relax_max_iterations: 300}
+  - schedule: {points: [[0, 293.15], [300, 233.15]], master_step_s: 10, relaxation: every_step,
+               relax_max_iterations: 300}
 output: {every_iterations: 100}
 )";
 

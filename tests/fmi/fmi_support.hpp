@@ -62,6 +62,7 @@ struct Settings {
   std::int32_t seed = 0;
   double max_dT = 0.5;
   std::int32_t relax_max = 200;
+  std::string relaxation = "every_step";
 };
 
 // Instantiates and sets the parameters (small scenario, fast stepper settings).
@@ -70,7 +71,7 @@ inline std::unique_ptr<Instance> instantiate(Fmu& f, const std::string& name, co
   REQUIRE(in->set_string(vr_of(f, "scenario"), s.scenario) == fmi_master::kOK);
   REQUIRE(in->set_integer(vr_of(f, "seed"), s.seed) == fmi_master::kOK);
   REQUIRE(in->set_real(vr_of(f, "max_dT_per_iteration"), s.max_dT) == fmi_master::kOK);
-  REQUIRE(in->set_real(vr_of(f, "relax_kinetic_ratio"), 1e-3) == fmi_master::kOK);
+  REQUIRE(in->set_string(vr_of(f, "relaxation"), s.relaxation) == fmi_master::kOK);
   REQUIRE(in->set_integer(vr_of(f, "relax_max_iterations"), s.relax_max) == fmi_master::kOK);
   REQUIRE(in->set_integer(vr_of(f, "threads"), 1) == fmi_master::kOK);
   return in;

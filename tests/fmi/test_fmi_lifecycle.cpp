@@ -59,6 +59,7 @@ void lifecycle(const fs::path& file, int version) {
   REQUIRE(in->set_string(vr_of(*fmu, "scenario"), kSmallScenario) == kOK);
   REQUIRE(in->set_real(vr_of(*fmu, "max_dT_per_iteration"), 0.5) == kOK);
   REQUIRE(in->set_integer(vr_of(*fmu, "relax_max_iterations"), 200) == kOK);
+  REQUIRE(in->set_string(vr_of(*fmu, "relaxation"), "every_step") == kOK);
   REQUIRE(in->enter_initialization(0.0, 430.0) == kOK);
   REQUIRE(in->exit_initialization() == kOK);
   t = 0;
@@ -107,6 +108,11 @@ void misuse(const fs::path& file) {
   CHECK(in->set_real(dT, 0.0) == kError);
   CHECK(in->set_string(vr_of(*fmu, "boundary"), "glued") == kError);
   CHECK(logged(*in, "boundary must be 'free' or 'imposed_strain'"));
+  CHECK(in->set_string(vr_of(*fmu, "relaxation"), "kinetic") == kError);
+  CHECK(logged(*in, "relaxation must be 'none', 'hold' or 'every_step'"));
+  CHECK(in->set_real(vr_of(*fmu, "relax_sigma_tolerance"), 0.0) == kError);
+  CHECK(logged(*in, "relax_sigma_tolerance must be > 0 Pa"));
+  CHECK(in->set_real(vr_of(*fmu, "relax_eps_tolerance"), -1e-9) == kError);
   CHECK(in->set_real(sigma, 1.0) == kError);
   CHECK(logged(*in, "is an output"));
   CHECK(in->set_integer(vr_of(*fmu, "threads"), -1) == kError);
@@ -140,7 +146,7 @@ void misuse(const fs::path& file) {
     CHECK(fmu->fmi2().fmi2CancelStep(in->handle()) == fmi2Error);
     fmi2FMUstate bogus = &x;
     CHECK(fmu->fmi2().fmi2SetFMUstate(in->handle(), bogus) == fmi2Error);
-    CHECK(logged(*in, "not an FMU state of this FMU"));
+    CHECK(logged(*in, "is not a live state of instance 'misuse'"));
     const char junk[] = "certainly not an FMU state";
     fmi2FMUstate s = nullptr;
     CHECK(fmu->fmi2().fmi2DeSerializeFMUstate(in->handle(), junk, sizeof junk, &s) == fmi2Error);

@@ -2,6 +2,7 @@
 // damaged bytes; and modelDescription.xml checked against the rules of the standard.
 #include "fmi/fmi_support.hpp"
 #include "master/fmu_archive.hpp"
+#include "stepper/stepper_state.hpp"
 #include "support/cli.hpp"
 
 #include <pugixml.hpp>
@@ -105,6 +106,126 @@ void serialize_restore(const fs::path& from, const fs::path& into) {
   REQUIRE(c->deserialize_state(bytes, &s) == kOK);
   REQUIRE(c->set_state(s) == kOK);
   c->free_state(&s);
+}
+
+// The raw state functions of either version, so that a test can pass what the master
+// library never would.
+struct RawStates {
+  const Fmu& fmu;
+  void* c;
+  bool v2() const { return fmu.version() == 2; }
+  int get(void** s) const {
+    return v2() ? static_cast<int>(fmu.fmi2().fmi2GetFMUstate(c, s)) : static_cast<int>(fmu.fmi3().fmi3GetFMUState(c, s));
+  }
+  int set(void* s) const {
+    return v2() ? static_cast<int>(fmu.fmi2().fmi2SetFMUstate(c, s)) : static_cast<int>(fmu.fmi3().fmi3SetFMUState(c, s));
+  }
+  int free(void** s) const {
+    return v2() ? static_cast<int>(fmu.fmi2().fmi2FreeFMUstate(c, s))
+                : static_cast<int>(fmu.fmi3().fmi3FreeFMUState(c, s));
+  }
+  int size(void* s, std::size_t* n) const {
+    return v2() ? static_cast<int>(fmu.fmi2().fmi2SerializedFMUstateSize(c, s, n))
+                : static_cast<int>(fmu.fmi3().fmi3SerializedFMUStateSize(c, s, n));
+  }
+  int serialize(void* s, std::vector<std::uint8_t>& out) const {
+    out.assign(1 << 20, 0);
+    return v2() ? static_cast<int>(fmu.fmi2().fmi2SerializeFMUstate(c, s, reinterpret_cast<char*>(out.data()), out.size()))
+                : static_cast<int>(fmu.fmi3().fmi3SerializeFMUState(c, s, out.data(), out.size()));
+  }
+};
+
+bool warned(const Instance& in, const std::string& fragment) {
+  for (const auto& r : in.log())
+    if (r.status == fmi_master::kWarning && r.message.find(fragment) != std::string::npos) return true;
+  return false;
+}
+
+// Every state function refuses `bad` with an error and a reason, and leaves the instance
+// working; Free is tried with `bad` both as the state and as the address of one.
+void refused_everywhere(Instance& in, const RawStates& raw, void* bad, const std::string& fragment) {
+  in.clear_log();
+  std::size_t n = 0;
+  std::vector<std::uint8_t> bytes;
+  CHECK(raw.set(bad) == kError);
+  CHECK(raw.size(bad, &n) == kError);
+  CHECK(raw.serialize(bad, bytes) == kError);
+  void* overwrite = bad;  // GetFMUstate into an existing state
+  CHECK(raw.get(&overwrite) == kError);
+  CHECK(overwrite == bad);
+  void* holder = bad;
+  CHECK(raw.free(&holder) == kError);  // the address of a variable holding it
+  CHECK(holder == bad);
+  INFO(in.last_error());
+  CHECK(logged(in, fragment));
+}
+
+void state_handles(const fs::path& file) {
+  auto fmu = Fmu::open(file);
+  Settings small;
+  small.relax_max = 20;
+  auto a = start(*fmu, "a", small);
+  auto b = start(*fmu, "b", small);
+  const RawStates ra{*fmu, a->handle()}, rb{*fmu, b->handle()};
+  double t = 0;
+  cool(*a, t, kStep, 30.0);
+  const Outputs at30 = read_outputs(*a, 30.0);
+
+  // The standard's way: the address of the variable; the variable is nulled.
+  void* s = nullptr;
+  REQUIRE(ra.get(&s) == kOK);
+  REQUIRE(s != nullptr);
+  CHECK(ra.free(&s) == kOK);
+  CHECK(s == nullptr);
+  void* null_state = nullptr;
+  CHECK(ra.free(&null_state) == kOK);  // a null state is ignored
+
+  // fmusim 0.0.39's way: the state itself. Freed, with a warning; from then on a freed state.
+  REQUIRE(ra.get(&s) == kOK);
+  void* kept = s;
+  a->clear_log();
+  CHECK(ra.free(static_cast<void**>(s)) == kOK);  // OK: fmusim stops at a warning status
+  CHECK(warned(*a, "state itself"));
+  refused_everywhere(*a, ra, kept, "freed already");
+  a->clear_log();
+  CHECK(ra.free(static_cast<void**>(kept)) == kError);  // the freed state itself, again
+  CHECK(logged(*a, "freed already"));
+
+  // A state of another instance: refused by `a`, untouched for `b`.
+  void* sb = nullptr;
+  REQUIRE(rb.get(&sb) == kOK);
+  refused_everywhere(*a, ra, sb, "not a live state of instance 'a'");
+  a->clear_log();
+  CHECK(ra.free(static_cast<void**>(sb)) == kError);  // itself: not a's, then read as an address
+  CHECK(logged(*a, "not a live state"));
+  std::size_t n = 0;
+  CHECK(rb.size(sb, &n) == kOK);
+  CHECK(n > 1000);
+  CHECK(rb.set(sb) == kOK);
+  CHECK(rb.free(&sb) == kOK);
+
+  // Foreign pointers: a buffer of the master's, and one whose first word points at it.
+  std::uint64_t junk[8] = {0x5a5a5a5a5a5a5a5aull, 1, 2, 3, 4, 5, 6, 7};
+  refused_everywhere(*a, ra, junk, "not a live state");
+  void* pointer_to_junk[1] = {junk};
+  a->clear_log();
+  CHECK(ra.free(reinterpret_cast<void**>(junk)) == kError);  // read as an address: 0x5a5a... is no state
+  CHECK(ra.free(reinterpret_cast<void**>(pointer_to_junk)) == kError);
+  CHECK(logged(*a, "not a live state"));
+  CHECK(ra.set(nullptr) == kError);
+  CHECK(logged(*a, "null FMU state"));
+
+  // The instance goes on: a new state restores the step it was taken at.
+  s = nullptr;  // it held the state freed by value above
+  REQUIRE(ra.get(&s) == kOK);
+  cool(*a, t, kStep, 60.0);
+  REQUIRE(ra.set(s) == kOK);
+  CHECK(read_outputs(*a, 30.0) == at30);
+  CHECK(ra.free(&s) == kOK);
+  // States still live at FreeInstance are freed with the instance.
+  REQUIRE(ra.get(&s) == kOK);
+  REQUIRE(a->terminate() == kOK);
+  REQUIRE(b->terminate() == kOK);
 }
 
 std::map<std::string, std::string> attributes(const pugi::xml_node& n) {
@@ -239,6 +360,15 @@ TEST_CASE("FMI 3 serialized state restores into an FMI 2 instance of the same bu
   serialize_restore(kFmu3, kFmu2);
 }
 
+TEST_CASE("FMI 2 FreeFMUstate takes the state or its address, and foreign, other-instance and freed states are refused",
+          "[fmi]") {
+  state_handles(kFmu2);
+}
+TEST_CASE("FMI 3 FreeFMUState takes the state or its address, and foreign, other-instance and freed states are refused",
+          "[fmi]") {
+  state_handles(kFmu3);
+}
+
 TEST_CASE("modelDescription.xml of both FMUs follows the FMI rules and comes from one table", "[fmi]") {
   const fs::path dir = dem::testing::scratch_dir("fmi-md");
   fmi_master::unzip(kFmu2, dir / "fmi2");
@@ -254,7 +384,8 @@ TEST_CASE("modelDescription.xml of both FMUs follows the FMI rules and comes fro
     CHECK(v2[k].start == v3[k].start);
   }
   for (const char* n : {"T", "eps_xx_imposed", "eps_yy_imposed", "eps_zz_imposed", "boundary", "scenario", "seed",
-                        "max_dT_per_iteration", "relax_kinetic_ratio", "relax_max_iterations", "threads", "sigma_xx",
+                        "max_dT_per_iteration", "relaxation", "relax_sigma_tolerance", "relax_eps_tolerance",
+                        "relax_max_iterations", "threads", "sigma_xx",
                         "sigma_yy", "sigma_zz", "eps_xx", "eps_yy", "eps_zz", "broken_bonds", "bonds", "damage"}) {
     bool found = false;
     for (const Var& v : v2) found = found || v.name == n;
@@ -263,6 +394,19 @@ TEST_CASE("modelDescription.xml of both FMUs follows the FMI rules and comes fro
   const auto it = std::find_if(v2.begin(), v2.end(), [](const Var& v) { return v.name == "T"; });
   CHECK(it->unit == "K");
   CHECK(it->start == "723.15");
+  // The stepper parameters start at the stepper's (and a schedule stage's) defaults.
+  auto start_of = [&](const char* name) {
+    const auto v = std::find_if(v2.begin(), v2.end(), [&](const Var& x) { return x.name == name; });
+    REQUIRE(v != v2.end());
+    return v->start;
+  };
+  const dem::StepperSettings defaults;
+  CHECK(std::stod(start_of("max_dT_per_iteration")) == defaults.max_dT_per_iteration_K);
+  CHECK(start_of("relaxation") == dem::relaxation_name(defaults.relaxation));
+  CHECK(std::stod(start_of("relax_sigma_tolerance")) == defaults.relax_sigma_tolerance_Pa);
+  CHECK(std::stod(start_of("relax_eps_tolerance")) == defaults.relax_eps_tolerance);
+  CHECK(std::stoull(start_of("relax_max_iterations")) == defaults.relax_max_iterations);
+  CHECK(std::find_if(v2.begin(), v2.end(), [](const Var& v) { return v.vr == 14; }) == v2.end());  // retired
   for (const char* sub : {"fmi2/binaries/linux64/thermodem.so", "fmi3/binaries/x86_64-linux/thermodem.so",
                           "fmi2/resources/scenario.yaml", "fmi2/resources/sample.h5", "fmi3/resources/sample.h5",
                           "fmi2/documentation/index.html", "fmi3/documentation/index.html"})

@@ -445,3 +445,34 @@ TEST_CASE("scenario: a material file reads on its own as it does under file:", "
   CHECK_THROWS_WITH(dem::read_material_file(dir / "none.yaml"), Contains("none.yaml") && Contains("not found"));
   fs::remove_all(dir);
 }
+
+TEST_CASE("scenario: a schedule stage's ramp and relaxation keys", "[scenario]") {
+  const std::string with = edit(kMinimal, "stages:", R"(stages:
+  - schedule: {points: [[0, 300], [10, 290]], master_step_s: 5, max_dT_per_iteration_K: 0.1,
+               relaxation: every_step, relax_sigma_tolerance_Pa: 50, relax_eps_tolerance: 1e-11,
+               relax_max_iterations: 123}
+  - schedule: {points: [[0, 290], [10, 300]]})");
+  const dem::Scenario s = parse(with);
+  REQUIRE(s.stages.size() >= 2);
+  const auto& a = std::get<dem::ScheduleStage>(s.stages[0]).stepper;
+  CHECK(a.max_dT_per_iteration_K == 0.1);
+  CHECK(a.relaxation == dem::Relaxation::every_step);
+  CHECK(a.relax_sigma_tolerance_Pa == 50);
+  CHECK(a.relax_eps_tolerance == 1e-11);
+  CHECK(a.relax_max_iterations == 123);
+  const auto& b = std::get<dem::ScheduleStage>(s.stages[1]).stepper;  // the stepper's defaults
+  const dem::StepperSettings defaults;
+  CHECK(b.relaxation == defaults.relaxation);
+  CHECK(b.relax_sigma_tolerance_Pa == defaults.relax_sigma_tolerance_Pa);
+  CHECK(b.relax_eps_tolerance == defaults.relax_eps_tolerance);
+  CHECK(b.relax_max_iterations == defaults.relax_max_iterations);
+  const auto bad = [&](const std::string& from, const std::string& to, const std::string& expected) {
+    CHECK_THROWS_WITH(parse(edit(with, from, to)), Contains(kOrigin) && Contains(expected));
+  };
+  bad("relaxation: every_step", "relaxation: kinetic", "stages[0].schedule.relaxation");
+  bad("relaxation: every_step", "relaxation: kinetic", "every_step");
+  bad("relax_sigma_tolerance_Pa: 50", "relax_sigma_tolerance_Pa: 0", "stages[0].schedule.relax_sigma_tolerance_Pa");
+  bad("relax_eps_tolerance: 1e-11", "relax_eps_tolerance: -1", "stages[0].schedule.relax_eps_tolerance");
+  bad("relax_max_iterations: 123", "relax_kinetic_ratio: 1e-3",
+      "stages[0].schedule.relax_kinetic_ratio is no longer read");
+}

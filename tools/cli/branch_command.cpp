@@ -25,9 +25,7 @@ void inherit_stepping(dem::ScheduleStage& st, const dem::Checkpoint& c, const st
   const auto* from = std::get_if<dem::ScheduleStage>(&sc.stages[c.run.stage_index]);
   if (!from) return;
   st.master_step_s = from->master_step_s;
-  st.max_dT_per_iteration_K = from->max_dT_per_iteration_K;
-  st.relax_kinetic_ratio = from->relax_kinetic_ratio;
-  st.relax_max_iterations = from->relax_max_iterations;
+  st.stepper = from->stepper;
 }
 
 }  // namespace

@@ -170,10 +170,7 @@ class HistoryCsv {
 json run_schedule(std::unique_ptr<dem::Engine>& engine, const dem::ScheduleStage& st, std::size_t index,
                   const dem::Checkpoint* from, const dem::Scenario& sc, const RunOptions& opt,
                   Clock::time_point wall0, TimeSeries& ts, Progress& progress, HistoryCsv& history) {
-  dem::StepperSettings settings;
-  settings.max_dT_per_iteration_K = st.max_dT_per_iteration_K;
-  settings.relax_kinetic_ratio = st.relax_kinetic_ratio;
-  settings.relax_max_iterations = st.relax_max_iterations;
+  dem::StepperSettings settings = st.stepper;
   std::unique_ptr<dem::Stepper> stepper;
   double t = st.t_begin();
   if (from) {

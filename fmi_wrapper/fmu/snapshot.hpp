@@ -1,0 +1,59 @@
+// An FMU instance's state as a value (FMU states, get/set and serialized): lifecycle,
+// parameters, inputs, experiment times and, once the sample is built, the full checkpoint.
+// Apart from the instance so that tools can read a serialized FMU state (fmi_wrapper/bench).
+#pragma once
+
+#include "checkpoints/checkpoint.hpp"
+#include "stepper/stepper_state.hpp"
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace thermodem::fmu {
+
+// Lifecycle (FMI 2 Co-Simulation names in brackets): instantiated, initialization mode,
+// step mode [stepComplete], terminated, error (after a failed step: terminate, reset, free).
+enum class Mode : std::uint8_t { instantiated = 0, initialization = 1, step = 2, terminated = 3, error = 4 };
+const char* mode_name(Mode m);
+
+// The stepper parameters start at dem::StepperSettings' defaults (those of a schedule stage).
+struct Parameters {
+  std::string scenario = "scenario.yaml";
+  std::string boundary = "free";
+  std::int32_t seed = 0;
+  double max_dT_per_iteration_K = dem::StepperSettings{}.max_dT_per_iteration_K;
+  dem::Relaxation relaxation = dem::StepperSettings{}.relaxation;
+  double relax_sigma_tolerance_Pa = dem::StepperSettings{}.relax_sigma_tolerance_Pa;
+  double relax_eps_tolerance = dem::StepperSettings{}.relax_eps_tolerance;
+  std::int32_t relax_max_iterations = static_cast<std::int32_t>(dem::StepperSettings{}.relax_max_iterations);
+  std::int32_t threads = 1;
+};
+
+struct Inputs {
+  double T_K = 723.15;
+  double eps[3] = {0, 0, 0};
+};
+
+// Everything an FMU state holds: lifecycle, parameters, inputs, experiment times, and (once
+// the sample is built) the full checkpoint: engine, stepper (master time, history), scenario.
+struct Snapshot {
+  Mode mode = Mode::instantiated;
+  Parameters parameters;
+  Inputs inputs;
+  double start_time_s = 0;
+  bool stop_defined = false;
+  double stop_time_s = 0;
+  std::optional<dem::Checkpoint> checkpoint;
+};
+
+// Serialized FMU state: magic tag, format version, the snapshot's own fields, the checkpoint
+// as serialize_checkpoint() encodes it, and a checksum of everything before it.
+inline constexpr std::uint32_t kStateFormatVersion = 2;  // 2: relaxation on the outputs (issue 19)
+std::vector<std::byte> serialize_snapshot(const Snapshot& s);
+// Throws std::runtime_error naming what is wrong for foreign, truncated or damaged bytes.
+Snapshot deserialize_snapshot(const std::byte* data, std::size_t size);
+
+}  // namespace thermodem::fmu
