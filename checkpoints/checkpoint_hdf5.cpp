@@ -193,7 +193,7 @@ int sync_path(const fs::path& p, int flags) {
 }  // namespace
 
 void write_checkpoint(const Checkpoint& c, const fs::path& file) {
-  const QuietHdf5 quiet;
+  const Hdf5Use hdf5_use;
   fs::path tmp = file;
   tmp += ".tmp-" + std::to_string(static_cast<long long>(::getpid()));
   std::error_code ec;
@@ -220,7 +220,7 @@ void write_checkpoint(const Checkpoint& c, const fs::path& file) {
 
 namespace detail {
 void write_checkpoint_for_test(const Checkpoint& c, const fs::path& file, const CheckpointDefects& defects) {
-  const QuietHdf5 quiet;
+  const Hdf5Use hdf5_use;
   write_file(c, file, file, defects);
 }
 }  // namespace detail

@@ -206,7 +206,7 @@ Checkpoint read_checkpoint(const fs::path& file) {
   if (!fs::is_regular_file(file, ec)) throw CheckpointError(file.string() + ": not a regular file");
   const std::uintmax_t size = fs::file_size(file, ec);
   if (ec) throw CheckpointError(file.string() + ": cannot read its size: " + ec.message());
-  const QuietHdf5 quiet;
+  const Hdf5Use hdf5_use;
   if (H5Fis_hdf5(file.string().c_str()) <= 0)
     throw CheckpointError(file.string() + ": not an HDF5 file" + hdf5_reason());
   Hid f(H5Fopen(file.string().c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);

@@ -3,11 +3,14 @@
 // attributes. Include only from .cpp files of dem_checkpoints (hdf5 is a private dependency).
 #pragma once
 
+#include "checkpoints/hdf5_lock.hpp"
+
 #include <hdf5.h>
 
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -48,21 +51,24 @@ class Hid {
   Closer closer_ = nullptr;
 };
 
-// Silences HDF5's automatic error printing for its lifetime; errors are reported by us.
-class QuietHdf5 {
+// The scope of one use of HDF5 (every entry point of this library opens one before its first
+// HDF5 identifier): holds the library's lock (hdf5_lock.hpp) and silences HDF5's automatic
+// error printing for its lifetime (errors are reported by us).
+class Hdf5Use {
  public:
-  QuietHdf5() {
+  Hdf5Use() : lock_(hdf5_library_mutex()) {
     if (H5Eget_auto2(H5E_DEFAULT, &func_, &data_) < 0) {
       func_ = nullptr;
       data_ = nullptr;
     }
     H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   }
-  ~QuietHdf5() { H5Eset_auto2(H5E_DEFAULT, func_, data_); }
-  QuietHdf5(const QuietHdf5&) = delete;
-  QuietHdf5& operator=(const QuietHdf5&) = delete;
+  ~Hdf5Use() { H5Eset_auto2(H5E_DEFAULT, func_, data_); }
+  Hdf5Use(const Hdf5Use&) = delete;
+  Hdf5Use& operator=(const Hdf5Use&) = delete;
 
  private:
+  std::lock_guard<std::recursive_mutex> lock_;
   H5E_auto2_t func_ = nullptr;
   void* data_ = nullptr;
 };

@@ -280,7 +280,7 @@ void write_file(const SampleGeometry& s, const fs::path& file, int version,
 
 void write_sample(const SampleGeometry& s, const fs::path& file) {
   validate(s, file, "cannot write: ");
-  const QuietHdf5 quiet;
+  const Hdf5Use hdf5_use;
   fs::path tmp = file;
   tmp += ".tmp-" + std::to_string(static_cast<long long>(::getpid()));
   std::error_code ec;
@@ -308,7 +308,7 @@ SampleGeometry read_sample(const fs::path& file) {
   std::error_code ec;
   if (!fs::exists(file, ec)) fail(file, "sample file not found");
   if (!fs::is_regular_file(file, ec)) fail(file, "not a regular file");
-  const QuietHdf5 quiet;
+  const Hdf5Use hdf5_use;
   const htri_t is_hdf5 = H5Fis_hdf5(file.string().c_str());
   if (is_hdf5 <= 0) fail(file, "not an HDF5 file" + hdf5_reason());
   Hid f(H5Fopen(file.string().c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
@@ -362,7 +362,7 @@ SampleGeometry read_sample(const fs::path& file) {
 namespace detail {
 void write_sample_for_test(const SampleGeometry& s, const fs::path& file, int format_version,
                            const std::string& omit_path) {
-  const QuietHdf5 quiet;
+  const Hdf5Use hdf5_use;
   write_file(s, file, format_version, omit_path);
 }
 }  // namespace detail

@@ -61,7 +61,7 @@ void write_file(const Reporter& r, const std::filesystem::path& path, const std:
 
 void write_table_hdf5(const std::filesystem::path& file, const std::string& title,
                       const std::vector<TableColumn>& columns, const std::vector<TextColumn>& text) {
-  const hdf5::QuietHdf5 quiet;
+  const hdf5::Hdf5Use hdf5_use;
   std::filesystem::path tmp = file;
   tmp += ".tmp-" + std::to_string(static_cast<long long>(::getpid()));
   std::error_code ec;

@@ -3,6 +3,8 @@
 #include "builder/sample_builder.hpp"
 #include "checkpoints/checkpoint.hpp"
 #include "checkpoints/checkpoint_testing.hpp"
+#include "checkpoints/hdf5_lock.hpp"
+#include "checkpoints/sample_file.hpp"
 #include "support/lattice.hpp"
 
 #include <catch2/catch.hpp>
@@ -10,6 +12,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
@@ -282,6 +285,66 @@ TEST_CASE("Boost buffer checkpoint round trip is bit-exact and a restart continu
   Engine restarted(r.engine);
   check_same_continuation(original, restarted, 100);
   CHECK(serialize_checkpoint(r) == buf);
+}
+
+// Threads (FMU instances of a parallel master) write and read files at once: each thread its
+// own files, every read back bit for bit. (Debian 12's HDF5 is built thread-safe, so this
+// passes without the library's lock too; the next test checks the lock.)
+TEST_CASE("checkpoints and sample files written and read from several threads at once come back bit for bit",
+          "[checkpoint][threads]") {
+  TempDir dir("threads");
+  const Engine e = make_engine();
+  const Checkpoint c = make_checkpoint(e);
+  SampleGeometry g = testing::cubic_lattice(5, 1e-4);
+  constexpr int kThreads = 4, kRounds = 12;
+  std::vector<std::string> errors(kThreads);
+  std::vector<int> same(kThreads, 0);
+  std::vector<std::thread> threads;
+  for (int t = 0; t < kThreads; ++t)
+    threads.emplace_back([&, t] {
+      try {
+        for (int r = 0; r < kRounds; ++r) {
+          const fs::path ck = dir.path / ("c" + std::to_string(t) + ".h5");
+          const fs::path sa = dir.path / ("s" + std::to_string(t) + ".h5");
+          write_checkpoint(c, ck);
+          write_sample(g, sa);
+          const Checkpoint back = read_checkpoint(ck);
+          const SampleGeometry gb = read_sample(sa);
+          same[t] += serialize_checkpoint(back) == serialize_checkpoint(c) && gb.bonds.size() == g.bonds.size() &&
+                     std::memcmp(gb.radius.data(), g.radius.data(), g.radius.size() * sizeof(double)) == 0;
+        }
+      } catch (const std::exception& x) {
+        errors[t] = x.what();
+      }
+    });
+  for (auto& th : threads) th.join();
+  for (int t = 0; t < kThreads; ++t) {
+    INFO("thread " << t << ": " << errors[t]);
+    CHECK(errors[t].empty());
+    CHECK(same[t] == kRounds);
+  }
+}
+
+// Every HDF5 entry point of the library holds its lock: while another thread holds it, a
+// sample read or a checkpoint write waits, and goes on once it is released.
+TEST_CASE("sample and checkpoint files wait for the HDF5 lock", "[checkpoint][threads]") {
+  TempDir dir("lock");
+  const Checkpoint c = make_checkpoint(make_engine());
+  write_sample(testing::cubic_lattice(4, 1e-4), dir.path / "s.h5");
+  for (int which = 0; which < 2; ++which) {
+    std::atomic<bool> done{false};
+    std::unique_lock<std::recursive_mutex> held(hdf5_library_mutex());
+    std::thread t([&] {
+      if (which == 0) read_sample(dir.path / "s.h5");
+      else write_checkpoint(c, dir.path / "c.h5");
+      done = true;
+    });
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    CHECK_FALSE(done.load());  // waiting for the lock
+    held.unlock();
+    t.join();
+    CHECK(done.load());
+  }
 }
 
 // Every scalar away from its default, so that a field left out of the field list shows here.
