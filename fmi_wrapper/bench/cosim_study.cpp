@@ -24,6 +24,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -35,6 +36,12 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point a) { return std::chrono::duration<double>(Clock::now() - a).count(); }
+// CPU time of the process [s]: on a shared machine a fairer measure of the work than the wall.
+double cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 constexpr double kT0 = 723.15, kT1 = 293.15;
 
@@ -154,7 +161,7 @@ int main(int argc, char** argv) {
     };
 
     Distance d;
-    double wall = 0, next_probe = kT0 - relaxed_every_K;
+    double wall = 0, cpu = 0, next_probe = kT0 - relaxed_every_K;
     bool traced = false;
     std::int32_t it0 = 0;
     ok(in->get_integer(vr("iterations"), it0), "iterations");
@@ -162,8 +169,10 @@ int main(int argc, char** argv) {
       const double next = t + step_K >= t_end - 1e-9 * step_K ? t_end : t + step_K;
       ok(in->set_real(vr("T"), kT0 + (kT1 - kT0) * (next / t_end)), "T");
       const auto a = Clock::now();
+      const double c = cpu_seconds();
       ok(in->do_step(t, next - t), "doStep");
       wall += seconds_since(a);
+      cpu += cpu_seconds() - c;
       t = next;
       const double T = kT0 - t;
       if (T <= next_probe + 1e-9 || t == t_end) {
@@ -178,6 +187,15 @@ int main(int argc, char** argv) {
     }
     std::int32_t it1 = 0, broken = 0;
     ok(in->get_integer(vr("iterations"), it1), "iterations");
+    ok(in->get_integer(vr("broken_bonds"), broken), "broken_bonds");
+    const thermodem::fmu::Snapshot last = snapshot();
+    const dem::StepperOutputs fmu_out = dem::Stepper(dem::Engine(last.checkpoint->engine), last.checkpoint->stepper).outputs();
+    const double E_M = tensile_E_M(dem::Engine(last.checkpoint->engine, threads));
+    std::printf("FMU  %-10s steps of %g K: %d iterations (%.3f x the ramp's %.0f), doStep %.2f s (CPU %.2f s), %d broken bonds, "
+                "E_M %.2f GPa; from the relaxed outputs: sigma %.3e Pa, eps %.3e (%.2e of it), %ld more broken\n",
+                mode.c_str(), step_K, it1 - it0, (it1 - it0) / std::ceil((kT0 - kT1) / dT - 1e-9),
+                std::ceil((kT0 - kT1) / dT - 1e-9), wall, cpu, broken, E_M / 1e9, d.sigma_Pa, d.eps, d.eps_relative,
+                d.broken);
     if (dwell) {  // one more step at the same input: a hold
       ok(in->do_step(t_end, 1.0), "doStep (dwell)");
       std::int32_t it2 = 0;
@@ -186,21 +204,10 @@ int main(int argc, char** argv) {
       Distance dh;
       dem::Stepper here(dem::Engine(s.checkpoint->engine), s.checkpoint->stepper);
       dh.add(here.outputs(), fully_relaxed(s.checkpoint->engine, s.checkpoint->stepper, false));
-      std::printf("dwell at %.2f K: %d iterations; from the relaxed outputs: sigma %.3e Pa, eps %.3e (%.2e of it)\n",
-                  kT1, it2 - it1, dh.sigma_Pa, dh.eps, dh.eps_relative);
-      ok(in->get_integer(vr("broken_bonds"), broken), "broken_bonds");
-      std::int32_t dummy = 0;
-      ok(in->get_integer(vr("iterations"), dummy), "iterations");
-      return 0;
+      std::printf("dwell at %.2f K: %d iterations; from the relaxed outputs: sigma %.3e Pa, eps %.3e (%.2e of it), "
+                  "%ld more broken\n",
+                  kT1, it2 - it1, dh.sigma_Pa, dh.eps, dh.eps_relative, dh.broken);
     }
-    ok(in->get_integer(vr("broken_bonds"), broken), "broken_bonds");
-    const thermodem::fmu::Snapshot last = snapshot();
-    const dem::StepperOutputs fmu_out = dem::Stepper(dem::Engine(last.checkpoint->engine), last.checkpoint->stepper).outputs();
-    const double E_M = tensile_E_M(dem::Engine(last.checkpoint->engine, threads));
-    std::printf("FMU  %-10s steps of %g K: %d iterations (%.3f x the ramp's %.0f), %.2f s of doStep, %d broken bonds, "
-                "E_M %.2f GPa; from the relaxed outputs: sigma %.3e Pa, eps %.3e (%.2e of it)\n",
-                mode.c_str(), step_K, it1 - it0, (it1 - it0) / std::ceil((kT0 - kT1) / dT - 1e-9),
-                std::ceil((kT0 - kT1) / dT - 1e-9), wall, broken, E_M / 1e9, d.sigma_Pa, d.eps, d.eps_relative);
     ok(in->terminate(), "terminate");
 
     if (direct) {
@@ -218,13 +225,15 @@ int main(int argc, char** argv) {
       double probe = kT0 - relaxed_every_K;
       std::vector<dem::EngineState> probes;
       const auto a = Clock::now();
+      const double c = cpu_seconds();
       dem::run_dilatometry(e, st, [&](const char*) {
         if (e.temperature() <= probe + 1e-9) {
           probes.push_back(e.state());
           probe -= relaxed_every_K;
         }
       });
-      const double direct_wall = seconds_since(a);
+      const double direct_wall = seconds_since(a), direct_cpu = cpu_seconds() - c;
+      probes.push_back(e.state());  // and the end, as the FMU's
       for (const dem::EngineState& p : probes) {
         dem::StepperState s = reference.state();
         s.input_T_K = p.temperature_K;
@@ -241,10 +250,10 @@ int main(int argc, char** argv) {
       const auto iterations = static_cast<unsigned long long>(e.iteration());
       const std::size_t direct_broken = e.broken_bonds();
       const double direct_E_M = tensile_E_M(std::move(e));
-      std::printf("direct ramp:          %llu iterations, %.2f s, %zu broken bonds, E_M %.2f GPa; from the relaxed "
-                  "outputs: sigma %.3e Pa, eps %.3e (%.2e of it); the FMU's final outputs %s\n",
-                  iterations, direct_wall, direct_broken, direct_E_M / 1e9, dd.sigma_Pa, dd.eps, dd.eps_relative,
-                  same ? "are the same bits" : "differ");
+      std::printf("direct ramp:          %llu iterations, %.2f s (CPU %.2f s), %zu broken bonds, E_M %.2f GPa; from the relaxed "
+                  "outputs: sigma %.3e Pa, eps %.3e (%.2e of it), %ld more broken; the FMU's final outputs %s\n",
+                  iterations, direct_wall, direct_cpu, direct_broken, direct_E_M / 1e9, dd.sigma_Pa, dd.eps, dd.eps_relative,
+                  dd.broken, same ? "are the same bits" : "differ");
     }
   } catch (const std::exception& e) {
     die(e.what());
