@@ -7,8 +7,10 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <mutex>
 #include <sstream>
 #include <stdexcept>
+#include <unordered_set>
 
 namespace thermodem::fmu {
 namespace fs = std::filesystem;
@@ -438,6 +440,35 @@ void Instance::restore(const Snapshot& s) {
   refresh_outputs();
 }
 
+namespace {
+struct HandleRegistry {
+  std::mutex mutex;
+  std::unordered_set<const void*> handles;
+};
+HandleRegistry& handle_registry() {
+  static HandleRegistry r;  // never destroyed before the handles: instances are freed by the master
+  return r;
+}
+}  // namespace
+
+StateHandle::StateHandle() {
+  HandleRegistry& r = handle_registry();
+  const std::lock_guard<std::mutex> lock(r.mutex);
+  r.handles.insert(this);
+}
+
+StateHandle::~StateHandle() {
+  HandleRegistry& r = handle_registry();
+  const std::lock_guard<std::mutex> lock(r.mutex);
+  r.handles.erase(this);
+}
+
+bool StateHandle::exists(const void* p) {
+  HandleRegistry& r = handle_registry();
+  const std::lock_guard<std::mutex> lock(r.mutex);
+  return r.handles.count(p) != 0;
+}
+
 StateHandle* Instance::live_state(const char* fn, const void* state) {
   if (!state) {
     error(fn, "null FMU state");
@@ -449,9 +480,10 @@ StateHandle* Instance::live_state(const char* fn, const void* state) {
     why << "FMU state " << state;
     if (was_freed(state))
       why << " was freed already; it was not used";
+    else if (StateHandle::exists(state))
+      why << " is not a live state of instance '" << name_ << "' but a state of another instance; it was not used";
     else
-      why << " is not a live state of instance '" << name_
-          << "' (a state of another instance or a foreign pointer); it was not used";
+      why << " is not a live state of instance '" << name_ << "' (a foreign pointer); it was not used";
     error(fn, why.str());
     return nullptr;
   }
@@ -529,6 +561,8 @@ Status Instance::free_state(const char* fn, void** state) {
     // state is freed as they meant it to be.
     return Status::ok;
   }
+  if (StateHandle::exists(state))  // another instance's state itself: not read as an address
+    return error(fn, "given a state of another instance than '" + name_ + "' itself; it was not used");
   if (!*state) return Status::ok;  // a null state: ignored, as the standard says
   if (!live_state(fn, *state)) return Status::error;
   free_live_state(*state);

@@ -28,6 +28,15 @@ enum class Status { ok, warning, discard, error, fatal };
 struct StateHandle {
   Snapshot snapshot;
   std::optional<std::vector<std::byte>> bytes;  // cached serialization
+
+  // Every handle of the process (any instance's, live or freed but remembered) is in one
+  // registry, so that a state of another instance is recognised by its address alone.
+  StateHandle();
+  ~StateHandle();
+  StateHandle(const StateHandle&) = delete;
+  StateHandle& operator=(const StateHandle&) = delete;
+  // Whether `p` is the address of a StateHandle of this process (p is not dereferenced).
+  static bool exists(const void* p);
 };
 
 class Instance {

@@ -194,10 +194,10 @@ void state_handles(const fs::path& file) {
   // A state of another instance: refused by `a`, untouched for `b`.
   void* sb = nullptr;
   REQUIRE(rb.get(&sb) == kOK);
-  refused_everywhere(*a, ra, sb, "not a live state of instance 'a'");
+  refused_everywhere(*a, ra, sb, "not a live state of instance 'a' but a state of another instance");
   a->clear_log();
-  CHECK(ra.free(static_cast<void**>(sb)) == kError);  // itself: not a's, then read as an address
-  CHECK(logged(*a, "not a live state"));
+  CHECK(ra.free(static_cast<void**>(sb)) == kError);  // itself: another instance's, not read as an address
+  CHECK(logged(*a, "a state of another instance than 'a' itself"));
   std::size_t n = 0;
   CHECK(rb.size(sb, &n) == kOK);
   CHECK(n > 1000);
