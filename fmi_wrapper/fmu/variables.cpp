@@ -38,7 +38,7 @@ const std::vector<Variable>& variables() {
       {vr::relax_max_iterations, "relax_max_iterations", C::parameter, V::fixed, I::exact, Y::integer, "", "5000",
        "Cap on the relaxation iterations of one step"},
       {vr::threads, "threads", C::parameter, V::fixed, I::exact, Y::integer, "", "1",
-       "OpenMP threads of this instance's engine (0: OpenMP default); results do not depend on it"},
+       "threads of this instance's engine (0: OMP_NUM_THREADS, else all cores); results do not depend on it"},
       {vr::sigma_xx, "sigma_xx", C::output, V::continuous, I::calculated, Y::real, "Pa", "",
        "Macroscopic stress xx from the face forces"},
       {vr::sigma_yy, "sigma_yy", C::output, V::continuous, I::calculated, Y::real, "Pa", "",
