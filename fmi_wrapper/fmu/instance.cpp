@@ -446,8 +446,8 @@ struct HandleRegistry {
   std::unordered_set<const void*> handles;
 };
 HandleRegistry& handle_registry() {
-  static HandleRegistry r;  // never destroyed before the handles: instances are freed by the master
-  return r;
+  static HandleRegistry* r = new HandleRegistry;  // never destroyed: handles may outlive any static
+  return *r;
 }
 }  // namespace
 
