@@ -1,6 +1,7 @@
 #include "virtual_tests/virtual_tests.hpp"
 
 #include "bonds/bond_loop.hpp"
+#include "core/temperature_ramp.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -63,7 +64,12 @@ DilatometryRun::DilatometryRun(Engine& engine, const DilatometryStage& stage, co
     : engine_(engine), stage_(stage) {
   if (stage.delta_T_K == 0 || !(stage.dT_per_iteration_K > 0))
     throw std::invalid_argument("dilatometry: delta_T_K must be non-zero and dT_per_iteration_K > 0");
-  ramp_ = static_cast<std::uint64_t>(std::ceil(std::fabs(stage.delta_T_K) / stage.dT_per_iteration_K));
+  // The ramp's increments: the first k whose increment ends it (core/temperature_ramp.hpp;
+  // within kRampSnap of a whole number of increments that number, else one more).
+  const double T0 = from ? from->T_start_K : engine.temperature();
+  const double n = std::fabs(stage.delta_T_K) / stage.dT_per_iteration_K;
+  ramp_ = n > 1 ? static_cast<std::uint64_t>(std::ceil(n)) - 1 : 1;
+  while (!ramp_increment(T0, T0 + stage.delta_T_K, stage.dT_per_iteration_K, ramp_).last) ++ramp_;
   if (from) {
     s_ = continued(*from, StageKind::dilatometry);
     if (s_.fits.size() != stage.fits.size())
@@ -84,10 +90,9 @@ const char* DilatometryRun::step() {
     return "dilatometry_relax";
   }
   const std::uint64_t k = s_.step + 1;
-  const double T_end = s_.T_start_K + stage_.delta_T_K;
-  // Temperature of iteration k computed from k, so no rounding accumulates along the ramp.
-  const double done = std::min(1.0, static_cast<double>(k) * stage_.dT_per_iteration_K / std::fabs(stage_.delta_T_K));
-  engine_.set_temperature(k == ramp_ ? T_end : s_.T_start_K + done * stage_.delta_T_K);
+  // The Stepper's ramp (core/temperature_ramp.hpp): the same temperatures however it is cut.
+  engine_.set_temperature(
+      ramp_increment(s_.T_start_K, s_.T_start_K + stage_.delta_T_K, stage_.dT_per_iteration_K, k).T_K);
   engine_.iterate();
   if (s_.first_break_T_K == 0 && engine_.broken_bonds() > s_.broken_start) s_.first_break_T_K = engine_.temperature();
   if (!s_.fits.empty()) {

@@ -36,7 +36,8 @@ materials:
 integrator: {local_damping: 0.3}
 )";
 const std::string kScenario = "name: kill\n" + kSample + R"(stages:
-  - schedule: {points: [[0, 293.15], [300, 233.15]], master_step_s: 10, relax_max_iterations: 300}
+  - schedule: {points: [[0, 293.15], [300, 233.15]], master_step_s: 10, relaxation: every_step,
+               relax_max_iterations: 300}
 output: {every_iterations: 100}
 )";
 

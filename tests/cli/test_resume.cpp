@@ -38,7 +38,8 @@ reference:
   inclusion: {E_Pa: 340.0e9, nu: 0.24, alpha_per_K: 7.6e-6}
 integrator: {local_damping: 0.3}
 stages:
-  - schedule: {points: [[0, 293.15], [100, 273.15]], master_step_s: 10, relax_max_iterations: 200}
+  - schedule: {points: [[0, 293.15], [100, 273.15]], master_step_s: 10, relaxation: every_step,
+               relax_max_iterations: 200}
   - relax: {iterations: 50}
 output: {every_iterations: 50}
 )";

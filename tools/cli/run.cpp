@@ -34,7 +34,6 @@ using nlohmann::json;
 using dem::engine_settings;
 using dem::materials_of;
 using dem::origin_of;
-using dem::stepper_settings;
 using Clock = std::chrono::steady_clock;
 
 json vec3_json(const dem::Vec3& v) {
@@ -360,7 +359,7 @@ json run_stage(Run& run, Checkpointer& ck, std::size_t k, std::unique_ptr<dem::E
     j = {{"type", "relax"}, {"iterations", rs->iterations}};
   } else {
     const auto& st = std::get<dem::ScheduleStage>(stage);
-    dem::StepperSettings settings = stepper_settings(st);
+    dem::StepperSettings settings = st.stepper;
     std::unique_ptr<dem::Stepper> stepper;
     if (resume || (k == 0 && run.stepper.history.records > 0)) {  // the stage's settings, the state's boundary mode
       dem::StepperState state = run.stepper;
