@@ -363,7 +363,7 @@ TEST_CASE("a sweep killed mid-run continues that run from its newest checkpoint"
   const auto timings = read_csv(dir / "out" / "timings.csv");
   CHECK(timings[1][column(timings, "resumed")] == "true");
   CHECK(timings[2][column(timings, "resumed")] == "false");
-  CHECK_THAT(slurp(dir / "out" / "runs" / "seed=1" / "run.log"), Contains("resumed at iteration"));
+  CHECK_THAT(slurp(dir / "out" / "runs" / "seed=1" / "run.log"), Contains("resumed from"));
   // The resumed run ends in the uninterrupted run's state, bit for bit.
   CHECK(physics(ref / "out" / "runs" / "seed=1" / "checkpoints" / "final.h5") == physics(checkpoints / "final.h5"));
   // Its summary (issue 18: a resumed run writes the uninterrupted run's summary, wall times in
