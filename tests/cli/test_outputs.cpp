@@ -173,7 +173,7 @@ TEST_CASE("a thermal cycle's snapshots by temperature leg, and thermodem export 
   text.replace(text.find("  - dilatometry:"), std::string::npos,
                "  - schedule: {points: [[0, 393.15], [300, 333.15], [600, 393.15]], master_step_s: 100,\n"
                "               max_dT_per_iteration_K: 0.1}\n"
-               "output: {every_iterations: 100, snapshots_every_iterations: 400}\n");
+               "output: {every_iterations: 100, snapshots_every_iterations: 150}\n");
   write_text(dir / "s.yaml", text);
   const CliResult r = run_cli("run s.yaml --out a --threads 1", dir);
   INFO(r.out << r.err);

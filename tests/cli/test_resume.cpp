@@ -133,7 +133,8 @@ TEST_CASE("run with checkpoints then resume from a middle checkpoint ends with t
 // test: a checkpoint every 100 iterations in each; ParaView snapshots every 150.
 std::string stages_scenario() {
   std::string text = kTiny;
-  const std::string sch = "  - schedule: {points: [[0, 293.15], [100, 273.15]], master_step_s: 10, relax_max_iterations: 200}\n"
+  const std::string sch = "  - schedule: {points: [[0, 293.15], [100, 273.15]], master_step_s: 10, relaxation: every_step,\n"
+                          "               relax_max_iterations: 200}\n"
                           "  - relax: {iterations: 50}\n";
   text.replace(text.find(sch), sch.size(),
                "  - dilatometry: {delta_T_K: -40, dT_per_iteration_K: 0.1, relax_iterations: 100,\n"
@@ -414,7 +415,8 @@ TEST_CASE("checkpoint-at writes a kept checkpoint at given master times to branc
   CHECK(r.exit_code != 0);
   // A scenario without a schedule stage has no master time: refused, naming the option.
   std::string no_schedule = kTiny;
-  const std::string sch = "  - schedule: {points: [[0, 293.15], [100, 273.15]], master_step_s: 10, relax_max_iterations: 200}\n";
+  const std::string sch = "  - schedule: {points: [[0, 293.15], [100, 273.15]], master_step_s: 10, relaxation: every_step,\n"
+                          "               relax_max_iterations: 200}\n";
   no_schedule.replace(no_schedule.find(sch), sch.size(), "");
   write_text(dir / "relax.yaml", no_schedule);
   r = run_cli("run relax.yaml --out d --checkpoint-at 45", dir);

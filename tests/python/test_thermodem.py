@@ -278,7 +278,8 @@ class ModuleTest(unittest.TestCase):
             self.assertEqual(p.read(), c.read())
 
     def test_advance_releases_the_gil(self):
-        s = thermodem.Stepper(self.scenario, threads=1)
+        s = thermodem.Stepper(self.scenario, threads=1, relaxation="every_step")
+        self.assertEqual(s.settings["relaxation"], "every_step")
         s.set_temperature(313.15)
         span = {}
 
@@ -300,7 +301,7 @@ class ModuleTest(unittest.TestCase):
         # may still be descheduled by a busy machine, but not for half of it.
         self.assertGreater(span["end"] - span["start"], 0.05)
         self.assertLess(gaps.max(), 0.5 * (span["end"] - span["start"]))
-        self.assertGreater(s.iteration, 800)  # 80 K at 0.1 K per iteration, then the relaxation
+        self.assertGreater(s.iteration, 800)  # 80 K at 0.1 K per iteration, then the relaxation (at least 30)
         self.assertEqual(s.outputs()["iterations"], s.iteration)
 
 if __name__ == "__main__":

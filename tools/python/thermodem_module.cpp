@@ -94,8 +94,13 @@ class Stepper {
     std::optional<int> threads;
     std::vector<std::string> overrides;
     std::string boundary = "free";
-    std::optional<double> max_dT_per_iteration_K, relax_kinetic_ratio;
+    std::optional<double> max_dT_per_iteration_K, relax_sigma_tolerance_Pa, relax_eps_tolerance;
+    std::optional<std::string> relaxation;
     std::optional<std::uint64_t> relax_max_iterations;
+    bool any_stepper_setting() const {
+      return max_dT_per_iteration_K || relaxation || relax_sigma_tolerance_Pa || relax_eps_tolerance ||
+             relax_max_iterations;
+    }
   };
 
   Stepper(const std::optional<fs::path>& path, const Settings& s) {
@@ -243,7 +248,9 @@ class Stepper {
     const dem::StepperSettings& s = stepper_->state().settings;
     py::dict d;
     d["max_dT_per_iteration_K"] = s.max_dT_per_iteration_K;
-    d["relax_kinetic_ratio"] = s.relax_kinetic_ratio;
+    d["relaxation"] = dem::relaxation_name(s.relaxation);
+    d["relax_sigma_tolerance_Pa"] = s.relax_sigma_tolerance_Pa;
+    d["relax_eps_tolerance"] = s.relax_eps_tolerance;
     d["relax_max_iterations"] = s.relax_max_iterations;
     d["boundary"] = s.boundary == dem::Boundary::imposed_strain ? "imposed_strain" : "free";
     return d;
@@ -277,9 +284,12 @@ class Stepper {
         stage = *schedule;
         break;
       }
-    dem::StepperSettings settings = dem::stepper_settings(stage);
+    dem::StepperSettings settings = stage.stepper;
     if (s.max_dT_per_iteration_K) settings.max_dT_per_iteration_K = *s.max_dT_per_iteration_K;
-    if (s.relax_kinetic_ratio) settings.relax_kinetic_ratio = *s.relax_kinetic_ratio;
+    if (s.relaxation && !dem::relaxation_from_name(*s.relaxation, settings.relaxation))
+      throw std::invalid_argument("relaxation: '" + *s.relaxation + "' is not none, hold or every_step");
+    if (s.relax_sigma_tolerance_Pa) settings.relax_sigma_tolerance_Pa = *s.relax_sigma_tolerance_Pa;
+    if (s.relax_eps_tolerance) settings.relax_eps_tolerance = *s.relax_eps_tolerance;
     if (s.relax_max_iterations) settings.relax_max_iterations = *s.relax_max_iterations;
     settings.boundary = boundary_of(s.boundary);
     stepper_ = std::make_shared<dem::Stepper>(std::move(*engine), settings);
@@ -290,8 +300,7 @@ class Stepper {
   }
 
   void open_checkpoint(const fs::path& path, const Settings& s) {
-    if (!s.overrides.empty() || s.boundary != "free" || s.max_dT_per_iteration_K || s.relax_kinetic_ratio ||
-        s.relax_max_iterations)
+    if (!s.overrides.empty() || s.boundary != "free" || s.any_stepper_setting())
       throw std::invalid_argument(path.string() +
                                   ": a checkpoint carries its own scenario and stepper settings; only threads= "
                                   "can be given with it");
@@ -429,20 +438,24 @@ PYBIND11_MODULE(thermodem, m) {
                 "folder; the same engine as `thermodem run` and the FMU build.")
       .def(py::init([](const std::optional<fs::path>& path, std::optional<int> threads,
                        std::vector<std::string> overrides, std::string boundary,
-                       std::optional<double> max_dT_per_iteration, std::optional<double> relax_kinetic_ratio,
+                       std::optional<double> max_dT_per_iteration, std::optional<std::string> relaxation,
+                       std::optional<double> relax_sigma_tolerance, std::optional<double> relax_eps_tolerance,
                        std::optional<std::uint64_t> relax_max_iterations) {
              S::Settings s;
              s.threads = threads;
              s.overrides = std::move(overrides);
              s.boundary = std::move(boundary);
              s.max_dT_per_iteration_K = max_dT_per_iteration;
-             s.relax_kinetic_ratio = relax_kinetic_ratio;
+             s.relaxation = relaxation;
+             s.relax_sigma_tolerance_Pa = relax_sigma_tolerance;
+             s.relax_eps_tolerance = relax_eps_tolerance;
              s.relax_max_iterations = relax_max_iterations;
              return std::make_unique<S>(path, s);
            }),
            py::arg("path") = py::none(), py::kw_only(), py::arg("threads") = py::none(),
            py::arg("overrides") = std::vector<std::string>{}, py::arg("boundary") = "free",
-           py::arg("max_dT_per_iteration") = py::none(), py::arg("relax_kinetic_ratio") = py::none(),
+           py::arg("max_dT_per_iteration") = py::none(), py::arg("relaxation") = py::none(),
+           py::arg("relax_sigma_tolerance") = py::none(), py::arg("relax_eps_tolerance") = py::none(),
            py::arg("relax_max_iterations") = py::none())
       .def("set_temperature", &S::set_temperature, py::arg("kelvin"), "input temperature [K] for the next advance")
       .def("set_imposed_strain", &S::set_imposed_strain, py::arg("eps_xx"), py::arg("eps_yy"), py::arg("eps_zz"),
