@@ -1,0 +1,497 @@
+#!/usr/bin/python3
+"""Draws the figures of André et al. (2017) from `thermodem sweep` folders.
+
+Usage: /usr/bin/python3 tools/plot_paper.py DIR... [--out docs/paper]
+
+Each DIR is the --out folder of one sweep (results.csv, table.csv, sweep.yaml, runs/<id>/). Its
+study is recognised from the keys it varies (the columns of results.csv between `run` and
+`status`) and the sweep file it ran (sweep.yaml):
+  - sample.build.elements and materials.interface_bonds: the resolution study, resolution.png
+    (E_M and alpha_M against the elements per inclusion, one line per interface rule and state);
+  - sample.build.elements alone: the calibration convergence (scenarios/paper/fig10_11_*),
+    fig11_calibration.png (E_M, nu_M and sigma_M_f of the glass against the elements);
+  - sample.inclusions.volume_fraction and materials.matrix.sigma_f_mu_Pa (scenarios/paper/
+    fig14_15_16.yaml): fig14_undamaged.png (sigma_f_mu = inf), fig15_damaged.png (breakable
+    glass, with the undamaged runs), fig16_thermal_strain.png (the damaged runs at 45 %);
+  - only seeds, on the free-expansion scenario (fig09_free_expansion.yaml): fig09_free_expansion.png.
+Means and standard deviations over the seeds come from table.csv, the single runs (drawn as small
+points) from results.csv, the bounds from the summary keys E_lower_Pa, E_upper_Pa (Hashin-
+Shtrikman) and alpha_lower_per_K, alpha_upper_per_K (Levin). Writes one PNG per figure into
+--out and prints each path. Exit 2: a DIR that is not a sweep folder, whose study is not
+recognised, or that lacks a column a figure needs (the message names the DIR and the column).
+"""
+import argparse
+import math
+import pathlib
+import re
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+from plot_run import C0, num, read_csv  # noqa: E402
+
+FRACTION = "sample.inclusions.volume_fraction"
+SIGMA_F = "materials.matrix.sigma_f_mu_Pa"
+ELEMENTS = "sample.build.elements"
+RULE = "materials.interface_bonds"
+GPA, PPM = 1e-9, 1e6  # Pa -> GPa, 1/K -> 1e-6/K
+
+
+class StudyError(Exception):
+    """A DIR that cannot be drawn: the message names the DIR and what is missing or wrong."""
+
+
+class Sweep:
+    """One sweep folder: results.csv and table.csv by column name (units stripped), the varied keys."""
+
+    def __init__(self, path):
+        self.dir = pathlib.Path(path)
+        for name in ("results.csv", "table.csv"):
+            if not (self.dir / name).is_file():
+                raise StudyError(f"{self.dir}: no {name} (not the --out folder of a thermodem sweep)")
+        self.results, self.n_runs = read_csv(self.dir / "results.csv")
+        self.table, self.n_groups = read_csv(self.dir / "table.csv")
+        with open(self.dir / "results.csv", newline="") as f:
+            header = [h.split(" [")[0].strip() for h in f.readline().rstrip("\r\n").split(",")]
+        if "run" not in header or "status" not in header:
+            raise StudyError(f"{self.dir}/results.csv: no column 'run' or 'status' (not a sweep's results.csv)")
+        self.varied = header[header.index("run") + 1:header.index("status")]
+        sweep = self.dir / "sweep.yaml"
+        self.sweep_text = sweep.read_text() if sweep.is_file() else ""
+        m = re.search(r"^# the sweep file (\S+)", self.sweep_text, re.M)
+        self.sweep_file = m.group(1) if m else ""
+        m = re.search(r"^scenario:\s*(\S+)", self.sweep_text, re.M)
+        self.scenario = m.group(1) if m else ""
+
+    def column(self, source, key, figure):
+        """The column `key` of table.csv or results.csv (source 'table' / 'results') as strings."""
+        cols = self.table if source == "table" else self.results
+        if key not in cols:
+            raise StudyError(f"{self.dir}/{source}.csv has no column '{key}' (needed for {figure})")
+        return cols[key]
+
+    def number(self, source, key, figure):
+        return num(self.column(source, key, figure))
+
+    def stat(self, key, figure):
+        """Mean and sample standard deviation over the seeds per table row (sd 0 where one value)."""
+        mean = self.number("table", key + ".mean", figure)
+        sd = self.number("table", key + ".sd", figure)
+        return mean, np.where(np.isnan(sd), 0.0, sd)
+
+
+def recognise(sweep):
+    """The study of a sweep folder: 'resolution', 'calibration', 'two_phase' or 'free_expansion'."""
+    varied = set(sweep.varied)
+    if ELEMENTS in varied and RULE in varied:
+        return "resolution"
+    if ELEMENTS in varied:
+        return "calibration"
+    if FRACTION in varied or SIGMA_F in varied:
+        if FRACTION not in varied or SIGMA_F not in varied:
+            missing = FRACTION if FRACTION not in varied else SIGMA_F
+            raise StudyError(f"{sweep.dir}: a two-phase study must vary both {FRACTION} and {SIGMA_F} "
+                             f"(a value narrowed with --set still counts); no varied column '{missing}'")
+        return "two_phase"
+    replicates = all(k.split(".")[-1] == "seed" for k in varied)
+    if replicates and ("free_expansion" in sweep.scenario or "fig09" in sweep.sweep_file):
+        return "free_expansion"
+    raise StudyError(f"{sweep.dir}: study not recognised (sweep file '{sweep.sweep_file or '?'}', varied "
+                     f"columns: {', '.join(sweep.varied) or 'none'}); expected one of scenarios/paper/: "
+                     f"{ELEMENTS} (+ {RULE}: the resolution study), {FRACTION} + {SIGMA_F}, "
+                     "or seeds only on the free-expansion scenario")
+
+
+def is_undamaged(values):
+    """Per row: True where the matrix is unbreakable (sigma_f_mu = inf), False for breakable glass."""
+    return np.array([v.strip().lower() in ("inf", "+inf", "infinity", ".inf") for v in values])
+
+
+def series_label(key, value):
+    """A readable label for one value of a varied key."""
+    if key == SIGMA_F:
+        return "undamaged (σ_fµ = ∞)" if is_undamaged([value])[0] else "damaged (breakable glass)"
+    if key == RULE:
+        return f"interface rule {value}"
+    return f"{key.split('.')[-1]}={value if value else 'base'}"
+
+
+def band(ax, x, lo, hi, label, color="0.75"):
+    """The bounds as a shaded band over x (a bar where there is one x)."""
+    order = np.argsort(x)
+    x, lo, hi = x[order], lo[order], hi[order]
+    if len(x) > 1:
+        ax.fill_between(x, lo, hi, color=color, alpha=0.5, lw=0, label=label, zorder=0)
+    else:
+        ax.fill_between([x[0] - 1, x[0] + 1], [lo[0]] * 2, [hi[0]] * 2, color=color, alpha=0.5, lw=0,
+                        label=label, zorder=0)
+
+
+def legend_below(fig, axes, ncol=2):
+    """One legend for the figure, under the axes, off the data (handles deduplicated by label)."""
+    seen = {}
+    for ax in np.atleast_1d(axes).ravel():
+        for h, lab in zip(*ax.get_legend_handles_labels()):
+            seen.setdefault(lab, h)
+    fig.legend(list(seen.values()), list(seen.keys()), loc="upper center", bbox_to_anchor=(0.5, 0.0),
+               ncol=ncol, fontsize=8, frameon=False)
+
+
+class Writer:
+    """Saves the figures into --out, refusing to write one figure twice in one call."""
+
+    def __init__(self, out):
+        self.out = pathlib.Path(out)
+        self.written = {}
+
+    def save(self, fig, name, sweep):
+        if name in self.written:
+            plt.close(fig)
+            raise StudyError(f"{sweep.dir}: {name} comes from {self.written[name]} already; "
+                             "give the second folder its own --out")
+        self.out.mkdir(parents=True, exist_ok=True)
+        path = self.out / name
+        tmp = path.with_name(path.name + ".tmp.png")
+        fig.savefig(tmp, dpi=130, bbox_inches="tight")
+        plt.close(fig)
+        tmp.replace(path)
+        self.written[name] = sweep.dir
+        print(path)
+
+
+def against_fraction(ax, sweep, rows, key, scale, label, style, figure):
+    """Mean +/- sd of `key` over the seeds against the inclusion fraction [%], rows of table.csv,
+    and each run of results.csv as a small point."""
+    x = sweep.number("table", FRACTION, figure)[rows] * 100
+    mean, sd = sweep.stat(key, figure)
+    order = np.argsort(x)
+    ax.errorbar(x[order], mean[rows][order] * scale, yerr=sd[rows][order] * scale, capsize=3,
+                label=label + " (mean ± sd over seeds)", **style)
+    runs_sigma = is_undamaged(sweep.column("results", SIGMA_F, figure))
+    want = is_undamaged(sweep.column("table", SIGMA_F, figure))[rows][0] if rows.any() else True
+    pick = (runs_sigma == want) & (np.array(sweep.column("results", "status", figure)) == "done")
+    ax.plot(sweep.number("results", FRACTION, figure)[pick] * 100,
+            sweep.number("results", key, figure)[pick] * scale, ls="none", marker=".", ms=3,
+            color=style.get("color"), alpha=0.5)
+
+
+def bounds_vs_fraction(ax_E, ax_a, sweep, figure):
+    x = sweep.number("table", FRACTION, figure) * 100
+    ok = ~np.isnan(sweep.number("table", "E_lower_Pa.mean", figure))
+    band(ax_E, x[ok], sweep.number("table", "E_lower_Pa.mean", figure)[ok] * GPA,
+         sweep.number("table", "E_upper_Pa.mean", figure)[ok] * GPA, "Hashin–Shtrikman bounds")
+    band(ax_a, x[ok], sweep.number("table", "alpha_lower_per_K.mean", figure)[ok] * PPM,
+         sweep.number("table", "alpha_upper_per_K.mean", figure)[ok] * PPM, "Levin bounds (HS moduli)")
+
+
+def fraction_axes(title):
+    fig, (ax_E, ax_a) = plt.subplots(1, 2, figsize=(11, 4.3))
+    for ax, name in ((ax_E, "E_M [GPa]"), (ax_a, "α_M [10⁻⁶ 1/K]")):
+        ax.set_xlabel("inclusion volume fraction [%]")
+        ax.set_ylabel(name)
+        ax.grid(alpha=0.3)
+    ax_E.set_title("(a) Young's modulus", fontsize=10)
+    ax_a.set_title("(b) thermal expansion coefficient", fontsize=10)
+    fig.suptitle(title)
+    return fig, ax_E, ax_a
+
+
+UNDAMAGED = dict(color="C0", marker="o", ms=5, lw=1.3)
+DAMAGED = dict(color="C3", marker="s", ms=5, lw=1.3)
+
+
+def plot_two_phase(sweep, writer):
+    figure = "Figures 14-16"
+    und = is_undamaged(sweep.column("table", SIGMA_F, figure))
+    done = sweep.number("table", "done", figure) > 0
+    # Figure 14: both phases unbreakable; the CTE of the whole cooling.
+    if (und & done).any():
+        fig, ax_E, ax_a = fraction_axes("Figure 14: undamaged two-phase samples against the bounds")
+        bounds_vs_fraction(ax_E, ax_a, sweep, "Figure 14")
+        against_fraction(ax_E, sweep, und & done, "E_M_Pa", GPA, "E_M", UNDAMAGED, "Figure 14")
+        against_fraction(ax_a, sweep, und & done, "alpha_M_fit_per_K.mean", PPM,
+                         "α_M (fit 450 → 20 °C)", UNDAMAGED, "Figure 14")
+        legend_below(fig, (ax_E, ax_a))
+        writer.save(fig, "fig14_undamaged.png", sweep)
+    # Figure 15: breakable glass, its damaged E_M and the CTE of the damaged regime (300 -> 20 C).
+    if (~und & done).any():
+        fig, ax_E, ax_a = fraction_axes("Figure 15: damaged against undamaged two-phase samples")
+        bounds_vs_fraction(ax_E, ax_a, sweep, "Figure 15")
+        if (und & done).any():
+            against_fraction(ax_E, sweep, und & done, "E_M_Pa", GPA, "undamaged E_M", UNDAMAGED, "Figure 15")
+            against_fraction(ax_a, sweep, und & done, "alpha_M_fit_per_K.mean", PPM,
+                             "undamaged α_M (450 → 20 °C)", UNDAMAGED, "Figure 15")
+        against_fraction(ax_E, sweep, ~und & done, "E_M_Pa", GPA, "damaged E_M", DAMAGED, "Figure 15")
+        against_fraction(ax_a, sweep, ~und & done, "alpha_M_damaged_per_K.mean", PPM,
+                         "damaged α_M (300 → 20 °C)", DAMAGED, "Figure 15")
+        legend_below(fig, (ax_E, ax_a))
+        writer.save(fig, "fig15_damaged.png", sweep)
+        plot_fig16(sweep, writer)
+
+
+def fit_range(summary_cols, i, key):
+    """(from_K, to_K) of the dilatometry fit named key in results.csv row i, or None."""
+    for n in range(16):
+        k = f"stages.0.fits.{n}.key"
+        if k not in summary_cols:
+            return None
+        if summary_cols[k][i] == key:
+            return (float(summary_cols[f"stages.0.fits.{n}.from_K"][i]),
+                    float(summary_cols[f"stages.0.fits.{n}.to_K"][i]))
+    return None
+
+
+def plot_fig16(sweep, writer, fraction=0.45):
+    """Strain and broken bonds against T of the damaged runs at 45 %, the undamaged- and damaged-
+    regime regressions (slope from the summary; the line through the mean of the run's recorded
+    points in the fit's range, where a least-squares line passes) and the first break."""
+    figure = "Figure 16"
+    r = sweep.results
+    frac = sweep.number("results", FRACTION, figure)
+    pick = [i for i in range(sweep.n_runs)
+            if not is_undamaged([r[SIGMA_F][i]])[0] and abs(frac[i] - fraction) < 1e-9
+            and r["status"][i] == "done"]
+    if not pick:
+        print(f"plot_paper.py: {sweep.dir}: no finished damaged run at {fraction * 100:.0f} % inclusions: "
+              "Figure 16 not drawn", file=sys.stderr)
+        return
+    for key in ("alpha_M_undamaged_per_K.mean", "alpha_M_damaged_per_K.mean", "stages.0.first_break_T_K",
+                "alpha_lower_per_K", "alpha_upper_per_K"):
+        sweep.column("results", key, figure)
+    fig, (ax, dx, bx) = plt.subplots(3, 1, figsize=(8, 9.5), sharex=True,
+                                     gridspec_kw=dict(height_ratios=(3, 2, 2)))
+    fits = (("alpha_M_undamaged_per_K", "undamaged-regime fit", "C0"),
+            ("alpha_M_damaged_per_K", "damaged-regime fit", "C3"))
+    slopes = {key: [] for key, _, _ in fits}
+    for i in pick:
+        ts_path = sweep.dir / "runs" / r["run"][i] / "timeseries.csv"
+        if not ts_path.is_file():
+            raise StudyError(f"{sweep.dir}: run {r['run'][i]} has no timeseries.csv (needed for {figure})")
+        ts, _ = read_csv(ts_path)
+        for c in ("stage", "T", "eps_xx", "eps_yy", "eps_zz", "broken_bonds"):
+            if c not in ts:
+                raise StudyError(f"{ts_path} has no column '{c}' (needed for {figure})")
+        cool = np.array([s == "dilatometry" for s in ts["stage"]])
+        T = num(ts["T"])[cool]
+        eps = (num(ts["eps_xx"]) + num(ts["eps_yy"]) + num(ts["eps_zz"]))[cool] / 3
+        ax.plot(T - C0, eps * PPM, color="0.35", lw=1, alpha=0.8, label="mean thermal strain (each seed)")
+        bx.plot(T - C0, num(ts["broken_bonds"])[cool], color="C2", lw=1.2, alpha=0.8,
+                label="broken bonds (each seed)")
+        lines = {}
+        for key, label, color in fits:
+            rng = fit_range(r, i, key)
+            slope = float(r[key + ".mean"][i])
+            slopes[key].append(slope)
+            if rng is None:
+                raise StudyError(f"{sweep.dir}/results.csv: run {r['run'][i]} has no stages.0.fits.N.key = "
+                                 f"'{key}' (the fit's range, needed for {figure})")
+            lo, hi = min(rng), max(rng)
+            inside = (T >= lo) & (T <= hi)
+            if not inside.any():
+                continue
+            mT, me = T[inside].mean(), eps[inside].mean()
+            t = np.array([lo, hi])
+            ax.plot(t - C0, (me + slope * (t - mT)) * PPM, color=color, ls="--", lw=1.6, label=label)
+            lines[key] = (mT, me, slope)
+        # The slope change made visible: the strain less the undamaged-regime line, extended.
+        if "alpha_M_undamaged_per_K" in lines:
+            mT, me, slope = lines["alpha_M_undamaged_per_K"]
+            dx.plot(T - C0, (eps - (me + slope * (T - mT))) * PPM, color="0.35", lw=1, alpha=0.8)
+            if "alpha_M_damaged_per_K" in lines:
+                mT2, me2, slope2 = lines["alpha_M_damaged_per_K"]
+                lo, hi = sorted(fit_range(r, i, "alpha_M_damaged_per_K"))
+                t = np.linspace(lo, hi, 2)
+                dx.plot(t - C0, ((me2 + slope2 * (t - mT2)) - (me + slope * (t - mT))) * PPM, color="C3",
+                        ls="--", lw=1.6)
+        tb = float(r["stages.0.first_break_T_K"][i])
+        if tb > 0:
+            for a in (ax, dx, bx):
+                a.axvline(tb - C0, color="C1", ls=":", lw=1.2, label="first break (each seed)")
+    lo_b = np.nanmean(num([r["alpha_lower_per_K"][i] for i in pick])) * PPM
+    hi_b = np.nanmean(num([r["alpha_upper_per_K"][i] for i in pick])) * PPM
+    text = []
+    for key, label, _ in fits:
+        v = np.array(slopes[key]) * PPM
+        sd = v.std(ddof=1) if len(v) > 1 else 0.0
+        text.append(f"{label}: α_M = {v.mean():.3f} ± {sd:.3f}×10⁻⁶ 1/K")
+    text.append(f"Levin bounds: [{lo_b:.3f}, {hi_b:.3f}]×10⁻⁶ 1/K; {len(pick)} run(s)")
+    ax.set_ylabel("(ε_xx+ε_yy+ε_zz)/3 [10⁻⁶]")
+    dx.set_ylabel("strain less the undamaged-\nregime line [10⁻⁶]")
+    bx.set_ylabel("broken bonds [1]")
+    bx.set_xlabel("temperature T [°C]")
+    for a in (ax, dx, bx):
+        a.grid(alpha=0.3)
+    ax.set_title(f"Figure 16: cooling of damaged samples with {fraction * 100:.0f} % inclusions", fontsize=11)
+    legend_below(fig, (ax, dx, bx))
+    fig.text(0.5, -0.07, "\n".join(text), ha="center", va="top", fontsize=8)
+    writer.save(fig, "fig16_thermal_strain.png", sweep)
+
+
+def plot_calibration(sweep, writer):
+    """Figure 11: E_M, nu_M (the frozen tensile test, stage 0) and sigma_M_f against the elements."""
+    figure = "Figure 11"
+    x = sweep.number("table", ELEMENTS, figure)
+    done = sweep.number("table", "done", figure) > 0
+    xr = sweep.number("results", ELEMENTS, figure)
+    ok = np.array(sweep.column("results", "status", figure)) == "done"
+    panels = (("stages.0.E_M_Pa", GPA, "E_M [GPa]", "(a) Young's modulus"),
+              ("stages.0.nu_M", 1.0, "ν_M [1]", "(b) Poisson's ratio"),
+              ("sigma_f_M_Pa", 1e-6, "σ_M_f [MPa]", "(c) tensile strength"))
+    fig, axes = plt.subplots(1, 3, figsize=(13, 4))
+    order = np.argsort(x[done])
+    for ax, (key, scale, ylabel, title) in zip(axes, panels):
+        mean, sd = sweep.stat(key, figure)
+        ax.errorbar(x[done][order], mean[done][order] * scale, yerr=sd[done][order] * scale, color="C0",
+                    marker="o", capsize=3, label="mean ± sd over seeds")
+        ax.plot(xr[ok], sweep.number("results", key, figure)[ok] * scale, ls="none", marker=".", ms=4,
+                color="C0", alpha=0.5, label="each sample")
+        ax.set_xlabel("discrete elements [1]")
+        ax.set_ylabel(ylabel)
+        ax.set_title(title, fontsize=10)
+        ax.grid(alpha=0.3)
+    fig.suptitle("Figure 11: convergence of the calibrated glass with the number of elements")
+    legend_below(fig, axes)
+    writer.save(fig, "fig11_calibration.png", sweep)
+
+
+def plot_free_expansion(sweep, writer):
+    """Figure 9: alpha_Mx, alpha_My, alpha_Mz against the iterations, every sample, and alpha_mu."""
+    figure = "Figure 9"
+    r = sweep.results
+    ok = [i for i in range(sweep.n_runs) if r["status"][i] == "done"]
+    if not ok:
+        raise StudyError(f"{sweep.dir}: no finished run (needed for {figure})")
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    alpha_mu = None
+    for i in ok:
+        run = sweep.dir / "runs" / r["run"][i]
+        ts_path = run / "timeseries.csv"
+        if not ts_path.is_file():
+            raise StudyError(f"{sweep.dir}: run {r['run'][i]} has no timeseries.csv (needed for {figure})")
+        ts, _ = read_csv(ts_path)
+        for c in ("iteration", "alpha_Mx", "alpha_My", "alpha_Mz"):
+            if c not in ts:
+                raise StudyError(f"{ts_path} has no column '{c}' (needed for {figure})")
+        it = num(ts["iteration"])
+        for axis, color in zip("xyz", ("C0", "C1", "C2")):
+            ax.plot(it, num(ts["alpha_M" + axis]) * PPM, color=color, lw=1, alpha=0.8,
+                    label=f"α_M{axis} (each sample)")
+        if alpha_mu is None:
+            alpha_mu = scenario_alpha_mu(run)
+    if alpha_mu is not None:
+        ax.axhline(alpha_mu * PPM, color="k", ls="--", lw=1, label=f"α_µ = {alpha_mu * PPM:.2f}×10⁻⁶ 1/K")
+    finals = []
+    for axis in "xyz":
+        v = sweep.number("results", f"alpha_M_per_K.{axis}", figure)[ok] * PPM
+        finals.append(f"α_M{axis} = {v.mean():.4f} ± {(v.std(ddof=1) if len(v) > 1 else 0):.4f}")
+    ax.set_xlabel("iteration [1]")
+    ax.set_ylabel("α_M [10⁻⁶ 1/K]")
+    ax.set_title("Figure 9: free thermal expansion", fontsize=11)
+    ax.grid(alpha=0.3)
+    legend_below(fig, ax, ncol=4)
+    fig.text(0.5, -0.1, f"end of run, mean ± sd over {len(ok)} sample(s) [10⁻⁶ 1/K]: " + ", ".join(finals),
+             ha="center", va="top", fontsize=8)
+    writer.save(fig, "fig09_free_expansion.png", sweep)
+
+
+def scenario_alpha_mu(run):
+    """alpha_mu_per_K of the matrix as the run's scenario.yaml gives it, inline or in its material
+    file (a `file:` under materials.matrix), or None."""
+    text = (run / "scenario.yaml").read_text() if (run / "scenario.yaml").is_file() else ""
+    m = re.search(r"alpha_mu_per_K:\s*([-+0-9.eE]+)", text)
+    if m:
+        return float(m.group(1))
+    m = re.search(r"matrix:\s*\{?\s*file:\s*([^\s,}]+)", text)
+    if m and (run / m.group(1)).is_file():
+        m = re.search(r"alpha_mu_per_K:\s*([-+0-9.eE]+)", (run / m.group(1)).read_text())
+        return float(m.group(1)) if m else None
+    return None
+
+
+def plot_resolution(sweep, writer):
+    """E_M and alpha_M against the elements per inclusion (the sample's elements where a sample has
+    no inclusion), a row per inclusion fraction, a line per interface rule and state (and any other
+    varied key), with the bounds of the row's fraction as a band."""
+    figure = "the resolution study"
+    t = sweep.table
+    n = sweep.n_groups
+    done = sweep.number("table", "done", figure) > 0
+    epi, _ = sweep.stat("elements_per_inclusion", figure)
+    elements = sweep.number("table", ELEMENTS, figure)
+    fractions = sweep.number("table", FRACTION, figure) if FRACTION in t else np.zeros(n)
+    use_epi = bool(np.all(epi[done] > 0))
+    x = epi if use_epi else elements
+    other = [k for k in sweep.varied if k not in (ELEMENTS, FRACTION) and k.split(".")[-1] != "seed"]
+    labels = [", ".join(series_label(k, t[k][j]) for k in other) for j in range(n)]
+    und = is_undamaged(t[SIGMA_F]) if SIGMA_F in t else np.ones(n, bool)
+    rows = sorted(set(fractions[done]))
+    fig, axes = plt.subplots(len(rows), 2, figsize=(11, 3.8 * len(rows)), squeeze=False)
+    names = sorted(set(labels[j] for j in range(n) if done[j]), key=labels.index)
+    E_mean, E_sd = sweep.stat("E_M_Pa", figure)
+    a_und, a_und_sd = sweep.stat("alpha_M_fit_per_K.mean", figure)
+    if (~und & done).any():
+        a_dam, a_dam_sd = sweep.stat("alpha_M_damaged_per_K.mean", figure)
+    else:
+        a_dam, a_dam_sd = a_und, a_und_sd
+    a_mean, a_sd = np.where(und, a_und, a_dam), np.where(und, a_und_sd, a_dam_sd)
+    bounds = [sweep.number("table", k + ".mean", figure)
+              for k in ("E_lower_Pa", "E_upper_Pa", "alpha_lower_per_K", "alpha_upper_per_K")]
+    markers = "osD^v<>"
+    for row, f in enumerate(rows):
+        ax_E, ax_a = axes[row]
+        in_row = done & (fractions == f)
+        for s, name in enumerate(names):
+            sel = in_row & np.array([lab == name for lab in labels])
+            if not sel.any():
+                continue
+            order = np.argsort(x[sel])
+            style = dict(color=f"C{s}", marker=markers[s % len(markers)], capsize=3, lw=1.3, label=name)
+            ax_E.errorbar(x[sel][order], E_mean[sel][order] * GPA, yerr=E_sd[sel][order] * GPA, **style)
+            ax_a.errorbar(x[sel][order], a_mean[sel][order] * PPM, yerr=a_sd[sel][order] * PPM, **style)
+        j = np.flatnonzero(in_row)[0]
+        for ax, lo, hi, scale, lab in ((ax_E, bounds[0], bounds[1], GPA, "Hashin–Shtrikman bounds"),
+                                       (ax_a, bounds[2], bounds[3], PPM, "Levin bounds (HS moduli)")):
+            if not math.isnan(lo[j]):
+                ax.axhspan(lo[j] * scale, hi[j] * scale, color="0.75", alpha=0.5, lw=0, label=lab, zorder=0)
+            ax.set_xlabel("elements per inclusion [1]" if use_epi else "sample elements [1]")
+            if x[in_row].max() > 3 * x[in_row].min():
+                ax.set_xscale("log")
+            ax.grid(alpha=0.3, which="both")
+        ax_E.set_ylabel("E_M [GPa]")
+        ax_a.set_ylabel("α_M [10⁻⁶ 1/K] (damaged: 300 → 20 °C)" if (~und & in_row).any() else "α_M [10⁻⁶ 1/K]")
+        ax_E.set_title(f"{f * 100:.0f} % inclusions: Young's modulus", fontsize=10)
+        ax_a.set_title(f"{f * 100:.0f} % inclusions: thermal expansion coefficient", fontsize=10)
+    fig.suptitle("Resolution study: the interface rule against the sample's resolution (mean ± sd over seeds)")
+    fig.tight_layout()
+    legend_below(fig, axes, ncol=3)
+    writer.save(fig, "resolution.png", sweep)
+
+
+PLOTS = {"two_phase": plot_two_phase, "calibration": plot_calibration,
+         "free_expansion": plot_free_expansion, "resolution": plot_resolution}
+
+
+def main(argv):
+    parser = argparse.ArgumentParser(prog="plot_paper.py", description=__doc__.split("\n\n")[0])
+    parser.add_argument("dirs", nargs="+", metavar="DIR", help="the --out folder of a thermodem sweep")
+    parser.add_argument("--out", default="docs/paper", help="folder for the PNGs (default docs/paper/)")
+    args = parser.parse_args(argv)
+    writer = Writer(args.out)
+    try:
+        sweeps = [Sweep(d) for d in args.dirs]
+        studies = [recognise(s) for s in sweeps]  # every DIR checked before any figure is drawn
+        for sweep, study in zip(sweeps, studies):
+            PLOTS[study](sweep, writer)
+    except StudyError as e:
+        print(f"plot_paper.py: {e}", file=sys.stderr)
+        return 2
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
