@@ -143,25 +143,31 @@ def legend_below(fig, axes, ncol=2):
 
 
 class Writer:
-    """Saves the figures into --out, refusing to write one figure twice in one call."""
+    """Collects the figures and writes them into --out only when every DIR has been drawn, each PNG
+    through a temporary file and a rename, so an error writes nothing."""
 
     def __init__(self, out):
         self.out = pathlib.Path(out)
-        self.written = {}
+        self.pending = []
 
     def save(self, fig, name, sweep):
-        if name in self.written:
+        self.pending.append((fig, name))
+
+    def discard(self):
+        for fig, _ in self.pending:
             plt.close(fig)
-            raise StudyError(f"{sweep.dir}: {name} comes from {self.written[name]} already; "
-                             "give the second folder its own --out")
+        self.pending = []
+
+    def flush(self):
         self.out.mkdir(parents=True, exist_ok=True)
-        path = self.out / name
-        tmp = path.with_name(path.name + ".tmp.png")
-        fig.savefig(tmp, dpi=130, bbox_inches="tight")
-        plt.close(fig)
-        tmp.replace(path)
-        self.written[name] = sweep.dir
-        print(path)
+        for fig, name in self.pending:
+            path = self.out / name
+            tmp = path.with_name(path.name + ".tmp.png")
+            fig.savefig(tmp, dpi=130, bbox_inches="tight")
+            plt.close(fig)
+            tmp.replace(path)
+            print(path)
+        self.pending = []
 
 
 def against_fraction(ax, sweep, rows, key, scale, label, style, figure):
@@ -343,6 +349,7 @@ def plot_calibration(sweep, writer):
               ("stages.0.nu_M", 1.0, "ν_M [1]", "(b) Poisson's ratio"),
               ("sigma_f_M_Pa", 1e-6, "σ_M_f [MPa]", "(c) tensile strength"))
     fig, axes = plt.subplots(1, 3, figsize=(13, 4))
+    fig.subplots_adjust(wspace=0.32)
     order = np.argsort(x[done])
     for ax, (key, scale, ylabel, title) in zip(axes, panels):
         mean, sd = sweep.stat(key, figure)
@@ -423,7 +430,9 @@ def plot_resolution(sweep, writer):
     done = sweep.number("table", "done", figure) > 0
     epi, _ = sweep.stat("elements_per_inclusion", figure)
     elements = sweep.number("table", ELEMENTS, figure)
-    fractions = sweep.number("table", FRACTION, figure) if FRACTION in t else np.zeros(n)
+    # The fraction of each row: the varied key, else the scenario's (a `set:` value) from the summary.
+    fractions = sweep.number("table", FRACTION if FRACTION in sweep.varied else "volume_fraction_target.mean",
+                             figure)
     use_epi = bool(np.all(epi[done] > 0))
     x = epi if use_epi else elements
     other = [k for k in sweep.varied if k not in (ELEMENTS, FRACTION) and k.split(".")[-1] != "seed"]
@@ -450,7 +459,8 @@ def plot_resolution(sweep, writer):
             if not sel.any():
                 continue
             order = np.argsort(x[sel])
-            style = dict(color=f"C{s}", marker=markers[s % len(markers)], capsize=3, lw=1.3, label=name)
+            style = dict(color=f"C{s}", marker=markers[s % len(markers)], capsize=3, lw=1.3, label=name,
+                         ls="-" if und[sel].all() else "--")
             ax_E.errorbar(x[sel][order], E_mean[sel][order] * GPA, yerr=E_sd[sel][order] * GPA, **style)
             ax_a.errorbar(x[sel][order], a_mean[sel][order] * PPM, yerr=a_sd[sel][order] * PPM, **style)
         j = np.flatnonzero(in_row)[0]
@@ -463,12 +473,15 @@ def plot_resolution(sweep, writer):
                 ax.set_xscale("log")
             ax.grid(alpha=0.3, which="both")
         ax_E.set_ylabel("E_M [GPa]")
-        ax_a.set_ylabel("α_M [10⁻⁶ 1/K] (damaged: 300 → 20 °C)" if (~und & in_row).any() else "α_M [10⁻⁶ 1/K]")
+        ax_a.set_ylabel("α_M [10⁻⁶ 1/K]")
         ax_E.set_title(f"{f * 100:.0f} % inclusions: Young's modulus", fontsize=10)
         ax_a.set_title(f"{f * 100:.0f} % inclusions: thermal expansion coefficient", fontsize=10)
     fig.suptitle("Resolution study: the interface rule against the sample's resolution (mean ± sd over seeds)")
     fig.tight_layout()
     legend_below(fig, axes, ncol=3)
+    fig.text(0.5, -0.12, "α_M: the regression over 450 → 20 °C (undamaged runs), over 300 → 20 °C (damaged runs); "
+             + ("x: the summary's elements_per_inclusion" if use_epi else "x: sample elements (no inclusions)"),
+             ha="center", va="top", fontsize=8)
     writer.save(fig, "resolution.png", sweep)
 
 
@@ -485,11 +498,18 @@ def main(argv):
     try:
         sweeps = [Sweep(d) for d in args.dirs]
         studies = [recognise(s) for s in sweeps]  # every DIR checked before any figure is drawn
+        for k, study in enumerate(studies):
+            if study in studies[:k]:
+                first = sweeps[studies.index(study)].dir
+                raise StudyError(f"{sweeps[k].dir}: the same study ({study}) as {first}, whose figures "
+                                 "it would overwrite; draw it with its own --out")
         for sweep, study in zip(sweeps, studies):
             PLOTS[study](sweep, writer)
     except StudyError as e:
+        writer.discard()
         print(f"plot_paper.py: {e}", file=sys.stderr)
         return 2
+    writer.flush()
     return 0
 
 
