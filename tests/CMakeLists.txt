@@ -46,6 +46,24 @@ if(TARGET thermodem_python)
   endforeach()
 endif()
 
+# tools/plot_paper.py (Debian's matplotlib) on a 4-run reduced sweep of scenarios/paper/two_phase.yaml
+# (200 elements): Figures 14-16 as PNGs, and exit 2 for folders it cannot draw.
+if(DEFINED THERMODEM_PYTHON_EXECUTABLE)
+  set(PLOT_PAPER_PYTHON ${THERMODEM_PYTHON_EXECUTABLE})
+else()
+  find_program(PLOT_PAPER_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+endif()
+if(PLOT_PAPER_PYTHON)
+  add_test(NAME plot_paper.reduced_sweep
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/python/plot_paper_test.sh $<TARGET_FILE:thermodem>
+                   ${PLOT_PAPER_PYTHON} ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/plot_paper)
+  set_tests_properties(plot_paper.reduced_sweep PROPERTIES TIMEOUT 300
+                       ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive;MPLBACKEND=Agg")
+else()
+  message(WARNING "/usr/bin/python3 not found (tools/install-deps.sh installs Debian's python3-matplotlib): "
+                  "the plot_paper.py test is not registered")
+endif()
+
 # ParaView (Debian's paraview + python3-paraview, under Xvfb): the default run's snapshots
 # opened by pvbatch, checked against summary.json and breaks.csv, and the crack network drawn.
 find_program(PVBATCH pvbatch)

@@ -1,0 +1,78 @@
+#!/bin/sh
+# ctest plot_paper.reduced_sweep: tools/plot_paper.py on a 4-run reduced Figures 14-16 sweep (the
+# paper's two_phase.yaml at 200 elements in a cube of side 2.2 mm * (200/10000)^(1/3), the element
+# size of its 10,000-element sample; 30 % and 45 % inclusions, unbreakable and breakable glass, one seed).
+# It must write Figures 14, 15 and 16 as PNGs and print each path; folders it cannot draw (no
+# sweep tables, an unrecognised study, a missing column) must give exit 2, a message naming the
+# folder and the column, and no PNG.
+# Usage: plot_paper_test.sh THERMODEM PYTHON SOURCE_DIR WORK_DIR
+set -eu
+bin=$1 py=$2 src=$3 work=$4
+plot="$src/tools/plot_paper.py"
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+rm -rf "$work"
+mkdir -p "$work"
+cat > "$work/sweep.yaml" <<EOF
+scenario: $src/scenarios/paper/two_phase.yaml
+set: {sample.build.elements: 200, sample.build.box_side_m: 5.972e-4}
+vary:
+  materials.matrix.sigma_f_mu_Pa: [inf, ~]
+  sample.inclusions.volume_fraction: [0.30, 0.45]
+  seed: [1]
+EOF
+"$bin" sweep "$work/sweep.yaml" --out "$work/study" --jobs 2 --checkpoint-seconds 0 > "$work/sweep.log" 2>&1 ||
+  { cat "$work/sweep.log"; fail "the sweep failed"; }
+
+# The figures: exit 0, the three PNGs printed (and nothing else written), each a PNG image.
+"$py" "$plot" "$work/study" --out "$work/png" > "$work/plot.out" 2> "$work/plot.err" ||
+  { cat "$work/plot.err"; fail "plot_paper.py exited $? on the sweep"; }
+cat "$work/plot.out"
+for name in fig14_undamaged fig15_damaged fig16_thermal_strain; do
+  f="$work/png/$name.png"
+  grep -qx "$f" "$work/plot.out" || fail "$f not printed"
+  [ "$(head -c 8 "$f" | od -An -tx1 | tr -d ' \n')" = 89504e470d0a1a0a ] || fail "$f is not a PNG"
+  # A drawn figure of two panels is wider than 800 pixels (IHDR width, bytes 17-20).
+  width=$(od -An -tu1 -j16 -N4 "$f" | awk '{print $1 * 16777216 + $2 * 65536 + $3 * 256 + $4}')
+  [ "$width" -gt 800 ] || fail "$f is $width pixels wide"
+done
+[ "$(ls "$work/png" | wc -l)" -eq 3 ] || fail "$(ls "$work/png") in $work/png, expected 3 PNGs"
+
+# refuse DIR STDERR_PATTERN: exit 2, the pattern in the message, no PNG written.
+refuse() {
+  rm -rf "$work/png_bad"
+  set +e
+  "$py" "$plot" "$1" --out "$work/png_bad" > /dev/null 2> "$work/refuse.err"
+  rc=$?
+  set -e
+  cat "$work/refuse.err"
+  [ "$rc" -eq 2 ] || fail "exit $rc (expected 2) for $1"
+  grep -qF -- "$2" "$work/refuse.err" || fail "the message for $1 does not name '$2'"
+  grep -qF -- "$1" "$work/refuse.err" || fail "the message does not name the folder $1"
+  [ ! -e "$work/png_bad" ] || fail "PNGs written for $1"
+}
+refuse "$work/study/runs" "no results.csv"
+# A table.csv without the bounds' columns.
+mkdir -p "$work/no_bounds"
+cp "$work/study/results.csv" "$work/study/sweep.yaml" "$work/no_bounds/"
+"$py" -c "
+import csv, sys
+rows = list(csv.reader(open(sys.argv[1], newline='')))
+keep = [i for i, h in enumerate(rows[0]) if not h.startswith('E_lower_Pa.')]
+csv.writer(open(sys.argv[2], 'w', newline='')).writerows([[r[i] for i in keep] for r in rows])
+" "$work/study/table.csv" "$work/no_bounds/table.csv"
+refuse "$work/no_bounds" "no column 'E_lower_Pa.mean'"
+# A sweep that varies other keys: not one of the paper's studies.
+mkdir -p "$work/other"
+cp "$work/study/table.csv" "$work/study/sweep.yaml" "$work/other/"
+sed '1s/materials\.matrix\.sigma_f_mu_Pa,/materials.matrix.E_mu_Pa,/; 1s/sample\.inclusions\.volume_fraction \[1\],/sample.inclusions.mean_radius_m [m],/' \
+  "$work/study/results.csv" > "$work/other/results.csv"
+refuse "$work/other" "study not recognised"
+# Two folders of the same study: the second would overwrite the first's figures.
+set +e
+"$py" "$plot" "$work/study" "$work/study" --out "$work/png_bad" > /dev/null 2>&1
+rc=$?
+set -e
+[ "$rc" -eq 2 ] || fail "exit $rc (expected 2) for the same study twice"
+[ ! -e "$work/png_bad" ] || fail "PNGs written for the same study twice"
+echo "plot_paper.py: 3 figures from the 4-run sweep; 4 bad inputs refused with exit 2"
