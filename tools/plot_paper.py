@@ -6,8 +6,9 @@ Usage: /usr/bin/python3 tools/plot_paper.py DIR... [--out docs/paper]
 Each DIR is the --out folder of one sweep (results.csv, table.csv, sweep.yaml, runs/<id>/). Its
 study is recognised from the keys it varies (the columns of results.csv between `run` and
 `status`) and the sweep file it ran (sweep.yaml):
-  - sample.build.elements and materials.interface_bonds: the resolution study, resolution.png
-    (E_M and alpha_M against the elements per inclusion, one line per interface rule and state);
+  - materials.interface_bonds (with sample.build.elements, or with the elements set, one folder per
+    resolution): the resolution study, resolution.png (E_M and alpha_M against the elements per
+    inclusion, one line per interface rule and state; all such DIRs drawn together);
   - sample.build.elements alone: the calibration convergence (scenarios/paper/fig10_11_*),
     fig11_calibration.png (E_M, nu_M and sigma_M_f of the glass against the elements);
   - sample.inclusions.volume_fraction and materials.matrix.sigma_f_mu_Pa (scenarios/paper/
@@ -88,7 +89,7 @@ class Sweep:
 def recognise(sweep):
     """The study of a sweep folder: 'resolution', 'calibration', 'two_phase' or 'free_expansion'."""
     varied = set(sweep.varied)
-    if ELEMENTS in varied and RULE in varied:
+    if RULE in varied:
         return "resolution"
     if ELEMENTS in varied:
         return "calibration"
@@ -97,6 +98,10 @@ def recognise(sweep):
             missing = FRACTION if FRACTION not in varied else SIGMA_F
             raise StudyError(f"{sweep.dir}: a two-phase study must vary both {FRACTION} and {SIGMA_F} "
                              f"(a value narrowed with --set still counts); no varied column '{missing}'")
+        extra = [k for k in sweep.varied if k not in (FRACTION, SIGMA_F) and k.split(".")[-1] != "seed"]
+        if extra:
+            raise StudyError(f"{sweep.dir}: Figures 14-16 take one value of every key but {FRACTION}, {SIGMA_F} "
+                             f"and the seed; this sweep varies also column '{extra[0]}'")
         return "two_phase"
     replicates = all(k.split(".")[-1] == "seed" for k in varied)
     if replicates and ("free_expansion" in sweep.scenario or "fig09" in sweep.sweep_file):
@@ -420,54 +425,64 @@ def scenario_alpha_mu(run):
     return None
 
 
-def plot_resolution(sweep, writer):
-    """E_M and alpha_M against the elements per inclusion (the sample's elements where a sample has
-    no inclusion), a row per inclusion fraction, a line per interface rule and state (and any other
-    varied key), with the bounds of the row's fraction as a band."""
-    figure = "the resolution study"
-    t = sweep.table
-    n = sweep.n_groups
-    done = sweep.number("table", "done", figure) > 0
-    epi, _ = sweep.stat("elements_per_inclusion", figure)
-    elements = sweep.number("table", ELEMENTS, figure)
-    # The fraction of each row: the varied key, else the scenario's (a `set:` value) from the summary.
-    fractions = sweep.number("table", FRACTION if FRACTION in sweep.varied else "volume_fraction_target.mean",
-                             figure)
-    use_epi = bool(np.all(epi[done] > 0))
-    x = epi if use_epi else elements
+def resolution_rows(sweep, figure):
+    """The table.csv rows of one resolution folder as arrays: fraction, elements, elements per
+    inclusion, undamaged?, done?, series label, E_M and alpha_M (mean, sd) and the four bounds."""
+    t, n = sweep.table, sweep.n_groups
+    # The fraction: the varied key, else the scenario's (a `set:` value) from the summary.
+    frac = sweep.number("table", FRACTION if FRACTION in sweep.varied else "volume_fraction_target.mean", figure)
+    und = is_undamaged(t[SIGMA_F]) if SIGMA_F in sweep.varied else np.ones(n, bool)
     other = [k for k in sweep.varied if k not in (ELEMENTS, FRACTION) and k.split(".")[-1] != "seed"]
-    labels = [", ".join(series_label(k, t[k][j]) for k in other) for j in range(n)]
-    und = is_undamaged(t[SIGMA_F]) if SIGMA_F in t else np.ones(n, bool)
-    rows = sorted(set(fractions[done]))
-    fig, axes = plt.subplots(len(rows), 2, figsize=(11, 3.8 * len(rows)), squeeze=False)
-    names = sorted(set(labels[j] for j in range(n) if done[j]), key=labels.index)
-    E_mean, E_sd = sweep.stat("E_M_Pa", figure)
-    a_und, a_und_sd = sweep.stat("alpha_M_fit_per_K.mean", figure)
-    if (~und & done).any():
+    E, E_sd = sweep.stat("E_M_Pa", figure)
+    a, a_sd = sweep.stat("alpha_M_fit_per_K.mean", figure)
+    if (~und).any():  # the damaged runs' CTE: the regression over the damaged regime
         a_dam, a_dam_sd = sweep.stat("alpha_M_damaged_per_K.mean", figure)
-    else:
-        a_dam, a_dam_sd = a_und, a_und_sd
-    a_mean, a_sd = np.where(und, a_und, a_dam), np.where(und, a_und_sd, a_dam_sd)
-    bounds = [sweep.number("table", k + ".mean", figure)
-              for k in ("E_lower_Pa", "E_upper_Pa", "alpha_lower_per_K", "alpha_upper_per_K")]
+        a, a_sd = np.where(und, a, a_dam), np.where(und, a_sd, a_dam_sd)
+    return dict(
+        fraction=np.round(frac, 9), elements=sweep.stat("elements", figure)[0],
+        epi=sweep.stat("elements_per_inclusion", figure)[0], und=und,
+        done=sweep.number("table", "done", figure) > 0,
+        label=np.array([", ".join(series_label(k, t[k][j]) for k in other) for j in range(n)], dtype=object),
+        E=E, E_sd=E_sd, a=a, a_sd=a_sd,
+        **{k: sweep.number("table", k + ".mean", figure)
+           for k in ("E_lower_Pa", "E_upper_Pa", "alpha_lower_per_K", "alpha_upper_per_K")})
+
+
+def plot_resolution(sweeps, writer):
+    """E_M and alpha_M against the elements per inclusion (the sample's elements where the samples
+    have no inclusion), a row per inclusion fraction, a line per interface rule and state (and any
+    other varied key), with the bounds of the row's fraction as a band. One folder, or several (say
+    one per resolution, with other seed counts), drawn together."""
+    figure = "the resolution study"
+    parts = [resolution_rows(s, figure) for s in sweeps]
+    d = {k: np.concatenate([p[k] for p in parts]) for k in parts[0]}
+    done = d["done"]
+    rows = sorted(set(d["fraction"][done]))
+    names = list(dict.fromkeys(d["label"][done]))
+    fig, axes = plt.subplots(len(rows), 2, figsize=(11, 3.8 * len(rows)), squeeze=False)
     markers = "osD^v<>"
+    x_names = set()
     for row, f in enumerate(rows):
         ax_E, ax_a = axes[row]
-        in_row = done & (fractions == f)
+        in_row = done & (d["fraction"] == f)
+        use_epi = bool(np.all(d["epi"][in_row] > 0))
+        x = d["epi"] if use_epi else d["elements"]
+        x_names.add("elements per inclusion (the summary's)" if use_epi else "sample elements")
         for s, name in enumerate(names):
-            sel = in_row & np.array([lab == name for lab in labels])
+            sel = in_row & (d["label"] == name)
             if not sel.any():
                 continue
             order = np.argsort(x[sel])
             style = dict(color=f"C{s}", marker=markers[s % len(markers)], capsize=3, lw=1.3, label=name,
-                         ls="-" if und[sel].all() else "--")
-            ax_E.errorbar(x[sel][order], E_mean[sel][order] * GPA, yerr=E_sd[sel][order] * GPA, **style)
-            ax_a.errorbar(x[sel][order], a_mean[sel][order] * PPM, yerr=a_sd[sel][order] * PPM, **style)
+                         ls="-" if d["und"][sel].all() else "--")
+            ax_E.errorbar(x[sel][order], d["E"][sel][order] * GPA, yerr=d["E_sd"][sel][order] * GPA, **style)
+            ax_a.errorbar(x[sel][order], d["a"][sel][order] * PPM, yerr=d["a_sd"][sel][order] * PPM, **style)
         j = np.flatnonzero(in_row)[0]
-        for ax, lo, hi, scale, lab in ((ax_E, bounds[0], bounds[1], GPA, "Hashin–Shtrikman bounds"),
-                                       (ax_a, bounds[2], bounds[3], PPM, "Levin bounds (HS moduli)")):
-            if not math.isnan(lo[j]):
-                ax.axhspan(lo[j] * scale, hi[j] * scale, color="0.75", alpha=0.5, lw=0, label=lab, zorder=0)
+        for ax, lo, hi, scale, lab in ((ax_E, "E_lower_Pa", "E_upper_Pa", GPA, "Hashin–Shtrikman bounds"),
+                                       (ax_a, "alpha_lower_per_K", "alpha_upper_per_K", PPM,
+                                        "Levin bounds (HS moduli)")):
+            if not math.isnan(d[lo][j]):
+                ax.axhspan(d[lo][j] * scale, d[hi][j] * scale, color="0.75", alpha=0.5, lw=0, label=lab, zorder=0)
             ax.set_xlabel("elements per inclusion [1]" if use_epi else "sample elements [1]")
             if x[in_row].max() > 3 * x[in_row].min():
                 ax.set_xscale("log")
@@ -479,14 +494,13 @@ def plot_resolution(sweep, writer):
     fig.suptitle("Resolution study: the interface rule against the sample's resolution (mean ± sd over seeds)")
     fig.tight_layout()
     legend_below(fig, axes, ncol=3)
-    fig.text(0.5, -0.12, "α_M: the regression over 450 → 20 °C (undamaged runs), over 300 → 20 °C (damaged runs); "
-             + ("x: the summary's elements_per_inclusion" if use_epi else "x: sample elements (no inclusions)"),
-             ha="center", va="top", fontsize=8)
-    writer.save(fig, "resolution.png", sweep)
+    fig.text(0.5, -0.12, "α_M: the regression over 450 → 20 °C (undamaged runs), over 300 → 20 °C (damaged "
+             f"runs); x: {' or '.join(sorted(x_names))}; from {', '.join(str(s.dir) for s in sweeps)}",
+             ha="center", va="top", fontsize=8, wrap=True)
+    writer.save(fig, "resolution.png", sweeps[0])
 
 
-PLOTS = {"two_phase": plot_two_phase, "calibration": plot_calibration,
-         "free_expansion": plot_free_expansion, "resolution": plot_resolution}
+PLOTS = {"two_phase": plot_two_phase, "calibration": plot_calibration, "free_expansion": plot_free_expansion}
 
 
 def main(argv):
@@ -499,12 +513,16 @@ def main(argv):
         sweeps = [Sweep(d) for d in args.dirs]
         studies = [recognise(s) for s in sweeps]  # every DIR checked before any figure is drawn
         for k, study in enumerate(studies):
-            if study in studies[:k]:
+            if study in studies[:k] and study != "resolution":
                 first = sweeps[studies.index(study)].dir
                 raise StudyError(f"{sweeps[k].dir}: the same study ({study}) as {first}, whose figures "
                                  "it would overwrite; draw it with its own --out")
         for sweep, study in zip(sweeps, studies):
-            PLOTS[study](sweep, writer)
+            if study != "resolution":
+                PLOTS[study](sweep, writer)
+        resolution = [s for s, study in zip(sweeps, studies) if study == "resolution"]
+        if resolution:  # every folder of the resolution study in one figure
+            plot_resolution(resolution, writer)
     except StudyError as e:
         writer.discard()
         print(f"plot_paper.py: {e}", file=sys.stderr)
