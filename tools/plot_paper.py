@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Draws the figures of André et al. (2017) from `thermodem sweep` folders.
 
-Usage: /usr/bin/python3 tools/plot_paper.py DIR... [--out docs/paper]
+Usage: /usr/bin/python3 tools/plot_paper.py DIR... [--out DIR (default: the repository's docs/paper)]
+                                                    [--fig16-fraction 0.45]
 
 Each DIR is the --out folder of one sweep (results.csv, table.csv, sweep.yaml, runs/<id>/). Its
 study is recognised from the keys it varies (the columns of results.csv between `run` and
@@ -41,6 +42,7 @@ SIGMA_F = "materials.matrix.sigma_f_mu_Pa"
 ELEMENTS = "sample.build.elements"
 RULE = "materials.interface_bonds"
 GPA, PPM = 1e-9, 1e6  # Pa -> GPa, 1/K -> 1e-6/K
+REPO = pathlib.Path(__file__).resolve().parent.parent
 
 
 class StudyError(Exception):
@@ -127,9 +129,9 @@ def series_label(key, value):
 
 
 def band(ax, x, lo, hi, label, color="0.75"):
-    """The bounds as a shaded band over x (a bar where there is one x)."""
-    order = np.argsort(x)
-    x, lo, hi = x[order], lo[order], hi[order]
+    """The bounds as a shaded band over x, one value per x (a bar 2 wide where there is one x)."""
+    x, first = np.unique(x, return_index=True)  # the bounds depend on the fraction alone
+    lo, hi = lo[first], hi[first]
     if len(x) > 1:
         ax.fill_between(x, lo, hi, color=color, alpha=0.5, lw=0, label=label, zorder=0)
     else:
@@ -216,7 +218,7 @@ UNDAMAGED = dict(color="C0", marker="o", ms=5, lw=1.3)
 DAMAGED = dict(color="C3", marker="s", ms=5, lw=1.3)
 
 
-def plot_two_phase(sweep, writer):
+def plot_two_phase(sweep, writer, fraction=0.45):
     figure = "Figures 14-16"
     und = is_undamaged(sweep.column("table", SIGMA_F, figure))
     done = sweep.number("table", "done", figure) > 0
@@ -242,7 +244,7 @@ def plot_two_phase(sweep, writer):
                          "damaged α_M (300 → 20 °C)", DAMAGED, "Figure 15")
         legend_below(fig, (ax_E, ax_a))
         writer.save(fig, "fig15_damaged.png", sweep)
-        plot_fig16(sweep, writer)
+        plot_fig16(sweep, writer, fraction)
 
 
 def fit_range(summary_cols, i, key):
@@ -257,7 +259,7 @@ def fit_range(summary_cols, i, key):
     return None
 
 
-def plot_fig16(sweep, writer, fraction=0.45):
+def plot_fig16(sweep, writer, fraction):
     """Strain and broken bonds against T of the damaged runs at 45 %, the undamaged- and damaged-
     regime regressions (slope from the summary; the line through the mean of the run's recorded
     points in the fit's range, where a least-squares line passes) and the first break."""
@@ -500,13 +502,16 @@ def plot_resolution(sweeps, writer):
     writer.save(fig, "resolution.png", sweeps[0])
 
 
-PLOTS = {"two_phase": plot_two_phase, "calibration": plot_calibration, "free_expansion": plot_free_expansion}
+PLOTS = {"calibration": plot_calibration, "free_expansion": plot_free_expansion}
 
 
 def main(argv):
     parser = argparse.ArgumentParser(prog="plot_paper.py", description=__doc__.split("\n\n")[0])
     parser.add_argument("dirs", nargs="+", metavar="DIR", help="the --out folder of a thermodem sweep")
-    parser.add_argument("--out", default="docs/paper", help="folder for the PNGs (default docs/paper/)")
+    parser.add_argument("--out", default=str(REPO / "docs" / "paper"),
+                        help="folder for the PNGs (default: docs/paper/ of this repository)")
+    parser.add_argument("--fig16-fraction", type=float, default=0.45, metavar="F",
+                        help="the inclusion fraction of Figure 16 (default 0.45, the paper's)")
     args = parser.parse_args(argv)
     writer = Writer(args.out)
     try:
@@ -518,7 +523,9 @@ def main(argv):
                 raise StudyError(f"{sweeps[k].dir}: the same study ({study}) as {first}, whose figures "
                                  "it would overwrite; draw it with its own --out")
         for sweep, study in zip(sweeps, studies):
-            if study != "resolution":
+            if study == "two_phase":
+                plot_two_phase(sweep, writer, args.fig16_fraction)
+            elif study != "resolution":
                 PLOTS[study](sweep, writer)
         resolution = [s for s, study in zip(sweeps, studies) if study == "resolution"]
         if resolution:  # every folder of the resolution study in one figure
