@@ -139,6 +139,14 @@ def band(ax, x, lo, hi, label, color="0.75"):
                         label=label, zorder=0)
 
 
+def mean_sd(values, digits):
+    """'mean ± sd' of values (the sample standard deviation), the mean alone for one value."""
+    v = np.asarray(values, dtype=float)
+    if len(v) < 2:
+        return f"{v.mean():.{digits}f}"
+    return f"{v.mean():.{digits}f} ± {v.std(ddof=1):.{digits}f}"
+
+
 def legend_below(fig, axes, ncol=2):
     """One legend for the figure, under the axes, off the data (handles deduplicated by label)."""
     seen = {}
@@ -329,9 +337,7 @@ def plot_fig16(sweep, writer, fraction):
     hi_b = np.nanmean(num([r["alpha_upper_per_K"][i] for i in pick])) * PPM
     text = []
     for key, label, _ in fits:
-        v = np.array(slopes[key]) * PPM
-        sd = v.std(ddof=1) if len(v) > 1 else 0.0
-        text.append(f"{label}: α_M = {v.mean():.3f} ± {sd:.3f}×10⁻⁶ 1/K")
+        text.append(f"{label}: α_M = {mean_sd(np.array(slopes[key]) * PPM, 3)}×10⁻⁶ 1/K")
     text.append(f"Levin bounds: [{lo_b:.3f}, {hi_b:.3f}]×10⁻⁶ 1/K; {len(pick)} run(s)")
     ax.set_ylabel("(ε_xx+ε_yy+ε_zz)/3 [10⁻⁶]")
     dx.set_ylabel("strain less the undamaged-\nregime line [10⁻⁶]")
@@ -401,8 +407,7 @@ def plot_free_expansion(sweep, writer):
         ax.axhline(alpha_mu * PPM, color="k", ls="--", lw=1, label=f"α_µ = {alpha_mu * PPM:.2f}×10⁻⁶ 1/K")
     finals = []
     for axis in "xyz":
-        v = sweep.number("results", f"alpha_M_per_K.{axis}", figure)[ok] * PPM
-        finals.append(f"α_M{axis} = {v.mean():.4f} ± {(v.std(ddof=1) if len(v) > 1 else 0):.4f}")
+        finals.append(f"α_M{axis} = {mean_sd(sweep.number('results', f'alpha_M_per_K.{axis}', figure)[ok] * PPM, 4)}")
     ax.set_xlabel("iteration [1]")
     ax.set_ylabel("α_M [10⁻⁶ 1/K]")
     ax.set_title("Figure 9: free thermal expansion", fontsize=11)
