@@ -8,8 +8,9 @@ Each DIR is the --out folder of one sweep (results.csv, table.csv, sweep.yaml, r
 study is recognised from the keys it varies (the columns of results.csv between `run` and
 `status`) and the sweep file it ran (sweep.yaml):
   - materials.interface_bonds (with sample.build.elements, or with the elements set, one folder per
-    resolution): the resolution study, resolution.png (E_M and alpha_M against the elements per
-    inclusion, one line per interface rule and state; all such DIRs drawn together);
+    resolution): the resolution study, resolution.png (E_M, alpha_M and the damaged runs' broken-
+    bond fraction against the elements per inclusion, one line per interface rule and state, a row
+    per inclusion fraction; all such DIRs drawn together);
   - sample.build.elements alone: the calibration convergence (scenarios/paper/fig10_11_*),
     fig11_calibration.png (E_M, nu_M and sigma_M_f of the glass against the elements);
   - sample.inclusions.volume_fraction and materials.matrix.sigma_f_mu_Pa (scenarios/paper/
@@ -445,8 +446,9 @@ def resolution_rows(sweep, figure):
     if (~und).any():  # the damaged runs' CTE: the regression over the damaged regime
         a_dam, a_dam_sd = sweep.stat("alpha_M_damaged_per_K.mean", figure)
         a, a_sd = np.where(und, a, a_dam), np.where(und, a_sd, a_dam_sd)
+    dmg, dmg_sd = sweep.stat("damage", figure)
     return dict(
-        fraction=np.round(frac, 9), elements=sweep.stat("elements", figure)[0],
+        dmg=dmg, dmg_sd=dmg_sd, fraction=np.round(frac, 9), elements=sweep.stat("elements", figure)[0],
         epi=sweep.stat("elements_per_inclusion", figure)[0], und=und,
         done=sweep.number("table", "done", figure) > 0,
         label=np.array([", ".join(series_label(k, t[k][j]) for k in other) for j in range(n)], dtype=object),
@@ -466,11 +468,13 @@ def plot_resolution(sweeps, writer):
     done = d["done"]
     rows = sorted(set(d["fraction"][done]))
     names = list(dict.fromkeys(d["label"][done]))
-    fig, axes = plt.subplots(len(rows), 2, figsize=(11, 3.8 * len(rows)), squeeze=False)
+    damaged = bool((~d["und"] & done).any())  # a third column: the broken-bond fraction
+    fig, axes = plt.subplots(len(rows), 3 if damaged else 2, figsize=(16 if damaged else 11, 3.8 * len(rows)),
+                             squeeze=False)
     markers = "osD^v<>"
     x_names = set()
     for row, f in enumerate(rows):
-        ax_E, ax_a = axes[row]
+        ax_E, ax_a = axes[row][:2]
         in_row = done & (d["fraction"] == f)
         use_epi = bool(np.all(d["epi"][in_row] > 0))
         x = d["epi"] if use_epi else d["elements"]
@@ -484,6 +488,9 @@ def plot_resolution(sweeps, writer):
                          ls="-" if d["und"][sel].all() else "--")
             ax_E.errorbar(x[sel][order], d["E"][sel][order] * GPA, yerr=d["E_sd"][sel][order] * GPA, **style)
             ax_a.errorbar(x[sel][order], d["a"][sel][order] * PPM, yerr=d["a_sd"][sel][order] * PPM, **style)
+            if damaged and not d["und"][sel].all():
+                axes[row][2].errorbar(x[sel][order], d["dmg"][sel][order] * 100, yerr=d["dmg_sd"][sel][order] * 100,
+                                      **style)
         j = np.flatnonzero(in_row)[0]
         for ax, lo, hi, scale, lab in ((ax_E, "E_lower_Pa", "E_upper_Pa", GPA, "Hashin–Shtrikman bounds"),
                                        (ax_a, "alpha_lower_per_K", "alpha_upper_per_K", PPM,
@@ -498,6 +505,14 @@ def plot_resolution(sweeps, writer):
         ax_a.set_ylabel("α_M [10⁻⁶ 1/K]")
         ax_E.set_title(f"{f * 100:.0f} % inclusions: Young's modulus", fontsize=10)
         ax_a.set_title(f"{f * 100:.0f} % inclusions: thermal expansion coefficient", fontsize=10)
+        if damaged:
+            ax_d = axes[row][2]
+            ax_d.set_xlabel("elements per inclusion [1]" if use_epi else "sample elements [1]")
+            if x[in_row].max() > 3 * x[in_row].min():
+                ax_d.set_xscale("log")
+            ax_d.set_ylabel("broken bonds / bonds [%]")
+            ax_d.set_title(f"{f * 100:.0f} % inclusions: damage (damaged runs)", fontsize=10)
+            ax_d.grid(alpha=0.3, which="both")
     fig.suptitle("Resolution study: the interface rule against the sample's resolution (mean ± sd over seeds)")
     fig.tight_layout()
     legend_below(fig, axes, ncol=3)
