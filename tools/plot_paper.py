@@ -537,6 +537,9 @@ def main(argv):
     try:
         sweeps = [Sweep(d) for d in args.dirs]
         studies = [recognise(s) for s in sweeps]  # every DIR checked before any figure is drawn
+        for s in sweeps:
+            if "done" not in s.column("results", "status", "any figure"):
+                raise StudyError(f"{s.dir}: no finished run yet (results.csv: no status 'done')")
         for k, study in enumerate(studies):
             if study in studies[:k] and study != "resolution":
                 first = sweeps[studies.index(study)].dir
