@@ -12,6 +12,25 @@ endif()
 # floating-point contraction that the compiler might apply differently in two code paths.
 add_compile_options(-Wall -Wextra -ffp-contract=off)
 
+# Sanitizer and fuzzing builds (clang; tools/sanitize.sh and tools/fuzz.sh make them, and
+# docs/reliability.md says what they run). Every target, the FMU and the Python module
+# included, is built with -fsanitize=<THERMODEM_SANITIZE> at -O1 with debug information; the
+# tests run with the options of tools/sanitizers/ and write every report to
+# <build>/sanitizer-reports/ as well (sanitizer_env below), which the scripts require empty.
+set(THERMODEM_SANITIZE "" CACHE STRING
+    "build with -fsanitize=<list>, e.g. address,undefined or thread (clang; tools/sanitize.sh)")
+if(THERMODEM_SANITIZE AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "THERMODEM_SANITIZE needs clang: -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang "
+                      "(tools/sanitize.sh does this)")
+endif()
+if(THERMODEM_SANITIZE)
+  add_compile_options(-fsanitize=${THERMODEM_SANITIZE} -fno-omit-frame-pointer -O1 -g)
+  if(THERMODEM_SANITIZE MATCHES "undefined")
+    add_compile_options(-fno-sanitize-recover=undefined)
+  endif()
+  add_link_options(-fsanitize=${THERMODEM_SANITIZE})
+endif()
+
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)

@@ -37,7 +37,11 @@ set_target_properties(thermodem_fmu PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fmu/lib
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_link_options(thermodem_fmu PRIVATE
-  -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/fmu/exports.map -Wl,--no-undefined -Wl,--exclude-libs,ALL)
+  -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/fmu/exports.map -Wl,--exclude-libs,ALL)
+# A sanitized library leaves the sanitizer runtime's symbols to the executable that loads it.
+if(NOT THERMODEM_SANITIZE)
+  target_link_options(thermodem_fmu PRIVATE -Wl,--no-undefined)
+endif()
 set_property(TARGET thermodem_fmu APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fmu/exports.map)
 
 # The two archives. Each stage folder is the FMU's tree; cmake -E tar zips it.

@@ -15,16 +15,33 @@ target_compile_definitions(thermodem_tests PRIVATE
 if(THERMODEM_MPI)  # the sweep tests under mpirun
   target_compile_definitions(thermodem_tests PRIVATE THERMODEM_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 endif()
+# Sanitizer builds (THERMODEM_SANITIZE, docs/reliability.md): every test runs with the
+# sanitizers' options (SANITIZER_ENV), reports go to ${SANITIZER_REPORTS} as well, and the
+# tests know (THERMODEM_SANITIZED) so that the few long ones can take a smaller sample.
+include(${PROJECT_SOURCE_DIR}/tools/sanitizers/sanitizer_env.cmake)
+if(THERMODEM_SANITIZE)
+  target_compile_definitions(thermodem_tests PRIVATE THERMODEM_SANITIZED=1)
+endif()
+
 # ctest runs two tests at once (one per core); each runs its engine on one thread unless the
 # test itself asks for more (the thread-determinism tests), so the cores are not oversubscribed.
-catch_discover_tests(thermodem_tests PROPERTIES TIMEOUT 900
-  ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
+# Under ThreadSanitizer only those run: the tests whose name says "thread" or that carry the
+# tag [threads] or [determinism] (each runs the engine, the builder or a CLI run on several
+# threads), on two threads by default.
+if(THERMODEM_SANITIZE MATCHES "thread")
+  catch_discover_tests(thermodem_tests TEST_SPEC "*thread*,[threads],[determinism]" PROPERTIES TIMEOUT 1800
+    ENVIRONMENT "OMP_NUM_THREADS=2;OMP_WAIT_POLICY=passive;${SANITIZER_ENV}")
+else()
+  catch_discover_tests(thermodem_tests PROPERTIES TIMEOUT 900
+    ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive;${SANITIZER_ENV}")
+endif()
 
 # The Python module's tests (tests/python, one ctest test per test method) and examples, with
 # Debian's Python and the module from build/python.
 if(TARGET thermodem_python)
   set(PYTHON_TEST_ENV "PYTHONPATH=${CMAKE_BINARY_DIR}/python" "THERMODEM_BINARY=$<TARGET_FILE:thermodem>"
-      "THERMODEM_BUILD_DIR=${CMAKE_BINARY_DIR}" "OMP_NUM_THREADS=1" "OMP_WAIT_POLICY=passive" "MPLBACKEND=Agg")
+      "THERMODEM_BUILD_DIR=${CMAKE_BINARY_DIR}" "OMP_NUM_THREADS=1" "OMP_WAIT_POLICY=passive" "MPLBACKEND=Agg"
+      ${SANITIZER_PYTHON_ENV})
   file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_thermodem.py PYTHON_TESTS REGEX "^    def test_")
   foreach(line IN LISTS PYTHON_TESTS)
     string(REGEX REPLACE "^    def (test_[a-z0-9_]+).*" "\\1" name "${line}")
@@ -38,6 +55,9 @@ if(TARGET thermodem_python)
            COMMAND sh -c "rm -rf \"$1\" && ${CMAKE_COMMAND} --install \"$2\" --prefix \"$1\" >/dev/null && cd / && PYTHONPATH=\"$1/$3\" \"$4\" -c \"import thermodem, sys; assert thermodem.__file__.startswith(sys.argv[1]), thermodem.__file__; print(thermodem.__file__, thermodem.bounds(0.3)['E_lower_Pa'])\" \"$1\" && test -x \"$1/bin/thermodem\""
                    sh ${CMAKE_BINARY_DIR}/install-test ${CMAKE_BINARY_DIR} ${THERMODEM_PYTHON_INSTALL_DIR}
                    ${THERMODEM_PYTHON_EXECUTABLE})
+  if(SANITIZER_PYTHON_ENV)
+    set_tests_properties(python.installed_module_imports PROPERTIES ENVIRONMENT "${SANITIZER_PYTHON_ENV}")
+  endif()
   foreach(example cooling sweep)
     add_test(NAME python.example_${example}
              COMMAND ${THERMODEM_PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/${example}.py
@@ -68,12 +88,12 @@ endif()
 # opened by pvbatch, checked against summary.json and breaks.csv, and the crack network drawn.
 find_program(PVBATCH pvbatch)
 find_program(XVFB_RUN xvfb-run)
-if(PVBATCH AND XVFB_RUN)
+if(PVBATCH AND XVFB_RUN AND NOT THERMODEM_SANITIZE MATCHES "thread")
   add_test(NAME paraview.crack_network
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paraview/crack_network_test.sh $<TARGET_FILE:thermodem> ${PVBATCH}
                    ${XVFB_RUN} ${PROJECT_SOURCE_DIR}/tools/paraview/crack_network.py
                    ${CMAKE_BINARY_DIR}/paraview)
-  set_tests_properties(paraview.crack_network PROPERTIES TIMEOUT 900 ENVIRONMENT "OMP_NUM_THREADS=1")
-else()
+  set_tests_properties(paraview.crack_network PROPERTIES TIMEOUT 900 ENVIRONMENT "OMP_NUM_THREADS=1;${SANITIZER_ENV}")
+elseif(NOT THERMODEM_SANITIZE MATCHES "thread")
   message(WARNING "pvbatch or xvfb-run not found (tools/install-deps.sh installs them): the ParaView test is not registered")
 endif()

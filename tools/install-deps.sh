@@ -4,7 +4,9 @@
 # xauth, libgl1-mesa-dri: the ParaView test (without Mesa's DRI drivers pvbatch aborts on the
 # X connection). ParaView is the big one: on a Debian 12 VM with the rest installed, 168
 # packages, 154 MB of archives (84 MB of them not yet cached), 834 MB on disk, 2 min 51 s to
-# install on a loaded machine (2026-12-18).
+# install on a loaded machine (2026-12-18). clang-14, libclang-rt-14-dev (the sanitizer and
+# libFuzzer runtimes) and libomp-14-dev (LLVM's OpenMP, and Archer for ThreadSanitizer): the
+# sanitizer and fuzz builds (tools/sanitize.sh, tools/fuzz.sh).
 # Usage: tools/install-deps.sh   (as root, or with sudo available)
 set -euo pipefail
 packages=(
@@ -18,6 +20,7 @@ packages=(
   python3-matplotlib python3-h5py python3-numpy
   pybind11-dev python3-dev
   paraview python3-paraview xvfb xauth libgl1-mesa-dri
+  clang-14 libclang-rt-14-dev libomp-14-dev
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -398,10 +398,25 @@ void require_geometry(const BondStore& bonds) {
 }
 }  // namespace
 
+// clang before 16 (the sanitizer and fuzz builds use Debian's clang 14) knows no level names
+// in __builtin_cpu_supports: there the levels are tested by their AVX features (every CPU with
+// these also has the rest of its level: F16C, LZCNT, MOVBE, XSAVE).
+#if defined(__clang__) && __clang_major__ < 16
+#define THERMODEM_CPU_V3                                                                             \
+  (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") && __builtin_cpu_supports("bmi") && \
+   __builtin_cpu_supports("bmi2"))
+#define THERMODEM_CPU_V4                                                                                      \
+  (THERMODEM_CPU_V3 && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&             \
+   __builtin_cpu_supports("avx512cd") && __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl"))
+#else
+#define THERMODEM_CPU_V3 __builtin_cpu_supports("x86-64-v3")
+#define THERMODEM_CPU_V4 __builtin_cpu_supports("x86-64-v4")
+#endif
+
 bool beam_loop_isa_available(BeamLoopIsa isa) {
   switch (isa) {
-    case BeamLoopIsa::x86_64_v4: return __builtin_cpu_supports("x86-64-v4");
-    case BeamLoopIsa::x86_64_v3: return __builtin_cpu_supports("x86-64-v3");
+    case BeamLoopIsa::x86_64_v4: return THERMODEM_CPU_V4;
+    case BeamLoopIsa::x86_64_v3: return THERMODEM_CPU_V3;
     case BeamLoopIsa::baseline: return true;
   }
   return false;

@@ -78,7 +78,9 @@ void print_means(const std::vector<MacroResponse>& table, const CalibrationTarge
   for (const MacroResponse& r : table) by_size[r.elements].push_back(&r);
   std::printf("%8s %10s %8s %15s   %s\n", "elements", "E_M [GPa]", "nu_M", "sigma_M_f [MPa]",
               "(sd; mean - target)");
-  for (const auto& [n, rows] : by_size) {
+  for (const auto& size_rows : by_size) {
+    const std::size_t n = size_rows.first;
+    const std::vector<const MacroResponse*>& rows = size_rows.second;  // C++17 lambdas cannot capture a structured binding
     auto stat = [&](double MacroResponse::*field) {
       double mean = 0, sq = 0;
       for (const MacroResponse* r : rows) mean += r->*field / static_cast<double>(rows.size());

@@ -1,0 +1,45 @@
+# The environment of the tests of a sanitizer build (THERMODEM_SANITIZE; docs/reliability.md):
+#   SANITIZER_REPORTS     folder every sanitizer report is written to (<kind>.<pid>); the
+#                         scripts (tools/sanitize.sh, tools/fuzz.sh) require it empty
+#   SANITIZER_ENV         for every test (and so for the thermodem processes tests start)
+#   SANITIZER_PYTHON_ENV  for the Python tests: Debian's python3 is not instrumented, so the
+#                         ASan runtime is preloaded, and leak checking is off for that process
+#                         (the interpreter does not free its own objects at exit)
+# Exit codes: a report ends the process with 86 (ASan, LSan, UBSan) or 66 (TSan), never with
+# the 1 or 2 of a failed run or bad input that a test may expect.
+set(SANITIZER_REPORTS ${CMAKE_BINARY_DIR}/sanitizer-reports)
+set(SANITIZER_ENV)
+set(SANITIZER_PYTHON_ENV)
+if(THERMODEM_SANITIZE)
+  file(MAKE_DIRECTORY ${SANITIZER_REPORTS})
+  set(supp ${CMAKE_CURRENT_LIST_DIR})
+  if(THERMODEM_SANITIZE MATCHES "address")
+    set(asan "exitcode=86:log_path=${SANITIZER_REPORTS}/asan:detect_leaks=1:check_initialization_order=1:strict_init_order=1:detect_invalid_pointer_pairs=0")
+    list(APPEND SANITIZER_ENV "ASAN_OPTIONS=${asan}" "LSAN_OPTIONS=suppressions=${supp}/lsan.supp:print_suppressions=0")
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libclang_rt.asan-x86_64.so
+                    OUTPUT_VARIABLE asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+    list(APPEND SANITIZER_PYTHON_ENV "LD_PRELOAD=${asan_runtime}" "ASAN_OPTIONS=${asan}:detect_leaks=0")
+  endif()
+  if(THERMODEM_SANITIZE MATCHES "undefined")
+    list(APPEND SANITIZER_ENV "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:exitcode=86:log_path=${SANITIZER_REPORTS}/ubsan")
+    list(APPEND SANITIZER_PYTHON_ENV "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:exitcode=86:log_path=${SANITIZER_REPORTS}/ubsan")
+  endif()
+  if(THERMODEM_SANITIZE MATCHES "thread")
+    # OpenMP under TSan: clang's libomp with Archer (its OMPT tool, libarcher.so, which tells
+    # TSan the happens-before edges of parallel regions, barriers and reductions that the
+    # uninstrumented runtime creates), and TSan ignoring the races inside that runtime itself.
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libarcher.so
+                    OUTPUT_VARIABLE archer OUTPUT_STRIP_TRAILING_WHITESPACE)
+    if(NOT EXISTS "${archer}")
+      get_filename_component(llvm_lib ${CMAKE_CXX_COMPILER} REALPATH)
+      get_filename_component(llvm_lib ${llvm_lib} DIRECTORY)
+      set(archer ${llvm_lib}/../lib/libarcher.so)
+    endif()
+    if(NOT EXISTS "${archer}")
+      message(FATAL_ERROR "THERMODEM_SANITIZE=thread needs LLVM's OpenMP with Archer (libomp-14-dev: libarcher.so), not found")
+    endif()
+    list(APPEND SANITIZER_ENV
+         "TSAN_OPTIONS=exitcode=66:log_path=${SANITIZER_REPORTS}/tsan:ignore_noninstrumented_modules=1:suppressions=${supp}/tsan.supp"
+         "OMP_TOOL_LIBRARIES=${archer}" "ARCHER_OPTIONS=verbose=0")
+  endif()
+endif()
