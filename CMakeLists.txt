@@ -19,9 +19,13 @@ add_compile_options(-Wall -Wextra -ffp-contract=off)
 # <build>/sanitizer-reports/ as well (sanitizer_env below), which the scripts require empty.
 set(THERMODEM_SANITIZE "" CACHE STRING
     "build with -fsanitize=<list>, e.g. address,undefined or thread (clang; tools/sanitize.sh)")
-if(THERMODEM_SANITIZE AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-  message(FATAL_ERROR "THERMODEM_SANITIZE needs clang: -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang "
-                      "(tools/sanitize.sh does this)")
+option(THERMODEM_FUZZ "build the libFuzzer targets of tests/fuzz and their short runs (ctest label fuzz; needs THERMODEM_SANITIZE; tools/fuzz.sh)" OFF)
+if((THERMODEM_SANITIZE OR THERMODEM_FUZZ) AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "THERMODEM_SANITIZE and THERMODEM_FUZZ need clang: -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang "
+                      "(tools/sanitize.sh and tools/fuzz.sh do this)")
+endif()
+if(THERMODEM_FUZZ AND NOT THERMODEM_SANITIZE MATCHES "address")
+  message(FATAL_ERROR "THERMODEM_FUZZ needs THERMODEM_SANITIZE=address,undefined (the fuzz targets find faults through ASan and UBSan)")
 endif()
 if(THERMODEM_SANITIZE)
   add_compile_options(-fsanitize=${THERMODEM_SANITIZE} -fno-omit-frame-pointer -O1 -g)

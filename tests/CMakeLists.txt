@@ -1,5 +1,6 @@
 include(Catch)
 file(GLOB_RECURSE TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
+list(FILTER TEST_SOURCES EXCLUDE REGEX "/tests/fuzz/")  # the fuzz targets (fuzz/CMakeLists.txt)
 add_executable(thermodem_tests main.cpp ${TEST_SOURCES})
 target_include_directories(thermodem_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(nlohmann_json 3 REQUIRED)
@@ -96,4 +97,9 @@ if(PVBATCH AND XVFB_RUN AND NOT THERMODEM_SANITIZE MATCHES "thread")
   set_tests_properties(paraview.crack_network PROPERTIES TIMEOUT 900 ENVIRONMENT "OMP_NUM_THREADS=1;${SANITIZER_ENV}")
 elseif(NOT THERMODEM_SANITIZE MATCHES "thread")
   message(WARNING "pvbatch or xvfb-run not found (tools/install-deps.sh installs them): the ParaView test is not registered")
+endif()
+
+# The libFuzzer targets, their short runs (label fuzz) and the replay of their saved crashes.
+if(THERMODEM_FUZZ)
+  add_subdirectory(fuzz)
 endif()
