@@ -5,11 +5,13 @@
 #include "scenario/scenario.hpp"
 #include "scenario/yaml_fields.hpp"
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
 #include <fstream>
 #include <iterator>
+#include <sstream>
 #include <system_error>
 
 namespace dem {
@@ -432,14 +434,50 @@ Scenario read_root(const Context& ctx, const YAML::Node& root, const fs::path& b
   return s;
 }
 
+// How many YAML documents the text holds. Not YAML::LoadAll: yaml-cpp 0.7 (Debian 12's) loops
+// forever, a null document more per turn until memory runs out, on a token that starts no node
+// where a document should start (a stray ',': found by tests/fuzz/fuzz_scenario; yaml-cpp issue
+// 1040, fixed upstream after 0.8 by its pull request 1319). A document that starts where the
+// one before it started is that token: a syntax error at its place.
+std::size_t count_documents(const std::string& yaml_text) {
+  struct Starts final : YAML::EventHandler {
+    YAML::Mark start;
+    void OnDocumentStart(const YAML::Mark& mark) override { start = mark; }
+    void OnDocumentEnd() override {}
+    void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+    void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+    void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+    void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+    void OnSequenceEnd() override {}
+    void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+    void OnMapEnd() override {}
+  };
+  std::istringstream in(yaml_text);
+  YAML::Parser parser(in);
+  Starts starts;
+  std::size_t n = 0;
+  int previous = -1;
+  while (parser.HandleNextDocument(starts)) {
+    if (n > 0 && starts.start.pos == previous) {
+      const char c = static_cast<std::size_t>(previous) < yaml_text.size() ? yaml_text[previous] : ' ';
+      throw YAML::ParserException(starts.start, std::string("unexpected '") + c + "' where a value should start");
+    }
+    previous = starts.start.pos;
+    ++n;
+  }
+  return n;
+}
+
 }  // namespace
 
 Scenario parse_scenario(const std::string& yaml_text, const std::string& origin,
                         const fs::path& base_dir) {
   const Context ctx{origin};
-  std::vector<YAML::Node> docs;
+  std::size_t documents = 0;
+  YAML::Node root;
   try {
-    docs = YAML::LoadAll(yaml_text);
+    documents = count_documents(yaml_text);
+    if (documents == 1) root = YAML::Load(yaml_text);
   } catch (const YAML::Exception& e) {
     std::string where;
     if (!e.mark.is_null())
@@ -447,13 +485,12 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& origin,
               std::to_string(e.mark.column + 1);
     throw ScenarioError(origin + ": YAML syntax error" + where + ": " + e.msg);
   }
-  if (docs.empty()) throw ScenarioError(origin + ": the scenario is empty; expected a YAML map");
-  if (docs.size() > 1)
-    throw ScenarioError(origin + ": contains " + std::to_string(docs.size()) +
-                        " YAML documents; expected one");
+  if (documents == 0) throw ScenarioError(origin + ": the scenario is empty; expected a YAML map");
+  if (documents > 1)
+    throw ScenarioError(origin + ": contains " + std::to_string(documents) + " YAML documents; expected one");
   Scenario s;
   try {
-    s = read_root(ctx, docs.front(), base_dir);
+    s = read_root(ctx, root, base_dir);
   } catch (const ScenarioError&) {
     throw;
   } catch (const YAML::Exception& e) {  // not expected: the reader never converts blindly

@@ -78,7 +78,7 @@ foreach(name IN LISTS FUZZ_TARGETS)
                    ${corpus} ${seeds_${name}})
   set_tests_properties(fuzz.${name} PROPERTIES LABELS fuzz FIXTURES_REQUIRED fuzz_seeds
                        TIMEOUT 900 ENVIRONMENT "OMP_NUM_THREADS=1;${SANITIZER_ENV}")
-  file(GLOB regressions ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name}/*)
+  file(GLOB regressions CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name}/*)
   if(regressions)
     add_test(NAME fuzz.${name}.regressions COMMAND fuzz_${name} ${regressions})
     set_tests_properties(fuzz.${name}.regressions PROPERTIES LABELS fuzz TIMEOUT 300

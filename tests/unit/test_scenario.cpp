@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 namespace fs = std::filesystem;
@@ -332,6 +333,21 @@ TEST_CASE("scenario: YAML syntax errors are reported with the line", "[scenario]
   CHECK_THROWS_WITH(parse(text), Contains(kOrigin) && Contains("YAML syntax error at line"));
   CHECK_THROWS_WITH(parse("name: x\nseed: 1\n  threads: 0\n"),
                     Contains(kOrigin) && Contains("YAML syntax error at line 3"));
+}
+
+// Found by tests/fuzz/fuzz_scenario: yaml-cpp 0.7's LoadAll loops forever (memory growing) on a
+// token that starts no node where a document starts; the reader names it as a syntax error.
+TEST_CASE("scenario: a stray ',' where a document starts is a syntax error, not a hang", "[scenario]") {
+  std::ifstream in(fs::path(THERMODEM_SOURCE_DIR) / "tests/fuzz/regressions/scenario/comma-at-document-start.yaml",
+                   std::ios::binary);
+  const std::string found((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  REQUIRE(found.rfind(", The glass", 0) == 0);
+  CHECK_THROWS_WITH(parse(found), Contains(kOrigin) && Contains("YAML syntax error at line 1, column 1") &&
+                                      Contains("unexpected ','"));
+  CHECK_THROWS_WITH(parse(","), Contains("YAML syntax error at line 1, column 1"));
+  CHECK_THROWS_WITH(parse("name: x\n---\n,\n"), Contains("YAML syntax error at line 3, column 1"));
+  CHECK_THROWS_WITH(parse("name: x\n---\nname: y\n"), Contains(kOrigin) && Contains("contains 2 YAML documents"));
+  CHECK_THROWS_WITH(parse(""), Contains("the scenario is empty"));
 }
 
 TEST_CASE("scenario: a missing scenario file is an error naming it", "[scenario]") {
