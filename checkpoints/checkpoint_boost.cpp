@@ -11,6 +11,8 @@
 
 #include <cstring>
 #include <streambuf>
+#include <string>
+#include <type_traits>
 
 namespace dem {
 
@@ -58,7 +60,22 @@ class ReadBuffer : public std::streambuf {
     setg(p, p, p + size);
   }
   std::size_t consumed() const { return static_cast<std::size_t>(gptr() - eback()); }
+  // The 8-byte little-endian count at the read position (Boost's length of a string or size of
+  // a vector, which it reads next) and the bytes after it; false when fewer than 8 are left.
+  bool peek_count(std::uint64_t& count, std::size_t& left) const {
+    const auto available = static_cast<std::size_t>(egptr() - gptr());
+    if (available < 8) return false;
+    count = get_le(reinterpret_cast<const std::byte*>(gptr()), 8);
+    left = available - 8;
+    return true;
+  }
 };
+
+template <class T>
+constexpr std::size_t bytes_per_item() {
+  if constexpr (std::is_same_v<T, std::string>) return 8;  // its length, at least
+  else return sizeof(T);
+}
 
 // Adapts the field list to an archive: each field becomes `ar & field`.
 template <class Archive>
@@ -66,7 +83,8 @@ class ArchiveVisitor {
  public:
   static constexpr bool reading = Archive::is_loading::value;
 
-  explicit ArchiveVisitor(Archive& ar) : ar_(ar) {}
+  // Reading: `source` is what the archive reads from, whose counts are checked (check_count).
+  explicit ArchiveVisitor(Archive& ar, const ReadBuffer* source = nullptr) : ar_(ar), source_(source) {}
 
   [[noreturn]] void fail(const std::string& name, const std::string& what) const {
     throw CheckpointError(std::string(reading ? "buffer: " : "buffer: cannot write: ") + group_ + "/" + name +
@@ -75,7 +93,8 @@ class ArchiveVisitor {
 
   void group(const char* name) { group_ = std::string("/") + name; }
   template <class S>
-  void root_string(const char*, S& s) {
+  void root_string(const char* name, S& s) {
+    check_count(name, 1);
     ar_ & s;
   }
   template <class T>
@@ -87,18 +106,50 @@ class ArchiveVisitor {
     for (std::size_t k = 0; k < n; ++k) ar_ & p[k];
   }
   template <class S>
-  void string(const char*, S& s) {
+  void string(const char* name, S& s) {
+    check_count(name, 1);
     ar_ & s;
   }
   template <class Vec>
   void column(const char* name, Vec& col, const char*, cf::Extent e) {
-    ar_ & col;
+    check_count(name, bytes_per_item<typename Vec::value_type>());
+    if constexpr (reading && std::is_same_v<typename Vec::value_type, std::string>) {
+      // Boost's load of a vector of strings (boost/serialization/vector.hpp, the same reads),
+      // with each string's length checked before Boost sizes the string for it.
+      boost::serialization::collection_size_type count;
+      ar_ >> count;
+      boost::serialization::item_version_type item_version(0);
+      if (boost::serialization::library_version_type(3) < ar_.get_library_version()) ar_ >> item_version;
+      col.resize(count);
+      for (std::string& item : col) {
+        check_count(name, 1);
+        ar_ >> item;
+      }
+    } else {
+      ar_ & col;
+    }
     const std::string why = extents_.check(e, group_ + "/" + name, col.size());
     if (!why.empty()) throw CheckpointError(std::string(reading ? "buffer: " : "buffer: cannot write: ") + why);
   }
 
  private:
+  // Before Boost reads a count and allocates for it (a string's length, a vector's size, then
+  // resize: zeroed memory), the count is checked against the bytes left, each item taking at
+  // least `item_bytes`: a damaged or crafted count behind a right checksum would otherwise
+  // allocate up to exabytes (found by tests/fuzz/fuzz_state_buffer). Fewer than 8 bytes left:
+  // Boost's own read fails.
+  void check_count(const char* name, std::size_t item_bytes) const {
+    if constexpr (reading) {
+      std::uint64_t count = 0;
+      std::size_t left = 0;
+      if (source_ && source_->peek_count(count, left) && count > left / item_bytes)
+        fail(name, "announces " + std::to_string(count) + " items, more than the " + std::to_string(left) +
+                       " bytes left of the state can hold");
+    }
+  }
+
   Archive& ar_;
+  const ReadBuffer* source_;
   cf::Extents extents_;
   std::string group_;
 };
@@ -146,11 +197,19 @@ Checkpoint deserialize_checkpoint(const std::byte* data, std::size_t size) {
   const std::uint64_t stored = get_le(data + size - kChecksumBytes, 8);
   if (cf::fnv1a(data, size - kChecksumBytes) != stored)
     throw CheckpointError("buffer: checksum mismatch: the state is damaged");
+  // The archive starts with Boost's signature, a string (8-byte length, then its text), which
+  // Boost sizes a string for before it compares it: checked here first (found by
+  // tests/fuzz/fuzz_state_buffer: a length of 2.6e14 behind a right checksum).
+  static constexpr char kSignature[] = "serialization::archive";
+  constexpr std::size_t kSignatureBytes = sizeof kSignature - 1;
+  if (payload < 8 + kSignatureBytes || get_le(data + kHeaderBytes, 8) != kSignatureBytes ||
+      std::memcmp(data + kHeaderBytes + 8, kSignature, kSignatureBytes) != 0)
+    throw CheckpointError("buffer: the archive does not start with Boost's signature \"serialization::archive\"");
   Checkpoint c;
   ReadBuffer source(data + kHeaderBytes, payload);
   try {
     boost::archive::binary_iarchive ar(source);
-    ArchiveVisitor<boost::archive::binary_iarchive> v(ar);
+    ArchiveVisitor<boost::archive::binary_iarchive> v(ar, &source);
     cf::visit(v, c);
   } catch (const CheckpointError&) {
     throw;

@@ -5,6 +5,7 @@
 #include "checkpoints/checkpoint_testing.hpp"
 #include "checkpoints/hdf5_lock.hpp"
 #include "checkpoints/sample_file.hpp"
+#include "core/fnv1a.hpp"
 #include "stepper/stepper.hpp"
 #include "support/lattice.hpp"
 
@@ -13,6 +14,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -647,6 +649,36 @@ TEST_CASE("damaged checkpoint state buffers raise CheckpointError", "[checkpoint
     Checkpoint short_broken = c;
     short_broken.engine.bonds.broken.pop_back();
     CHECK_THROWS_WITH(serialize_checkpoint(short_broken), Contains("cannot write") && Contains("/bonds/broken"));
+  }
+  // Found by tests/fuzz/fuzz_state_buffer: a count behind a right checksum made Boost allocate
+  // (and zero) what it announced before reading a byte of it, 5.7e18 bytes in the fuzzer's input.
+  SECTION("a vector's count beyond the bytes left, behind a right checksum") {
+    const auto rechecksum = [&b] {
+      const std::uint64_t length = b.size() - 28, sum = fnv1a(b.data(), b.size() - 8);
+      std::memcpy(&b[12], &length, 8);
+      std::memcpy(&b[b.size() - 8], &sum, 8);
+    };
+    // /bonds/i: its count (8 bytes, little-endian) and then its values.
+    const std::uint64_t n = c.engine.bonds.i.size();
+    std::vector<std::byte> pattern(8 + 2 * sizeof(c.engine.bonds.i[0]));
+    std::memcpy(pattern.data(), &n, 8);
+    std::memcpy(pattern.data() + 8, c.engine.bonds.i.data(), pattern.size() - 8);
+    const auto at = std::search(b.begin(), b.end(), pattern.begin(), pattern.end());
+    REQUIRE(at != b.end());
+    const std::uint64_t huge = std::uint64_t{1} << 60;
+    std::memcpy(&*at, &huge, 8);
+    rechecksum();
+    CHECK_THROWS_WITH(read(), Contains("buffer: /bonds/i announces 1152921504606846976 items") &&
+                                  Contains("bytes left of the state can hold"));
+    // The fuzzer's own input, its length and checksum made right as the target does.
+    std::ifstream in(fs::path(THERMODEM_SOURCE_DIR) / "tests/fuzz/regressions/state_buffer/huge-vector-count.bin",
+                     std::ios::binary);
+    const std::vector<char> found((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    REQUIRE(found.size() > 28);
+    b.resize(found.size());
+    std::memcpy(b.data(), found.data(), found.size());
+    rechecksum();
+    CHECK_THROWS_WITH(read(), Contains("buffer: /") && Contains("announces"));
   }
   SECTION("any flipped byte") {
     const std::size_t stride = good.size() / 500 + 1;

@@ -61,7 +61,15 @@ add_test(NAME fuzz.seeds
 set_tests_properties(fuzz.seeds PROPERTIES LABELS fuzz FIXTURES_SETUP fuzz_seeds TIMEOUT 600
                      ENVIRONMENT "OMP_NUM_THREADS=1;${SANITIZER_ENV}")
 
+# The HDF5 readers' targets leave allocator_may_return_null=1 (tools/sanitizers/sanitizer_env.cmake):
+# HDF5 asks malloc for what a damaged header announces and handles its NULL. In the others an
+# allocation of an impossible size is thermodem's own and a finding: it ends the run.
+set(FUZZ_HDF5_TARGETS sample_file checkpoint_hdf5)
 foreach(name IN LISTS FUZZ_TARGETS)
+  set(env "OMP_NUM_THREADS=1;${SANITIZER_ENV}")
+  if(NOT name IN_LIST FUZZ_HDF5_TARGETS)
+    string(REPLACE "allocator_may_return_null=1" "allocator_may_return_null=0" env "${env}")
+  endif()
   set(corpus ${FUZZ_DIR}/corpus/${name})
   set(artifacts ${FUZZ_DIR}/artifacts/${name})
   file(MAKE_DIRECTORY ${corpus} ${artifacts} ${FUZZ_DIR}/logs)
@@ -77,11 +85,10 @@ foreach(name IN LISTS FUZZ_TARGETS)
                    -malloc_limit_mb=2048 -print_final_stats=1 -artifact_prefix=${artifacts}/ ${dict}
                    ${corpus} ${seeds_${name}})
   set_tests_properties(fuzz.${name} PROPERTIES LABELS fuzz FIXTURES_REQUIRED fuzz_seeds
-                       TIMEOUT 900 ENVIRONMENT "OMP_NUM_THREADS=1;${SANITIZER_ENV}")
+                       TIMEOUT 900 ENVIRONMENT "${env}")
   file(GLOB regressions CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name}/*)
   if(regressions)
     add_test(NAME fuzz.${name}.regressions COMMAND fuzz_${name} ${regressions})
-    set_tests_properties(fuzz.${name}.regressions PROPERTIES LABELS fuzz TIMEOUT 300
-                         ENVIRONMENT "OMP_NUM_THREADS=1;${SANITIZER_ENV}")
+    set_tests_properties(fuzz.${name}.regressions PROPERTIES LABELS fuzz TIMEOUT 300 ENVIRONMENT "${env}")
   endif()
 endforeach()

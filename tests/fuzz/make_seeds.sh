@@ -10,10 +10,11 @@ rm -rf "$out"
 mkdir -p "$out"/{sample_file,checkpoint_hdf5,state_buffer,fmu_state,model_description} "$out/work"
 work=$out/work
 
-# Sample files: a periodic and a walled packing of 64 elements, and one of 16.
+# Sample files: a periodic and a walled packing of 64 elements, and a periodic one of 27 (the
+# fewest a periodic packing takes: a box side of 5.5 mean radii).
 "$thermodem" pack --elements 64 --side 4.085e-4 --seed 3 --out "$out/sample_file/periodic64.h5" >/dev/null
 "$thermodem" pack --elements 64 --side 4.085e-4 --seed 4 --boundary walls --out "$out/sample_file/walls64.h5" >/dev/null
-"$thermodem" pack --elements 16 --side 2.57e-4 --seed 5 --out "$out/sample_file/periodic16.h5" >/dev/null
+"$thermodem" pack --elements 27 --side 3.06e-4 --seed 5 --out "$out/sample_file/periodic27.h5" >/dev/null
 
 # Checkpoints of the tiny two-phase run (start, middle, final) and their state buffers.
 "$thermodem" run "$tiny" --out "$work/run" --threads 1 --checkpoint-every 30 >/dev/null

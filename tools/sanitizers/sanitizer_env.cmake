@@ -1,5 +1,5 @@
 # The environment of the tests of a sanitizer build (THERMODEM_SANITIZE; docs/reliability.md):
-#   SANITIZER_REPORTS     folder every sanitizer report is written to (<kind>.<pid>); the
+#   SANITIZER_REPORTS     folder every sanitizer report is written to (report.<pid>); the
 #                         scripts (tools/sanitize.sh, tools/fuzz.sh) require it empty
 #   SANITIZER_ENV         for every test (and so for the thermodem processes tests start)
 #   SANITIZER_PYTHON_ENV  for the Python tests: Debian's python3 is not instrumented, so the
@@ -14,15 +14,21 @@ if(THERMODEM_SANITIZE)
   file(MAKE_DIRECTORY ${SANITIZER_REPORTS})
   set(supp ${CMAKE_CURRENT_LIST_DIR})
   if(THERMODEM_SANITIZE MATCHES "address")
-    set(asan "exitcode=86:log_path=${SANITIZER_REPORTS}/asan:detect_leaks=1:check_initialization_order=1:strict_init_order=1:detect_invalid_pointer_pairs=0")
+    # fast_unwind_on_malloc=0: allocation stacks through Debian's libraries (built without frame
+    # pointers) are whole, so that lsan.supp can name the function inside them that leaks.
+    # allocator_may_return_null=1: an allocation of an impossible size fails as it does without
+    # ASan (malloc gives NULL, new throws std::bad_alloc) instead of ending the process: HDF5
+    # asks for the sizes a damaged file's header announces and handles the NULL. The fuzz
+    # targets of thermodem's own decoders set it to 0 (tests/fuzz/CMakeLists.txt).
+    set(asan "exitcode=86:log_path=${SANITIZER_REPORTS}/report:detect_leaks=1:check_initialization_order=1:strict_init_order=1:detect_invalid_pointer_pairs=0:fast_unwind_on_malloc=0:allocator_may_return_null=1")
     list(APPEND SANITIZER_ENV "ASAN_OPTIONS=${asan}" "LSAN_OPTIONS=suppressions=${supp}/lsan.supp:print_suppressions=0")
     execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libclang_rt.asan-x86_64.so
                     OUTPUT_VARIABLE asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
     list(APPEND SANITIZER_PYTHON_ENV "LD_PRELOAD=${asan_runtime}" "ASAN_OPTIONS=${asan}:detect_leaks=0")
   endif()
   if(THERMODEM_SANITIZE MATCHES "undefined")
-    list(APPEND SANITIZER_ENV "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:exitcode=86:log_path=${SANITIZER_REPORTS}/ubsan")
-    list(APPEND SANITIZER_PYTHON_ENV "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:exitcode=86:log_path=${SANITIZER_REPORTS}/ubsan")
+    list(APPEND SANITIZER_ENV "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:exitcode=86:log_path=${SANITIZER_REPORTS}/report")
+    list(APPEND SANITIZER_PYTHON_ENV "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:exitcode=86:log_path=${SANITIZER_REPORTS}/report")
   endif()
   if(THERMODEM_SANITIZE MATCHES "thread")
     # OpenMP under TSan: clang's libomp with Archer (its OMPT tool, libarcher.so, which tells
@@ -39,7 +45,7 @@ if(THERMODEM_SANITIZE)
       message(FATAL_ERROR "THERMODEM_SANITIZE=thread needs LLVM's OpenMP with Archer (libomp-14-dev: libarcher.so), not found")
     endif()
     list(APPEND SANITIZER_ENV
-         "TSAN_OPTIONS=exitcode=66:log_path=${SANITIZER_REPORTS}/tsan:ignore_noninstrumented_modules=1:suppressions=${supp}/tsan.supp"
+         "TSAN_OPTIONS=exitcode=66:log_path=${SANITIZER_REPORTS}/report:ignore_noninstrumented_modules=1:suppressions=${supp}/tsan.supp"
          "OMP_TOOL_LIBRARIES=${archer}" "ARCHER_OPTIONS=verbose=0")
   endif()
 endif()
