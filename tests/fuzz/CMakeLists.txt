@@ -39,6 +39,9 @@ endforeach()
 
 add_executable(fuzz_seed_state_buffer seed_state_buffer.cpp)
 target_link_libraries(fuzz_seed_state_buffer PRIVATE dem_checkpoints)
+list(TRANSFORM FUZZ_TARGETS PREPEND fuzz_ OUTPUT_VARIABLE fuzz_executables)
+add_custom_target(fuzz_targets)  # every target of this folder: tools/sanitize.sh ci-asan
+add_dependencies(fuzz_targets ${fuzz_executables} fuzz_seed_state_buffer)
 
 # Seeds: the project's own files (committed text seeds in seeds/<name>/, scenarios/, the
 # generated modelDescription.xml files) and the binary files fuzz.seeds writes from a tiny run.
@@ -61,14 +64,17 @@ add_test(NAME fuzz.seeds
 set_tests_properties(fuzz.seeds PROPERTIES LABELS fuzz FIXTURES_SETUP fuzz_seeds TIMEOUT 600
                      ENVIRONMENT "OMP_NUM_THREADS=1;${SANITIZER_ENV}")
 
-# The HDF5 readers' targets leave allocator_may_return_null=1 (tools/sanitizers/sanitizer_env.cmake):
-# HDF5 asks malloc for what a damaged header announces and handles its NULL. In the others an
-# allocation of an impossible size is thermodem's own and a finding: it ends the run.
+# The HDF5 readers' targets keep the suite's ASan options (tools/sanitizers/sanitizer_env.cmake):
+# allocator_may_return_null=1, as HDF5 asks malloc for what a damaged header announces and
+# handles its NULL, and whole allocation stacks, for lsan.supp's HDF5 entry. In the others an
+# allocation of an impossible size is thermodem's own and a finding (it ends the run), and
+# allocation stacks are unwound the fast way (yaml-cpp allocates per node: 25 times the runs).
 set(FUZZ_HDF5_TARGETS sample_file checkpoint_hdf5)
 foreach(name IN LISTS FUZZ_TARGETS)
   set(env "OMP_NUM_THREADS=1;${SANITIZER_ENV}")
   if(NOT name IN_LIST FUZZ_HDF5_TARGETS)
     string(REPLACE "allocator_may_return_null=1" "allocator_may_return_null=0" env "${env}")
+    string(REPLACE "fast_unwind_on_malloc=0" "fast_unwind_on_malloc=1" env "${env}")
   endif()
   set(corpus ${FUZZ_DIR}/corpus/${name})
   set(artifacts ${FUZZ_DIR}/artifacts/${name})
