@@ -71,11 +71,6 @@ class ReadBuffer : public std::streambuf {
   }
 };
 
-template <class T>
-constexpr std::size_t bytes_per_item() {
-  if constexpr (std::is_same_v<T, std::string>) return 8;  // its length, at least
-  else return sizeof(T);
-}
 
 // Adapts the field list to an archive: each field becomes `ar & field`.
 template <class Archive>
@@ -112,22 +107,12 @@ class ArchiveVisitor {
   }
   template <class Vec>
   void column(const char* name, Vec& col, const char*, cf::Extent e) {
-    check_count(name, bytes_per_item<typename Vec::value_type>());
-    if constexpr (reading && std::is_same_v<typename Vec::value_type, std::string>) {
-      // Boost's load of a vector of strings (boost/serialization/vector.hpp, the same reads),
-      // with each string's length checked before Boost sizes the string for it.
-      boost::serialization::collection_size_type count;
-      ar_ >> count;
-      boost::serialization::item_version_type item_version(0);
-      if (boost::serialization::library_version_type(3) < ar_.get_library_version()) ar_ >> item_version;
-      col.resize(count);
-      for (std::string& item : col) {
-        check_count(name, 1);
-        ar_ >> item;
-      }
-    } else {
-      ar_ & col;
-    }
+    // A vector of strings (the materials' names) is left to Boost: its first one in an archive
+    // comes after Boost's class information, whose layout is Boost's own, so its count and
+    // lengths are not checked here (docs/reliability.md).
+    if constexpr (!std::is_same_v<typename Vec::value_type, std::string>)
+      check_count(name, sizeof(typename Vec::value_type));
+    ar_ & col;
     const std::string why = extents_.check(e, group_ + "/" + name, col.size());
     if (!why.empty()) throw CheckpointError(std::string(reading ? "buffer: " : "buffer: cannot write: ") + why);
   }

@@ -72,6 +72,7 @@ set_tests_properties(fuzz.seeds PROPERTIES LABELS fuzz FIXTURES_SETUP fuzz_seeds
 set(FUZZ_HDF5_TARGETS sample_file checkpoint_hdf5)
 foreach(name IN LISTS FUZZ_TARGETS)
   set(env "OMP_NUM_THREADS=1;${SANITIZER_ENV}")
+  string(REPLACE "lsan-suite.supp" "lsan.supp" env "${env}")  # the HDF5 entry by its function
   if(NOT name IN_LIST FUZZ_HDF5_TARGETS)
     string(REPLACE "allocator_may_return_null=1" "allocator_may_return_null=0" env "${env}")
     string(REPLACE "fast_unwind_on_malloc=0" "fast_unwind_on_malloc=1" env "${env}")

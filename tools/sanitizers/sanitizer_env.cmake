@@ -21,7 +21,7 @@ if(THERMODEM_SANITIZE)
     # asks for the sizes a damaged file's header announces and handles the NULL. The fuzz
     # targets of thermodem's own decoders set it to 0 (tests/fuzz/CMakeLists.txt).
     set(asan "exitcode=86:log_path=${SANITIZER_REPORTS}/report:detect_leaks=1:check_initialization_order=1:strict_init_order=1:detect_invalid_pointer_pairs=0:fast_unwind_on_malloc=0:allocator_may_return_null=1")
-    list(APPEND SANITIZER_ENV "ASAN_OPTIONS=${asan}" "LSAN_OPTIONS=suppressions=${supp}/lsan.supp:print_suppressions=0")
+    list(APPEND SANITIZER_ENV "ASAN_OPTIONS=${asan}" "LSAN_OPTIONS=suppressions=${supp}/lsan-suite.supp:print_suppressions=0")
     execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libclang_rt.asan-x86_64.so
                     OUTPUT_VARIABLE asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
     list(APPEND SANITIZER_PYTHON_ENV "LD_PRELOAD=${asan_runtime}" "ASAN_OPTIONS=${asan}:detect_leaks=0")
