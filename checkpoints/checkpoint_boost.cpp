@@ -62,11 +62,11 @@ class ReadBuffer : public std::streambuf {
   std::size_t consumed() const { return static_cast<std::size_t>(gptr() - eback()); }
   // The 8-byte little-endian count at the read position (Boost's length of a string or size of
   // a vector, which it reads next) and the bytes after it; false when fewer than 8 are left.
-  bool peek_count(std::uint64_t& count, std::size_t& left) const {
+  bool peek_count(std::uint64_t& count, std::size_t& left, std::size_t skip = 0) const {
     const auto available = static_cast<std::size_t>(egptr() - gptr());
-    if (available < 8) return false;
-    count = get_le(reinterpret_cast<const std::byte*>(gptr()), 8);
-    left = available - 8;
+    if (available < skip + 8) return false;
+    count = get_le(reinterpret_cast<const std::byte*>(gptr()) + skip, 8);
+    left = available - skip - 8;
     return true;
   }
 };
@@ -107,10 +107,9 @@ class ArchiveVisitor {
   }
   template <class Vec>
   void column(const char* name, Vec& col, const char*, cf::Extent e) {
-    // A vector of strings (the materials' names) is left to Boost: its first one in an archive
-    // comes after Boost's class information, whose layout is Boost's own, so its count and
-    // lengths are not checked here (docs/reliability.md).
-    if constexpr (!std::is_same_v<typename Vec::value_type, std::string>)
+    if constexpr (std::is_same_v<typename Vec::value_type, std::string>)
+      check_strings(name);
+    else
       check_count(name, sizeof(typename Vec::value_type));
     ar_ & col;
     const std::string why = extents_.check(e, group_ + "/" + name, col.size());
@@ -130,6 +129,28 @@ class ArchiveVisitor {
       if (source_ && source_->peek_count(count, left) && count > left / item_bytes)
         fail(name, "announces " + std::to_string(count) + " items, more than the " + std::to_string(left) +
                        " bytes left of the state can hold");
+    }
+  }
+
+  // The one vector of strings (the materials' names), before Boost reads it: Boost's class
+  // information (5 bytes, the first vector of strings of an archive), the count (8), the item
+  // version (4), then each string's length (8) and text; every length must fit in what is
+  // left (found by tests/fuzz/fuzz_state_buffer: a count of 2.6e13 strings). Should Boost's
+  // layout differ, every good state would be refused here (the round-trip tests).
+  void check_strings(const char* name) const {
+    if constexpr (reading) {
+      constexpr std::size_t kClassInfo = 5, kItemVersion = 4;
+      std::uint64_t count = 0, length = 0;
+      std::size_t left = 0, at = kClassInfo;
+      if (!source_ || !source_->peek_count(count, left, at)) return;
+      if (count > left / 8) fail(name, "announces " + std::to_string(count) + " strings, more than the " +
+                                           std::to_string(left) + " bytes left of the state can hold");
+      at += 8 + kItemVersion;
+      for (std::uint64_t k = 0; k < count; ++k) {
+        if (!source_->peek_count(length, left, at) || length > left)
+          fail(name, "string " + std::to_string(k) + " is longer than the bytes left of the state");
+        at += 8 + length;
+      }
     }
   }
 

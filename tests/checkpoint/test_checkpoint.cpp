@@ -652,7 +652,7 @@ TEST_CASE("damaged checkpoint state buffers raise CheckpointError", "[checkpoint
   }
   // Found by tests/fuzz/fuzz_state_buffer: a count behind a right checksum made Boost allocate
   // (and zero) what it announced before reading a byte of it, 5.7e18 bytes in the fuzzer's input.
-  SECTION("a vector's count beyond the bytes left, behind a right checksum") {
+  SECTION("a count beyond the bytes left, behind a right checksum") {
     const auto rechecksum = [&b] {
       const std::uint64_t length = b.size() - 28, sum = fnv1a(b.data(), b.size() - 8);
       std::memcpy(&b[12], &length, 8);
@@ -670,15 +670,22 @@ TEST_CASE("damaged checkpoint state buffers raise CheckpointError", "[checkpoint
     rechecksum();
     CHECK_THROWS_WITH(read(), Contains("buffer: /bonds/i announces 1152921504606846976 items") &&
                                   Contains("bytes left of the state can hold"));
-    // The fuzzer's own input, its length and checksum made right as the target does.
-    std::ifstream in(fs::path(THERMODEM_SOURCE_DIR) / "tests/fuzz/regressions/state_buffer/huge-vector-count.bin",
-                     std::ios::binary);
-    const std::vector<char> found((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    REQUIRE(found.size() > 28);
-    b.resize(found.size());
-    std::memcpy(b.data(), found.data(), found.size());
-    rechecksum();
-    CHECK_THROWS_WITH(read(), Contains("buffer: /") && Contains("announces"));
+    // The fuzzer's own inputs, their length and checksum made right as the target does: a
+    // vector's count, the archive signature's length, the materials' names' count.
+    const std::pair<const char*, const char*> found_inputs[] = {
+        {"huge-vector-count.bin", "announces"},
+        {"huge-string-length.bin", "does not start with Boost's signature"},
+        {"huge-string-vector-count.bin", "/materials/name announces"}};
+    for (const auto& [file, why] : found_inputs) {
+      INFO(file);
+      std::ifstream in(fs::path(THERMODEM_SOURCE_DIR) / "tests/fuzz/regressions/state_buffer" / file, std::ios::binary);
+      const std::vector<char> found((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      REQUIRE(found.size() > 28);
+      b.resize(found.size());
+      std::memcpy(b.data(), found.data(), found.size());
+      rechecksum();
+      CHECK_THROWS_WITH(read(), Contains("buffer: ") && Contains(why));
+    }
   }
   SECTION("any flipped byte") {
     const std::size_t stride = good.size() / 500 + 1;
