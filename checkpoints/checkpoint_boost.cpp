@@ -60,6 +60,13 @@ class ReadBuffer : public std::streambuf {
     setg(p, p, p + size);
   }
   std::size_t consumed() const { return static_cast<std::size_t>(gptr() - eback()); }
+  // Whether the n bytes `skip` bytes past the read position are all zero (false if fewer left).
+  bool zeros_at(std::size_t skip, std::size_t n) const {
+    if (static_cast<std::size_t>(egptr() - gptr()) < skip + n) return false;
+    for (std::size_t k = 0; k < n; ++k)
+      if (gptr()[skip + k] != 0) return false;
+    return true;
+  }
   // The 8-byte little-endian count at the read position (Boost's length of a string or size of
   // a vector, which it reads next) and the bytes after it; false when fewer than 8 are left.
   bool peek_count(std::uint64_t& count, std::size_t& left, std::size_t skip = 0) const {
@@ -142,7 +149,11 @@ class ArchiveVisitor {
       constexpr std::size_t kClassInfo = 5, kItemVersion = 4;
       std::uint64_t count = 0, length = 0;
       std::size_t left = 0, at = kClassInfo;
-      if (!source_ || !source_->peek_count(count, left, at)) return;
+      if (!source_) return;
+      // The class information as this build writes it (tracking level and class version 0):
+      // other bytes would make Boost read another layout, unchecked.
+      if (!source_->zeros_at(0, kClassInfo)) fail(name, "does not start with the class information of this format");
+      if (!source_->peek_count(count, left, at)) return;
       if (count > left / 8) fail(name, "announces " + std::to_string(count) + " strings, more than the " +
                                            std::to_string(left) + " bytes left of the state can hold");
       at += 8 + kItemVersion;
