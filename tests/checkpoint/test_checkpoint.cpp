@@ -654,8 +654,9 @@ TEST_CASE("damaged checkpoint state buffers raise CheckpointError", "[checkpoint
   // (and zero) what it announced before reading a byte of it, 5.7e18 bytes in the fuzzer's input.
   SECTION("a count beyond the bytes left, behind a right checksum") {
     const auto rechecksum = [&b] {
-      const std::uint64_t length = b.size() - 28, sum = fnv1a(b.data(), b.size() - 8);
+      const std::uint64_t length = b.size() - 28;
       std::memcpy(&b[12], &length, 8);
+      const std::uint64_t sum = fnv1a(b.data(), b.size() - 8);  // over the length just written
       std::memcpy(&b[b.size() - 8], &sum, 8);
     };
     // /bonds/i: its count (8 bytes, little-endian) and then its values.
