@@ -11,6 +11,8 @@
 
 #include <cstring>
 #include <streambuf>
+#include <string>
+#include <type_traits>
 
 namespace dem {
 
@@ -58,7 +60,24 @@ class ReadBuffer : public std::streambuf {
     setg(p, p, p + size);
   }
   std::size_t consumed() const { return static_cast<std::size_t>(gptr() - eback()); }
+  // Whether the n bytes `skip` bytes past the read position are all zero (false if fewer left).
+  bool zeros_at(std::size_t skip, std::size_t n) const {
+    if (static_cast<std::size_t>(egptr() - gptr()) < skip + n) return false;
+    for (std::size_t k = 0; k < n; ++k)
+      if (gptr()[skip + k] != 0) return false;
+    return true;
+  }
+  // The 8-byte little-endian count at the read position (Boost's length of a string or size of
+  // a vector, which it reads next) and the bytes after it; false when fewer than 8 are left.
+  bool peek_count(std::uint64_t& count, std::size_t& left, std::size_t skip = 0) const {
+    const auto available = static_cast<std::size_t>(egptr() - gptr());
+    if (available < skip + 8) return false;
+    count = get_le(reinterpret_cast<const std::byte*>(gptr()) + skip, 8);
+    left = available - skip - 8;
+    return true;
+  }
 };
+
 
 // Adapts the field list to an archive: each field becomes `ar & field`.
 template <class Archive>
@@ -66,7 +85,8 @@ class ArchiveVisitor {
  public:
   static constexpr bool reading = Archive::is_loading::value;
 
-  explicit ArchiveVisitor(Archive& ar) : ar_(ar) {}
+  // Reading: `source` is what the archive reads from, whose counts are checked (check_count).
+  explicit ArchiveVisitor(Archive& ar, const ReadBuffer* source = nullptr) : ar_(ar), source_(source) {}
 
   [[noreturn]] void fail(const std::string& name, const std::string& what) const {
     throw CheckpointError(std::string(reading ? "buffer: " : "buffer: cannot write: ") + group_ + "/" + name +
@@ -75,7 +95,8 @@ class ArchiveVisitor {
 
   void group(const char* name) { group_ = std::string("/") + name; }
   template <class S>
-  void root_string(const char*, S& s) {
+  void root_string(const char* name, S& s) {
+    check_count(name, 1);
     ar_ & s;
   }
   template <class T>
@@ -87,18 +108,65 @@ class ArchiveVisitor {
     for (std::size_t k = 0; k < n; ++k) ar_ & p[k];
   }
   template <class S>
-  void string(const char*, S& s) {
+  void string(const char* name, S& s) {
+    check_count(name, 1);
     ar_ & s;
   }
   template <class Vec>
   void column(const char* name, Vec& col, const char*, cf::Extent e) {
+    if constexpr (std::is_same_v<typename Vec::value_type, std::string>)
+      check_strings(name);
+    else
+      check_count(name, sizeof(typename Vec::value_type));
     ar_ & col;
     const std::string why = extents_.check(e, group_ + "/" + name, col.size());
     if (!why.empty()) throw CheckpointError(std::string(reading ? "buffer: " : "buffer: cannot write: ") + why);
   }
 
  private:
+  // Before Boost reads a count and allocates for it (a string's length, a vector's size, then
+  // resize: zeroed memory), the count is checked against the bytes left, each item taking at
+  // least `item_bytes`: a damaged or crafted count behind a right checksum would otherwise
+  // allocate up to exabytes (found by tests/fuzz/fuzz_state_buffer). Fewer than 8 bytes left:
+  // Boost's own read fails.
+  void check_count(const char* name, std::size_t item_bytes) const {
+    if constexpr (reading) {
+      std::uint64_t count = 0;
+      std::size_t left = 0;
+      if (source_ && source_->peek_count(count, left) && count > left / item_bytes)
+        fail(name, "announces " + std::to_string(count) + " items, more than the " + std::to_string(left) +
+                       " bytes left of the state can hold");
+    }
+  }
+
+  // The one vector of strings (the materials' names), before Boost reads it: Boost's class
+  // information (5 bytes, the first vector of strings of an archive), the count (8), the item
+  // version (4), then each string's length (8) and text; every length must fit in what is
+  // left (found by tests/fuzz/fuzz_state_buffer: a count of 2.6e13 strings). Should Boost's
+  // layout differ, every good state would be refused here (the round-trip tests).
+  void check_strings(const char* name) const {
+    if constexpr (reading) {
+      constexpr std::size_t kClassInfo = 5, kItemVersion = 4;
+      std::uint64_t count = 0, length = 0;
+      std::size_t left = 0, at = kClassInfo;
+      if (!source_) return;
+      // The class information as this build writes it (tracking level and class version 0):
+      // other bytes would make Boost read another layout, unchecked.
+      if (!source_->zeros_at(0, kClassInfo)) fail(name, "does not start with the class information of this format");
+      if (!source_->peek_count(count, left, at)) return;
+      if (count > left / 8) fail(name, "announces " + std::to_string(count) + " strings, more than the " +
+                                           std::to_string(left) + " bytes left of the state can hold");
+      at += 8 + kItemVersion;
+      for (std::uint64_t k = 0; k < count; ++k) {
+        if (!source_->peek_count(length, left, at) || length > left)
+          fail(name, "string " + std::to_string(k) + " is longer than the bytes left of the state");
+        at += 8 + length;
+      }
+    }
+  }
+
   Archive& ar_;
+  const ReadBuffer* source_;
   cf::Extents extents_;
   std::string group_;
 };
@@ -146,11 +214,19 @@ Checkpoint deserialize_checkpoint(const std::byte* data, std::size_t size) {
   const std::uint64_t stored = get_le(data + size - kChecksumBytes, 8);
   if (cf::fnv1a(data, size - kChecksumBytes) != stored)
     throw CheckpointError("buffer: checksum mismatch: the state is damaged");
+  // The archive starts with Boost's signature, a string (8-byte length, then its text), which
+  // Boost sizes a string for before it compares it: checked here first (found by
+  // tests/fuzz/fuzz_state_buffer: a length of 2.6e14 behind a right checksum).
+  static constexpr char kSignature[] = "serialization::archive";
+  constexpr std::size_t kSignatureBytes = sizeof kSignature - 1;
+  if (payload < 8 + kSignatureBytes || get_le(data + kHeaderBytes, 8) != kSignatureBytes ||
+      std::memcmp(data + kHeaderBytes + 8, kSignature, kSignatureBytes) != 0)
+    throw CheckpointError("buffer: the archive does not start with Boost's signature \"serialization::archive\"");
   Checkpoint c;
   ReadBuffer source(data + kHeaderBytes, payload);
   try {
     boost::archive::binary_iarchive ar(source);
-    ArchiveVisitor<boost::archive::binary_iarchive> v(ar);
+    ArchiveVisitor<boost::archive::binary_iarchive> v(ar, &source);
     cf::visit(v, c);
   } catch (const CheckpointError&) {
     throw;
