@@ -29,7 +29,8 @@ def main():
     results = []
     print("%8s %10s %10s %10s %12s %8s" % ("fraction", "E_M [GPa]", "E- [GPa]", "E+ [GPa]", "alpha_M [/K]", "damage"))
     for f in a.fractions:
-        s = thermodem.run(None, os.path.join(a.out, "vf%.2f" % f), threads=a.threads,
+        # force: a run folder holds one run, and this example replaces its own earlier results.
+        s = thermodem.run(None, os.path.join(a.out, "vf%.2f" % f), threads=a.threads, force=True,
                           overrides=["sample.build.elements=%d" % a.elements, "sample.build.box_side_m=%.6g" % side,
                                      "sample.inclusions.volume_fraction=%g" % f])
         # The bounds at the fraction the inclusions reached (placement is random).

@@ -372,7 +372,7 @@ class Stepper {
 py::dict run(const std::optional<fs::path>& scenario, const std::optional<fs::path>& out,
              const std::optional<int>& threads, const std::vector<std::string>& overrides, bool quiet,
              std::uint64_t checkpoint_every, double checkpoint_seconds, std::size_t keep,
-             const std::vector<double>& checkpoint_at) {
+             const std::vector<double>& checkpoint_at, bool force) {
   nlohmann::json summary;
   {
     Hold io(hdf5_mutex());
@@ -382,6 +382,7 @@ py::dict run(const std::optional<fs::path>& scenario, const std::optional<fs::pa
     opt.out_dir = out ? *out : thermodem::default_out_dir(sc);
     opt.threads = threads.value_or(-1);
     opt.quiet = quiet;
+    opt.force = force;
     opt.checkpoints.every_iterations = checkpoint_every;
     opt.checkpoints.every_seconds = checkpoint_seconds;
     opt.checkpoints.keep = keep;
@@ -509,7 +510,7 @@ PYBIND11_MODULE(thermodem, m) {
   m.def("run", &run, py::arg("scenario") = py::none(), py::arg("out") = py::none(), py::kw_only(),
         py::arg("threads") = py::none(), py::arg("overrides") = std::vector<std::string>{}, py::arg("quiet") = true,
         py::arg("checkpoint_every") = 0, py::arg("checkpoint_seconds") = 0.0, py::arg("keep") = 3,
-        py::arg("checkpoint_at") = std::vector<double>{},
+        py::arg("checkpoint_at") = std::vector<double>{}, py::arg("force") = false,
         "thermodem run: every stage of a scenario (None: the bundled default); returns summary.json as a dict");
   const dem::IsotropicPhase glass = dem::table1_glass(), alumina = dem::table1_alumina();
   m.def("bounds", &bounds, py::arg("fraction") = py::none(), py::kw_only(), py::arg("matrix_E") = glass.E_Pa,
