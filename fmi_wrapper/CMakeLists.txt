@@ -14,6 +14,8 @@ pkg_check_modules(PUGIXML REQUIRED IMPORTED_TARGET pugixml)
 
 add_library(thermodem_fmu_table STATIC fmu/variables.cpp)
 target_include_directories(thermodem_fmu_table PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# core/fnv1a.hpp (header only): the one checksum, also of the instantiation token.
+target_include_directories(thermodem_fmu_table PRIVATE ${PROJECT_SOURCE_DIR}/libdem)
 target_compile_definitions(thermodem_fmu_table PUBLIC THERMODEM_VERSION="${PROJECT_VERSION}")
 
 # The output variables' values from the stepper's outputs: the FMU's get functions and the

@@ -1,5 +1,7 @@
 #include "fmu/variables.hpp"
 
+#include "core/fnv1a.hpp"
+
 #include <cstdio>
 
 namespace thermodem::fmu {
@@ -81,14 +83,10 @@ const std::vector<std::string>& log_categories() {
 }
 
 std::string instantiation_token() {
-  std::uint64_t h = 1469598103934665603ull;  // FNV-1a 64
+  std::uint64_t h = dem::kFnvOffset;  // FNV-1a 64 of the strings, each ended by a 0xff byte
   auto mix = [&](const std::string& s) {
-    for (unsigned char ch : s) {
-      h ^= ch;
-      h *= 1099511628211ull;
-    }
-    h ^= 0xff;
-    h *= 1099511628211ull;
+    static const unsigned char end = 0xff;
+    h = dem::fnv1a(&end, 1, dem::fnv1a(s.data(), s.size(), h));
   };
   mix(THERMODEM_VERSION);
   for (const Variable& v : variables()) {

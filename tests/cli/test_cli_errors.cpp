@@ -66,3 +66,18 @@ TEST_CASE("bad scenarios exit with code 2 and name the file and the key", "[cli]
     CHECK_THAT(r.err, Contains("good.yaml") && Contains("sample.build.elements"));
   }
 }
+
+TEST_CASE("--threads takes 0 (all the CPUs) to 4096; a negative or larger count is exit 2 naming the option",
+          "[cli]") {
+  const auto dir = scratch_dir("cli-threads");
+  for (const char* cmd : {"run --threads -1 --out a", "run --threads 5000 --out a", "resume x --out b --threads -2",
+                          "replay x --threads -1", "calibrate --threads -1"}) {
+    INFO(cmd);
+    const CliResult r = run_cli(cmd, dir);
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Catch::Contains("--threads"));
+  }
+  // Nothing was run or written for the refused counts.
+  CHECK_FALSE(std::filesystem::exists(dir / "a"));
+  CHECK_FALSE(std::filesystem::exists(dir / "b"));
+}

@@ -1,5 +1,7 @@
 // `thermodem bench`: packing time, iterations and bond-updates per second, thread determinism.
 #include "cli/commands.hpp"
+
+#include "core/fnv1a.hpp"
 #include "cli/run.hpp"
 #include "analysis/fabric.hpp"
 #include "bonds/bond_loop.hpp"
@@ -29,11 +31,8 @@ using Clock = std::chrono::steady_clock;
 
 // FNV-1a hash of the evolving element state, to compare runs bit for bit.
 std::uint64_t state_hash(const dem::ElementStore& el) {
-  std::uint64_t h = 1469598103934665603ull;
-  auto mix = [&h](const std::vector<double>& v) {
-    const auto* p = reinterpret_cast<const unsigned char*>(v.data());
-    for (std::size_t k = 0; k < v.size() * sizeof(double); ++k) h = (h ^ p[k]) * 1099511628211ull;
-  };
+  std::uint64_t h = dem::kFnvOffset;
+  auto mix = [&h](const std::vector<double>& v) { h = dem::fnv1a(v.data(), v.size() * sizeof(double), h); };
   for (const auto* a : {&el.position, &el.velocity, &el.angular_velocity, &el.force, &el.torque}) {
     mix(a->x);
     mix(a->y);

@@ -3,6 +3,7 @@
 #include "cli/atomic_file.hpp"
 #include "cli/calibration.hpp"
 #include "cli/commands.hpp"
+#include "cli/run.hpp"
 #include "scenario/scenario.hpp"
 
 #include <chrono>
@@ -137,7 +138,7 @@ void add_calibrate_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--search-elements", a->settings.search_elements, "sample sizes of the search, coarse to fine")->capture_default_str();
   cmd->add_option("--seeds", a->settings.seeds, "packing seeds averaged at each step")->capture_default_str();
   cmd->add_option("--table-elements", a->table_elements, "sizes of the final convergence table (Figure 11)")->capture_default_str();
-  cmd->add_option("--threads", a->settings.threads, "OpenMP threads (0: all)")->capture_default_str();
+  add_threads_option(*cmd, a->settings.threads, std::to_string(a->settings.threads))->capture_default_str();
   cmd->add_option("--out", a->out, "material file to write (YAML)");
   cmd->add_option("--check", a->check,
                   "a material file: no search, only its Figure 11 table on --table-elements x --seeds "

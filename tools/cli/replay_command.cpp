@@ -173,7 +173,7 @@ void add_replay_command(CLI::App& app, int& exit_code) {
   auto dir = std::make_shared<std::string>();
   auto threads = std::make_shared<int>(-1);
   cmd->add_option("dir", *dir, "run folder (with checkpoints/)")->required();
-  cmd->add_option("--threads", *threads, "OpenMP threads (default: the checkpoint's setting)");
+  add_threads_option(*cmd, *threads, "the checkpoint's setting");
   cmd->callback([&exit_code, dir, threads] {
     bool ok = false;
     exit_code = guarded([&] { ok = replay(*dir, *threads); });

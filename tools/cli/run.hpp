@@ -64,6 +64,11 @@ std::filesystem::path default_out_dir(const dem::Scenario& scenario);
 // Runs every stage into out_dir; returns the summary.
 nlohmann::json run_scenario(const dem::Scenario& scenario, const RunOptions& options);
 
+// --threads N on `cmd`: the engine's threads, 0 = all the CPUs (OMP_NUM_THREADS, else the
+// machine's), at most 4096 as in a scenario; `when_absent` says what not giving it means.
+// Any other value (a negative one included) is exit 2 naming the option.
+CLI::Option* add_threads_option(CLI::App& cmd, int& threads, const std::string& when_absent);
+
 // --checkpoint-every, --checkpoint-seconds, --keep, --checkpoint-at on `cmd`.
 void add_checkpoint_options(CLI::App& cmd, CheckpointOptions& ck);
 

@@ -6,6 +6,11 @@
 
 namespace thermodem {
 
+CLI::Option* add_threads_option(CLI::App& cmd, int& threads, const std::string& when_absent) {
+  return cmd.add_option("--threads", threads, "engine threads, 0: all the CPUs (default: " + when_absent + ")")
+      ->check(CLI::Range(0, 4096));
+}
+
 void add_checkpoint_options(CLI::App& cmd, CheckpointOptions& ck) {
   cmd.add_option("--checkpoint-every", ck.every_iterations,
                  "a checkpoint <iteration>.h5 at the start of each stage and at the first iteration boundary (a "
@@ -37,7 +42,7 @@ void add_continue_options(CLI::App& cmd, ContinueArgs& a) {
                  "checkpoint")
       ->required();
   cmd.add_option("--out", a.out, "output folder")->required();
-  cmd.add_option("--threads", a.threads, "OpenMP threads (default: the checkpoint's setting)");
+  add_threads_option(cmd, a.threads, "the checkpoint's setting");
   cmd.add_flag("--force", a.force, "clear another run's files from the --out folder first");
   add_checkpoint_options(cmd, a.checkpoints);
 }
@@ -59,7 +64,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
   auto threads = std::make_shared<int>(-1);
   cmd->add_option("scenario", *scenario, "scenario YAML file");
   cmd->add_option("--out", *out, "output folder (default: out/<scenario name>)");
-  cmd->add_option("--threads", *threads, "OpenMP threads (default: the scenario's, else all)");
+  add_threads_option(*cmd, *threads, "the scenario's, else all");
   auto sets = std::make_shared<std::vector<std::string>>();
   cmd->add_option("--set", *sets, "override a scenario value, e.g. --set sample.build.elements=2000");
   auto force = std::make_shared<bool>(false);
