@@ -83,6 +83,10 @@ DilatometryRun::DilatometryRun(Engine& engine, const DilatometryStage& stage, co
 
 bool DilatometryRun::done() const { return s_.step >= ramp_ + stage_.relax_iterations; }
 
+double DilatometryRun::fraction() const {
+  return static_cast<double>(s_.step) / static_cast<double>(ramp_ + stage_.relax_iterations);
+}
+
 const char* DilatometryRun::step() {
   if (s_.step >= ramp_) {  // the relaxation after the ramp
     engine_.iterate();
@@ -190,6 +194,15 @@ const char* TensileRun::step() {
   return "tensile";
 }
 
+double TensileRun::fraction() const {
+  if (done_) return 1.0;
+  const double loading = stage_.max_strain * s_.length_start.x() / (2.0 * stage_.displacement_per_iteration_m);
+  const double total = loading + static_cast<double>(stage_.hold_iterations);
+  if (!(total > 0)) return 0.0;
+  if (s_.holding) return std::min((loading + static_cast<double>(s_.hold_step)) / total, 1.0);
+  return std::clamp(s_.eps.x() / stage_.max_strain, 0.0, 1.0) * loading / total;
+}
+
 void TensileRun::end_loading() {
   engine_.impose_face_velocity(Face::x_minus, 0, 0.0);
   engine_.impose_face_velocity(Face::x_plus, 0, 0.0);
@@ -236,6 +249,10 @@ RelaxRun::RelaxRun(Engine& engine, const RelaxStage& stage, const StageState* fr
   s_ = from ? continued(*from, StageKind::relax) : start_of(engine, StageKind::relax);
 }
 
+double RelaxRun::fraction() const {
+  return stage_.iterations > 0 ? static_cast<double>(s_.step) / static_cast<double>(stage_.iterations) : 1.0;
+}
+
 const char* RelaxRun::step() {
   engine_.iterate();
   ++s_.step;
@@ -262,6 +279,11 @@ ScheduleRun::ScheduleRun(Stepper& stepper, const ScheduleStage& stage, const Sta
 }
 
 bool ScheduleRun::done() const { return s_.master_time_s >= stage_.t_end(); }
+
+double ScheduleRun::fraction() const {
+  const double span = stage_.t_end() - stage_.t_begin();
+  return span > 0 ? std::clamp((s_.master_time_s - stage_.t_begin()) / span, 0.0, 1.0) : 1.0;
+}
 
 void ScheduleRun::step() {
   const double t = s_.master_time_s, next = stage_.next_time(t);

@@ -50,6 +50,8 @@ class DilatometryRun {
   // "dilatometry_relax"). Only while !done().
   const char* step();
   const StageState& state() const { return s_; }
+  // The stage's fraction done: iterations done / ramp + relax iterations.
+  double fraction() const;
   // The results, once done().
   DilatometryResult result() const;
 
@@ -88,6 +90,9 @@ class TensileRun {
   bool done() const { return done_; }
   const char* step();  // "tensile" (loading) or "tensile_hold"
   const StageState& state() const { return s_; }
+  // The stage's fraction done: eps_xx / max_strain over the loading, then the hold's
+  // iterations, weighted by the iterations each takes (a test that fails ends before 1).
+  double fraction() const;
   // Once done(): frees the faces, restores the breaking flag, returns the results.
   TensileResult finish();
 
@@ -108,6 +113,7 @@ class RelaxRun {
   bool done() const { return s_.step >= stage_.iterations; }
   const char* step();  // "relax"
   const StageState& state() const { return s_; }
+  double fraction() const;  // iterations done / iterations
 
  private:
   Engine& engine_;
@@ -132,6 +138,7 @@ class ScheduleRun {
   bool done() const;
   void step();
   const StageState& state() const { return s_; }
+  double fraction() const;  // master time done / the schedule's span
   ScheduleResult result() const;
 
  private:

@@ -4,11 +4,15 @@
 #include "bonds/bond_loop.hpp"
 
 #include <csignal>
+#include <cstdio>
 #include <cstdlib>
 #include <sys/prctl.h>
 #include <unistd.h>
 
 int main(int argc, char** argv) {
+  // Line-buffered stdout: redirected to a file (a batch log), each line is there when printed,
+  // so that the log of a killed run holds what it printed.
+  std::setvbuf(stdout, nullptr, _IOLBF, BUFSIZ);
   // A run started by `thermodem sweep` (tools/cli/sweep_runs.cpp) dies with the sweep.
   if (const char* parent = std::getenv("THERMODEM_PARENT_PID")) {
     ::prctl(PR_SET_PDEATHSIG, SIGKILL);

@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <iomanip>
@@ -262,14 +263,34 @@ class Checkpointer {
   std::vector<double> pending_times_;  // of --checkpoint-at, +inf once written
 };
 
-// The time-series row and the progress line after an iteration of a virtual-test stage.
-void observe(Run& run, const dem::Engine& engine, const char* part) {
+// The time-series row and the progress line after an iteration of a virtual-test stage whose
+// fraction done is now `fraction`.
+void observe(Run& run, const dem::Engine& engine, const char* part, double fraction) {
   run.ts.observe(engine, part);
   const dem::BoxProbe& p = run.ts.last_probe();
   char status[160];
-  std::snprintf(status, sizeof status, "T = %.2f K  eps_xx = %.3e  sigma_xx = %.3e Pa", engine.temperature(),
-                run.ts.stage_strain().x(), p.stress.x());
-  run.progress.update(part, engine.iteration(), status);
+  std::snprintf(status, sizeof status, "eps_xx = %.3e  sigma_xx = %.3e Pa", run.ts.stage_strain().x(), p.stress.x());
+  run.progress.update({part, engine.iteration(), fraction, engine.temperature(), engine.broken_bonds(), status});
+}
+
+// The iterations the stages after k will take, estimated for the time left (a dilatometry's
+// ramp to within one increment, a tensile test from the current box length up to max_strain);
+// Progress::kUnknown when a schedule stage follows (its iterations depend on its relaxation).
+double later_iterations(const dem::Scenario& sc, std::size_t k, const dem::Engine& engine) {
+  double n = 0;
+  for (std::size_t j = k + 1; j < sc.stages.size(); ++j) {
+    const dem::Stage& st = sc.stages[j];
+    if (const auto* d = std::get_if<dem::DilatometryStage>(&st))
+      n += std::ceil(std::fabs(d->delta_T_K) / d->dT_per_iteration_K) + static_cast<double>(d->relax_iterations);
+    else if (const auto* t = std::get_if<dem::TensileStage>(&st))
+      n += t->max_strain * dem::probe_box(engine).length.x() / (2.0 * t->displacement_per_iteration_m) +
+           static_cast<double>(t->hold_iterations);
+    else if (const auto* r = std::get_if<dem::RelaxStage>(&st))
+      n += static_cast<double>(r->iterations);
+    else
+      return Progress::kUnknown;
+  }
+  return n;
 }
 
 json dilatometry_json(const dem::DilatometryResult& r) {
@@ -322,7 +343,7 @@ template <class R>
 void run_steps(Run& run, Checkpointer& ck, std::size_t k, dem::Engine& engine, R& runner) {
   while (!runner.done()) {
     const char* part = runner.step();
-    observe(run, engine, part);
+    observe(run, engine, part, runner.fraction());
     ck.after_step(k, engine, nullptr, runner.state(), runner.done());
   }
 }
@@ -336,6 +357,7 @@ json run_stage(Run& run, Checkpointer& ck, std::size_t k, std::unique_ptr<dem::E
   const dem::Stage& stage = run.sc.stages[k];
   const dem::StageKind kind = kind_of(stage);
   const char* name = dem::stage_kind_name(kind);
+  run.progress.stage(k, run.sc.stages.size(), name, later_iterations(run.sc, k, *engine));
   if (resume) {
     run.ts.resume_stage(name, resume->length_start, resume->T_start_K);
     ck.stage_resumed(resume->master_time_s);
@@ -377,9 +399,8 @@ json run_stage(Run& run, Checkpointer& ck, std::size_t k, std::unique_ptr<dem::E
       run.history.add(k, stepper->last_record());
       const dem::StepperOutputs o = stepper->outputs();
       char status[160];
-      std::snprintf(status, sizeof status, "t = %.1f s  T = %.2f K  eps_xx = %.3e  broken %llu", r.state().master_time_s,
-                    o.T_K, o.eps[0], static_cast<unsigned long long>(o.broken_bonds));
-      run.progress.update(name, o.iteration, status);
+      std::snprintf(status, sizeof status, "t = %.1f s  eps_xx = %.3e", r.state().master_time_s, o.eps[0]);
+      run.progress.update({name, o.iteration, r.fraction(), o.T_K, o.broken_bonds, status});
       ck.after_step(k, stepper->engine(), &stepper->state(), r.state(), r.done());
     }
     j = schedule_json(r.result());
@@ -459,7 +480,7 @@ json run_from(const dem::Scenario& sc, RunOptions opt, Start start, Clock::time_
     ts.attach(snapshots);
   }
 
-  Progress progress;
+  Progress progress(opt.progress);
   Run run{sc, opt, wall0, start.run_id, start.results, json::array(), start.stepper, ts, history, progress};
   Checkpointer ck(run, start.engine->iteration());
   std::unique_ptr<dem::Engine> engine = std::move(start.engine);
@@ -554,7 +575,7 @@ dem::SampleGeometry obtain_sample(const dem::Scenario& sc, dem::SampleStats& sta
   dem::SampleGeometry g = dem::make_sample(sc, stats, inclusions, [&](const std::string& phase, double fraction) {
     char status[64];
     std::snprintf(status, sizeof status, "%.0f %%", 100.0 * fraction);
-    progress.update("pack: " + phase, 0, status);
+    progress.note("pack: " + phase, status);
   });
   progress.finish();
   return g;

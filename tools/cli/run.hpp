@@ -4,6 +4,7 @@
 #pragma once
 
 #include "checkpoints/checkpoint.hpp"
+#include "cli/progress.hpp"
 #include "scenario/scenario.hpp"
 
 #include <filesystem>
@@ -34,6 +35,7 @@ struct RunOptions {
   std::filesystem::path out_dir;  // created if missing; must not hold another run's files
   int threads = -1;               // -1: the scenario's setting (resume: the checkpoint's)
   bool quiet = false;             // no result lines on stdout
+  ProgressSettings progress;      // the progress lines on stderr (--quiet: none)
   bool force = false;             // clear another run's files from out_dir first
   CheckpointOptions checkpoints;
   // Resolves the scenario's relative paths on resume (stored in the checkpoints' /meta);
@@ -69,12 +71,21 @@ void add_checkpoint_options(CLI::App& cmd, CheckpointOptions& ck);
 
 // What `resume` and `branch` share: the checkpoint (a file, or a run folder: its newest
 // complete checkpoint), --out, --threads, --force and the checkpoint options.
+// --quiet and --progress-every of run, resume and branch.
+struct OutputArgs {
+  bool quiet = false;
+  double progress_every_s = 10;
+  void apply(RunOptions& opt) const;
+};
+void add_output_options(CLI::App& cmd, OutputArgs& a);
+
 struct ContinueArgs {
   std::string checkpoint;
   std::string out;
   int threads = -1;  // -1: the checkpoint's setting
   bool force = false;
   CheckpointOptions checkpoints;
+  OutputArgs output;
   RunOptions run_options() const;
 };
 // Declares them on `cmd`, the checkpoint as its first positional argument.

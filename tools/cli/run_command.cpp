@@ -22,12 +22,27 @@ void add_checkpoint_options(CLI::App& cmd, CheckpointOptions& ck) {
       ->check(CLI::NonNegativeNumber);
 }
 
+void OutputArgs::apply(RunOptions& opt) const {
+  opt.quiet = quiet;
+  opt.progress.enabled = !quiet;
+  opt.progress.every_s = progress_every_s;
+}
+
+void add_output_options(CLI::App& cmd, OutputArgs& a) {
+  cmd.add_flag("--quiet", a.quiet, "print nothing but errors: no progress, no per-stage lines");
+  cmd.add_option("--progress-every", a.progress_every_s,
+                 "when stderr is not a terminal (a batch log): a progress line every SECONDS (0: never)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+}
+
 RunOptions ContinueArgs::run_options() const {
   RunOptions opt;
   opt.out_dir = out;
   opt.threads = threads;
   opt.force = force;
   opt.checkpoints = checkpoints;
+  output.apply(opt);
   return opt;
 }
 
@@ -40,6 +55,7 @@ void add_continue_options(CLI::App& cmd, ContinueArgs& a) {
   cmd.add_option("--threads", a.threads, "OpenMP threads (default: the checkpoint's setting)");
   cmd.add_flag("--force", a.force, "clear another run's files from the --out folder first");
   add_checkpoint_options(cmd, a.checkpoints);
+  add_output_options(cmd, a.output);
 }
 
 dem::Scenario scenario_to_run(const std::string& file, const std::vector<std::string>& sets) {
@@ -67,7 +83,9 @@ void add_run_command(CLI::App& app, int& exit_code) {
                 "the --out folder may hold another run's files: they are removed first (a run folder holds one run)");
   auto ck = std::make_shared<CheckpointOptions>();
   add_checkpoint_options(*cmd, *ck);
-  cmd->callback([&exit_code, scenario, out, threads, sets, ck, force] {
+  auto output = std::make_shared<OutputArgs>();
+  add_output_options(*cmd, *output);
+  cmd->callback([&exit_code, scenario, out, threads, sets, ck, force, output] {
     exit_code = guarded([&] {
       const dem::Scenario sc = scenario_to_run(*scenario, *sets);
       RunOptions opt;
@@ -75,6 +93,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
       opt.threads = *threads;
       opt.force = *force;
       opt.checkpoints = *ck;
+      output->apply(opt);
       run_scenario(sc, opt);
     });
   });

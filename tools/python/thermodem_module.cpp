@@ -382,6 +382,7 @@ py::dict run(const std::optional<fs::path>& scenario, const std::optional<fs::pa
     opt.out_dir = out ? *out : thermodem::default_out_dir(sc);
     opt.threads = threads.value_or(-1);
     opt.quiet = quiet;
+    opt.progress.enabled = !quiet;  // as `thermodem run --quiet`
     opt.checkpoints.every_iterations = checkpoint_every;
     opt.checkpoints.every_seconds = checkpoint_seconds;
     opt.checkpoints.keep = keep;
