@@ -676,7 +676,7 @@ TEST_CASE("damaged checkpoint state buffers raise CheckpointError", "[checkpoint
     const std::pair<const char*, const char*> found_inputs[] = {
         {"huge-vector-count.bin", "announces"},
         {"huge-string-length.bin", "does not start with Boost's signature"},
-        {"huge-string-vector-count.bin", "/materials/name announces"}};
+        {"huge-string-vector-count.bin", "/materials/name"}};  // its class information or its count
     for (const auto& [file, why] : found_inputs) {
       INFO(file);
       std::ifstream in(fs::path(THERMODEM_SOURCE_DIR) / "tests/fuzz/regressions/state_buffer" / file, std::ios::binary);
