@@ -67,6 +67,18 @@ if(TARGET thermodem_python)
   endforeach()
 endif()
 
+# Every sweep file under scenarios/ (a file with a top-level `vary:`) parses and lists its runs: its
+# base scenario, each override's key and value, every run's scenario checked (`sweep --dry-run`).
+file(GLOB_RECURSE SWEEP_FILES ${PROJECT_SOURCE_DIR}/scenarios/*.yaml)
+foreach(sweep_file ${SWEEP_FILES})
+  file(STRINGS ${sweep_file} vary_line REGEX "^vary:")
+  if(vary_line)
+    get_filename_component(sweep_name ${sweep_file} NAME_WE)
+    add_test(NAME sweep_file.${sweep_name}
+             COMMAND thermodem sweep ${sweep_file} --dry-run --out ${CMAKE_BINARY_DIR}/sweep_dry_run/${sweep_name})
+  endif()
+endforeach()
+
 # tools/plot_paper.py (Debian's matplotlib) on a 4-run reduced sweep of scenarios/paper/two_phase.yaml
 # (200 elements): Figures 14-16 as PNGs, and exit 2 for folders it cannot draw.
 if(DEFINED THERMODEM_PYTHON_EXECUTABLE)

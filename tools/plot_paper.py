@@ -11,6 +11,9 @@ study is recognised from the keys it varies (the columns of results.csv between 
     resolution): the resolution study, resolution.png (E_M, alpha_M and the damaged runs' broken-
     bond fraction against the elements per inclusion, one line per interface rule and state, a row
     per inclusion fraction; all such DIRs drawn together);
+  - materials.interface_bonds on the single inclusion (scenarios/paper/selsing_resolution.yaml: no
+    tensile test, so no E_M_Pa): selsing_resolution.png (the inclusion's mean hydrostatic stress over
+    Selsing's pressure against the elements per inclusion, a line per interface rule);
   - sample.build.elements alone: the calibration convergence (scenarios/paper/fig10_11_*),
     fig11_calibration.png (E_M, nu_M and sigma_M_f of the glass against the elements);
   - sample.inclusions.volume_fraction and materials.matrix.sigma_f_mu_Pa (scenarios/paper/
@@ -90,8 +93,11 @@ class Sweep:
 
 
 def recognise(sweep):
-    """The study of a sweep folder: 'resolution', 'calibration', 'two_phase' or 'free_expansion'."""
+    """The study of a sweep folder: 'selsing', 'resolution', 'calibration', 'two_phase' or
+    'free_expansion'."""
     varied = set(sweep.varied)
+    if RULE in varied and "E_M_Pa" not in sweep.results and "selsing_pressure_Pa" in sweep.results:
+        return "selsing"
     if RULE in varied:
         return "resolution"
     if ELEMENTS in varied:
@@ -522,7 +528,40 @@ def plot_resolution(sweeps, writer):
     writer.save(fig, "resolution.png", sweeps[0])
 
 
-PLOTS = {"calibration": plot_calibration, "free_expansion": plot_free_expansion}
+def plot_selsing(sweep, writer):
+    """The single inclusion's pressure against Selsing's (paper eq. 2-3) with the resolution: the
+    mean hydrostatic stress of the inclusion's elements (all of them, and the core: those without an
+    interface bond) over -p, against the elements per inclusion, a line per interface rule, the
+    10 % tolerance of the validation test as a band."""
+    figure = "the Selsing resolution study"
+    done = np.array(sweep.column("results", "status", figure)) == "done"
+    epi = sweep.number("results", "elements_per_inclusion", figure)
+    p = sweep.number("results", "selsing_pressure_Pa", figure)
+    rules = np.array(sweep.column("results", RULE, figure))
+    fig, ax = plt.subplots(figsize=(7.5, 4.5))
+    ax.axhspan(0.9, 1.1, color="0.75", alpha=0.5, lw=0, label="Selsing ± 10 % (the validation test)", zorder=0)
+    ax.axhline(1.0, color="0.4", lw=0.8)
+    for s, rule in enumerate(dict.fromkeys(rules[done])):
+        sel = done & (rules == rule)
+        order = np.argsort(epi[sel])
+        for key, ls, what in (("inclusion_hydrostatic_stress_Pa", "-", "all its elements"),
+                              ("inclusion_core_hydrostatic_stress_Pa", ":", "its core")):
+            sigma = sweep.number("results", key, figure)[sel]
+            # the probe gives 0 where the inclusion has no core element (every one on the rim)
+            ratio = np.where(sigma == 0, np.nan, -sigma / p[sel])
+            ax.plot(epi[sel][order], ratio[order], ls=ls, marker="os"[s % 2], color=f"C{s}",
+                    label=f"interface rule {rule}: {what}")
+    ax.set_xscale("log")
+    ax.set_xlabel("elements per inclusion [1]")
+    ax.set_ylabel("−σ_h(inclusion) / p_Selsing [1]")
+    ax.set_title("One alumina inclusion in glass cooled by 430 K: pressure against Selsing's", fontsize=10)
+    ax.grid(alpha=0.3, which="both")
+    fig.tight_layout()
+    legend_below(fig, ax, ncol=2)
+    writer.save(fig, "selsing_resolution.png", sweep)
+
+
+PLOTS = {"calibration": plot_calibration, "free_expansion": plot_free_expansion, "selsing": plot_selsing}
 
 
 def main(argv):

@@ -75,4 +75,24 @@ rc=$?
 set -e
 [ "$rc" -eq 2 ] || fail "exit $rc (expected 2) for the same study twice"
 [ ! -e "$work/png_bad" ] || fail "PNGs written for the same study twice"
-echo "plot_paper.py: 3 figures from the 4-run sweep; 4 bad inputs refused with exit 2"
+
+# The single inclusion against Selsing (scenarios/paper/selsing_resolution.yaml's study) on two
+# 400-element runs, one per interface rule: selsing_resolution.png, and no E_M_Pa needed.
+cat > "$work/selsing.yaml" <<EOF
+scenario: $src/scenarios/validation/selsing.yaml
+set:
+  sample.build.elements: 400
+  sample.build.box_side_m: 1.2e-3
+  stages[0].dilatometry.dT_per_iteration_K: 0.5
+  stages[0].dilatometry.relax_iterations: 300
+vary:
+  materials.interface_bonds: [series, matrix]
+EOF
+"$bin" sweep "$work/selsing.yaml" --out "$work/selsing" --jobs 2 --checkpoint-seconds 0 > "$work/selsing.log" 2>&1 ||
+  { cat "$work/selsing.log"; fail "the Selsing sweep failed"; }
+"$py" "$plot" "$work/selsing" --out "$work/png_selsing" > "$work/plot_selsing.out" 2>&1 ||
+  { cat "$work/plot_selsing.out"; fail "plot_paper.py failed on the Selsing sweep"; }
+grep -qx "$work/png_selsing/selsing_resolution.png" "$work/plot_selsing.out" ||
+  fail "selsing_resolution.png not printed: $(cat "$work/plot_selsing.out")"
+[ "$(ls "$work/png_selsing")" = selsing_resolution.png ] || fail "$(ls "$work/png_selsing") in $work/png_selsing"
+echo "plot_paper.py: 3 figures from the 4-run sweep, the Selsing figure from 2 runs; 4 bad inputs refused with exit 2"
