@@ -29,13 +29,22 @@ endif()
 # Under ThreadSanitizer only those run: the tests whose name says "thread" or that carry the
 # tag [threads] or [determinism] (each runs the engine, the builder or a CLI run on several
 # threads), on two threads by default.
+# The environment reaches each discovered test through the test binary's launcher (`cmake -E
+# env`, the CROSSCOMPILING_EMULATOR that catch_discover_tests puts before the binary, at discovery
+# too): catch_discover_tests' PROPERTIES flattens an ENVIRONMENT list, so that only its first
+# variable would be set.
 if(THERMODEM_SANITIZE MATCHES "thread")
-  catch_discover_tests(thermodem_tests TEST_SPEC "*thread*,[threads],[determinism]" PROPERTIES TIMEOUT 1800
-    ENVIRONMENT "OMP_NUM_THREADS=2;OMP_WAIT_POLICY=passive;${SANITIZER_ENV}")
+  set(test_threads 2)
+  set(test_spec TEST_SPEC "*thread*,[threads],[determinism]")
+  set(test_timeout 1800)
 else()
-  catch_discover_tests(thermodem_tests PROPERTIES TIMEOUT 900
-    ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive;${SANITIZER_ENV}")
+  set(test_threads 1)
+  set(test_spec)
+  set(test_timeout 900)
 endif()
+set_target_properties(thermodem_tests PROPERTIES CROSSCOMPILING_EMULATOR
+  "${CMAKE_COMMAND};-E;env;OMP_NUM_THREADS=${test_threads};OMP_WAIT_POLICY=passive;${SANITIZER_ENV}")
+catch_discover_tests(thermodem_tests ${test_spec} PROPERTIES TIMEOUT ${test_timeout})
 
 # The Python module's tests (tests/python, one ctest test per test method) and examples, with
 # Debian's Python and the module from build/python.
