@@ -88,7 +88,7 @@ foreach(sweep_file ${SWEEP_FILES})
   endif()
 endforeach()
 
-# tools/plot_paper.py (Debian's matplotlib) on a 4-run reduced sweep of scenarios/paper/two_phase.yaml
+# tools/plot_paper.py and tools/paper_tables.py (Debian's matplotlib) on a 4-run reduced sweep of scenarios/paper/two_phase.yaml
 # (200 elements): Figures 14-16 as PNGs, and exit 2 for folders it cannot draw.
 if(DEFINED THERMODEM_PYTHON_EXECUTABLE)
   set(PLOT_PAPER_PYTHON ${THERMODEM_PYTHON_EXECUTABLE})

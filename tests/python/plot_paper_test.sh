@@ -95,4 +95,19 @@ EOF
 grep -qx "$work/png_selsing/selsing_resolution.png" "$work/plot_selsing.out" ||
   fail "selsing_resolution.png not printed: $(cat "$work/plot_selsing.out")"
 [ "$(ls "$work/png_selsing")" = selsing_resolution.png ] || fail "$(ls "$work/png_selsing") in $work/png_selsing"
+# tools/paper_tables.py on both sweeps: the Figure 14 row at 30 % holds that run's E_M of
+# results.csv (one seed: the mean is the run's value) and its place against the bounds.
+"$py" "$src/tools/paper_tables.py" "$work/study" "$work/selsing" > "$work/tables.md" 2> "$work/tables.err" ||
+  { cat "$work/tables.err"; fail "paper_tables.py failed"; }
+want=$("$py" -c "
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1], newline='')))
+r = [r for r in rows if r['sample.inclusions.volume_fraction [1]'] == '0.30' and r['materials.matrix.sigma_f_mu_Pa'] == 'inf'][0]
+E, lo, hi = (float(r[k]) for k in ('E_M_Pa [Pa]', 'E_lower_Pa [Pa]', 'E_upper_Pa [Pa]'))
+print(f'| 30 | 1/1 | {E * 1e-9:.1f} | [{lo * 1e-9:.1f}, {hi * 1e-9:.1f}] | ' + ('in' if lo <= E <= hi else ('below' if E < lo else 'above')))
+" "$work/study/results.csv")
+grep -qF -- "$want" "$work/tables.md" || fail "paper_tables.py: no row '$want' in $(cat "$work/tables.md")"
+for title in "**Figure 14**" "**Figure 15**" "**Figure 16**" "**Selsing**"; do
+  grep -qF -- "$title" "$work/tables.md" || fail "paper_tables.py printed no $title table"
+done
 echo "plot_paper.py: 3 figures from the 4-run sweep, the Selsing figure from 2 runs; 4 bad inputs refused with exit 2"

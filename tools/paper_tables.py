@@ -1,0 +1,233 @@
+#!/usr/bin/python3
+"""Prints the tables of docs/paper-reproduction.md (Markdown) from `thermodem sweep` folders.
+
+Usage: /usr/bin/python3 tools/paper_tables.py DIR... [--out FILE]
+
+Each DIR is the --out folder of one sweep of scenarios/paper/, recognised as tools/plot_paper.py
+recognises it (the same Sweep reader and study names). Per study, one table of the means and
+sample standard deviations over the seeds (table.csv), the counts of finished runs, the bounds
+(Hashin-Shtrikman for E_M, Levin with the HS moduli for alpha_M) and where the mean lies against
+them: "in", or "below"/"above" by how much of the bound. Nothing is typed in by hand: every
+number comes from the tables, so the report can be regenerated when a sweep grows. Exit 2 as
+plot_paper.py's (a DIR that is not a sweep folder, an unknown study, a missing column).
+"""
+import argparse
+import math
+import pathlib
+import sys
+
+import numpy as np
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+from plot_paper import (ELEMENTS, FRACTION, GPA, PPM, RULE, SIGMA_F, StudyError, Sweep,  # noqa: E402
+                        is_undamaged, recognise)
+from plot_run import C0  # noqa: E402
+
+
+def pm(mean, sd, scale, digits):
+    """'mean ± sd' scaled, the sd left out where there is one value (sd nan)."""
+    if math.isnan(mean):
+        return "—"
+    if math.isnan(sd):
+        return f"{mean * scale:.{digits}f}"
+    return f"{mean * scale:.{digits}f} ± {sd * scale:.{digits}f}"
+
+
+def against(mean, lo, hi, sd=math.nan):
+    """Where the mean lies against [lo, hi]: 'in', or 'below (−x %)' / 'above (+x %)' of the bound,
+    with ', within 1 sd' where the bound is less than one standard deviation over the seeds away."""
+    if any(math.isnan(v) for v in (mean, lo, hi)):
+        return "—"
+    near = ", within 1 sd" if not math.isnan(sd) and min(abs(mean - lo), abs(mean - hi)) < sd else ""
+    if mean < lo:
+        return f"below ({(mean / lo - 1) * 100:+.1f} %{near})"
+    if mean > hi:
+        return f"above ({(mean / hi - 1) * 100:+.1f} %{near})"
+    return "in"
+
+
+class Rows:
+    """table.csv of one sweep as columns of numbers (mean / sd of a key), row selection by mask."""
+
+    def __init__(self, sweep, figure):
+        self.s, self.figure = sweep, figure
+
+    def mean(self, key):
+        return self.s.number("table", key + ".mean", self.figure)
+
+    def sd(self, key):
+        return self.s.number("table", key + ".sd", self.figure)
+
+    def col(self, key):
+        return self.s.number("table", key, self.figure)
+
+    def text(self, key):
+        return self.s.column("table", key, self.figure)
+
+
+def markdown(header, rows):
+    out = ["| " + " | ".join(header) + " |", "|" + "|".join("---" for _ in header) + "|"]
+    out += ["| " + " | ".join(str(c) for c in r) + " |" for r in rows]
+    return "\n".join(out)
+
+
+def done_of(t):
+    return [f"{int(d)}/{int(n)}" for d, n in zip(t.col("done"), t.col("runs"))]
+
+
+def tables_two_phase(sweep, fraction16=0.45):
+    out = []
+    t = Rows(sweep, "Figures 14-16")
+    und = is_undamaged(t.text(SIGMA_F))
+    frac = t.col(FRACTION)
+    done = t.col("done") > 0
+    runs = done_of(t)
+    E, Esd = t.mean("E_M_Pa"), t.sd("E_M_Pa")
+    Elo, Ehi = t.mean("E_lower_Pa"), t.mean("E_upper_Pa")
+    alo, ahi = t.mean("alpha_lower_per_K"), t.mean("alpha_upper_per_K")
+    order = np.argsort(frac)
+    rows = []
+    for i in order:
+        if und[i] and done[i]:
+            a, asd = t.mean("alpha_M_fit_per_K.mean")[i], t.sd("alpha_M_fit_per_K.mean")[i]
+            rows.append([f"{frac[i] * 100:.0f}", runs[i], pm(E[i], Esd[i], GPA, 1),
+                         f"[{Elo[i] * GPA:.1f}, {Ehi[i] * GPA:.1f}]", against(E[i], Elo[i], Ehi[i], Esd[i]),
+                         pm(a, asd, PPM, 3), f"[{alo[i] * PPM:.3f}, {ahi[i] * PPM:.3f}]", against(a, alo[i], ahi[i], asd)])
+    if rows:
+        out.append("**Figure 14** (both phases unbreakable; α_M: the regression over 450 → 20 °C)\n\n" + markdown(
+            ["inclusions [%]", "runs", "E_M [GPa]", "HS bounds [GPa]", "E_M", "α_M [10⁻⁶/K]",
+             "Levin bounds [10⁻⁶/K]", "α_M"], rows))
+    rows = []
+    for i in order:
+        if not und[i] and done[i]:
+            a, asd = t.mean("alpha_M_damaged_per_K.mean")[i], t.sd("alpha_M_damaged_per_K.mean")[i]
+            d, dsd = t.mean("damage")[i], t.sd("damage")[i]
+            rows.append([f"{frac[i] * 100:.0f}", runs[i], pm(E[i], Esd[i], GPA, 1),
+                         against(E[i], Elo[i], Ehi[i], Esd[i]), pm(a, asd, PPM, 3), against(a, alo[i], ahi[i], asd),
+                         pm(d, dsd, 100, 2)])
+    if rows:
+        out.append("**Figure 15** (breakable glass; α_M: the regression over 300 → 20 °C, as the paper's; "
+                   "bounds as in Figure 14)\n\n" + markdown(
+                       ["inclusions [%]", "runs", "damaged E_M [GPa]", "E_M against HS", "damaged α_M [10⁻⁶/K]",
+                        "α_M against Levin", "broken bonds [%]"], rows))
+    rows = []
+    for i in order:
+        if not und[i] and done[i] and abs(frac[i] - fraction16) < 1e-9:
+            tb, tbsd = t.mean("stages.0.first_break_T_K")[i], t.sd("stages.0.first_break_T_K")[i]
+            au, ausd = t.mean("alpha_M_undamaged_per_K.mean")[i], t.sd("alpha_M_undamaged_per_K.mean")[i]
+            ad, adsd = t.mean("alpha_M_damaged_per_K.mean")[i], t.sd("alpha_M_damaged_per_K.mean")[i]
+            rows.append([f"{frac[i] * 100:.0f}", runs[i], pm(tb - C0, tbsd, 1, 1), pm(au, ausd, PPM, 3),
+                         against(au, alo[i], ahi[i], ausd), pm(ad, adsd, PPM, 3), against(ad, alo[i], ahi[i], adsd),
+                         f"[{alo[i] * PPM:.3f}, {ahi[i] * PPM:.3f}]"])
+    if rows:
+        out.append("**Figure 16** (breakable glass; the two regimes of the strain against T)\n\n" + markdown(
+            ["inclusions [%]", "runs", "first break [°C]", "α_M 450 → 300 °C [10⁻⁶/K]", "against Levin",
+             "α_M 300 → 20 °C [10⁻⁶/K]", "against Levin", "Levin bounds [10⁻⁶/K]"], rows))
+    return out
+
+
+def tables_calibration(sweep):
+    t = Rows(sweep, "Figure 11")
+    n = t.col(ELEMENTS)
+    runs = done_of(t)
+    rows = [[f"{int(n[i]):,}", runs[i], pm(t.mean("stages.0.E_M_Pa")[i], t.sd("stages.0.E_M_Pa")[i], GPA, 2),
+             pm(t.mean("stages.0.nu_M")[i], t.sd("stages.0.nu_M")[i], 1, 4),
+             pm(t.mean("sigma_f_M_Pa")[i], t.sd("sigma_f_M_Pa")[i], 1e-6, 1)]
+            for i in np.argsort(n) if t.col("done")[i] > 0]
+    return ["**Figure 11** (the calibrated glass, frozen tensile test for E_M and ν_M, destructive for "
+            "σ_M_f)\n\n" + markdown(["elements", "runs", "E_M [GPa]", "ν_M", "σ_M_f [MPa]"], rows)]
+
+
+def tables_free_expansion(sweep):
+    t = Rows(sweep, "Figure 9")
+    rows = [[runs] + [pm(t.mean(f"alpha_M_per_K.{a}")[0], t.sd(f"alpha_M_per_K.{a}")[0], PPM, 4) for a in "xyz"]
+            for runs in done_of(t)[:1]]
+    return ["**Figure 9** (free expansion of the glass sample, α_µ of the scenario)\n\n" +
+            markdown(["runs", "α_Mx [10⁻⁶/K]", "α_My [10⁻⁶/K]", "α_Mz [10⁻⁶/K]"], rows)]
+
+
+def tables_resolution(sweeps):
+    rows = []
+    for sweep in sweeps:
+        t = Rows(sweep, "the resolution study")
+        n = len(t.col("done"))
+        frac = t.col(FRACTION) if FRACTION in sweep.varied else t.mean("volume_fraction_target")
+        und = is_undamaged(t.text(SIGMA_F)) if SIGMA_F in sweep.varied else np.ones(n, bool)
+        rule = t.text(RULE)
+        E, Esd = t.mean("E_M_Pa"), t.sd("E_M_Pa")
+        Elo, Ehi = t.mean("E_lower_Pa"), t.mean("E_upper_Pa")
+        alo, ahi = t.mean("alpha_lower_per_K"), t.mean("alpha_upper_per_K")
+        a_key = np.where(und, "alpha_M_fit_per_K.mean", "alpha_M_damaged_per_K.mean")
+        runs = done_of(t)
+        for i in range(n):
+            if t.col("done")[i] <= 0:
+                continue
+            a, asd = t.mean(a_key[i])[i], t.sd(a_key[i])[i]
+            rows.append((t.mean("elements")[i], frac[i], rule[i], not und[i],
+                         [f"{int(round(t.mean('elements')[i])):,}", f"{t.mean('elements_per_inclusion')[i]:.0f}",
+                          f"{frac[i] * 100:.0f}", rule[i], "undamaged" if und[i] else "damaged", runs[i],
+                          pm(E[i], Esd[i], GPA, 1), against(E[i], Elo[i], Ehi[i], Esd[i]), pm(a, asd, PPM, 3),
+                          against(a, alo[i], ahi[i], asd), pm(t.mean("damage")[i], t.sd("damage")[i], 100, 2)]))
+    rows.sort(key=lambda r: (r[1], r[3], r[2], r[0]))
+    return ["**Resolution study** (α_M: 450 → 20 °C undamaged, 300 → 20 °C damaged; bounds as in Figure "
+            "14 at the fraction)\n\n" + markdown(
+                ["elements", "elements per inclusion", "inclusions [%]", "interface rule", "state", "runs",
+                 "E_M [GPa]", "E_M against HS", "α_M [10⁻⁶/K]", "α_M against Levin", "broken bonds [%]"],
+                [r[4] for r in rows])]
+
+
+def tables_selsing(sweep):
+    t = Rows(sweep, "the Selsing resolution study")
+    p = t.mean("selsing_pressure_Pa")
+    rows = []
+    for i in np.lexsort((t.text(RULE), t.mean("elements"))):
+        if t.col("done")[i] <= 0:
+            continue
+        core = t.mean("inclusion_core_hydrostatic_stress_Pa")[i]  # 0: no element off the rim
+        rows.append([f"{int(round(t.mean('elements')[i])):,}", f"{t.mean('elements_per_inclusion')[i]:.0f}",
+                     t.text(RULE)[i], f"{p[i] / 1e6:.1f}",
+                     f"{-t.mean('inclusion_hydrostatic_stress_Pa')[i] / p[i]:.3f}",
+                     f"{-core / p[i]:.3f}" if core != 0 else "— (no core element)"])
+    return ["**Selsing** (one inclusion, cooled by 430 K; the inclusion's mean hydrostatic stress over −p)\n\n" +
+            markdown(["elements", "elements per inclusion", "interface rule", "p_Selsing [MPa]",
+                      "−σ_h / p (all its elements)", "−σ_h / p (its core)"], rows)]
+
+
+def main(argv):
+    parser = argparse.ArgumentParser(prog="paper_tables.py", description=__doc__.split("\n\n")[0])
+    parser.add_argument("dirs", nargs="+", metavar="DIR", help="the --out folder of a thermodem sweep")
+    parser.add_argument("--out", help="write the tables to FILE (default: standard output)")
+    parser.add_argument("--fig16-fraction", type=float, default=0.45, metavar="F")
+    args = parser.parse_args(argv)
+    try:
+        sweeps = [Sweep(d) for d in args.dirs]
+        studies = [recognise(s) for s in sweeps]
+        parts = []
+        for sweep, study in zip(sweeps, studies):
+            if study == "two_phase":
+                parts += tables_two_phase(sweep, args.fig16_fraction)
+            elif study == "calibration":
+                parts += tables_calibration(sweep)
+            elif study == "free_expansion":
+                parts += tables_free_expansion(sweep)
+            elif study == "selsing":
+                parts += tables_selsing(sweep)
+        resolution = [s for s, study in zip(sweeps, studies) if study == "resolution"]
+        if resolution:
+            parts += tables_resolution(resolution)
+    except StudyError as e:
+        print(f"paper_tables.py: {e}", file=sys.stderr)
+        return 2
+    text = "\n\n".join(parts) + "\n\nFrom: " + ", ".join(f"`{s.dir}`" for s in sweeps) + "\n"
+    if args.out:
+        path = pathlib.Path(args.out)
+        tmp = path.with_name(path.name + ".tmp")
+        tmp.write_text(text)
+        tmp.replace(path)
+    else:
+        sys.stdout.write(text)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
