@@ -80,9 +80,16 @@ if(PLOT_PAPER_PYTHON)
                    ${PLOT_PAPER_PYTHON} ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/plot_paper)
   set_tests_properties(plot_paper.reduced_sweep PROPERTIES TIMEOUT 300
                        ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive;MPLBACKEND=Agg")
+  # tools/plot_run.py and plot_history.py on a small default run and a small thermal cycle: what
+  # they drew (plots/plots.json) against summary.json, breaks.csv and history.csv.
+  add_test(NAME plot_run.default_and_cycle
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/python/plot_run_test.sh $<TARGET_FILE:thermodem>
+                   ${PLOT_PAPER_PYTHON} ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/plot_run)
+  set_tests_properties(plot_run.default_and_cycle PROPERTIES TIMEOUT 600
+                       ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive;MPLBACKEND=Agg")
 else()
   message(WARNING "/usr/bin/python3 not found (tools/install-deps.sh installs Debian's python3-matplotlib): "
-                  "the plot_paper.py test is not registered")
+                  "the plot_paper.py and plot_run.py tests are not registered")
 endif()
 
 # ParaView (Debian's paraview + python3-paraview, under Xvfb): the default run's snapshots
