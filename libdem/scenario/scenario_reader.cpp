@@ -1,6 +1,7 @@
 // Scenario YAML -> validated spec structs (scenario.hpp). Every key is checked (unknown
 // keys, types, ranges, required keys) and every message names the origin, the dotted key
-// path, the value found and what was expected.
+// path, the value found and what was expected. Each map's keys, and each value's type, range
+// and choices, come from the key table (scenario_keys.cpp), which docs/scenarios.md lists.
 #include "scenario/overrides.hpp"
 #include "scenario/scenario.hpp"
 #include "scenario/yaml_fields.hpp"
@@ -21,18 +22,13 @@ namespace {
 using namespace scenario_detail;
 namespace fs = std::filesystem;
 
-constexpr double kTwoPi = 2.0 * 3.14159265358979323846;
-
-// A YAML boolean, strictly: true or false.
-bool read_flag(const Context& ctx, const Field& f) { return read_choice(ctx, f, {"false", "true"}) == 1; }
-
 Material read_material(const Context& ctx, const Field& f, const std::string& default_name,
                        const fs::path& base_dir);
 
 // The `material:` map of a material file's document (`calibration:` beside it is a record).
 Material read_material_document(const fs::path& path, const YAML::Node& root, const std::string& default_name) {
   const Context inner{path.string()};
-  const Map top(inner, Field{root, ""}, {"material", "calibration"}, false);
+  const Map top(inner, Field{root, ""}, "(material file)", false);
   return read_material(inner, top.required("material"), default_name, path.parent_path());
 }
 
@@ -40,15 +36,12 @@ Material read_material_document(const fs::path& path, const YAML::Node& root, co
 // see scenarios/materials/) whose values the other keys given here override.
 Material read_material(const Context& ctx, const Field& f, const std::string& default_name,
                        const fs::path& base_dir) {
-  const Map m(ctx, f,
-              {"file", "name", "E_mu_Pa", "R_mu", "nu_mu", "alpha_mu_per_K", "density_kg_per_m3",
-               "sigma_f_mu_Pa"},
-              /*null_is_empty=*/false);
+  const Map m(ctx, f, "materials.<phase>", /*null_is_empty=*/false);
   Material mat;
   mat.name = default_name;
   const auto file = m.optional("file");  // a file key: relocate_input_files() knows it too
   if (file) {
-    const fs::path path = base_dir / read_string(ctx, *file);
+    const fs::path path = base_dir / m.string(*file);
     std::error_code ec;
     if (!fs::is_regular_file(path, ec))
       fail(ctx, file->node, file->path + ": material file " + path.string() + " not found");
@@ -61,62 +54,53 @@ Material read_material(const Context& ctx, const Field& f, const std::string& de
     mat = read_material_document(path, root, default_name);
   }
   // Required unless a file gave them.
-  auto number = [&](const char* key, const Range& range, double& out) {
-    if (auto x = file ? m.optional(key) : std::optional<Field>(m.required(key))) out = read_number(ctx, *x, range);
+  auto number = [&](const char* key, double& out) {
+    if (auto x = file ? m.optional(key) : std::optional<Field>(m.required(key))) out = m.number(*x);
   };
-  if (auto x = m.optional("name")) mat.name = read_string(ctx, *x);
-  number("E_mu_Pa", greater_than(0), mat.E_mu_Pa);
-  number("R_mu", interval(0, true, 2, false), mat.R_mu);
-  if (auto x = m.optional("nu_mu")) mat.nu_mu = read_number(ctx, *x, interval(-1, true, 0.5, true));
-  number("alpha_mu_per_K", any_finite(), mat.alpha_mu_per_K);
-  number("density_kg_per_m3", greater_than(0), mat.density_kg_per_m3);
-  if (auto x = m.optional("sigma_f_mu_Pa")) mat.sigma_f_mu_Pa = read_positive_or_inf(ctx, *x);
+  if (auto x = m.optional("name")) mat.name = m.string(*x);
+  number("E_mu_Pa", mat.E_mu_Pa);
+  number("R_mu", mat.R_mu);
+  if (auto x = m.optional("nu_mu")) mat.nu_mu = m.number(*x);
+  number("alpha_mu_per_K", mat.alpha_mu_per_K);
+  number("density_kg_per_m3", mat.density_kg_per_m3);
+  if (auto x = m.optional("sigma_f_mu_Pa")) mat.sigma_f_mu_Pa = m.number_or_inf(*x);
   return mat;
 }
 
 PackingSpec read_build(const Context& ctx, const Field& f, std::uint64_t default_seed) {
-  const Map m(ctx, f,
-              {"elements", "box_side_m", "radius_range", "solid_fraction", "seed",
-               "face_tolerance", "boundary"},
-              /*null_is_empty=*/false);
+  const Map m(ctx, f, "sample.build", /*null_is_empty=*/false);
   PackingSpec p;
-  p.elements = static_cast<std::size_t>(read_integer(ctx, m.required("elements"), 8));
-  p.box_side_m = read_number(ctx, m.required("box_side_m"), greater_than(0));
-  if (auto x = m.optional("radius_range"))  // default 0.25 (paper section 4.3)
-    p.radius_range = read_number(ctx, *x, interval(0, false, 1, true));
-  if (auto x = m.optional("solid_fraction"))
-    p.solid_fraction = read_number(ctx, *x, interval(0, true, 0.74, true));
+  p.elements = static_cast<std::size_t>(m.integer(m.required("elements")));
+  p.box_side_m = m.number(m.required("box_side_m"));
+  if (auto x = m.optional("radius_range")) p.radius_range = m.number(*x);  // paper section 4.3
+  if (auto x = m.optional("solid_fraction")) p.solid_fraction = m.number(*x);
   p.seed = default_seed;
-  if (auto x = m.optional("seed")) p.seed = read_uint64(ctx, *x);
-  if (auto x = m.optional("face_tolerance")) p.face_tolerance = read_number(ctx, *x, greater_than(0));
-  if (auto x = m.optional("boundary"))
-    p.boundary = read_choice(ctx, *x, {"walls", "periodic"}) == 1 ? PackingBoundary::periodic : PackingBoundary::walls;
+  if (auto x = m.optional("seed")) p.seed = m.unsigned_integer(*x);
+  if (auto x = m.optional("face_tolerance")) p.face_tolerance = m.number(*x);
+  if (auto x = m.optional("boundary"))  // the table's choices: walls, periodic
+    p.boundary = m.choice(*x) == 1 ? PackingBoundary::periodic : PackingBoundary::walls;
   return p;
 }
 
 // Random spherical inclusions (paper section 6). volume_fraction is required unless
 // centred_single (one inclusion at the box centre) is true.
 InclusionSpec read_inclusions(const Context& ctx, const Field& f, std::uint64_t default_seed) {
-  const Map m(ctx, f,
-              {"volume_fraction", "mean_radius_m", "radius_spread", "seed", "centred_single"},
-              /*null_is_empty=*/false);
+  const Map m(ctx, f, "sample.inclusions", /*null_is_empty=*/false);
   InclusionSpec spec;
-  if (auto x = m.optional("centred_single"))
-    spec.centred_single = read_flag(ctx, *x);
+  if (auto x = m.optional("centred_single")) spec.centred_single = m.flag(*x);
   const auto fraction = spec.centred_single ? m.optional("volume_fraction")
                                             : std::optional<Field>(m.required("volume_fraction"));
-  if (fraction) spec.volume_fraction = read_number(ctx, *fraction, interval(0, false, 0.6, false));
-  if (auto x = m.optional("mean_radius_m")) spec.mean_radius_m = read_number(ctx, *x, greater_than(0));
-  if (auto x = m.optional("radius_spread"))
-    spec.radius_spread = read_number(ctx, *x, interval(0, false, 1, true));
+  if (fraction) spec.volume_fraction = m.number(*fraction);
+  if (auto x = m.optional("mean_radius_m")) spec.mean_radius_m = m.number(*x);
+  if (auto x = m.optional("radius_spread")) spec.radius_spread = m.number(*x);
   spec.seed = default_seed;
-  if (auto x = m.optional("seed")) spec.seed = read_uint64(ctx, *x);
+  if (auto x = m.optional("seed")) spec.seed = m.unsigned_integer(*x);
   return spec;
 }
 
 SampleSpec read_sample(const Context& ctx, const Field& f, std::uint64_t default_seed,
                        const fs::path& base_dir) {
-  const Map m(ctx, f, {"build", "load", "inclusions"}, /*null_is_empty=*/false);
+  const Map m(ctx, f, "sample", /*null_is_empty=*/false);
   const auto build = m.optional("build");
   const auto load = m.optional("load");  // a file key: relocate_input_files() knows it too
   if (build.has_value() == load.has_value())
@@ -125,7 +109,7 @@ SampleSpec read_sample(const Context& ctx, const Field& f, std::uint64_t default
   SampleSpec s;
   if (build) s.build = read_build(ctx, *build, default_seed);
   if (load) {
-    const fs::path given = read_string(ctx, *load);
+    const fs::path given = m.string(*load);
     const fs::path resolved = given.is_absolute() ? given : base_dir / given;
     std::error_code ec;
     if (!fs::is_regular_file(resolved, ec))
@@ -140,35 +124,26 @@ SampleSpec read_sample(const Context& ctx, const Field& f, std::uint64_t default
 }
 
 IntegratorSpec read_integrator(const Context& ctx, const Field& f) {
-  const Map m(ctx, f, {"scheme", "phi", "safety_factor_k", "time_step_s", "local_damping"});
+  const Map m(ctx, f, "integrator", /*null_is_empty=*/true);
   IntegratorSpec spec;
-  if (auto x = m.optional("scheme"))
-    spec.scheme = read_choice(ctx, *x, {"velocity_verlet", "tchamwa_wielgosz"}) == 0
-                      ? Scheme::velocity_verlet
-                      : Scheme::tchamwa_wielgosz;
-  if (auto x = m.optional("phi")) spec.phi = read_number(ctx, *x, at_least(1));
-  if (auto x = m.optional("safety_factor_k")) {
-    Range r = at_least(kTwoPi);
-    r.text = ">= 2*pi = " + format_number(kTwoPi) + " (eq. 10 of the paper)";
-    spec.safety_factor_k = read_number(ctx, *x, r);
-  }
-  if (auto x = m.optional("time_step_s")) spec.time_step_s = read_number(ctx, *x, greater_than(0));
-  if (auto x = m.optional("local_damping"))
-    spec.local_damping = read_number(ctx, *x, interval(0, false, 1, true));
+  if (auto x = m.optional("scheme"))  // the table's choices: velocity_verlet, tchamwa_wielgosz
+    spec.scheme = m.choice(*x) == 0 ? Scheme::velocity_verlet : Scheme::tchamwa_wielgosz;
+  if (auto x = m.optional("phi")) spec.phi = m.number(*x);
+  if (auto x = m.optional("safety_factor_k")) spec.safety_factor_k = m.number(*x);  // >= 2 pi, eq. (10)
+  if (auto x = m.optional("time_step_s")) spec.time_step_s = m.number(*x);
+  if (auto x = m.optional("local_damping")) spec.local_damping = m.number(*x);
   return spec;
 }
 
-std::size_t read_count(const Context& ctx, const Field& f, long long min) {
-  return static_cast<std::size_t>(read_integer(ctx, f, min));
-}
+std::size_t read_count(const Map& m, const Field& f) { return static_cast<std::size_t>(m.integer(f)); }
 
 // Macroscopic properties of one phase (paper Table 1), for the analytic references.
 IsotropicPhase read_phase(const Context& ctx, const Field& f) {
-  const Map m(ctx, f, {"E_Pa", "nu", "alpha_per_K"}, false);
+  const Map m(ctx, f, "reference.<phase>", false);
   IsotropicPhase p;
-  p.E_Pa = read_number(ctx, m.required("E_Pa"), greater_than(0));
-  p.nu = read_number(ctx, m.required("nu"), interval(-1, true, 0.5, true));
-  p.alpha_per_K = read_number(ctx, m.required("alpha_per_K"), any_finite());
+  p.E_Pa = m.number(m.required("E_Pa"));
+  p.nu = m.number(m.required("nu"));
+  p.alpha_per_K = m.number(m.required("alpha_per_K"));
   return p;
 }
 
@@ -178,15 +153,15 @@ std::vector<AlphaFit> read_fits(const Context& ctx, const Field& f) {
   std::vector<AlphaFit> fits;
   for (std::size_t k = 0; k < f.node.size(); ++k) {
     const Field item{f.node[k], f.path + "[" + std::to_string(k) + "]"};
-    const Map m(ctx, item, {"key", "from_K", "to_K"}, false);
+    const Map m(ctx, item, "stages[].dilatometry.fits[]", false);
     AlphaFit fit;
     const Field key = m.required("key");
-    fit.key = read_string(ctx, key);
+    fit.key = m.string(key);
     if (fit.key.size() < 7 || fit.key.compare(fit.key.size() - 6, 6, "_per_K") != 0)
       fail(ctx, key.node, key.path + " must end in _per_K (it names a summary value in 1/K), got " + describe(key.node));
-    fit.from_K = read_number(ctx, m.required("from_K"), greater_than(0));
+    fit.from_K = m.number(m.required("from_K"));
     const Field to = m.required("to_K");
-    fit.to_K = read_number(ctx, to, greater_than(0));
+    fit.to_K = m.number(to);
     if (fit.to_K == fit.from_K) fail(ctx, to.node, to.path + " must differ from from_K");
     fits.push_back(fit);
   }
@@ -274,10 +249,7 @@ ScheduleStage read_schedule(const Context& ctx, const Field& body, const fs::pat
     fail(ctx, node["relax_kinetic_ratio"],
          body.path + ".relax_kinetic_ratio is no longer read: relaxation stops on the outputs' change per "
                      "iteration (relaxation: none|hold|every_step, relax_sigma_tolerance_Pa, relax_eps_tolerance)");
-  const Map m(ctx, body,
-              {"points", "file", "master_step_s", "max_dT_per_iteration_K", "relaxation", "relax_sigma_tolerance_Pa",
-               "relax_eps_tolerance", "relax_max_iterations"},
-              false);
+  const Map m(ctx, body, "stages[].schedule", false);
   const auto points = m.optional("points");
   const auto file = m.optional("file");  // a file key: relocate_input_files() knows it too
   if (points.has_value() == file.has_value())
@@ -300,7 +272,7 @@ ScheduleStage read_schedule(const Context& ctx, const Field& body, const fs::pat
       s.points.push_back(p);
     }
   } else {
-    const fs::path given = read_string(ctx, *file);
+    const fs::path given = m.string(*file);
     const fs::path path = given.is_absolute() ? given : base_dir / given;
     std::error_code ec;
     if (!fs::is_regular_file(path, ec))
@@ -308,24 +280,20 @@ ScheduleStage read_schedule(const Context& ctx, const Field& body, const fs::pat
     s.points = read_schedule_csv(path);
     s.file = path.string();
   }
-  if (auto x = m.optional("master_step_s")) s.master_step_s = read_number(ctx, *x, greater_than(0));
+  if (auto x = m.optional("master_step_s")) s.master_step_s = m.number(*x);
   StepperSettings& st = s.stepper;
-  if (auto x = m.optional("max_dT_per_iteration_K")) st.max_dT_per_iteration_K = read_number(ctx, *x, greater_than(0));
-  if (auto x = m.optional("relaxation")) {
-    std::vector<std::string> names;
-    for (unsigned k = 0; k < kRelaxationCount; ++k) names.emplace_back(relaxation_name(static_cast<Relaxation>(k)));
-    st.relaxation = static_cast<Relaxation>(read_choice(ctx, *x, names));
-  }
-  if (auto x = m.optional("relax_sigma_tolerance_Pa")) st.relax_sigma_tolerance_Pa = read_number(ctx, *x, greater_than(0));
-  if (auto x = m.optional("relax_eps_tolerance")) st.relax_eps_tolerance = read_number(ctx, *x, greater_than(0));
-  if (auto x = m.optional("relax_max_iterations")) st.relax_max_iterations = read_count(ctx, *x, 0);
+  if (auto x = m.optional("max_dT_per_iteration_K")) st.max_dT_per_iteration_K = m.number(*x);
+  if (auto x = m.optional("relaxation"))  // the table's choices: the Relaxation values in order
+    st.relaxation = static_cast<Relaxation>(m.choice(*x));
+  if (auto x = m.optional("relax_sigma_tolerance_Pa")) st.relax_sigma_tolerance_Pa = m.number(*x);
+  if (auto x = m.optional("relax_eps_tolerance")) st.relax_eps_tolerance = m.number(*x);
+  if (auto x = m.optional("relax_max_iterations")) st.relax_max_iterations = read_count(m, *x);
   return s;
 }
 
 // Reads the stage list; `temperature_K` follows the dilatometry ramps, which must keep it > 0.
 std::vector<Stage> read_stages(const Context& ctx, const Field& f, double temperature_K,
                                const fs::path& base_dir) {
-  const std::vector<std::string> kinds = {"dilatometry", "tensile", "relax", "schedule"};
   if (!f.node.IsSequence())
     fail(ctx, f.node, f.path + " must be a list of stages, got " + describe(f.node));
   if (f.node.size() == 0)
@@ -338,19 +306,19 @@ std::vector<Stage> read_stages(const Context& ctx, const Field& f, double temper
            item.path + " must be a map with one key (dilatometry, tensile, relax or schedule), got " +
                (item.node.IsMap() ? "a map with " + std::to_string(item.node.size()) + " keys"
                                   : describe(item.node)));
-    const Map outer(ctx, item, kinds);
+    const Map outer(ctx, item, "stages[]", /*null_is_empty=*/true);
     const auto& [kind, body] = outer.entries().front();
     if (kind == "dilatometry") {
-      const Map m(ctx, body, {"delta_T_K", "dT_per_iteration_K", "relax_iterations", "fits"}, false);
+      const Map m(ctx, body, "stages[].dilatometry", false);
       DilatometryStage s;
       const Field delta = m.required("delta_T_K");
-      s.delta_T_K = read_number(ctx, delta, any_finite());
+      s.delta_T_K = m.number(delta);
       if (s.delta_T_K == 0)
         fail(ctx, delta.node,
              delta.path + " must be a non-zero number (negative for cooling), got " +
                  describe(delta.node));
-      s.dT_per_iteration_K = read_number(ctx, m.required("dT_per_iteration_K"), greater_than(0));
-      if (auto x = m.optional("relax_iterations")) s.relax_iterations = read_count(ctx, *x, 0);
+      s.dT_per_iteration_K = m.number(m.required("dT_per_iteration_K"));
+      if (auto x = m.optional("relax_iterations")) s.relax_iterations = read_count(m, *x);
       if (auto x = m.optional("fits")) s.fits = read_fits(ctx, *x);
       temperature_K += s.delta_T_K;
       if (!(temperature_K > 0))
@@ -359,27 +327,23 @@ std::vector<Stage> read_stages(const Context& ctx, const Field& f, double temper
                  format_number(temperature_K) + " K; it must stay > 0 K");
       stages.emplace_back(s);
     } else if (kind == "tensile") {
-      const Map m(ctx, body,
-                  {"displacement_per_iteration_m", "max_strain", "hold_iterations", "frozen",
-                   "failure_drop", "stop_at_failure"},
-                  false);
+      const Map m(ctx, body, "stages[].tensile", false);
       TensileStage s;
-      s.displacement_per_iteration_m =
-          read_number(ctx, m.required("displacement_per_iteration_m"), greater_than(0));
-      s.max_strain = read_number(ctx, m.required("max_strain"), greater_than(0));
-      if (auto x = m.optional("hold_iterations")) s.hold_iterations = read_count(ctx, *x, 0);
-      if (auto x = m.optional("frozen")) s.frozen = read_flag(ctx, *x);
-      if (auto x = m.optional("failure_drop")) s.failure_drop = read_number(ctx, *x, interval(0, true, 1, true));
-      if (auto x = m.optional("stop_at_failure")) s.stop_at_failure = read_flag(ctx, *x);
+      s.displacement_per_iteration_m = m.number(m.required("displacement_per_iteration_m"));
+      s.max_strain = m.number(m.required("max_strain"));
+      if (auto x = m.optional("hold_iterations")) s.hold_iterations = read_count(m, *x);
+      if (auto x = m.optional("frozen")) s.frozen = m.flag(*x);
+      if (auto x = m.optional("failure_drop")) s.failure_drop = m.number(*x);
+      if (auto x = m.optional("stop_at_failure")) s.stop_at_failure = m.flag(*x);
       stages.emplace_back(s);
     } else if (kind == "schedule") {
       ScheduleStage s = read_schedule(ctx, body, base_dir);
       temperature_K = s.points.back().T_K;
       stages.emplace_back(std::move(s));
     } else {
-      const Map m(ctx, body, {"iterations"}, false);
+      const Map m(ctx, body, "stages[].relax", false);
       RelaxStage s;
-      s.iterations = read_count(ctx, m.required("iterations"), 1);
+      s.iterations = read_count(m, m.required("iterations"));
       stages.emplace_back(s);
     }
   }
@@ -387,23 +351,16 @@ std::vector<Stage> read_stages(const Context& ctx, const Field& f, double temper
 }
 
 Scenario read_root(const Context& ctx, const YAML::Node& root, const fs::path& base_dir) {
-  const Map m(ctx, Field{root, ""},
-              {"name", "seed", "threads", "sample", "materials", "integrator", "temperature",
-               "stages", "output", "reference"},
-              /*null_is_empty=*/false);
+  const Map m(ctx, Field{root, ""}, "", /*null_is_empty=*/false);
   Scenario s;
-  s.name = read_string(ctx, m.required("name"));
-  if (auto x = m.optional("seed")) s.seed = read_uint64(ctx, *x);
-  if (auto x = m.optional("threads")) {
-    const long long threads = read_integer(ctx, *x, 0);
-    if (threads > 4096) fail(ctx, x->node, x->path + " must be <= 4096, got " + describe(x->node));
-    s.threads = static_cast<int>(threads);
-  }
+  s.name = m.string(m.required("name"));
+  if (auto x = m.optional("seed")) s.seed = m.unsigned_integer(*x);
+  if (auto x = m.optional("threads")) s.threads = static_cast<int>(m.integer(*x));  // in [0, 4096]
   s.sample = read_sample(ctx, m.required("sample"), s.seed, base_dir);
 
-  const Map materials(ctx, m.required("materials"), {"matrix", "inclusion", "interface_bonds"}, false);
-  if (auto x = materials.optional("interface_bonds"))
-    s.interface_bonds = read_choice(ctx, *x, {"matrix", "series"}) == 1 ? InterfaceBonds::series : InterfaceBonds::matrix;
+  const Map materials(ctx, m.required("materials"), "materials", false);
+  if (auto x = materials.optional("interface_bonds"))  // the table's choices: matrix, series
+    s.interface_bonds = materials.choice(*x) == 1 ? InterfaceBonds::series : InterfaceBonds::matrix;
   s.matrix = read_material(ctx, materials.required("matrix"), "matrix", base_dir);
   if (auto x = materials.optional("inclusion")) s.inclusion = read_material(ctx, *x, "inclusion", base_dir);
   if (const auto& inc = s.sample.inclusions;
@@ -416,20 +373,18 @@ Scenario read_root(const Context& ctx, const YAML::Node& root, const fs::path& b
 
   if (auto x = m.optional("integrator")) s.integrator = read_integrator(ctx, *x);
   if (auto x = m.optional("temperature")) {
-    const Map t(ctx, *x, {"initial_K"});
-    if (auto y = t.optional("initial_K"))
-      s.initial_temperature_K = read_number(ctx, *y, greater_than(0));
+    const Map t(ctx, *x, "temperature", /*null_is_empty=*/true);
+    if (auto y = t.optional("initial_K")) s.initial_temperature_K = t.number(*y);
   }
   s.stages = read_stages(ctx, m.required("stages"), s.initial_temperature_K, base_dir);
   if (auto x = m.optional("reference")) {
-    const Map r(ctx, *x, {"matrix", "inclusion"}, false);
+    const Map r(ctx, *x, "reference", false);
     s.reference = ReferencePhases{read_phase(ctx, r.required("matrix")), read_phase(ctx, r.required("inclusion"))};
   }
   if (auto x = m.optional("output")) {
-    const Map o(ctx, *x, {"every_iterations", "snapshots_every_iterations"});
-    if (auto y = o.optional("every_iterations")) s.output.every_iterations = read_count(ctx, *y, 1);
-    if (auto y = o.optional("snapshots_every_iterations"))
-      s.output.snapshots_every_iterations = read_count(ctx, *y, 1);
+    const Map o(ctx, *x, "output", /*null_is_empty=*/true);
+    if (auto y = o.optional("every_iterations")) s.output.every_iterations = read_count(o, *y);
+    if (auto y = o.optional("snapshots_every_iterations")) s.output.snapshots_every_iterations = read_count(o, *y);
   }
   return s;
 }
@@ -516,7 +471,7 @@ ScheduleStage read_schedule_file(const fs::path& file) {
   } catch (const YAML::Exception& e) {
     throw ScenarioError(file.string() + ": cannot read the schedule: " + e.what());
   }
-  const Map top(ctx, Field{root, ""}, {"schedule"}, false);
+  const Map top(ctx, Field{root, ""}, "(schedule file)", false);
   return read_schedule(ctx, top.required("schedule"), file.parent_path());
 }
 

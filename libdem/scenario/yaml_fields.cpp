@@ -4,6 +4,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <stdexcept>
 #include <system_error>
 
 namespace dem::scenario_detail {
@@ -147,13 +148,21 @@ Map::Map(const Context& ctx, const Field& field, std::vector<std::string> allowe
   }
 }
 
+Map::Map(const Context& ctx, const Field& field, const char* section, bool null_is_empty)
+    : Map(ctx, field, scenario_section_keys(section), null_is_empty) {
+  section_ = section;
+}
+
 std::optional<Field> Map::optional(const std::string& key) const {
+  if (section_) (void)scenario_key(*section_, key);  // throws for a key the table lacks
   for (const auto& [name, f] : entries_)
     if (name == key) return f;
   return std::nullopt;
 }
 
 Field Map::required(const std::string& key) const {
+  if (section_ && scenario_key(*section_, key).need == KeyNeed::optional)
+    throw std::logic_error("scenario reader: " + child_path(key) + " read as required, the key table says optional");
   if (auto f = optional(key)) return *f;
   fail(ctx_, field_.node, child_path(key) + " is required but missing");
 }
@@ -166,6 +175,57 @@ std::string Map::allowed_list() const {
   std::string out;
   for (std::size_t k = 0; k < allowed_.size(); ++k) out += (k ? ", " : "") + allowed_[k];
   return out;
+}
+
+const ScenarioKey& Map::entry(const Field& f, KeyKind kind, KeyKind or_kind) const {
+  const std::string prefix = field_.path.empty() ? std::string() : field_.path + ".";
+  if (!section_ || f.path.compare(0, prefix.size(), prefix) != 0)
+    throw std::logic_error("scenario reader: " + f.path + " is not a field of the section map " + field_.path);
+  const ScenarioKey& k = scenario_key(*section_, f.path.substr(prefix.size()));
+  if (k.kind != kind && k.kind != or_kind)
+    throw std::logic_error("scenario reader: " + f.path + " read as another type than the key table's " +
+                           scenario_key_type(k));
+  return k;
+}
+
+double Map::number(const Field& f) const {
+  const ScenarioKey& k = entry(f, KeyKind::number, KeyKind::number);
+  Range r;
+  r.lo = k.lo;
+  r.hi = k.hi;
+  r.lo_open = k.lo_open;
+  r.hi_open = k.hi_open;
+  r.text = k.range_text;
+  return read_number(ctx_, f, r);
+}
+
+double Map::number_or_inf(const Field& f) const {
+  (void)entry(f, KeyKind::number_or_inf, KeyKind::number_or_inf);
+  return read_positive_or_inf(ctx_, f);
+}
+
+long long Map::integer(const Field& f) const {
+  const ScenarioKey& k = entry(f, KeyKind::integer, KeyKind::integer);
+  return read_integer(ctx_, f, k.min, k.max);
+}
+
+std::uint64_t Map::unsigned_integer(const Field& f) const {
+  (void)entry(f, KeyKind::unsigned_integer, KeyKind::unsigned_integer);
+  return read_uint64(ctx_, f);
+}
+
+std::string Map::string(const Field& f) const {
+  (void)entry(f, KeyKind::string, KeyKind::path);
+  return read_string(ctx_, f);
+}
+
+bool Map::flag(const Field& f) const {
+  (void)entry(f, KeyKind::flag, KeyKind::flag);
+  return read_choice(ctx_, f, {"false", "true"}) == 1;
+}
+
+std::size_t Map::choice(const Field& f) const {
+  return read_choice(ctx_, f, entry(f, KeyKind::choice, KeyKind::choice).choices);
 }
 
 double read_number(const Context& ctx, const Field& f, const Range& range) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "scenario/scenario.hpp"
+#include "scenario/scenario_keys.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -54,13 +55,29 @@ Range interval(double lo, bool lo_open, double hi, bool hi_open);
 // A map node whose keys are checked against an allowed list on construction: a non-map,
 // a non-scalar key, a duplicate key or a key not in `allowed` is an error. A null node (a
 // key with nothing under it) reads as an empty map when `null_is_empty`.
+//
+// A Map of a scenario section (a section name of the key table, scenario_keys.hpp) takes its
+// allowed keys from the table, and reads its values through it: optional() and required()
+// of a key the table does not have, or required() of one it says is optional, throw
+// std::logic_error (a reader bug), and the typed reads below take the value's type, range and
+// choices from the key's entry.
 class Map {
  public:
   Map(const Context& ctx, const Field& field, std::vector<std::string> allowed,
       bool null_is_empty = true);
+  Map(const Context& ctx, const Field& field, const char* section, bool null_is_empty);
 
   std::optional<Field> optional(const std::string& key) const;
   Field required(const std::string& key) const;
+
+  // A section map's typed reads of one of its fields (from optional() or required()).
+  double number(const Field& f) const;
+  double number_or_inf(const Field& f) const;  // a number > 0 or "inf"
+  long long integer(const Field& f) const;
+  std::uint64_t unsigned_integer(const Field& f) const;
+  std::string string(const Field& f) const;
+  bool flag(const Field& f) const;
+  std::size_t choice(const Field& f) const;   // the index into the key's choices
   bool has(const std::string& key) const { return optional(key).has_value(); }
   const std::vector<std::pair<std::string, Field>>& entries() const { return entries_; }
   const Field& field() const { return field_; }
@@ -68,8 +85,12 @@ class Map {
   std::string allowed_list() const;
 
  private:
+  // The table entry of the key whose field `f` is, checked to be of `kind` (or `or_kind`).
+  const ScenarioKey& entry(const Field& f, KeyKind kind, KeyKind or_kind) const;
+
   const Context& ctx_;
   Field field_;
+  std::optional<std::string> section_;
   std::vector<std::string> allowed_;
   std::vector<std::pair<std::string, Field>> entries_;
 };

@@ -273,7 +273,8 @@ TEST_CASE("scenario: out-of-range values are errors", "[scenario]") {
   bad("phi: 1.05", "phi: 0.9", "integrator.phi", ">= 1");
   bad("local_damping: 0.1", "local_damping: 1", "integrator.local_damping", "in [0, 1)");
   bad("time_step_s: 1e-9", "time_step_s: 0", "integrator.time_step_s", "> 0");
-  bad("threads: 2", "threads: -1", "threads", ">= 0");
+  bad("threads: 2", "threads: -1", "threads", "in [0, 4096]");
+  bad("threads: 2", "threads: 4097", "threads must be an integer in [0, 4096], got 4097", "");
   bad("initial_K: 300", "initial_K: 0", "temperature.initial_K", "> 0");
   bad("every_iterations: 50", "every_iterations: 0", "output.every_iterations", ">= 1");
   bad("delta_T_K: 500", "delta_T_K: 0", "stages[0].dilatometry.delta_T_K", "non-zero");

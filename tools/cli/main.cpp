@@ -35,6 +35,7 @@ int main(int argc, char** argv) {
   thermodem::add_cosim_command(app, exit_code);
   thermodem::add_export_command(app, exit_code);
   thermodem::add_sweep_command(app, exit_code);
+  thermodem::add_keys_command(app, exit_code);
   // A bad THERMODEM_ISA stops every command before it reads or packs anything.
   if (const int rc = thermodem::guarded([] { dem::beam_loop_isa(); }); rc != thermodem::kExitOk) return rc;
   try {

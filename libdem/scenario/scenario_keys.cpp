@@ -1,0 +1,391 @@
+// The scenario keys' table (scenario_keys.hpp). Defaults are printed from the spec structs'
+// own default values (scenario.hpp and the stage, builder and stepper headers), so that the
+// table does not restate them.
+#include "scenario/scenario_keys.hpp"
+
+#include "scenario/scenario.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <map>
+#include <stdexcept>
+#include <system_error>
+
+namespace dem {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Shortest decimal text that reads back as v (as yaml_fields' format_number).
+std::string text(double v) {
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  char buf[64];
+  const auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, v);
+  return ec == std::errc() ? std::string(buf, ptr) : std::to_string(v);
+}
+std::string text(std::size_t v) { return std::to_string(v); }
+std::string text(std::uint64_t v, int) { return std::to_string(v); }
+std::string text(bool v, char) { return v ? "true" : "false"; }
+
+// An interval of numbers for the table.
+struct Interval {
+  double lo = -kInf, hi = kInf;
+  bool lo_open = false, hi_open = false;
+  std::string text;
+};
+Interval finite() { return {}; }
+Interval gt(double lo) { return {lo, kInf, true, false, ""}; }
+Interval ge(double lo) { return {lo, kInf, false, false, ""}; }
+Interval in(double lo, bool lo_open, double hi, bool hi_open) { return {lo, hi, lo_open, hi_open, ""}; }
+
+ScenarioKey base(std::string section, std::string key, KeyKind kind, KeyNeed need, std::string dflt,
+                 std::string meaning) {
+  ScenarioKey k;
+  k.section = std::move(section);
+  k.key = std::move(key);
+  k.kind = kind;
+  k.need = need;
+  k.default_text = std::move(dflt);
+  k.meaning = std::move(meaning);
+  return k;
+}
+ScenarioKey number(std::string section, std::string key, std::string unit, Interval iv, KeyNeed need,
+                   std::string dflt, std::string meaning) {
+  ScenarioKey k = base(std::move(section), std::move(key), KeyKind::number, need, std::move(dflt), std::move(meaning));
+  k.unit = std::move(unit);
+  k.lo = iv.lo;
+  k.hi = iv.hi;
+  k.lo_open = iv.lo_open;
+  k.hi_open = iv.hi_open;
+  k.range_text = iv.text;
+  return k;
+}
+ScenarioKey integer(std::string section, std::string key, long long min, long long max, KeyNeed need,
+                    std::string dflt, std::string meaning) {
+  ScenarioKey k = base(std::move(section), std::move(key), KeyKind::integer, need, std::move(dflt), std::move(meaning));
+  k.unit = "1";
+  k.min = min;
+  k.max = max;
+  return k;
+}
+ScenarioKey choice(std::string section, std::string key, std::vector<std::string> choices, std::string dflt,
+                   std::string meaning) {
+  ScenarioKey k = base(std::move(section), std::move(key), KeyKind::choice, KeyNeed::optional, std::move(dflt),
+                       std::move(meaning));
+  k.choices = std::move(choices);
+  return k;
+}
+ScenarioKey conditional(ScenarioKey k, std::string when) {
+  k.need = KeyNeed::conditional;
+  k.when = std::move(when);
+  return k;
+}
+
+constexpr long long kNoMax = std::numeric_limits<long long>::max();
+constexpr KeyNeed req = KeyNeed::required;
+constexpr KeyNeed opt = KeyNeed::optional;
+
+std::vector<ScenarioKey> build_table() {
+  const Scenario sc;
+  const PackingSpec pack;
+  const InclusionSpec inc;
+  const Material mat;
+  const IntegratorSpec integ;
+  const DilatometryStage dil;
+  const TensileStage ten;
+  const ScheduleStage sch;
+  const StepperSettings st;
+  const OutputSpec out;
+  std::vector<std::string> relaxations;
+  for (unsigned k = 0; k < kRelaxationCount; ++k) relaxations.emplace_back(relaxation_name(static_cast<Relaxation>(k)));
+  Interval two_pi = ge(2.0 * 3.14159265358979323846);
+  two_pi.text = ">= 2*pi = " + text(two_pi.lo) + " (eq. 10 of the paper)";
+  const std::string phase = "materials.<phase>";
+  const std::string refp = "reference.<phase>";
+
+  std::vector<ScenarioKey> t = {
+      base("", "name", KeyKind::string, req, "", "the run's name (the default output folder is `out/<name>`)"),
+      base("", "seed", KeyKind::unsigned_integer, opt, text(sc.seed, 0),
+           "the seed of every random choice (packing, inclusions) unless a section gives its own"),
+      integer("", "threads", 0, 4096, opt, std::to_string(sc.threads),
+              "the engine's threads: 0 = all the CPUs (`OMP_NUM_THREADS`, else the machine's); `--threads` overrides "
+              "it; the results do not depend on it"),
+      base("", "sample", KeyKind::map, req, "", "the sample: `build` a packed cube or `load` a sample file"),
+      base("", "materials", KeyKind::map, req, "", "the micro parameters of the phases' bonds"),
+      base("", "integrator", KeyKind::map, opt, "", "the time integration"),
+      base("", "temperature", KeyKind::map, opt, "", "the initial temperature"),
+      base("", "stages", KeyKind::list, req, "",
+           "the virtual tests run in order, each a map with one key: `dilatometry`, `tensile`, `relax` or `schedule` "
+           "(section `stages[]`)"),
+      base("", "output", KeyKind::map, opt, "", "the time series' and snapshots' sampling"),
+      base("", "reference", KeyKind::map, opt, "",
+           "the phases' macroscopic properties (paper Table 1): adds the Hashin-Shtrikman bounds on E_M and alpha_M "
+           "and Selsing's pressure to the summary"),
+
+      conditional(base("sample", "build", KeyKind::map, opt, "", "pack and bond a cubic sample"),
+                  "exactly one of `build`, `load`"),
+      conditional(base("sample", "load", KeyKind::path, opt, "",
+                       "a sample file written by `thermodem pack --out FILE.h5`, instead "
+                       "of packing one"),
+                  "exactly one of `build`, `load`"),
+      base("sample", "inclusions", KeyKind::map, opt, "",
+           "random spherical inclusions placed in the built or loaded sample (paper section 6): their elements "
+           "take the inclusion material"),
+
+      integer("sample.build", "elements", 8, kNoMax, req, "", "the number of elements (spheres)"),
+      number("sample.build", "box_side_m", "m", gt(0), req, "", "the cube's side"),
+      number("sample.build", "radius_range", "1", in(0, false, 1, true), opt, text(pack.radius_range),
+             "radii uniform in r_mean (1 -+ range/2) (paper section 4.3)"),
+      number("sample.build", "solid_fraction", "1", in(0, true, 0.74, true), opt, text(pack.solid_fraction),
+             "the target solid fraction; sets the mean radius"),
+      base("sample.build", "seed", KeyKind::unsigned_integer, opt, "the scenario's `seed`", "the packing's seed"),
+      number("sample.build", "face_tolerance", "mean radii", gt(0), opt, text(pack.face_tolerance),
+             "an element is on a face (loaded by the tensile test) when its surface is within this many mean radii "
+             "of the face"),
+      choice("sample.build", "boundary", {"walls", "periodic"}, packing_boundary_name(pack.boundary),
+             "`periodic`: pack a periodic cube and cut it along its faces (the bulk has the target solid fraction at "
+             "every size); `walls`: pack against six rigid walls (the paper's box)"),
+
+      conditional(number("sample.inclusions", "volume_fraction", "1", in(0, false, 0.6, false), opt,
+                         text(inc.volume_fraction), "the inclusions' volume / the box volume"),
+                  "required unless `centred_single: true`"),
+      number("sample.inclusions", "mean_radius_m", "m", gt(0), opt, text(inc.mean_radius_m),
+             "the inclusions' mean radius"),
+      number("sample.inclusions", "radius_spread", "1", in(0, false, 1, true), opt, text(inc.radius_spread),
+             "radii uniform in mean (1 -+ spread)"),
+      base("sample.inclusions", "seed", KeyKind::unsigned_integer, opt, "the scenario's `seed`",
+           "the placement's seed"),
+      base("sample.inclusions", "centred_single", KeyKind::flag, opt, text(inc.centred_single, 'b'),
+           "one inclusion of `mean_radius_m` at the box centre (Selsing's check); `volume_fraction` then optional"),
+
+      base("materials", "matrix", KeyKind::map, req, "", "the matrix material, phase 0 (section `materials.<phase>`)"),
+      conditional(base("materials", "inclusion", KeyKind::map, opt, "",
+                       "the inclusion material, phase 1 (section `materials.<phase>`)"),
+                  "required when `sample.inclusions` places inclusions"),
+      choice("materials", "interface_bonds", {"matrix", "series"}, "matrix",
+             "the bonds between the phases: the matrix's micro parameters (the paper's), or a series mix of both"),
+
+      base(phase, "file", KeyKind::path, opt, "",
+           "a calibrated material file (`scenarios/materials/*.yaml`, section `(material file)`), whose values the "
+           "other keys given here override"),
+      base(phase, "name", KeyKind::string, opt, "`matrix` or `inclusion` (a material file: its name)",
+           "the material's name in reports"),
+      conditional(number(phase, "E_mu_Pa", "Pa", gt(0), opt, "", "the beams' Young's modulus E_mu"),
+                  "required unless `file` gives it"),
+      conditional(number(phase, "R_mu", "1", in(0, true, 2, false), opt, "",
+                         "the beam radius ratio: beam radius = R_mu x the mean radius of its two elements"),
+                  "required unless `file` gives it"),
+      number(phase, "nu_mu", "1", in(-1, true, 0.5, true), opt, text(mat.nu_mu),
+             "the beams' Poisson ratio (G_mu = E_mu / (2 (1 + nu_mu)))"),
+      conditional(number(phase, "alpha_mu_per_K", "1/K", finite(), opt, "",
+                         "the linear thermal expansion of the beams' free length"),
+                  "required unless `file` gives it"),
+      conditional(number(phase, "density_kg_per_m3", "kg/m^3", gt(0), opt, "", "the elements' density"),
+                  "required unless `file` gives it"),
+      [&] {
+        ScenarioKey k = base(phase, "sigma_f_mu_Pa", KeyKind::number_or_inf, opt, text(mat.sigma_f_mu_Pa),
+                             "the elements' hydrostatic failure threshold (eq. 14); `inf`: the phase never breaks");
+        k.unit = "Pa";
+        return k;
+      }(),
+
+      base("(material file)", "material", KeyKind::map, req, "", "the material: the keys of `materials.<phase>`"),
+      base("(material file)", "calibration", KeyKind::map, opt, "",
+           "the record `thermodem calibrate` wrote (targets, steps); not read"),
+
+      choice("integrator", "scheme", {"velocity_verlet", "tchamwa_wielgosz"},
+             integ.scheme == Scheme::velocity_verlet ? "velocity_verlet" : "tchamwa_wielgosz",
+             "the explicit scheme: velocity Verlet, or Tchamwa-Wielgosz (numerical damping by `phi`)"),
+      number("integrator", "phi", "1", ge(1), opt, text(integ.phi), "the Tchamwa-Wielgosz parameter"),
+      number("integrator", "safety_factor_k", "1", two_pi, opt, text(integ.safety_factor_k),
+             "dt = the smallest bond oscillation period / k (eq. 10)"),
+      number("integrator", "time_step_s", "s", gt(0), opt, "the critical time step",
+             "the time step, instead of the critical one"),
+      number("integrator", "local_damping", "1", in(0, false, 1, true), opt, text(integ.local_damping),
+             "Cundall's non-viscous local damping"),
+
+      number("temperature", "initial_K", "K", gt(0), opt, text(sc.initial_temperature_K),
+             "the temperature of the sample at bonding (the beams' free length reference) and at the start"),
+
+      base("stages[]", "dilatometry", KeyKind::map, opt, "", "a temperature ramp (virtual dilatometry)"),
+      base("stages[]", "tensile", KeyKind::map, opt, "", "a virtual tensile test along x"),
+      base("stages[]", "relax", KeyKind::map, opt, "", "iterations at constant temperature and load"),
+      base("stages[]", "schedule", KeyKind::map, opt, "",
+           "a piecewise-linear T(t) against master time through the Stepper (as an FMI master drives the FMU)"),
+
+      number("stages[].dilatometry", "delta_T_K", "K", finite(), req, "",
+             "the temperature change, non-zero, negative for a cooling; the temperature must stay > 0 K"),
+      number("stages[].dilatometry", "dT_per_iteration_K", "K", gt(0), req, "",
+             "the ramp's temperature step per iteration"),
+      integer("stages[].dilatometry", "relax_iterations", 0, kNoMax, opt, text(dil.relax_iterations),
+              "iterations at the final temperature after the ramp"),
+      base("stages[].dilatometry", "fits", KeyKind::list, opt, "none",
+           "CTE regressions of the strain against T, each `{key, from_K, to_K}` (section "
+           "`stages[].dilatometry.fits[]`), reported in the summary under `key`"),
+
+      base("stages[].dilatometry.fits[]", "key", KeyKind::string, req, "",
+           "the summary value's name; must end in `_per_K` (`alpha_M_per_K` is the summary's headline alpha_M)"),
+      number("stages[].dilatometry.fits[]", "from_K", "K", gt(0), req, "", "the window's first temperature"),
+      number("stages[].dilatometry.fits[]", "to_K", "K", gt(0), req, "",
+             "the window's last temperature; must differ from `from_K`"),
+
+      number("stages[].tensile", "displacement_per_iteration_m", "m", gt(0), req, "",
+             "the displacement imposed on each x face per iteration, in opposite senses"),
+      number("stages[].tensile", "max_strain", "1", gt(0), req, "", "the loading stops when eps_xx reaches it"),
+      integer("stages[].tensile", "hold_iterations", 0, kNoMax, opt, text(ten.hold_iterations),
+              "iterations held at the final strain"),
+      base("stages[].tensile", "frozen", KeyKind::flag, opt, text(ten.frozen, 'b'),
+           "no bond breaks during the test (a non-destructive measure of E_M and nu_M)"),
+      number("stages[].tensile", "failure_drop", "1", in(0, true, 1, true), opt, text(ten.failure_drop),
+             "failure: sigma_xx falls below (1 - failure_drop) x its peak"),
+      base("stages[].tensile", "stop_at_failure", KeyKind::flag, opt, text(ten.stop_at_failure, 'b'),
+           "end the loading once failure is detected"),
+
+      integer("stages[].relax", "iterations", 1, kNoMax, req, "", "the iterations"),
+
+      conditional(base("stages[].schedule", "points", KeyKind::list, opt, "",
+                       "the schedule's points `[t_s, T_K]` (t [s] increasing strictly, T [K] > 0), at least two"),
+                  "exactly one of `points`, `file`"),
+      conditional(base("stages[].schedule", "file", KeyKind::path, opt, "",
+                       "a CSV of the points: a header `time [s],T [K]` (also `[min]`, `[h]`, `T [C]`), one point per "
+                       "line, `#` comments"),
+                  "exactly one of `points`, `file`"),
+      number("stages[].schedule", "master_step_s", "s", gt(0), opt, text(sch.master_step_s),
+             "the master step: one advance (and one history record) each"),
+      number("stages[].schedule", "max_dT_per_iteration_K", "K", gt(0), opt, text(st.max_dT_per_iteration_K),
+             "the ramp's largest temperature step per iteration"),
+      choice("stages[].schedule", "relaxation", relaxations, relaxation_name(st.relaxation),
+             "when an advance relaxes after its ramp: `none` never, `hold` in an advance that holds T, `every_step` "
+             "after every ramp"),
+      number("stages[].schedule", "relax_sigma_tolerance_Pa", "Pa", gt(0), opt, text(st.relax_sigma_tolerance_Pa),
+             "relaxed when sigma changes per iteration by no more than this (30 iterations in a row)"),
+      number("stages[].schedule", "relax_eps_tolerance", "1", gt(0), opt, text(st.relax_eps_tolerance),
+             "relaxed when eps changes per iteration by no more than this (30 iterations in a row)"),
+      integer("stages[].schedule", "relax_max_iterations", 0, kNoMax, opt, text(st.relax_max_iterations, 0),
+              "the most relaxation iterations per advance"),
+
+      base("(schedule file)", "schedule", KeyKind::map, req, "",
+           "a thermal schedule for `thermodem branch`: the keys of `stages[].schedule`"),
+
+      base("reference", "matrix", KeyKind::map, req, "", "the matrix phase (section `reference.<phase>`)"),
+      base("reference", "inclusion", KeyKind::map, req, "", "the inclusion phase (section `reference.<phase>`)"),
+      number(refp, "E_Pa", "Pa", gt(0), req, "", "Young's modulus"),
+      number(refp, "nu", "1", in(-1, true, 0.5, true), req, "", "Poisson's ratio"),
+      number(refp, "alpha_per_K", "1/K", finite(), req, "", "the linear thermal expansion coefficient"),
+
+      integer("output", "every_iterations", 1, kNoMax, opt, text(out.every_iterations),
+              "a `timeseries.csv`/`.h5` row every this many iterations"),
+      integer("output", "snapshots_every_iterations", 1, kNoMax, opt,
+              text(out.snapshots_every_iterations) + " (none)",
+              "ParaView snapshots (`snapshots/*.vtu`) every this many iterations, at each stage start and at the end"),
+  };
+  for (ScenarioKey& k : t)
+    if (k.kind == KeyKind::number && k.range_text.empty()) {
+      const bool lo = std::isfinite(k.lo), hi = std::isfinite(k.hi);
+      if (lo && hi)
+        k.range_text = std::string("in ") + (k.lo_open ? "(" : "[") + text(k.lo) + ", " + text(k.hi) +
+                       (k.hi_open ? ")" : "]");
+      else if (lo)
+        k.range_text = (k.lo_open ? "> " : ">= ") + text(k.lo);
+    }
+  return t;
+}
+
+}  // namespace
+
+const std::vector<ScenarioKey>& scenario_keys() {
+  static const std::vector<ScenarioKey> table = build_table();
+  return table;
+}
+
+std::vector<std::string> scenario_section_keys(const std::string& section) {
+  std::vector<std::string> keys;
+  for (const ScenarioKey& k : scenario_keys())
+    if (k.section == section) keys.push_back(k.key);
+  if (keys.empty()) throw std::logic_error("scenario_section_keys: no section '" + section + "' in the table");
+  return keys;
+}
+
+const ScenarioKey& scenario_key(const std::string& section, const std::string& key) {
+  for (const ScenarioKey& k : scenario_keys())
+    if (k.section == section && k.key == key) return k;
+  throw std::logic_error("scenario_key: the reader asked for '" + key + "' in section '" + section +
+                         "', which the key table (scenario_keys.cpp) does not have");
+}
+
+std::string scenario_key_type(const ScenarioKey& k) {
+  switch (k.kind) {
+    case KeyKind::map: return "map";
+    case KeyKind::list: return "list";
+    case KeyKind::string: return "string";
+    case KeyKind::path: return "file name";
+    case KeyKind::number: return k.range_text.empty() ? "number" : "number " + k.range_text;
+    case KeyKind::number_or_inf: return "number > 0 or inf";
+    case KeyKind::integer:
+      if (k.max == std::numeric_limits<long long>::max()) return "integer >= " + std::to_string(k.min);
+      return "integer in [" + std::to_string(k.min) + ", " + std::to_string(k.max) + "]";
+    case KeyKind::unsigned_integer: return "unsigned integer";
+    case KeyKind::flag: return "true or false";
+    case KeyKind::choice: {
+      std::string s = "one of ";
+      for (std::size_t i = 0; i < k.choices.size(); ++i) s += (i ? ", " : "") + k.choices[i];
+      return s;
+    }
+  }
+  return "";
+}
+
+namespace {
+
+// A table cell: '|' escaped, so that no text breaks the markdown table.
+std::string cell(const std::string& s) {
+  std::string out;
+  for (char c : s) out += c == '|' ? std::string("\\|") : std::string(1, c);
+  return out;
+}
+
+std::string need_text(const ScenarioKey& k) {
+  switch (k.need) {
+    case KeyNeed::required: return "required";
+    case KeyNeed::optional: return "optional";
+    case KeyNeed::conditional: return k.when;
+  }
+  return "";
+}
+
+}  // namespace
+
+std::string scenario_keys_markdown() {
+  std::string md =
+      "# Scenario keys\n\n"
+      "<!-- Generated by `thermodem keys` from the scenario reader's key table "
+      "(libdem/scenario/scenario_keys.cpp); do not edit: regenerate with\n"
+      "     build/bin/thermodem keys > docs/scenarios.md   (ctest scenario keys: the file is current) -->\n\n"
+      "A scenario is one YAML map of the keys below, plain SI numbers, each key naming its unit "
+      "(`box_side_m`, `alpha_mu_per_K`). The reader refuses any other key, a value of another type or out "
+      "of its range, and a missing required key, with exit code 2 and a message naming the file, the "
+      "dotted key path and what was expected. `--set KEY=VALUE` overrides a key (`sample.build.elements`, "
+      "`stages[0].tensile.max_strain`) and is validated the same way.\n\n"
+      "File names (`sample.load`, `materials.<phase>.file`, `stages[].schedule.file`) are relative to the "
+      "folder of the file that names them (the scenario file; a material file's own folder for what it names), "
+      "unless absolute. `<phase>` is `matrix` or `inclusion`; `stages[]` is any item of the `stages` list. "
+      "The sections in parentheses are the other files the reader reads: a material file "
+      "(`materials.<phase>.file`) and a schedule file (`thermodem branch`).\n";
+  std::string section = "\x01";
+  for (const ScenarioKey& k : scenario_keys()) {
+    if (k.section != section) {
+      section = k.section;
+      md += "\n## " + (section.empty() ? std::string("top level") : "`" + section + "`") + "\n\n";
+      md += "| key | type | unit | default | meaning |\n|---|---|---|---|---|\n";
+    }
+    std::string meaning = k.meaning;
+    const std::string need = need_text(k);
+    if (need != "optional") meaning = "(" + need + ") " + meaning;
+    md += "| `" + k.key + "` | " + cell(scenario_key_type(k)) + " | " + cell(k.unit) + " | " + cell(k.default_text) +
+          " | " + cell(meaning) + " |\n";
+  }
+  return md;
+}
+
+}  // namespace dem
