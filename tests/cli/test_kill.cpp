@@ -258,6 +258,12 @@ TEST_CASE("a run killed in a dilatometry or a destructive tensile test resumes t
     INFO("kill " << k << " after iteration " << targets[k] << " + " << extra_s << " s (tensile from " << tensile_start
                  << ", end " << end << ")");
     REQUIRE(kill_at(dir, kStagesScenario, targets[k], extra_s));
+    if (k == 2) {  // killed in the tensile test: its batch log has the finished dilatometry's results
+      const std::string log = slurp(dir / "run.stdout");
+      CHECK_THAT(log, Catch::Contains("dilatometry -100.0 K: alpha_M = (") && Catch::Contains("alpha_hot_per_K: regression") &&
+                          Catch::Contains("alpha_cold_per_K: regression") && Catch::Contains(" bonds broke, the first at T = "));
+      CHECK_THAT(log, !Catch::Contains("tensile to eps_xx") && !Catch::Contains(" iterations in "));
+    }
     resume_and_compare(dir, kStagesScenario, k == 2);
   }
   // During a checkpoint write, in the dilatometry and in the tensile test.

@@ -484,6 +484,11 @@ json run_from(const dem::Scenario& sc, RunOptions opt, Start start, Clock::time_
   Run run{sc, opt, wall0, start.run_id, start.results, json::array(), start.stepper, ts, history, progress};
   Checkpointer ck(run, start.engine->iteration());
   std::unique_ptr<dem::Engine> engine = std::move(start.engine);
+  // Each stage's result lines as it ends (stdout is line-buffered: a killed run's log holds the
+  // finished stages'); a resumed run's earlier stages first, from its checkpoint's record.
+  if (!opt.quiet)
+    for (std::size_t k = 0; k < start.stage_index && k < run.results["stages"].size(); ++k)
+      print_stage_result(run.results["stages"][k], json());
   for (std::size_t k = start.stage_index; k < sc.stages.size(); ++k) {
     const auto stage_wall0 = Clock::now();
     const bool continued = k == start.stage_index && start.stage.kind != dem::StageKind::none;
@@ -492,6 +497,7 @@ json run_from(const dem::Scenario& sc, RunOptions opt, Start start, Clock::time_
     const auto [written, write_s] = ck.take_counts();
     run.timing_stages.push_back({{"stage", k}, {"type", r["type"]}, {"wall_s", seconds_since(stage_wall0)},
                                  {"checkpoints", written}, {"checkpoint_write_s", write_s}});
+    if (!opt.quiet) print_stage_result(r, run.timing_stages.back());
   }
   snapshots.maybe_write(*engine, true);  // the final state
   ck.final(*engine);
@@ -528,7 +534,6 @@ json run_from(const dem::Scenario& sc, RunOptions opt, Start start, Clock::time_
   write_file_atomically(out / "timings.json", timings.dump(2) + "\n");
 
   if (!opt.quiet) {
-    print_stage_results(summary["stages"], run.timing_stages);
     print_references(summary);
     std::printf("%llu iterations in %.1f s; results in %s\n", static_cast<unsigned long long>(engine->iteration()),
                 wall, out.string().c_str());

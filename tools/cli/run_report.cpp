@@ -74,13 +74,9 @@ void summarise_stage(const json& r, json& summary) {
   }
 }
 
-// One or two lines per stage with its measured values.
-void print_stage_results(const json& stages, const json& timings) {
-  for (std::size_t k = 0; k < stages.size(); ++k) {
-    const json& r = stages[k];
-    json timing;
-    for (const json& t : timings)
-      if (t["stage"] == k) timing = t;
+// One or two lines for a finished stage with its measured values.
+void print_stage_result(const json& r, const json& timing) {
+  {
     if (r["type"] == "dilatometry")
       std::printf("dilatometry %+.1f K: alpha_M = (%.5e, %.5e, %.5e) 1/K, residual force ratio %.2e\n",
                   r["T_end_K"].get<double>() - r["T_start_K"].get<double>(),

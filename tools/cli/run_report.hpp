@@ -16,8 +16,9 @@ namespace thermodem {
 void add_references(const dem::Scenario& sc, double fraction, double T_start_K, nlohmann::json& summary);
 void print_references(const nlohmann::json& summary);
 void summarise_stage(const nlohmann::json& stage_result, nlohmann::json& summary);
-// `timings`: the timings.json entries ("stage": index) of the stages run by this process.
-void print_stage_results(const nlohmann::json& stages, const nlohmann::json& timings);
+// A finished stage's result lines (`stage_result`: its summary.json stage record); `timing`: its
+// timings.json entry when this process ran it (the checkpoints written), else null.
+void print_stage_result(const nlohmann::json& stage_result, const nlohmann::json& timing);
 void write_breaks(const dem::Engine& engine, const std::filesystem::path& file);
 
 }  // namespace thermodem
