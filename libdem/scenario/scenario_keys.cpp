@@ -4,12 +4,11 @@
 #include "scenario/scenario_keys.hpp"
 
 #include "scenario/scenario.hpp"
+#include "scenario/yaml_fields.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <map>
 #include <stdexcept>
-#include <system_error>
 
 namespace dem {
 
@@ -17,13 +16,7 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// Shortest decimal text that reads back as v (as yaml_fields' format_number).
-std::string text(double v) {
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  char buf[64];
-  const auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, v);
-  return ec == std::errc() ? std::string(buf, ptr) : std::to_string(v);
-}
+std::string text(double v) { return scenario_detail::format_number(v); }
 std::string text(std::size_t v) { return std::to_string(v); }
 std::string text(std::uint64_t v, int) { return std::to_string(v); }
 std::string text(bool v, char) { return v ? "true" : "false"; }
@@ -280,15 +273,12 @@ std::vector<ScenarioKey> build_table() {
               text(out.snapshots_every_iterations) + " (none)",
               "ParaView snapshots (`snapshots/*.vtu`) every this many iterations, at each stage start and at the end"),
   };
+  // How the reader's messages state each interval (yaml_fields' Range texts).
   for (ScenarioKey& k : t)
-    if (k.kind == KeyKind::number && k.range_text.empty()) {
-      const bool lo = std::isfinite(k.lo), hi = std::isfinite(k.hi);
-      if (lo && hi)
-        k.range_text = std::string("in ") + (k.lo_open ? "(" : "[") + text(k.lo) + ", " + text(k.hi) +
-                       (k.hi_open ? ")" : "]");
-      else if (lo)
-        k.range_text = (k.lo_open ? "> " : ">= ") + text(k.lo);
-    }
+    if (k.kind == KeyKind::number && k.range_text.empty() && std::isfinite(k.lo))
+      k.range_text = std::isfinite(k.hi) ? scenario_detail::interval(k.lo, k.lo_open, k.hi, k.hi_open).text
+                     : k.lo_open         ? scenario_detail::greater_than(k.lo).text
+                                         : scenario_detail::at_least(k.lo).text;
   return t;
 }
 
