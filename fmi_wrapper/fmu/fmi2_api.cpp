@@ -32,15 +32,22 @@ fmi2Status to_fmi2(Status s) {
   return fmi2Error;
 }
 
-Instance* core_of(fmi2Component c) {
-  auto* i = static_cast<Fmi2Instance*>(c);
-  return i ? i->core.get() : nullptr;
+// The instances fmi2Instantiate handed out and fmi2FreeInstance has not freed.
+using LiveInstances = thermodem::fmu::AddressSet<Fmi2Instance>;
+
+// The instance behind c, or nullptr (the reason on stderr) for a null, freed or foreign pointer.
+Instance* core_of(fmi2Component c, const char* fn) {
+  if (!LiveInstances::contains(c)) {
+    thermodem::fmu::report_unknown_instance(fn, c);
+    return nullptr;
+  }
+  return static_cast<Fmi2Instance*>(c)->core.get();
 }
 
-// Runs `body` on the instance, turning a null instance or an escaped exception into fmi2Error.
+// Runs `body` on the instance, turning an unknown instance or an escaped exception into fmi2Error.
 template <class F>
 fmi2Status guarded(fmi2Component c, const char* fn, F&& body) {
-  Instance* in = core_of(c);
+  Instance* in = core_of(c, fn);
   if (!in) return fmi2Error;
   try {
     return to_fmi2(body(*in));
@@ -113,6 +120,7 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
                                 category.c_str(), "%s", message.c_str());
         },
         loggingOn != fmi2False);
+    LiveInstances::add(inst.get());
     return inst.release();
   } catch (const std::exception& e) {
     say(fmi2Error, "logStatusError", std::string("fmi2Instantiate: ") + e.what());
@@ -120,7 +128,14 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
   }
 }
 
-void fmi2FreeInstance(fmi2Component c) { delete static_cast<Fmi2Instance*>(c); }
+void fmi2FreeInstance(fmi2Component c) {
+  if (!c) return;  // nothing to free
+  if (!LiveInstances::remove(c)) {
+    thermodem::fmu::report_unknown_instance("fmi2FreeInstance", c);
+    return;
+  }
+  delete static_cast<Fmi2Instance*>(c);
+}
 
 fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean /*toleranceDefined*/, fmi2Real /*tolerance*/,
                                fmi2Real startTime, fmi2Boolean stopTimeDefined, fmi2Real stopTime) {

@@ -32,11 +32,18 @@ fmi3Status to_fmi3(Status s) {
   return fmi3Error;
 }
 
+// The instances fmi3InstantiateCoSimulation handed out and fmi3FreeInstance has not freed.
+using LiveInstances = thermodem::fmu::AddressSet<Fmi3Instance>;
+
+// Runs `body` on the instance, turning an unknown instance (null, freed or foreign: the reason
+// on stderr) or an escaped exception into fmi3Error.
 template <class F>
 fmi3Status guarded(fmi3Instance c, const char* fn, F&& body) {
-  auto* i = static_cast<Fmi3Instance*>(c);
-  if (!i || !i->core) return fmi3Error;
-  Instance& in = *i->core;
+  if (!LiveInstances::contains(c)) {
+    thermodem::fmu::report_unknown_instance(fn, c);
+    return fmi3Error;
+  }
+  Instance& in = *static_cast<Fmi3Instance*>(c)->core;
   try {
     return to_fmi3(body(in));
   } catch (const std::exception& e) {
@@ -137,6 +144,7 @@ fmi3Instance fmi3InstantiateCoSimulation(fmi3String instanceName, fmi3String ins
           if (raw->log) raw->log(raw->environment, to_fmi3(s), category.c_str(), message.c_str());
         },
         loggingOn);
+    LiveInstances::add(inst.get());
     return inst.release();
   } catch (const std::exception& e) {
     say(log, env, std::string("fmi3InstantiateCoSimulation: ") + e.what());
@@ -144,7 +152,14 @@ fmi3Instance fmi3InstantiateCoSimulation(fmi3String instanceName, fmi3String ins
   }
 }
 
-void fmi3FreeInstance(fmi3Instance c) { delete static_cast<Fmi3Instance*>(c); }
+void fmi3FreeInstance(fmi3Instance c) {
+  if (!c) return;  // nothing to free
+  if (!LiveInstances::remove(c)) {
+    thermodem::fmu::report_unknown_instance("fmi3FreeInstance", c);
+    return;
+  }
+  delete static_cast<Fmi3Instance*>(c);
+}
 
 fmi3Status fmi3EnterInitializationMode(fmi3Instance c, fmi3Boolean, fmi3Float64, fmi3Float64 startTime,
                                        fmi3Boolean stopTimeDefined, fmi3Float64 stopTime) {

@@ -9,10 +9,8 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
-#include <mutex>
 #include <sstream>
 #include <stdexcept>
-#include <unordered_set>
 
 namespace thermodem::fmu {
 namespace fs = std::filesystem;
@@ -433,34 +431,9 @@ void Instance::restore(const Snapshot& s) {
   refresh_outputs();
 }
 
-namespace {
-struct HandleRegistry {
-  std::mutex mutex;
-  std::unordered_set<const void*> handles;
-};
-HandleRegistry& handle_registry() {
-  static HandleRegistry* r = new HandleRegistry;  // never destroyed: handles may outlive any static
-  return *r;
-}
-}  // namespace
-
-StateHandle::StateHandle() {
-  HandleRegistry& r = handle_registry();
-  const std::lock_guard<std::mutex> lock(r.mutex);
-  r.handles.insert(this);
-}
-
-StateHandle::~StateHandle() {
-  HandleRegistry& r = handle_registry();
-  const std::lock_guard<std::mutex> lock(r.mutex);
-  r.handles.erase(this);
-}
-
-bool StateHandle::exists(const void* p) {
-  HandleRegistry& r = handle_registry();
-  const std::lock_guard<std::mutex> lock(r.mutex);
-  return r.handles.count(p) != 0;
-}
+StateHandle::StateHandle() { AddressSet<StateHandle>::add(this); }
+StateHandle::~StateHandle() { AddressSet<StateHandle>::remove(this); }
+bool StateHandle::exists(const void* p) { return AddressSet<StateHandle>::contains(p); }
 
 StateHandle* Instance::live_state(const char* fn, const void* state) {
   if (!state) {

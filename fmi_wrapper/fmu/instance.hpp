@@ -4,6 +4,7 @@
 // No globals: every instance owns everything it uses.
 #pragma once
 
+#include "fmu/address_set.hpp"
 #include "fmu/snapshot.hpp"
 #include "fmu/variables.hpp"
 #include "stepper/stepper.hpp"
@@ -30,7 +31,7 @@ struct StateHandle {
   std::optional<std::vector<std::byte>> bytes;  // cached serialization
 
   // Every handle of the process (any instance's, live or freed but remembered) is in one
-  // registry, so that a state of another instance is recognised by its address alone.
+  // AddressSet, so that a state of another instance is recognised by its address alone.
   StateHandle();
   ~StateHandle();
   StateHandle(const StateHandle&) = delete;
