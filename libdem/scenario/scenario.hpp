@@ -8,6 +8,7 @@
 #include "core/material.hpp"
 #include "engine/engine.hpp"
 #include "integrator/integrator.hpp"
+#include "probes/guards.hpp"
 #include "virtual_tests/stages.hpp"
 
 #include <filesystem>
@@ -68,6 +69,7 @@ struct Scenario {
   double initial_temperature_K = 293.15;
   std::vector<Stage> stages;
   OutputSpec output;
+  GuardSettings guards;                 // `guards:` (probes/guards.hpp)
   std::optional<ReferencePhases> reference;
 };
 
@@ -75,9 +77,11 @@ struct Scenario {
 // Throws ScenarioError.
 Scenario read_scenario(const std::filesystem::path& file,
                        const std::vector<std::string>& overrides = {});
-// Same from YAML text; `origin` names it in messages, `base_dir` resolves relative paths.
+// Same from YAML text; `origin` names it in messages, `base_dir` resolves relative paths;
+// `overrides`: the KEY=VALUE assignments applied to the text (apply_overrides), quoted by the
+// errors about their keys instead of the re-emitted text's line numbers.
 Scenario parse_scenario(const std::string& yaml_text, const std::string& origin,
-                        const std::filesystem::path& base_dir);
+                        const std::filesystem::path& base_dir, const std::vector<std::string>& overrides = {});
 
 // A calibrated material file on its own (scenarios/materials/*.yaml: a `material:` map and
 // its `calibration:` record), validated as a scenario's `file:` material is. Throws

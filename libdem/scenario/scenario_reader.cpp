@@ -31,7 +31,7 @@ Material read_material(const Context& ctx, const Field& f, const std::string& de
 
 // The `material:` map of a material file's document (`calibration:` beside it is a record).
 Material read_material_document(const fs::path& path, const YAML::Node& root, const std::string& default_name) {
-  const Context inner{path.string()};
+  const Context inner{path.string(), {}};
   const Map top(inner, Field{root, ""}, {"material", "calibration"}, false);
   return read_material(inner, top.required("material"), default_name, path.parent_path());
 }
@@ -389,7 +389,7 @@ std::vector<Stage> read_stages(const Context& ctx, const Field& f, double temper
 Scenario read_root(const Context& ctx, const YAML::Node& root, const fs::path& base_dir) {
   const Map m(ctx, Field{root, ""},
               {"name", "seed", "threads", "sample", "materials", "integrator", "temperature",
-               "stages", "output", "reference"},
+               "stages", "output", "reference", "guards"},
               /*null_is_empty=*/false);
   Scenario s;
   s.name = read_string(ctx, m.required("name"));
@@ -431,6 +431,12 @@ Scenario read_root(const Context& ctx, const YAML::Node& root, const fs::path& b
     if (auto y = o.optional("snapshots_every_iterations"))
       s.output.snapshots_every_iterations = read_count(ctx, *y, 1);
   }
+  if (auto x = m.optional("guards")) {  // thresholds > 0, or inf: that guard off
+    const Map g(ctx, *x, {"escape_fraction", "kinetic_energy_factor", "residual_force_ratio"});
+    if (auto y = g.optional("escape_fraction")) s.guards.escape_fraction = read_positive_or_inf(ctx, *y);
+    if (auto y = g.optional("kinetic_energy_factor")) s.guards.kinetic_energy_factor = read_positive_or_inf(ctx, *y);
+    if (auto y = g.optional("residual_force_ratio")) s.guards.residual_force_ratio = read_positive_or_inf(ctx, *y);
+  }
   return s;
 }
 
@@ -471,8 +477,8 @@ std::size_t count_documents(const std::string& yaml_text) {
 }  // namespace
 
 Scenario parse_scenario(const std::string& yaml_text, const std::string& origin,
-                        const fs::path& base_dir) {
-  const Context ctx{origin};
+                        const fs::path& base_dir, const std::vector<std::string>& overrides) {
+  const Context ctx{origin, overrides};
   std::size_t documents = 0;
   YAML::Node root;
   try {
@@ -509,7 +515,7 @@ ScheduleStage read_schedule_file(const fs::path& file) {
     s.file = file.string();
     return s;
   }
-  const Context ctx{file.string()};
+  const Context ctx{file.string(), {}};
   YAML::Node root;
   try {
     root = YAML::LoadFile(file.string());
@@ -579,7 +585,7 @@ Scenario read_scenario(const fs::path& file, const std::vector<std::string>& ove
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (in.bad()) throw ScenarioError(file.string() + ": error reading the scenario file");
   Scenario s = parse_scenario(apply_overrides(text, overrides, file.string()), file.string(),
-                              file.parent_path());
+                              file.parent_path(), overrides);
   s.file = file;
   return s;
 }

@@ -114,7 +114,7 @@ bool is_replicate_key(const std::string& key) {
 Sweep read_sweep(const fs::path& file, const std::vector<std::string>& extra_set) {
   Sweep sw;
   sw.file = file;
-  const Context ctx{file.string()};
+  const Context ctx{file.string(), {}};
   std::error_code ec;
   if (!fs::is_regular_file(file, ec)) throw ScenarioError(file.string() + ": sweep file not found");
   YAML::Node root;

@@ -58,7 +58,22 @@ const std::string& plain_scalar(const Context& ctx, const Field& f, const std::s
 }  // namespace
 
 void fail(const Context& ctx, const YAML::Node& where, const std::string& message) {
-  throw ScenarioError(ctx.origin + ": " + message + line_suffix(where));
+  if (ctx.overrides.empty()) throw ScenarioError(ctx.origin + ": " + message + line_suffix(where));
+  // The longest override key the message's key path starts with (at a key boundary).
+  const std::string* best = nullptr;
+  std::size_t best_length = 0;
+  for (const std::string& o : ctx.overrides) {
+    const std::size_t eq = o.find('=');
+    if (eq == std::string::npos || eq == 0) continue;
+    const std::string key = o.substr(0, eq);
+    if (message.compare(0, key.size(), key) != 0) continue;
+    const char next = message.size() > key.size() ? message[key.size()] : ' ';
+    if ((next == ' ' || next == ':' || next == '.' || next == '[' || next == ',') && key.size() > best_length) {
+      best = &o;
+      best_length = key.size();
+    }
+  }
+  throw ScenarioError(ctx.origin + ": " + message + (best ? " (from --set '" + *best + "')" : std::string()));
 }
 
 std::string describe(const YAML::Node& node) {

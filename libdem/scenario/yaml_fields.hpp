@@ -18,6 +18,10 @@ namespace dem::scenario_detail {
 // Where the text came from, for messages.
 struct Context {
   std::string origin;
+  // The KEY=VALUE overrides (--set) applied to the text: its lines are those of the re-emitted
+  // YAML, not of a file, so an error quotes the override of its key instead of a line, and
+  // gives no line for another key.
+  std::vector<std::string> overrides;
 };
 
 // A value in the tree and its full key path, e.g. "stages[1].tensile.max_strain".
@@ -26,7 +30,9 @@ struct Field {
   std::string path;
 };
 
-// Throws ScenarioError "<origin>: <message> (line N)", the line taken from `where` if known.
+// Throws ScenarioError "<origin>: <message> (line N)", the line taken from `where` if known;
+// with overrides, "<origin>: <message> (from --set 'KEY=VALUE')" when the message is about KEY
+// or a key under it (it starts with that key path).
 [[noreturn]] void fail(const Context& ctx, const YAML::Node& where, const std::string& message);
 
 // How a node reads in a message: the scalar as written ("abc" quoted if it was quoted),

@@ -39,6 +39,9 @@ TEST_CASE("the bundled default cools a two-phase sample that cracks and softens"
   // The frozen damaged sample is softer than the lower Hashin-Shtrikman bound (Figure 15).
   CHECK(s["E_M_Pa"].get<double>() < s["E_lower_Pa"].get<double>());
   CHECK(s.contains("selsing_pressure_Pa"));
+  // No physics guard doubts it (docs/reliability.md): its windows lie inside the cooling, its
+  // relaxation ends at a residual force ratio far below 0.05, nothing flies off.
+  CHECK(s["warnings"] == json::array());
 }
 
 TEST_CASE("free_expansion, short: alpha_M = alpha_mu within 1 percent on each axis", "[cli][scenario]") {

@@ -9,6 +9,7 @@
 #include "cli/run_stream.hpp"
 #include "cli/snapshots.hpp"
 #include "cli/timeseries.hpp"
+#include "probes/guards.hpp"
 #include "probes/probes.hpp"
 #include "checkpoints/sample_file.hpp"
 #include "setup/scenario_setup.hpp"
@@ -132,6 +133,132 @@ struct Start {
   bool restore_timeseries = false, restore_history = false, restore_snapshots = false;
 };
 
+// The physics guards of a run (libdem/probes/guards.hpp, thresholds: the scenario's `guards:`).
+// Fatal faults stop the run (PhysicsFault: exit 1) and are looked for at every time-series
+// interval (iterations that are multiples of output.every_iterations), after every advance of
+// a schedule stage, at the end of every stage and before every checkpoint, so that no checkpoint
+// and no summary holds a state that failed them. Doubtful states are warnings: a line on stderr
+// and an object in the run's record (its checkpoints carry it to a resumed run), then in
+// summary.json's `warnings`: {stage, stage_type, iteration, quantity, value, threshold, message}.
+// A warning is recorded once per stage and quantity (the first time), so that a resumed run
+// reports what the uninterrupted one does.
+class Guards {
+ public:
+  Guards(const dem::Scenario& sc, Progress& progress)
+      : sc_(sc), progress_(progress), every_(std::max<std::size_t>(sc.output.every_iterations, 1)) {}
+  // The run's record, where the warnings go (its "warnings", created with the first).
+  void record_in(json& results) { results_ = &results; }
+
+  // Stage k (of kind `name`) starts or resumes on `engine`.
+  void stage(std::size_t k, const char* name, const dem::Engine& engine) {
+    stage_ = k;
+    name_ = name;
+    // The loads' largest values over the scenario's stages (EnergyGuard): the temperatures
+    // they go through, the tensile tests' strains.
+    double T = sc_.initial_temperature_K, dT = 0, strain = 0;
+    auto reach = [&](double T_K) { dT = std::max(dT, std::fabs(T_K - engine.reference_temperature())); };
+    reach(T);
+    for (const dem::Stage& s : sc_.stages) {
+      if (const auto* d = std::get_if<dem::DilatometryStage>(&s)) reach(T += d->delta_T_K);
+      if (const auto* t = std::get_if<dem::TensileStage>(&s)) strain = std::max(strain, t->max_strain);
+      if (const auto* st = std::get_if<dem::ScheduleStage>(&s))
+        for (const dem::SchedulePoint& p : st->points) reach(T = p.T_K);
+    }
+    energy_.emplace(engine, dT, strain);
+  }
+  // After an iteration of a virtual-test stage: the checks at the time-series interval.
+  void after_iteration(const dem::Engine& engine) {
+    if (engine.iteration() % every_ == 0) check(engine);
+  }
+  // Every check: the fatal ones, then the kinetic energy against its bound.
+  void check(const dem::Engine& engine) {
+    check_fatal(engine);
+    const double factor = sc_.guards.kinetic_energy_factor;
+    if (!energy_ || !std::isfinite(factor)) return;
+    const double ke = engine.kinetic_energy();
+    const double bound = energy_->bound(engine);
+    if (ke > factor * bound)
+      warn(engine.iteration(), "kinetic_energy_J", ke, factor * bound,
+           "kinetic energy " + num(ke) + " J exceeds guards.kinetic_energy_factor " + num(factor) +
+               " times the most elastic energy the loads can store (" + num(bound) + " J at T = " +
+               num(engine.temperature()) + " K, box strain " + num(energy_->box_strain(engine)) +
+               "): energy is being created (a time step or a load too large?)");
+  }
+  // The fatal checks only (before a checkpoint is written); throws PhysicsFault naming the stage.
+  void check_fatal(const dem::Engine& engine) {
+    try {
+      dem::check_state(engine, sc_.guards.escape_fraction);
+    } catch (const dem::PhysicsFault& e) {
+      progress_.finish();
+      throw dem::PhysicsFault("stage " + std::to_string(stage_) + " (" + name_ + "), " + e.what() +
+                              "; the run stopped" + (last_checkpoint_.empty() ? ", no checkpoint written of it"
+                                                                             : "; the last good checkpoint is " +
+                                                                                   last_checkpoint_.string()));
+    }
+  }
+  void checkpoint_written(const fs::path& file) { last_checkpoint_ = file; }
+
+  // The end of a dilatometry stage: its regression windows against the range it ran through,
+  // and its relaxation.
+  void dilatometry_end(const dem::Engine& engine, const dem::DilatometryStage& d, const dem::DilatometryResult& r) {
+    const double T_lo = std::min(r.T_start_K, r.T_end_K), T_hi = std::max(r.T_start_K, r.T_end_K);
+    // The ramp's temperatures are T_start + k dT (its last increment shorter): a window edge
+    // within one increment of the range's ends is inside it.
+    const double tol = d.dT_per_iteration_K;
+    for (const dem::AlphaFitResult& f : r.fits) {
+      const double lo = std::min(f.fit.from_K, f.fit.to_K), hi = std::max(f.fit.from_K, f.fit.to_K);
+      const std::string window = "regression " + f.fit.key + " over [" + num(lo) + ", " + num(hi) + "] K";
+      const std::string range = "the stage's temperature range [" + num(T_lo) + ", " + num(T_hi) + "] K";
+      if (f.points < 2) {
+        warn(engine.iteration(), "fits." + f.fit.key + ".points", static_cast<double>(f.points), 2,
+             window + " holds " + std::to_string(f.points) + " point" + (f.points == 1 ? "" : "s") + " of " + range +
+                 " (at least 2 needed): its alpha_M (" + num(f.alpha_M.mean()) + " 1/K) is not a measurement");
+        continue;
+      }
+      const double outside = std::max(0.0, T_lo - lo) + std::max(0.0, hi - T_hi);
+      if (outside > tol)
+        warn(engine.iteration(), "fits." + f.fit.key + ".outside_K", outside, tol,
+             window + " reaches " + num(outside) + " K outside " + range + ": the regression covers only [" +
+                 num(std::max(lo, T_lo)) + ", " + num(std::min(hi, T_hi)) + "] K (" + std::to_string(f.points) +
+                 " points)");
+    }
+    const double limit = sc_.guards.residual_force_ratio;
+    if (r.residual_force_ratio > limit)
+      warn(engine.iteration(), "residual_force_ratio", r.residual_force_ratio, limit,
+           "the relaxation ended with residual force ratio " + num(r.residual_force_ratio) + " above " +
+               "guards.residual_force_ratio " + num(limit) + " (" + std::to_string(d.relax_iterations) +
+               " relax_iterations): the sample is not at rest, its alpha_M is read off a moving state");
+  }
+
+ private:
+  static std::string num(double v) {
+    char s[40];
+    std::snprintf(s, sizeof s, "%.6g", v);
+    return s;
+  }
+  void warn(std::uint64_t iteration, const std::string& quantity, double value, double threshold,
+            const std::string& message) {
+    json& list = (*results_)["warnings"];
+    if (!list.is_array()) list = json::array();
+    for (const json& w : list)
+      if (w["stage"] == stage_ && w["quantity"] == quantity) return;  // once per stage and quantity
+    list.push_back({{"stage", stage_}, {"stage_type", name_}, {"iteration", iteration}, {"quantity", quantity},
+                    {"value", value}, {"threshold", threshold}, {"message", message}});
+    progress_.finish();
+    std::fprintf(stderr, "thermodem: warning: stage %zu (%s), iteration %llu: %s\n", stage_, name_.c_str(),
+                 static_cast<unsigned long long>(iteration), message.c_str());
+  }
+
+  const dem::Scenario& sc_;
+  json* results_ = nullptr;
+  Progress& progress_;
+  std::size_t every_;
+  std::size_t stage_ = 0;
+  std::string name_ = "start";
+  std::optional<dem::EnergyGuard> energy_;
+  fs::path last_checkpoint_;
+};
+
 // What a run carries from stage to stage: options, outputs, checkpoints.
 struct Run {
   const dem::Scenario& sc;
@@ -146,6 +273,7 @@ struct Run {
   TimeSeries& ts;
   HistoryLog& history;
   Progress& progress;
+  Guards& guards;
 };
 
 // Writes a run's checkpoints and prunes the numbered ones to the newest K.
@@ -218,6 +346,7 @@ class Checkpointer {
 
   void write(std::size_t k, const dem::Engine& e, const dem::StepperState* st, const dem::StageState& s,
              const fs::path& file) {
+    run_.guards.check_fatal(e);  // no checkpoint of a state that fails the guards
     const auto t0 = Clock::now();
     dem::Checkpoint c;
     c.code_version = THERMODEM_VERSION;
@@ -239,6 +368,7 @@ class Checkpointer {
     c.meta.scenario_directory = run_.opt.scenario_directory.string();
     c.meta.run_id = run_.run_id;
     dem::write_checkpoint(c, file);
+    run_.guards.checkpoint_written(file);
     last_write_ = Clock::now();
     write_seconds_ += std::chrono::duration<double>(last_write_ - t0).count();
     ++written_;
@@ -343,6 +473,7 @@ template <class R>
 void run_steps(Run& run, Checkpointer& ck, std::size_t k, dem::Engine& engine, R& runner) {
   while (!runner.done()) {
     const char* part = runner.step();
+    run.guards.after_iteration(engine);
     observe(run, engine, part, runner.fraction());
     ck.after_step(k, engine, nullptr, runner.state(), runner.done());
   }
@@ -358,6 +489,7 @@ json run_stage(Run& run, Checkpointer& ck, std::size_t k, std::unique_ptr<dem::E
   const dem::StageKind kind = kind_of(stage);
   const char* name = dem::stage_kind_name(kind);
   run.progress.stage(k, run.sc.stages.size(), name, later_iterations(run.sc, k, *engine));
+  run.guards.stage(k, name, *engine);
   if (resume) {
     run.ts.resume_stage(name, resume->length_start, resume->T_start_K);
     ck.stage_resumed(resume->master_time_s);
@@ -370,14 +502,19 @@ json run_stage(Run& run, Checkpointer& ck, std::size_t k, std::unique_ptr<dem::E
   if (const auto* d = std::get_if<dem::DilatometryStage>(&stage)) {
     dem::DilatometryRun r(*engine, *d, resume);
     run_steps(run, ck, k, *engine, r);
-    j = dilatometry_json(r.result());
+    run.guards.check(*engine);
+    const dem::DilatometryResult result = r.result();
+    run.guards.dilatometry_end(*engine, *d, result);
+    j = dilatometry_json(result);
   } else if (const auto* t = std::get_if<dem::TensileStage>(&stage)) {
     dem::TensileRun r(*engine, *t, resume);
     run_steps(run, ck, k, *engine, r);
+    run.guards.check(*engine);
     j = tensile_json(r.finish(), *t);
   } else if (const auto* rs = std::get_if<dem::RelaxStage>(&stage)) {
     dem::RelaxRun r(*engine, *rs, resume);
     run_steps(run, ck, k, *engine, r);
+    run.guards.check(*engine);
     j = {{"type", "relax"}, {"iterations", rs->iterations}};
   } else {
     const auto& st = std::get<dem::ScheduleStage>(stage);
@@ -395,6 +532,7 @@ json run_stage(Run& run, Checkpointer& ck, std::size_t k, std::unique_ptr<dem::E
     dem::ScheduleRun r(*stepper, st, resume);
     while (!r.done()) {
       r.step();
+      run.guards.check(stepper->engine());
       run.ts.write(stepper->engine(), name);
       run.history.add(k, stepper->last_record());
       const dem::StepperOutputs o = stepper->outputs();
@@ -481,7 +619,9 @@ json run_from(const dem::Scenario& sc, RunOptions opt, Start start, Clock::time_
   }
 
   Progress progress(opt.progress);
-  Run run{sc, opt, wall0, start.run_id, start.results, json::array(), start.stepper, ts, history, progress};
+  Guards guards(sc, progress);
+  Run run{sc, opt, wall0, start.run_id, start.results, json::array(), start.stepper, ts, history, progress, guards};
+  guards.record_in(run.results);
   Checkpointer ck(run, start.engine->iteration());
   std::unique_ptr<dem::Engine> engine = std::move(start.engine);
   for (std::size_t k = start.stage_index; k < sc.stages.size(); ++k) {
@@ -509,6 +649,7 @@ json run_from(const dem::Scenario& sc, RunOptions opt, Start start, Clock::time_
   summary["critical_time_step_s"] = engine->critical().dt_s;
   summary["stages"] = run.results["stages"];
   summary["damage"] = bond_count ? static_cast<double>(engine->broken_bonds()) / static_cast<double>(bond_count) : 0.0;
+  summary["warnings"] = run.results.value("warnings", json::array());  // the guards' (Guards, above)
   write_file_atomically(out / "summary.json", summary.dump(2) + "\n");
 
   // What differs between two runs of the same physics: timings.json.
@@ -530,6 +671,8 @@ json run_from(const dem::Scenario& sc, RunOptions opt, Start start, Clock::time_
   if (!opt.quiet) {
     print_stage_results(summary["stages"], run.timing_stages);
     print_references(summary);
+    if (const std::size_t n = summary["warnings"].size())
+      std::printf("%zu warning%s (above, and in summary.json \"warnings\")\n", n, n == 1 ? "" : "s");
     std::printf("%llu iterations in %.1f s; results in %s\n", static_cast<unsigned long long>(engine->iteration()),
                 wall, out.string().c_str());
   }

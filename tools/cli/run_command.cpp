@@ -65,7 +65,7 @@ void add_continue_options(CLI::App& cmd, ContinueArgs& a) {
 
 dem::Scenario scenario_to_run(const std::string& file, const std::vector<std::string>& sets) {
   return file.empty() ? dem::parse_scenario(dem::apply_overrides(kDefaultScenario, sets, kDefaultScenarioName),
-                                            kDefaultScenarioName, ".")
+                                            kDefaultScenarioName, ".", sets)
                       : dem::read_scenario(file, sets);
 }
 

@@ -1,0 +1,74 @@
+// Physics guards (issue 21): checks of a running engine's state that tell a run gone wrong from
+// a result. They read the state only (the engine's bits do not change) and cost one pass over
+// the elements, so a driver runs them at its output interval, before every checkpoint it
+// writes and at the end of every stage, never per bond in the iteration loop.
+//
+// Fatal faults (check_state() throws PhysicsFault): a non-finite temperature, position,
+// velocity, angular velocity, force or torque; an element further outside the sample's box
+// than GuardSettings::escape_fraction of the box side. Doubtful states are the caller's to
+// report as warnings: kinetic energy above GuardSettings::kinetic_energy_factor times
+// loading_energy_bound(), a relaxation ending above GuardSettings::residual_force_ratio.
+#pragma once
+
+#include "engine/engine.hpp"
+
+#include <stdexcept>
+#include <string>
+
+namespace dem {
+
+// The thresholds (scenario key `guards:`, docs/reliability.md). +inf switches a guard off.
+struct GuardSettings {
+  // An element whose centre lies further outside the sample's box [box_min, box_max] than this
+  // fraction of the box side along that axis has left the sample: fatal. 10 %: thermal strains
+  // (|alpha dT| < 1 %) and the tensile tests' strains (< 1 %) move the faces by far less, a
+  // broken-off fragment drifting at the speeds a damped quasi-static run has does not get there,
+  // an element thrown out by an instability does.
+  double escape_fraction = 0.1;
+  // Kinetic energy above this factor times loading_energy_bound(): a warning (see there).
+  double kinetic_energy_factor = 10.0;
+  // A dilatometry's relaxation ending with residual_force_ratio (largest unbalanced element
+  // force over the mean blocked thermal bond force) above this: a warning (not relaxed: its
+  // alpha_M is read off a sample still moving).
+  double residual_force_ratio = 0.05;
+};
+
+// A fatal fault of the state; the message names the iteration, the element (and the bond where
+// one is the source), the quantity and its value.
+struct PhysicsFault : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Throws PhysicsFault for the first fatal fault found (temperature, then elements in index
+// order: position, velocity, angular velocity, force, torque, then the escape test).
+void check_state(const Engine& engine, double escape_fraction);
+
+// The most elastic energy the loads can store in the bonds [J], against which kinetic energy is
+// judged. Every bond deformed affinely by the largest free-length change the temperature makes
+// (alpha_max dT, dT the largest |T - T0| of the run) plus the largest strain of the box (eps)
+// stores E = sum_b k_axial,b l0,b^2 (alpha_max dT + eps)^2 / 2. By the principle of minimum
+// potential energy the equilibrium under those loads stores no more than that (elements moving
+// away from the blocked configuration only release energy), and the mechanical energy (kinetic
+// + elastic) grows only by what the loads put in: damping and bond breaks take energy out. A
+// kinetic energy many times E is therefore not stored energy released but energy the
+// integration created (an unstable time step, a corrupted state) or an absurd load.
+// dT and eps are the largest the run will reach (given: from its scenario's stages), or the
+// current ones when larger (|T - T0| now; the box strain from the face sets, eq. 18-20, relative
+// to the state at bonding), so the bound does not depend on where a run was resumed. A strain
+// of 1e-12, four orders above the round-off of positions, is added so that a sample at rest at
+// T0 (E = 0) does not warn of round-off motion.
+class EnergyGuard {
+ public:
+  EnergyGuard(const Engine& engine, double max_temperature_offset_K, double max_strain);
+  double bound(const Engine& engine) const;  // E above [J]
+  // Largest |L_a / L_a,bonding - 1| over the axes.
+  double box_strain(const Engine& engine) const;
+
+ private:
+  double stiffness_sum_ = 0;  // sum_b k_axial l0^2 / 2 [J]
+  double alpha_max_ = 0;      // [1/K]
+  double dT_max_ = 0, strain_max_ = 0;
+  Vec3 length_at_bonding_ = Vec3::Ones();
+};
+
+}  // namespace dem
