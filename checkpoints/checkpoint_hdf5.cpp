@@ -1,6 +1,7 @@
 // The HDF5 encoding of a checkpoint, writing side (FORMAT.md, "Checkpoint"): a visitor of
 // checkpoint_fields::visit that turns each field into a dataset.
 #include "checkpoints/checkpoint.hpp"
+#include "checkpoints/atomic_write.hpp"
 #include "checkpoints/checkpoint_fields.hpp"
 #include "checkpoints/checkpoint_testing.hpp"
 #include "checkpoints/hdf5_support.hpp"
@@ -181,41 +182,15 @@ void write_file(const Checkpoint& c, const fs::path& file, const fs::path& shown
   check(f.close() >= 0, "closing");
 }
 
-// Flushes a file or folder to the disk; 0, or the errno of the failure.
-int sync_path(const fs::path& p, int flags) {
-  const int fd = ::open(p.c_str(), flags);
-  if (fd < 0) return errno;
-  const int err = ::fsync(fd) == 0 ? 0 : errno;
-  ::close(fd);
-  return err;
-}
-
 }  // namespace
 
 void write_checkpoint(const Checkpoint& c, const fs::path& file) {
   const Hdf5Use hdf5_use;
-  fs::path tmp = file;
-  tmp += ".tmp-" + std::to_string(static_cast<long long>(::getpid()));
-  std::error_code ec;
   try {
-    write_file(c, tmp, file, detail::CheckpointDefects{});
-    // Durable before the rename makes it visible under the final name.
-    if (const int err = sync_path(tmp, O_RDONLY))
-      throw CheckpointError(file.string() + ": cannot write: fsync of " + tmp.string() + " failed: " +
-                            std::strerror(err));
-  } catch (...) {
-    fs::remove(tmp, ec);
-    throw;
+    write_atomically(file, [&](const fs::path& tmp) { write_file(c, tmp, file, detail::CheckpointDefects{}); });
+  } catch (const AtomicWriteError& e) {
+    throw CheckpointError(e.what());
   }
-  fs::rename(tmp, file, ec);
-  if (ec) {
-    std::error_code ignored;
-    fs::remove(tmp, ignored);
-    throw CheckpointError(file.string() + ": cannot write: renaming " + tmp.string() + " failed: " + ec.message());
-  }
-  fs::path folder = file.parent_path();
-  if (folder.empty()) folder = ".";
-  sync_path(folder, O_RDONLY | O_DIRECTORY);  // the rename itself; best effort
 }
 
 namespace detail {

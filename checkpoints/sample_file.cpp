@@ -1,4 +1,5 @@
 #include "checkpoints/sample_file.hpp"
+#include "checkpoints/atomic_write.hpp"
 #include "checkpoints/hdf5_support.hpp"
 
 #include <fcntl.h>
@@ -281,26 +282,10 @@ void write_file(const SampleGeometry& s, const fs::path& file, int version,
 void write_sample(const SampleGeometry& s, const fs::path& file) {
   validate(s, file, "cannot write: ");
   const Hdf5Use hdf5_use;
-  fs::path tmp = file;
-  tmp += ".tmp-" + std::to_string(static_cast<long long>(::getpid()));
-  std::error_code ec;
   try {
-    Writer(file, {}).write(s, tmp, kSampleFormatVersion);
-  } catch (...) {
-    fs::remove(tmp, ec);
-    throw;
-  }
-  // Make the data durable before the rename makes it visible under the final name.
-  const int fd = ::open(tmp.c_str(), O_RDONLY);
-  if (fd >= 0) {
-    ::fsync(fd);
-    ::close(fd);
-  }
-  fs::rename(tmp, file, ec);
-  if (ec) {
-    std::error_code ignored;
-    fs::remove(tmp, ignored);
-    fail(file, "cannot write: renaming " + tmp.string() + " failed: " + ec.message());
+    write_atomically(file, [&](const fs::path& tmp) { Writer(file, {}).write(s, tmp, kSampleFormatVersion); });
+  } catch (const AtomicWriteError& e) {
+    throw SampleFileError(e.what());
   }
 }
 

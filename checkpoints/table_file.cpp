@@ -1,5 +1,6 @@
 #include "checkpoints/table_file.hpp"
 
+#include "checkpoints/atomic_write.hpp"
 #include "checkpoints/hdf5_support.hpp"
 
 #include <algorithm>
@@ -73,20 +74,9 @@ void write_table_hdf5(const std::filesystem::path& file, const std::string& titl
                       const std::vector<TableColumn>& columns, const std::vector<TextColumn>& text,
                       const std::string& group) {
   const hdf5::Hdf5Use hdf5_use;
-  std::filesystem::path tmp = file;
-  tmp += ".tmp-" + std::to_string(static_cast<long long>(::getpid()));
-  std::error_code ec;
-  try {
+  write_atomically(file, [&](const std::filesystem::path& tmp) {
     write_file(Reporter{file.string()}, tmp, title, columns, text, group);
-  } catch (...) {
-    std::filesystem::remove(tmp, ec);
-    throw;
-  }
-  std::filesystem::rename(tmp, file, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw std::runtime_error(file.string() + ": cannot write: renaming the temporary file failed");
-  }
+  });
 }
 
 }  // namespace dem

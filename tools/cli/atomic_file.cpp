@@ -1,16 +1,16 @@
 #include "cli/atomic_file.hpp"
 
+#include "checkpoints/atomic_write.hpp"
+
 #include <stdexcept>
 #include <system_error>
-#include <unistd.h>
 
 namespace thermodem {
 
 AtomicFile::AtomicFile(std::filesystem::path target)
-    : target_(std::move(target)),
-      temp_(target_.string() + ".tmp-" + std::to_string(::getpid())) {
+    : target_(std::move(target)), temp_(dem::temporary_path(target_)) {
   out_.open(temp_, std::ios::binary | std::ios::trunc);
-  if (!out_) throw std::runtime_error("cannot write " + temp_.string());
+  if (!out_) throw std::runtime_error(target_.string() + ": cannot write: creating " + temp_.string() + " failed");
   out_.precision(17);
 }
 
@@ -26,17 +26,13 @@ void AtomicFile::commit() {
   out_.flush();
   const bool good = static_cast<bool>(out_);
   out_.close();
-  if (!good) throw std::runtime_error("write failed: " + temp_.string());
-  std::error_code ec;
-  std::filesystem::rename(temp_, target_, ec);
-  if (ec) throw std::runtime_error("cannot rename " + temp_.string() + " to " + target_.string() + ": " + ec.message());
+  if (!good) throw std::runtime_error(target_.string() + ": cannot write: writing " + temp_.string() + " failed");
+  dem::commit_temporary(temp_, target_);  // fsync, rename, fsync of the folder (throws AtomicWriteError)
   committed_ = true;
 }
 
 void write_file_atomically(const std::filesystem::path& target, const std::string& text) {
-  AtomicFile f(target);
-  f.stream() << text;
-  f.commit();
+  dem::write_atomically(target, text);
 }
 
 }  // namespace thermodem

@@ -1,5 +1,6 @@
-// Output files that never leave a half-written file in place of a good one: written to a
-// temporary name in the same folder, flushed, then renamed over the target.
+// Output files that never leave a half-written file in place of a good one, streamed: the
+// project's one atomic write (checkpoints/atomic_write.hpp: temporary file, fsync checked,
+// rename, folder synced) behind an std::ostream.
 #pragma once
 
 #include <filesystem>
@@ -16,7 +17,8 @@ class AtomicFile {
   AtomicFile& operator=(const AtomicFile&) = delete;
 
   std::ostream& stream() { return out_; }
-  // Flushes, closes and renames onto the target. Throws std::runtime_error on failure.
+  // Flushes, closes, fsyncs and renames onto the target, then fsyncs the folder. Throws
+  // std::runtime_error (dem::AtomicWriteError) naming the target and the step on failure.
   void commit();
 
  private:
@@ -25,7 +27,7 @@ class AtomicFile {
   bool committed_ = false;
 };
 
-// Writes `text` to `target` atomically.
+// Writes `text` to `target` atomically (dem::write_atomically).
 void write_file_atomically(const std::filesystem::path& target, const std::string& text);
 
 }  // namespace thermodem

@@ -1,5 +1,7 @@
 #include "cli/run_stream.hpp"
 
+#include "checkpoints/atomic_write.hpp"
+
 #include "checkpoints/table_file.hpp"
 #include "core/fnv1a.hpp"
 
@@ -172,10 +174,7 @@ void RunStream::commit() {
     fail("cannot close", partial_);
   }
   fd_ = -1;
-  std::error_code ec;
-  fs::rename(partial_, target_, ec);
-  if (ec) throw std::runtime_error("cannot rename " + partial_.string() + " to " + target_.string() + ": " + ec.message());
-  sync_folder(target_.parent_path());
+  dem::commit_temporary(partial_, target_, /*keep_on_failure=*/true);  // the one atomic rename (checkpoints/atomic_write)
 }
 
 void write_csv_as_hdf5(const fs::path& csv, const fs::path& h5, const std::string& group, const std::string& title,

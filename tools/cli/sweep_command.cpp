@@ -2,6 +2,7 @@
 // its folder prepared (the finished runs kept), its runs N at a time as child processes
 // (sweep_runs.hpp, sweep_schedule.hpp), the same under `mpirun -np N` (sweep_comm.hpp), its
 // tables (sweep_tables.hpp) and its closing report.
+#include "checkpoints/atomic_write.hpp"
 #include "cli/commands.hpp"
 #include "cli/atomic_file.hpp"
 #include "cli/sweep_comm.hpp"
@@ -106,9 +107,9 @@ class Inputs {
     const std::string name = file.stem().string() + "-" + content_hash(read_file(file)) + file.extension().string();
     fs::create_directories(dir_);
     if (!fs::is_regular_file(dir_ / name, ec)) {
-      const fs::path tmp = dir_ / (name + ".tmp-" + std::to_string(::getpid()));
-      fs::copy_file(file, tmp, fs::copy_options::overwrite_existing);
-      fs::rename(tmp, dir_ / name);
+      dem::write_atomically(dir_ / name, [&](const fs::path& tmp) {
+        fs::copy_file(file, tmp, fs::copy_options::overwrite_existing);
+      });
     }
     names_[file] = name;
     return "../../inputs/" + name;
