@@ -54,7 +54,7 @@ double InputSchedule::value(std::size_t c, double t) const {
 
 InputSchedule read_input_schedule(const fs::path& csv) {
   std::ifstream in(csv);
-  if (!in) throw MasterError(csv.string() + ": cannot read the schedule");
+  if (!in) throw MasterInputError(csv.string() + ": cannot read the schedule");
   std::string line;
   std::size_t line_no = 0;
   std::vector<std::string> header;
@@ -65,18 +65,18 @@ InputSchedule read_input_schedule(const fs::path& csv) {
       break;
     }
   }
-  if (header.size() < 2) throw MasterError(csv.string() + ": a header `time [s],NAME [unit],...` is needed");
+  if (header.size() < 2) throw MasterInputError(csv.string() + ": a header `time [s],NAME [unit],...` is needed");
   const auto [tname, tunit] = name_and_unit(header[0]);
-  if (tname != "time") throw MasterError(csv.string() + ":" + std::to_string(line_no) + ": the first column must be `time [s]`, got '" + header[0] + "'");
+  if (tname != "time") throw MasterInputError(csv.string() + ":" + std::to_string(line_no) + ": the first column must be `time [s]`, got '" + header[0] + "'");
   double t_scale = 1;
   if (tunit == "min") t_scale = 60;
   else if (tunit == "h") t_scale = 3600;
-  else if (!tunit.empty() && tunit != "s") throw MasterError(csv.string() + ": time unit '" + tunit + "' (s, min or h)");
+  else if (!tunit.empty() && tunit != "s") throw MasterInputError(csv.string() + ": time unit '" + tunit + "' (s, min or h)");
   InputSchedule s;
   std::vector<double> scale(header.size(), 1.0), offset(header.size(), 0.0);
   for (std::size_t k = 1; k < header.size(); ++k) {
     auto [n, u] = name_and_unit(header[k]);
-    if (n.empty()) throw MasterError(csv.string() + ": column " + std::to_string(k + 1) + " has no name");
+    if (n.empty()) throw MasterInputError(csv.string() + ": column " + std::to_string(k + 1) + " has no name");
     if (n == "T" && u == "C") offset[k] = 273.15;
     s.names.push_back(n);
   }
@@ -86,7 +86,7 @@ InputSchedule read_input_schedule(const fs::path& csv) {
     if (trim(line).empty() || trim(line)[0] == '#') continue;
     const auto cells = split(line);
     if (cells.size() != header.size())
-      throw MasterError(csv.string() + ":" + std::to_string(line_no) + ": " + std::to_string(cells.size()) +
+      throw MasterInputError(csv.string() + ":" + std::to_string(line_no) + ": " + std::to_string(cells.size()) +
                         " values, the header has " + std::to_string(header.size()));
     std::vector<double> row;
     for (const std::string& c : cells) {
@@ -98,16 +98,17 @@ InputSchedule read_input_schedule(const fs::path& csv) {
         used = 0;
       }
       if (used == 0 || used != c.size() || !std::isfinite(x))
-        throw MasterError(csv.string() + ":" + std::to_string(line_no) + ": '" + c + "' is not a finite number");
+        throw MasterInputError(csv.string() + ":" + std::to_string(line_no) + ": '" + c + "' is not a finite number");
       row.push_back(x);
     }
     const double t = row[0] * t_scale;
     if (!s.t_s.empty() && !(t > s.t_s.back()))
-      throw MasterError(csv.string() + ":" + std::to_string(line_no) + ": times must increase strictly");
+      throw MasterInputError(csv.string() + ":" + std::to_string(line_no) + ": `time` " + num(t) +
+                             " s after " + num(s.t_s.back()) + " s: times must increase strictly");
     s.t_s.push_back(t);
     for (std::size_t k = 1; k < row.size(); ++k) s.columns[k - 1].push_back(row[k] + offset[k]);
   }
-  if (s.t_s.size() < 2) throw MasterError(csv.string() + ": at least two rows are needed");
+  if (s.t_s.size() < 2) throw MasterInputError(csv.string() + ": at least two rows are needed");
   return s;
 }
 
@@ -118,12 +119,25 @@ void check(Instance& in, Status s, const std::string& what) {
     throw MasterError(what + " failed (" + status_name(s) + "): " + in.last_error());
 }
 
+// The names of md's variables of the given causalities, comma-separated.
+std::string names_of(const ModelDescription& md, std::initializer_list<const char*> causalities) {
+  std::string out;
+  for (const ModelVariable& v : md.variables)
+    for (const char* c : causalities)
+      if (v.causality == c) out += (out.empty() ? "" : ", ") + v.name;
+  return out.empty() ? "none" : out;
+}
+
 bool reached(double t, double at, double h) { return std::fabs(t - at) <= 1e-9 * std::max(1.0, h); }
 
 }  // namespace
 
 CosimResult run_cosim(const CosimOptions& o, std::ostream& log) {
-  if (!(o.step_s > 0) || !std::isfinite(o.step_s)) throw MasterError("--step must be a finite value > 0");
+  if (!(o.step_s > 0) || !std::isfinite(o.step_s))
+    throw MasterInputError("--step " + num(o.step_s) + ": the communication step must be a finite number of seconds > 0");
+  if (o.restore_from && !fs::is_regular_file(*o.restore_from))
+    throw MasterInputError("--restore-from " + o.restore_from->string() + ": no such file (a state written by "
+                           "--serialize-at expected)");
   const InputSchedule schedule = read_input_schedule(o.schedule);
   std::unique_ptr<Fmu> fmu = Fmu::open(o.fmu);
   const ModelDescription& md = fmu->model();
@@ -132,9 +146,12 @@ CosimResult run_cosim(const CosimOptions& o, std::ostream& log) {
   for (const std::string& n : schedule.names) {
     const ModelVariable* v = md.find(n);
     if (!v || v->causality != "input")
-      throw MasterError(o.schedule.string() + ": column '" + n + "' is not an input of " + md.model_name);
+      throw MasterInputError(o.schedule.string() + ": column '" + n + "' is not an input of " + md.model_name + " (" +
+                             o.fmu.string() + (v ? ": it is its " + v->causality + " " + n : std::string(": no such variable")) +
+                             "); expected a column named like one of its inputs: " + names_of(md, {"input"}));
     if (v->type != VarType::real && v->type != VarType::integer)
-      throw MasterError(o.schedule.string() + ": input '" + n + "' is not numeric");
+      throw MasterInputError(o.schedule.string() + ": column '" + n + "': input " + n + " of " + md.model_name +
+                             " is not numeric (Real or Integer expected)");
     inputs.push_back(v);
   }
   std::vector<const ModelVariable*> outputs;
@@ -152,8 +169,21 @@ CosimResult run_cosim(const CosimOptions& o, std::ostream& log) {
   Instance& in = *instance;
   for (const auto& [name, value] : o.set) {
     const ModelVariable* v = md.find(name);
-    if (!v) throw MasterError("--set " + name + ": no such variable in " + md.model_name);
-    check(in, in.set_from_text(*v, value), "setting " + name);
+    if (!v)
+      throw MasterInputError("--set " + name + "=" + value + ": " + md.model_name + " (" + o.fmu.string() +
+                             ") has no variable '" + name + "'; its parameters and inputs: " +
+                             names_of(md, {"parameter", "input"}));
+    if (v->causality != "parameter" && v->causality != "input")
+      throw MasterInputError("--set " + name + "=" + value + ": " + name + " is an " + v->causality + " of " +
+                             md.model_name + "; only parameters and inputs can be set: " +
+                             names_of(md, {"parameter", "input"}));
+    try {
+      check(in, in.set_from_text(*v, value), "setting " + name);
+    } catch (const MasterInputError&) {
+      throw;
+    } catch (const MasterError& e) {
+      throw MasterInputError("--set " + name + "=" + value + ": refused by " + md.model_name + ": " + e.what());
+    }
   }
 
   double t = schedule.t_s.front();
@@ -168,10 +198,12 @@ CosimResult run_cosim(const CosimOptions& o, std::ostream& log) {
 
   if (o.restore_from) {
     std::ifstream f(*o.restore_from, std::ios::binary);
-    if (!f) throw MasterError(o.restore_from->string() + ": cannot read the serialized state");
+    if (!f) throw MasterInputError("--restore-from " + o.restore_from->string() + ": cannot read the serialized state");
     std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
     std::ifstream tf(o.restore_from->string() + ".time");
-    if (!(tf >> t)) throw MasterError(o.restore_from->string() + ".time: missing (the state's master time)");
+    if (!(tf >> t))
+      throw MasterInputError("--restore-from " + o.restore_from->string() + ": " + o.restore_from->string() +
+                             ".time missing or not a number (the state's master time [s])");
     void* s = nullptr;
     check(in, in.deserialize_state(bytes, &s), "deserializing " + o.restore_from->string());
     check(in, in.set_state(s), "restoring the deserialized state");
@@ -246,7 +278,9 @@ CosimResult run_cosim(const CosimOptions& o, std::ostream& log) {
     for (std::size_t k = 0; k < o.restore_at.size(); ++k)
       if (!restored[k] && reached(t, o.restore_at[k], o.step_s)) {
         restored[k] = true;
-        if (!saved) throw MasterError("--restore-at " + num(o.restore_at[k]) + ": no state saved before it");
+        if (!saved)
+          throw MasterInputError("--restore-at " + num(o.restore_at[k]) +
+                                 ": no state saved before it (a --save-state-at time before it expected)");
         check(in, in.set_state(saved), "restoring the FMU state");
         log << "restored the FMU state of t = " << saved_t << " s at t = " << t << " s\n";
         t = saved_t;

@@ -33,9 +33,9 @@ std::unique_ptr<Fmu> Fmu::open_folder(const fs::path& dir) {
 void Fmu::load(const fs::path& dir) {
   dir_ = dir;
   md_ = read_model_description(dir / "modelDescription.xml");
-  if (!md_.co_simulation) throw MasterError(dir.string() + ": the FMU offers no Co-Simulation interface");
+  if (!md_.co_simulation) throw MasterInputError(dir.string() + ": the FMU offers no Co-Simulation interface");
   binary_ = dir / "binaries" / (md_.fmi_version == 2 ? "linux64" : "x86_64-linux") / (md_.model_identifier + ".so");
-  if (!fs::is_regular_file(binary_)) throw MasterError(dir.string() + ": no binary " + binary_.string());
+  if (!fs::is_regular_file(binary_)) throw MasterInputError(dir.string() + ": no binary " + binary_.string() + " for this platform in the FMU");
   handle_ = dlopen(binary_.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!handle_) throw MasterError("dlopen " + binary_.string() + ": " + dlerror());
 #define FMI_MASTER_LOAD(table, ret, name, params)                                \

@@ -18,7 +18,7 @@ void unzip(const fs::path& fmu, const fs::path& dir) {
     zip_error_init_with_code(&ze, err);
     const std::string what = zip_error_strerror(&ze);
     zip_error_fini(&ze);
-    throw MasterError(fmu.string() + ": not a readable FMU (zip) archive: " + what);
+    throw MasterInputError(fmu.string() + ": not a readable FMU (zip) archive: " + what);
   }
   std::unique_ptr<zip_t, int (*)(zip_t*)> guard(z, zip_close);
   const zip_int64_t n = zip_get_num_entries(z, 0);
@@ -28,7 +28,7 @@ void unzip(const fs::path& fmu, const fs::path& dir) {
     if (!name) continue;
     const fs::path rel = fs::path(name).lexically_normal();
     if (rel.is_absolute() || (!rel.empty() && *rel.begin() == ".."))
-      throw MasterError(fmu.string() + ": entry '" + name + "' points outside the archive");
+      throw MasterInputError(fmu.string() + ": entry '" + name + "' points outside the archive");
     const fs::path out = dir / rel;
     const std::string s = name;
     if (!s.empty() && s.back() == '/') {
@@ -37,7 +37,7 @@ void unzip(const fs::path& fmu, const fs::path& dir) {
     }
     fs::create_directories(out.parent_path());
     zip_file_t* f = zip_fopen_index(z, static_cast<zip_uint64_t>(k), 0);
-    if (!f) throw MasterError(fmu.string() + ": cannot read entry '" + s + "'");
+    if (!f) throw MasterInputError(fmu.string() + ": cannot read entry '" + s + "' (a damaged archive)");
     std::ofstream o(out, std::ios::binary);
     zip_int64_t got;
     while ((got = zip_fread(f, buf.data(), buf.size())) > 0) o.write(buf.data(), got);
@@ -47,7 +47,7 @@ void unzip(const fs::path& fmu, const fs::path& dir) {
 }
 
 UnpackedFmu::UnpackedFmu(const fs::path& fmu) {
-  if (!fs::is_regular_file(fmu)) throw MasterError(fmu.string() + ": no such FMU file");
+  if (!fs::is_regular_file(fmu)) throw MasterInputError(fmu.string() + ": no such FMU file (an .fmu archive expected)");
   std::string tmpl = (fs::temp_directory_path() / "thermodem-fmu-XXXXXX").string();
   if (!mkdtemp(tmpl.data())) throw MasterError("cannot create a temporary folder for " + fmu.string());
   dir_ = tmpl;

@@ -11,6 +11,12 @@ namespace fmi_master {
 struct MasterError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+// Bad input to the master (an option, the FMU file, its modelDescription.xml, the schedule): the
+// message names the option or file, the key and what was expected; `thermodem cosim` exits 2
+// for it (a MasterError that is not one, a failed FMI call say, is a failed run: exit 1).
+struct MasterInputError : MasterError {
+  using MasterError::MasterError;
+};
 
 class UnpackedFmu {
  public:

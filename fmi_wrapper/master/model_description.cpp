@@ -36,14 +36,14 @@ VarType type_of(const std::string& t) {
 ModelDescription read_model_description(const std::filesystem::path& xml) {
   pugi::xml_document doc;
   const pugi::xml_parse_result r = doc.load_file(xml.c_str());
-  if (!r) throw MasterError(xml.string() + ": not readable XML: " + r.description());
+  if (!r) throw MasterInputError(xml.string() + ": not readable XML: " + r.description());
   const pugi::xml_node root = doc.child("fmiModelDescription");
-  if (!root) throw MasterError(xml.string() + ": no fmiModelDescription element");
+  if (!root) throw MasterInputError(xml.string() + ": no fmiModelDescription element");
   ModelDescription md;
   md.fmi_version_text = root.attribute("fmiVersion").as_string();
   if (md.fmi_version_text.rfind("2.", 0) == 0) md.fmi_version = 2;
   else if (md.fmi_version_text.rfind("3.", 0) == 0) md.fmi_version = 3;
-  else throw MasterError(xml.string() + ": fmiVersion '" + md.fmi_version_text + "' is neither 2.x nor 3.x");
+  else throw MasterInputError(xml.string() + ": fmiVersion '" + md.fmi_version_text + "' is neither 2.x nor 3.x");
   md.model_name = root.attribute("modelName").as_string();
   md.token = root.attribute(md.fmi_version == 2 ? "guid" : "instantiationToken").as_string();
   if (const pugi::xml_node cs = root.child("CoSimulation")) {
@@ -62,7 +62,7 @@ ModelDescription read_model_description(const std::filesystem::path& xml) {
     md.step_size = number(e, "stepSize");
   }
   const pugi::xml_node vars = root.child("ModelVariables");
-  if (!vars) throw MasterError(xml.string() + ": no ModelVariables element");
+  if (!vars) throw MasterInputError(xml.string() + ": no ModelVariables element");
   for (pugi::xml_node n : vars.children()) {
     if (n.type() != pugi::node_element) continue;
     ModelVariable v;
@@ -71,7 +71,7 @@ ModelDescription read_model_description(const std::filesystem::path& xml) {
       if (std::strcmp(n.name(), "ScalarVariable") != 0) continue;
       typed = n.first_child();
       while (typed && typed.type() != pugi::node_element) typed = typed.next_sibling();
-      if (!typed) throw MasterError(xml.string() + ": variable '" + n.attribute("name").as_string() + "' has no type element");
+      if (!typed) throw MasterInputError(xml.string() + ": variable '" + n.attribute("name").as_string() + "' has no type element");
       v.type_name = typed.name();
       if (typed.attribute("start")) v.start = typed.attribute("start").as_string();
     } else {
@@ -82,7 +82,7 @@ ModelDescription read_model_description(const std::filesystem::path& xml) {
     v.type = type_of(v.type_name);
     v.name = n.attribute("name").as_string();
     if (!n.attribute("valueReference"))
-      throw MasterError(xml.string() + ": variable '" + v.name + "' has no valueReference");
+      throw MasterInputError(xml.string() + ": variable '" + v.name + "' has no valueReference");
     v.vr = n.attribute("valueReference").as_uint();
     v.causality = n.attribute("causality").as_string("local");
     v.variability = n.attribute("variability").as_string(v.type == VarType::real ? "continuous" : "discrete");
@@ -96,13 +96,13 @@ ModelDescription read_model_description(const std::filesystem::path& xml) {
     for (pugi::xml_node u : ms.child("Outputs").children("Unknown")) {
       const std::size_t index = u.attribute("index").as_uint();
       if (index < 1 || index > md.variables.size())
-        throw MasterError(xml.string() + ": ModelStructure/Outputs index " + std::to_string(index) + " out of range");
+        throw MasterInputError(xml.string() + ": ModelStructure/Outputs index " + std::to_string(index) + " out of range");
       md.outputs.push_back(md.variables[index - 1].vr);
     }
     for (pugi::xml_node u : ms.child("InitialUnknowns").children("Unknown")) {
       const std::size_t index = u.attribute("index").as_uint();
       if (index < 1 || index > md.variables.size())
-        throw MasterError(xml.string() + ": ModelStructure/InitialUnknowns index out of range");
+        throw MasterInputError(xml.string() + ": ModelStructure/InitialUnknowns index out of range");
       md.initial_unknowns.push_back(md.variables[index - 1].vr);
     }
   } else {

@@ -7,7 +7,9 @@
 
 #include "master/cosim.hpp"
 
+#include <cmath>
 #include <iostream>
+#include <stdexcept>
 
 namespace thermodem {
 
@@ -48,10 +50,27 @@ void add_cosim_command(CLI::App& app, int& exit_code) {
         if (eq == std::string::npos || eq == 0) throw std::invalid_argument("--set " + s + ": expected NAME=VALUE");
         o->set.emplace_back(s.substr(0, eq), s.substr(eq + 1));
       }
-      for (std::size_t k = 0; k + 1 < serialize->size(); k += 2)
-        o->serialize_at.emplace_back(std::stod((*serialize)[k]), (*serialize)[k + 1]);
+      for (std::size_t k = 0; k + 1 < serialize->size(); k += 2) {
+        const std::string& t = (*serialize)[k];
+        std::size_t used = 0;
+        double at = 0;
+        try {
+          at = std::stod(t, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (used == 0 || used != t.size() || !std::isfinite(at) || at < 0)
+          throw std::invalid_argument("--serialize-at " + t + " " + (*serialize)[k + 1] +
+                                      ": expected a master time t >= 0 [s], then a FILE");
+        o->serialize_at.emplace_back(at, (*serialize)[k + 1]);
+      }
       if (!restore_from->empty()) o->restore_from = *restore_from;
-      const fmi_master::CosimResult r = fmi_master::run_cosim(*o, std::cout);
+      fmi_master::CosimResult r;
+      try {
+        r = fmi_master::run_cosim(*o, std::cout);
+      } catch (const fmi_master::MasterInputError& e) {
+        throw std::invalid_argument(e.what());  // bad input: exit 2 (guarded)
+      }
       std::cout << r.steps << " steps to t = " << r.end_time_s << " s; outputs in " << (o->out_dir / "outputs.csv").string()
                 << "\n";
     });
