@@ -1,6 +1,7 @@
 // The HDF5 encoding of a checkpoint, writing side (FORMAT.md, "Checkpoint"): a visitor of
 // checkpoint_fields::visit that turns each field into a dataset.
 #include "checkpoints/checkpoint.hpp"
+#include "checkpoints/atomic_write.hpp"
 #include "checkpoints/checkpoint_fields.hpp"
 #include "checkpoints/checkpoint_testing.hpp"
 #include "checkpoints/hdf5_support.hpp"
@@ -158,8 +159,9 @@ class Writer {
 // Writes `c` to `file` (created or truncated); `shown` is the name used in messages.
 void write_file(const Checkpoint& c, const fs::path& file, const fs::path& shown,
                 const detail::CheckpointDefects& defects) {
+  // A step that failed: the file could not be written (exit 1, as a full disk), not bad input.
   const auto check = [&](bool ok, const std::string& what) {
-    if (!ok) throw CheckpointError(shown.string() + ": cannot write: " + what + " failed" + hdf5_reason());
+    if (!ok) throw AtomicWriteError(shown.string() + ": cannot write: " + what + " failed" + hdf5_reason());
   };
   Hid fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
   // The 1.8 object format: readable by HDF5 >= 1.8, with checksummed metadata.
@@ -181,41 +183,13 @@ void write_file(const Checkpoint& c, const fs::path& file, const fs::path& shown
   check(f.close() >= 0, "closing");
 }
 
-// Flushes a file or folder to the disk; 0, or the errno of the failure.
-int sync_path(const fs::path& p, int flags) {
-  const int fd = ::open(p.c_str(), flags);
-  if (fd < 0) return errno;
-  const int err = ::fsync(fd) == 0 ? 0 : errno;
-  ::close(fd);
-  return err;
-}
-
 }  // namespace
 
+// A checkpoint that cannot be written (a full disk, a vanished folder) is an error of the run,
+// not of its input: AtomicWriteError (exit 1), naming the file and the system's or HDF5's reason.
 void write_checkpoint(const Checkpoint& c, const fs::path& file) {
   const Hdf5Use hdf5_use;
-  fs::path tmp = file;
-  tmp += ".tmp-" + std::to_string(static_cast<long long>(::getpid()));
-  std::error_code ec;
-  try {
-    write_file(c, tmp, file, detail::CheckpointDefects{});
-    // Durable before the rename makes it visible under the final name.
-    if (const int err = sync_path(tmp, O_RDONLY))
-      throw CheckpointError(file.string() + ": cannot write: fsync of " + tmp.string() + " failed: " +
-                            std::strerror(err));
-  } catch (...) {
-    fs::remove(tmp, ec);
-    throw;
-  }
-  fs::rename(tmp, file, ec);
-  if (ec) {
-    std::error_code ignored;
-    fs::remove(tmp, ignored);
-    throw CheckpointError(file.string() + ": cannot write: renaming " + tmp.string() + " failed: " + ec.message());
-  }
-  fs::path folder = file.parent_path();
-  if (folder.empty()) folder = ".";
-  sync_path(folder, O_RDONLY | O_DIRECTORY);  // the rename itself; best effort
+  write_atomically(file, [&](const fs::path& tmp) { write_file(c, tmp, file, detail::CheckpointDefects{}); });
 }
 
 namespace detail {

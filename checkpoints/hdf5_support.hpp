@@ -57,6 +57,13 @@ class Hid {
 class Hdf5Use {
  public:
   Hdf5Use() : lock_(hdf5_library_mutex()) {
+    // No shutdown of the library at exit: after a write that failed part-way (a full disk)
+    // HDF5 1.10 keeps that file half-closed, and its exit handler crashes on it (SIGSEGV in
+    // H5F__close_cb, found by tests/faults). Every file is closed by its writer or reader; the
+    // process's memory goes back at exit anyway. Effective only before HDF5's first call (a
+    // host process that used HDF5 before loading the FMU keeps its own choice).
+    static const bool no_atexit = H5dont_atexit() >= 0;
+    (void)no_atexit;
     if (H5Eget_auto2(H5E_DEFAULT, &func_, &data_) < 0) {
       func_ = nullptr;
       data_ = nullptr;

@@ -1,4 +1,5 @@
 #include "checkpoints/sample_file.hpp"
+#include "checkpoints/atomic_write.hpp"
 #include "checkpoints/hdf5_support.hpp"
 
 #include <fcntl.h>
@@ -85,8 +86,9 @@ class Writer {
     return !omit_.empty() && (path == omit_ || path.rfind(omit_ + "/", 0) == 0);
   }
 
+  // A step that failed: the file could not be written (exit 1, as a full disk), not bad input.
   void check(bool ok, const std::string& what) const {
-    if (!ok) fail(target_, "cannot write: " + what + " failed" + hdf5_reason());
+    if (!ok) throw AtomicWriteError(target_.string() + ": cannot write: " + what + " failed" + hdf5_reason());
   }
 
   void string_attribute(hid_t loc, const std::string& loc_path, const char* name,
@@ -281,27 +283,7 @@ void write_file(const SampleGeometry& s, const fs::path& file, int version,
 void write_sample(const SampleGeometry& s, const fs::path& file) {
   validate(s, file, "cannot write: ");
   const Hdf5Use hdf5_use;
-  fs::path tmp = file;
-  tmp += ".tmp-" + std::to_string(static_cast<long long>(::getpid()));
-  std::error_code ec;
-  try {
-    Writer(file, {}).write(s, tmp, kSampleFormatVersion);
-  } catch (...) {
-    fs::remove(tmp, ec);
-    throw;
-  }
-  // Make the data durable before the rename makes it visible under the final name.
-  const int fd = ::open(tmp.c_str(), O_RDONLY);
-  if (fd >= 0) {
-    ::fsync(fd);
-    ::close(fd);
-  }
-  fs::rename(tmp, file, ec);
-  if (ec) {
-    std::error_code ignored;
-    fs::remove(tmp, ignored);
-    fail(file, "cannot write: renaming " + tmp.string() + " failed: " + ec.message());
-  }
+  write_atomically(file, [&](const fs::path& tmp) { Writer(file, {}).write(s, tmp, kSampleFormatVersion); });
 }
 
 SampleGeometry read_sample(const fs::path& file) {

@@ -76,6 +76,23 @@ if(TARGET thermodem_python)
   endforeach()
 endif()
 
+# Injected file-system faults on `thermodem run` (tests/faults/fault_injection_test.sh): a full
+# disk during a checkpoint write, a read-only --out, the checkpoint folder removed under a running
+# run; tmpfs mounts in a private mount namespace, skipped (77) where unshare is not allowed.
+find_program(UNSHARE unshare)
+find_program(H5DIFF h5diff)
+if(UNSHARE AND H5DIFF)
+  foreach(fault disk_full read_only deleted)
+    add_test(NAME faults.${fault}
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/faults/fault_injection_test.sh $<TARGET_FILE:thermodem>
+                     ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/faults/${fault} ${fault})
+    set_tests_properties(faults.${fault} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600
+                         ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
+  endforeach()
+else()
+  message(WARNING "unshare or h5diff not found: the fault-injection tests are not registered")
+endif()
+
 # Every sweep file under scenarios/ (a file with a top-level `vary:`) parses and lists its runs: its
 # base scenario, each override's key and value, every run's scenario checked (`sweep --dry-run`).
 file(GLOB_RECURSE SWEEP_FILES ${PROJECT_SOURCE_DIR}/scenarios/*.yaml)

@@ -92,6 +92,9 @@ std::vector<ScenarioKey> build_table() {
   const OutputSpec out;
   std::vector<std::string> relaxations;
   for (unsigned k = 0; k < kRelaxationCount; ++k) relaxations.emplace_back(relaxation_name(static_cast<Relaxation>(k)));
+  const GuardSettings guards;
+  Interval pos_or_inf = gt(0);
+  pos_or_inf.text = "> 0, or inf (the guard off)";
   Interval two_pi = ge(2.0 * 3.14159265358979323846);
   two_pi.text = ">= 2*pi = " + text(two_pi.lo) + " (eq. 10 of the paper)";
   const std::string phase = "materials.<phase>";
@@ -112,6 +115,9 @@ std::vector<ScenarioKey> build_table() {
            "the virtual tests run in order, each a map with one key: `dilatometry`, `tensile`, `relax` or `schedule` "
            "(section `stages[]`)"),
       base("", "output", KeyKind::map, opt, "", "the time series' and snapshots' sampling"),
+      base("", "guards", KeyKind::map, opt, "",
+           "the thresholds of the physics guards (docs/reliability.md, \"Physics guards\"), each > 0 or `inf` to turn "
+           "that guard off"),
       base("", "reference", KeyKind::map, opt, "",
            "the phases' macroscopic properties (paper Table 1): adds the Hashin-Shtrikman bounds on E_M and alpha_M "
            "and Selsing's pressure to the summary"),
@@ -266,6 +272,16 @@ std::vector<ScenarioKey> build_table() {
       number(refp, "E_Pa", "Pa", gt(0), req, "", "Young's modulus"),
       number(refp, "nu", "1", in(-1, true, 0.5, true), req, "", "Poisson's ratio"),
       number(refp, "alpha_per_K", "1/K", finite(), req, "", "the linear thermal expansion coefficient"),
+
+      number("guards", "escape_fraction", "1", pos_or_inf, opt, text(guards.escape_fraction),
+             "an element further outside the sample's box than this fraction of its side has left the sample: the "
+             "run stops (exit 1)"),
+      number("guards", "kinetic_energy_factor", "1", pos_or_inf, opt, text(guards.kinetic_energy_factor),
+             "a warning when the kinetic energy exceeds this factor times the energy the run's thermal and box "
+             "strains can store in the bonds"),
+      number("guards", "residual_force_ratio", "1", pos_or_inf, opt, text(guards.residual_force_ratio),
+             "a warning when a dilatometry's relaxation ends with a larger residual force ratio (largest unbalanced "
+             "force over the mean blocked thermal bond force)"),
 
       integer("output", "every_iterations", 1, kNoMax, opt, text(out.every_iterations),
               "a `timeseries.csv`/`.h5` row every this many iterations"),

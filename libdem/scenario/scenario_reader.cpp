@@ -386,6 +386,12 @@ Scenario read_root(const Context& ctx, const YAML::Node& root, const fs::path& b
     if (auto y = o.optional("every_iterations")) s.output.every_iterations = read_count(o, *y);
     if (auto y = o.optional("snapshots_every_iterations")) s.output.snapshots_every_iterations = read_count(o, *y);
   }
+  if (auto x = m.optional("guards")) {  // thresholds > 0, or inf: that guard off
+    const Map g(ctx, *x, "guards", /*null_is_empty=*/true);
+    if (auto y = g.optional("escape_fraction")) s.guards.escape_fraction = read_positive_or_inf(ctx, *y);
+    if (auto y = g.optional("kinetic_energy_factor")) s.guards.kinetic_energy_factor = read_positive_or_inf(ctx, *y);
+    if (auto y = g.optional("residual_force_ratio")) s.guards.residual_force_ratio = read_positive_or_inf(ctx, *y);
+  }
   return s;
 }
 
@@ -426,8 +432,8 @@ std::size_t count_documents(const std::string& yaml_text) {
 }  // namespace
 
 Scenario parse_scenario(const std::string& yaml_text, const std::string& origin,
-                        const fs::path& base_dir) {
-  const Context ctx{origin};
+                        const fs::path& base_dir, const std::vector<std::string>& overrides) {
+  const Context ctx{origin, overrides};
   std::size_t documents = 0;
   YAML::Node root;
   try {
@@ -464,7 +470,7 @@ ScheduleStage read_schedule_file(const fs::path& file) {
     s.file = file.string();
     return s;
   }
-  const Context ctx{file.string()};
+  const Context ctx{file.string(), {}};
   YAML::Node root;
   try {
     root = YAML::LoadFile(file.string());
@@ -534,7 +540,7 @@ Scenario read_scenario(const fs::path& file, const std::vector<std::string>& ove
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (in.bad()) throw ScenarioError(file.string() + ": error reading the scenario file");
   Scenario s = parse_scenario(apply_overrides(text, overrides, file.string()), file.string(),
-                              file.parent_path());
+                              file.parent_path(), overrides);
   s.file = file;
   return s;
 }

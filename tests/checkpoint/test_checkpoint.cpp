@@ -1,6 +1,7 @@
 // Checkpoints (DESIGN §4): bit-exact round trips through HDF5 files and Boost buffers, restarts
 // that continue bit for bit, atomic writes, and CheckpointError for every damaged input.
 #include "builder/sample_builder.hpp"
+#include "checkpoints/atomic_write.hpp"
 #include "checkpoints/checkpoint.hpp"
 #include "checkpoints/checkpoint_testing.hpp"
 #include "checkpoints/hdf5_lock.hpp"
@@ -724,11 +725,11 @@ TEST_CASE("a checkpoint write leaves no temporary file and a failed one keeps th
       return;
     }
     fs::permissions(dir.path, fs::perms::owner_read | fs::perms::owner_exec);
-    CHECK_THROWS_AS(write_checkpoint(next, file), CheckpointError);
+    CHECK_THROWS_AS(write_checkpoint(next, file), AtomicWriteError);  // the run fails (exit 1)
     fs::permissions(dir.path, fs::perms::owner_all);
   }
   SECTION("the folder does not exist") {
-    CHECK_THROWS_AS(write_checkpoint(next, dir.path / "missing" / "state.h5"), CheckpointError);
+    CHECK_THROWS_AS(write_checkpoint(next, dir.path / "missing" / "state.h5"), AtomicWriteError);
     CHECK_FALSE(fs::exists(dir.path / "missing"));
   }
   CHECK(bytes_of(file) == before);

@@ -102,6 +102,14 @@ void claim_run_folder(const fs::path& dir, bool force, const std::string& allowe
                               "; a run folder holds one run: choose another --out, or add --force to clear them");
 }
 
+void create_run_folder(const fs::path& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw std::invalid_argument("--out " + dir.string() + ": cannot create the folder: " + ec.message());
+  if (::access(dir.c_str(), W_OK | X_OK) != 0)
+    throw std::invalid_argument("--out " + dir.string() + ": cannot write into the folder: " + std::strerror(errno));
+}
+
 RunFolderLock::RunFolderLock(const fs::path& dir) {
   fd_ = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (fd_ < 0) throw std::runtime_error("cannot open " + dir.string() + ": " + std::strerror(errno));

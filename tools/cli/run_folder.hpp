@@ -27,6 +27,11 @@ std::optional<nlohmann::json> read_run_record(const std::filesystem::path& dir);
 // Writes DIR/run.json atomically.
 void write_run_record(const std::filesystem::path& dir, const nlohmann::json& record);
 
+// Creates the --out folder `dir` (and its parents) and checks that it can be written: a folder
+// that cannot be made or written (a read-only file system, no permission) is bad input
+// (std::invalid_argument naming --out and the system's reason: exit 2), found before the run.
+void create_run_folder(const std::filesystem::path& dir);
+
 // For a run about to write into `dir`: exit 2 (std::invalid_argument) naming what it found
 // when `dir` holds another run's files, unless `force` (then they are removed first).
 // `allowed_run_id`: the files of that run are not another run's (resume in place).
