@@ -77,7 +77,10 @@ deleted)
     kill -0 $pid 2>/dev/null || fail "the run ended before its first checkpoint"
     sleep 0.1
   done
-  rm -rf "$work/run/checkpoints"
+  # Moved away in one rename (an rm -rf races with the run's next checkpoint file appearing in
+  # the folder it empties), then removed: the run's next checkpoint finds no folder.
+  mv "$work/run/checkpoints" "$work/gone"
+  rm -rf "$work/gone" 2>/dev/null || true  # (a checkpoint finished in it meanwhile: harmless)
   set +e
   wait $pid
   rc=$?
