@@ -18,18 +18,21 @@
 
 namespace dem {
 
-// Properties of a bond between the phases. The paper (section 6) makes it a matrix bond;
-// `series` joins a matrix half-beam and an inclusion half-beam end to end: each stiffness is
-// the series combination 2 a b / (a + b) and alpha the mean of the two. Either way the bond
-// breaks with its matrix element.
+// Properties of a bond between the phases. `series`, the default, joins a matrix half-beam and
+// an inclusion half-beam end to end: each stiffness is the series combination 2 a b / (a + b)
+// and alpha the mean of the two. `matrix` gives it the matrix's properties, as the paper
+// (section 6) does; at the resolutions a study can afford it puts the undamaged E_M below the
+// Hashin-Shtrikman lower bound (docs/paper-reproduction.md, "The interface rule"). Either way
+// the bond breaks with its matrix element.
 enum class InterfaceBonds : std::uint8_t { matrix = 0, series = 1 };
+inline constexpr const char* kInterfaceBondsNames[] = {"matrix", "series"};  // by value, as in scenarios
 
 struct EngineSettings {
   IntegratorSettings integrator;       // time_step_s <= 0: use the critical time step
   double safety_factor_k = 2.0 * M_PI; // eq. (10)
   double reference_temperature_K = 293.15;  // T0: temperature at bonding
   int threads = 0;                     // 0: OpenMP's default
-  InterfaceBonds interface_bonds = InterfaceBonds::matrix;
+  InterfaceBonds interface_bonds = InterfaceBonds::series;
 };
 
 // Everything an engine's future depends on: an engine rebuilt from it continues bit for bit.

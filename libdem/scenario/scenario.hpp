@@ -64,7 +64,7 @@ struct Scenario {
   SampleSpec sample;
   Material matrix;                      // phase 0
   std::optional<Material> inclusion;    // phase 1
-  InterfaceBonds interface_bonds = InterfaceBonds::matrix;  // materials.interface_bonds
+  InterfaceBonds interface_bonds = InterfaceBonds::series;  // materials.interface_bonds
   IntegratorSpec integrator;
   double initial_temperature_K = 293.15;
   std::vector<Stage> stages;

@@ -7,6 +7,7 @@
 #include "scenario/yaml_fields.hpp"
 
 #include <cmath>
+#include <iterator>
 #include <map>
 #include <stdexcept>
 
@@ -162,8 +163,10 @@ std::vector<ScenarioKey> build_table() {
       conditional(base("materials", "inclusion", KeyKind::map, opt, "",
                        "the inclusion material, phase 1 (section `materials.<phase>`)"),
                   "required when `sample.inclusions` places inclusions"),
-      choice("materials", "interface_bonds", {"matrix", "series"}, "matrix",
-             "the bonds between the phases: the matrix's micro parameters (the paper's), or a series mix of both"),
+      choice("materials", "interface_bonds", {std::begin(kInterfaceBondsNames), std::end(kInterfaceBondsNames)},
+             kInterfaceBondsNames[static_cast<int>(sc.interface_bonds)],
+             "the bonds between the phases: a series mix of both phases' micro parameters, or the matrix's (the "
+             "paper's rule; docs/paper-reproduction.md, \"The interface rule\", has why series is the default)"),
 
       base(phase, "file", KeyKind::path, opt, "",
            "a calibrated material file (`scenarios/materials/*.yaml`, section `(material file)`), whose values the "

@@ -359,8 +359,8 @@ Scenario read_root(const Context& ctx, const YAML::Node& root, const fs::path& b
   s.sample = read_sample(ctx, m.required("sample"), s.seed, base_dir);
 
   const Map materials(ctx, m.required("materials"), "materials", false);
-  if (auto x = materials.optional("interface_bonds"))  // the table's choices: matrix, series
-    s.interface_bonds = materials.choice(*x) == 1 ? InterfaceBonds::series : InterfaceBonds::matrix;
+  if (auto x = materials.optional("interface_bonds"))  // the table's choices: kInterfaceBondsNames
+    s.interface_bonds = static_cast<InterfaceBonds>(materials.choice(*x));
   s.matrix = read_material(ctx, materials.required("matrix"), "matrix", base_dir);
   if (auto x = materials.optional("inclusion")) s.inclusion = read_material(ctx, *x, "inclusion", base_dir);
   if (const auto& inc = s.sample.inclusions;
