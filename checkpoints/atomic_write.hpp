@@ -7,9 +7,9 @@
 // is flushed so that the rename itself survives a power cut (fsync of the folder, checked;
 // a file system that cannot sync a folder, EINVAL, is accepted).
 //
-// It lives in dem_checkpoints, the lowest layer that writes files: libdem (the engine) writes
-// none, and both the checkpoint and sample-file writers here and every tool above (the CLI, the
-// setup, the sweep) link this library, so no folder depends on one above it.
+// It is its own library, dem_atomic_write, in the lowest layer that writes files: libdem (the
+// engine) writes none; the checkpoint and sample-file writers here, every tool above (the CLI,
+// the setup, the sweep) and the FMU importer (`thermodem cosim`) link it.
 #pragma once
 
 #include <filesystem>

@@ -83,7 +83,7 @@ add_custom_target(fmu ALL DEPENDS ${FMU_ARCHIVES})
 
 add_library(fmi_master STATIC master/fmu_archive.cpp master/model_description.cpp master/fmu.cpp master/cosim.cpp)
 target_include_directories(fmi_master PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(fmi_master PUBLIC PkgConfig::LIBZIP PkgConfig::PUGIXML ${CMAKE_DL_LIBS})
+target_link_libraries(fmi_master PUBLIC PkgConfig::LIBZIP PkgConfig::PUGIXML ${CMAKE_DL_LIBS} PRIVATE dem_atomic_write)
 # fmi2Status and fmi3Status share their numbers (0 OK ... 4 Fatal); the loader's
 # `version == 2 ? fmi2Call() : fmi3Call()` mixes the two enums on purpose.
 set_source_files_properties(master/fmu.cpp PROPERTIES COMPILE_OPTIONS -Wno-enum-compare)

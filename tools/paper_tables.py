@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Prints the tables of docs/paper-reproduction.md (Markdown) from `thermodem sweep` folders.
 
-Usage: /usr/bin/python3 tools/paper_tables.py DIR... [--out FILE]
+Usage: /usr/bin/python3 tools/paper_tables.py DIR... [--rate-check BASE HALF]... [--out FILE]
 
 Each DIR is the --out folder of one sweep of scenarios/paper/, recognised as tools/plot_paper.py
 recognises it (the same Sweep reader and study names). Per study, one table of the means and
@@ -10,6 +10,8 @@ sample standard deviations over the seeds (table.csv), the counts of finished ru
 them: "in", or "below"/"above" by how much of the bound. Nothing is typed in by hand: every
 number comes from the tables, so the report can be regenerated when a sweep grows. Exit 2 as
 plot_paper.py's (a DIR that is not a sweep folder, an unknown study, a missing column).
+`--rate-check BASE HALF` adds the quasi-static check: two resolution sweeps, the second run with
+the cooling's and the tensile test's rates per iteration halved, their common cases side by side.
 """
 import argparse
 import math
@@ -176,6 +178,39 @@ def tables_resolution(sweeps):
                 [r[4] for r in rows])]
 
 
+def resolution_cases(sweep):
+    """{(elements, fraction, rule, state): (E_M, sd, nu_M, sd, alpha_M, sd, runs)} of a resolution sweep."""
+    t = Rows(sweep, "the quasi-static check")
+    n = len(t.col("done"))
+    frac = t.col(FRACTION) if FRACTION in sweep.varied else t.mean("volume_fraction_target")
+    und = is_undamaged(t.text(SIGMA_F)) if SIGMA_F in sweep.varied else np.ones(n, bool)
+    cases = {}
+    for i in range(n):
+        if t.col("done")[i] <= 0:
+            continue
+        a_key = "alpha_M_fit_per_K.mean" if und[i] else "alpha_M_damaged_per_K.mean"
+        key = (int(round(t.mean("elements")[i])), round(frac[i], 4), t.text(RULE)[i],
+               "undamaged" if und[i] else "damaged")
+        cases[key] = (t.mean("E_M_Pa")[i], t.sd("E_M_Pa")[i], t.mean("nu_M")[i], t.sd("nu_M")[i],
+                      t.mean(a_key)[i], t.sd(a_key)[i], done_of(t)[i])
+    return cases
+
+
+def tables_rate_check(base, half):
+    b, h = resolution_cases(base), resolution_cases(half)
+    rows = []
+    for key in sorted(set(b) & set(h), key=lambda k: (k[1], k[3], k[2], k[0])):
+        (E1, E1sd, n1, n1sd, a1, a1sd, r1), (E2, E2sd, n2, n2sd, a2, a2sd, r2) = b[key], h[key]
+        rows.append([f"{key[0]:,}", f"{key[1] * 100:.0f}", key[2], key[3], f"{r1} / {r2}",
+                     f"{pm(E1, E1sd, GPA, 2)} / {pm(E2, E2sd, GPA, 2)}", f"{(E2 / E1 - 1) * 100:+.2f} %",
+                     f"{pm(n1, n1sd, 1, 4)} / {pm(n2, n2sd, 1, 4)}",
+                     f"{pm(a1, a1sd, PPM, 4)} / {pm(a2, a2sd, PPM, 4)}", f"{(a2 / a1 - 1) * 100:+.3f} %"])
+    return ["**Quasi-static check** (each case at the sweep's rates per iteration / at half of them: "
+            "the cooling's dT per iteration and the tensile test's displacement per iteration)\n\n" + markdown(
+                ["elements", "inclusions [%]", "interface rule", "state", "runs", "E_M [GPa]", "change",
+                 "ν_M", "α_M [10⁻⁶/K]", "change"], rows)]
+
+
 def tables_selsing(sweep):
     t = Rows(sweep, "the Selsing resolution study")
     p = t.mean("selsing_pressure_Pa")
@@ -198,6 +233,8 @@ def main(argv):
     parser.add_argument("dirs", nargs="+", metavar="DIR", help="the --out folder of a thermodem sweep")
     parser.add_argument("--out", help="write the tables to FILE (default: standard output)")
     parser.add_argument("--fig16-fraction", type=float, default=0.45, metavar="F")
+    parser.add_argument("--rate-check", nargs=2, action="append", default=[], metavar=("BASE", "HALF"),
+                        help="a resolution sweep and the same at half the rates per iteration")
     args = parser.parse_args(argv)
     try:
         sweeps = [Sweep(d) for d in args.dirs]
@@ -215,10 +252,17 @@ def main(argv):
         resolution = [s for s, study in zip(sweeps, studies) if study == "resolution"]
         if resolution:
             parts += tables_resolution(resolution)
+        for base, half in args.rate_check:
+            pair = [Sweep(base), Sweep(half)]
+            for s in pair:
+                if recognise(s) != "resolution":
+                    raise StudyError(f"--rate-check {s.dir}: not a resolution sweep")
+            parts += tables_rate_check(*pair)
+            sweeps += pair
     except StudyError as e:
         print(f"paper_tables.py: {e}", file=sys.stderr)
         return 2
-    text = "\n\n".join(parts) + "\n\nFrom: " + ", ".join(f"`{s.dir}`" for s in sweeps) + "\n"
+    text = "\n\n".join(parts) + "\n\nFrom: " + ", ".join(dict.fromkeys(f"`{s.dir}`" for s in sweeps)) + "\n"
     if args.out:
         path = pathlib.Path(args.out)
         tmp = path.with_name(path.name + ".tmp")

@@ -1,5 +1,7 @@
 #include "master/cosim.hpp"
 
+#include "checkpoints/atomic_write.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -212,8 +214,11 @@ CosimResult run_cosim(const CosimOptions& o, std::ostream& log) {
   }
 
   fs::create_directories(o.out_dir);
-  std::ofstream csv(o.out_dir / "outputs.csv");
-  if (!csv) throw MasterError((o.out_dir / "outputs.csv").string() + ": cannot write");
+  // The rows grow in outputs.csv.partial, which becomes outputs.csv when the run ends well (fsync,
+  // rename): a failed or killed run leaves its rows there and never a short outputs.csv.
+  const fs::path csv_path = o.out_dir / "outputs.csv", partial = o.out_dir / "outputs.csv.partial";
+  std::ofstream csv(partial);
+  if (!csv) throw MasterError(partial.string() + ": cannot write");
   auto column = [](const ModelVariable& v) {
     if (!v.unit.empty()) return v.name + " [" + v.unit + "]";
     if (v.type == VarType::integer || v.type == VarType::boolean) return v.name + " [1]";
@@ -268,9 +273,8 @@ CosimResult run_cosim(const CosimOptions& o, std::ostream& log) {
         check(in, in.serialize_state(s, bytes), "serializing the FMU state");
         in.free_state(&s);
         const fs::path& file = o.serialize_at[k].second;
-        std::ofstream(file, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()),
-                                                    static_cast<std::streamsize>(bytes.size()));
-        std::ofstream(file.string() + ".time") << num(t) << "\n";
+        dem::write_atomically(file, std::string(bytes.begin(), bytes.end()));
+        dem::write_atomically(file.string() + ".time", num(t) + "\n");
         serialized[k] = true;
         log << "serialized the FMU state at t = " << t << " s to " << file.string() << " (" << bytes.size()
             << " bytes)\n";
@@ -289,8 +293,9 @@ CosimResult run_cosim(const CosimOptions& o, std::ostream& log) {
   if (saved) in.free_state(&saved);
   check(in, in.terminate(), "terminating");
   result.end_time_s = t;
-  csv.flush();
-  if (!csv) throw MasterError((o.out_dir / "outputs.csv").string() + ": write failed");
+  csv.close();
+  if (!csv) throw MasterError(partial.string() + ": write failed");
+  dem::commit_temporary(partial, csv_path, true);
   return result;
 }
 

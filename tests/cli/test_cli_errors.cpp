@@ -3,8 +3,12 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <filesystem>
+
 using namespace dem::testing;
 using Catch::Contains;
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -143,6 +147,26 @@ TEST_CASE("cosim: bad input exits 2 naming the option or file, the key and what 
     CHECK(r.exit_code == 2);
     for (const std::string& s : c.says) CHECK_THAT(r.err, Contains(s));
   }
+}
+
+TEST_CASE("cosim: outputs.csv appears only when the run ends well, a failed run leaves its rows in .partial",
+          "[cli][fmu]") {
+  const auto dir = scratch_dir("cli-cosim-atomic");
+  const std::string fmu = "'" THERMODEM_FMU2 "'";
+  write_text(dir / "good.csv", "time [s],T [K]\n0,723.15\n30,722.15\n");
+  // --restore-at with no state saved before it fails at t = 20 s, after two steps.
+  const CliResult bad = run_cli("cosim " + fmu + " --schedule good.csv --step 10 --restore-at 20 --out bad", dir);
+  INFO(bad.err);
+  CHECK(bad.exit_code == 2);
+  CHECK_THAT(bad.err, Contains("--restore-at 20"));
+  CHECK_FALSE(fs::exists(dir / "bad" / "outputs.csv"));
+  const std::string rows = slurp(dir / "bad" / "outputs.csv.partial");
+  CHECK(std::count(rows.begin(), rows.end(), '\n') == 1 + 3);  // header, t = 0, 10, 20 s
+  const CliResult good = run_cli("cosim " + fmu + " --schedule good.csv --step 10 --out good", dir);
+  INFO(good.err);
+  CHECK(good.exit_code == 0);
+  CHECK(fs::exists(dir / "good" / "outputs.csv"));
+  CHECK_FALSE(fs::exists(dir / "good" / "outputs.csv.partial"));
 }
 
 TEST_CASE("inspect reads a packed sample file, tables, records and states, and names what it refuses", "[cli][checkpoint]") {

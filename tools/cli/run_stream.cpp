@@ -65,13 +65,6 @@ bool prefix_checksum(const fs::path& file, std::uint64_t n, std::uint64_t& sum) 
   return ok;
 }
 
-void sync_folder(const fs::path& folder) {
-  const int fd = ::open(folder.empty() ? "." : folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (fd < 0) return;
-  ::fsync(fd);  // best effort: the rename itself
-  ::close(fd);
-}
-
 }  // namespace
 
 RunStream::RunStream(fs::path target) : target_(std::move(target)), partial_(target_.string() + ".partial") {}

@@ -4,6 +4,7 @@
 // tables (sweep_tables.hpp) and its closing report.
 #include "checkpoints/atomic_write.hpp"
 #include "cli/commands.hpp"
+#include "cli/run_folder.hpp"
 #include "cli/atomic_file.hpp"
 #include "cli/sweep_comm.hpp"
 #include "cli/sweep_schedule.hpp"
@@ -260,7 +261,7 @@ int run_sweep(const SweepOptions& o) {
   const int setup = guarded([&] {
     sweep = dem::read_sweep(o.file, o.sets);
     if (o.dry_run) return;
-    fs::create_directories(settings.dir);
+    create_run_folder(settings.dir);  // exit 2 naming --out when it cannot be made or written
     lock.emplace(settings.dir);
     ledger.emplace(SweepLedger{*sweep, settings.dir, std::vector<RunRecord>(sweep->runs.size()),
                           std::vector<ordered_json>(sweep->runs.size())});
