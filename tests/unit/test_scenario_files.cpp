@@ -1,5 +1,5 @@
-// Every YAML file the project ships under scenarios/ and fmi_wrapper/resources/ reads as what it
-// is (issue 22): a sweep file (a top-level `vary:`) through read_sweep, which builds and validates
+// Every YAML file the project ships under scenarios/ and fmi_wrapper/resources/, and the tests'
+// own scenarios (tests/*/data/), reads as what it is (issue 22): a sweep file (a top-level `vary:`) through read_sweep, which builds and validates
 // every run's scenario; a material file (a top-level `material:`) through read_material_file; any
 // other as a scenario through read_scenario. The files are found when the test runs, so a new file
 // is covered without a line here; the sweep files' runs are also listed by ctest's
@@ -23,7 +23,8 @@ namespace {
 std::vector<fs::path> shipped_yaml_files() {
   std::vector<fs::path> files;
   const fs::path root = THERMODEM_SOURCE_DIR;
-  for (const fs::path& dir : {root / "scenarios", root / "fmi_wrapper" / "resources"})
+  for (const fs::path& dir : {root / "scenarios", root / "fmi_wrapper" / "resources", root / "tests" / "fmi" / "data",
+                              root / "tests" / "fuzz" / "data"})
     for (const auto& e : fs::recursive_directory_iterator(dir))
       if (e.is_regular_file() && e.path().extension() == ".yaml") files.push_back(e.path());
   std::sort(files.begin(), files.end());
@@ -36,7 +37,7 @@ bool has_top_level_key(const std::string& text, const std::string& key) {
 
 }  // namespace
 
-TEST_CASE("every YAML file shipped in scenarios/ and the FMU resources reads and validates as what it is", "[scenario]") {
+TEST_CASE("every YAML file shipped in scenarios/ and the FMU resources and the tests data reads and validates as what it is", "[scenario]") {
   const std::vector<fs::path> files = shipped_yaml_files();
   std::size_t scenarios = 0, sweeps = 0, materials = 0;
   for (const fs::path& file : files) {
@@ -52,9 +53,10 @@ TEST_CASE("every YAML file shipped in scenarios/ and the FMU resources reads and
       CHECK(m.E_mu_Pa > 0);
       ++materials;
     } else {
-      // The FMU's scenario loads the sample the build packs beside it (build/fmu/resources/).
+      // The FMU's scenario (and the fuzz targets' copy of it) loads `sample.h5` beside it, a file
+      // the build (or the fuzz run) writes: here the one the build packs into build/fmu/resources/.
       std::vector<std::string> overrides;
-      if (file.parent_path().filename() == "resources")
+      if (has_top_level_key(text, "  load") && text.find("load: sample.h5") != std::string::npos)
         overrides.push_back("sample.load=" + (fs::path(THERMODEM_BUILD_DIR) / "fmu" / "resources" / "sample.h5").string());
       const dem::Scenario s = dem::read_scenario(file, overrides);
       CHECK_FALSE(s.name.empty());

@@ -16,5 +16,5 @@ integrator: {scheme: velocity_verlet, local_damping: 0.3}
 temperature: {initial_K: 723.15}
 stages:
   - schedule: {points: [[0, 723.15], [20, 713.15]], master_step_s: 10, max_dT_per_iteration_K: 0.5,
-               relax_kinetic_ratio: 1.0e-3, relax_max_iterations: 20}
+               relaxation: every_step, relax_max_iterations: 20}
 output: {every_iterations: 10}
