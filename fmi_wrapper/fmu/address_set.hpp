@@ -14,18 +14,21 @@ template <class Tag>
 class AddressSet {
  public:
   static void add(const void* p) {
+    if (gone()) return;
     Set& s = set();
     const std::lock_guard<std::mutex> lock(s.mutex);
     s.addresses.insert(p);
   }
   // Whether p was in the set (and is no longer).
   static bool remove(const void* p) {
+    if (gone()) return false;
     Set& s = set();
     const std::lock_guard<std::mutex> lock(s.mutex);
     return s.addresses.erase(p) != 0;
   }
   // Whether p is in the set (p is not dereferenced).
   static bool contains(const void* p) {
+    if (gone()) return false;
     Set& s = set();
     const std::lock_guard<std::mutex> lock(s.mutex);
     return s.addresses.count(p) != 0;
@@ -35,10 +38,20 @@ class AddressSet {
   struct Set {
     std::mutex mutex;
     std::unordered_set<const void*> addresses;
+    ~Set() { gone() = true; }
   };
+  // Destroyed when the FMU library is unloaded (dlclose) or the process exits, so that nothing
+  // of it outlives the library (a set made with `new` and never freed was a leak of every
+  // master that unloads the FMU). A call that comes after it was destroyed (a master freeing an
+  // instance from its own static destructors) finds `gone` set, a plain flag that has no
+  // destructor, and is refused as a call with an unknown pointer: no crash, no use of the set.
   static Set& set() {
-    static Set* s = new Set;  // never destroyed: a master may call after static destruction began
-    return *s;
+    static Set s;
+    return s;
+  }
+  static bool& gone() {
+    static bool g = false;
+    return g;
   }
 };
 
