@@ -9,6 +9,7 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -262,11 +263,13 @@ TEST_CASE("a sweep killed at any moment is finished by the same command: no fini
   for (int round = 0; round < 3; ++round) {
     const int signal = round < 2 ? SIGKILL : SIGTERM;  // SIGTERM: the sweep stops its runs itself
     // Placed by the sweep's progress, not by wall time: after 1 + 2 * round runs have finished,
-    // then a random 0-1.5 s more (into the next runs, or their records' writing).
+    // then a random delay more (into the next runs, or their records' writing). The delay is at
+    // most a quarter of the time per finished run so far (and 1.5 s), so that the sweep cannot
+    // have ended before the signal on a fast machine: at least one whole run is still to come.
     const std::size_t after = 1 + 2 * static_cast<std::size_t>(round % 2);
-    const double extra_s = std::uniform_real_distribution<double>(0.0, 1.5)(rng);
     const fs::path dir = scratch_dir("sweep-kill-" + std::to_string(round));
     write_tiny_study(dir, vary);
+    const auto start = std::chrono::steady_clock::now();
     const pid_t pid = spawn_cli({"sweep", "sweep.yaml", "--out", "out", "--jobs", round == 0 ? "1" : "2"}, dir, "sweep");
     REQUIRE(pid > 0);
     bool ended = false;
@@ -279,6 +282,9 @@ TEST_CASE("a sweep killed at any moment is finished by the same command: no fini
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
     REQUIRE_FALSE(ended);
+    const double per_run_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / static_cast<double>(after);
+    const double extra_s = std::uniform_real_distribution<double>(0.0, std::min(1.5, 0.25 * per_run_s))(rng);
     std::this_thread::sleep_for(std::chrono::duration<double>(extra_s));
     ::kill(pid, signal);
     int status = 0;
