@@ -1,12 +1,27 @@
 include(Catch)
+# THERMODEM_TEST_SCOPE: `all` (the default) registers every test; `engine` only the tests that
+# run the libraries inside the test process (tests/unit, physics, checkpoint, stepper), without
+# the driver, the FMU, the Python module or the scripts. The CI's ThreadSanitizer build compiles
+# that half of the tree in its time (tools/sanitize.sh ci-tsan).
+set(THERMODEM_TEST_SCOPE all CACHE STRING "tests to build and register: all, or engine (the in-process library tests)")
+set_property(CACHE THERMODEM_TEST_SCOPE PROPERTY STRINGS all engine)
+if(NOT THERMODEM_TEST_SCOPE MATCHES "^(all|engine)$")
+  message(FATAL_ERROR "THERMODEM_TEST_SCOPE is '${THERMODEM_TEST_SCOPE}'; expected all or engine")
+endif()
 file(GLOB_RECURSE TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
 list(FILTER TEST_SOURCES EXCLUDE REGEX "/tests/fuzz/")  # the fuzz targets (fuzz/CMakeLists.txt)
+if(THERMODEM_TEST_SCOPE STREQUAL "engine")
+  list(FILTER TEST_SOURCES INCLUDE REGEX "/tests/(unit|physics|checkpoint|stepper)/")
+endif()
 add_executable(thermodem_tests main.cpp ${TEST_SOURCES})
 target_include_directories(thermodem_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(nlohmann_json 3 REQUIRED)
-target_link_libraries(thermodem_tests PRIVATE dem dem_scenario dem_checkpoints fmi_master Catch2::Catch2 nlohmann_json::nlohmann_json)
-# The FMI tests load the built archives through the master library (unzip + dlopen).
-add_dependencies(thermodem_tests fmu)
+target_link_libraries(thermodem_tests PRIVATE dem dem_scenario dem_checkpoints Catch2::Catch2 nlohmann_json::nlohmann_json)
+if(THERMODEM_TEST_SCOPE STREQUAL "all")
+  # The FMI tests load the built archives through the master library (unzip + dlopen).
+  target_link_libraries(thermodem_tests PRIVATE fmi_master)
+  add_dependencies(thermodem_tests fmu)
+endif()
 target_compile_definitions(thermodem_tests PRIVATE
   THERMODEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   THERMODEM_BINARY="$<TARGET_FILE:thermodem>"
@@ -45,6 +60,14 @@ endif()
 set_target_properties(thermodem_tests PROPERTIES CROSSCOMPILING_EMULATOR
   "${CMAKE_COMMAND};-E;env;OMP_NUM_THREADS=${test_threads};OMP_WAIT_POLICY=passive;${SANITIZER_ENV}")
 catch_discover_tests(thermodem_tests ${test_spec} PROPERTIES TIMEOUT ${test_timeout})
+
+# The libFuzzer targets, their short runs (label fuzz) and the replay of their saved crashes.
+if(THERMODEM_FUZZ)
+  add_subdirectory(fuzz)
+endif()
+if(THERMODEM_TEST_SCOPE STREQUAL "engine")
+  return()  # the tests below run the driver, the FMU, the Python module or the scripts
+endif()
 
 # The Python module's tests (tests/python, one ctest test per test method) and examples, with
 # Debian's Python and the module from build/python.
@@ -144,7 +167,3 @@ elseif(NOT THERMODEM_SANITIZE MATCHES "thread")
   message(WARNING "pvbatch or xvfb-run not found (tools/install-deps.sh installs them): the ParaView test is not registered")
 endif()
 
-# The libFuzzer targets, their short runs (label fuzz) and the replay of their saved crashes.
-if(THERMODEM_FUZZ)
-  add_subdirectory(fuzz)
-endif()

@@ -416,10 +416,18 @@ TEST_CASE("a sweep folder holds one sweep: another scenario in a run folder is e
 namespace {
 
 // `mpirun -np N thermodem ARGS` in `dir` (as root it needs --allow-run-as-root; on this
-// machine's two cores three ranks need --oversubscribe).
+// machine's two cores three ranks need --oversubscribe). In the ASan build the ranks run
+// without leak checking: Open MPI 4.1 (Debian 12) exits with what MPI_Init allocated still
+// held, partly from its components, unloaded by then, so no suppression can name them. The
+// sweep's own code is leak-checked by the --jobs tests.
 CliResult run_mpi(int ranks, const std::string& args, const fs::path& dir) {
   const std::string root = ::geteuid() == 0 ? " --allow-run-as-root" : "";
-  return run_command("'" THERMODEM_MPIEXEC "'" + root + " --oversubscribe -np " + std::to_string(ranks) +
+#ifdef THERMODEM_SANITIZED
+  const std::string env = " -x LSAN_OPTIONS=detect_leaks=0";
+#else
+  const std::string env;
+#endif
+  return run_command("'" THERMODEM_MPIEXEC "'" + root + env + " --oversubscribe -np " + std::to_string(ranks) +
                          " '" THERMODEM_BINARY "' " + args,
                      dir, "mpirun-" + std::to_string(ranks));
 }

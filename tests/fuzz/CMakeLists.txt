@@ -64,18 +64,20 @@ add_test(NAME fuzz.seeds
 set_tests_properties(fuzz.seeds PROPERTIES LABELS fuzz FIXTURES_SETUP fuzz_seeds TIMEOUT 600
                      ENVIRONMENT "OMP_NUM_THREADS=1;${SANITIZER_ENV}")
 
-# The HDF5 readers' targets keep the suite's ASan options (tools/sanitizers/sanitizer_env.cmake):
-# allocator_may_return_null=1, as HDF5 asks malloc for what a damaged header announces and
-# handles its NULL, and whole allocation stacks, for lsan.supp's HDF5 entry. In the others an
-# allocation of an impossible size is thermodem's own and a finding (it ends the run), and
-# allocation stacks are unwound the fast way (yaml-cpp allocates per node: 25 times the runs).
+# The HDF5 readers' targets keep the suite's allocator_may_return_null=1
+# (tools/sanitizers/sanitizer_env.cmake), as HDF5 asks malloc for what a damaged header
+# announces and handles its NULL, and unwind allocation stacks whole, for lsan.supp's HDF5
+# entry by its function. In the others an allocation of an impossible size is thermodem's own
+# and a finding (it ends the run), and allocation stacks are unwound the fast way, as in the
+# suite (yaml-cpp allocates per node: whole stacks cost 25 times the runs).
 set(FUZZ_HDF5_TARGETS sample_file checkpoint_hdf5)
 foreach(name IN LISTS FUZZ_TARGETS)
   set(env "OMP_NUM_THREADS=1;${SANITIZER_ENV}")
   string(REPLACE "lsan-suite.supp" "lsan.supp" env "${env}")  # the HDF5 entry by its function
-  if(NOT name IN_LIST FUZZ_HDF5_TARGETS)
+  if(name IN_LIST FUZZ_HDF5_TARGETS)
+    string(REPLACE "allocator_may_return_null=1" "allocator_may_return_null=1:fast_unwind_on_malloc=0" env "${env}")
+  else()
     string(REPLACE "allocator_may_return_null=1" "allocator_may_return_null=0" env "${env}")
-    string(REPLACE "fast_unwind_on_malloc=0" "fast_unwind_on_malloc=1" env "${env}")
   endif()
   set(corpus ${FUZZ_DIR}/corpus/${name})
   set(artifacts ${FUZZ_DIR}/artifacts/${name})

@@ -23,14 +23,27 @@ sanitizer_build() {
 }
 
 # check_reports DIR: prints every sanitizer report under DIR/sanitizer-reports; fails if any.
+# One kind of file is not a finding: ASan's warning that an allocation of an impossible size
+# failed, alone in its file. Under allocator_may_return_null=1 (the suite and the HDF5 fuzz
+# targets, tools/sanitizers/sanitizer_env.cmake) that allocation returned NULL, as it does
+# without ASan, and the reader refused the file: HDF5 asking for the size a damaged header
+# announces (tests/fuzz/regressions/sample_file/hdf5-huge-header-size.h5).
 check_reports() {
   local reports=$1/sanitizer-reports
-  local n
-  n=$(find "$reports" -type f 2>/dev/null | wc -l)
-  if [ "$n" -ne 0 ]; then
-    echo "sanitizer reports in $reports ($n):" >&2
-    for f in "$reports"/*; do echo "=== $f" >&2; cat "$f" >&2; done
+  local findings=() refused=0 f
+  for f in "$reports"/*; do
+    [ -f "$f" ] || continue
+    if ! grep -qv -E '^==[0-9]+==WARNING: AddressSanitizer failed to allocate 0x[0-9a-f]+ bytes$' "$f"; then
+      refused=$((refused + 1))
+    else
+      findings+=("$f")
+    fi
+  done
+  [ "$refused" -eq 0 ] || echo "sanitizer reports in $reports: $refused impossible allocations refused (NULL returned, not findings)"
+  if [ ${#findings[@]} -ne 0 ]; then
+    echo "sanitizer reports in $reports (${#findings[@]}):" >&2
+    for f in "${findings[@]}"; do echo "=== $f" >&2; cat "$f" >&2; done
     return 1
   fi
-  echo "sanitizer reports in $reports: none"
+  echo "sanitizer reports in $reports: no findings"
 }

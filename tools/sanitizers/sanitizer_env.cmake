@@ -14,13 +14,15 @@ if(THERMODEM_SANITIZE)
   file(MAKE_DIRECTORY ${SANITIZER_REPORTS})
   set(supp ${CMAKE_CURRENT_LIST_DIR})
   if(THERMODEM_SANITIZE MATCHES "address")
-    # fast_unwind_on_malloc=0: allocation stacks through Debian's libraries (built without frame
-    # pointers) are whole, so that lsan.supp can name the function inside them that leaks.
+    # Allocation stacks are unwound the fast way (by frame pointers): they stop inside Debian's
+    # libraries, built without them, so lsan-suite.supp names the library (whole stacks,
+    # fast_unwind_on_malloc=0, cost 25 times the run time in yaml-cpp's and Eigen's allocations;
+    # the HDF5 fuzz targets take them, tests/fuzz/CMakeLists.txt).
     # allocator_may_return_null=1: an allocation of an impossible size fails as it does without
     # ASan (malloc gives NULL, new throws std::bad_alloc) instead of ending the process: HDF5
     # asks for the sizes a damaged file's header announces and handles the NULL. The fuzz
     # targets of thermodem's own decoders set it to 0 (tests/fuzz/CMakeLists.txt).
-    set(asan "exitcode=86:log_path=${SANITIZER_REPORTS}/report:detect_leaks=1:check_initialization_order=1:strict_init_order=1:detect_invalid_pointer_pairs=0:fast_unwind_on_malloc=0:allocator_may_return_null=1")
+    set(asan "exitcode=86:log_path=${SANITIZER_REPORTS}/report:detect_leaks=1:check_initialization_order=1:strict_init_order=1:detect_invalid_pointer_pairs=0:allocator_may_return_null=1")
     list(APPEND SANITIZER_ENV "ASAN_OPTIONS=${asan}" "LSAN_OPTIONS=suppressions=${supp}/lsan-suite.supp:print_suppressions=0")
     execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libclang_rt.asan-x86_64.so
                     OUTPUT_VARIABLE asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
