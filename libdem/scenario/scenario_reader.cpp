@@ -27,7 +27,7 @@ Material read_material(const Context& ctx, const Field& f, const std::string& de
 
 // The `material:` map of a material file's document (`calibration:` beside it is a record).
 Material read_material_document(const fs::path& path, const YAML::Node& root, const std::string& default_name) {
-  const Context inner{path.string()};
+  const Context inner{path.string(), {}};
   const Map top(inner, Field{root, ""}, "(material file)", false);
   return read_material(inner, top.required("material"), default_name, path.parent_path());
 }

@@ -1,17 +1,18 @@
 // Every YAML file the project ships under scenarios/ and fmi_wrapper/resources/, and the tests'
-// own scenarios (tests/*/data/), reads as what it is (issue 22): a sweep file (a top-level `vary:`) through read_sweep, which builds and validates
-// every run's scenario; a material file (a top-level `material:`) through read_material_file; any
-// other as a scenario through read_scenario. The files are found when the test runs, so a new file
-// is covered without a line here; the sweep files' runs are also listed by ctest's
-// `sweep_file.*` (`sweep --dry-run`).
+// own scenarios (tests/*/data/), reads as what it is (issue 22): a sweep file (a top-level
+// `vary:`) through read_sweep, which builds and validates every run's scenario; a material file
+// (a top-level `material:`) through read_material_file; any other as a scenario through
+// read_scenario. The files are found when the test runs, so a new file is covered without a line
+// here; the sweep files' runs are also listed by ctest's `sweep_file.*` (`sweep --dry-run`).
+#include "builder/sample_builder.hpp"
+#include "checkpoints/sample_file.hpp"
 #include "scenario/scenario.hpp"
 #include "scenario/sweep.hpp"
+#include "support/cli.hpp"
 
 #include <catch2/catch.hpp>
 
 #include <algorithm>
-#include <fstream>
-#include <iterator>
 #include <regex>
 #include <string>
 #include <vector>
@@ -31,6 +32,20 @@ std::vector<fs::path> shipped_yaml_files() {
   return files;
 }
 
+// A 64-element sample file, packed and written once.
+const fs::path& small_sample_file() {
+  static const fs::path file = [] {
+    dem::PackingSpec spec;
+    spec.elements = 64;
+    spec.box_side_m = 1.0e-3;
+    spec.seed = 3;
+    const fs::path f = dem::testing::scratch_dir("scenario_files") / "sample.h5";
+    dem::write_sample(dem::build_sample(spec), f);
+    return f;
+  }();
+  return file;
+}
+
 bool has_top_level_key(const std::string& text, const std::string& key) {
   return std::regex_search(text, std::regex("(^|\n)" + key + ":"));
 }
@@ -42,8 +57,7 @@ TEST_CASE("every YAML file shipped in scenarios/ and the FMU resources and the t
   std::size_t scenarios = 0, sweeps = 0, materials = 0;
   for (const fs::path& file : files) {
     INFO(file.string());
-    std::ifstream in(file);
-    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string text = dem::testing::slurp(file);
     if (has_top_level_key(text, "vary")) {
       const dem::Sweep sweep = dem::read_sweep(file);
       CHECK_FALSE(sweep.runs.empty());
@@ -54,10 +68,10 @@ TEST_CASE("every YAML file shipped in scenarios/ and the FMU resources and the t
       ++materials;
     } else {
       // The FMU's scenario (and the fuzz targets' copy of it) loads `sample.h5` beside it, a file
-      // the build (or the fuzz run) writes: here the one the build packs into build/fmu/resources/.
+      // the FMU's build (or the fuzz run) writes: here a small sample packed for the test.
       std::vector<std::string> overrides;
-      if (has_top_level_key(text, "  load") && text.find("load: sample.h5") != std::string::npos)
-        overrides.push_back("sample.load=" + (fs::path(THERMODEM_BUILD_DIR) / "fmu" / "resources" / "sample.h5").string());
+      if (std::regex_search(text, std::regex("\n +load: sample\\.h5")))
+        overrides.push_back("sample.load=" + small_sample_file().string());
       const dem::Scenario s = dem::read_scenario(file, overrides);
       CHECK_FALSE(s.name.empty());
       CHECK_FALSE(s.stages.empty());
