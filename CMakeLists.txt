@@ -35,6 +35,17 @@ if(THERMODEM_SANITIZE)
   add_link_options(-fsanitize=${THERMODEM_SANITIZE})
 endif()
 
+# Line and branch coverage of the suite (g++ --coverage, without optimisation so that lines map
+# to code; tools/coverage.sh builds it and prints gcovr's figures).
+option(THERMODEM_COVERAGE "build with g++ --coverage for gcovr (tools/coverage.sh)" OFF)
+if(THERMODEM_COVERAGE)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    message(FATAL_ERROR "THERMODEM_COVERAGE needs g++ (gcov's format; tools/coverage.sh)")
+  endif()
+  add_compile_options(--coverage -O0 -g)
+  add_link_options(--coverage)
+endif()
+
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
@@ -46,7 +57,6 @@ find_package(Boost 1.71 REQUIRED COMPONENTS serialization)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
-find_package(Catch2 2 REQUIRED)
 # MPI (Debian's libopenmpi-dev) for `thermodem sweep` under mpirun; without it the build works
 # and a sweep runs its runs N at a time on one machine (--jobs). On by default when found.
 find_package(MPI COMPONENTS C)
@@ -55,10 +65,14 @@ if(THERMODEM_MPI AND NOT MPI_C_FOUND)
   message(FATAL_ERROR "THERMODEM_MPI is ON but no MPI was found (Debian: apt-get install libopenmpi-dev openmpi-bin)")
 endif()
 
+# One direction: the engine and the scenario reader (libdem/) <- checkpoints and sample files
+# (checkpoints/) <- the scenario setup (libdem/setup/) <- the driver (tools/) and the FMU
+# (fmi_wrapper/fmu/); the FMU importer (fmi_wrapper/master/) stands apart (ARCHITECTURE.md).
 add_subdirectory(libdem)
 add_subdirectory(checkpoints)
-add_subdirectory(tools)
+add_subdirectory(libdem/setup)
 add_subdirectory(fmi_wrapper)
+add_subdirectory(tools)
 
 option(THERMODEM_PYTHON "Build the Python module thermodem (pybind11-dev, python3-dev; docs/python.md)" ON)
 if(THERMODEM_PYTHON)
@@ -73,6 +87,7 @@ install(PROGRAMS tools/paraview/crack_network.py DESTINATION ${CMAKE_INSTALL_DAT
 
 option(THERMODEM_TESTS "Build the Catch2 tests and register them with ctest" ON)
 if(THERMODEM_TESTS)
+  find_package(Catch2 2 REQUIRED)
   enable_testing()
   add_subdirectory(tests)
 endif()

@@ -4,6 +4,7 @@
 #                      exports the fmi2*/fmi3* functions only (fmu/exports.map)
 #   thermodem_fmu_gen  writes modelDescription.xml (FMI 2, FMI 3) and documentation/index.html
 #                      from the one variable table, at build time
+#   thermodem_fmu_pack packs the bundled sample (resources/sample.h5) at build time
 #   fmu                ${CMAKE_BINARY_DIR}/fmu/thermodem.fmu and thermodem-fmi3.fmu
 #   thermodem_fmu_outputs  the output variables' values (the FMU and the Python module)
 #   fmi_master         loads any Co-Simulation FMU (unzip, modelDescription, dlopen); used by
@@ -49,10 +50,14 @@ set_property(TARGET thermodem_fmu APPEND PROPERTY LINK_DEPENDS ${CMAKE_CURRENT_S
 # The two archives. Each stage folder is the FMU's tree; cmake -E tar zips it.
 set(FMU_DIR ${CMAKE_BINARY_DIR}/fmu)
 set(FMU_SAMPLE ${FMU_DIR}/resources/sample.h5)
+# The bundled sample, packed through the scenario setup without the driver (the sample
+# `thermodem pack --elements 2000 --side 1.2866e-3 --seed 1` writes).
+add_executable(thermodem_fmu_pack generator/pack_sample.cpp)
+target_link_libraries(thermodem_fmu_pack PRIVATE dem_setup dem_checkpoints dem_scenario dem)
 add_custom_command(OUTPUT ${FMU_SAMPLE}
   COMMAND ${CMAKE_COMMAND} -E make_directory ${FMU_DIR}/resources
-  COMMAND $<TARGET_FILE:thermodem> pack --elements 2000 --side 1.2866e-3 --seed 1 --out ${FMU_SAMPLE}
-  DEPENDS thermodem
+  COMMAND $<TARGET_FILE:thermodem_fmu_pack> 2000 1.2866e-3 1 ${FMU_SAMPLE}
+  DEPENDS thermodem_fmu_pack
   COMMENT "Packing the FMU's 2,000-element sample (resources/sample.h5)")
 
 set(FMU_ARCHIVES)

@@ -6,11 +6,6 @@ file(READ ${PROJECT_SOURCE_DIR}/scenarios/default.yaml THERMODEM_DEFAULT_SCENARI
 configure_file(cli/default_scenario.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/default_scenario.hpp @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/default.yaml)
 
-# Scenario -> sample, materials, engine settings: shared by the driver and the FMU.
-add_library(dem_setup STATIC setup/scenario_setup.cpp)
-target_include_directories(dem_setup PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(dem_setup PUBLIC dem dem_scenario dem_checkpoints)
-
 # The driver's commands as a library (everything but main.cpp): the `thermodem` executable and
 # the Python module (tools/python: run(), bounds(), snapshots) link it.
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)

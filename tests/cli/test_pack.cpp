@@ -51,3 +51,16 @@ TEST_CASE("pack refuses an unknown --boundary and names the choices", "[cli][pac
   CHECK(r.err.find("periodic") != std::string::npos);
   CHECK_FALSE(fs::exists(dir / "x.h5"));
 }
+
+// The FMU's build packs its sample without the driver (fmi_wrapper/generator/pack_sample.cpp):
+// the file must be the one `thermodem pack` writes with the options fmi_wrapper/CMakeLists.txt
+// names, byte for byte.
+TEST_CASE("the FMU's bundled sample is the file thermodem pack writes with the same options", "[cli][pack][fmi]") {
+  const fs::path dir = scratch_dir("pack_fmu");
+  const CliResult r = run_cli("pack --elements 2000 --side 1.2866e-3 --seed 1 --out s.h5", dir);
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const fs::path bundled = fs::path(THERMODEM_BUILD_DIR) / "fmu" / "resources" / "sample.h5";
+  REQUIRE(fs::is_regular_file(bundled));
+  CHECK(slurp(dir / "s.h5") == slurp(bundled));
+}

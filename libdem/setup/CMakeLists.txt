@@ -1,0 +1,6 @@
+# Scenario -> sample (built or loaded, inclusions placed), materials, engine and stepper
+# settings: the one setup both front ends use (the driver, tools/, and the FMU, fmi_wrapper/).
+# Above the checkpoints (it loads sample files), below both front ends; its headers are
+# included as "setup/..." through dem's include folder.
+add_library(dem_setup STATIC scenario_setup.cpp)
+target_link_libraries(dem_setup PUBLIC dem dem_scenario dem_checkpoints)
