@@ -1,6 +1,6 @@
 // The Python module `thermodem` (docs/python.md): a thin pybind11 layer over dem::Stepper and
 // the driver's run() and bounds. The engine is built as `thermodem run` and the FMU build it
-// (tools/setup), outputs() takes its names, units and values from the FMU's variable table
+// (libdem/setup), outputs() takes its names, units and values from the FMU's variable table
 // (fmi_wrapper/fmu/outputs.hpp), and the arrays are numpy views of the engine's own memory.
 #include "checkpoints/checkpoint.hpp"
 #include "checkpoints/sample_file.hpp"
@@ -32,12 +32,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The serial HDF5 library is not thread-safe: reading or writing samples, checkpoints and run
-// files happens under this lock (with the GIL released while waiting for it).
-std::mutex& hdf5_mutex() {
-  static std::mutex m;
-  return m;
-}
+// HDF5 needs no lock here: every HDF5 call of the libraries takes theirs (checkpoints/
+// hdf5_lock.hpp), and every call below that reads or writes a file releases the GIL first.
 
 // Holds `m`, waiting for it without the GIL, so that a thread running the engine (GIL
 // released) can finish and let go of it.
@@ -104,7 +100,6 @@ class Stepper {
   };
 
   Stepper(const std::optional<fs::path>& path, const Settings& s) {
-    Hold io(hdf5_mutex());
     py::gil_scoped_release release;
     std::error_code ec;
     if (path && (fs::is_directory(*path, ec) || is_hdf5_file(*path)))
@@ -200,7 +195,6 @@ class Stepper {
 
   void save(const fs::path& file) {
     Hold busy(mutex_);
-    Hold io(hdf5_mutex());
     py::gil_scoped_release release;
     dem::write_checkpoint(checkpoint(), file);
   }
@@ -208,7 +202,6 @@ class Stepper {
   // Replaces the state by a checkpoint's (a file, or a run folder's newest complete one).
   void restore(const fs::path& path) {
     Hold busy(mutex_);
-    Hold io(hdf5_mutex());
     py::gil_scoped_release release;
     thermodem::FoundCheckpoint found = thermodem::find_checkpoint(path);
     replace(std::move(found.checkpoint));
@@ -375,7 +368,6 @@ py::dict run(const std::optional<fs::path>& scenario, const std::optional<fs::pa
              const std::vector<double>& checkpoint_at, bool force) {
   nlohmann::json summary;
   {
-    Hold io(hdf5_mutex());
     py::gil_scoped_release release;
     const dem::Scenario sc = thermodem::scenario_to_run(scenario ? scenario->string() : std::string(), overrides);
     thermodem::RunOptions opt;
