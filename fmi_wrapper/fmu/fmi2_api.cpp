@@ -3,11 +3,13 @@
 #define FMI2_FUNCTION_EXPORT __attribute__((visibility("default")))
 #include "fmi2/fmi2Functions.h"
 
+#include "fmu/entry_points.hpp"
 #include "fmu/instance.hpp"
 #include "fmu/resources.hpp"
 
 #include <exception>
 #include <string>
+#include <utility>
 
 using thermodem::fmu::Instance;
 using thermodem::fmu::Status;
@@ -32,30 +34,13 @@ fmi2Status to_fmi2(Status s) {
   return fmi2Error;
 }
 
-// The instances fmi2Instantiate handed out and fmi2FreeInstance has not freed.
-using LiveInstances = thermodem::fmu::AddressSet<Fmi2Instance>;
+using Entry = thermodem::fmu::EntryPoints<Fmi2Instance>;
 
-// The instance behind c, or nullptr (the reason on stderr) for a null, freed or foreign pointer.
-Instance* core_of(fmi2Component c, const char* fn) {
-  if (!LiveInstances::contains(c)) {
-    thermodem::fmu::report_unknown_instance(fn, c);
-    return nullptr;
-  }
-  return static_cast<Fmi2Instance*>(c)->core.get();
-}
-
-// Runs `body` on the instance, turning an unknown instance or an escaped exception into fmi2Error.
+// Runs `body` on the instance behind c (Entry::call: an unknown instance or an escaped exception
+// is fmi2Error).
 template <class F>
 fmi2Status guarded(fmi2Component c, const char* fn, F&& body) {
-  Instance* in = core_of(c, fn);
-  if (!in) return fmi2Error;
-  try {
-    return to_fmi2(body(*in));
-  } catch (const std::exception& e) {
-    return to_fmi2(in->error(fn, std::string("internal error: ") + e.what()));
-  } catch (...) {
-    return to_fmi2(in->error(fn, "internal error"));
-  }
+  return to_fmi2(Entry::call(c, fn, std::forward<F>(body)));
 }
 
 fmi2Status unsupported(fmi2Component c, const char* fn, const char* why) {
@@ -73,7 +58,7 @@ const char* fmi2GetVersion(void) { return fmi2Version; }
 
 fmi2Status fmi2SetDebugLogging(fmi2Component c, fmi2Boolean loggingOn, size_t nCategories,
                                const fmi2String categories[]) {
-  return guarded(c, "fmi2SetDebugLogging",
+  return guarded(c, __func__,
                  [&](Instance& in) { return in.set_debug_logging(loggingOn != fmi2False, nCategories, categories); });
 }
 
@@ -120,7 +105,7 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
                                 category.c_str(), "%s", message.c_str());
         },
         loggingOn != fmi2False);
-    LiveInstances::add(inst.get());
+    Entry::Live::add(inst.get());
     return inst.release();
   } catch (const std::exception& e) {
     say(fmi2Error, "logStatusError", std::string("fmi2Instantiate: ") + e.what());
@@ -128,151 +113,144 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
   }
 }
 
-void fmi2FreeInstance(fmi2Component c) {
-  if (!c) return;  // nothing to free
-  if (!LiveInstances::remove(c)) {
-    thermodem::fmu::report_unknown_instance("fmi2FreeInstance", c);
-    return;
-  }
-  delete static_cast<Fmi2Instance*>(c);
-}
+void fmi2FreeInstance(fmi2Component c) { Entry::free(c, __func__); }
 
 fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean /*toleranceDefined*/, fmi2Real /*tolerance*/,
                                fmi2Real startTime, fmi2Boolean stopTimeDefined, fmi2Real stopTime) {
-  return guarded(c, "fmi2SetupExperiment",
+  return guarded(c, __func__,
                  [&](Instance& in) { return in.setup_experiment(startTime, stopTimeDefined != fmi2False, stopTime); });
 }
 fmi2Status fmi2EnterInitializationMode(fmi2Component c) {
-  return guarded(c, "fmi2EnterInitializationMode",
-                 [&](Instance& in) { return in.enter_initialization("fmi2EnterInitializationMode"); });
+  return guarded(c, __func__,
+                 [&](Instance& in, const char* fn) { return in.enter_initialization(fn); });
 }
 fmi2Status fmi2ExitInitializationMode(fmi2Component c) {
-  return guarded(c, "fmi2ExitInitializationMode",
-                 [&](Instance& in) { return in.exit_initialization("fmi2ExitInitializationMode"); });
+  return guarded(c, __func__,
+                 [&](Instance& in, const char* fn) { return in.exit_initialization(fn); });
 }
 fmi2Status fmi2Terminate(fmi2Component c) {
-  return guarded(c, "fmi2Terminate", [&](Instance& in) { return in.terminate("fmi2Terminate"); });
+  return guarded(c, __func__, [&](Instance& in, const char* fn) { return in.terminate(fn); });
 }
 fmi2Status fmi2Reset(fmi2Component c) {
-  return guarded(c, "fmi2Reset", [&](Instance& in) { return in.reset("fmi2Reset"); });
+  return guarded(c, __func__, [&](Instance& in, const char* fn) { return in.reset(fn); });
 }
 
 fmi2Status fmi2GetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, fmi2Real value[]) {
-  return guarded(c, "fmi2GetReal", [&](Instance& in) { return in.get_real("fmi2GetReal", vr, nvr, value); });
+  return guarded(c, __func__, [&](Instance& in, const char* fn) { return in.get_real(fn, vr, nvr, value); });
 }
 fmi2Status fmi2GetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, fmi2Integer value[]) {
-  return guarded(c, "fmi2GetInteger", [&](Instance& in) { return in.get_integer("fmi2GetInteger", vr, nvr, value); });
+  return guarded(c, __func__, [&](Instance& in, const char* fn) { return in.get_integer(fn, vr, nvr, value); });
 }
 fmi2Status fmi2GetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, fmi2Boolean[]) {
-  return guarded(c, "fmi2GetBoolean", [&](Instance& in) {
-    return nvr == 0 ? Status::ok : in.error("fmi2GetBoolean", "unknown value reference " + std::to_string(vr ? vr[0] : 0) + " (this FMU has no Boolean variables)");
+  return guarded(c, __func__, [&](Instance& in, const char* fn) {
+    return nvr == 0 ? Status::ok : in.error(fn, "unknown value reference " + std::to_string(vr ? vr[0] : 0) + " (this FMU has no Boolean variables)");
   });
 }
 fmi2Status fmi2GetString(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, fmi2String value[]) {
-  return guarded(c, "fmi2GetString", [&](Instance& in) { return in.get_string("fmi2GetString", vr, nvr, value); });
+  return guarded(c, __func__, [&](Instance& in, const char* fn) { return in.get_string(fn, vr, nvr, value); });
 }
 fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, const fmi2Real value[]) {
-  return guarded(c, "fmi2SetReal", [&](Instance& in) { return in.set_real("fmi2SetReal", vr, nvr, value); });
+  return guarded(c, __func__, [&](Instance& in, const char* fn) { return in.set_real(fn, vr, nvr, value); });
 }
 fmi2Status fmi2SetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, const fmi2Integer value[]) {
-  return guarded(c, "fmi2SetInteger", [&](Instance& in) { return in.set_integer("fmi2SetInteger", vr, nvr, value); });
+  return guarded(c, __func__, [&](Instance& in, const char* fn) { return in.set_integer(fn, vr, nvr, value); });
 }
 fmi2Status fmi2SetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, const fmi2Boolean[]) {
-  return guarded(c, "fmi2SetBoolean", [&](Instance& in) {
-    return nvr == 0 ? Status::ok : in.error("fmi2SetBoolean", "unknown value reference " + std::to_string(vr ? vr[0] : 0) + " (this FMU has no Boolean variables)");
+  return guarded(c, __func__, [&](Instance& in, const char* fn) {
+    return nvr == 0 ? Status::ok : in.error(fn, "unknown value reference " + std::to_string(vr ? vr[0] : 0) + " (this FMU has no Boolean variables)");
   });
 }
 fmi2Status fmi2SetString(fmi2Component c, const fmi2ValueReference vr[], size_t nvr, const fmi2String value[]) {
-  return guarded(c, "fmi2SetString", [&](Instance& in) { return in.set_string("fmi2SetString", vr, nvr, value); });
+  return guarded(c, __func__, [&](Instance& in, const char* fn) { return in.set_string(fn, vr, nvr, value); });
 }
 
 fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate* s) {
-  return guarded(c, "fmi2GetFMUstate", [&](Instance& in) { return in.get_state("fmi2GetFMUstate", s); });
+  return guarded(c, __func__, [&](Instance& in, const char* fn) { return in.get_state(fn, s); });
 }
 fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate s) {
-  return guarded(c, "fmi2SetFMUstate", [&](Instance& in) { return in.set_state("fmi2SetFMUstate", s); });
+  return guarded(c, __func__, [&](Instance& in, const char* fn) { return in.set_state(fn, s); });
 }
 fmi2Status fmi2FreeFMUstate(fmi2Component c, fmi2FMUstate* s) {
-  return guarded(c, "fmi2FreeFMUstate", [&](Instance& in) { return in.free_state("fmi2FreeFMUstate", s); });
+  return guarded(c, __func__, [&](Instance& in, const char* fn) { return in.free_state(fn, s); });
 }
 fmi2Status fmi2SerializedFMUstateSize(fmi2Component c, fmi2FMUstate s, size_t* size) {
-  return guarded(c, "fmi2SerializedFMUstateSize",
-                 [&](Instance& in) { return in.serialized_size("fmi2SerializedFMUstateSize", s, size); });
+  return guarded(c, __func__,
+                 [&](Instance& in, const char* fn) { return in.serialized_size(fn, s, size); });
 }
 fmi2Status fmi2SerializeFMUstate(fmi2Component c, fmi2FMUstate s, fmi2Byte out[], size_t size) {
-  return guarded(c, "fmi2SerializeFMUstate", [&](Instance& in) {
-    return in.serialize("fmi2SerializeFMUstate", s, reinterpret_cast<std::byte*>(out), size);
+  return guarded(c, __func__, [&](Instance& in, const char* fn) {
+    return in.serialize(fn, s, reinterpret_cast<std::byte*>(out), size);
   });
 }
 fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte in_bytes[], size_t size, fmi2FMUstate* s) {
-  return guarded(c, "fmi2DeSerializeFMUstate", [&](Instance& in) {
-    return in.deserialize("fmi2DeSerializeFMUstate", reinterpret_cast<const std::byte*>(in_bytes), size, s);
+  return guarded(c, __func__, [&](Instance& in, const char* fn) {
+    return in.deserialize(fn, reinterpret_cast<const std::byte*>(in_bytes), size, s);
   });
 }
 
 fmi2Status fmi2GetDirectionalDerivative(fmi2Component c, const fmi2ValueReference[], size_t, const fmi2ValueReference[],
                                         size_t, const fmi2Real[], fmi2Real[]) {
-  return unsupported(c, "fmi2GetDirectionalDerivative", "directional derivatives are not provided (providesDirectionalDerivative=false)");
+  return unsupported(c, __func__, "directional derivatives are not provided (providesDirectionalDerivative=false)");
 }
 
-fmi2Status fmi2EnterEventMode(fmi2Component c) { return unsupported(c, "fmi2EnterEventMode", kNoME); }
-fmi2Status fmi2NewDiscreteStates(fmi2Component c, fmi2EventInfo*) { return unsupported(c, "fmi2NewDiscreteStates", kNoME); }
-fmi2Status fmi2EnterContinuousTimeMode(fmi2Component c) { return unsupported(c, "fmi2EnterContinuousTimeMode", kNoME); }
+fmi2Status fmi2EnterEventMode(fmi2Component c) { return unsupported(c, __func__, kNoME); }
+fmi2Status fmi2NewDiscreteStates(fmi2Component c, fmi2EventInfo*) { return unsupported(c, __func__, kNoME); }
+fmi2Status fmi2EnterContinuousTimeMode(fmi2Component c) { return unsupported(c, __func__, kNoME); }
 fmi2Status fmi2CompletedIntegratorStep(fmi2Component c, fmi2Boolean, fmi2Boolean*, fmi2Boolean*) {
-  return unsupported(c, "fmi2CompletedIntegratorStep", kNoME);
+  return unsupported(c, __func__, kNoME);
 }
-fmi2Status fmi2SetTime(fmi2Component c, fmi2Real) { return unsupported(c, "fmi2SetTime", kNoME); }
+fmi2Status fmi2SetTime(fmi2Component c, fmi2Real) { return unsupported(c, __func__, kNoME); }
 fmi2Status fmi2SetContinuousStates(fmi2Component c, const fmi2Real[], size_t) {
-  return unsupported(c, "fmi2SetContinuousStates", kNoME);
+  return unsupported(c, __func__, kNoME);
 }
-fmi2Status fmi2GetDerivatives(fmi2Component c, fmi2Real[], size_t) { return unsupported(c, "fmi2GetDerivatives", kNoME); }
+fmi2Status fmi2GetDerivatives(fmi2Component c, fmi2Real[], size_t) { return unsupported(c, __func__, kNoME); }
 fmi2Status fmi2GetEventIndicators(fmi2Component c, fmi2Real[], size_t) {
-  return unsupported(c, "fmi2GetEventIndicators", kNoME);
+  return unsupported(c, __func__, kNoME);
 }
 fmi2Status fmi2GetContinuousStates(fmi2Component c, fmi2Real[], size_t) {
-  return unsupported(c, "fmi2GetContinuousStates", kNoME);
+  return unsupported(c, __func__, kNoME);
 }
 fmi2Status fmi2GetNominalsOfContinuousStates(fmi2Component c, fmi2Real[], size_t) {
-  return unsupported(c, "fmi2GetNominalsOfContinuousStates", kNoME);
+  return unsupported(c, __func__, kNoME);
 }
 
 fmi2Status fmi2SetRealInputDerivatives(fmi2Component c, const fmi2ValueReference[], size_t, const fmi2Integer[],
                                        const fmi2Real[]) {
-  return unsupported(c, "fmi2SetRealInputDerivatives", "input derivatives are not used (canInterpolateInputs=false)");
+  return unsupported(c, __func__, "input derivatives are not used (canInterpolateInputs=false)");
 }
 fmi2Status fmi2GetRealOutputDerivatives(fmi2Component c, const fmi2ValueReference[], size_t, const fmi2Integer[],
                                         fmi2Real[]) {
-  return unsupported(c, "fmi2GetRealOutputDerivatives", "output derivatives are not provided (maxOutputDerivativeOrder=0)");
+  return unsupported(c, __func__, "output derivatives are not provided (maxOutputDerivativeOrder=0)");
 }
 fmi2Status fmi2DoStep(fmi2Component c, fmi2Real t, fmi2Real h, fmi2Boolean) {
-  return guarded(c, "fmi2DoStep", [&](Instance& in) { return in.do_step("fmi2DoStep", t, h); });
+  return guarded(c, __func__, [&](Instance& in, const char* fn) { return in.do_step(fn, t, h); });
 }
 fmi2Status fmi2CancelStep(fmi2Component c) {
-  return unsupported(c, "fmi2CancelStep", "doStep never returns fmi2Pending, so there is no step to cancel");
+  return unsupported(c, __func__, "doStep never returns fmi2Pending, so there is no step to cancel");
 }
 fmi2Status fmi2GetStatus(fmi2Component c, const fmi2StatusKind, fmi2Status*) {
-  return unsupported(c, "fmi2GetStatus", "asynchronous doStep is not supported (fmi2GetStatus has nothing to report)");
+  return unsupported(c, __func__, "asynchronous doStep is not supported (fmi2GetStatus has nothing to report)");
 }
 fmi2Status fmi2GetRealStatus(fmi2Component c, const fmi2StatusKind s, fmi2Real* value) {
-  return guarded(c, "fmi2GetRealStatus", [&](Instance& in) {
+  return guarded(c, __func__, [&](Instance& in, const char* fn) {
     if (s != fmi2LastSuccessfulTime || !value)
-      return in.error("fmi2GetRealStatus", "only fmi2LastSuccessfulTime is available");
+      return in.error(fn, "only fmi2LastSuccessfulTime is available");
     *value = in.time();
     return Status::ok;
   });
 }
 fmi2Status fmi2GetIntegerStatus(fmi2Component c, const fmi2StatusKind, fmi2Integer*) {
-  return unsupported(c, "fmi2GetIntegerStatus", "no integer status is defined");
+  return unsupported(c, __func__, "no integer status is defined");
 }
 fmi2Status fmi2GetBooleanStatus(fmi2Component c, const fmi2StatusKind s, fmi2Boolean* value) {
-  return guarded(c, "fmi2GetBooleanStatus", [&](Instance& in) {
-    if (s != fmi2Terminated || !value) return in.error("fmi2GetBooleanStatus", "only fmi2Terminated is available");
+  return guarded(c, __func__, [&](Instance& in, const char* fn) {
+    if (s != fmi2Terminated || !value) return in.error(fn, "only fmi2Terminated is available");
     *value = fmi2False;
     return Status::ok;
   });
 }
 fmi2Status fmi2GetStringStatus(fmi2Component c, const fmi2StatusKind, fmi2String*) {
-  return unsupported(c, "fmi2GetStringStatus", "no string status is defined");
+  return unsupported(c, __func__, "no string status is defined");
 }
 
 }  // extern "C"

@@ -4,11 +4,13 @@
 #define FMI3_FUNCTION_EXPORT __attribute__((visibility("default")))
 #include "fmi3/fmi3Functions.h"
 
+#include "fmu/entry_points.hpp"
 #include "fmu/instance.hpp"
 
 #include <exception>
 #include <memory>
 #include <string>
+#include <utility>
 
 using thermodem::fmu::Instance;
 using thermodem::fmu::Status;
@@ -32,25 +34,13 @@ fmi3Status to_fmi3(Status s) {
   return fmi3Error;
 }
 
-// The instances fmi3InstantiateCoSimulation handed out and fmi3FreeInstance has not freed.
-using LiveInstances = thermodem::fmu::AddressSet<Fmi3Instance>;
+using Entry = thermodem::fmu::EntryPoints<Fmi3Instance>;
 
-// Runs `body` on the instance, turning an unknown instance (null, freed or foreign: the reason
-// on stderr) or an escaped exception into fmi3Error.
+// Runs `body` on the instance behind c (Entry::call: an unknown instance or an escaped exception
+// is fmi3Error).
 template <class F>
 fmi3Status guarded(fmi3Instance c, const char* fn, F&& body) {
-  if (!LiveInstances::contains(c)) {
-    thermodem::fmu::report_unknown_instance(fn, c);
-    return fmi3Error;
-  }
-  Instance& in = *static_cast<Fmi3Instance*>(c)->core;
-  try {
-    return to_fmi3(body(in));
-  } catch (const std::exception& e) {
-    return to_fmi3(in.error(fn, std::string("internal error: ") + e.what()));
-  } catch (...) {
-    return to_fmi3(in.error(fn, "internal error"));
-  }
+  return to_fmi3(Entry::call(c, fn, std::forward<F>(body)));
 }
 
 fmi3Status unsupported(fmi3Instance c, const char* fn, const std::string& why) {
@@ -89,7 +79,7 @@ const char* fmi3GetVersion(void) { return fmi3Version; }
 
 fmi3Status fmi3SetDebugLogging(fmi3Instance c, fmi3Boolean loggingOn, size_t nCategories,
                                const fmi3String categories[]) {
-  return guarded(c, "fmi3SetDebugLogging",
+  return guarded(c, __func__,
                  [&](Instance& in) { return in.set_debug_logging(loggingOn, nCategories, categories); });
 }
 
@@ -144,7 +134,7 @@ fmi3Instance fmi3InstantiateCoSimulation(fmi3String instanceName, fmi3String ins
           if (raw->log) raw->log(raw->environment, to_fmi3(s), category.c_str(), message.c_str());
         },
         loggingOn);
-    LiveInstances::add(inst.get());
+    Entry::Live::add(inst.get());
     return inst.release();
   } catch (const std::exception& e) {
     say(log, env, std::string("fmi3InstantiateCoSimulation: ") + e.what());
@@ -152,72 +142,65 @@ fmi3Instance fmi3InstantiateCoSimulation(fmi3String instanceName, fmi3String ins
   }
 }
 
-void fmi3FreeInstance(fmi3Instance c) {
-  if (!c) return;  // nothing to free
-  if (!LiveInstances::remove(c)) {
-    thermodem::fmu::report_unknown_instance("fmi3FreeInstance", c);
-    return;
-  }
-  delete static_cast<Fmi3Instance*>(c);
-}
+void fmi3FreeInstance(fmi3Instance c) { Entry::free(c, __func__); }
 
 fmi3Status fmi3EnterInitializationMode(fmi3Instance c, fmi3Boolean, fmi3Float64, fmi3Float64 startTime,
                                        fmi3Boolean stopTimeDefined, fmi3Float64 stopTime) {
-  return guarded(c, "fmi3EnterInitializationMode", [&](Instance& in) {
-    return in.enter_initialization("fmi3EnterInitializationMode", startTime, stopTimeDefined, stopTime);
+  return guarded(c, __func__, [&](Instance& in, const char* fn) {
+    return in.enter_initialization(fn, startTime, stopTimeDefined, stopTime);
   });
 }
 fmi3Status fmi3ExitInitializationMode(fmi3Instance c) {
-  return guarded(c, "fmi3ExitInitializationMode",
-                 [&](Instance& in) { return in.exit_initialization("fmi3ExitInitializationMode"); });
+  return guarded(c, __func__,
+                 [&](Instance& in, const char* fn) { return in.exit_initialization(fn); });
 }
-fmi3Status fmi3EnterEventMode(fmi3Instance c) { return unsupported(c, "fmi3EnterEventMode", kNoEvents); }
+fmi3Status fmi3EnterEventMode(fmi3Instance c) { return unsupported(c, __func__, kNoEvents); }
 fmi3Status fmi3Terminate(fmi3Instance c) {
-  return guarded(c, "fmi3Terminate", [&](Instance& in) { return in.terminate("fmi3Terminate"); });
+  return guarded(c, __func__, [&](Instance& in, const char* fn) { return in.terminate(fn); });
 }
 fmi3Status fmi3Reset(fmi3Instance c) {
-  return guarded(c, "fmi3Reset", [&](Instance& in) { return in.reset("fmi3Reset"); });
+  return guarded(c, __func__, [&](Instance& in, const char* fn) { return in.reset(fn); });
 }
 
 fmi3Status fmi3GetFloat64(fmi3Instance c, const fmi3ValueReference vr[], size_t nvr, fmi3Float64 values[],
                           size_t nValues) {
-  return guarded(c, "fmi3GetFloat64", [&](Instance& in) {
-    if (!check_count(in, "fmi3GetFloat64", nvr, nValues)) return Status::error;
-    return in.get_real("fmi3GetFloat64", vr, nvr, values);
+  return guarded(c, __func__, [&](Instance& in, const char* fn) {
+    if (!check_count(in, fn, nvr, nValues)) return Status::error;
+    return in.get_real(fn, vr, nvr, values);
   });
 }
 fmi3Status fmi3GetInt32(fmi3Instance c, const fmi3ValueReference vr[], size_t nvr, fmi3Int32 values[], size_t nValues) {
-  return guarded(c, "fmi3GetInt32", [&](Instance& in) {
-    if (!check_count(in, "fmi3GetInt32", nvr, nValues)) return Status::error;
-    return in.get_integer("fmi3GetInt32", vr, nvr, values);
+  return guarded(c, __func__, [&](Instance& in, const char* fn) {
+    if (!check_count(in, fn, nvr, nValues)) return Status::error;
+    return in.get_integer(fn, vr, nvr, values);
   });
 }
 fmi3Status fmi3GetString(fmi3Instance c, const fmi3ValueReference vr[], size_t nvr, fmi3String values[],
                          size_t nValues) {
-  return guarded(c, "fmi3GetString", [&](Instance& in) {
-    if (!check_count(in, "fmi3GetString", nvr, nValues)) return Status::error;
-    return in.get_string("fmi3GetString", vr, nvr, values);
+  return guarded(c, __func__, [&](Instance& in, const char* fn) {
+    if (!check_count(in, fn, nvr, nValues)) return Status::error;
+    return in.get_string(fn, vr, nvr, values);
   });
 }
 fmi3Status fmi3SetFloat64(fmi3Instance c, const fmi3ValueReference vr[], size_t nvr, const fmi3Float64 values[],
                           size_t nValues) {
-  return guarded(c, "fmi3SetFloat64", [&](Instance& in) {
-    if (!check_count(in, "fmi3SetFloat64", nvr, nValues)) return Status::error;
-    return in.set_real("fmi3SetFloat64", vr, nvr, values);
+  return guarded(c, __func__, [&](Instance& in, const char* fn) {
+    if (!check_count(in, fn, nvr, nValues)) return Status::error;
+    return in.set_real(fn, vr, nvr, values);
   });
 }
 fmi3Status fmi3SetInt32(fmi3Instance c, const fmi3ValueReference vr[], size_t nvr, const fmi3Int32 values[],
                         size_t nValues) {
-  return guarded(c, "fmi3SetInt32", [&](Instance& in) {
-    if (!check_count(in, "fmi3SetInt32", nvr, nValues)) return Status::error;
-    return in.set_integer("fmi3SetInt32", vr, nvr, values);
+  return guarded(c, __func__, [&](Instance& in, const char* fn) {
+    if (!check_count(in, fn, nvr, nValues)) return Status::error;
+    return in.set_integer(fn, vr, nvr, values);
   });
 }
 fmi3Status fmi3SetString(fmi3Instance c, const fmi3ValueReference vr[], size_t nvr, const fmi3String values[],
                          size_t nValues) {
-  return guarded(c, "fmi3SetString", [&](Instance& in) {
-    if (!check_count(in, "fmi3SetString", nvr, nValues)) return Status::error;
-    return in.set_string("fmi3SetString", vr, nvr, values);
+  return guarded(c, __func__, [&](Instance& in, const char* fn) {
+    if (!check_count(in, fn, nvr, nValues)) return Status::error;
+    return in.set_string(fn, vr, nvr, values);
   });
 }
 
@@ -240,135 +223,135 @@ THERMODEM_NO_TYPE(fmi3Boolean, Boolean)
 #undef THERMODEM_NO_TYPE
 
 fmi3Status fmi3GetBinary(fmi3Instance c, const fmi3ValueReference vr[], size_t nvr, size_t[], fmi3Binary[], size_t) {
-  return no_such_type(c, "fmi3GetBinary", vr, nvr, "Binary");
+  return no_such_type(c, __func__, vr, nvr, "Binary");
 }
 fmi3Status fmi3SetBinary(fmi3Instance c, const fmi3ValueReference vr[], size_t nvr, const size_t[], const fmi3Binary[],
                          size_t) {
-  return no_such_type(c, "fmi3SetBinary", vr, nvr, "Binary");
+  return no_such_type(c, __func__, vr, nvr, "Binary");
 }
 fmi3Status fmi3GetClock(fmi3Instance c, const fmi3ValueReference[], size_t, fmi3Clock[]) {
-  return unsupported(c, "fmi3GetClock", kNoClocks);
+  return unsupported(c, __func__, kNoClocks);
 }
 fmi3Status fmi3SetClock(fmi3Instance c, const fmi3ValueReference[], size_t, const fmi3Clock[]) {
-  return unsupported(c, "fmi3SetClock", kNoClocks);
+  return unsupported(c, __func__, kNoClocks);
 }
 
 fmi3Status fmi3GetNumberOfVariableDependencies(fmi3Instance c, fmi3ValueReference, size_t*) {
-  return unsupported(c, "fmi3GetNumberOfVariableDependencies", "variable dependencies are not provided");
+  return unsupported(c, __func__, "variable dependencies are not provided");
 }
 fmi3Status fmi3GetVariableDependencies(fmi3Instance c, fmi3ValueReference, size_t[], fmi3ValueReference[], size_t[],
                                        fmi3DependencyKind[], size_t) {
-  return unsupported(c, "fmi3GetVariableDependencies", "variable dependencies are not provided");
+  return unsupported(c, __func__, "variable dependencies are not provided");
 }
 
 fmi3Status fmi3GetFMUState(fmi3Instance c, fmi3FMUState* s) {
-  return guarded(c, "fmi3GetFMUState", [&](Instance& in) { return in.get_state("fmi3GetFMUState", s); });
+  return guarded(c, __func__, [&](Instance& in, const char* fn) { return in.get_state(fn, s); });
 }
 fmi3Status fmi3SetFMUState(fmi3Instance c, fmi3FMUState s) {
-  return guarded(c, "fmi3SetFMUState", [&](Instance& in) { return in.set_state("fmi3SetFMUState", s); });
+  return guarded(c, __func__, [&](Instance& in, const char* fn) { return in.set_state(fn, s); });
 }
 fmi3Status fmi3FreeFMUState(fmi3Instance c, fmi3FMUState* s) {
-  return guarded(c, "fmi3FreeFMUState", [&](Instance& in) { return in.free_state("fmi3FreeFMUState", s); });
+  return guarded(c, __func__, [&](Instance& in, const char* fn) { return in.free_state(fn, s); });
 }
 fmi3Status fmi3SerializedFMUStateSize(fmi3Instance c, fmi3FMUState s, size_t* size) {
-  return guarded(c, "fmi3SerializedFMUStateSize",
-                 [&](Instance& in) { return in.serialized_size("fmi3SerializedFMUStateSize", s, size); });
+  return guarded(c, __func__,
+                 [&](Instance& in, const char* fn) { return in.serialized_size(fn, s, size); });
 }
 fmi3Status fmi3SerializeFMUState(fmi3Instance c, fmi3FMUState s, fmi3Byte out[], size_t size) {
-  return guarded(c, "fmi3SerializeFMUState", [&](Instance& in) {
-    return in.serialize("fmi3SerializeFMUState", s, reinterpret_cast<std::byte*>(out), size);
+  return guarded(c, __func__, [&](Instance& in, const char* fn) {
+    return in.serialize(fn, s, reinterpret_cast<std::byte*>(out), size);
   });
 }
 fmi3Status fmi3DeserializeFMUState(fmi3Instance c, const fmi3Byte bytes[], size_t size, fmi3FMUState* s) {
-  return guarded(c, "fmi3DeserializeFMUState", [&](Instance& in) {
-    return in.deserialize("fmi3DeserializeFMUState", reinterpret_cast<const std::byte*>(bytes), size, s);
+  return guarded(c, __func__, [&](Instance& in, const char* fn) {
+    return in.deserialize(fn, reinterpret_cast<const std::byte*>(bytes), size, s);
   });
 }
 
 fmi3Status fmi3GetDirectionalDerivative(fmi3Instance c, const fmi3ValueReference[], size_t, const fmi3ValueReference[],
                                         size_t, const fmi3Float64[], size_t, fmi3Float64[], size_t) {
-  return unsupported(c, "fmi3GetDirectionalDerivative", "directional derivatives are not provided");
+  return unsupported(c, __func__, "directional derivatives are not provided");
 }
 fmi3Status fmi3GetAdjointDerivative(fmi3Instance c, const fmi3ValueReference[], size_t, const fmi3ValueReference[],
                                     size_t, const fmi3Float64[], size_t, fmi3Float64[], size_t) {
-  return unsupported(c, "fmi3GetAdjointDerivative", "adjoint derivatives are not provided");
+  return unsupported(c, __func__, "adjoint derivatives are not provided");
 }
 fmi3Status fmi3EnterConfigurationMode(fmi3Instance c) {
-  return unsupported(c, "fmi3EnterConfigurationMode", "this FMU has no structural parameters");
+  return unsupported(c, __func__, "this FMU has no structural parameters");
 }
 fmi3Status fmi3ExitConfigurationMode(fmi3Instance c) {
-  return unsupported(c, "fmi3ExitConfigurationMode", "this FMU has no structural parameters");
+  return unsupported(c, __func__, "this FMU has no structural parameters");
 }
 fmi3Status fmi3GetIntervalDecimal(fmi3Instance c, const fmi3ValueReference[], size_t, fmi3Float64[],
                                   fmi3IntervalQualifier[]) {
-  return unsupported(c, "fmi3GetIntervalDecimal", kNoClocks);
+  return unsupported(c, __func__, kNoClocks);
 }
 fmi3Status fmi3GetIntervalFraction(fmi3Instance c, const fmi3ValueReference[], size_t, fmi3UInt64[], fmi3UInt64[],
                                    fmi3IntervalQualifier[]) {
-  return unsupported(c, "fmi3GetIntervalFraction", kNoClocks);
+  return unsupported(c, __func__, kNoClocks);
 }
 fmi3Status fmi3GetShiftDecimal(fmi3Instance c, const fmi3ValueReference[], size_t, fmi3Float64[]) {
-  return unsupported(c, "fmi3GetShiftDecimal", kNoClocks);
+  return unsupported(c, __func__, kNoClocks);
 }
 fmi3Status fmi3GetShiftFraction(fmi3Instance c, const fmi3ValueReference[], size_t, fmi3UInt64[], fmi3UInt64[]) {
-  return unsupported(c, "fmi3GetShiftFraction", kNoClocks);
+  return unsupported(c, __func__, kNoClocks);
 }
 fmi3Status fmi3SetIntervalDecimal(fmi3Instance c, const fmi3ValueReference[], size_t, const fmi3Float64[]) {
-  return unsupported(c, "fmi3SetIntervalDecimal", kNoClocks);
+  return unsupported(c, __func__, kNoClocks);
 }
 fmi3Status fmi3SetIntervalFraction(fmi3Instance c, const fmi3ValueReference[], size_t, const fmi3UInt64[],
                                    const fmi3UInt64[]) {
-  return unsupported(c, "fmi3SetIntervalFraction", kNoClocks);
+  return unsupported(c, __func__, kNoClocks);
 }
 fmi3Status fmi3SetShiftDecimal(fmi3Instance c, const fmi3ValueReference[], size_t, const fmi3Float64[]) {
-  return unsupported(c, "fmi3SetShiftDecimal", kNoClocks);
+  return unsupported(c, __func__, kNoClocks);
 }
 fmi3Status fmi3SetShiftFraction(fmi3Instance c, const fmi3ValueReference[], size_t, const fmi3UInt64[],
                                 const fmi3UInt64[]) {
-  return unsupported(c, "fmi3SetShiftFraction", kNoClocks);
+  return unsupported(c, __func__, kNoClocks);
 }
-fmi3Status fmi3EvaluateDiscreteStates(fmi3Instance c) { return unsupported(c, "fmi3EvaluateDiscreteStates", kNoEvents); }
+fmi3Status fmi3EvaluateDiscreteStates(fmi3Instance c) { return unsupported(c, __func__, kNoEvents); }
 fmi3Status fmi3UpdateDiscreteStates(fmi3Instance c, fmi3Boolean*, fmi3Boolean*, fmi3Boolean*, fmi3Boolean*,
                                     fmi3Boolean*, fmi3Float64*) {
-  return unsupported(c, "fmi3UpdateDiscreteStates", kNoEvents);
+  return unsupported(c, __func__, kNoEvents);
 }
 
-fmi3Status fmi3EnterContinuousTimeMode(fmi3Instance c) { return unsupported(c, "fmi3EnterContinuousTimeMode", kNoME); }
+fmi3Status fmi3EnterContinuousTimeMode(fmi3Instance c) { return unsupported(c, __func__, kNoME); }
 fmi3Status fmi3CompletedIntegratorStep(fmi3Instance c, fmi3Boolean, fmi3Boolean*, fmi3Boolean*) {
-  return unsupported(c, "fmi3CompletedIntegratorStep", kNoME);
+  return unsupported(c, __func__, kNoME);
 }
-fmi3Status fmi3SetTime(fmi3Instance c, fmi3Float64) { return unsupported(c, "fmi3SetTime", kNoME); }
+fmi3Status fmi3SetTime(fmi3Instance c, fmi3Float64) { return unsupported(c, __func__, kNoME); }
 fmi3Status fmi3SetContinuousStates(fmi3Instance c, const fmi3Float64[], size_t) {
-  return unsupported(c, "fmi3SetContinuousStates", kNoME);
+  return unsupported(c, __func__, kNoME);
 }
 fmi3Status fmi3GetContinuousStateDerivatives(fmi3Instance c, fmi3Float64[], size_t) {
-  return unsupported(c, "fmi3GetContinuousStateDerivatives", kNoME);
+  return unsupported(c, __func__, kNoME);
 }
 fmi3Status fmi3GetEventIndicators(fmi3Instance c, fmi3Float64[], size_t) {
-  return unsupported(c, "fmi3GetEventIndicators", kNoME);
+  return unsupported(c, __func__, kNoME);
 }
 fmi3Status fmi3GetContinuousStates(fmi3Instance c, fmi3Float64[], size_t) {
-  return unsupported(c, "fmi3GetContinuousStates", kNoME);
+  return unsupported(c, __func__, kNoME);
 }
 fmi3Status fmi3GetNominalsOfContinuousStates(fmi3Instance c, fmi3Float64[], size_t) {
-  return unsupported(c, "fmi3GetNominalsOfContinuousStates", kNoME);
+  return unsupported(c, __func__, kNoME);
 }
 fmi3Status fmi3GetNumberOfEventIndicators(fmi3Instance c, size_t*) {
-  return unsupported(c, "fmi3GetNumberOfEventIndicators", kNoME);
+  return unsupported(c, __func__, kNoME);
 }
 fmi3Status fmi3GetNumberOfContinuousStates(fmi3Instance c, size_t*) {
-  return unsupported(c, "fmi3GetNumberOfContinuousStates", kNoME);
+  return unsupported(c, __func__, kNoME);
 }
 
-fmi3Status fmi3EnterStepMode(fmi3Instance c) { return unsupported(c, "fmi3EnterStepMode", kNoEvents); }
+fmi3Status fmi3EnterStepMode(fmi3Instance c) { return unsupported(c, __func__, kNoEvents); }
 fmi3Status fmi3GetOutputDerivatives(fmi3Instance c, const fmi3ValueReference[], size_t, const fmi3Int32[],
                                     fmi3Float64[], size_t) {
-  return unsupported(c, "fmi3GetOutputDerivatives", "output derivatives are not provided (maxOutputDerivativeOrder=0)");
+  return unsupported(c, __func__, "output derivatives are not provided (maxOutputDerivativeOrder=0)");
 }
 fmi3Status fmi3DoStep(fmi3Instance c, fmi3Float64 t, fmi3Float64 h, fmi3Boolean, fmi3Boolean* eventHandlingNeeded,
                       fmi3Boolean* terminateSimulation, fmi3Boolean* earlyReturn, fmi3Float64* lastSuccessfulTime) {
-  return guarded(c, "fmi3DoStep", [&](Instance& in) {
-    const Status s = in.do_step("fmi3DoStep", t, h);
+  return guarded(c, __func__, [&](Instance& in, const char* fn) {
+    const Status s = in.do_step(fn, t, h);
     if (eventHandlingNeeded) *eventHandlingNeeded = fmi3False;
     if (terminateSimulation) *terminateSimulation = fmi3False;
     if (earlyReturn) *earlyReturn = fmi3False;
@@ -378,7 +361,7 @@ fmi3Status fmi3DoStep(fmi3Instance c, fmi3Float64 t, fmi3Float64 h, fmi3Boolean,
 }
 
 fmi3Status fmi3ActivateModelPartition(fmi3Instance c, fmi3ValueReference, fmi3Float64) {
-  return unsupported(c, "fmi3ActivateModelPartition", "Scheduled Execution is not supported");
+  return unsupported(c, __func__, "Scheduled Execution is not supported");
 }
 
 }  // extern "C"
