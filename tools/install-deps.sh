@@ -6,7 +6,7 @@
 # packages, 154 MB of archives (84 MB of them not yet cached), 834 MB on disk, 2 min 51 s to
 # install on a loaded machine (2026-12-18). clang-14, libclang-rt-14-dev (the sanitizer and
 # libFuzzer runtimes) and libomp-14-dev (LLVM's OpenMP, and Archer for ThreadSanitizer): the
-# sanitizer and fuzz builds (tools/sanitize.sh, tools/fuzz.sh).
+# sanitizer and fuzz builds (tools/sanitize.sh, tools/fuzz.sh). gcovr: tools/coverage.sh.
 # Usage: tools/install-deps.sh   (as root, or with sudo available)
 set -euo pipefail
 packages=(
@@ -21,6 +21,7 @@ packages=(
   pybind11-dev python3-dev
   paraview python3-paraview xvfb xauth libgl1-mesa-dri
   clang-14 libclang-rt-14-dev libomp-14-dev
+  gcovr
 )
 missing=()
 for p in "${packages[@]}"; do
