@@ -52,6 +52,12 @@ if(THERMODEM_SANITIZE MATCHES "thread")
   set(test_threads 2)
   set(test_spec TEST_SPEC "*thread*,[threads],[determinism]")
   set(test_timeout 1800)
+elseif(THERMODEM_SANITIZE)
+  # ASan + UBSan make the engine 20-30 times slower: the Selsing test's 10,000-element cooling
+  # takes over 15 min there.
+  set(test_threads 1)
+  set(test_spec)
+  set(test_timeout 3600)
 else()
   set(test_threads 1)
   set(test_spec)

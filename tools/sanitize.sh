@@ -6,9 +6,9 @@
 #            threaded tests (tests/CMakeLists.txt), on two threads
 #   ci-asan  what .ci/run runs in its time: build-asan-ci/, the engine half of the tests
 #            (THERMODEM_TEST_SCOPE=engine: tests/unit, physics, checkpoint, stepper, in the test
-#            process) and the fuzz targets that need neither the driver nor the FMU: the text
-#            readers' 30 s runs (scenario, overrides, schedule CSV; their seeds are committed)
-#            and every target's saved crashes
+#            process) but its three longest (CI_ASAN_SKIP), and the fuzz targets that need
+#            neither the driver nor the FMU: the text readers' 30 s runs (scenario, overrides,
+#            schedule CSV; their seeds are committed) and every target's saved crashes
 #   ci-tsan  build-tsan-ci/: the threaded tests of the engine half
 # Each fails when a test fails or when any sanitizer report was written (even by a process
 # whose test passed). Usage: tools/sanitize.sh [asan|tsan|ci-asan|ci-tsan]...  (default: asan tsan)
@@ -20,6 +20,10 @@ tools/install-deps.sh
 # driver); their ctest runs, without fuzz.seeds (the driver's seeds).
 CI_FUZZ_TARGETS=(fuzz_scenario fuzz_overrides fuzz_schedule_csv fuzz_model_description fuzz_sample_file
                  fuzz_checkpoint_hdf5 fuzz_state_buffer)
+# The engine tests ci-asan leaves to the whole run (tools/sanitize.sh asan): each packs large
+# or many samples, 2-5 min under ASan (the periodic packing's size study, the every_step
+# relaxation at two step sizes, the impossible inclusion specs).
+CI_ASAN_SKIP='periodic packing: the bulk density|every_step relaxes each step|inclusions: impossible specs'
 CI_FUZZ_TESTS='^fuzz\.(scenario|overrides|schedule_csv)$|^fuzz\.(scenario|overrides|schedule_csv|model_description|sample_file|checkpoint_hdf5|state_buffer)\.regressions$'
 kinds=("$@")
 [ ${#kinds[@]} -gt 0 ] || kinds=(asan tsan)
@@ -41,7 +45,7 @@ for kind in "${kinds[@]}"; do
         -DTHERMODEM_FUZZ_SECONDS=30 -DTHERMODEM_TEST_SCOPE=engine -- thermodem_tests "${CI_FUZZ_TARGETS[@]}"
       rm -rf build-asan-ci/sanitizer-reports/*
       ctest --test-dir build-asan-ci -R "$CI_FUZZ_TESTS" -FS fuzz_seeds -j 2 --output-on-failure
-      ctest --test-dir build-asan-ci -LE fuzz -j 2 --output-on-failure
+      ctest --test-dir build-asan-ci -LE fuzz -E "$CI_ASAN_SKIP" -j 2 --output-on-failure
       check_reports build-asan-ci ;;
     ci-tsan)
       sanitizer_build build-tsan-ci thread -DTHERMODEM_PYTHON=OFF -DTHERMODEM_TEST_SCOPE=engine -- thermodem_tests

@@ -435,10 +435,13 @@ TEST_CASE("FMU unzipped outside the build tree runs its bundled scenario and lin
     CHECK(T == 722.65);
     REQUIRE(in->terminate() == kOK);
 
-    // No path into the build or source tree inside the binary.
+    // No path into the build or source tree inside the binary (a sanitizer build has them: its
+    // debug information and ASan's descriptions of globals name the source files).
+#ifndef THERMODEM_SANITIZED
     const std::string so = dem::testing::slurp(fmu->binary());
     CHECK(so.find(THERMODEM_BUILD_DIR) == std::string::npos);
     CHECK(so.find(THERMODEM_SOURCE_DIR "/") == std::string::npos);
+#endif
 
     // ldd: every library resolved, none from the build tree or /usr/local.
     const std::string cmd = "ldd '" + fmu->binary().string() + "'";
