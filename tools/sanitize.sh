@@ -31,12 +31,12 @@ for kind in "${kinds[@]}"; do
   start=$(date +%s)
   case $kind in
     asan)
-      sanitizer_build build-asan address,undefined -DTHERMODEM_FUZZ=ON
+      sanitizer_build build-asan address,undefined -DTHERMODEM_FUZZ=ON -DTHERMODEM_PYTHON=ON -DTHERMODEM_TEST_SCOPE=all
       rm -rf build-asan/sanitizer-reports/*
       ctest --test-dir build-asan -LE fuzz -j 2 --output-on-failure
       check_reports build-asan ;;
     tsan)
-      sanitizer_build build-tsan thread -DTHERMODEM_PYTHON=OFF
+      sanitizer_build build-tsan thread -DTHERMODEM_PYTHON=OFF -DTHERMODEM_TEST_SCOPE=all
       rm -rf build-tsan/sanitizer-reports/*
       ctest --test-dir build-tsan -j 2 --output-on-failure
       check_reports build-tsan ;;

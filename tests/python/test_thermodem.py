@@ -83,7 +83,11 @@ class ModuleTest(unittest.TestCase):
         shutil.rmtree(self.dir, ignore_errors=True)
 
     def cli(self, *args):
-        return subprocess.run([BINARY, *args], cwd=self.dir, capture_output=True, text=True)
+        # In a sanitizer build the interpreter runs with the ASan runtime preloaded
+        # (tools/sanitizers/sanitizer_env.cmake); the driver carries its own, and both in one
+        # process is refused: the driver runs without the preload.
+        env = {k: v for k, v in os.environ.items() if k != "LD_PRELOAD"}
+        return subprocess.run([BINARY, *args], cwd=self.dir, capture_output=True, text=True, env=env)
 
     def test_outputs_are_the_fmus(self):
         """outputs() has exactly the FMU's output variables, names and units from its modelDescription.xml."""
