@@ -3,6 +3,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cctype>
+#include <charconv>
+#include <system_error>
 
 namespace dem {
 namespace {
@@ -26,7 +28,11 @@ std::vector<Step> split_path(const std::string& path, const std::string& where) 
       const std::string digits = close == std::string::npos ? "" : path.substr(k + 1, close - k - 1);
       if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos)
         throw ScenarioError(where + ": bad list index in '" + path + "', expected [N]");
-      steps.push_back({"", std::stol(digits)});
+      long index = 0;
+      const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), index);
+      if (ec != std::errc() || end != digits.data() + digits.size())
+        throw ScenarioError(where + ": list index [" + digits + "] in '" + path + "' is too large");
+      steps.push_back({"", index});
       k = close + 1;
       continue;
     }

@@ -1,4 +1,5 @@
 // The scenario reader: a full scenario, defaults, and one case per class of error.
+#include "scenario/overrides.hpp"
 #include "scenario/scenario.hpp"
 
 #include <catch2/catch.hpp>
@@ -492,4 +493,24 @@ TEST_CASE("scenario: a schedule stage's ramp and relaxation keys", "[scenario]")
   bad("relax_eps_tolerance: 1e-11", "relax_eps_tolerance: -1", "stages[0].schedule.relax_eps_tolerance");
   bad("relax_max_iterations: 123", "relax_kinetic_ratio: 1e-3",
       "stages[0].schedule.relax_kinetic_ratio is no longer read");
+}
+
+// Found by fuzz_overrides (tests/fuzz/regressions/overrides/huge-list-index.txt): an index
+// beyond `long` threw std::out_of_range from std::stol, past the reader's one refusal.
+TEST_CASE("scenario: an override's list index that is malformed or beyond any list names the override", "[scenario]") {
+  const std::string text = "stages:\n  - dilatometry: {delta_T_K: -10}\n";
+  const auto refusal = [&](const std::string& assignment) {
+    try {
+      dem::apply_overrides(text, {assignment}, kOrigin);
+    } catch (const ScenarioError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(accepted)");
+  };
+  CHECK_THAT(refusal("stages[088888888888888888888888888].dilatometry.delta_T_K=-5"),
+             Contains("override 'stages[088888888888888888888888888]") && Contains("is too large"));
+  CHECK_THAT(refusal("stages[-1].dilatometry.delta_T_K=-5"), Contains("bad list index"));
+  CHECK_THAT(refusal("stages[x].dilatometry.delta_T_K=-5"), Contains("bad list index"));
+  CHECK_THAT(refusal("stages[1].dilatometry.delta_T_K=-5"), Contains("no list element [1]"));
+  CHECK_THAT(dem::apply_overrides(text, {"stages[0].dilatometry.delta_T_K=-5"}, kOrigin), Contains("-5"));
 }
