@@ -10,7 +10,11 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 # Results must be bit-identical across thread counts and runs: no -ffast-math, and no
 # floating-point contraction that the compiler might apply differently in two code paths.
-add_compile_options(-Wall -Wextra -ffp-contract=off)
+# The engine's targets carry these flags to whoever compiles its inline headers (the beam law,
+# the ramp), installed or not (libdem/CMakeLists.txt).
+set(THERMODEM_DETERMINISM_FLAGS -ffp-contract=off)
+add_compile_options(-Wall -Wextra ${THERMODEM_DETERMINISM_FLAGS})
+include(GNUInstallDirs)
 
 # Sanitizer and fuzzing builds (clang; tools/sanitize.sh and tools/fuzz.sh make them, and
 # docs/reliability.md says what they run). Every target, the FMU and the Python module
@@ -65,6 +69,9 @@ if(THERMODEM_MPI AND NOT MPI_C_FOUND)
   message(FATAL_ERROR "THERMODEM_MPI is ON but no MPI was found (Debian: apt-get install libopenmpi-dev openmpi-bin)")
 endif()
 
+option(THERMODEM_FMU "Build the FMUs and the FMU importer (thermodem cosim); needs libzip and pugixml" ON)
+option(THERMODEM_TESTS "Build the Catch2 tests and register them with ctest" ON)
+
 # One direction: the engine and the scenario reader (libdem/) <- checkpoints and sample files
 # (checkpoints/) <- the scenario setup (libdem/setup/) <- the driver (tools/) and the FMU
 # (fmi_wrapper/fmu/); the FMU importer (fmi_wrapper/master/) stands apart (ARCHITECTURE.md).
@@ -79,13 +86,13 @@ if(THERMODEM_PYTHON)
   add_subdirectory(tools/python)
 endif()
 
-# `cmake --install build [--prefix DIR]`: the driver, the Python module (tools/python) and the
-# ParaView script.
-include(GNUInstallDirs)
+# `cmake --install build [--prefix DIR]`: the driver, the engine's libraries and headers
+# (include/thermodem/) with a CMake package (find_package(thermodem): thermodem:: targets,
+# docs/embedding.md), the FMUs, the Python module (tools/python) and the ParaView script.
 install(TARGETS thermodem RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(PROGRAMS tools/paraview/crack_network.py DESTINATION ${CMAKE_INSTALL_DATADIR}/thermodem/paraview)
+include(cmake/install_package.cmake)
 
-option(THERMODEM_TESTS "Build the Catch2 tests and register them with ctest" ON)
 if(THERMODEM_TESTS)
   find_package(Catch2 2 REQUIRED)
   enable_testing()

@@ -9,14 +9,10 @@
 #   thermodem_fmu_outputs  the output variables' values (the FMU and the Python module)
 #   fmi_master         loads any Co-Simulation FMU (unzip, modelDescription, dlopen); used by
 #                      `thermodem cosim` and the FMI tests
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
-pkg_check_modules(PUGIXML REQUIRED IMPORTED_TARGET pugixml)
-
 add_library(thermodem_fmu_table STATIC fmu/variables.cpp)
 target_include_directories(thermodem_fmu_table PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-# core/fnv1a.hpp (header only): the one checksum, also of the instantiation token.
-target_include_directories(thermodem_fmu_table PRIVATE ${PROJECT_SOURCE_DIR}/libdem)
+# The engine's FNV-1a (the instantiation token) and the stepper settings' starts and ranges.
+target_link_libraries(thermodem_fmu_table PRIVATE dem)
 target_compile_definitions(thermodem_fmu_table PUBLIC THERMODEM_VERSION="${PROJECT_VERSION}")
 
 # The output variables' values from the stepper's outputs: the FMU's get functions and the
@@ -24,13 +20,22 @@ target_compile_definitions(thermodem_fmu_table PUBLIC THERMODEM_VERSION="${PROJE
 add_library(thermodem_fmu_outputs STATIC fmu/outputs.cpp)
 target_link_libraries(thermodem_fmu_outputs PUBLIC thermodem_fmu_table dem)
 
-add_executable(thermodem_fmu_gen generator/generate.cpp)
-target_link_libraries(thermodem_fmu_gen PRIVATE thermodem_fmu_table)
-
 # An FMU state as a value and its serialized form: the FMU's, and tools' that read a state.
 add_library(thermodem_fmu_state STATIC fmu/snapshot.cpp)
 target_include_directories(thermodem_fmu_state PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(thermodem_fmu_state PUBLIC dem_checkpoints dem)
+
+# THERMODEM_FMU=OFF: none of the below, and neither libzip nor pugixml is needed (the driver
+# then has no `cosim` command).
+if(NOT THERMODEM_FMU)
+  return()
+endif()
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
+pkg_check_modules(PUGIXML REQUIRED IMPORTED_TARGET pugixml)
+
+add_executable(thermodem_fmu_gen generator/generate.cpp)
+target_link_libraries(thermodem_fmu_gen PRIVATE thermodem_fmu_table)
 
 add_library(thermodem_fmu SHARED fmu/instance.cpp fmu/resources.cpp fmu/fmi2_api.cpp fmu/fmi3_api.cpp)
 target_link_libraries(thermodem_fmu PRIVATE thermodem_fmu_state thermodem_fmu_outputs thermodem_fmu_table dem_setup
@@ -85,6 +90,7 @@ foreach(version 2 3)
   list(APPEND FMU_ARCHIVES ${archive})
 endforeach()
 add_custom_target(fmu ALL DEPENDS ${FMU_ARCHIVES})
+install(FILES ${FMU_ARCHIVES} DESTINATION ${CMAKE_INSTALL_DATADIR}/thermodem/fmu)
 
 add_library(fmi_master STATIC master/fmu_archive.cpp master/model_description.cpp master/fmu.cpp master/cosim.cpp)
 target_include_directories(fmi_master PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

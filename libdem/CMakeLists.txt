@@ -19,14 +19,22 @@ add_library(dem_delaunay OBJECT ${DELAUNAY_SOURCE})
 target_include_directories(dem_delaunay PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dem_delaunay PRIVATE Eigen3::Eigen CGAL::CGAL)
 
-add_library(dem STATIC ${DEM_SOURCES})
-target_include_directories(dem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-# Linking the object library brings its objects and, link-only, CGAL's libraries.
-target_link_libraries(dem PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX PRIVATE dem_delaunay)
+# dem holds the Delaunay step's objects, and needs CGAL's libraries (GMP, MPFR) only where it
+# is linked (LINK_ONLY: none of CGAL's flags reach dem's or its users' sources).
+add_library(dem STATIC ${DEM_SOURCES} $<TARGET_OBJECTS:dem_delaunay>)
+set_target_properties(dem PROPERTIES EXPORT_NAME engine)
+# Headers: "core/types.hpp" from the source tree; installed, from include/thermodem/.
+target_include_directories(dem PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+                                      $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/thermodem>)
+target_link_libraries(dem PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX INTERFACE $<LINK_ONLY:CGAL::CGAL>)
 target_compile_definitions(dem PUBLIC THERMODEM_VERSION="${PROJECT_VERSION}")
+# The inline beam law and ramp give the engine's bits only without contraction: the flags go
+# with the target to every program that includes them.
+target_compile_options(dem INTERFACE ${THERMODEM_DETERMINISM_FLAGS})
 
 file(GLOB SCENARIO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scenario/*.cpp)
 add_library(dem_scenario STATIC ${SCENARIO_SOURCES})
+set_target_properties(dem_scenario PROPERTIES EXPORT_NAME scenario)
 target_link_libraries(dem_scenario PUBLIC dem PRIVATE yaml-cpp)
 
 # The bond loop and the predict loop vectorise sqrt only without errno (results are the same

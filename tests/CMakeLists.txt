@@ -8,6 +8,13 @@ set_property(CACHE THERMODEM_TEST_SCOPE PROPERTY STRINGS all engine)
 if(NOT THERMODEM_TEST_SCOPE MATCHES "^(all|engine)$")
   message(FATAL_ERROR "THERMODEM_TEST_SCOPE is '${THERMODEM_TEST_SCOPE}'; expected all or engine")
 endif()
+if(NOT THERMODEM_FMU AND NOT THERMODEM_TEST_SCOPE STREQUAL "engine")
+  message(FATAL_ERROR "THERMODEM_FMU is OFF, but the whole suite (THERMODEM_TEST_SCOPE=all) tests the FMUs: "
+                      "use -DTHERMODEM_TEST_SCOPE=engine or -DTHERMODEM_TESTS=OFF")
+endif()
+if(THERMODEM_FUZZ AND NOT THERMODEM_FMU)
+  message(FATAL_ERROR "THERMODEM_FUZZ fuzzes the FMU and its importer too: it needs THERMODEM_FMU=ON")
+endif()
 file(GLOB_RECURSE TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
 list(FILTER TEST_SOURCES EXCLUDE REGEX "/tests/fuzz/")  # the fuzz targets (fuzz/CMakeLists.txt)
 if(THERMODEM_TEST_SCOPE STREQUAL "engine")
@@ -65,14 +72,40 @@ else()
 endif()
 set_target_properties(thermodem_tests PROPERTIES CROSSCOMPILING_EMULATOR
   "${CMAKE_COMMAND};-E;env;OMP_NUM_THREADS=${test_threads};OMP_WAIT_POLICY=passive;${SANITIZER_ENV}")
-catch_discover_tests(thermodem_tests ${test_spec} PROPERTIES TIMEOUT ${test_timeout})
+# Two tiers: `ctest -L fast` (every test under about 3 s here: under 2 min on 2 cores) and the
+# tests tagged [slow] (label slow); plain `ctest` runs both. Under ThreadSanitizer only the
+# threaded tests, in one tier.
+if(test_spec)
+  catch_discover_tests(thermodem_tests ${test_spec} PROPERTIES TIMEOUT ${test_timeout})
+else()
+  catch_discover_tests(thermodem_tests TEST_SPEC "~[slow]" PROPERTIES TIMEOUT ${test_timeout} LABELS fast)
+  catch_discover_tests(thermodem_tests TEST_SPEC "[slow]" PROPERTIES TIMEOUT ${test_timeout} LABELS slow)
+endif()
 
 # The libFuzzer targets, their short runs (label fuzz) and the replay of their saved crashes.
 if(THERMODEM_FUZZ)
   add_subdirectory(fuzz)
 endif()
 if(THERMODEM_TEST_SCOPE STREQUAL "engine")
-  return()  # the tests below run the driver, the FMU, the Python module or the scripts
+  return()  # the tests below run the driver, the FMU, the Python module, the scripts or a cross compiler
+endif()
+
+# The engine compiles off x86-64 with its portable loops (core/isa.hpp): its sources through
+# Debian's aarch64 cross compiler (g++-aarch64-linux-gnu), skipped where it is not installed.
+add_test(NAME portable.aarch64_engine_compiles
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/portable/cross_compile_engine.sh aarch64-linux-gnu-g++
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/portable/aarch64)
+set_tests_properties(portable.aarch64_engine_compiles PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+
+# The installed package from an outside project (examples/embedding, docs/embedding.md). Not in
+# sanitizer or coverage builds: their libraries need the instrumented link the outside project
+# does not ask for.
+if(NOT THERMODEM_SANITIZE AND NOT THERMODEM_COVERAGE)
+  add_test(NAME embedding.outside_project
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/embedding/outside_project_test.sh ${CMAKE_BINARY_DIR}
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/embedding)
+  set_tests_properties(embedding.outside_project PROPERTIES TIMEOUT 900
+                       ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
 endif()
 
 # The Python module's tests (tests/python, one ctest test per test method) and examples, with
@@ -173,3 +206,14 @@ elseif(NOT THERMODEM_SANITIZE MATCHES "thread")
   message(WARNING "pvbatch or xvfb-run not found (tools/install-deps.sh installs them): the ParaView test is not registered")
 endif()
 
+# The tiers of the tests registered here (the Catch2 tests have theirs from their tags, above).
+set(SLOW_SCRIPT_TESTS python.example_cooling python.example_sweep faults.disk_full plot_paper.reduced_sweep
+    plot_run.default_and_cycle paraview.crack_network embedding.outside_project portable.aarch64_engine_compiles)
+get_property(script_tests DIRECTORY PROPERTY TESTS)
+foreach(t IN LISTS script_tests)
+  if(t IN_LIST SLOW_SCRIPT_TESTS)
+    set_property(TEST ${t} APPEND PROPERTY LABELS slow)
+  else()
+    set_property(TEST ${t} APPEND PROPERTY LABELS fast)
+  endif()
+endforeach()

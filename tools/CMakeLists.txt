@@ -10,10 +10,17 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_
 # the Python module (tools/python: run(), bounds(), snapshots) link it.
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 list(REMOVE_ITEM CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cpp)
+if(NOT THERMODEM_FMU)  # `thermodem cosim` drives FMUs through the importer (fmi_wrapper/master)
+  list(REMOVE_ITEM CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cli/cosim_command.cpp)
+endif()
 add_library(thermodem_cli STATIC ${CLI_SOURCES})
 target_include_directories(thermodem_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(thermodem_cli PUBLIC fmi_master dem_setup dem dem_scenario dem_checkpoints CLI11::CLI11
+target_link_libraries(thermodem_cli PUBLIC dem_setup dem dem_scenario dem_checkpoints CLI11::CLI11
                       nlohmann_json::nlohmann_json)
+if(THERMODEM_FMU)
+  target_link_libraries(thermodem_cli PUBLIC fmi_master)
+  target_compile_definitions(thermodem_cli PUBLIC THERMODEM_HAVE_FMI)
+endif()
 add_executable(thermodem cli/main.cpp)
 target_link_libraries(thermodem PRIVATE thermodem_cli)
 # sweep_comm.cpp is the only MPI user.

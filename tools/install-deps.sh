@@ -7,6 +7,7 @@
 # install on a loaded machine (2026-12-18). clang-14, libclang-rt-14-dev (the sanitizer and
 # libFuzzer runtimes) and libomp-14-dev (LLVM's OpenMP, and Archer for ThreadSanitizer): the
 # sanitizer and fuzz builds (tools/sanitize.sh, tools/fuzz.sh). gcovr: tools/coverage.sh.
+# g++-aarch64-linux-gnu: the test that the engine compiles off x86-64 (tests/portable).
 # Usage: tools/install-deps.sh   (as root, or with sudo available)
 set -euo pipefail
 packages=(
@@ -22,6 +23,7 @@ packages=(
   paraview python3-paraview xvfb xauth libgl1-mesa-dri
   clang-14 libclang-rt-14-dev libomp-14-dev
   gcovr
+  g++-aarch64-linux-gnu
 )
 missing=()
 for p in "${packages[@]}"; do

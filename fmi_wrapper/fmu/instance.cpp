@@ -4,6 +4,7 @@
 
 #include "scenario/scenario.hpp"
 #include "setup/scenario_setup.hpp"
+#include "stepper/stepper_settings.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -16,6 +17,12 @@ namespace thermodem::fmu {
 namespace fs = std::filesystem;
 
 namespace {
+
+// Why a stepper setting's value is refused (stepper/stepper_settings.hpp: the stepper's own
+// ranges), or "".
+std::string setting_range_error(const std::string& fmu_name, double value) {
+  return dem::range_error(*dem::find_stepper_setting(fmu_name), value);
+}
 
 std::string number(double x) {
   std::ostringstream s;
@@ -322,20 +329,15 @@ Status Instance::set_real(const char* fn, const std::uint32_t vrs[], std::size_t
         inputs_.eps[r - vr::eps_xx_imposed] = x;
         break;
       case vr::max_dT_per_iteration:
-        if (!(x > 0)) return error(fn, "max_dT_per_iteration must be > 0 K, got " + number(x));
-        parameters_.max_dT_per_iteration_K = x;
-        stale_ = true;
-        break;
       case vr::relax_sigma_tolerance:
-        if (!(x > 0)) return error(fn, "relax_sigma_tolerance must be > 0 Pa, got " + number(x));
-        parameters_.relax_sigma_tolerance_Pa = x;
+      case vr::relax_eps_tolerance: {
+        if (const std::string why = setting_range_error(name, x); !why.empty()) return error(fn, name + " " + why);
+        (r == vr::max_dT_per_iteration    ? parameters_.max_dT_per_iteration_K
+         : r == vr::relax_sigma_tolerance ? parameters_.relax_sigma_tolerance_Pa
+                                          : parameters_.relax_eps_tolerance) = x;
         stale_ = true;
         break;
-      case vr::relax_eps_tolerance:
-        if (!(x > 0)) return error(fn, "relax_eps_tolerance must be > 0, got " + number(x));
-        parameters_.relax_eps_tolerance = x;
-        stale_ = true;
-        break;
+      }
       default: return error(fn, "value reference " + std::to_string(r) + " cannot be set");
     }
   }
@@ -352,7 +354,8 @@ Status Instance::set_integer(const char* fn, const std::uint32_t vrs[], std::siz
         parameters_.seed = x;
         break;
       case vr::relax_max_iterations:
-        if (x < 0) return error(fn, "relax_max_iterations must be >= 0, got " + std::to_string(x));
+        if (const std::string why = setting_range_error("relax_max_iterations", x); !why.empty())
+          return error(fn, "relax_max_iterations " + why);
         parameters_.relax_max_iterations = x;
         break;
       case vr::threads:

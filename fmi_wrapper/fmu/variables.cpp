@@ -1,10 +1,29 @@
 #include "fmu/variables.hpp"
 
 #include "core/fnv1a.hpp"
+#include "core/number_text.hpp"
+#include "stepper/stepper_settings.hpp"
 
+#include <cfloat>
+#include <cmath>
 #include <cstdio>
 
 namespace thermodem::fmu {
+namespace {
+
+// A stepper setting's row: its start and range from stepper/stepper_settings.hpp. An open lower
+// bound (> 0) is declared as the least normal double above it (FMI's min is inclusive).
+Variable setting(std::uint32_t r, Type type, const char* fmu_name, const char* description) {
+  const dem::StepperSettingSpec& spec = *dem::find_stepper_setting(fmu_name);
+  Variable v{r, spec.fmu_name, Causality::parameter, Variability::fixed, Initial::exact, type,
+             type == Type::real ? spec.unit : "", dem::default_text(spec), description};
+  v.min = dem::shortest_text(spec.lower_open ? (spec.lower == 0 ? DBL_MIN : std::nextafter(spec.lower, HUGE_VAL))
+                                              : spec.lower);
+  if (std::isfinite(spec.upper)) v.max = dem::shortest_text(spec.upper);
+  return v;
+}
+
+}  // namespace
 
 const std::vector<Variable>& variables() {
   using C = Causality;
@@ -26,19 +45,20 @@ const std::vector<Variable>& variables() {
        "Faces: free (traction-free) or imposed_strain (eps_*_imposed displace the face sets)"},
       {vr::seed, "seed", C::parameter, V::fixed, I::exact, Y::integer, "", "0",
        "Scenario seed (packing and inclusion placement); 0 keeps the scenario's own seed"},
-      {vr::max_dT_per_iteration, "max_dT_per_iteration", C::parameter, V::fixed, I::exact, Y::real, "K", "0.05",
+      setting(vr::max_dT_per_iteration, Y::real, "max_dT_per_iteration",
        "Temperature increment per DEM iteration of the ramp to T; the ramp goes on across steps, so a schedule costs "
-       "|dT| / max_dT_per_iteration iterations whatever the step size"},
-      {vr::relaxation, "relaxation", C::parameter, V::fixed, I::exact, Y::string, "", "hold",
+       "|dT| / max_dT_per_iteration iterations whatever the step size"),
+      {vr::relaxation, "relaxation", C::parameter, V::fixed, I::exact, Y::string, "",
+       dem::relaxation_name(dem::StepperSettings{}.relaxation),
        "When a step relaxes after its ramp: none (outputs along the ramp, the direct run's), hold (only in a step "
        "that holds T: a dwell), every_step (after every ramp); until sigma and eps change per iteration by at most "
        "relax_sigma_tolerance and relax_eps_tolerance in 30 iterations in a row, at most relax_max_iterations"},
-      {vr::relax_sigma_tolerance, "relax_sigma_tolerance", C::parameter, V::fixed, I::exact, Y::real, "Pa", "1000",
-       "Relaxation criterion: largest change of sigma_xx, sigma_yy, sigma_zz per DEM iteration"},
-      {vr::relax_eps_tolerance, "relax_eps_tolerance", C::parameter, V::fixed, I::exact, Y::real, "1", "1e-09",
-       "Relaxation criterion: largest change of eps_xx, eps_yy, eps_zz per DEM iteration"},
-      {vr::relax_max_iterations, "relax_max_iterations", C::parameter, V::fixed, I::exact, Y::integer, "", "5000",
-       "Cap on the relaxation iterations of one step"},
+      setting(vr::relax_sigma_tolerance, Y::real, "relax_sigma_tolerance",
+       "Relaxation criterion: largest change of sigma_xx, sigma_yy, sigma_zz per DEM iteration"),
+      setting(vr::relax_eps_tolerance, Y::real, "relax_eps_tolerance",
+       "Relaxation criterion: largest change of eps_xx, eps_yy, eps_zz per DEM iteration"),
+      setting(vr::relax_max_iterations, Y::integer, "relax_max_iterations",
+       "Cap on the relaxation iterations of one step"),
       {vr::threads, "threads", C::parameter, V::fixed, I::exact, Y::integer, "", "1",
        "threads of this instance's engine (0: OMP_NUM_THREADS, else all cores); results do not depend on it"},
       {vr::sigma_xx, "sigma_xx", C::output, V::continuous, I::calculated, Y::real, "Pa", "",
@@ -96,6 +116,8 @@ std::string instantiation_token() {
         std::to_string(static_cast<int>(v.initial)) + std::to_string(static_cast<int>(v.type)));
     mix(v.unit);
     mix(v.start);
+    mix(v.min);
+    mix(v.max);
   }
   const std::uint64_t h2 = h * 0x9E3779B97F4A7C15ull ^ (h >> 29);
   char buf[48];

@@ -33,8 +33,11 @@ struct Variable {
   Initial initial;
   Type type;
   const char* unit;   // "" for none (integers and strings)
-  const char* start;  // "" for none (calculated outputs); the value as written in the XML
+  std::string start;  // "" for none (calculated outputs); the value as written in the XML
   const char* description;
+  // The declared range (modelDescription.xml's min and max), "" for none: the stepper settings'
+  // (stepper/stepper_settings.hpp), which the set functions enforce.
+  std::string min = {}, max = {};
 };
 
 const std::vector<Variable>& variables();

@@ -39,6 +39,12 @@ constexpr const char* kDescription =
     "Discrete-element sample (bonded spheres, cohesive beams) of a two-phase brittle material: temperature (and "
     "optionally macroscopic strains) in, macroscopic stresses, strains and cracked bonds out";
 
+// The declared range of a variable, if it has one.
+void range(std::ostream& o, const Variable& v) {
+  if (!v.min.empty()) o << " min=\"" << v.min << "\"";
+  if (!v.max.empty()) o << " max=\"" << v.max << "\"";
+}
+
 void units_and_categories(std::ostream& o) {
   o << "  <UnitDefinitions>\n";
   for (const UnitDefinition& u : units()) {
@@ -90,7 +96,8 @@ void fmi2(std::ostream& o) {
     if (v.initial != Initial::none) o << " initial=\"" << initial(v.initial) << "\"";
     o << ">\n      <" << (v.type == Type::real ? "Real" : v.type == Type::integer ? "Integer" : "String");
     if (*v.unit) o << " unit=\"" << v.unit << "\"";
-    if (*v.start) o << " start=\"" << esc(v.start) << "\"";
+    range(o, v);
+    if (!v.start.empty()) o << " start=\"" << esc(v.start) << "\"";
     o << "/>\n    </ScalarVariable>\n";
   }
   o << "  </ModelVariables>\n  <ModelStructure>\n    <Outputs>\n";
@@ -129,7 +136,8 @@ void fmi3(std::ostream& o) {
     if (v.type == Type::string) {
       o << ">\n      <Start value=\"" << esc(v.start) << "\"/>\n    </String>\n";
     } else {
-      if (*v.start) o << " start=\"" << esc(v.start) << "\"";
+      range(o, v);
+      if (!v.start.empty()) o << " start=\"" << esc(v.start) << "\"";
       o << "/>\n";
     }
   }

@@ -1,5 +1,6 @@
 // Fabric tensor of a bond network (analysis/fabric.hpp).
 #include "analysis/fabric.hpp"
+#include "core/types.hpp"
 
 #include <Eigen/Eigenvalues>
 
@@ -55,7 +56,7 @@ SampleFabric sample_fabric(const SampleGeometry& s, double margin_radii) {
   }
   double interior_volume = 0;
   for (std::size_t k = 0; k < s.size(); ++k)
-    if (inside[k]) interior_volume += 4.0 / 3.0 * 3.14159265358979323846 * std::pow(s.radius[k], 3);
+    if (inside[k]) interior_volume += sphere_volume(s.radius[k]);
   double region = 1;
   for (int a = 0; a < 3; ++a) region *= std::max(0.0, s.box_max[a] - s.box_min[a] - 2 * out.margin_m);
   if (region > 0) out.interior_solid_fraction = interior_volume / region;

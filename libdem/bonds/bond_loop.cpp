@@ -1,7 +1,7 @@
 #include "bonds/bond_loop.hpp"
 
 #include "bonds/cohesive_beam.hpp"
-
+#include "core/isa.hpp"
 
 #include <algorithm>
 #include <cstdlib>
@@ -309,35 +309,17 @@ __attribute__((always_inline)) inline void beam_range(const BeamArrays& a, std::
   if (outside) fix_up_range(a, begin, end);
 }
 
-// One copy of the loop per instruction set; the widest the CPU has is picked at run time. Each
-// has a variant without series beams, for runs where no bond is one.
-__attribute__((always_inline)) inline void beam_range_any(const BeamArrays& a, std::ptrdiff_t begin,
-                                                          std::ptrdiff_t end) {
-  if (a.bonds->classes.interface_offset != 0)
-    beam_range<true>(a, begin, end);
-  else
-    beam_range<false>(a, begin, end);
-}
-__attribute__((target("arch=x86-64-v4"))) void beam_range_v4(const BeamArrays& a, std::ptrdiff_t begin,
-                                                             std::ptrdiff_t end) {
-  beam_range_any(a, begin, end);
-}
-__attribute__((target("arch=x86-64-v3"))) void beam_range_v3(const BeamArrays& a, std::ptrdiff_t begin,
-                                                             std::ptrdiff_t end) {
-  beam_range_any(a, begin, end);
-}
-void beam_range_base(const BeamArrays& a, std::ptrdiff_t begin, std::ptrdiff_t end) { beam_range_any(a, begin, end); }
-
-using BeamRange = void (*)(const BeamArrays&, std::ptrdiff_t, std::ptrdiff_t);
-
-BeamRange beam_range_for(BeamLoopIsa isa) {
-  switch (isa) {
-    case BeamLoopIsa::x86_64_v4: return beam_range_v4;
-    case BeamLoopIsa::x86_64_v3: return beam_range_v3;
-    case BeamLoopIsa::baseline: return beam_range_base;
+// The beam loop as IsaCopies' kernel (core/isa.hpp): one copy per instruction set, each with a
+// variant without series beams, for runs where no bond is one.
+struct BeamKernel {
+  __attribute__((always_inline)) static void run(const BeamArrays& a, std::ptrdiff_t begin, std::ptrdiff_t end) {
+    if (a.bonds->classes.interface_offset != 0)
+      beam_range<true>(a, begin, end);
+    else
+      beam_range<false>(a, begin, end);
   }
-  return beam_range_base;
-}
+};
+using BeamCopies = IsaCopies<BeamKernel, BeamArrays>;
 
 }  // namespace
 
@@ -398,77 +380,17 @@ void require_geometry(const BondStore& bonds) {
 }
 }  // namespace
 
-// clang before 16 (the sanitizer and fuzz builds use Debian's clang 14) knows no level names
-// in __builtin_cpu_supports: there the levels are tested by their AVX features (every CPU with
-// these also has the rest of its level: F16C, LZCNT, MOVBE, XSAVE).
-#if defined(__clang__) && __clang_major__ < 16
-#define THERMODEM_CPU_V3                                                                             \
-  (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") && __builtin_cpu_supports("bmi") && \
-   __builtin_cpu_supports("bmi2"))
-#define THERMODEM_CPU_V4                                                                                      \
-  (THERMODEM_CPU_V3 && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&             \
-   __builtin_cpu_supports("avx512cd") && __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl"))
-#else
-#define THERMODEM_CPU_V3 __builtin_cpu_supports("x86-64-v3")
-#define THERMODEM_CPU_V4 __builtin_cpu_supports("x86-64-v4")
-#endif
-
-bool beam_loop_isa_available(BeamLoopIsa isa) {
-  switch (isa) {
-    case BeamLoopIsa::x86_64_v4: return THERMODEM_CPU_V4;
-    case BeamLoopIsa::x86_64_v3: return THERMODEM_CPU_V3;
-    case BeamLoopIsa::baseline: return true;
-  }
-  return false;
-}
-
-BeamLoopIsa widest_beam_loop_isa() {
-  static const BeamLoopIsa widest = beam_loop_isa_available(BeamLoopIsa::x86_64_v4)   ? BeamLoopIsa::x86_64_v4
-                                    : beam_loop_isa_available(BeamLoopIsa::x86_64_v3) ? BeamLoopIsa::x86_64_v3
-                                                                                      : BeamLoopIsa::baseline;
-  return widest;
-}
-
-const char* beam_loop_isa_name(BeamLoopIsa isa) {
-  switch (isa) {
-    case BeamLoopIsa::x86_64_v4: return "x86-64-v4 (AVX-512)";
-    case BeamLoopIsa::x86_64_v3: return "x86-64-v3 (AVX2)";
-    case BeamLoopIsa::baseline: return "x86-64 (SSE2)";
-  }
-  return "?";
-}
-
-BeamLoopIsa beam_loop_isa_from_setting(const char* value) {
-  if (value == nullptr || *value == '\0') return widest_beam_loop_isa();
-  const std::string v(value);
-  const BeamLoopIsa isa = v == "x86-64-v4"   ? BeamLoopIsa::x86_64_v4
-                          : v == "x86-64-v3" ? BeamLoopIsa::x86_64_v3
-                          : v == "x86-64"    ? BeamLoopIsa::baseline
-                                             : throw std::invalid_argument("environment variable THERMODEM_ISA is '" + v +
-                                                                           "'; expected x86-64-v4, x86-64-v3 or x86-64");
-  if (!beam_loop_isa_available(isa))
-    throw std::invalid_argument("environment variable THERMODEM_ISA is '" + v + "', but this CPU lacks " +
-                                beam_loop_isa_name(isa) + "; its widest is " +
-                                beam_loop_isa_name(widest_beam_loop_isa()));
-  return isa;
-}
-
-BeamLoopIsa beam_loop_isa() {
-  static const BeamLoopIsa chosen = beam_loop_isa_from_setting(std::getenv("THERMODEM_ISA"));
-  return chosen;
-}
-
 namespace {
 // evaluate_bonds() with the records kept in `record_storage`.
 void evaluate_bonds(const ElementStore& el, const BondStore& bonds, BondResults& out, double dT, ThreadTeam& team,
-                    int threads, BeamLoopIsa isa, std::vector<double>& record_storage) {
-  if (!beam_loop_isa_available(isa))
-    throw std::invalid_argument(std::string("bond loop: this CPU lacks ") + beam_loop_isa_name(isa));
+                    int threads, Isa isa, std::vector<double>& record_storage) {
+  if (!isa_available(isa))
+    throw std::invalid_argument(std::string("bond loop: this CPU lacks ") + isa_name(isa));
   require_geometry(bonds);
   out.resize(bonds.size());
   double* records = rows_in(record_storage, el.size());
   const BeamArrays a = arrays_of(el, bonds, records, pointers_of(out), 0, dT);
-  const BeamRange range = beam_range_for(isa);
+  const BeamCopies::Range range = BeamCopies::pick(isa);
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(bonds.size());
   team.run(n >= kParallelMinimum ? threads : 1, [&](std::size_t t, std::size_t nt) {
     // The static schedule's split of [0, n), so that each thread runs one vector loop.
@@ -482,14 +404,14 @@ void evaluate_bonds(const ElementStore& el, const BondStore& bonds, BondResults&
 }  // namespace
 
 void evaluate_bonds(const ElementStore& el, const BondStore& bonds, BondResults& out, double dT, int threads,
-                    BeamLoopIsa isa) {
+                    Isa isa) {
   std::vector<double> record_storage;
   ThreadTeam team;
   evaluate_bonds(el, bonds, out, dT, team, threads, isa, record_storage);
 }
 
 void evaluate_bonds(const ElementStore& el, const BondStore& bonds, BondResults& out, double dT, int threads) {
-  evaluate_bonds(el, bonds, out, dT, threads, beam_loop_isa());
+  evaluate_bonds(el, bonds, out, dT, threads, chosen_isa());
 }
 
 BeamResult bond_result(const ElementStore& el, const BondStore& bonds, std::size_t b, double dT) {
@@ -638,12 +560,12 @@ void BondPass::plan(const BondStore& bonds, const Adjacency& adj, std::size_t el
 void BondPass::evaluate_and_gather(ElementStore& el, const BondStore& bonds, const Adjacency& adj, double* virial_sum,
                                    double dT, ThreadTeam& threads_team, int threads) {
   if (adj.first_bond.size() != el.size() + 1) {
-    evaluate_bonds(el, bonds, fallback_, dT, threads_team, threads, beam_loop_isa(), record_storage_);
+    evaluate_bonds(el, bonds, fallback_, dT, threads_team, threads, chosen_isa(), record_storage_);
     gather_bond_forces(el, fallback_, adj, virial_sum, threads_team, threads);
     return;
   }
   require_geometry(bonds);
-  const BeamRange range = beam_range_for(beam_loop_isa());
+  const BeamCopies::Range range = BeamCopies::pick(chosen_isa());
   const int team = static_cast<std::ptrdiff_t>(bonds.size()) >= kParallelMinimum ? threads : 1;
   // Planned outside the parallel region, where an exception (memory) reaches the caller.
   if (team_ != team || elements_ != el.size() || bond_count_ != bonds.size()) plan(bonds, adj, el.size(), team);

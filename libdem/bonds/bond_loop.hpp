@@ -6,6 +6,7 @@
 #include "bonds/cohesive_beam.hpp"
 #include "core/bond_store.hpp"
 #include "core/element_store.hpp"
+#include "core/isa.hpp"
 #include "core/material.hpp"
 #include "core/thread_team.hpp"
 
@@ -32,28 +33,13 @@ BondConstants bond_constants(const ElementStore& el, const BondStore& bonds, std
 // bond_constants()'s (needs bonds.classes); the loop refuses bonds without them.
 void derive_bond_geometry(const ElementStore& el, BondStore& bonds);
 
-// Instruction sets the beam loop is compiled for; all give the same bits (IEEE operations in
-// one fixed order, no contraction), the wider ones in fewer instructions.
-enum class BeamLoopIsa { baseline, x86_64_v3, x86_64_v4 };
-bool beam_loop_isa_available(BeamLoopIsa isa);
-BeamLoopIsa widest_beam_loop_isa();
-const char* beam_loop_isa_name(BeamLoopIsa isa);
-// What the bond loop and the integrator's loops run (evaluate_bonds() without an isa, and
-// evaluate_and_gather()): the widest the CPU has, unless the environment variable THERMODEM_ISA
-// names one ("x86-64-v4", "x86-64-v3" or "x86-64"), say where the wide copy lowers the clock.
-// Every choice gives the same bits. Read once per process; throws, naming the variable, the
-// value and the choices, for another value or an instruction set this CPU lacks.
-BeamLoopIsa beam_loop_isa();
-// THERMODEM_ISA's value (null: unset) as beam_loop_isa() reads it.
-BeamLoopIsa beam_loop_isa_from_setting(const char* value);
-
 // Evaluates all bonds at temperature offset dT = T - T0 (free lengths l0 (1 + alpha dT),
 // eq. 16-17) into `out` (resized to the bond count), vectorised across bonds. Broken bonds
 // write zeros. Parallel over bonds (on a team of its own: tests and references).
 void evaluate_bonds(const ElementStore& el, const BondStore& bonds, BondResults& out, double dT, int threads);
-// The same with a given instruction set (for tests and benchmarks); throws if the CPU lacks it.
+// The same with a given instruction set (core/isa.hpp; for tests and benchmarks); throws if the CPU lacks it.
 void evaluate_bonds(const ElementStore& el, const BondStore& bonds, BondResults& out, double dT, int threads,
-                    BeamLoopIsa isa);
+                    Isa isa);
 
 // One bond's results at dT, one at a time, with the bits the bond loop gives it (zeros when
 // broken): for the few bonds whose force is needed after a pass (the failure check, probes).

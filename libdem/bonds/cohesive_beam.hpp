@@ -96,8 +96,8 @@ struct Stiffness {
 };
 __attribute__((always_inline)) inline Stiffness stiffness(double E, double G, double r, double l0) {
   const double r2 = r * r;
-  const double S = M_PI * r2;
-  const double I = M_PI * r2 * r2 / 4.0;
+  const double S = kPi * r2;
+  const double I = kPi * r2 * r2 / 4.0;
   const double J = 2.0 * I;
   return {E * S / l0, E * I / l0, G * J / l0};
 }

@@ -2,6 +2,7 @@
 #include "builder/inclusions.hpp"
 
 #include "builder/cell_grid.hpp"
+#include "core/types.hpp"
 
 #include <algorithm>
 #include <array>
@@ -15,11 +16,9 @@
 namespace dem {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kMaxFraction = 0.6;
 constexpr double kMaxInclusions = 2.0e6;  // estimated count above which a spec is refused
 
-double sphere_volume(double r) { return 4.0 / 3.0 * kPi * r * r * r; }
 
 // ---------------------------------------------------------------------------------------
 // Clipped-sphere volume.

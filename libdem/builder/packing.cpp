@@ -5,6 +5,7 @@
 #include "builder/cell_grid.hpp"
 #include "builder/relaxation.hpp"
 #include "builder/space_filling_curve.hpp"
+#include "core/types.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -72,8 +73,7 @@ void report(const BuildProgress& progress, const char* phase, double fraction) {
 double nominal_mean_radius(const PackingSpec& spec) {
   const double h = 0.5 * spec.radius_range;
   const double volume = spec.solid_fraction * std::pow(spec.box_side_m, 3);
-  const double pi = 3.14159265358979323846;
-  return std::cbrt(volume / (static_cast<double>(spec.elements) * 4.0 / 3.0 * pi * (1 + h * h)));
+  return std::cbrt(volume / (static_cast<double>(spec.elements) * 4.0 / 3.0 * kPi * (1 + h * h)));
 }
 
 // Fill, then batches of forced insertions + relaxation, then a final relaxation.

@@ -6,6 +6,7 @@
 #include "builder/delaunay_bonds.hpp"
 #include "builder/packing.hpp"
 #include "builder/space_filling_curve.hpp"
+#include "core/types.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -125,10 +126,9 @@ SampleStats compute_stats(const SampleGeometry& s) {
   st.bonds = s.bonds.size();
   if (st.elements == 0) return st;
   st.coordination = 2.0 * st.bonds / st.elements;
-  const double pi = 3.14159265358979323846;
   double volume = 0, rsum = 0;
   for (const double r : s.radius) {
-    volume += 4.0 / 3.0 * pi * r * r * r;
+    volume += sphere_volume(r);
     rsum += r;
   }
   st.solid_fraction = volume / (s.box_max - s.box_min).prod();

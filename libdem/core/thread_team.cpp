@@ -1,6 +1,5 @@
 #include "core/thread_team.hpp"
 
-#include <immintrin.h>
 #include <linux/futex.h>
 #include <pthread.h>
 #include <sys/syscall.h>
@@ -17,6 +16,15 @@ namespace dem {
 namespace {
 
 using Word = std::atomic<std::uint32_t>;
+
+// The spin-wait hint: PAUSE on x86-64, YIELD on aarch64, nothing elsewhere.
+inline void cpu_relax() {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#elif defined(__aarch64__)
+  asm volatile("yield");
+#endif
+}
 static_assert(sizeof(Word) == sizeof(std::uint32_t) && Word::is_always_lock_free, "a futex word is 32 bits");
 
 void futex_wait(Word& w, std::uint32_t value) {
@@ -33,7 +41,7 @@ void futex_wake(Word& w, int count) {
 void wait_while(Word& w, std::uint32_t value, Word& sleepers) {
   for (std::uint32_t k = 0; k < ThreadTeam::kSpinLimit; ++k) {
     if (w.load(std::memory_order_acquire) != value) return;
-    _mm_pause();
+    cpu_relax();
   }
   sleepers.fetch_add(1);
   while (w.load() == value) futex_wait(w, value);

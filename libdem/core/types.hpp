@@ -12,6 +12,10 @@ using Mat3 = Eigen::Matrix3d;
 using Quat = Eigen::Quaterniond;
 using Index = std::uint32_t;
 
+// π, defined once (M_PI is POSIX, not C++), and the volume of a sphere of radius r.
+inline constexpr double kPi = 3.14159265358979323846;
+inline constexpr double sphere_volume(double r) { return 4.0 / 3.0 * kPi * r * r * r; }
+
 // Phase of an element, set from its centre (matrix unless it lies in an inclusion).
 enum class Phase : std::uint8_t { matrix = 0, inclusion = 1 };
 

@@ -19,7 +19,7 @@ Engine::Engine(const SampleGeometry& sample, std::vector<Material> materials,
       box_min_(sample.box_min), box_max_(sample.box_max),
       temperature_K_(settings.reference_temperature_K) {
   if (materials_.empty()) throw std::invalid_argument("engine: no material given");
-  beam_loop_isa();  // a bad THERMODEM_ISA fails here, before any work
+  chosen_isa();  // a bad THERMODEM_ISA fails here, before any work
   threads_ = settings.threads > 0 ? settings.threads : omp_get_max_threads();
   init_elements(sample);
   init_bonds(sample);
@@ -44,7 +44,7 @@ Engine::Engine(EngineState st, int threads)
       bonds_(std::move(st.bonds)), break_log_(std::move(st.break_log)), breaking_(st.breaking),
       faces_(std::move(st.faces)), box_min_(st.box_min), box_max_(st.box_max),
       temperature_K_(st.temperature_K), iteration_(st.iteration) {
-  beam_loop_isa();  // a bad THERMODEM_ISA fails here, before any work
+  chosen_isa();  // a bad THERMODEM_ISA fails here, before any work
   if (threads > 0) settings_.threads = threads;
   threads_ = settings_.threads > 0 ? settings_.threads : omp_get_max_threads();
   const std::size_t n = el_.size(), nb = bonds_.size();
@@ -120,7 +120,7 @@ void Engine::init_elements(const SampleGeometry& sample) {
     el_.reference_position.set(e, sample.position[e]);
     el_.radius[e] = r;
     el_.phase[e] = static_cast<std::uint8_t>(p);
-    el_.mass[e] = materials_[p].density_kg_per_m3 * 4.0 / 3.0 * M_PI * r * r * r;
+    el_.mass[e] = materials_[p].density_kg_per_m3 * 4.0 / 3.0 * kPi * r * r * r;
     el_.inertia[e] = 0.4 * el_.mass[e] * r * r;
   }
 }

@@ -29,7 +29,7 @@ inline constexpr const char* kInterfaceBondsNames[] = {"matrix", "series"};  // 
 
 struct EngineSettings {
   IntegratorSettings integrator;       // time_step_s <= 0: use the critical time step
-  double safety_factor_k = 2.0 * M_PI; // eq. (10)
+  double safety_factor_k = 2.0 * kPi; // eq. (10)
   double reference_temperature_K = 293.15;  // T0: temperature at bonding
   int threads = 0;                     // 0: OpenMP's default
   InterfaceBonds interface_bonds = InterfaceBonds::series;

@@ -1,6 +1,7 @@
 #include "integrator/critical_time_step.hpp"
 
 #include "bonds/bond_loop.hpp"
+#include "core/types.hpp"
 
 #include <cmath>
 #include <limits>
@@ -9,7 +10,7 @@
 namespace dem {
 
 CriticalTimeStep critical_time_step(const ElementStore& el, const BondStore& bonds, double k) {
-  if (!(k >= 2.0 * M_PI))
+  if (!(k >= 2.0 * kPi))
     throw std::invalid_argument("time-step safety factor k must be >= 2 pi (eq. 10), got " +
                                 std::to_string(k));
   const double inf = std::numeric_limits<double>::infinity();

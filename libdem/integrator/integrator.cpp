@@ -1,7 +1,6 @@
 #include "integrator/integrator.hpp"
 
-#include "bonds/bond_loop.hpp"  // beam_loop_isa(): the integrator's loops run the bond loop's instruction set
-
+#include "core/isa.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -162,26 +161,17 @@ __attribute__((always_inline)) inline void correct_range(const PredictArrays& a,
   }
 }
 
-// One copy of each loop per instruction set, as for the bond loop (the same bits in each).
+// The two loops as IsaCopies' kernels (core/isa.hpp): one copy per instruction set, as for the
+// bond loop (the same bits in each).
 template <bool Correct>
-__attribute__((always_inline)) inline void range_any(const PredictArrays& a, std::ptrdiff_t begin, std::ptrdiff_t end) {
-  if constexpr (Correct)
-    correct_range(a, begin, end);
-  else
-    predict_range(a, begin, end);
-}
-template <bool Correct>
-__attribute__((target("arch=x86-64-v4"))) void range_v4(const PredictArrays& a, std::ptrdiff_t begin, std::ptrdiff_t end) {
-  range_any<Correct>(a, begin, end);
-}
-template <bool Correct>
-__attribute__((target("arch=x86-64-v3"))) void range_v3(const PredictArrays& a, std::ptrdiff_t begin, std::ptrdiff_t end) {
-  range_any<Correct>(a, begin, end);
-}
-template <bool Correct>
-void range_base(const PredictArrays& a, std::ptrdiff_t begin, std::ptrdiff_t end) {
-  range_any<Correct>(a, begin, end);
-}
+struct RangeKernel {
+  __attribute__((always_inline)) static void run(const PredictArrays& a, std::ptrdiff_t begin, std::ptrdiff_t end) {
+    if constexpr (Correct)
+      correct_range(a, begin, end);
+    else
+      predict_range(a, begin, end);
+  }
+};
 
 // Runs the loop over all elements, split evenly over the threads (each element's update is its
 // own, so the split changes no bit).
@@ -196,10 +186,7 @@ void run(ElementStore& el, const IntegratorSettings& s, double kick, double drif
                         el.torque.z.data(),           el.mass.data(),               el.inertia.data(),
                         el.fixed.data(),              s.time_step_s,                kick,
                         drift_a,                      s.local_damping};
-  const BeamLoopIsa isa = beam_loop_isa();
-  auto range = isa == BeamLoopIsa::x86_64_v4   ? range_v4<Correct>
-               : isa == BeamLoopIsa::x86_64_v3 ? range_v3<Correct>
-                                               : range_base<Correct>;
+  const auto range = IsaCopies<RangeKernel<Correct>, PredictArrays>::pick(chosen_isa());
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(el.size());
   team.run(n >= kParallelMinimum ? threads : 1, [&](std::ptrdiff_t t, std::ptrdiff_t nt) {
     range(a, n * t / nt, n * (t + 1) / nt);

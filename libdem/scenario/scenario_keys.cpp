@@ -3,8 +3,10 @@
 // table does not restate them.
 #include "scenario/scenario_keys.hpp"
 
+#include "core/types.hpp"
 #include "scenario/scenario.hpp"
 #include "scenario/yaml_fields.hpp"
+#include "stepper/stepper_settings.hpp"
 
 #include <cmath>
 #include <iterator>
@@ -17,7 +19,7 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-std::string text(double v) { return scenario_detail::format_number(v); }
+std::string text(double v) { return shortest_text(v); }
 std::string text(std::size_t v) { return std::to_string(v); }
 std::string text(std::uint64_t v, int) { return std::to_string(v); }
 std::string text(bool v, char) { return v ? "true" : "false"; }
@@ -77,6 +79,15 @@ ScenarioKey conditional(ScenarioKey k, std::string when) {
 }
 
 constexpr long long kNoMax = std::numeric_limits<long long>::max();
+
+// A schedule stage's stepper setting, as stepper/stepper_settings.hpp describes it.
+ScenarioKey stepper_setting_key(const StepperSettingSpec& spec) {
+  if (spec.count)
+    return integer("stages[].schedule", spec.key, static_cast<long long>(spec.lower), static_cast<long long>(spec.upper),
+                   KeyNeed::optional, default_text(spec), spec.meaning);
+  return number("stages[].schedule", spec.key, spec.unit,
+                in(spec.lower, spec.lower_open, spec.upper, false), KeyNeed::optional, default_text(spec), spec.meaning);
+}
 constexpr KeyNeed req = KeyNeed::required;
 constexpr KeyNeed opt = KeyNeed::optional;
 
@@ -96,7 +107,7 @@ std::vector<ScenarioKey> build_table() {
   const GuardSettings guards;
   Interval pos_or_inf = gt(0);
   pos_or_inf.text = "> 0, or inf (the guard off)";
-  Interval two_pi = ge(2.0 * 3.14159265358979323846);
+  Interval two_pi = ge(2.0 * kPi);
   two_pi.text = ">= 2*pi = " + text(two_pi.lo) + " (eq. 10 of the paper)";
   const std::string phase = "materials.<phase>";
   const std::string refp = "reference.<phase>";
@@ -255,17 +266,13 @@ std::vector<ScenarioKey> build_table() {
                   "exactly one of `points`, `file`"),
       number("stages[].schedule", "master_step_s", "s", gt(0), opt, text(sch.master_step_s),
              "the master step: one advance (and one history record) each"),
-      number("stages[].schedule", "max_dT_per_iteration_K", "K", gt(0), opt, text(st.max_dT_per_iteration_K),
-             "the ramp's largest temperature step per iteration"),
+      stepper_setting_key(stepper_setting_specs()[0]),
       choice("stages[].schedule", "relaxation", relaxations, relaxation_name(st.relaxation),
              "when an advance relaxes after its ramp: `none` never, `hold` in an advance that holds T, `every_step` "
              "after every ramp"),
-      number("stages[].schedule", "relax_sigma_tolerance_Pa", "Pa", gt(0), opt, text(st.relax_sigma_tolerance_Pa),
-             "relaxed when sigma changes per iteration by no more than this (30 iterations in a row)"),
-      number("stages[].schedule", "relax_eps_tolerance", "1", gt(0), opt, text(st.relax_eps_tolerance),
-             "relaxed when eps changes per iteration by no more than this (30 iterations in a row)"),
-      integer("stages[].schedule", "relax_max_iterations", 0, kNoMax, opt, text(st.relax_max_iterations, 0),
-              "the most relaxation iterations per advance"),
+      stepper_setting_key(stepper_setting_specs()[1]),
+      stepper_setting_key(stepper_setting_specs()[2]),
+      stepper_setting_key(stepper_setting_specs()[3]),
 
       base("(schedule file)", "schedule", KeyKind::map, req, "",
            "a thermal schedule for `thermodem branch`: the keys of `stages[].schedule`"),

@@ -230,10 +230,10 @@ std::vector<SchedulePoint> read_schedule_csv(const fs::path& path) {
         throw ScenarioError(where() + (k == 0 ? "time" : "T") + " must be a finite number, got `" + c + "`");
     }
     SchedulePoint p{v[0] * time_scale, v[1] + T_offset};
-    if (!(p.T_K > 0)) throw ScenarioError(where() + "T must be > 0 K, got " + format_number(p.T_K) + " K");
+    if (!(p.T_K > 0)) throw ScenarioError(where() + "T must be > 0 K, got " + shortest_text(p.T_K) + " K");
     if (!points.empty() && !(p.t_s > points.back().t_s))
-      throw ScenarioError(where() + "times must increase strictly, got " + format_number(p.t_s) + " s after " +
-                          format_number(points.back().t_s) + " s");
+      throw ScenarioError(where() + "times must increase strictly, got " + shortest_text(p.t_s) + " s after " +
+                          shortest_text(points.back().t_s) + " s");
     points.push_back(p);
   }
   if (!header) throw ScenarioError(path.string() + ": empty schedule file; expected a header `time [s],T [K]` and points");
@@ -267,8 +267,8 @@ ScheduleStage read_schedule(const Context& ctx, const Field& body, const fs::pat
       p.T_K = read_number(ctx, Field{item.node[1], item.path + "[1]"}, greater_than(0));
       if (!s.points.empty() && !(p.t_s > s.points.back().t_s))
         fail(ctx, item.node, item.path + "[0] must be greater than the previous time " +
-                                 format_number(s.points.back().t_s) + " s (times increase strictly), got " +
-                                 format_number(p.t_s));
+                                 shortest_text(s.points.back().t_s) + " s (times increase strictly), got " +
+                                 shortest_text(p.t_s));
       s.points.push_back(p);
     }
   } else {
@@ -324,7 +324,7 @@ std::vector<Stage> read_stages(const Context& ctx, const Field& f, double temper
       if (!(temperature_K > 0))
         fail(ctx, delta.node,
              delta.path + " = " + describe(delta.node) + " takes the temperature to " +
-                 format_number(temperature_K) + " K; it must stay > 0 K");
+                 shortest_text(temperature_K) + " K; it must stay > 0 K");
       stages.emplace_back(s);
     } else if (kind == "tensile") {
       const Map m(ctx, body, "stages[].tensile", false);
@@ -368,7 +368,7 @@ Scenario read_root(const Context& ctx, const YAML::Node& root, const fs::path& b
     fail(ctx, materials.field().node,
          "materials.inclusion is required when sample.inclusions places inclusions (" +
              (inc->centred_single ? std::string("centred_single: true")
-                                  : "volume_fraction " + format_number(inc->volume_fraction)) +
+                                  : "volume_fraction " + shortest_text(inc->volume_fraction)) +
              ")");
 
   if (auto x = m.optional("integrator")) s.integrator = read_integrator(ctx, *x);
@@ -495,17 +495,17 @@ std::string scenario_with_schedule(const std::string& yaml_text, const ScheduleS
   for (const SchedulePoint& p : schedule.points) {
     YAML::Node pair(YAML::NodeType::Sequence);
     pair.SetStyle(YAML::EmitterStyle::Flow);
-    pair.push_back(format_number(p.t_s));
-    pair.push_back(format_number(p.T_K));
+    pair.push_back(shortest_text(p.t_s));
+    pair.push_back(shortest_text(p.T_K));
     points.push_back(pair);
   }
   body["points"] = points;
-  body["master_step_s"] = format_number(schedule.master_step_s);
+  body["master_step_s"] = shortest_text(schedule.master_step_s);
   const StepperSettings& st = schedule.stepper;
-  body["max_dT_per_iteration_K"] = format_number(st.max_dT_per_iteration_K);
+  body["max_dT_per_iteration_K"] = shortest_text(st.max_dT_per_iteration_K);
   body["relaxation"] = relaxation_name(st.relaxation);
-  body["relax_sigma_tolerance_Pa"] = format_number(st.relax_sigma_tolerance_Pa);
-  body["relax_eps_tolerance"] = format_number(st.relax_eps_tolerance);
+  body["relax_sigma_tolerance_Pa"] = shortest_text(st.relax_sigma_tolerance_Pa);
+  body["relax_eps_tolerance"] = shortest_text(st.relax_eps_tolerance);
   body["relax_max_iterations"] = std::to_string(st.relax_max_iterations);
   YAML::Node stage(YAML::NodeType::Map);
   stage["schedule"] = body;

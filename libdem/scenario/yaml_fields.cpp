@@ -96,14 +96,6 @@ std::string describe(const YAML::Node& node) {
   }
 }
 
-std::string format_number(double v) {
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  if (std::isnan(v)) return "nan";
-  char buf[64];
-  const auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, v);
-  return ec == std::errc() ? std::string(buf, ptr) : std::to_string(v);
-}
-
 bool Range::contains(double v) const {
   const bool lo_ok = lo_open ? v > lo : v >= lo;
   const bool hi_ok = hi_open ? v < hi : v <= hi;
@@ -116,14 +108,14 @@ Range greater_than(double lo) {
   Range r;
   r.lo = lo;
   r.lo_open = true;
-  r.text = "> " + format_number(lo);
+  r.text = "> " + shortest_text(lo);
   return r;
 }
 
 Range at_least(double lo) {
   Range r;
   r.lo = lo;
-  r.text = ">= " + format_number(lo);
+  r.text = ">= " + shortest_text(lo);
   return r;
 }
 
@@ -133,8 +125,8 @@ Range interval(double lo, bool lo_open, double hi, bool hi_open) {
   r.hi = hi;
   r.lo_open = lo_open;
   r.hi_open = hi_open;
-  r.text = std::string("in ") + (lo_open ? "(" : "[") + format_number(lo) + ", " +
-           format_number(hi) + (hi_open ? ")" : "]");
+  r.text = std::string("in ") + (lo_open ? "(" : "[") + shortest_text(lo) + ", " +
+           shortest_text(hi) + (hi_open ? ")" : "]");
   return r;
 }
 

@@ -4,6 +4,7 @@
 
 #include "scenario/scenario.hpp"
 #include "scenario/scenario_keys.hpp"
+#include "core/number_text.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -39,9 +40,6 @@ struct Field {
 // How a node reads in a message: the scalar as written ("abc" quoted if it was quoted),
 // or "a map", "a list", "null (no value)".
 std::string describe(const YAML::Node& node);
-
-// Shortest decimal text that reads back as `v`.
-std::string format_number(double v);
 
 // An allowed interval of numbers; `text` is how messages state it ("> 0", "in [0, 1)").
 struct Range {

@@ -3,4 +3,5 @@
 # Above the checkpoints (it loads sample files), below both front ends; its headers are
 # included as "setup/..." through dem's include folder.
 add_library(dem_setup STATIC scenario_setup.cpp)
+set_target_properties(dem_setup PROPERTIES EXPORT_NAME setup)
 target_link_libraries(dem_setup PUBLIC dem dem_scenario dem_checkpoints)

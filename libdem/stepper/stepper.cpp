@@ -2,6 +2,7 @@
 
 #include "core/temperature_ramp.hpp"
 #include "probes/probes.hpp"
+#include "stepper/stepper_settings.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -28,12 +29,9 @@ bool relaxation_from_name(const std::string& name, Relaxation& out) {
 }
 
 void validate(const StepperSettings& s) {
-  if (!(s.max_dT_per_iteration_K > 0) || !std::isfinite(s.max_dT_per_iteration_K))
-    throw std::invalid_argument("stepper: max_dT_per_iteration_K must be finite and > 0");
-  if (!(s.relax_sigma_tolerance_Pa > 0) || !std::isfinite(s.relax_sigma_tolerance_Pa))
-    throw std::invalid_argument("stepper: relax_sigma_tolerance_Pa must be finite and > 0");
-  if (!(s.relax_eps_tolerance > 0) || !std::isfinite(s.relax_eps_tolerance))
-    throw std::invalid_argument("stepper: relax_eps_tolerance must be finite and > 0");
+  for (const StepperSettingSpec& spec : stepper_setting_specs())
+    if (const std::string why = range_error(spec, value_of(s, spec)); !why.empty())
+      throw std::invalid_argument(std::string("stepper: ") + spec.key + " " + why);
   if (static_cast<unsigned>(s.relaxation) >= kRelaxationCount)
     throw std::invalid_argument("stepper: unknown relaxation mode");
 }

@@ -372,7 +372,7 @@ TEST_CASE("the history digest is FNV-1a over each record's 16 words in order", "
 // DESIGN §4: a checkpoint's cost does not grow with the length of the history. A stepper
 // advanced 10 and 2,000 times (at a constant temperature: no ramp) gives checkpoints and state
 // buffers of the same size.
-TEST_CASE("a checkpoint's size does not grow with the number of advances", "[checkpoint]") {
+TEST_CASE("a checkpoint's size does not grow with the number of advances", "[checkpoint][slow]") {
   TempDir dir("bounded");
   EngineSettings settings;
   settings.threads = 1;

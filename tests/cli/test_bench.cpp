@@ -24,7 +24,7 @@ std::vector<nlohmann::json> json_lines(const std::string& out) {
 }  // namespace
 
 TEST_CASE("bench --json prints the agreed keys, the same state on 1 and 2 threads, and --scaling ratios",
-          "[cli][bench]") {
+          "[cli][bench][slow]") {
   const fs::path dir = scratch_dir("bench");
   const std::string args =
       "bench --elements 800 400 --threads 1 2 --iterations 20 --repeats 2 --no-checkpoint --json --scaling 2 "
@@ -94,7 +94,7 @@ TEST_CASE("bench --json prints the agreed keys, the same state on 1 and 2 thread
   fs::remove_all(dir);
 }
 
-TEST_CASE("bench with THERMODEM_ISA runs the narrower loops and ends in the same state", "[cli][bench]") {
+TEST_CASE("bench with THERMODEM_ISA runs the narrower loops and ends in the same state", "[cli][bench][slow]") {
   // The whole iteration (bond loop, gather, predict, correct) in its SSE2 copies against the
   // default (the widest the CPU has): the same state hash, on one and two threads.
   const fs::path dir = scratch_dir("bench_isa");
@@ -111,12 +111,12 @@ TEST_CASE("bench with THERMODEM_ISA runs the narrower loops and ends in the same
   for (int k = 0; k < 2; ++k) CHECK(a[k]["state_hash"] == b[k]["state_hash"]);
   const CliResult bad = run_command("THERMODEM_ISA=avx9 '" THERMODEM_BINARY "' " + args, dir, "isa_bad");
   CHECK(bad.exit_code != 0);
-  CHECK_THAT(bad.err, Catch::Contains("THERMODEM_ISA is 'avx9'") && Catch::Contains("expected x86-64-v4, x86-64-v3 or x86-64"));
+  CHECK_THAT(bad.err, Catch::Contains("THERMODEM_ISA is 'avx9'") && Catch::Contains("expected x86-64-v4, x86-64-v3, x86-64 or baseline"));
 }
 
 // DESIGN §4: a checkpoint's cost does not grow with the length of the history (issue 18): the
 // checkpoint file and the state buffer are as large after 600 advances as after 5.
-TEST_CASE("bench --state-cost: the checkpoint and the state buffer do not grow with the advances", "[cli][bench]") {
+TEST_CASE("bench --state-cost: the checkpoint and the state buffer do not grow with the advances", "[cli][bench][slow]") {
   const fs::path dir = scratch_dir("bench_state_cost");
   const CliResult r = run_cli("bench --elements 300 --state-cost 600,5 --json", dir);
   INFO(r.out << r.err);

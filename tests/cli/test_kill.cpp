@@ -207,7 +207,7 @@ bool kill_in_write(const fs::path& dir, const std::string& scenario, std::uint64
 
 }  // namespace
 
-TEST_CASE("a run killed with SIGKILL at random moments resumes to the same bits", "[cli][checkpoint][kill]") {
+TEST_CASE("a run killed with SIGKILL at random moments resumes to the same bits", "[cli][checkpoint][kill][slow]") {
   reference(kScenario);
   // The moments are placed by the run's progress, not by wall time, so a loaded machine does
   // not let the run finish first: wait until a checkpoint at or past a random iteration of the
@@ -225,7 +225,7 @@ TEST_CASE("a run killed with SIGKILL at random moments resumes to the same bits"
   }
 }
 
-TEST_CASE("a run killed during a checkpoint write resumes from its newest complete checkpoint", "[cli][checkpoint][kill]") {
+TEST_CASE("a run killed during a checkpoint write resumes from its newest complete checkpoint", "[cli][checkpoint][kill][slow]") {
   reference(kScenario);
   bool landed_in_write = false;
   for (int attempt = 0; attempt < 20 && !landed_in_write; ++attempt) {
@@ -239,7 +239,7 @@ TEST_CASE("a run killed during a checkpoint write resumes from its newest comple
 }
 
 TEST_CASE("a run killed in a dilatometry or a destructive tensile test resumes to the same bits and outputs",
-          "[cli][checkpoint][kill]") {
+          "[cli][checkpoint][kill][slow]") {
   const fs::path ref = reference(kStagesScenario) / "a";
   const auto summary = nlohmann::json::parse(slurp(ref / "summary.json"));
   REQUIRE(summary["stages"][0]["broken_bonds"].get<long>() > 0);  // the cooling cracks it

@@ -56,7 +56,7 @@ std::vector<Line> progress_lines(const std::string& err) {
 
 }  // namespace
 
-TEST_CASE("off a terminal, run prints a progress line every --progress-every seconds", "[cli][progress]") {
+TEST_CASE("off a terminal, run prints a progress line every --progress-every seconds", "[cli][progress][slow]") {
   const auto dir = scratch_dir("progress");
   write_text(dir / "p.yaml", kScenario);
   const CliResult r = run_cli("run p.yaml --out res --progress-every 0.02", dir);

@@ -148,7 +148,7 @@ std::string stages_scenario() {
 }
 
 TEST_CASE("dilatometry, relaxation and tensile stages resume mid-stage to the same bits on the other thread count",
-          "[cli][checkpoint]") {
+          "[cli][checkpoint][slow]") {
   const fs::path dir = scratch_dir("stages");
   write_text(dir / "s.yaml", stages_scenario());
   CliResult r = run_cli("run s.yaml --out a --threads 1 --checkpoint-every 100 --keep 100", dir);
@@ -297,7 +297,7 @@ void alter_history(const fs::path& file, std::size_t k) {
 
 }  // namespace
 
-TEST_CASE("replay passes on an untouched run and names an altered history record", "[cli][checkpoint]") {
+TEST_CASE("replay passes on an untouched run and names an altered history record", "[cli][checkpoint][slow]") {
   const fs::path dir = tiny_run("replay");
   CliResult r = run_cli("replay a", dir);
   INFO(r.out << r.err);

@@ -25,7 +25,7 @@ const std::string kValidation = THERMODEM_SOURCE_DIR "/scenarios/validation/";
 
 }  // namespace
 
-TEST_CASE("the bundled default cools a two-phase sample that cracks and softens", "[cli][scenario]") {
+TEST_CASE("the bundled default cools a two-phase sample that cracks and softens", "[cli][scenario][slow]") {
   const json s = run_scenario("default", "");
   CHECK(s["name"] == "default");
   CHECK(s["elements"] == 2000);
@@ -44,7 +44,7 @@ TEST_CASE("the bundled default cools a two-phase sample that cracks and softens"
   CHECK(s["warnings"] == json::array());
 }
 
-TEST_CASE("free_expansion, short: alpha_M = alpha_mu within 1 percent on each axis", "[cli][scenario]") {
+TEST_CASE("free_expansion, short: alpha_M = alpha_mu within 1 percent on each axis", "[cli][scenario][slow]") {
   const json s = run_scenario("free-expansion", kValidation + "free_expansion.yaml --set sample.build.elements=1500 "
                               "--set sample.build.box_side_m=1.0e-3 --set sample.build.solid_fraction=0.58 "
                               "--set 'stages[0].dilatometry.delta_T_K=100'");
@@ -52,7 +52,7 @@ TEST_CASE("free_expansion, short: alpha_M = alpha_mu within 1 percent on each ax
   CHECK(s["stages"][0]["residual_force_ratio"].get<double>() < 1e-3);
 }
 
-TEST_CASE("tensile_glass, short: E_M and nu_M near the paper's glass", "[cli][scenario]") {
+TEST_CASE("tensile_glass, short: E_M and nu_M near the paper's glass", "[cli][scenario][slow]") {
   const json s = run_scenario("tensile", kValidation + "tensile_glass.yaml --set sample.build.elements=2000 "
                               "--set sample.build.box_side_m=1.2866e-3 --set 'stages[0].tensile.max_strain=1.0e-4'");
   CHECK(s["E_M_Pa"].get<double>() == Approx(72e9).epsilon(0.10));
@@ -60,7 +60,7 @@ TEST_CASE("tensile_glass, short: E_M and nu_M near the paper's glass", "[cli][sc
   CHECK(s["stages"][0]["E_M_fit_Pa"].get<double>() == Approx(s["E_M_Pa"].get<double>()).epsilon(0.05));
 }
 
-TEST_CASE("undamaged_vf30, short: a cooled two-phase sample lies between its phases", "[cli][scenario]") {
+TEST_CASE("undamaged_vf30, short: a cooled two-phase sample lies between its phases", "[cli][scenario][slow]") {
   const json s = run_scenario("undamaged", kValidation + "undamaged_vf30.yaml --set sample.build.elements=2000 "
                               "--set sample.build.box_side_m=1.2866e-3 --set 'stages[0].dilatometry.delta_T_K=-100' "
                               "--set 'stages[0].dilatometry.fits[0].to_K=623.15'");
@@ -76,7 +76,7 @@ TEST_CASE("undamaged_vf30, short: a cooled two-phase sample lies between its pha
   CHECK(s.contains("selsing_pressure_Pa"));
 }
 
-TEST_CASE("selsing: the inclusion's mean hydrostatic stress is -p of eq. (2) within 10 percent", "[cli][scenario][selsing]") {
+TEST_CASE("selsing: the inclusion's mean hydrostatic stress is -p of eq. (2) within 10 percent", "[cli][scenario][selsing][slow]") {
   // The committed scenario as it is (10,000 elements, one inclusion, cooled by 430 K).
   const json s = run_scenario("selsing", kValidation + "selsing.yaml");
   CHECK(s["inclusions"] == 1);

@@ -153,7 +153,7 @@ TEST_CASE("a ~ in a vary list is the base scenario's value, and --set narrows a 
   CHECK(base_only.runs[1].scenario_text == all.runs[1].scenario_text);
 }
 
-TEST_CASE("a sweep's runs, rows and groups: the tables are the same for any job count", "[cli][sweep]") {
+TEST_CASE("a sweep's runs, rows and groups: the tables are the same for any job count", "[cli][sweep][slow]") {
   const fs::path dir = scratch_dir("sweep-jobs");
   write_tiny_study(dir, kTinyVary);
   run_ok("sweep sweep.yaml --out one --jobs 1", dir);
@@ -253,7 +253,7 @@ TEST_CASE("a sweep's failed run is recorded with its exit code and message, the 
 }
 
 TEST_CASE("a sweep killed at any moment is finished by the same command: no finished run repeated, the same tables",
-          "[cli][sweep][kill]") {
+          "[cli][sweep][kill][slow]") {
   const std::string vary = "vary:\n  sample.inclusions.volume_fraction: [0.10, 0.20]\n  seed: [1, 2, 3]\n";
   const fs::path ref = scratch_dir("sweep-kill-reference");
   write_tiny_study(ref, vary);
@@ -380,7 +380,7 @@ TEST_CASE("a sweep killed mid-run continues that run from its newest checkpoint"
 
 TEST_CASE("a sweep folder holds one sweep: another scenario in a run folder is exit 2 unless --force, "
           "and a second sweep into a busy folder stops at once",
-          "[cli][sweep]") {
+          "[cli][sweep][slow]") {
   const fs::path dir = scratch_dir("sweep-folder");
   write_tiny_study(dir, "vary: {seed: [1, 2]}\n");
   run_ok("sweep sweep.yaml --out out", dir);
@@ -434,7 +434,7 @@ CliResult run_mpi(int ranks, const std::string& args, const fs::path& dir) {
 
 }  // namespace
 
-TEST_CASE("a sweep under mpirun -np 2 and -np 3 gives the tables of --jobs 2", "[cli][sweep][mpi]") {
+TEST_CASE("a sweep under mpirun -np 2 and -np 3 gives the tables of --jobs 2", "[cli][sweep][mpi][slow]") {
   const fs::path dir = scratch_dir("sweep-mpi");
   write_tiny_study(dir, kTinyVary);
   run_ok("sweep sweep.yaml --out jobs --jobs 2", dir);

@@ -649,10 +649,10 @@ void bad_arguments(const fs::path& file, int version) {
 
 }  // namespace
 
-TEST_CASE("FMI 2: every exported function in every state answers a status, errors with a logged reason", "[fmi]") {
+TEST_CASE("FMI 2: every exported function in every state answers a status, errors with a logged reason", "[fmi][slow]") {
   every_function(kFmu2, 2);
 }
-TEST_CASE("FMI 3: every exported function in every state answers a status, errors with a logged reason", "[fmi]") {
+TEST_CASE("FMI 3: every exported function in every state answers a status, errors with a logged reason", "[fmi][slow]") {
   every_function(kFmu3, 3);
 }
 TEST_CASE("FMI 2: a null, freed or foreign instance pointer is refused by every function", "[fmi]") {

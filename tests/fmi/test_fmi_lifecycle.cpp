@@ -262,7 +262,7 @@ TEST_CASE("FMU cooling 450 to 20 C matches thermodem run of the same scenario bi
   }
 }
 
-TEST_CASE("Two FMU instances in one process with different seeds stay independent", "[fmi]") {
+TEST_CASE("Two FMU instances in one process with different seeds stay independent", "[fmi][slow]") {
   for (const fs::path& file : {kFmu2, kFmu3}) {
     auto fmu = Fmu::open(file);
     Settings s1, s2;

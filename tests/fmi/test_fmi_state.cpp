@@ -2,12 +2,13 @@
 // damaged bytes; and modelDescription.xml checked against the rules of the standard.
 #include "fmi/fmi_support.hpp"
 #include "master/fmu_archive.hpp"
-#include "stepper/stepper_state.hpp"
+#include "stepper/stepper_settings.hpp"
 #include "support/cli.hpp"
 
 #include <pugixml.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
@@ -238,6 +239,7 @@ struct Var {
   std::string name, causality, variability, initial, type, unit;
   bool has_start = false;
   std::string start;
+  std::string min, max;  // "" when not declared
   std::uint32_t vr = 0;
 };
 
@@ -293,6 +295,8 @@ std::vector<Var> check_model_description(const fs::path& xml, int version) {
     v.variability = a.count("variability") ? a["variability"] : "continuous";
     v.initial = a["initial"];
     v.unit = typed.attribute("unit").value();
+    v.min = typed.attribute("min").value();
+    v.max = typed.attribute("max").value();
     vars.push_back(v);
   }
   REQUIRE(vars.size() >= 20);
@@ -382,6 +386,8 @@ TEST_CASE("modelDescription.xml of both FMUs follows the FMI rules and comes fro
     CHECK(v2[k].causality == v3[k].causality);
     CHECK(v2[k].unit == v3[k].unit);
     CHECK(v2[k].start == v3[k].start);
+    CHECK(v2[k].min == v3[k].min);
+    CHECK(v2[k].max == v3[k].max);
   }
   for (const char* n : {"T", "eps_xx_imposed", "eps_yy_imposed", "eps_zz_imposed", "boundary", "scenario", "seed",
                         "max_dT_per_iteration", "relaxation", "relax_sigma_tolerance", "relax_eps_tolerance",
@@ -407,6 +413,30 @@ TEST_CASE("modelDescription.xml of both FMUs follows the FMI rules and comes fro
   CHECK(std::stod(start_of("relax_eps_tolerance")) == defaults.relax_eps_tolerance);
   CHECK(std::stoull(start_of("relax_max_iterations")) == defaults.relax_max_iterations);
   CHECK(std::find_if(v2.begin(), v2.end(), [](const Var& v) { return v.vr == 14; }) == v2.end());  // retired
+  // Their declared ranges are the stepper's (stepper/stepper_settings.hpp), and the FMU keeps
+  // them: the declared min is accepted, the value below it refused with the reason logged.
+  auto fmu = Fmu::open(kFmu2);
+  auto in = fmu->instantiate("ranges");
+  for (const dem::StepperSettingSpec& spec : dem::stepper_setting_specs()) {
+    INFO(spec.fmu_name);
+    const auto v = std::find_if(v2.begin(), v2.end(), [&](const Var& x) { return x.name == spec.fmu_name; });
+    REQUIRE(v != v2.end());
+    REQUIRE(!v->min.empty());
+    const double min = std::stod(v->min);
+    CHECK(dem::range_error(spec, min).empty());
+    CHECK(!dem::range_error(spec, spec.lower_open ? spec.lower : std::nextafter(spec.lower, -HUGE_VAL)).empty());
+    CHECK(v->max.empty() == !std::isfinite(spec.upper));
+    const std::uint32_t vr = v->vr;
+    if (v->type == "Real") {
+      CHECK(in->set_real(vr, min) == kOK);
+      CHECK(in->set_real(vr, spec.lower) == kError);
+      CHECK(logged(*in, std::string(spec.fmu_name) + " must be > 0"));
+    } else {
+      CHECK(in->set_integer(vr, static_cast<std::int32_t>(min)) == kOK);
+      CHECK(in->set_integer(vr, static_cast<std::int32_t>(min) - 1) == kError);
+      CHECK(logged(*in, std::string(spec.fmu_name) + " must be >= 0"));
+    }
+  }
   for (const char* sub : {"fmi2/binaries/linux64/thermodem.so", "fmi3/binaries/x86_64-linux/thermodem.so",
                           "fmi2/resources/scenario.yaml", "fmi2/resources/sample.h5", "fmi3/resources/sample.h5",
                           "fmi2/documentation/index.html", "fmi3/documentation/index.html"})

@@ -122,11 +122,11 @@ TEST_CASE("the vectorised bond loop gives the one-beam evaluator's bits on every
   REQUIRE(outside >= 20);
 
   int isas = 0;
-  for (BeamLoopIsa isa : {BeamLoopIsa::baseline, BeamLoopIsa::x86_64_v3, BeamLoopIsa::x86_64_v4}) {
-    if (!beam_loop_isa_available(isa)) continue;
+  for (Isa isa : {Isa::baseline, Isa::x86_64_v3, Isa::x86_64_v4}) {
+    if (!isa_available(isa)) continue;
     ++isas;
     for (int threads : {1, 2}) {
-      INFO(beam_loop_isa_name(isa) << ", " << threads << " thread(s)");
+      INFO(isa_name(isa) << ", " << threads << " thread(s)");
       BondResults out;
       evaluate_bonds(el, bonds, out, dT, threads, isa);
       for (Component c : {&Vec3Array::x, &Vec3Array::y, &Vec3Array::z}) {
@@ -246,15 +246,16 @@ TEST_CASE("the bond pass falls back to the two passes for bonds not sorted by th
 
 TEST_CASE("THERMODEM_ISA picks the loops' instruction set, and a bad value is refused with the choices",
           "[bond_loop]") {
-  CHECK(beam_loop_isa_from_setting(nullptr) == widest_beam_loop_isa());
-  CHECK(beam_loop_isa_from_setting("") == widest_beam_loop_isa());
-  CHECK(beam_loop_isa_from_setting("x86-64") == BeamLoopIsa::baseline);
-  if (beam_loop_isa_available(BeamLoopIsa::x86_64_v3))
-    CHECK(beam_loop_isa_from_setting("x86-64-v3") == BeamLoopIsa::x86_64_v3);
-  if (beam_loop_isa_available(BeamLoopIsa::x86_64_v4))
-    CHECK(beam_loop_isa_from_setting("x86-64-v4") == BeamLoopIsa::x86_64_v4);
+  CHECK(isa_from_setting(nullptr) == widest_isa());
+  CHECK(isa_from_setting("") == widest_isa());
+  CHECK(isa_from_setting("x86-64") == Isa::baseline);
+  CHECK(isa_from_setting("baseline") == Isa::baseline);
+  if (isa_available(Isa::x86_64_v3))
+    CHECK(isa_from_setting("x86-64-v3") == Isa::x86_64_v3);
+  if (isa_available(Isa::x86_64_v4))
+    CHECK(isa_from_setting("x86-64-v4") == Isa::x86_64_v4);
   else
-    CHECK_THROWS_WITH(beam_loop_isa_from_setting("x86-64-v4"), Catch::Contains("this CPU lacks"));
-  CHECK_THROWS_WITH(beam_loop_isa_from_setting("avx512"),
-                    Catch::Contains("THERMODEM_ISA is 'avx512'") && Catch::Contains("x86-64-v4, x86-64-v3 or x86-64"));
+    CHECK_THROWS_WITH(isa_from_setting("x86-64-v4"), Catch::Contains("this CPU lacks"));
+  CHECK_THROWS_WITH(isa_from_setting("avx512"),
+                    Catch::Contains("THERMODEM_ISA is 'avx512'") && Catch::Contains("x86-64-v4, x86-64-v3, x86-64 or baseline"));
 }

@@ -16,7 +16,7 @@ constexpr double kL = 1e-4;     // beam length [m]
 constexpr double kR = 5e-6;     // beam radius [m]
 
 BeamStiffness beam() { return beam_stiffness(kE, kE / (2 * (1 + kNu)), kR, kL); }
-double EI() { return kE * M_PI * std::pow(kR, 4) / 4; }
+double EI() { return kE * dem::kPi * std::pow(kR, 4) / 4; }
 
 // Beam along x from the origin, end j displaced by u and turned by rotation vector theta_j.
 BeamResult along_x(const Vec3& u, const Vec3& theta_j = Vec3::Zero(), const Vec3& theta_i = Vec3::Zero()) {
@@ -31,7 +31,7 @@ BeamResult along_x(const Vec3& u, const Vec3& theta_j = Vec3::Zero(), const Vec3
 TEST_CASE("axial stiffness is E S / L", "[beam]") {
   const double delta = 1e-4 * kL;
   const BeamResult r = along_x(Vec3(delta, 0, 0));
-  const double expected = kE * M_PI * kR * kR / kL * delta;
+  const double expected = kE * dem::kPi * kR * kR / kL * delta;
   CHECK(r.force_j.x() == Approx(-expected).epsilon(1e-3));  // first-order in strain 1e-4
   CHECK(std::abs(r.force_j.y()) < 1e-12 * expected);
   CHECK(r.torque_j.norm() < 1e-12 * expected * kL);
@@ -75,7 +75,7 @@ TEST_CASE("single end rotation reproduces the beam stiffness rows 6 4 2 EI/L^2",
 TEST_CASE("torsion stiffness is G J / L with G = E / (2 (1 + nu))", "[beam]") {
   const double psi = 1e-4;
   const BeamResult r = along_x(Vec3::Zero(), psi * Vec3::UnitX());
-  const double GJ = kE / (2 * (1 + kNu)) * M_PI * std::pow(kR, 4) / 2;
+  const double GJ = kE / (2 * (1 + kNu)) * dem::kPi * std::pow(kR, 4) / 2;
   CHECK(r.torque_j.x() == Approx(-GJ / kL * psi).epsilon(1e-6));
   CHECK(r.torque_i.x() == Approx(GJ / kL * psi).epsilon(1e-6));
   CHECK(r.force_j.norm() < 1e-9 * GJ / kL / kL * psi);
@@ -122,5 +122,5 @@ TEST_CASE("the twist angle polynomial agrees with 2 atan2 to the last bits", "[b
   // Outside the polynomial's range, and the 0/0 of a half-turn swing: std::atan2 itself.
   CHECK(dem::twist_angle(0.3, 0.5) == 2.0 * std::atan2(0.3, 0.5));
   CHECK(dem::twist_angle(0.0, 0.0) == 0.0);
-  CHECK(dem::twist_angle(1.0, 0.0) == Approx(M_PI).epsilon(1e-15));
+  CHECK(dem::twist_angle(1.0, 0.0) == Approx(dem::kPi).epsilon(1e-15));
 }

@@ -61,7 +61,7 @@ TEST_CASE("equivalent stress of a stretched element: eq. 13 by hand", "[failure]
   CHECK((s - hand).norm() <= 1e-12 * hand.norm());
   CHECK(s(0, 0) > 0);  // stretched along x: tension positive
   // Omega_0 = sphere volume / solid fraction of the sample (7 spheres in the box).
-  const double sphere = 4.0 / 3.0 * M_PI * std::pow(0.5 * kA, 3);
+  const double sphere = 4.0 / 3.0 * dem::kPi * std::pow(0.5 * kA, 3);
   CHECK(e.element_volume(0) == Approx(sphere / (7 * sphere / std::pow(3 * kA, 3))).epsilon(1e-12));
 }
 

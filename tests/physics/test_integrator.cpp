@@ -59,8 +59,8 @@ TEST_CASE("the engine refuses a time step above the critical one", "[integrator]
   const double dt_crit = ok.critical().dt_s;
   CHECK(ok.time_step() == dt_crit);
   // eq. (10)-(12) by hand for the axial mode of a nearest-neighbour bond.
-  const double m = 2570 * 4.0 / 3.0 * M_PI * std::pow(0.5e-4, 3);
-  const double K = 5.2e12 * M_PI * std::pow(0.1 * 0.5e-4, 2) / 1e-4;
+  const double m = 2570 * 4.0 / 3.0 * dem::kPi * std::pow(0.5e-4, 3);
+  const double K = 5.2e12 * dem::kPi * std::pow(0.1 * 0.5e-4, 2) / 1e-4;
   CHECK(ok.critical().axial_s == Approx(std::sqrt(0.5 * m / K)).epsilon(1e-12));
   s.integrator.time_step_s = 1.01 * dt_crit;
   CHECK_THROWS_WITH(Engine(g, {testing::glass()}, s), Catch::Contains("exceeds the critical time step"));

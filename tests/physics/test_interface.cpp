@@ -25,8 +25,8 @@ TEST_CASE("interface bonds take matrix properties or the series of both halves",
   p.alpha_mu_per_K = 7.6e-6;
   p.density_kg_per_m3 = 3970;
   // Axial stiffness E pi r^2 / l0 of each material's beam, r = R_mu * 5e-5 m, l0 = 1e-4 m.
-  const double km = m.E_mu_Pa * M_PI * std::pow(m.R_mu * 5e-5, 2) / 1e-4;
-  const double kp = p.E_mu_Pa * M_PI * std::pow(p.R_mu * 5e-5, 2) / 1e-4;
+  const double km = m.E_mu_Pa * dem::kPi * std::pow(m.R_mu * 5e-5, 2) / 1e-4;
+  const double kp = p.E_mu_Pa * dem::kPi * std::pow(p.R_mu * 5e-5, 2) / 1e-4;
   const Engine a = pair_engine(InterfaceBonds::matrix, m, p);
   CHECK(a.bonds().type[0] == static_cast<std::uint8_t>(BondType::interface));
   const BondConstants ka = bond_constants(a.elements(), a.bonds(), 0);

@@ -9,7 +9,7 @@
 
 using namespace dem;
 
-TEST_CASE("a free lattice expands by alpha dT and carries no force once relaxed", "[thermal]") {
+TEST_CASE("a free lattice expands by alpha dT and carries no force once relaxed", "[thermal][slow]") {
   for (double alpha : {7.6e-6, 11.6e-6, -2e-6}) {
     Material m = testing::glass();
     m.alpha_mu_per_K = alpha;

@@ -188,7 +188,7 @@ TEST_CASE("the ramp goes on across a restart from the stepper state", "[stepper]
   CHECK(same_bits(reading(second.outputs()), a.back()));
 }
 
-TEST_CASE("every_step relaxes each step until the outputs settle, and coarse and fine steps agree", "[stepper]") {
+TEST_CASE("every_step relaxes each step until the outputs settle, and coarse and fine steps agree", "[stepper][slow]") {
   StepperSettings s = mode(Relaxation::every_step);
   s.relax_max_iterations = 3000;
   Stepper fine = two_phase_stepper(s), coarse = two_phase_stepper(s);

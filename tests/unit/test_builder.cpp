@@ -151,7 +151,7 @@ TEST_CASE("nominal mean radius gives the target solid fraction", "[builder]") {
   PackingSpec spec;
   const double r = builder::nominal_mean_radius(spec);
   const double h = spec.radius_range / 2;
-  const double phi = spec.elements * 4.0 / 3.0 * M_PI * r * r * r * (1 + h * h) /
+  const double phi = spec.elements * 4.0 / 3.0 * dem::kPi * r * r * r * (1 + h * h) /
                      std::pow(spec.box_side_m, 3);
   CHECK(phi == Approx(spec.solid_fraction).epsilon(1e-12));
 }
@@ -193,7 +193,7 @@ TEST_CASE("compute_stats on a hand-made sample", "[builder]") {
   const SampleStats st = compute_stats(s);
   CHECK(st.coordination == Approx(4.0 / 3.0));
   CHECK(st.mean_radius_m == Approx(1.0));
-  CHECK(st.solid_fraction == Approx(3 * 4.0 / 3.0 * M_PI / 1000.0));
+  CHECK(st.solid_fraction == Approx(3 * 4.0 / 3.0 * dem::kPi / 1000.0));
   CHECK(st.max_overlap_ratio == Approx(0.2));
   CHECK(st.min_element_bonds == 1);
   CHECK(st.fabric_eigenvalues[0] == Approx(0.0).margin(1e-12));
@@ -220,7 +220,7 @@ TEST_CASE("small sample packed against walls: inside the box with little overlap
 // 2,000-element seeds and 0.600 at 10,000 and 100,000 elements, interior coordination 14.45 +-
 // 0.035 (2,000, five seeds), 14.46 (10,000), 14.50 (100,000); with walls the interior solid
 // fraction is 0.655 at 2,000 elements and 0.607 at 1,000,000, the coordination 14.28 and 14.48.
-TEST_CASE("periodic packing: the bulk density and coordination do not depend on the size", "[builder]") {
+TEST_CASE("periodic packing: the bulk density and coordination do not depend on the size", "[builder][slow]") {
   PackingSpec spec;
   spec.solid_fraction = 0.60;
   spec.elements = 1500;
@@ -310,7 +310,7 @@ TEST_CASE("build is deterministic for a seed and any thread count", "[builder]")
 TEST_CASE("FIRE relaxation: overlaps shrink and the result is independent of threads", "[builder]") {
   // 3,000 random (overlapping) spheres of mean radius 1 at phi ~ 0.45, normalised units.
   const std::size_t n = 3000;
-  const double side = std::cbrt(n * 4.0 / 3.0 * M_PI / 0.45);
+  const double side = std::cbrt(n * 4.0 / 3.0 * dem::kPi / 0.45);
   std::mt19937_64 rng(5);
   std::vector<Vec3> start(n);
   std::vector<double> rad(n);
@@ -341,7 +341,7 @@ TEST_CASE("FIRE relaxation: overlaps shrink and the result is independent of thr
 
 TEST_CASE("FIRE relaxation in a periodic cube: pairs through the faces, centres wrapped, any thread count", "[builder]") {
   const std::size_t n = 2000;
-  const double side = std::cbrt(n * 4.0 / 3.0 * M_PI / 0.50);
+  const double side = std::cbrt(n * 4.0 / 3.0 * dem::kPi / 0.50);
   std::mt19937_64 rng(9);
   std::vector<Vec3> pos(n);
   std::vector<double> rad(n);

@@ -15,9 +15,9 @@ using namespace dem;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using dem::kPi;
 
-double ball(double r) { return 4.0 / 3.0 * kPi * r * r * r; }
+using dem::sphere_volume;
 
 // An empty sample (no elements) with the paper's 2.2 mm cubic box.
 SampleGeometry paper_box() {
@@ -61,7 +61,7 @@ double grid_volume(const Vec3& c, double r, const Vec3& lo, const Vec3& hi, int 
 TEST_CASE("inclusions: clipped sphere volume matches the closed forms", "[inclusions]") {
   const Vec3 lo = Vec3::Zero(), hi = Vec3::Constant(1.0);
   const double r = 0.3;
-  const double full = ball(r);
+  const double full = sphere_volume(r);
   const double tol = 1e-12;
   CHECK(clipped_sphere_volume(Vec3(0.5, 0.5, 0.5), r, lo, hi) == Approx(full).epsilon(tol));
   // Centred on a face: half; on an edge: a quarter; on a corner: an eighth (every face,
@@ -104,7 +104,7 @@ TEST_CASE("inclusions: clipped sphere volume of generic cuts agrees with refinem
   for (const auto& [c, r] : cases) {
     const double v = clipped_sphere_volume(c, r, lo, hi);
     CHECK(v == Approx(grid_volume(c, r, lo, hi, 200)).epsilon(2e-3));
-    CHECK(v <= ball(r));
+    CHECK(v <= sphere_volume(r));
     const Vec3 eps = Vec3::Constant(1e-12);
     CHECK(clipped_sphere_volume(c + eps, r, lo, hi) == Approx(v).epsilon(1e-9));
   }
@@ -164,7 +164,7 @@ TEST_CASE("inclusions: without a radius spread the fraction is close to the targ
     const InclusionReport rep = add_inclusions(g, spec);
     // Stated tolerance: a fifth of one inclusion's volume (1.2e-3 of the box).
     INFO("target " << target << ": fraction " << rep.geometric_fraction);
-    CHECK(std::abs(rep.geometric_fraction - target) < 0.2 * ball(250e-6) / std::pow(2.2e-3, 3));
+    CHECK(std::abs(rep.geometric_fraction - target) < 0.2 * sphere_volume(250e-6) / std::pow(2.2e-3, 3));
     for (const Inclusion& inc : rep.inclusions) CHECK(inc.radius == 250e-6);
   }
 }
@@ -177,7 +177,7 @@ TEST_CASE("inclusions: some spheres are cut by the faces", "[inclusions]") {
   std::size_t cut = 0;
   for (const Inclusion& inc : rep.inclusions)
     cut += clipped_sphere_volume(inc.centre, inc.radius, g.box_min, g.box_max) <
-           ball(inc.radius) * (1 - 1e-9);
+           sphere_volume(inc.radius) * (1 - 1e-9);
   CHECK(cut > 0);
   CHECK(cut < rep.inclusions.size());
 }
@@ -220,11 +220,11 @@ TEST_CASE("inclusions: phases are exactly the elements whose centres are inside"
       }
     const Phase expected = holder >= 0 ? Phase::inclusion : Phase::matrix;
     CHECK(g.phase[e] == expected);
-    v_all += ball(g.radius[e]);
+    v_all += sphere_volume(g.radius[e]);
     if (holder >= 0) {
       ++inside;
       ++per[holder];
-      v_inc += ball(g.radius[e]);
+      v_inc += sphere_volume(g.radius[e]);
     }
   }
   CHECK(rep.inclusion_elements == inside);
@@ -258,7 +258,7 @@ TEST_CASE("inclusions: centred single inclusion sits at the box centre", "[inclu
   REQUIRE(rep.inclusions.size() == 1);
   CHECK(rep.inclusions[0].centre.isApprox(Vec3::Constant(0.5e-3)));
   CHECK(rep.inclusions[0].radius == 0.25e-3);
-  CHECK(rep.geometric_fraction == Approx(ball(0.25e-3) / 1e-9).epsilon(1e-12));
+  CHECK(rep.geometric_fraction == Approx(sphere_volume(0.25e-3) / 1e-9).epsilon(1e-12));
   CHECK(rep.target_fraction == rep.geometric_fraction);
   // Lattice points within 0.25 mm of the centre (0.5 mm): offsets (k + 0.5) 0.1 mm with
   // sum of squares of (k + 0.5) < 6.25, k in -3..2.

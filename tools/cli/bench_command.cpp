@@ -319,10 +319,10 @@ void add_bench_command(CLI::App& app, int& exit_code) {
         return;
       }
       std::vector<dem::SampleGeometry> kept;  // for --scaling
-      const char* isa = dem::beam_loop_isa_name(dem::beam_loop_isa());
+      const char* isa = dem::isa_name(dem::chosen_isa());
       if (!*json_out)
         std::printf("bond loop compiled for %s%s\n", isa,
-                    dem::beam_loop_isa() == dem::widest_beam_loop_isa() ? "" : " (THERMODEM_ISA; not the widest)");
+                    dem::chosen_isa() == dem::widest_isa() ? "" : " (THERMODEM_ISA; not the widest)");
       for (std::size_t n : *sizes) {
         dem::Scenario sc;
         dem::PackingSpec spec;

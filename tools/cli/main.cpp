@@ -1,7 +1,7 @@
 // thermodem: the command-line driver of the DEM engine.
 #include "cli/commands.hpp"
 
-#include "bonds/bond_loop.hpp"
+#include "core/isa.hpp"
 
 #include <csignal>
 #include <cstdio>
@@ -32,12 +32,14 @@ int main(int argc, char** argv) {
   thermodem::add_inspect_command(app, exit_code);
   thermodem::add_replay_command(app, exit_code);
   thermodem::add_branch_command(app, exit_code);
+#ifdef THERMODEM_HAVE_FMI  // built with the FMUs and their importer (THERMODEM_FMU)
   thermodem::add_cosim_command(app, exit_code);
+#endif
   thermodem::add_export_command(app, exit_code);
   thermodem::add_sweep_command(app, exit_code);
   thermodem::add_keys_command(app, exit_code);
   // A bad THERMODEM_ISA stops every command before it reads or packs anything.
-  if (const int rc = thermodem::guarded([] { dem::beam_loop_isa(); }); rc != thermodem::kExitOk) return rc;
+  if (const int rc = thermodem::guarded([] { dem::chosen_isa(); }); rc != thermodem::kExitOk) return rc;
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

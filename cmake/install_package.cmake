@@ -1,0 +1,29 @@
+# The engine as an installed CMake package: `find_package(thermodem)` gives
+#   thermodem::engine        libdem (no files, no YAML, no FMI); carries -ffp-contract=off
+#   thermodem::scenario      the scenario reader (YAML)
+#   thermodem::checkpoints   sample files and full-state checkpoints (HDF5, Boost.Serialization)
+#   thermodem::setup         scenario -> sample, materials, engine settings
+#   thermodem::atomic_write  the one atomic file write
+# with the headers under include/thermodem/ (included as "stepper/stepper.hpp", ...), and
+# thermodem_FMU_DIR naming the installed FMUs. docs/embedding.md shows a program built on it.
+include(CMakePackageConfigHelpers)
+set(THERMODEM_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/thermodem)
+
+install(TARGETS dem dem_scenario dem_checkpoints dem_setup dem_atomic_write EXPORT thermodemTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(EXPORT thermodemTargets NAMESPACE thermodem:: DESTINATION ${THERMODEM_CMAKE_DIR})
+# The headers of the installed libraries, less those that include a private dependency's
+# (yaml-cpp's, HDF5's) or serve the project's own tests.
+install(DIRECTORY libdem/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/thermodem
+        FILES_MATCHING PATTERN "*.hpp" PATTERN "scenario/yaml_fields.hpp" EXCLUDE)
+install(DIRECTORY checkpoints/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/thermodem/checkpoints
+        FILES_MATCHING PATTERN "*.hpp" PATTERN "hdf5_support.hpp" EXCLUDE PATTERN "checkpoint_testing.hpp" EXCLUDE)
+
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/thermodemConfig.cmake.in
+                              ${CMAKE_BINARY_DIR}/cmake/thermodemConfig.cmake
+                              INSTALL_DESTINATION ${THERMODEM_CMAKE_DIR}
+)
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/cmake/thermodemConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/cmake/thermodemConfig.cmake ${CMAKE_BINARY_DIR}/cmake/thermodemConfigVersion.cmake
+        DESTINATION ${THERMODEM_CMAKE_DIR})
