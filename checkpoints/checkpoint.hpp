@@ -63,6 +63,12 @@ struct Checkpoint {
   CheckpointMeta meta;
 };
 
+// A checkpoint of a stepper's state as every writer starts it (the run's checkpointer, the FMU's
+// states, the Python module, the bench): this build's version, the scenario as run, the engine
+// and stepper states; the writer adds its stage, run position and /meta.
+Checkpoint make_checkpoint(const Engine& engine, const StepperState& stepper, std::string scenario_text = {},
+                           std::string scenario_name = {});
+
 // HDF5 file, written to a temporary file in the same folder, flushed, fsynced and renamed.
 void write_checkpoint(const Checkpoint& c, const std::filesystem::path& file);
 Checkpoint read_checkpoint(const std::filesystem::path& file);

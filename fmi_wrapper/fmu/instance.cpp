@@ -402,13 +402,7 @@ Snapshot Instance::snapshot() const {
   s.stop_defined = stop_defined_;
   s.stop_time_s = stop_time_s_;
   if (stepper_ && !stale_) {
-    dem::Checkpoint c;
-    c.code_version = THERMODEM_VERSION;
-    c.scenario_text = scenario_text_;
-    c.scenario_name = scenario_name_;
-    c.engine = stepper_->engine().state();
-    c.stepper = stepper_->state();
-    s.checkpoint = std::move(c);
+    s.checkpoint = dem::make_checkpoint(stepper_->engine(), stepper_->state(), scenario_text_, scenario_name_);
   }
   return s;
 }

@@ -117,9 +117,7 @@ struct CheckpointSpeed {
 CheckpointSpeed bench_checkpoint(const dem::SampleGeometry& g, int repeats, const std::filesystem::path& dir) {
   dem::Engine engine(g, {bench_glass()}, dem::EngineSettings{});
   engine.iterate(10);
-  dem::Checkpoint c;
-  c.code_version = THERMODEM_VERSION;
-  c.engine = engine.state();
+  const dem::Checkpoint c = dem::make_checkpoint(engine, dem::StepperState{});
   const std::filesystem::path file = dir / ("thermodem-bench-" + std::to_string(::getpid()) + ".h5");
   std::vector<double> w, r, se, de;
   CheckpointSpeed out;
@@ -175,21 +173,11 @@ void bench_state_cost(const dem::SampleGeometry& g, const std::vector<std::uint6
     std::size_t buffer_bytes = 0;
     for (int k = 0; k < repeats; ++k) {
       auto t0 = Clock::now();
-      {
-        dem::Checkpoint c;  // as the run's checkpointer assembles it
-        c.code_version = THERMODEM_VERSION;
-        c.engine = stepper.engine().state();
-        c.stepper = stepper.state();
-        dem::write_checkpoint(c, file);
-      }
+      dem::write_checkpoint(dem::make_checkpoint(stepper.engine(), stepper.state()), file);  // as a run writes it
       w.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
       t0 = Clock::now();
-      {
-        dem::Checkpoint c;  // as an FMU state snapshot takes it
-        c.engine = stepper.engine().state();
-        c.stepper = stepper.state();
-        buffer_bytes = dem::serialize_checkpoint(c).size();
-      }
+      // as an FMU state snapshot takes it
+      buffer_bytes = dem::serialize_checkpoint(dem::make_checkpoint(stepper.engine(), stepper.state())).size();
       se.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
     }
     const auto file_bytes = static_cast<unsigned long long>(std::filesystem::file_size(file));

@@ -348,12 +348,7 @@ class Checkpointer {
              const fs::path& file) {
     run_.guards.check_fatal(e);  // no checkpoint of a state that fails the guards
     const auto t0 = Clock::now();
-    dem::Checkpoint c;
-    c.code_version = THERMODEM_VERSION;
-    c.scenario_text = run_.sc.text;
-    c.scenario_name = run_.sc.name;
-    c.engine = e.state();
-    c.stepper = st ? *st : run_.stepper;
+    dem::Checkpoint c = dem::make_checkpoint(e, st ? *st : run_.stepper, run_.sc.text, run_.sc.name);
     c.stage = s;
     c.run.stage_index = k;
     c.run.results = run_.results.dump();

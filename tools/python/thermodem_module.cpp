@@ -309,12 +309,7 @@ class Stepper {
   }
 
   dem::Checkpoint checkpoint() const {
-    dem::Checkpoint c;
-    c.code_version = THERMODEM_VERSION;
-    c.scenario_text = scenario_text_;
-    c.scenario_name = scenario_name_;
-    c.engine = engine().state();
-    c.stepper = stepper_->state();
+    dem::Checkpoint c = dem::make_checkpoint(engine(), stepper_->state(), scenario_text_, scenario_name_);
     // Between stages (no stage state): `thermodem resume` starts the stage it was opened at
     // (stage 0 for a scenario) afresh from this state.
     c.run.stage_index = stage_index_;
