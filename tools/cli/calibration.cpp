@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <cstdio>
+#include <sstream>
 #include <stdexcept>
 
 namespace thermodem {
@@ -112,6 +113,15 @@ dem::Material calibrate(SampleCache& cache, const dem::Material& start, const Ca
     }
     m.R_mu = r0;
   }
+  // nu_M is bounded on a packing (it rises toward a limit as the beams thin): a target past it
+  // is not reached, and a material that misses it is not a calibration.
+  if (std::fabs(f0) > s.nu_tolerance) {
+    std::ostringstream msg;
+    msg << "calibrate: nu_M = " << t.nu_M + f0 << " at R_mu = " << m.R_mu << " after the R_mu search on "
+        << s.search_elements.back() << " elements is " << std::fabs(f0) << " from the target " << t.nu_M
+        << " (tolerance " << s.nu_tolerance << "): this packing does not reach it; no material written";
+    throw std::runtime_error(msg.str());
+  }
   // Step 2: E_mu to reach E_M. Every force scales with E_mu and the time step with
   // E_mu^-1/2, so in iterations the whole test is E_mu-invariant: E_M is exactly linear.
   const std::size_t n = s.search_elements.back();
@@ -122,14 +132,19 @@ dem::Material calibrate(SampleCache& cache, const dem::Material& start, const Ca
   // Step 3: sigma_mu_f to reach sigma_M_f: thresholds and loads scale together, so the
   // response is close to linear in sigma_mu_f; repeat the scaling until within tolerance.
   m.sigma_f_mu_Pa = std::isfinite(start.sigma_f_mu_Pa) ? start.sigma_f_mu_Pa : t.sigma_f_M_Pa;
+  double ratio = 0;
   for (int it = 0; it < 5; ++it) {
     const MacroResponse f = mean_response(cache, m, n, s, true);
     log(describe("sigma_f", m, f, true));
-    const double ratio = t.sigma_f_M_Pa / f.sigma_f_M_Pa;
-    if (std::fabs(ratio - 1.0) <= s.sigma_tolerance) break;
+    ratio = t.sigma_f_M_Pa / f.sigma_f_M_Pa;
+    if (std::fabs(ratio - 1.0) <= s.sigma_tolerance) return m;
     m.sigma_f_mu_Pa *= ratio;
   }
-  return m;
+  std::ostringstream msg;
+  msg << "calibrate: sigma_M_f is still " << std::fabs(1.0 / ratio - 1.0) * 100 << " % from the target "
+      << t.sigma_f_M_Pa << " Pa after 5 scalings of sigma_f_mu (tolerance " << s.sigma_tolerance * 100
+      << " %); no material written";
+  throw std::runtime_error(msg.str());
 }
 
 }  // namespace thermodem
