@@ -39,14 +39,15 @@ if(THERMODEM_SANITIZE)
   add_link_options(-fsanitize=${THERMODEM_SANITIZE})
 endif()
 
-# Line and branch coverage of the suite (g++ --coverage, without optimisation so that lines map
-# to code; tools/coverage.sh builds it and prints gcovr's figures).
+# Line and branch coverage of the suite (g++ --coverage; tools/coverage.sh builds it and prints
+# gcovr's figures). At -O1, not -O0: unoptimised, the engine is some 30 times slower and the FMI
+# tests pass their 900 s timeout (a timed-out test writes no counts); -O1 keeps lines mapped.
 option(THERMODEM_COVERAGE "build with g++ --coverage for gcovr (tools/coverage.sh)" OFF)
 if(THERMODEM_COVERAGE)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     message(FATAL_ERROR "THERMODEM_COVERAGE needs g++ (gcov's format; tools/coverage.sh)")
   endif()
-  add_compile_options(--coverage -O0 -g)
+  add_compile_options(--coverage -O1 -g)
   add_link_options(--coverage)
 endif()
 

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Line and branch coverage of the test suite, measured by gcovr (Debian's gcovr) over ctest:
-# builds build-coverage/ (g++ --coverage -O0, no Python module), runs ctest there (all of it, or
+# builds build-coverage/ (g++ --coverage -O1, no Python module), runs ctest there (all of it, or
 # the tests matching CTEST_REGEX), and prints the totals of the project's own sources and the
 # figures of the files named in COVERAGE_FILES (default: the FMUs' exported functions and the
 # calibration). Usage: tools/coverage.sh        (writes build-coverage/coverage.txt as well)
