@@ -25,8 +25,9 @@ target_include_directories(thermodem_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(thermodem_tests PRIVATE dem dem_scenario dem_checkpoints Catch2::Catch2 nlohmann_json::nlohmann_json)
 if(THERMODEM_TEST_SCOPE STREQUAL "all")
-  # The FMI tests load the built archives through the master library (unzip + dlopen).
-  target_link_libraries(thermodem_tests PRIVATE fmi_master)
+  # The FMI tests load the built archives through the master library (unzip + dlopen); the guard
+  # tests edit serialized FMU states with its codec (thermodem_fmu_state).
+  target_link_libraries(thermodem_tests PRIVATE fmi_master thermodem_fmu_state)
   add_dependencies(thermodem_tests fmu)
 endif()
 target_compile_definitions(thermodem_tests PRIVATE
@@ -151,6 +152,14 @@ if(UNSHARE AND H5DIFF)
     set_tests_properties(faults.${fault} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600
                          ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
   endforeach()
+  # A disk reporting a write error at an fsync: the C library's fsync interposed (LD_PRELOAD).
+  add_library(fail_fsync MODULE faults/fail_fsync.c)
+  target_link_libraries(fail_fsync PRIVATE ${CMAKE_DL_LIBS})
+  add_test(NAME faults.fsync_failed
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/faults/fault_injection_test.sh $<TARGET_FILE:thermodem>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/faults/fsync_failed fsync_failed $<TARGET_FILE:fail_fsync>)
+  set_tests_properties(faults.fsync_failed PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600
+                       ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
 else()
   message(WARNING "unshare or h5diff not found: the fault-injection tests are not registered")
 endif()

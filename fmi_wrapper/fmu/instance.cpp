@@ -18,12 +18,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Why a stepper setting's value is refused (stepper/stepper_settings.hpp: the stepper's own
-// ranges), or "".
-std::string setting_range_error(const std::string& fmu_name, double value) {
-  return dem::range_error(*dem::find_stepper_setting(fmu_name), value);
-}
-
 std::string number(double x) {
   std::ostringstream s;
   s.precision(17);
@@ -125,16 +119,12 @@ void Instance::build() {
   dem::SampleStats stats;
   const dem::SampleGeometry g = dem::make_sample(sc, stats);
   dem::Engine engine(g, dem::materials_of(sc), dem::engine_settings(sc, parameters_.threads));
-  dem::StepperSettings st;
-  st.max_dT_per_iteration_K = parameters_.max_dT_per_iteration_K;
-  st.relaxation = parameters_.relaxation;
-  st.relax_sigma_tolerance_Pa = parameters_.relax_sigma_tolerance_Pa;
-  st.relax_eps_tolerance = parameters_.relax_eps_tolerance;
-  st.relax_max_iterations = static_cast<std::uint64_t>(parameters_.relax_max_iterations);
-  st.boundary = parameters_.boundary == "imposed_strain" ? dem::Boundary::imposed_strain : dem::Boundary::free;
-  stepper_ = std::make_unique<dem::Stepper>(std::move(engine), st);
+  stepper_ = std::make_unique<dem::Stepper>(std::move(engine), parameters_.stepper);
   scenario_text_ = sc.text;
   scenario_name_ = sc.name;
+  scenario_directory_ = file.parent_path();
+  guards_ = sc.guards;
+  arm_guards();
   stale_ = false;
   refresh_outputs();
   log(Status::ok, "logEvents",
@@ -165,11 +155,18 @@ Status Instance::do_step(const char* fn, double t, double h) {
   const double now = time();
   if (std::fabs(t - now) > 1e-9 * std::max({1.0, std::fabs(now), h}))
     return error(fn, "currentCommunicationPoint " + number(t) + " s is not the FMU's time " + number(now) + " s");
+  Status status = Status::ok;
   try {
     stepper_->set_temperature(inputs_.T_K);
     stepper_->set_imposed_strain(inputs_.eps);
     stepper_->advance(h);
     refresh_outputs();
+    status = check_guards(fn);
+  } catch (const dem::PhysicsFault& e) {
+    mode_ = Mode::error;
+    return error(fn, std::string("the step failed the physics guards: ") + e.what() +
+                         "; the state is not usable: restore an FMU state taken before the step (SetFMUState), "
+                         "reset or free the instance");
   } catch (const std::exception& e) {
     mode_ = Mode::error;
     return error(fn, std::string("the step failed: ") + e.what());
@@ -177,7 +174,37 @@ Status Instance::do_step(const char* fn, double t, double h) {
   log(Status::ok, "logAll",
       std::string(fn) + ": t = " + number(time()) + " s, T = " + number(outputs_.T_K) + " K, broken " +
           std::to_string(outputs_.broken_bonds));
-  return Status::ok;
+  return status;
+}
+
+// The physics guards of `thermodem run` (libdem/probes/guards.hpp, thresholds: the scenario's
+// `guards:`), after every step: a step is the FMU's output interval. They read the state only,
+// so a guarded step gives the same bits as an unguarded one.
+Status Instance::check_guards(const char* fn) {
+  const dem::Engine& engine = stepper_->engine();
+  dem::check_state(engine, guards_.escape_fraction);
+  energy_->reach(engine);
+  const double factor = guards_.kinetic_energy_factor;
+  const double ke = engine.kinetic_energy(), bound = energy_->bound(engine);
+  if (!(ke > factor * bound)) return Status::ok;
+  log(Status::warning, "logStatusWarning",
+      std::string(fn) + ": iteration " + std::to_string(engine.iteration()) + ": kinetic energy " + number(ke) +
+          " J exceeds guards.kinetic_energy_factor " + number(factor) +
+          " times the most elastic energy the largest loads seen can store (" + number(bound) +
+          " J): energy is being created (a time step or a load too large?)");
+  return Status::warning;
+}
+
+// The energy bound of the stepper's bonds, keeping the largest loads this instance has seen
+// since it was instantiated or reset (a state restored to an earlier, smaller load does not
+// lower them).
+void Instance::arm_guards() {
+  const double dT = energy_ ? energy_->max_temperature_offset_K() : 0.0;
+  const double strain = energy_ ? energy_->max_strain() : 0.0;
+  energy_.reset();
+  if (!stepper_) return;
+  energy_.emplace(stepper_->engine(), dT, strain);
+  energy_->reach(stepper_->engine());
 }
 
 Status Instance::terminate(const char* fn) {
@@ -196,6 +223,8 @@ Status Instance::reset(const char* fn) {
   stepper_.reset();
   stale_ = true;
   outputs_ = {};
+  guards_ = {};
+  energy_.reset();
   log(Status::ok, "logEvents", std::string(fn) + ": -> Instantiated");
   return Status::ok;
 }
@@ -208,10 +237,8 @@ std::optional<double> Instance::real_value(std::uint32_t r) const {
     case vr::eps_xx_imposed: return inputs_.eps[0];
     case vr::eps_yy_imposed: return inputs_.eps[1];
     case vr::eps_zz_imposed: return inputs_.eps[2];
-    case vr::max_dT_per_iteration: return parameters_.max_dT_per_iteration_K;
-    case vr::relax_sigma_tolerance: return parameters_.relax_sigma_tolerance_Pa;
-    case vr::relax_eps_tolerance: return parameters_.relax_eps_tolerance;
     default:
+      if (const dem::StepperSettingSpec* spec = stepper_setting(r)) return dem::value_of(parameters_.stepper, *spec);
       if (const auto v = output_value(r, outputs_); v && v->type == Type::real) return v->real;
       return std::nullopt;
   }
@@ -223,9 +250,10 @@ std::optional<std::int32_t> Instance::integer_value(std::uint32_t r) const {
   };
   switch (r) {
     case vr::seed: return parameters_.seed;
-    case vr::relax_max_iterations: return parameters_.relax_max_iterations;
     case vr::threads: return parameters_.threads;
     default:
+      if (const dem::StepperSettingSpec* spec = stepper_setting(r))
+        return static_cast<std::int32_t>(dem::value_of(parameters_.stepper, *spec));  // <= int32 max: its range
       if (const auto v = output_value(r, outputs_); v && v->type == Type::integer) return clamp(v->integer);
       return std::nullopt;
   }
@@ -284,12 +312,26 @@ Status Instance::get_string(const char* fn, const std::uint32_t vrs[], std::size
   string_buffer_.reserve(n);
   for (std::size_t k = 0; k < n; ++k)
     string_buffer_.push_back(vrs[k] == vr::scenario   ? parameters_.scenario
-                             : vrs[k] == vr::boundary ? parameters_.boundary
-                                                      : std::string(dem::relaxation_name(parameters_.relaxation)));
+                             : vrs[k] == vr::boundary ? dem::boundary_name(parameters_.stepper.boundary)
+                                                      : dem::relaxation_name(parameters_.stepper.relaxation));
   for (std::size_t k = 0; k < n; ++k) out[k] = string_buffer_[k].c_str();
   return Status::ok;
 }
 #undef THERMODEM_CHECK_GET
+
+const dem::StepperSettingSpec* Instance::stepper_setting(std::uint32_t r) {
+  const Variable* v = find_variable(r);
+  return v && v->causality == Causality::parameter ? dem::find_stepper_setting(v->name) : nullptr;
+}
+
+Status Instance::set_stepper_setting(const char* fn, std::uint32_t r, double x) {
+  const dem::StepperSettingSpec* spec = stepper_setting(r);
+  if (!spec) return error(fn, "value reference " + std::to_string(r) + " cannot be set");
+  if (const std::string why = dem::range_error(*spec, x); !why.empty()) return error(fn, std::string(spec->fmu_name) + " " + why);
+  dem::assign(parameters_.stepper, *spec, x);
+  stale_ = true;
+  return Status::ok;
+}
 
 Status Instance::check_set(const char* fn, const Variable& v) {
   if (v.causality == Causality::output)
@@ -328,17 +370,8 @@ Status Instance::set_real(const char* fn, const std::uint32_t vrs[], std::size_t
         if (!(std::fabs(x) < 0.1)) return error(fn, name + " must be below 0.1 in magnitude, got " + number(x));
         inputs_.eps[r - vr::eps_xx_imposed] = x;
         break;
-      case vr::max_dT_per_iteration:
-      case vr::relax_sigma_tolerance:
-      case vr::relax_eps_tolerance: {
-        if (const std::string why = setting_range_error(name, x); !why.empty()) return error(fn, name + " " + why);
-        (r == vr::max_dT_per_iteration    ? parameters_.max_dT_per_iteration_K
-         : r == vr::relax_sigma_tolerance ? parameters_.relax_sigma_tolerance_Pa
-                                          : parameters_.relax_eps_tolerance) = x;
-        stale_ = true;
-        break;
-      }
-      default: return error(fn, "value reference " + std::to_string(r) + " cannot be set");
+      default:
+        if (const Status s = set_stepper_setting(fn, r, x); s != Status::ok) return s;
     }
   }
   return Status::ok;
@@ -353,16 +386,12 @@ Status Instance::set_integer(const char* fn, const std::uint32_t vrs[], std::siz
         if (x < 0) return error(fn, "seed must be >= 0, got " + std::to_string(x));
         parameters_.seed = x;
         break;
-      case vr::relax_max_iterations:
-        if (const std::string why = setting_range_error("relax_max_iterations", x); !why.empty())
-          return error(fn, "relax_max_iterations " + why);
-        parameters_.relax_max_iterations = x;
-        break;
       case vr::threads:
         if (x < 0 || x > 4096) return error(fn, "threads must be in [0, 4096], got " + std::to_string(x));
         parameters_.threads = x;
         break;
-      default: return error(fn, "value reference " + std::to_string(vrs[k]) + " cannot be set");
+      default:
+        if (const Status s = set_stepper_setting(fn, vrs[k], x); s != Status::ok) return s;
     }
     stale_ = true;
   }
@@ -375,12 +404,11 @@ Status Instance::set_string(const char* fn, const std::uint32_t vrs[], std::size
     if (!in[k]) return error(fn, std::string("null string for ") + find_variable(vrs[k])->name);
     const std::string x = in[k];
     if (vrs[k] == vr::boundary) {
-      if (x != "free" && x != "imposed_strain")
-        return error(fn, "boundary must be 'free' or 'imposed_strain', got '" + x + "'");
-      parameters_.boundary = x;
+      if (!dem::boundary_from_name(x, parameters_.stepper.boundary))
+        return error(fn, "boundary must be " + dem::boundary_choices() + ", got '" + x + "'");
     } else if (vrs[k] == vr::relaxation) {
-      if (!dem::relaxation_from_name(x, parameters_.relaxation))
-        return error(fn, "relaxation must be 'none', 'hold' or 'every_step', got '" + x + "'");
+      if (!dem::relaxation_from_name(x, parameters_.stepper.relaxation))
+        return error(fn, "relaxation must be " + dem::relaxation_choices() + ", got '" + x + "'");
     } else {
       if (x.empty()) return error(fn, "scenario must not be empty");
       parameters_.scenario = x;
@@ -403,15 +431,33 @@ Snapshot Instance::snapshot() const {
   s.stop_time_s = stop_time_s_;
   if (stepper_ && !stale_) {
     s.checkpoint = dem::make_checkpoint(stepper_->engine(), stepper_->state(), scenario_text_, scenario_name_);
+    s.checkpoint->meta.scenario_directory = scenario_directory_.string();
   }
   return s;
 }
 
 void Instance::restore(const Snapshot& s) {
   std::unique_ptr<dem::Stepper> stepper;
+  dem::GuardSettings guards = guards_;
   if (s.checkpoint) {
     dem::Engine engine(s.checkpoint->engine, s.parameters.threads);
     stepper = std::make_unique<dem::Stepper>(std::move(engine), s.checkpoint->stepper);
+    // The guards' thresholds of the scenario the state was built from, read again only when it
+    // is not this instance's (a deserialized state of another instance). A scenario that no
+    // longer reads here (a material file it names is not on this machine) does not stop the
+    // restore: the state holds the whole sample; the default thresholds guard it then.
+    if (s.checkpoint->scenario_text != scenario_text_) {
+      try {
+        guards = dem::parse_scenario(s.checkpoint->scenario_text, s.checkpoint->scenario_name,
+                                     s.checkpoint->meta.scenario_directory)
+                     .guards;
+      } catch (const std::exception& e) {
+        guards = dem::GuardSettings{};
+        log(Status::warning, "logStatusWarning",
+            "the restored state's scenario does not read here (" + std::string(e.what()) +
+                "); its physics guards use the default thresholds");
+      }
+    }
   }
   mode_ = s.mode;
   parameters_ = s.parameters;
@@ -424,7 +470,10 @@ void Instance::restore(const Snapshot& s) {
   if (s.checkpoint) {
     scenario_text_ = s.checkpoint->scenario_text;
     scenario_name_ = s.checkpoint->scenario_name;
+    scenario_directory_ = s.checkpoint->meta.scenario_directory;
   }
+  guards_ = guards;
+  arm_guards();
   refresh_outputs();
 }
 
@@ -494,8 +543,10 @@ Status Instance::get_state(const char* fn, void** state) {
   return Status::ok;
 }
 
+// Allowed in the error mode as well: after a step that returned Error the standard lets the
+// master restore a state it took before (FMI 2.0.4 section 2.1.3, FMI 3.0 section 2.2.3).
 Status Instance::set_state(const char* fn, void* state) {
-  if (!require_mode(fn, {Mode::instantiated, Mode::initialization, Mode::step, Mode::terminated}))
+  if (!require_mode(fn, {Mode::instantiated, Mode::initialization, Mode::step, Mode::terminated, Mode::error}))
     return Status::error;
   StateHandle* h = live_state(fn, state);
   if (!h) return Status::error;

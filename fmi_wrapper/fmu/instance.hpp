@@ -7,7 +7,9 @@
 #include "fmu/address_set.hpp"
 #include "fmu/snapshot.hpp"
 #include "fmu/variables.hpp"
+#include "probes/guards.hpp"
 #include "stepper/stepper.hpp"
+#include "stepper/stepper_settings.hpp"
 
 #include <cstddef>
 #include <deque>
@@ -93,11 +95,21 @@ class Instance {
  private:
   bool require_mode(const char* fn, std::initializer_list<Mode> allowed);
   Status check_set(const char* fn, const Variable& v);
+  // The stepper setting (stepper/stepper_settings.hpp) a parameter's value reference is, or null.
+  static const dem::StepperSettingSpec* stepper_setting(std::uint32_t vr);
+  // Sets stepper setting vr to x after its range check (an error naming it otherwise).
+  Status set_stepper_setting(const char* fn, std::uint32_t vr, double x);
   // The variable of value reference vr if it exists and is of `type`; otherwise logs why and
   // returns nullptr.
   const Variable* typed_variable(const char* fn, std::uint32_t vr, Type type);
   void build();  // the scenario's sample, engine and stepper (throws on failure)
   void refresh_outputs();
+  // The guards' thresholds and energy bound for the stepper just built or restored, from the
+  // scenario text it was built from.
+  void arm_guards();
+  // The physics guards after a step (see do_step); throws dem::PhysicsFault for a fatal fault,
+  // returns Status::warning (logged) for kinetic energy above its bound.
+  Status check_guards(const char* fn);
   std::optional<double> real_value(std::uint32_t vr) const;
   std::optional<std::int32_t> integer_value(std::uint32_t vr) const;
   Snapshot snapshot() const;
@@ -127,9 +139,12 @@ class Instance {
   bool experiment_set_ = false;
 
   std::string scenario_text_, scenario_name_;
+  std::filesystem::path scenario_directory_;  // resolves the scenario's relative paths
   std::unique_ptr<dem::Stepper> stepper_;
   bool stale_ = true;  // a parameter changed since the stepper was built
   dem::StepperOutputs outputs_;
+  dem::GuardSettings guards_;                // the scenario's `guards:`
+  std::optional<dem::EnergyGuard> energy_;   // with the largest loads this instance has seen
   std::vector<std::string> string_buffer_;
   // The FMU states this instance handed out and has not freed (freed with the instance).
   std::unordered_map<const void*, std::unique_ptr<StateHandle>> states_;

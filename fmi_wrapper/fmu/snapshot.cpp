@@ -86,13 +86,14 @@ std::vector<std::byte> serialize_snapshot(const Snapshot& s) {
   w.put<std::uint8_t>(static_cast<std::uint8_t>(s.mode));
   const Parameters& p = s.parameters;
   w.str(p.scenario);
-  w.str(p.boundary);
+  w.str(dem::boundary_name(p.stepper.boundary));
   w.put<std::int32_t>(p.seed);
-  w.put<double>(p.max_dT_per_iteration_K);
-  w.put<std::uint8_t>(static_cast<std::uint8_t>(p.relaxation));
-  w.put<double>(p.relax_sigma_tolerance_Pa);
-  w.put<double>(p.relax_eps_tolerance);
-  w.put<std::int32_t>(p.relax_max_iterations);
+  w.put<double>(p.stepper.max_dT_per_iteration_K);
+  w.put<std::uint8_t>(static_cast<std::uint8_t>(p.stepper.relaxation));
+  w.put<double>(p.stepper.relax_sigma_tolerance_Pa);
+  w.put<double>(p.stepper.relax_eps_tolerance);
+  // an int32, as the FMU's Integer parameter is (set_integer keeps it in range)
+  w.put<std::int32_t>(static_cast<std::int32_t>(p.stepper.relax_max_iterations));
   w.put<std::int32_t>(p.threads);
   w.put<double>(s.inputs.T_K);
   for (double e : s.inputs.eps) w.put<double>(e);
@@ -130,16 +131,21 @@ Snapshot deserialize_snapshot(const std::byte* data, std::size_t size) {
   s.mode = static_cast<Mode>(mode);
   Parameters& p = s.parameters;
   p.scenario = r.str();
-  p.boundary = r.str();
+  const std::string boundary = r.str();
+  if (!dem::boundary_from_name(boundary, p.stepper.boundary))
+    throw std::runtime_error("FMU state with an invalid boundary '" + boundary + "' (expected " +
+                             dem::boundary_choices() + ")");
   p.seed = r.get<std::int32_t>();
-  p.max_dT_per_iteration_K = r.get<double>();
+  p.stepper.max_dT_per_iteration_K = r.get<double>();
   const auto relaxation = r.get<std::uint8_t>();
   if (relaxation >= dem::kRelaxationCount)
     throw std::runtime_error("FMU state with an invalid relaxation mode " + std::to_string(relaxation));
-  p.relaxation = static_cast<dem::Relaxation>(relaxation);
-  p.relax_sigma_tolerance_Pa = r.get<double>();
-  p.relax_eps_tolerance = r.get<double>();
-  p.relax_max_iterations = r.get<std::int32_t>();
+  p.stepper.relaxation = static_cast<dem::Relaxation>(relaxation);
+  p.stepper.relax_sigma_tolerance_Pa = r.get<double>();
+  p.stepper.relax_eps_tolerance = r.get<double>();
+  const auto relax_max = r.get<std::int32_t>();
+  if (relax_max < 0) throw std::runtime_error("FMU state with relax_max_iterations " + std::to_string(relax_max));
+  p.stepper.relax_max_iterations = static_cast<std::uint64_t>(relax_max);
   p.threads = r.get<std::int32_t>();
   s.inputs.T_K = r.get<double>();
   for (double& e : s.inputs.eps) e = r.get<double>();

@@ -19,16 +19,13 @@ namespace thermodem::fmu {
 enum class Mode : std::uint8_t { instantiated = 0, initialization = 1, step = 2, terminated = 3, error = 4 };
 const char* mode_name(Mode m);
 
-// The stepper parameters start at dem::StepperSettings' defaults (those of a schedule stage).
+// The FMU's parameters. The stepper's settings (max_dT_per_iteration, relaxation, the
+// relaxation tolerances and cap, boundary) are a dem::StepperSettings, starting at its
+// defaults (those of a schedule stage), described in stepper/stepper_settings.hpp.
 struct Parameters {
   std::string scenario = "scenario.yaml";
-  std::string boundary = "free";
   std::int32_t seed = 0;
-  double max_dT_per_iteration_K = dem::StepperSettings{}.max_dT_per_iteration_K;
-  dem::Relaxation relaxation = dem::StepperSettings{}.relaxation;
-  double relax_sigma_tolerance_Pa = dem::StepperSettings{}.relax_sigma_tolerance_Pa;
-  double relax_eps_tolerance = dem::StepperSettings{}.relax_eps_tolerance;
-  std::int32_t relax_max_iterations = static_cast<std::int32_t>(dem::StepperSettings{}.relax_max_iterations);
+  dem::StepperSettings stepper;
   std::int32_t threads = 1;
 };
 

@@ -4,21 +4,19 @@
 #include "core/number_text.hpp"
 #include "stepper/stepper_settings.hpp"
 
-#include <cfloat>
 #include <cmath>
 #include <cstdio>
 
 namespace thermodem::fmu {
 namespace {
 
-// A stepper setting's row: its start and range from stepper/stepper_settings.hpp. An open lower
-// bound (> 0) is declared as the least normal double above it (FMI's min is inclusive).
+// A stepper setting's row: its start and range from stepper/stepper_settings.hpp (an open
+// lower bound as the least value above it: FMI's min is inclusive).
 Variable setting(std::uint32_t r, Type type, const char* fmu_name, const char* description) {
   const dem::StepperSettingSpec& spec = *dem::find_stepper_setting(fmu_name);
   Variable v{r, spec.fmu_name, Causality::parameter, Variability::fixed, Initial::exact, type,
              type == Type::real ? spec.unit : "", dem::default_text(spec), description};
-  v.min = dem::shortest_text(spec.lower_open ? (spec.lower == 0 ? DBL_MIN : std::nextafter(spec.lower, HUGE_VAL))
-                                              : spec.lower);
+  v.min = dem::shortest_text(dem::least_allowed(spec));
   if (std::isfinite(spec.upper)) v.max = dem::shortest_text(spec.upper);
   return v;
 }

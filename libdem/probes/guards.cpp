@@ -116,6 +116,11 @@ double EnergyGuard::box_strain(const Engine& engine) const {
   return eps;
 }
 
+void EnergyGuard::reach(const Engine& engine) {
+  dT_max_ = std::max(dT_max_, std::fabs(engine.temperature() - engine.reference_temperature()));
+  strain_max_ = std::max(strain_max_, box_strain(engine));
+}
+
 double EnergyGuard::bound(const Engine& engine) const {
   const double dT = std::max(dT_max_, std::fabs(engine.temperature() - engine.reference_temperature()));
   const double strain = alpha_max_ * dT + std::max(strain_max_, box_strain(engine)) + 1e-12;

@@ -61,6 +61,13 @@ class EnergyGuard {
  public:
   EnergyGuard(const Engine& engine, double max_temperature_offset_K, double max_strain);
   double bound(const Engine& engine) const;  // E above [J]
+  // Raises the largest loads to at least |T - T0| and the box strain of `engine` now: for a
+  // driver that does not know its loads in advance (the FMU: the master's inputs), the bound
+  // then holds the largest loads seen, so the energy a sample releases after a load came back
+  // down is judged against the load that stored it.
+  void reach(const Engine& engine);
+  double max_temperature_offset_K() const { return dT_max_; }
+  double max_strain() const { return strain_max_; }
   // Largest |L_a / L_a,bonding - 1| over the axes.
   double box_strain(const Engine& engine) const;
 

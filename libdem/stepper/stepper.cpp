@@ -19,14 +19,45 @@ const char* relaxation_name(Relaxation r) {
   return "?";
 }
 
-bool relaxation_from_name(const std::string& name, Relaxation& out) {
-  for (unsigned k = 0; k < kRelaxationCount; ++k)
-    if (name == relaxation_name(static_cast<Relaxation>(k))) {
-      out = static_cast<Relaxation>(k);
+const char* boundary_name(Boundary b) {
+  switch (b) {
+    case Boundary::free: return "free";
+    case Boundary::imposed_strain: return "imposed_strain";
+  }
+  return "?";
+}
+
+namespace {
+
+// The value of an enumeration 0..count-1 whose name(value) is `name`.
+template <class E>
+bool from_name(const std::string& name, unsigned count, const char* (*name_of)(E), E& out) {
+  for (unsigned k = 0; k < count; ++k)
+    if (name == name_of(static_cast<E>(k))) {
+      out = static_cast<E>(k);
       return true;
     }
   return false;
 }
+
+template <class E>
+std::string choices(unsigned count, const char* (*name_of)(E)) {
+  std::string t;
+  for (unsigned k = 0; k < count; ++k)
+    t += (k == 0 ? "'" : k + 1 == count ? " or '" : ", '") + std::string(name_of(static_cast<E>(k))) + "'";
+  return t;
+}
+
+}  // namespace
+
+bool relaxation_from_name(const std::string& name, Relaxation& out) {
+  return from_name(name, kRelaxationCount, relaxation_name, out);
+}
+bool boundary_from_name(const std::string& name, Boundary& out) {
+  return from_name(name, kBoundaryCount, boundary_name, out);
+}
+std::string relaxation_choices() { return choices(kRelaxationCount, relaxation_name); }
+std::string boundary_choices() { return choices(kBoundaryCount, boundary_name); }
 
 void validate(const StepperSettings& s) {
   for (const StepperSettingSpec& spec : stepper_setting_specs())

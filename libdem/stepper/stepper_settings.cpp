@@ -52,6 +52,11 @@ void assign(StepperSettings& s, const StepperSettingSpec& spec, double value) {
 
 std::string default_text(const StepperSettingSpec& spec) { return shortest_text(value_of(StepperSettings{}, spec)); }
 
+double least_allowed(const StepperSettingSpec& spec) {
+  if (!spec.lower_open) return spec.lower;
+  return spec.lower == 0 ? std::numeric_limits<double>::min() : std::nextafter(spec.lower, HUGE_VAL);
+}
+
 std::string range_text(const StepperSettingSpec& spec) {
   std::string t = (spec.lower_open ? "> " : ">= ") + shortest_text(spec.lower);
   if (std::isfinite(spec.upper)) t += " and <= " + shortest_text(spec.upper);

@@ -37,6 +37,10 @@ double value_of(const StepperSettings& s, const StepperSettingSpec& spec);
 void assign(StepperSettings& s, const StepperSettingSpec& spec, double value);
 // The default, as the scenario's key table and modelDescription.xml write it ("0.05", "5000").
 std::string default_text(const StepperSettingSpec& spec);
+// The least value allowed that a text reader takes: the lower bound, or above an open one the
+// next double (above 0 the least normal double, DBL_MIN: the readers refuse subnormal numbers).
+// modelDescription.xml's min (FMI's min is inclusive) and the tests' "just inside".
+double least_allowed(const StepperSettingSpec& spec);
 // The range in words ("> 0", ">= 0 and <= 2147483647").
 std::string range_text(const StepperSettingSpec& spec);
 // Empty when `value` is allowed, else why not, with the unit: "must be > 0 Pa, got -1",

@@ -14,6 +14,10 @@ namespace dem {
 
 // How the faces are held: free (traction-free), or imposed macroscopic strains.
 enum class Boundary : std::uint8_t { free = 0, imposed_strain = 1 };
+inline constexpr unsigned kBoundaryCount = 2;
+const char* boundary_name(Boundary b);
+// The boundary of a name ("free", "imposed_strain"); false for another name.
+bool boundary_from_name(const std::string& name, Boundary& out);
 
 // When advance() relaxes after its ramp, and so what the master reads after a step:
 //  none        never: the outputs along the ramp, the direct ramp's bits (a `dilatometry`
@@ -35,6 +39,9 @@ inline constexpr unsigned kRelaxationCount = 3;
 const char* relaxation_name(Relaxation r);
 // The mode of a name ("none", "hold", "every_step"); false for another name.
 bool relaxation_from_name(const std::string& name, Relaxation& out);
+// The names a refused name is told to choose from: "'none', 'hold' or 'every_step'".
+std::string relaxation_choices();
+std::string boundary_choices();
 
 struct StepperSettings {
   double max_dT_per_iteration_K = 0.05;        // ramp limit (the paper's 1/20 K per iteration)

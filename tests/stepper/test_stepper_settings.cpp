@@ -67,10 +67,7 @@ TEST_CASE("stepper settings: the scenario's schedule keys take the table's defau
     CHECK(k.default_text == default_text(spec));
     CHECK(k.meaning == spec.meaning);
     // Just inside the range reads; just outside is refused naming the key.
-    // (the least normal double above an open 0: the text reader refuses subnormal numbers)
-    const double inside = !spec.lower_open ? spec.lower
-                          : spec.lower == 0 ? std::numeric_limits<double>::min()
-                                            : std::nextafter(spec.lower, HUGE_VAL);
+    const double inside = least_allowed(spec);
     char text[32];
     std::snprintf(text, sizeof text, "%.17g", inside);
     const Scenario s = parse_scenario(schedule_scenario(spec.key, text), "settings.yaml", ".");

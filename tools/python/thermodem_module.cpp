@@ -78,9 +78,10 @@ bool is_hdf5_file(const fs::path& file) {
 }
 
 dem::Boundary boundary_of(const std::string& name) {
-  if (name == "free") return dem::Boundary::free;
-  if (name == "imposed_strain") return dem::Boundary::imposed_strain;
-  throw std::invalid_argument("boundary must be 'free' or 'imposed_strain', got '" + name + "'");
+  dem::Boundary b;
+  if (!dem::boundary_from_name(name, b))
+    throw std::invalid_argument("boundary must be " + dem::boundary_choices() + ", got '" + name + "'");
+  return b;
 }
 
 // A Python Stepper: the dem::Stepper and what a checkpoint of it needs besides its state.
@@ -245,7 +246,7 @@ class Stepper {
     d["relax_sigma_tolerance_Pa"] = s.relax_sigma_tolerance_Pa;
     d["relax_eps_tolerance"] = s.relax_eps_tolerance;
     d["relax_max_iterations"] = s.relax_max_iterations;
-    d["boundary"] = s.boundary == dem::Boundary::imposed_strain ? "imposed_strain" : "free";
+    d["boundary"] = dem::boundary_name(s.boundary);
     return d;
   }
   std::string scenario_name() {
@@ -280,7 +281,7 @@ class Stepper {
     dem::StepperSettings settings = stage.stepper;
     if (s.max_dT_per_iteration_K) settings.max_dT_per_iteration_K = *s.max_dT_per_iteration_K;
     if (s.relaxation && !dem::relaxation_from_name(*s.relaxation, settings.relaxation))
-      throw std::invalid_argument("relaxation: '" + *s.relaxation + "' is not none, hold or every_step");
+      throw std::invalid_argument("relaxation must be " + dem::relaxation_choices() + ", got '" + *s.relaxation + "'");
     if (s.relax_sigma_tolerance_Pa) settings.relax_sigma_tolerance_Pa = *s.relax_sigma_tolerance_Pa;
     if (s.relax_eps_tolerance) settings.relax_eps_tolerance = *s.relax_eps_tolerance;
     if (s.relax_max_iterations) settings.relax_max_iterations = *s.relax_max_iterations;

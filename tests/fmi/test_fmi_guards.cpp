@@ -1,0 +1,129 @@
+// The physics guards inside the FMU (libdem/probes/guards.hpp, as `thermodem run` applies them):
+// a doStep that leaves a non-finite or escaped state answers Error with the iteration, element
+// and quantity in the log; the master can restore a state it took before (the standard's way
+// out of Error) and continue bit for bit; energy created in a step answers Warning.
+// The faulty states are made the way a damaged or foreign state would arrive: a serialized FMU
+// state whose sample is edited (fmu/snapshot.hpp), then deserialized and set.
+#include "fmi/fmi_support.hpp"
+#include "fmu/snapshot.hpp"
+
+#include <limits>
+
+using namespace fmi_test;
+using Catch::Matchers::Contains;
+using fmi_master::kError;
+using fmi_master::kOK;
+using fmi_master::kWarning;
+
+namespace {
+
+constexpr double kStep = 43.0;  // 43 K of cooling per step
+
+// The FMU state of `in` now, serialized, with its sample edited by `edit`, put back as a new
+// state of `in`.
+template <class Edit>
+void* edited_state(Instance& in, void* good, Edit edit) {
+  std::vector<std::uint8_t> bytes;
+  REQUIRE(in.serialize_state(good, bytes) == kOK);
+  thermodem::fmu::Snapshot s =
+      thermodem::fmu::deserialize_snapshot(reinterpret_cast<const std::byte*>(bytes.data()), bytes.size());
+  REQUIRE(s.checkpoint);
+  edit(s.checkpoint->engine.elements);
+  const std::vector<std::byte> edited = thermodem::fmu::serialize_snapshot(s);
+  const auto* p = reinterpret_cast<const std::uint8_t*>(edited.data());
+  void* bad = nullptr;
+  REQUIRE(in.deserialize_state(std::vector<std::uint8_t>(p, p + edited.size()), &bad) == kOK);
+  return bad;
+}
+
+// The last log record of `status` or worse, or "".
+std::string last_logged(const Instance& in, int status) {
+  for (auto r = in.log().rbegin(); r != in.log().rend(); ++r)
+    if (r->status >= status) return r->message;
+  return "";
+}
+
+void guarded_steps(const fs::path& file) {
+  auto fmu = Fmu::open(file);
+  const std::uint32_t T = vr_of(*fmu, "T");
+
+  // The uninterrupted reference: three steps of the cooling.
+  std::vector<Outputs> reference;
+  {
+    auto ref = start(*fmu, "reference");
+    double t = 0;
+    reference = cool(*ref, t, kStep, 3 * kStep);
+  }
+
+  auto in = start(*fmu, "guarded");
+  double t = 0;
+  cool(*in, t, kStep, 2 * kStep);
+  void* good = nullptr;
+  REQUIRE(in->get_state(&good) == kOK);
+  REQUIRE(in->set_real(T, cooling_T(t + kStep)) == kOK);
+
+  SECTION("a NaN velocity: Error naming the iteration, element and quantity, then restored and continued") {
+    void* bad = edited_state(*in, good, [](dem::ElementStore& el) {
+      el.velocity.x[7] = std::numeric_limits<double>::quiet_NaN();
+    });
+    REQUIRE(in->set_state(bad) == kOK);
+    REQUIRE(in->do_step(t, kStep) == kError);
+    const std::string why = last_logged(*in, kError);
+    CHECK_THAT(why, Contains("physics guards") && Contains("iteration ") && Contains(": element ") &&
+                        Contains(" = nan") && Contains("restore an FMU state"));
+    // The instance is in its error state: no further step, but a state taken before restores it.
+    CHECK(in->do_step(t, kStep) == kError);
+    CHECK(in->get_state(&bad) == kError);  // no state of the faulty sample is handed out
+    REQUIRE(in->set_state(good) == kOK);
+    REQUIRE(in->set_real(T, cooling_T(t + kStep)) == kOK);
+    REQUIRE(in->do_step(t, kStep) == kOK);
+    CHECK(read_outputs(*in, t + kStep) == reference.back());  // as if the fault had never been
+    REQUIRE(in->free_state(&bad) == kOK);
+  }
+  SECTION("an element thrown out of the sample (1e6 m/s): Error naming the element and the threshold") {
+    // 1e6 m/s is 1 mm per iteration (dt ~ 1e-9 s), more than the 0.68 mm box: the guards run at
+    // the step's end, by when element 7 has dragged its neighbours out too; the first in index
+    // order is named.
+    void* bad = edited_state(*in, good, [](dem::ElementStore& el) { el.velocity.x[7] = 1e6; });  // [m/s]
+    REQUIRE(in->set_state(bad) == kOK);
+    REQUIRE(in->do_step(t, kStep) == kError);
+    CHECK_THAT(last_logged(*in, kError), Contains(": element ") && Contains(" left the sample: position x = ") &&
+                                             Contains("guards.escape_fraction 0.1"));
+    REQUIRE(in->set_state(good) == kOK);
+    REQUIRE(in->free_state(&bad) == kOK);
+    REQUIRE(in->terminate() == kOK);
+  }
+  SECTION("energy put into a sample at rest (every element at 0.2 m/s): Warning, the step completes") {
+    // At T0 with no strain the loads store nothing: the bound is the 1e-12 strain floor's
+    // energy, ~1e-22 J here. A uniform velocity is a rigid translation: its bonds stay as they
+    // were, so no force acts and Cundall's local damping (which takes a fraction of |F|) takes
+    // nothing out; its kinetic energy, ~1e-8 J (the sample's ~6e-7 kg at 0.2 m/s), stays.
+    auto rest = start(*fmu, "at rest");
+    void* at_rest = nullptr;
+    REQUIRE(rest->get_state(&at_rest) == kOK);
+    void* moving = edited_state(*rest, at_rest, [](dem::ElementStore& el) {
+      for (std::size_t i = 0; i < el.size(); ++i) el.velocity.x[i] = 0.2;
+    });
+    REQUIRE(rest->set_state(moving) == kOK);
+    const auto status = rest->do_step(0.0, kStep);  // T held at 723.15 K
+    INFO(last_logged(*rest, kWarning));
+    CHECK(status == kWarning);
+    CHECK_THAT(last_logged(*rest, kWarning), Contains("kinetic energy") && Contains("energy is being created"));
+    REQUIRE(rest->set_state(at_rest) == kOK);
+    CHECK(rest->do_step(0.0, kStep) == kOK);  // the sample at rest again: no warning
+    REQUIRE(rest->free_state(&moving) == kOK);
+    REQUIRE(rest->free_state(&at_rest) == kOK);
+  }
+  REQUIRE(in->free_state(&good) == kOK);
+}
+
+}  // namespace
+
+TEST_CASE("FMI 2 doStep runs the physics guards: Error on a NaN or escaped state, set-state recovers",
+          "[fmi][guards]") {
+  guarded_steps(kFmu2);
+}
+TEST_CASE("FMI 3 doStep runs the physics guards: Error on a NaN or escaped state, set-state recovers",
+          "[fmi][guards]") {
+  guarded_steps(kFmu3);
+}
