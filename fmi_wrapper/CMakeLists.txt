@@ -37,7 +37,7 @@ pkg_check_modules(PUGIXML REQUIRED IMPORTED_TARGET pugixml)
 add_executable(thermodem_fmu_gen generator/generate.cpp)
 target_link_libraries(thermodem_fmu_gen PRIVATE thermodem_fmu_table)
 
-add_library(thermodem_fmu SHARED fmu/instance.cpp fmu/resources.cpp fmu/fmi2_api.cpp fmu/fmi3_api.cpp)
+add_library(thermodem_fmu SHARED fmu/instance.cpp fmu/instance_values.cpp fmu/instance_states.cpp fmu/resources.cpp fmu/fmi2_api.cpp fmu/fmi3_api.cpp)
 target_link_libraries(thermodem_fmu PRIVATE thermodem_fmu_state thermodem_fmu_outputs thermodem_fmu_table dem_setup
                       dem_checkpoints dem_scenario dem)
 set_target_properties(thermodem_fmu PROPERTIES

@@ -344,18 +344,24 @@ TEST_CASE("a sweep killed mid-run continues that run from its newest checkpoint"
   const fs::path dir = scratch_dir("sweep-resume");
   write_tiny_study(dir, vary, schedule_scenario());
   const pid_t pid =
-      spawn_cli({"sweep", "sweep.yaml", "--out", "out", "--jobs", "1", "--checkpoint-seconds", "0.2"}, dir, "sweep");
+      spawn_cli({"sweep", "sweep.yaml", "--out", "out", "--jobs", "1", "--checkpoint-seconds", "0.02"}, dir, "sweep");
   REQUIRE(pid > 0);
-  // Kill once the first run has written a checkpoint past its first (iteration 0).
+  // Kill once the first run has written a timed checkpoint (a numbered one past iteration 0; not
+  // final.h5). A run takes about 0.3 s on a quiet machine: with a checkpoint every 0.02 s the first
+  // comes early in it, and the kill (polled every 5 ms) lands long before its end.
   const fs::path checkpoints = dir / "out" / "runs" / "seed=1" / "checkpoints";
-  auto numbered = [&] {
+  auto timed = [&] {
     std::size_t n = 0;
     std::error_code ec;
-    for (const auto& e : fs::directory_iterator(checkpoints, ec)) n += e.path().extension() == ".h5";
+    for (const auto& e : fs::directory_iterator(checkpoints, ec)) {
+      const std::string stem = e.path().stem().string();
+      n += e.path().extension() == ".h5" && stem != "0" && stem != "final" &&
+           stem.find_first_not_of("0123456789") == std::string::npos;
+    }
     return n;
   };
   bool ended = false;
-  for (int polls = 0; polls < 60000 && numbered() < 2 && !ended; ++polls) {
+  for (int polls = 0; polls < 60000 && timed() < 1 && !ended; ++polls) {
     int status = 0;
     ended = ::waitpid(pid, &status, WNOHANG) == pid;
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
