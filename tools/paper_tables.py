@@ -54,8 +54,8 @@ class Rows:
     def __init__(self, sweep, figure):
         self.s, self.figure = sweep, figure
 
-    def mean(self, key):
-        return self.s.number("table", key + ".mean", self.figure)
+    def mean(self, key, optional=False):
+        return self.s.number("table", key + ".mean", self.figure, optional)
 
     def sd(self, key):
         return self.s.number("table", key + ".sd", self.figure)
@@ -218,11 +218,11 @@ def tables_selsing(sweep):
     for i in np.lexsort((t.text(RULE), t.mean("elements"))):
         if t.col("done")[i] <= 0:
             continue
-        core = t.mean("inclusion_core_hydrostatic_stress_Pa")[i]  # 0: no element off the rim
+        core = t.mean("inclusion_core_hydrostatic_stress_Pa", optional=True)[i]  # nan: no element off the rim
         rows.append([f"{int(round(t.mean('elements')[i])):,}", f"{t.mean('elements_per_inclusion')[i]:.0f}",
                      t.text(RULE)[i], f"{p[i] / 1e6:.1f}",
                      f"{-t.mean('inclusion_hydrostatic_stress_Pa')[i] / p[i]:.3f}",
-                     f"{-core / p[i]:.3f}" if core != 0 else "— (no core element)"])
+                     f"{-core / p[i]:.3f}" if not math.isnan(core) else "— (no core element)"])
     return ["**Selsing** (one inclusion, cooled by 430 K; the inclusion's mean hydrostatic stress over −p)\n\n" +
             markdown(["elements", "elements per inclusion", "interface rule", "p_Selsing [MPa]",
                       "−σ_h / p (all its elements)", "−σ_h / p (its core)"], rows)]

@@ -75,15 +75,20 @@ class Sweep:
         m = re.search(r"^scenario:\s*(\S+)", self.sweep_text, re.M)
         self.scenario = m.group(1) if m else ""
 
-    def column(self, source, key, figure):
-        """The column `key` of table.csv or results.csv (source 'table' / 'results') as strings."""
+    def column(self, source, key, figure, optional=False):
+        """The column `key` of table.csv or results.csv (source 'table' / 'results') as strings.
+        optional: a key that can have no value in every run (a summary's null, e.g. the
+        hydrostatic stress of an inclusion core no element lies in) gives empty cells instead
+        of an error."""
         cols = self.table if source == "table" else self.results
         if key not in cols:
+            if optional:
+                return [""] * (self.n_groups if source == "table" else self.n_runs)
             raise StudyError(f"{self.dir}/{source}.csv has no column '{key}' (needed for {figure})")
         return cols[key]
 
-    def number(self, source, key, figure):
-        return num(self.column(source, key, figure))
+    def number(self, source, key, figure, optional=False):
+        return num(self.column(source, key, figure, optional))
 
     def stat(self, key, figure):
         """Mean and sample standard deviation over the seeds per table row (sd 0 where one value)."""
@@ -546,9 +551,9 @@ def plot_selsing(sweep, writer):
         order = np.argsort(epi[sel])
         for key, ls, what in (("inclusion_hydrostatic_stress_Pa", "-", "all its elements"),
                               ("inclusion_core_hydrostatic_stress_Pa", ":", "its core")):
-            sigma = sweep.number("results", key, figure)[sel]
-            # the probe gives 0 where the inclusion has no core element (every one on the rim)
-            ratio = np.where(sigma == 0, np.nan, -sigma / p[sel])
+            sigma = sweep.number("results", key, figure, optional=True)[sel]
+            # no value (nan) where the inclusion has no core element (every one on the rim)
+            ratio = -sigma / p[sel]
             ax.plot(epi[sel][order], ratio[order], ls=ls, marker="os"[s % 2], color=f"C{s}",
                     label=f"interface rule {rule}: {what}")
     ax.set_xscale("log")

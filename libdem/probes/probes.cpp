@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace dem {
 namespace {
@@ -60,7 +61,7 @@ double mean_hydrostatic_stress(const Engine& engine, Phase phase) {
       sum += engine.element_stress(static_cast<Index>(e)).trace() / 3.0;
       ++n;
     }
-  return n ? sum / static_cast<double>(n) : 0.0;
+  return n ? sum / static_cast<double>(n) : std::numeric_limits<double>::quiet_NaN();
 }
 
 double mean_core_hydrostatic_stress(const Engine& engine, Phase phase) {
@@ -77,7 +78,7 @@ double mean_core_hydrostatic_stress(const Engine& engine, Phase phase) {
       sum += engine.element_stress(static_cast<Index>(e)).trace() / 3.0;
       ++n;
     }
-  return n ? sum / static_cast<double>(n) : 0.0;
+  return n ? sum / static_cast<double>(n) : std::numeric_limits<double>::quiet_NaN();
 }
 
 double max_bond_force(const Engine& engine) {

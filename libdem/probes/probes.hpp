@@ -19,12 +19,12 @@ BoxProbe probe_box(const Engine& engine);
 double max_element_force(const Engine& engine);
 
 // Mean over the elements of one phase of their hydrostatic stress (1/3) tr sigma_i (eq. 13),
-// tension positive [Pa]; 0 when the phase has no element.
+// tension positive [Pa]; NaN (no value: null in summary.json) when the phase has no element.
 double mean_hydrostatic_stress(const Engine& engine, Phase phase);
 
 // The same over the core of a phase: its elements all of whose bonds join two elements of
 // that phase (no interface bond), away from the rim where the field changes across the
-// interface; 0 when there is none.
+// interface; NaN when there is none.
 double mean_core_hydrostatic_stress(const Engine& engine, Phase phase);
 
 // Largest axial bond force magnitude [N].

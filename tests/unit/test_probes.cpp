@@ -77,15 +77,15 @@ TEST_CASE("probes: a stretched axial lattice gives the face lengths, forces and 
   CHECK_THAT(max_bond_force(e), WithinRel(F, 1e-9));
 }
 
-TEST_CASE("probes: a phase's mean hydrostatic stress is 0 when the phase has no element, and its core "
+TEST_CASE("probes: a phase's mean hydrostatic stress has no value (NaN) when the phase has no element, and its core "
           "leaves out the rim",
           "[probes]") {
   SampleGeometry g = axial_lattice();
   Engine one(g, {testing::glass()}, EngineSettings{});
   one.set_temperature(one.reference_temperature() - 100);  // a free cooling: every bond short
   one.refresh_forces();
-  CHECK(mean_hydrostatic_stress(one, Phase::inclusion) == 0.0);
-  CHECK(mean_core_hydrostatic_stress(one, Phase::inclusion) == 0.0);
+  CHECK(std::isnan(mean_hydrostatic_stress(one, Phase::inclusion)));
+  CHECK(std::isnan(mean_core_hydrostatic_stress(one, Phase::inclusion)));
   // The lattice cooled without moving is in tension everywhere (the beams' free lengths are
   // shorter than their chords).
   CHECK(mean_hydrostatic_stress(one, Phase::matrix) > 0.0);
@@ -100,7 +100,7 @@ TEST_CASE("probes: a phase's mean hydrostatic stress is 0 when the phase has no 
   Engine two(g, {testing::glass(), alumina}, EngineSettings{});
   two.set_temperature(two.reference_temperature() - 100);
   two.refresh_forces();
-  CHECK(mean_core_hydrostatic_stress(two, Phase::inclusion) == 0.0);  // its one element is rim
+  CHECK(std::isnan(mean_core_hydrostatic_stress(two, Phase::inclusion)));  // its one element is rim
   CHECK(mean_hydrostatic_stress(two, Phase::inclusion) != 0.0);
   const double all = mean_hydrostatic_stress(two, Phase::matrix);
   const double core = mean_core_hydrostatic_stress(two, Phase::matrix);

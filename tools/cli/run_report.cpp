@@ -65,7 +65,7 @@ void summarise_stage(const json& r, json& summary) {
     for (const json& f : r["fits"]) summary[f["key"].get<std::string>()] = f["alpha_M_per_K"];
     summary["inclusion_hydrostatic_stress_Pa"] = r["hydrostatic_stress_Pa"]["inclusion"];
     summary["matrix_hydrostatic_stress_Pa"] = r["hydrostatic_stress_Pa"]["matrix"];
-  summary["inclusion_core_hydrostatic_stress_Pa"] = r["hydrostatic_stress_Pa"]["inclusion_core"];
+    summary["inclusion_core_hydrostatic_stress_Pa"] = r["hydrostatic_stress_Pa"]["inclusion_core"];
   }
   if (r["type"] == "tensile") {
     summary["E_M_Pa"] = r["E_M_Pa"];
