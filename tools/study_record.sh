@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# Copies the record of a `thermodem sweep` folder into RECORD, small enough to keep under
+# version control (docs/paper/data/): its tables (results.csv, table.csv, timings.csv,
+# failures.csv), its sweep file and material inputs, and for every finished run the three
+# files by which a sweep knows it finished (scenario.yaml, summary.json, sweep_run.json); with
+# --timeseries also each run's timeseries.csv (the figures drawn against the iterations or the
+# temperature need them). Checkpoints, break logs (megabytes for a damaged run), HDF5 copies
+# and logs are left out.
+# A record is itself a sweep folder: copied to a machine and given to the same sweep command
+# as --out, it keeps every recorded run (its summary is checked against its scenario's hash)
+# and runs the others, so a study continues where any machine left it:
+#   cp -r docs/paper/data/res100k out/paper/res100k
+#   build/bin/thermodem sweep scenarios/paper/resolution_100k.yaml --out out/paper/res100k --jobs 2
+# Usage: tools/study_record.sh SWEEP_DIR RECORD [--timeseries]   (RECORD is replaced)
+set -euo pipefail
+usage() { echo "usage: $0 SWEEP_DIR RECORD [--timeseries]" >&2; exit 2; }
+[ $# -ge 2 ] && [ $# -le 3 ] || usage
+src=$1 dst=$2 timeseries=false
+if [ $# -eq 3 ]; then [ "$3" = --timeseries ] || usage; timeseries=true; fi
+for f in sweep.yaml results.csv table.csv; do
+  [ -f "$src/$f" ] || { echo "$0: $src: no $f (not the --out folder of a thermodem sweep)" >&2; exit 2; }
+done
+[ "$(cd "$src" && pwd -P)" != "$(mkdir -p "$dst" && cd "$dst" && pwd -P)" ] ||
+  { echo "$0: RECORD must not be SWEEP_DIR" >&2; exit 2; }
+tmp=$(mktemp -d "$(dirname "$dst")/.record.XXXXXX")
+trap 'rm -rf "$tmp"' EXIT
+for f in sweep.yaml results.csv table.csv timings.csv failures.csv; do
+  [ ! -f "$src/$f" ] || cp "$src/$f" "$tmp/"
+done
+[ ! -d "$src/inputs" ] || cp -r "$src/inputs" "$tmp/"
+kept=0 total=0
+for run in "$src"/runs/*/; do
+  [ -d "$run" ] || continue
+  total=$((total + 1))
+  id=$(basename "$run")
+  grep -q '"status": "done"' "$run/sweep_run.json" 2>/dev/null || continue
+  mkdir -p "$tmp/runs/$id"
+  cp "$run/scenario.yaml" "$run/summary.json" "$run/sweep_run.json" "$tmp/runs/$id/"
+  if $timeseries && [ -f "$run/timeseries.csv" ]; then cp "$run/timeseries.csv" "$tmp/runs/$id/"; fi
+  kept=$((kept + 1))
+done
+rm -rf "$dst"
+mv "$tmp" "$dst"
+trap - EXIT
+echo "study_record: $dst: $kept of $total runs finished and kept ($(du -sh "$dst" | cut -f1))"
