@@ -95,36 +95,32 @@ void xyz_columns(V& v, const std::string& name, A& a, const char* unit, Extent e
   v.column((name + "_z").c_str(), a.z, unit, e);
 }
 
-template <class V, class C>
-void visit_elements(V& v, C& el) {
-  constexpr Extent N = Extent::elements;
-  v.group("elements");
-  xyz_columns(v, "position", el.position, "m", N);
-  xyz_columns(v, "reference_position", el.reference_position, "m", N);
-  xyz_columns(v, "velocity", el.velocity, "m/s", N);
-  v.column("orientation_w", el.orientation.w, nullptr, N);
-  xyz_columns(v, "orientation", el.orientation, nullptr, N);
-  xyz_columns(v, "angular_velocity", el.angular_velocity, "rad/s", N);
-  xyz_columns(v, "force", el.force, "N", N);
-  xyz_columns(v, "torque", el.torque, "N m", N);
-  v.column("fixed", el.fixed, nullptr, N);
-  v.column("mass", el.mass, "kg", N);
-  v.column("inertia", el.inertia, "kg m^2", N);
-  v.column("radius", el.radius, "m", N);
-  v.column("phase", el.phase, nullptr, N);
+// A store's array (core/element_store.hpp's StoreArray) as columns: a vector as <name>, a
+// Vec3Array as <name>_x, _y, _z, a QuatArray as <name>_w, _x, _y, _z.
+template <class V, class A>
+void array_columns(V& v, const char* name, A& a, const char* unit, Extent e) {
+  using T = std::remove_const_t<A>;
+  if constexpr (std::is_same_v<T, Vec3Array> || std::is_same_v<T, QuatArray>) {
+    if constexpr (std::is_same_v<T, QuatArray>) v.column((std::string(name) + "_w").c_str(), a.w, unit, e);
+    xyz_columns(v, name, a, unit, e);
+  } else {
+    v.column(name, a, unit, e);
+  }
 }
 
-// Bond forces (no array holds them) and the class table are not state; a bond's constants derive from its ends' reference positions and radii and the
-// materials (format version 2; version 1 stored them per bond).
+template <class V, class C>
+void visit_elements(V& v, C& el) {
+  v.group("elements");
+  for_each_element_array([&](const auto& f) { array_columns(v, f.name, el.*f.member, f.unit, Extent::elements); });
+}
+
+// Bond forces (no array holds them), the class table and the derived geometry are not state; a
+// bond's constants derive from its ends' reference positions and radii and the materials
+// (format version 2; version 1 stored them per bond).
 template <class V, class C>
 void visit_bonds(V& v, C& b) {
-  constexpr Extent N = Extent::bonds;
   v.group("bonds");
-  v.column("i", b.i, nullptr, N);
-  v.column("j", b.j, nullptr, N);
-  v.column("type", b.type, nullptr, N);
-  v.column("material", b.material, nullptr, N);
-  v.column("broken", b.broken, nullptr, N);
+  for_each_bond_state_array([&](const auto& f) { array_columns(v, f.name, b.*f.member, f.unit, Extent::bonds); });
 }
 
 template <class V, class C>

@@ -2,6 +2,7 @@
 // Bonds are sorted by (i, j) with i < j; a bond's index never changes.
 #pragma once
 
+#include "core/element_store.hpp"
 #include "core/vec3_array.hpp"
 
 #include <cstdint>
@@ -54,6 +55,26 @@ struct BondStore {
 
   std::size_t size() const { return i.size(); }
 };
+
+// The bond arrays that are state, each described once, in the checkpoints' order (the engine's
+// size checks and memory count, both checkpoint encodings, the tests' comparisons).
+template <class F>
+void for_each_bond_state_array(F&& f) {
+  using S = BondStore;
+  f(StoreArray<S, std::vector<Index>>{"i", &S::i, nullptr});
+  f(StoreArray<S, std::vector<Index>>{"j", &S::j, nullptr});
+  f(StoreArray<S, std::vector<std::uint8_t>>{"type", &S::type, nullptr});
+  f(StoreArray<S, std::vector<std::uint8_t>>{"material", &S::material, nullptr});
+  f(StoreArray<S, std::vector<std::uint8_t>>{"broken", &S::broken, nullptr});
+}
+// The per-bond arrays derived from the state (derive_bond_geometry()): not in a checkpoint,
+// emptied in Engine::state(), counted in the memory.
+template <class F>
+void for_each_bond_derived_array(F&& f) {
+  using S = BondStore;
+  f(StoreArray<S, QuatArray>{"frame0", &S::frame0, nullptr});
+  f(StoreArray<S, std::vector<double>>{"l0", &S::l0, "m"});
+}
 
 // Every bond's results of one evaluation, for the two-pass form of the bond loop
 // (evaluate_bonds(), gather_bond_forces()): tests, references and whole-sample outputs.

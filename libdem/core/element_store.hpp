@@ -29,21 +29,50 @@ struct ElementStore {
   std::vector<std::uint8_t> phase;  // dem::Phase
 
   std::size_t size() const { return mass.size(); }
-
-  void resize(std::size_t n) {
-    position.resize(n);
-    reference_position.resize(n);
-    velocity.resize(n);
-    orientation.resize_identity(n);
-    angular_velocity.resize(n);
-    force.resize(n);
-    torque.resize(n);
-    fixed.assign(n, kFreeDofs);
-    mass.assign(n, 0.0);
-    inertia.assign(n, 0.0);
-    radius.assign(n, 0.0);
-    phase.assign(n, 0);
-  }
+  // Every array to n elements: zeros, identity orientations, no fixed degree of freedom.
+  void resize(std::size_t n);
 };
+
+// One array of a store: its name (the checkpoints' dataset, FORMAT.md), the member, its unit
+// (null: a flag, an index or dimensionless).
+template <class Store, class A>
+struct StoreArray {
+  const char* name;
+  A Store::*member;
+  const char* unit;
+};
+
+// The element arrays, each described once, in the checkpoints' order: f(StoreArray) for each.
+// Resizing, the engine's size checks and memory count, both checkpoint encodings (HDF5 and the
+// state buffer) and the tests' comparisons take their list from here.
+template <class F>
+void for_each_element_array(F&& f) {
+  using S = ElementStore;
+  f(StoreArray<S, Vec3Array>{"position", &S::position, "m"});
+  f(StoreArray<S, Vec3Array>{"reference_position", &S::reference_position, "m"});
+  f(StoreArray<S, Vec3Array>{"velocity", &S::velocity, "m/s"});
+  f(StoreArray<S, QuatArray>{"orientation", &S::orientation, nullptr});
+  f(StoreArray<S, Vec3Array>{"angular_velocity", &S::angular_velocity, "rad/s"});
+  f(StoreArray<S, Vec3Array>{"force", &S::force, "N"});
+  f(StoreArray<S, Vec3Array>{"torque", &S::torque, "N m"});
+  f(StoreArray<S, std::vector<std::uint8_t>>{"fixed", &S::fixed, nullptr});
+  f(StoreArray<S, std::vector<double>>{"mass", &S::mass, "kg"});
+  f(StoreArray<S, std::vector<double>>{"inertia", &S::inertia, "kg m^2"});
+  f(StoreArray<S, std::vector<double>>{"radius", &S::radius, "m"});
+  f(StoreArray<S, std::vector<std::uint8_t>>{"phase", &S::phase, nullptr});
+}
+
+// An array of a store to n entries of its empty value (zeros; identity for orientations).
+inline void resize_array(Vec3Array& a, std::size_t n) { a.resize(n); }
+inline void resize_array(QuatArray& a, std::size_t n) { a.resize_identity(n); }
+template <class T>
+void resize_array(std::vector<T>& a, std::size_t n) {
+  a.assign(n, T{});
+}
+
+inline void ElementStore::resize(std::size_t n) {
+  static_assert(kFreeDofs == 0, "resize_array fills `fixed` with zeros");
+  for_each_element_array([&](const auto& a) { resize_array(this->*a.member, n); });
+}
 
 }  // namespace dem

@@ -48,20 +48,13 @@ Engine::Engine(EngineState st, int threads)
   if (threads > 0) settings_.threads = threads;
   threads_ = settings_.threads > 0 ? settings_.threads : omp_get_max_threads();
   const std::size_t n = el_.size(), nb = bonds_.size();
-  auto sized = [](std::size_t have, std::size_t want, const char* what) {
+  auto sized = [](std::size_t have, std::size_t want, const std::string& what) {
     if (have != want)
       throw std::invalid_argument(std::string("engine state: ") + what + " has " + std::to_string(have) +
                                   " entries, expected " + std::to_string(want));
   };
-  for (const auto* v : {&el_.mass, &el_.inertia, &el_.radius}) sized(v->size(), n, "an element array");
-  sized(el_.phase.size(), n, "elements.phase");
-  sized(el_.fixed.size(), n, "elements.fixed");
-  for (const auto* a : {&el_.position, &el_.reference_position, &el_.velocity, &el_.angular_velocity, &el_.force,
-                        &el_.torque})
-    sized(a->size(), n, "an element vector array");
-  sized(el_.orientation.size(), n, "elements.orientation");
-  sized(bonds_.j.size(), nb, "bonds.j");
-  for (const auto* v : {&bonds_.type, &bonds_.material, &bonds_.broken}) sized(v->size(), nb, "a bond flag array");
+  for_each_element_array([&](const auto& a) { sized((el_.*a.member).size(), n, std::string("elements.") + a.name); });
+  for_each_bond_state_array([&](const auto& a) { sized((bonds_.*a.member).size(), nb, std::string("bonds.") + a.name); });
   for (std::size_t b = 0; b < nb; ++b) {
     if (!(bonds_.i[b] < bonds_.j[b] && bonds_.j[b] < n))
       throw std::invalid_argument("engine state: bond " + std::to_string(b) + " has bad ends");
@@ -93,8 +86,7 @@ EngineState Engine::state() const {
   s.materials = materials_;
   s.elements = el_;
   s.bonds = bonds_;
-  s.bonds.frame0 = {};  // derived, not state
-  s.bonds.l0 = {};
+  for_each_bond_derived_array([&](const auto& a) { s.bonds.*a.member = {}; });  // not state
   s.faces = faces_;
   s.box_min = box_min_;
   s.box_max = box_max_;
@@ -185,13 +177,10 @@ std::size_t bytes(const QuatArray& a) { return bytes(a.w) + bytes(a.x) + bytes(a
 }  // namespace
 
 std::size_t Engine::memory_bytes() const {
-  const ElementStore& e = el_;
-  const BondStore& b = bonds_;
-  std::size_t n = bytes(e.position) + bytes(e.reference_position) + bytes(e.velocity) + bytes(e.orientation) +
-                  bytes(e.angular_velocity) + bytes(e.force) + bytes(e.torque) + bytes(e.fixed) + bytes(e.mass) +
-                  bytes(e.inertia) + bytes(e.radius) + bytes(e.phase);
-  n += bytes(b.i) + bytes(b.j) + bytes(b.type) + bytes(b.material) + bytes(b.broken) + bytes(b.frame0) +
-       bytes(b.l0);
+  std::size_t n = 0;
+  for_each_element_array([&](const auto& a) { n += bytes(el_.*a.member); });
+  for_each_bond_state_array([&](const auto& a) { n += bytes(bonds_.*a.member); });
+  for_each_bond_derived_array([&](const auto& a) { n += bytes(bonds_.*a.member); });
   n += bytes(adjacency_.offset) + bytes(adjacency_.entry) + bytes(adjacency_.first_bond);
   n += bytes(volume_) + bytes(virial_limit_) + bytes(virial_sum_) + bytes(triggered_) + bytes(directions_) +
        bytes(break_log_);

@@ -218,23 +218,14 @@ void check_same(const Checkpoint& a, const Checkpoint& b) {
            same(p.alpha_mu_per_K, q.alpha_mu_per_K) && same(p.density_kg_per_m3, q.density_kg_per_m3) &&
            same(p.sigma_f_mu_Pa, q.sigma_f_mu_Pa)));
   }
-  CHECK_SAME(engine.elements.position);
-  CHECK_SAME(engine.elements.reference_position);
-  CHECK_SAME(engine.elements.velocity);
-  CHECK_SAME(engine.elements.orientation);
-  CHECK_SAME(engine.elements.angular_velocity);
-  CHECK_SAME(engine.elements.force);
-  CHECK_SAME(engine.elements.torque);
-  CHECK_SAME(engine.elements.fixed);
-  CHECK_SAME(engine.elements.mass);
-  CHECK_SAME(engine.elements.inertia);
-  CHECK_SAME(engine.elements.radius);
-  CHECK_SAME(engine.elements.phase);
-  CHECK_SAME(engine.bonds.i);
-  CHECK_SAME(engine.bonds.j);
-  CHECK_SAME(engine.bonds.type);
-  CHECK_SAME(engine.bonds.material);
-  CHECK_SAME(engine.bonds.broken);
+  for_each_element_array([&](const auto& f) {
+    INFO("elements." << f.name);
+    CHECK(same(a.engine.elements.*f.member, b.engine.elements.*f.member));
+  });
+  for_each_bond_state_array([&](const auto& f) {
+    INFO("bonds." << f.name);
+    CHECK(same(a.engine.bonds.*f.member, b.engine.bonds.*f.member));
+  });
   for (std::size_t f = 0; f < a.engine.faces.size(); ++f) CHECK_SAME(engine.faces[f]);
   CHECK_SAME(engine.box_min);
   CHECK_SAME(engine.box_max);
