@@ -196,19 +196,59 @@ def resolution_cases(sweep):
     return cases
 
 
+def run_values(sweep):
+    """{run id: (case, E_M, nu_M, alpha_M)} of the finished runs of a resolution sweep (results.csv);
+    case = (elements, fraction, rule, state) as resolution_cases() keys it."""
+    fig = "the quasi-static check"
+    ids, status = sweep.column("results", "run", fig), sweep.column("results", "status", fig)
+    n = len(ids)
+    frac = sweep.number("results", FRACTION if FRACTION in sweep.varied else "volume_fraction_target", fig)
+    und = is_undamaged(sweep.column("results", SIGMA_F, fig)) if SIGMA_F in sweep.varied else np.ones(n, bool)
+    rule, elements = sweep.column("results", RULE, fig), sweep.number("results", "elements", fig)
+    E, nu = sweep.number("results", "E_M_Pa", fig), sweep.number("results", "nu_M", fig)
+    a_fit = sweep.number("results", "alpha_M_fit_per_K.mean", fig)
+    a_dam = sweep.number("results", "alpha_M_damaged_per_K.mean", fig, optional=True)
+    out = {}
+    for i in range(n):
+        if status[i] != "done":
+            continue
+        case = (int(round(elements[i])), round(frac[i], 4), rule[i], "undamaged" if und[i] else "damaged")
+        out[ids[i]] = (case, E[i], nu[i], a_fit[i] if und[i] else a_dam[i])
+    return out
+
+
 def tables_rate_check(base, half):
-    b, h = resolution_cases(base), resolution_cases(half)
+    """The same runs (same seeds) at the sweep's rates and at half of them, per case: the mean change
+    of E_M and alpha_M over the paired seeds against the seed spread of the base sweep (the sample
+    standard deviation over its seeds, relative to the mean): quasi-static where the change is the
+    smaller."""
+    b, h = run_values(base), run_values(half)
+    spread = resolution_cases(base)
+    paired = {}
+    for run, (case, *half_values) in h.items():
+        if run in b and b[run][0] == case:
+            paired.setdefault(case, []).append((b[run][1:], half_values))
     rows = []
-    for key in sorted(set(b) & set(h), key=lambda k: (k[1], k[3], k[2], k[0])):
-        (E1, E1sd, n1, n1sd, a1, a1sd, r1), (E2, E2sd, n2, n2sd, a2, a2sd, r2) = b[key], h[key]
-        rows.append([f"{key[0]:,}", f"{key[1] * 100:.0f}", key[2], key[3], f"{r1} / {r2}",
-                     f"{pm(E1, E1sd, GPA, 2)} / {pm(E2, E2sd, GPA, 2)}", f"{(E2 / E1 - 1) * 100:+.2f} %",
-                     f"{pm(n1, n1sd, 1, 4)} / {pm(n2, n2sd, 1, 4)}",
-                     f"{pm(a1, a1sd, PPM, 4)} / {pm(a2, a2sd, PPM, 4)}", f"{(a2 / a1 - 1) * 100:+.3f} %"])
-    return ["**Quasi-static check** (each case at the sweep's rates per iteration / at half of them: "
-            "the cooling's dT per iteration and the tensile test's displacement per iteration)\n\n" + markdown(
-                ["elements", "inclusions [%]", "interface rule", "state", "runs", "E_M [GPa]", "change",
-                 "ν_M", "α_M [10⁻⁶/K]", "change"], rows)]
+    for case in sorted(paired, key=lambda k: (k[1], k[3], k[2], k[0])):
+        pairs = paired[case]
+        (E1, n1, a1), (E2, n2, a2) = (np.array([p[k] for p in pairs]).T for k in (0, 1))
+        dE, da = np.mean(E2 / E1 - 1), np.mean(a2 / a1 - 1)
+        E_mean, E_sd, _, _, a_mean, a_sd, runs = spread[case]
+        sE, sa = E_sd / E_mean, a_sd / a_mean  # nan with one seed
+        verdict = "—" if math.isnan(sE) else (
+            "yes" if abs(dE) <= sE and abs(da) <= sa else
+            "no (" + ", ".join(x for x, d, sd in (("E_M", dE, sE), ("α_M", da, sa)) if abs(d) > sd) + ")")
+        rows.append([f"{case[0]:,}", f"{case[1] * 100:.0f}", case[2], case[3], str(len(pairs)),
+                     f"{np.mean(E1) * GPA:.2f} / {np.mean(E2) * GPA:.2f}", f"{dE * 100:+.2f} %", f"{sE * 100:.2f} % ({runs})",
+                     f"{np.mean(n1):.4f} / {np.mean(n2):.4f}",
+                     f"{np.mean(a1) * PPM:.4f} / {np.mean(a2) * PPM:.4f}", f"{da * 100:+.3f} %",
+                     f"{sa * 100:.3f} %", verdict])
+    return ["**Quasi-static check** (the same samples at the sweep's rates per iteration / at half of them: the "
+            "cooling's dT per iteration and the tensile test's displacement per iteration; the change is the mean "
+            "over the paired seeds, the seed spread the base sweep's standard deviation over all its seeds)\n\n" +
+            markdown(["elements", "inclusions [%]", "interface rule", "state", "seeds paired", "E_M [GPa]", "change",
+                      "E_M seed spread (runs)", "ν_M", "α_M [10⁻⁶/K]", "change", "α_M seed spread",
+                      "within the spread"], rows)]
 
 
 def tables_selsing(sweep):

@@ -110,4 +110,28 @@ grep -qF -- "$want" "$work/tables.md" || fail "paper_tables.py: no row '$want' i
 for title in "**Figure 14**" "**Figure 15**" "**Figure 16**" "**Selsing**"; do
   grep -qF -- "$title" "$work/tables.md" || fail "paper_tables.py printed no $title table"
 done
-echo "plot_paper.py: 3 figures from the 4-run sweep, the Selsing figure from 2 runs; 4 bad inputs refused with exit 2"
+# The quasi-static check (paper_tables.py --rate-check): a two-seed resolution sweep at 200 elements
+# and its seed 1 at half the rates per iteration; the row pairs that seed's two runs.
+cat > "$work/res.yaml" <<EOF
+scenario: $src/scenarios/paper/two_phase.yaml
+set: {sample.build.elements: 200, sample.build.box_side_m: 5.972e-4, materials.matrix.sigma_f_mu_Pa: inf}
+vary:
+  materials.interface_bonds: [series]
+  seed: [1, 2]
+EOF
+"$bin" sweep "$work/res.yaml" --out "$work/res" --jobs 2 --checkpoint-seconds 0 > "$work/res.log" 2>&1 ||
+  { cat "$work/res.log"; fail "the resolution sweep failed"; }
+"$bin" sweep "$work/res.yaml" --out "$work/res_half" --jobs 2 --checkpoint-seconds 0 --set seed=1 \
+  --set 'stages[0].dilatometry.dT_per_iteration_K=0.025' \
+  --set 'stages[1].tensile.displacement_per_iteration_m=1.0e-11' > "$work/res_half.log" 2>&1 ||
+  { cat "$work/res_half.log"; fail "the halved-rate sweep failed"; }
+"$py" "$src/tools/paper_tables.py" "$work/res" --rate-check "$work/res" "$work/res_half" > "$work/rate.md" 2>&1 ||
+  { cat "$work/rate.md"; fail "paper_tables.py --rate-check failed"; }
+want=$("$py" -c "
+import csv, sys
+E = [float([r for r in csv.DictReader(open(f, newline='')) if r['seed [1]'] == '1'][0]['E_M_Pa [Pa]'])
+     for f in sys.argv[1:]]
+print(f'| series | undamaged | 1 | {E[0] * 1e-9:.2f} / {E[1] * 1e-9:.2f} | {(E[1] / E[0] - 1) * 100:+.2f} % |')
+" "$work/res/results.csv" "$work/res_half/results.csv")
+grep -qF -- "$want" "$work/rate.md" || fail "paper_tables.py --rate-check: no row with '$want' in $(cat "$work/rate.md")"
+echo "plot_paper.py: 3 figures from the 4-run sweep, the Selsing figure from 2 runs; 4 bad inputs refused with exit 2; the rate check pairs the halved run with its seed"
