@@ -37,9 +37,11 @@ add_library(dem_scenario STATIC ${SCENARIO_SOURCES})
 set_target_properties(dem_scenario PROPERTIES EXPORT_NAME scenario)
 target_link_libraries(dem_scenario PUBLIC dem PRIVATE yaml-cpp)
 
-# The bond loop and the predict loop vectorise sqrt only without errno (results are the same
-# IEEE roots); the report of what they vectorised: -DTHERMODEM_VECTOR_REPORT=ON.
-set(VECTOR_LOOP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/bonds/bond_loop.cpp ${CMAKE_CURRENT_SOURCE_DIR}/integrator/integrator.cpp)
+# The bond loop (its pass and its scalar reference) and the predict loop vectorise sqrt only
+# without errno (results are the same IEEE roots); the report of what they vectorised:
+# -DTHERMODEM_VECTOR_REPORT=ON.
+set(VECTOR_LOOP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/bonds/bond_pass.cpp ${CMAKE_CURRENT_SOURCE_DIR}/bonds/bond_loop.cpp
+                        ${CMAKE_CURRENT_SOURCE_DIR}/integrator/integrator.cpp)
 set_source_files_properties(${VECTOR_LOOP_SOURCES} PROPERTIES COMPILE_OPTIONS "-fno-math-errno")
 option(THERMODEM_VECTOR_REPORT "print the vectoriser's report for the bond and predict loops" OFF)
 if(THERMODEM_VECTOR_REPORT)
