@@ -155,6 +155,7 @@ if(UNSHARE AND H5DIFF)
   # A disk reporting a write error at an fsync: the C library's fsync interposed (LD_PRELOAD).
   add_library(fail_fsync MODULE faults/fail_fsync.c)
   target_link_libraries(fail_fsync PRIVATE ${CMAKE_DL_LIBS})
+  add_dependencies(thermodem_tests fail_fsync)  # built with the tests, as the test needs it
   add_test(NAME faults.fsync_failed
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/faults/fault_injection_test.sh $<TARGET_FILE:thermodem>
                    ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/faults/fsync_failed fsync_failed $<TARGET_FILE:fail_fsync>)

@@ -78,6 +78,7 @@ disk_full)
   echo "disk full: exit 1 with the reason, checkpoint $newest.h5 whole, the resumed run bit-identical" ;;
 fsync_failed)
   preload=$5
+  [ -f "$preload" ] || fail "no $preload: build the fail_fsync target (it is built with thermodem_tests)"
   # The fourth checkpoint file's fsync (600.h5, before its rename): 0, 200 and 400 stay, 600
   # never appears under its name.
   RUN_ENV="THERMODEM_FAIL_FSYNC=.h5.tmp- THERMODEM_FAIL_FSYNC_AFTER=3 LD_PRELOAD=$preload"
