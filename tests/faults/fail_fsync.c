@@ -36,20 +36,15 @@ static int fails(int fd) {
   return seen++ >= (after ? atol(after) : 0);
 }
 
-int fsync(int fd) {
+/* The C library's `name` (fsync or fdatasync) on fd, or the injected failure. */
+static int sync_or_fail(const char* name, int fd) {
   if (fails(fd)) {
     errno = EIO;
     return -1;
   }
-  int (*real)(int) = (int (*)(int))dlsym(RTLD_NEXT, "fsync");
+  int (*real)(int) = (int (*)(int))dlsym(RTLD_NEXT, name);
   return real(fd);
 }
 
-int fdatasync(int fd) {
-  if (fails(fd)) {
-    errno = EIO;
-    return -1;
-  }
-  int (*real)(int) = (int (*)(int))dlsym(RTLD_NEXT, "fdatasync");
-  return real(fd);
-}
+int fsync(int fd) { return sync_or_fail("fsync", fd); }
+int fdatasync(int fd) { return sync_or_fail("fdatasync", fd); }
