@@ -27,8 +27,11 @@ constexpr char kStateMagic[16] = {'t', 'h', 'e', 'r', 'm', 'o', 'd', 'e', 'm', '
 // The checkpoints' FNV-1a (format version 1 of this state used another offset basis).
 std::uint64_t fnv1a(const std::byte* p, std::size_t n) { return dem::checkpoint_fields::fnv1a(p, n); }
 
+// The two directions of the layout: the writer appends, the reader takes and checks. Each has
+// the same members, so that one visit_fields() describes the layout for both.
 class Writer {
  public:
+  static constexpr bool reading = false;
   void raw(const void* p, std::size_t n) {
     const auto* b = static_cast<const std::byte*>(p);
     out.insert(out.end(), b, b + n);
@@ -37,15 +40,37 @@ class Writer {
   void put(T v) {
     raw(&v, sizeof v);
   }
-  void str(const std::string& s) {
+  // A fixed-size value, as its bytes.
+  template <class T>
+  void value(const T& v) {
+    put(v);
+  }
+  // A string: its length (uint64), then its bytes.
+  void text(const std::string& s) {
     put<std::uint64_t>(s.size());
     raw(s.data(), s.size());
   }
+  // An enumeration as one byte (a value below `count`).
+  template <class E>
+  void byte_enum(const E& e, unsigned /*count*/, const char* /*what*/) {
+    put<std::uint8_t>(static_cast<std::uint8_t>(e));
+  }
+  // An enumeration as its name.
+  template <class E>
+  void named(const E& e, const char* (*name)(E), bool (*/*from_name*/)(const std::string&, E&),
+             std::string (*/*choices*/)(), const char* /*what*/) {
+    text(name(e));
+  }
+  // A count held as uint64, stored as an int32 (the FMU's Integer parameter; set_integer keeps it
+  // in range).
+  void count32(const std::uint64_t& n, const char* /*what*/) { put<std::int32_t>(static_cast<std::int32_t>(n)); }
+  void flag(const bool& b) { put<std::uint8_t>(b ? 1 : 0); }
   std::vector<std::byte> out;
 };
 
 class Reader {
  public:
+  static constexpr bool reading = true;
   Reader(const std::byte* p, std::size_t n) : p_(p), n_(n) {}
   void raw(void* dst, std::size_t n) {
     if (n > n_ - at_) throw std::runtime_error("truncated FMU state (" + std::to_string(n_) + " bytes)");
@@ -58,13 +83,37 @@ class Reader {
     raw(&v, sizeof v);
     return v;
   }
-  std::string str() {
+  template <class T>
+  void value(T& v) {
+    v = get<T>();
+  }
+  void text(std::string& s) {
     const auto n = get<std::uint64_t>();
     if (n > n_ - at_) throw std::runtime_error("truncated FMU state: a string runs past the end");
-    std::string s(reinterpret_cast<const char*>(p_ + at_), n);
+    s.assign(reinterpret_cast<const char*>(p_ + at_), n);
     at_ += n;
-    return s;
   }
+  template <class E>
+  void byte_enum(E& e, unsigned count, const char* what) {
+    const auto x = get<std::uint8_t>();
+    if (x >= count) throw std::runtime_error("FMU state with an invalid " + std::string(what) + " " + std::to_string(x));
+    e = static_cast<E>(x);
+  }
+  template <class E>
+  void named(E& e, const char* (*/*name*/)(E), bool (*from_name)(const std::string&, E&), std::string (*choices)(),
+             const char* what) {
+    std::string s;
+    text(s);
+    if (!from_name(s, e))
+      throw std::runtime_error("FMU state with an invalid " + std::string(what) + " '" + s + "' (expected " + choices() +
+                               ")");
+  }
+  void count32(std::uint64_t& n, const char* what) {
+    const auto x = get<std::int32_t>();
+    if (x < 0) throw std::runtime_error("FMU state with " + std::string(what) + " " + std::to_string(x));
+    n = static_cast<std::uint64_t>(x);
+  }
+  void flag(bool& b) { b = get<std::uint8_t>() != 0; }
   const std::byte* here() const { return p_ + at_; }
   void skip(std::size_t n) {
     if (n > n_ - at_) throw std::runtime_error("truncated FMU state: the checkpoint runs past the end");
@@ -77,29 +126,35 @@ class Reader {
   std::size_t n_, at_ = 0;
 };
 
+// The snapshot's own fields (everything but the checkpoint), in the state's order, once for the
+// writer and the reader. A state holds a lifecycle state below Error (no state is taken there).
+template <class V, class S>
+void visit_fields(V& v, S& s) {
+  v.byte_enum(s.mode, static_cast<unsigned>(Mode::terminated) + 1, "lifecycle state");
+  auto& p = s.parameters;
+  v.text(p.scenario);
+  v.named(p.stepper.boundary, dem::boundary_name, dem::boundary_from_name, dem::boundary_choices, "boundary");
+  v.value(p.seed);
+  v.value(p.stepper.max_dT_per_iteration_K);
+  v.byte_enum(p.stepper.relaxation, dem::kRelaxationCount, "relaxation mode");
+  v.value(p.stepper.relax_sigma_tolerance_Pa);
+  v.value(p.stepper.relax_eps_tolerance);
+  v.count32(p.stepper.relax_max_iterations, "relax_max_iterations");
+  v.value(p.threads);
+  v.value(s.inputs.T_K);
+  for (auto& e : s.inputs.eps) v.value(e);
+  v.value(s.start_time_s);
+  v.flag(s.stop_defined);
+  v.value(s.stop_time_s);
+}
+
 }  // namespace
 
 std::vector<std::byte> serialize_snapshot(const Snapshot& s) {
   Writer w;
   w.raw(kStateMagic, sizeof kStateMagic);
   w.put<std::uint32_t>(kStateFormatVersion);
-  w.put<std::uint8_t>(static_cast<std::uint8_t>(s.mode));
-  const Parameters& p = s.parameters;
-  w.str(p.scenario);
-  w.str(dem::boundary_name(p.stepper.boundary));
-  w.put<std::int32_t>(p.seed);
-  w.put<double>(p.stepper.max_dT_per_iteration_K);
-  w.put<std::uint8_t>(static_cast<std::uint8_t>(p.stepper.relaxation));
-  w.put<double>(p.stepper.relax_sigma_tolerance_Pa);
-  w.put<double>(p.stepper.relax_eps_tolerance);
-  // an int32, as the FMU's Integer parameter is (set_integer keeps it in range)
-  w.put<std::int32_t>(static_cast<std::int32_t>(p.stepper.relax_max_iterations));
-  w.put<std::int32_t>(p.threads);
-  w.put<double>(s.inputs.T_K);
-  for (double e : s.inputs.eps) w.put<double>(e);
-  w.put<double>(s.start_time_s);
-  w.put<std::uint8_t>(s.stop_defined ? 1 : 0);
-  w.put<double>(s.stop_time_s);
+  visit_fields(w, s);
   w.put<std::uint8_t>(s.checkpoint ? 1 : 0);
   if (s.checkpoint) {
     const std::vector<std::byte> c = dem::serialize_checkpoint(*s.checkpoint);
@@ -125,33 +180,7 @@ Snapshot deserialize_snapshot(const std::byte* data, std::size_t size) {
                              std::to_string(kStateFormatVersion));
   if (fnv1a(data, size - 8) != stored) throw std::runtime_error("damaged FMU state: checksum mismatch");
   Snapshot s;
-  const auto mode = r.get<std::uint8_t>();
-  if (mode > static_cast<std::uint8_t>(Mode::terminated))
-    throw std::runtime_error("FMU state with an invalid lifecycle state " + std::to_string(mode));
-  s.mode = static_cast<Mode>(mode);
-  Parameters& p = s.parameters;
-  p.scenario = r.str();
-  const std::string boundary = r.str();
-  if (!dem::boundary_from_name(boundary, p.stepper.boundary))
-    throw std::runtime_error("FMU state with an invalid boundary '" + boundary + "' (expected " +
-                             dem::boundary_choices() + ")");
-  p.seed = r.get<std::int32_t>();
-  p.stepper.max_dT_per_iteration_K = r.get<double>();
-  const auto relaxation = r.get<std::uint8_t>();
-  if (relaxation >= dem::kRelaxationCount)
-    throw std::runtime_error("FMU state with an invalid relaxation mode " + std::to_string(relaxation));
-  p.stepper.relaxation = static_cast<dem::Relaxation>(relaxation);
-  p.stepper.relax_sigma_tolerance_Pa = r.get<double>();
-  p.stepper.relax_eps_tolerance = r.get<double>();
-  const auto relax_max = r.get<std::int32_t>();
-  if (relax_max < 0) throw std::runtime_error("FMU state with relax_max_iterations " + std::to_string(relax_max));
-  p.stepper.relax_max_iterations = static_cast<std::uint64_t>(relax_max);
-  p.threads = r.get<std::int32_t>();
-  s.inputs.T_K = r.get<double>();
-  for (double& e : s.inputs.eps) e = r.get<double>();
-  s.start_time_s = r.get<double>();
-  s.stop_defined = r.get<std::uint8_t>() != 0;
-  s.stop_time_s = r.get<double>();
+  visit_fields(r, s);
   if (r.get<std::uint8_t>()) {
     const auto n = r.get<std::uint64_t>();
     const std::byte* c = r.here();
