@@ -53,8 +53,6 @@ __attribute__((always_inline)) inline ClassConstants class_constants(const BondC
 // One bond's scalar result, the reference every lane matches (cohesive_beam(), exact twist);
 // defined in bond_loop.cpp.
 BeamResult reference_result(const ElementStore& el, const BondStore& bonds, std::size_t b, double dT);
-// Whether the lanes' twist polynomial serves bond b at dT (false: reference_result() is its result).
-bool lane_finishes(const ElementStore& el, const BondStore& bonds, std::size_t b, double dT);
 
 struct BeamEvaluator {
   // An element's record: what the beam reads of it.
@@ -136,22 +134,15 @@ struct BeamEvaluator {
     }
   };
 
-  // The intact bonds of [begin, end) beyond the polynomial's range (a twist of more than 5.7
-  // degrees: rare), by the scalar reference.
-  static void fix_up(const Params& p, const ResultPointers& out, std::ptrdiff_t base, std::ptrdiff_t begin,
-                     std::ptrdiff_t end) {
-    const ElementStore& el = *p.el;
-    const BondStore& bonds = *p.bonds;
-    for (std::ptrdiff_t b = begin; b < end; ++b) {
-      const auto k = static_cast<std::size_t>(b);
-      if (bonds.broken[k] || lane_finishes(el, bonds, k, p.dT)) continue;
-      const BeamResult r = reference_result(el, bonds, k, p.dT);
-      const std::ptrdiff_t o = b - base;
-      out.fx[o] = r.force_j.x(), out.fy[o] = r.force_j.y(), out.fz[o] = r.force_j.z();
-      out.tix[o] = r.torque_i.x(), out.tiy[o] = r.torque_i.y(), out.tiz[o] = r.torque_i.z();
-      out.tjx[o] = r.torque_j.x(), out.tjy[o] = r.torque_j.y(), out.tjz[o] = r.torque_j.z();
-      out.virial[o] = r.virial;
-    }
+  // Intact bond b beyond the polynomial's range (a twist of more than 5.7 degrees: rare in an
+  // intact sample, common near cracks), by the scalar reference.
+  static void fix_up(const Params& p, const ResultPointers& out, std::ptrdiff_t base, std::ptrdiff_t b) {
+    const BeamResult r = reference_result(*p.el, *p.bonds, static_cast<std::size_t>(b), p.dT);
+    const std::ptrdiff_t o = b - base;
+    out.fx[o] = r.force_j.x(), out.fy[o] = r.force_j.y(), out.fz[o] = r.force_j.z();
+    out.tix[o] = r.torque_i.x(), out.tiy[o] = r.torque_i.y(), out.tiz[o] = r.torque_i.z();
+    out.tjx[o] = r.torque_j.x(), out.tjy[o] = r.torque_j.y(), out.tjz[o] = r.torque_j.z();
+    out.virial[o] = r.virial;
   }
 };
 

@@ -13,7 +13,8 @@
 //   fast(params)               whether Lanes<true> serves every bond of the pass
 //   Lanes<Fast>(params)        the law on one lane: operator()(rec, i, j, b, staged) -> BondOut,
 //                              its `final` false where the lane cannot give the exact result
-//   fix_up(params, out, b0, b1)  the intact bonds of [b0, b1) no lane finished, one at a time
+//   fix_up(params, out, base, b)  intact bond b, which its lane did not finish, by the scalar
+//                              reference
 // Every lane gives the bits of the scalar reference (IEEE operations in one fixed order, no
 // contraction), so neither the split between threads nor the one between lanes shows.
 #pragma once
@@ -87,7 +88,9 @@ __attribute__((always_inline)) inline void prefetch_bond_streams(const BondRange
 }
 
 // Bonds [begin, end) of `a` through the evaluator's lanes L; broken bonds write exact +0. An intact
-// bond a lane could not finish is evaluated again afterwards by Evaluator::fix_up.
+// bond a lane could not finish is evaluated again, after its chunk, by Evaluator::fix_up: only
+// that bond (a damaged sample has such bonds in most blocks, near its cracks; redoing whole
+// ranges for one of them made a cracked 10,000-element run several times slower).
 template <class Evaluator, class L>
 __attribute__((always_inline)) inline void evaluate_range(const BondRange<typename Evaluator::Params>& a,
                                                           std::ptrdiff_t begin, std::ptrdiff_t end) {
@@ -103,14 +106,13 @@ __attribute__((always_inline)) inline void evaluate_range(const BondRange<typena
   double* __restrict virial = a.out.virial;
   const L lanes(a.params);
   const std::ptrdiff_t base = a.out_base, bond_count = a.bond_count;
-  std::uint64_t outside = 0;
   // Each chunk's end indices, staged value and keep mask are first staged as 64-bit values, so
   // that every value in the vector loop is 64 bits wide and GCC picks 8 lanes, one zmm register
   // per value. Reading the 8-bit flags and 32-bit indices in the loop made it pick 64 lanes: a
   // 55 KB loop body, 3,500 stack spills per pass, twice the 32 KB instruction cache. Staged,
   // the body is 5 KB.
   alignas(64) std::int64_t chunk_i[kBondChunk], chunk_j[kBondChunk], chunk_stage[kBondChunk];
-  alignas(64) std::uint64_t chunk_keep[kBondChunk];
+  alignas(64) std::uint64_t chunk_keep[kBondChunk], chunk_redo[kBondChunk];
   for (std::ptrdiff_t c0 = begin; c0 < end; c0 += kBondChunk) {
     const std::ptrdiff_t c1 = std::min(c0 + kBondChunk, end);
     for (std::ptrdiff_t b = c0; b < c1; ++b) {
@@ -125,6 +127,7 @@ __attribute__((always_inline)) inline void evaluate_range(const BondRange<typena
     const std::ptrdiff_t p0 = std::min(c1 + kBondChunk, bond_count), p1 = std::min(c1 + 2 * kBondChunk, bond_count);
     Evaluator::prefetch(a.params, p0, p1);
     prefetch_bond_streams(a, p0, p1);
+    std::uint64_t redo_any = 0;
     // ivdep, not omp simd: under omp simd, GCC 12 turns the law's local structs into per-lane
     // arrays and gives up; ivdep only lifts the gathers' alias doubt.
 #pragma GCC ivdep
@@ -132,7 +135,9 @@ __attribute__((always_inline)) inline void evaluate_range(const BondRange<typena
       // Indices into the records, not pointers: GCC 12 gathers through the former only.
       const BondOut o = lanes(rec, kRow * chunk_i[b - c0], kRow * chunk_j[b - c0], b, chunk_stage[b - c0]);
       const std::uint64_t keep = chunk_keep[b - c0];
-      outside |= keep & -static_cast<std::uint64_t>(!o.final);
+      const std::uint64_t redo = keep & -static_cast<std::uint64_t>(!o.final);
+      chunk_redo[b - c0] = redo;
+      redo_any |= redo;
       // A bit mask rather than a conditional: with a conditional, the compiler branches around
       // the whole law and the loop no longer vectorises.
       fx[b - base] = masked(o.fx, keep);
@@ -146,8 +151,10 @@ __attribute__((always_inline)) inline void evaluate_range(const BondRange<typena
       tjz[b - base] = masked(o.tjz, keep);
       virial[b - base] = masked(o.virial, keep);
     }
+    if (redo_any)
+      for (std::ptrdiff_t b = c0; b < c1; ++b)
+        if (chunk_redo[b - c0]) Evaluator::fix_up(a.params, a.out, base, b);
   }
-  if (outside) Evaluator::fix_up(a.params, a.out, base, begin, end);
 }
 
 // evaluate_range as an IsaCopies kernel (core/isa.hpp): one copy per instruction set, each with

@@ -79,11 +79,6 @@ BeamResult reference_result(const ElementStore& el, const BondStore& bonds, std:
   return cohesive_beam(r.kinematics, r.stiffness);
 }
 
-bool lane_finishes(const ElementStore& el, const BondStore& bonds, std::size_t b, double dT) {
-  const ReferenceBeam ref = reference_beam(el, bonds, b, bond_constants(el, bonds, b), dT);
-  return twist_polynomial_applies(beam_law::twist_ratio(beam_law::kinematics(beam_input(ref.kinematics, ref.stiffness))));
-}
-
 BeamResult bond_result(const ElementStore& el, const BondStore& bonds, std::size_t b, double dT) {
   if (bonds.broken[b]) return BeamResult{Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), 0.0, 0.0};
   return reference_result(el, bonds, b, dT);
