@@ -40,7 +40,8 @@ target_link_libraries(dem_scenario PUBLIC dem PRIVATE yaml-cpp)
 # The bond loop (its pass and its scalar reference) and the predict loop vectorise sqrt only
 # without errno (results are the same IEEE roots); the report of what they vectorised:
 # -DTHERMODEM_VECTOR_REPORT=ON.
-set(VECTOR_LOOP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/bonds/bond_pass.cpp ${CMAKE_CURRENT_SOURCE_DIR}/bonds/bond_loop.cpp
+set(VECTOR_LOOP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/bonds/bond_pass.cpp ${CMAKE_CURRENT_SOURCE_DIR}/bonds/two_pass.cpp
+                        ${CMAKE_CURRENT_SOURCE_DIR}/bonds/bond_loop.cpp
                         ${CMAKE_CURRENT_SOURCE_DIR}/integrator/integrator.cpp)
 set_source_files_properties(${VECTOR_LOOP_SOURCES} PROPERTIES COMPILE_OPTIONS "-fno-math-errno")
 option(THERMODEM_VECTOR_REPORT "print the vectoriser's report for the bond and predict loops" OFF)

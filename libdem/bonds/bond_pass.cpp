@@ -1,120 +1,16 @@
-// The bond pass (BondPass, bonds/bond_loop.hpp) and the two-pass form (evaluate_bonds(),
-// gather_bond_forces()): the generic loop of bonds/bond_evaluation.hpp over the cohesive beam's
-// evaluator (bonds/beam_evaluator.hpp), one copy per instruction set (core/isa.hpp), and the
-// scatter of its results to the elements: block by block into a per-thread scratch, each
-// result added at once to its ends' sums in the fixed CSR order.
-#include "bonds/beam_evaluator.hpp"
-#include "bonds/bond_evaluation.hpp"
-#include "bonds/bond_loop.hpp"
-#include "core/isa.hpp"
+// The bond pass (BondPass, bonds/bond_loop.hpp): the generic loop of bonds/bond_evaluation.hpp
+// over the cohesive beam's evaluator, block by block into a per-thread scratch, each result
+// added at once to its ends' sums in the fixed CSR order (the plan of the split between threads
+// and the late elements' slots below). The two-pass form: two_pass.cpp.
+#include "bonds/pass_support.hpp"
 
 #include <algorithm>
-#include <stdexcept>
-#include <string>
-#include <utility>
 
 namespace dem {
-namespace {
 
-using Evaluator = BeamEvaluator;
-using Range = BondRange<Evaluator::Params>;
-using Copies = IsaCopies<EvaluationKernel<Evaluator>, Range>;
-
-// n rows of kRow doubles in `storage`, the first on a cache-line boundary (a row per line), all
-// zero when the storage is (re)allocated.
-double* rows_in(std::vector<double>& storage, std::size_t n) {
-  if (storage.size() < kRow * (n + 1)) storage.assign(kRow * (n + 1), 0.0);
-  const auto address = reinterpret_cast<std::uintptr_t>(storage.data());
-  return storage.data() + ((kCacheLine - address % kCacheLine) % kCacheLine) / sizeof(double);
-}
-
-// Thread t's share [first, second) of n items split among nt threads: OpenMP's static split,
-// written out so that the bond pass's plan and the pass itself cut at the same places.
-std::pair<std::size_t, std::size_t> thread_range(std::size_t n, std::size_t t, std::size_t nt) {
-  return {n * t / nt, n * (t + 1) / nt};
-}
-
-ResultPointers pointers_of(BondResults& r) {
-  return {r.force_j.x.data(),  r.force_j.y.data(),  r.force_j.z.data(),  r.torque_i.x.data(), r.torque_i.y.data(),
-          r.torque_i.z.data(), r.torque_j.x.data(), r.torque_j.y.data(), r.torque_j.z.data(), r.virial.data()};
-}
-
-Range range_of(const ElementStore& el, const BondStore& b, const double* records, const ResultPointers& out,
-               std::ptrdiff_t out_base, double dT) {
-  return {b.i.data(), b.j.data(), b.broken.data(), records, static_cast<std::ptrdiff_t>(b.size()),
-          Evaluator::params(el, b, dT), out, out_base};
-}
-
-void require_geometry(const BondStore& bonds) {
-  if (bonds.frame0.size() != bonds.size() || bonds.l0.size() != bonds.size())
-    throw std::invalid_argument("bond loop: " + std::to_string(bonds.frame0.size()) + " triads and " +
-                                std::to_string(bonds.l0.size()) + " lengths at bonding for " +
-                                std::to_string(bonds.size()) + " bonds (derive_bond_geometry() not called)");
-}
-}  // namespace
+using namespace bond_pass;
 
 namespace {
-// evaluate_bonds() with the records kept in `record_storage`.
-void evaluate_bonds(const ElementStore& el, const BondStore& bonds, BondResults& out, double dT, ThreadTeam& team,
-                    int threads, Isa isa, std::vector<double>& record_storage) {
-  if (!isa_available(isa))
-    throw std::invalid_argument(std::string("bond loop: this CPU lacks ") + isa_name(isa));
-  require_geometry(bonds);
-  out.resize(bonds.size());
-  double* records = rows_in(record_storage, el.size());
-  const Range a = range_of(el, bonds, records, pointers_of(out), 0, dT);
-  const Copies::Range range = Copies::pick(isa);
-  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(bonds.size());
-  team.run(n >= kParallelMinimum ? threads : 1, [&](std::size_t t, std::size_t nt) {
-    // The static schedule's split of [0, n), so that each thread runs one vector loop.
-    const auto [e_begin, e_end] = thread_range(el.size(), t, nt);
-    Evaluator::pack(el, records, static_cast<std::ptrdiff_t>(e_begin), static_cast<std::ptrdiff_t>(e_end));
-    team.barrier();
-    const auto [begin, end] = thread_range(static_cast<std::size_t>(n), t, nt);
-    range(a, static_cast<std::ptrdiff_t>(begin), static_cast<std::ptrdiff_t>(end));
-  });
-}
-}  // namespace
-
-void evaluate_bonds(const ElementStore& el, const BondStore& bonds, BondResults& out, double dT, int threads,
-                    Isa isa) {
-  std::vector<double> record_storage;
-  ThreadTeam team;
-  evaluate_bonds(el, bonds, out, dT, team, threads, isa, record_storage);
-}
-
-void evaluate_bonds(const ElementStore& el, const BondStore& bonds, BondResults& out, double dT, int threads) {
-  evaluate_bonds(el, bonds, out, dT, threads, chosen_isa());
-}
-
-namespace {
-
-// One element's gather: its bonds' buffers summed in CSR (bond-index) order. This order of the
-// sums is the one every form of the pass keeps.
-__attribute__((always_inline)) inline void gather_element(ElementStore& el, const BondResults& r, const Adjacency& adj,
-                                                          double* virial_sum, std::ptrdiff_t e) {
-  double fx = 0, fy = 0, fz = 0, tx = 0, ty = 0, tz = 0, w = 0;
-  for (std::uint32_t k = adj.offset[e]; k < adj.offset[e + 1]; ++k) {
-    const std::uint32_t b = adj.entry[k] >> 1;
-    const bool j_end = adj.entry[k] & 1u;
-    const double sign = j_end ? 1.0 : -1.0;
-    fx += sign * r.force_j.x[b];
-    fy += sign * r.force_j.y[b];
-    fz += sign * r.force_j.z[b];
-    const Vec3Array& t = j_end ? r.torque_j : r.torque_i;
-    tx += t.x[b];
-    ty += t.y[b];
-    tz += t.z[b];
-    w += r.virial[b];
-  }
-  virial_sum[e] = w;
-  el.force.x[e] = fx;
-  el.force.y[e] = fy;
-  el.force.z[e] = fz;
-  el.torque.x[e] = tx;
-  el.torque.y[e] = ty;
-  el.torque.z[e] = tz;
-}
 
 // Elements per block of the bond pass: a block's bond results (80 bytes per bond, about seven
 // bonds per element: 72 KiB of scratch per thread) stay within a core's L2. 128 to 1024 ran
@@ -150,20 +46,6 @@ struct SumPointers {
 };
 
 }  // namespace
-
-void gather_bond_forces(ElementStore& el, const BondResults& results, const Adjacency& adj, double* virial_sum,
-                        ThreadTeam& team, int threads) {
-  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(el.size());
-  team.run(n >= kParallelMinimum ? threads : 1, [&](std::ptrdiff_t t, std::ptrdiff_t nt) {
-    for (std::ptrdiff_t e = n * t / nt; e < n * (t + 1) / nt; ++e) gather_element(el, results, adj, virial_sum, e);
-  });
-}
-
-void gather_bond_forces(ElementStore& el, const BondResults& results, const Adjacency& adj, double* virial_sum,
-                        int threads) {
-  ThreadTeam team;
-  gather_bond_forces(el, results, adj, virial_sum, team, threads);
-}
 
 // The split of the elements into thread ranges is OpenMP's static one, [n t / nt, n (t + 1) / nt).
 // (A split with the same number of bonds per thread, by their i end, was tried: at 2k, 10k and
@@ -228,7 +110,7 @@ void BondPass::plan(const BondStore& bonds, const Adjacency& adj, std::size_t el
 void BondPass::evaluate_and_gather(ElementStore& el, const BondStore& bonds, const Adjacency& adj, double* virial_sum,
                                    double dT, ThreadTeam& threads_team, int threads) {
   if (adj.first_bond.size() != el.size() + 1) {
-    evaluate_bonds(el, bonds, fallback_, dT, threads_team, threads, chosen_isa(), record_storage_);
+    evaluate_all(el, bonds, fallback_, dT, threads_team, threads, chosen_isa(), record_storage_);
     gather_bond_forces(el, fallback_, adj, virial_sum, threads_team, threads);
     return;
   }
