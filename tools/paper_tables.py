@@ -178,6 +178,11 @@ def tables_resolution(sweeps):
                 [r[4] for r in rows])]
 
 
+def case_key(elements, fraction, rule, undamaged):
+    """A resolution case as resolution_cases() and run_values() key it (the rate check pairs by it)."""
+    return (int(round(elements)), round(fraction, 4), rule, "undamaged" if undamaged else "damaged")
+
+
 def resolution_cases(sweep):
     """{(elements, fraction, rule, state): (E_M, sd, nu_M, sd, alpha_M, sd, runs)} of a resolution sweep."""
     t = Rows(sweep, "the quasi-static check")
@@ -189,16 +194,14 @@ def resolution_cases(sweep):
         if t.col("done")[i] <= 0:
             continue
         a_key = "alpha_M_fit_per_K.mean" if und[i] else "alpha_M_damaged_per_K.mean"
-        key = (int(round(t.mean("elements")[i])), round(frac[i], 4), t.text(RULE)[i],
-               "undamaged" if und[i] else "damaged")
-        cases[key] = (t.mean("E_M_Pa")[i], t.sd("E_M_Pa")[i], t.mean("nu_M")[i], t.sd("nu_M")[i],
+        cases[case_key(t.mean("elements")[i], frac[i], t.text(RULE)[i], und[i])] = (t.mean("E_M_Pa")[i], t.sd("E_M_Pa")[i], t.mean("nu_M")[i], t.sd("nu_M")[i],
                       t.mean(a_key)[i], t.sd(a_key)[i], done_of(t)[i])
     return cases
 
 
 def run_values(sweep):
     """{run id: (case, E_M, nu_M, alpha_M)} of the finished runs of a resolution sweep (results.csv);
-    case = (elements, fraction, rule, state) as resolution_cases() keys it."""
+    case: case_key()."""
     fig = "the quasi-static check"
     ids, status = sweep.column("results", "run", fig), sweep.column("results", "status", fig)
     n = len(ids)
@@ -212,8 +215,7 @@ def run_values(sweep):
     for i in range(n):
         if status[i] != "done":
             continue
-        case = (int(round(elements[i])), round(frac[i], 4), rule[i], "undamaged" if und[i] else "damaged")
-        out[ids[i]] = (case, E[i], nu[i], a_fit[i] if und[i] else a_dam[i])
+        out[ids[i]] = (case_key(elements[i], frac[i], rule[i], und[i]), E[i], nu[i], a_fit[i] if und[i] else a_dam[i])
     return out
 
 

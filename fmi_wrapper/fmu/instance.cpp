@@ -168,15 +168,11 @@ Status Instance::do_step(const char* fn, double t, double h) {
 Status Instance::check_guards(const char* fn) {
   const dem::Engine& engine = stepper_->engine();
   dem::check_state(engine, guards_.escape_fraction);
-  energy_->reach(engine);
-  const double factor = guards_.kinetic_energy_factor;
-  const double ke = engine.kinetic_energy(), bound = energy_->bound(engine);
-  if (!(ke > factor * bound)) return Status::ok;
+  energy_->reach(engine);  // the largest loads seen: see arm_guards()
+  const auto x = energy_->excess(engine, guards_.kinetic_energy_factor);
+  if (!x) return Status::ok;
   log(Status::warning, "logStatusWarning",
-      std::string(fn) + ": iteration " + std::to_string(engine.iteration()) + ": kinetic energy " + dem::shortest_text(ke) +
-          " J exceeds guards.kinetic_energy_factor " + dem::shortest_text(factor) +
-          " times the most elastic energy the largest loads seen can store (" + dem::shortest_text(bound) +
-          " J): energy is being created (a time step or a load too large?)");
+      std::string(fn) + ": iteration " + std::to_string(engine.iteration()) + ": " + x->message);
   return Status::warning;
 }
 

@@ -121,6 +121,17 @@ void EnergyGuard::reach(const Engine& engine) {
   strain_max_ = std::max(strain_max_, box_strain(engine));
 }
 
+std::optional<EnergyGuard::Excess> EnergyGuard::excess(const Engine& engine, double factor) const {
+  if (!std::isfinite(factor)) return std::nullopt;
+  const double ke = engine.kinetic_energy(), b = bound(engine), limit = factor * b;
+  if (!(ke > limit)) return std::nullopt;
+  return Excess{ke, limit,
+                "kinetic energy " + number(ke) + " J exceeds guards.kinetic_energy_factor " + number(factor) +
+                    " times the most elastic energy the loads can store (" + number(b) + " J at T = " +
+                    number(engine.temperature()) + " K, box strain " + number(box_strain(engine)) +
+                    "): energy is being created (a time step or a load too large?)"};
+}
+
 double EnergyGuard::bound(const Engine& engine) const {
   const double dT = std::max(dT_max_, std::fabs(engine.temperature() - engine.reference_temperature()));
   const double strain = alpha_max_ * dT + std::max(strain_max_, box_strain(engine)) + 1e-12;

@@ -12,6 +12,7 @@
 
 #include "engine/engine.hpp"
 
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -68,6 +69,14 @@ class EnergyGuard {
   void reach(const Engine& engine);
   double max_temperature_offset_K() const { return dT_max_; }
   double max_strain() const { return strain_max_; }
+
+  // Kinetic energy above `factor` times bound() (factor +inf: never): the energy, that limit
+  // and the warning that says so; nullopt when below. The one test of `thermodem run` and the FMU.
+  struct Excess {
+    double kinetic_J, limit_J;
+    std::string message;
+  };
+  std::optional<Excess> excess(const Engine& engine, double factor) const;
   // Largest |L_a / L_a,bonding - 1| over the axes.
   double box_strain(const Engine& engine) const;
 

@@ -173,16 +173,9 @@ class Guards {
   // Every check: the fatal ones, then the kinetic energy against its bound.
   void check(const dem::Engine& engine) {
     check_fatal(engine);
-    const double factor = sc_.guards.kinetic_energy_factor;
-    if (!energy_ || !std::isfinite(factor)) return;
-    const double ke = engine.kinetic_energy();
-    const double bound = energy_->bound(engine);
-    if (ke > factor * bound)
-      warn(engine.iteration(), "kinetic_energy_J", ke, factor * bound,
-           "kinetic energy " + num(ke) + " J exceeds guards.kinetic_energy_factor " + num(factor) +
-               " times the most elastic energy the loads can store (" + num(bound) + " J at T = " +
-               num(engine.temperature()) + " K, box strain " + num(energy_->box_strain(engine)) +
-               "): energy is being created (a time step or a load too large?)");
+    if (!energy_) return;
+    if (const auto x = energy_->excess(engine, sc_.guards.kinetic_energy_factor))
+      warn(engine.iteration(), "kinetic_energy_J", x->kinetic_J, x->limit_J, x->message);
   }
   // The fatal checks only (before a checkpoint is written); throws PhysicsFault naming the stage.
   void check_fatal(const dem::Engine& engine) {
