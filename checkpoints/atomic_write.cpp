@@ -1,4 +1,4 @@
-#include "checkpoints/atomic_write.hpp"
+#include "thermodem/checkpoints/atomic_write.hpp"
 
 #include <cerrno>
 #include <cstring>

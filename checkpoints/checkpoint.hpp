@@ -2,10 +2,10 @@
 // serialization byte buffers. Both round-trip bit-exactly.
 #pragma once
 
-#include "core/fnv1a.hpp"
-#include "engine/engine.hpp"
-#include "stepper/stepper_state.hpp"
-#include "virtual_tests/stage_state.hpp"
+#include "thermodem/core/fnv1a.hpp"
+#include "thermodem/engine/engine.hpp"
+#include "thermodem/stepper/stepper_state.hpp"
+#include "thermodem/virtual_tests/stage_state.hpp"
 
 #include <cstddef>
 #include <filesystem>

@@ -1,8 +1,8 @@
 // The in-memory encoding of a checkpoint (FORMAT.md, "Checkpoint state buffer"): a Boost
 // binary archive of checkpoint_fields::visit between a magic tag, the format version and a
 // length, and a trailing FNV-1a checksum.
-#include "checkpoints/checkpoint.hpp"
-#include "checkpoints/checkpoint_fields.hpp"
+#include "thermodem/checkpoints/checkpoint.hpp"
+#include "thermodem/checkpoints/checkpoint_fields.hpp"
 
 #include <boost/archive/binary_iarchive.hpp>
 #include <boost/archive/binary_oarchive.hpp>

@@ -1,4 +1,4 @@
-#include "checkpoints/checkpoint_fields.hpp"
+#include "thermodem/checkpoints/checkpoint_fields.hpp"
 
 namespace dem::checkpoint_fields {
 

@@ -15,8 +15,8 @@
 // `unit` is nullptr where none applies. Columns of one Extent must have one length.
 #pragma once
 
-#include "checkpoints/checkpoint.hpp"
-#include "core/fnv1a.hpp"
+#include "thermodem/checkpoints/checkpoint.hpp"
+#include "thermodem/core/fnv1a.hpp"
 
 #include <array>
 #include <cstdint>

@@ -1,10 +1,10 @@
 // The HDF5 encoding of a checkpoint, writing side (FORMAT.md, "Checkpoint"): a visitor of
 // checkpoint_fields::visit that turns each field into a dataset.
-#include "checkpoints/checkpoint.hpp"
-#include "checkpoints/atomic_write.hpp"
-#include "checkpoints/checkpoint_fields.hpp"
-#include "checkpoints/checkpoint_testing.hpp"
-#include "checkpoints/hdf5_support.hpp"
+#include "thermodem/checkpoints/checkpoint.hpp"
+#include "thermodem/checkpoints/atomic_write.hpp"
+#include "thermodem/checkpoints/checkpoint_fields.hpp"
+#include "thermodem/checkpoints/checkpoint_testing.hpp"
+#include "thermodem/checkpoints/hdf5_support.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>

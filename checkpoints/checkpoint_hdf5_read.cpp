@@ -1,8 +1,8 @@
 // The HDF5 encoding of a checkpoint, reading side (FORMAT.md, "Checkpoint"): a visitor of
 // checkpoint_fields::visit that reads and checks each field's dataset.
-#include "checkpoints/checkpoint.hpp"
-#include "checkpoints/checkpoint_fields.hpp"
-#include "checkpoints/hdf5_support.hpp"
+#include "thermodem/checkpoints/checkpoint.hpp"
+#include "thermodem/checkpoints/checkpoint_fields.hpp"
+#include "thermodem/checkpoints/hdf5_support.hpp"
 
 #include <cstdio>
 #include <cstring>

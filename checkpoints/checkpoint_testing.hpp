@@ -1,7 +1,7 @@
 // For tests only: writes deliberately defective checkpoint files.
 #pragma once
 
-#include "checkpoints/checkpoint.hpp"
+#include "thermodem/checkpoints/checkpoint.hpp"
 
 #include <filesystem>
 #include <string>

@@ -1,6 +1,6 @@
-#include "checkpoints/file_kind.hpp"
+#include "thermodem/checkpoints/file_kind.hpp"
 
-#include "checkpoints/hdf5_support.hpp"
+#include "thermodem/checkpoints/hdf5_support.hpp"
 
 #include <cstring>
 #include <fstream>

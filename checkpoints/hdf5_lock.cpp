@@ -1,4 +1,4 @@
-#include "checkpoints/hdf5_lock.hpp"
+#include "thermodem/checkpoints/hdf5_lock.hpp"
 
 namespace dem {
 

@@ -3,7 +3,7 @@
 // attributes. Include only from .cpp files of dem_checkpoints (hdf5 is a private dependency).
 #pragma once
 
-#include "checkpoints/hdf5_lock.hpp"
+#include "thermodem/checkpoints/hdf5_lock.hpp"
 
 #include <hdf5.h>
 

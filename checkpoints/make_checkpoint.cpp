@@ -1,4 +1,4 @@
-#include "checkpoints/checkpoint.hpp"
+#include "thermodem/checkpoints/checkpoint.hpp"
 
 namespace dem {
 

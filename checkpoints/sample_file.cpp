@@ -1,6 +1,6 @@
-#include "checkpoints/sample_file.hpp"
-#include "checkpoints/atomic_write.hpp"
-#include "checkpoints/hdf5_support.hpp"
+#include "thermodem/checkpoints/sample_file.hpp"
+#include "thermodem/checkpoints/atomic_write.hpp"
+#include "thermodem/checkpoints/hdf5_support.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>

@@ -1,7 +1,7 @@
 // Sample files: a SampleGeometry in HDF5 (layout in checkpoints/FORMAT.md, "Sample file").
 #pragma once
 
-#include "core/sample_geometry.hpp"
+#include "thermodem/core/sample_geometry.hpp"
 
 #include <filesystem>
 #include <stdexcept>

@@ -1,7 +1,7 @@
-#include "checkpoints/table_file.hpp"
+#include "thermodem/checkpoints/table_file.hpp"
 
-#include "checkpoints/atomic_write.hpp"
-#include "checkpoints/hdf5_support.hpp"
+#include "thermodem/checkpoints/atomic_write.hpp"
+#include "thermodem/checkpoints/hdf5_support.hpp"
 
 #include <algorithm>
 #include <stdexcept>

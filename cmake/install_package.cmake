@@ -4,7 +4,7 @@
 #   thermodem::checkpoints   sample files and full-state checkpoints (HDF5, Boost.Serialization)
 #   thermodem::setup         scenario -> sample, materials, engine settings
 #   thermodem::atomic_write  the one atomic file write
-# with the headers under include/thermodem/ (included as "stepper/stepper.hpp", ...), and
+# with the headers under include/thermodem/ (included as "thermodem/stepper/stepper.hpp", ...), and
 # thermodem_FMU_DIR naming the installed FMUs. docs/embedding.md shows a program built on it.
 include(CMakePackageConfigHelpers)
 set(THERMODEM_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/thermodem)

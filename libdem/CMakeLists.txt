@@ -16,16 +16,17 @@ file(GLOB_RECURSE DEM_SOURCES CONFIGURE_DEPENDS
 set(DELAUNAY_SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/builder/delaunay_bonds.cpp)
 list(REMOVE_ITEM DEM_SOURCES ${DELAUNAY_SOURCE})
 add_library(dem_delaunay OBJECT ${DELAUNAY_SOURCE})
-target_include_directories(dem_delaunay PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(dem_delaunay PRIVATE ${THERMODEM_INCLUDE_DIR})
 target_link_libraries(dem_delaunay PRIVATE Eigen3::Eigen CGAL::CGAL)
 
 # dem holds the Delaunay step's objects, and needs CGAL's libraries (GMP, MPFR) only where it
 # is linked (LINK_ONLY: none of CGAL's flags reach dem's or its users' sources).
 add_library(dem STATIC ${DEM_SOURCES} $<TARGET_OBJECTS:dem_delaunay>)
 set_target_properties(dem PROPERTIES EXPORT_NAME engine)
-# Headers: "core/types.hpp" from the source tree; installed, from include/thermodem/.
-target_include_directories(dem PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
-                                      $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/thermodem>)
+# Headers: "thermodem/core/types.hpp", from the build tree's include/ (the top-level
+# CMakeLists.txt) or, installed, from include/.
+target_include_directories(dem PUBLIC $<BUILD_INTERFACE:${THERMODEM_INCLUDE_DIR}>
+                                      $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(dem PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX INTERFACE $<LINK_ONLY:CGAL::CGAL>)
 target_compile_definitions(dem PUBLIC THERMODEM_VERSION="${PROJECT_VERSION}")
 # The inline beam law and ramp give the engine's bits only without contraction: the flags go

@@ -95,7 +95,7 @@ endif()
 # Debian's aarch64 cross compiler (g++-aarch64-linux-gnu), skipped where it is not installed.
 add_test(NAME portable.aarch64_engine_compiles
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/portable/cross_compile_engine.sh aarch64-linux-gnu-g++
-                 ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/portable/aarch64)
+                 ${PROJECT_SOURCE_DIR} ${THERMODEM_INCLUDE_DIR} ${CMAKE_BINARY_DIR}/portable/aarch64)
 set_tests_properties(portable.aarch64_engine_compiles PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
 
 # The installed package from an outside project (examples/embedding, docs/embedding.md). Not in

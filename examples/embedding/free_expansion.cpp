@@ -7,9 +7,9 @@
 //
 // Usage: free_expansion SCENARIO [KEY=VALUE ...]   (the overrides of `thermodem run --set`)
 // Prints the stepper's outputs after each step as CSV, then the comparison.
-#include "scenario/scenario.hpp"
-#include "setup/scenario_setup.hpp"
-#include "stepper/stepper.hpp"
+#include "thermodem/scenario/scenario.hpp"
+#include "thermodem/setup/scenario_setup.hpp"
+#include "thermodem/stepper/stepper.hpp"
 
 #include <cmath>
 #include <cstdio>

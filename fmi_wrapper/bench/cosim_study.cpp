@@ -17,10 +17,10 @@
 //              while the copy relaxes (to see what a tolerance means)
 #include "fmu/snapshot.hpp"
 #include "master/fmu.hpp"
-#include "probes/probes.hpp"
-#include "setup/scenario_setup.hpp"
-#include "stepper/stepper.hpp"
-#include "virtual_tests/virtual_tests.hpp"
+#include "thermodem/probes/probes.hpp"
+#include "thermodem/setup/scenario_setup.hpp"
+#include "thermodem/stepper/stepper.hpp"
+#include "thermodem/virtual_tests/virtual_tests.hpp"
 
 #include <algorithm>
 #include <chrono>

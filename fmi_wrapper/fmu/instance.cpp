@@ -3,9 +3,9 @@
 // instance_values.cpp; FMU states: instance_states.cpp.
 #include "fmu/instance.hpp"
 
-#include "core/number_text.hpp"
-#include "scenario/scenario.hpp"
-#include "setup/scenario_setup.hpp"
+#include "thermodem/core/number_text.hpp"
+#include "thermodem/scenario/scenario.hpp"
+#include "thermodem/setup/scenario_setup.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -7,9 +7,9 @@
 #include "fmu/address_set.hpp"
 #include "fmu/snapshot.hpp"
 #include "fmu/variables.hpp"
-#include "probes/guards.hpp"
-#include "stepper/stepper.hpp"
-#include "stepper/stepper_settings.hpp"
+#include "thermodem/probes/guards.hpp"
+#include "thermodem/stepper/stepper.hpp"
+#include "thermodem/stepper/stepper_settings.hpp"
 
 #include <cstddef>
 #include <deque>

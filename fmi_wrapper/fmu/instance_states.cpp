@@ -3,8 +3,8 @@
 // from the master is checked before it is used. The byte codec: fmu/snapshot.cpp.
 #include "fmu/instance.hpp"
 
-#include "core/number_text.hpp"
-#include "scenario/scenario.hpp"
+#include "thermodem/core/number_text.hpp"
+#include "thermodem/scenario/scenario.hpp"
 
 #include <algorithm>
 #include <sstream>

@@ -2,7 +2,7 @@
 // their types, modes and ranges (the stepper settings' from stepper/stepper_settings.hpp).
 #include "fmu/instance.hpp"
 
-#include "core/number_text.hpp"
+#include "thermodem/core/number_text.hpp"
 #include "fmu/outputs.hpp"
 
 #include <algorithm>

@@ -4,7 +4,7 @@
 #pragma once
 
 #include "fmu/variables.hpp"
-#include "stepper/stepper_state.hpp"
+#include "thermodem/stepper/stepper_state.hpp"
 
 #include <cstdint>
 #include <optional>

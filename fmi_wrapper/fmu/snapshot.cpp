@@ -1,6 +1,6 @@
 #include "fmu/snapshot.hpp"
 
-#include "checkpoints/checkpoint_fields.hpp"
+#include "thermodem/checkpoints/checkpoint_fields.hpp"
 
 #include <cstring>
 #include <stdexcept>

@@ -3,8 +3,8 @@
 // Apart from the instance so that tools can read a serialized FMU state (fmi_wrapper/bench).
 #pragma once
 
-#include "checkpoints/checkpoint.hpp"
-#include "stepper/stepper_state.hpp"
+#include "thermodem/checkpoints/checkpoint.hpp"
+#include "thermodem/stepper/stepper_state.hpp"
 
 #include <cstddef>
 #include <cstdint>

@@ -1,8 +1,8 @@
 #include "fmu/variables.hpp"
 
-#include "core/fnv1a.hpp"
-#include "core/number_text.hpp"
-#include "stepper/stepper_settings.hpp"
+#include "thermodem/core/fnv1a.hpp"
+#include "thermodem/core/number_text.hpp"
+#include "thermodem/stepper/stepper_settings.hpp"
 
 #include <cmath>
 #include <cstdio>

@@ -1,9 +1,9 @@
 // Packs the FMU's bundled sample (resources/sample.h5) at build time through the scenario
 // setup, as `thermodem pack` does, without building or running the driver.
 // Usage: thermodem_fmu_pack ELEMENTS SIDE_M SEED OUTPUT.h5
-#include "checkpoints/sample_file.hpp"
-#include "scenario/scenario.hpp"
-#include "setup/scenario_setup.hpp"
+#include "thermodem/checkpoints/sample_file.hpp"
+#include "thermodem/scenario/scenario.hpp"
+#include "thermodem/setup/scenario_setup.hpp"
 
 #include <cstdio>
 #include <exception>

@@ -1,6 +1,6 @@
 #include "master/cosim.hpp"
 
-#include "checkpoints/atomic_write.hpp"
+#include "thermodem/checkpoints/atomic_write.hpp"
 
 #include <algorithm>
 #include <cmath>

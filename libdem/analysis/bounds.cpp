@@ -1,5 +1,5 @@
 // Hashin–Shtrikman / Levin bounds and Selsing's pressure (André et al. 2017, §2.2 and §3).
-#include "analysis/bounds.hpp"
+#include "thermodem/analysis/bounds.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
 // Fabric tensor of a bond network (analysis/fabric.hpp).
-#include "analysis/fabric.hpp"
-#include "core/types.hpp"
+#include "thermodem/analysis/fabric.hpp"
+#include "thermodem/core/types.hpp"
 
 #include <Eigen/Eigenvalues>
 

@@ -10,8 +10,8 @@
 // whole sample's to show that, and to catch a packing that layers along its walls.
 #pragma once
 
-#include "core/sample_geometry.hpp"
-#include "core/types.hpp"
+#include "thermodem/core/sample_geometry.hpp"
+#include "thermodem/core/types.hpp"
 
 #include <array>
 #include <cstddef>

@@ -4,10 +4,10 @@
 // polynomial, and the scalar reference for the rare bonds beyond the polynomial's range.
 #pragma once
 
-#include "bonds/bond_evaluation.hpp"
-#include "bonds/cohesive_beam.hpp"
-#include "core/bond_store.hpp"
-#include "core/element_store.hpp"
+#include "thermodem/bonds/bond_evaluation.hpp"
+#include "thermodem/bonds/cohesive_beam.hpp"
+#include "thermodem/core/bond_store.hpp"
+#include "thermodem/core/element_store.hpp"
 
 #include <cstdint>
 

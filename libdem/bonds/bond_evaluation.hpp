@@ -19,7 +19,7 @@
 // contraction), so neither the split between threads nor the one between lanes shows.
 #pragma once
 
-#include "core/types.hpp"
+#include "thermodem/core/types.hpp"
 
 #include <algorithm>
 #include <cstddef>

@@ -1,10 +1,10 @@
 // The bond loop's per-bond pieces (bonds/bond_loop.hpp): the class table, a bond's constants
 // and its geometry at bonding, the scalar reference every vector lane matches, and the energy.
 // The loop itself: bond_pass.cpp over bonds/bond_evaluation.hpp and beam_evaluator.hpp.
-#include "bonds/bond_loop.hpp"
+#include "thermodem/bonds/bond_loop.hpp"
 
-#include "bonds/beam_evaluator.hpp"
-#include "bonds/cohesive_beam.hpp"
+#include "thermodem/bonds/beam_evaluator.hpp"
+#include "thermodem/bonds/cohesive_beam.hpp"
 
 #include <stdexcept>
 

@@ -3,12 +3,12 @@
 // depend on the thread count.
 #pragma once
 
-#include "bonds/cohesive_beam.hpp"
-#include "core/bond_store.hpp"
-#include "core/element_store.hpp"
-#include "core/isa.hpp"
-#include "core/material.hpp"
-#include "core/thread_team.hpp"
+#include "thermodem/bonds/cohesive_beam.hpp"
+#include "thermodem/core/bond_store.hpp"
+#include "thermodem/core/element_store.hpp"
+#include "thermodem/core/isa.hpp"
+#include "thermodem/core/material.hpp"
+#include "thermodem/core/thread_team.hpp"
 
 #include <vector>
 

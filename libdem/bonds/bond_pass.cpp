@@ -2,7 +2,7 @@
 // over the cohesive beam's evaluator, block by block into a per-thread scratch, each result
 // added at once to its ends' sums in the fixed CSR order (the plan of the split between threads
 // and the late elements' slots below). The two-pass form: two_pass.cpp.
-#include "bonds/pass_support.hpp"
+#include "thermodem/bonds/pass_support.hpp"
 
 #include <algorithm>
 

@@ -11,7 +11,7 @@
 //  - twist psi: the twist angle about x of A_i^-1 A_j (swing-twist decomposition).
 #pragma once
 
-#include "core/types.hpp"
+#include "thermodem/core/types.hpp"
 
 #include <cmath>
 

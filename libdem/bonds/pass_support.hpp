@@ -3,10 +3,10 @@
 // rows, the threads' split, and the two-pass evaluation on a given team.
 #pragma once
 
-#include "bonds/beam_evaluator.hpp"
-#include "bonds/bond_evaluation.hpp"
-#include "bonds/bond_loop.hpp"
-#include "core/isa.hpp"
+#include "thermodem/bonds/beam_evaluator.hpp"
+#include "thermodem/bonds/bond_evaluation.hpp"
+#include "thermodem/bonds/bond_loop.hpp"
+#include "thermodem/core/isa.hpp"
 
 #include <cstdint>
 #include <stdexcept>

@@ -1,7 +1,7 @@
 // The two-pass form of the bond loop (bonds/bond_loop.hpp): every bond evaluated into
 // BondResults by the generic loop over the beam evaluator, then each element's bonds gathered in
 // the fixed CSR order. Tests, references, and the bond pass's fallback for unsorted bonds.
-#include "bonds/pass_support.hpp"
+#include "thermodem/bonds/pass_support.hpp"
 
 namespace dem {
 

@@ -3,7 +3,7 @@
 // Neighbour cells are always visited in the same order, so searches are deterministic.
 #pragma once
 
-#include "core/types.hpp"
+#include "thermodem/core/types.hpp"
 
 #include <algorithm>
 #include <cstddef>

@@ -22,7 +22,7 @@
 // its ends would otherwise keep fewer than min_bonds (4) bonds, by increasing gap; these
 // are counted in restored_edges (none in practice: none restored at 2,000, 10,000 and
 // 1,000,000 elements, whose fewest bonds per element are 6, 5 and 4).
-#include "builder/delaunay_bonds.hpp"
+#include "thermodem/builder/delaunay_bonds.hpp"
 
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>

@@ -2,7 +2,7 @@
 // step 3). delaunay_bonds.cpp is the only file of the engine that includes CGAL.
 #pragma once
 
-#include "core/sample_geometry.hpp"
+#include "thermodem/core/sample_geometry.hpp"
 
 #include <cstddef>
 #include <vector>

@@ -1,8 +1,8 @@
 // add_inclusions (paper section 6) and the exact clipped-sphere volume. See inclusions.hpp.
-#include "builder/inclusions.hpp"
+#include "thermodem/builder/inclusions.hpp"
 
-#include "builder/cell_grid.hpp"
-#include "core/types.hpp"
+#include "thermodem/builder/cell_grid.hpp"
+#include "thermodem/core/types.hpp"
 
 #include <algorithm>
 #include <array>

@@ -34,7 +34,7 @@
 // fluid at a wall): this is the geometry, not a bias of the placement.
 #pragma once
 
-#include "core/sample_geometry.hpp"
+#include "thermodem/core/sample_geometry.hpp"
 
 #include <cstddef>
 #include <cstdint>

@@ -1,11 +1,11 @@
 // Random sequential filling, forced insertions and FIRE relaxations (paper section 4.3).
 // Internally everything is normalised by the nominal mean radius (r_mean = 1).
-#include "builder/packing.hpp"
+#include "thermodem/builder/packing.hpp"
 
-#include "builder/cell_grid.hpp"
-#include "builder/relaxation.hpp"
-#include "builder/space_filling_curve.hpp"
-#include "core/types.hpp"
+#include "thermodem/builder/cell_grid.hpp"
+#include "thermodem/builder/relaxation.hpp"
+#include "thermodem/builder/space_filling_curve.hpp"
+#include "thermodem/core/types.hpp"
 
 #include <algorithm>
 #include <cmath>

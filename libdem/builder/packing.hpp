@@ -11,7 +11,7 @@
 // every size, with the same coordination (BENCHMARKS.md, "Packing").
 #pragma once
 
-#include "builder/sample_builder.hpp"
+#include "thermodem/builder/sample_builder.hpp"
 
 #include <cstddef>
 #include <cstdint>

@@ -1,7 +1,7 @@
 // FIRE minimisation of the overlap energy sum 1/2 k delta^2 of a sphere packing in a box.
-#include "builder/relaxation.hpp"
+#include "thermodem/builder/relaxation.hpp"
 
-#include "builder/cell_grid.hpp"
+#include "thermodem/builder/cell_grid.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -4,7 +4,7 @@
 // integrator of Guenole et al. Comput. Mater. Sci. 2020).
 #pragma once
 
-#include "core/types.hpp"
+#include "thermodem/core/types.hpp"
 
 #include <cstddef>
 #include <vector>

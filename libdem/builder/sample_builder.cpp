@@ -1,12 +1,12 @@
 // build_sample: packing (packing.cpp), Hilbert renumbering, Delaunay bonds, face sets.
-#include "builder/sample_builder.hpp"
+#include "thermodem/builder/sample_builder.hpp"
 
-#include "analysis/fabric.hpp"
-#include "builder/cell_grid.hpp"
-#include "builder/delaunay_bonds.hpp"
-#include "builder/packing.hpp"
-#include "builder/space_filling_curve.hpp"
-#include "core/types.hpp"
+#include "thermodem/analysis/fabric.hpp"
+#include "thermodem/builder/cell_grid.hpp"
+#include "thermodem/builder/delaunay_bonds.hpp"
+#include "thermodem/builder/packing.hpp"
+#include "thermodem/builder/space_filling_curve.hpp"
+#include "thermodem/core/types.hpp"
 
 #include <algorithm>
 #include <chrono>

@@ -1,7 +1,7 @@
 // Builds a packed, Delaunay-bonded cubic sample (paper section 4.3).
 #pragma once
 
-#include "core/sample_geometry.hpp"
+#include "thermodem/core/sample_geometry.hpp"
 
 #include <cstdint>
 #include <functional>

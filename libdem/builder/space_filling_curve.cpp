@@ -1,7 +1,7 @@
 // 3D Hilbert curve after J. Skilling, "Programming the Hilbert curve", AIP Conf. Proc. 707
 // (2004): coordinates are turned into the "transposed" Hilbert index in place, whose bits,
 // interleaved from the most significant one, give the position along the curve.
-#include "builder/space_filling_curve.hpp"
+#include "thermodem/builder/space_filling_curve.hpp"
 
 #include <algorithm>
 #include <cmath>

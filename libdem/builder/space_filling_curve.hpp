@@ -2,7 +2,7 @@
 // space are close in memory (bond ends close in index, cache-friendly sweeps).
 #pragma once
 
-#include "core/types.hpp"
+#include "thermodem/core/types.hpp"
 
 #include <cstdint>
 #include <vector>

@@ -1,4 +1,4 @@
-#include "core/bond_store.hpp"
+#include "thermodem/core/bond_store.hpp"
 
 #include <algorithm>
 

@@ -2,8 +2,8 @@
 // Bonds are sorted by (i, j) with i < j; a bond's index never changes.
 #pragma once
 
-#include "core/element_store.hpp"
-#include "core/vec3_array.hpp"
+#include "thermodem/core/element_store.hpp"
+#include "thermodem/core/vec3_array.hpp"
 
 #include <cstdint>
 #include <vector>

@@ -1,7 +1,7 @@
 // Element (discrete element) state as structure of arrays. Index = element id.
 #pragma once
 
-#include "core/vec3_array.hpp"
+#include "thermodem/core/vec3_array.hpp"
 
 #include <cstdint>
 #include <vector>

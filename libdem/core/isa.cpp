@@ -1,4 +1,4 @@
-#include "core/isa.hpp"
+#include "thermodem/core/isa.hpp"
 
 #include <cstdlib>
 #include <stdexcept>

@@ -4,7 +4,7 @@
 // from this plus the materials, so a sample file holds nothing else.
 #pragma once
 
-#include "core/types.hpp"
+#include "thermodem/core/types.hpp"
 
 #include <array>
 #include <string>

@@ -1,4 +1,4 @@
-#include "core/thread_team.hpp"
+#include "thermodem/core/thread_team.hpp"
 
 #include <linux/futex.h>
 #include <pthread.h>

@@ -1,7 +1,7 @@
 // Three parallel arrays (x, y, z) of one vector quantity: the structure-of-arrays building block.
 #pragma once
 
-#include "core/types.hpp"
+#include "thermodem/core/types.hpp"
 
 #include <vector>
 

@@ -1,7 +1,7 @@
-#include "engine/engine.hpp"
+#include "thermodem/engine/engine.hpp"
 
-#include "bonds/bond_loop.hpp"
-#include "bonds/cohesive_beam.hpp"
+#include "thermodem/bonds/bond_loop.hpp"
+#include "thermodem/bonds/cohesive_beam.hpp"
 
 #include <omp.h>
 

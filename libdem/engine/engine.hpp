@@ -2,15 +2,15 @@
 // It knows nothing of files, YAML or FMI.
 #pragma once
 
-#include "bonds/bond_loop.hpp"
-#include "core/bond_store.hpp"
-#include "core/element_store.hpp"
-#include "core/material.hpp"
-#include "core/sample_geometry.hpp"
-#include "core/thread_team.hpp"
-#include "failure/failure.hpp"
-#include "integrator/critical_time_step.hpp"
-#include "integrator/integrator.hpp"
+#include "thermodem/bonds/bond_loop.hpp"
+#include "thermodem/core/bond_store.hpp"
+#include "thermodem/core/element_store.hpp"
+#include "thermodem/core/material.hpp"
+#include "thermodem/core/sample_geometry.hpp"
+#include "thermodem/core/thread_team.hpp"
+#include "thermodem/failure/failure.hpp"
+#include "thermodem/integrator/critical_time_step.hpp"
+#include "thermodem/integrator/integrator.hpp"
 
 #include <array>
 #include <cstdint>

@@ -1,6 +1,6 @@
-#include "failure/failure.hpp"
+#include "thermodem/failure/failure.hpp"
 
-#include "bonds/bond_loop.hpp"
+#include "thermodem/bonds/bond_loop.hpp"
 
 #include <Eigen/Eigenvalues>
 

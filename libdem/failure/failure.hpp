@@ -12,8 +12,8 @@
 // component of largest magnitude is made positive (the first such component on a tie).
 #pragma once
 
-#include "core/bond_store.hpp"
-#include "core/element_store.hpp"
+#include "thermodem/core/bond_store.hpp"
+#include "thermodem/core/element_store.hpp"
 
 #include <cstdint>
 #include <vector>

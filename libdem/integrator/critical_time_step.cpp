@@ -1,7 +1,7 @@
-#include "integrator/critical_time_step.hpp"
+#include "thermodem/integrator/critical_time_step.hpp"
 
-#include "bonds/bond_loop.hpp"
-#include "core/types.hpp"
+#include "thermodem/bonds/bond_loop.hpp"
+#include "thermodem/core/types.hpp"
 
 #include <cmath>
 #include <limits>

@@ -5,8 +5,8 @@
 // of a pair), and twist G J / l against the reduced inertia.
 #pragma once
 
-#include "core/bond_store.hpp"
-#include "core/element_store.hpp"
+#include "thermodem/core/bond_store.hpp"
+#include "thermodem/core/element_store.hpp"
 
 #include <string>
 

@@ -1,6 +1,6 @@
-#include "integrator/integrator.hpp"
+#include "thermodem/integrator/integrator.hpp"
 
-#include "core/isa.hpp"
+#include "thermodem/core/isa.hpp"
 
 #include <algorithm>
 #include <cmath>

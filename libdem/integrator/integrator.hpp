@@ -10,8 +10,8 @@
 // a - lambda |a| sign(v), which leaves equilibria unchanged and speeds quasi-static relaxation.
 #pragma once
 
-#include "core/element_store.hpp"
-#include "core/thread_team.hpp"
+#include "thermodem/core/element_store.hpp"
+#include "thermodem/core/thread_team.hpp"
 
 namespace dem {
 

@@ -1,6 +1,6 @@
-#include "probes/guards.hpp"
+#include "thermodem/probes/guards.hpp"
 
-#include "bonds/bond_loop.hpp"
+#include "thermodem/bonds/bond_loop.hpp"
 
 #include <algorithm>
 #include <cmath>

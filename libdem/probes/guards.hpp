@@ -10,7 +10,7 @@
 // loading_energy_bound(), a relaxation ending above GuardSettings::residual_force_ratio.
 #pragma once
 
-#include "engine/engine.hpp"
+#include "thermodem/engine/engine.hpp"
 
 #include <optional>
 #include <stdexcept>

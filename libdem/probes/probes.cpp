@@ -1,6 +1,6 @@
-#include "probes/probes.hpp"
+#include "thermodem/probes/probes.hpp"
 
-#include "bonds/bond_loop.hpp"
+#include "thermodem/bonds/bond_loop.hpp"
 
 #include <algorithm>
 #include <cmath>

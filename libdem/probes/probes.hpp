@@ -1,7 +1,7 @@
 // Macroscopic measurements on a cubic sample (paper section 4.6.1 and 5.1).
 #pragma once
 
-#include "engine/engine.hpp"
+#include "thermodem/engine/engine.hpp"
 
 namespace dem {
 

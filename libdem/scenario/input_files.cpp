@@ -1,6 +1,6 @@
-#include "scenario/input_files.hpp"
+#include "thermodem/scenario/input_files.hpp"
 
-#include "scenario/scenario.hpp"
+#include "thermodem/scenario/scenario.hpp"
 
 #include <yaml-cpp/yaml.h>
 

@@ -1,4 +1,4 @@
-#include "scenario/overrides.hpp"
+#include "thermodem/scenario/overrides.hpp"
 
 #include <yaml-cpp/yaml.h>
 

@@ -3,7 +3,7 @@
 // overridden value is checked like any other and the run records the text it used.
 #pragma once
 
-#include "scenario/scenario.hpp"
+#include "thermodem/scenario/scenario.hpp"
 
 #include <string>
 #include <vector>

@@ -2,14 +2,14 @@
 // the engine itself never sees YAML. All numbers are SI; a key names its unit.
 #pragma once
 
-#include "analysis/bounds.hpp"
-#include "builder/inclusions.hpp"
-#include "builder/sample_builder.hpp"
-#include "core/material.hpp"
-#include "engine/engine.hpp"
-#include "integrator/integrator.hpp"
-#include "probes/guards.hpp"
-#include "virtual_tests/stages.hpp"
+#include "thermodem/analysis/bounds.hpp"
+#include "thermodem/builder/inclusions.hpp"
+#include "thermodem/builder/sample_builder.hpp"
+#include "thermodem/core/material.hpp"
+#include "thermodem/engine/engine.hpp"
+#include "thermodem/integrator/integrator.hpp"
+#include "thermodem/probes/guards.hpp"
+#include "thermodem/virtual_tests/stages.hpp"
 
 #include <filesystem>
 #include <optional>

@@ -1,12 +1,12 @@
 // The scenario keys' table (scenario_keys.hpp). Defaults are printed from the spec structs'
 // own default values (scenario.hpp and the stage, builder and stepper headers), so that the
 // table does not restate them.
-#include "scenario/scenario_keys.hpp"
+#include "thermodem/scenario/scenario_keys.hpp"
 
-#include "core/types.hpp"
-#include "scenario/scenario.hpp"
-#include "scenario/yaml_fields.hpp"
-#include "stepper/stepper_settings.hpp"
+#include "thermodem/core/types.hpp"
+#include "thermodem/scenario/scenario.hpp"
+#include "thermodem/scenario/yaml_fields.hpp"
+#include "thermodem/stepper/stepper_settings.hpp"
 
 #include <cmath>
 #include <iterator>

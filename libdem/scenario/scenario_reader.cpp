@@ -2,9 +2,9 @@
 // keys, types, ranges, required keys) and every message names the origin, the dotted key
 // path, the value found and what was expected. Each map's keys, and each value's type, range
 // and choices, come from the key table (scenario_keys.cpp), which docs/scenarios.md lists.
-#include "scenario/overrides.hpp"
-#include "scenario/scenario.hpp"
-#include "scenario/yaml_fields.hpp"
+#include "thermodem/scenario/overrides.hpp"
+#include "thermodem/scenario/scenario.hpp"
+#include "thermodem/scenario/yaml_fields.hpp"
 
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>

@@ -1,7 +1,7 @@
-#include "scenario/sweep.hpp"
+#include "thermodem/scenario/sweep.hpp"
 
-#include "scenario/overrides.hpp"
-#include "scenario/yaml_fields.hpp"
+#include "thermodem/scenario/overrides.hpp"
+#include "thermodem/scenario/yaml_fields.hpp"
 
 #include <yaml-cpp/yaml.h>
 

@@ -10,7 +10,7 @@
 //     seed: [1, 2, 3, 4]
 #pragma once
 
-#include "scenario/scenario.hpp"
+#include "thermodem/scenario/scenario.hpp"
 
 #include <filesystem>
 #include <string>

@@ -1,4 +1,4 @@
-#include "scenario/yaml_fields.hpp"
+#include "thermodem/scenario/yaml_fields.hpp"
 
 #include <algorithm>
 #include <cctype>

@@ -1,6 +1,6 @@
-#include "setup/scenario_setup.hpp"
+#include "thermodem/setup/scenario_setup.hpp"
 
-#include "checkpoints/sample_file.hpp"
+#include "thermodem/checkpoints/sample_file.hpp"
 
 namespace dem {
 

@@ -2,8 +2,8 @@
 // the materials and the engine settings. Shared by the `thermodem` driver and the FMU.
 #pragma once
 
-#include "scenario/scenario.hpp"
-#include "stepper/stepper_state.hpp"
+#include "thermodem/scenario/scenario.hpp"
+#include "thermodem/stepper/stepper_state.hpp"
 
 #include <functional>
 #include <optional>

@@ -1,8 +1,8 @@
-#include "stepper/stepper.hpp"
+#include "thermodem/stepper/stepper.hpp"
 
-#include "core/temperature_ramp.hpp"
-#include "probes/probes.hpp"
-#include "stepper/stepper_settings.hpp"
+#include "thermodem/core/temperature_ramp.hpp"
+#include "thermodem/probes/probes.hpp"
+#include "thermodem/stepper/stepper_settings.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -6,8 +6,8 @@
 // bits), then the relaxation the settings choose (StepperSettings::relaxation).
 #pragma once
 
-#include "engine/engine.hpp"
-#include "stepper/stepper_state.hpp"
+#include "thermodem/engine/engine.hpp"
+#include "thermodem/stepper/stepper_state.hpp"
 
 namespace dem {
 

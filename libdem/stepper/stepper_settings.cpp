@@ -1,6 +1,6 @@
-#include "stepper/stepper_settings.hpp"
+#include "thermodem/stepper/stepper_settings.hpp"
 
-#include "core/number_text.hpp"
+#include "thermodem/core/number_text.hpp"
 
 #include <cmath>
 #include <cstring>

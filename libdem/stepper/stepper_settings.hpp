@@ -4,7 +4,7 @@
 // (start, min and max in modelDescription.xml) and its set functions all take theirs from here.
 #pragma once
 
-#include "stepper/stepper_state.hpp"
+#include "thermodem/stepper/stepper_state.hpp"
 
 #include <array>
 #include <cstddef>

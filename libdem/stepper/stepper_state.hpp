@@ -3,8 +3,8 @@
 // is the checkpoint model.
 #pragma once
 
-#include "core/fnv1a.hpp"
-#include "core/types.hpp"
+#include "thermodem/core/fnv1a.hpp"
+#include "thermodem/core/types.hpp"
 
 #include <cstdint>
 #include <string>

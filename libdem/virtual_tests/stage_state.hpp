@@ -4,7 +4,7 @@
 // recomputed. Fields a stage kind does not use keep their defaults.
 #pragma once
 
-#include "core/types.hpp"
+#include "thermodem/core/types.hpp"
 
 #include <cstdint>
 #include <vector>

@@ -1,7 +1,7 @@
 // Parameters of the virtual tests a scenario chains (paper section 4.6.1 and 5.1).
 #pragma once
 
-#include "stepper/stepper_state.hpp"
+#include "thermodem/stepper/stepper_state.hpp"
 
 #include <cstddef>
 #include <string>

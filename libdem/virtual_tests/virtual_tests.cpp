@@ -1,7 +1,7 @@
-#include "virtual_tests/virtual_tests.hpp"
+#include "thermodem/virtual_tests/virtual_tests.hpp"
 
-#include "bonds/bond_loop.hpp"
-#include "core/temperature_ramp.hpp"
+#include "thermodem/bonds/bond_loop.hpp"
+#include "thermodem/core/temperature_ramp.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -5,11 +5,11 @@
 // The run_* functions run a whole stage.
 #pragma once
 
-#include "engine/engine.hpp"
-#include "probes/probes.hpp"
-#include "stepper/stepper.hpp"
-#include "virtual_tests/stage_state.hpp"
-#include "virtual_tests/stages.hpp"
+#include "thermodem/engine/engine.hpp"
+#include "thermodem/probes/probes.hpp"
+#include "thermodem/stepper/stepper.hpp"
+#include "thermodem/virtual_tests/stage_state.hpp"
+#include "thermodem/virtual_tests/stages.hpp"
 
 #include <functional>
 

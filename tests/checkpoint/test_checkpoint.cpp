@@ -1,13 +1,13 @@
 // Checkpoints (DESIGN §4): bit-exact round trips through HDF5 files and Boost buffers, restarts
 // that continue bit for bit, atomic writes, and CheckpointError for every damaged input.
-#include "builder/sample_builder.hpp"
-#include "checkpoints/atomic_write.hpp"
-#include "checkpoints/checkpoint.hpp"
-#include "checkpoints/checkpoint_testing.hpp"
-#include "checkpoints/hdf5_lock.hpp"
-#include "checkpoints/sample_file.hpp"
-#include "core/fnv1a.hpp"
-#include "stepper/stepper.hpp"
+#include "thermodem/builder/sample_builder.hpp"
+#include "thermodem/checkpoints/atomic_write.hpp"
+#include "thermodem/checkpoints/checkpoint.hpp"
+#include "thermodem/checkpoints/checkpoint_testing.hpp"
+#include "thermodem/checkpoints/hdf5_lock.hpp"
+#include "thermodem/checkpoints/sample_file.hpp"
+#include "thermodem/core/fnv1a.hpp"
+#include "thermodem/stepper/stepper.hpp"
 #include "support/lattice.hpp"
 
 #include <catch2/catch.hpp>

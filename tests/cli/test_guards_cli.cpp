@@ -4,7 +4,7 @@
 // object in summary.json's "warnings".
 #include "support/cli.hpp"
 
-#include "checkpoints/checkpoint.hpp"
+#include "thermodem/checkpoints/checkpoint.hpp"
 
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>

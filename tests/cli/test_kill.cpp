@@ -5,7 +5,7 @@
 // reported on failure; whatever the moment, the results must be the same.
 #include "support/cli.hpp"
 
-#include "checkpoints/checkpoint.hpp"
+#include "thermodem/checkpoints/checkpoint.hpp"
 
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>

@@ -4,8 +4,8 @@
 // a recorded run and names an altered record, inspect refuses bad files with exit code 2.
 #include "support/cli.hpp"
 
-#include "checkpoints/checkpoint.hpp"
-#include "checkpoints/checkpoint_testing.hpp"
+#include "thermodem/checkpoints/checkpoint.hpp"
+#include "thermodem/checkpoints/checkpoint_testing.hpp"
 
 #include <catch2/catch.hpp>
 

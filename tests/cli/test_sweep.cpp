@@ -3,8 +3,8 @@
 // moment finished by the same command without repeating a finished run.
 #include "support/sweep.hpp"
 
-#include "checkpoints/checkpoint.hpp"
-#include "scenario/sweep.hpp"
+#include "thermodem/checkpoints/checkpoint.hpp"
+#include "thermodem/scenario/sweep.hpp"
 
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>

@@ -2,7 +2,7 @@
 // damaged bytes; and modelDescription.xml checked against the rules of the standard.
 #include "fmi/fmi_support.hpp"
 #include "master/fmu_archive.hpp"
-#include "stepper/stepper_settings.hpp"
+#include "thermodem/stepper/stepper_settings.hpp"
 #include "support/cli.hpp"
 
 #include <pugixml.hpp>

@@ -4,8 +4,8 @@
 // own refusal (std::invalid_argument naming the state's fault) is a clean error too.
 #pragma once
 
-#include "checkpoints/checkpoint.hpp"
-#include "stepper/stepper.hpp"
+#include "thermodem/checkpoints/checkpoint.hpp"
+#include "thermodem/stepper/stepper.hpp"
 
 #include <stdexcept>
 

@@ -7,9 +7,9 @@
 
 #include "fuzz_support.hpp"
 
-#include "checkpoints/sample_file.hpp"
-#include "scenario/scenario.hpp"
-#include "setup/scenario_setup.hpp"
+#include "thermodem/checkpoints/sample_file.hpp"
+#include "thermodem/scenario/scenario.hpp"
+#include "thermodem/setup/scenario_setup.hpp"
 
 #include "fmi2/fmi2Functions.h"
 #include "fmu/variables.hpp"

@@ -8,7 +8,7 @@
 // state_buffer target gets behind that one.
 #include "fmu_harness.hpp"
 
-#include "checkpoints/checkpoint_fields.hpp"
+#include "thermodem/checkpoints/checkpoint_fields.hpp"
 
 #include <cstdio>
 #include <cstring>

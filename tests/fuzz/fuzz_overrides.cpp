@@ -3,7 +3,7 @@
 // does. Each line of the input is one override.
 #include "fuzz_support.hpp"
 
-#include "scenario/overrides.hpp"
+#include "thermodem/scenario/overrides.hpp"
 
 #include <fstream>
 #include <sstream>

@@ -4,8 +4,8 @@
 // once. HDF5 itself is not instrumented (see fuzz_checkpoint_hdf5.cpp).
 #include "fuzz_support.hpp"
 
-#include "checkpoints/sample_file.hpp"
-#include "engine/engine.hpp"
+#include "thermodem/checkpoints/sample_file.hpp"
+#include "thermodem/engine/engine.hpp"
 
 #include <limits>
 #include <stdexcept>

@@ -3,7 +3,7 @@
 // against scenarios/, as for the bundled scenarios, so those readers are reached too.
 #include "fuzz_support.hpp"
 
-#include "scenario/scenario.hpp"
+#include "thermodem/scenario/scenario.hpp"
 
 #include <string>
 

@@ -5,7 +5,7 @@
 #include "fuzz_support.hpp"
 
 #include "master/cosim.hpp"
-#include "scenario/scenario.hpp"
+#include "thermodem/scenario/scenario.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static thermodem::fuzz::ScratchFile file("schedule.csv");

@@ -6,7 +6,7 @@
 #include "checkpoint_use.hpp"
 #include "fuzz_support.hpp"
 
-#include "checkpoints/checkpoint_fields.hpp"
+#include "thermodem/checkpoints/checkpoint_fields.hpp"
 
 #include <cstring>
 #include <vector>

@@ -1,6 +1,6 @@
 // Writes the checkpoint state buffer (dem::serialize_checkpoint) of a checkpoint file: a seed
 // of the state_buffer fuzz target. Usage: fuzz_seed_state_buffer CHECKPOINT.h5 OUT
-#include "checkpoints/checkpoint.hpp"
+#include "thermodem/checkpoints/checkpoint.hpp"
 
 #include <cstdio>
 #include <fstream>

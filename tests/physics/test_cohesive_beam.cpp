@@ -1,6 +1,6 @@
 // One cohesive beam against the textbook: axial, cantilever, torsion, balance, rigid motion.
-#include "bonds/cohesive_beam.hpp"
-#include "integrator/integrator.hpp"
+#include "thermodem/bonds/cohesive_beam.hpp"
+#include "thermodem/integrator/integrator.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,6 +1,6 @@
 // Time integration: a free spinning element, energy without drift, thread independence,
 // the critical time step, Tchamwa-Wielgosz damping.
-#include "engine/engine.hpp"
+#include "thermodem/engine/engine.hpp"
 #include "support/bits.hpp"
 #include "support/lattice.hpp"
 

@@ -1,6 +1,6 @@
 // Bonds between the phases: matrix properties (the paper) or a series of two half-beams.
-#include "bonds/bond_loop.hpp"
-#include "engine/engine.hpp"
+#include "thermodem/bonds/bond_loop.hpp"
+#include "thermodem/engine/engine.hpp"
 #include "support/lattice.hpp"
 
 #include <catch2/catch.hpp>

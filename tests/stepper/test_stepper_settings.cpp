@@ -1,9 +1,9 @@
 // The stepper's settings described once (stepper/stepper_settings.hpp): the stepper, the
 // scenario reader's key table and reader take their defaults and ranges from the one table.
 // (The FMU's modelDescription.xml and set functions: tests/fmi/test_fmi_state.cpp.)
-#include "scenario/scenario.hpp"
-#include "scenario/scenario_keys.hpp"
-#include "stepper/stepper_settings.hpp"
+#include "thermodem/scenario/scenario.hpp"
+#include "thermodem/scenario/scenario_keys.hpp"
+#include "thermodem/stepper/stepper_settings.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,8 +1,8 @@
 // Small hand-made samples for tests: a cubic lattice with face-diagonal bonds, and a pair.
 #pragma once
 
-#include "core/material.hpp"
-#include "core/sample_geometry.hpp"
+#include "thermodem/core/material.hpp"
+#include "thermodem/core/sample_geometry.hpp"
 
 #include <algorithm>
 

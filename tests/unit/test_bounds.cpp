@@ -1,6 +1,6 @@
 // Hashin–Shtrikman / Levin bounds and Selsing's pressure (André et al. 2017, eq. 2-9, Table 1),
 // checked against hand evaluations written out here independently of libdem/analysis.
-#include "analysis/bounds.hpp"
+#include "thermodem/analysis/bounds.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,13 +1,13 @@
 // Sample builder (paper section 4.3): packing, Delaunay bonds, face sets, Hilbert order.
 #include <catch2/catch.hpp>
 
-#include "analysis/fabric.hpp"
-#include "builder/cell_grid.hpp"
-#include "builder/delaunay_bonds.hpp"
-#include "builder/packing.hpp"
-#include "builder/relaxation.hpp"
-#include "builder/sample_builder.hpp"
-#include "builder/space_filling_curve.hpp"
+#include "thermodem/analysis/fabric.hpp"
+#include "thermodem/builder/cell_grid.hpp"
+#include "thermodem/builder/delaunay_bonds.hpp"
+#include "thermodem/builder/packing.hpp"
+#include "thermodem/builder/relaxation.hpp"
+#include "thermodem/builder/sample_builder.hpp"
+#include "thermodem/builder/space_filling_curve.hpp"
 
 #include <algorithm>
 #include <cmath>

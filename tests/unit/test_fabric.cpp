@@ -1,8 +1,8 @@
 // Fabric tensor of a bond network (analysis/fabric.hpp): closed forms and a packed sample.
 #include <catch2/catch.hpp>
 
-#include "analysis/fabric.hpp"
-#include "builder/sample_builder.hpp"
+#include "thermodem/analysis/fabric.hpp"
+#include "thermodem/builder/sample_builder.hpp"
 
 #include <cmath>
 #include <stdexcept>

@@ -2,8 +2,8 @@
 // the clipped-sphere volume against closed forms, phases from element centres.
 #include <catch2/catch.hpp>
 
-#include "builder/inclusions.hpp"
-#include "builder/sample_builder.hpp"
+#include "thermodem/builder/inclusions.hpp"
+#include "thermodem/builder/sample_builder.hpp"
 #include "support/lattice.hpp"
 
 #include <chrono>

@@ -1,5 +1,5 @@
 // Sample files: bit-exact round trip, atomic write, and clear errors for bad files.
-#include "checkpoints/sample_file.hpp"
+#include "thermodem/checkpoints/sample_file.hpp"
 
 #include <catch2/catch.hpp>
 

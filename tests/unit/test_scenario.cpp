@@ -1,6 +1,6 @@
 // The scenario reader: a full scenario, defaults, and one case per class of error.
-#include "scenario/overrides.hpp"
-#include "scenario/scenario.hpp"
+#include "thermodem/scenario/overrides.hpp"
+#include "thermodem/scenario/scenario.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,8 +1,8 @@
 // The scenario key table (scenario_keys.hpp): docs/scenarios.md is its current markdown, and the
 // reader reads through it (every key of the table, used in two scenarios, parses; a key the
 // table lacks is refused with the table's list).
-#include "scenario/scenario.hpp"
-#include "scenario/scenario_keys.hpp"
+#include "thermodem/scenario/scenario.hpp"
+#include "thermodem/scenario/scenario_keys.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,6 +1,6 @@
 #include "cli/atomic_file.hpp"
 
-#include "checkpoints/atomic_write.hpp"
+#include "thermodem/checkpoints/atomic_write.hpp"
 
 #include <stdexcept>
 #include <system_error>

@@ -2,7 +2,7 @@
 // command and the Python module's thermodem.bounds().
 #pragma once
 
-#include "analysis/bounds.hpp"
+#include "thermodem/analysis/bounds.hpp"
 
 #include <nlohmann/json.hpp>
 

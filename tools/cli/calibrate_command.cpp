@@ -4,7 +4,7 @@
 #include "cli/calibration.hpp"
 #include "cli/commands.hpp"
 #include "cli/run.hpp"
-#include "scenario/scenario.hpp"
+#include "thermodem/scenario/scenario.hpp"
 
 #include <chrono>
 #include <cmath>

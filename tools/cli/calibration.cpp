@@ -1,8 +1,8 @@
 #include "cli/calibration.hpp"
 
-#include "builder/sample_builder.hpp"
-#include "engine/engine.hpp"
-#include "virtual_tests/virtual_tests.hpp"
+#include "thermodem/builder/sample_builder.hpp"
+#include "thermodem/engine/engine.hpp"
+#include "thermodem/virtual_tests/virtual_tests.hpp"
 
 #include <algorithm>
 #include <cmath>

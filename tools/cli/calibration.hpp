@@ -2,8 +2,8 @@
 // nu_M, then E_mu for E_M, then sigma_mu_f for sigma_M_f, on virtual tensile tests.
 #pragma once
 
-#include "core/material.hpp"
-#include "core/sample_geometry.hpp"
+#include "thermodem/core/material.hpp"
+#include "thermodem/core/sample_geometry.hpp"
 
 #include <cstdint>
 #include <functional>

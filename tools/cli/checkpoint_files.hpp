@@ -1,7 +1,7 @@
 // The checkpoint files of a run folder: DIR/checkpoints/<iteration>.h5 and final.h5.
 #pragma once
 
-#include "checkpoints/checkpoint.hpp"
+#include "thermodem/checkpoints/checkpoint.hpp"
 
 #include <cstdint>
 #include <filesystem>

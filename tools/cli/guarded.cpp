@@ -1,9 +1,9 @@
 // guarded(): the commands' exception-to-exit-code mapping (commands.hpp).
 #include "cli/commands.hpp"
 
-#include "checkpoints/checkpoint.hpp"
-#include "checkpoints/sample_file.hpp"
-#include "scenario/scenario.hpp"
+#include "thermodem/checkpoints/checkpoint.hpp"
+#include "thermodem/checkpoints/sample_file.hpp"
+#include "thermodem/scenario/scenario.hpp"
 
 #include <iostream>
 

@@ -3,9 +3,9 @@
 // refusal (exit 2) saying what the file is and what inspect reads.
 #include "cli/commands.hpp"
 #include "cli/run.hpp"
-#include "checkpoints/checkpoint.hpp"
-#include "checkpoints/file_kind.hpp"
-#include "checkpoints/sample_file.hpp"
+#include "thermodem/checkpoints/checkpoint.hpp"
+#include "thermodem/checkpoints/file_kind.hpp"
+#include "thermodem/checkpoints/sample_file.hpp"
 
 #include <nlohmann/json.hpp>
 

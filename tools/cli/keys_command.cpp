@@ -3,7 +3,7 @@
 // libdem/scenario/scenario_keys.cpp).
 #include "cli/commands.hpp"
 
-#include "scenario/scenario_keys.hpp"
+#include "thermodem/scenario/scenario_keys.hpp"
 
 #include <iostream>
 

@@ -1,7 +1,7 @@
 // thermodem: the command-line driver of the DEM engine.
 #include "cli/commands.hpp"
 
-#include "core/isa.hpp"
+#include "thermodem/core/isa.hpp"
 
 #include <csignal>
 #include <cstdio>

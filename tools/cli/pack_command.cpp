@@ -1,8 +1,8 @@
 // `thermodem pack`: build a sample and write it to a reusable sample file.
 #include "cli/commands.hpp"
 #include "cli/run.hpp"
-#include "analysis/fabric.hpp"
-#include "checkpoints/sample_file.hpp"
+#include "thermodem/analysis/fabric.hpp"
+#include "thermodem/checkpoints/sample_file.hpp"
 
 #include <nlohmann/json.hpp>
 

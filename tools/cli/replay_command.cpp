@@ -8,8 +8,8 @@
 #include "cli/commands.hpp"
 #include "cli/run.hpp"
 #include "cli/run_folder.hpp"
-#include "checkpoints/checkpoint.hpp"
-#include "core/fnv1a.hpp"
+#include "thermodem/checkpoints/checkpoint.hpp"
+#include "thermodem/core/fnv1a.hpp"
 
 #include <unistd.h>
 

@@ -9,12 +9,12 @@
 #include "cli/run_stream.hpp"
 #include "cli/snapshots.hpp"
 #include "cli/timeseries.hpp"
-#include "probes/guards.hpp"
-#include "probes/probes.hpp"
-#include "checkpoints/sample_file.hpp"
-#include "setup/scenario_setup.hpp"
-#include "stepper/stepper.hpp"
-#include "virtual_tests/virtual_tests.hpp"
+#include "thermodem/probes/guards.hpp"
+#include "thermodem/probes/probes.hpp"
+#include "thermodem/checkpoints/sample_file.hpp"
+#include "thermodem/setup/scenario_setup.hpp"
+#include "thermodem/stepper/stepper.hpp"
+#include "thermodem/virtual_tests/virtual_tests.hpp"
 
 #include <algorithm>
 #include <chrono>

@@ -2,7 +2,7 @@
 #include "cli/commands.hpp"
 #include "cli/run.hpp"
 #include "default_scenario.hpp"
-#include "scenario/overrides.hpp"
+#include "thermodem/scenario/overrides.hpp"
 
 namespace thermodem {
 

@@ -2,8 +2,8 @@
 // and breaks.csv.
 #pragma once
 
-#include "engine/engine.hpp"
-#include "scenario/scenario.hpp"
+#include "thermodem/engine/engine.hpp"
+#include "thermodem/scenario/scenario.hpp"
 
 #include <filesystem>
 #include <nlohmann/json.hpp>

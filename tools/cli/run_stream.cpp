@@ -1,9 +1,9 @@
 #include "cli/run_stream.hpp"
 
-#include "checkpoints/atomic_write.hpp"
+#include "thermodem/checkpoints/atomic_write.hpp"
 
-#include "checkpoints/table_file.hpp"
-#include "core/fnv1a.hpp"
+#include "thermodem/checkpoints/table_file.hpp"
+#include "thermodem/core/fnv1a.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>

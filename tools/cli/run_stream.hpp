@@ -6,7 +6,7 @@
 // byte.
 #pragma once
 
-#include "checkpoints/checkpoint.hpp"
+#include "thermodem/checkpoints/checkpoint.hpp"
 
 #include <filesystem>
 #include <string>

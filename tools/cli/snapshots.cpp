@@ -2,7 +2,7 @@
 
 #include "cli/atomic_file.hpp"
 
-#include "bonds/bond_loop.hpp"
+#include "thermodem/bonds/bond_loop.hpp"
 
 #include <cmath>
 #include <cstdint>

@@ -15,7 +15,7 @@
 // `break_T_K`. `thermodem export` writes a checkpoint in the same form.
 #pragma once
 
-#include "engine/engine.hpp"
+#include "thermodem/engine/engine.hpp"
 
 #include <filesystem>
 #include <limits>

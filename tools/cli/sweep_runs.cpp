@@ -1,6 +1,6 @@
 #include "cli/sweep_runs.hpp"
 
-#include "checkpoints/checkpoint_fields.hpp"
+#include "thermodem/checkpoints/checkpoint_fields.hpp"
 #include "cli/atomic_file.hpp"
 
 #include <algorithm>

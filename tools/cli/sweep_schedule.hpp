@@ -7,7 +7,7 @@
 #include "cli/sweep_comm.hpp"
 #include "cli/sweep_progress.hpp"
 #include "cli/sweep_runs.hpp"
-#include "scenario/sweep.hpp"
+#include "thermodem/scenario/sweep.hpp"
 
 #include <nlohmann/json.hpp>
 

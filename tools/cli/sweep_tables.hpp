@@ -14,7 +14,7 @@
 #pragma once
 
 #include "cli/sweep_runs.hpp"
-#include "scenario/sweep.hpp"
+#include "thermodem/scenario/sweep.hpp"
 
 #include <nlohmann/json.hpp>
 

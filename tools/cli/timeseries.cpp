@@ -1,6 +1,6 @@
 #include "cli/timeseries.hpp"
 
-#include "virtual_tests/virtual_tests.hpp"
+#include "thermodem/virtual_tests/virtual_tests.hpp"
 
 #include <cmath>
 #include <limits>

@@ -6,8 +6,8 @@
 
 #include "cli/run_stream.hpp"
 #include "cli/snapshots.hpp"
-#include "engine/engine.hpp"
-#include "probes/probes.hpp"
+#include "thermodem/engine/engine.hpp"
+#include "thermodem/probes/probes.hpp"
 
 #include <string>
 
