@@ -19,7 +19,7 @@ std::string find_inconsistency(const Checkpoint& c) {
       return at("/elements/fixed", e) + " = " + std::to_string(s.elements.fixed[e]) + " is not a DofMask";
   }
   for (std::size_t b = 0; b < nb; ++b) {
-    const BondStore& B = s.bonds;
+    const BondState& B = s.bonds;
     if (!(B.i[b] < B.j[b] && B.j[b] < n))
       return "/bonds/i, j" + std::string("[") + std::to_string(b) + "] = (" + std::to_string(B.i[b]) +
              ", " + std::to_string(B.j[b]) + ") must satisfy i < j < N = " + std::to_string(n);

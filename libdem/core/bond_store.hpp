@@ -33,45 +33,55 @@ struct BondClasses {
   }
 };
 
-struct BondStore {
+// A bond's state: what a checkpoint holds and an engine's future depends on.
+struct BondState {
   std::vector<Index> i, j;            // end elements, i < j
   std::vector<std::uint8_t> type;     // BondType
   std::vector<std::uint8_t> material; // index into the material table
   std::vector<std::uint8_t> broken;   // 1 once broken; broken bonds carry nothing
 
-  // A bond's stiffness and expansion are not stored: the bond loop derives them, each
-  // iteration, from its free length, its ends' radii and its class (bond_constants() in
-  // bonds/bond_loop.hpp), which saves 32 bytes per bond and streams less. Its triad and length
-  // at bonding are kept (derive_bond_geometry()): deriving the triad took 7 of the beam law's
-  // 15 divisions and 2 of its 4 square roots, for 32 bytes; deriving the length needed both
-  // ends' reference positions, three arrays gathered at the j end, for 8 bytes.
-  BondClasses classes;                // derived from the materials; not state
-  QuatArray frame0;                   // lab axes -> beam triad at bonding; derived, not state
-  std::vector<double> l0;             // length at bonding, |x0_j - x0_i| [m]; derived, not state
-
-  // The bonds' forces are not stored either: the bond pass (bonds/bond_loop.hpp) keeps each
-  // block's results in a per-thread scratch and sums them into the elements at once. Whoever
-  // needs one bond's force evaluates it again (bond_result(), the same bits).
-
   std::size_t size() const { return i.size(); }
+};
+
+// What the engine derives from the bonds' state, its elements and its materials, once, when it
+// is built or restored (derive_bond_geometry(), bond_classes()): never in a checkpoint.
+//
+// A bond's stiffness and expansion are not kept either: the bond loop derives them, each
+// iteration, from its free length, its ends' radii and its class (bond_constants() in
+// bonds/bond_loop.hpp), which saves 32 bytes per bond and streams less. Its triad and length at
+// bonding are kept: deriving the triad took 7 of the beam law's 15 divisions and 2 of its 4
+// square roots, for 32 bytes; deriving the length needed both ends' reference positions, three
+// arrays gathered at the j end, for 8 bytes.
+struct BondGeometry {
+  BondClasses classes;                // from the materials and the interface rule
+  QuatArray frame0;                   // lab axes -> beam triad at bonding
+  std::vector<double> l0;             // length at bonding, |x0_j - x0_i| [m]
+};
+
+// The engine's bonds: their state and what is derived from it. The bonds' forces are not
+// stored: the bond pass (bonds/bond_loop.hpp) keeps each block's results in a per-thread
+// scratch and sums them into the elements at once. Whoever needs one bond's force evaluates it
+// again (bond_result(), the same bits).
+struct BondStore : BondState, BondGeometry {
+  const BondState& state() const { return *this; }
+  BondState& state() { return *this; }
 };
 
 // The bond arrays that are state, each described once, in the checkpoints' order (the engine's
 // size checks and memory count, both checkpoint encodings, the tests' comparisons).
 template <class F>
 void for_each_bond_state_array(F&& f) {
-  using S = BondStore;
+  using S = BondState;
   f(StoreArray<S, std::vector<Index>>{"i", &S::i, nullptr});
   f(StoreArray<S, std::vector<Index>>{"j", &S::j, nullptr});
   f(StoreArray<S, std::vector<std::uint8_t>>{"type", &S::type, nullptr});
   f(StoreArray<S, std::vector<std::uint8_t>>{"material", &S::material, nullptr});
   f(StoreArray<S, std::vector<std::uint8_t>>{"broken", &S::broken, nullptr});
 }
-// The per-bond arrays derived from the state (derive_bond_geometry()): not in a checkpoint,
-// emptied in Engine::state(), counted in the memory.
+// The per-bond arrays derived from the state (derive_bond_geometry()), counted in the memory.
 template <class F>
 void for_each_bond_derived_array(F&& f) {
-  using S = BondStore;
+  using S = BondGeometry;
   f(StoreArray<S, QuatArray>{"frame0", &S::frame0, nullptr});
   f(StoreArray<S, std::vector<double>>{"l0", &S::l0, "m"});
 }

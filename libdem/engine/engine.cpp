@@ -41,7 +41,7 @@ Engine::Engine(const SampleGeometry& sample, std::vector<Material> materials,
 
 Engine::Engine(EngineState st, int threads)
     : settings_(st.settings), materials_(std::move(st.materials)), el_(std::move(st.elements)),
-      bonds_(std::move(st.bonds)), break_log_(std::move(st.break_log)), breaking_(st.breaking),
+      bonds_{std::move(st.bonds), BondGeometry{}}, break_log_(std::move(st.break_log)), breaking_(st.breaking),
       faces_(std::move(st.faces)), box_min_(st.box_min), box_max_(st.box_max),
       temperature_K_(st.temperature_K), iteration_(st.iteration) {
   chosen_isa();  // a bad THERMODEM_ISA fails here, before any work
@@ -85,8 +85,7 @@ EngineState Engine::state() const {
   s.settings = settings_;
   s.materials = materials_;
   s.elements = el_;
-  s.bonds = bonds_;
-  for_each_bond_derived_array([&](const auto& a) { s.bonds.*a.member = {}; });  // not state
+  s.bonds = bonds_.state();
   s.faces = faces_;
   s.box_min = box_min_;
   s.box_max = box_max_;

@@ -41,7 +41,7 @@ struct EngineState {
   EngineSettings settings;  // time_step_s as in use
   std::vector<Material> materials;
   ElementStore elements;
-  BondStore bonds;
+  BondState bonds;                     // the bonds' geometry is derived again on restore
   std::array<std::vector<Index>, kFaceCount> faces;
   Vec3 box_min = Vec3::Zero(), box_max = Vec3::Zero();
   double temperature_K = 0;
