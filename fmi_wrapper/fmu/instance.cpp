@@ -61,16 +61,20 @@ Status Instance::set_debug_logging(bool on, std::size_t n, const char* const cat
   return Status::ok;
 }
 
-Status Instance::setup_experiment(double start_s, bool stop_defined, double stop_s) {
-  const char* fn = "fmi2SetupExperiment";
+Status Instance::set_experiment(const char* fn, double start_s, bool stop_defined, double stop_s) {
   if (!require_mode(fn, {Mode::instantiated})) return Status::error;
   if (!std::isfinite(start_s)) return error(fn, "startTime must be finite, got " + dem::shortest_text(start_s));
   if (stop_defined && !(stop_s >= start_s)) return error(fn, "stopTime " + dem::shortest_text(stop_s) + " before startTime");
   start_time_s_ = start_s;
   stop_defined_ = stop_defined;
   stop_time_s_ = stop_s;
-  experiment_set_ = true;
   return Status::ok;
+}
+
+Status Instance::setup_experiment(double start_s, bool stop_defined, double stop_s) {
+  const Status s = set_experiment("fmi2SetupExperiment", start_s, stop_defined, stop_s);
+  if (s == Status::ok) experiment_set_ = true;
+  return s;
 }
 
 Status Instance::enter_initialization(const char* fn) {
@@ -81,13 +85,8 @@ Status Instance::enter_initialization(const char* fn) {
 }
 
 Status Instance::enter_initialization(const char* fn, double start_s, bool stop_defined, double stop_s) {
-  if (!require_mode(fn, {Mode::instantiated})) return Status::error;
-  if (!std::isfinite(start_s)) return error(fn, "startTime must be finite, got " + dem::shortest_text(start_s));
-  if (stop_defined && !(stop_s >= start_s)) return error(fn, "stopTime " + dem::shortest_text(stop_s) + " before startTime");
-  start_time_s_ = start_s;
-  stop_defined_ = stop_defined;
-  stop_time_s_ = stop_s;
-  return enter_initialization(fn);
+  const Status s = set_experiment(fn, start_s, stop_defined, stop_s);
+  return s == Status::ok ? enter_initialization(fn) : s;
 }
 
 void Instance::build() {

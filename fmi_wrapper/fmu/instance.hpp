@@ -94,6 +94,9 @@ class Instance {
 
  private:
   bool require_mode(const char* fn, std::initializer_list<Mode> allowed);
+  // The experiment's start and stop times, checked (instantiated only; FMI 2's
+  // fmi2SetupExperiment, FMI 3's fmi3EnterInitializationMode).
+  Status set_experiment(const char* fn, double start_s, bool stop_defined, double stop_s);
   Status check_set(const char* fn, const Variable& v);
   // The stepper setting (stepper/stepper_settings.hpp) a parameter's value reference is, or null.
   static const dem::StepperSettingSpec* stepper_setting(std::uint32_t vr);

@@ -116,6 +116,13 @@ void misuse(const fs::path& file) {
   CHECK(in->set_real(sigma, 1.0) == kError);
   CHECK(logged(*in, "is an output"));
   CHECK(in->set_integer(vr_of(*fmu, "threads"), -1) == kError);
+  // Bad experiment times (fmi2SetupExperiment, fmi3EnterInitializationMode): refused, and the
+  // instance stays in Instantiated.
+  CHECK(in->enter_initialization(nan, 430.0) == kError);
+  CHECK(logged(*in, "startTime must be finite, got nan"));
+  CHECK(in->enter_initialization(10.0, 5.0) == kError);
+  CHECK(logged(*in, "stopTime 5 before startTime"));
+  CHECK(in->exit_initialization() == kError);
 
   // A scenario that does not exist: exit initialization fails, names the file, and the
   // instance is still usable once the parameter is fixed.
