@@ -1,4 +1,6 @@
 #include "cli/run.hpp"
+#include "cli/run_guards.hpp"
+#include "cli/run_start.hpp"
 
 #include "cli/atomic_file.hpp"
 #include "cli/checkpoint_files.hpp"
@@ -43,26 +45,6 @@ json vec3_json(const dem::Vec3& v) {
 }
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-dem::StageKind kind_of(const dem::Stage& s) {
-  if (std::holds_alternative<dem::DilatometryStage>(s)) return dem::StageKind::dilatometry;
-  if (std::holds_alternative<dem::TensileStage>(s)) return dem::StageKind::tensile;
-  if (std::holds_alternative<dem::RelaxStage>(s)) return dem::StageKind::relax;
-  return dem::StageKind::schedule;
-}
-
-// --checkpoint-at counts master time, which only schedule stages have.
-void check_checkpoint_options(const dem::Scenario& sc, const CheckpointOptions& ck) {
-  if (ck.at_master_times_s.empty()) return;
-  std::string kinds;
-  for (const dem::Stage& s : sc.stages) {
-    if (kind_of(s) == dem::StageKind::schedule) return;
-    kinds += (kinds.empty() ? "" : ", ") + std::string(dem::stage_kind_name(kind_of(s)));
-  }
-  throw std::invalid_argument("--checkpoint-at: master times [s] exist only in schedule stages, and scenario " + origin_of(sc) +
-                              " has none (its stages: " + kinds +
-                              "); use --checkpoint-every N (iterations) or --checkpoint-seconds M (wall time)");
-}
 
 // history.csv: the stepper's recorded inputs and outputs of every advance, in full precision
 // (17 digits: the text gives the bits back), one row per advance of every schedule stage.
@@ -116,140 +98,6 @@ class HistoryLog {
 
  private:
   RunStream stream_;
-};
-
-// Where a run starts: a fresh sample, a checkpoint to continue (resume) or to branch from.
-struct Start {
-  std::unique_ptr<dem::Engine> engine;
-  std::size_t stage_index = 0;
-  dem::StageState stage;                    // kind none: stage_index starts afresh
-  dem::StepperState stepper;                 // the last schedule stage's stepper (none ran: defaults)
-  json results;                              // {"sample": {...}, "stages": [...]}
-  std::string run_id;
-  std::string command;                       // run, resume, branch
-  const dem::Checkpoint* from = nullptr;     // the checkpoint continued or branched from
-  fs::path from_file;
-  fs::path source_dir;                       // the run folder of `from` (outputs to continue), if known
-  bool restore_timeseries = false, restore_history = false, restore_snapshots = false;
-};
-
-// The physics guards of a run (libdem/probes/guards.hpp, thresholds: the scenario's `guards:`).
-// Fatal faults stop the run (PhysicsFault: exit 1) and are looked for at every time-series
-// interval (iterations that are multiples of output.every_iterations), after every advance of
-// a schedule stage, at the end of every stage and before every checkpoint, so that no checkpoint
-// and no summary holds a state that failed them. Doubtful states are warnings: a line on stderr
-// and an object in the run's record (its checkpoints carry it to a resumed run), then in
-// summary.json's `warnings`: {stage, stage_type, iteration, quantity, value, threshold, message}.
-// A warning is recorded once per stage and quantity (the first time), so that a resumed run
-// reports what the uninterrupted one does.
-class Guards {
- public:
-  Guards(const dem::Scenario& sc, Progress& progress)
-      : sc_(sc), progress_(progress), every_(std::max<std::size_t>(sc.output.every_iterations, 1)) {}
-  // The run's record, where the warnings go (its "warnings", created with the first).
-  void record_in(json& results) { results_ = &results; }
-
-  // Stage k (of kind `name`) starts or resumes on `engine`.
-  void stage(std::size_t k, const char* name, const dem::Engine& engine) {
-    stage_ = k;
-    name_ = name;
-    // The loads' largest values over the scenario's stages (EnergyGuard): the temperatures
-    // they go through, the tensile tests' strains.
-    double T = sc_.initial_temperature_K, dT = 0, strain = 0;
-    auto reach = [&](double T_K) { dT = std::max(dT, std::fabs(T_K - engine.reference_temperature())); };
-    reach(T);
-    for (const dem::Stage& s : sc_.stages) {
-      if (const auto* d = std::get_if<dem::DilatometryStage>(&s)) reach(T += d->delta_T_K);
-      if (const auto* t = std::get_if<dem::TensileStage>(&s)) strain = std::max(strain, t->max_strain);
-      if (const auto* st = std::get_if<dem::ScheduleStage>(&s))
-        for (const dem::SchedulePoint& p : st->points) reach(T = p.T_K);
-    }
-    energy_.emplace(engine, dT, strain);
-  }
-  // After an iteration of a virtual-test stage: the checks at the time-series interval.
-  void after_iteration(const dem::Engine& engine) {
-    if (engine.iteration() % every_ == 0) check(engine);
-  }
-  // Every check: the fatal ones, then the kinetic energy against its bound.
-  void check(const dem::Engine& engine) {
-    check_fatal(engine);
-    if (!energy_) return;
-    if (const auto x = energy_->excess(engine, sc_.guards.kinetic_energy_factor))
-      warn(engine.iteration(), "kinetic_energy_J", x->kinetic_J, x->limit_J, x->message);
-  }
-  // The fatal checks only (before a checkpoint is written); throws PhysicsFault naming the stage.
-  void check_fatal(const dem::Engine& engine) {
-    try {
-      dem::check_state(engine, sc_.guards.escape_fraction);
-    } catch (const dem::PhysicsFault& e) {
-      progress_.finish();
-      throw dem::PhysicsFault("stage " + std::to_string(stage_) + " (" + name_ + "), " + e.what() +
-                              "; the run stopped" + (last_checkpoint_.empty() ? ", no checkpoint written of it"
-                                                                             : "; the last good checkpoint is " +
-                                                                                   last_checkpoint_.string()));
-    }
-  }
-  void checkpoint_written(const fs::path& file) { last_checkpoint_ = file; }
-
-  // The end of a dilatometry stage: its regression windows against the range it ran through,
-  // and its relaxation.
-  void dilatometry_end(const dem::Engine& engine, const dem::DilatometryStage& d, const dem::DilatometryResult& r) {
-    const double T_lo = std::min(r.T_start_K, r.T_end_K), T_hi = std::max(r.T_start_K, r.T_end_K);
-    // The ramp's temperatures are T_start + k dT (its last increment shorter): a window edge
-    // within one increment of the range's ends is inside it.
-    const double tol = d.dT_per_iteration_K;
-    for (const dem::AlphaFitResult& f : r.fits) {
-      const double lo = std::min(f.fit.from_K, f.fit.to_K), hi = std::max(f.fit.from_K, f.fit.to_K);
-      const std::string window = "regression " + f.fit.key + " over [" + num(lo) + ", " + num(hi) + "] K";
-      const std::string range = "the stage's temperature range [" + num(T_lo) + ", " + num(T_hi) + "] K";
-      if (f.points < 2) {
-        warn(engine.iteration(), "fits." + f.fit.key + ".points", static_cast<double>(f.points), 2,
-             window + " holds " + std::to_string(f.points) + " point" + (f.points == 1 ? "" : "s") + " of " + range +
-                 " (at least 2 needed): its alpha_M (" + num(f.alpha_M.mean()) + " 1/K) is not a measurement");
-        continue;
-      }
-      const double outside = std::max(0.0, T_lo - lo) + std::max(0.0, hi - T_hi);
-      if (outside > tol)
-        warn(engine.iteration(), "fits." + f.fit.key + ".outside_K", outside, tol,
-             window + " reaches " + num(outside) + " K outside " + range + ": the regression covers only [" +
-                 num(std::max(lo, T_lo)) + ", " + num(std::min(hi, T_hi)) + "] K (" + std::to_string(f.points) +
-                 " points)");
-    }
-    const double limit = sc_.guards.residual_force_ratio;
-    if (r.residual_force_ratio > limit)
-      warn(engine.iteration(), "residual_force_ratio", r.residual_force_ratio, limit,
-           "the relaxation ended with residual force ratio " + num(r.residual_force_ratio) + " above " +
-               "guards.residual_force_ratio " + num(limit) + " (" + std::to_string(d.relax_iterations) +
-               " relax_iterations): the sample is not at rest, its alpha_M is read off a moving state");
-  }
-
- private:
-  static std::string num(double v) {
-    char s[40];
-    std::snprintf(s, sizeof s, "%.6g", v);
-    return s;
-  }
-  void warn(std::uint64_t iteration, const std::string& quantity, double value, double threshold,
-            const std::string& message) {
-    json& list = (*results_)["warnings"];
-    if (!list.is_array()) list = json::array();
-    for (const json& w : list)
-      if (w["stage"] == stage_ && w["quantity"] == quantity) return;  // once per stage and quantity
-    list.push_back({{"stage", stage_}, {"stage_type", name_}, {"iteration", iteration}, {"quantity", quantity},
-                    {"value", value}, {"threshold", threshold}, {"message", message}});
-    progress_.finish();
-    std::fprintf(stderr, "thermodem: warning: stage %zu (%s), iteration %llu: %s\n", stage_, name_.c_str(),
-                 static_cast<unsigned long long>(iteration), message.c_str());
-  }
-
-  const dem::Scenario& sc_;
-  json* results_ = nullptr;
-  Progress& progress_;
-  std::size_t every_;
-  std::size_t stage_ = 0;
-  std::string name_ = "start";
-  std::optional<dem::EnergyGuard> energy_;
-  fs::path last_checkpoint_;
 };
 
 // What a run carries from stage to stage: options, outputs, checkpoints.
@@ -560,6 +408,28 @@ json sample_json(const dem::Scenario& sc, const dem::Engine& engine, const dem::
   return s;
 }
 
+}  // namespace
+
+dem::StageKind kind_of(const dem::Stage& s) {
+  if (std::holds_alternative<dem::DilatometryStage>(s)) return dem::StageKind::dilatometry;
+  if (std::holds_alternative<dem::TensileStage>(s)) return dem::StageKind::tensile;
+  if (std::holds_alternative<dem::RelaxStage>(s)) return dem::StageKind::relax;
+  return dem::StageKind::schedule;
+}
+
+// --checkpoint-at counts master time, which only schedule stages have.
+void check_checkpoint_options(const dem::Scenario& sc, const CheckpointOptions& ck) {
+  if (ck.at_master_times_s.empty()) return;
+  std::string kinds;
+  for (const dem::Stage& s : sc.stages) {
+    if (kind_of(s) == dem::StageKind::schedule) return;
+    kinds += (kinds.empty() ? "" : ", ") + std::string(dem::stage_kind_name(kind_of(s)));
+  }
+  throw std::invalid_argument("--checkpoint-at: master times [s] exist only in schedule stages, and scenario " + origin_of(sc) +
+                              " has none (its stages: " + kinds +
+                              "); use --checkpoint-every N (iterations) or --checkpoint-seconds M (wall time)");
+}
+
 // The references of a run whose stages start at T_start_K (bounds at the sample's inclusion
 // fraction, Selsing's pressure for the cooling the stages do).
 void set_references(const dem::Scenario& sc, double T_start_K, json& sample) {
@@ -643,7 +513,7 @@ json run_from(const dem::Scenario& sc, RunOptions opt, Start start, Clock::time_
   summary["critical_time_step_s"] = engine->critical().dt_s;
   summary["stages"] = run.results["stages"];
   summary["damage"] = bond_count ? static_cast<double>(engine->broken_bonds()) / static_cast<double>(bond_count) : 0.0;
-  summary["warnings"] = run.results.value("warnings", json::array());  // the guards' (Guards, above)
+  summary["warnings"] = run.results.value("warnings", json::array());  // the guards' (run_guards.hpp)
   write_file_atomically(out / "summary.json", summary.dump(2) + "\n");
 
   // What differs between two runs of the same physics: timings.json.
@@ -671,25 +541,6 @@ json run_from(const dem::Scenario& sc, RunOptions opt, Start start, Clock::time_
   }
   return summary;
 }
-
-// The run folder a checkpoint file belongs to: DIR for DIR/checkpoints/<name>.h5, else its
-// /meta/run_directory when that folder holds the same run; empty when not known.
-fs::path run_folder_of(const dem::Checkpoint& c, const fs::path& file) {
-  std::error_code ec;
-  const fs::path parent = fs::absolute(file, ec).parent_path();
-  if (parent.filename() == "checkpoints" && fs::is_directory(parent.parent_path(), ec)) return parent.parent_path();
-  const fs::path dir = c.meta.run_directory;
-  if (!dir.empty() && fs::is_directory(dir, ec))
-    if (const auto record = read_run_record(dir); record && (*record)["run_id"] == c.meta.run_id) return dir;
-  return {};
-}
-
-bool same_folder(const fs::path& a, const fs::path& b) {
-  std::error_code ec;
-  return !a.empty() && !b.empty() && fs::equivalent(a, b, ec);
-}
-
-}  // namespace
 
 nlohmann::json fabric_json(const dem::SampleFabric& f) {
   return {{"fabric_eigenvalues", f.all.eigenvalues},
@@ -747,156 +598,6 @@ json run_scenario(const dem::Scenario& sc, const RunOptions& opt) {
   set_references(sc, sc.initial_temperature_K, start.results["sample"]);
   start.run_id = new_run_id();
   start.command = "run";
-  return run_from(sc, opt, std::move(start), wall0);
-}
-
-dem::Scenario scenario_of(const dem::Checkpoint& c, const std::filesystem::path& file) {
-  const std::filesystem::path base =
-      c.meta.scenario_directory.empty() ? file.parent_path() : std::filesystem::path(c.meta.scenario_directory);
-  return dem::parse_scenario(c.scenario_text, file.string(), base);
-}
-
-bool same_physics(dem::Checkpoint a, dem::Checkpoint b) {
-  a.meta = {};
-  b.meta = {};
-  a.engine.settings.threads = b.engine.settings.threads = 0;
-  return dem::serialize_checkpoint(a) == dem::serialize_checkpoint(b);
-}
-
-namespace {
-
-// The run record of a checkpoint: its JSON, or a CheckpointError naming the file.
-json results_of(const dem::Checkpoint& c, const fs::path& file) {
-  try {
-    json j = json::parse(c.run.results);
-    if (j.is_object() && j.contains("sample") && j["sample"].is_object() && j.contains("stages") &&
-        j["stages"].is_array())
-      return j;
-  } catch (const json::exception&) {
-  }
-  throw dem::CheckpointError(file.string() + ": /run/results is not the record of a run (a JSON object with "
-                             "\"sample\" and \"stages\")");
-}
-
-// Prepares out_dir for a run continuing checkpoint `c` (in place, or elsewhere).
-void claim_for(const dem::Checkpoint& c, const fs::path& source, const RunOptions& opt, bool in_place) {
-  if (!in_place) {
-    claim_run_folder(opt.out_dir, opt.force);
-  } else {
-    const auto record = read_run_record(opt.out_dir);
-    if (record && (*record)["run_id"] != c.meta.run_id)
-      throw std::invalid_argument(opt.out_dir.string() + " holds run " + (*record)["run_id"].get<std::string>() +
-                                  ", not the checkpoint's run " + c.meta.run_id);
-    // Back to where the checkpoint was: the end of the run and the checkpoints past it go (a
-    // resume writes them again, the same).
-    std::error_code ec;
-    for (const char* f : {"summary.json", "timings.json", "breaks.csv", "timeseries.h5", "history.h5"})
-      fs::remove(opt.out_dir / f, ec);
-    fs::remove(opt.out_dir / "checkpoints" / "final.h5", ec);
-    for (const auto& [iteration, file] : numbered_checkpoints(opt.out_dir / "checkpoints"))
-      if (iteration > c.engine.iteration) fs::remove(file, ec);
-  }
-  remove_dead_temporaries(opt.out_dir);
-  // The killed run's temporary files (its pid is gone); a replay (no outputs restored) reads only.
-  if (!source.empty() && !in_place && opt.restore_outputs) remove_dead_temporaries(source);
-}
-
-}  // namespace
-
-json resume_scenario(const dem::Scenario& sc, const dem::Checkpoint& c, const fs::path& file, const RunOptions& opt_in) {
-  const auto wall0 = Clock::now();
-  RunOptions opt = opt_in;
-  if (opt.scenario_directory.empty()) opt.scenario_directory = c.meta.scenario_directory;
-  check_checkpoint_options(sc, opt.checkpoints);
-  const std::size_t n = sc.stages.size();
-  if (c.run.stage_index > n || (c.run.stage_index == n && c.stage.kind != dem::StageKind::none))
-    throw dem::CheckpointError(file.string() + ": /run/stage_index " + std::to_string(c.run.stage_index) +
-                               " is not a stage of its scenario (" + std::to_string(n) + " stages)");
-  if (c.stage.kind != dem::StageKind::none && c.stage.kind != kind_of(sc.stages[c.run.stage_index]))
-    throw dem::CheckpointError(file.string() + ": /stage/kind is " + dem::stage_kind_name(c.stage.kind) +
-                               " but stage " + std::to_string(c.run.stage_index) + " of its scenario is a " +
-                               dem::stage_kind_name(kind_of(sc.stages[c.run.stage_index])) + " stage");
-  const fs::path source = run_folder_of(c, file);
-  create_run_folder(opt.out_dir);
-  const bool in_place = same_folder(source, opt.out_dir);
-  const RunFolderLock lock(opt.out_dir);
-  claim_for(c, source, opt, in_place);
-
-  Start start;
-  start.engine = std::make_unique<dem::Engine>(c.engine, opt.threads > 0 ? opt.threads : 0);
-  start.stage_index = c.run.stage_index;
-  start.stage = c.stage;
-  start.stepper = c.stepper;
-  start.results = results_of(c, file);
-  start.run_id = c.meta.run_id.empty() ? new_run_id() : c.meta.run_id;
-  start.command = "resume";
-  start.from = &c;
-  start.from_file = file;
-  start.source_dir = source;
-  start.restore_timeseries = start.restore_history = start.restore_snapshots = opt.restore_outputs;
-  if (!opt.quiet) {
-    std::printf("%s: resumed from %s (run %s), iteration %llu, ", sc.name.c_str(), file.string().c_str(),
-                start.run_id.c_str(), static_cast<unsigned long long>(c.engine.iteration));
-    if (c.run.stage_index == n) std::printf("after the last stage");
-    else if (c.stage.kind == dem::StageKind::none) std::printf("at the start of stage %llu (%s)", static_cast<unsigned long long>(c.run.stage_index), dem::stage_kind_name(kind_of(sc.stages[c.run.stage_index])));
-    else std::printf("stage %llu (%s) at step %llu", static_cast<unsigned long long>(c.run.stage_index),
-                     dem::stage_kind_name(c.stage.kind), static_cast<unsigned long long>(c.stage.step));
-    if (c.stage.kind == dem::StageKind::schedule) std::printf(", master time %.6g s", c.stage.master_time_s);
-    std::printf("; %zu elements, %zu bonds, %zu broken%s\n", start.engine->elements().size(),
-                start.engine->bonds().size(), start.engine->broken_bonds(), in_place ? "; in place" : "");
-  }
-  return run_from(sc, opt, std::move(start), wall0);
-}
-
-json branch_scenario(const dem::Scenario& sc, const dem::Checkpoint& c, const fs::path& file, const RunOptions& opt_in) {
-  const auto wall0 = Clock::now();
-  RunOptions opt = opt_in;
-  if (opt.scenario_directory.empty()) opt.scenario_directory = c.meta.scenario_directory;
-  check_checkpoint_options(sc, opt.checkpoints);
-  const fs::path source = run_folder_of(c, file);
-  create_run_folder(opt.out_dir);
-  if (same_folder(source, opt.out_dir))
-    throw std::invalid_argument("--out " + opt.out_dir.string() + " is the folder of the run branched from; a branch "
-                                "is a run of its own: choose another --out");
-  const RunFolderLock lock(opt.out_dir);
-  claim_for(c, source, opt, false);
-
-  Start start;
-  start.engine = std::make_unique<dem::Engine>(c.engine, opt.threads > 0 ? opt.threads : 0);
-  start.stepper = c.stepper;  // the chain of the last schedule stage goes on (run_stage)
-  if (c.stage.kind == dem::StageKind::tensile) {  // from a test's middle: the faces freed, as its end would
-    start.engine->release_constraints();
-    start.engine->set_breaking(c.stage.breaking_before);
-  }
-  start.results = {{"sample", results_of(c, file)["sample"]}, {"stages", json::array()}};
-  set_references(sc, c.engine.temperature_K, start.results["sample"]);
-  start.run_id = new_run_id();
-  start.command = "branch";
-  start.from = &c;
-  start.from_file = file;
-  start.source_dir = source;
-  start.restore_history = true;  // the chain's records before the branch
-  if (!opt.quiet) {
-    const auto& st = std::get<dem::ScheduleStage>(sc.stages.front());
-    double lo = st.points.front().T_K, hi = lo;
-    for (const dem::SchedulePoint& p : st.points) lo = std::min(lo, p.T_K), hi = std::max(hi, p.T_K);
-    const dem::Scenario parent = scenario_of(c, file);
-    std::string where = c.run.stage_index >= parent.stages.size()
-                            ? "at the end of the run"
-                            : "stage " + std::to_string(c.run.stage_index) + " (" +
-                                  dem::stage_kind_name(kind_of(parent.stages[c.run.stage_index])) + ", " +
-                                  (c.stage.kind == dem::StageKind::none ? "at its start"
-                                                                         : "step " + std::to_string(c.stage.step)) +
-                                  ")";
-    std::printf("%s: branched from %s (run %s, %s, iteration %llu", sc.name.c_str(), file.string().c_str(),
-                c.meta.run_id.c_str(), where.c_str(), static_cast<unsigned long long>(c.engine.iteration));
-    if (c.stage.kind == dem::StageKind::schedule) std::printf(", master time %.6g s", c.stage.master_time_s);
-    std::printf(", T = %.2f K): new run %s, schedule %.6g -> %.6g s over T %.2f .. %.2f K%s; %zu elements, %zu bonds, "
-                "%zu broken\n",
-                c.engine.temperature_K, start.run_id.c_str(), st.t_begin(), st.t_end(), lo, hi,
-                c.stepper.history.records > 0 ? ", the stepper history continued" : "", start.engine->elements().size(),
-                start.engine->bonds().size(), start.engine->broken_bonds());
-  }
   return run_from(sc, opt, std::move(start), wall0);
 }
 

@@ -1,0 +1,102 @@
+#include "cli/run_guards.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <variant>
+
+namespace thermodem {
+namespace {
+
+std::string num(double v) {
+  char s[40];
+  std::snprintf(s, sizeof s, "%.6g", v);
+  return s;
+}
+
+}  // namespace
+
+Guards::Guards(const dem::Scenario& sc, Progress& progress)
+    : sc_(sc), progress_(progress), every_(std::max<std::size_t>(sc.output.every_iterations, 1)) {}
+
+void Guards::stage(std::size_t k, const char* name, const dem::Engine& engine) {
+  stage_ = k;
+  name_ = name;
+  // The loads' largest values over the scenario's stages (EnergyGuard): the temperatures they
+  // go through, the tensile tests' strains.
+  double T = sc_.initial_temperature_K, dT = 0, strain = 0;
+  auto reach = [&](double T_K) { dT = std::max(dT, std::fabs(T_K - engine.reference_temperature())); };
+  reach(T);
+  for (const dem::Stage& s : sc_.stages) {
+    if (const auto* d = std::get_if<dem::DilatometryStage>(&s)) reach(T += d->delta_T_K);
+    if (const auto* t = std::get_if<dem::TensileStage>(&s)) strain = std::max(strain, t->max_strain);
+    if (const auto* st = std::get_if<dem::ScheduleStage>(&s))
+      for (const dem::SchedulePoint& p : st->points) reach(T = p.T_K);
+  }
+  energy_.emplace(engine, dT, strain);
+}
+
+void Guards::check(const dem::Engine& engine) {
+  check_fatal(engine);
+  if (!energy_) return;
+  if (const auto x = energy_->excess(engine, sc_.guards.kinetic_energy_factor))
+    warn(engine.iteration(), "kinetic_energy_J", x->kinetic_J, x->limit_J, x->message);
+}
+
+void Guards::check_fatal(const dem::Engine& engine) {
+  try {
+    dem::check_state(engine, sc_.guards.escape_fraction);
+  } catch (const dem::PhysicsFault& e) {
+    progress_.finish();
+    throw dem::PhysicsFault("stage " + std::to_string(stage_) + " (" + name_ + "), " + e.what() +
+                            "; the run stopped" + (last_checkpoint_.empty() ? ", no checkpoint written of it"
+                                                                           : "; the last good checkpoint is " +
+                                                                                 last_checkpoint_.string()));
+  }
+}
+
+void Guards::dilatometry_end(const dem::Engine& engine, const dem::DilatometryStage& d,
+                             const dem::DilatometryResult& r) {
+  const double T_lo = std::min(r.T_start_K, r.T_end_K), T_hi = std::max(r.T_start_K, r.T_end_K);
+  // The ramp's temperatures are T_start + k dT (its last increment shorter): a window edge
+  // within one increment of the range's ends is inside it.
+  const double tol = d.dT_per_iteration_K;
+  for (const dem::AlphaFitResult& f : r.fits) {
+    const double lo = std::min(f.fit.from_K, f.fit.to_K), hi = std::max(f.fit.from_K, f.fit.to_K);
+    const std::string window = "regression " + f.fit.key + " over [" + num(lo) + ", " + num(hi) + "] K";
+    const std::string range = "the stage's temperature range [" + num(T_lo) + ", " + num(T_hi) + "] K";
+    if (f.points < 2) {
+      warn(engine.iteration(), "fits." + f.fit.key + ".points", static_cast<double>(f.points), 2,
+           window + " holds " + std::to_string(f.points) + " point" + (f.points == 1 ? "" : "s") + " of " + range +
+               " (at least 2 needed): its alpha_M (" + num(f.alpha_M.mean()) + " 1/K) is not a measurement");
+      continue;
+    }
+    const double outside = std::max(0.0, T_lo - lo) + std::max(0.0, hi - T_hi);
+    if (outside > tol)
+      warn(engine.iteration(), "fits." + f.fit.key + ".outside_K", outside, tol,
+           window + " reaches " + num(outside) + " K outside " + range + ": the regression covers only [" +
+               num(std::max(lo, T_lo)) + ", " + num(std::min(hi, T_hi)) + "] K (" + std::to_string(f.points) +
+               " points)");
+  }
+  const double limit = sc_.guards.residual_force_ratio;
+  if (r.residual_force_ratio > limit)
+    warn(engine.iteration(), "residual_force_ratio", r.residual_force_ratio, limit,
+         "the relaxation ended with residual force ratio " + num(r.residual_force_ratio) + " above " +
+             "guards.residual_force_ratio " + num(limit) + " (" + std::to_string(d.relax_iterations) +
+             " relax_iterations): the sample is not at rest, its alpha_M is read off a moving state");
+}
+
+void Guards::warn(std::uint64_t iteration, const std::string& quantity, double value, double threshold,
+                  const std::string& message) {
+  nlohmann::json& list = (*results_)["warnings"];
+  if (!list.is_array()) list = nlohmann::json::array();
+  for (const nlohmann::json& w : list)
+    if (w["stage"] == stage_ && w["quantity"] == quantity) return;  // once per stage and quantity
+  list.push_back({{"stage", stage_}, {"stage_type", name_}, {"iteration", iteration}, {"quantity", quantity},
+                  {"value", value}, {"threshold", threshold}, {"message", message}});
+  progress_.finish();
+  std::fprintf(stderr, "thermodem: warning: stage %zu (%s), iteration %llu: %s\n", stage_, name_.c_str(),
+               static_cast<unsigned long long>(iteration), message.c_str());
+}
+
+}  // namespace thermodem

@@ -1,0 +1,63 @@
+// The physics guards of `thermodem run`, `resume` and `branch` (libdem/probes/guards.hpp,
+// thresholds: the scenario's `guards:`).
+#pragma once
+
+#include "cli/progress.hpp"
+#include "thermodem/probes/guards.hpp"
+#include "thermodem/scenario/scenario.hpp"
+#include "thermodem/virtual_tests/virtual_tests.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+namespace thermodem {
+
+// Fatal faults stop the run (PhysicsFault: exit 1) and are looked for at every time-series
+// interval (iterations that are multiples of output.every_iterations), after every advance of
+// a schedule stage, at the end of every stage and before every checkpoint, so that no checkpoint
+// and no summary holds a state that failed them. Doubtful states are warnings: a line on stderr
+// and an object in the run's record (its checkpoints carry it to a resumed run), then in
+// summary.json's `warnings`: {stage, stage_type, iteration, quantity, value, threshold, message}.
+// A warning is recorded once per stage and quantity (the first time), so that a resumed run
+// reports what the uninterrupted one does.
+class Guards {
+ public:
+  Guards(const dem::Scenario& sc, Progress& progress);
+  // The run's record, where the warnings go (its "warnings", created with the first).
+  void record_in(nlohmann::json& results) { results_ = &results; }
+
+  // Stage k (of kind `name`) starts or resumes on `engine`.
+  void stage(std::size_t k, const char* name, const dem::Engine& engine);
+  // After an iteration of a virtual-test stage: the checks at the time-series interval.
+  void after_iteration(const dem::Engine& engine) {
+    if (engine.iteration() % every_ == 0) check(engine);
+  }
+  // Every check: the fatal ones, then the kinetic energy against its bound.
+  void check(const dem::Engine& engine);
+  // The fatal checks only (before a checkpoint is written); throws PhysicsFault naming the stage.
+  void check_fatal(const dem::Engine& engine);
+  void checkpoint_written(const std::filesystem::path& file) { last_checkpoint_ = file; }
+
+  // The end of a dilatometry stage: its regression windows against the range it ran through,
+  // and its relaxation.
+  void dilatometry_end(const dem::Engine& engine, const dem::DilatometryStage& d, const dem::DilatometryResult& r);
+
+ private:
+  void warn(std::uint64_t iteration, const std::string& quantity, double value, double threshold,
+            const std::string& message);
+
+  const dem::Scenario& sc_;
+  nlohmann::json* results_ = nullptr;
+  Progress& progress_;
+  std::size_t every_;
+  std::size_t stage_ = 0;
+  std::string name_ = "start";
+  std::optional<dem::EnergyGuard> energy_;
+  std::filesystem::path last_checkpoint_;
+};
+
+}  // namespace thermodem

@@ -1,0 +1,47 @@
+// Where a run starts, and the one function that runs from there: a fresh run (run.cpp), a
+// resumed one and a branch (resume_branch.cpp) differ only in their Start.
+#pragma once
+
+#include "cli/run.hpp"
+#include "thermodem/engine/engine.hpp"
+#include "thermodem/virtual_tests/stage_state.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+namespace thermodem {
+
+// Where a run starts: a fresh sample, a checkpoint to continue (resume) or to branch from.
+struct Start {
+  std::unique_ptr<dem::Engine> engine;
+  std::size_t stage_index = 0;
+  dem::StageState stage;                    // kind none: stage_index starts afresh
+  dem::StepperState stepper;                 // the last schedule stage's stepper (none ran: defaults)
+  nlohmann::json results;                              // {"sample": {...}, "stages": [...]}
+  std::string run_id;
+  std::string command;                       // run, resume, branch
+  const dem::Checkpoint* from = nullptr;     // the checkpoint continued or branched from
+  std::filesystem::path from_file;
+  std::filesystem::path source_dir;                       // the run folder of `from` (outputs to continue), if known
+  bool restore_timeseries = false, restore_history = false, restore_snapshots = false;
+};
+
+// Runs the scenario's stages from `start` into opt.out_dir (its outputs, checkpoints, summary);
+// wall0: when the command started (the summary's wall time).
+nlohmann::json run_from(const dem::Scenario& sc, RunOptions opt, Start start,
+                        std::chrono::steady_clock::time_point wall0);
+
+// The kind of a scenario stage.
+dem::StageKind kind_of(const dem::Stage& s);
+// --checkpoint-at counts master time, which only schedule stages have: throws
+// std::invalid_argument when it is given to a scenario without one.
+void check_checkpoint_options(const dem::Scenario& sc, const CheckpointOptions& ck);
+// The references of a run whose stages start at T_start_K (bounds at the sample's inclusion
+// fraction, Selsing's pressure for the cooling the stages do), into its "sample" record.
+void set_references(const dem::Scenario& sc, double T_start_K, nlohmann::json& sample);
+
+}  // namespace thermodem
