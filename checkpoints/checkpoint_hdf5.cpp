@@ -1,7 +1,7 @@
 // The HDF5 encoding of a checkpoint, writing side (FORMAT.md, "Checkpoint"): a visitor of
 // checkpoint_fields::visit that turns each field into a dataset.
-#include "thermodem/checkpoints/checkpoint.hpp"
 #include "thermodem/checkpoints/atomic_write.hpp"
+#include "thermodem/checkpoints/checkpoint.hpp"
 #include "thermodem/checkpoints/checkpoint_fields.hpp"
 #include "thermodem/checkpoints/checkpoint_testing.hpp"
 #include "thermodem/checkpoints/hdf5_support.hpp"

@@ -2,8 +2,8 @@
 // their types, modes and ranges (the stepper settings' from stepper/stepper_settings.hpp).
 #include "fmu/instance.hpp"
 
-#include "thermodem/core/number_text.hpp"
 #include "fmu/outputs.hpp"
+#include "thermodem/core/number_text.hpp"
 
 #include <algorithm>
 #include <cmath>

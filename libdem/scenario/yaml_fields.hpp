@@ -2,9 +2,9 @@
 // failure throws ScenarioError "<origin>: <dotted.key.path> <what was wrong> (line N)".
 #pragma once
 
+#include "thermodem/core/number_text.hpp"
 #include "thermodem/scenario/scenario.hpp"
 #include "thermodem/scenario/scenario_keys.hpp"
-#include "thermodem/core/number_text.hpp"
 
 #include <yaml-cpp/yaml.h>
 

@@ -1,9 +1,9 @@
 // The one atomic write (checkpoints/atomic_write.hpp): the target is the whole new file or the
 // old one, never a part, and no temporary file is left behind, whatever fails.
-#include "thermodem/checkpoints/atomic_write.hpp"
-#include "thermodem/checkpoints/sample_file.hpp"
 #include "support/cli.hpp"
 #include "support/lattice.hpp"
+#include "thermodem/checkpoints/atomic_write.hpp"
+#include "thermodem/checkpoints/sample_file.hpp"
 
 #include <catch2/catch.hpp>
 

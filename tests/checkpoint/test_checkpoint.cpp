@@ -1,5 +1,6 @@
 // Checkpoints (DESIGN §4): bit-exact round trips through HDF5 files and Boost buffers, restarts
 // that continue bit for bit, atomic writes, and CheckpointError for every damaged input.
+#include "support/lattice.hpp"
 #include "thermodem/builder/sample_builder.hpp"
 #include "thermodem/checkpoints/atomic_write.hpp"
 #include "thermodem/checkpoints/checkpoint.hpp"
@@ -8,7 +9,6 @@
 #include "thermodem/checkpoints/sample_file.hpp"
 #include "thermodem/core/fnv1a.hpp"
 #include "thermodem/stepper/stepper.hpp"
-#include "support/lattice.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -3,8 +3,8 @@
 // engine, end with the bits of an uninterrupted stage: results and engine state, in a
 // dilatometry with breaks and CTE regressions, a destructive tensile test (before the peak,
 // after the drop, in the hold), a relaxation and a schedule through the Stepper.
-#include "thermodem/checkpoints/checkpoint.hpp"
 #include "support/lattice.hpp"
+#include "thermodem/checkpoints/checkpoint.hpp"
 #include "thermodem/virtual_tests/virtual_tests.hpp"
 
 #include <catch2/catch.hpp>

@@ -2,8 +2,8 @@
 // sigma_M_f) on one 300-element sample: the written material, checked again by `--check`,
 // meets each target within the search's own tolerance; a target the packing cannot reach is a
 // failure with the reason, and no material file.
-#include "thermodem/scenario/scenario.hpp"
 #include "support/cli.hpp"
+#include "thermodem/scenario/scenario.hpp"
 
 #include <catch2/catch.hpp>
 

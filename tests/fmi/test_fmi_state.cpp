@@ -2,8 +2,8 @@
 // damaged bytes; and modelDescription.xml checked against the rules of the standard.
 #include "fmi/fmi_support.hpp"
 #include "master/fmu_archive.hpp"
-#include "thermodem/stepper/stepper_settings.hpp"
 #include "support/cli.hpp"
+#include "thermodem/stepper/stepper_settings.hpp"
 
 #include <pugixml.hpp>
 

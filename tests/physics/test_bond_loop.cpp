@@ -1,12 +1,12 @@
 // The vectorised bond loop against the one-beam evaluator, bit for bit: every instruction set,
 // one and two threads, intact and broken bonds, small twists (polynomial) and large ones (the
 // exact fallback).
+#include "support/bits.hpp"
+#include "support/lattice.hpp"
 #include "thermodem/bonds/bond_loop.hpp"
 #include "thermodem/bonds/cohesive_beam.hpp"
 #include "thermodem/engine/engine.hpp"
 #include "thermodem/integrator/integrator.hpp"
-#include "support/bits.hpp"
-#include "support/lattice.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,7 +1,7 @@
 // Brittle failure (section 4.5): equivalent stress, the hydrostatic criterion and the
 // breaking of exactly the bonds on the tensile side of the crack plane.
-#include "thermodem/engine/engine.hpp"
 #include "support/lattice.hpp"
+#include "thermodem/engine/engine.hpp"
 
 #include <catch2/catch.hpp>
 

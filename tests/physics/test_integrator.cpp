@@ -1,8 +1,8 @@
 // Time integration: a free spinning element, energy without drift, thread independence,
 // the critical time step, Tchamwa-Wielgosz damping.
-#include "thermodem/engine/engine.hpp"
 #include "support/bits.hpp"
 #include "support/lattice.hpp"
+#include "thermodem/engine/engine.hpp"
 
 #include <catch2/catch.hpp>
 

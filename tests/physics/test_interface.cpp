@@ -1,7 +1,7 @@
 // Bonds between the phases: matrix properties (the paper) or a series of two half-beams.
+#include "support/lattice.hpp"
 #include "thermodem/bonds/bond_loop.hpp"
 #include "thermodem/engine/engine.hpp"
-#include "support/lattice.hpp"
 
 #include <catch2/catch.hpp>
 

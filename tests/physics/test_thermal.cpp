@@ -1,8 +1,8 @@
 // Free thermal expansion by the free-length update (eq. 16-17): a free sample grows by
 // alpha dT L with no residual force once relaxed.
+#include "support/lattice.hpp"
 #include "thermodem/bonds/bond_loop.hpp"
 #include "thermodem/probes/probes.hpp"
-#include "support/lattice.hpp"
 #include "thermodem/virtual_tests/virtual_tests.hpp"
 
 #include <catch2/catch.hpp>

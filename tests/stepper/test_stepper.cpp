@@ -1,9 +1,9 @@
 // The stepper: the ramp goes on across advances (a schedule cut into master steps of whole
 // increments gives the direct ramp's bits, any cut its iterations), relaxation on the
 // outputs, inputs checked, every advance recorded.
+#include "support/lattice.hpp"
 #include "thermodem/core/temperature_ramp.hpp"
 #include "thermodem/stepper/stepper.hpp"
-#include "support/lattice.hpp"
 #include "thermodem/virtual_tests/virtual_tests.hpp"
 
 #include <catch2/catch.hpp>

@@ -2,9 +2,9 @@
 // the clipped-sphere volume against closed forms, phases from element centres.
 #include <catch2/catch.hpp>
 
+#include "support/lattice.hpp"
 #include "thermodem/builder/inclusions.hpp"
 #include "thermodem/builder/sample_builder.hpp"
-#include "support/lattice.hpp"
 
 #include <chrono>
 #include <cmath>

@@ -3,9 +3,9 @@
 // x bonds change length (by eps * a), none turns, so each carries the axial force of eq. (16),
 // F = E_mu S eps with S = pi r_b^2, r_b = R_mu (r_i + r_j) / 2 = R_mu a / 2; each of the n^2
 // chains along x ends in one element of each x face.
+#include "support/lattice.hpp"
 #include "thermodem/engine/engine.hpp"
 #include "thermodem/probes/probes.hpp"
-#include "support/lattice.hpp"
 #include "thermodem/virtual_tests/virtual_tests.hpp"
 
 #include <catch2/catch.hpp>

@@ -4,11 +4,11 @@
 // (a top-level `material:`) through read_material_file; any other as a scenario through
 // read_scenario. The files are found when the test runs, so a new file is covered without a line
 // here; the sweep files' runs are also listed by ctest's `sweep_file.*` (`sweep --dry-run`).
+#include "support/cli.hpp"
 #include "thermodem/builder/sample_builder.hpp"
 #include "thermodem/checkpoints/sample_file.hpp"
 #include "thermodem/scenario/scenario.hpp"
 #include "thermodem/scenario/sweep.hpp"
-#include "support/cli.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -1,13 +1,13 @@
 // `thermodem bench`: packing time, iterations and bond-updates per second, thread determinism.
 #include "cli/commands.hpp"
 
-#include "thermodem/core/fnv1a.hpp"
 #include "cli/run.hpp"
 #include "thermodem/analysis/fabric.hpp"
 #include "thermodem/bonds/bond_loop.hpp"
-#include "thermodem/engine/engine.hpp"
 #include "thermodem/checkpoints/checkpoint.hpp"
 #include "thermodem/checkpoints/sample_file.hpp"
+#include "thermodem/core/fnv1a.hpp"
+#include "thermodem/engine/engine.hpp"
 #include "thermodem/stepper/stepper.hpp"
 
 #include <nlohmann/json.hpp>

@@ -3,14 +3,14 @@
 // timeseries.csv/.h5, history.csv/.h5, breaks.csv, snapshots).
 #pragma once
 
-#include "thermodem/checkpoints/checkpoint.hpp"
 #include "cli/progress.hpp"
+#include "thermodem/analysis/fabric.hpp"
+#include "thermodem/checkpoints/checkpoint.hpp"
 #include "thermodem/scenario/scenario.hpp"
 
 #include <filesystem>
 #include <optional>
 #include <vector>
-#include "thermodem/analysis/fabric.hpp"
 
 #include <nlohmann/json.hpp>
 #include <CLI/CLI.hpp>

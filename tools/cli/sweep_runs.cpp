@@ -1,7 +1,7 @@
 #include "cli/sweep_runs.hpp"
 
-#include "thermodem/checkpoints/checkpoint_fields.hpp"
 #include "cli/atomic_file.hpp"
+#include "thermodem/checkpoints/checkpoint_fields.hpp"
 
 #include <algorithm>
 #include <csignal>

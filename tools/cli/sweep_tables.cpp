@@ -1,7 +1,7 @@
 #include "cli/sweep_tables.hpp"
 
-#include "thermodem/checkpoints/table_file.hpp"
 #include "cli/atomic_file.hpp"
+#include "thermodem/checkpoints/table_file.hpp"
 
 #include <charconv>
 #include <cmath>

@@ -2,14 +2,14 @@
 // the driver's run() and bounds. The engine is built as `thermodem run` and the FMU build it
 // (libdem/setup), outputs() takes its names, units and values from the FMU's variable table
 // (fmi_wrapper/fmu/outputs.hpp), and the arrays are numpy views of the engine's own memory.
-#include "thermodem/checkpoints/checkpoint.hpp"
-#include "thermodem/checkpoints/sample_file.hpp"
 #include "cli/bounds_table.hpp"
 #include "cli/checkpoint_files.hpp"
 #include "cli/run.hpp"
 #include "cli/snapshots.hpp"
 #include "fmu/outputs.hpp"
 #include "fmu/variables.hpp"
+#include "thermodem/checkpoints/checkpoint.hpp"
+#include "thermodem/checkpoints/sample_file.hpp"
 #include "thermodem/scenario/scenario.hpp"
 #include "thermodem/setup/scenario_setup.hpp"
 #include "thermodem/stepper/stepper.hpp"
