@@ -95,6 +95,23 @@ EOF
 grep -qx "$work/png_selsing/selsing_resolution.png" "$work/plot_selsing.out" ||
   fail "selsing_resolution.png not printed: $(cat "$work/plot_selsing.out")"
 [ "$(ls "$work/png_selsing")" = selsing_resolution.png ] || fail "$(ls "$work/png_selsing") in $work/png_selsing"
+# The calibration convergence (scenarios/paper/fig10_11_calibration.yaml's study) on two runs of
+# 200 and 300 elements: fig11_calibration.png, and fig10_tensile.png from the run whose
+# timeseries.csv is there (every run's here).
+cat > "$work/calibration.yaml" <<EOF
+scenario: $src/scenarios/paper/tensile_glass.yaml
+set: {sample.build.box_side_m: 5.972e-4}
+vary:
+  sample.build.elements: [200, 300]
+EOF
+"$bin" sweep "$work/calibration.yaml" --out "$work/calibration" --jobs 2 --checkpoint-seconds 0 > "$work/calibration.log" 2>&1 ||
+  { cat "$work/calibration.log"; fail "the calibration sweep failed"; }
+"$py" "$plot" "$work/calibration" --out "$work/png_calibration" > "$work/plot_calibration.out" 2>&1 ||
+  { cat "$work/plot_calibration.out"; fail "plot_paper.py failed on the calibration sweep"; }
+for name in fig11_calibration fig10_tensile; do
+  grep -qx "$work/png_calibration/$name.png" "$work/plot_calibration.out" ||
+    fail "$name.png not printed: $(cat "$work/plot_calibration.out")"
+done
 # tools/paper_tables.py on both sweeps: the Figure 14 row at 30 % holds that run's E_M of
 # results.csv (one seed: the mean is the run's value) and its place against the bounds.
 "$py" "$src/tools/paper_tables.py" "$work/study" "$work/selsing" > "$work/tables.md" 2> "$work/tables.err" ||
@@ -134,4 +151,4 @@ E = [float([r for r in csv.DictReader(open(f, newline='')) if r['seed [1]'] == '
 print(f'| series | undamaged | 1 | {E[0] * 1e-9:.2f} / {E[1] * 1e-9:.2f} | {(E[1] / E[0] - 1) * 100:+.2f} % |')
 " "$work/res/results.csv" "$work/res_half/results.csv")
 grep -qF -- "$want" "$work/rate.md" || fail "paper_tables.py --rate-check: no row with '$want' in $(cat "$work/rate.md")"
-echo "plot_paper.py: 3 figures from the 4-run sweep, the Selsing figure from 2 runs; 4 bad inputs refused with exit 2; the rate check pairs the halved run with its seed"
+echo "plot_paper.py: 3 figures from the 4-run sweep, the Selsing figure from 2 runs, Figures 10 and 11 from 2 runs; 4 bad inputs refused with exit 2; the rate check pairs the halved run with its seed"
