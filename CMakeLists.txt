@@ -73,9 +73,6 @@ endif()
 option(THERMODEM_FMU "Build the FMUs and the FMU importer (thermodem cosim); needs libzip and pugixml" ON)
 option(THERMODEM_TESTS "Build the Catch2 tests and register them with ctest" ON)
 
-# One direction: the engine and the scenario reader (libdem/) <- checkpoints and sample files
-# (checkpoints/) <- the scenario setup (libdem/setup/) <- the driver (tools/) and the FMU
-# (fmi_wrapper/fmu/); the FMU importer (fmi_wrapper/master/) stands apart (ARCHITECTURE.md).
 # The installed headers' layout, in the build tree too: build/include/thermodem/<folder> links
 # to libdem/<folder> and to checkpoints/, so the sources include "thermodem/core/types.hpp" as a
 # program built on the installed package does, and no folder name of ours ("core/", "setup/")
@@ -92,6 +89,10 @@ foreach(folder ${engine_folders} checkpoints)
     file(CREATE_LINK ${source} ${THERMODEM_INCLUDE_DIR}/thermodem/${folder} SYMBOLIC)
   endif()
 endforeach()
+
+# One direction: the engine and the scenario reader (libdem/) <- checkpoints and sample files
+# (checkpoints/) <- the scenario setup (libdem/setup/) <- the driver (tools/) and the FMU
+# (fmi_wrapper/fmu/); the FMU importer (fmi_wrapper/master/) stands apart (ARCHITECTURE.md).
 add_subdirectory(libdem)
 add_subdirectory(checkpoints)
 add_subdirectory(libdem/setup)
