@@ -1,0 +1,27 @@
+# run interface_bonds=matrix_sigma_f_mu_Pa=inf_volume_fraction=0.45_seed=1 of a thermodem sweep: the base scenario with sample.build.elements=100000, stages[0].dilatometry.dT_per_iteration_K=0.0232, stages[0].dilatometry.relax_iterations=4310, stages[1].tensile.displacement_per_iteration_m=0.93e-11, stages[0].dilatometry.dT_per_iteration_K=0.0116, stages[1].tensile.displacement_per_iteration_m=0.465e-11, materials.interface_bonds=matrix, materials.matrix.sigma_f_mu_Pa=inf, sample.inclusions.volume_fraction=0.45, seed=1
+# with overrides applied
+name: paper_two_phase
+seed: 1
+sample:
+  build: {elements: 100000, box_side_m: 2.2e-3}
+  inclusions: {volume_fraction: 0.45, mean_radius_m: 250.0e-6, radius_spread: 0.10}
+materials:
+  matrix: {file: ../../inputs/glass-775f0f9a00844fd9.yaml, sigma_f_mu_Pa: inf}
+  inclusion: {file: ../../inputs/alumina-0a1bdb69b28ec902.yaml, sigma_f_mu_Pa: inf}
+  interface_bonds: matrix
+reference:
+  matrix: {E_Pa: 72.0e9, nu: 0.23, alpha_per_K: 11.6e-6}
+  inclusion: {E_Pa: 340.0e9, nu: 0.24, alpha_per_K: 7.6e-6}
+integrator: {local_damping: 0.3}
+temperature: {initial_K: 723.15}
+stages:
+  - dilatometry:
+      delta_T_K: -430
+      dT_per_iteration_K: 0.0116
+      relax_iterations: 4310
+      fits:
+        - {key: alpha_M_fit_per_K, from_K: 723.15, to_K: 293.15}
+        - {key: alpha_M_undamaged_per_K, from_K: 723.15, to_K: 573.15}
+        - {key: alpha_M_damaged_per_K, from_K: 573.15, to_K: 293.15}
+  - tensile: {displacement_per_iteration_m: 0.465e-11, max_strain: 1.0e-4, frozen: true}
+output: {every_iterations: 100}
