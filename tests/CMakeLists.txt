@@ -46,6 +46,10 @@ include(${PROJECT_SOURCE_DIR}/tools/sanitizers/sanitizer_env.cmake)
 if(THERMODEM_SANITIZE)
   target_compile_definitions(thermodem_tests PRIVATE THERMODEM_SANITIZED=1)
 endif()
+# Coverage builds (tools/coverage.sh): every binary holds the paths of its gcov data files.
+if(THERMODEM_COVERAGE)
+  target_compile_definitions(thermodem_tests PRIVATE THERMODEM_COVERAGE_BUILD=1)
+endif()
 
 # ctest runs two tests at once (one per core); each runs its engine on one thread unless the
 # test itself asks for more (the thread-determinism tests), so the cores are not oversubscribed.

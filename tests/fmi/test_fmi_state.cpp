@@ -466,8 +466,9 @@ TEST_CASE("FMU unzipped outside the build tree runs its bundled scenario and lin
     REQUIRE(in->terminate() == kOK);
 
     // No path into the build or source tree inside the binary (a sanitizer build has them: its
-    // debug information and ASan's descriptions of globals name the source files).
-#ifndef THERMODEM_SANITIZED
+    // debug information and ASan's descriptions of globals name the source files; so has a
+    // coverage build: the paths of its .gcda files).
+#if !defined(THERMODEM_SANITIZED) && !defined(THERMODEM_COVERAGE_BUILD)
     const std::string so = dem::testing::slurp(fmu->binary());
     CHECK(so.find(THERMODEM_BUILD_DIR) == std::string::npos);
     CHECK(so.find(THERMODEM_SOURCE_DIR "/") == std::string::npos);
