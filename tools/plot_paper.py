@@ -369,6 +369,12 @@ def plot_fig16(sweep, writer, fraction):
 GLASS_TARGETS = {"nu_M": 0.23, "E_M": 72e9, "sigma_f_M": 50e6}
 
 
+def glass_target(ax, key, scale):
+    """The paper's value of GLASS_TARGETS[key] (times scale) as a dashed line on ax."""
+    ax.axhline(GLASS_TARGETS[key] * scale, color="0.4", ls="--", lw=1,
+               label="the paper's glass (72 GPa, 0.23, 50 MPa)")
+
+
 def plot_calibration(sweep, writer):
     """Figure 11: E_M, nu_M (the frozen tensile test, stage 0) and sigma_M_f against the elements."""
     figure = "Figure 11"
@@ -383,8 +389,7 @@ def plot_calibration(sweep, writer):
     fig.subplots_adjust(wspace=0.32)
     order = np.argsort(x[done])
     for ax, (key, scale, ylabel, title, target) in zip(axes, panels):
-        ax.axhline(GLASS_TARGETS[target] * scale, color="0.4", ls="--", lw=1,
-                   label="the paper's glass (72 GPa, 0.23, 50 MPa)")
+        glass_target(ax, target, scale)
         mean, sd = sweep.stat(key, figure)
         ax.errorbar(x[done][order], mean[done][order] * scale, yerr=sd[done][order] * scale, color="C0",
                     marker="o", capsize=3, label="mean ± sd over seeds")
@@ -445,8 +450,7 @@ def plot_tensile_curves(sweep, writer):
         axes[2].plot([at * PPM], [peak * 1e-6], marker="v", color="k", ls="none",
                      label=f"failure: σ_M_f = {peak * 1e-6:.1f} MPa")
     for ax, key, scale in ((axes[0], "nu_M", 1.0), (axes[1], "E_M", GPA), (axes[2], "sigma_f_M", 1e-6)):
-        ax.axhline(GLASS_TARGETS[key] * scale, color="0.4", ls="--", lw=1,
-                   label="the paper's glass (72 GPa, 0.23, 50 MPa)")
+        glass_target(ax, key, scale)
     for ax, ylabel, title in zip(axes, ("ν_M [1]", "E_M (secant) [GPa]", "σ_M,xx [MPa]"),
                                  ("(a) Poisson's ratio", "(b) Young's modulus", "(c) tensile stress")):
         ax.set_xlabel("ε_M,xx [10⁻⁶]")
