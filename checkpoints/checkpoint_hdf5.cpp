@@ -4,14 +4,9 @@
 #include "thermodem/checkpoints/checkpoint.hpp"
 #include "thermodem/checkpoints/checkpoint_fields.hpp"
 #include "thermodem/checkpoints/checkpoint_testing.hpp"
-#include "thermodem/checkpoints/hdf5_support.hpp"
+#include "thermodem/checkpoints/hdf5_objects.hpp"
 
-#include <fcntl.h>
-#include <unistd.h>
-
-#include <cerrno>
 #include <cstring>
-#include <system_error>
 
 namespace dem {
 
@@ -20,10 +15,6 @@ namespace {
 namespace fs = std::filesystem;
 namespace cf = checkpoint_fields;
 using namespace hdf5;
-
-// Links stored in the group's object header (covered by its metadata checksum), not in a
-// fractal heap whose blocks carry no checksum and hold unused bytes.
-constexpr unsigned kCompactLinks = 256;
 
 class Writer {
  public:
@@ -42,13 +33,7 @@ class Writer {
   void group(const char* name) {
     group_.close();
     group_path_ = std::string("/") + name;
-    if (skip(group_path_)) return;
-    Hid gcpl(H5Pcreate(H5P_GROUP_CREATE), H5Pclose);
-    check(gcpl.valid() && H5Pset_obj_track_times(gcpl.get(), 0) >= 0 &&
-              H5Pset_link_phase_change(gcpl.get(), kCompactLinks, 0) >= 0,
-          "group properties");
-    group_ = Hid(H5Gcreate2(file_, group_path_.c_str(), H5P_DEFAULT, gcpl.get(), H5P_DEFAULT), H5Gclose);
-    check(group_.valid(), "creating group " + group_path_);
+    if (!skip(group_path_)) group_ = create_group(*this, file_, group_path_);
   }
 
   void root_string(const char* name, const std::string& value) const {
@@ -58,7 +43,8 @@ class Writer {
   void root_attributes(std::uint32_t version) const {
     if (!skip("/format")) string_attribute(file_, "/format", "format", defects_.format);
     if (!skip("/format_version"))
-      scalar_attribute(file_, "/format_version", "format_version", H5T_STD_U32LE, H5T_NATIVE_UINT32, &version);
+      write_scalar_attribute(*this, file_, "/format_version", "format_version", H5T_STD_U32LE, H5T_NATIVE_UINT32,
+                             &version);
   }
 
   template <class T>
@@ -87,16 +73,11 @@ class Writer {
   // Strings as fixed-length rows, as wide as the longest plus its terminator.
   void column(const char* name, const std::vector<std::string>& col, const char* unit, cf::Extent e) {
     sized(name, col.size(), e);
-    std::size_t width = 1;
-    for (const std::string& s : col) {
-      no_nul(name, s);
-      width = std::max(width, s.size() + 1);
-    }
-    std::vector<char> buf(col.size() * width, '\0');
-    for (std::size_t k = 0; k < col.size(); ++k) std::memcpy(&buf[k * width], col[k].data(), col[k].size());
-    const Hid t = string_type(width);
+    for (const std::string& s : col) no_nul(name, s);
+    const StringRows rows = string_rows(col);
+    const Hid t = string_type(rows.width);
     check(t.valid(), "string type for " + path(name));
-    dataset(name, t.get(), t.get(), true, col.size(), buf.data(), buf.size(), unit);
+    dataset(name, t.get(), t.get(), true, col.size(), rows.bytes.data(), rows.bytes.size(), unit);
   }
 
   void close() { group_.close(); }
@@ -123,29 +104,15 @@ class Writer {
     write_string_attribute(*this, loc, p, name, value);
   }
 
-  void scalar_attribute(hid_t loc, const std::string& p, const char* name, hid_t file_type,
-                        hid_t mem_type, const void* value) const {
-    write_scalar_attribute(*this, loc, p, name, file_type, mem_type, value);
-  }
-
   // A scalar (`simple` false) or 1-D dataset of n elements from `bytes` bytes at `data`, with
   // its checksum and units attributes.
   void dataset(const char* name, hid_t file_type, hid_t mem_type, bool simple, hsize_t n,
                const void* data, std::size_t bytes, const char* unit) const {
     const std::string p = path(name);
     if (!group_.valid() || skip(p)) return;
-    Hid space(simple ? H5Screate_simple(1, &n, nullptr) : H5Screate(H5S_SCALAR), H5Sclose);
-    check(space.valid(), "dataspace for " + p);
-    Hid dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
-    check(dcpl.valid() && H5Pset_obj_track_times(dcpl.get(), 0) >= 0, "dataset properties");
-    Hid dset(H5Dcreate2(group_.get(), name, file_type, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
-             H5Dclose);
-    check(dset.valid(), "creating dataset " + p);
-    if (bytes > 0)
-      check(H5Dwrite(dset.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) >= 0, "writing dataset " + p);
-    const std::uint64_t sum = cf::fnv1a(data, bytes);
-    scalar_attribute(dset.get(), p + "/checksum", "checksum", H5T_STD_U64LE, H5T_NATIVE_UINT64, &sum);
-    if (unit) string_attribute(dset.get(), p + "/units", "units", unit);
+    write_dataset(*this, group_.get(), p, name,
+                  {file_type, mem_type, simple ? std::vector<hsize_t>{n} : std::vector<hsize_t>{}, data, bytes}, unit,
+                  Checksum::fnv1a);
   }
 
   hid_t file_;
@@ -160,27 +127,20 @@ class Writer {
 void write_file(const Checkpoint& c, const fs::path& file, const fs::path& shown,
                 const detail::CheckpointDefects& defects) {
   // A step that failed: the file could not be written (exit 1, as a full disk), not bad input.
-  const auto check = [&](bool ok, const std::string& what) {
-    if (!ok) throw AtomicWriteError(shown.string() + ": cannot write: " + what + " failed" + hdf5_reason());
-  };
-  Hid fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
-  // The 1.8 object format: readable by HDF5 >= 1.8, with checksummed metadata.
-  check(fapl.valid() && H5Pset_libver_bounds(fapl.get(), H5F_LIBVER_V18, H5F_LIBVER_V18) >= 0,
-        "file access properties");
-  Hid fcpl(H5Pcreate(H5P_FILE_CREATE), H5Pclose);
-  check(fcpl.valid() && H5Pset_obj_track_times(fcpl.get(), 0) >= 0 &&
-            H5Pset_link_phase_change(fcpl.get(), kCompactLinks, 0) >= 0,
-        "file creation properties");
-  Hid f(H5Fcreate(file.string().c_str(), H5F_ACC_TRUNC, fcpl.get(), fapl.get()), H5Fclose);
-  check(f.valid(), "creating " + file.string());
+  struct {
+    const fs::path& shown;
+    void check(bool ok, const std::string& what) const {
+      if (!ok) throw AtomicWriteError(shown.string() + ": cannot write: " + what + " failed" + hdf5_reason());
+    }
+  } const steps{shown};
+  Hid f = create_file(steps, file.string());
   {
     Writer w(f.get(), shown, defects);
     w.root_attributes(defects.format_version);
     cf::visit(w, c);
     w.close();
   }
-  check(H5Fflush(f.get(), H5F_SCOPE_GLOBAL) >= 0, "flushing");
-  check(f.close() >= 0, "closing");
+  close_file(steps, f);
 }
 
 }  // namespace

@@ -2,7 +2,7 @@
 // checkpoint_fields::visit that reads and checks each field's dataset.
 #include "thermodem/checkpoints/checkpoint.hpp"
 #include "thermodem/checkpoints/checkpoint_fields.hpp"
-#include "thermodem/checkpoints/hdf5_support.hpp"
+#include "thermodem/checkpoints/hdf5_objects.hpp"
 
 #include <cstdio>
 #include <cstring>
@@ -185,10 +185,7 @@ class Reader {
                     static_cast<unsigned long long>(computed));
       bad("dataset " + p + " fails its checksum" + msg + ": the file is corrupt");
     }
-    if (unit) {
-      const std::string units = string_attribute(d.get(), p + "/units", "units");
-      if (units != unit) bad("dataset " + p + " has units \"" + units + "\", expected \"" + unit + "\"");
-    }
+    if (unit) check_unit(*this, d.get(), p, unit, true);
   }
 
   hid_t f_;

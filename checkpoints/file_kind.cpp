@@ -1,6 +1,6 @@
 #include "thermodem/checkpoints/file_kind.hpp"
 
-#include "thermodem/checkpoints/hdf5_support.hpp"
+#include "thermodem/checkpoints/hdf5_objects.hpp"
 
 #include <cstring>
 #include <fstream>
@@ -55,7 +55,8 @@ void identify_hdf5(const fs::path& file, FileIdentity& id) {
               char name[256] = {};
               if (H5Lget_name_by_idx(grp.get(), ".", H5_INDEX_NAME, H5_ITER_INC, k, name, sizeof name, H5P_DEFAULT) < 0)
                 continue;
-              const std::string unit = string_attribute(grp.get(), name, "unit");
+              std::string unit = string_attribute(grp.get(), name, hdf5::kUnitsAttribute);
+              if (unit.empty()) unit = string_attribute(grp.get(), name, hdf5::kLegacyUnitAttribute);
               id.columns.push_back(unit.empty() ? name : std::string(name) + " [" + unit + "]");
               if (k == 0) {
                 const hdf5::Hid d(H5Dopen2(grp.get(), name, H5P_DEFAULT), H5Dclose);

@@ -1,10 +1,8 @@
 #include "thermodem/checkpoints/sample_file.hpp"
 #include "thermodem/checkpoints/atomic_write.hpp"
-#include "thermodem/checkpoints/hdf5_support.hpp"
+#include "thermodem/checkpoints/hdf5_objects.hpp"
 
-#include <fcntl.h>
-#include <unistd.h>
-
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <system_error>
@@ -76,139 +74,198 @@ void validate(const SampleGeometry& s, const fs::path& file, const std::string& 
     fail(file, "/box/min and /box/max must be finite with min <= max");
 }
 
+// --- the field list -----------------------------------------------------------------------
+
+// Every field of a sample file after /format and /format_version (the header), in file order:
+// the writer and the reader both walk it (FORMAT.md, "Sample file"). A visitor V provides
+//   static constexpr bool reading;
+//   attribute(name, T&)                    a root attribute; T: uint64, string
+//   group(name)                            following datasets belong to /name
+//   dataset(name, vector<T>& flat, width, unit)  N rows (width 0: a 1-D dataset of N, else
+//                                          N x width) as row-major values; T: float64, uint8, uint32
+//   values(name, double*, n, unit)         exactly n float64
+// `unit` is nullptr where none applies.
+
+// A vector of rows as one dataset of `width` columns (0: one column, a 1-D dataset): get(row,
+// k) is a reference to column k of a row, stored as T.
+template <class T, class V, class Rows, class Get>
+void row_dataset(V& v, const char* name, Rows& rows, hsize_t width, const char* unit, Get get) {
+  const std::size_t w = width == 0 ? 1 : static_cast<std::size_t>(width);
+  std::vector<T> flat;
+  if constexpr (!V::reading) {
+    flat.reserve(rows.size() * w);
+    for (const auto& row : rows)
+      for (std::size_t k = 0; k < w; ++k) flat.push_back(static_cast<T>(get(row, k)));
+  }
+  v.dataset(name, flat, width, unit);
+  if constexpr (V::reading) {
+    rows.resize(flat.size() / w);
+    for (std::size_t n = 0; n < rows.size(); ++n)
+      for (std::size_t k = 0; k < w; ++k) {
+        auto& field = get(rows[n], k);
+        field = static_cast<std::remove_reference_t<decltype(field)>>(flat[n * w + k]);
+      }
+  }
+}
+
+template <class V, class S>
+void visit_sample(V& v, S& s) {
+  v.attribute("seed", s.seed);
+  v.attribute("provenance", s.provenance);
+  v.group("elements");
+  row_dataset<double>(v, "position", s.position, 3, "m", [](auto& p, std::size_t k) -> auto& { return p.data()[k]; });
+  row_dataset<double>(v, "radius", s.radius, 0, "m", [](auto& r, std::size_t) -> auto& { return r; });
+  row_dataset<std::uint8_t>(v, "phase", s.phase, 0, nullptr, [](auto& p, std::size_t) -> auto& { return p; });
+  v.group("bonds");
+  row_dataset<std::uint32_t>(v, "pairs", s.bonds, 2, nullptr,
+                             [](auto& b, std::size_t k) -> auto& { return k == 0 ? b.i : b.j; });
+  v.group("faces");
+  for (int k = 0; k < kFaceCount; ++k)
+    row_dataset<std::uint32_t>(v, kFaceNames[k], s.faces[static_cast<std::size_t>(k)], 0, nullptr,
+                               [](auto& id, std::size_t) -> auto& { return id; });
+  v.group("box");
+  v.values("min", s.box_min.data(), 3, "m");
+  v.values("max", s.box_max.data(), 3, "m");
+}
+
 // --- writing ------------------------------------------------------------------------------
 
 class Writer {
  public:
+  static constexpr bool reading = false;
+
   Writer(const fs::path& target, std::string omit) : target_(target), omit_(std::move(omit)) {}
 
-  bool skip(const std::string& path) const {
-    return !omit_.empty() && (path == omit_ || path.rfind(omit_ + "/", 0) == 0);
-  }
+  // The file written from now on.
+  void begin(hid_t f) { f_ = f; }
 
   // A step that failed: the file could not be written (exit 1, as a full disk), not bad input.
   void check(bool ok, const std::string& what) const {
     if (!ok) throw AtomicWriteError(target_.string() + ": cannot write: " + what + " failed" + hdf5_reason());
   }
 
-  void string_attribute(hid_t loc, const std::string& loc_path, const char* name,
-                        const std::string& value) const {
-    const std::string path = child(loc_path, name);
-    if (!skip(path)) write_string_attribute(*this, loc, path, name, value);
+  void header(int version) const {
+    const std::int32_t v = version;
+    if (!skip("/format")) write_string_attribute(*this, f_, "/format", "format", kFormatName);
+    if (!skip("/format_version"))
+      write_scalar_attribute(*this, f_, "/format_version", "format_version", H5Type<std::int32_t>::file(),
+                             H5Type<std::int32_t>::mem(), &v);
+  }
+
+  void attribute(const char* name, const std::string& value) const {
+    const std::string p = std::string("/") + name;
+    if (!skip(p)) write_string_attribute(*this, f_, p, name, value);
+  }
+  void attribute(const char* name, const std::uint64_t& value) const {
+    const std::string p = std::string("/") + name;
+    if (!skip(p)) write_scalar_attribute(*this, f_, p, name, H5Type<std::uint64_t>::file(), H5Type<std::uint64_t>::mem(), &value);
+  }
+
+  void group(const char* name) {
+    group_.close();
+    group_path_ = std::string("/") + name;
+    if (!skip(group_path_)) group_ = create_group(*this, f_, group_path_);
   }
 
   template <class T>
-  void scalar_attribute(hid_t loc, const std::string& loc_path, const char* name, T value) const {
-    const std::string path = child(loc_path, name);
-    if (!skip(path)) write_scalar_attribute(*this, loc, path, name, H5Type<T>::file(), H5Type<T>::mem(), &value);
+  void dataset(const char* name, const std::vector<T>& flat, hsize_t width, const char* unit) const {
+    std::vector<hsize_t> dims{width == 0 ? flat.size() : flat.size() / width};
+    if (width != 0) dims.push_back(width);
+    write(name, {H5Type<T>::file(), H5Type<T>::mem(), dims, flat.data(), flat.size() * sizeof(T)}, unit);
   }
 
-  // A group, or an invalid Hid when omitted.
-  Hid group(hid_t file, const std::string& path) const {
-    if (skip(path)) return Hid();
-    Hid gcpl(H5Pcreate(H5P_GROUP_CREATE), H5Pclose);
-    check(gcpl.valid() && H5Pset_obj_track_times(gcpl.get(), 0) >= 0, "group properties");
-    Hid g(H5Gcreate2(file, path.c_str(), H5P_DEFAULT, gcpl.get(), H5P_DEFAULT), H5Gclose);
-    check(g.valid(), "creating group " + path);
-    return g;
+  void values(const char* name, const double* p, hsize_t n, const char* unit) const {
+    write(name, {H5Type<double>::file(), H5Type<double>::mem(), {n}, p, n * sizeof(double)}, unit);
   }
 
-  template <class T>
-  void dataset(const Hid& group, const std::string& group_path, const char* name,
-               std::vector<hsize_t> dims, const T* data, bool metres) const {
-    const std::string path = group_path + "/" + name;
-    if (!group.valid() || skip(path)) return;
-    Hid space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), H5Sclose);
-    check(space.valid(), "dataspace for " + path);
-    Hid dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
-    check(dcpl.valid() && H5Pset_obj_track_times(dcpl.get(), 0) >= 0, "dataset properties");
-    Hid dset(H5Dcreate2(group.get(), name, H5Type<T>::file(), space.get(), H5P_DEFAULT, dcpl.get(),
-                        H5P_DEFAULT),
-             H5Dclose);
-    check(dset.valid(), "creating dataset " + path);
-    hsize_t total = 1;
-    for (hsize_t d : dims) total *= d;
-    if (total > 0)
-      check(H5Dwrite(dset.get(), H5Type<T>::mem(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data) >= 0,
-            "writing dataset " + path);
-    if (metres) string_attribute(dset.get(), path, "units", "m");
-  }
-
-  void write(const SampleGeometry& s, const fs::path& file, int version) const {
-    Hid fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
-    // The 1.8 object format: readable by HDF5 >= 1.8 and allows attributes > 64 KiB.
-    check(fapl.valid() && H5Pset_libver_bounds(fapl.get(), H5F_LIBVER_V18, H5F_LIBVER_V18) >= 0,
-          "file access properties");
-    // No timestamp on the root group either (groups and datasets get theirs switched off
-    // where they are made): the same sample gives the same bytes.
-    Hid fcpl(H5Pcreate(H5P_FILE_CREATE), H5Pclose);
-    check(fcpl.valid() && H5Pset_obj_track_times(fcpl.get(), 0) >= 0, "file creation properties");
-    Hid f(H5Fcreate(file.string().c_str(), H5F_ACC_TRUNC, fcpl.get(), fapl.get()), H5Fclose);
-    check(f.valid(), "creating " + file.string());
-    {
-      const std::int32_t v = version;
-      const std::uint64_t seed = s.seed;
-      string_attribute(f.get(), "/", "format", kFormatName);
-      scalar_attribute(f.get(), "/", "format_version", v);
-      scalar_attribute(f.get(), "/", "seed", seed);
-      string_attribute(f.get(), "/", "provenance", s.provenance);
-
-      const hsize_t n = s.position.size();
-      std::vector<double> xyz;
-      xyz.reserve(3 * n);
-      for (const Vec3& p : s.position) xyz.insert(xyz.end(), {p.x(), p.y(), p.z()});
-      std::vector<std::uint8_t> phase;
-      phase.reserve(n);
-      for (Phase p : s.phase) phase.push_back(static_cast<std::uint8_t>(p));
-      {
-        const Hid g = group(f.get(), "/elements");
-        dataset(g, "/elements", "position", {n, 3}, xyz.data(), true);
-        dataset(g, "/elements", "radius", {s.radius.size()}, s.radius.data(), true);
-        dataset(g, "/elements", "phase", {phase.size()}, phase.data(), false);
-      }
-      {
-        std::vector<std::uint32_t> pairs;
-        pairs.reserve(2 * s.bonds.size());
-        for (const BondPair& b : s.bonds) pairs.insert(pairs.end(), {b.i, b.j});
-        const Hid g = group(f.get(), "/bonds");
-        dataset(g, "/bonds", "pairs", {s.bonds.size(), 2}, pairs.data(), false);
-      }
-      {
-        const Hid g = group(f.get(), "/faces");
-        for (int k = 0; k < kFaceCount; ++k) {
-          const auto& ids = s.faces[static_cast<std::size_t>(k)];
-          dataset(g, "/faces", kFaceNames[k], {ids.size()}, ids.data(), false);
-        }
-      }
-      {
-        const Hid g = group(f.get(), "/box");
-        const double lo[3] = {s.box_min.x(), s.box_min.y(), s.box_min.z()};
-        const double hi[3] = {s.box_max.x(), s.box_max.y(), s.box_max.z()};
-        dataset(g, "/box", "min", {3}, lo, true);
-        dataset(g, "/box", "max", {3}, hi, true);
-      }
-    }
-    check(H5Fflush(f.get(), H5F_SCOPE_GLOBAL) >= 0, "flushing");
-    check(f.close() >= 0, "closing");
-  }
+  void close() { group_.close(); }
 
  private:
-  // The path of attribute `name` of the object at `loc_path`.
-  static std::string child(const std::string& loc_path, const char* name) {
-    return (loc_path == "/" ? "/" : loc_path + "/") + name;
+  bool skip(const std::string& path) const {
+    return !omit_.empty() && (path == omit_ || path.rfind(omit_ + "/", 0) == 0);
+  }
+
+  void write(const char* name, const DatasetData& d, const char* unit) const {
+    const std::string p = group_path_ + "/" + name;
+    if (group_.valid() && !skip(p)) write_dataset(*this, group_.get(), p, name, d, unit, Checksum::none);
   }
 
   fs::path target_;
+  hid_t f_ = -1;
   std::string omit_;
+  std::string group_path_;
+  Hid group_;
 };
+
+// Writes `s` to `file` (created or truncated) claiming `version`, without the object at `omit`;
+// `target` is the name used in messages.
+void write_file(const SampleGeometry& s, const fs::path& file, const fs::path& target, int version,
+                const std::string& omit) {
+  Writer w(target, omit);
+  Hid f = create_file(w, file.string());
+  w.begin(f.get());
+  w.header(version);
+  visit_sample(w, s);
+  w.close();
+  close_file(w, f);
+}
 
 // --- reading ------------------------------------------------------------------------------
 
 class Reader {
  public:
+  static constexpr bool reading = true;
+
   Reader(const fs::path& file, hid_t f) : file_(file), f_(f) {}
 
   [[noreturn]] void bad(const std::string& what) const { fail(file_, what + hdf5_reason()); }
+
+  // Checks /format and /format_version.
+  void header() const {
+    const std::string format = read_string_attribute(*this, f_, "/format", "format", OneValue::any_shape);
+    if (format != kFormatName)
+      bad("attribute /format is \"" + format + "\", expected \"" + kFormatName + "\"");
+    std::int32_t version = 0;
+    integer_attribute("format_version", version);
+    if (version != kSampleFormatVersion)
+      bad("sample format version " + std::to_string(version) + " is not supported (this build reads version " +
+          std::to_string(kSampleFormatVersion) + ")");
+  }
+
+  void attribute(const char* name, std::string& value) const {
+    value = read_string_attribute(*this, f_, std::string("/") + name, name, OneValue::any_shape);
+  }
+  void attribute(const char* name, std::uint64_t& value) const { integer_attribute(name, value); }
+
+  void group(const char* name) { group_path_ = std::string("/") + name; }
+
+  // A dataset of N rows (width 0: 1-D, else N x width) into `flat`.
+  template <class T>
+  void dataset(const char* name, std::vector<T>& flat, hsize_t width, const char* unit) const {
+    const std::string path = group_path_ + "/" + name;
+    hsize_t rows = 0;
+    const Hid d = open<T>(path, width == 0 ? 1 : 2, width, rows);
+    flat.resize(static_cast<std::size_t>(width == 0 ? rows : rows * width));
+    read(d, path, flat, unit);
+  }
+
+  void values(const char* name, double* out, hsize_t n, const char* unit) const {
+    const std::string path = group_path_ + "/" + name;
+    hsize_t rows = 0;
+    const Hid d = open<double>(path, 1, 0, rows);
+    if (rows != n) bad("dataset " + path + " must hold " + std::to_string(n) + " values, found " + std::to_string(rows));
+    std::vector<double> v(rows);
+    read(d, path, v, unit);
+    std::copy(v.begin(), v.end(), out);
+  }
+
+ private:
+  template <class T>
+  void integer_attribute(const char* name, T& value) const {
+    const std::string path = std::string("/") + name;
+    const Hid attr = open_attribute(*this, f_, path, name, H5T_INTEGER, OneValue::any_shape);
+    if (H5Aread(attr.get(), H5Type<T>::mem(), &value) < 0) bad("cannot read attribute " + path);
+  }
 
   // Whether every component of an absolute path exists (H5Lexists needs the parents).
   bool exists(const std::string& path) const {
@@ -218,23 +275,10 @@ class Reader {
     return H5Lexists(f_, path.c_str(), H5P_DEFAULT) > 0;
   }
 
-  std::string string_attribute(hid_t loc, const std::string& path, const char* name) const {
-    return read_string_attribute(*this, loc, path, name, OneValue::any_shape);
-  }
-
+  // Opens a dataset of `rank` dimensions (the second, if any, must equal `width`) whose type is
+  // of T's class (floating point or integer: HDF5 converts within it); `rows` gets the first.
   template <class T>
-  T integer_attribute(hid_t loc, const std::string& path, const char* name) const {
-    const Hid attr = open_attribute(*this, loc, path, name, H5T_INTEGER, OneValue::any_shape);
-    T value{};
-    if (H5Aread(attr.get(), H5Type<T>::mem(), &value) < 0) bad("cannot read attribute " + path);
-    return value;
-  }
-
-  // Reads a dataset of `rank` dimensions (the second, if any, must equal `width`) into a flat
-  // vector; `rows` receives the first dimension.
-  template <class T>
-  std::vector<T> dataset(const std::string& path, int rank, hsize_t width, hsize_t& rows,
-                         bool metres = false) const {
+  Hid open(const std::string& path, int rank, hsize_t width, hsize_t& rows) const {
     constexpr H5T_class_t cls = std::is_floating_point_v<T> ? H5T_FLOAT : H5T_INTEGER;
     if (!exists(path)) bad("missing dataset " + path + " (incomplete file?)");
     Hid dset(H5Dopen2(f_, path.c_str(), H5P_DEFAULT), H5Dclose);
@@ -243,47 +287,40 @@ class Reader {
     Hid space(H5Dget_space(dset.get()), H5Sclose);
     if (!type.valid() || !space.valid()) bad("cannot inspect dataset " + path);
     if (H5Tget_class(type.get()) != cls)
-      bad("dataset " + path + " has the wrong type (expected " +
-          (cls == H5T_FLOAT ? "floating point" : "integer") + ")");
-    if (H5Sget_simple_extent_type(space.get()) != H5S_SIMPLE ||
-        H5Sget_simple_extent_ndims(space.get()) != rank)
+      bad("dataset " + path + " has the wrong type (expected " + (cls == H5T_FLOAT ? "floating point" : "integer") +
+          ")");
+    if (H5Sget_simple_extent_type(space.get()) != H5S_SIMPLE || H5Sget_simple_extent_ndims(space.get()) != rank)
       bad("dataset " + path + " must have " + std::to_string(rank) + " dimension(s)");
     hsize_t dims[2] = {0, 0};
-    if (H5Sget_simple_extent_dims(space.get(), dims, nullptr) < 0)
-      bad("cannot inspect dataset " + path);
+    if (H5Sget_simple_extent_dims(space.get(), dims, nullptr) < 0) bad("cannot inspect dataset " + path);
     if (rank == 2 && dims[1] != width)
-      bad("dataset " + path + " must be N x " + std::to_string(width) + ", found " +
-          std::to_string(dims[0]) + " x " + std::to_string(dims[1]));
+      bad("dataset " + path + " must be N x " + std::to_string(width) + ", found " + std::to_string(dims[0]) + " x " +
+          std::to_string(dims[1]));
     if (dims[0] > std::numeric_limits<Index>::max())
       bad("dataset " + path + " is too large (" + std::to_string(dims[0]) + " rows)");
     rows = dims[0];
-    std::vector<T> out(static_cast<std::size_t>(rank == 2 ? dims[0] * width : dims[0]));
-    if (!out.empty() &&
-        H5Dread(dset.get(), H5Type<T>::mem(), H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) < 0)
-      bad("cannot read dataset " + path + " (truncated or corrupt file?)");
-    if (metres && H5Aexists(dset.get(), "units") > 0) {
-      const std::string units = string_attribute(dset.get(), path + "/units", "units");
-      if (units != "m") bad("dataset " + path + " has units \"" + units + "\", expected \"m\"");
-    }
-    return out;
+    return dset;
   }
 
- private:
+  // Reads all of `d` into `out` (sized to it), then checks its unit when it has one.
+  template <class T>
+  void read(const Hid& d, const std::string& path, std::vector<T>& out, const char* unit) const {
+    if (!out.empty() && H5Dread(d.get(), H5Type<T>::mem(), H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) < 0)
+      bad("cannot read dataset " + path + " (truncated or corrupt file?)");
+    if (unit) check_unit(*this, d.get(), path, unit, false);
+  }
+
   const fs::path& file_;
   hid_t f_;
+  std::string group_path_;
 };
-
-void write_file(const SampleGeometry& s, const fs::path& file, int version,
-                const std::string& omit) {
-  Writer(file, omit).write(s, file, version);
-}
 
 }  // namespace
 
 void write_sample(const SampleGeometry& s, const fs::path& file) {
   validate(s, file, "cannot write: ");
   const Hdf5Use hdf5_use;
-  write_atomically(file, [&](const fs::path& tmp) { Writer(file, {}).write(s, tmp, kSampleFormatVersion); });
+  write_atomically(file, [&](const fs::path& tmp) { write_file(s, tmp, file, kSampleFormatVersion, {}); });
 }
 
 SampleGeometry read_sample(const fs::path& file) {
@@ -295,48 +332,13 @@ SampleGeometry read_sample(const fs::path& file) {
   if (is_hdf5 <= 0) fail(file, "not an HDF5 file" + hdf5_reason());
   Hid f(H5Fopen(file.string().c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
   if (!f.valid()) fail(file, "cannot open the HDF5 file (truncated or corrupt?)" + hdf5_reason());
-  const Reader r(file, f.get());
-
-  Hid root(H5Gopen2(f.get(), "/", H5P_DEFAULT), H5Gclose);
-  if (!root.valid()) r.bad("cannot open the root group");
-  const std::string format = r.string_attribute(root.get(), "/format", "format");
-  if (format != kFormatName)
-    r.bad("attribute /format is \"" + format + "\", expected \"" + kFormatName + "\"");
-  const int version =
-      r.integer_attribute<std::int32_t>(root.get(), "/format_version", "format_version");
-  if (version != kSampleFormatVersion)
-    r.bad("sample format version " + std::to_string(version) + " is not supported (this build reads version " +
-          std::to_string(kSampleFormatVersion) + ")");
-
   SampleGeometry s;
-  s.seed = r.integer_attribute<std::uint64_t>(root.get(), "/seed", "seed");
-  s.provenance = r.string_attribute(root.get(), "/provenance", "provenance");
-
-  hsize_t n = 0, rows = 0;
-  const auto xyz = r.dataset<double>("/elements/position", 2, 3, n, true);
-  s.position.resize(n);
-  for (std::size_t k = 0; k < n; ++k) s.position[k] = Vec3(xyz[3 * k], xyz[3 * k + 1], xyz[3 * k + 2]);
-  s.radius = r.dataset<double>("/elements/radius", 1, 0, rows, true);
-  const auto phase = r.dataset<std::uint8_t>("/elements/phase", 1, 0, rows);
-  s.phase.reserve(phase.size());
-  for (std::uint8_t p : phase) s.phase.push_back(static_cast<Phase>(p));
-
-  const auto pairs = r.dataset<std::uint32_t>("/bonds/pairs", 2, 2, rows);
-  s.bonds.resize(rows);
-  for (std::size_t k = 0; k < rows; ++k) s.bonds[k] = BondPair{pairs[2 * k], pairs[2 * k + 1]};
-
-  for (int k = 0; k < kFaceCount; ++k)
-    s.faces[static_cast<std::size_t>(k)] = r.dataset<std::uint32_t>(
-        std::string("/faces/") + kFaceNames[k], 1, 0, rows);
-
-  for (const char* name : {"min", "max"}) {
-    const std::string path = std::string("/box/") + name;
-    const auto v = r.dataset<double>(path, 1, 0, rows, true);
-    if (v.size() != 3) r.bad("dataset " + path + " must hold 3 values, found " + std::to_string(v.size()));
-    (std::string(name) == "min" ? s.box_min : s.box_max) = Vec3(v[0], v[1], v[2]);
+  {
+    Reader r(file, f.get());
+    r.header();
+    visit_sample(r, s);
   }
-  if (f.close() < 0) r.bad("error closing the file");
-
+  if (f.close() < 0) fail(file, "error closing the file" + hdf5_reason());
   validate(s, file, "");
   return s;
 }
@@ -345,7 +347,7 @@ namespace detail {
 void write_sample_for_test(const SampleGeometry& s, const fs::path& file, int format_version,
                            const std::string& omit_path) {
   const Hdf5Use hdf5_use;
-  write_file(s, file, format_version, omit_path);
+  write_file(s, file, file, format_version, omit_path);
 }
 }  // namespace detail
 

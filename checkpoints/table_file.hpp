@@ -1,7 +1,7 @@
 // A table of columns as an HDF5 file (timeseries.h5, history.h5, a sweep's results.h5): one
-// float64 dataset per numeric column under /<group> with its unit as the `unit` attribute, and
-// the text columns (the stage names) as fixed-width strings. Readable with h5py, h5dump,
-// ParaView's HDF5 readers. No object timestamps: the same table gives the same bytes.
+// float64 dataset per numeric column under /<group> with its unit as the `units` attribute, and
+// the text columns (the stage names) as fixed-width strings; the project's HDF5 properties
+// (hdf5_objects.hpp). Readable with h5py, h5dump, ParaView's HDF5 readers.
 #pragma once
 
 #include <filesystem>
