@@ -74,28 +74,29 @@ option(THERMODEM_FMU "Build the FMUs and the FMU importer (thermodem cosim); nee
 option(THERMODEM_TESTS "Build the Catch2 tests and register them with ctest" ON)
 
 # The installed headers' layout, in the build tree too: build/include/thermodem/<folder> links
-# to libdem/<folder> and to checkpoints/, so the sources include "thermodem/core/types.hpp" as a
-# program built on the installed package does, and no folder name of ours ("core/", "setup/")
-# lands on a user's include path unprefixed.
+# to libdem/<folder>, to checkpoints/ and to setup/, so the sources include
+# "thermodem/core/types.hpp" as a program built on the installed package does, and no folder
+# name of ours ("core/", "setup/") lands on a user's include path unprefixed.
 set(THERMODEM_INCLUDE_DIR ${CMAKE_BINARY_DIR}/include)
 file(MAKE_DIRECTORY ${THERMODEM_INCLUDE_DIR}/thermodem)
 file(GLOB engine_folders LIST_DIRECTORIES true RELATIVE ${PROJECT_SOURCE_DIR}/libdem ${PROJECT_SOURCE_DIR}/libdem/*)
-foreach(folder ${engine_folders} checkpoints)
+foreach(folder ${engine_folders} checkpoints setup)
   set(source ${PROJECT_SOURCE_DIR}/libdem/${folder})
-  if(folder STREQUAL "checkpoints")
-    set(source ${PROJECT_SOURCE_DIR}/checkpoints)
+  if(folder MATCHES "^(checkpoints|setup)$")
+    set(source ${PROJECT_SOURCE_DIR}/${folder})
   endif()
   if(IS_DIRECTORY ${source})
     file(CREATE_LINK ${source} ${THERMODEM_INCLUDE_DIR}/thermodem/${folder} SYMBOLIC)
   endif()
 endforeach()
 
-# One direction: the engine and the scenario reader (libdem/) <- checkpoints and sample files
-# (checkpoints/) <- the scenario setup (libdem/setup/) <- the driver (tools/) and the FMU
-# (fmi_wrapper/fmu/); the FMU importer (fmi_wrapper/master/) stands apart (ARCHITECTURE.md).
+# One direction, the layers of tools/check_layers.py (a test runs it): the engine and the
+# scenario reader (libdem/) <- checkpoints and sample files (checkpoints/) <- the scenario setup
+# (setup/) <- the FMUs and the FMU importer (fmi_wrapper/) <- the driver and the Python module
+# (tools/).
 add_subdirectory(libdem)
 add_subdirectory(checkpoints)
-add_subdirectory(libdem/setup)
+add_subdirectory(setup)
 add_subdirectory(fmi_wrapper)
 add_subdirectory(tools)
 

@@ -9,15 +9,23 @@
 include(CMakePackageConfigHelpers)
 set(THERMODEM_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/thermodem)
 
-install(TARGETS dem dem_scenario dem_checkpoints dem_setup dem_atomic_write EXPORT thermodemTargets
-        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+set(THERMODEM_PACKAGE_TARGETS dem dem_scenario dem_checkpoints dem_setup dem_atomic_write)
+install(TARGETS ${THERMODEM_PACKAGE_TARGETS} EXPORT thermodemTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(EXPORT thermodemTargets NAMESPACE thermodem:: DESTINATION ${THERMODEM_CMAKE_DIR})
-# The headers of the installed libraries, less those that include a private dependency's
-# (yaml-cpp's, HDF5's) or serve the project's own tests.
-install(DIRECTORY libdem/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/thermodem
-        FILES_MATCHING PATTERN "*.hpp" PATTERN "scenario/yaml_fields.hpp" EXCLUDE)
-install(DIRECTORY checkpoints/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/thermodem/checkpoints
-        FILES_MATCHING PATTERN "*.hpp" PATTERN "hdf5_support.hpp" EXCLUDE PATTERN "checkpoint_testing.hpp" EXCLUDE)
+# The public headers: every header of the installed libraries (libdem/<folder>/, checkpoints/,
+# setup/, as include/thermodem/<folder>/) but these, internal to one library: the bond loop's
+# own, those that include a private dependency's (yaml-cpp's, HDF5's) and the tests' own.
+set(THERMODEM_INTERNAL_HEADERS
+    bonds/beam_evaluator.hpp bonds/bond_evaluation.hpp bonds/pass_support.hpp scenario/yaml_fields.hpp
+    checkpoints/hdf5_support.hpp checkpoints/hdf5_objects.hpp checkpoints/checkpoint_testing.hpp)
+set(internal_patterns)
+foreach(header ${THERMODEM_INTERNAL_HEADERS})
+  list(APPEND internal_patterns PATTERN ${header} EXCLUDE)
+endforeach()
+foreach(folder libdem/ checkpoints setup)
+  install(DIRECTORY ${folder} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/thermodem
+          FILES_MATCHING PATTERN "*.hpp" ${internal_patterns})
+endforeach()
 
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/thermodemConfig.cmake.in
                               ${CMAKE_BINARY_DIR}/cmake/thermodemConfig.cmake

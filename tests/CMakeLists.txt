@@ -87,6 +87,13 @@ else()
   catch_discover_tests(thermodem_tests TEST_SPEC "[slow]" PROPERTIES TIMEOUT ${test_timeout} LABELS slow)
 endif()
 
+# The include graph between the top-level folders and between the engine's folders: no include
+# climbs a layer, no cycle (the layers: tools/check_layers.py). Reads the sources only.
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME layers.include_graph COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/check_layers.py
+                                           ${PROJECT_SOURCE_DIR})
+set_tests_properties(layers.include_graph PROPERTIES LABELS fast)
+
 # The libFuzzer targets, their short runs (label fuzz) and the replay of their saved crashes.
 if(THERMODEM_FUZZ)
   add_subdirectory(fuzz)

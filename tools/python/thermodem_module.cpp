@@ -1,6 +1,6 @@
 // The Python module `thermodem` (docs/python.md): a thin pybind11 layer over dem::Stepper and
 // the driver's run() and bounds. The engine is built as `thermodem run` and the FMU build it
-// (libdem/setup), outputs() takes its names, units and values from the FMU's variable table
+// (setup/), outputs() takes its names, units and values from the FMU's variable table
 // (fmi_wrapper/fmu/outputs.hpp), and the arrays are numpy views of the engine's own memory.
 #include "cli/bounds_table.hpp"
 #include "cli/checkpoint_files.hpp"
