@@ -10,6 +10,11 @@ include(CMakePackageConfigHelpers)
 set(THERMODEM_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/thermodem)
 
 set(THERMODEM_PACKAGE_TARGETS dem dem_scenario dem_checkpoints dem_setup dem_atomic_write)
+# Archives named for the project: libthermodem_<export name>.a (libthermodem_engine.a, ...).
+foreach(target ${THERMODEM_PACKAGE_TARGETS})
+  get_target_property(export_name ${target} EXPORT_NAME)
+  set_target_properties(${target} PROPERTIES OUTPUT_NAME thermodem_${export_name})
+endforeach()
 install(TARGETS ${THERMODEM_PACKAGE_TARGETS} EXPORT thermodemTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(EXPORT thermodemTargets NAMESPACE thermodem:: DESTINATION ${THERMODEM_CMAKE_DIR})
 # The public headers: every header of the installed libraries (libdem/<folder>/, checkpoints/,

@@ -3,7 +3,6 @@ file(GLOB_RECURSE DEM_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/bonds/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/integrator/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/thermal/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/probes/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/failure/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/stepper/*.cpp

@@ -16,6 +16,21 @@ test -f "$work/prefix/lib/cmake/thermodem/thermodemConfig.cmake"
 for f in "$work"/prefix/share/thermodem/fmu/thermodem.fmu "$work"/prefix/share/thermodem/fmu/thermodem-fmi3.fmu; do
   test -f "$f" || { echo "not installed: $f"; exit 1; }
 done
+# The archives carry the project's name, one per exported target.
+for name in engine scenario checkpoints setup atomic_write; do
+  test -f "$work/prefix/lib/libthermodem_$name.a" || { echo "not installed: lib/libthermodem_$name.a"; exit 1; }
+done
+if ls "$work"/prefix/lib/libdem*.a > /dev/null 2>&1; then echo "an archive of the generic name libdem*.a is installed"; exit 1; fi
+# Only public headers: none whose opening comment says it is internal (to a library, or for
+# tests only) is installed, and every header an installed header includes is installed too.
+inc="$work/prefix/include"
+internal=$(find "$inc/thermodem" -name '*.hpp' | sort | while read -r h; do
+             if sed '/#pragma once/q' "$h" | grep -qE "[Ii]nternal to|For tests only|Include only from"; then echo "$h"; fi
+           done)
+[ -z "$internal" ] || { echo "internal headers installed: $internal"; exit 1; }
+missing=$(grep -rhoE '#include "thermodem/[^"]+"' "$inc/thermodem" | sed -E 's/#include "(.*)"/\1/' | sort -u |
+          while read -r h; do test -f "$inc/$h" || echo "$h"; done)
+[ -z "$missing" ] || { echo "installed headers include headers that are not installed: $missing"; exit 1; }
 # Configured with no path into the source or build tree: only the installed package.
 cmake -S "$src/examples/embedding" -B "$work/build" -DCMAKE_PREFIX_PATH="$work/prefix" > "$work/configure.log" 2>&1 ||
   { cat "$work/configure.log"; exit 1; }
