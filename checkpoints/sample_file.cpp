@@ -158,7 +158,8 @@ class Writer {
   }
   void attribute(const char* name, const std::uint64_t& value) const {
     const std::string p = std::string("/") + name;
-    if (!skip(p)) write_scalar_attribute(*this, f_, p, name, H5Type<std::uint64_t>::file(), H5Type<std::uint64_t>::mem(), &value);
+    if (!skip(p))
+      write_scalar_attribute(*this, f_, p, name, H5Type<std::uint64_t>::file(), H5Type<std::uint64_t>::mem(), &value);
   }
 
   void group(const char* name) {
@@ -253,7 +254,8 @@ class Reader {
     const std::string path = group_path_ + "/" + name;
     hsize_t rows = 0;
     const Hid d = open<double>(path, 1, 0, rows);
-    if (rows != n) bad("dataset " + path + " must hold " + std::to_string(n) + " values, found " + std::to_string(rows));
+    if (rows != n)
+      bad("dataset " + path + " must hold " + std::to_string(n) + " values, found " + std::to_string(rows));
     std::vector<double> v(rows);
     read(d, path, v, unit);
     std::copy(v.begin(), v.end(), out);

@@ -3,7 +3,8 @@
 //   sample_v1.h5                thermodem pack --elements 24 --side 3e-4 --seed 3 --boundary walls
 //   checkpoint_v3.h5            thermodem run checkpoint_v3.yaml --threads 1 (its checkpoints/final.h5)
 //   history_unit_attribute.h5   the same run's history.h5, units in `unit` attributes
-// Each is read, written again by this build and read back to the same values.
+// Each is read, written again by this build and read back to the same values; the sample and
+// the checkpoint also with their `units` attributes renamed to the old `unit`.
 #include "thermodem/checkpoints/checkpoint.hpp"
 #include "thermodem/checkpoints/file_kind.hpp"
 #include "thermodem/checkpoints/sample_file.hpp"
@@ -15,7 +16,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -40,16 +43,42 @@ struct TempDir {
 };
 
 bool same_sample(const SampleGeometry& a, const SampleGeometry& b) {
+  const auto same_pair = [](const BondPair& x, const BondPair& y) { return x.i == y.i && x.j == y.j; };
   return a.position == b.position && a.radius == b.radius && a.phase == b.phase &&
-         std::equal(a.bonds.begin(), a.bonds.end(), b.bonds.begin(), b.bonds.end(),
-                    [](const BondPair& x, const BondPair& y) { return x.i == y.i && x.j == y.j; }) &&
+         std::equal(a.bonds.begin(), a.bonds.end(), b.bonds.begin(), b.bonds.end(), same_pair) &&
          a.faces == b.faces && a.box_min == b.box_min && a.box_max == b.box_max && a.seed == b.seed &&
          a.provenance == b.provenance;
 }
 
+// Copies `from` to `to` with every `units` attribute renamed `unit` (h5py, Debian's python3-h5py).
+void rename_units(const fs::path& from, const fs::path& to) {
+  fs::copy_file(from, to, fs::copy_options::overwrite_existing);
+  const fs::path script = to.parent_path() / "rename_units.py";
+  std::ofstream(script) << "import h5py, sys\n"
+                           "def rename(name, obj):\n"
+                           "    if 'units' in obj.attrs:\n"
+                           "        obj.attrs['unit'] = obj.attrs['units']\n"
+                           "        del obj.attrs['units']\n"
+                           "with h5py.File(sys.argv[1], 'r+') as f:\n"
+                           "    f.visititems(rename)\n";
+  const std::string command = "/usr/bin/python3 '" + script.string() + "' '" + to.string() + "'";
+  REQUIRE(std::system(command.c_str()) == 0);
+}
+
 }  // namespace
 
-TEST_CASE("a sample file written by an earlier build reads, and writes back the same sample", "[checkpoint][old_files]") {
+TEST_CASE("a sample file and a checkpoint whose units are in `unit` attributes read as with `units`",
+          "[checkpoint][old_files]") {
+  TempDir dir;
+  rename_units(kData / "sample_v1.h5", dir.path / "sample_unit.h5");
+  CHECK(same_sample(read_sample(dir.path / "sample_unit.h5"), read_sample(kData / "sample_v1.h5")));
+  rename_units(kData / "checkpoint_v3.h5", dir.path / "checkpoint_unit.h5");
+  CHECK(serialize_checkpoint(read_checkpoint(dir.path / "checkpoint_unit.h5")) ==
+        serialize_checkpoint(read_checkpoint(kData / "checkpoint_v3.h5")));
+}
+
+TEST_CASE("a sample file written by an earlier build reads, and writes back the same sample",
+          "[checkpoint][old_files]") {
   const SampleGeometry s = read_sample(kData / "sample_v1.h5");
   // What `pack` was asked for: 24 elements, seed 3, a cube of side 0.3 mm (the box is that
   // cube; 1e-15 m is round-off on 3e-4 m).
@@ -65,7 +94,8 @@ TEST_CASE("a sample file written by an earlier build reads, and writes back the 
   CHECK(same_sample(read_sample(dir.path / "again.h5"), s));
 }
 
-TEST_CASE("a checkpoint written by an earlier build reads, and writes back the same checkpoint", "[checkpoint][old_files]") {
+TEST_CASE("a checkpoint written by an earlier build reads, and writes back the same checkpoint",
+          "[checkpoint][old_files]") {
   const Checkpoint c = read_checkpoint(kData / "checkpoint_v3.h5");
   // What checkpoint_v3.yaml asked for: 40 elements, one schedule stage from 723.15 K to
   // 643.15 K over 86 s in master steps of 43 s (2 advances), the run over (stage index 1).
@@ -85,7 +115,8 @@ TEST_CASE("a checkpoint written by an earlier build reads, and writes back the s
   CHECK(serialize_checkpoint(read_checkpoint(dir.path / "again.h5")) == serialize_checkpoint(c));
 }
 
-TEST_CASE("a table file whose units are in the old `unit` attribute shows them, as a new one does", "[checkpoint][old_files]") {
+TEST_CASE("a table file whose units are in the old `unit` attribute shows them, as a new one does",
+          "[checkpoint][old_files]") {
   const FileIdentity old = identify_file(kData / "history_unit_attribute.h5");
   REQUIRE(old.kind == FileKind::table);
   CHECK(old.group == "history");
