@@ -126,13 +126,7 @@ class Writer {
 // Writes `c` to `file` (created or truncated); `shown` is the name used in messages.
 void write_file(const Checkpoint& c, const fs::path& file, const fs::path& shown,
                 const detail::CheckpointDefects& defects) {
-  // A step that failed: the file could not be written (exit 1, as a full disk), not bad input.
-  struct {
-    const fs::path& shown;
-    void check(bool ok, const std::string& what) const {
-      if (!ok) throw AtomicWriteError(shown.string() + ": cannot write: " + what + " failed" + hdf5_reason());
-    }
-  } const steps{shown};
+  const WriteSteps steps{shown.string()};
   Hid f = create_file(steps, file.string());
   {
     Writer w(f.get(), shown, defects);

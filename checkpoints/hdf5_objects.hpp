@@ -12,6 +12,7 @@
 // `r.check(ok, what)` throws unless `ok`, naming the step; `r.bad(what)` throws.
 #pragma once
 
+#include "thermodem/checkpoints/atomic_write.hpp"
 #include "thermodem/checkpoints/hdf5_support.hpp"
 #include "thermodem/core/fnv1a.hpp"
 
@@ -30,6 +31,16 @@ inline constexpr const char* kLegacyUnitAttribute = "unit";
 
 // Links compact up to this many per group (see above).
 inline constexpr unsigned kCompactLinks = 256;
+
+// The reporter of a file's writing steps: a step that failed means the file could not be
+// written (a full disk, a vanished folder), an error of the run, not of its input:
+// AtomicWriteError "<file>: cannot write: <step> failed (HDF5: <reason>)" (exit 1).
+struct WriteSteps {
+  std::string file;
+  void check(bool ok, const std::string& what) const {
+    if (!ok) throw AtomicWriteError(file + ": cannot write: " + what + " failed" + hdf5_reason());
+  }
+};
 
 // Creates (truncates) `file` with the project's properties.
 template <class Reporter>

@@ -134,15 +134,12 @@ class Writer {
  public:
   static constexpr bool reading = false;
 
-  Writer(const fs::path& target, std::string omit) : target_(target), omit_(std::move(omit)) {}
+  Writer(const fs::path& target, std::string omit) : steps_{target.string()}, omit_(std::move(omit)) {}
 
   // The file written from now on.
   void begin(hid_t f) { f_ = f; }
 
-  // A step that failed: the file could not be written (exit 1, as a full disk), not bad input.
-  void check(bool ok, const std::string& what) const {
-    if (!ok) throw AtomicWriteError(target_.string() + ": cannot write: " + what + " failed" + hdf5_reason());
-  }
+  void check(bool ok, const std::string& what) const { steps_.check(ok, what); }
 
   void header(int version) const {
     const std::int32_t v = version;
@@ -191,7 +188,7 @@ class Writer {
     if (group_.valid() && !skip(p)) write_dataset(*this, group_.get(), p, name, d, unit, Checksum::none);
   }
 
-  fs::path target_;
+  WriteSteps steps_;
   hid_t f_ = -1;
   std::string omit_;
   std::string group_path_;

@@ -3,22 +3,13 @@
 #include "thermodem/checkpoints/atomic_write.hpp"
 #include "thermodem/checkpoints/hdf5_objects.hpp"
 
-#include <stdexcept>
-
 namespace dem {
 
 namespace {
 
 using hdf5::Hid;
 
-struct Reporter {
-  std::string file;
-  void check(bool ok, const std::string& what) const {
-    if (!ok) throw std::runtime_error(file + ": cannot write: " + what + hdf5::hdf5_reason());
-  }
-};
-
-void write_file(const Reporter& r, const std::filesystem::path& path, const std::string& title,
+void write_file(const hdf5::WriteSteps& r, const std::filesystem::path& path, const std::string& title,
                 const std::vector<TableColumn>& columns, const std::vector<TextColumn>& text,
                 const std::string& group) {
   Hid f = hdf5::create_file(r, path.string());
@@ -50,7 +41,7 @@ void write_table_hdf5(const std::filesystem::path& file, const std::string& titl
                       const std::string& group) {
   const hdf5::Hdf5Use hdf5_use;
   write_atomically(file, [&](const std::filesystem::path& tmp) {
-    write_file(Reporter{file.string()}, tmp, title, columns, text, group);
+    write_file(hdf5::WriteSteps{file.string()}, tmp, title, columns, text, group);
   });
 }
 

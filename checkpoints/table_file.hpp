@@ -21,7 +21,8 @@ struct TextColumn {
 };
 
 // Writes `file` through a temporary file in the same folder and a rename, so a failure never
-// leaves a half-written file in its place. Throws std::runtime_error naming the file.
+// leaves a half-written file in its place. Throws AtomicWriteError (a std::runtime_error)
+// naming the file.
 void write_table_hdf5(const std::filesystem::path& file, const std::string& title,
                       const std::vector<TableColumn>& columns, const std::vector<TextColumn>& text,
                       const std::string& group = "timeseries");
