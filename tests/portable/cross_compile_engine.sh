@@ -9,7 +9,7 @@ command -v "$cxx" >/dev/null 2>&1 || { echo "$cxx not found: skipped"; exit 77; 
 mkdir -p "$out"
 failed=0 count=0
 for f in "$src"/libdem/*/*.cpp; do
-  case $f in */builder/delaunay_bonds.cpp|*/scenario/*|*/setup/*) continue ;; esac
+  case $f in */builder/delaunay_bonds.cpp|*/scenario/*) continue ;; esac
   count=$((count + 1))
   obj="$out/$(basename "$f" .cpp).o"
   if ! "$cxx" -std=c++17 -O1 -Wall -Wextra -ffp-contract=off -fno-math-errno -fopenmp \
