@@ -7,7 +7,7 @@
 //   * links kept in the group's object header, up to 256 per group (covered by its metadata
 //     checksum; not in a fractal heap whose blocks carry no checksum and hold unused bytes),
 //   * contiguous datasets, no compression,
-// and one unit attribute, `units` (FORMAT.md, "Units"). Include only from .cpp files of
+// and one unit attribute, `units` (FORMAT.md, "HDF5 files"). Include only from .cpp files of
 // dem_checkpoints (hdf5 is a private dependency). Steps report as in hdf5_support.hpp:
 // `r.check(ok, what)` throws unless `ok`, naming the step; `r.bad(what)` throws.
 #pragma once
@@ -16,17 +16,17 @@
 #include "thermodem/checkpoints/hdf5_support.hpp"
 #include "thermodem/core/fnv1a.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <string>
 #include <vector>
 
 namespace dem::hdf5 {
 
-// A dataset's unit ("m", "Pa", "1", ...) as a string attribute. The name of CF conventions,
-// NeXus and netCDF (`ds.attrs["units"]` in h5py, what xarray reads), and the one sample
-// files and checkpoints always had.
+// A dataset's unit ("m", "Pa", "1", ...) as a string attribute, named as in the CF conventions
+// and NeXus (`ds.attrs["units"]` in h5py, what netCDF tools and xarray read).
 inline constexpr const char* kUnitsAttribute = "units";
-// The name table files used before: read, never written.
+// Accepted on reading as the unit too (older table files carry it); never written.
 inline constexpr const char* kLegacyUnitAttribute = "unit";
 
 // Links compact up to this many per group (see above).
