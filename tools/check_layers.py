@@ -113,13 +113,13 @@ def cycles(edges):
     return out
 
 
-def check(title, edges, layers, folders):
-    """Prints one graph; returns its violations."""
+def check(title, edges, layers, folders, prefix=""):
+    """Prints one graph; returns its violations (folders named as prefix + folder)."""
     rank = rank_of(layers)
     print(f"{title} (layers, lowest first: {' < '.join('/'.join(layer) for layer in layers)})")
     for (a, b), n in sorted(edges.items()):
         print(f"  {a} -> {b}  {n}")
-    problems = [f"{f} is in no layer: add it to its layer in tools/check_layers.py"
+    problems = [f"{prefix}{f} is in no layer: add it to its layer in tools/check_layers.py"
                 for f in sorted(folders) if f not in rank]
     for (a, b), n in sorted(edges.items()):
         if a in rank and b in rank and rank[b] >= rank[a]:
@@ -153,7 +153,7 @@ def main(argv):
         elif a[0] == "libdem" and len(a) > 2 and len(b) > 2 and a[1] != b[1]:
             engine[(a[1], b[1])] += 1
     problems += check("Top-level folders", top, TOP_LAYERS, top_folders)
-    problems += check("Engine folders (libdem/)", engine, ENGINE_LAYERS, engine_folders)
+    problems += check("Engine folders (libdem/)", engine, ENGINE_LAYERS, engine_folders, "libdem/")
     if problems:
         print("\nViolations:")
         for p in problems:
