@@ -29,7 +29,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-from matplotlib.patches import Circle  # noqa: E402
+from matplotlib.patches import Circle, Patch  # noqa: E402
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 from plot_history import celsius_axis, draw_legs  # noqa: E402
@@ -91,9 +91,13 @@ def split_stages(ts, summary):
     return out
 
 
-def legend_below(ax, ncol=1):
-    """The axes' legend under them, outside the data."""
-    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.16), fontsize=8, ncol=ncol, frameon=False)
+def legend_below(ax, ncol=1, extra=()):
+    """The axes' legend under them, outside the data; `extra`: legend entries drawn nowhere else
+    (artists not in the axes: savefig(bbox_inches="tight") measures what the axes hold)."""
+    handles, labels = ax.get_legend_handles_labels()
+    handles += list(extra)
+    labels += [h.get_label() for h in extra]
+    ax.legend(handles, labels, loc="upper center", bbox_to_anchor=(0.5, -0.16), fontsize=8, ncol=ncol, frameon=False)
 
 
 def save(fig, run, name, plots):
@@ -426,7 +430,7 @@ def plot_breaks(run, summary, breaks, plots):
         for e in np.nonzero(el_slab & incl)[0]:
             r = math.sqrt(max(sample["radius"][e] ** 2 - (sample["pos"][e, 2] - zc) ** 2, 0.0))
             bx.add_patch(Circle(sample["pos"][e, :2] * 1e3, r * 1e3, fc="0.75", ec="0.5", lw=0.4))
-        bx.add_patch(Circle((math.nan, math.nan), 0, fc="0.75", ec="0.5", label="inclusion elements cut by z = z_c"))
+        extra = [Patch(fc="0.75", ec="0.5", label="inclusion elements cut by z = z_c")]
         bx.scatter(mm[in_slab, 0], mm[in_slab, 1], c=T[in_slab], cmap=CMAP, vmin=T.min(), vmax=T.max(),
                    s=10, label=f"bond breaks with |z − z_c| < {h * 1e3:.3f} mm ({int(in_slab.sum())})")
         lo, hi = sample["pos"].min(axis=0) * 1e3, sample["pos"].max(axis=0) * 1e3
@@ -435,12 +439,13 @@ def plot_breaks(run, summary, breaks, plots):
         bx.set_title(f"section through the centre, z_c = {zc * 1e3:.3f} mm: {int(in_slab.sum())} breaks", fontsize=10)
         plots["breaks_section"] = {"z_c_m": zc, "half_width_m": h, "points": int(in_slab.sum())}
     else:
+        extra = []
         bx.scatter(mm[:, 0], mm[:, 1], c=T, cmap=CMAP, s=6, label=f"bond breaks ({n}), projected on z")
         bx.set_title("projection on the x-y plane", fontsize=10)
     bx.set_aspect("equal")
     bx.set_xlabel("x [mm]")
     bx.set_ylabel("y [mm]")
-    legend_below(bx)
+    legend_below(bx, extra=extra)
     fig.colorbar(s, ax=[ax, bx], shrink=0.75, pad=0.02, label="temperature at the break T [K]")
     fig.suptitle(f"{summary.get('name', run.name)}: {n} bond breaks (breaks.csv), at the {where}")
     plots["breaks"] = {"points": int(len(mm)), "title_count": n, "position": where, "checkpoint": str(ck) if ck else None,

@@ -1,7 +1,8 @@
 #!/bin/sh
-# ctest plot_run.default_and_cycle: tools/plot_run.py and tools/plot_history.py on two small runs,
+# ctest plot_run.default_and_cycle: tools/plot_run.py and tools/plot_history.py on three small runs,
 # the bundled default (dilatometry with regressions, then a frozen tensile test; 400 elements in
-# the default's element size) and the thermal cycle (a schedule of three legs; 400 elements).
+# the default's element size), the thermal cycle (a schedule of three legs; 400 elements) and
+# a cooling and heating (two legs).
 # tests/python/plot_run_check.py compares what plot_run.py drew (plots/plots.json: the break
 # count, the bounds, the regressions, the first break, the damage, the legs) with summary.json,
 # breaks.csv, history.csv and the run's printed headline; every PNG must be in the run's plots/.
@@ -24,7 +25,15 @@ mkdir -p "$work"
   --set 'stages[0].schedule.max_dT_per_iteration_K=0.2' \
   > "$work/cycle.log" 2>&1 || { cat "$work/cycle.log"; fail "the cycle run failed"; }
 
-for run in default cycle; do
+# A heating after the cooling (450 -> 20 -> 450 C) at the scenario's 0.05 K per iteration: its
+# breaks plot once failed in savefig (a NaN legend stand-in in the section, measured by
+# bbox_inches="tight").
+# shellcheck disable=SC2086
+"$bin" run "$src/scenarios/thermal_cycle.yaml" --out "$work/back_and_forth" --threads 1 $small \
+  --set 'stages[0].schedule.points=[[0, 723.15], [4300, 293.15], [8600, 723.15]]' \
+  > "$work/back_and_forth.log" 2>&1 || { cat "$work/back_and_forth.log"; fail "the 450 -> 20 -> 450 C run failed"; }
+
+for run in default cycle back_and_forth; do
   "$py" "$src/tools/plot_run.py" "$work/$run" > "$work/$run.plot" 2>&1 || { cat "$work/$run.plot"; fail "plot_run.py $run"; }
   cat "$work/$run.plot"
   for f in $(grep '\.png$' "$work/$run.plot"); do
@@ -34,6 +43,9 @@ for run in default cycle; do
 done
 grep -qx "$work/default/plots/breaks.png" "$work/default.plot" || fail "no breaks.png for the default run"
 grep -qx "$work/cycle/plots/schedule.png" "$work/cycle.plot" || fail "no schedule.png for the cycle run"
+for name in schedule breaks; do
+  grep -qx "$work/back_and_forth/plots/$name.png" "$work/back_and_forth.plot" || fail "no $name.png for 450 -> 20 -> 450 C"
+done
 
 # plot_history.py: the run folder and its history.h5 both draw into plots/, one line per leg.
 "$py" "$src/tools/plot_history.py" "$work/cycle" > "$work/history.out" || fail "plot_history.py"
