@@ -249,7 +249,7 @@ class ModuleTest(unittest.TestCase):
         with self.assertRaisesRegex(ValueError, "temperature must be a finite value > 0 K"):
             s.set_temperature(-1.0)
         with self.assertRaisesRegex(ValueError, "imposed strain must be finite and below 0.1"):
-            s.set_imposed_strain(0.2, 0.0, 0.0)
+            thermodem.Stepper(self.scenario, threads=1, boundary="imposed_strain").set_imposed_strain(0.2, 0.0, 0.0)
         with self.assertRaisesRegex(ValueError, "master step must be finite and >= 0"):
             s.advance(math.nan)
         with self.assertRaisesRegex(ValueError, "boundary must be 'free' or 'imposed_strain'"):
@@ -307,6 +307,90 @@ class ModuleTest(unittest.TestCase):
         self.assertLess(gaps.max(), 0.5 * (span["end"] - span["start"]))
         self.assertGreater(s.iteration, 800)  # 80 K at 0.1 K per iteration, then the relaxation (at least 30)
         self.assertEqual(s.outputs()["iterations"], s.iteration)
+
+    def test_threads_take_the_clis_range(self):
+        """threads= as --threads: 0 (all the CPUs) to 4096, anything else InputError naming the range."""
+        for bad in (-1, 100000):
+            r = self.cli("run", "s.yaml", "--out", "cli", "--threads", str(bad))
+            self.assertEqual(r.returncode, 2, r.stderr)
+            self.assertIn("4096", r.stderr)
+            for call in (lambda: thermodem.Stepper(self.scenario, threads=bad),
+                         lambda: thermodem.run(self.scenario, os.path.join(self.dir, "py"), threads=bad)):
+                with self.assertRaisesRegex(thermodem.InputError, r"threads must be None, 0 \(all the CPUs\) or a "
+                                            r"count up to 4096, got %d" % bad):
+                    call()
+        self.assertFalse(os.path.exists(os.path.join(self.dir, "py")))
+        self.assertEqual(thermodem.Stepper(self.scenario, threads=2).threads, 2)
+
+    def test_run_into_another_runs_folder_names_the_keywords(self):
+        """run(out=another run's folder): InputError naming out and force=True, not the CLI's flags."""
+        out = os.path.join(self.dir, "py")
+        os.makedirs(out)
+        with open(os.path.join(out, "summary.json"), "w") as f:
+            f.write("{}")
+        with self.assertRaises(thermodem.InputError) as e:
+            thermodem.run(self.scenario, out, threads=1)
+        message = str(e.exception)
+        self.assertIn("out " + out + " holds another run's files", message)
+        self.assertIn("force=True", message)
+        self.assertNotIn("--", message)
+        r = self.cli("run", "s.yaml", "--out", "py")
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("--force", r.stderr)
+
+    def test_imposed_strain_needs_the_imposed_boundary(self):
+        """On free faces set_imposed_strain would be ignored: it is refused; with them it moves the faces."""
+        free = thermodem.Stepper(self.scenario, threads=1)
+        with self.assertRaisesRegex(thermodem.InputError, "boundary is 'free'.*boundary='imposed_strain'"):
+            free.set_imposed_strain(1e-4, 0.0, 0.0)
+        held = thermodem.Stepper(self.scenario, threads=1, boundary="imposed_strain", relaxation="every_step")
+        held.set_temperature(held.temperature)
+        held.set_imposed_strain(1e-4, 0.0, 0.0)
+        held.advance(10.0)
+        o = held.outputs()
+        # The faces are placed at L_ref (1 + eps): the box strain is the input to round-off.
+        self.assertAlmostEqual(o["eps_xx"], 1e-4, delta=1e-12)
+        self.assertGreater(o["sigma_xx"], 0.0)  # pulled in x: tension
+
+    def test_close_and_with(self):
+        """close() lets go of the engine; views stay valid; a closed stepper raises ValueError."""
+        with thermodem.Stepper(self.scenario, threads=1) as s:
+            x = s.positions[0]
+            n = s.elements
+            self.assertFalse(s.closed)
+        self.assertTrue(s.closed)
+        self.assertEqual(len(x), n)
+        self.assertTrue(np.all(np.isfinite(x)))
+        for call in (lambda: s.advance(1.0), lambda: s.outputs(), lambda: s.temperature, lambda: s.settings,
+                     lambda: s.save(os.path.join(self.dir, "c.h5"))):
+            with self.assertRaisesRegex(ValueError, "the Stepper is closed"):
+                call()
+        s.close()  # again: nothing
+
+    def test_settings_have_one_name_each(self):
+        """The keywords are settings' keys; every numeric one round-trips; the FMU's names warn."""
+        given = {"max_dT_per_iteration_K": 0.2, "relax_sigma_tolerance_Pa": 500.0, "relax_eps_tolerance": 2e-9,
+                 "relax_max_iterations": 77}
+        s = thermodem.Stepper(self.scenario, threads=1, relaxation="none", **given)
+        got = s.settings
+        self.assertEqual(set(got), set(given) | {"relaxation", "boundary"})
+        self.assertEqual({k: got[k] for k in given}, given)
+        self.assertIsInstance(got["relax_max_iterations"], int)
+        # The scenario's stage gives 0.1 K; a stepper opened with its own settings gives them back.
+        self.assertEqual(thermodem.Stepper(self.scenario, threads=1).settings["max_dT_per_iteration_K"], 0.1)
+        again = thermodem.Stepper(self.scenario, threads=1,
+                                  **{k: v for k, v in got.items() if k not in ("boundary",)})
+        self.assertEqual(again.settings, got)
+        with self.assertWarnsRegex(DeprecationWarning, "now max_dT_per_iteration_K"):
+            old = thermodem.Stepper(self.scenario, threads=1, max_dT_per_iteration=0.3)
+        self.assertEqual(old.settings["max_dT_per_iteration_K"], 0.3)
+        with self.assertRaisesRegex(TypeError, "unexpected keyword argument 'max_dT'"):
+            thermodem.Stepper(self.scenario, max_dT=0.3)
+        with self.assertRaisesRegex(thermodem.InputError, "max_dT_per_iteration_K must be > 0 K, got -1"):
+            thermodem.Stepper(self.scenario, max_dT_per_iteration_K=-1.0)
+        with self.assertRaisesRegex(thermodem.InputError, "relax_max_iterations must be a whole number"):
+            thermodem.Stepper(self.scenario, relax_max_iterations=2.5)
+
 
 if __name__ == "__main__":
     unittest.main()

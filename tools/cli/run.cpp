@@ -570,9 +570,9 @@ dem::SampleGeometry obtain_sample(const dem::Scenario& sc, dem::SampleStats& sta
 json run_scenario(const dem::Scenario& sc, const RunOptions& opt) {
   const auto wall0 = Clock::now();
   check_checkpoint_options(sc, opt.checkpoints);
-  create_run_folder(opt.out_dir);
+  create_run_folder(opt.out_dir, opt.names);
   const RunFolderLock lock(opt.out_dir);
-  claim_run_folder(opt.out_dir, opt.force);
+  claim_run_folder(opt.out_dir, opt.force, {}, opt.names);
   remove_dead_temporaries(opt.out_dir);
   dem::SampleStats stats;
   std::optional<dem::InclusionReport> inclusions;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "cli/progress.hpp"
+#include "cli/run_folder.hpp"
 #include "thermodem/analysis/fabric.hpp"
 #include "thermodem/checkpoints/checkpoint.hpp"
 #include "thermodem/scenario/scenario.hpp"
@@ -37,6 +38,7 @@ struct RunOptions {
   bool quiet = false;             // no result lines on stdout
   ProgressSettings progress;      // the progress lines on stderr (--quiet: none)
   bool force = false;             // clear another run's files from out_dir first
+  FolderOptionNames names;        // how its messages name out_dir and force (CLI or Python)
   CheckpointOptions checkpoints;
   // Resolves the scenario's relative paths on resume (stored in the checkpoints' /meta);
   // empty: the scenario file's folder (the current folder for the bundled default).
@@ -69,6 +71,7 @@ nlohmann::json run_scenario(const dem::Scenario& scenario, const RunOptions& opt
 // --threads N on `cmd`: the engine's threads, 0 = all the CPUs (OMP_NUM_THREADS, else the
 // machine's), at most 4096 as in a scenario; `when_absent` says what not giving it means.
 // Any other value (a negative one included) is exit 2 naming the option.
+inline constexpr int kMaxThreads = 4096;  // --threads, a scenario's `threads` and Python's threads=
 CLI::Option* add_threads_option(CLI::App& cmd, int& threads, const std::string& when_absent);
 
 // --checkpoint-every, --checkpoint-seconds, --keep, --checkpoint-at on `cmd`.

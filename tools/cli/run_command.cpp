@@ -8,7 +8,7 @@ namespace thermodem {
 
 CLI::Option* add_threads_option(CLI::App& cmd, int& threads, const std::string& when_absent) {
   return cmd.add_option("--threads", threads, "engine threads, 0: all the CPUs (default: " + when_absent + ")")
-      ->check(CLI::Range(0, 4096));
+      ->check(CLI::Range(0, kMaxThreads));
 }
 
 void add_checkpoint_options(CLI::App& cmd, CheckpointOptions& ck) {

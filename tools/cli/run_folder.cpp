@@ -83,7 +83,8 @@ void write_run_record(const fs::path& dir, const nlohmann::json& record) {
   write_file_atomically(dir / "run.json", record.dump(2) + "\n");
 }
 
-void claim_run_folder(const fs::path& dir, bool force, const std::string& allowed_run_id) {
+void claim_run_folder(const fs::path& dir, bool force, const std::string& allowed_run_id,
+                      const FolderOptionNames& names) {
   const std::vector<std::string> found = run_files_in(dir);
   if (found.empty()) return;
   const auto record = read_run_record(dir);
@@ -98,16 +99,18 @@ void claim_run_folder(const fs::path& dir, bool force, const std::string& allowe
   std::string whose = record ? " of run " + (*record)["run_id"].get<std::string>() +
                                    (record->contains("scenario") ? " (scenario " + (*record)["scenario"].dump() + ")" : "")
                              : "";
-  throw std::invalid_argument("--out " + dir.string() + " holds another run's files" + whose + ": " + what +
-                              "; a run folder holds one run: choose another --out, or add --force to clear them");
+  throw std::invalid_argument(std::string(names.out) + " " + dir.string() + " holds another run's files" + whose + ": " +
+                              what + "; a run folder holds one run: choose another " + names.out + ", or give " +
+                              names.force + " to clear them");
 }
 
-void create_run_folder(const fs::path& dir) {
+void create_run_folder(const fs::path& dir, const FolderOptionNames& names) {
   std::error_code ec;
   fs::create_directories(dir, ec);
-  if (ec) throw std::invalid_argument("--out " + dir.string() + ": cannot create the folder: " + ec.message());
+  if (ec) throw std::invalid_argument(names.out + (" " + dir.string()) + ": cannot create the folder: " + ec.message());
   if (::access(dir.c_str(), W_OK | X_OK) != 0)
-    throw std::invalid_argument("--out " + dir.string() + ": cannot write into the folder: " + std::strerror(errno));
+    throw std::invalid_argument(names.out + (" " + dir.string()) + ": cannot write into the folder: " +
+                                std::strerror(errno));
 }
 
 RunFolderLock::RunFolderLock(const fs::path& dir) {

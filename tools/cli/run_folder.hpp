@@ -27,15 +27,24 @@ std::optional<nlohmann::json> read_run_record(const std::filesystem::path& dir);
 // Writes DIR/run.json atomically.
 void write_run_record(const std::filesystem::path& dir, const nlohmann::json& record);
 
+// How a front end spells the output folder and the force option in the messages below: the
+// CLI's `--out` and `--force`, the Python module's keywords `out` and `force=True`.
+struct FolderOptionNames {
+  const char* out = "--out";
+  const char* force = "--force";
+};
+inline constexpr FolderOptionNames kPythonFolderNames{"out", "force=True"};
+
 // Creates the --out folder `dir` (and its parents) and checks that it can be written: a folder
 // that cannot be made or written (a read-only file system, no permission) is bad input
 // (std::invalid_argument naming --out and the system's reason: exit 2), found before the run.
-void create_run_folder(const std::filesystem::path& dir);
+void create_run_folder(const std::filesystem::path& dir, const FolderOptionNames& names = {});
 
 // For a run about to write into `dir`: exit 2 (std::invalid_argument) naming what it found
 // when `dir` holds another run's files, unless `force` (then they are removed first).
 // `allowed_run_id`: the files of that run are not another run's (resume in place).
-void claim_run_folder(const std::filesystem::path& dir, bool force, const std::string& allowed_run_id = {});
+void claim_run_folder(const std::filesystem::path& dir, bool force, const std::string& allowed_run_id = {},
+                      const FolderOptionNames& names = {});
 
 // Holds an exclusive lock (flock) on `dir` while it lives; throws std::invalid_argument when
 // another process holds it (a thermodem still running there).

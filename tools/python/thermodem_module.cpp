@@ -13,6 +13,7 @@
 #include "thermodem/scenario/scenario.hpp"
 #include "thermodem/setup/scenario_setup.hpp"
 #include "thermodem/stepper/stepper.hpp"
+#include "thermodem/stepper/stepper_settings.hpp"
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -84,20 +85,61 @@ dem::Boundary boundary_of(const std::string& name) {
   return b;
 }
 
+// threads= as `--threads`: None (the scenario's or the checkpoint's), else 0 (all the CPUs) to
+// kMaxThreads; -1 for None.
+int threads_of(const std::optional<int>& threads) {
+  if (threads && (*threads < 0 || *threads > thermodem::kMaxThreads))
+    throw std::invalid_argument("threads must be None, 0 (all the CPUs) or a count up to " +
+                                std::to_string(thermodem::kMaxThreads) + ", got " + std::to_string(*threads));
+  return threads.value_or(-1);
+}
+
+// The stepper settings given as keywords, by the settings table (stepper_settings.hpp): each
+// keyword is a setting's scenario key (`max_dT_per_iteration_K`), the name settings() returns;
+// its FMU name (`max_dT_per_iteration`) is still taken, with a DeprecationWarning.
+using SettingValues = std::vector<std::pair<const dem::StepperSettingSpec*, double>>;
+
+SettingValues setting_values(const py::kwargs& kwargs) {
+  SettingValues values;
+  for (const auto& [k, v] : kwargs) {
+    const std::string name = py::str(k);
+    const dem::StepperSettingSpec* spec = dem::find_stepper_setting(name);
+    if (!spec) {
+      std::string known;
+      for (const dem::StepperSettingSpec& s : dem::stepper_setting_specs()) known += std::string(", ") + s.key;
+      throw py::type_error("Stepper() got an unexpected keyword argument '" + name +
+                           "' (keywords: threads, overrides, boundary, relaxation" + known + ")");
+    }
+    if (name != spec->key &&
+        PyErr_WarnEx(PyExc_DeprecationWarning,
+                     ("Stepper(" + name + "=...): the keyword is now " + spec->key + ", the name settings returns")
+                         .c_str(),
+                     1) < 0)
+      throw py::error_already_set();
+    if (v.is_none()) continue;
+    const bool whole = py::isinstance<py::int_>(v) && !py::isinstance<py::bool_>(v);
+    if (spec->count && !whole)
+      throw std::invalid_argument(std::string(spec->key) + " must be a whole number, got " + py::repr(v).cast<std::string>());
+    if (!spec->count && !whole && !py::isinstance<py::float_>(v))
+      throw std::invalid_argument(std::string(spec->key) + " must be a number, got " + py::repr(v).cast<std::string>());
+    const double x = v.cast<double>();
+    if (const std::string why = dem::range_error(*spec, x); !why.empty())
+      throw std::invalid_argument(std::string(spec->key) + " " + why);
+    values.emplace_back(spec, x);
+  }
+  return values;
+}
+
 // A Python Stepper: the dem::Stepper and what a checkpoint of it needs besides its state.
 class Stepper {
  public:
   struct Settings {
-    std::optional<int> threads;
+    int threads = -1;  // threads_of()
     std::vector<std::string> overrides;
     std::string boundary = "free";
-    std::optional<double> max_dT_per_iteration_K, relax_sigma_tolerance_Pa, relax_eps_tolerance;
     std::optional<std::string> relaxation;
-    std::optional<std::uint64_t> relax_max_iterations;
-    bool any_stepper_setting() const {
-      return max_dT_per_iteration_K || relaxation || relax_sigma_tolerance_Pa || relax_eps_tolerance ||
-             relax_max_iterations;
-    }
+    SettingValues values;  // the numeric settings given
+    bool any_stepper_setting() const { return relaxation || !values.empty(); }
   };
 
   Stepper(const std::optional<fs::path>& path, const Settings& s) {
@@ -111,23 +153,41 @@ class Stepper {
 
   void set_temperature(double kelvin) {
     Hold busy(mutex_);
-    stepper_->set_temperature(kelvin);
+    live().set_temperature(kelvin);
   }
+  // Refused on free faces (they take no strain: the input would be ignored).
   void set_imposed_strain(double xx, double yy, double zz) {
     Hold busy(mutex_);
+    if (live().state().settings.boundary != dem::Boundary::imposed_strain)
+      throw std::invalid_argument("set_imposed_strain: this stepper's boundary is '" +
+                                  std::string(dem::boundary_name(live().state().settings.boundary)) +
+                                  "' (traction-free faces take no imposed strain); open it with "
+                                  "boundary='imposed_strain'");
     const double eps[3] = {xx, yy, zz};
-    stepper_->set_imposed_strain(eps);
+    live().set_imposed_strain(eps);
   }
   void advance(double master_dt_s) {
     Hold busy(mutex_);
+    dem::Stepper& s = live();
     py::gil_scoped_release release;
-    stepper_->advance(master_dt_s);
+    s.advance(master_dt_s);
+  }
+
+  // Lets go of the engine (its memory stays while a view of it lives); every later call but
+  // close() raises ValueError, as a closed file's do.
+  void close() {
+    Hold busy(mutex_);
+    stepper_.reset();
+  }
+  bool closed() {
+    Hold busy(mutex_);
+    return !stepper_;
   }
 
   // The FMU's outputs: every output variable of its table, by name.
   py::dict outputs() {
     Hold busy(mutex_);
-    const dem::StepperOutputs o = stepper_->outputs();
+    const dem::StepperOutputs o = live().outputs();
     py::dict d;
     for (const auto& v : thermodem::fmu::variables()) {
       const auto value = thermodem::fmu::output_value(v.vr, o);
@@ -235,17 +295,19 @@ class Stepper {
   template <class F>
   auto read(F f) {
     Hold busy(mutex_);
-    return f(*stepper_);
+    return f(live());
   }
+  // Every setting of the table by its key, then relaxation and boundary.
   py::dict settings() {
     Hold busy(mutex_);
-    const dem::StepperSettings& s = stepper_->state().settings;
+    const dem::StepperSettings& s = live().state().settings;
     py::dict d;
-    d["max_dT_per_iteration_K"] = s.max_dT_per_iteration_K;
+    for (const dem::StepperSettingSpec& spec : dem::stepper_setting_specs())
+      if (spec.count)
+        d[spec.key] = s.*spec.count;
+      else
+        d[spec.key] = s.*spec.real;
     d["relaxation"] = dem::relaxation_name(s.relaxation);
-    d["relax_sigma_tolerance_Pa"] = s.relax_sigma_tolerance_Pa;
-    d["relax_eps_tolerance"] = s.relax_eps_tolerance;
-    d["relax_max_iterations"] = s.relax_max_iterations;
     d["boundary"] = dem::boundary_name(s.boundary);
     return d;
   }
@@ -259,7 +321,12 @@ class Stepper {
   }
 
  private:
-  const dem::Engine& engine() const { return stepper_->engine(); }
+  // The stepper, or ValueError once closed.
+  dem::Stepper& live() const {
+    if (!stepper_) throw py::value_error("the Stepper is closed");
+    return *stepper_;
+  }
+  const dem::Engine& engine() const { return live().engine(); }
 
   void open_scenario(const std::string& file, const Settings& s) {
     const dem::Scenario sc = thermodem::scenario_to_run(file, s.overrides);
@@ -267,7 +334,7 @@ class Stepper {
     const dem::SampleGeometry g = dem::make_sample(sc, stats);
     std::optional<dem::Engine> engine;
     try {
-      engine.emplace(g, dem::materials_of(sc), dem::engine_settings(sc, s.threads.value_or(-1)));
+      engine.emplace(g, dem::materials_of(sc), dem::engine_settings(sc, s.threads));
     } catch (const std::invalid_argument& e) {
       throw dem::ScenarioError(dem::origin_of(sc) + ": integrator: " + e.what());
     }
@@ -279,12 +346,9 @@ class Stepper {
         break;
       }
     dem::StepperSettings settings = stage.stepper;
-    if (s.max_dT_per_iteration_K) settings.max_dT_per_iteration_K = *s.max_dT_per_iteration_K;
+    for (const auto& [spec, value] : s.values) dem::assign(settings, *spec, value);
     if (s.relaxation && !dem::relaxation_from_name(*s.relaxation, settings.relaxation))
       throw std::invalid_argument("relaxation must be " + dem::relaxation_choices() + ", got '" + *s.relaxation + "'");
-    if (s.relax_sigma_tolerance_Pa) settings.relax_sigma_tolerance_Pa = *s.relax_sigma_tolerance_Pa;
-    if (s.relax_eps_tolerance) settings.relax_eps_tolerance = *s.relax_eps_tolerance;
-    if (s.relax_max_iterations) settings.relax_max_iterations = *s.relax_max_iterations;
     settings.boundary = boundary_of(s.boundary);
     stepper_ = std::make_shared<dem::Stepper>(std::move(*engine), settings);
     scenario_text_ = sc.text;
@@ -305,12 +369,12 @@ class Stepper {
     scenario_directory_ = c.meta.scenario_directory.empty() ? found.file.parent_path()
                                                             : fs::path(c.meta.scenario_directory);
     stage_index_ = c.run.stage_index;
-    stepper_ = std::make_shared<dem::Stepper>(dem::Engine(std::move(c.engine), s.threads.value_or(0)),
+    stepper_ = std::make_shared<dem::Stepper>(dem::Engine(std::move(c.engine), std::max(s.threads, 0)),
                                               std::move(c.stepper));
   }
 
   dem::Checkpoint checkpoint() const {
-    dem::Checkpoint c = dem::make_checkpoint(engine(), stepper_->state(), scenario_text_, scenario_name_);
+    dem::Checkpoint c = dem::make_checkpoint(engine(), live().state(), scenario_text_, scenario_name_);
     // Between stages (no stage state): `thermodem resume` starts the stage it was opened at
     // (stage 0 for a scenario) afresh from this state.
     c.run.stage_index = stage_index_;
@@ -368,9 +432,10 @@ py::dict run(const std::optional<fs::path>& scenario, const std::optional<fs::pa
     const dem::Scenario sc = thermodem::scenario_to_run(scenario ? scenario->string() : std::string(), overrides);
     thermodem::RunOptions opt;
     opt.out_dir = out ? *out : thermodem::default_out_dir(sc);
-    opt.threads = threads.value_or(-1);
+    opt.threads = threads_of(threads);
     opt.quiet = quiet;
     opt.force = force;
+    opt.names = thermodem::kPythonFolderNames;
     opt.progress.enabled = !quiet;  // as `thermodem run --quiet`
     opt.checkpoints.every_iterations = checkpoint_every;
     opt.checkpoints.every_seconds = checkpoint_seconds;
@@ -408,6 +473,17 @@ py::dict output_variables() {
   return d;
 }
 
+// The constructor's docstring: its keywords, the numeric settings from the table.
+std::string stepper_settings_doc() {
+  std::string d = "Stepper(path=None, *, threads=None, overrides=[], boundary='free', relaxation=None, "
+                  "**settings): a scenario, checkpoint or run folder (docs/python.md). settings, by the names "
+                  "settings returns:";
+  for (const dem::StepperSettingSpec& s : dem::stepper_setting_specs())
+    d += std::string("\n  ") + s.key + " [" + s.unit + "], " + dem::range_text(s) + ", default " +
+         dem::default_text(s) + ": " + s.meaning;
+  return d;
+}
+
 struct InputErrorTag {};
 
 }  // namespace
@@ -418,6 +494,15 @@ PYBIND11_MODULE(thermodem, m) {
   m.attr("__version__") = THERMODEM_VERSION;
 
   static py::exception<InputErrorTag> input_error(m, "InputError", PyExc_ValueError);
+  // Every bad input is an InputError (the driver's exit code 2), the engine's and the driver's
+  // std::invalid_argument too; the three below are its subclasses.
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const std::invalid_argument& e) {
+      PyErr_SetString(input_error.ptr(), e.what());
+    }
+  });
   py::register_exception<dem::ScenarioError>(m, "ScenarioError", input_error.ptr());
   py::register_exception<dem::CheckpointError>(m, "CheckpointError", input_error.ptr());
   py::register_exception<dem::SampleFileError>(m, "SampleFileError", input_error.ptr());
@@ -428,28 +513,25 @@ PYBIND11_MODULE(thermodem, m) {
                 "folder; the same engine as `thermodem run` and the FMU build.")
       .def(py::init([](const std::optional<fs::path>& path, std::optional<int> threads,
                        std::vector<std::string> overrides, std::string boundary,
-                       std::optional<double> max_dT_per_iteration, std::optional<std::string> relaxation,
-                       std::optional<double> relax_sigma_tolerance, std::optional<double> relax_eps_tolerance,
-                       std::optional<std::uint64_t> relax_max_iterations) {
+                       std::optional<std::string> relaxation, const py::kwargs& settings) {
              S::Settings s;
-             s.threads = threads;
+             s.threads = threads_of(threads);
              s.overrides = std::move(overrides);
              s.boundary = std::move(boundary);
-             s.max_dT_per_iteration_K = max_dT_per_iteration;
-             s.relaxation = relaxation;
-             s.relax_sigma_tolerance_Pa = relax_sigma_tolerance;
-             s.relax_eps_tolerance = relax_eps_tolerance;
-             s.relax_max_iterations = relax_max_iterations;
+             s.relaxation = std::move(relaxation);
+             s.values = setting_values(settings);
              return std::make_unique<S>(path, s);
            }),
            py::arg("path") = py::none(), py::kw_only(), py::arg("threads") = py::none(),
            py::arg("overrides") = std::vector<std::string>{}, py::arg("boundary") = "free",
-           py::arg("max_dT_per_iteration") = py::none(), py::arg("relaxation") = py::none(),
-           py::arg("relax_sigma_tolerance") = py::none(), py::arg("relax_eps_tolerance") = py::none(),
-           py::arg("relax_max_iterations") = py::none())
+           py::arg("relaxation") = py::none(), stepper_settings_doc().c_str())
       .def("set_temperature", &S::set_temperature, py::arg("kelvin"), "input temperature [K] for the next advance")
       .def("set_imposed_strain", &S::set_imposed_strain, py::arg("eps_xx"), py::arg("eps_yy"), py::arg("eps_zz"),
-           "imposed macroscopic strains [1] (boundary='imposed_strain'), |eps| < 0.1")
+           "imposed macroscopic strains [1], |eps| < 0.1; only with boundary='imposed_strain' (else InputError)")
+      .def("close", &S::close, "let go of the engine; later calls raise ValueError")
+      .def_property_readonly("closed", &S::closed, "True after close()")
+      .def("__enter__", [](py::object self) { return self; })
+      .def("__exit__", [](S& s, const py::args&) { s.close(); })
       .def("advance", &S::advance, py::arg("h"),
            "advance master time by h >= 0 [s]: ramp to the input temperature, relax (GIL released)")
       .def("outputs", &S::outputs, "the FMU's outputs by name (units: thermodem.output_variables())")
