@@ -4,6 +4,7 @@
 // tables (sweep_tables.hpp) and its closing report.
 #include "cli/atomic_file.hpp"
 #include "cli/commands.hpp"
+#include "cli/run.hpp"
 #include "cli/run_folder.hpp"
 #include "cli/sweep_comm.hpp"
 #include "cli/sweep_schedule.hpp"
@@ -195,8 +196,9 @@ std::deque<std::size_t> prepare(const dem::Sweep& sweep, const SweepOptions& o, 
   return todo;
 }
 
-// The closing lines; returns the exit code (1 when a run failed).
-int report(const SweepLedger& ledger, std::size_t kept, double wall_s, int slots) {
+// The closing lines; returns the exit code (1 when a run failed). The rate is over the runs
+// `ran` (those this invocation ran; not those kept from before) that did not resume.
+int report(const SweepLedger& ledger, const std::deque<std::size_t>& ran, std::size_t kept, double wall_s, int slots) {
   std::size_t done = 0;
   std::vector<std::size_t> failed;
   double it_rate_sum = 0;
@@ -205,7 +207,7 @@ int report(const SweepLedger& ledger, std::size_t kept, double wall_s, int slots
     if (ledger.records[i].status == "done") ++done;
     if (ledger.records[i].status == "failed") failed.push_back(i);
   }
-  for (std::size_t i = 0; i < ledger.records.size(); ++i) {
+  for (std::size_t i : ran) {
     const ordered_json& s = ledger.summaries[i];
     if (s.is_object() && s.contains("iterations") && s["iterations"].is_number() && ledger.records[i].wall_s > 0 &&
         !ledger.records[i].resumed) {
@@ -309,7 +311,7 @@ int run_sweep(const SweepOptions& o) {
     for (int r = 1; r < comm.size(); ++r) comm.send(r, SweepTag::abort, "");
     SignalGuard::reraise();
   }
-  code = report(*ledger, kept, std::chrono::duration<double>(Clock::now() - wall0).count(), slots);
+  code = report(*ledger, todo, kept, std::chrono::duration<double>(Clock::now() - wall0).count(), slots);
   return comm.broadcast(code);
 }
 
@@ -325,7 +327,7 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--jobs", o->jobs,
                   "runs at a time (per MPI rank; default: the CPUs available / --threads-per-run, 1 under MPI)")
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--threads-per-run", o->threads, "OpenMP threads of each run (default 1)")->check(CLI::Range(1, 4096));
+  cmd->add_option("--threads-per-run", o->threads, "OpenMP threads of each run (default 1)")->check(CLI::Range(1, kMaxThreads));
   cmd->add_option("--checkpoint-seconds", o->checkpoint_seconds,
                   "each run writes a checkpoint after every M seconds of wall time, to continue from after a kill "
                   "(default 60; 0: none)")

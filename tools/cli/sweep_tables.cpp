@@ -19,6 +19,7 @@ namespace {
 
 constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
 
+
 // A CSV field: quoted when it holds a comma, a quote, a line break or edge spaces.
 std::string csv_field(const std::string& s) {
   const bool quote = s.find_first_of(",\"\n\r") != std::string::npos ||
@@ -164,6 +165,19 @@ void write_results_h5(const fs::path& file, const std::vector<Column>& columns) 
 
 }  // namespace
 
+MeanSd mean_and_sd(const std::vector<double>& x) {
+  MeanSd r{kNone, kNone};
+  if (x.empty()) return r;
+  double offset = 0;
+  for (double v : x) offset += v - x.front();
+  r.mean = x.front() + offset / static_cast<double>(x.size());
+  if (x.size() < 2) return r;
+  double ss = 0;
+  for (double v : x) ss += (v - r.mean) * (v - r.mean);
+  r.sd = std::sqrt(ss / static_cast<double>(x.size() - 1));
+  return r;
+}
+
 std::string unit_of_key(const std::string& dotted_key) {
   static const std::pair<const char*, const char*> kSuffixes[] = {
       {"_kg_per_m3", "kg/m3"}, {"_m_per_s", "m/s"}, {"_per_K", "1/K"}, {"_Pa", "Pa"}, {"_K", "K"},
@@ -265,19 +279,9 @@ void write_sweep_tables(const dem::Sweep& sweep, const std::vector<RunRecord>& r
       std::vector<double> x;
       for (std::size_t r : g)
         if (src.cells[r].present) x.push_back(src.cells[r].number);
-      double m = kNone, s = kNone;
-      if (!x.empty()) {
-        double sum = 0;
-        for (double v : x) sum += v;
-        m = sum / static_cast<double>(x.size());
-      }
-      if (x.size() > 1) {  // the sample standard deviation (n - 1)
-        double ss = 0;
-        for (double v : x) ss += (v - m) * (v - m);
-        s = std::sqrt(ss / static_cast<double>(x.size() - 1));
-      }
-      mean.cells.push_back(number_cell(m));
-      sd.cells.push_back(number_cell(s));
+      const MeanSd ms = mean_and_sd(x);
+      mean.cells.push_back(number_cell(ms.mean));
+      sd.cells.push_back(number_cell(ms.sd));
       count.cells.push_back(count_cell(x.size()));
     }
     table.push_back(std::move(mean));

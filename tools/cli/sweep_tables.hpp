@@ -28,6 +28,14 @@ namespace thermodem {
 // "s", "kg/m3", "m/s", "J", "N"), or "" when none does.
 std::string unit_of_key(const std::string& dotted_key);
 
+// table.csv's mean and sample standard deviation (n - 1) of `x`, NaN where undefined (no
+// value; one value for the sd). Two passes, the mean taken as the first value plus the mean
+// offset from it: values that are all the same give that value and an sd of exactly 0.
+struct MeanSd {
+  double mean, sd;
+};
+MeanSd mean_and_sd(const std::vector<double>& x);
+
 // Writes the five tables into `dir`, each atomically. runs[i], records[i] and summaries[i]
 // belong together; a record with an empty status is a run not finished yet ("pending"); a
 // summary is null unless its run is done.
