@@ -29,4 +29,4 @@ stages:
         - {key: alpha_M_undamaged_per_K, from_K: 723.15, to_K: 573.15}
         - {key: alpha_M_per_K, from_K: 573.15, to_K: 293.15}
   - tensile: {displacement_per_iteration_m: 2.0e-11, max_strain: 1.0e-4, frozen: true}
-output: {every_iterations: 100}
+output: {every_iterations: 100, snapshots_every_iterations: 4000}   # ParaView: snapshots/snapshots.pvd

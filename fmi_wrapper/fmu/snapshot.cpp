@@ -165,10 +165,17 @@ std::vector<std::byte> serialize_snapshot(const Snapshot& s) {
   return std::move(w.out);
 }
 
+bool has_fmu_state_tag(const std::byte* data, std::size_t size) {
+  static_assert(sizeof kStateMagic == kFmuStateTagSize);
+  return data && size >= sizeof kStateMagic && std::memcmp(data, kStateMagic, sizeof kStateMagic) == 0;
+}
+
 Snapshot deserialize_snapshot(const std::byte* data, std::size_t size) {
   if (!data) throw std::runtime_error("no bytes (null pointer)");
-  if (size < sizeof kStateMagic + 4 + 8 || std::memcmp(data, kStateMagic, sizeof kStateMagic) != 0)
+  if (!has_fmu_state_tag(data, size))
     throw std::runtime_error("not a thermodem FMU state (" + std::to_string(size) + " bytes, no 'thermodem-fmust' tag)");
+  if (size < sizeof kStateMagic + 4 + 8)
+    throw std::runtime_error("truncated FMU state (" + std::to_string(size) + " bytes: its tag, then nothing)");
   std::uint64_t stored;
   std::memcpy(&stored, data + size - 8, 8);
   Reader r(data, size - 8);
@@ -178,7 +185,24 @@ Snapshot deserialize_snapshot(const std::byte* data, std::size_t size) {
   if (version != kStateFormatVersion)
     throw std::runtime_error("FMU state format version " + std::to_string(version) + ", this FMU reads version " +
                              std::to_string(kStateFormatVersion));
-  if (fnv1a(data, size - 8) != stored) throw std::runtime_error("damaged FMU state: checksum mismatch");
+  if (fnv1a(data, size - 8) != stored) {
+    // Cut short (a file copied in part) or other bytes: a walk of the layout over the whole
+    // size runs past the end only for the first (or a damaged length).
+    bool past_end = false;
+    try {
+      Reader whole(data, size);
+      Snapshot probe;
+      whole.skip(sizeof kStateMagic + 4);
+      visit_fields(whole, probe);
+      if (whole.get<std::uint8_t>()) whole.skip(whole.get<std::uint64_t>());
+      whole.skip(8);
+    } catch (const std::runtime_error& e) {
+      past_end = std::string(e.what()).find("truncated") != std::string::npos;
+    }
+    throw std::runtime_error(past_end ? "truncated FMU state (" + std::to_string(size) +
+                                            " bytes; its fields or checkpoint run past the end): checksum mismatch"
+                                      : std::string("damaged FMU state: checksum mismatch"));
+  }
   Snapshot s;
   visit_fields(r, s);
   if (r.get<std::uint8_t>()) {

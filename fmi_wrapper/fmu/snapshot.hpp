@@ -51,7 +51,12 @@ struct Snapshot {
 // as serialize_checkpoint() encodes it, and a checksum of everything before it.
 inline constexpr std::uint32_t kStateFormatVersion = 2;  // 2: relaxation on the outputs (issue 19)
 std::vector<std::byte> serialize_snapshot(const Snapshot& s);
-// Throws std::runtime_error naming what is wrong for foreign, truncated or damaged bytes.
+// Throws std::runtime_error naming what is wrong for foreign, truncated or damaged bytes (a
+// state cut short is told from a damaged one: its fields or checkpoint run past the end).
 Snapshot deserialize_snapshot(const std::byte* data, std::size_t size);
+// True when `data` starts with a serialized FMU state's tag (whatever follows): `size` bytes,
+// of which the first min(size, 16) are read.
+bool has_fmu_state_tag(const std::byte* data, std::size_t size);
+inline constexpr std::size_t kFmuStateTagSize = 16;
 
 }  // namespace thermodem::fmu

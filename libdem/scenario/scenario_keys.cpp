@@ -295,9 +295,10 @@ std::vector<ScenarioKey> build_table() {
 
       integer("output", "every_iterations", 1, kNoMax, opt, text(out.every_iterations),
               "a `timeseries.csv`/`.h5` row every this many iterations"),
-      integer("output", "snapshots_every_iterations", 1, kNoMax, opt,
+      integer("output", "snapshots_every_iterations", 0, kNoMax, opt,
               text(out.snapshots_every_iterations) + " (none)",
-              "ParaView snapshots (`snapshots/*.vtu`) every this many iterations, at each stage start and at the end"),
+              "ParaView snapshots (`snapshots/*.vtu`, listed in `snapshots/*.pvd`) every this many iterations, at "
+              "each stage start and at the end; 0: none"),
   };
   // How the reader's messages state each interval (yaml_fields' Range texts).
   for (ScenarioKey& k : t)

@@ -98,24 +98,26 @@ TEST_CASE("a run writes timeseries.h5 equal to its CSV and ParaView snapshots in
   CHECK_THAT(slurp(dir / "py.out"), Contains("h5 ok"));
 
   // snapshots_by_iteration.pvd lists every snapshot in run order, its iteration as time value;
-  // snapshots.pvd lists them by temperature, each time value the snapshot's T_K.
-  const auto listed = pvd_entries(dir / "a" / "snapshots_by_iteration.pvd");
+  // snapshots.pvd lists them by temperature, each time value the snapshot's T_K. Both lie in
+  // snapshots/ beside the snapshots they name (the run folder holds no .pvd).
+  const auto listed = pvd_entries(dir / "a" / "snapshots" / "snapshots_by_iteration.pvd");
+  for (const auto& e : fs::directory_iterator(dir / "a")) CHECK(e.path().extension() != ".pvd");
   REQUIRE(listed.size() >= 3);  // start, every 400 iterations, end
   for (std::size_t k = 1; k < listed.size(); ++k) CHECK(listed[k].first > listed[k - 1].first);
   std::size_t files = 0;
   for (const auto& e : fs::directory_iterator(dir / "a" / "snapshots")) files += e.path().extension() == ".vtu";
   CHECK(files == listed.size());
   for (const auto& [iteration, file] : listed)
-    CHECK(file == "snapshots/snapshot_" + std::string(12 - std::to_string(static_cast<std::uint64_t>(iteration)).size(), '0') +
+    CHECK(file == "snapshot_" + std::string(12 - std::to_string(static_cast<std::uint64_t>(iteration)).size(), '0') +
                       std::to_string(static_cast<std::uint64_t>(iteration)) + ".vtu");
-  const auto by_T = pvd_entries(dir / "a" / "snapshots.pvd");
+  const auto by_T = pvd_entries(dir / "a" / "snapshots" / "snapshots.pvd");
   REQUIRE(by_T.size() == listed.size());  // this cooling's snapshots are at distinct temperatures
   for (std::size_t k = 1; k < by_T.size(); ++k) CHECK(by_T[k].first > by_T[k - 1].first);
   CHECK(by_T.front().first == Approx(293.15).margin(1e-9));  // the final state, listed at its temperature
   CHECK(by_T.front().second == listed.back().second);
   CHECK(by_T.back().first == Approx(393.15).margin(1e-9));   // the start
 
-  const std::string vtu = slurp(dir / "a" / listed.back().second);
+  const std::string vtu = slurp(dir / "a" / "snapshots" / listed.back().second);
   REQUIRE_THAT(vtu.substr(0, 200), Contains("type=\"UnstructuredGrid\"") && Contains("header_type=\"UInt64\""));
   const std::size_t marker = vtu.find("<AppendedData encoding=\"raw\">");
   REQUIRE(marker != std::string::npos);
@@ -181,16 +183,17 @@ TEST_CASE("a thermal cycle's snapshots by temperature leg, and thermodem export 
   const nlohmann::json summary = nlohmann::json::parse(slurp(dir / "a" / "summary.json"));
   REQUIRE(summary["broken_bonds"].get<std::size_t>() > 0);
   // Down, then up: two legs by temperature, each in increasing T; snapshots.pvd is the last.
-  const auto down = pvd_entries(dir / "a" / "snapshots_leg1.pvd"), up = pvd_entries(dir / "a" / "snapshots_leg2.pvd");
-  CHECK_FALSE(fs::exists(dir / "a" / "snapshots_leg3.pvd"));
-  CHECK(slurp(dir / "a" / "snapshots.pvd") == slurp(dir / "a" / "snapshots_leg2.pvd"));
+  const fs::path pvd = dir / "a" / "snapshots";
+  const auto down = pvd_entries(pvd / "snapshots_leg1.pvd"), up = pvd_entries(pvd / "snapshots_leg2.pvd");
+  CHECK_FALSE(fs::exists(pvd / "snapshots_leg3.pvd"));
+  CHECK(slurp(pvd / "snapshots.pvd") == slurp(pvd / "snapshots_leg2.pvd"));
   REQUIRE(down.size() >= 3);
   REQUIRE(up.size() >= 3);
   CHECK(down.back().first == Approx(393.15).margin(1e-9));  // the start
   CHECK(up.back().first == Approx(393.15).margin(1e-9));    // the end
   CHECK(down.front().second == up.front().second);           // the turning point is in both
   CHECK(down.back().second < up.back().second);              // file names carry the iteration
-  CHECK(pvd_entries(dir / "a" / "snapshots_by_iteration.pvd").size() == down.size() + up.size() - 1);
+  CHECK(pvd_entries(pvd / "snapshots_by_iteration.pvd").size() == down.size() + up.size() - 1);
   // final.h5 is the end of the schedule stage, the run's last snapshot: the same bytes.
   const CliResult e = run_cli("export a/checkpoints/final.h5 --out e/final.vtu", dir);
   INFO(e.out << e.err);

@@ -79,13 +79,13 @@ void check_same_outputs(const fs::path& a, const fs::path& b) {
     CHECK(fs::exists(a / f) == fs::exists(b / f));
     CHECK(slurp(a / f) == slurp(b / f));
   }
-  if (fs::exists(a / "snapshots.pvd")) {  // the ParaView snapshots: the same list, the same files
-    CHECK(slurp(a / "snapshots.pvd") == slurp(b / "snapshots.pvd"));
+  if (fs::exists(a / "snapshots" / "snapshots.pvd")) {  // the ParaView snapshots: the same list, the same files
+    CHECK(slurp(a / "snapshots" / "snapshots.pvd") == slurp(b / "snapshots" / "snapshots.pvd"));
     std::size_t n = 0;
     for (const auto& e : fs::directory_iterator(a / "snapshots")) {
       INFO(e.path().filename());
       CHECK(slurp(e.path()) == slurp(b / "snapshots" / e.path().filename()));
-      ++n;
+      n += e.path().extension() == ".vtu";
     }
     for (const auto& e : fs::directory_iterator(b / "snapshots")) n -= e.path().extension() == ".vtu";
     CHECK(n == 0);

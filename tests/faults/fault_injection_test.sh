@@ -28,8 +28,12 @@ if [ -z "${THERMODEM_FAULT_NS:-}" ] && { [ "$case" = disk_full ] || [ "$case" = 
   THERMODEM_FAULT_NS=1 exec unshare $ns --propagation private sh "$0" "$@"
 fi
 scenario="$src/scenarios/default.yaml"
-# run ARGS: the default scenario at 400 elements; under RUN_ENV (NAME=VALUE words) when set.
-run() { ${RUN_ENV:+env $RUN_ENV} "$bin" run "$scenario" --set sample.build.elements=400 --threads 1 --quiet "$@"; }
+# run ARGS: the default scenario at 400 elements, without its ParaView snapshots (the faults are
+# the checkpoints'); under RUN_ENV (NAME=VALUE words) when set.
+run() {
+  ${RUN_ENV:+env $RUN_ENV} "$bin" run "$scenario" --set sample.build.elements=400 \
+    --set output.snapshots_every_iterations=0 --threads 1 --quiet "$@"
+}
 # expect_exit CODE LOG COMMAND...: runs COMMAND with stderr into LOG; its exit code must be CODE.
 expect_exit() {
   want=$1 log=$2

@@ -1,15 +1,22 @@
 // `thermodem inspect FILE`: a summary of any file thermodem writes (a checkpoint, a serialized
-// state, a sample file, an HDF5 or CSV table, summary.json and the other JSON records), or a
-// refusal (exit 2) saying what the file is and what inspect reads.
+// state, an FMU state, a sample file, an HDF5 or CSV table, summary.json and the other JSON
+// records, a ParaView snapshot or collection), or a refusal (exit 2) saying what the file is
+// and what inspect reads. Numbers are printed as a person reads them: 6 significant digits
+// and their unit.
 #include "cli/commands.hpp"
 #include "cli/run.hpp"
+#include "cli/sweep_tables.hpp"
+#include "cli/vtk_files.hpp"
+#include "fmu/snapshot.hpp"
 #include "thermodem/checkpoints/checkpoint.hpp"
 #include "thermodem/checkpoints/file_kind.hpp"
 #include "thermodem/checkpoints/sample_file.hpp"
+#include "thermodem/stepper/stepper_settings.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iterator>
@@ -22,8 +29,27 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 const char* kReads =
-    "inspect reads checkpoints and sample files (HDF5), serialized states, the HDF5 and CSV tables of a run or "
-    "sweep (timeseries, history, breaks, results) and its JSON records (summary.json, timings.json, run.json)";
+    "inspect reads checkpoints and sample files (HDF5), serialized states and FMU states, the HDF5 and CSV tables "
+    "of a run or sweep (timeseries, history, breaks, results), its JSON records (summary.json, timings.json, "
+    "run.json) and its ParaView snapshots (.vtu) and collections (.pvd)";
+
+constexpr double kZeroCelsius_K = 273.15;
+
+// `label:` padded to 17 columns (at least one space after it), then `text`.
+void line(const std::string& label, const std::string& text) {
+  std::printf("%-17s%s\n", (label + ": ").c_str(), text.c_str());
+}
+
+// A number to 6 significant digits, with its unit when it has one ("293.15 K").
+std::string quantity(double v, const std::string& unit = "") {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return unit.empty() || unit == "1" ? buf : std::string(buf) + " " + unit;
+}
+
+std::string temperature_text(double T_K) {
+  return quantity(T_K, "K") + " (" + quantity(T_K - kZeroCelsius_K, "°C") + ")";
+}
 
 void print_checkpoint(const dem::Checkpoint& c, const std::string& file, const char* label) {
   std::size_t broken = 0;
@@ -33,7 +59,11 @@ void print_checkpoint(const dem::Checkpoint& c, const std::string& file, const c
   std::printf("elements:        %zu\n", c.engine.elements.size());
   std::printf("bonds:           %zu\n", c.engine.bonds.size());
   std::printf("broken:          %zu\n", broken);
-  std::printf("temperature:     %.17g K\n", c.engine.temperature_K);
+  if (!c.engine.break_log.empty()) {
+    const dem::BreakEvent& e = c.engine.break_log.front();
+    line("first break", "at T = " + temperature_text(e.temperature_K) + ", iteration " + std::to_string(e.iteration));
+  }
+  line("temperature", temperature_text(c.engine.temperature_K));
   std::printf("iteration:       %llu\n", static_cast<unsigned long long>(c.engine.iteration));
   std::size_t stages = 0;  // of its scenario, when the text parses here
   try {
@@ -47,9 +77,9 @@ void print_checkpoint(const dem::Checkpoint& c, const std::string& file, const c
   if (c.stage.kind != dem::StageKind::none)
     std::printf(" at step %llu (from iteration %llu)", static_cast<unsigned long long>(c.stage.step),
                 static_cast<unsigned long long>(c.stage.first_iteration));
-  if (c.stage.kind == dem::StageKind::schedule) std::printf(", master time %.17g s", c.stage.master_time_s);
+  if (c.stage.kind == dem::StageKind::schedule) std::printf(", master time %s", quantity(c.stage.master_time_s, "s").c_str());
   std::printf("\n");
-  std::printf("stepper:         master time %.17g s\n", c.stepper.master_time_s);
+  line("stepper", "master time " + quantity(c.stepper.master_time_s, "s"));
   std::printf("history:         %llu records (checksum %016llx; the records are in the run's history.csv)\n",
               static_cast<unsigned long long>(c.stepper.history.records),
               static_cast<unsigned long long>(c.stepper.history.checksum));
@@ -61,6 +91,74 @@ void print_checkpoint(const dem::Checkpoint& c, const std::string& file, const c
   std::printf("code version:    %s\n", c.code_version.c_str());
   std::printf("written:         %s on %s, %.3f s into the run\n", c.meta.created_utc.c_str(), c.meta.host.c_str(),
               c.meta.wall_seconds);
+}
+
+// A serialized FMU state (cosim --serialize-at, fmusim --final-fmu-state-file): the FMU's
+// lifecycle, parameters, inputs and times, then the checkpoint it holds.
+void print_fmu_state(const std::string& file, const std::vector<char>& bytes) {
+  thermodem::fmu::Snapshot s;
+  try {
+    s = thermodem::fmu::deserialize_snapshot(reinterpret_cast<const std::byte*>(bytes.data()), bytes.size());
+  } catch (const std::exception& e) {
+    throw dem::CheckpointError(file + ": a thermodem FMU state (cosim --serialize-at, fmusim "
+                               "--final-fmu-state-file), unreadable: " + e.what());
+  }
+  line("FMU state", file + " (" + std::to_string(bytes.size()) + " bytes, format " +
+                        std::to_string(thermodem::fmu::kStateFormatVersion) + ")");
+  line("lifecycle", thermodem::fmu::mode_name(s.mode));
+  const auto& p = s.parameters;
+  line("parameters", "scenario " + p.scenario + ", seed " + std::to_string(p.seed) + ", threads " +
+                         std::to_string(p.threads) + ", boundary " + dem::boundary_name(p.stepper.boundary) +
+                         ", relaxation " + dem::relaxation_name(p.stepper.relaxation));
+  std::string settings;
+  for (const dem::StepperSettingSpec& spec : dem::stepper_setting_specs())
+    settings += (settings.empty() ? "" : ", ") + std::string(spec.fmu_name) + " " +
+                quantity(dem::value_of(p.stepper, spec), spec.unit);
+  line("stepper", settings);
+  line("inputs", "T " + temperature_text(s.inputs.T_K) + ", eps " + quantity(s.inputs.eps[0]) + ", " +
+                     quantity(s.inputs.eps[1]) + ", " + quantity(s.inputs.eps[2]));
+  line("experiment", "start " + quantity(s.start_time_s, "s") +
+                         (s.stop_defined ? ", stop " + quantity(s.stop_time_s, "s") : std::string(", no stop time")));
+  if (!s.checkpoint) {
+    line("sample", "not built yet (the state of an FMU before its initialization)");
+    return;
+  }
+  std::printf("\n");
+  print_checkpoint(*s.checkpoint, file, "its checkpoint:");
+}
+
+// A ParaView snapshot (.vtu) or collection (.pvd) of a run (cli/snapshots.hpp).
+void print_vtk(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::string head(512, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(in.gcount()));
+  if (head.find("type=\"Collection\"") != std::string::npos) {
+    const std::vector<PvdEntry> entries = read_pvd(file);
+    std::size_t missing = 0;
+    for (const PvdEntry& e : entries) missing += !fs::exists(file.parent_path() / e.file);
+    line("ParaView collection", file.string());
+    line("snapshots", std::to_string(entries.size()) + (missing ? " (" + std::to_string(missing) + " of their files missing)"
+                                                                : std::string(", every file present")));
+    if (!entries.empty())
+      line("time values", quantity(entries.front().time) + " to " + quantity(entries.back().time) +
+                              " (a snapshot's T [K], or its iteration in snapshots_by_iteration.pvd)");
+    if (!entries.empty()) line("files", entries.front().file + " ... " + entries.back().file);
+    return;
+  }
+  const VtuSummary v = read_vtu(file);
+  auto names = [](const std::vector<VtuArray>& arrays) {
+    std::string t;
+    for (const VtuArray& a : arrays) t += (t.empty() ? "" : ", ") + a.name + (a.components > 1 ? " (3)" : "");
+    return t;
+  };
+  line("ParaView snapshot", file.string() + " (" + std::to_string(v.bytes) + " bytes)");
+  line("elements", std::to_string(v.points) + " (points)");
+  line("bonds", std::to_string(v.cells) + " (cells), " + std::to_string(v.broken_bonds) + " broken");
+  line("temperature", temperature_text(v.T_K));
+  line("iteration", std::to_string(v.iteration) + ", DEM time " + quantity(v.time_s, "s"));
+  line("point fields", names(v.point_arrays));
+  line("cell fields", names(v.cell_arrays));
 }
 
 void print_sample(const dem::SampleGeometry& s, const std::string& file) {
@@ -82,6 +180,58 @@ void print_sample(const dem::SampleGeometry& s, const std::string& file) {
               s.faces[1].size(), s.faces[2].size(), s.faces[3].size(), s.faces[4].size(), s.faces[5].size());
 }
 
+// A JSON value as a person reads it: a number to 6 digits with the unit its key names, a
+// string unquoted, an array or object by its size.
+std::string value_text(const std::string& key, const json& v) {
+  if (v.is_number_float()) return quantity(v.get<double>(), unit_of_key(key));
+  if (v.is_string()) return v.get<std::string>();
+  if (v.is_structured()) return std::to_string(v.size()) + (v.is_array() ? " items" : " keys");
+  return v.dump();
+}
+
+// summary.json: the counts, the first break, the results beside their bounds, the stages.
+void print_run_summary(const json& j, const fs::path& file) {
+  auto number = [&](const char* k) { return j.contains(k) && j[k].is_number() ? j[k].get<double>() : NAN; };
+  auto bounds = [&](const char* lo, const char* hi, double scale, const char* unit, const char* who) {
+    if (!j.contains(lo) || !j.contains(hi)) return std::string();
+    return std::string(", ") + who + " bounds " + quantity(number(lo) * scale) + " to " +
+           quantity(number(hi) * scale, unit);
+  };
+  line("run summary", file.string());
+  for (const char* k : {"name", "elements", "bonds", "iterations"})
+    if (j.contains(k)) line(k, value_text(k, j[k]));
+  if (j.contains("broken_bonds"))
+    line("broken bonds", j["broken_bonds"].dump() + (j.contains("damage") ? " (damage " + quantity(number("damage")) + ")" : ""));
+  std::string first = "none";
+  for (std::size_t k = 0; k < j["stages"].size(); ++k) {
+    const json& st = j["stages"][k];
+    if (st.value("broken_bonds", 0) > 0 && st.contains("first_break_T_K") && st["first_break_T_K"].is_number()) {
+      first = "at T = " + temperature_text(st["first_break_T_K"].get<double>()) + ", stage " + std::to_string(k + 1) +
+              " (" + st.value("type", std::string("?")) + ")";
+      break;
+    }
+  }
+  line("first break", first);
+  if (j.contains("E_M_Pa"))
+    line("E_M", quantity(number("E_M_Pa") * 1e-9, "GPa") + bounds("E_lower_Pa", "E_upper_Pa", 1e-9, "GPa", "Hashin-Shtrikman"));
+  if (j.contains("nu_M")) line("nu_M", quantity(number("nu_M")));
+  for (const auto& [k, v] : j.items())
+    if (k.rfind("alpha_M", 0) == 0 && v.is_object() && v.contains("mean"))
+      line(k.substr(0, k.size() - 6), quantity(v["mean"].get<double>(), "1/K") + " (mean)" +
+                                          (k == "alpha_M_per_K" ? bounds("alpha_lower_per_K", "alpha_upper_per_K", 1,
+                                                                         "1/K", "Levin")
+                                                                : ""));
+  if (j.contains("time_step_s")) line("time step", quantity(number("time_step_s"), "s"));
+  std::string kinds;
+  for (const json& st : j["stages"]) kinds += (kinds.empty() ? ": " : ", ") + st.value("type", std::string("?"));
+  line("stages", std::to_string(j["stages"].size()) + kinds);
+  const json warnings = j.value("warnings", json::array());
+  line("warnings", std::to_string(warnings.size()));
+  for (const json& w : warnings)
+    if (w.is_object() && w.contains("message"))
+      std::printf("  stage %s: %s\n", w["stage"].dump().c_str(), w["message"].get<std::string>().c_str());
+}
+
 void print_json(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
   json j;
@@ -92,35 +242,21 @@ void print_json(const fs::path& file) {
   }
   if (!j.is_object()) throw std::invalid_argument(file.string() + ": JSON but not an object, not a thermodem record");
   if (j.contains("stages") && j.contains("elements") && j.contains("iterations")) {
-    std::printf("run summary:     %s\n", file.string().c_str());
-    for (const char* k : {"name", "elements", "bonds", "iterations", "broken_bonds", "damage", "E_M_Pa", "nu_M",
-                          "time_step_s"})
-      if (j.contains(k)) std::printf("%-17s%s\n", (std::string(k) + ":").c_str(), j[k].dump().c_str());
-    for (const auto& [k, v] : j.items())
-      if (k.rfind("alpha_M", 0) == 0 && v.is_object() && v.contains("mean"))
-        std::printf("%-17s%s 1/K (mean)\n", (k + ":").c_str(), v["mean"].dump().c_str());
-    std::printf("stages:          %zu\n", j["stages"].size());
-    const json warnings = j.value("warnings", json::array());
-    std::printf("warnings:        %zu\n", warnings.size());
-    for (const json& w : warnings)
-      if (w.is_object() && w.contains("message")) std::printf("  stage %s: %s\n", w["stage"].dump().c_str(),
-                                                               w["message"].get<std::string>().c_str());
+    print_run_summary(j, file);
     return;
   }
   std::printf("JSON record:     %s\n", file.string().c_str());
-  for (const auto& [k, v] : j.items())
-    std::printf("%-17s%s\n", (k + ":").c_str(),
-                v.is_structured() ? (std::to_string(v.size()) + (v.is_array() ? " items" : " keys")).c_str()
-                                  : v.dump().c_str());
+  for (const auto& [k, v] : j.items()) line(k, value_text(k, v));
 }
 
 void print_text(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
   std::string header, line;
   std::getline(in, header);
-  if (header.rfind("<?xml", 0) == 0 || header.rfind("<VTKFile", 0) == 0)
-    throw std::invalid_argument(file.string() + ": a VTK XML file (a ParaView snapshot or its .pvd index): open it in "
-                                "ParaView; " + kReads);
+  if (header.rfind("<?xml", 0) == 0 || header.rfind("<VTKFile", 0) == 0) {
+    print_vtk(file);
+    return;
+  }
   if (header.find(',') == std::string::npos)
     throw std::invalid_argument(file.string() + ": a text file that is not a CSV table of thermodem (its first line has "
                                 "no comma-separated header); " + kReads);
@@ -135,11 +271,23 @@ void print_text(const fs::path& file) {
 }  // namespace
 
 void add_inspect_command(CLI::App& app, int& exit_code) {
-  auto* cmd = app.add_subcommand("inspect", "summarise a file thermodem wrote (checkpoint, sample, table, record)");
+  auto* cmd = app.add_subcommand("inspect", "summarise a file thermodem wrote (checkpoint, FMU state, sample, table, record, ParaView file)");
   auto file = std::make_shared<std::string>();
-  cmd->add_option("file", *file, "a checkpoint, serialized state, sample file, table or JSON record")->required();
+  cmd->add_option("file", *file, "a checkpoint, serialized or FMU state, sample file, table, JSON record or ParaView file")
+      ->required();
   cmd->callback([&exit_code, file] {
     exit_code = guarded([&] {
+      // An FMU state is the FMU's format (fmi_wrapper/fmu/snapshot.hpp), told by its tag here,
+      // above the checkpoints' layer that identify_file() belongs to.
+      if (std::ifstream in(*file, std::ios::binary); in) {
+        char tag[thermodem::fmu::kFmuStateTagSize] = {};
+        in.read(tag, sizeof tag);
+        if (thermodem::fmu::has_fmu_state_tag(reinterpret_cast<const std::byte*>(tag), static_cast<std::size_t>(in.gcount()))) {
+          in.seekg(0);
+          const std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+          return print_fmu_state(*file, bytes);
+        }
+      }
       const dem::FileIdentity id = dem::identify_file(*file);
       const bool hdf5 = id.kind == dem::FileKind::checkpoint || id.kind == dem::FileKind::sample ||
                         id.kind == dem::FileKind::table || id.kind == dem::FileKind::other_hdf5;

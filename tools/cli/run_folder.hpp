@@ -16,7 +16,8 @@ namespace thermodem {
 std::string new_run_id();
 
 // The files and folders of `dir` that belong to a run (run.json, summary.json, timings.json,
-// timeseries.*, history.*, breaks.csv, checkpoints/, snapshots/, snapshots.pvd, plots/, the
+// timeseries.*, history.*, breaks.csv, checkpoints/, snapshots/ (and the snapshots*.pvd an older
+// version wrote beside it), plots/, the
 // .partial and .tmp-<pid> files of an unfinished one), by name; empty when there are none.
 std::vector<std::string> run_files_in(const std::filesystem::path& dir);
 // Removes them (--force); other files stay.

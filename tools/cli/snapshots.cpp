@@ -1,6 +1,7 @@
 #include "cli/snapshots.hpp"
 
 #include "cli/atomic_file.hpp"
+#include "cli/vtk_files.hpp"
 
 #include "thermodem/bonds/bond_loop.hpp"
 
@@ -44,21 +45,13 @@ std::string file_name(std::uint64_t iteration) {
   return name;
 }
 
-// The temperature T_K [K] a snapshot written by write_vtu() holds (its field data's first
-// appended array: a UInt64 byte count, then the value); NaN when the file is not one.
+// The temperature T_K [K] a snapshot written by write_vtu() holds; NaN when the file is not one.
 double snapshot_temperature(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const std::string tag = "Name=\"T_K\" NumberOfTuples=\"1\" format=\"appended\" offset=\"";
-  const std::string marker = "<AppendedData encoding=\"raw\">\n   _";
-  const std::size_t t = text.find(tag), a = text.find(marker);
-  if (t == std::string::npos || a == std::string::npos) return std::numeric_limits<double>::quiet_NaN();
-  const std::uint64_t offset = std::strtoull(text.c_str() + t + tag.size(), nullptr, 10);
-  const std::size_t at = a + marker.size() + offset + sizeof(std::uint64_t);
-  if (at + sizeof(double) > text.size()) return std::numeric_limits<double>::quiet_NaN();
-  double T;
-  std::memcpy(&T, text.data() + at, sizeof T);
-  return T;
+  try {
+    return read_vtu(file).T_K;
+  } catch (const std::invalid_argument&) {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
 }
 
 void array_tag(std::ostream& o, const char* type, const char* name, int components, std::uint64_t offset) {
@@ -172,7 +165,7 @@ void write_vtu(const dem::Engine& engine, const std::filesystem::path& file) {
 }
 
 Snapshots::Snapshots(const std::filesystem::path& run_dir, std::size_t every)
-    : dir_(run_dir / "snapshots"), run_dir_(run_dir), every_(every) {
+    : dir_(run_dir / "snapshots"), every_(every) {
   if (every_ > 0) std::filesystem::create_directories(dir_);
 }
 
@@ -184,7 +177,7 @@ void Snapshots::maybe_write(const dem::Engine& engine, bool force) {
   const std::string name = file_name(it);
   write_vtu(engine, dir_ / name);
   last_ = it;
-  written_.push_back({engine.temperature(), it, "snapshots/" + name});
+  written_.push_back({engine.temperature(), it, name});
   write_collection();
 }
 
@@ -215,7 +208,7 @@ void Snapshots::restore(const std::filesystem::path& from_dir, std::uint64_t ite
       fs::create_hard_link(file, to, ec);
       if (ec) fs::copy_file(file, to, fs::copy_options::overwrite_existing);
     }
-    written_.push_back({snapshot_temperature(dir_ / file.filename()), it, "snapshots/" + file_name(it)});
+    written_.push_back({snapshot_temperature(dir_ / file.filename()), it, file_name(it)});
     last_ = it;
   }
   write_collection();
@@ -247,13 +240,13 @@ void Snapshots::write_collection() const {
     for (std::size_t k : leg) latest[written_[k].T_K] = written_[k].file;
     return std::multimap<double, std::string>(latest.begin(), latest.end());
   };
-  write_pvd(run_dir_ / "snapshots.pvd", by_temperature(legs.back()));
+  write_pvd(dir_ / "snapshots.pvd", by_temperature(legs.back()));
   if (legs.size() > 1)
     for (std::size_t n = 0; n < legs.size(); ++n)
-      write_pvd(run_dir_ / ("snapshots_leg" + std::to_string(n + 1) + ".pvd"), by_temperature(legs[n]));
+      write_pvd(dir_ / ("snapshots_leg" + std::to_string(n + 1) + ".pvd"), by_temperature(legs[n]));
   std::multimap<double, std::string> by_iteration;
   for (const Entry& e : written_) by_iteration.emplace(static_cast<double>(e.iteration), e.file);
-  write_pvd(run_dir_ / "snapshots_by_iteration.pvd", by_iteration);
+  write_pvd(dir_ / "snapshots_by_iteration.pvd", by_iteration);
 }
 
 }  // namespace thermodem

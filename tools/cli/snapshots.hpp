@@ -1,18 +1,18 @@
-// ParaView snapshots of a run: DIR/snapshots/snapshot_<iteration>.vtu (VTK XML unstructured
-// grid, raw binary appended data), listed in collections ParaView opens as time series:
-// DIR/snapshots.pvd, whose time value is the snapshot's temperature T [K], over the run's last
-// leg of falling or rising temperature (the latest snapshot at each temperature: a stage at
-// constant temperature shows its last state); DIR/snapshots_leg<k>.pvd the same for each leg
-// k = 1, 2, ... when the temperature turned (thermal cycles); and
-// DIR/snapshots_by_iteration.pvd, every snapshot in run order with the iteration as its time
-// value (tensile stages, cycles in one series). Points are the element centres with radius [m],
-// phase, displacement since bonding [m], velocity [m/s] and the number of broken bonds per
-// element; cells are the bonds as lines with broken (0/1), type (0 matrix, 1 inclusion, 2
-// interface), the axial force [N] (tension positive), and for a broken bond the temperature
-// [K] and iteration at which it broke (NaN and -1 for an intact one). Field data: T_K,
-// iteration, time_s (DEM time), broken_bonds_total. Show the elements with the Point Gaussian
-// representation scaled by `radius`; the cracks with a Threshold on `broken`, coloured by
-// `break_T_K`. `thermodem export` writes a checkpoint in the same form.
+// ParaView snapshots of a run, all in DIR/snapshots/: snapshot_<iteration>.vtu (VTK XML
+// unstructured grid, raw binary appended data), listed in collections ParaView opens as time
+// series (beside them, naming them by file name): snapshots.pvd, whose time value is the
+// snapshot's temperature T [K], over the run's last leg of falling or rising temperature (the
+// latest snapshot at each temperature: a stage at constant temperature shows its last state);
+// snapshots_leg<k>.pvd the same for each leg k = 1, 2, ... when the temperature turned
+// (thermal cycles); and snapshots_by_iteration.pvd, every snapshot in run order with the
+// iteration as its time value (tensile stages, cycles in one series). Points are the element
+// centres with radius [m], phase, displacement since bonding [m], velocity [m/s] and the
+// number of broken bonds per element; cells are the bonds as lines with broken (0/1), type (0
+// matrix, 1 inclusion, 2 interface), the axial force [N] (tension positive), and for a broken
+// bond the temperature [K] and iteration at which it broke (NaN and -1 for an intact one).
+// Field data: T_K, iteration, time_s (DEM time), broken_bonds_total. Show the elements with
+// the Point Gaussian representation scaled by `radius`; the cracks with a Threshold on
+// `broken`, coloured by `break_T_K`. `thermodem export` writes a checkpoint in the same form.
 #pragma once
 
 #include "thermodem/engine/engine.hpp"
@@ -44,13 +44,13 @@ class Snapshots {
   void restore(const std::filesystem::path& from_dir, std::uint64_t iteration);
 
  private:
-  std::filesystem::path dir_, run_dir_;
+  std::filesystem::path dir_;  // DIR/snapshots
   std::size_t every_;
   std::uint64_t last_ = std::numeric_limits<std::uint64_t>::max();
   struct Entry {
     double T_K;
     std::uint64_t iteration;
-    std::string file;  // relative to the run folder
+    std::string file;  // in DIR/snapshots, beside the collections
   };
   std::vector<Entry> written_;
 };

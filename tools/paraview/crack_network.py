@@ -1,4 +1,4 @@
-# The crack network of a run in ParaView: opens RUN_DIR/snapshots.pvd, checks it against the
+# The crack network of a run in ParaView: opens RUN_DIR/snapshots/snapshots.pvd, checks it against the
 # run's own records (summary.json, breaks.csv) and renders the final state's broken bonds,
 # coloured by the temperature at which each broke, with the inclusions drawn.
 #
@@ -164,13 +164,13 @@ def main():
     p.add_argument("--png", help="the picture to write (default RUN_DIR/plots/crack_network.png)")
     p.add_argument("--check", action="store_true", help="check the snapshots against summary.json and breaks.csv")
     a = p.parse_args()
-    pvd = os.path.join(a.run_dir, "snapshots.pvd")
+    pvd = os.path.join(a.run_dir, "snapshots", "snapshots.pvd")
     if not os.path.isfile(pvd):
-        fail("%s: no snapshots.pvd (run with output: {snapshots_every_iterations: N})" % a.run_dir, 2)
+        fail("%s: no snapshots/snapshots.pvd (run with output: {snapshots_every_iterations: N})" % a.run_dir, 2)
     with open(os.path.join(a.run_dir, "summary.json")) as f:
         summary = json.load(f)
     reader, by_T = snapshots(pvd)
-    _, by_iteration = snapshots(os.path.join(a.run_dir, "snapshots_by_iteration.pvd"))
+    _, by_iteration = snapshots(os.path.join(a.run_dir, "snapshots", "snapshots_by_iteration.pvd"))
     final_time, final = max(by_T, key=lambda td: field(td[1], "iteration"))
     if a.check:
         check(a.run_dir, summary, by_T, by_iteration)
