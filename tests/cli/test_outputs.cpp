@@ -214,3 +214,27 @@ TEST_CASE("a thermal cycle's snapshots by temperature leg, and thermodem export 
   CHECK_THAT(missing.err, Contains("nothing.h5"));
   CHECK_FALSE(fs::exists(dir / "e" / "n.vtu"));
 }
+
+TEST_CASE("the bundled default writes a few ParaView snapshots into snapshots/, and snapshots_every_iterations=0 none",
+          "[cli][outputs]") {
+  const fs::path dir = scratch_dir("outputs-default");
+  // The default at 200 elements in its element size, ramped at 1 K per iteration: the same stages.
+  const std::string small = " --threads 1 --quiet --set sample.build.elements=200 --set sample.build.box_side_m=5.972e-4"
+                            " --set sample.inclusions.mean_radius_m=150e-6"
+                            " --set stages[0].dilatometry.dT_per_iteration_K=1.0";
+  const CliResult r = run_cli("run --out a" + small, dir);
+  INFO(r.out << r.err);
+  REQUIRE(r.exit_code == 0);
+  const nlohmann::json summary = nlohmann::json::parse(slurp(dir / "a" / "summary.json"));
+  // At each stage start, every 4,000 iterations, at the end: 2 stages, 1 + the iterations / 4,000.
+  const auto listed = pvd_entries(dir / "a" / "snapshots" / "snapshots_by_iteration.pvd");
+  CHECK(listed.size() >= 3);
+  CHECK(listed.size() <= 3 + summary["iterations"].get<std::size_t>() / 4000);
+  CHECK(listed.back().first == summary["iterations"].get<double>());
+  CHECK(fs::exists(dir / "a" / "snapshots" / "snapshots.pvd"));
+  CHECK_FALSE(fs::exists(dir / "a" / "snapshots.pvd"));
+  const CliResult off = run_cli("run --out b --set output.snapshots_every_iterations=0" + small, dir);
+  INFO(off.err);
+  REQUIRE(off.exit_code == 0);
+  CHECK_FALSE(fs::exists(dir / "b" / "snapshots"));
+}
