@@ -135,6 +135,12 @@ if(TARGET thermodem_python)
   if(SANITIZER_PYTHON_ENV)
     set_tests_properties(python.installed_module_imports PROPERTIES ENVIRONMENT "${SANITIZER_PYTHON_ENV}")
   endif()
+  # pip install --no-build-isolation . into a fresh venv (setup.py builds in this build folder),
+  # then the docs/python.md example from another folder with the venv's module.
+  add_test(NAME python.pip_install
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/python/pip_install_test.sh ${THERMODEM_PYTHON_EXECUTABLE}
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/pip_install)
+  set_tests_properties(python.pip_install PROPERTIES TIMEOUT 900 ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
   foreach(example cooling sweep)
     add_test(NAME python.example_${example}
              COMMAND ${THERMODEM_PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/${example}.py
@@ -180,6 +186,15 @@ foreach(sweep_file ${SWEEP_FILES})
              COMMAND thermodem sweep ${sweep_file} --dry-run --out ${CMAKE_BINARY_DIR}/sweep_dry_run/${sweep_name})
   endif()
 endforeach()
+
+# The README's thermodem command lines: each subcommand and option one the driver has, the cheap
+# ones run, docs/scenarios.md the output of `thermodem keys` (tests/readme/readme_commands_test.py).
+find_program(README_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(README_PYTHON)
+  add_test(NAME readme.commands
+           COMMAND ${README_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/readme/readme_commands_test.py $<TARGET_FILE:thermodem>
+                   ${PROJECT_SOURCE_DIR})
+endif()
 
 # tools/plot_paper.py and tools/paper_tables.py (Debian's matplotlib) on a 4-run reduced sweep of scenarios/paper/two_phase.yaml
 # (200 elements): Figures 14-16 as PNGs, and exit 2 for folders it cannot draw.
@@ -227,7 +242,7 @@ elseif(NOT THERMODEM_SANITIZE MATCHES "thread")
 endif()
 
 # The tiers of the tests registered here (the Catch2 tests have theirs from their tags, above).
-set(SLOW_SCRIPT_TESTS python.example_cooling python.example_sweep faults.disk_full plot_paper.reduced_sweep
+set(SLOW_SCRIPT_TESTS python.example_cooling python.example_sweep python.pip_install faults.disk_full plot_paper.reduced_sweep
     plot_sweep.two_seeds
     plot_run.default_and_cycle paraview.crack_network embedding.outside_project portable.aarch64_engine_compiles)
 get_property(script_tests DIRECTORY PROPERTY TESTS)

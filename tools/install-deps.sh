@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages thermodem needs to build, test and plot, when missing.
-# pybind11-dev, python3-dev: the Python module; paraview (pvbatch), python3-paraview, xvfb,
+# pybind11-dev, python3-dev: the Python module; python3-pip, python3-setuptools, python3-wheel,
+# python3-venv: `pip install --no-build-isolation .` into a venv (docs/python.md); paraview (pvbatch), python3-paraview, xvfb,
 # xauth, libgl1-mesa-dri: the ParaView test (without Mesa's DRI drivers pvbatch aborts on the
 # X connection). ParaView is the big one: on a Debian 12 VM with the rest installed, 168
 # packages, 154 MB of archives (84 MB of them not yet cached), 834 MB on disk, 2 min 51 s to
@@ -19,7 +20,7 @@ packages=(
   libzip-dev zip unzip libpugixml-dev
   libopenmpi-dev openmpi-bin
   python3-matplotlib python3-h5py python3-numpy
-  pybind11-dev python3-dev
+  pybind11-dev python3-dev python3-pip python3-setuptools python3-wheel python3-venv
   paraview python3-paraview xvfb xauth libgl1-mesa-dri
   clang-14 libclang-rt-14-dev libomp-14-dev
   gcovr
