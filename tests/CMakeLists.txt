@@ -188,7 +188,8 @@ foreach(sweep_file ${SWEEP_FILES})
 endforeach()
 
 # The README's thermodem command lines: each subcommand and option one the driver has, the cheap
-# ones run, docs/scenarios.md the output of `thermodem keys` (tests/readme/readme_commands_test.py).
+# ones and the code blocks' run/inspect/export lines run (a run on a tiny sample), docs/scenarios.md
+# the output of `thermodem keys` (tests/readme/readme_commands_test.py; about 3 s: slow).
 find_program(README_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(README_PYTHON)
   add_test(NAME readme.commands
@@ -242,7 +243,7 @@ elseif(NOT THERMODEM_SANITIZE MATCHES "thread")
 endif()
 
 # The tiers of the tests registered here (the Catch2 tests have theirs from their tags, above).
-set(SLOW_SCRIPT_TESTS python.example_cooling python.example_sweep python.pip_install faults.disk_full plot_paper.reduced_sweep
+set(SLOW_SCRIPT_TESTS python.example_cooling python.example_sweep python.pip_install readme.commands faults.disk_full plot_paper.reduced_sweep
     plot_sweep.two_seeds
     plot_run.default_and_cycle paraview.crack_network embedding.outside_project portable.aarch64_engine_compiles)
 get_property(script_tests DIRECTORY PROPERTY TESTS)
