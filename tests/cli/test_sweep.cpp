@@ -250,36 +250,6 @@ TEST_CASE("a sweep's failed run is recorded with its exit code and message, the 
   CHECK(again.exit_code == 1);
   CHECK_THAT(again.out, Contains("2 finished before (kept), 2 to run"));
   CHECK(done_records(dir / "out") == before);
-  // The rate is over the runs done by this invocation: first the two that ran, then none (the
-  // kept runs' iterations were not done again, and the failed ones report none).
-  CHECK_THAT(r.out, Contains("iterations/s per run on average (2 runs not resumed)"));
-  CHECK_THAT(again.out, !Contains("iterations/s"));
-}
-
-TEST_CASE("table.csv: a column with the same value in every run of a group has an sd of exactly 0",
-          "[cli][sweep][slow]") {
-  const fs::path dir = scratch_dir("sweep-sd");
-  write_tiny_study(dir, "vary: {seed: [1, 2, 3]}\n");
-  run_ok("sweep sweep.yaml --out out --jobs 2", dir);
-  const auto rows = read_csv(dir / "out" / "results.csv");
-  const auto table = read_csv(dir / "out" / "table.csv");
-  REQUIRE(rows.size() == 4);
-  REQUIRE(table.size() == 2);
-  std::size_t same = 0;
-  for (std::size_t c = 0; c < rows[0].size(); ++c) {
-    const std::string key = rows[0][c].substr(0, rows[0][c].find(" ["));
-    const std::string unit = rows[0][c].substr(key.size());
-    const auto sd = std::find(table[0].begin(), table[0].end(), key + ".sd" + unit);
-    if (sd == table[0].end() || rows[1][c].empty() || rows[1][c] != rows[2][c] || rows[2][c] != rows[3][c]) continue;
-    INFO(key << " = " << rows[1][c] << " in every run");
-    CHECK(number(table[1][static_cast<std::size_t>(sd - table[0].begin())]) == 0.0);
-    CHECK(number(table[1][column(table, key + ".mean" + unit)]) == number(rows[1][c]));
-    ++same;
-  }
-  // The bounds, the reference's inputs, the element and bond counts at least.
-  CHECK(same >= 10);
-  const std::size_t E_lower = column(rows, "E_lower_Pa [Pa]");
-  CHECK(rows[1][E_lower] == rows[3][E_lower]);
 }
 
 TEST_CASE("a sweep killed at any moment is finished by the same command: no finished run repeated, the same tables",

@@ -13,7 +13,7 @@ endif()
 set(THERMODEM_PYTHON_EXECUTABLE ${Python_EXECUTABLE} CACHE INTERNAL "the Python of the module and its tests")
 
 # NO_EXTRAS: no link-time optimisation, so the engine's objects are linked as the driver's are.
-pybind11_add_module(thermodem_python MODULE NO_EXTRAS thermodem_module.cpp)
+pybind11_add_module(thermodem_python MODULE NO_EXTRAS thermodem_module.cpp module_support.cpp)
 set_target_properties(thermodem_python PROPERTIES
   OUTPUT_NAME thermodem
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python

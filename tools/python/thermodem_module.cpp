@@ -2,6 +2,8 @@
 // the driver's run() and bounds. The engine is built as `thermodem run` and the FMU build it
 // (libdem/setup), outputs() takes its names, units and values from the FMU's variable table
 // (fmi_wrapper/fmu/outputs.hpp), and the arrays are numpy views of the engine's own memory.
+#include "module_support.hpp"
+
 #include "cli/bounds_table.hpp"
 #include "cli/checkpoint_files.hpp"
 #include "cli/run.hpp"
@@ -13,15 +15,12 @@
 #include "thermodem/scenario/scenario.hpp"
 #include "thermodem/setup/scenario_setup.hpp"
 #include "thermodem/stepper/stepper.hpp"
-#include "thermodem/stepper/stepper_settings.hpp"
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
-#include <cstring>
-#include <fstream>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -32,6 +31,8 @@ namespace py = pybind11;
 namespace fs = std::filesystem;
 
 namespace {
+
+using namespace thermodem::python;  // module_support.hpp
 
 // HDF5 needs no lock here: every HDF5 call of the libraries takes theirs (checkpoints/
 // hdf5_lock.hpp), and every call below that reads or writes a file releases the GIL first.
@@ -48,87 +49,6 @@ class Hold {
  private:
   std::unique_lock<std::mutex> lock_;
 };
-
-py::object to_python(const nlohmann::json& j) {
-  using V = nlohmann::json::value_t;
-  switch (j.type()) {
-    case V::boolean: return py::bool_(j.get<bool>());
-    case V::number_integer: return py::int_(j.get<std::int64_t>());
-    case V::number_unsigned: return py::int_(j.get<std::uint64_t>());
-    case V::number_float: return py::float_(j.get<double>());
-    case V::string: return py::str(j.get<std::string>());
-    case V::array: {
-      py::list list;
-      for (const auto& e : j) list.append(to_python(e));
-      return std::move(list);
-    }
-    case V::object: {
-      py::dict dict;
-      for (const auto& [key, value] : j.items()) dict[py::str(key)] = to_python(value);
-      return std::move(dict);
-    }
-    default: return py::none();
-  }
-}
-
-bool is_hdf5_file(const fs::path& file) {
-  static const char kSignature[8] = {'\x89', 'H', 'D', 'F', '\r', '\n', '\x1a', '\n'};
-  std::ifstream in(file, std::ios::binary);
-  char head[8] = {};
-  return in.read(head, sizeof head) && std::memcmp(head, kSignature, sizeof head) == 0;
-}
-
-dem::Boundary boundary_of(const std::string& name) {
-  dem::Boundary b;
-  if (!dem::boundary_from_name(name, b))
-    throw std::invalid_argument("boundary must be " + dem::boundary_choices() + ", got '" + name + "'");
-  return b;
-}
-
-// threads= as `--threads`: None (the scenario's or the checkpoint's), else 0 (all the CPUs) to
-// kMaxThreads; -1 for None.
-int threads_of(const std::optional<int>& threads) {
-  if (threads && (*threads < 0 || *threads > thermodem::kMaxThreads))
-    throw std::invalid_argument("threads must be None, 0 (all the CPUs) or a count up to " +
-                                std::to_string(thermodem::kMaxThreads) + ", got " + std::to_string(*threads));
-  return threads.value_or(-1);
-}
-
-// The stepper settings given as keywords, by the settings table (stepper_settings.hpp): each
-// keyword is a setting's scenario key (`max_dT_per_iteration_K`), the name settings() returns;
-// its FMU name (`max_dT_per_iteration`) is still taken, with a DeprecationWarning.
-using SettingValues = std::vector<std::pair<const dem::StepperSettingSpec*, double>>;
-
-SettingValues setting_values(const py::kwargs& kwargs) {
-  SettingValues values;
-  for (const auto& [k, v] : kwargs) {
-    const std::string name = py::str(k);
-    const dem::StepperSettingSpec* spec = dem::find_stepper_setting(name);
-    if (!spec) {
-      std::string known;
-      for (const dem::StepperSettingSpec& s : dem::stepper_setting_specs()) known += std::string(", ") + s.key;
-      throw py::type_error("Stepper() got an unexpected keyword argument '" + name +
-                           "' (keywords: threads, overrides, boundary, relaxation" + known + ")");
-    }
-    if (name != spec->key &&
-        PyErr_WarnEx(PyExc_DeprecationWarning,
-                     ("Stepper(" + name + "=...): the keyword is now " + spec->key + ", the name settings returns")
-                         .c_str(),
-                     1) < 0)
-      throw py::error_already_set();
-    if (v.is_none()) continue;
-    const bool whole = py::isinstance<py::int_>(v) && !py::isinstance<py::bool_>(v);
-    if (spec->count && !whole)
-      throw std::invalid_argument(std::string(spec->key) + " must be a whole number, got " + py::repr(v).cast<std::string>());
-    if (!spec->count && !whole && !py::isinstance<py::float_>(v))
-      throw std::invalid_argument(std::string(spec->key) + " must be a number, got " + py::repr(v).cast<std::string>());
-    const double x = v.cast<double>();
-    if (const std::string why = dem::range_error(*spec, x); !why.empty())
-      throw std::invalid_argument(std::string(spec->key) + " " + why);
-    values.emplace_back(spec, x);
-  }
-  return values;
-}
 
 // A Python Stepper: the dem::Stepper and what a checkpoint of it needs besides its state.
 class Stepper {
@@ -457,31 +377,6 @@ py::object bounds(const std::optional<double>& fraction, double matrix_E, double
   for (int i = 0; i < thermodem::kBoundsTableRows; ++i)
     rows.append(to_python(thermodem::bounds_row(matrix, inclusion, thermodem::kBoundsTableStep * i, delta_T)));
   return std::move(rows);
-}
-
-py::dict output_variables() {
-  py::dict d;
-  for (const auto& v : thermodem::fmu::variables()) {
-    if (v.causality != thermodem::fmu::Causality::output) continue;
-    py::dict entry;
-    entry["unit"] = v.unit;
-    entry["type"] = v.type == thermodem::fmu::Type::integer ? "Integer" : "Real";
-    entry["value_reference"] = v.vr;
-    entry["description"] = v.description;
-    d[v.name] = entry;
-  }
-  return d;
-}
-
-// The constructor's docstring: its keywords, the numeric settings from the table.
-std::string stepper_settings_doc() {
-  std::string d = "Stepper(path=None, *, threads=None, overrides=[], boundary='free', relaxation=None, "
-                  "**settings): a scenario, checkpoint or run folder (docs/python.md). settings, by the names "
-                  "settings returns:";
-  for (const dem::StepperSettingSpec& s : dem::stepper_setting_specs())
-    d += std::string("\n  ") + s.key + " [" + s.unit + "], " + dem::range_text(s) + ", default " +
-         dem::default_text(s) + ": " + s.meaning;
-  return d;
 }
 
 struct InputErrorTag {};
