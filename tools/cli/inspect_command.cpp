@@ -89,8 +89,11 @@ void print_checkpoint(const dem::Checkpoint& c, const std::string& file, const c
   std::printf("run:             %s\n", c.meta.run_id.empty() ? "(no id)" : c.meta.run_id.c_str());
   std::printf("format version:  %u\n", static_cast<unsigned>(c.format_version));
   std::printf("code version:    %s\n", c.code_version.c_str());
-  std::printf("written:         %s on %s, %.3f s into the run\n", c.meta.created_utc.c_str(), c.meta.host.c_str(),
-              c.meta.wall_seconds);
+  if (c.meta.created_utc.empty())
+    line("written", "no record (a state the FMU or the Python module serialized)");
+  else
+    std::printf("written:         %s on %s, %.3f s into the run\n", c.meta.created_utc.c_str(), c.meta.host.c_str(),
+                c.meta.wall_seconds);
 }
 
 // A serialized FMU state (cosim --serialize-at, fmusim --final-fmu-state-file): the FMU's
