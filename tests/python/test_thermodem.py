@@ -390,6 +390,12 @@ class ModuleTest(unittest.TestCase):
             thermodem.Stepper(self.scenario, max_dT_per_iteration_K=-1.0)
         with self.assertRaisesRegex(thermodem.InputError, "relax_max_iterations must be a whole number"):
             thermodem.Stepper(self.scenario, relax_max_iterations=2.5)
+        with self.assertRaisesRegex(thermodem.InputError, "relax_eps_tolerance must be a number, got 'small'"):
+            thermodem.Stepper(self.scenario, relax_eps_tolerance="small")
+        # numpy's numbers are numbers.
+        s = thermodem.Stepper(self.scenario, threads=1, relax_max_iterations=np.int64(77),
+                              max_dT_per_iteration_K=np.float64(0.2))
+        self.assertEqual((s.settings["relax_max_iterations"], s.settings["max_dT_per_iteration_K"]), (77, 0.2))
 
 
 if __name__ == "__main__":

@@ -72,12 +72,17 @@ SettingValues setting_values(const py::kwargs& kwargs) {
                      1) < 0)
       throw py::error_already_set();
     if (v.is_none()) continue;
-    const bool whole = py::isinstance<py::int_>(v) && !py::isinstance<py::bool_>(v);
+    // Whole: an int or a numpy integer (with __index__); a real: also a float or a numpy float
+    // (with __float__). Not a bool.
+    const bool is_bool = py::isinstance<py::bool_>(v);
+    const bool whole = !is_bool && PyIndex_Check(v.ptr());
+    const PyNumberMethods* n = Py_TYPE(v.ptr())->tp_as_number;
+    const bool real = !is_bool && n && n->nb_float;
     if (spec->count && !whole)
       throw std::invalid_argument(std::string(spec->key) + " must be a whole number, got " + py::repr(v).cast<std::string>());
-    if (!spec->count && !whole && !py::isinstance<py::float_>(v))
+    if (!spec->count && !whole && !real)
       throw std::invalid_argument(std::string(spec->key) + " must be a number, got " + py::repr(v).cast<std::string>());
-    const double x = v.cast<double>();
+    const double x = py::float_(py::reinterpret_borrow<py::object>(v)).cast<double>();
     if (const std::string why = dem::range_error(*spec, x); !why.empty())
       throw std::invalid_argument(std::string(spec->key) + " " + why);
     values.emplace_back(spec, x);
