@@ -142,6 +142,12 @@ if(TARGET thermodem_python)
   if(SANITIZER_PYTHON_ENV)
     set_tests_properties(python.installed_module_imports PROPERTIES ENVIRONMENT "${SANITIZER_PYTHON_ENV}")
   endif()
+  # pip install --no-build-isolation . into a fresh venv (setup.py builds in this build folder),
+  # then the docs/python.md example from another folder with the venv's module.
+  add_test(NAME python.pip_install
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/python/pip_install_test.sh ${THERMODEM_PYTHON_EXECUTABLE}
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/pip_install)
+  set_tests_properties(python.pip_install PROPERTIES TIMEOUT 900 ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
   foreach(example cooling sweep)
     add_test(NAME python.example_${example}
              COMMAND ${THERMODEM_PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/${example}.py
@@ -188,6 +194,16 @@ foreach(sweep_file ${SWEEP_FILES})
   endif()
 endforeach()
 
+# The README's thermodem command lines: each subcommand and option one the driver has, the cheap
+# ones and the code blocks' run/inspect/export lines run (a run on a tiny sample), docs/scenarios.md
+# the output of `thermodem keys` (tests/readme/readme_commands_test.py; about 3 s: slow).
+find_program(README_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(README_PYTHON)
+  add_test(NAME readme.commands
+           COMMAND ${README_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/readme/readme_commands_test.py $<TARGET_FILE:thermodem>
+                   ${PROJECT_SOURCE_DIR})
+endif()
+
 # tools/plot_paper.py and tools/paper_tables.py (Debian's matplotlib) on a 4-run reduced sweep of scenarios/paper/two_phase.yaml
 # (200 elements): Figures 14-16 as PNGs, and exit 2 for folders it cannot draw.
 if(DEFINED THERMODEM_PYTHON_EXECUTABLE)
@@ -207,6 +223,12 @@ if(PLOT_PAPER_PYTHON)
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/python/plot_run_test.sh $<TARGET_FILE:thermodem>
                    ${PLOT_PAPER_PYTHON} ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/plot_run)
   set_tests_properties(plot_run.default_and_cycle PROPERTIES TIMEOUT 600
+                       ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive;MPLBACKEND=Agg")
+  # tools/plot_sweep.py on a 2-run sweep: what it drew against table.csv and results.csv.
+  add_test(NAME plot_sweep.two_seeds
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/python/plot_sweep_test.sh $<TARGET_FILE:thermodem>
+                   ${PLOT_PAPER_PYTHON} ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/plot_sweep)
+  set_tests_properties(plot_sweep.two_seeds PROPERTIES TIMEOUT 300
                        ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive;MPLBACKEND=Agg")
 else()
   message(WARNING "/usr/bin/python3 not found (tools/install-deps.sh installs Debian's python3-matplotlib): "
@@ -228,7 +250,8 @@ elseif(NOT THERMODEM_SANITIZE MATCHES "thread")
 endif()
 
 # The tiers of the tests registered here (the Catch2 tests have theirs from their tags, above).
-set(SLOW_SCRIPT_TESTS python.example_cooling python.example_sweep faults.disk_full plot_paper.reduced_sweep
+set(SLOW_SCRIPT_TESTS python.example_cooling python.example_sweep python.pip_install readme.commands faults.disk_full plot_paper.reduced_sweep
+    plot_sweep.two_seeds
     plot_run.default_and_cycle paraview.crack_network embedding.outside_project portable.aarch64_engine_compiles)
 get_property(script_tests DIRECTORY PROPERTY TESTS)
 foreach(t IN LISTS script_tests)
