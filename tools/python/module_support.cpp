@@ -1,4 +1,4 @@
-#include "module_support.hpp"
+#include "python/module_support.hpp"
 
 #include "cli/run.hpp"
 #include "fmu/variables.hpp"

@@ -2,7 +2,7 @@
 // the driver's run() and bounds. The engine is built as `thermodem run` and the FMU build it
 // (setup/), outputs() takes its names, units and values from the FMU's variable table
 // (fmi_wrapper/fmu/outputs.hpp), and the arrays are numpy views of the engine's own memory.
-#include "module_support.hpp"
+#include "python/module_support.hpp"
 
 #include "cli/bounds_table.hpp"
 #include "cli/checkpoint_files.hpp"
