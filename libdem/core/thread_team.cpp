@@ -34,15 +34,22 @@ void futex_wake(Word& w, int count) {
   syscall(SYS_futex, reinterpret_cast<std::uint32_t*>(&w), FUTEX_WAKE_PRIVATE, count, nullptr, nullptr, 0);
 }
 
-// Returns once `w` no longer holds `value`: spins kSpinLimit pauses, then sleeps on the futex
-// (counted in `sleepers`, so that the writer wakes it only when someone sleeps). The writer
-// changes `w`, then reads `sleepers`, both sequentially consistent, as this side increments
-// `sleepers`, then reads `w`: one of the two sees the other.
-void wait_while(Word& w, std::uint32_t value, Word& sleepers) {
-  for (std::uint32_t k = 0; k < ThreadTeam::kSpinLimit; ++k) {
-    if (w.load(std::memory_order_acquire) != value) return;
+// Returns once `w` no longer holds `value`: spins up to `budget` pauses (and updates it, see
+// ThreadTeam::next_spin_limit), then sleeps on the futex (counted in `sleepers`, so that the
+// writer wakes it only when someone sleeps). The writer changes `w`, then reads `sleepers`,
+// both sequentially consistent, as this side increments `sleepers`, then reads `w`: one of the
+// two sees the other. Members sharing a budget race on it harmlessly (it only sets how long
+// they spin).
+void wait_while(Word& w, std::uint32_t value, Word& sleepers, Word& budget) {
+  const std::uint32_t limit = budget.load(std::memory_order_relaxed);
+  for (std::uint32_t k = 0; k < limit; ++k) {
+    if (w.load(std::memory_order_acquire) != value) {
+      budget.store(ThreadTeam::next_spin_limit(limit, false, k), std::memory_order_relaxed);
+      return;
+    }
     cpu_relax();
   }
+  budget.store(ThreadTeam::next_spin_limit(limit, true, limit), std::memory_order_relaxed);
   sleepers.fetch_add(1);
   while (w.load() == value) futex_wait(w, value);
   sleepers.fetch_sub(1);
@@ -75,6 +82,10 @@ struct ThreadTeam::Impl {
   alignas(64) Word arrived{0};  // members at the barrier
   alignas(64) Word phase{0};    // bumped when the last member arrives
   Word phase_sleepers{0};
+  // The spin bounds of the three waits: for a run, for the workers, at the barrier.
+  alignas(64) Word go_budget{kSpinLimit};
+  alignas(64) Word pending_budget{kSpinLimit};
+  alignas(64) Word phase_budget{kSpinLimit};
 
   ~Impl() {
     stop = true;
@@ -89,7 +100,7 @@ struct ThreadTeam::Impl {
     Mailbox& m = *mailboxes[k];
     std::uint32_t seen = 0;
     for (;;) {
-      wait_while(m.go, seen, m.sleeping);
+      wait_while(m.go, seen, m.sleeping, go_budget);
       seen = m.go.load(std::memory_order_acquire);
       if (stop) return;
       call(body, static_cast<int>(k) + 1, nt);
@@ -142,7 +153,7 @@ void ThreadTeam::run_erased(int nt, void (*call)(void*, int, int), void* body) {
   for (;;) {
     const std::uint32_t left = s.pending.load(std::memory_order_acquire);
     if (left == 0) break;
-    wait_while(s.pending, left, s.member0_sleeping);
+    wait_while(s.pending, left, s.member0_sleeping, s.pending_budget);
   }
   s.running = false;
 }
@@ -156,7 +167,7 @@ void ThreadTeam::barrier() {
     s.phase.fetch_add(1);
     wake(s.phase, s.phase_sleepers, INT_MAX);
   } else {
-    wait_while(s.phase, phase, s.phase_sleepers);
+    wait_while(s.phase, phase, s.phase_sleepers, s.phase_budget);
   }
 }
 

@@ -5,8 +5,13 @@
 // is read once, when libgomp is initialised. On a machine whose other cores are busy, a
 // spinning member takes the core its partner needs: a two-thread run with the other core busy
 // took 16 times as long as one thread. The FMU is a library in someone else's process, so it
-// cannot choose libgomp's settings. A member of this team spins for a bounded time (about
-// kSpinLimit pauses, tens of microseconds), then sleeps on a futex until it is woken.
+// cannot choose libgomp's settings. A member of this team spins for a bounded time, then
+// sleeps on a futex until it is woken. The bound adapts at each kind of wait (the workers'
+// wait for a run, member 0's wait for the workers, the barrier): a wait that had to sleep halves
+// it, down to kSpinFloor pauses, since spinning lost (the partner was descheduled, or had long
+// work left); a wait that a spin of k pauses ended raises it to 2 k + kSpinFloor if lower, up
+// to kSpinLimit (about 30 to 60 microseconds). So on a busy machine a member whose partner is
+// descheduled soon gives its core up at once, and on a quiet one the short waits stay spins.
 //
 // Each engine owns one team (no globals: several engines, or FMU instances, step
 // concurrently from different threads, each with its own team). The calling thread is member
@@ -41,8 +46,16 @@ class ThreadTeam {
   // Inside a run's body: returns when every member of the run has called it.
   void barrier();
 
-  // Pauses a waiting member spins before it sleeps (about 30 to 60 microseconds).
+  // The most and the fewest pauses a waiting member spins before it sleeps.
   static constexpr std::uint32_t kSpinLimit = 2000;
+  static constexpr std::uint32_t kSpinFloor = 32;
+  // The spin bound after a wait under bound `limit` that a spin of `spins` pauses ended
+  // (`slept` false) or that slept.
+  static constexpr std::uint32_t next_spin_limit(std::uint32_t limit, bool slept, std::uint32_t spins) {
+    if (slept) return limit / 2 > kSpinFloor ? limit / 2 : kSpinFloor;
+    const std::uint32_t want = 2 * spins + kSpinFloor;
+    return want <= limit ? limit : (want < kSpinLimit ? want : kSpinLimit);
+  }
 
  private:
   struct Impl;

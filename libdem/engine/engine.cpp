@@ -20,10 +20,10 @@ Engine::Engine(const SampleGeometry& sample, std::vector<Material> materials,
       temperature_K_(settings.reference_temperature_K) {
   if (materials_.empty()) throw std::invalid_argument("engine: no material given");
   chosen_isa();  // a bad THERMODEM_ISA fails here, before any work
-  threads_ = settings.threads > 0 ? settings.threads : omp_get_max_threads();
   init_elements(sample);
   init_bonds(sample);
   adjacency_ = Adjacency::build(el_.size(), bonds_.i, bonds_.j);
+  set_threads(settings.threads);
   init_failure();
   critical_ = critical_time_step(el_, bonds_, settings.safety_factor_k);
   double& dt = settings_.integrator.time_step_s;
@@ -46,7 +46,6 @@ Engine::Engine(EngineState st, int threads)
       temperature_K_(st.temperature_K), iteration_(st.iteration) {
   chosen_isa();  // a bad THERMODEM_ISA fails here, before any work
   if (threads > 0) settings_.threads = threads;
-  threads_ = settings_.threads > 0 ? settings_.threads : omp_get_max_threads();
   const std::size_t n = el_.size(), nb = bonds_.size();
   auto sized = [](std::size_t have, std::size_t want, const std::string& what) {
     if (have != want)
@@ -70,6 +69,7 @@ Engine::Engine(EngineState st, int threads)
   bonds_.classes = bond_classes(materials_, settings_.interface_bonds == InterfaceBonds::series);
   derive_bond_geometry(el_, bonds_);
   adjacency_ = Adjacency::build(n, bonds_.i, bonds_.j);
+  set_threads(settings_.threads);
   init_failure();
   broken_count_ = static_cast<std::size_t>(std::count(bonds_.broken.begin(), bonds_.broken.end(), 1));
   critical_ = critical_time_step(el_, bonds_, settings_.safety_factor_k);
@@ -213,16 +213,27 @@ void Engine::check_failure() {
   }
 }
 
+// A sample below kParallelMinimum elements runs its loops on one thread whatever the size: its
+// team is not measured.
+void Engine::set_threads(int threads) {
+  if (threads < 0) throw std::invalid_argument("engine: threads must be >= 0, got " + std::to_string(threads));
+  const bool parallel = static_cast<std::ptrdiff_t>(el_.size()) >= kParallelMinimum;
+  requested_threads_ = threads;
+  sizer_ = threads > 0 ? TeamSizer::fixed(threads) : TeamSizer::adaptive(parallel ? std::max(1, omp_get_max_threads()) : 1);
+}
+
 void Engine::refresh_forces() {
   evaluated_dT_ = temperature_K_ - settings_.reference_temperature_K;
-  pass_.evaluate_and_gather(el_, bonds_, adjacency_, virial_sum_.data(), evaluated_dT_, team_, threads_);
+  pass_.evaluate_and_gather(el_, bonds_, adjacency_, virial_sum_.data(), evaluated_dT_, team_, sizer_.size());
 }
 
 // Bonds broken here stop carrying load from the next force evaluation on: the forces already
 // gathered in this iteration still include them.
 void Engine::iterate(std::size_t n) {
   using Clock = std::chrono::steady_clock;
-  Clock::time_point last = phases_ ? Clock::now() : Clock::time_point{};
+  // A team sized by measurement times every iteration; so does a phase timer.
+  const bool timed = phases_ || sizer_.adapts();
+  Clock::time_point last = timed ? Clock::now() : Clock::time_point{};
   // With a phase timer set, adds the time since the previous lap to one of its parts.
   const auto lap = [&](double IterationPhases::*part) {
     if (!phases_) return;
@@ -230,16 +241,23 @@ void Engine::iterate(std::size_t n) {
     phases_->*part += std::chrono::duration<double>(now - last).count();
     last = now;
   };
+  Clock::time_point start = last;
   for (std::size_t k = 0; k < n; ++k) {
-    integrate_predict(el_, settings_.integrator, team_, threads_);
+    const int threads = sizer_.size();
+    integrate_predict(el_, settings_.integrator, team_, threads);
     lap(&IterationPhases::predict_s);
     refresh_forces();
     lap(&IterationPhases::forces_s);
     check_failure();
     lap(&IterationPhases::failure_s);
-    integrate_correct(el_, settings_.integrator, team_, threads_);
+    integrate_correct(el_, settings_.integrator, team_, threads);
     lap(&IterationPhases::correct_s);
     ++iteration_;
+    if (sizer_.adapts()) {
+      const Clock::time_point now = phases_ ? last : Clock::now();
+      sizer_.record(std::chrono::duration<double>(now - start).count());
+      start = now;
+    }
   }
 }
 

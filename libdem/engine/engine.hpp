@@ -7,6 +7,7 @@
 #include "thermodem/core/element_store.hpp"
 #include "thermodem/core/material.hpp"
 #include "thermodem/core/sample_geometry.hpp"
+#include "thermodem/core/team_sizer.hpp"
 #include "thermodem/core/thread_team.hpp"
 #include "thermodem/failure/failure.hpp"
 #include "thermodem/integrator/critical_time_step.hpp"
@@ -31,7 +32,7 @@ struct EngineSettings {
   IntegratorSettings integrator;       // time_step_s <= 0: use the critical time step
   double safety_factor_k = 2.0 * kPi; // eq. (10)
   double reference_temperature_K = 293.15;  // T0: temperature at bonding
-  int threads = 0;                     // 0: OpenMP's default
+  int threads = 0;                     // 0: up to all CPUs (omp_get_max_threads()), sized by measurement
   InterfaceBonds interface_bonds = InterfaceBonds::series;
 };
 
@@ -105,7 +106,15 @@ class Engine {
   std::uint64_t iteration() const { return iteration_; }
   double time_step() const { return settings_.integrator.time_step_s; }
   const CriticalTimeStep& critical() const { return critical_; }
-  int threads() const { return threads_; }
+  // The threads the next iteration runs on: the fixed count, or with threads 0 the size the
+  // team's TeamSizer chose (it changes no result).
+  int threads() const { return sizer_.size(); }
+  // Fixes the team's size (> 0), or lets it be chosen by measurement up to all CPUs (0).
+  // Changes no result.
+  void set_threads(int threads);
+  // The count last given to set_threads() (0: chosen by measurement).
+  int requested_threads() const { return requested_threads_; }
+  const TeamSizer& team_sizer() const { return sizer_; }
   // Bytes the engine's arrays hold (capacities: elements, bonds, adjacency, the bond pass's
   // plan and scratch, failure scratch, break log), for memory-per-element figures.
   std::size_t memory_bytes() const;
@@ -153,7 +162,8 @@ class Engine {
   CriticalTimeStep critical_;
   double temperature_K_ = 0;
   std::uint64_t iteration_ = 0;
-  int threads_ = 1;
+  int requested_threads_ = 0;          // not state: set_threads()'s argument
+  TeamSizer sizer_;                    // not state: the team's size
   ThreadTeam team_;                    // not state: the threads of the parallel loops
   IterationPhases* phases_ = nullptr;  // not state: a measurement's accumulator
 };

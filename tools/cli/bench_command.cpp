@@ -1,12 +1,11 @@
 // `thermodem bench`: packing time, iterations and bond-updates per second, thread determinism.
 #include "cli/commands.hpp"
 
+#include "cli/bench_support.hpp"
 #include "cli/run.hpp"
 #include "thermodem/analysis/fabric.hpp"
 #include "thermodem/bonds/bond_loop.hpp"
 #include "thermodem/checkpoints/checkpoint.hpp"
-#include "thermodem/checkpoints/sample_file.hpp"
-#include "thermodem/core/fnv1a.hpp"
 #include "thermodem/engine/engine.hpp"
 #include "thermodem/stepper/stepper.hpp"
 
@@ -29,37 +28,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// FNV-1a hash of the evolving element state, to compare runs bit for bit.
-std::uint64_t state_hash(const dem::ElementStore& el) {
-  std::uint64_t h = dem::kFnvOffset;
-  auto mix = [&h](const std::vector<double>& v) { h = dem::fnv1a(v.data(), v.size() * sizeof(double), h); };
-  for (const auto* a : {&el.position, &el.velocity, &el.angular_velocity, &el.force, &el.torque}) {
-    mix(a->x);
-    mix(a->y);
-    mix(a->z);
-  }
-  mix(el.orientation.w);
-  mix(el.orientation.x);
-  mix(el.orientation.y);
-  mix(el.orientation.z);
-  return h;
-}
-
-// Paper Table 3's glass. Its finite strength makes the failure check run on every element in
-// the "breaking" runs (with sigma_f_mu = inf, the default, the engine skips the check: the
-// figures before 2026-12-14 had no failure check in either run). The 10 K heating of a free
-// single-phase cube loads every bond but breaks none.
-dem::Material bench_glass() {
-  dem::Material m;
-  m.name = "glass";
-  m.E_mu_Pa = 5.2e12;
-  m.R_mu = 0.1;
-  m.alpha_mu_per_K = 11.6e-6;
-  m.density_kg_per_m3 = 2570;
-  m.sigma_f_mu_Pa = 60e6;
-  return m;
-}
-
 struct BenchResult {
   double iterations_per_s = 0;
   std::uint64_t hash = 0;
@@ -75,18 +43,6 @@ long peak_rss_bytes() {
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return v[v.size() / 2];
-}
-
-// The bench's engine: the Table 3 glass, heated 10 K above the reference temperature so that
-// every bond carries load. Breaking: its finite sigma_f, so the failure check runs on every
-// element each iteration; frozen: no check.
-std::unique_ptr<dem::Engine> bench_engine_for(const dem::SampleGeometry& g, int threads, bool breaking) {
-  dem::EngineSettings s;
-  s.threads = threads;
-  auto engine = std::make_unique<dem::Engine>(g, std::vector<dem::Material>{bench_glass()}, s);
-  engine->set_breaking(breaking);
-  engine->set_temperature(s.reference_temperature_K + 10.0);
-  return engine;
 }
 
 // Warm-up, then `repeats` timed blocks of `iterations`; median rate. `engine_bytes` gets the
@@ -296,14 +252,8 @@ void add_bench_command(CLI::App& app, int& exit_code) {
       if (!state_cost->empty()) {
         std::vector<std::uint64_t> at = *state_cost;
         std::sort(at.begin(), at.end());
-        dem::Scenario sc;
-        dem::PackingSpec spec;
-        spec.elements = sizes->front();
-        spec.box_side_m = 2.2e-3 * std::cbrt(static_cast<double>(spec.elements) / 10000.0);
-        sc.sample.build = spec;
-        dem::SampleStats stats;
-        bench_state_cost(obtain_sample(sc, stats), at, std::min(*repeats, 3), std::filesystem::temp_directory_path(),
-                         *json_out);
+        bench_state_cost(bench_sample(sizes->front(), "").geometry, at, std::min(*repeats, 3),
+                         std::filesystem::temp_directory_path(), *json_out);
         return;
       }
       std::vector<dem::SampleGeometry> kept;  // for --scaling
@@ -312,32 +262,15 @@ void add_bench_command(CLI::App& app, int& exit_code) {
         std::printf("bond loop compiled for %s%s\n", isa,
                     dem::chosen_isa() == dem::widest_isa() ? "" : " (THERMODEM_ISA; not the widest)");
       for (std::size_t n : *sizes) {
-        dem::Scenario sc;
-        dem::PackingSpec spec;
-        spec.elements = n;
-        spec.box_side_m = 2.2e-3 * std::cbrt(static_cast<double>(n) / 10000.0);  // same element size
-        sc.sample.build = spec;
-        std::filesystem::path cached;
-        if (!sample_dir->empty()) {
-          cached = std::filesystem::path(*sample_dir) / ("bench_" + std::to_string(n) + ".h5");
-          if (std::filesystem::exists(cached)) {
-            sc.sample.build.reset();
-            sc.sample.load = cached;
-          }
-        }
-        dem::SampleStats stats;
-        const auto t_sample = Clock::now();
-        const dem::SampleGeometry g = obtain_sample(sc, stats);
-        const double sample_s = std::chrono::duration<double>(Clock::now() - t_sample).count();
-        if (!cached.empty() && !sc.sample.load) {
-          std::filesystem::create_directories(cached.parent_path());
-          dem::write_sample(g, cached);
-        }
+        const BenchSample sample = bench_sample(n, *sample_dir);
+        const dem::SampleGeometry& g = sample.geometry;
+        const dem::SampleStats& stats = sample.stats;
+        const double sample_s = sample.seconds;
         if (*scaling_rounds > 0) kept.push_back(g);
         const dem::SampleFabric fabric = dem::sample_fabric(g);  // isotropy of the bond network
         if (!*json_out) {
           std::printf("elements %zu: bonds %zu, coordination %.3f, %s\n", stats.elements, stats.bonds, stats.coordination,
-                      sc.sample.load ? ("sample loaded in " + std::to_string(sample_s) + " s").c_str()
+                      sample.loaded ? ("sample loaded in " + std::to_string(sample_s) + " s").c_str()
                                      : ("packing " + std::to_string(stats.packing_seconds) + " s, sample built in " +
                                         std::to_string(sample_s) + " s").c_str());
           std::printf("  fabric eigenvalues %.5f %.5f %.5f, spread %.2e, |F - I/3| %.2e; interior (%zu elements "
@@ -372,7 +305,7 @@ void add_bench_command(CLI::App& app, int& exit_code) {
                                 {"frozen_element_iterations_per_s", fr.iterations_per_s * ne},
                                 {"packing_s", stats.packing_seconds},
                                 {"sample_s", sample_s},
-                                {"sample_loaded", sc.sample.load.has_value()},
+                                {"sample_loaded", sample.loaded},
                                 {"engine_bytes_per_element", static_cast<double>(engine_bytes) / ne},
                                 {"peak_rss_bytes", peak_rss_bytes()},
                                 {"state_hash", br.hash},

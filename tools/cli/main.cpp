@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   thermodem::add_run_command(app, exit_code);
   thermodem::add_pack_command(app, exit_code);
   thermodem::add_bench_command(app, exit_code);
+  thermodem::add_bench_threads_command(app, exit_code);
   thermodem::add_bounds_command(app, exit_code);
   thermodem::add_calibrate_command(app, exit_code);
   thermodem::add_resume_command(app, exit_code);

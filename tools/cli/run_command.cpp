@@ -7,7 +7,7 @@
 namespace thermodem {
 
 CLI::Option* add_threads_option(CLI::App& cmd, int& threads, const std::string& when_absent) {
-  return cmd.add_option("--threads", threads, "engine threads, 0: all the CPUs (default: " + when_absent + ")")
+  return cmd.add_option("--threads", threads, "engine threads, 0: up to all the CPUs, as many as measure fastest (default: " + when_absent + ")")
       ->check(CLI::Range(0, 4096));
 }
 

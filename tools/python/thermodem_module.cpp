@@ -323,7 +323,8 @@ class Stepper {
   // assignment keeps its storage when the size fits), so the views show the restored state;
   // otherwise the stepper is a new one and old views keep the old engine alive.
   void replace(dem::Checkpoint c) {
-    dem::Engine fresh(std::move(c.engine), engine().threads());
+    dem::Engine fresh(std::move(c.engine));
+    fresh.set_threads(engine().requested_threads());
     scenario_text_ = std::move(c.scenario_text);
     scenario_name_ = std::move(c.scenario_name);
     if (!c.meta.scenario_directory.empty()) scenario_directory_ = c.meta.scenario_directory;

@@ -1,0 +1,110 @@
+#include "thermodem/core/team_sizer.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+namespace dem {
+
+TeamSizer TeamSizer::fixed(int size) {
+  if (size < 1) throw std::invalid_argument("thread team: a fixed size must be >= 1, got " + std::to_string(size));
+  TeamSizer s;
+  s.candidates_ = {size};
+  s.score_ = {0.0};
+  return s;
+}
+
+TeamSizer TeamSizer::adaptive(int max_size, const Policy& policy) {
+  if (max_size < 1)
+    throw std::invalid_argument("thread team: the largest size must be >= 1, got " + std::to_string(max_size));
+  TeamSizer s;
+  s.policy_ = policy;
+  s.candidates_.clear();
+  for (int c = 1; c < max_size; c *= 2) s.candidates_.push_back(c);
+  s.candidates_.push_back(max_size);
+  s.score_.assign(s.candidates_.size(), 0.0);
+  s.current_ = s.candidates_.size() - 1;
+  s.best_ = s.current_;
+  s.exploit_factor_ = policy.exploit_factor_min;
+  s.start_round();
+  s.settle_left_ = policy.settle_iterations;  // the first iteration starts the workers
+  return s;
+}
+
+void TeamSizer::clear_window() {
+  window_s_ = 0;
+  window_n_ = 0;
+}
+
+bool TeamSizer::window_full() const {
+  return window_n_ >= policy_.trial_iterations && window_s_ >= policy_.trial_s;
+}
+
+// The current size first (it needs no settling), then the others, ascending.
+void TeamSizer::start_round() {
+  mode_ = Mode::trial;
+  order_.clear();
+  order_.push_back(current_);
+  for (std::size_t c = 0; c < candidates_.size(); ++c)
+    if (c != current_) order_.push_back(c);
+  trial_ = 0;
+  settle_left_ = 0;
+  round_s_ = 0;
+  clear_window();
+}
+
+void TeamSizer::next_trial() {
+  score_[current_] = window_s_ / window_n_;
+  clear_window();
+  if (++trial_ == order_.size()) {
+    finish_round();
+    return;
+  }
+  current_ = order_[trial_];
+  settle_left_ = policy_.settle_iterations;
+}
+
+// Keeps the fastest size (a larger one only when it beats the smaller by switch_margin) and
+// sets the length of its run.
+void TeamSizer::finish_round() {
+  std::size_t best = 0;
+  for (std::size_t c = 1; c < candidates_.size(); ++c)
+    if (score_[c] < score_[best] * (1.0 - policy_.switch_margin)) best = c;
+  exploit_factor_ = best == best_ && rounds_ > 0
+                        ? std::min(2.0 * exploit_factor_, policy_.exploit_factor_max)
+                        : policy_.exploit_factor_min;
+  best_ = best;
+  ++rounds_;
+  const bool switched = current_ != best;
+  current_ = best;
+  mode_ = Mode::exploit;
+  exploit_left_s_ = std::min(exploit_factor_ * round_s_, policy_.exploit_max_s);
+  settle_left_ = switched ? policy_.settle_iterations : 0;
+}
+
+void TeamSizer::record(double seconds) {
+  if (!adapts()) return;
+  if (mode_ == Mode::trial) round_s_ += seconds;
+  else exploit_left_s_ -= seconds;
+  if (settle_left_ > 0) {
+    --settle_left_;
+    return;
+  }
+  window_s_ += seconds;
+  ++window_n_;
+  if (mode_ == Mode::trial) {
+    if (window_full()) next_trial();
+    return;
+  }
+  if (window_full()) {
+    const bool drifted = window_s_ / window_n_ > score_[best_] * (1.0 + policy_.drift);
+    clear_window();
+    if (drifted) {
+      start_round();
+      return;
+    }
+  }
+  if (exploit_left_s_ <= 0) start_round();
+}
+
+}  // namespace dem

@@ -1,0 +1,84 @@
+// The size of the engine's thread team when the user asks for all CPUs (threads: 0), chosen
+// by measurement: a result is bit-identical on any team size (the split changes who computes,
+// never the order of a sum), so the size may change at any iteration.
+//
+// A round tries each candidate size (1, 2, 4, ... and the maximum) for a trial of at least
+// trial_s seconds and trial_iterations iterations, after settle_iterations that are not
+// measured (a new size rebuilds the bond pass's plan and wakes workers), and keeps the size of
+// least mean time per iteration; a larger size must beat a smaller one by switch_margin (so a
+// tie goes to fewer threads, which leaves the cores to others). The kept size then runs for
+// `factor` times the round's length (at most exploit_max_s), the factor doubling from
+// exploit_factor_min to exploit_factor_max each time a round keeps the same size and falling
+// back to the minimum when it changes, so that a steady machine pays for fewer trials of the
+// losing sizes. A measurement window of the kept size that is `drift` slower than its trial
+// (another process took a core) starts the next round at once.
+//
+// The sizer holds no clock: the engine gives it each iteration's wall time, and a test gives
+// it synthetic times.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+namespace dem {
+
+class TeamSizer {
+ public:
+  struct Policy {
+    double trial_s = 0.03;
+    int trial_iterations = 5;
+    int settle_iterations = 1;
+    double switch_margin = 0.03;
+    double exploit_factor_min = 10;
+    double exploit_factor_max = 80;
+    double exploit_max_s = 4.0;
+    double drift = 0.25;
+  };
+
+  // A fixed size of 1.
+  TeamSizer() = default;
+  // A fixed size, `size` >= 1.
+  static TeamSizer fixed(int size);
+  // Chooses among the candidate sizes up to `max_size` (>= 1; 1: fixed at 1), starting with
+  // `max_size`.
+  static TeamSizer adaptive(int max_size, const Policy& policy);
+  static TeamSizer adaptive(int max_size) { return adaptive(max_size, Policy{}); }
+
+  // The size to run the next iteration on.
+  int size() const { return candidates_[current_]; }
+  // Whether the size is chosen by measurement (record() changes it).
+  bool adapts() const { return candidates_.size() > 1; }
+  // The wall time of the iteration just run on size() [s].
+  void record(double seconds);
+
+  const std::vector<int>& candidates() const { return candidates_; }
+  // Rounds finished so far, and the size the last one kept.
+  std::size_t rounds() const { return rounds_; }
+  int kept() const { return candidates_[best_]; }
+
+ private:
+  enum class Mode { trial, exploit };
+  void start_round();
+  void next_trial();
+  void finish_round();
+  void clear_window();
+  bool window_full() const;
+
+  Policy policy_;
+  std::vector<int> candidates_{1};
+  std::vector<double> score_;         // per candidate: mean seconds per iteration in its last trial
+  std::vector<std::size_t> order_;    // the round's candidates in the order they are tried
+  std::size_t current_ = 0;           // index into candidates_
+  std::size_t trial_ = 0;             // index into order_
+  std::size_t best_ = 0;              // the size kept by the last round
+  Mode mode_ = Mode::trial;
+  int settle_left_ = 0;
+  double window_s_ = 0;
+  int window_n_ = 0;
+  double round_s_ = 0;                // wall time of the round so far
+  double exploit_left_s_ = 0;
+  double exploit_factor_ = 0;
+  std::size_t rounds_ = 0;
+};
+
+}  // namespace dem

@@ -1,0 +1,102 @@
+// The engine's team may change its size at any iteration (TeamSizer, Engine::set_threads):
+// a run resized along the way keeps every bit of the fixed-size run.
+#include "support/lattice.hpp"
+#include "thermodem/engine/engine.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <omp.h>
+
+#include <cstring>
+#include <random>
+
+using namespace dem;
+
+namespace {
+
+bool same(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+}
+template <class T>
+bool same(const std::vector<T>& a, const std::vector<T>& b) {
+  return a == b;
+}
+bool same(const Vec3Array& a, const Vec3Array& b) { return same(a.x, b.x) && same(a.y, b.y) && same(a.z, b.z); }
+bool same(const QuatArray& a, const QuatArray& b) {
+  return same(a.w, b.w) && same(a.x, b.x) && same(a.y, b.y) && same(a.z, b.z);
+}
+
+// Every element and bond array, the break log and the iteration, bit for bit.
+void check_same_state(const Engine& a, const Engine& b) {
+  CHECK(a.iteration() == b.iteration());
+  for_each_element_array([&](const auto& arr) {
+    INFO("elements." << arr.name);
+    CHECK(same(a.elements().*arr.member, b.elements().*arr.member));
+  });
+  for_each_bond_state_array([&](const auto& arr) {
+    INFO("bonds." << arr.name);
+    CHECK(same(a.bonds().*arr.member, b.bonds().*arr.member));
+  });
+  REQUIRE(a.break_log().size() == b.break_log().size());
+  for (std::size_t k = 0; k < a.break_log().size(); ++k) {
+    CHECK(a.break_log()[k].bond == b.break_log()[k].bond);
+    CHECK(a.break_log()[k].iteration == b.break_log()[k].iteration);
+  }
+}
+
+// A 17^3 lattice (4913 elements, above kParallelMinimum, so every loop splits) of glass weak
+// enough that heating with random velocities breaks bonds: the failure check and the breaks
+// run too.
+std::unique_ptr<Engine> breaking_engine(int threads) {
+  static const SampleGeometry g = testing::cubic_lattice(17, 1e-4);
+  Material m = testing::glass();
+  m.sigma_f_mu_Pa = 2e6;
+  EngineSettings s;
+  s.threads = threads;
+  auto e = std::make_unique<Engine>(g, std::vector<Material>{m}, s);
+  std::mt19937_64 rng(17);
+  auto u = [&] { return (static_cast<double>(rng() >> 11) * 0x1.0p-53) * 2.0 - 1.0; };
+  ElementStore& el = e->mutable_elements();
+  for (std::size_t k = 0; k < el.size(); ++k) el.velocity.set(k, 2e-2 * Vec3(u(), u(), u()));
+  e->set_temperature(400.0);
+  return e;
+}
+
+}  // namespace
+
+TEST_CASE("a team resized at a third and two thirds of the run leaves every bit of the fixed-size run",
+          "[threads][determinism]") {
+  constexpr std::size_t kIterations = 300;
+  const auto fixed = breaking_engine(1);
+  fixed->iterate(kIterations);
+  REQUIRE(fixed->broken_bonds() > 0);  // the breaks are part of what must agree
+  for (const auto& sizes : {std::vector<int>{2, 3, 1}, std::vector<int>{1, 2, 4}, std::vector<int>{3, 1, 2}}) {
+    INFO("sizes " << sizes[0] << ", " << sizes[1] << ", " << sizes[2]);
+    const auto resized = breaking_engine(sizes[0]);
+    resized->iterate(kIterations / 3);
+    resized->set_threads(sizes[1]);
+    CHECK(resized->threads() == sizes[1]);
+    resized->iterate(kIterations / 3);
+    resized->set_threads(sizes[2]);
+    resized->iterate(kIterations - 2 * (kIterations / 3));
+    check_same_state(*fixed, *resized);
+  }
+}
+
+TEST_CASE("a team sized by measurement (threads 0) gives the fixed-size run's bits, whatever it chose",
+          "[threads][determinism]") {
+  // ctest runs the tests with OMP_NUM_THREADS=1, which would leave the sizer one size: up to 2 here.
+  const int omp_before = omp_get_max_threads();
+  omp_set_num_threads(2);
+  const auto adaptive = breaking_engine(0);
+  omp_set_num_threads(omp_before);
+  REQUIRE(adaptive->team_sizer().adapts());
+  // At least one round (both sizes tried, one kept) and a few hundred iterations; how many
+  // depends on the machine's speed, so the fixed run follows the adaptive one's count.
+  adaptive->iterate(200);
+  while (adaptive->team_sizer().rounds() < 2 && adaptive->iteration() < 20000) adaptive->iterate(20);
+  CHECK(adaptive->team_sizer().rounds() >= 2);
+  const auto fixed = breaking_engine(2);
+  fixed->iterate(adaptive->iteration());
+  check_same_state(*fixed, *adaptive);
+}

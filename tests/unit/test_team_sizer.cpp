@@ -1,0 +1,149 @@
+// The team's size chosen by measurement (TeamSizer), against synthetic iteration times: no
+// clock, so every decision here is deterministic.
+#include "thermodem/core/team_sizer.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cstdint>
+#include <functional>
+#include <map>
+
+using namespace dem;
+
+namespace {
+
+// Seconds per iteration of each team size on a machine; `at` may change with the simulated time.
+using Machine = std::function<double(int size, double now_s)>;
+
+struct Run {
+  double wall_s = 0;                     // simulated
+  std::uint64_t iterations = 0;
+  std::map<int, std::uint64_t> by_size;  // iterations run on each size
+};
+
+// Feeds `sizer` the machine's times until `until_s` of simulated time; a jitter of +-`jitter`
+// (a fixed linear congruential sequence) stands for a shared machine's noise.
+Run drive(TeamSizer& sizer, const Machine& machine, double until_s, double jitter = 0, double start_s = 0) {
+  Run r;
+  r.wall_s = start_s;
+  std::uint64_t lcg = 12345;
+  while (r.wall_s < until_s) {
+    lcg = lcg * 6364136223846793005ull + 1442695040888963407ull;
+    const double u = static_cast<double>(lcg >> 11) * 0x1.0p-53 * 2.0 - 1.0;  // in [-1, 1)
+    const int size = sizer.size();
+    const double t = machine(size, r.wall_s) * (1.0 + jitter * u);
+    sizer.record(t);
+    r.wall_s += t;
+    ++r.iterations;
+    ++r.by_size[size];
+  }
+  r.wall_s -= start_s;
+  return r;
+}
+
+// A two-core machine: seconds per iteration on 1 and 2 threads.
+Machine two_cores(double one, double two) {
+  return [=](int size, double) { return size == 1 ? one : two; };
+}
+
+// The time the run took against the same iterations on the best fixed size.
+double cost_against_best(const Run& r, double best_s_per_iteration) {
+  return r.wall_s / (static_cast<double>(r.iterations) * best_s_per_iteration);
+}
+
+}  // namespace
+
+TEST_CASE("the team sizer tries 1, 2, 4 ... and the largest size, starting with the largest", "[threads]") {
+  CHECK(TeamSizer::adaptive(1).candidates() == std::vector<int>{1});
+  CHECK_FALSE(TeamSizer::adaptive(1).adapts());
+  CHECK(TeamSizer::adaptive(2).candidates() == std::vector<int>{1, 2});
+  CHECK(TeamSizer::adaptive(6).candidates() == std::vector<int>{1, 2, 4, 6});
+  CHECK(TeamSizer::adaptive(8).candidates() == std::vector<int>{1, 2, 4, 8});
+  CHECK(TeamSizer::adaptive(6).size() == 6);
+  TeamSizer fixed = TeamSizer::fixed(3);
+  CHECK_FALSE(fixed.adapts());
+  fixed.record(1.0);
+  CHECK(fixed.size() == 3);
+  CHECK_THROWS_WITH(TeamSizer::fixed(0), "thread team: a fixed size must be >= 1, got 0");
+  CHECK_THROWS_WITH(TeamSizer::adaptive(0), "thread team: the largest size must be >= 1, got 0");
+}
+
+TEST_CASE("the team sizer keeps the faster size, quiet or with a core busy, within 10 % of the best fixed size",
+          "[threads]") {
+  // The issue's table: iterations/s quiet 1 and 2 threads, one core busy 1 and 2 threads.
+  struct Case {
+    const char* what;
+    double one, two;  // seconds per iteration
+  };
+  const Case cases[] = {
+      {"2,000 elements, quiet", 1 / 6569.0, 1 / 8457.0},
+      {"2,000 elements, one core busy", 1 / 6606.0, 1 / 2458.0},
+      {"10,000 elements, quiet", 1 / 1279.0, 1 / 1918.0},
+      {"10,000 elements, one core busy", 1 / 1255.0, 1 / 857.0},
+      {"100,000 elements, one core busy (slow iterations)", 1 / 120.0, 1 / 60.0},
+  };
+  for (const Case& c : cases) {
+    for (const double jitter : {0.0, 0.3}) {
+      INFO(c.what << ", jitter " << jitter);
+      TeamSizer sizer = TeamSizer::adaptive(2);
+      const Run r = drive(sizer, two_cores(c.one, c.two), 120.0, jitter);
+      const int best = c.one < c.two ? 1 : 2;
+      CHECK(sizer.kept() == best);
+      CHECK(r.by_size.at(best) > 0.95 * static_cast<double>(r.iterations));
+      // The target of issue 34; the trials of the losing size are what it costs.
+      CHECK(cost_against_best(r, std::min(c.one, c.two)) < 1.10);
+    }
+  }
+}
+
+TEST_CASE("the team sizer prefers fewer threads when the sizes tie", "[threads]") {
+  TeamSizer sizer = TeamSizer::adaptive(4);
+  // 2 and 4 threads 1 % faster than 1: within the switch margin (3 %), so 1 is kept.
+  const Run r = drive(sizer, [](int size, double) { return size == 1 ? 1e-3 : 0.99e-3; }, 30.0);
+  CHECK(sizer.kept() == 1);
+  CHECK(r.by_size.at(1) > 0.9 * static_cast<double>(r.iterations));
+  // With 4 threads clearly fastest, 4.
+  TeamSizer wide = TeamSizer::adaptive(4);
+  drive(wide, [](int size, double) { return 1e-3 / size; }, 5.0);
+  CHECK(wide.kept() == 4);
+}
+
+TEST_CASE("the team sizer leaves a size when a core gets busy, and comes back when it is free again", "[threads]") {
+  const TeamSizer::Policy policy;
+  // Quiet until 10 s, a core busy from 10 s to 30 s, quiet again.
+  const Machine machine = [](int size, double now) {
+    const bool busy = now >= 10.0 && now < 30.0;
+    if (size == 1) return 1e-3;
+    return busy ? 2.7e-3 : 0.6e-3;
+  };
+  TeamSizer sizer = TeamSizer::adaptive(2, policy);
+  drive(sizer, machine, 10.0);
+  REQUIRE(sizer.size() == 2);
+  // The first window of the busy machine at 2 threads is drift slower than its trial: a round at
+  // once, whose two trials (and the window before them) take well under 0.2 s.
+  Run busy = drive(sizer, machine, 10.2, 0, 10.0);
+  CHECK(sizer.size() == 1);
+  busy = drive(sizer, machine, 30.0, 0, 10.2);
+  CHECK(sizer.size() == 1);
+  // Free again: nothing drifts at 1 thread, so the next periodic round (at most exploit_max_s
+  // away, then the round itself) finds 2 threads faster.
+  drive(sizer, machine, 30.0 + policy.exploit_max_s + 0.2, 0, 30.0);
+  CHECK(sizer.size() == 2);
+}
+
+TEST_CASE("the team sizer tries the losing size less often while the machine stays the same", "[threads]") {
+  TeamSizer::Policy policy;
+  TeamSizer sizer = TeamSizer::adaptive(2, policy);
+  const Machine machine = two_cores(1e-3, 0.6e-3);
+  // The gaps between rounds grow (the factor doubles each time a round keeps the size) up to
+  // exploit_max_s; count the rounds in a minute once grown.
+  drive(sizer, machine, 60.0);
+  const std::size_t before = sizer.rounds();
+  drive(sizer, machine, 120.0, 0, 60.0);
+  const double rounds_per_minute = static_cast<double>(sizer.rounds() - before);
+  // A round lasts about 2 x trial_s = 0.06 s; every exploit_max_s (4 s) plus that.
+  CHECK(rounds_per_minute >= 60.0 / (policy.exploit_max_s + 0.2));
+  CHECK(rounds_per_minute <= 60.0 / policy.exploit_max_s + 1);
+  // The first rounds came faster: 10 round lengths after the first.
+  CHECK(before > static_cast<std::size_t>(rounds_per_minute));
+}

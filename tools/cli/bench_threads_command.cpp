@@ -1,0 +1,210 @@
+// `thermodem bench-threads`: iterations/s on each thread count, on the machine as it is and with
+// a core kept busy by a process the command starts and stops itself (issue 34's table).
+#include "cli/bench_support.hpp"
+#include "cli/commands.hpp"
+
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace thermodem {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// The busy processes' ids, for the signal handler (a plain array: async-signal-safe).
+constexpr int kMaxBusy = 64;
+volatile sig_atomic_t busy_pids[kMaxBusy] = {};
+
+void kill_busy_and_exit(int sig) {
+  for (int k = 0; k < kMaxBusy; ++k)
+    if (busy_pids[k] > 0) kill(static_cast<pid_t>(busy_pids[k]), SIGKILL);
+  signal(sig, SIG_DFL);
+  raise(sig);
+}
+
+// `count` processes that each spin on a core (as `python3 -c "while True: pass"` does) while the
+// object lives. Each dies with this process too (PR_SET_PDEATHSIG), and on SIGINT or SIGTERM
+// the handler kills them; the destructor kills and reaps them.
+class BusyCores {
+ public:
+  explicit BusyCores(int count) {
+    signal(SIGINT, kill_busy_and_exit);
+    signal(SIGTERM, kill_busy_and_exit);
+    const pid_t parent = getpid();
+    for (int k = 0; k < count && k < kMaxBusy; ++k) {
+      const pid_t pid = fork();
+      if (pid < 0) throw std::runtime_error("bench-threads: cannot start a busy process (fork failed)");
+      if (pid == 0) {
+        prctl(PR_SET_PDEATHSIG, SIGKILL);
+        if (getppid() != parent) _exit(0);
+        for (;;) asm volatile("" ::: "memory");
+      }
+      busy_pids[k] = pid;
+      pids_.push_back(pid);
+    }
+  }
+  ~BusyCores() {
+    for (std::size_t k = 0; k < pids_.size(); ++k) {
+      kill(pids_[k], SIGKILL);
+      waitpid(pids_[k], nullptr, 0);
+      busy_pids[k] = 0;
+    }
+    signal(SIGINT, SIG_DFL);
+    signal(SIGTERM, SIG_DFL);
+  }
+  BusyCores(const BusyCores&) = delete;
+  BusyCores& operator=(const BusyCores&) = delete;
+  const std::vector<pid_t>& pids() const { return pids_; }
+
+ private:
+  std::vector<pid_t> pids_;
+};
+
+std::string load_average() {
+  double l[3] = {0, 0, 0};
+  if (getloadavg(l, 3) != 3) return "load average unknown";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "load average %.2f, %.2f, %.2f", l[0], l[1], l[2]);
+  return buf;
+}
+
+struct Cell {
+  double iterations_per_s = 0;
+  std::uint64_t hash = 0;
+  int kept = 0;  // the size a measured team kept last (0: fixed)
+  std::size_t rounds = 0;
+};
+
+// One engine on `threads`: `warmup` iterations, then `timed` iterations timed; the state hash after both.
+Cell run_cell(const dem::SampleGeometry& g, int threads, std::size_t warmup, std::size_t timed) {
+  const std::unique_ptr<dem::Engine> engine = bench_engine_for(g, threads, true);
+  engine->iterate(warmup);
+  const auto t0 = Clock::now();
+  engine->iterate(timed);
+  const double s = std::chrono::duration<double>(Clock::now() - t0).count();
+  Cell c;
+  c.iterations_per_s = static_cast<double>(timed) / s;
+  c.hash = state_hash(engine->elements());
+  if (engine->team_sizer().adapts()) {
+    c.kept = engine->team_sizer().kept();
+    c.rounds = engine->team_sizer().rounds();
+  }
+  return c;
+}
+
+struct Options {
+  std::vector<std::size_t> sizes{2000, 10000, 100000};
+  std::vector<int> threads{0, 1, 2};
+  double seconds = 4.0;
+  int busy = 1;
+  std::string sample_dir;
+};
+
+// For each size: the iteration count that takes about `seconds` on one thread (from a short
+// one-thread run), then every thread count quiet and loaded on that count (so that all the final
+// states must agree), a quarter of it as warm-up.
+void bench_threads(const Options& o) {
+  std::printf("bench-threads: iterations/s (breaking, the bench glass) on threads %s; \"busy\": %d process(es) "
+              "spinning, started and stopped here\n",
+              [&] {
+                std::string t;
+                for (int n : o.threads) t += (t.empty() ? "" : ", ") + std::to_string(n);
+                return t;
+              }().c_str(),
+              o.busy);
+  bool all_identical = true, all_within = true, all_not_slower = true;
+  for (std::size_t n : o.sizes) {
+    const BenchSample sample = bench_sample(n, o.sample_dir);
+    const dem::SampleGeometry& g = sample.geometry;
+    const double bonds = static_cast<double>(sample.stats.bonds);
+    const Cell probe = run_cell(g, 1, 3, std::max<std::size_t>(5, 2000000 / std::max<std::size_t>(n, 1)));
+    const auto timed = static_cast<std::size_t>(std::ceil(o.seconds * probe.iterations_per_s));
+    const std::size_t warmup = std::max<std::size_t>(timed / 4, 10);
+    std::printf("elements %zu: bonds %zu; %zu warm-up and %zu timed iterations per cell\n", n, sample.stats.bonds,
+                warmup, timed);
+    std::fflush(stdout);
+    std::uint64_t first_hash = 0;
+    bool have_hash = false;
+    for (const bool loaded : {false, true}) {
+      std::unique_ptr<BusyCores> busy;
+      if (loaded) {
+        busy = std::make_unique<BusyCores>(o.busy);
+        usleep(500000);  // the scheduler places the busy process
+      }
+      std::printf("  %s (%s):\n", loaded ? "busy" : "quiet", load_average().c_str());
+      std::vector<Cell> cells;
+      for (int t : o.threads) {
+        const Cell c = run_cell(g, t, warmup, timed);
+        cells.push_back(c);
+        if (!have_hash) first_hash = c.hash, have_hash = true;
+        all_identical = all_identical && c.hash == first_hash;
+        std::printf("    threads %d: %10.1f iterations/s, %.3e bond-updates/s, state hash %016llx", t,
+                    c.iterations_per_s, c.iterations_per_s * bonds, static_cast<unsigned long long>(c.hash));
+        if (c.kept > 0) std::printf(" (kept %d threads after %zu rounds)", c.kept, c.rounds);
+        std::printf("\n");
+        std::fflush(stdout);
+      }
+      double best_fixed = 0, on_one = 0, on_two = 0, adaptive = 0;
+      for (std::size_t k = 0; k < o.threads.size(); ++k) {
+        const int t = o.threads[k];
+        const double r = cells[k].iterations_per_s;
+        if (t == 0) adaptive = r;
+        else best_fixed = std::max(best_fixed, r);
+        if (t == 1) on_one = r;
+        if (t == 2) on_two = r;
+      }
+      if (adaptive > 0 && best_fixed > 0) {
+        const bool within = adaptive >= 0.9 * best_fixed;
+        all_within = all_within && within;
+        std::printf("    threads 0 against the best fixed count: %.3f (target >= 0.90: %s)\n", adaptive / best_fixed,
+                    within ? "yes" : "NO");
+      }
+      if (loaded && on_one > 0 && on_two > 0) {
+        all_not_slower = all_not_slower && on_two >= on_one;
+        std::printf("    2 threads against 1 with a core busy: %.3f\n", on_two / on_one);
+      }
+      busy.reset();
+      if (loaded) std::printf("    busy process(es) stopped and reaped\n");
+    }
+  }
+  std::printf("final states bit-identical across thread counts and loads: %s\n", all_identical ? "yes" : "NO");
+  std::printf("threads 0 within 10 %% of the best fixed count everywhere: %s\n", all_within ? "yes" : "NO");
+  std::printf("2 threads never below 1 with a core busy: %s\n", all_not_slower ? "yes" : "no");
+  if (!all_identical) throw std::runtime_error("thread counts gave different states");
+}
+
+}  // namespace
+
+void add_bench_threads_command(CLI::App& app, int& exit_code) {
+  auto* cmd = app.add_subcommand(
+      "bench-threads", "iterations/s on each thread count (0: sized by measurement), quiet and with cores kept busy "
+                       "by processes it starts and stops; state hashes compared across all of them");
+  auto o = std::make_shared<Options>();
+  cmd->add_option("--elements", o->sizes, "sample sizes (the bench cubes of `thermodem bench`)")->capture_default_str();
+  cmd->add_option("--threads", o->threads, "thread counts (0: sized by measurement)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 4096));
+  cmd->add_option("--seconds", o->seconds, "timed length of each cell, as one thread runs it quiet [s]")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--busy", o->busy, "processes spinning during the \"busy\" half")
+      ->capture_default_str()
+      ->check(CLI::Range(1, kMaxBusy));
+  cmd->add_option("--samples", o->sample_dir,
+                  "folder of reusable sample files bench_<N>.h5 (as `thermodem bench --samples`)");
+  cmd->callback([&exit_code, o] { exit_code = guarded([&] { bench_threads(*o); }); });
+}
+
+}  // namespace thermodem
