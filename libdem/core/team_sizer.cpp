@@ -50,6 +50,7 @@ void TeamSizer::start_round() {
   trial_ = 0;
   settle_left_ = 0;
   round_s_ = 0;
+  drifted_windows_ = 0;
   clear_window();
 }
 
@@ -97,9 +98,10 @@ void TeamSizer::record(double seconds) {
     return;
   }
   if (window_full()) {
-    const bool drifted = window_s_ / window_n_ > score_[best_] * (1.0 + policy_.drift);
+    const bool drifted = best_ > 0 && window_s_ / window_n_ > score_[best_] * (1.0 + policy_.drift);
+    drifted_windows_ = drifted ? drifted_windows_ + 1 : 0;
     clear_window();
-    if (drifted) {
+    if (drifted_windows_ >= 2) {
       start_round();
       return;
     }

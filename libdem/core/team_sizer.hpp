@@ -10,8 +10,9 @@
 // `factor` times the round's length (at most exploit_max_s), the factor doubling from
 // exploit_factor_min to exploit_factor_max each time a round keeps the same size and falling
 // back to the minimum when it changes, so that a steady machine pays for fewer trials of the
-// losing sizes. A measurement window of the kept size that is `drift` slower than its trial
-// (another process took a core) starts the next round at once.
+// losing sizes. Two measurement windows in a row of the kept size that are `drift` slower than
+// its trial (another process took a core) start the next round at once, unless the kept size
+// is the smallest (fewer threads are then not to be had; the periodic round still comes).
 //
 // The sizer holds no clock: the engine gives it each iteration's wall time, and a test gives
 // it synthetic times.
@@ -25,7 +26,7 @@ namespace dem {
 class TeamSizer {
  public:
   struct Policy {
-    double trial_s = 0.03;
+    double trial_s = 0.05;
     int trial_iterations = 5;
     int settle_iterations = 1;
     double switch_margin = 0.03;
@@ -75,6 +76,7 @@ class TeamSizer {
   int settle_left_ = 0;
   double window_s_ = 0;
   int window_n_ = 0;
+  int drifted_windows_ = 0;           // windows in a row of the kept size drift slower than its trial
   double round_s_ = 0;                // wall time of the round so far
   double exploit_left_s_ = 0;
   double exploit_factor_ = 0;

@@ -119,11 +119,13 @@ TEST_CASE("the team sizer leaves a size when a core gets busy, and comes back wh
   TeamSizer sizer = TeamSizer::adaptive(2, policy);
   drive(sizer, machine, 10.0);
   REQUIRE(sizer.size() == 2);
-  // The first window of the busy machine at 2 threads is drift slower than its trial: a round at
-  // once, whose two trials (and the window before them) take well under 0.2 s.
-  Run busy = drive(sizer, machine, 10.2, 0, 10.0);
+  // The windows of the busy machine at 2 threads are drift slower than its trial: after two of
+  // them (and the one the load arrived in) a round, of two trials; each of these five lasts
+  // trial_s and at most one iteration (2.7 ms) more.
+  const double react_s = 5 * (policy.trial_s + 2.7e-3);
+  drive(sizer, machine, 10.0 + react_s, 0, 10.0);
   CHECK(sizer.size() == 1);
-  busy = drive(sizer, machine, 30.0, 0, 10.2);
+  drive(sizer, machine, 30.0, 0, 10.0 + react_s);
   CHECK(sizer.size() == 1);
   // Free again: nothing drifts at 1 thread, so the next periodic round (at most exploit_max_s
   // away, then the round itself) finds 2 threads faster.
@@ -141,9 +143,57 @@ TEST_CASE("the team sizer tries the losing size less often while the machine sta
   const std::size_t before = sizer.rounds();
   drive(sizer, machine, 120.0, 0, 60.0);
   const double rounds_per_minute = static_cast<double>(sizer.rounds() - before);
-  // A round lasts about 2 x trial_s = 0.06 s; every exploit_max_s (4 s) plus that.
+  // A round lasts about 2 x trial_s = 0.1 s; every exploit_max_s (4 s) plus that.
   CHECK(rounds_per_minute >= 60.0 / (policy.exploit_max_s + 0.2));
   CHECK(rounds_per_minute <= 60.0 / policy.exploit_max_s + 1);
   // The first rounds came faster: 10 round lengths after the first.
   CHECK(before > static_cast<std::size_t>(rounds_per_minute));
+}
+
+namespace {
+
+// Drives `sizer` on `machine` until its next round ends (the kept size's run then starts with an
+// empty measurement window).
+void to_next_round(TeamSizer& sizer, const Machine& machine) {
+  const std::size_t r = sizer.rounds();
+  double now = 0;
+  while (sizer.rounds() == r) {
+    const double t = machine(sizer.size(), now);
+    sizer.record(t);
+    now += t;
+  }
+}
+
+// `seconds` of iterations of `each` seconds; the rounds finished meanwhile.
+std::size_t feed(TeamSizer& sizer, double each, double seconds) {
+  const std::size_t r = sizer.rounds();
+  for (double t = 0; t < seconds; t += each) sizer.record(each);
+  return sizer.rounds() - r;
+}
+
+}  // namespace
+
+TEST_CASE("one slow window starts no round, two in a row do, unless the kept size is the smallest", "[threads]") {
+  const TeamSizer::Policy policy;  // windows of trial_s = 50 ms; drift 25 %
+  const Machine quiet = two_cores(1e-3, 0.6e-3);
+  TeamSizer sizer = TeamSizer::adaptive(2, policy);
+  to_next_round(sizer, quiet);
+  to_next_round(sizer, quiet);
+  REQUIRE(sizer.kept() == 2);
+  // The kept size's run lasts 20 round lengths (0.1 s each) now: a 60 ms window at half speed,
+  // then 0.5 s as before, and no round.
+  CHECK(feed(sizer, 1.2e-3, 0.06) == 0);
+  CHECK(feed(sizer, 0.6e-3, 0.5) == 0);
+  // Two slow windows in a row: a round at once (its two trials take about 0.15 s here).
+  CHECK(feed(sizer, 1.2e-3, 0.12) == 0);
+  CHECK(feed(sizer, 1.2e-3, 0.2) == 1);
+
+  // 1 thread kept with a core busy, then that size twice as slow for 0.5 s (within the kept
+  // size's run): fewer threads are not to be had, so no round.
+  const Machine busy = two_cores(1e-3, 2.7e-3);
+  TeamSizer loaded = TeamSizer::adaptive(2, policy);
+  to_next_round(loaded, busy);
+  to_next_round(loaded, busy);
+  REQUIRE(loaded.kept() == 1);
+  CHECK(feed(loaded, 2e-3, 0.5) == 0);
 }
