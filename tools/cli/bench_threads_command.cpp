@@ -87,34 +87,53 @@ struct Cell {
   std::size_t rounds = 0;
 };
 
-// One engine on `threads`: `warmup` iterations, then `timed` iterations timed; the state hash after both.
-Cell run_cell(const dem::SampleGeometry& g, int threads, std::size_t warmup, std::size_t timed) {
-  const std::unique_ptr<dem::Engine> engine = bench_engine_for(g, threads, true);
-  engine->iterate(warmup);
-  const auto t0 = Clock::now();
-  engine->iterate(timed);
-  const double s = std::chrono::duration<double>(Clock::now() - t0).count();
-  Cell c;
-  c.iterations_per_s = static_cast<double>(timed) / s;
-  c.hash = state_hash(engine->elements());
-  if (engine->team_sizer().adapts()) {
-    c.kept = engine->team_sizer().kept();
-    c.rounds = engine->team_sizer().rounds();
+// One engine per thread count, each `warmup` iterations, then `rounds` rounds that run every
+// engine in turn for its share of `timed` iterations, so that a drift of the machine's speed
+// hits them alike; per engine the median rate over the rounds, and the state hash after all.
+std::vector<Cell> run_cells(const dem::SampleGeometry& g, const std::vector<int>& threads, std::size_t warmup,
+                            std::size_t timed, int rounds) {
+  std::vector<std::unique_ptr<dem::Engine>> engines;
+  for (int t : threads) {
+    engines.push_back(bench_engine_for(g, t, true));
+    engines.back()->iterate(warmup);
   }
-  return c;
+  std::vector<std::vector<double>> rates(threads.size());
+  for (int r = 0; r < rounds; ++r) {
+    const std::size_t block = timed * static_cast<std::size_t>(r + 1) / static_cast<std::size_t>(rounds) -
+                              timed * static_cast<std::size_t>(r) / static_cast<std::size_t>(rounds);
+    for (std::size_t k = 0; k < engines.size(); ++k) {
+      const auto t0 = Clock::now();
+      engines[k]->iterate(block);
+      rates[k].push_back(static_cast<double>(block) / std::chrono::duration<double>(Clock::now() - t0).count());
+    }
+  }
+  std::vector<Cell> cells;
+  for (std::size_t k = 0; k < engines.size(); ++k) {
+    std::sort(rates[k].begin(), rates[k].end());
+    Cell c;
+    c.iterations_per_s = rates[k][rates[k].size() / 2];
+    c.hash = state_hash(engines[k]->elements());
+    if (engines[k]->team_sizer().adapts()) {
+      c.kept = engines[k]->team_sizer().kept();
+      c.rounds = engines[k]->team_sizer().rounds();
+    }
+    cells.push_back(c);
+  }
+  return cells;
 }
 
 struct Options {
   std::vector<std::size_t> sizes{2000, 10000, 100000};
   std::vector<int> threads{0, 1, 2};
   double seconds = 4.0;
+  int rounds = 5;
   int busy = 1;
   std::string sample_dir;
 };
 
 // For each size: the iteration count that takes about `seconds` on one thread (from a short
 // one-thread run), then every thread count quiet and loaded on that count (so that all the final
-// states must agree), a quarter of it as warm-up.
+// states must agree), a quarter of it as warm-up, the timed part in rounds (run_cells).
 void bench_threads(const Options& o) {
   std::printf("bench-threads: iterations/s (breaking, the bench glass) on threads %s; \"busy\": %d process(es) "
               "spinning, started and stopped here\n",
@@ -129,7 +148,8 @@ void bench_threads(const Options& o) {
     const BenchSample sample = bench_sample(n, o.sample_dir);
     const dem::SampleGeometry& g = sample.geometry;
     const double bonds = static_cast<double>(sample.stats.bonds);
-    const Cell probe = run_cell(g, 1, 3, std::max<std::size_t>(5, 2000000 / std::max<std::size_t>(n, 1)));
+    const Cell probe =
+        run_cells(g, {1}, 3, std::max<std::size_t>(5, 2000000 / std::max<std::size_t>(n, 1)), 1).front();
     const auto timed = static_cast<std::size_t>(std::ceil(o.seconds * probe.iterations_per_s));
     const std::size_t warmup = std::max<std::size_t>(timed / 4, 10);
     std::printf("elements %zu: bonds %zu; %zu warm-up and %zu timed iterations per cell\n", n, sample.stats.bonds,
@@ -144,10 +164,10 @@ void bench_threads(const Options& o) {
         usleep(500000);  // the scheduler places the busy process
       }
       std::printf("  %s (%s):\n", loaded ? "busy" : "quiet", load_average().c_str());
-      std::vector<Cell> cells;
-      for (int t : o.threads) {
-        const Cell c = run_cell(g, t, warmup, timed);
-        cells.push_back(c);
+      const std::vector<Cell> cells = run_cells(g, o.threads, warmup, timed, o.rounds);
+      for (std::size_t k = 0; k < cells.size(); ++k) {
+        const Cell& c = cells[k];
+        const int t = o.threads[k];
         if (!have_hash) first_hash = c.hash, have_hash = true;
         all_identical = all_identical && c.hash == first_hash;
         std::printf("    threads %d: %10.1f iterations/s, %.3e bond-updates/s, state hash %016llx", t,
@@ -197,6 +217,10 @@ void add_bench_threads_command(CLI::App& app, int& exit_code) {
       ->capture_default_str()
       ->check(CLI::Range(0, 4096));
   cmd->add_option("--seconds", o->seconds, "timed length of each cell, as one thread runs it quiet [s]")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--rounds", o->rounds, "rounds over the thread counts in turn, each a share of the timed "
+                                         "iterations (median quoted)")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   cmd->add_option("--busy", o->busy, "processes spinning during the \"busy\" half")
