@@ -195,8 +195,12 @@ void bench_threads(const Options& o) {
         all_not_slower = all_not_slower && on_two >= on_one;
         std::printf("    2 threads against 1 with a core busy: %.3f\n", on_two / on_one);
       }
-      busy.reset();
-      if (loaded) std::printf("    busy process(es) stopped and reaped\n");
+      if (busy) {
+        std::string ids;
+        for (pid_t p : busy->pids()) ids += " " + std::to_string(p);
+        busy.reset();
+        std::printf("    busy process(es)%s stopped and reaped\n", ids.c_str());
+      }
     }
   }
   std::printf("final states bit-identical across thread counts and loads: %s\n", all_identical ? "yes" : "NO");
