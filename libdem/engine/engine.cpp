@@ -219,7 +219,8 @@ void Engine::set_threads(int threads) {
   if (threads < 0) throw std::invalid_argument("engine: threads must be >= 0, got " + std::to_string(threads));
   const bool parallel = static_cast<std::ptrdiff_t>(el_.size()) >= kParallelMinimum;
   requested_threads_ = threads;
-  sizer_ = threads > 0 ? TeamSizer::fixed(threads) : TeamSizer::adaptive(parallel ? std::max(1, omp_get_max_threads()) : 1);
+  sizer_ = threads > 0 ? TeamSizer::fixed(threads)
+                       : TeamSizer::adaptive(parallel ? std::max(1, omp_get_max_threads()) : 1);
 }
 
 void Engine::refresh_forces() {
