@@ -6,7 +6,8 @@ printing each path, for the stages the run has:
                       and the tangent (row-to-row d eps / dT), the regression windows shaded with
                       their results (the value of summary.json's alpha_M_per_K among them), the
                       Hashin-Shtrikman (Levin) band;
-  thermal_strain.png  mean strain and broken bonds against T per dilatometry stage, the Levin band
+  thermal_strain.png  mean strain, broken bonds and the crack surface per volume S_c [1/m] against T
+                      per dilatometry stage, the Levin band
                       as strain, the first break and the damage fraction (broken / bonds) marked;
   tensile.png         nu_M, E_M (with the Hashin-Shtrikman band) and sigma_xx against eps_xx;
   schedule.png        per schedule stage (a thermal history through the stepper): strain and the
@@ -238,6 +239,15 @@ def plot_thermal_strain(run, ts, summary, stages, breaks, plots):
             ax.plot([], [], " ", label="no bond broke in the stage")
         h1, l1 = ax.get_legend_handles_labels()
         h2, l2 = bx.get_legend_handles_labels()
+        if "crack_area_density" in ts:  # S_c on an axis of its own, further right than damage's
+            sc = num(ts["crack_area_density"])[rows]
+            cx = ax.twinx()
+            cx.spines["right"].set_position(("axes", 1.30))
+            cx.plot(T[rows], sc, "C4-", lw=1.1, label=f"crack surface per volume S_c, {sc[-1]:.4g} 1/m at the end")
+            cx.set_ylabel("crack surface per volume S_c [1/m]", color="C4")
+            rec["crack_area_density_end_per_m"] = float(sc[-1])
+            h3, l3 = cx.get_legend_handles_labels()
+            h2, l2 = h2 + h3, l2 + l3
         ax.legend(h1 + h2, l1 + l2, loc="upper center", bbox_to_anchor=(0.5, -0.16), fontsize=8, frameon=False)
         ax.set_title(f"{summary.get('name', run.name)}: thermal strain and damage, stage {k + 1}")
         plots["thermal_strain"].append(rec)

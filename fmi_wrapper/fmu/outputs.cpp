@@ -20,6 +20,7 @@ std::optional<OutputValue> output_value(std::uint32_t r, const dem::StepperOutpu
     case vr::damage:
       out.real = o.bonds ? static_cast<double>(o.broken_bonds) / static_cast<double>(o.bonds) : 0.0;
       break;
+    case vr::crack_area_density: out.real = o.crack_area_density_per_m; break;
     case vr::T_sample: out.real = o.T_K; break;
     case vr::broken_bonds: out.integer = o.broken_bonds; break;
     case vr::bonds: out.integer = o.bonds; break;

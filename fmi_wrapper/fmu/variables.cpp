@@ -76,6 +76,8 @@ const std::vector<Variable>& variables() {
       {vr::bonds, "bonds", C::output, V::discrete, I::calculated, Y::integer, "", "", "Number of bonds"},
       {vr::damage, "damage", C::output, V::continuous, I::calculated, Y::real, "1", "",
        "Damage: broken bonds / bonds"},
+      {vr::crack_area_density, "crack_area_density", C::output, V::continuous, I::calculated, Y::real, "1/m", "",
+       "Crack surface per volume S_c: the broken bonds' Voronoi facet areas over the sample's volume"},
       {vr::T_sample, "T_sample", C::output, V::continuous, I::calculated, Y::real, "K", "",
        "Temperature of the sample at the end of the step"},
       {vr::iterations, "iterations", C::output, V::discrete, I::calculated, Y::integer, "", "",
@@ -91,7 +93,7 @@ const Variable* find_variable(std::uint32_t r) {
 }
 
 const std::vector<UnitDefinition>& units() {
-  static const std::vector<UnitDefinition> u = {{"K", 0, 0, 0, 1}, {"Pa", 1, -1, -2, 0}, {"1", 0, 0, 0, 0}};
+  static const std::vector<UnitDefinition> u = {{"K", 0, 0, 0, 1}, {"Pa", 1, -1, -2, 0}, {"1", 0, 0, 0, 0}, {"1/m", 0, -1, 0, 0}};
   return u;
 }
 

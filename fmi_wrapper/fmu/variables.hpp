@@ -22,7 +22,8 @@ inline constexpr std::uint32_t scenario = 10, boundary = 11, seed = 12, max_dT_p
                                relax_max_iterations = 15, threads = 16, relaxation = 17,
                                relax_sigma_tolerance = 18, relax_eps_tolerance = 19;
 inline constexpr std::uint32_t sigma_xx = 20, sigma_yy = 21, sigma_zz = 22, eps_xx = 23, eps_yy = 24, eps_zz = 25,
-                               broken_bonds = 26, bonds = 27, damage = 28, T_sample = 29, iterations = 30;
+                               broken_bonds = 26, bonds = 27, damage = 28, T_sample = 29, iterations = 30,
+                               crack_area_density = 31;
 }  // namespace vr
 
 struct Variable {

@@ -52,10 +52,15 @@ struct BondState {
 // bonding are kept: deriving the triad took 7 of the beam law's 15 divisions and 2 of its 4
 // square roots, for 32 bytes; deriving the length needed both ends' reference positions, three
 // arrays gathered at the j end, for 8 bytes.
+//
+// A bond's facet area is the face its two elements' cells share in the Voronoi tessellation of
+// the centres at bonding, clipped to the sample's box (analysis/voronoi_cells.hpp): the crack
+// surface the bond stands for once it breaks (Engine::crack_area_density()).
 struct BondGeometry {
   BondClasses classes;                // from the materials and the interface rule
   QuatArray frame0;                   // lab axes -> beam triad at bonding
   std::vector<double> l0;             // length at bonding, |x0_j - x0_i| [m]
+  std::vector<double> facet_area;     // Voronoi facet between the ends [m^2] (bond_facet_areas())
 };
 
 // The engine's bonds: their state and what is derived from it. The bonds' forces are not
@@ -84,6 +89,7 @@ void for_each_bond_derived_array(F&& f) {
   using S = BondGeometry;
   f(StoreArray<S, QuatArray>{"frame0", &S::frame0, nullptr});
   f(StoreArray<S, std::vector<double>>{"l0", &S::l0, "m"});
+  f(StoreArray<S, std::vector<double>>{"facet_area", &S::facet_area, "m^2"});
 }
 
 // Every bond's results of one evaluation, for the two-pass form of the bond loop

@@ -1,5 +1,6 @@
 #include "thermodem/engine/engine.hpp"
 
+#include "thermodem/analysis/voronoi_cells.hpp"
 #include "thermodem/bonds/bond_loop.hpp"
 #include "thermodem/bonds/cohesive_beam.hpp"
 
@@ -24,6 +25,7 @@ Engine::Engine(const SampleGeometry& sample, std::vector<Material> materials,
   init_elements(sample);
   init_bonds(sample);
   adjacency_ = Adjacency::build(el_.size(), bonds_.i, bonds_.j);
+  init_facets();
   init_failure();
   critical_ = critical_time_step(el_, bonds_, settings.safety_factor_k);
   double& dt = settings_.integrator.time_step_s;
@@ -70,8 +72,10 @@ Engine::Engine(EngineState st, int threads)
   bonds_.classes = bond_classes(materials_, settings_.interface_bonds == InterfaceBonds::series);
   derive_bond_geometry(el_, bonds_);
   adjacency_ = Adjacency::build(n, bonds_.i, bonds_.j);
+  init_facets();
   init_failure();
   broken_count_ = static_cast<std::size_t>(std::count(bonds_.broken.begin(), bonds_.broken.end(), 1));
+  sum_crack_area();
   critical_ = critical_time_step(el_, bonds_, settings_.safety_factor_k);
   if (!(settings_.integrator.time_step_s > 0))
     throw std::invalid_argument("engine state: the time step must be > 0");
@@ -166,6 +170,18 @@ void Engine::init_failure() {
   directions_.reserve(n);
 }
 
+void Engine::init_facets() {
+  bonds_.facet_area = bond_facet_areas(el_.reference_position, box_min_, box_max_, bonds_, adjacency_, team_, threads_);
+}
+
+void Engine::sum_crack_area() {
+  double area = 0;
+  for (std::size_t b = 0; b < bonds_.size(); ++b)
+    if (bonds_.broken[b]) area += bonds_.facet_area[b];
+  const double volume = (box_max_ - box_min_).prod();
+  crack_area_density_ = volume > 0 ? area / volume : 0.0;
+}
+
 namespace {
 template <class T>
 std::size_t bytes(const std::vector<T>& v) {
@@ -201,6 +217,7 @@ void Engine::check_failure() {
   // does not depend on the order in which they break.
   directions_.clear();
   for (Index e : triggered_) directions_.push_back(principal_direction(element_stress(e)));
+  const std::size_t broken_before = broken_count_;
   for (std::size_t k = 0; k < triggered_.size(); ++k) {
     const Index e = triggered_[k];
     BreakEvent ev;
@@ -211,6 +228,7 @@ void Engine::check_failure() {
     ev.hydrostatic_Pa = virial_sum_[e] / (6.0 * volume_[e]);
     broken_count_ += break_tensile_half(el_, bonds_, adjacency_, e, directions_[k], ev, break_log_);
   }
+  if (broken_count_ != broken_before) sum_crack_area();
 }
 
 void Engine::refresh_forces() {

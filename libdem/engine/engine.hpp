@@ -92,6 +92,9 @@ class Engine {
   void set_breaking(bool enabled) { breaking_ = enabled; }
   bool breaking() const { return breaking_; }
   std::size_t broken_bonds() const { return broken_count_; }
+  // The crack surface per volume S_c [1/m]: the broken bonds' facet areas (BondGeometry), summed
+  // in bond order, over the box's volume (0 for a box of no volume).
+  double crack_area_density() const { return crack_area_density_; }
   const std::vector<BreakEvent>& break_log() const { return break_log_; }
   // Omega_i of eq. (13): sphere volume / solid fraction [m^3].
   double element_volume(Index e) const { return volume_[e]; }
@@ -129,6 +132,10 @@ class Engine {
   void init_elements(const SampleGeometry& sample);
   void init_bonds(const SampleGeometry& sample);
   void init_failure();
+  // The bonds' facet areas (derived, like the rest of BondGeometry; needs the adjacency).
+  void init_facets();
+  // crack_area_density_ from the broken flags.
+  void sum_crack_area();
   // Applies the failure criterion to the last force evaluation; breaks bonds.
   void check_failure();
 
@@ -146,6 +153,7 @@ class Engine {
   std::vector<Vec3> directions_;        // scratch, reserved once
   std::vector<BreakEvent> break_log_;
   std::size_t broken_count_ = 0;
+  double crack_area_density_ = 0;       // derived from the broken flags and the facet areas [1/m]
   bool breaking_ = true;
   bool any_breakable_ = false;
   std::array<std::vector<Index>, kFaceCount> faces_;

@@ -208,6 +208,7 @@ StepperOutputs Stepper::outputs() const {
     o.eps[a] = (p.length[a] - state_.reference_length[a]) / state_.reference_length[a];
   }
   o.broken_bonds = engine_.broken_bonds();
+  o.crack_area_density_per_m = engine_.crack_area_density();
   o.bonds = engine_.bonds().size();
   return o;
 }

@@ -62,6 +62,7 @@ struct StepperOutputs {
   double sigma_Pa[3] = {0, 0, 0};   // sigma_xx, sigma_yy, sigma_zz from the face forces
   double eps[3] = {0, 0, 0};        // eps_xx, eps_yy, eps_zz from the box lengths, vs reference
   std::uint64_t broken_bonds = 0;
+  double crack_area_density_per_m = 0;  // S_c: the broken bonds' facet areas per volume [1/m]
   std::uint64_t bonds = 0;
 };
 
@@ -78,7 +79,8 @@ struct HistoryRecord {
 // order: master_dt_s, input_T_K, input_eps[3], then the outputs' master_time_s, iteration,
 // T_K, sigma_Pa[3], eps[3], broken_bonds, bonds) as 8-byte little-endian words. The records
 // themselves go to whoever keeps them (Stepper::last_record(); the CLI's history.csv), and
-// the digest tells whether a kept history is the one this state went through.
+// the digest tells whether a kept history is the one this state went through. The crack surface
+// is not folded in: it follows from broken flags the state holds.
 struct HistoryDigest {
   std::uint64_t records = 0;
   std::uint64_t checksum = kFnvOffset;

@@ -90,9 +90,18 @@ TEST_CASE("a run writes timeseries.h5 equal to its CSV and ParaView snapshots in
       "    for k, r in enumerate(rows[1:]):\n"
       "        v = float(r[c]) if r[c] else math.nan\n"
       "        assert (math.isnan(v) and math.isnan(d[k])) or v == d[k], (name, k, v, d[k])\n"
+      // The crack surface per volume: 0 while no bond is broken, never falling, at most the summary's.
+      "sc, nb = head.index('crack_area_density'), head.index('broken_bonds')\n"
+      "assert units[sc] == '1/m', units[sc]\n"
+      "S = [float(r[sc]) for r in rows[1:]]\n"
+      "assert all(s == 0 for s, r in zip(S, rows[1:]) if int(r[nb]) == 0)\n"
+      "assert all(a <= b for a, b in zip(S, S[1:])) and 0 < S[-1] <= float(sys.argv[1])\n"
       "print('h5 ok', len(rows) - 1)\n";
   write_text(dir / "check.py", py);
-  const int rc = std::system(("cd '" + dir.string() + "' && /usr/bin/python3 check.py > py.out 2>&1").c_str());
+  REQUIRE(summary["crack_area_density_per_m"].get<double>() > 0);
+  const int rc = std::system(("cd '" + dir.string() + "' && /usr/bin/python3 check.py " +
+                              nlohmann::json(summary["crack_area_density_per_m"]).dump() + " > py.out 2>&1")
+                                 .c_str());
   INFO(slurp(dir / "py.out"));
   CHECK(rc == 0);
   CHECK_THAT(slurp(dir / "py.out"), Contains("h5 ok"));

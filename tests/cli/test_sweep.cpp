@@ -170,7 +170,8 @@ TEST_CASE("a sweep's runs, rows and groups: the tables are the same for any job 
   CHECK(rows[0][2] == "seed [1]");
   const std::size_t E = column(rows, "E_M_Pa [Pa]"), alpha = column(rows, "alpha_M_per_K.mean [1/K]"),
                     broken = column(rows, "broken_bonds [1]"), status = column(rows, "status"),
-                    T0 = column(rows, "stages.0.T_start_K [K]"), L = column(rows, "stages.0.L_end_m.x [m]");
+                    T0 = column(rows, "stages.0.T_start_K [K]"), L = column(rows, "stages.0.L_end_m.x [m]"),
+                    crack = column(rows, "crack_area_density_per_m [1/m]");
   for (std::size_t r = 0; r < ids.size(); ++r) {
     INFO(ids[r]);
     CHECK(rows[r + 1][0] == ids[r]);
@@ -179,6 +180,7 @@ TEST_CASE("a sweep's runs, rows and groups: the tables are the same for any job 
     CHECK(number(rows[r + 1][E]) == s["E_M_Pa"].get<double>());  // the same double, read back
     CHECK(number(rows[r + 1][alpha]) == s["alpha_M_per_K"]["mean"].get<double>());
     CHECK(rows[r + 1][broken] == std::to_string(s["broken_bonds"].get<long>()));
+    CHECK(number(rows[r + 1][crack]) == s["crack_area_density_per_m"].get<double>());
     CHECK(number(rows[r + 1][T0]) == 723.15);
     CHECK(number(rows[r + 1][L]) == s["stages"][0]["L_end_m"]["x"].get<double>());
     CHECK(s["seed"] == (r % 2 == 0 ? 1 : 2));

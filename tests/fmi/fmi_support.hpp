@@ -32,7 +32,7 @@ inline std::uint32_t vr_of(const Fmu& f, const std::string& name) {
 // Every output after a step, bit for bit comparable.
 struct Outputs {
   double t = 0;
-  std::vector<double> reals;        // sigma_xx..zz, eps_xx..zz, damage, T_sample
+  std::vector<double> reals;        // sigma_xx..zz, eps_xx..zz, damage, T_sample, crack_area_density
   std::vector<std::int32_t> ints;   // broken_bonds, bonds, iterations
   bool operator==(const Outputs& o) const {
     if (reals.size() != o.reals.size() || ints != o.ints || std::memcmp(&t, &o.t, sizeof t) != 0) return false;
@@ -44,7 +44,8 @@ inline Outputs read_outputs(Instance& in, double t) {
   const Fmu& f = in.fmu();
   Outputs o;
   o.t = t;
-  for (const char* n : {"sigma_xx", "sigma_yy", "sigma_zz", "eps_xx", "eps_yy", "eps_zz", "damage", "T_sample"}) {
+  for (const char* n :
+       {"sigma_xx", "sigma_yy", "sigma_zz", "eps_xx", "eps_yy", "eps_zz", "damage", "T_sample", "crack_area_density"}) {
     double x = 0;
     REQUIRE(in.get_real(vr_of(f, n), x) == fmi_master::kOK);
     o.reals.push_back(x);

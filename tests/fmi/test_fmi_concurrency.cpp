@@ -43,7 +43,8 @@ Result run_job(Fmu& fmu, const Job& job) {
     need(in->enter_initialization(0.0, 24.0), "enter initialization");
     need(in->exit_initialization(), "exit initialization");
     const std::uint32_t T = md.find("T")->vr;
-    const char* reals[] = {"sigma_xx", "sigma_yy", "sigma_zz", "eps_xx", "eps_yy", "eps_zz", "damage", "T_sample"};
+    const char* reals[] = {"sigma_xx", "sigma_yy", "sigma_zz", "eps_xx",
+                           "eps_yy",   "eps_zz",   "damage",   "crack_area_density", "T_sample"};
     const char* ints[] = {"broken_bonds", "bonds", "iterations"};
     double t = 0;
     for (int k = 1; k <= 12; ++k) {

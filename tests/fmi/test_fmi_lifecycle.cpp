@@ -252,7 +252,7 @@ TEST_CASE("FMU cooling 450 to 20 C matches thermodem run of the same scenario bi
     const auto out = cool(*in, t, 43.0);
     REQUIRE(out.size() == history.size());
     for (std::size_t k = 0; k < out.size(); ++k) {
-      const auto& h = history[k];  // stage, dt, input T, time, iteration, T, sigma x3, eps x3, broken, bonds
+      const auto& h = history[k];  // stage, dt, input T, time, iteration, T, sigma x3, eps x3, broken, S_c, bonds
       CHECK(out[k].t == h[3]);
       CHECK(out[k].ints[2] == static_cast<std::int32_t>(h[4]));
       CHECK(out[k].reals[7] == h[5]);
@@ -261,10 +261,12 @@ TEST_CASE("FMU cooling 450 to 20 C matches thermodem run of the same scenario bi
         CHECK(out[k].reals[3 + a] == h[9 + a]);
       }
       CHECK(out[k].ints[0] == static_cast<std::int32_t>(h[12]));
-      CHECK(out[k].ints[1] == static_cast<std::int32_t>(h[13]));
+      CHECK(out[k].reals[8] == h[13]);  // the crack surface per volume [1/m]
+      CHECK(out[k].ints[1] == static_cast<std::int32_t>(h[14]));
     }
     CHECK(out.back().ints[0] > 0);  // the cooling cracks the sample
     CHECK(out.back().reals[6] == Approx(static_cast<double>(out.back().ints[0]) / out.back().ints[1]));
+    CHECK(out.back().reals[8] > 0);
     REQUIRE(in->terminate() == kOK);
   }
 }

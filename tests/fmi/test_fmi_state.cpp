@@ -392,7 +392,8 @@ TEST_CASE("modelDescription.xml of both FMUs follows the FMI rules and comes fro
   for (const char* n : {"T", "eps_xx_imposed", "eps_yy_imposed", "eps_zz_imposed", "boundary", "scenario", "seed",
                         "max_dT_per_iteration", "relaxation", "relax_sigma_tolerance", "relax_eps_tolerance",
                         "relax_max_iterations", "threads", "sigma_xx",
-                        "sigma_yy", "sigma_zz", "eps_xx", "eps_yy", "eps_zz", "broken_bonds", "bonds", "damage"}) {
+                        "sigma_yy", "sigma_zz", "eps_xx", "eps_yy", "eps_zz", "broken_bonds", "bonds", "damage",
+                        "crack_area_density"}) {
     bool found = false;
     for (const Var& v : v2) found = found || v.name == n;
     CHECK(found);
@@ -539,7 +540,7 @@ TEST_CASE("thermodem cosim drives the FMU from a CSV and serializes its state be
     const std::string header = csv.substr(0, csv.find('\n'));
     CHECK(header ==
           "time [s],T [K],sigma_xx [Pa],sigma_yy [Pa],sigma_zz [Pa],eps_xx [1],eps_yy [1],eps_zz [1],"
-          "broken_bonds [1],bonds [1],damage [1],T_sample [K],iterations [1]");
+          "broken_bonds [1],bonds [1],damage [1],crack_area_density [1/m],T_sample [K],iterations [1]");
     std::vector<std::string> rows;
     std::stringstream s(csv);
     std::string line;

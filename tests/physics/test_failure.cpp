@@ -84,6 +84,14 @@ TEST_CASE("an element above sigma_f breaks exactly its bonds on the tensile side
     REQUIRE(e.broken_bonds() == 3);
     e.refresh_forces();  // broken bonds carry nothing from the next evaluation on
     const BondStore& b = e.bonds();
+    double crack = 0;  // the broken bonds' facets, each a face of element 0's Voronoi cell
+    for (std::size_t k = 0; k < b.size(); ++k)
+      if (b.broken[k]) {
+        CHECK(b.facet_area[k] > 0);
+        crack += b.facet_area[k];
+      }
+    CHECK(probe.crack_area_density() == 0.0);
+    CHECK(e.crack_area_density() == Approx(crack / std::pow(3 * kA, 3)).epsilon(1e-12));
     for (std::size_t k = 0; k < b.size(); ++k) {
       const bool tensile_side = e.elements().position.x[b.j[k]] > 0;
       CHECK(static_cast<bool>(b.broken[k]) == tensile_side);

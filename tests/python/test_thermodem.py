@@ -108,6 +108,8 @@ class ModuleTest(unittest.TestCase):
         self.assertEqual(o["bonds"], s.bonds)
         self.assertEqual(o["T_sample"], 393.15)
         self.assertEqual(o["broken_bonds"], 0)
+        self.assertEqual(o["crack_area_density"], 0.0)
+        self.assertEqual(declared["crack_area_density"]["unit"], "1/m")
 
     def test_views_change_after_advance_without_fetching_again(self):
         s = thermodem.Stepper(self.scenario, threads=1)
@@ -210,7 +212,9 @@ class ModuleTest(unittest.TestCase):
                 self.assertEqual(o["sigma_%s%s" % (axis, axis)], float(row["sigma_%s%s [Pa]" % (axis, axis)]))
                 self.assertEqual(o["eps_%s%s" % (axis, axis)], float(row["eps_%s%s [1]" % (axis, axis)]))
             self.assertEqual(o["broken_bonds"], int(row["broken_bonds [1]"]))
+            self.assertEqual(o["crack_area_density"], float(row["crack_area_density [1/m]"]))
         self.assertEqual(s.broken_bonds, summary["broken_bonds"])
+        self.assertEqual(s.outputs()["crack_area_density"], summary["crack_area_density_per_m"])
         r = self.cli("run", "s.yaml", "--out", "cli", "--threads", "1")
         self.assertEqual(r.returncode, 0, r.stderr)
         for name in ("timeseries.csv", "breaks.csv", "history.csv"):

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "support/lattice.hpp"
+#include "support/small_sample.hpp"
 #include "thermodem/builder/inclusions.hpp"
 #include "thermodem/builder/sample_builder.hpp"
 
@@ -28,17 +29,7 @@ SampleGeometry paper_box() {
 }
 
 // The small built sample (~1,500 elements), shared.
-const SampleGeometry& small_sample() {
-  static const SampleGeometry s = [] {
-    PackingSpec spec;
-    spec.elements = 1500;
-    spec.box_side_m = 1.0e-3;
-    spec.solid_fraction = 0.58;
-    spec.seed = 11;
-    return build_sample(spec);
-  }();
-  return s;
-}
+const SampleGeometry& small_sample() { return dem::testing::small_packed_sample(); }
 
 // Brute-force Monte Carlo-free reference: the clipped volume on a fine 3-D midpoint grid.
 double grid_volume(const Vec3& c, double r, const Vec3& lo, const Vec3& hi, int n) {

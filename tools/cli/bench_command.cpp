@@ -3,6 +3,7 @@
 
 #include "cli/run.hpp"
 #include "thermodem/analysis/fabric.hpp"
+#include "thermodem/analysis/voronoi_cells.hpp"
 #include "thermodem/bonds/bond_loop.hpp"
 #include "thermodem/checkpoints/checkpoint.hpp"
 #include "thermodem/checkpoints/sample_file.hpp"
@@ -16,11 +17,13 @@
 #include <array>
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <cstring>
 #include <iostream>
 #include <memory>
 #include <cmath>
 #include <filesystem>
+#include <stdexcept>
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -105,6 +108,32 @@ BenchResult bench_engine(const dem::SampleGeometry& g, int threads, bool breakin
     rates.push_back(static_cast<double>(iterations) / dt);
   }
   return {median(rates), state_hash(engine.elements()), engine.broken_bonds()};
+}
+
+// Wall and CPU time (the process's, all threads) [s] of the bonds' facet areas (the Voronoi
+// cells clipped to the box) on `threads`: the part of an engine's construction, or restore, that
+// the crack surface costs. The CPU time is the figure on a machine whose cores are shared.
+struct FacetTime {
+  double wall_s = 0, cpu_s = 0;
+};
+FacetTime facet_seconds(const dem::SampleGeometry& g, int threads) {
+  dem::Vec3Array x;
+  x.resize(g.size());
+  for (std::size_t e = 0; e < g.size(); ++e) x.set(e, g.position[e]);
+  dem::BondState b;
+  for (const dem::BondPair& p : g.bonds) {
+    b.i.push_back(p.i);
+    b.j.push_back(p.j);
+  }
+  const dem::Adjacency adj = dem::Adjacency::build(g.size(), b.i, b.j);
+  dem::ThreadTeam team;
+  const auto t0 = Clock::now();
+  const std::clock_t c0 = std::clock();
+  const std::vector<double> area = dem::bond_facet_areas(x, g.box_min, g.box_max, b, adj, team, threads);
+  const FacetTime t{std::chrono::duration<double>(Clock::now() - t0).count(),
+                    static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC};
+  if (area.size() != g.bonds.size()) throw std::logic_error("bench: facet areas of the wrong size");
+  return t;
 }
 
 struct CheckpointSpeed {
@@ -360,6 +389,7 @@ void add_bench_command(CLI::App& app, int& exit_code) {
           if (t == threads->front()) first_hash[0] = br.hash, first_hash[1] = fr.hash;
           identical = identical && br.hash == first_hash[0] && fr.hash == first_hash[1];
           const double nb = static_cast<double>(stats.bonds), ne = static_cast<double>(stats.elements);
+          const FacetTime facets = facet_seconds(g, t);
           if (*json_out) {
             nlohmann::json j = {{"elements", stats.elements},
                                 {"bonds", stats.bonds},
@@ -376,6 +406,8 @@ void add_bench_command(CLI::App& app, int& exit_code) {
                                 {"engine_bytes_per_element", static_cast<double>(engine_bytes) / ne},
                                 {"peak_rss_bytes", peak_rss_bytes()},
                                 {"state_hash", br.hash},
+                                {"facet_areas_s", facets.wall_s},
+                                {"facet_areas_cpu_s", facets.cpu_s},
                                 {"bond_loop_isa", isa},
                                 {"coordination", stats.coordination}};
             j.update(fabric_json(fabric));
@@ -388,6 +420,8 @@ void add_bench_command(CLI::App& app, int& exit_code) {
             std::printf("  threads %d: engine memory %.0f bytes per element (%.1f MiB), state hash %016llx\n", t,
                         static_cast<double>(engine_bytes) / ne, engine_bytes / 1048576.0,
                         static_cast<unsigned long long>(br.hash));
+            std::printf("  threads %d: facet areas (Voronoi cells clipped to the box, once per engine) %.3f s "
+                        "(CPU %.3f s)\n", t, facets.wall_s, facets.cpu_s);
             std::fflush(stdout);
           }
         }

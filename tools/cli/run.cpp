@@ -57,7 +57,8 @@ class HistoryLog {
     std::ostringstream s;
     s << std::setprecision(17) << stage << ',' << r.master_dt_s << ',' << r.input_T_K << ',' << o.master_time_s << ','
       << o.iteration << ',' << o.T_K << ',' << o.sigma_Pa[0] << ',' << o.sigma_Pa[1] << ',' << o.sigma_Pa[2] << ','
-      << o.eps[0] << ',' << o.eps[1] << ',' << o.eps[2] << ',' << o.broken_bonds << ',' << o.bonds << ','
+      << o.eps[0] << ',' << o.eps[1] << ',' << o.eps[2] << ',' << o.broken_bonds << ','
+      << o.crack_area_density_per_m << ',' << o.bonds << ','
       << r.input_eps[0] << ',' << r.input_eps[1] << ',' << r.input_eps[2] << '\n';
     stream_.append(s.str());
   }
@@ -88,6 +89,7 @@ class HistoryLog {
         {"eps_yy [1]", "eps_yy", "1"},
         {"eps_zz [1]", "eps_zz", "1"},
         {"broken_bonds [1]", "broken_bonds", "1"},
+        {"crack_area_density [1/m]", "crack_area_density_per_m", "1/m"},
         {"bonds [1]", "bonds", "1"},
         {"input_eps_xx [1]", "input_eps_xx", "1"},
         {"input_eps_yy [1]", "input_eps_yy", "1"},
@@ -380,6 +382,7 @@ json run_stage(Run& run, Checkpointer& ck, std::size_t k, std::unique_ptr<dem::E
     run.stepper = stepper->state();
     engine = std::make_unique<dem::Engine>(std::move(stepper->engine()));
   }
+  j["crack_area_density_per_m"] = engine->crack_area_density();  // the sample's, at the stage's end
   run.progress.finish();
   return j;
 }
@@ -507,6 +510,7 @@ json run_from(const dem::Scenario& sc, RunOptions opt, Start start, Clock::time_
   for (const json& r : run.results["stages"]) summarise_stage(r, summary);
   const std::size_t bond_count = engine->bonds().size();
   summary["broken_bonds"] = engine->broken_bonds();
+  summary["crack_area_density_per_m"] = engine->crack_area_density();
   summary["iterations"] = engine->iteration();
   summary["time_step_s"] = engine->time_step();
   summary["critical_time_step_s"] = engine->critical().dt_s;

@@ -39,8 +39,9 @@ void print_references(const json& s) {
     std::printf("alpha_M = %.4e 1/K; Hashin-Shtrikman (Levin) bounds [%.4e, %.4e] 1/K\n",
                 s["alpha_M_per_K"]["mean"].get<double>(), s["alpha_lower_per_K"].get<double>(),
                 s["alpha_upper_per_K"].get<double>());
-  std::printf("broken bonds %llu of %llu (damage %.4f)", s["broken_bonds"].get<unsigned long long>(),
-              s["bonds"].get<unsigned long long>(), s["damage"].get<double>());
+  std::printf("broken bonds %llu of %llu (damage %.4f, crack surface S_c = %.4g 1/m)",
+              s["broken_bonds"].get<unsigned long long>(), s["bonds"].get<unsigned long long>(),
+              s["damage"].get<double>(), s["crack_area_density_per_m"].get<double>());
   if (s.contains("selsing_pressure_Pa"))
     std::printf("; Selsing pressure for the %.1f K cooling %.2f MPa", s["selsing_cooling_K"].get<double>(),
                 s["selsing_pressure_Pa"].get<double>() / 1e6);
@@ -89,8 +90,9 @@ void print_stage_result(const json& r, const json& timing) {
                     f["alpha_M_per_K"]["mean"].get<double>(), f["alpha_M_per_K"]["x"].get<double>(),
                     f["alpha_M_per_K"]["y"].get<double>(), f["alpha_M_per_K"]["z"].get<double>());
     if (r["type"] == "dilatometry" && r["broken_bonds"].get<std::size_t>() > 0)
-      std::printf("  %zu bonds broke, the first at T = %.2f K\n", r["broken_bonds"].get<std::size_t>(),
-                  r["first_break_T_K"].get<double>());
+      std::printf("  %zu bonds broke, the first at T = %.2f K; crack surface S_c = %.4g 1/m\n",
+                  r["broken_bonds"].get<std::size_t>(), r["first_break_T_K"].get<double>(),
+                  r["crack_area_density_per_m"].get<double>());
     if (r["type"] == "tensile")
       std::printf("tensile%s to eps_xx = %.3e: E_M = %.4g GPa (fit %.4g GPa), nu_M = %.4f (y %.4f, z %.4f)\n",
                   r["frozen"].get<bool>() ? " (frozen)" : "", r["strain_xx"].get<double>(),
@@ -98,16 +100,16 @@ void print_stage_result(const json& r, const json& timing) {
                   r["nu_M_y"].get<double>(), r["nu_M_z"].get<double>());
     if (r["type"] == "schedule")
       std::printf("schedule to t = %.6g s: T %.2f -> %.2f K (range %.2f .. %.2f K), %llu advances, %llu iterations, "
-                  "%llu bonds broke, eps_xx = %.4e\n",
+                  "%llu bonds broke (S_c = %.4g 1/m), eps_xx = %.4e\n",
                   r["master_time_s"].get<double>(), r["T_start_K"].get<double>(), r["T_end_K"].get<double>(),
                   r["T_min_K"].get<double>(), r["T_max_K"].get<double>(), r["advances"].get<unsigned long long>(),
                   r["iterations"].get<unsigned long long>(), r["broken_bonds"].get<unsigned long long>(),
-                  r["strain_end"]["x"].get<double>());
+                  r["crack_area_density_per_m"].get<double>(), r["strain_end"]["x"].get<double>());
     if (r["type"] == "relax") std::printf("relax: %llu iterations\n", r["iterations"].get<unsigned long long>());
     if (r["type"] == "tensile" && r["failed"].get<bool>())
-      std::printf("  failure: sigma_f_M = %.4g MPa at eps_xx = %.3e, %zu bonds broken\n",
+      std::printf("  failure: sigma_f_M = %.4g MPa at eps_xx = %.3e, %zu bonds broken (S_c = %.4g 1/m)\n",
                   r["sigma_f_M_Pa"].get<double>() / 1e6, r["strain_at_peak"].get<double>(),
-                  r["broken_bonds"].get<std::size_t>());
+                  r["broken_bonds"].get<std::size_t>(), r["crack_area_density_per_m"].get<double>());
     if (!timing.is_null() && timing["checkpoints"].get<std::size_t>() > 0)
       std::printf("  %zu checkpoint%s (%.2f s writing, %.2f %% of the stage's %.1f s)\n",
                   timing["checkpoints"].get<std::size_t>(), timing["checkpoints"].get<std::size_t>() == 1 ? "" : "s",

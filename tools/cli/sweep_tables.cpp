@@ -166,8 +166,8 @@ void write_results_h5(const fs::path& file, const std::vector<Column>& columns) 
 
 std::string unit_of_key(const std::string& dotted_key) {
   static const std::pair<const char*, const char*> kSuffixes[] = {
-      {"_kg_per_m3", "kg/m3"}, {"_m_per_s", "m/s"}, {"_per_K", "1/K"}, {"_Pa", "Pa"}, {"_K", "K"},
-      {"_m", "m"},             {"_s", "s"},         {"_J", "J"},       {"_N", "N"}};
+      {"_kg_per_m3", "kg/m3"}, {"_m_per_s", "m/s"}, {"_per_K", "1/K"}, {"_per_m", "1/m"}, {"_Pa", "Pa"},
+      {"_K", "K"},             {"_m", "m"},             {"_s", "s"},         {"_J", "J"},       {"_N", "N"}};
   std::vector<std::string> parts;
   std::string part;
   for (char c : dotted_key + ".") {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <string_view>
 
 namespace thermodem {
 
@@ -21,8 +22,10 @@ constexpr Column kColumns[] = {
     {"eps_xx", "1"},     {"eps_yy", "1"},       {"eps_zz", "1"},       {"sigma_xx", "Pa"},
     {"sigma_yy", "Pa"},  {"sigma_zz", "Pa"},    {"alpha_Mx", "1/K"},   {"alpha_My", "1/K"},
     {"alpha_Mz", "1/K"}, {"E_M", "Pa"},         {"nu_M", "1"},         {"kinetic_energy", "J"},
-    {"broken_bonds", "1"}};
+    {"broken_bonds", "1"},   {"crack_area_density", "1/m"}};
+constexpr std::size_t kBrokenColumn = 16;  // written as an integer
 constexpr std::size_t kNumeric = sizeof kColumns / sizeof kColumns[0];
+static_assert(std::string_view(kColumns[kBrokenColumn].name) == "broken_bonds");
 
 // The file's columns as written: iteration, time, stage (text), then kColumns.
 std::vector<CsvColumn> csv_columns() {
@@ -92,7 +95,8 @@ void TimeSeries::write_row(const dem::Engine& engine, const std::string& stage) 
                                 tensile ? probe_.stress.x() / strain_.x() : none,
                                 tensile ? -0.5 * (strain_.y() + strain_.z()) / strain_.x() : none,
                                 engine.kinetic_energy(),
-                                static_cast<double>(engine.broken_bonds())};
+                                static_cast<double>(engine.broken_bonds()),
+                                engine.crack_area_density()};
   const double time_s = engine.iteration() * engine.time_step();
   std::ostringstream o;
   o.precision(17);
@@ -100,7 +104,7 @@ void TimeSeries::write_row(const dem::Engine& engine, const std::string& stage) 
   for (std::size_t c = 0; c < kNumeric; ++c) {
     o << ',';
     if (!std::isnan(row[c])) {
-      if (c + 1 == kNumeric) o << engine.broken_bonds();  // an integer, written as one
+      if (c == kBrokenColumn) o << engine.broken_bonds();  // an integer, written as one
       else o << row[c];
     }
   }

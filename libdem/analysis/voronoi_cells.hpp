@@ -1,0 +1,64 @@
+// The Voronoi tessellation of the element centres, clipped to the sample's box, and each bond's
+// facet: the face its two elements' cells share (ARCHITECTURE.md, "Crack surface").
+//
+// The bonds are edges of the Delaunay triangulation of the centres (builder/delaunay_bonds.cpp:
+// CGAL's Delaunay_triangulation_3, unweighted), so the tessellation dual to them is the Voronoi
+// diagram of the centres, not the Laguerre (power) diagram, whose dual is the regular
+// triangulation of the centres weighted by their radii. Each cell is computed alone, as voro++
+// does: the box, clipped by the bisector plane of every neighbour that can reach it (by
+// increasing distance, until the nearest remaining one is further than twice the cell's
+// farthest vertex). Cells clipped so tile the box.
+#pragma once
+
+#include "thermodem/core/bond_store.hpp"
+#include "thermodem/core/thread_team.hpp"
+#include "thermodem/core/types.hpp"
+
+#include <limits>
+#include <memory>
+#include <vector>
+
+namespace dem {
+
+// The neighbour of a face that lies on the box.
+inline constexpr Index kBoxFace = std::numeric_limits<Index>::max();
+
+struct VoronoiFace {
+  Index neighbour = kBoxFace;  // the element across the face, or kBoxFace
+  double area_m2 = 0;
+};
+
+struct VoronoiCell {
+  std::vector<VoronoiFace> faces;  // nonzero-area faces, in the order they were cut
+  double volume_m3 = 0;            // of the polyhedron (tetrahedra from its vertex centroid)
+};
+
+// The centres, the box [lo, hi] and a cell list over them, for computing cells one at a time.
+class VoronoiTessellation {
+ public:
+  VoronoiTessellation(std::vector<Vec3> centres, const Vec3& lo, const Vec3& hi);
+  ~VoronoiTessellation();
+  VoronoiTessellation(const VoronoiTessellation&) = delete;
+  VoronoiTessellation& operator=(const VoronoiTessellation&) = delete;
+
+  // Cell e clipped to the box (no faces when its centre lies outside the box).
+  VoronoiCell cell(Index e) const;
+  std::size_t size() const { return centres_.size(); }
+
+  struct Search;  // the cell list (defined in the .cpp)
+
+ private:
+  std::vector<Vec3> centres_;
+  Vec3 lo_, hi_;
+  std::unique_ptr<Search> search_;
+};
+
+// Each bond's facet area [m^2]: the area of the face between its ends' cells in the
+// tessellation of the reference positions (the centres at bonding) clipped to [lo, hi], read
+// from the cell of its i end; 0 where the cells do not touch inside the box. Every cell is
+// computed alone, so the result does not depend on `threads` (members of `team`).
+std::vector<double> bond_facet_areas(const Vec3Array& reference_position, const Vec3& lo, const Vec3& hi,
+                                     const BondState& bonds, const Adjacency& adjacency, ThreadTeam& team,
+                                     int threads);
+
+}  // namespace dem
