@@ -172,14 +172,25 @@ void Engine::init_failure() {
 
 void Engine::init_facets() {
   bonds_.facet_area = bond_facet_areas(el_.reference_position, box_min_, box_max_, bonds_, adjacency_, team_, threads_);
+  double total = 0;
+  for (const double a : bonds_.facet_area) total += a;
+  // total < 2^(ilogb(total) + 1), so all the bonds' quanta together stay below 2^62 + bonds / 2.
+  crack_quantum_m2_ = total > 0 ? std::ldexp(1.0, std::ilogb(total) + 1 - 62) : 1.0;
+}
+
+std::int64_t Engine::crack_quanta(std::size_t bond) const {
+  return std::llround(bonds_.facet_area[bond] / crack_quantum_m2_);  // the division is exact
 }
 
 void Engine::sum_crack_area() {
-  double area = 0;
+  crack_quanta_ = 0;
   for (std::size_t b = 0; b < bonds_.size(); ++b)
-    if (bonds_.broken[b]) area += bonds_.facet_area[b];
+    if (bonds_.broken[b]) crack_quanta_ += crack_quanta(b);
+}
+
+double Engine::crack_area_density() const {
   const double volume = (box_max_ - box_min_).prod();
-  crack_area_density_ = volume > 0 ? area / volume : 0.0;
+  return volume > 0 ? static_cast<double>(crack_quanta_) * crack_quantum_m2_ / volume : 0.0;
 }
 
 namespace {
@@ -217,7 +228,7 @@ void Engine::check_failure() {
   // does not depend on the order in which they break.
   directions_.clear();
   for (Index e : triggered_) directions_.push_back(principal_direction(element_stress(e)));
-  const std::size_t broken_before = broken_count_;
+  const std::size_t logged = break_log_.size();
   for (std::size_t k = 0; k < triggered_.size(); ++k) {
     const Index e = triggered_[k];
     BreakEvent ev;
@@ -228,7 +239,7 @@ void Engine::check_failure() {
     ev.hydrostatic_Pa = virial_sum_[e] / (6.0 * volume_[e]);
     broken_count_ += break_tensile_half(el_, bonds_, adjacency_, e, directions_[k], ev, break_log_);
   }
-  if (broken_count_ != broken_before) sum_crack_area();
+  for (std::size_t k = logged; k < break_log_.size(); ++k) crack_quanta_ += crack_quanta(break_log_[k].bond);
 }
 
 void Engine::refresh_forces() {

@@ -92,9 +92,15 @@ class Engine {
   void set_breaking(bool enabled) { breaking_ = enabled; }
   bool breaking() const { return breaking_; }
   std::size_t broken_bonds() const { return broken_count_; }
-  // The crack surface per volume S_c [1/m]: the broken bonds' facet areas (BondGeometry), summed
-  // in bond order, over the box's volume (0 for a box of no volume).
-  double crack_area_density() const { return crack_area_density_; }
+  // The crack surface per volume S_c [1/m]: the broken bonds' facet areas (BondGeometry) over the
+  // box's volume (0 for a box of no volume). The areas are summed exactly, as whole multiples of
+  // a power of two 2^-62 of their total (crack_quantum()), so the sum does not depend on the
+  // order the bonds broke in: a restored engine, which sums its broken bonds in bond order, has
+  // the same bits as the one that broke them, and each break adds one integer.
+  double crack_area_density() const;
+  // The quantum [m^2] and a bond's area in quanta (its facet area rounded to the nearest).
+  double crack_quantum() const { return crack_quantum_m2_; }
+  std::int64_t crack_quanta(std::size_t bond) const;
   const std::vector<BreakEvent>& break_log() const { return break_log_; }
   // Omega_i of eq. (13): sphere volume / solid fraction [m^3].
   double element_volume(Index e) const { return volume_[e]; }
@@ -134,7 +140,7 @@ class Engine {
   void init_failure();
   // The bonds' facet areas (derived, like the rest of BondGeometry; needs the adjacency).
   void init_facets();
-  // crack_area_density_ from the broken flags.
+  // crack_quanta_ from the broken flags.
   void sum_crack_area();
   // Applies the failure criterion to the last force evaluation; breaks bonds.
   void check_failure();
@@ -153,7 +159,8 @@ class Engine {
   std::vector<Vec3> directions_;        // scratch, reserved once
   std::vector<BreakEvent> break_log_;
   std::size_t broken_count_ = 0;
-  double crack_area_density_ = 0;       // derived from the broken flags and the facet areas [1/m]
+  double crack_quantum_m2_ = 1;         // derived: a power of two, at most 2^-62 of all facet areas
+  std::int64_t crack_quanta_ = 0;       // derived: the broken bonds' facet areas in quanta
   bool breaking_ = true;
   bool any_breakable_ = false;
   std::array<std::vector<Index>, kFaceCount> faces_;

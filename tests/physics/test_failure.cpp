@@ -92,6 +92,7 @@ TEST_CASE("an element above sigma_f breaks exactly its bonds on the tensile side
       }
     CHECK(probe.crack_area_density() == 0.0);
     CHECK(e.crack_area_density() == Approx(crack / std::pow(3 * kA, 3)).epsilon(1e-12));
+    CHECK(Engine(e.state()).crack_area_density() == e.crack_area_density());  // summed again on restore: the same bits
     for (std::size_t k = 0; k < b.size(); ++k) {
       const bool tensile_side = e.elements().position.x[b.j[k]] > 0;
       CHECK(static_cast<bool>(b.broken[k]) == tensile_side);
