@@ -1,5 +1,6 @@
 #include "thermodem/engine/engine.hpp"
 
+#include "thermodem/analysis/voronoi_cells.hpp"
 #include "thermodem/bonds/bond_loop.hpp"
 #include "thermodem/bonds/cohesive_beam.hpp"
 
@@ -24,6 +25,7 @@ Engine::Engine(const SampleGeometry& sample, std::vector<Material> materials,
   init_bonds(sample);
   adjacency_ = Adjacency::build(el_.size(), bonds_.i, bonds_.j);
   set_threads(settings.threads);
+  init_facets();
   init_failure();
   critical_ = critical_time_step(el_, bonds_, settings.safety_factor_k);
   double& dt = settings_.integrator.time_step_s;
@@ -70,8 +72,10 @@ Engine::Engine(EngineState st, int threads)
   derive_bond_geometry(el_, bonds_);
   adjacency_ = Adjacency::build(n, bonds_.i, bonds_.j);
   set_threads(settings_.threads);
+  init_facets();
   init_failure();
   broken_count_ = static_cast<std::size_t>(std::count(bonds_.broken.begin(), bonds_.broken.end(), 1));
+  sum_crack_area();
   critical_ = critical_time_step(el_, bonds_, settings_.safety_factor_k);
   if (!(settings_.integrator.time_step_s > 0))
     throw std::invalid_argument("engine state: the time step must be > 0");
@@ -166,6 +170,29 @@ void Engine::init_failure() {
   directions_.reserve(n);
 }
 
+void Engine::init_facets() {
+  bonds_.facet_area = bond_facet_areas(el_.reference_position, box_min_, box_max_, bonds_, adjacency_, team_, threads_);
+  double total = 0;
+  for (const double a : bonds_.facet_area) total += a;
+  // total < 2^(ilogb(total) + 1), so all the bonds' quanta together stay below 2^62 + bonds / 2.
+  crack_quantum_m2_ = total > 0 ? std::ldexp(1.0, std::ilogb(total) + 1 - 62) : 1.0;
+}
+
+std::int64_t Engine::crack_quanta(std::size_t bond) const {
+  return std::llround(bonds_.facet_area[bond] / crack_quantum_m2_);  // the division is exact
+}
+
+void Engine::sum_crack_area() {
+  crack_quanta_ = 0;
+  for (std::size_t b = 0; b < bonds_.size(); ++b)
+    if (bonds_.broken[b]) crack_quanta_ += crack_quanta(b);
+}
+
+double Engine::crack_area_density() const {
+  const double volume = (box_max_ - box_min_).prod();
+  return volume > 0 ? static_cast<double>(crack_quanta_) * crack_quantum_m2_ / volume : 0.0;
+}
+
 namespace {
 template <class T>
 std::size_t bytes(const std::vector<T>& v) {
@@ -201,6 +228,7 @@ void Engine::check_failure() {
   // does not depend on the order in which they break.
   directions_.clear();
   for (Index e : triggered_) directions_.push_back(principal_direction(element_stress(e)));
+  const std::size_t logged = break_log_.size();
   for (std::size_t k = 0; k < triggered_.size(); ++k) {
     const Index e = triggered_[k];
     BreakEvent ev;
@@ -211,6 +239,7 @@ void Engine::check_failure() {
     ev.hydrostatic_Pa = virial_sum_[e] / (6.0 * volume_[e]);
     broken_count_ += break_tensile_half(el_, bonds_, adjacency_, e, directions_[k], ev, break_log_);
   }
+  for (std::size_t k = logged; k < break_log_.size(); ++k) crack_quanta_ += crack_quanta(break_log_[k].bond);
 }
 
 // A sample below kParallelMinimum elements runs its loops on one thread whatever the size: its
