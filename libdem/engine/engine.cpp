@@ -171,7 +171,7 @@ void Engine::init_failure() {
 }
 
 void Engine::init_facets() {
-  bonds_.facet_area = bond_facet_areas(el_.reference_position, box_min_, box_max_, bonds_, adjacency_, team_, threads_);
+  bonds_.facet_area = bond_facet_areas(el_.reference_position, box_min_, box_max_, bonds_, adjacency_, team_, threads());
   double total = 0;
   for (const double a : bonds_.facet_area) total += a;
   // total < 2^(ilogb(total) + 1), so all the bonds' quanta together stay below 2^62 + bonds / 2.
