@@ -89,14 +89,19 @@ Status Instance::enter_initialization(const char* fn, double start_s, bool stop_
   return s == Status::ok ? enter_initialization(fn) : s;
 }
 
-void Instance::build() {
-  fs::path file = parameters_.scenario;
+fs::path Instance::scenario_file(const std::string& scenario) const {
+  fs::path file = scenario;
   if (file.is_relative()) {
     if (resources_.empty())
-      throw std::runtime_error("the master gave no resource location, so the relative scenario '" +
-                               parameters_.scenario + "' cannot be found");
+      throw std::runtime_error("the master gave no resource location, so the relative scenario '" + scenario +
+                               "' cannot be found");
     file = resources_ / file;
   }
+  return file;
+}
+
+void Instance::build() {
+  const fs::path file = scenario_file(parameters_.scenario);
   std::vector<std::string> overrides;
   if (parameters_.seed > 0) overrides.push_back("seed=" + std::to_string(parameters_.seed));
   const dem::Scenario sc = dem::read_scenario(file, overrides);

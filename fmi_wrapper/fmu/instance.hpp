@@ -105,6 +105,9 @@ class Instance {
   // The variable of value reference vr if it exists and is of `type`; otherwise logs why and
   // returns nullptr.
   const Variable* typed_variable(const char* fn, std::uint32_t vr, Type type);
+  // The scenario file parameter `scenario` names: a relative one in this instance's resources
+  // folder (throws when the master gave none).
+  std::filesystem::path scenario_file(const std::string& scenario) const;
   void build();  // the scenario's sample, engine and stepper (throws on failure)
   void refresh_outputs();
   // The guards' thresholds and energy bound for the stepper just built or restored, from the

@@ -11,6 +11,8 @@
 
 namespace thermodem::fmu {
 
+namespace fs = std::filesystem;
+
 Snapshot Instance::snapshot() const {
   Snapshot s;
   s.mode = mode_;
@@ -29,6 +31,15 @@ Snapshot Instance::snapshot() const {
 void Instance::restore(const Snapshot& s) {
   std::unique_ptr<dem::Stepper> stepper;
   dem::GuardSettings guards = guards_;
+  // Where the state's scenario resolves its files: a scenario given relative to the resources
+  // folder is read from this instance's (a state serialized by another process, whose FMU was
+  // unzipped to another folder, finds its sample here); an absolute one where it was.
+  std::filesystem::path directory;
+  if (s.checkpoint) {
+    directory = s.checkpoint->meta.scenario_directory;
+    if (fs::path(s.parameters.scenario).is_relative() && !resources_.empty())
+      directory = scenario_file(s.parameters.scenario).parent_path();
+  }
   if (s.checkpoint) {
     dem::Engine engine(s.checkpoint->engine, s.parameters.threads);
     stepper = std::make_unique<dem::Stepper>(std::move(engine), s.checkpoint->stepper);
@@ -38,9 +49,7 @@ void Instance::restore(const Snapshot& s) {
     // restore: the state holds the whole sample; the default thresholds guard it then.
     if (s.checkpoint->scenario_text != scenario_text_) {
       try {
-        guards = dem::parse_scenario(s.checkpoint->scenario_text, s.checkpoint->scenario_name,
-                                     s.checkpoint->meta.scenario_directory)
-                     .guards;
+        guards = dem::parse_scenario(s.checkpoint->scenario_text, s.checkpoint->scenario_name, directory).guards;
       } catch (const std::exception& e) {
         guards = dem::GuardSettings{};
         log(Status::warning, "logStatusWarning",
@@ -60,7 +69,7 @@ void Instance::restore(const Snapshot& s) {
   if (s.checkpoint) {
     scenario_text_ = s.checkpoint->scenario_text;
     scenario_name_ = s.checkpoint->scenario_name;
-    scenario_directory_ = s.checkpoint->meta.scenario_directory;
+    scenario_directory_ = directory;
   }
   guards_ = guards;
   arm_guards();

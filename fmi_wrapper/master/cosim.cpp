@@ -1,12 +1,14 @@
 #include "master/cosim.hpp"
 
 #include "thermodem/checkpoints/atomic_write.hpp"
+#include "thermodem/core/csv_text.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <sstream>
 
 namespace fmi_master {
@@ -19,15 +21,6 @@ std::string trim(std::string s) {
   if (a == std::string::npos) return "";
   const auto b = s.find_last_not_of(" \t\r\n");
   return s.substr(a, b - a + 1);
-}
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream s(line);
-  std::string cell;
-  while (std::getline(s, cell, ',')) out.push_back(trim(cell));
-  if (!line.empty() && line.back() == ',') out.emplace_back();
-  return out;
 }
 
 // "T [K]" -> ("T", "K"); "T" -> ("T", "")
@@ -55,27 +48,27 @@ double InputSchedule::value(std::size_t c, double t) const {
 }
 
 InputSchedule read_input_schedule(const fs::path& csv) {
-  std::ifstream in(csv);
+  std::ifstream in(csv, std::ios::binary);
   if (!in) throw MasterInputError(csv.string() + ": cannot read the schedule");
-  std::string line;
-  std::size_t line_no = 0;
-  std::vector<std::string> header;
-  while (std::getline(in, line)) {
-    ++line_no;
-    if (!trim(line).empty() && trim(line)[0] != '#') {
-      header = split(line);
-      break;
-    }
+  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  std::vector<dem::CsvRow> rows;
+  try {
+    rows = dem::csv_rows(text);  // what spreadsheets and editors write (csv_text.hpp)
+  } catch (const std::invalid_argument& e) {
+    throw MasterInputError(csv.string() + ": " + e.what());
   }
-  if (header.size() < 2) throw MasterInputError(csv.string() + ": a header `time [s],NAME [unit],...` is needed");
+  if (rows.empty() || rows.front().cells.size() < 2)
+    throw MasterInputError(csv.string() + ": a header `time [s],NAME [unit],...` is needed");
+  const std::vector<std::string>& header = rows.front().cells;
+  const std::string at_header = csv.string() + ":" + std::to_string(rows.front().line) + ": ";
   const auto [tname, tunit] = name_and_unit(header[0]);
-  if (tname != "time") throw MasterInputError(csv.string() + ":" + std::to_string(line_no) + ": the first column must be `time [s]`, got '" + header[0] + "'");
+  if (tname != "time") throw MasterInputError(at_header + "the first column must be `time [s]`, got '" + header[0] + "'");
   double t_scale = 1;
   if (tunit == "min") t_scale = 60;
   else if (tunit == "h") t_scale = 3600;
   else if (!tunit.empty() && tunit != "s") throw MasterInputError(csv.string() + ": time unit '" + tunit + "' (s, min or h)");
   InputSchedule s;
-  std::vector<double> scale(header.size(), 1.0), offset(header.size(), 0.0);
+  std::vector<double> offset(header.size(), 0.0);
   for (std::size_t k = 1; k < header.size(); ++k) {
     auto [n, u] = name_and_unit(header[k]);
     if (n.empty()) throw MasterInputError(csv.string() + ": column " + std::to_string(k + 1) + " has no name");
@@ -83,13 +76,12 @@ InputSchedule read_input_schedule(const fs::path& csv) {
     s.names.push_back(n);
   }
   s.columns.resize(s.names.size());
-  while (std::getline(in, line)) {
-    ++line_no;
-    if (trim(line).empty() || trim(line)[0] == '#') continue;
-    const auto cells = split(line);
+  for (std::size_t r = 1; r < rows.size(); ++r) {
+    const std::vector<std::string>& cells = rows[r].cells;
+    const std::string at = csv.string() + ":" + std::to_string(rows[r].line) + ": ";
     if (cells.size() != header.size())
-      throw MasterInputError(csv.string() + ":" + std::to_string(line_no) + ": " + std::to_string(cells.size()) +
-                        " values, the header has " + std::to_string(header.size()));
+      throw MasterInputError(at + std::to_string(cells.size()) + " values, the header has " +
+                             std::to_string(header.size()));
     std::vector<double> row;
     for (const std::string& c : cells) {
       std::size_t used = 0;
@@ -100,13 +92,12 @@ InputSchedule read_input_schedule(const fs::path& csv) {
         used = 0;
       }
       if (used == 0 || used != c.size() || !std::isfinite(x))
-        throw MasterInputError(csv.string() + ":" + std::to_string(line_no) + ": '" + c + "' is not a finite number");
+        throw MasterInputError(at + "'" + c + "' is not a finite number");
       row.push_back(x);
     }
     const double t = row[0] * t_scale;
     if (!s.t_s.empty() && !(t > s.t_s.back()))
-      throw MasterInputError(csv.string() + ":" + std::to_string(line_no) + ": `time` " + num(t) +
-                             " s after " + num(s.t_s.back()) + " s: times must increase strictly");
+      throw MasterInputError(at + "`time` " + num(t) + " s after " + num(s.t_s.back()) + " s: times must increase strictly");
     s.t_s.push_back(t);
     for (std::size_t k = 1; k < row.size(); ++k) s.columns[k - 1].push_back(row[k] + offset[k]);
   }
@@ -206,9 +197,14 @@ CosimResult run_cosim(const CosimOptions& o, std::ostream& log) {
     if (!(tf >> t))
       throw MasterInputError("--restore-from " + o.restore_from->string() + ": " + o.restore_from->string() +
                              ".time missing or not a number (the state's master time [s])");
+    // A state the FMU refuses is bad input (a damaged or foreign file), not a failed run.
     void* s = nullptr;
-    check(in, in.deserialize_state(bytes, &s), "deserializing " + o.restore_from->string());
-    check(in, in.set_state(s), "restoring the deserialized state");
+    const std::string what = "--restore-from " + o.restore_from->string() + ": the FMU does not read this state";
+    if (in.deserialize_state(bytes, &s) >= kError) throw MasterInputError(what + " (" + in.last_error() + ")");
+    if (in.set_state(s) >= kError) {
+      in.free_state(&s);
+      throw MasterInputError(what + " back (" + in.last_error() + ")");
+    }
     in.free_state(&s);
     log << "restored " << o.restore_from->string() << " (" << bytes.size() << " bytes) at t = " << t << " s\n";
   }

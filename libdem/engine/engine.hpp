@@ -104,6 +104,7 @@ class Engine {
 
   std::uint64_t iteration() const { return iteration_; }
   double time_step() const { return settings_.integrator.time_step_s; }
+  double local_damping() const { return settings_.integrator.local_damping; }
   const CriticalTimeStep& critical() const { return critical_; }
   int threads() const { return threads_; }
   // Bytes the engine's arrays hold (capacities: elements, bonds, adjacency, the bond pass's

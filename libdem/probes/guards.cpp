@@ -1,6 +1,7 @@
 #include "thermodem/probes/guards.hpp"
 
 #include "thermodem/bonds/bond_loop.hpp"
+#include "thermodem/probes/probes.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -136,6 +137,121 @@ double EnergyGuard::bound(const Engine& engine) const {
   const double dT = std::max(dT_max_, std::fabs(engine.temperature() - engine.reference_temperature()));
   const double strain = alpha_max_ * dT + std::max(strain_max_, box_strain(engine)) + 1e-12;
   return stiffness_sum_ * strain * strain;
+}
+
+namespace {
+
+// What to change for a stage that is not quasi-static: the damping while it is below the
+// bundled scenarios' (a scenario written from the key table alone had 0), then the rate.
+std::string remedy(const Engine& engine, const StageEnd& st) {
+  constexpr double kBundled = 0.3;
+  const double lambda = engine.local_damping();
+  if (lambda < kBundled)
+    return "raise integrator.local_damping (" + number(lambda) + " here; the bundled scenarios use 0.3)" +
+           (st.fix.empty() ? "" : ", or " + st.fix);
+  return st.fix.empty() ? "raise integrator.local_damping (" + number(lambda) + " here)" : st.fix;
+}
+
+// The energy the thermal load would store with every bond's free-length change blocked, a
+// strain of 1e-12 added as in EnergyGuard (a sample at rest at T0 stores round-off):
+// sum_b k_axial l0^2 (|alpha dT| + 1e-12)^2 / 2 [J].
+double blocked_thermal_energy(const Engine& engine) {
+  const double dT = engine.temperature() - engine.reference_temperature();
+  const BondStore& b = engine.bonds();
+  double s = 0;
+  for (std::size_t k = 0; k < b.size(); ++k) {
+    const BondConstants c = bond_constants(engine.elements(), b, k);
+    const double strain = std::fabs(c.alpha * dT) + 1e-12;
+    s += 0.5 * c.k_axial * c.l0 * c.l0 * strain * strain;
+  }
+  return s;
+}
+
+// The kinetic energy of the motion other than a homogeneous one [J]: the elements' kinetic
+// energy less that of the velocity field u + diag(edot) (x - c) fitted by mass-weighted least
+// squares (c the centre of mass; per axis, the mean velocity and the strain rate are orthogonal
+// regressors). What remains is vibration: a ramp expands a free sample at the strain rate
+// alpha dT/dt, a tensile test stretches it, and neither motion is a departure from
+// quasi-static loading. The fit is a projection, so the result lies in [0, kinetic_energy()].
+double vibration_energy(const Engine& engine) {
+  const ElementStore& el = engine.elements();
+  double M = 0;
+  Vec3 c = Vec3::Zero(), p = Vec3::Zero();
+  for (std::size_t e = 0; e < el.size(); ++e) {
+    M += el.mass[e];
+    c += el.mass[e] * el.position.get(e);
+    p += el.mass[e] * el.velocity.get(e);
+  }
+  if (!(M > 0)) return 0.0;
+  c /= M;
+  Vec3 sxx = Vec3::Zero(), sxv = Vec3::Zero();
+  for (std::size_t e = 0; e < el.size(); ++e) {
+    const Vec3 d = el.position.get(e) - c;
+    sxx += el.mass[e] * d.cwiseProduct(d);
+    sxv += el.mass[e] * d.cwiseProduct(el.velocity.get(e));
+  }
+  double fitted = 0.5 * p.squaredNorm() / M;
+  for (int a = 0; a < 3; ++a)
+    if (sxx[a] > 0) fitted += 0.5 * sxv[a] * sxv[a] / sxx[a];
+  return std::max(0.0, engine.kinetic_energy() - fitted);
+}
+
+void tensile_warnings(std::vector<GuardWarning>& out, const GuardSettings& g, const StageEnd& st,
+                      const std::string& fix) {
+  const StageEnd::Tensile& t = *st.tensile;
+  if (t.E_fit_Pa != 0) {
+    const double off = std::fabs(t.E_secant_Pa / t.E_fit_Pa - 1.0);
+    if (off > g.modulus_fit_mismatch)
+      out.push_back({"E_M_fit_mismatch", off, g.modulus_fit_mismatch,
+                     st.path + ": E_M " + number(t.E_secant_Pa) + " Pa (secant) is " + number(100 * off) +
+                         " % off its fit " + number(t.E_fit_Pa) + " Pa, more than guards.modulus_fit_mismatch " +
+                         number(g.modulus_fit_mismatch) + ": sigma_xx did not follow eps_xx quasi-statically; " + fix});
+  }
+  for (const auto& [axis, nu] : {std::pair<const char*, double>{"y", t.nu_y}, {"z", t.nu_z}}) {
+    const std::string q = std::string("nu_M_") + axis;
+    if (!(nu > -1.0 && nu < 0.5)) {
+      out.push_back({q, nu, nu < 0.5 ? -1.0 : 0.5,
+                     st.path + ": " + q + " = " + number(nu) + " lies outside (-1, 0.5), where an isotropic solid's "
+                         "Poisson ratio lies: the lateral faces were still moving; " + fix});
+      continue;
+    }
+    if (!st.calibrated_nu) continue;
+    const auto [lo, hi] = *st.calibrated_nu;
+    const double off = std::max(lo - nu, nu - hi);
+    if (off > g.nu_calibration_offset)
+      out.push_back({q, nu, g.nu_calibration_offset,
+                     st.path + ": " + q + " = " + number(nu) + " is " + number(off) + " from the phases' calibrated nu_M (" +
+                         (lo == hi ? number(lo) : "[" + number(lo) + ", " + number(hi) + "]") +
+                         "), more than guards.nu_calibration_offset " + number(g.nu_calibration_offset) + "; " + fix});
+  }
+}
+
+}  // namespace
+
+std::vector<GuardWarning> stage_end_warnings(const Engine& engine, const GuardSettings& g, const StageEnd& st) {
+  std::vector<GuardWarning> out;
+  const std::string fix = remedy(engine, st);
+  // The vibration's kinetic energy against the elastic energy, or a hundredth of the blocked
+  // thermal energy when the sample stores less: a single phase expands freely, a sample at
+  // rest at T0 stores nothing, and their elastic energy is round-off (a damped 300-element
+  // single phase ends a ramp with vibration 1.7e-4 of the blocked energy).
+  const double U = engine.elastic_energy(), ke = vibration_energy(engine);
+  const double reference = std::max(U, 1e-2 * blocked_thermal_energy(engine));
+  if (std::isfinite(g.kinetic_strain_ratio) && reference > 0 && ke > g.kinetic_strain_ratio * reference)
+    out.push_back({"kinetic_strain_ratio", ke / reference, g.kinetic_strain_ratio,
+                   st.path + " ended with vibration kinetic energy " + number(ke) + " J (beyond the homogeneous "
+                       "expansion and stretch), " + number(ke / reference) + " of the bonds' elastic energy " +
+                       number(U) + " J (guards.kinetic_strain_ratio " + number(g.kinetic_strain_ratio) +
+                       "): the sample is not at rest, its results are read off a vibrating state; " + fix});
+  if (st.relaxed) {
+    const double r = residual_force_ratio(engine);
+    if (r > g.residual_force_ratio)
+      out.push_back({"residual_force_ratio", r, g.residual_force_ratio,
+                     st.path + " ended with residual force ratio " + number(r) + " above guards.residual_force_ratio " +
+                         number(g.residual_force_ratio) + ": the sample is not at rest; " + fix});
+  }
+  if (st.tensile) tensile_warnings(out, g, st, fix);
+  return out;
 }
 
 }  // namespace dem

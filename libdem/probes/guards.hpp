@@ -7,12 +7,15 @@
 // velocity, angular velocity, force or torque; an element further outside the sample's box
 // than GuardSettings::escape_fraction of the box side. Doubtful states are the caller's to
 // report as warnings: kinetic energy above GuardSettings::kinetic_energy_factor times
-// loading_energy_bound(), a relaxation ending above GuardSettings::residual_force_ratio.
+// loading_energy_bound(), a relaxation ending above GuardSettings::residual_force_ratio, and a
+// stage whose results are not quasi-static (stage_end_warnings()).
 #pragma once
 
 #include "thermodem/engine/engine.hpp"
 
 #include <optional>
+#include <utility>
+#include <vector>
 #include <stdexcept>
 #include <string>
 
@@ -32,7 +35,53 @@ struct GuardSettings {
   // force over the mean blocked thermal bond force) above this: a warning (not relaxed: its
   // alpha_M is read off a sample still moving).
   double residual_force_ratio = 0.05;
+  // Quasi-staticity where a stage reports its results (stage_end_warnings): the kinetic energy
+  // above this fraction of the bonds' elastic energy (the kinetic energy of the motion beyond
+  // a homogeneous expansion or stretch: vibration). Measured on a 1,000-element two-phase
+  // cycle (docs/reliability.md): with local damping 0.3 a schedule ends at 3.5e-5, a frozen
+  // tensile test at 3.0e-6; undamped both at 0.31, their elastic energy ringing through the
+  // sample, and so through what the probes read.
+  double kinetic_strain_ratio = 0.05;
+  // A tensile test's secant E_M (eq. 31, at the end of loading) off the least-squares slope of
+  // sigma_xx against eps_xx over the loading by more than this fraction: its stress-strain line
+  // is not a line (quasi-static tests: within 3 %).
+  double modulus_fit_mismatch = 0.1;
+  // A tensile test's nu_M_y or nu_M_z further than this from the range of its phases'
+  // calibrated nu_M (material files' `calibration.targets.nu_M`). Damage lowers nu_M: the
+  // paper's damaged samples lie within 0.07 of it.
+  double nu_calibration_offset = 0.1;
 };
+
+// A warning of a guard: the quantity measured, its value and threshold, and the message, which
+// names the scenario key to change. `thermodem run` writes these into summary.json's
+// `warnings`, the FMU into its log (logStatusWarning), Python into its warnings.
+struct GuardWarning {
+  std::string quantity;
+  double value = 0, threshold = 0;
+  std::string message;
+};
+
+// What a stage reports, for stage_end_warnings(): its scenario path ("stages[1].tensile"), the
+// stage's own remedy (its loading rate's key), and for a tensile test its figures.
+struct StageEnd {
+  std::string path;  // "stages[1].tensile"; the FMU: "the step"
+  std::string fix;   // "lower stages[1].tensile.displacement_per_iteration_m"
+  struct Tensile {
+    double E_secant_Pa = 0, E_fit_Pa = 0, nu_y = 0, nu_z = 0;
+  };
+  std::optional<Tensile> tensile;
+  // The range of the phases' calibrated nu_M (Scenario::calibrated_nu_M), when known.
+  std::optional<std::pair<double, double>> calibrated_nu;
+  bool relaxed = false;   // the stage ends at rest under its thermal load: its residual force is checked
+};
+
+// The physics guards on what a stage reports, at its end (the state its results are read
+// from): kinetic against elastic energy, residual force (a relaxed end), and a tensile test's
+// secant against fitted E_M and its nu_M (in (-1, 0.5), near the calibration). Each warning
+// names the key to change: integrator.local_damping while it is below the bundled scenarios'
+// 0.3, and the stage's own remedy (StageEnd::fix).
+std::vector<GuardWarning> stage_end_warnings(const Engine& engine, const GuardSettings& g, const StageEnd& stage);
+
 
 // A fatal fault of the state; the message names the iteration, the element (and the bond where
 // one is the source), the quantity and its value.

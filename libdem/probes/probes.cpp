@@ -52,6 +52,18 @@ double max_element_force(const Engine& engine) {
   return m;
 }
 
+double residual_force_ratio(const Engine& engine) {
+  const double dT = engine.temperature() - engine.reference_temperature();
+  const BondStore& b = engine.bonds();
+  double s = 0;
+  for (std::size_t k = 0; k < b.size(); ++k) {
+    const BondConstants c = bond_constants(engine.elements(), b, k);
+    s += c.k_axial * c.l0 * std::fabs(c.alpha * dT);
+  }
+  const double scale = b.size() ? s / static_cast<double>(b.size()) : 0.0;
+  return scale > 0 ? max_element_force(engine) / scale : 0.0;
+}
+
 double mean_hydrostatic_stress(const Engine& engine, Phase phase) {
   const ElementStore& el = engine.elements();
   double sum = 0;

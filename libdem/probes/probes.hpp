@@ -17,6 +17,10 @@ BoxProbe probe_box(const Engine& engine);
 
 // Largest bond-force magnitude sum |f_i| over the elements [N] (zero at equilibrium).
 double max_element_force(const Engine& engine);
+// max_element_force() over the mean force a bond would carry with its thermal elongation at the
+// current T fully blocked (mean k_axial l0 |alpha (T - T0)|); 0 at T = T0. A sample at rest
+// under its thermal load is at well below 1e-2 (docs/reliability.md).
+double residual_force_ratio(const Engine& engine);
 
 // Mean over the elements of one phase of their hydrostatic stress (1/3) tr sigma_i (eq. 13),
 // tension positive [Pa]; NaN (no value: null in summary.json) when the phase has no element.

@@ -78,8 +78,15 @@ std::string apply_overrides(const std::string& yaml_text, const std::vector<std:
       } else {
         if (!node.IsMap() && !node.IsNull())
           throw ScenarioError(where + ": '" + steps[s].key + "' is not under a map");
-        if (last) node[steps[s].key] = value;
-        else node.reset(node[steps[s].key]);
+        if (last) {
+          node[steps[s].key] = value;
+        } else {
+          // A section the path names but the text lacks is created (a map, or a list before an
+          // index), so that its key is then validated by the reader as any other.
+          if (!node[steps[s].key].IsDefined())
+            node[steps[s].key] = YAML::Node(steps[s + 1].index >= 0 ? YAML::NodeType::Sequence : YAML::NodeType::Map);
+          node.reset(node[steps[s].key]);
+        }
       }
     }
   }

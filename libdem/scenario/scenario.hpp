@@ -30,7 +30,10 @@ struct IntegratorSpec {
   double phi = 1.0;                     // Tchamwa-Wielgosz parameter, >= 1
   double safety_factor_k = 6.283185307179586;  // eq. (10): dt = min(t_os) / k, k >= 2 pi
   std::optional<double> time_step_s;    // requested time step; default: the critical one
-  double local_damping = 0.0;           // Cundall's non-viscous local damping in [0, 1)
+  // Cundall's non-viscous local damping in [0, 1). 0.3, not the engine's 0 (IntegratorSettings):
+  // a scenario is a quasi-static test, and undamped its results are read off a ringing sample
+  // (docs/reliability.md, "Physics guards").
+  double local_damping = 0.3;
 };
 
 // Sample: built from a packing spec, or loaded from a sample file.
@@ -70,6 +73,10 @@ struct Scenario {
   std::vector<Stage> stages;
   OutputSpec output;
   GuardSettings guards;                 // `guards:` (probes/guards.hpp)
+  // The phases' calibrated nu_M (matrix, inclusion: the `calibration.targets.nu_M` of the
+  // material file each reads, unless the scenario overrides a key that sets it): the physics
+  // guards' reference for a tensile test's nu_M.
+  std::optional<double> calibrated_nu_M[2];
   std::optional<ReferencePhases> reference;
 };
 

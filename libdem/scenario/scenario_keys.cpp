@@ -205,7 +205,8 @@ std::vector<ScenarioKey> build_table() {
 
       base("(material file)", "material", KeyKind::map, req, "", "the material: the keys of `materials.<phase>`"),
       base("(material file)", "calibration", KeyKind::map, opt, "",
-           "the record `thermodem calibrate` wrote (targets, steps); not read"),
+           "the record `thermodem calibrate` wrote (targets, steps); only `targets.nu_M` is read: the physics "
+           "guards' reference for a tensile test's nu_M (unless the scenario overrides E_mu_Pa, R_mu or nu_mu)"),
 
       choice("integrator", "scheme", {"velocity_verlet", "tchamwa_wielgosz"},
              integ.scheme == Scheme::velocity_verlet ? "velocity_verlet" : "tchamwa_wielgosz",
@@ -216,7 +217,8 @@ std::vector<ScenarioKey> build_table() {
       number("integrator", "time_step_s", "s", gt(0), opt, "the critical time step",
              "the time step, instead of the critical one"),
       number("integrator", "local_damping", "1", in(0, false, 1, true), opt, text(integ.local_damping),
-             "Cundall's non-viscous local damping"),
+             "Cundall's non-viscous local damping; the default makes the virtual tests quasi-static (with 0 a "
+             "sample rings and its E_M and nu_M are wrong: the physics guards warn)"),
 
       number("temperature", "initial_K", "K", gt(0), opt, text(sc.initial_temperature_K),
              "the temperature of the sample at bonding (the beams' free length reference) and at the start"),
@@ -292,6 +294,14 @@ std::vector<ScenarioKey> build_table() {
       number("guards", "residual_force_ratio", "1", pos_or_inf, opt, text(guards.residual_force_ratio),
              "a warning when a dilatometry's relaxation ends with a larger residual force ratio (largest unbalanced "
              "force over the mean blocked thermal bond force)"),
+      number("guards", "kinetic_strain_ratio", "1", pos_or_inf, opt, text(guards.kinetic_strain_ratio),
+             "a warning when a stage ends (where its results are read) with kinetic energy above this fraction of the "
+             "bonds' elastic energy: not quasi-static"),
+      number("guards", "modulus_fit_mismatch", "1", pos_or_inf, opt, text(guards.modulus_fit_mismatch),
+             "a warning when a tensile test's secant E_M is further than this fraction off its least-squares fit"),
+      number("guards", "nu_calibration_offset", "1", pos_or_inf, opt, text(guards.nu_calibration_offset),
+             "a warning when a tensile test's nu_M_y or nu_M_z is further than this from the phases' calibrated "
+             "nu_M (material files' `calibration.targets.nu_M`); one outside (-1, 0.5) always warns"),
 
       integer("output", "every_iterations", 1, kNoMax, opt, text(out.every_iterations),
               "a `timeseries.csv`/`.h5` row every this many iterations"),

@@ -2,6 +2,7 @@
 // keys, types, ranges, required keys) and every message names the origin, the dotted key
 // path, the value found and what was expected. Each map's keys, and each value's type, range
 // and choices, come from the key table (scenario_keys.cpp), which docs/scenarios.md lists.
+#include "thermodem/core/csv_text.hpp"
 #include "thermodem/scenario/overrides.hpp"
 #include "thermodem/scenario/scenario.hpp"
 #include "thermodem/scenario/yaml_fields.hpp"
@@ -23,19 +24,31 @@ using namespace scenario_detail;
 namespace fs = std::filesystem;
 
 Material read_material(const Context& ctx, const Field& f, const std::string& default_name,
-                       const fs::path& base_dir);
+                       const fs::path& base_dir, std::optional<double>* calibrated_nu_M = nullptr);
 
-// The `material:` map of a material file's document (`calibration:` beside it is a record).
-Material read_material_document(const fs::path& path, const YAML::Node& root, const std::string& default_name) {
+// The `material:` map of a material file's document. Its `calibration:` record is not
+// validated; its `targets.nu_M`, when a finite number, goes to *calibrated_nu_M.
+Material read_material_document(const fs::path& path, const YAML::Node& root, const std::string& default_name,
+                                std::optional<double>* calibrated_nu_M = nullptr) {
   const Context inner{path.string(), {}};
   const Map top(inner, Field{root, ""}, "(material file)", false);
+  if (calibrated_nu_M) {
+    calibrated_nu_M->reset();
+    try {
+      const YAML::Node nu = root["calibration"]["targets"]["nu_M"];
+      if (nu && nu.IsScalar() && std::isfinite(nu.as<double>())) *calibrated_nu_M = nu.as<double>();
+    } catch (const YAML::Exception&) {  // a record of another shape: no reference
+    }
+  }
   return read_material(inner, top.required("material"), default_name, path.parent_path());
 }
 
 // A material: its keys, or `file:` naming a calibrated material file (its `material:` map,
-// see scenarios/materials/) whose values the other keys given here override.
+// see scenarios/materials/) whose values the other keys given here override. The file's
+// calibrated nu_M goes to *calibrated_nu_M while no key that sets nu_M (E_mu_Pa, R_mu, nu_mu)
+// overrides the file's.
 Material read_material(const Context& ctx, const Field& f, const std::string& default_name,
-                       const fs::path& base_dir) {
+                       const fs::path& base_dir, std::optional<double>* calibrated_nu_M) {
   const Map m(ctx, f, "materials.<phase>", /*null_is_empty=*/false);
   Material mat;
   mat.name = default_name;
@@ -51,7 +64,8 @@ Material read_material(const Context& ctx, const Field& f, const std::string& de
     } catch (const YAML::Exception& e) {
       fail(ctx, file->node, file->path + ": cannot read " + path.string() + ": " + e.what());
     }
-    mat = read_material_document(path, root, default_name);
+    mat = read_material_document(path, root, default_name, calibrated_nu_M);
+    if (calibrated_nu_M && (m.optional("E_mu_Pa") || m.optional("R_mu") || m.optional("nu_mu"))) calibrated_nu_M->reset();
   }
   // Required unless a file gave them.
   auto number = [&](const char* key, double& out) {
@@ -168,58 +182,43 @@ std::vector<AlphaFit> read_fits(const Context& ctx, const Field& f) {
   return fits;
 }
 
-// One line of a schedule CSV split at commas, surrounding blanks removed.
-std::vector<std::string> csv_cells(const std::string& line) {
-  std::vector<std::string> cells;
-  std::string cell;
-  auto trim = [](std::string x) {
-    const auto b = x.find_first_not_of(" \t\r");
-    const auto e = x.find_last_not_of(" \t\r");
-    return b == std::string::npos ? std::string() : x.substr(b, e - b + 1);
-  };
-  std::size_t start = 0;
-  for (;;) {
-    const auto comma = line.find(',', start);
-    cells.push_back(trim(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start)));
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return cells;
-}
-
-// A schedule CSV: a header `time [s],T [K]` (time also in min or h, T also in C), then one
-// point per line; blank lines and lines starting with # are skipped.
+// A schedule CSV (csv_text.hpp reads what spreadsheets and editors write): a header
+// `time [s],T [K]` (time also in min or h, T also in C), then one point per row.
 std::vector<SchedulePoint> read_schedule_csv(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ScenarioError(path.string() + ": cannot open the schedule file");
-  std::string line;
-  std::size_t number = 0;
+  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  std::vector<CsvRow> rows;
+  try {
+    rows = csv_rows(text);
+  } catch (const std::invalid_argument& e) {
+    throw ScenarioError(path.string() + ": " + e.what());
+  }
+  if (rows.empty()) throw ScenarioError(path.string() + ": empty schedule file; expected a header `time [s],T [K]` and points");
   double time_scale = 0, T_offset = 0;
-  bool header = false;
+  const CsvRow& head = rows.front();
+  auto where = [&](const CsvRow& r) { return path.string() + ": line " + std::to_string(r.line) + ": "; };
+  if (head.cells.size() != 2)
+    throw ScenarioError(where(head) + "the header must name two columns with units, e.g. `time [s],T [K]`, got `" +
+                        csv_row_text(head) + "`");
+  const std::string& tc = head.cells[0];
+  const std::string& Tc = head.cells[1];
+  if (tc == "time [s]") time_scale = 1;
+  else if (tc == "time [min]") time_scale = 60;
+  else if (tc == "time [h]") time_scale = 3600;
+  else throw ScenarioError(where(head) + "the first column must be `time [s]` (or [min], [h]), got `" + tc + "`");
+  if (Tc == "T [K]") T_offset = 0;
+  else if (Tc == "T [C]" || Tc == "T [degC]" || Tc == "T [\u00b0C]") T_offset = 273.15;
+  else throw ScenarioError(where(head) + "the second column must be `T [K]` (or `T [C]`), got `" + Tc + "`");
   std::vector<SchedulePoint> points;
-  auto where = [&] { return path.string() + ": line " + std::to_string(number) + ": "; };
-  while (std::getline(in, line)) {
-    ++number;
-    const auto cells = csv_cells(line);
-    if (cells.size() == 1 && (cells[0].empty() || cells[0][0] == '#')) continue;
-    if (!header) {
-      if (cells.size() != 2)
-        throw ScenarioError(where() + "the header must name two columns with units, e.g. `time [s],T [K]`, got `" + line + "`");
-      if (cells[0] == "time [s]") time_scale = 1;
-      else if (cells[0] == "time [min]") time_scale = 60;
-      else if (cells[0] == "time [h]") time_scale = 3600;
-      else throw ScenarioError(where() + "the first column must be `time [s]` (or [min], [h]), got `" + cells[0] + "`");
-      if (cells[1] == "T [K]") T_offset = 0;
-      else if (cells[1] == "T [C]" || cells[1] == "T [degC]" || cells[1] == "T [\u00b0C]") T_offset = 273.15;
-      else throw ScenarioError(where() + "the second column must be `T [K]` (or `T [C]`), got `" + cells[1] + "`");
-      header = true;
-      continue;
-    }
-    if (cells.size() != 2)
-      throw ScenarioError(where() + "expected two values (time, T), got " + std::to_string(cells.size()) + ": `" + line + "`");
+  for (std::size_t n = 1; n < rows.size(); ++n) {
+    const CsvRow& row = rows[n];
+    if (row.cells.size() != 2)
+      throw ScenarioError(where(row) + "expected two values (time, T), got " + std::to_string(row.cells.size()) + ": `" +
+                          csv_row_text(row) + "`");
     double v[2];
     for (int k = 0; k < 2; ++k) {
-      const std::string& c = cells[static_cast<std::size_t>(k)];
+      const std::string& c = row.cells[static_cast<std::size_t>(k)];
       std::size_t used = 0;
       try {
         v[k] = std::stod(c, &used);
@@ -227,16 +226,15 @@ std::vector<SchedulePoint> read_schedule_csv(const fs::path& path) {
         used = 0;
       }
       if (c.empty() || used != c.size() || !std::isfinite(v[k]))
-        throw ScenarioError(where() + (k == 0 ? "time" : "T") + " must be a finite number, got `" + c + "`");
+        throw ScenarioError(where(row) + (k == 0 ? "time" : "T") + " must be a finite number, got `" + c + "`");
     }
     SchedulePoint p{v[0] * time_scale, v[1] + T_offset};
-    if (!(p.T_K > 0)) throw ScenarioError(where() + "T must be > 0 K, got " + shortest_text(p.T_K) + " K");
+    if (!(p.T_K > 0)) throw ScenarioError(where(row) + "T must be > 0 K, got " + shortest_text(p.T_K) + " K");
     if (!points.empty() && !(p.t_s > points.back().t_s))
-      throw ScenarioError(where() + "times must increase strictly, got " + shortest_text(p.t_s) + " s after " +
+      throw ScenarioError(where(row) + "times must increase strictly, got " + shortest_text(p.t_s) + " s after " +
                           shortest_text(points.back().t_s) + " s");
     points.push_back(p);
   }
-  if (!header) throw ScenarioError(path.string() + ": empty schedule file; expected a header `time [s],T [K]` and points");
   if (points.size() < 2)
     throw ScenarioError(path.string() + ": a schedule needs at least two points, got " + std::to_string(points.size()));
   return points;
@@ -361,8 +359,9 @@ Scenario read_root(const Context& ctx, const YAML::Node& root, const fs::path& b
   const Map materials(ctx, m.required("materials"), "materials", false);
   if (auto x = materials.optional("interface_bonds"))  // the table's choices: kInterfaceBondsNames
     s.interface_bonds = static_cast<InterfaceBonds>(materials.choice(*x));
-  s.matrix = read_material(ctx, materials.required("matrix"), "matrix", base_dir);
-  if (auto x = materials.optional("inclusion")) s.inclusion = read_material(ctx, *x, "inclusion", base_dir);
+  s.matrix = read_material(ctx, materials.required("matrix"), "matrix", base_dir, &s.calibrated_nu_M[0]);
+  if (auto x = materials.optional("inclusion"))
+    s.inclusion = read_material(ctx, *x, "inclusion", base_dir, &s.calibrated_nu_M[1]);
   if (const auto& inc = s.sample.inclusions;
       inc && (inc->centred_single || inc->volume_fraction > 0) && !s.inclusion)
     fail(ctx, materials.field().node,
@@ -391,6 +390,9 @@ Scenario read_root(const Context& ctx, const YAML::Node& root, const fs::path& b
     if (auto y = g.optional("escape_fraction")) s.guards.escape_fraction = read_positive_or_inf(ctx, *y);
     if (auto y = g.optional("kinetic_energy_factor")) s.guards.kinetic_energy_factor = read_positive_or_inf(ctx, *y);
     if (auto y = g.optional("residual_force_ratio")) s.guards.residual_force_ratio = read_positive_or_inf(ctx, *y);
+    if (auto y = g.optional("kinetic_strain_ratio")) s.guards.kinetic_strain_ratio = read_positive_or_inf(ctx, *y);
+    if (auto y = g.optional("modulus_fit_mismatch")) s.guards.modulus_fit_mismatch = read_positive_or_inf(ctx, *y);
+    if (auto y = g.optional("nu_calibration_offset")) s.guards.nu_calibration_offset = read_positive_or_inf(ctx, *y);
   }
   return s;
 }

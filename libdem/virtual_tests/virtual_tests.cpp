@@ -26,17 +26,6 @@ void notify(const StageObserver& observe, const char* stage) {
   if (observe) observe(stage);
 }
 
-// Force a bond would carry with its thermal elongation fully blocked, averaged over bonds.
-double blocked_thermal_force(const Engine& engine, double dT) {
-  const BondStore& b = engine.bonds();
-  double s = 0;
-  for (std::size_t k = 0; k < b.size(); ++k) {
-    const BondConstants c = bond_constants(engine.elements(), b, k);
-    s += c.k_axial * c.l0 * std::fabs(c.alpha * dT);
-  }
-  return b.size() ? s / static_cast<double>(b.size()) : 0.0;
-}
-
 // The common start of a stage: where it starts from.
 StageState start_of(const Engine& engine, StageKind kind) {
   StageState s;
@@ -121,8 +110,7 @@ DilatometryResult DilatometryRun::result() const {
   r.length_end = probe_box(engine_).length;
   const double dT = r.T_end_K - r.T_start_K;
   r.alpha_M = (r.length_end - r.length_start).cwiseQuotient(r.length_start) / dT;
-  const double scale = blocked_thermal_force(engine_, engine_.temperature() - engine_.reference_temperature());
-  r.residual_force_ratio = scale > 0 ? max_element_force(engine_) / scale : 0.0;
+  r.residual_force_ratio = residual_force_ratio(engine_);
   r.iterations = engine_.iteration() - s_.first_iteration;
   r.broken_end = engine_.broken_bonds();
   r.hydrostatic_matrix_Pa = mean_hydrostatic_stress(engine_, Phase::matrix);

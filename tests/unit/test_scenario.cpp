@@ -176,7 +176,7 @@ TEST_CASE("scenario: defaults are filled in", "[scenario]") {
   CHECK(s.integrator.phi == 1.0);
   CHECK(s.integrator.safety_factor_k == 6.283185307179586);
   CHECK_FALSE(s.integrator.time_step_s);
-  CHECK(s.integrator.local_damping == 0.0);
+  CHECK(s.integrator.local_damping == 0.3);  // not the engine's 0: quasi-static tests
   CHECK(s.initial_temperature_K == 293.15);
   CHECK(s.output.every_iterations == 100);
 

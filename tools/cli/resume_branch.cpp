@@ -161,6 +161,7 @@ json branch_scenario(const dem::Scenario& sc, const dem::Checkpoint& c, const fs
   start.from_file = file;
   start.source_dir = source;
   start.restore_history = true;  // the chain's records before the branch
+  opt.checkpoints.at_start = true;  // its start, from which `thermodem replay` re-runs it
   if (!opt.quiet) {
     const auto& st = std::get<dem::ScheduleStage>(sc.stages.front());
     double lo = st.points.front().T_K, hi = lo;
@@ -176,11 +177,17 @@ json branch_scenario(const dem::Scenario& sc, const dem::Checkpoint& c, const fs
     std::printf("%s: branched from %s (run %s, %s, iteration %llu", sc.name.c_str(), file.string().c_str(),
                 c.meta.run_id.c_str(), where.c_str(), static_cast<unsigned long long>(c.engine.iteration));
     if (c.stage.kind == dem::StageKind::schedule) std::printf(", master time %.6g s", c.stage.master_time_s);
-    std::printf(", T = %.2f K): new run %s, schedule %.6g -> %.6g s over T %.2f .. %.2f K%s; %zu elements, %zu bonds, "
-                "%zu broken\n",
-                c.engine.temperature_K, start.run_id.c_str(), st.t_begin(), st.t_end(), lo, hi,
-                c.stepper.history.records > 0 ? ", the stepper history continued" : "", start.engine->elements().size(),
-                start.engine->bonds().size(), start.engine->broken_bonds());
+    // The schedule's own times, and the master times history.csv records them at: a chain
+    // goes on from the stepper's master time, a new stepper starts at 0.
+    const bool chain = c.stepper.history.records > 0;
+    const double t0 = chain ? c.stepper.master_time_s : 0.0, shift = t0 - st.t_begin();
+    std::printf(", T = %.2f K): new run %s, schedule %.6g -> %.6g s over T %.2f .. %.2f K", c.engine.temperature_K,
+                start.run_id.c_str(), st.t_begin(), st.t_end(), lo, hi);
+    if (shift != 0)
+      std::printf(", its times shifted by %+.6g s to master time %.6g -> %.6g s (history.csv)", shift, t0,
+                  t0 + (st.t_end() - st.t_begin()));
+    std::printf("%s; %zu elements, %zu bonds, %zu broken\n", chain ? ", the stepper history continued" : "",
+                start.engine->elements().size(), start.engine->bonds().size(), start.engine->broken_bonds());
   }
   return run_from(sc, opt, std::move(start), wall0);
 }

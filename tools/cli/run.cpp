@@ -132,7 +132,8 @@ class Checkpointer {
     pending_times_.clear();
     for (double at : run_.opt.checkpoints.at_master_times_s)
       if (at > master_time_s) pending_times_.push_back(at);  // a resumed stage is past the others
-    if (!enabled()) return;
+    if (!enabled() && !(run_.opt.checkpoints.at_start && !started_)) return;
+    started_ = true;
     numbered(k, e, nullptr, dem::StageState{});
   }
   // A resumed stage k at master time t: only the at-times after t are still to come.
@@ -226,6 +227,7 @@ class Checkpointer {
   std::size_t written_ = 0;
   double write_seconds_ = 0;
   std::vector<double> pending_times_;  // of --checkpoint-at, +inf once written
+  bool started_ = false;               // a stage started (CheckpointOptions::at_start)
 };
 
 // The time-series row and the progress line after an iteration of a virtual-test stage whose
@@ -340,16 +342,20 @@ json run_stage(Run& run, Checkpointer& ck, std::size_t k, std::unique_ptr<dem::E
     run.guards.check(*engine);
     const dem::DilatometryResult result = r.result();
     run.guards.dilatometry_end(*engine, *d, result);
+    run.guards.stage_end(*engine);
     j = dilatometry_json(result);
   } else if (const auto* t = std::get_if<dem::TensileStage>(&stage)) {
     dem::TensileRun r(*engine, *t, resume);
     run_steps(run, ck, k, *engine, r);
     run.guards.check(*engine);
-    j = tensile_json(r.finish(), *t);
+    const dem::TensileResult result = r.finish();
+    run.guards.stage_end(*engine, &result);
+    j = tensile_json(result, *t);
   } else if (const auto* rs = std::get_if<dem::RelaxStage>(&stage)) {
     dem::RelaxRun r(*engine, *rs, resume);
     run_steps(run, ck, k, *engine, r);
     run.guards.check(*engine);
+    run.guards.stage_end(*engine);
     j = {{"type", "relax"}, {"iterations", rs->iterations}};
   } else {
     const auto& st = std::get<dem::ScheduleStage>(stage);
@@ -376,6 +382,7 @@ json run_stage(Run& run, Checkpointer& ck, std::size_t k, std::unique_ptr<dem::E
       run.progress.update({name, o.iteration, r.fraction(), o.T_K, o.broken_bonds, status});
       ck.after_step(k, stepper->engine(), &stepper->state(), r.state(), r.done());
     }
+    run.guards.stage_end(stepper->engine());
     j = schedule_json(r.result());
     run.stepper = stepper->state();
     engine = std::make_unique<dem::Engine>(std::move(stepper->engine()));

@@ -28,6 +28,9 @@ struct CheckpointOptions {
   double every_seconds = 0;            // 0: none by wall time
   std::size_t keep = 3;
   std::vector<double> at_master_times_s;  // never pruned: the turning points of a cycle, to branch from
+  // A numbered checkpoint at the start of the first stage run even with none of the above: a
+  // branch's start, from which `thermodem replay` re-runs it.
+  bool at_start = false;
   bool enabled() const { return every_iterations > 0 || every_seconds > 0 || !at_master_times_s.empty(); }
 };
 

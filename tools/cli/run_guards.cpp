@@ -86,6 +86,25 @@ void Guards::dilatometry_end(const dem::Engine& engine, const dem::DilatometrySt
              " relax_iterations): the sample is not at rest, its alpha_M is read off a moving state");
 }
 
+void Guards::stage_end(const dem::Engine& engine, const dem::TensileResult* tensile) {
+  const dem::Stage& s = sc_.stages[stage_];
+  dem::StageEnd end;
+  end.path = "stages[" + std::to_string(stage_) + "]." + name_;
+  const std::string key = end.path + ".";
+  if (std::holds_alternative<dem::DilatometryStage>(s)) end.fix = "lower " + key + "dT_per_iteration_K";
+  if (std::holds_alternative<dem::TensileStage>(s)) end.fix = "lower " + key + "displacement_per_iteration_m";
+  if (std::holds_alternative<dem::RelaxStage>(s)) end.fix = "raise " + key + "iterations", end.relaxed = true;
+  if (std::holds_alternative<dem::ScheduleStage>(s)) end.fix = "lower " + key + "max_dT_per_iteration_K";
+  if (tensile) end.tensile = dem::StageEnd::Tensile{tensile->E_M_Pa, tensile->E_M_fit_Pa, tensile->nu_My, tensile->nu_Mz};
+  for (const auto& nu : sc_.calibrated_nu_M)
+    if (nu)
+      end.calibrated_nu = end.calibrated_nu ? std::pair{std::min(end.calibrated_nu->first, *nu),
+                                                        std::max(end.calibrated_nu->second, *nu)}
+                                            : std::pair{*nu, *nu};
+  for (const dem::GuardWarning& w : dem::stage_end_warnings(engine, sc_.guards, end))
+    warn(engine.iteration(), w.quantity, w.value, w.threshold, w.message);
+}
+
 void Guards::warn(std::uint64_t iteration, const std::string& quantity, double value, double threshold,
                   const std::string& message) {
   nlohmann::json& list = (*results_)["warnings"];

@@ -45,6 +45,9 @@ class Guards {
   // The end of a dilatometry stage: its regression windows against the range it ran through,
   // and its relaxation.
   void dilatometry_end(const dem::Engine& engine, const dem::DilatometryStage& d, const dem::DilatometryResult& r);
+  // The end of stage k, where its results are read: dem::stage_end_warnings() (quasi-staticity,
+  // and for a tensile test, given, its moduli and Poisson ratios).
+  void stage_end(const dem::Engine& engine, const dem::TensileResult* tensile = nullptr);
 
  private:
   void warn(std::uint64_t iteration, const std::string& quantity, double value, double threshold,
