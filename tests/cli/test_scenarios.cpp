@@ -18,7 +18,10 @@ json run_scenario(const std::string& name, const std::string& args) {
   REQUIRE(r.exit_code == 0);
   const std::string header = slurp(dir / "res" / "timeseries.csv").substr(0, 400);
   CHECK_THAT(header, Contains("T [K]") && Contains("sigma_xx [Pa]") && Contains("eps_xx [1]"));
-  return json::parse(slurp(dir / "res" / "summary.json"));
+  const json summary = json::parse(slurp(dir / "res" / "summary.json"));
+  // No physics guard doubts a bundled scenario (docs/reliability.md, "Physics guards").
+  CHECK(summary["warnings"] == json::array());
+  return summary;
 }
 
 const std::string kValidation = THERMODEM_SOURCE_DIR "/scenarios/validation/";
