@@ -114,6 +114,7 @@ class Engine {
 
   std::uint64_t iteration() const { return iteration_; }
   double time_step() const { return settings_.integrator.time_step_s; }
+  double local_damping() const { return settings_.integrator.local_damping; }
   const CriticalTimeStep& critical() const { return critical_; }
   // The threads the next iteration runs on: the fixed count, or with threads 0 the size the
   // team's TeamSizer chose (it changes no result).
