@@ -94,6 +94,7 @@ endforeach()
 # (checkpoints/) <- the scenario setup (libdem/setup/) <- the driver (tools/) and the FMU
 # (fmi_wrapper/fmu/); the FMU importer (fmi_wrapper/master/) stands apart (ARCHITECTURE.md).
 add_subdirectory(libdem)
+add_subdirectory(libdem/static)
 add_subdirectory(checkpoints)
 add_subdirectory(libdem/setup)
 add_subdirectory(fmi_wrapper)

@@ -23,7 +23,7 @@ endif()
 add_executable(thermodem_tests main.cpp ${TEST_SOURCES})
 target_include_directories(thermodem_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(nlohmann_json 3 REQUIRED)
-target_link_libraries(thermodem_tests PRIVATE dem dem_scenario dem_checkpoints Catch2::Catch2 nlohmann_json::nlohmann_json)
+target_link_libraries(thermodem_tests PRIVATE dem_static dem dem_scenario dem_checkpoints Catch2::Catch2 nlohmann_json::nlohmann_json)
 if(THERMODEM_TEST_SCOPE STREQUAL "all")
   # The FMI tests load the built archives through the master library (unzip + dlopen); the guard
   # tests edit serialized FMU states with its codec (thermodem_fmu_state).

@@ -15,7 +15,7 @@ if(NOT THERMODEM_FMU)  # `thermodem cosim` drives FMUs through the importer (fmi
 endif()
 add_library(thermodem_cli STATIC ${CLI_SOURCES})
 target_include_directories(thermodem_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(thermodem_cli PUBLIC dem_setup dem dem_scenario dem_checkpoints CLI11::CLI11
+target_link_libraries(thermodem_cli PUBLIC dem_setup dem_static dem dem_scenario dem_checkpoints CLI11::CLI11
                       nlohmann_json::nlohmann_json)
 if(THERMODEM_FMU)
   target_link_libraries(thermodem_cli PUBLIC fmi_master)

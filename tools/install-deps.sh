@@ -8,11 +8,13 @@
 # libFuzzer runtimes) and libomp-14-dev (LLVM's OpenMP, and Archer for ThreadSanitizer): the
 # sanitizer and fuzz builds (tools/sanitize.sh, tools/fuzz.sh). gcovr: tools/coverage.sh.
 # g++-aarch64-linux-gnu: the test that the engine compiles off x86-64 (tests/portable).
+# libsuitesparse-dev: CHOLMOD, the static solver's factorisation (libdem/static).
 # Usage: tools/install-deps.sh   (as root, or with sudo available)
 set -euo pipefail
 packages=(
   cmake g++ make pkg-config
   libeigen3-dev libcgal-dev libgmp-dev libmpfr-dev
+  libsuitesparse-dev
   libhdf5-dev hdf5-tools
   libboost-dev libboost-serialization-dev
   catch2 libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
