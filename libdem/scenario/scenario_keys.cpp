@@ -233,6 +233,12 @@ std::vector<ScenarioKey> build_table() {
              "the ramp's temperature step per iteration"),
       integer("stages[].dilatometry", "relax_iterations", 0, kNoMax, opt, text(dil.relax_iterations),
               "iterations at the final temperature after the ramp"),
+      choice("stages[].dilatometry", "solver", {std::begin(kStageSolverNames), std::end(kStageSolverNames)},
+             kStageSolverNames[static_cast<int>(dil.solver)],
+             "`explicit`: damped dynamics along the ramp; `static`: static equilibria (libdem/static, the zero-rate "
+             "limit) at the fits' ends and the ramp's end, the fits' strains between them linear in T, no relaxation; "
+             "a sample that can break is solved statically to just before its first break (the ramp's increment "
+             "before the predicted temperature) and explicitly from there"),
       base("stages[].dilatometry", "fits", KeyKind::list, opt, "none",
            "CTE regressions of the strain against T, each `{key, from_K, to_K}` (section "
            "`stages[].dilatometry.fits[]`), reported in the summary under `key`"),
@@ -254,6 +260,11 @@ std::vector<ScenarioKey> build_table() {
              "failure: sigma_xx falls below (1 - failure_drop) x its peak"),
       base("stages[].tensile", "stop_at_failure", KeyKind::flag, opt, text(ten.stop_at_failure, 'b'),
            "end the loading once failure is detected"),
+      choice("stages[].tensile", "solver", {std::begin(kStageSolverNames), std::end(kStageSolverNames)},
+             kStageSolverNames[static_cast<int>(ten.solver)],
+             "`explicit`: damped dynamics at the imposed rate; `static`: static equilibria (libdem/static, the "
+             "zero-rate limit) at four equal strain steps to `max_strain`, no hold; needs `frozen: true` or a sample "
+             "that cannot break"),
 
       integer("stages[].relax", "iterations", 1, kNoMax, req, "", "the iterations"),
 

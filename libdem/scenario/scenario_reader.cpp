@@ -320,6 +320,7 @@ std::vector<Stage> read_stages(const Context& ctx, const Field& f, double temper
       s.dT_per_iteration_K = m.number(m.required("dT_per_iteration_K"));
       if (auto x = m.optional("relax_iterations")) s.relax_iterations = read_count(m, *x);
       if (auto x = m.optional("fits")) s.fits = read_fits(ctx, *x);
+      if (auto x = m.optional("solver")) s.solver = static_cast<StageSolver>(m.choice(*x));  // kStageSolverNames
       temperature_K += s.delta_T_K;
       if (!(temperature_K > 0))
         fail(ctx, delta.node,
@@ -335,6 +336,7 @@ std::vector<Stage> read_stages(const Context& ctx, const Field& f, double temper
       if (auto x = m.optional("frozen")) s.frozen = m.flag(*x);
       if (auto x = m.optional("failure_drop")) s.failure_drop = m.number(*x);
       if (auto x = m.optional("stop_at_failure")) s.stop_at_failure = m.flag(*x);
+      if (auto x = m.optional("solver")) s.solver = static_cast<StageSolver>(m.choice(*x));  // kStageSolverNames
       stages.emplace_back(s);
     } else if (kind == "schedule") {
       ScheduleStage s = read_schedule(ctx, body, base_dir);

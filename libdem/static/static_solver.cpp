@@ -8,6 +8,9 @@
 #include <Eigen/Dense>
 #include <Eigen/IterativeLinearSolvers>
 #include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -20,8 +23,8 @@ using SpMat = Eigen::SparseMatrix<double>;
 
 // The factorisation or iteration behind solve().
 struct StaticSolver::Linear {
-  // CG to a relative residual of 1e-10: the Newton iterations correct the rest.
-  static constexpr double kCgTolerance = 1e-10;
+  // CG to a relative residual of 1e-4: the outer iterations correct the rest.
+  static constexpr double kCgTolerance = 1e-4;
   std::variant<std::monostate, Eigen::CholmodSupernodalLLT<SpMat, Eigen::Lower>,
                Eigen::CholmodSimplicialLLT<SpMat, Eigen::Lower>,
                Eigen::ConjugateGradient<SpMat, Eigen::Lower, Eigen::IncompleteCholesky<double, Eigen::Lower>>,
@@ -108,9 +111,20 @@ Eigen::Matrix<double, 6, 6> rigid_modes_at(const Vec3& x, const Vec3& centre, do
 
 }  // namespace
 
+LinearMethod default_linear_method() {
+  const char* name = std::getenv("THERMODEM_STATIC_SOLVER");
+  if (!name || !*name) return LinearMethod::cg_block_jacobi;
+  for (int m = 0; m < 4; ++m)
+    if (std::string(name) == kLinearMethodNames[m]) return static_cast<LinearMethod>(m);
+  throw std::invalid_argument(std::string("THERMODEM_STATIC_SOLVER=") + name +
+                              ": expected cholmod_supernodal, cholmod_simplicial, cg_incomplete_cholesky or "
+                              "cg_block_jacobi");
+}
+
 StaticSolver::StaticSolver(const Engine& engine, LinearMethod method, std::vector<std::uint8_t> held,
                            bool remove_rigid_modes)
     : method_(method), linear_(std::make_unique<Linear>()) {
+  const auto t0 = std::chrono::steady_clock::now();
   const ElementStore& el = engine.elements();
   const std::size_t n = el.size();
   if (held.empty()) {
@@ -205,6 +219,10 @@ StaticSolver::StaticSolver(const Engine& engine, LinearMethod method, std::vecto
       break;
     }
   }
+  if (std::getenv("THERMODEM_STATIC_DEBUG"))
+    std::fprintf(stderr, "static solver %s: %zu dofs, %ld non-zeros, set up in %.3f s, %zu bytes\n",
+                 kLinearMethodNames[static_cast<int>(method)], free_, static_cast<long>(K_.nonZeros()),
+                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), memory_bytes());
 }
 
 StaticSolver::~StaticSolver() = default;
@@ -247,8 +265,57 @@ Eigen::VectorXd residual(const Engine& engine, const StaticSolver& solver) {
 
 }  // namespace
 
+namespace {
+
+// Anderson acceleration (type II) of the fixed point u <- u + K0^-1 r(u), over the last kDepth
+// steps: on a linear problem it is GMRES on K0^-1 Kt. The plain iteration converges at the
+// rate by which K0 misses the tangent now (about 1/3 per step in a cooled two-phase sample:
+// K0 lacks the prestress's geometric stiffness in the thin beams' bending); accelerated, a few
+// steps take it to round-off. Dot products in one order: deterministic.
+class Anderson {
+ public:
+  static constexpr std::size_t kDepth = 8;
+  // The step to take from the preconditioned residual f = K0^-1 r at the current point.
+  Eigen::VectorXd step(const Eigen::VectorXd& f) {
+    if (have_last_) {
+      dF_.push_back(f - f_last_);
+      dX_.push_back(step_last_);
+      if (dF_.size() > kDepth) dF_.erase(dF_.begin()), dX_.erase(dX_.begin());
+    }
+    Eigen::VectorXd d = f;
+    const std::size_t m = dF_.size();
+    if (m > 0) {
+      Eigen::MatrixXd G(m, m);
+      Eigen::VectorXd b(m);
+      for (std::size_t i = 0; i < m; ++i) {
+        b[i] = dF_[i].dot(f);
+        for (std::size_t j = 0; j <= i; ++j) G(i, j) = G(j, i) = dF_[i].dot(dF_[j]);
+      }
+      G.diagonal() *= 1.0 + 1e-12;  // against exactly dependent columns
+      const Eigen::VectorXd gamma = G.ldlt().solve(b);
+      for (std::size_t i = 0; i < m; ++i) d -= gamma[i] * (dX_[i] + dF_[i]);
+    }
+    f_last_ = f;
+    step_last_ = d;
+    have_last_ = true;
+    return d;
+  }
+  void reset() {
+    dF_.clear();
+    dX_.clear();
+    have_last_ = false;
+  }
+
+ private:
+  std::vector<Eigen::VectorXd> dF_, dX_;
+  Eigen::VectorXd f_last_, step_last_;
+  bool have_last_ = false;
+};
+
+}  // namespace
+
 StaticReport StaticSolver::equilibrate(Engine& engine) const {
-  constexpr int kMaxIterations = 40;
+  constexpr int kMaxIterations = 60;
   ElementStore& el = engine.mutable_elements();
   const std::size_t n = el.size();
   for (int a = 0; a < 3; ++a) {
@@ -260,10 +327,11 @@ StaticReport StaticSolver::equilibrate(Engine& engine) const {
   Eigen::VectorXd r = residual(engine, *this);
   rep.residual_start = r.size() ? r.lpNorm<Eigen::Infinity>() : 0.0;
   double last = rep.residual_start;
+  Anderson anderson;
   // Until the residual is round-off: below 1e-14 of the start, or no longer halving once
-  // below 1e-9 of it (the floor of the force sums).
+  // below 1e-10 of it (the floor of the force sums).
   while (rep.iterations < kMaxIterations && last > 1e-14 * rep.residual_start) {
-    const Eigen::VectorXd du = solve(r);
+    const Eigen::VectorXd du = anderson.step(solve(r));
     for (std::size_t e = 0; e < n; ++e) {
       Vec3 u = el.position.get(e), th = Vec3::Zero();
       bool turned = false;
@@ -279,7 +347,9 @@ StaticReport StaticSolver::equilibrate(Engine& engine) const {
     r = residual(engine, *this);
     ++rep.iterations;
     const double now = r.lpNorm<Eigen::Infinity>();
-    const bool stalled = now > 0.5 * last && now < 1e-9 * rep.residual_start;
+    if (std::getenv("THERMODEM_STATIC_DEBUG")) std::fprintf(stderr, "newton %d: %.3e -> %.3e (|du| %.3e)\n", rep.iterations, last, now, du.lpNorm<Eigen::Infinity>());
+    const bool stalled = now > 0.5 * last && now < 1e-10 * rep.residual_start;
+    if (now > 10 * last) anderson.reset();
     last = now;
     if (stalled) break;
   }

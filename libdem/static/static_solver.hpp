@@ -13,7 +13,8 @@
 // explicit sample keeps them: pinned at one element during the iterations, then the motion
 // since bonding is freed of its rigid part (mass- and inertia-weighted least squares).
 // Deterministic: one assembly order (bond order), a sequential factorisation, one iteration
-// rule; the bond pass has the same bits on any thread count.
+// rule; the bond pass has the same bits on any thread count. THERMODEM_STATIC_DEBUG set: each
+// solver's set-up and each iteration's residual go to stderr.
 #pragma once
 
 #include "thermodem/engine/engine.hpp"
@@ -32,6 +33,11 @@ enum class LinearMethod : std::uint8_t { cholmod_supernodal = 0, cholmod_simplic
                                          cg_block_jacobi = 3 };
 inline constexpr const char* kLinearMethodNames[] = {"cholmod_supernodal", "cholmod_simplicial",
                                                      "cg_incomplete_cholesky", "cg_block_jacobi"};
+
+// The runners' method: THERMODEM_STATIC_SOLVER (a name above) when set, else cg_block_jacobi
+// (the fastest measured: BENCHMARKS.md, "The static solver"). Throws std::invalid_argument
+// for another name.
+LinearMethod default_linear_method();
 
 // Per element, the degrees of freedom a solve holds: bits 0-2 translation x, y, z (DofMask),
 // bits 3-5 rotation about x, y, z.

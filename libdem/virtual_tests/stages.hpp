@@ -9,6 +9,13 @@
 
 namespace dem {
 
+// How a dilatometry or tensile stage is solved: explicit damped dynamics (the paper's), or
+// static equilibrium (libdem/static: the zero-rate limit of an elastic stage, one solve per
+// point; a breakable cooling is solved statically up to just before its first break and
+// explicitly from there).
+enum class StageSolver : std::uint8_t { explicit_dynamics = 0, static_equilibrium = 1 };
+inline constexpr const char* kStageSolverNames[] = {"explicit", "static"};  // by value, as in scenarios
+
 // A linear regression of the thermal strain against temperature over [from_K, to_K] (in
 // either order), reported under `key` in the summary (section 7: damaged and undamaged CTE).
 struct AlphaFit {
@@ -24,6 +31,7 @@ struct DilatometryStage {
   double dT_per_iteration_K = 0.05;
   std::size_t relax_iterations = 0;
   std::vector<AlphaFit> fits;
+  StageSolver solver = StageSolver::explicit_dynamics;
 };
 
 // Virtual tensile test (eq. 25-33): opposite imposed x-displacements of S_x+ and S_x-.
@@ -34,6 +42,7 @@ struct TensileStage {
   bool frozen = false;         // no bond breaks during the test (non-destructive, sigma_f = inf)
   double failure_drop = 0.2;   // failure: sigma_xx falls below (1 - failure_drop) of its peak
   bool stop_at_failure = true; // end the loading once failure is detected
+  StageSolver solver = StageSolver::explicit_dynamics;
 };
 
 // A thermal schedule run through the Stepper (DESIGN §2): piecewise-linear T(t) [K] against

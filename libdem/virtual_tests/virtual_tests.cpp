@@ -37,7 +37,8 @@ double blocked_thermal_force(const Engine& engine, double dT) {
   return b.size() ? s / static_cast<double>(b.size()) : 0.0;
 }
 
-// The common start of a stage: where it starts from.
+}  // namespace
+
 StageState start_of(const Engine& engine, StageKind kind) {
   StageState s;
   s.kind = kind;
@@ -48,7 +49,6 @@ StageState start_of(const Engine& engine, StageKind kind) {
   return s;
 }
 
-// A state to continue from: of this kind, else std::invalid_argument.
 const StageState& continued(const StageState& from, StageKind kind) {
   if (from.kind != kind)
     throw std::invalid_argument(std::string("stage state of a ") + stage_kind_name(from.kind) + " stage, not of a " +
@@ -56,20 +56,33 @@ const StageState& continued(const StageState& from, StageKind kind) {
   return from;
 }
 
-}  // namespace
-
 // ---- dilatometry ----
+
+std::uint64_t ramp_increments(const DilatometryStage& stage, double T0) {
+  // The first k whose increment ends the ramp (core/temperature_ramp.hpp; within kRampSnap of
+  // a whole number of increments that number, else one more).
+  const double n = std::fabs(stage.delta_T_K) / stage.dT_per_iteration_K;
+  std::uint64_t k = n > 1 ? static_cast<std::uint64_t>(std::ceil(n)) - 1 : 1;
+  while (!ramp_increment(T0, T0 + stage.delta_T_K, stage.dT_per_iteration_K, k).last) ++k;
+  return k;
+}
+
+double ramp_temperature(const DilatometryStage& stage, double T0, std::uint64_t k) {
+  return ramp_increment(T0, T0 + stage.delta_T_K, stage.dT_per_iteration_K, k).T_K;
+}
+
+void add_fit_samples(const DilatometryStage& stage, StageState& s, double T, const Vec3& eps) {
+  for (std::size_t f = 0; f < s.fits.size(); ++f) {
+    const AlphaFit& range = stage.fits[f];
+    if (T >= std::min(range.from_K, range.to_K) && T <= std::max(range.from_K, range.to_K)) s.fits[f].add(T, eps);
+  }
+}
 
 DilatometryRun::DilatometryRun(Engine& engine, const DilatometryStage& stage, const StageState* from)
     : engine_(engine), stage_(stage) {
   if (stage.delta_T_K == 0 || !(stage.dT_per_iteration_K > 0))
     throw std::invalid_argument("dilatometry: delta_T_K must be non-zero and dT_per_iteration_K > 0");
-  // The ramp's increments: the first k whose increment ends it (core/temperature_ramp.hpp;
-  // within kRampSnap of a whole number of increments that number, else one more).
-  const double T0 = from ? from->T_start_K : engine.temperature();
-  const double n = std::fabs(stage.delta_T_K) / stage.dT_per_iteration_K;
-  ramp_ = n > 1 ? static_cast<std::uint64_t>(std::ceil(n)) - 1 : 1;
-  while (!ramp_increment(T0, T0 + stage.delta_T_K, stage.dT_per_iteration_K, ramp_).last) ++ramp_;
+  ramp_ = ramp_increments(stage, from ? from->T_start_K : engine.temperature());
   if (from) {
     s_ = continued(*from, StageKind::dilatometry);
     if (s_.fits.size() != stage.fits.size())
@@ -95,41 +108,37 @@ const char* DilatometryRun::step() {
   }
   const std::uint64_t k = s_.step + 1;
   // The Stepper's ramp (core/temperature_ramp.hpp): the same temperatures however it is cut.
-  engine_.set_temperature(
-      ramp_increment(s_.T_start_K, s_.T_start_K + stage_.delta_T_K, stage_.dT_per_iteration_K, k).T_K);
+  engine_.set_temperature(ramp_temperature(stage_, s_.T_start_K, k));
   engine_.iterate();
   if (s_.first_break_T_K == 0 && engine_.broken_bonds() > s_.broken_start) s_.first_break_T_K = engine_.temperature();
-  if (!s_.fits.empty()) {
-    const double T = engine_.temperature();
-    const Vec3 eps = (probe_box(engine_).length - s_.length_start).cwiseQuotient(s_.length_start);
-    for (std::size_t f = 0; f < s_.fits.size(); ++f) {
-      const AlphaFit& range = stage_.fits[f];
-      if (T >= std::min(range.from_K, range.to_K) && T <= std::max(range.from_K, range.to_K)) s_.fits[f].add(T, eps);
-    }
-  }
+  if (!s_.fits.empty())
+    add_fit_samples(stage_, s_, engine_.temperature(),
+                    (probe_box(engine_).length - s_.length_start).cwiseQuotient(s_.length_start));
   ++s_.step;
   return "dilatometry";
 }
 
-DilatometryResult DilatometryRun::result() const {
+DilatometryResult DilatometryRun::result() const { return dilatometry_result(engine_, stage_, s_); }
+
+DilatometryResult dilatometry_result(const Engine& engine, const DilatometryStage& stage, const StageState& s) {
   DilatometryResult r;
-  r.T_start_K = s_.T_start_K;
-  r.T_end_K = s_.T_start_K + stage_.delta_T_K;
-  r.length_start = s_.length_start;
-  r.broken_start = s_.broken_start;
-  r.first_break_T_K = s_.first_break_T_K;
-  r.length_end = probe_box(engine_).length;
+  r.T_start_K = s.T_start_K;
+  r.T_end_K = s.T_start_K + stage.delta_T_K;
+  r.length_start = s.length_start;
+  r.broken_start = s.broken_start;
+  r.first_break_T_K = s.first_break_T_K;
+  r.length_end = probe_box(engine).length;
   const double dT = r.T_end_K - r.T_start_K;
   r.alpha_M = (r.length_end - r.length_start).cwiseQuotient(r.length_start) / dT;
-  const double scale = blocked_thermal_force(engine_, engine_.temperature() - engine_.reference_temperature());
-  r.residual_force_ratio = scale > 0 ? max_element_force(engine_) / scale : 0.0;
-  r.iterations = engine_.iteration() - s_.first_iteration;
-  r.broken_end = engine_.broken_bonds();
-  r.hydrostatic_matrix_Pa = mean_hydrostatic_stress(engine_, Phase::matrix);
-  r.hydrostatic_inclusion_Pa = mean_hydrostatic_stress(engine_, Phase::inclusion);
-  r.hydrostatic_inclusion_core_Pa = mean_core_hydrostatic_stress(engine_, Phase::inclusion);
-  for (std::size_t f = 0; f < s_.fits.size(); ++f)
-    r.fits.push_back({stage_.fits[f], s_.fits[f].slope(), s_.fits[f].n});
+  const double scale = blocked_thermal_force(engine, engine.temperature() - engine.reference_temperature());
+  r.residual_force_ratio = scale > 0 ? max_element_force(engine) / scale : 0.0;
+  r.iterations = engine.iteration() - s.first_iteration;
+  r.broken_end = engine.broken_bonds();
+  r.hydrostatic_matrix_Pa = mean_hydrostatic_stress(engine, Phase::matrix);
+  r.hydrostatic_inclusion_Pa = mean_hydrostatic_stress(engine, Phase::inclusion);
+  r.hydrostatic_inclusion_core_Pa = mean_core_hydrostatic_stress(engine, Phase::inclusion);
+  for (std::size_t f = 0; f < s.fits.size(); ++f)
+    r.fits.push_back({stage.fits[f], s.fits[f].slope(), s.fits[f].n});
   return r;
 }
 
@@ -212,17 +221,21 @@ void TensileRun::end_loading() {
 
 TensileResult TensileRun::finish() {
   if (!done_) throw std::logic_error("TensileRun::finish before the test is done");
-  const BoxProbe p = probe_box(engine_);
-  const Vec3 eps = strain_from(p, s_.length_start);
-  engine_.release_constraints();
-  engine_.set_breaking(s_.breaking_before);
+  return tensile_result(engine_, s_);
+}
+
+TensileResult tensile_result(Engine& engine, const StageState& s) {
+  const BoxProbe p = probe_box(engine);
+  const Vec3 eps = strain_from(p, s.length_start);
+  engine.release_constraints();
+  engine.set_breaking(s.breaking_before);
   TensileResult r;
-  r.failed = s_.failed;
-  r.sigma_f_M_Pa = s_.sigma_f_M_Pa;
-  r.strain_at_peak = s_.strain_at_peak;
+  r.failed = s.failed;
+  r.sigma_f_M_Pa = s.sigma_f_M_Pa;
+  r.strain_at_peak = s.strain_at_peak;
   // Moduli from the elastic part: the end of loading, or the peak for a failed sample.
-  const Vec3 e = r.failed ? s_.eps_peak : eps;
-  const double sigma = r.failed ? s_.peak_Pa : p.stress.x();
+  const Vec3 e = r.failed ? s.eps_peak : eps;
+  const double sigma = r.failed ? s.peak_Pa : p.stress.x();
   r.strain_xx = eps.x();
   r.strain_yy = eps.y();
   r.strain_zz = eps.z();
@@ -231,9 +244,9 @@ TensileResult TensileRun::finish() {
   r.nu_My = -e.y() / e.x();
   r.nu_Mz = -e.z() / e.x();
   r.nu_M = 0.5 * (r.nu_My + r.nu_Mz);
-  r.E_M_fit_Pa = s_.fits[0].slope().x();
-  r.iterations = engine_.iteration() - s_.first_iteration;
-  r.broken_bonds = engine_.broken_bonds() - s_.broken_start;
+  r.E_M_fit_Pa = s.fits[0].slope().x();
+  r.iterations = engine.iteration() - s.first_iteration;
+  r.broken_bonds = engine.broken_bonds() - s.broken_start;
   return r;
 }
 

@@ -18,6 +18,11 @@ namespace dem {
 // Called after every iteration of a stage with the stage name, so a driver can sample.
 using StageObserver = std::function<void(const char* stage)>;
 
+// A stage's start on `engine` (its iteration, temperature, box lengths, broken bonds).
+StageState start_of(const Engine& engine, StageKind kind);
+// A state to continue from: of this kind, else std::invalid_argument.
+const StageState& continued(const StageState& from, StageKind kind);
+
 struct AlphaFitResult {
   AlphaFit fit;
   Vec3 alpha_M;            // slope of (L - L_start) / L_start against T [1/K]
@@ -37,6 +42,13 @@ struct DilatometryResult {
   double hydrostatic_inclusion_core_Pa = 0;      // over inclusion elements with no interface bond
   std::vector<AlphaFitResult> fits;
 };
+
+// The ramp of a dilatometry from T0 (core/temperature_ramp.hpp, the Stepper's): its number of
+// increments, and the temperature after increment k (1 <= k <= that number).
+std::uint64_t ramp_increments(const DilatometryStage& stage, double T0);
+double ramp_temperature(const DilatometryStage& stage, double T0, std::uint64_t k);
+// Adds (T, eps) to each of the stage's fits whose window holds T.
+void add_fit_samples(const DilatometryStage& stage, StageState& s, double T, const Vec3& eps);
 
 // Ramps the temperature by stage.delta_T_K, one dT_per_iteration_K per iteration, relaxes,
 // and measures alpha_M = dL / (dT L_start) along x, y, z.
@@ -62,6 +74,9 @@ class DilatometryRun {
   StageState s_;
 };
 DilatometryResult run_dilatometry(Engine& engine, const DilatometryStage& stage, const StageObserver& observe = {});
+// A dilatometry's results from the engine now and the stage's state (the explicit and the
+// static runner's).
+DilatometryResult dilatometry_result(const Engine& engine, const DilatometryStage& stage, const StageState& s);
 
 struct TensileResult {
   double strain_xx = 0, strain_yy = 0, strain_zz = 0;  // eq. (30), relative to the stage start
@@ -105,6 +120,9 @@ class TensileRun {
   StageState s_;
 };
 TensileResult run_tensile(Engine& engine, const TensileStage& stage, const StageObserver& observe = {});
+// The end of a tensile test whose loading is over (the explicit and the static runner's):
+// frees the faces, restores the breaking flag, returns the results.
+TensileResult tensile_result(Engine& engine, const StageState& s);
 
 // Free relaxation for a number of iterations.
 class RelaxRun {

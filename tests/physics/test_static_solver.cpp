@@ -202,7 +202,7 @@ TEST_CASE("every linear method reaches the same equilibrium of a tensile test", 
     return engine.state().elements;
   };
   const ElementStore ref = pulled(LinearMethod::cholmod_supernodal, 1);
-  // Bit for bit on two threads; the other methods to the residual's round-off.
+  // Bit for bit on two threads; the other methods to their residuals.
   const ElementStore two = pulled(LinearMethod::cholmod_supernodal, 2);
   CHECK(std::memcmp(ref.position.x.data(), two.position.x.data(), ref.position.x.size() * sizeof(double)) == 0);
   CHECK(std::memcmp(ref.orientation.w.data(), two.orientation.w.data(), ref.orientation.w.size() * sizeof(double)) == 0);
@@ -212,6 +212,9 @@ TEST_CASE("every linear method reaches the same equilibrium of a tensile test", 
     double worst = 0;
     for (std::size_t e = 0; e < ref.size(); ++e)
       worst = std::max(worst, (other.position.get(e) - ref.position.get(e)).norm());
-    CHECK(worst < 1e-9 * 1e-8);  // of the imposed displacement
+    INFO("method " << kLinearMethodNames[static_cast<int>(m)] << ": " << worst << " m");
+    // Residuals of 1e-11 of the start times K0's condition number (below 1e5 here): 1e-6 of the
+    // imposed displacement.
+    CHECK(worst < 1e-6 * 1e-8);
   }
 }

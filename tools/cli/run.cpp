@@ -14,6 +14,7 @@
 #include "thermodem/checkpoints/sample_file.hpp"
 #include "thermodem/probes/probes.hpp"
 #include "thermodem/setup/scenario_setup.hpp"
+#include "thermodem/static/static_stages.hpp"
 #include "thermodem/stepper/stepper.hpp"
 #include "thermodem/virtual_tests/virtual_tests.hpp"
 
@@ -114,6 +115,7 @@ struct Run {
   HistoryLog& history;
   Progress& progress;
   Guards& guards;
+  double static_first_break_K = 0;  // the running stage's static first-break prediction (timings.json)
 };
 
 // Writes a run's checkpoints and prunes the numbered ones to the newest K.
@@ -230,8 +232,9 @@ class Checkpointer {
 
 // The time-series row and the progress line after an iteration of a virtual-test stage whose
 // fraction done is now `fraction`.
-void observe(Run& run, const dem::Engine& engine, const char* part, double fraction) {
-  run.ts.observe(engine, part);
+void observe(Run& run, const dem::Engine& engine, const char* part, double fraction, bool static_step = false) {
+  if (static_step) run.ts.write(engine, part);  // a static equilibrium: a row each
+  else run.ts.observe(engine, part);
   const dem::BoxProbe& p = run.ts.last_probe();
   char status[160];
   std::snprintf(status, sizeof status, "eps_xx = %.3e  sigma_xx = %.3e Pa", run.ts.stage_strain().x(), p.stress.x());
@@ -304,12 +307,14 @@ json schedule_json(const dem::ScheduleResult& r) {
 
 // A virtual-test runner R (dilatometry, tensile, relax) to its end: a row and a checkpoint
 // when due after every iteration.
+// A step that left the iteration count (a static runner's equilibrium) writes a row.
 template <class R>
 void run_steps(Run& run, Checkpointer& ck, std::size_t k, dem::Engine& engine, R& runner) {
   while (!runner.done()) {
+    const std::uint64_t before = engine.iteration();
     const char* part = runner.step();
     run.guards.after_iteration(engine);
-    observe(run, engine, part, runner.fraction());
+    observe(run, engine, part, runner.fraction(), engine.iteration() == before);
     ck.after_step(k, engine, nullptr, runner.state(), runner.done());
   }
 }
@@ -334,18 +339,37 @@ json run_stage(Run& run, Checkpointer& ck, std::size_t k, std::unique_ptr<dem::E
     run.ts.begin_stage(*engine, name);
   }
   json j;
-  if (const auto* d = std::get_if<dem::DilatometryStage>(&stage)) {
-    dem::DilatometryRun r(*engine, *d, resume);
+  const auto dilatometry = [&](auto& r, const dem::DilatometryStage& d) {
     run_steps(run, ck, k, *engine, r);
     run.guards.check(*engine);
     const dem::DilatometryResult result = r.result();
-    run.guards.dilatometry_end(*engine, *d, result);
-    j = dilatometry_json(result);
-  } else if (const auto* t = std::get_if<dem::TensileStage>(&stage)) {
-    dem::TensileRun r(*engine, *t, resume);
+    run.guards.dilatometry_end(*engine, d, result);
+    return dilatometry_json(result);
+  };
+  const auto tensile = [&](auto& r, const dem::TensileStage& t) {
     run_steps(run, ck, k, *engine, r);
     run.guards.check(*engine);
-    j = tensile_json(r.finish(), *t);
+    return tensile_json(r.finish(), t);
+  };
+  if (const auto* d = std::get_if<dem::DilatometryStage>(&stage)) {
+    if (d->solver == dem::StageSolver::static_equilibrium) {
+      dem::StaticDilatometryRun r(*engine, *d, resume);
+      j = dilatometry(r, *d);
+      j["solver"] = "static";
+      if (r.first_break_prediction() > 0) run.static_first_break_K = r.first_break_prediction();
+    } else {
+      dem::DilatometryRun r(*engine, *d, resume);
+      j = dilatometry(r, *d);
+    }
+  } else if (const auto* t = std::get_if<dem::TensileStage>(&stage)) {
+    if (t->solver == dem::StageSolver::static_equilibrium) {
+      dem::StaticTensileRun r(*engine, *t, resume);
+      j = tensile(r, *t);
+      j["solver"] = "static";
+    } else {
+      dem::TensileRun r(*engine, *t, resume);
+      j = tensile(r, *t);
+    }
   } else if (const auto* rs = std::get_if<dem::RelaxStage>(&stage)) {
     dem::RelaxRun r(*engine, *rs, resume);
     run_steps(run, ck, k, *engine, r);
@@ -494,6 +518,10 @@ json run_from(const dem::Scenario& sc, RunOptions opt, Start start, Clock::time_
     const auto [written, write_s] = ck.take_counts();
     run.timing_stages.push_back({{"stage", k}, {"type", r["type"]}, {"wall_s", seconds_since(stage_wall0)},
                                  {"checkpoints", written}, {"checkpoint_write_s", write_s}});
+    if (run.static_first_break_K > 0) {  // not in summary.json: a resume past the prefix has none
+      run.timing_stages.back()["first_break_T_K_static"] = run.static_first_break_K;
+      run.static_first_break_K = 0;
+    }
     if (!opt.quiet) print_stage_result(r, run.timing_stages.back());
   }
   snapshots.maybe_write(*engine, true);  // the final state
