@@ -263,7 +263,7 @@ std::vector<ScenarioKey> build_table() {
       choice("stages[].tensile", "solver", {std::begin(kStageSolverNames), std::end(kStageSolverNames)},
              kStageSolverNames[static_cast<int>(ten.solver)],
              "`explicit`: damped dynamics at the imposed rate; `static`: static equilibria (libdem/static, the "
-             "zero-rate limit) at four equal strain steps to `max_strain`, no hold; needs `frozen: true` or a sample "
+             "zero-rate limit) at two equal strain steps to `max_strain`, no hold; needs `frozen: true` or a sample "
              "that cannot break"),
 
       integer("stages[].relax", "iterations", 1, kNoMax, req, "", "the iterations"),

@@ -329,7 +329,7 @@ StaticReport StaticSolver::equilibrate(Engine& engine) const {
   double last = rep.residual_start;
   Anderson anderson;
   // Until the residual is round-off: below 1e-14 of the start, or no longer halving once
-  // below 1e-10 of it (the floor of the force sums).
+  // below 1e-6 of it (the floor of the force sums; a start near equilibrium has it higher).
   while (rep.iterations < kMaxIterations && last > 1e-14 * rep.residual_start) {
     const Eigen::VectorXd du = anderson.step(solve(r));
     for (std::size_t e = 0; e < n; ++e) {
@@ -348,7 +348,7 @@ StaticReport StaticSolver::equilibrate(Engine& engine) const {
     ++rep.iterations;
     const double now = r.lpNorm<Eigen::Infinity>();
     if (std::getenv("THERMODEM_STATIC_DEBUG")) std::fprintf(stderr, "newton %d: %.3e -> %.3e (|du| %.3e)\n", rep.iterations, last, now, du.lpNorm<Eigen::Infinity>());
-    const bool stalled = now > 0.5 * last && now < 1e-10 * rep.residual_start;
+    const bool stalled = now > 0.5 * last && now < 1e-6 * rep.residual_start;
     if (now > 10 * last) anderson.reset();
     last = now;
     if (stalled) break;

@@ -38,6 +38,18 @@ double threshold_ratio(const Engine& engine) {
   return worst;
 }
 
+// The first guess of an equilibrium at a temperature offset `ratio` times the present one:
+// the motion since bonding scaled by it (the thermal response is linear in T - T0).
+void predict(Engine& engine, double ratio) {
+  ElementStore& el = engine.mutable_elements();
+  for (std::size_t e = 0; e < el.size(); ++e) {
+    const Vec3 x0 = el.reference_position.get(e);
+    el.position.set(e, x0 + ratio * (el.position.get(e) - x0));
+    const Eigen::AngleAxisd turn(el.orientation.get(e));
+    el.orientation.set(e, Quat(Eigen::AngleAxisd(ratio * turn.angle(), turn.axis())));
+  }
+}
+
 }  // namespace
 
 // ---- dilatometry ----
@@ -67,7 +79,8 @@ StaticDilatometryRun::StaticDilatometryRun(Engine& engine, const DilatometryStag
     const double T_end = s_.T_start_K + stage.delta_T_K;
     const double a = std::clamp(lo, std::min(s_.T_start_K, T_end), std::max(s_.T_start_K, T_end));
     const double b = std::clamp(hi, std::min(s_.T_start_K, T_end), std::max(s_.T_start_K, T_end));
-    for (const double T : {a, b}) points_.push_back(increment_near(stage, s_.T_start_K, T, ramp_));
+    for (const double T : {a, b})  // the stage's start is no point to solve: its strain is 0
+      if (T != s_.T_start_K) points_.push_back(increment_near(stage, s_.T_start_K, T, ramp_));
   }
   points_.push_back(ramp_);
   std::sort(points_.begin(), points_.end());
@@ -95,6 +108,8 @@ void StaticDilatometryRun::solve_at(std::uint64_t k) {
   const double T_before = s_.step == 0 ? s_.T_start_K : engine_.temperature();
   const Vec3 eps_before = s_.step == 0 ? Vec3::Zero() : strain_now(engine_, s_);  // 0 at the start by definition
   const double T_k = ramp_temperature(stage_, s_.T_start_K, k);
+  const double offset = T_before - engine_.reference_temperature();
+  if (s_.step > 0 && offset != 0) predict(engine_, (T_k - engine_.reference_temperature()) / offset);
   engine_.set_temperature(T_k);
   report_ = solver_->equilibrate(engine_);
   const Vec3 eps_k = strain_now(engine_, s_);

@@ -53,11 +53,11 @@ class StaticDilatometryRun {
   StaticReport report_;
 };
 
-// A frozen tensile test (or one of a sample that cannot break) solved at four equal strain
+// A frozen tensile test (or one of a sample that cannot break) solved at two equal strain
 // steps to max_strain: the x faces' x positions moved and held, the rest in equilibrium.
 class StaticTensileRun {
  public:
-  static constexpr int kPoints = 4;
+  static constexpr int kPoints = 2;
   // Throws std::invalid_argument when the test could break bonds.
   StaticTensileRun(Engine& engine, const TensileStage& stage, const StageState* from = nullptr,
                    LinearMethod method = default_linear_method());
