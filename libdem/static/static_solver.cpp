@@ -176,6 +176,16 @@ StaticSolver::StaticSolver(const Engine& engine, LinearMethod method, std::vecto
     for (int d = 0; d < 6; ++d)
       if (!(held[e] & (1 << d))) index_[6 * e + d] = static_cast<std::int64_t>(free_++);
   K_ = assemble(engine, index_, free_);
+  factorise();
+  if (std::getenv("THERMODEM_STATIC_DEBUG"))
+    std::fprintf(stderr, "static solver %s: %zu dofs, %ld non-zeros, set up in %.3f s, %zu bytes\n",
+                 kLinearMethodNames[static_cast<int>(method)], free_, static_cast<long>(K_.nonZeros()),
+                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), memory_bytes());
+}
+
+void StaticSolver::factorise() {
+  const std::size_t n = index_.size() / 6;
+  const LinearMethod method = method_;
   auto check = [](Eigen::ComputationInfo info, const char* what) {
     if (info != Eigen::Success)
       throw std::runtime_error(std::string("static solver: ") + what +
@@ -219,10 +229,6 @@ StaticSolver::StaticSolver(const Engine& engine, LinearMethod method, std::vecto
       break;
     }
   }
-  if (std::getenv("THERMODEM_STATIC_DEBUG"))
-    std::fprintf(stderr, "static solver %s: %zu dofs, %ld non-zeros, set up in %.3f s, %zu bytes\n",
-                 kLinearMethodNames[static_cast<int>(method)], free_, static_cast<long>(K_.nonZeros()),
-                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), memory_bytes());
 }
 
 StaticSolver::~StaticSolver() = default;

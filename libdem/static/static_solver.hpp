@@ -80,6 +80,7 @@ class StaticSolver {
 
  private:
   struct Linear;
+  void factorise();  // of K_ by method_ (CHOLMOD), or the preconditioner's set-up (CG)
   void remove_rigid_motion(Engine& engine) const;
   LinearMethod method_;
   std::vector<std::uint8_t> held_;   // as given (without the pins)
