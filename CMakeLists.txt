@@ -95,6 +95,7 @@ endforeach()
 # (setup/) <- the FMUs and the FMU importer (fmi_wrapper/) <- the driver and the Python module
 # (tools/).
 add_subdirectory(libdem)
+add_subdirectory(libdem/static)
 add_subdirectory(checkpoints)
 add_subdirectory(setup)
 add_subdirectory(fmi_wrapper)

@@ -34,6 +34,7 @@ ENGINE_LAYERS = [
     ["probes"],
     ["stepper"],
     ["virtual_tests"],
+    ["static"],
     ["scenario"],
 ]
 # The folders whose sources are read (tests/ and examples/ may include any layer).

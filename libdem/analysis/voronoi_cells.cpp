@@ -11,7 +11,7 @@
 // the centres alone.
 #include "thermodem/analysis/voronoi_cells.hpp"
 
-#include "thermodem/builder/cell_grid.hpp"
+#include "thermodem/core/cell_grid.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,7 @@
 // add_inclusions (paper section 6) and the exact clipped-sphere volume. See inclusions.hpp.
 #include "thermodem/builder/inclusions.hpp"
 
-#include "thermodem/builder/cell_grid.hpp"
+#include "thermodem/core/cell_grid.hpp"
 #include "thermodem/core/types.hpp"
 
 #include <algorithm>

@@ -2,7 +2,7 @@
 // Internally everything is normalised by the nominal mean radius (r_mean = 1).
 #include "thermodem/builder/packing.hpp"
 
-#include "thermodem/builder/cell_grid.hpp"
+#include "thermodem/core/cell_grid.hpp"
 #include "thermodem/builder/relaxation.hpp"
 #include "thermodem/builder/space_filling_curve.hpp"
 #include "thermodem/core/types.hpp"

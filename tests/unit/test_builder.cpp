@@ -2,7 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include "thermodem/analysis/fabric.hpp"
-#include "thermodem/builder/cell_grid.hpp"
+#include "thermodem/core/cell_grid.hpp"
 #include "thermodem/builder/delaunay_bonds.hpp"
 #include "thermodem/builder/packing.hpp"
 #include "thermodem/builder/relaxation.hpp"

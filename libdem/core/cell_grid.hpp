@@ -1,4 +1,4 @@
-// Uniform cell grids over a box for neighbour searches in the sample builder: a static
+// Uniform cell grids over a box for neighbour searches (the sample builder, the Voronoi cells): a static
 // counting-sort cell list and a linked-cell grid that accepts insertions one at a time.
 // Neighbour cells are always visited in the same order, so searches are deterministic.
 #pragma once
