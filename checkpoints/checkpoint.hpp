@@ -15,7 +15,7 @@
 
 namespace dem {
 
-inline constexpr std::uint32_t kCheckpointFormatVersion = 3;
+inline constexpr std::uint32_t kCheckpointFormatVersion = 4;
 
 // A checkpoint that cannot be read: missing, not HDF5, truncated, corrupted, incomplete, or
 // of another format version. The message names the file (or "buffer") and what is wrong.

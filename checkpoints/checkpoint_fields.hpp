@@ -179,6 +179,8 @@ void visit_stepper(V& v, C& s) {
   v.scalar("relax_eps_tolerance", s.settings.relax_eps_tolerance, nullptr);
   v.scalar("relax_max_iterations", s.settings.relax_max_iterations, nullptr);
   small_integer(v, "boundary", s.settings.boundary, 2);
+  v.scalar("ramp_control_kinetic_ratio", s.settings.ramp_control.kinetic_ratio, nullptr);
+  v.scalar("ramp_control_min_fraction", s.settings.ramp_control.min_fraction, nullptr);
   v.scalar("master_time_s", s.master_time_s, "s");
   v.scalar("input_T_K", s.input_T_K, "K");
   v.array("input_eps", s.input_eps, 3, nullptr);
@@ -195,6 +197,7 @@ void visit_stepper(V& v, C& s) {
     const std::int32_t d = s.ramp_direction;
     v.scalar("ramp_direction", d, nullptr);
   }
+  v.scalar("ramp_energy_J", s.ramp_energy_J, "J");
 
   // The history itself is not here (its cost would grow with the run): its digest is.
   v.scalar("history_records", s.history.records, nullptr);
@@ -222,6 +225,13 @@ void visit_stage(V& v, C& s) {
   member_column(v, "fit_sxy_y", f, [](auto& r) -> auto& { return r.sxy.data()[1]; }, nullptr, F);
   member_column(v, "fit_sxy_z", f, [](auto& r) -> auto& { return r.sxy.data()[2]; }, nullptr, F);
   v.scalar("first_break_T_K", s.first_break_T_K, "K");
+  v.scalar("ramp_end_step", s.ramp_end_step, nullptr);
+  v.scalar("ramp_grid", s.ramp_grid, nullptr);
+  v.scalar("ramp_energy_J", s.ramp_energy_J, "J");
+  v.scalar("slow_steps", s.slow_steps, nullptr);
+  v.scalar("kinetic_ratio_peak", s.kinetic_ratio_peak, nullptr);
+  v.scalar("kinetic_ratio_sum", s.kinetic_ratio_sum, nullptr);
+  v.scalar("kinetic_ratio_n", s.kinetic_ratio_n, nullptr);
   small_integer(v, "holding", s.holding, 2);
   v.scalar("hold_step", s.hold_step, nullptr);
   small_integer(v, "breaking_before", s.breaking_before, 2);

@@ -2,6 +2,8 @@
 // so that a ramp cut into master steps of any size lands on the direct ramp's temperatures.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 
 namespace dem {
@@ -28,6 +30,41 @@ inline RampIncrement ramp_increment(double anchor_K, double target_K, double dT_
   const double beyond = direction * (T - target_K);  // > 0: past the target
   if (beyond > kRampSnap * dT_K) return {target_K, true, false};
   return {T, beyond >= -kRampSnap * dT_K, true};
+}
+
+// ---- rate control (issue 32) ----
+// A controlled ramp adapts its increment to the kinetic energy K of the sample against the
+// elastic energy U its bonds store: the largest increment while no bond has broken (an
+// undamaged state does not depend on the rate: issue 17's halved rates moved it by < 0.25 %)
+// or K <= kinetic_ratio U, slower when cracking turns stored energy into motion, down to
+// min_fraction of the largest. The increment depends on the state only (broken bonds, K, U),
+// so a resumed ramp takes the same increments.
+struct RampControl {
+  double kinetic_ratio = 0;     // the K/U above which the ramp slows; 0: off (fixed increments)
+  double min_fraction = 0.0625; // the slowest increment over the largest, in (0, 1]
+  bool on() const { return kinetic_ratio > 0; }
+};
+
+// U is evaluated (a pass over the bonds) every this many iterations of the engine, and at a
+// ramp's start; K (a pass over the elements) every iteration.
+inline constexpr std::uint64_t kRampEnergyEvery = 20;
+
+// The increment of a controlled ramp: dT_max while K <= r U (r = kinetic_ratio), else
+// dT_max sqrt(r U / K), at least min_fraction dT_max. In a steady ramp K grows as the rate
+// squared, so the square root brings K / U back to r in one step of the rate.
+inline double controlled_increment(double dT_max_K, const RampControl& c, double kinetic_J, double elastic_J) {
+  if (!(kinetic_J > c.kinetic_ratio * elastic_J)) return dT_max_K;
+  return dT_max_K * std::max(std::sqrt(c.kinetic_ratio * elastic_J / kinetic_J), c.min_fraction);
+}
+
+// One increment of dT_K > 0 from T_K toward target_K (!= T_K): T_K +- dT_K, or the target
+// itself (last) when that reaches it, passes it or lands within kRampSnap dT_K of it. The
+// temperatures accumulate, so a controlled ramp is not on the fixed ramp's grid.
+inline RampIncrement ramp_step(double T_K, double target_K, double dT_K) {
+  const double direction = target_K > T_K ? 1.0 : -1.0;
+  const double next = T_K + direction * dT_K;
+  if (direction * (next - target_K) >= -kRampSnap * dT_K) return {target_K, true, false};
+  return {next, false, true};
 }
 
 }  // namespace dem

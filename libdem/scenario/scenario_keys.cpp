@@ -233,6 +233,9 @@ std::vector<ScenarioKey> build_table() {
              "the ramp's temperature step per iteration"),
       integer("stages[].dilatometry", "relax_iterations", 0, kNoMax, opt, text(dil.relax_iterations),
               "iterations at the final temperature after the ramp"),
+      base("stages[].dilatometry", "rate_control", KeyKind::map, opt, "off (every increment dT_per_iteration_K)",
+           "increments of at most `dT_per_iteration_K` adapted to the kinetic against the elastic energy (section "
+           "`rate_control`); the fits then take one point per `dT_per_iteration_K` of the ramp"),
       base("stages[].dilatometry", "fits", KeyKind::list, opt, "none",
            "CTE regressions of the strain against T, each `{key, from_K, to_K}` (section "
            "`stages[].dilatometry.fits[]`), reported in the summary under `key`"),
@@ -273,6 +276,16 @@ std::vector<ScenarioKey> build_table() {
       stepper_setting_key(stepper_setting_specs()[1]),
       stepper_setting_key(stepper_setting_specs()[2]),
       stepper_setting_key(stepper_setting_specs()[3]),
+      base("stages[].schedule", "rate_control", KeyKind::map, opt, "off (every increment max_dT_per_iteration_K)",
+           "ramp increments of at most `max_dT_per_iteration_K` adapted to the kinetic against the elastic energy "
+           "(section `rate_control`)"),
+
+      number("rate_control", "kinetic_ratio", "1", gt(0), req, "",
+             "the kinetic over the elastic energy of the bonds (K / U) above which the ramp slows, once a bond has "
+             "broken (in the stage; a schedule: in the sample): increment sqrt(kinetic_ratio U / K) of the largest, "
+             "at least `min_fraction` of it; U evaluated every 20 iterations, K every iteration"),
+      number("rate_control", "min_fraction", "1", in(0, true, 1, false), opt, text(RampControl{}.min_fraction),
+             "the slowest increment over the largest"),
 
       base("(schedule file)", "schedule", KeyKind::map, req, "",
            "a thermal schedule for `thermodem branch`: the keys of `stages[].schedule`"),

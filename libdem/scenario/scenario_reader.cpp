@@ -147,6 +147,15 @@ IsotropicPhase read_phase(const Context& ctx, const Field& f) {
   return p;
 }
 
+// A ramp's rate control (section rate_control, core/temperature_ramp.hpp).
+RampControl read_ramp_control(const Context& ctx, const Field& f) {
+  const Map m(ctx, f, "rate_control", false);
+  RampControl c;
+  c.kinetic_ratio = m.number(m.required("kinetic_ratio"));
+  if (auto x = m.optional("min_fraction")) c.min_fraction = m.number(*x);
+  return c;
+}
+
 // The CTE regressions of a dilatometry stage: a list of {key, from_K, to_K}.
 std::vector<AlphaFit> read_fits(const Context& ctx, const Field& f) {
   if (!f.node.IsSequence()) fail(ctx, f.node, f.path + " must be a list of {key, from_K, to_K}, got " + describe(f.node));
@@ -288,6 +297,7 @@ ScheduleStage read_schedule(const Context& ctx, const Field& body, const fs::pat
   if (auto x = m.optional("relax_sigma_tolerance_Pa")) st.relax_sigma_tolerance_Pa = m.number(*x);
   if (auto x = m.optional("relax_eps_tolerance")) st.relax_eps_tolerance = m.number(*x);
   if (auto x = m.optional("relax_max_iterations")) st.relax_max_iterations = read_count(m, *x);
+  if (auto x = m.optional("rate_control")) st.ramp_control = read_ramp_control(ctx, *x);
   return s;
 }
 
@@ -320,6 +330,7 @@ std::vector<Stage> read_stages(const Context& ctx, const Field& f, double temper
       s.dT_per_iteration_K = m.number(m.required("dT_per_iteration_K"));
       if (auto x = m.optional("relax_iterations")) s.relax_iterations = read_count(m, *x);
       if (auto x = m.optional("fits")) s.fits = read_fits(ctx, *x);
+      if (auto x = m.optional("rate_control")) s.control = read_ramp_control(ctx, *x);
       temperature_K += s.delta_T_K;
       if (!(temperature_K > 0))
         fail(ctx, delta.node,
@@ -507,6 +518,12 @@ std::string scenario_with_schedule(const std::string& yaml_text, const ScheduleS
   body["relax_sigma_tolerance_Pa"] = shortest_text(st.relax_sigma_tolerance_Pa);
   body["relax_eps_tolerance"] = shortest_text(st.relax_eps_tolerance);
   body["relax_max_iterations"] = std::to_string(st.relax_max_iterations);
+  if (st.ramp_control.on()) {
+    YAML::Node control(YAML::NodeType::Map);
+    control["kinetic_ratio"] = shortest_text(st.ramp_control.kinetic_ratio);
+    control["min_fraction"] = shortest_text(st.ramp_control.min_fraction);
+    body["rate_control"] = control;
+  }
   YAML::Node stage(YAML::NodeType::Map);
   stage["schedule"] = body;
   YAML::Node stages(YAML::NodeType::Sequence);

@@ -2,6 +2,7 @@
 
 #include "thermodem/core/temperature_ramp.hpp"
 #include "thermodem/probes/probes.hpp"
+#include "thermodem/stepper/ramp_control.hpp"
 #include "thermodem/stepper/stepper_settings.hpp"
 
 #include <algorithm>
@@ -65,6 +66,16 @@ void validate(const StepperSettings& s) {
       throw std::invalid_argument(std::string("stepper: ") + spec.key + " " + why);
   if (static_cast<unsigned>(s.relaxation) >= kRelaxationCount)
     throw std::invalid_argument("stepper: unknown relaxation mode");
+  const RampControl& c = s.ramp_control;
+  if (!(c.kinetic_ratio >= 0) || !std::isfinite(c.kinetic_ratio))
+    throw std::invalid_argument("stepper: rate_control.kinetic_ratio must be finite and >= 0 (0: off), got " +
+                                std::to_string(c.kinetic_ratio));
+  if (!(c.min_fraction > 0 && c.min_fraction <= 1))
+    throw std::invalid_argument("stepper: rate_control.min_fraction must be in (0, 1], got " +
+                                std::to_string(c.min_fraction));
+  if (c.on() && s.boundary != Boundary::free)
+    throw std::invalid_argument("stepper: rate control needs the free boundary (an imposed strain moves the faces "
+                                "over the ramp's iterations, which a controlled ramp does not know in advance)");
 }
 
 Stepper::Stepper(Engine engine, const StepperSettings& settings) : engine_(std::move(engine)) {
@@ -105,6 +116,7 @@ std::uint64_t Stepper::ramp(double target_K) {
     impose_boundary(0);
     return 0;
   }
+  if (s.settings.ramp_control.on()) return controlled_ramp(target_K);
   const std::int8_t direction = target_K > T ? 1 : -1;
   if (direction != s.ramp_direction) {
     s.ramp_anchor_K = T;
@@ -123,6 +135,27 @@ std::uint64_t Stepper::ramp(double target_K) {
     engine_.iterate();
     if (step.whole) s.ramp_increments = k;
     if (step.last) break;
+  }
+  return n;
+}
+
+// A controlled ramp (StepperSettings::ramp_control) from the sample's temperature toward
+// target_K, each increment the largest while no bond of the sample is broken, then the one
+// K / U asks for (core/temperature_ramp.hpp); returns its iterations.
+// It has no anchor: the next ramp, of either kind, starts from the sample's temperature.
+std::uint64_t Stepper::controlled_ramp(double target_K) {
+  const StepperSettings& st = state_.settings;
+  state_.ramp_direction = 0;
+  std::uint64_t n = 0;
+  for (bool last = false; !last; ++n) {
+    const double elastic = refreshed_elastic_energy(engine_, state_.ramp_energy_J);
+    const double dT = engine_.broken_bonds() == 0
+                          ? st.max_dT_per_iteration_K
+                          : controlled_increment(st.max_dT_per_iteration_K, st.ramp_control, engine_.kinetic_energy(), elastic);
+    const RampIncrement step = ramp_step(engine_.temperature(), target_K, dT);
+    engine_.set_temperature(step.T_K);
+    engine_.iterate();
+    last = step.last;
   }
   return n;
 }

@@ -35,6 +35,7 @@ class Stepper {
  private:
   void impose_boundary(std::uint64_t ramp_iterations);
   std::uint64_t ramp(double target_K);  // returns the ramp iterations
+  std::uint64_t controlled_ramp(double target_K);
   void relax();
 
   Engine engine_;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "thermodem/core/fnv1a.hpp"
+#include "thermodem/core/temperature_ramp.hpp"
 #include "thermodem/core/types.hpp"
 
 #include <cstdint>
@@ -50,6 +51,10 @@ struct StepperSettings {
   double relax_eps_tolerance = 1e-9;           // per iteration, on each of eps_xx, _yy, _zz
   std::uint64_t relax_max_iterations = 5000;   // cap on relaxation iterations per advance()
   Boundary boundary = Boundary::free;
+  // The ramp's increment adapted to the kinetic against the elastic energy
+  // (core/temperature_ramp.hpp; off by default); with it a ramp moves in increments of at most
+  // max_dT_per_iteration_K, off the fixed ramp's grid. Only with Boundary::free.
+  RampControl ramp_control;
 };
 // Throws std::invalid_argument naming the setting for a value out of range.
 void validate(const StepperSettings& s);
@@ -98,6 +103,9 @@ struct StepperState {
   double ramp_anchor_K = 0;
   std::uint64_t ramp_increments = 0;
   std::int8_t ramp_direction = 0;
+  // A controlled ramp's elastic energy U as last evaluated [J] (< 0: not yet), every
+  // kRampEnergyEvery iterations of the engine.
+  double ramp_energy_J = -1;
   HistoryDigest history;
 };
 

@@ -49,6 +49,14 @@ struct StageState {
 
   // dilatometry
   double first_break_T_K = 0;  // temperature of the stage's first break; 0: none yet
+  // dilatometry with rate control (DilatometryStage::control)
+  std::uint64_t ramp_end_step = 0;  // the step that ended the ramp; 0: the ramp runs
+  std::uint64_t ramp_grid = 0;      // multiples of dT_per_iteration_K passed (one fit point each)
+  double ramp_energy_J = -1;        // the elastic energy U as last evaluated [J]; < 0: not yet
+  std::uint64_t slow_steps = 0;     // ramp iterations below dT_per_iteration_K
+  // K / U before each ramp iteration after the first break: the largest, the sum and the count.
+  double kinetic_ratio_peak = 0, kinetic_ratio_sum = 0;
+  std::uint64_t kinetic_ratio_n = 0;
 
   // tensile
   bool holding = false;          // the loading is over, the hold runs

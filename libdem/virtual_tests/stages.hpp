@@ -24,6 +24,11 @@ struct DilatometryStage {
   double dT_per_iteration_K = 0.05;
   std::size_t relax_iterations = 0;
   std::vector<AlphaFit> fits;
+  // Off by default: every increment dT_per_iteration_K. On: increments of at most
+  // dT_per_iteration_K adapted to K / U (core/temperature_ramp.hpp); the fits then take one
+  // point per dT_per_iteration_K of the ramp (the first iteration past each multiple), as
+  // many as the fixed ramp's.
+  RampControl control;
 };
 
 // Virtual tensile test (eq. 25-33): opposite imposed x-displacements of S_x+ and S_x-.

@@ -2,6 +2,7 @@
 
 #include "thermodem/bonds/bond_loop.hpp"
 #include "thermodem/core/temperature_ramp.hpp"
+#include "thermodem/stepper/ramp_control.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -64,6 +65,8 @@ DilatometryRun::DilatometryRun(Engine& engine, const DilatometryStage& stage, co
     : engine_(engine), stage_(stage) {
   if (stage.delta_T_K == 0 || !(stage.dT_per_iteration_K > 0))
     throw std::invalid_argument("dilatometry: delta_T_K must be non-zero and dT_per_iteration_K > 0");
+  if (stage.control.on() && !(stage.control.min_fraction > 0 && stage.control.min_fraction <= 1))
+    throw std::invalid_argument("dilatometry: rate_control.min_fraction must be in (0, 1]");
   // The ramp's increments: the first k whose increment ends it (core/temperature_ramp.hpp;
   // within kRampSnap of a whole number of increments that number, else one more).
   const double T0 = from ? from->T_start_K : engine.temperature();
@@ -81,13 +84,24 @@ DilatometryRun::DilatometryRun(Engine& engine, const DilatometryStage& stage, co
   }
 }
 
-bool DilatometryRun::done() const { return s_.step >= ramp_ + stage_.relax_iterations; }
+bool DilatometryRun::done() const {
+  if (stage_.control.on()) return s_.ramp_end_step > 0 && s_.step >= s_.ramp_end_step + stage_.relax_iterations;
+  return s_.step >= ramp_ + stage_.relax_iterations;
+}
 
+// A controlled ramp's part: the temperature change done over the whole (ramp_ is then the
+// fixed ramp's iteration count, the estimate of its own).
 double DilatometryRun::fraction() const {
-  return static_cast<double>(s_.step) / static_cast<double>(ramp_ + stage_.relax_iterations);
+  const double total = static_cast<double>(ramp_ + stage_.relax_iterations);
+  if (!stage_.control.on()) return static_cast<double>(s_.step) / total;
+  if (s_.ramp_end_step > 0)
+    return std::min(static_cast<double>(ramp_ + (s_.step - s_.ramp_end_step)) / total, 1.0);
+  const double ramped = std::fabs(engine_.temperature() - s_.T_start_K) / std::fabs(stage_.delta_T_K);
+  return ramped * static_cast<double>(ramp_) / total;
 }
 
 const char* DilatometryRun::step() {
+  if (stage_.control.on()) return controlled_step();
   if (s_.step >= ramp_) {  // the relaxation after the ramp
     engine_.iterate();
     ++s_.step;
@@ -98,8 +112,49 @@ const char* DilatometryRun::step() {
   engine_.set_temperature(
       ramp_increment(s_.T_start_K, s_.T_start_K + stage_.delta_T_K, stage_.dT_per_iteration_K, k).T_K);
   engine_.iterate();
+  record(true);
+  ++s_.step;
+  return "dilatometry";
+}
+
+// A ramp iteration at the increment the state asks for (core/temperature_ramp.hpp: the
+// largest until the stage's first break, then the one K / U asks for), then the record:
+// a fit point at the first iteration past each multiple of dT_per_iteration_K from T_start
+// (and at the last), so the fits weigh the temperatures as the fixed ramp's do.
+const char* DilatometryRun::controlled_step() {
+  if (s_.ramp_end_step > 0) {
+    engine_.iterate();
+    ++s_.step;
+    return "dilatometry_relax";
+  }
+  const double dT_max = stage_.dT_per_iteration_K;
+  const double kinetic = engine_.kinetic_energy();
+  const double elastic = refreshed_elastic_energy(engine_, s_.ramp_energy_J);
+  const bool cracked = engine_.broken_bonds() > s_.broken_start;
+  const double dT = cracked ? controlled_increment(dT_max, stage_.control, kinetic, elastic) : dT_max;
+  if (s_.first_break_T_K != 0) {  // K / U while the sample cracks
+    const double ratio = elastic > 0 ? kinetic / elastic : 0.0;
+    s_.kinetic_ratio_peak = std::max(s_.kinetic_ratio_peak, ratio);
+    s_.kinetic_ratio_sum += ratio;
+    ++s_.kinetic_ratio_n;
+  }
+  if (dT < dT_max) ++s_.slow_steps;
+  const RampIncrement inc = ramp_step(engine_.temperature(), s_.T_start_K + stage_.delta_T_K, dT);
+  engine_.set_temperature(inc.T_K);
+  engine_.iterate();
+  const double passed = std::fabs(inc.T_K - s_.T_start_K) / dT_max;
+  const auto grid = static_cast<std::uint64_t>(std::floor(passed + kRampSnap));
+  record(grid > s_.ramp_grid || inc.last);
+  s_.ramp_grid = std::max(s_.ramp_grid, grid);
+  ++s_.step;
+  if (inc.last) s_.ramp_end_step = s_.step;
+  return "dilatometry";
+}
+
+// After a ramp iteration: the first break's temperature and, when `fit_point`, the fits' point.
+void DilatometryRun::record(bool fit_point) {
   if (s_.first_break_T_K == 0 && engine_.broken_bonds() > s_.broken_start) s_.first_break_T_K = engine_.temperature();
-  if (!s_.fits.empty()) {
+  if (fit_point && !s_.fits.empty()) {
     const double T = engine_.temperature();
     const Vec3 eps = (probe_box(engine_).length - s_.length_start).cwiseQuotient(s_.length_start);
     for (std::size_t f = 0; f < s_.fits.size(); ++f) {
@@ -107,8 +162,6 @@ const char* DilatometryRun::step() {
       if (T >= std::min(range.from_K, range.to_K) && T <= std::max(range.from_K, range.to_K)) s_.fits[f].add(T, eps);
     }
   }
-  ++s_.step;
-  return "dilatometry";
 }
 
 DilatometryResult DilatometryRun::result() const {
@@ -130,6 +183,10 @@ DilatometryResult DilatometryRun::result() const {
   r.hydrostatic_inclusion_core_Pa = mean_core_hydrostatic_stress(engine_, Phase::inclusion);
   for (std::size_t f = 0; f < s_.fits.size(); ++f)
     r.fits.push_back({stage_.fits[f], s_.fits[f].slope(), s_.fits[f].n});
+  r.ramp_iterations = stage_.control.on() ? s_.ramp_end_step : ramp_;
+  r.slow_iterations = s_.slow_steps;
+  r.kinetic_ratio_peak = s_.kinetic_ratio_peak;
+  r.kinetic_ratio_mean = s_.kinetic_ratio_n ? s_.kinetic_ratio_sum / static_cast<double>(s_.kinetic_ratio_n) : 0.0;
   return r;
 }
 

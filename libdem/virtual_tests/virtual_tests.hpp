@@ -36,10 +36,15 @@ struct DilatometryResult {
   double hydrostatic_inclusion_Pa = 0;
   double hydrostatic_inclusion_core_Pa = 0;      // over inclusion elements with no interface bond
   std::vector<AlphaFitResult> fits;
+  // The ramp's iterations; with rate control also those below the largest increment and K / U
+  // over the ramp iterations after the first break (largest and mean; 0 without a break).
+  std::size_t ramp_iterations = 0, slow_iterations = 0;
+  double kinetic_ratio_peak = 0, kinetic_ratio_mean = 0;
 };
 
-// Ramps the temperature by stage.delta_T_K, one dT_per_iteration_K per iteration, relaxes,
-// and measures alpha_M = dL / (dT L_start) along x, y, z.
+// Ramps the temperature by stage.delta_T_K, one dT_per_iteration_K per iteration (or, with
+// stage.control, increments of at most that adapted to K / U), relaxes, and measures
+// alpha_M = dL / (dT L_start) along x, y, z.
 class DilatometryRun {
  public:
   // A new stage on `engine` (its state now is the start), or one continued from `from` (a
@@ -56,6 +61,8 @@ class DilatometryRun {
   DilatometryResult result() const;
 
  private:
+  const char* controlled_step();
+  void record(bool fit_point);
   Engine& engine_;
   const DilatometryStage& stage_;
   std::uint64_t ramp_ = 0;

@@ -100,6 +100,9 @@ StepperState make_stepper() {
   s.ramp_anchor_K = 700.0 / 3.0 + 400;
   s.ramp_increments = 4321;
   s.ramp_direction = -1;
+  s.ramp_energy_J = 1e-7 / 3;
+  s.settings.ramp_control.kinetic_ratio = 1e-4 / 3;
+  s.settings.ramp_control.min_fraction = 1.0 / 3;
   s.settings.boundary = Boundary::imposed_strain;
   s.master_time_s = 0.3;
   s.input_T_K = 351.0 / 7.0 + 300;
@@ -141,6 +144,13 @@ StageState make_stage() {
     s.fits.push_back(f);
   }
   s.first_break_T_K = 611.25;
+  s.ramp_end_step = 1200;
+  s.ramp_grid = 1199;
+  s.ramp_energy_J = 2e-7 / 3;
+  s.slow_steps = 77;
+  s.kinetic_ratio_peak = 1e-3 / 7;
+  s.kinetic_ratio_sum = 1e-2 / 9;
+  s.kinetic_ratio_n = 500;
   s.holding = true;
   s.hold_step = 5;
   s.breaking_before = false;
@@ -246,6 +256,9 @@ void check_same(const Checkpoint& a, const Checkpoint& b) {
   CHECK_SAME(stepper.ramp_anchor_K);
   CHECK(a.stepper.ramp_increments == b.stepper.ramp_increments);
   CHECK(a.stepper.ramp_direction == b.stepper.ramp_direction);
+  CHECK_SAME(stepper.ramp_energy_J);
+  CHECK_SAME(stepper.settings.ramp_control.kinetic_ratio);
+  CHECK_SAME(stepper.settings.ramp_control.min_fraction);
   CHECK(a.stepper.settings.relax_max_iterations == b.stepper.settings.relax_max_iterations);
   CHECK(a.stepper.settings.boundary == b.stepper.settings.boundary);
   CHECK_SAME(stepper.master_time_s);
@@ -267,6 +280,13 @@ void check_same(const Checkpoint& a, const Checkpoint& b) {
     CHECK((p.n == q.n && same(p.sx, q.sx) && same(p.sxx, q.sxx) && same(p.sy, q.sy) && same(p.sxy, q.sxy)));
   }
   CHECK_SAME(stage.first_break_T_K);
+  CHECK(a.stage.ramp_end_step == b.stage.ramp_end_step);
+  CHECK(a.stage.ramp_grid == b.stage.ramp_grid);
+  CHECK_SAME(stage.ramp_energy_J);
+  CHECK(a.stage.slow_steps == b.stage.slow_steps);
+  CHECK_SAME(stage.kinetic_ratio_peak);
+  CHECK_SAME(stage.kinetic_ratio_sum);
+  CHECK(a.stage.kinetic_ratio_n == b.stage.kinetic_ratio_n);
   CHECK(a.stage.holding == b.stage.holding);
   CHECK(a.stage.hold_step == b.stage.hold_step);
   CHECK(a.stage.breaking_before == b.stage.breaking_before);
@@ -564,10 +584,10 @@ TEST_CASE("unreadable checkpoint files raise CheckpointError naming the fault", 
     detail::CheckpointDefects d;
     d.format_version = kCheckpointFormatVersion + 1;
     detail::write_checkpoint_for_test(c, bad, d);
-    CHECK_THROWS_WITH(read_checkpoint(bad), Contains("bad.h5") && Contains("version 4") && Contains("reads version 3"));
-    d.format_version = 2;  // with the whole history in every file
+    CHECK_THROWS_WITH(read_checkpoint(bad), Contains("bad.h5") && Contains("version 5") && Contains("reads version 4"));
+    d.format_version = 3;  // without the controlled ramp's state
     detail::write_checkpoint_for_test(c, bad, d);
-    CHECK_THROWS_WITH(read_checkpoint(bad), Contains("version 2") && Contains("reads version 3"));
+    CHECK_THROWS_WITH(read_checkpoint(bad), Contains("version 3") && Contains("reads version 4"));
   }
   SECTION("format") {
     detail::CheckpointDefects d;
@@ -624,8 +644,8 @@ TEST_CASE("damaged checkpoint state buffers raise CheckpointError", "[checkpoint
     CHECK_THROWS_WITH(deserialize_checkpoint(b.data(), 3), Contains("not a thermodem state"));
   }
   SECTION("version") {
-    b[8] = std::byte{2};  // a version-2 buffer (the whole history in it)
-    CHECK_THROWS_WITH(read(), Contains("version 2") && Contains("reads version 3"));
+    b[8] = std::byte{3};  // a version-3 buffer (without the controlled ramp's state)
+    CHECK_THROWS_WITH(read(), Contains("version 3") && Contains("reads version 4"));
   }
   SECTION("truncated") {
     b.resize(b.size() / 2);
@@ -664,7 +684,9 @@ TEST_CASE("damaged checkpoint state buffers raise CheckpointError", "[checkpoint
     CHECK_THROWS_WITH(read(), Contains("buffer: /bonds/i announces 1152921504606846976 items") &&
                                   Contains("bytes left of the state can hold"));
     // The fuzzer's own inputs, their length and checksum made right as the target does: a
-    // vector's count, the archive signature's length, the materials' names' count.
+    // vector's count, the archive signature's length, the materials' names' count (each fails
+    // in /elements, /bonds or /materials, before any field a later format version added). They
+    // were found at format version 3: the version is this build's, so they reach the archive.
     const std::pair<const char*, const char*> found_inputs[] = {
         {"huge-vector-count.bin", "announces"},
         {"huge-string-length.bin", "does not start with Boost's signature"},
@@ -676,6 +698,8 @@ TEST_CASE("damaged checkpoint state buffers raise CheckpointError", "[checkpoint
       REQUIRE(found.size() > 28);
       b.resize(found.size());
       std::memcpy(b.data(), found.data(), found.size());
+      const std::uint32_t version = kCheckpointFormatVersion;
+      std::memcpy(&b[8], &version, 4);
       rechecksum();
       CHECK_THROWS_WITH(read(), Contains("buffer: ") && Contains(why));
     }

@@ -145,6 +145,43 @@ TEST_CASE("a dilatometry continued from its state mid-ramp and mid-relaxation en
   }
 }
 
+TEST_CASE("a rate-controlled dilatometry continued mid-ramp, mid-burst and mid-relaxation ends with the same bits",
+          "[stage]") {
+  DilatometryStage d = cooling();
+  d.control = {1e-3, 1.0 / 8};  // slows through the cracking (tests/stepper/test_rate_control.cpp)
+  Engine ref = make_engine(3e7);
+  DilatometryRun whole(ref, d);
+  std::uint64_t first_slow = 0;  // the first step the controller slowed
+  while (!whole.done()) {
+    whole.step();
+    if (first_slow == 0 && whole.state().slow_steps > 0) first_slow = whole.state().step;
+  }
+  const DilatometryResult a = whole.result();
+  REQUIRE(a.broken_end > 0);
+  REQUIRE(a.slow_iterations > 0);
+  REQUIRE(a.ramp_iterations > 400);  // the fixed ramp's 400 increments, slowed
+  // Before any slowing, just after the controller first slowed (U cached between evaluations,
+  // not on a multiple of kRampEnergyEvery), and in the relaxation.
+  for (const std::uint64_t split : {std::uint64_t{7}, first_slow + 3, a.ramp_iterations + 25}) {
+    for (const bool file : {false, true}) {
+      INFO("split after step " << split << (file ? ", HDF5 file" : ", state buffer"));
+      Engine e = make_engine(3e7);
+      DilatometryRun first(e, d);
+      while (first.state().step < split) first.step();
+      auto [resumed, state] = through_checkpoint(e, first.state(), file, file ? 2 : 1);
+      DilatometryRun second(resumed, d, &state);
+      while (!second.done()) second.step();
+      const DilatometryResult b = second.result();
+      check_same(a, b);
+      CHECK(b.ramp_iterations == a.ramp_iterations);
+      CHECK(b.slow_iterations == a.slow_iterations);
+      CHECK(same(b.kinetic_ratio_peak, a.kinetic_ratio_peak));
+      CHECK(same(b.kinetic_ratio_mean, a.kinetic_ratio_mean));
+      CHECK(bytes_of(resumed) == bytes_of(ref));
+    }
+  }
+}
+
 TEST_CASE("a destructive tensile test continued before the peak, after the drop and in the hold ends with the same bits",
           "[stage]") {
   const TensileStage t = pulling();
@@ -224,6 +261,28 @@ TEST_CASE("a relaxation and a schedule continued from their state end with the s
   CHECK((same(z.T_min_K, a.T_min_K) && same(z.T_max_K, a.T_max_K) && same(z.master_time_s, a.master_time_s)));
   CHECK(continued.state().history.checksum == whole.state().history.checksum);
   CHECK(bytes_of(continued.engine()) == bytes_of(whole.engine()));
+
+  // The same schedule with a controlled ramp, continued mid-way through the stepper's state.
+  ss.ramp_control = {1e-3, 1.0 / 8};
+  ss.max_dT_per_iteration_K = 1.0;
+  Stepper whole_c(make_engine(3e7), ss);
+  ScheduleRun all_c(whole_c, sch);
+  while (!all_c.done()) all_c.step();
+  Stepper part_c(make_engine(3e7), ss);
+  ScheduleRun r_c(part_c, sch);
+  for (int k = 0; k < 3; ++k) r_c.step();
+  Checkpoint cc;
+  cc.engine = part_c.engine().state();
+  cc.stepper = part_c.state();
+  cc.stage = r_c.state();
+  const std::vector<std::byte> bc = serialize_checkpoint(cc);
+  const Checkpoint back_c = deserialize_checkpoint(bc.data(), bc.size());
+  CHECK(back_c.stepper.ramp_energy_J >= 0);  // evaluated before the cut: resumed from the state
+  Stepper continued_c(Engine(back_c.engine, 2), back_c.stepper);
+  ScheduleRun rest_c(continued_c, sch, &back_c.stage);
+  while (!rest_c.done()) rest_c.step();
+  CHECK(continued_c.state().history.checksum == whole_c.state().history.checksum);
+  CHECK(bytes_of(continued_c.engine()) == bytes_of(whole_c.engine()));
 }
 
 TEST_CASE("a runner refuses another stage kind's state", "[stage]") {

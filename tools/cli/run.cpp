@@ -258,7 +258,7 @@ double later_iterations(const dem::Scenario& sc, std::size_t k, const dem::Engin
   return n;
 }
 
-json dilatometry_json(const dem::DilatometryResult& r) {
+json dilatometry_json(const dem::DilatometryResult& r, const dem::DilatometryStage& d) {
   json j = {{"type", "dilatometry"},   {"T_start_K", r.T_start_K},
             {"T_end_K", r.T_end_K},    {"alpha_M_per_K", vec3_json(r.alpha_M)},
             {"L_start_m", vec3_json(r.length_start)}, {"L_end_m", vec3_json(r.length_end)},
@@ -272,6 +272,11 @@ json dilatometry_json(const dem::DilatometryResult& r) {
     fits.push_back({{"key", f.fit.key}, {"from_K", f.fit.from_K}, {"to_K", f.fit.to_K},
                     {"alpha_M_per_K", vec3_json(f.alpha_M)}, {"points", f.points}});
   j["fits"] = fits;
+  if (d.control.on())
+    j["rate_control"] = {{"ramp_iterations", r.ramp_iterations},
+                         {"slow_iterations", r.slow_iterations},
+                         {"kinetic_ratio_peak", r.kinetic_ratio_peak},
+                         {"kinetic_ratio_mean", r.kinetic_ratio_mean}};
   return j;
 }
 
@@ -340,7 +345,7 @@ json run_stage(Run& run, Checkpointer& ck, std::size_t k, std::unique_ptr<dem::E
     run.guards.check(*engine);
     const dem::DilatometryResult result = r.result();
     run.guards.dilatometry_end(*engine, *d, result);
-    j = dilatometry_json(result);
+    j = dilatometry_json(result, *d);
   } else if (const auto* t = std::get_if<dem::TensileStage>(&stage)) {
     dem::TensileRun r(*engine, *t, resume);
     run_steps(run, ck, k, *engine, r);
