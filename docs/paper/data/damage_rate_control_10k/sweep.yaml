@@ -12,7 +12,8 @@ set:
   sample.inclusions.volume_fraction: 0.30
   materials.interface_bonds: series
   seed: 1
-vary:   # rate_control=v1: kinetic_ratio 1e-3; v2: 3e-4
+vary:   # rate_control=v1: kinetic_ratio 1e-3; v2: 3e-4; v3: 1e-4
   stages[0].dilatometry.rate_control:
     - {kinetic_ratio: 1.0e-3, min_fraction: 0.0625}
     - {kinetic_ratio: 3.0e-4, min_fraction: 0.0625}
+    - {kinetic_ratio: 1.0e-4, min_fraction: 0.0625}
