@@ -16,6 +16,8 @@
 namespace dem {
 
 inline constexpr std::uint32_t kCheckpointFormatVersion = 4;
+// The oldest format a checkpoint file may have and still read (checkpoint_fields.hpp, holds_fields_of).
+inline constexpr std::uint32_t kOldestReadableCheckpointVersion = 3;
 
 // A checkpoint that cannot be read: missing, not HDF5, truncated, corrupted, incomplete, or
 // of another format version. The message names the file (or "buffer") and what is wrong.

@@ -170,6 +170,19 @@ void visit_failure(V& v, C& s) {
   member_column(v, "hydrostatic_Pa", log, [](auto& r) -> auto& { return r.hydrostatic_Pa; }, "Pa", B);
 }
 
+// Whether the data being visited holds the fields that checkpoint format `version` added:
+// always when writing and for a buffer (which holds this build's format only); for a file read
+// by the HDF5 reader, when the file's format is `version` or later (format 3 files lack the
+// rate controller's fields, which then keep their defaults: controller off, nothing ramped).
+template <class V>
+auto holds_fields_of(const V& v, std::uint32_t version, int) -> decltype(v.file_version(), bool()) {
+  return v.file_version() >= version;
+}
+template <class V>
+bool holds_fields_of(const V&, std::uint32_t, long) {
+  return true;
+}
+
 template <class V, class C>
 void visit_stepper(V& v, C& s) {
   v.group("stepper");
@@ -179,8 +192,10 @@ void visit_stepper(V& v, C& s) {
   v.scalar("relax_eps_tolerance", s.settings.relax_eps_tolerance, nullptr);
   v.scalar("relax_max_iterations", s.settings.relax_max_iterations, nullptr);
   small_integer(v, "boundary", s.settings.boundary, 2);
-  v.scalar("ramp_control_kinetic_ratio", s.settings.ramp_control.kinetic_ratio, nullptr);
-  v.scalar("ramp_control_min_fraction", s.settings.ramp_control.min_fraction, nullptr);
+  if (holds_fields_of(v, 4, 0)) {
+    v.scalar("ramp_control_kinetic_ratio", s.settings.ramp_control.kinetic_ratio, nullptr);
+    v.scalar("ramp_control_min_fraction", s.settings.ramp_control.min_fraction, nullptr);
+  }
   v.scalar("master_time_s", s.master_time_s, "s");
   v.scalar("input_T_K", s.input_T_K, "K");
   v.array("input_eps", s.input_eps, 3, nullptr);
@@ -197,7 +212,7 @@ void visit_stepper(V& v, C& s) {
     const std::int32_t d = s.ramp_direction;
     v.scalar("ramp_direction", d, nullptr);
   }
-  v.scalar("ramp_energy_J", s.ramp_energy_J, "J");
+  if (holds_fields_of(v, 4, 0)) v.scalar("ramp_energy_J", s.ramp_energy_J, "J");
 
   // The history itself is not here (its cost would grow with the run): its digest is.
   v.scalar("history_records", s.history.records, nullptr);
@@ -225,13 +240,15 @@ void visit_stage(V& v, C& s) {
   member_column(v, "fit_sxy_y", f, [](auto& r) -> auto& { return r.sxy.data()[1]; }, nullptr, F);
   member_column(v, "fit_sxy_z", f, [](auto& r) -> auto& { return r.sxy.data()[2]; }, nullptr, F);
   v.scalar("first_break_T_K", s.first_break_T_K, "K");
-  v.scalar("ramp_end_step", s.ramp_end_step, nullptr);
-  v.scalar("ramp_grid", s.ramp_grid, nullptr);
-  v.scalar("ramp_energy_J", s.ramp_energy_J, "J");
-  v.scalar("slow_steps", s.slow_steps, nullptr);
-  v.scalar("kinetic_ratio_peak", s.kinetic_ratio_peak, nullptr);
-  v.scalar("kinetic_ratio_sum", s.kinetic_ratio_sum, nullptr);
-  v.scalar("kinetic_ratio_n", s.kinetic_ratio_n, nullptr);
+  if (holds_fields_of(v, 4, 0)) {
+    v.scalar("ramp_end_step", s.ramp_end_step, nullptr);
+    v.scalar("ramp_grid", s.ramp_grid, nullptr);
+    v.scalar("ramp_energy_J", s.ramp_energy_J, "J");
+    v.scalar("slow_steps", s.slow_steps, nullptr);
+    v.scalar("kinetic_ratio_peak", s.kinetic_ratio_peak, nullptr);
+    v.scalar("kinetic_ratio_sum", s.kinetic_ratio_sum, nullptr);
+    v.scalar("kinetic_ratio_n", s.kinetic_ratio_n, nullptr);
+  }
   small_integer(v, "holding", s.holding, 2);
   v.scalar("hold_step", s.hold_step, nullptr);
   small_integer(v, "breaking_before", s.breaking_before, 2);

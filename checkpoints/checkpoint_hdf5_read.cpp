@@ -39,18 +39,21 @@ class Reader {
   void root_string(const char* name, std::string& s) const { s = string_attribute(f_, std::string("/") + name, name); }
 
   // Checks /format and /format_version; returns the version.
-  std::uint32_t root_attributes() const {
+  std::uint32_t root_attributes() {
     const std::string format = string_attribute(f_, "/format", "format");
     if (format != kCheckpointFormat)
       bad("attribute /format is \"" + format + "\", expected \"" + kCheckpointFormat + "\" (not a checkpoint)");
     const Hid attr = open_attribute(f_, "/format_version", "format_version", H5T_INTEGER);
     std::uint32_t version = 0;
     if (H5Aread(attr.get(), H5T_NATIVE_UINT32, &version) < 0) bad("cannot read attribute /format_version");
-    if (version != kCheckpointFormatVersion)
-      bad("checkpoint format version " + std::to_string(version) +
-          " is not supported (this build reads version " + std::to_string(kCheckpointFormatVersion) + ")");
+    if (version < kOldestReadableCheckpointVersion || version > kCheckpointFormatVersion)
+      bad("checkpoint format version " + std::to_string(version) + " is not supported (this build reads versions " +
+          std::to_string(kOldestReadableCheckpointVersion) + " to " + std::to_string(kCheckpointFormatVersion) + ")");
+    version_ = version;
     return version;
   }
+  // The file's format version (checkpoint_fields.hpp, holds_fields_of).
+  std::uint32_t file_version() const { return version_; }
 
   template <class T>
   void scalar(const char* name, T& x, const char* unit) const {
@@ -191,6 +194,7 @@ class Reader {
   hid_t f_;
   std::string file_;
   std::uintmax_t file_size_;
+  std::uint32_t version_ = kCheckpointFormatVersion;
   cf::Extents extents_;
   std::string group_path_;
 };

@@ -81,7 +81,7 @@ TEST_CASE("schedule files: each CSV form reads to the same points, comments incl
   CHECK_THAT(refusal([&] { dem::read_schedule_file(bad); }), Contains("line 3") && Contains("T must be a finite number"));
 }
 
-TEST_CASE("--set creates the sections its key path names, and the reader validates them", "[scenario][overrides]") {
+TEST_CASE("overrides: --set creates the sections its key path names, and the reader validates them", "[scenario][overrides]") {
   const std::string text = "name: x\nsample:\n  build: {elements: 8, box_side_m: 1e-3}\nmaterials:\n  matrix: "
                            "{E_mu_Pa: 1e9, R_mu: 2, alpha_mu_per_K: 0, density_kg_per_m3: 1000}\nstages:\n"
                            "  - relax: {iterations: 1}\n";
