@@ -56,18 +56,8 @@ void predict(Engine& engine, double ratio) {
 
 StaticDilatometryRun::StaticDilatometryRun(Engine& engine, const DilatometryStage& stage, const StageState* from,
                                            LinearMethod method)
-    : engine_(engine), stage_(stage), method_(method) {
-  if (stage.delta_T_K == 0 || !(stage.dT_per_iteration_K > 0))
-    throw std::invalid_argument("dilatometry: delta_T_K must be non-zero and dT_per_iteration_K > 0");
-  if (from) {
-    s_ = continued(*from, StageKind::dilatometry);
-    if (s_.fits.size() != stage.fits.size())
-      throw std::invalid_argument("dilatometry: the stage state has " + std::to_string(s_.fits.size()) +
-                                  " fits, the stage " + std::to_string(stage.fits.size()));
-  } else {
-    s_ = start_of(engine, StageKind::dilatometry);
-    s_.fits.resize(stage.fits.size());
-  }
+    : engine_(engine), stage_(stage) {
+  s_ = dilatometry_start(engine, stage, from);
   ramp_ = ramp_increments(stage, s_.T_start_K);
   breakable_ = can_break(engine);
   if (breakable_ && s_.step > 0) {  // past the static prefix: the explicit runner goes on

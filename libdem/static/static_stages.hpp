@@ -42,7 +42,6 @@ class StaticDilatometryRun {
   void prefix();
   Engine& engine_;
   const DilatometryStage& stage_;
-  LinearMethod method_;
   std::uint64_t ramp_ = 0;
   bool breakable_ = false;
   std::vector<std::uint64_t> points_;  // the increments solved statically, ascending

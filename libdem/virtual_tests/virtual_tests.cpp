@@ -71,20 +71,25 @@ void add_fit_samples(const DilatometryStage& stage, StageState& s, double T, con
 
 DilatometryRun::DilatometryRun(Engine& engine, const DilatometryStage& stage, const StageState* from)
     : engine_(engine), stage_(stage) {
-  if (stage.delta_T_K == 0 || !(stage.dT_per_iteration_K > 0))
-    throw std::invalid_argument("dilatometry: delta_T_K must be non-zero and dT_per_iteration_K > 0");
   if (stage.control.on() && !(stage.control.min_fraction > 0 && stage.control.min_fraction <= 1))
     throw std::invalid_argument("dilatometry: rate_control.min_fraction must be in (0, 1]");
-  ramp_ = ramp_increments(stage, from ? from->T_start_K : engine.temperature());
-  if (from) {
-    s_ = continued(*from, StageKind::dilatometry);
-    if (s_.fits.size() != stage.fits.size())
-      throw std::invalid_argument("dilatometry: the stage state has " + std::to_string(s_.fits.size()) +
-                                  " fits, the stage " + std::to_string(stage.fits.size()));
-  } else {
-    s_ = start_of(engine, StageKind::dilatometry);
-    s_.fits.resize(stage.fits.size());
+  s_ = dilatometry_start(engine, stage, from);
+  ramp_ = ramp_increments(stage, s_.T_start_K);
+}
+
+StageState dilatometry_start(const Engine& engine, const DilatometryStage& stage, const StageState* from) {
+  if (stage.delta_T_K == 0 || !(stage.dT_per_iteration_K > 0))
+    throw std::invalid_argument("dilatometry: delta_T_K must be non-zero and dT_per_iteration_K > 0");
+  if (!from) {
+    StageState s = start_of(engine, StageKind::dilatometry);
+    s.fits.resize(stage.fits.size());
+    return s;
   }
+  const StageState& s = continued(*from, StageKind::dilatometry);
+  if (s.fits.size() != stage.fits.size())
+    throw std::invalid_argument("dilatometry: the stage state has " + std::to_string(s.fits.size()) +
+                                " fits, the stage " + std::to_string(stage.fits.size()));
+  return s;
 }
 
 bool DilatometryRun::done() const {
