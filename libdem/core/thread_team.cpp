@@ -96,8 +96,9 @@ struct ThreadTeam::Impl {
     for (auto& w : workers) w.join();
   }
 
-  void work(std::size_t k) {
-    Mailbox& m = *mailboxes[k];
+  // Worker k's loop. Its mailbox is handed to it, not looked up in `mailboxes`, which grow()
+  // may reallocate while the worker runs.
+  void work(std::size_t k, Mailbox& m) {
     std::uint32_t seen = 0;
     for (;;) {
       wait_while(m.go, seen, m.sleeping, go_budget);
@@ -112,7 +113,8 @@ struct ThreadTeam::Impl {
     while (workers.size() < workers_needed) {
       const std::size_t k = workers.size();
       mailboxes.push_back(std::make_unique<Mailbox>());
-      workers.emplace_back([this, k] { work(k); });
+      Mailbox* box = mailboxes.back().get();
+      workers.emplace_back([this, k, box] { work(k, *box); });
       const std::string name = ("thermodem-" + std::to_string(k + 1)).substr(0, 15);  // 16 bytes with the NUL
       pthread_setname_np(workers.back().native_handle(), name.c_str());
     }
