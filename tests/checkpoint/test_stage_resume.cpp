@@ -18,7 +18,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr double kA = 1e-4;  // lattice spacing [m]
 
 bool same(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 bool same(const Vec3& a, const Vec3& b) { return std::memcmp(a.data(), b.data(), sizeof(double) * 3) == 0; }
@@ -31,27 +30,29 @@ std::vector<std::byte> bytes_of(const Engine& e) {
   return serialize_checkpoint(c);
 }
 
-// A 6x6x6 lattice whose central 2x2x2 block is a stiff low-expansion inclusion in glass that
-// breaks: cooling cracks it (thermal mismatch), pulling breaks it (tension).
-Engine make_engine(double sigma_f_Pa) {
-  SampleGeometry g = testing::cubic_lattice(6, kA);
-  for (std::size_t k = 0; k < g.size(); ++k) {
-    const Vec3& x = g.position[k];
-    if ((x.array() > 2 * kA).all() && (x.array() < 4 * kA).all()) g.phase[k] = Phase::inclusion;
-  }
-  Material glass = testing::glass();
-  glass.sigma_f_mu_Pa = sigma_f_Pa;
-  Material inclusion = testing::glass();
-  inclusion.name = "inclusion";
-  inclusion.E_mu_Pa *= 4;
-  inclusion.alpha_mu_per_K = 2e-6;
-  EngineSettings s;
-  s.integrator.local_damping = 0.3;
-  s.threads = 1;
-  s.reference_temperature_K = 723.15;
-  Engine e(g, {glass, inclusion}, s);
-  e.set_temperature(723.15);
-  return e;
+// A schedule on the cracking lattice, cut after `steps` advances, sent through a state buffer
+// and continued to its end on `threads` threads: the state at the cut, the continued stepper and
+// its result.
+struct ContinuedSchedule {
+  Checkpoint cut;
+  Stepper stepper;
+  ScheduleResult result;
+};
+ContinuedSchedule continued_schedule(const StepperSettings& ss, const ScheduleStage& sch, int steps, int threads) {
+  Stepper part(testing::cracking_inclusion_engine(3e7), ss);
+  ScheduleRun r(part, sch);
+  for (int k = 0; k < steps; ++k) r.step();
+  Checkpoint c;
+  c.engine = part.engine().state();
+  c.stepper = part.state();
+  c.stage = r.state();
+  const std::vector<std::byte> b = serialize_checkpoint(c);
+  Checkpoint back = deserialize_checkpoint(b.data(), b.size());
+  ContinuedSchedule out{back, Stepper(Engine(back.engine, threads), back.stepper), {}};
+  ScheduleRun rest(out.stepper, sch, &out.cut.stage);
+  while (!rest.done()) rest.step();
+  out.result = rest.result();
+  return out;
 }
 
 // The engine and stage state of `e` and `s` after a checkpoint: through an HDF5 file when
@@ -123,7 +124,7 @@ TensileStage pulling() {
 
 TEST_CASE("a dilatometry continued from its state mid-ramp and mid-relaxation ends with the same bits", "[stage]") {
   const DilatometryStage d = cooling();
-  Engine ref = make_engine(3e7);
+  Engine ref = testing::cracking_inclusion_engine(3e7);
   const DilatometryResult a = run_dilatometry(ref, d);
   REQUIRE(a.broken_end > 0);               // the mismatch cracks the glass ...
   REQUIRE(a.first_break_T_K < 723.15 - 10);  // ... after the first split: its state crosses one
@@ -133,7 +134,7 @@ TEST_CASE("a dilatometry continued from its state mid-ramp and mid-relaxation en
   for (const std::uint64_t split : {std::uint64_t{10}, std::uint64_t{150}, std::uint64_t{400 + 30}}) {
     for (const bool file : {false, true}) {
       INFO("split after step " << split << (file ? ", HDF5 file" : ", state buffer"));
-      Engine e = make_engine(3e7);
+      Engine e = testing::cracking_inclusion_engine(3e7);
       DilatometryRun first(e, d);
       while (first.state().step < split) first.step();
       auto [resumed, state] = through_checkpoint(e, first.state(), file, file ? 2 : 1);
@@ -149,7 +150,7 @@ TEST_CASE("a rate-controlled dilatometry continued mid-ramp, mid-burst and mid-r
           "[stage]") {
   DilatometryStage d = cooling();
   d.control = {1e-3, 1.0 / 8};  // slows through the cracking (tests/stepper/test_rate_control.cpp)
-  Engine ref = make_engine(3e7);
+  Engine ref = testing::cracking_inclusion_engine(3e7);
   DilatometryRun whole(ref, d);
   std::uint64_t first_slow = 0;  // the first step the controller slowed
   while (!whole.done()) {
@@ -165,7 +166,7 @@ TEST_CASE("a rate-controlled dilatometry continued mid-ramp, mid-burst and mid-r
   for (const std::uint64_t split : {std::uint64_t{7}, first_slow + 3, a.ramp_iterations + 25}) {
     for (const bool file : {false, true}) {
       INFO("split after step " << split << (file ? ", HDF5 file" : ", state buffer"));
-      Engine e = make_engine(3e7);
+      Engine e = testing::cracking_inclusion_engine(3e7);
       DilatometryRun first(e, d);
       while (first.state().step < split) first.step();
       auto [resumed, state] = through_checkpoint(e, first.state(), file, file ? 2 : 1);
@@ -185,7 +186,7 @@ TEST_CASE("a rate-controlled dilatometry continued mid-ramp, mid-burst and mid-r
 TEST_CASE("a destructive tensile test continued before the peak, after the drop and in the hold ends with the same bits",
           "[stage]") {
   const TensileStage t = pulling();
-  Engine ref = make_engine(3e7);
+  Engine ref = testing::cracking_inclusion_engine(3e7);
   ref.iterate(5);
   const std::size_t broken_before = ref.broken_bonds();
   TensileRun whole(ref, t);
@@ -203,7 +204,7 @@ TEST_CASE("a destructive tensile test continued before the peak, after the drop 
   REQUIRE(drop_step > 20);
   for (const std::uint64_t split : {drop_step / 2, drop_step + 5, loading + t.hold_iterations / 2}) {
     INFO("split after " << split << " of " << steps << " steps (the drop at " << drop_step << ")");
-    Engine e = make_engine(3e7);
+    Engine e = testing::cracking_inclusion_engine(3e7);
     e.iterate(5);
     TensileRun first(e, t);
     for (std::uint64_t k = 0; k < split; ++k) first.step();
@@ -217,10 +218,10 @@ TEST_CASE("a destructive tensile test continued before the peak, after the drop 
 
 TEST_CASE("a relaxation and a schedule continued from their state end with the same bits", "[stage]") {
   const RelaxStage relax{80};
-  Engine ref = make_engine(3e7);
+  Engine ref = testing::cracking_inclusion_engine(3e7);
   ref.set_temperature(700);
   run_relax(ref, relax);
-  Engine e = make_engine(3e7);
+  Engine e = testing::cracking_inclusion_engine(3e7);
   e.set_temperature(700);
   RelaxRun first(e, relax);
   for (int k = 0; k < 33; ++k) first.step();
@@ -236,26 +237,16 @@ TEST_CASE("a relaxation and a schedule continued from their state end with the s
   StepperSettings ss;
   ss.max_dT_per_iteration_K = 0.5;
   ss.relax_max_iterations = 40;
-  Stepper whole(make_engine(3e7), ss);
+  Stepper whole(testing::cracking_inclusion_engine(3e7), ss);
   ScheduleRun all(whole, sch);
   while (!all.done()) all.step();
   const ScheduleResult a = all.result();
   CHECK(a.advances == 9);
   CHECK(a.T_min_K == 703.15);  // the range it went through, not its first and last
   CHECK(a.T_max_K == 723.15);
-  Stepper part(make_engine(3e7), ss);
-  ScheduleRun r(part, sch);
-  for (int k = 0; k < 4; ++k) r.step();
-  Checkpoint c;
-  c.engine = part.engine().state();
-  c.stepper = part.state();
-  c.stage = r.state();
-  const std::vector<std::byte> b = serialize_checkpoint(c);
-  const Checkpoint back = deserialize_checkpoint(b.data(), b.size());
-  Stepper continued(Engine(back.engine, 1), back.stepper);
-  ScheduleRun rest(continued, sch, &back.stage);
-  while (!rest.done()) rest.step();
-  const ScheduleResult z = rest.result();
+  const ContinuedSchedule cont = continued_schedule(ss, sch, 4, 1);
+  const Stepper& continued = cont.stepper;
+  const ScheduleResult& z = cont.result;
   CHECK(z.advances == a.advances);
   CHECK(z.iterations == a.iterations);
   CHECK((same(z.T_min_K, a.T_min_K) && same(z.T_max_K, a.T_max_K) && same(z.master_time_s, a.master_time_s)));
@@ -265,28 +256,18 @@ TEST_CASE("a relaxation and a schedule continued from their state end with the s
   // The same schedule with a controlled ramp, continued mid-way through the stepper's state.
   ss.ramp_control = {1e-3, 1.0 / 8};
   ss.max_dT_per_iteration_K = 1.0;
-  Stepper whole_c(make_engine(3e7), ss);
+  Stepper whole_c(testing::cracking_inclusion_engine(3e7), ss);
   ScheduleRun all_c(whole_c, sch);
   while (!all_c.done()) all_c.step();
-  Stepper part_c(make_engine(3e7), ss);
-  ScheduleRun r_c(part_c, sch);
-  for (int k = 0; k < 3; ++k) r_c.step();
-  Checkpoint cc;
-  cc.engine = part_c.engine().state();
-  cc.stepper = part_c.state();
-  cc.stage = r_c.state();
-  const std::vector<std::byte> bc = serialize_checkpoint(cc);
-  const Checkpoint back_c = deserialize_checkpoint(bc.data(), bc.size());
-  CHECK(back_c.stepper.ramp_energy_J >= 0);  // evaluated before the cut: resumed from the state
-  Stepper continued_c(Engine(back_c.engine, 2), back_c.stepper);
-  ScheduleRun rest_c(continued_c, sch, &back_c.stage);
-  while (!rest_c.done()) rest_c.step();
+  const ContinuedSchedule cont_c = continued_schedule(ss, sch, 3, 2);
+  CHECK(cont_c.cut.stepper.ramp_energy_J >= 0);  // evaluated before the cut: resumed from the state
+  const Stepper& continued_c = cont_c.stepper;
   CHECK(continued_c.state().history.checksum == whole_c.state().history.checksum);
   CHECK(bytes_of(continued_c.engine()) == bytes_of(whole_c.engine()));
 }
 
 TEST_CASE("a runner refuses another stage kind's state", "[stage]") {
-  Engine e = make_engine(3e7);
+  Engine e = testing::cracking_inclusion_engine(3e7);
   StageState s;
   s.kind = StageKind::tensile;
   s.fits.resize(1);

@@ -1,4 +1,4 @@
-// A scenario written from `thermodem keys` alone (issue 33): its defaults give the quasi-static
+// A scenario written from `thermodem keys` alone: its defaults give the quasi-static
 // physics (integrator.local_damping 0.3, as every bundled scenario), and the same scenario
 // undamped (the default before) is caught by the physics guards, whose warnings name the key.
 #include "support/cli.hpp"

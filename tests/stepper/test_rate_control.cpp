@@ -16,29 +16,6 @@ namespace {
 
 constexpr double kT0 = 723.15;
 
-// The 6x6x6 lattice of tests/checkpoint/test_stage_resume.cpp: a stiff, low-expansion 2x2x2
-// inclusion in glass that breaks at sigma_f_Pa, so a cooling cracks it.
-Engine cracking_engine(double sigma_f_Pa) {
-  SampleGeometry g = testing::cubic_lattice(6, 1e-4);
-  for (std::size_t k = 0; k < g.size(); ++k) {
-    const Vec3 c = g.position[k] / 1e-4;
-    if ((c.array() > 2.0).all() && (c.array() < 4.0).all()) g.phase[k] = Phase::inclusion;
-  }
-  Material glass = testing::glass();
-  glass.sigma_f_mu_Pa = sigma_f_Pa;
-  Material inclusion = testing::glass();
-  inclusion.name = "inclusion";
-  inclusion.E_mu_Pa *= 4;
-  inclusion.alpha_mu_per_K = 2e-6;
-  EngineSettings s;
-  s.integrator.local_damping = 0.3;
-  s.threads = 1;
-  s.reference_temperature_K = kT0;
-  Engine e(g, {glass, inclusion}, s);
-  e.set_temperature(kT0);
-  return e;
-}
-
 }  // namespace
 
 TEST_CASE("a controlled increment is the largest while K <= r U and scales as sqrt(r U / K) above", "[ramp]") {
@@ -76,7 +53,7 @@ TEST_CASE("a controlled dilatometry takes each increment its state asks for and 
   d.relax_iterations = 10;
   d.fits = {{"alpha_all", kT0, kT0 - 400}};
   d.control = {1e-3, 1.0 / 8};
-  Engine e = cracking_engine(3e7);
+  Engine e = testing::cracking_inclusion_engine(3e7);
   DilatometryRun run(e, d);
   std::size_t checked = 0, slowed = 0;
   while (!run.done()) {
@@ -114,7 +91,7 @@ TEST_CASE("a controlled Stepper ramp lands on each input and refuses an imposed 
   s.max_dT_per_iteration_K = 1.0;
   s.relaxation = Relaxation::none;
   s.ramp_control = {1e-3, 1.0 / 8};
-  Stepper st(cracking_engine(3e7), s);
+  Stepper st(testing::cracking_inclusion_engine(3e7), s);
   for (double T : {kT0 - 150.5, kT0 - 400.0}) {
     st.set_temperature(T);
     st.advance(1.0);
@@ -126,8 +103,8 @@ TEST_CASE("a controlled Stepper ramp lands on each input and refuses an imposed 
   CHECK(st.engine().iteration() < 3200);
   StepperSettings imposed = s;
   imposed.boundary = Boundary::imposed_strain;
-  CHECK_THROWS_WITH(Stepper(cracking_engine(3e7), imposed), Catch::Contains("free boundary"));
+  CHECK_THROWS_WITH(Stepper(testing::cracking_inclusion_engine(3e7), imposed), Catch::Contains("free boundary"));
   StepperSettings bad = s;
   bad.ramp_control.min_fraction = 0;
-  CHECK_THROWS_WITH(Stepper(cracking_engine(3e7), bad), Catch::Contains("min_fraction"));
+  CHECK_THROWS_WITH(Stepper(testing::cracking_inclusion_engine(3e7), bad), Catch::Contains("min_fraction"));
 }

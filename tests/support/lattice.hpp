@@ -3,6 +3,7 @@
 
 #include "thermodem/core/material.hpp"
 #include "thermodem/core/sample_geometry.hpp"
+#include "thermodem/engine/engine.hpp"
 
 #include <algorithm>
 
@@ -65,6 +66,31 @@ inline Material glass() {
   m.alpha_mu_per_K = 11.6e-6;
   m.density_kg_per_m3 = 2570;
   return m;
+}
+
+// A 6 x 6 x 6 lattice of spacing 1e-4 m, glass (breaking at sigma_f_Pa) around a 2 x 2 x 2
+// inclusion four times stiffer with alpha 2e-6 /K, on one thread with local damping 0.3, at
+// 723.15 K, its bonding temperature: a cooling cracks it.
+inline Engine cracking_inclusion_engine(double sigma_f_Pa) {
+  constexpr double a = 1e-4;
+  SampleGeometry g = cubic_lattice(6, a);
+  for (std::size_t k = 0; k < g.size(); ++k) {
+    const Vec3& x = g.position[k];
+    if ((x.array() > 2 * a).all() && (x.array() < 4 * a).all()) g.phase[k] = Phase::inclusion;
+  }
+  Material matrix = glass();
+  matrix.sigma_f_mu_Pa = sigma_f_Pa;
+  Material inclusion = glass();
+  inclusion.name = "inclusion";
+  inclusion.E_mu_Pa *= 4;
+  inclusion.alpha_mu_per_K = 2e-6;
+  EngineSettings s;
+  s.integrator.local_damping = 0.3;
+  s.threads = 1;
+  s.reference_temperature_K = 723.15;
+  Engine e(g, {matrix, inclusion}, s);
+  e.set_temperature(723.15);
+  return e;
 }
 
 }  // namespace dem::testing

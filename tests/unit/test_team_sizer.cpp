@@ -90,7 +90,7 @@ TEST_CASE("the team sizer keeps the faster size, quiet or with a core busy, with
       const int best = c.one < c.two ? 1 : 2;
       CHECK(sizer.kept() == best);
       CHECK(r.by_size.at(best) > 0.95 * static_cast<double>(r.iterations));
-      // The target of issue 34; the trials of the losing size are what it costs.
+      // The target: within 10 % of the best fixed size; the trials of the losing size are what it costs.
       CHECK(cost_against_best(r, std::min(c.one, c.two)) < 1.10);
     }
   }
