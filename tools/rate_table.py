@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The damaged state against the loading rate (issue 32 item 0), from recorded sweep folders
+"""The damaged state against the loading rate, from recorded sweep folders
 (docs/paper/data/damage_rate_*, and the resolution sweeps' res10k, res33k for the rate of
 issue 17, whose damaged 30 % runs it takes; tools/study_record.sh): per sample size, interface
 rule and seed, the cooling rate dT_per_iteration_K as a fraction of the largest in the folders, E_M,

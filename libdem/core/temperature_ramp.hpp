@@ -32,10 +32,11 @@ inline RampIncrement ramp_increment(double anchor_K, double target_K, double dT_
   return {T, beyond >= -kRampSnap * dT_K, true};
 }
 
-// ---- rate control (issue 32) ----
+// ---- rate control ----
 // A controlled ramp adapts its increment to the kinetic energy K of the sample against the
 // elastic energy U its bonds store: the largest increment while no bond has broken (an
-// undamaged state does not depend on the rate: issue 17's halved rates moved it by < 0.25 %)
+// undamaged state does not depend on the rate: halving the rates moves it by < 0.25 %,
+// docs/paper-reproduction.md)
 // or K <= kinetic_ratio U, slower when cracking turns stored energy into motion, down to
 // min_fraction of the largest. The increment depends on the state only (broken bonds, K, U),
 // so a resumed ramp takes the same increments.

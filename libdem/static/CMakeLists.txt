@@ -1,4 +1,4 @@
-# The static solver (issue 34): the beams' tangent stiffness, CHOLMOD or CG, and the static
+# The static solver: the beams' tangent stiffness, CHOLMOD or CG, and the static
 # stage runners. Its own target above the engine, so that the engine and its installed package
 # need no SuiteSparse; the driver links it.
 find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)

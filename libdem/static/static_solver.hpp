@@ -1,4 +1,4 @@
-// The static solver of a bonded sample (issue 34): the equilibrium an explicit stage reaches
+// The static solver of a bonded sample: the equilibrium an explicit stage reaches
 // at zero rate, found by Newton iterations on the engine's own forces with the beams' tangent
 // stiffness at bonding (beam_tangent.hpp) assembled over the free degrees of freedom.
 //

@@ -1,5 +1,5 @@
 // `thermodem bench-threads`: iterations/s on each thread count, on the machine as it is and with
-// a core kept busy by a process the command starts and stops itself (issue 34's table).
+// a core kept busy by a process the command starts and stops itself.
 #include "cli/bench_support.hpp"
 #include "cli/commands.hpp"
 
