@@ -4,6 +4,7 @@
 
 #include "fmu/outputs.hpp"
 #include "thermodem/core/number_text.hpp"
+#include "thermodem/core/thread_team.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -167,7 +168,8 @@ Status Instance::set_integer(const char* fn, const std::uint32_t vrs[], std::siz
         parameters_.seed = x;
         break;
       case vr::threads:
-        if (x < 0 || x > 4096) return error(fn, "threads must be in [0, 4096], got " + std::to_string(x));
+        if (x < 0 || x > dem::kMaxThreads)
+          return error(fn, "threads must be in [0, " + std::to_string(dem::kMaxThreads) + "], got " + std::to_string(x));
         parameters_.threads = x;
         break;
       default:

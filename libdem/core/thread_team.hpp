@@ -25,6 +25,9 @@
 
 namespace dem {
 
+// The most threads an engine takes (a scenario's `threads`, --threads, the FMU's and Python's).
+inline constexpr int kMaxThreads = 4096;
+
 class ThreadTeam {
  public:
   ThreadTeam();

@@ -3,6 +3,7 @@
 // table does not restate them.
 #include "thermodem/scenario/scenario_keys.hpp"
 
+#include "thermodem/core/thread_team.hpp"
 #include "thermodem/core/types.hpp"
 #include "thermodem/scenario/scenario.hpp"
 #include "thermodem/scenario/yaml_fields.hpp"
@@ -116,7 +117,7 @@ std::vector<ScenarioKey> build_table() {
       base("", "name", KeyKind::string, req, "", "the run's name (the default output folder is `out/<name>`)"),
       base("", "seed", KeyKind::unsigned_integer, opt, text(sc.seed, 0),
            "the seed of every random choice (packing, inclusions) unless a section gives its own"),
-      integer("", "threads", 0, 4096, opt, std::to_string(sc.threads),
+      integer("", "threads", 0, kMaxThreads, opt, std::to_string(sc.threads),
               "the engine's threads: 0 = up to all the CPUs (`OMP_NUM_THREADS`, else the machine's), as many as "
               "measure fastest, measured again as the run goes; `--threads` overrides it; the results do not depend "
               "on it"),

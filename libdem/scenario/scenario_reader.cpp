@@ -371,7 +371,7 @@ Scenario read_root(const Context& ctx, const YAML::Node& root, const fs::path& b
   Scenario s;
   s.name = m.string(m.required("name"));
   if (auto x = m.optional("seed")) s.seed = m.unsigned_integer(*x);
-  if (auto x = m.optional("threads")) s.threads = static_cast<int>(m.integer(*x));  // in [0, 4096]
+  if (auto x = m.optional("threads")) s.threads = static_cast<int>(m.integer(*x));  // in [0, kMaxThreads] (the key table)
   s.sample = read_sample(ctx, m.required("sample"), s.seed, base_dir);
 
   const Map materials(ctx, m.required("materials"), "materials", false);

@@ -219,7 +219,7 @@ void add_bench_threads_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--elements", o->sizes, "sample sizes (the bench cubes of `thermodem bench`)")->capture_default_str();
   cmd->add_option("--threads", o->threads, "thread counts (0: sized by measurement)")
       ->capture_default_str()
-      ->check(CLI::Range(0, 4096));
+      ->check(CLI::Range(0, dem::kMaxThreads));
   cmd->add_option("--seconds", o->seconds, "timed length of each cell, as one thread runs it quiet [s]")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);

@@ -7,6 +7,7 @@
 #include "cli/run_folder.hpp"
 #include "thermodem/analysis/fabric.hpp"
 #include "thermodem/checkpoints/checkpoint.hpp"
+#include "thermodem/core/thread_team.hpp"
 #include "thermodem/scenario/scenario.hpp"
 
 #include <filesystem>
@@ -74,7 +75,7 @@ nlohmann::json run_scenario(const dem::Scenario& scenario, const RunOptions& opt
 // --threads N on `cmd`: the engine's threads, 0 = all the CPUs (OMP_NUM_THREADS, else the
 // machine's), at most 4096 as in a scenario; `when_absent` says what not giving it means.
 // Any other value (a negative one included) is exit 2 naming the option.
-inline constexpr int kMaxThreads = 4096;  // --threads, a scenario's `threads` and Python's threads=
+using dem::kMaxThreads;  // --threads, a scenario's `threads` and Python's threads=
 CLI::Option* add_threads_option(CLI::App& cmd, int& threads, const std::string& when_absent);
 
 // --checkpoint-every, --checkpoint-seconds, --keep, --checkpoint-at on `cmd`.
