@@ -1,4 +1,4 @@
-// The one atomic write of the project (issue 21): every file thermodem writes (checkpoints,
+// The one atomic write of the project: every file thermodem writes (checkpoints,
 // sample files, HDF5 tables, the run folder's JSON and CSV files, a sweep's inputs) reaches its
 // name through here, so that no reader ever sees a half-written file under a good file's name.
 // The data go to a temporary file in the target's folder (target + ".tmp-<pid>": the name the

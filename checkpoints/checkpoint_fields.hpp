@@ -200,7 +200,7 @@ void visit_stepper(V& v, C& s) {
   v.scalar("input_T_K", s.input_T_K, "K");
   v.array("input_eps", s.input_eps, 3, nullptr);
   v.array("reference_length", s.reference_length.data(), 3, "m");
-  // The ramp under way (issue 19): it continues across advances and restarts.
+  // The ramp under way: it continues across advances and restarts.
   v.scalar("ramp_anchor_K", s.ramp_anchor_K, "K");
   v.scalar("ramp_increments", s.ramp_increments, nullptr);
   if constexpr (V::reading) {

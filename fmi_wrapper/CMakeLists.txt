@@ -103,7 +103,7 @@ set_source_files_properties(master/fmu.cpp PROPERTIES COMPILE_OPTIONS -Wno-enum-
 add_executable(thermodem_fmu_bench bench/fmu_bench.cpp)
 target_link_libraries(thermodem_fmu_bench PRIVATE fmi_master)
 # A cooling through the FMU against the direct run: iterations, wall time, damage, E_M and the
-# outputs' distance from the relaxed ones (issue 19; a study, not a test).
+# outputs' distance from the relaxed ones (a study, not a test).
 add_executable(thermodem_cosim_study bench/cosim_study.cpp)
 target_link_libraries(thermodem_cosim_study PRIVATE fmi_master thermodem_fmu_state dem_setup dem_checkpoints
                       dem_scenario dem)

@@ -1,4 +1,4 @@
-# A thermal-cycle history (issue 4): the bundled default's two-phase sample (2,000 elements,
+# A thermal-cycle history: the bundled default's two-phase sample (2,000 elements,
 # 30 % alumina in breakable glass) cooled 450 -> 20 C, heated back to 450 C and cooled again,
 # through the Stepper: 50 s master steps of 5 K, ramped at 0.05 K per iteration, relaxed for at
 # most 100 iterations. history.csv and the checkpoints record T, the strains and the broken

@@ -1,5 +1,5 @@
 #!/bin/sh
-# One and two engine threads on an idle machine and with one core kept busy (issue 19):
+# One and two engine threads on an idle machine and with one core kept busy:
 #   tools/bench_threads_under_load.sh [THERMODEM_BINARY ...]
 # For each binary (default build/bin/thermodem; give an older build's too to compare), runs
 # `thermodem bench` on 2,000 and 10,000 elements with 1 and 2 threads, first as the machine is,

@@ -5,7 +5,7 @@
 # xauth, libgl1-mesa-dri: the ParaView test (without Mesa's DRI drivers pvbatch aborts on the
 # X connection). ParaView is the big one: on a Debian 12 VM with the rest installed, 168
 # packages, 154 MB of archives (84 MB of them not yet cached), 834 MB on disk, 2 min 51 s to
-# install on a loaded machine (2026-12-18). clang-14, libclang-rt-14-dev (the sanitizer and
+# install on a loaded machine. clang-14, libclang-rt-14-dev (the sanitizer and
 # libFuzzer runtimes) and libomp-14-dev (LLVM's OpenMP, and Archer for ThreadSanitizer): the
 # sanitizer and fuzz builds (tools/sanitize.sh, tools/fuzz.sh). gcovr: tools/coverage.sh.
 # g++-aarch64-linux-gnu: the test that the engine compiles off x86-64 (tests/portable).

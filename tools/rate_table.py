@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The damaged state against the loading rate, from recorded sweep folders
-(docs/paper/data/damage_rate_*, and the resolution sweeps' res10k, res33k for the rate of
-issue 17, whose damaged 30 % runs it takes; tools/study_record.sh): per sample size, interface
+(docs/paper/data/damage_rate_*, and the resolution sweeps' res10k, res33k, whose damaged 30 % runs
+it takes at their rate; tools/study_record.sh): per sample size, interface
 rule and seed, the cooling rate dT_per_iteration_K as a fraction of the largest in the folders, E_M,
 the damaged alpha_M (300 -> 20 C), the broken share, the broken share over the element
 spacing h = (box volume / elements)^(1/3) (a proxy of the crack surface per volume) and the

@@ -49,7 +49,7 @@ struct Snapshot {
 
 // Serialized FMU state: magic tag, format version, the snapshot's own fields, the checkpoint
 // as serialize_checkpoint() encodes it, and a checksum of everything before it.
-inline constexpr std::uint32_t kStateFormatVersion = 2;  // 2: relaxation on the outputs (issue 19)
+inline constexpr std::uint32_t kStateFormatVersion = 2;  // a reader accepts this version only
 std::vector<std::byte> serialize_snapshot(const Snapshot& s);
 // Throws std::runtime_error naming what is wrong for foreign, truncated or damaged bytes (a
 // state cut short is told from a damaged one: its fields or checkpoint run past the end).

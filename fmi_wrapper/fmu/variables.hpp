@@ -17,7 +17,7 @@ enum class Initial { none, exact, calculated };  // none: the attribute is omitt
 // Value references (stable: a serialized state or a master's configuration refers to them).
 namespace vr {
 inline constexpr std::uint32_t T = 1, eps_xx_imposed = 2, eps_yy_imposed = 3, eps_zz_imposed = 4;
-// 14 is retired (relax_kinetic_ratio, before issue 19's relaxation on the outputs).
+// 14 is not used (it named relax_kinetic_ratio, a parameter the FMU does not have): never reuse it.
 inline constexpr std::uint32_t scenario = 10, boundary = 11, seed = 12, max_dT_per_iteration = 13,
                                relax_max_iterations = 15, threads = 16, relaxation = 17,
                                relax_sigma_tolerance = 18, relax_eps_tolerance = 19;

@@ -16,7 +16,7 @@ materials:
            density_kg_per_m3: 2570, sigma_f_mu_Pa: 34.3628872e6}
   inclusion: {name: alumina, E_mu_Pa: 2.70917356e13, R_mu: 0.1, nu_mu: 0.3, alpha_mu_per_K: 7.6e-6,
               density_kg_per_m3: 3970, sigma_f_mu_Pa: inf}
-  interface_bonds: series   # a glass and an alumina half-beam in series (README, "Interface bonds")
+  interface_bonds: series   # a glass and an alumina half-beam in series (docs/runs.md, "Interface bonds")
 integrator: {scheme: velocity_verlet, local_damping: 0.3}
 temperature: {initial_K: 723.15}
 stages:

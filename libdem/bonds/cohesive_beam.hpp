@@ -64,7 +64,7 @@ inline double twist_angle(double y, double x) {
 // types) and the bond loop (all bonds, vectorised across them) compile. Every operation is an
 // IEEE-rounded +, -, *, / or sqrt in a fixed order, so a vector lane gives the bits of the
 // scalar code (with -ffp-contract=off). The quaternion products keep the operation order of
-// Eigen's SSE2 product, which the engine used before this form existed, so results did not move.
+// Eigen's SSE2 quaternion product, so cohesive_beam() on Eigen types gives the same bits.
 namespace beam_law {
 
 struct Q {

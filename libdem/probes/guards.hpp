@@ -1,4 +1,4 @@
-// Physics guards (issue 21): checks of a running engine's state that tell a run gone wrong from
+// Physics guards: checks of a running engine's state that tell a run gone wrong from
 // a result. They read the state only (the engine's bits do not change) and cost one pass over
 // the elements, so a driver runs them at its output interval, before every checkpoint it
 // writes and at the end of every stage, never per bond in the iteration loop.

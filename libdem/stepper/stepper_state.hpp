@@ -32,7 +32,7 @@ bool boundary_from_name(const std::string& name, Boundary& out);
 // after relax_max_iterations. In a row: the sample's slowest mode (a breathing of the whole
 // sample, about 400 iterations at 2,000 elements) slows to nothing at each of its turns; with
 // 3 or 10 calm iterations a 2,000-element dwell stopped at such a turn 1,330 iterations in,
-// 1.6e-6 in strain from the relaxed state, with 30 after 2,085, at 4.3e-7 (issue 19's figures,
+// 1.6e-6 in strain from the relaxed state, with 30 after 2,085, at 4.3e-7 (the figures of
 // fmi_wrapper/README.md "Ramp and relaxation").
 enum class Relaxation : std::uint8_t { none = 0, hold = 1, every_step = 2 };
 inline constexpr unsigned kRelaxCalmIterations = 30;

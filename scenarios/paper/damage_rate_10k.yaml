@@ -1,4 +1,4 @@
-# Issue 32 item 0: the damaged state against the loading rate, 10,000 elements (the sample of
+# The damaged state against the loading rate, 10,000 elements (the sample of
 # resolution_10k.yaml): 30 % inclusions, the calibrated (breakable) glass, both interface rules,
 # cooled 450 -> 20 C and then the frozen tensile test of two_phase.yaml, with the cooling and
 # the tensile loading both at 1/8, 1/4, 1/2 and 1 times resolution_10k.yaml's rates:

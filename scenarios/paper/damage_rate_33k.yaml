@@ -1,4 +1,4 @@
-# Issue 32 item 0: the damaged state against the loading rate, 33,000 elements (the sample of
+# The damaged state against the loading rate, 33,000 elements (the sample of
 # resolution_33k.yaml, whose rates are 10,000's divided by (33,000 / 10,000)^(1/3) = 1.49, the
 # ratio of the time steps): 30 % inclusions, the calibrated glass, both interface rules, one
 # sample, cooled 450 -> 20 C and then the frozen tensile test, with the cooling and the tensile

@@ -1,4 +1,4 @@
-# Issue 32 item 0: the 10,000-element damaged cooling of damage_rate_10k.yaml (30 % inclusions,
+# The 10,000-element damaged cooling of damage_rate_10k.yaml (30 % inclusions,
 # the series rule, seed 1) at today's largest rate, 0.05 K per iteration, with the ramp's rate
 # control (stages[].dilatometry.rate_control; core/temperature_ramp.hpp): the increment slows
 # to dT sqrt(kinetic_ratio U / K) while the kinetic energy K exceeds kinetic_ratio times the

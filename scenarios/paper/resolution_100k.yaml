@@ -1,4 +1,4 @@
-# Issue 17's resolution study, 100,000 elements (about 500 per inclusion at 30 %), same cube
+# The resolution study of the interface rule, 100,000 elements (about 500 per inclusion at 30 %), same cube
 # and study as resolution_10k.yaml, two samples each (16 runs, about 12 CPU-minutes each).
 # Rates per iteration divided by (100,000 / 10,000)^(1/3) = 2.154 (see resolution_33k.yaml):
 # 0.0232 K and 0.93e-11 m per iteration, 4,310 relaxation iterations. Halved-rate check:

@@ -1,4 +1,4 @@
-# Issue 17's resolution study, 10,000 elements (about 50 per inclusion at 30 %): 30 % and 45 %
+# The resolution study of the interface rule, 10,000 elements (about 50 per inclusion at 30 %): 30 % and 45 %
 # inclusions, undamaged (glass unbreakable, sigma inf) and damaged (the calibrated glass, ~),
 # with both interface rules (series: glass and alumina half-beams in series; matrix: the
 # paper's all-glass interface bond), four samples each: 32 runs of two_phase.yaml.

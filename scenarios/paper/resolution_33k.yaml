@@ -1,4 +1,4 @@
-# Issue 17's resolution study, 33,000 elements (about 165 per inclusion at 30 %, the paper's
+# The resolution study of the interface rule, 33,000 elements (about 165 per inclusion at 30 %, the paper's
 # ~200), same cube and study as resolution_10k.yaml, two samples each (16 runs). A finer
 # sample has smaller elements and a time step smaller by (33,000 / 10,000)^(1/3) = 1.49, so
 # the rates per iteration are divided by 1.49 to keep the cooling and the tensile test as

@@ -1,4 +1,4 @@
-# Issue 17's resolution study, the single inclusion (paper eq. 2-3): Selsing's pressure
+# The resolution study of the interface rule, the single inclusion (paper eq. 2-3): Selsing's pressure
 # against the mean hydrostatic stress of the inclusion's elements (results.csv:
 # inclusion_hydrostatic_stress_Pa, inclusion_core_hydrostatic_stress_Pa against
 # selsing_pressure_Pa) at 10,000, 33,000 and 100,000 elements, both interface rules. The

@@ -20,8 +20,8 @@ materials:
   # scenarios/validation/: two half-beams in series (glass half, alumina half), not the
   # paper's all-glass bond (`matrix`), because an inclusion holds ~50 elements here (the
   # paper: ~200), a third of its bonds are interface bonds, and all-glass ones make it a
-  # softer, smaller inclusion (README "Interface bonds"). The resolution study of issue 17
-  # decides it.
+  # softer, smaller inclusion (docs/runs.md, "Interface bonds"; the resolution study of
+  # docs/paper-reproduction.md decides it).
   interface_bonds: series
 reference:   # paper Table 1
   matrix: {E_Pa: 72.0e9, nu: 0.23, alpha_per_K: 11.6e-6}

@@ -2,7 +2,7 @@
 # 10,000 elements, 450 -> 20 C) driven through the Stepper as a master would drive the FMU:
 # a piecewise-linear schedule of 4300 s cut into 50 s master steps (5 K each, ramped at
 # 0.05 K per iteration, then relaxed for at most 100 iterations). This is the run the
-# checkpoint/restart figures of issue 4 are measured on: run it with --checkpoint-every,
+# checkpoint/restart figures of docs/runs.md are measured on: run it with --checkpoint-every,
 # resume from a middle checkpoint, compare the two final.h5 with h5diff --exclude-path /meta.
 name: cooling_schedule_vf45
 seed: 1

@@ -1,4 +1,4 @@
-// `thermodem bench --json`: the agreed keys (issue 6) on two small cubes, thread determinism
+// `thermodem bench --json`: the agreed keys on two small cubes, thread determinism
 // across processes and runs, the cached samples, and the interleaved --scaling figures.
 #include "support/cli.hpp"
 
@@ -114,7 +114,7 @@ TEST_CASE("bench with THERMODEM_ISA runs the narrower loops and ends in the same
   CHECK_THAT(bad.err, Catch::Contains("THERMODEM_ISA is 'avx9'") && Catch::Contains("expected x86-64-v4, x86-64-v3, x86-64 or baseline"));
 }
 
-// DESIGN §4: a checkpoint's cost does not grow with the length of the history (issue 18): the
+// DESIGN §4: a checkpoint's cost does not grow with the length of the history: the
 // checkpoint file and the state buffer are as large after 600 advances as after 5.
 TEST_CASE("bench --state-cost: the checkpoint and the state buffer do not grow with the advances", "[cli][bench][slow]") {
   const fs::path dir = scratch_dir("bench_state_cost");

@@ -380,7 +380,7 @@ TEST_CASE("a sweep killed mid-run continues that run from its newest checkpoint"
   CHECK_THAT(slurp(dir / "out" / "runs" / "seed=1" / "run.log"), Contains("resumed from"));
   // The resumed run ends in the uninterrupted run's state, bit for bit.
   CHECK(physics(ref / "out" / "runs" / "seed=1" / "checkpoints" / "final.h5") == physics(checkpoints / "final.h5"));
-  // Its summary (issue 18: a resumed run writes the uninterrupted run's summary, wall times in
+  // Its summary (a resumed run writes the uninterrupted run's summary, wall times in
   // timings.json) and so the tables, byte for byte.
   CHECK(slurp(ref / "out" / "runs" / "seed=1" / "summary.json") == slurp(dir / "out" / "runs" / "seed=1" / "summary.json"));
   check_same_tables(ref / "out", dir / "out");

@@ -1,5 +1,5 @@
 #!/bin/sh
-# ctest faults.*: injected file-system faults on `thermodem run` (issue 21, docs/reliability.md).
+# ctest faults.*: injected file-system faults on `thermodem run` (docs/reliability.md).
 #   disk_full   the run's folder on a tmpfs too small for the run: the checkpoint write that
 #               meets the full disk fails with exit 1 and the system's reason, no crash, no
 #               temporary file left; the newest checkpoint before it is whole (inspect reads

@@ -19,7 +19,7 @@ namespace {
 using namespace thermodem::fuzz;
 
 // The offset basis of the FMU's state checksum: FNV-1a 64 with the standard basis, or with
-// the one-digit-short basis the FMU used until issue 21 unified the four copies of FNV-1a.
+// the one-digit-short basis 1469598103934665603 (whichever the FMU under test uses).
 std::uint64_t state_checksum_basis() {
   static const std::uint64_t basis = [] {
     fmi2Component c = instantiate(fmu_resources_uri().c_str());

@@ -1,4 +1,4 @@
-// Physics guards (libdem/probes/guards.hpp; issue 21): a corrupted state is a PhysicsFault
+// Physics guards (libdem/probes/guards.hpp): a corrupted state is a PhysicsFault
 // naming the iteration, the element (the bond where one is the source) and the quantity; the
 // kinetic-energy bound is the elastic energy of the loads' blocked affine deformation.
 #include "support/lattice.hpp"

@@ -1,5 +1,5 @@
 // Every YAML file the project ships under scenarios/ and fmi_wrapper/resources/, and the tests'
-// own scenarios (tests/*/data/), reads as what it is (issue 22): a sweep file (a top-level
+// own scenarios (tests/*/data/), reads as what it is: a sweep file (a top-level
 // `vary:`) through read_sweep, which builds and validates every run's scenario; a material file
 // (a top-level `material:`) through read_material_file; any other as a scenario through
 // read_scenario. The files are found when the test runs, so a new file is covered without a line
