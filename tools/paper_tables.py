@@ -21,7 +21,7 @@ import sys
 import numpy as np
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from plot_paper import (ELEMENTS, FRACTION, GPA, PPM, RULE, SIGMA_F, StudyError, Sweep,  # noqa: E402
+from paper_sweep import (ELEMENTS, FRACTION, GPA, PPM, RULE, SIGMA_F, StudyError, Sweep,  # noqa: E402
                         is_undamaged, recognise)
 from plot_run import C0  # noqa: E402
 

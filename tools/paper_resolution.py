@@ -1,0 +1,130 @@
+"""The resolution studies: E_M, alpha_M and the damage against the elements per inclusion, a line
+per interface rule, and the single inclusion's pressure against Selsing's."""
+import math
+
+import matplotlib.pyplot as plt
+import numpy as np
+
+from paper_sweep import ELEMENTS, FRACTION, GPA, PPM, RULE, SIGMA_F, is_undamaged, legend_below, series_label
+
+
+def resolution_rows(sweep, figure):
+    """The table.csv rows of one resolution folder as arrays: fraction, elements, elements per
+    inclusion, undamaged?, done?, series label, E_M and alpha_M (mean, sd) and the four bounds."""
+    t, n = sweep.table, sweep.n_groups
+    # The fraction: the varied key, else the scenario's (a `set:` value) from the summary.
+    frac = sweep.number("table", FRACTION if FRACTION in sweep.varied else "volume_fraction_target.mean", figure)
+    und = is_undamaged(t[SIGMA_F]) if SIGMA_F in sweep.varied else np.ones(n, bool)
+    other = [k for k in sweep.varied if k not in (ELEMENTS, FRACTION) and k.split(".")[-1] != "seed"]
+    E, E_sd = sweep.stat("E_M_Pa", figure)
+    a, a_sd = sweep.stat("alpha_M_fit_per_K.mean", figure)
+    if (~und).any():  # the damaged runs' CTE: the regression over the damaged regime
+        a_dam, a_dam_sd = sweep.stat("alpha_M_damaged_per_K.mean", figure)
+        a, a_sd = np.where(und, a, a_dam), np.where(und, a_sd, a_dam_sd)
+    dmg, dmg_sd = sweep.stat("damage", figure)
+    return dict(
+        dmg=dmg, dmg_sd=dmg_sd, fraction=np.round(frac, 9), elements=sweep.stat("elements", figure)[0],
+        epi=sweep.stat("elements_per_inclusion", figure)[0], und=und,
+        done=sweep.number("table", "done", figure) > 0,
+        label=np.array([", ".join(series_label(k, t[k][j]) for k in other) for j in range(n)], dtype=object),
+        E=E, E_sd=E_sd, a=a, a_sd=a_sd,
+        **{k: sweep.number("table", k + ".mean", figure)
+           for k in ("E_lower_Pa", "E_upper_Pa", "alpha_lower_per_K", "alpha_upper_per_K")})
+
+
+def plot_resolution(sweeps, writer):
+    """E_M and alpha_M against the elements per inclusion (the sample's elements where the samples
+    have no inclusion), a row per inclusion fraction, a line per interface rule and state (and any
+    other varied key), with the bounds of the row's fraction as a band. One folder, or several (say
+    one per resolution, with other seed counts), drawn together."""
+    figure = "the resolution study"
+    parts = [resolution_rows(s, figure) for s in sweeps]
+    d = {k: np.concatenate([p[k] for p in parts]) for k in parts[0]}
+    done = d["done"]
+    rows = sorted(set(d["fraction"][done]))
+    names = list(dict.fromkeys(d["label"][done]))
+    damaged = bool((~d["und"] & done).any())  # a third column: the broken-bond fraction
+    fig, axes = plt.subplots(len(rows), 3 if damaged else 2, figsize=(16 if damaged else 11, 3.8 * len(rows)),
+                             squeeze=False)
+    markers = "osD^v<>"
+    x_names = set()
+    for row, f in enumerate(rows):
+        ax_E, ax_a = axes[row][:2]
+        in_row = done & (d["fraction"] == f)
+        use_epi = bool(np.all(d["epi"][in_row] > 0))
+        x = d["epi"] if use_epi else d["elements"]
+        x_names.add("elements per inclusion (the summary's)" if use_epi else "sample elements")
+        for s, name in enumerate(names):
+            sel = in_row & (d["label"] == name)
+            if not sel.any():
+                continue
+            order = np.argsort(x[sel])
+            style = dict(color=f"C{s}", marker=markers[s % len(markers)], capsize=3, lw=1.3, label=name,
+                         ls="-" if d["und"][sel].all() else "--")
+            ax_E.errorbar(x[sel][order], d["E"][sel][order] * GPA, yerr=d["E_sd"][sel][order] * GPA, **style)
+            ax_a.errorbar(x[sel][order], d["a"][sel][order] * PPM, yerr=d["a_sd"][sel][order] * PPM, **style)
+            if damaged and not d["und"][sel].all():
+                axes[row][2].errorbar(x[sel][order], d["dmg"][sel][order] * 100, yerr=d["dmg_sd"][sel][order] * 100,
+                                      **style)
+        j = np.flatnonzero(in_row)[0]
+        for ax, lo, hi, scale, lab in ((ax_E, "E_lower_Pa", "E_upper_Pa", GPA, "Hashin–Shtrikman bounds"),
+                                       (ax_a, "alpha_lower_per_K", "alpha_upper_per_K", PPM,
+                                        "Levin bounds (HS moduli)")):
+            if not math.isnan(d[lo][j]):
+                ax.axhspan(d[lo][j] * scale, d[hi][j] * scale, color="0.75", alpha=0.5, lw=0, label=lab, zorder=0)
+            ax.set_xlabel("elements per inclusion [1]" if use_epi else "sample elements [1]")
+            if x[in_row].max() > 3 * x[in_row].min():
+                ax.set_xscale("log")
+            ax.grid(alpha=0.3, which="both")
+        ax_E.set_ylabel("E_M [GPa]")
+        ax_a.set_ylabel("α_M [10⁻⁶ 1/K]")
+        ax_E.set_title(f"{f * 100:.0f} % inclusions: Young's modulus", fontsize=10)
+        ax_a.set_title(f"{f * 100:.0f} % inclusions: thermal expansion coefficient", fontsize=10)
+        if damaged:
+            ax_d = axes[row][2]
+            ax_d.set_xlabel("elements per inclusion [1]" if use_epi else "sample elements [1]")
+            if x[in_row].max() > 3 * x[in_row].min():
+                ax_d.set_xscale("log")
+            ax_d.set_ylabel("broken bonds / bonds [%]")
+            ax_d.set_title(f"{f * 100:.0f} % inclusions: damage (damaged runs)", fontsize=10)
+            ax_d.grid(alpha=0.3, which="both")
+    fig.suptitle("Resolution study: the interface rule against the sample's resolution (mean ± sd over seeds)")
+    fig.tight_layout()
+    legend_below(fig, axes, ncol=3)
+    fig.text(0.5, -0.12, "α_M: the regression over 450 → 20 °C (undamaged runs), over 300 → 20 °C (damaged "
+             f"runs); x: {' or '.join(sorted(x_names))}; from {', '.join(str(s.dir) for s in sweeps)}",
+             ha="center", va="top", fontsize=8, wrap=True)
+    writer.save(fig, "resolution.png", sweeps[0])
+
+
+def plot_selsing(sweep, writer):
+    """The single inclusion's pressure against Selsing's (paper eq. 2-3) with the resolution: the
+    mean hydrostatic stress of the inclusion's elements (all of them, and the core: those without an
+    interface bond) over -p, against the elements per inclusion, a line per interface rule, the
+    10 % tolerance of the validation test as a band."""
+    figure = "the Selsing resolution study"
+    done = np.array(sweep.column("results", "status", figure)) == "done"
+    epi = sweep.number("results", "elements_per_inclusion", figure)
+    p = sweep.number("results", "selsing_pressure_Pa", figure)
+    rules = np.array(sweep.column("results", RULE, figure))
+    fig, ax = plt.subplots(figsize=(7.5, 4.5))
+    ax.axhspan(0.9, 1.1, color="0.75", alpha=0.5, lw=0, label="Selsing ± 10 % (the validation test)", zorder=0)
+    ax.axhline(1.0, color="0.4", lw=0.8)
+    for s, rule in enumerate(dict.fromkeys(rules[done])):
+        sel = done & (rules == rule)
+        order = np.argsort(epi[sel])
+        for key, ls, what in (("inclusion_hydrostatic_stress_Pa", "-", "all its elements"),
+                              ("inclusion_core_hydrostatic_stress_Pa", ":", "its core")):
+            sigma = sweep.number("results", key, figure, optional=True)[sel]
+            # no value (nan) where the inclusion has no core element (every one on the rim)
+            ratio = -sigma / p[sel]
+            ax.plot(epi[sel][order], ratio[order], ls=ls, marker="os"[s % 2], color=f"C{s}",
+                    label=f"interface rule {rule}: {what}")
+    ax.set_xscale("log")
+    ax.set_xlabel("elements per inclusion [1]")
+    ax.set_ylabel("−σ_h(inclusion) / p_Selsing [1]")
+    ax.set_title("One alumina inclusion in glass cooled by 430 K: pressure against Selsing's", fontsize=10)
+    ax.grid(alpha=0.3, which="both")
+    fig.tight_layout()
+    legend_below(fig, ax, ncol=2)
+    writer.save(fig, "selsing_resolution.png", sweep)
