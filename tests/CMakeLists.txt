@@ -204,6 +204,15 @@ if(README_PYTHON)
                    ${PROJECT_SOURCE_DIR})
 endif()
 
+# docs/cli.md is the output of `thermodem commands` (every command's --help), as docs/scenarios.md
+# is that of `thermodem keys`: the test fails when an option or a help text changed without it.
+# Built without the FMUs the driver has no `cosim`, so the reference would differ: not checked there.
+if(THERMODEM_FMU)
+  add_test(NAME docs.cli
+           COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:thermodem> -DSUBCOMMAND=commands -DDOC=${PROJECT_SOURCE_DIR}/docs/cli.md
+                   "-DREGENERATE=build/bin/thermodem commands > docs/cli.md" -P ${CMAKE_CURRENT_SOURCE_DIR}/readme/generated_doc_test.cmake)
+endif()
+
 # tools/plot_paper.py and tools/paper_tables.py (Debian's matplotlib) on a 4-run reduced sweep of scenarios/paper/two_phase.yaml
 # (200 elements): Figures 14-16 as PNGs, and exit 2 for folders it cannot draw.
 if(DEFINED THERMODEM_PYTHON_EXECUTABLE)

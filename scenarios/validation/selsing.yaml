@@ -12,8 +12,8 @@ materials:
   # Interface bonds as two half-beams in series (glass half, alumina half), not the paper's
   # all-glass bond: with ~50 elements per inclusion here (the paper: ~200) a third of an
   # inclusion's bonds are interface bonds, and all-glass ones make each inclusion a softer,
-  # smaller one (E_M 5-10 % below the lower bound, Selsing's pressure 56 %). README
-  # "Interface bonds" has both sets of figures; `--set materials.interface_bonds=matrix`
+  # smaller one (E_M 5-10 % below the lower bound, Selsing's pressure 56 %). docs/runs.md,
+  # "Interface bonds", has both sets of figures; `--set materials.interface_bonds=matrix`
   # restores the paper's rule.
   interface_bonds: series
 reference:

@@ -1,4 +1,4 @@
-// `thermodem branch` as the README's long-runs example uses it: a branch with no checkpoint
+// `thermodem branch` as the long-runs example of README.md and docs/runs.md uses it: a branch with no checkpoint
 // option replays (its start is a numbered checkpoint), and a schedule starting at t = 0 from a
 // checkpoint at another master time says where its times go, in the times history.csv holds.
 #include "support/cli.hpp"

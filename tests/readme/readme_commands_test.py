@@ -2,7 +2,8 @@
 of README.md (its indented code blocks, continuation lines joined, and its inline code spans)
 that calls `thermodem SUBCOMMAND` must name a subcommand of `thermodem --help`, and every
 option it uses (`--out`, `--matrix-E/-nu/-alpha` as three) must be one that `thermodem
-SUBCOMMAND --help` lists. The cheap ones of the code blocks (bounds, keys) are run and must
+SUBCOMMAND --help` lists; so must those of docs/runs.md and docs/studies.md, where the README's
+command reference went. The cheap ones of the code blocks (bounds, keys) are run and must
 exit 0, and so must the code blocks' `run` (on a tiny sample), `inspect` and `export` lines whose
 inputs are there; `thermodem keys`' output must be docs/scenarios.md. Prints what it checked.
 Usage: /usr/bin/python3 readme_commands_test.py THERMODEM SOURCE_DIR"""
@@ -21,6 +22,7 @@ CHEAP = {"bounds", "keys"}  # run as written: no files read or written, well und
 RUNNABLE = {"run", "inspect", "export"}
 TINY = ["sample.build.elements=200", "sample.build.box_side_m=5.972e-4", "sample.inclusions.mean_radius_m=150e-6"]
 RAMP = {"dilatometry": "dT_per_iteration_K", "schedule": "max_dT_per_iteration_K"}
+DOCS = ["docs/runs.md", "docs/studies.md"]  # their command lines are checked against --help too
 
 
 def commands(readme):
@@ -107,12 +109,10 @@ def run_blocks(binary, source, found, failures):
     return ran, skipped
 
 
-def main(binary, source):
-    readme = open(f"{source}/README.md", encoding="utf-8").read()
-    top = subprocess.run([binary, "--help"], capture_output=True, text=True, check=True).stdout
-    subcommands = set(re.findall(r"^\s{2}([a-z][a-z-]*)\s", re.split(r"(?i)subcommands:", top)[-1], re.M))
-    helps, failures, checked, ran = {}, [], 0, 0
-    for line, command, in_block in commands(readme):
+def check_lines(binary, source, name, subcommands, helps, failures):
+    """Checks NAME's command lines against --help (and runs README's cheap ones); (options checked, run)."""
+    checked, ran = 0, 0
+    for line, command, in_block in commands(open(f"{source}/{name}", encoding="utf-8").read()):
         words = command.split()
         sub = words[1] if len(words) > 1 else ""
         if sub.startswith("-"):
@@ -120,7 +120,7 @@ def main(binary, source):
         if sub not in subcommands:
             if in_block or re.fullmatch(r"[a-z][a-z-]*", sub):
                 if sub not in ("writes", "does", "build", "process", "processes"):  # prose: "thermodem writes"
-                    failures.append(f"README.md:{line}: `{command}`: no subcommand '{sub}' "
+                    failures.append(f"{name}:{line}: `{command}`: no subcommand '{sub}' "
                                     f"(thermodem --help lists {', '.join(sorted(subcommands))})")
             continue
         if sub not in helps:
@@ -129,13 +129,24 @@ def main(binary, source):
         for opt in options(command):
             checked += 1
             if opt not in known:
-                failures.append(f"README.md:{line}: `{command}`: thermodem {sub} has no option {opt} "
+                failures.append(f"{name}:{line}: `{command}`: thermodem {sub} has no option {opt} "
                                 f"(its --help lists {', '.join(sorted(known))})")
-        if in_block and sub in CHEAP and ">" not in command:
+        if name == "README.md" and in_block and sub in CHEAP and ">" not in command:
             r = subprocess.run([binary, *shlex.split(command)[1:]], capture_output=True, text=True, cwd=source)
             ran += 1
             if r.returncode != 0:
-                failures.append(f"README.md:{line}: `{command}` exited {r.returncode}: {r.stderr.strip()}")
+                failures.append(f"{name}:{line}: `{command}` exited {r.returncode}: {r.stderr.strip()}")
+    return checked, ran
+
+
+def main(binary, source):
+    readme = open(f"{source}/README.md", encoding="utf-8").read()
+    top = subprocess.run([binary, "--help"], capture_output=True, text=True, check=True).stdout
+    subcommands = set(re.findall(r"^\s{2}([a-z][a-z-]*)\s", re.split(r"(?i)subcommands:", top)[-1], re.M))
+    helps, failures = {}, []
+    checked, ran = check_lines(binary, source, "README.md", subcommands, helps, failures)
+    for doc in DOCS:  # the documents README's commands moved to: checked against --help, not run
+        checked += check_lines(binary, source, doc, subcommands, helps, failures)[0]
     ran_blocks, skipped = run_blocks(binary, source, commands(readme), failures)
     for r in ran_blocks:
         print("ran", r)
@@ -144,7 +155,7 @@ def main(binary, source):
         failures.append("docs/scenarios.md is not `thermodem keys` (regenerate: build/bin/thermodem keys > docs/scenarios.md)")
     for f in failures:
         print("FAIL:", f)
-    print(f"README.md: {len(commands(readme))} thermodem command lines, {checked} options checked against "
+    print(f"README.md and {', '.join(DOCS)}: {len(commands(readme))} README command lines, {checked} options checked against "
           f"--help, {ran} cheap commands run, {len(ran_blocks)} code-block commands run on a tiny sample "
           f"({len(skipped)} skipped: their inputs are not there)")
     return 1 if failures else 0

@@ -24,6 +24,7 @@ void add_cosim_command(CLI::App& app, int& exit_code);
 void add_export_command(CLI::App& app, int& exit_code);
 void add_sweep_command(CLI::App& app, int& exit_code);
 void add_keys_command(CLI::App& app, int& exit_code);
+void add_commands_command(CLI::App& app, int& exit_code);
 
 // Runs `body`, mapping exceptions to an exit code and a message on stderr.
 int guarded(const std::function<void()>& body);

@@ -19,7 +19,7 @@ int main(int argc, char** argv) {
     if (::getppid() != static_cast<pid_t>(std::atol(parent))) return thermodem::kExitFailed;  // already gone
     ::unsetenv("THERMODEM_PARENT_PID");
   }
-  CLI::App app{"thermodem: discrete-element thermo-mechanical damage of two-phase brittle materials"};
+  CLI::App app{"thermodem: discrete-element thermo-mechanical damage of two-phase brittle materials", "thermodem"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("thermodem ") + THERMODEM_VERSION);
   int exit_code = thermodem::kExitOk;
@@ -39,6 +39,7 @@ int main(int argc, char** argv) {
   thermodem::add_export_command(app, exit_code);
   thermodem::add_sweep_command(app, exit_code);
   thermodem::add_keys_command(app, exit_code);
+  thermodem::add_commands_command(app, exit_code);
   // A bad THERMODEM_ISA stops every command before it reads or packs anything.
   if (const int rc = thermodem::guarded([] { dem::chosen_isa(); }); rc != thermodem::kExitOk) return rc;
   try {
