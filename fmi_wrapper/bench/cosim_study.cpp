@@ -1,5 +1,5 @@
 // What a cooling through the FMU costs and gives, against the direct run (a study, not a
-// test; issue 19). Drives the FMU through dlopen from 723.15 K to 293.15 K (450 -> 20 C) in
+// test). Drives the FMU through dlopen from 723.15 K to 293.15 K (450 -> 20 C) in
 // master steps of --step-K (1 K per second of master time), with the given relaxation
 // parameters, and the direct run of the same scenario in-process: a dilatometry ramp of
 // -430 K at the same max_dT_per_iteration. For each: DEM iterations, wall time of the
@@ -17,6 +17,7 @@
 //              while the copy relaxes (to see what a tolerance means)
 #include "fmu/snapshot.hpp"
 #include "master/fmu.hpp"
+#include "thermodem/core/master_time.hpp"
 #include "thermodem/probes/probes.hpp"
 #include "thermodem/setup/scenario_setup.hpp"
 #include "thermodem/stepper/stepper.hpp"
@@ -166,7 +167,7 @@ int main(int argc, char** argv) {
     std::int32_t it0 = 0;
     ok(in->get_integer(vr("iterations"), it0), "iterations");
     for (double t = 0; t < t_end;) {
-      const double next = t + step_K >= t_end - 1e-9 * step_K ? t_end : t + step_K;
+      const double next = dem::next_master_time(t, step_K, t_end);
       ok(in->set_real(vr("T"), kT0 + (kT1 - kT0) * (next / t_end)), "T");
       const auto a = Clock::now();
       const double c = cpu_seconds();

@@ -3,6 +3,7 @@
 // instance_values.cpp; FMU states: instance_states.cpp.
 #include "fmu/instance.hpp"
 
+#include "thermodem/core/master_time.hpp"
 #include "thermodem/core/number_text.hpp"
 #include "thermodem/scenario/scenario.hpp"
 #include "thermodem/setup/scenario_setup.hpp"
@@ -142,7 +143,7 @@ Status Instance::do_step(const char* fn, double t, double h) {
   if (!std::isfinite(h) || h < 0) return error(fn, "communicationStepSize must be finite and >= 0, got " + dem::shortest_text(h));
   if (!std::isfinite(t)) return error(fn, "currentCommunicationPoint must be finite, got " + dem::shortest_text(t));
   const double now = time();
-  if (std::fabs(t - now) > 1e-9 * std::max({1.0, std::fabs(now), h}))
+  if (!dem::same_master_time(t, now, h))
     return error(fn, "currentCommunicationPoint " + dem::shortest_text(t) + " s is not the FMU's time " + dem::shortest_text(now) + " s");
   Status status = Status::ok;
   try {

@@ -2,6 +2,7 @@
 
 #include "thermodem/checkpoints/atomic_write.hpp"
 #include "thermodem/core/csv_text.hpp"
+#include "thermodem/core/master_time.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -121,20 +122,9 @@ std::string names_of(const ModelDescription& md, std::initializer_list<const cha
   return out.empty() ? "none" : out;
 }
 
-bool reached(double t, double at, double h) { return std::fabs(t - at) <= 1e-9 * std::max(1.0, h); }
-
-}  // namespace
-
-CosimResult run_cosim(const CosimOptions& o, std::ostream& log) {
-  if (!(o.step_s > 0) || !std::isfinite(o.step_s))
-    throw MasterInputError("--step " + num(o.step_s) + ": the communication step must be a finite number of seconds > 0");
-  if (o.restore_from && !fs::is_regular_file(*o.restore_from))
-    throw MasterInputError("--restore-from " + o.restore_from->string() + ": no such file (a state written by "
-                           "--serialize-at expected)");
-  const InputSchedule schedule = read_input_schedule(o.schedule);
-  std::unique_ptr<Fmu> fmu = Fmu::open(o.fmu);
-  const ModelDescription& md = fmu->model();
-
+// The model's variables the schedule's columns name: numeric inputs, in column order.
+std::vector<const ModelVariable*> schedule_inputs(const CosimOptions& o, const ModelDescription& md,
+                                                  const InputSchedule& schedule) {
   std::vector<const ModelVariable*> inputs;  // per schedule column
   for (const std::string& n : schedule.names) {
     const ModelVariable* v = md.find(n);
@@ -147,6 +137,11 @@ CosimResult run_cosim(const CosimOptions& o, std::ostream& log) {
                              " is not numeric (Real or Integer expected)");
     inputs.push_back(v);
   }
+  return inputs;
+}
+
+// The model's outputs of a type the master reads, in ModelStructure order.
+std::vector<const ModelVariable*> output_variables(const ModelDescription& md) {
   std::vector<const ModelVariable*> outputs;
   for (std::uint32_t r : md.outputs)
     for (const ModelVariable& v : md.variables)
@@ -154,12 +149,11 @@ CosimResult run_cosim(const CosimOptions& o, std::ostream& log) {
         outputs.push_back(&v);
         break;
       }
+  return outputs;
+}
 
-  auto instance = fmu->instantiate("cosim", o.logging, [&](const LogRecord& r) {
-    if (o.logging || r.status >= kWarning)
-      log << "[" << status_name(r.status) << "] " << r.category << ": " << r.message << "\n";
-  });
-  Instance& in = *instance;
+// --set NAME=VALUE: parameters and inputs, before initialization.
+void apply_sets(Instance& in, const ModelDescription& md, const CosimOptions& o) {
   for (const auto& [name, value] : o.set) {
     const ModelVariable* v = md.find(name);
     if (!v)
@@ -178,6 +172,115 @@ CosimResult run_cosim(const CosimOptions& o, std::ostream& log) {
       throw MasterInputError("--set " + name + "=" + value + ": refused by " + md.model_name + ": " + e.what());
     }
   }
+}
+
+// --restore-from FILE: the serialized state set on the instance; returns its master time (FILE.time).
+double restore_from_file(Instance& in, const fs::path& file, std::ostream& log) {
+  std::ifstream f(file, std::ios::binary);
+  if (!f) throw MasterInputError("--restore-from " + file.string() + ": cannot read the serialized state");
+  std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  std::ifstream tf(file.string() + ".time");
+  double t = 0;
+  if (!(tf >> t))
+    throw MasterInputError("--restore-from " + file.string() + ": " + file.string() +
+                           ".time missing or not a number (the state's master time [s])");
+  // A state the FMU refuses is bad input (a damaged or foreign file), not a failed run.
+  void* s = nullptr;
+  const std::string what = "--restore-from " + file.string() + ": the FMU does not read this state";
+  if (in.deserialize_state(bytes, &s) >= kError) throw MasterInputError(what + " (" + in.last_error() + ")");
+  if (in.set_state(s) >= kError) {
+    in.free_state(&s);
+    throw MasterInputError(what + " back (" + in.last_error() + ")");
+  }
+  in.free_state(&s);
+  log << "restored " << file.string() << " (" << bytes.size() << " bytes) at t = " << t << " s\n";
+  return t;
+}
+
+// outputs.csv's header cell of a variable: its name and unit ([1] for a count or a flag).
+std::string column_name(const ModelVariable& v) {
+  if (!v.unit.empty()) return v.name + " [" + v.unit + "]";
+  if (v.type == VarType::integer || v.type == VarType::boolean) return v.name + " [1]";
+  return v.name;
+}
+
+// --save-state-at, --serialize-at and --restore-at: what each step's end time triggers, each once.
+class StateEvents {
+ public:
+  StateEvents(const CosimOptions& o, std::ostream& log)
+      : o_(o), log_(log), saved_done_(o.save_at.size(), false), serialized_(o.serialize_at.size(), false),
+        restored_(o.restore_at.size(), false) {}
+
+  // After a step ending at t; a restore sets t back to the saved state's time.
+  void after_step(Instance& in, double& t) {
+    for (std::size_t k = 0; k < o_.save_at.size(); ++k)
+      if (!saved_done_[k] && dem::same_master_time(t, o_.save_at[k], o_.step_s)) {
+        check(in, in.get_state(&saved_), "getting the FMU state");
+        saved_t_ = t;
+        saved_done_[k] = true;
+        log_ << "saved the FMU state at t = " << t << " s\n";
+      }
+    for (std::size_t k = 0; k < o_.serialize_at.size(); ++k)
+      if (!serialized_[k] && dem::same_master_time(t, o_.serialize_at[k].first, o_.step_s)) {
+        serialize(in, t, o_.serialize_at[k].second);
+        serialized_[k] = true;
+      }
+    for (std::size_t k = 0; k < o_.restore_at.size(); ++k)
+      if (!restored_[k] && dem::same_master_time(t, o_.restore_at[k], o_.step_s)) {
+        restored_[k] = true;
+        if (!saved_)
+          throw MasterInputError("--restore-at " + num(o_.restore_at[k]) +
+                                 ": no state saved before it (a --save-state-at time before it expected)");
+        check(in, in.set_state(saved_), "restoring the FMU state");
+        log_ << "restored the FMU state of t = " << saved_t_ << " s at t = " << t << " s\n";
+        t = saved_t_;
+      }
+  }
+
+  void release(Instance& in) {
+    if (saved_) in.free_state(&saved_);
+  }
+
+ private:
+  void serialize(Instance& in, double t, const fs::path& file) {
+    void* s = nullptr;
+    check(in, in.get_state(&s), "getting the FMU state");
+    std::vector<std::uint8_t> bytes;
+    check(in, in.serialize_state(s, bytes), "serializing the FMU state");
+    in.free_state(&s);
+    dem::write_atomically(file, std::string(bytes.begin(), bytes.end()));
+    dem::write_atomically(file.string() + ".time", num(t) + "\n");
+    log_ << "serialized the FMU state at t = " << t << " s to " << file.string() << " (" << bytes.size()
+         << " bytes)\n";
+  }
+
+  const CosimOptions& o_;
+  std::ostream& log_;
+  void* saved_ = nullptr;
+  double saved_t_ = 0;
+  std::vector<bool> saved_done_, serialized_, restored_;
+};
+
+}  // namespace
+
+CosimResult run_cosim(const CosimOptions& o, std::ostream& log) {
+  if (!(o.step_s > 0) || !std::isfinite(o.step_s))
+    throw MasterInputError("--step " + num(o.step_s) + ": the communication step must be a finite number of seconds > 0");
+  if (o.restore_from && !fs::is_regular_file(*o.restore_from))
+    throw MasterInputError("--restore-from " + o.restore_from->string() + ": no such file (a state written by "
+                           "--serialize-at expected)");
+  const InputSchedule schedule = read_input_schedule(o.schedule);
+  std::unique_ptr<Fmu> fmu = Fmu::open(o.fmu);
+  const ModelDescription& md = fmu->model();
+  const std::vector<const ModelVariable*> inputs = schedule_inputs(o, md, schedule);
+  const std::vector<const ModelVariable*> outputs = output_variables(md);
+
+  auto instance = fmu->instantiate("cosim", o.logging, [&](const LogRecord& r) {
+    if (o.logging || r.status >= kWarning)
+      log << "[" << status_name(r.status) << "] " << r.category << ": " << r.message << "\n";
+  });
+  Instance& in = *instance;
+  apply_sets(in, md, o);
 
   double t = schedule.t_s.front();
   const double stop = o.stop_s.value_or(schedule.t_s.back());
@@ -188,26 +291,7 @@ CosimResult run_cosim(const CosimOptions& o, std::ostream& log) {
   set_inputs(t);
   check(in, in.enter_initialization(t, stop), "entering initialization");
   check(in, in.exit_initialization(), "exiting initialization");
-
-  if (o.restore_from) {
-    std::ifstream f(*o.restore_from, std::ios::binary);
-    if (!f) throw MasterInputError("--restore-from " + o.restore_from->string() + ": cannot read the serialized state");
-    std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-    std::ifstream tf(o.restore_from->string() + ".time");
-    if (!(tf >> t))
-      throw MasterInputError("--restore-from " + o.restore_from->string() + ": " + o.restore_from->string() +
-                             ".time missing or not a number (the state's master time [s])");
-    // A state the FMU refuses is bad input (a damaged or foreign file), not a failed run.
-    void* s = nullptr;
-    const std::string what = "--restore-from " + o.restore_from->string() + ": the FMU does not read this state";
-    if (in.deserialize_state(bytes, &s) >= kError) throw MasterInputError(what + " (" + in.last_error() + ")");
-    if (in.set_state(s) >= kError) {
-      in.free_state(&s);
-      throw MasterInputError(what + " back (" + in.last_error() + ")");
-    }
-    in.free_state(&s);
-    log << "restored " << o.restore_from->string() << " (" << bytes.size() << " bytes) at t = " << t << " s\n";
-  }
+  if (o.restore_from) t = restore_from_file(in, *o.restore_from, log);
 
   fs::create_directories(o.out_dir);
   // The rows grow in outputs.csv.partial, which becomes outputs.csv when the run ends well (fsync,
@@ -215,14 +299,9 @@ CosimResult run_cosim(const CosimOptions& o, std::ostream& log) {
   const fs::path csv_path = o.out_dir / "outputs.csv", partial = o.out_dir / "outputs.csv.partial";
   std::ofstream csv(partial);
   if (!csv) throw MasterError(partial.string() + ": cannot write");
-  auto column = [](const ModelVariable& v) {
-    if (!v.unit.empty()) return v.name + " [" + v.unit + "]";
-    if (v.type == VarType::integer || v.type == VarType::boolean) return v.name + " [1]";
-    return v.name;
-  };
   csv << "time [s]";
-  for (const ModelVariable* v : inputs) csv << ',' << column(*v);
-  for (const ModelVariable* v : outputs) csv << ',' << column(*v);
+  for (const ModelVariable* v : inputs) csv << ',' << column_name(*v);
+  for (const ModelVariable* v : outputs) csv << ',' << column_name(*v);
   csv << '\n';
   CosimResult result;
   std::vector<double> last_inputs(inputs.size());
@@ -240,13 +319,9 @@ CosimResult run_cosim(const CosimOptions& o, std::ostream& log) {
   };
   row();
 
-  void* saved = nullptr;
-  double saved_t = 0;
-  std::vector<bool> restored(o.restore_at.size(), false);
-  std::vector<bool> saved_done(o.save_at.size(), false), serialized(o.serialize_at.size(), false);
-  while (t < stop - 1e-9 * o.step_s) {
-    double next = t + o.step_s;
-    if (next >= stop - 1e-9 * o.step_s) next = stop;
+  StateEvents events(o, log);
+  while (t < stop && !dem::same_master_time(t, stop, o.step_s)) {
+    const double next = dem::next_master_time(t, o.step_s, stop);
     const double at = o.inputs_at_step_end ? next : t;
     for (std::size_t k = 0; k < inputs.size(); ++k) last_inputs[k] = schedule.value(k, at);
     set_inputs(at);
@@ -254,39 +329,9 @@ CosimResult run_cosim(const CosimOptions& o, std::ostream& log) {
     t = next;
     ++result.steps;
     row();
-    for (std::size_t k = 0; k < o.save_at.size(); ++k)
-      if (!saved_done[k] && reached(t, o.save_at[k], o.step_s)) {
-        check(in, in.get_state(&saved), "getting the FMU state");
-        saved_t = t;
-        saved_done[k] = true;
-        log << "saved the FMU state at t = " << t << " s\n";
-      }
-    for (std::size_t k = 0; k < o.serialize_at.size(); ++k)
-      if (!serialized[k] && reached(t, o.serialize_at[k].first, o.step_s)) {
-        void* s = nullptr;
-        check(in, in.get_state(&s), "getting the FMU state");
-        std::vector<std::uint8_t> bytes;
-        check(in, in.serialize_state(s, bytes), "serializing the FMU state");
-        in.free_state(&s);
-        const fs::path& file = o.serialize_at[k].second;
-        dem::write_atomically(file, std::string(bytes.begin(), bytes.end()));
-        dem::write_atomically(file.string() + ".time", num(t) + "\n");
-        serialized[k] = true;
-        log << "serialized the FMU state at t = " << t << " s to " << file.string() << " (" << bytes.size()
-            << " bytes)\n";
-      }
-    for (std::size_t k = 0; k < o.restore_at.size(); ++k)
-      if (!restored[k] && reached(t, o.restore_at[k], o.step_s)) {
-        restored[k] = true;
-        if (!saved)
-          throw MasterInputError("--restore-at " + num(o.restore_at[k]) +
-                                 ": no state saved before it (a --save-state-at time before it expected)");
-        check(in, in.set_state(saved), "restoring the FMU state");
-        log << "restored the FMU state of t = " << saved_t << " s at t = " << t << " s\n";
-        t = saved_t;
-      }
+    events.after_step(in, t);
   }
-  if (saved) in.free_state(&saved);
+  events.release(in);
   check(in, in.terminate(), "terminating");
   result.end_time_s = t;
   csv.close();

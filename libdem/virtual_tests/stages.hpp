@@ -1,6 +1,7 @@
 // Parameters of the virtual tests a scenario chains (paper section 4.6.1 and 5.1).
 #pragma once
 
+#include "thermodem/core/master_time.hpp"
 #include "thermodem/stepper/stepper_state.hpp"
 
 #include <cstddef>
@@ -77,12 +78,9 @@ struct ScheduleStage {
       }
     return points.back().T_K;
   }
-  // The master time after a step from t: t + master_step_s, or t_end when that reaches or
-  // (to within 1e-9 of a step) nearly reaches the end.
-  double next_time(double t) const {
-    const double n = t + master_step_s;
-    return n >= t_end() - 1e-9 * master_step_s ? t_end() : n;
-  }
+  // The master time after a step from t: t + master_step_s, or t_end when that reaches it
+  // (core/master_time.hpp's tolerance).
+  double next_time(double t) const { return next_master_time(t, master_step_s, t_end()); }
 };
 
 // Free relaxation at constant temperature.
