@@ -240,181 +240,202 @@ ScalingResult bench_scaling(const std::vector<dem::SampleGeometry>& samples, int
   return out;
 }
 
+// The options of `thermodem bench`.
+struct BenchOptions {
+  std::vector<std::size_t> sizes{2000, 10000};
+  std::vector<int> threads{1, 2};
+  std::size_t iterations = 500;
+  int repeats = 5;
+  bool json = false;
+  bool no_checkpoint = false;
+  std::string sample_dir;
+  int scaling_rounds = 0;
+  std::vector<std::uint64_t> state_cost;
+};
+
+void print_sample(const BenchSample& sample, const dem::SampleFabric& fabric) {
+  const dem::SampleStats& stats = sample.stats;
+  std::printf("elements %zu: bonds %zu, coordination %.3f, %s\n", stats.elements, stats.bonds, stats.coordination,
+              sample.loaded ? ("sample loaded in " + std::to_string(sample.seconds) + " s").c_str()
+                             : ("packing " + std::to_string(stats.packing_seconds) + " s, sample built in " +
+                                std::to_string(sample.seconds) + " s").c_str());
+  std::printf("  fabric eigenvalues %.5f %.5f %.5f, spread %.2e, |F - I/3| %.2e; interior (%zu elements "
+              "> %.1f um from the faces, coordination %.3f, solid fraction %.4f; %zu bonds): %.5f %.5f %.5f, "
+              "spread %.2e, |F - I/3| %.2e\n",
+              fabric.all.eigenvalues[0], fabric.all.eigenvalues[1], fabric.all.eigenvalues[2],
+              fabric.all.eigenvalue_spread, fabric.all.deviatoric_norm, fabric.interior_elements,
+              fabric.margin_m * 1e6, fabric.interior_coordination, fabric.interior_solid_fraction,
+              fabric.interior.bonds, fabric.interior.eigenvalues[0], fabric.interior.eigenvalues[1],
+              fabric.interior.eigenvalues[2], fabric.interior.eigenvalue_spread,
+              fabric.interior.deviatoric_norm);
+  std::fflush(stdout);
+}
+
+// One sample on one thread count: breaking and frozen, memory, state hash, facet areas.
+void report_threads(const BenchOptions& o, const BenchSample& sample, const dem::SampleFabric& fabric, int t,
+                    const BenchResult& br, const BenchResult& fr, long engine_bytes) {
+  const dem::SampleStats& stats = sample.stats;
+  const double nb = static_cast<double>(stats.bonds), ne = static_cast<double>(stats.elements);
+  const FacetTime facets = facet_seconds(sample.geometry, t);
+  if (o.json) {
+    nlohmann::json j = {{"elements", stats.elements},
+                        {"bonds", stats.bonds},
+                        {"threads", t},
+                        {"iterations", o.iterations * static_cast<std::size_t>(o.repeats)},
+                        {"iterations_per_s", br.iterations_per_s},
+                        {"bond_updates_per_s", br.iterations_per_s * nb},
+                        {"element_iterations_per_s", br.iterations_per_s * ne},
+                        {"frozen_bond_updates_per_s", fr.iterations_per_s * nb},
+                        {"frozen_element_iterations_per_s", fr.iterations_per_s * ne},
+                        {"packing_s", stats.packing_seconds},
+                        {"sample_s", sample.seconds},
+                        {"sample_loaded", sample.loaded},
+                        {"engine_bytes_per_element", static_cast<double>(engine_bytes) / ne},
+                        {"peak_rss_bytes", peak_rss_bytes()},
+                        {"state_hash", br.hash},
+                        {"facet_areas_s", facets.wall_s},
+                        {"facet_areas_cpu_s", facets.cpu_s},
+                        {"bond_loop_isa", dem::isa_name(dem::chosen_isa())},
+                        {"coordination", stats.coordination}};
+    j.update(fabric_json(fabric));
+    std::cout << j.dump() << std::endl;
+    return;
+  }
+  std::printf("  threads %d, breaking: %.1f iterations/s, %.3e bond-updates/s, %.3e element-iterations/s\n", t,
+              br.iterations_per_s, br.iterations_per_s * nb, br.iterations_per_s * ne);
+  std::printf("  threads %d, frozen:   %.1f iterations/s, %.3e bond-updates/s, %.3e element-iterations/s\n", t,
+              fr.iterations_per_s, fr.iterations_per_s * nb, fr.iterations_per_s * ne);
+  std::printf("  threads %d: engine memory %.0f bytes per element (%.1f MiB), state hash %016llx\n", t,
+              static_cast<double>(engine_bytes) / ne, engine_bytes / 1048576.0,
+              static_cast<unsigned long long>(br.hash));
+  std::printf("  threads %d: facet areas (Voronoi cells clipped to the box, once per engine) %.3f s "
+              "(CPU %.3f s)\n", t, facets.wall_s, facets.cpu_s);
+  std::fflush(stdout);
+}
+
+void print_checkpoint_speed(const dem::SampleGeometry& g, int repeats) {
+  const CheckpointSpeed c = bench_checkpoint(g, std::min(repeats, 5), std::filesystem::temp_directory_path());
+  const double mb = 1e-6;
+  std::printf("  checkpoint HDF5 %.2f MB: write %.1f MB/s (%.3f s, fsync included), read %.1f MB/s (%.3f s)\n",
+              c.hdf5_bytes * mb, c.hdf5_bytes * mb / c.write_s, c.write_s, c.hdf5_bytes * mb / c.read_s,
+              c.read_s);
+  std::printf("  checkpoint buffer %.2f MB: serialize %.1f MB/s (%.3f s), deserialize %.1f MB/s (%.3f s)\n",
+              c.buffer_bytes * mb, c.buffer_bytes * mb / c.serialize_s, c.serialize_s,
+              c.buffer_bytes * mb / c.deserialize_s, c.deserialize_s);
+}
+
+// One sample: its network, every thread count (whose final states must be the same bits), the
+// checkpoint throughput.
+void bench_size(const BenchOptions& o, const BenchSample& sample) {
+  const dem::SampleFabric fabric = dem::sample_fabric(sample.geometry);  // isotropy of the bond network
+  if (!o.json) print_sample(sample, fabric);
+  std::uint64_t first_hash[2] = {0, 0};
+  bool identical = true;
+  for (int t : o.threads) {
+    long engine_bytes = 0;
+    const BenchResult br = bench_engine(sample.geometry, t, true, o.iterations, o.repeats, &engine_bytes);
+    const BenchResult fr = bench_engine(sample.geometry, t, false, o.iterations, o.repeats);
+    if (t == o.threads.front()) first_hash[0] = br.hash, first_hash[1] = fr.hash;
+    identical = identical && br.hash == first_hash[0] && fr.hash == first_hash[1];
+    report_threads(o, sample, fabric, t, br, fr, engine_bytes);
+  }
+  if (!o.json && o.threads.size() > 1)
+    std::printf("  final states bit-identical across thread counts: %s\n", identical ? "yes" : "NO");
+  if (!identical) throw std::runtime_error("thread counts gave different states");
+  if (!o.no_checkpoint && !o.json) print_checkpoint_speed(sample.geometry, o.repeats);
+}
+
+// --scaling: the per-element cost of each size relative to the smallest, per thread count.
+void report_scaling(const BenchOptions& o, std::vector<dem::SampleGeometry> kept) {
+  std::sort(kept.begin(), kept.end(), [](const dem::SampleGeometry& a, const dem::SampleGeometry& b) {
+    return a.size() < b.size();
+  });
+  for (int t : o.threads) {
+    const ScalingResult sr = bench_scaling(kept, t, o.scaling_rounds);
+    const double spread = *std::max_element(sr.ratio.begin(), sr.ratio.end()) /
+                          *std::min_element(sr.ratio.begin(), sr.ratio.end());
+    if (o.json) {
+      std::vector<std::size_t> elements;
+      for (const auto& g : kept) elements.push_back(g.size());
+      nlohmann::json j = {{"scaling_rounds", o.scaling_rounds},
+                          {"threads", t},
+                          {"elements", elements},
+                          {"ns_per_element_iteration", sr.ns_per_element_iteration},
+                          {"cost_ratio_to_smallest", sr.ratio},
+                          {"cost_ratio_min", sr.ratio_min},
+                          {"cost_ratio_max", sr.ratio_max},
+                          {"cost_spread", spread}};
+      for (std::size_t p = 0; p < kPhaseNames.size(); ++p)
+        j["phase_ns_per_element_iteration"][kPhaseNames[p]] = sr.phase_ns[p];
+      std::cout << j.dump() << std::endl;
+      continue;
+    }
+    std::printf("scaling, threads %d, %d rounds over the sizes in turn (breaking):\n", t, o.scaling_rounds);
+    for (std::size_t m = 0; m < kept.size(); ++m)
+      std::printf("  elements %zu: %.1f ns per element-iteration, cost relative to %zu elements %.3f "
+                  "(rounds %.3f to %.3f)\n",
+                  kept[m].size(), sr.ns_per_element_iteration[m], kept[0].size(),
+                  sr.ratio[m], sr.ratio_min[m], sr.ratio_max[m]);
+    for (std::size_t m = 0; m < kept.size(); ++m)
+      std::printf("  elements %zu, ns per element-iteration by part: predict %.1f, forces (bonds and "
+                  "gather) %.1f, failure check %.1f, correct %.1f\n",
+                  kept[m].size(), sr.phase_ns[0][m], sr.phase_ns[1][m], sr.phase_ns[2][m], sr.phase_ns[3][m]);
+    std::printf("  per-element cost spread across sizes: %.3f (largest over smallest of these ratios)\n", spread);
+    std::fflush(stdout);
+  }
+}
+
+void run_bench(const BenchOptions& o) {
+  if (!o.state_cost.empty()) {
+    std::vector<std::uint64_t> at = o.state_cost;
+    std::sort(at.begin(), at.end());
+    bench_state_cost(bench_sample(o.sizes.front(), "").geometry, at, std::min(o.repeats, 3),
+                     std::filesystem::temp_directory_path(), o.json);
+    return;
+  }
+  std::vector<dem::SampleGeometry> kept;  // for --scaling
+  if (!o.json)
+    std::printf("bond loop compiled for %s%s\n", dem::isa_name(dem::chosen_isa()),
+                dem::chosen_isa() == dem::widest_isa() ? "" : " (THERMODEM_ISA; not the widest)");
+  for (std::size_t n : o.sizes) {
+    const BenchSample sample = bench_sample(n, o.sample_dir);
+    if (o.scaling_rounds > 0) kept.push_back(sample.geometry);
+    bench_size(o, sample);
+  }
+  if (!o.json) std::printf("peak RSS %.1f MiB\n", peak_rss_bytes() / 1048576.0);
+  if (o.scaling_rounds > 0 && kept.size() < 2)
+    std::fprintf(stderr, "bench: --scaling needs two sizes or more in --elements; skipped\n");
+  if (o.scaling_rounds > 0 && kept.size() > 1) report_scaling(o, std::move(kept));
+}
+
 }  // namespace
 
 void add_bench_command(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand(
       "bench", "performance figures: packing, iterations/s and bond-updates/s (breaking and frozen), checkpoint "
                "throughput, memory per element, thread determinism");
-  auto sizes = std::make_shared<std::vector<std::size_t>>(std::vector<std::size_t>{2000, 10000});
-  auto threads = std::make_shared<std::vector<int>>(std::vector<int>{1, 2});
-  auto iterations = std::make_shared<std::size_t>(500);
-  auto repeats = std::make_shared<int>(5);
-  auto json_out = std::make_shared<bool>(false);
-  auto no_checkpoint = std::make_shared<bool>(false);
-  auto sample_dir = std::make_shared<std::string>();
-  auto scaling_rounds = std::make_shared<int>(0);
-  auto state_cost = std::make_shared<std::vector<std::uint64_t>>();
-  cmd->add_option("--elements", *sizes, "sample sizes (glass cubes of the 10,000-in-2.2-mm element size)")
+  auto o = std::make_shared<BenchOptions>();
+  cmd->add_option("--elements", o->sizes, "sample sizes (glass cubes of the 10,000-in-2.2-mm element size)")
       ->capture_default_str();
-  cmd->add_option("--threads", *threads, "thread counts")->capture_default_str();
-  cmd->add_option("--iterations", *iterations, "iterations per timed block")->capture_default_str();
-  cmd->add_option("--repeats", *repeats, "timed blocks after a warm-up (median quoted)")
+  cmd->add_option("--threads", o->threads, "thread counts")->capture_default_str();
+  cmd->add_option("--iterations", o->iterations, "iterations per timed block")->capture_default_str();
+  cmd->add_option("--repeats", o->repeats, "timed blocks after a warm-up (median quoted)")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--samples", *sample_dir,
+  cmd->add_option("--samples", o->sample_dir,
                   "folder of reusable sample files bench_<N>.h5: loaded when present, written when not");
-  cmd->add_flag("--no-checkpoint", *no_checkpoint, "skip the checkpoint throughput figures");
-  cmd->add_option("--scaling", *scaling_rounds,
+  cmd->add_flag("--no-checkpoint", o->no_checkpoint, "skip the checkpoint throughput figures");
+  cmd->add_option("--scaling", o->scaling_rounds,
                   "then this many rounds over all sizes in turn, each thread count: per-element cost of each size "
                   "relative to the smallest, measured back to back (0: skip)")
       ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--state-cost", *state_cost,
+  cmd->add_option("--state-cost", o->state_cost,
                   "only this: checkpoint and state-buffer size and time after each of these numbers of advances "
                   "of a Stepper on the first --elements size (e.g. --state-cost 100,10000,100000)")
       ->delimiter(',')
       ->check(CLI::PositiveNumber);
-  cmd->add_flag("--json", *json_out, "one JSON object per size and thread count");
-  cmd->callback([&exit_code, sizes, threads, iterations, repeats, json_out, no_checkpoint, sample_dir, scaling_rounds,
-                 state_cost] {
-    exit_code = guarded([&] {
-      if (!state_cost->empty()) {
-        std::vector<std::uint64_t> at = *state_cost;
-        std::sort(at.begin(), at.end());
-        bench_state_cost(bench_sample(sizes->front(), "").geometry, at, std::min(*repeats, 3),
-                         std::filesystem::temp_directory_path(), *json_out);
-        return;
-      }
-      std::vector<dem::SampleGeometry> kept;  // for --scaling
-      const char* isa = dem::isa_name(dem::chosen_isa());
-      if (!*json_out)
-        std::printf("bond loop compiled for %s%s\n", isa,
-                    dem::chosen_isa() == dem::widest_isa() ? "" : " (THERMODEM_ISA; not the widest)");
-      for (std::size_t n : *sizes) {
-        const BenchSample sample = bench_sample(n, *sample_dir);
-        const dem::SampleGeometry& g = sample.geometry;
-        const dem::SampleStats& stats = sample.stats;
-        const double sample_s = sample.seconds;
-        if (*scaling_rounds > 0) kept.push_back(g);
-        const dem::SampleFabric fabric = dem::sample_fabric(g);  // isotropy of the bond network
-        if (!*json_out) {
-          std::printf("elements %zu: bonds %zu, coordination %.3f, %s\n", stats.elements, stats.bonds, stats.coordination,
-                      sample.loaded ? ("sample loaded in " + std::to_string(sample_s) + " s").c_str()
-                                     : ("packing " + std::to_string(stats.packing_seconds) + " s, sample built in " +
-                                        std::to_string(sample_s) + " s").c_str());
-          std::printf("  fabric eigenvalues %.5f %.5f %.5f, spread %.2e, |F - I/3| %.2e; interior (%zu elements "
-                      "> %.1f um from the faces, coordination %.3f, solid fraction %.4f; %zu bonds): %.5f %.5f %.5f, "
-                      "spread %.2e, |F - I/3| %.2e\n",
-                      fabric.all.eigenvalues[0], fabric.all.eigenvalues[1], fabric.all.eigenvalues[2],
-                      fabric.all.eigenvalue_spread, fabric.all.deviatoric_norm, fabric.interior_elements,
-                      fabric.margin_m * 1e6, fabric.interior_coordination, fabric.interior_solid_fraction,
-                      fabric.interior.bonds, fabric.interior.eigenvalues[0], fabric.interior.eigenvalues[1],
-                      fabric.interior.eigenvalues[2], fabric.interior.eigenvalue_spread,
-                      fabric.interior.deviatoric_norm);
-          std::fflush(stdout);
-        }
-        std::uint64_t first_hash[2] = {0, 0};
-        bool identical = true;
-        for (int t : *threads) {
-          long engine_bytes = 0;
-          const BenchResult br = bench_engine(g, t, true, *iterations, *repeats, &engine_bytes);
-          const BenchResult fr = bench_engine(g, t, false, *iterations, *repeats);
-          if (t == threads->front()) first_hash[0] = br.hash, first_hash[1] = fr.hash;
-          identical = identical && br.hash == first_hash[0] && fr.hash == first_hash[1];
-          const double nb = static_cast<double>(stats.bonds), ne = static_cast<double>(stats.elements);
-          const FacetTime facets = facet_seconds(g, t);
-          if (*json_out) {
-            nlohmann::json j = {{"elements", stats.elements},
-                                {"bonds", stats.bonds},
-                                {"threads", t},
-                                {"iterations", *iterations * static_cast<std::size_t>(*repeats)},
-                                {"iterations_per_s", br.iterations_per_s},
-                                {"bond_updates_per_s", br.iterations_per_s * nb},
-                                {"element_iterations_per_s", br.iterations_per_s * ne},
-                                {"frozen_bond_updates_per_s", fr.iterations_per_s * nb},
-                                {"frozen_element_iterations_per_s", fr.iterations_per_s * ne},
-                                {"packing_s", stats.packing_seconds},
-                                {"sample_s", sample_s},
-                                {"sample_loaded", sample.loaded},
-                                {"engine_bytes_per_element", static_cast<double>(engine_bytes) / ne},
-                                {"peak_rss_bytes", peak_rss_bytes()},
-                                {"state_hash", br.hash},
-                                {"facet_areas_s", facets.wall_s},
-                                {"facet_areas_cpu_s", facets.cpu_s},
-                                {"bond_loop_isa", isa},
-                                {"coordination", stats.coordination}};
-            j.update(fabric_json(fabric));
-            std::cout << j.dump() << std::endl;
-          } else {
-            std::printf("  threads %d, breaking: %.1f iterations/s, %.3e bond-updates/s, %.3e element-iterations/s\n", t,
-                        br.iterations_per_s, br.iterations_per_s * nb, br.iterations_per_s * ne);
-            std::printf("  threads %d, frozen:   %.1f iterations/s, %.3e bond-updates/s, %.3e element-iterations/s\n", t,
-                        fr.iterations_per_s, fr.iterations_per_s * nb, fr.iterations_per_s * ne);
-            std::printf("  threads %d: engine memory %.0f bytes per element (%.1f MiB), state hash %016llx\n", t,
-                        static_cast<double>(engine_bytes) / ne, engine_bytes / 1048576.0,
-                        static_cast<unsigned long long>(br.hash));
-            std::printf("  threads %d: facet areas (Voronoi cells clipped to the box, once per engine) %.3f s "
-                        "(CPU %.3f s)\n", t, facets.wall_s, facets.cpu_s);
-            std::fflush(stdout);
-          }
-        }
-        if (!*json_out && threads->size() > 1)
-          std::printf("  final states bit-identical across thread counts: %s\n", identical ? "yes" : "NO");
-        if (!identical) throw std::runtime_error("thread counts gave different states");
-        if (!*no_checkpoint && !*json_out) {
-          const CheckpointSpeed c = bench_checkpoint(g, std::min(*repeats, 5), std::filesystem::temp_directory_path());
-          const double mb = 1e-6;
-          std::printf("  checkpoint HDF5 %.2f MB: write %.1f MB/s (%.3f s, fsync included), read %.1f MB/s (%.3f s)\n",
-                      c.hdf5_bytes * mb, c.hdf5_bytes * mb / c.write_s, c.write_s, c.hdf5_bytes * mb / c.read_s,
-                      c.read_s);
-          std::printf("  checkpoint buffer %.2f MB: serialize %.1f MB/s (%.3f s), deserialize %.1f MB/s (%.3f s)\n",
-                      c.buffer_bytes * mb, c.buffer_bytes * mb / c.serialize_s, c.serialize_s,
-                      c.buffer_bytes * mb / c.deserialize_s, c.deserialize_s);
-        }
-      }
-      if (!*json_out) std::printf("peak RSS %.1f MiB\n", peak_rss_bytes() / 1048576.0);
-      if (*scaling_rounds > 0 && kept.size() < 2)
-        std::fprintf(stderr, "bench: --scaling needs two sizes or more in --elements; skipped\n");
-      if (*scaling_rounds > 0 && kept.size() > 1) {
-        std::sort(kept.begin(), kept.end(), [](const dem::SampleGeometry& a, const dem::SampleGeometry& b) {
-          return a.size() < b.size();
-        });
-        for (int t : *threads) {
-          const ScalingResult sr = bench_scaling(kept, t, *scaling_rounds);
-          const double spread = *std::max_element(sr.ratio.begin(), sr.ratio.end()) /
-                                *std::min_element(sr.ratio.begin(), sr.ratio.end());
-          if (*json_out) {
-            std::vector<std::size_t> elements;
-            for (const auto& g : kept) elements.push_back(g.size());
-            nlohmann::json j = {{"scaling_rounds", *scaling_rounds},
-                                {"threads", t},
-                                {"elements", elements},
-                                {"ns_per_element_iteration", sr.ns_per_element_iteration},
-                                {"cost_ratio_to_smallest", sr.ratio},
-                                {"cost_ratio_min", sr.ratio_min},
-                                {"cost_ratio_max", sr.ratio_max},
-                                {"cost_spread", spread}};
-            for (std::size_t p = 0; p < kPhaseNames.size(); ++p)
-              j["phase_ns_per_element_iteration"][kPhaseNames[p]] = sr.phase_ns[p];
-            std::cout << j.dump() << std::endl;
-            continue;
-          }
-          std::printf("scaling, threads %d, %d rounds over the sizes in turn (breaking):\n", t, *scaling_rounds);
-          for (std::size_t m = 0; m < kept.size(); ++m)
-            std::printf("  elements %zu: %.1f ns per element-iteration, cost relative to %zu elements %.3f "
-                        "(rounds %.3f to %.3f)\n",
-                        kept[m].size(), sr.ns_per_element_iteration[m], kept[0].size(),
-                        sr.ratio[m], sr.ratio_min[m], sr.ratio_max[m]);
-          for (std::size_t m = 0; m < kept.size(); ++m)
-            std::printf("  elements %zu, ns per element-iteration by part: predict %.1f, forces (bonds and "
-                        "gather) %.1f, failure check %.1f, correct %.1f\n",
-                        kept[m].size(), sr.phase_ns[0][m], sr.phase_ns[1][m], sr.phase_ns[2][m], sr.phase_ns[3][m]);
-          std::printf("  per-element cost spread across sizes: %.3f (largest over smallest of these ratios)\n", spread);
-          std::fflush(stdout);
-        }
-      }
-    });
-  });
+  cmd->add_flag("--json", o->json, "one JSON object per size and thread count");
+  cmd->callback([&exit_code, o] { exit_code = guarded([&] { run_bench(*o); }); });
 }
 
 }  // namespace thermodem
