@@ -26,7 +26,7 @@ std::vector<Material> materials_of(const Scenario& sc) {
 std::string origin_of(const Scenario& sc) { return sc.file.empty() ? sc.name : sc.file.string(); }
 
 SampleGeometry make_sample(const Scenario& sc, SampleStats& stats, std::optional<InclusionReport>* inclusions,
-                           const BuildProgress& progress) {
+                           const BuildProgress& progress, std::optional<NotchReport>* notch) {
   SampleGeometry g;
   if (sc.sample.load) {
     g = read_sample(*sc.sample.load);
@@ -43,6 +43,17 @@ SampleGeometry make_sample(const Scenario& sc, SampleStats& stats, std::optional
       if (inclusions) *inclusions = std::move(report);
     } catch (const std::invalid_argument& e) {
       throw ScenarioError(origin_of(sc) + ": sample.inclusions: " + e.what());
+    }
+  }
+  if (notch) notch->reset();
+  if (sc.sample.notch) {
+    try {
+      const NotchReport report = cut_notch(g, *sc.sample.notch);
+      stats.bonds = g.bonds.size();
+      stats.coordination = g.size() ? 2.0 * static_cast<double>(g.bonds.size()) / static_cast<double>(g.size()) : 0.0;
+      if (notch) *notch = report;
+    } catch (const std::invalid_argument& e) {
+      throw ScenarioError(origin_of(sc) + ": sample.notch." + e.what());
     }
   }
   return g;

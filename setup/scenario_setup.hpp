@@ -25,11 +25,12 @@ std::string origin_of(const Scenario& scenario);
 using BuildProgress = std::function<void(const std::string& phase, double fraction)>;
 
 // Builds (with `progress`, may be empty) or loads the scenario's sample and its statistics,
-// then places the scenario's inclusions (sample.inclusions) if any; their report goes to
-// `inclusions` when given. Throws SampleFileError, or ScenarioError for inclusions that do
-// not fit.
+// then places the scenario's inclusions (sample.inclusions) if any, then cuts its notch
+// (sample.notch) if any; their reports go to `inclusions` and `notch` when given (`stats`
+// counts the bonds left). Throws SampleFileError, or ScenarioError for inclusions that do not
+// fit or a notch outside the box.
 SampleGeometry make_sample(const Scenario& scenario, SampleStats& stats,
                            std::optional<InclusionReport>* inclusions = nullptr,
-                           const BuildProgress& progress = {});
+                           const BuildProgress& progress = {}, std::optional<NotchReport>* notch = nullptr);
 
 }  // namespace dem

@@ -4,6 +4,7 @@
 
 #include "thermodem/analysis/bounds.hpp"
 #include "thermodem/builder/inclusions.hpp"
+#include "thermodem/builder/notch.hpp"
 #include "thermodem/builder/sample_builder.hpp"
 #include "thermodem/core/material.hpp"
 #include "thermodem/engine/engine.hpp"
@@ -43,6 +44,8 @@ struct SampleSpec {
   // Random spherical inclusions placed after building or loading (paper section 6);
   // `sample.inclusions` in the YAML. Needs materials.inclusion when it places any.
   std::optional<InclusionSpec> inclusions;
+  // A straight pre-cut notch (builder/notch.hpp), cut after the inclusions; `sample.notch`.
+  std::optional<NotchSpec> notch;
 };
 
 using Stage = std::variant<DilatometryStage, TensileStage, RelaxStage, ScheduleStage>;

@@ -96,6 +96,7 @@ std::vector<ScenarioKey> build_table() {
   const Scenario sc;
   const PackingSpec pack;
   const InclusionSpec inc;
+  const NotchSpec notch;
   const Material mat;
   const IntegratorSpec integ;
   const DilatometryStage dil;
@@ -145,6 +146,10 @@ std::vector<ScenarioKey> build_table() {
       base("sample", "inclusions", KeyKind::map, opt, "",
            "random spherical inclusions placed in the built or loaded sample (paper section 6): their elements "
            "take the inclusion material"),
+      base("sample", "notch", KeyKind::map, opt, "",
+           "a straight pre-cut notch: the bonds crossing a half-plane removed before loading, as a saw cut "
+           "(docs/notched-bar.md); `broken_bonds` and `crack_area_density` then count only what breaks under load, "
+           "and the summary's `notch` gives the cut (`precut_bonds`, `precut_crack_area_density_per_m`)"),
 
       integer("sample.build", "elements", 8, kNoMax, req, "", "the number of elements (spheres)"),
       number("sample.build", "box_side_m", "m", gt(0), req, "", "the cube's side"),
@@ -171,6 +176,16 @@ std::vector<ScenarioKey> build_table() {
            "the placement's seed"),
       base("sample.inclusions", "centred_single", KeyKind::flag, opt, text(inc.centred_single, 'b'),
            "one inclusion of `mean_radius_m` at the box centre (Selsing's check); `volume_fraction` then optional"),
+
+      choice("sample.notch", "normal", {"x", "y", "z"}, std::string(1, "xyz"[notch.normal_axis]),
+             "the notch plane's normal axis (x: across the tensile test's load, a mode-I crack)"),
+      number("sample.notch", "position_m", "m", finite(), req, "",
+             "the plane's coordinate along `normal`, strictly inside the box (a built cube spans [0, box_side_m])"),
+      choice("sample.notch", "face", {std::begin(kFaceNames), std::end(kFaceNames)}, kFaceNames[static_cast<int>(notch.face)],
+             "the face the notch is cut from; its axis must differ from `normal`"),
+      number("sample.notch", "depth_m", "m", gt(0), req, "",
+             "how far the notch reaches from `face` into the sample (less than the box's extent along that axis); a "
+             "bond is cut when the segment between its centres crosses the plane less than this far from the face"),
 
       base("materials", "matrix", KeyKind::map, req, "", "the matrix material, phase 0 (section `materials.<phase>`)"),
       conditional(base("materials", "inclusion", KeyKind::map, opt, "",

@@ -3,6 +3,7 @@
 // path, the value found and what was expected. Each map's keys, and each value's type, range
 // and choices, come from the key table (scenario_keys.cpp), which docs/scenarios.md lists.
 #include "thermodem/core/csv_text.hpp"
+#include "thermodem/scenario/notch_reader.hpp"
 #include "thermodem/scenario/overrides.hpp"
 #include "thermodem/scenario/scenario.hpp"
 #include "thermodem/scenario/yaml_fields.hpp"
@@ -134,6 +135,8 @@ SampleSpec read_sample(const Context& ctx, const Field& f, std::uint64_t default
     s.load = resolved;
   }
   if (auto x = m.optional("inclusions")) s.inclusions = read_inclusions(ctx, *x, default_seed);
+  if (auto x = m.optional("notch"))
+    s.notch = read_notch(ctx, *x, s.build ? std::optional<double>(s.build->box_side_m) : std::nullopt);
   return s;
 }
 

@@ -284,6 +284,9 @@ TensileResult tensile_result(Engine& engine, const StageState& s) {
   r.failed = s.failed;
   r.sigma_f_M_Pa = s.sigma_f_M_Pa;
   r.strain_at_peak = s.strain_at_peak;
+  // eq. (29) backwards: the mean face force (F_x- - F_x+) / 2 at the peak, over the lengths there.
+  const Vec3 length_peak = s.length_start.cwiseProduct(Vec3::Ones() + s.eps_peak);
+  r.peak_force_N = s.peak_Pa * length_peak.y() * length_peak.z();
   // Moduli from the elastic part: the end of loading, or the peak for a failed sample.
   const Vec3 e = r.failed ? s.eps_peak : eps;
   const double sigma = r.failed ? s.peak_Pa : p.stress.x();

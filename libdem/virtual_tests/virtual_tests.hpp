@@ -97,6 +97,7 @@ struct TensileResult {
   std::size_t iterations = 0;
   bool failed = false;         // a sudden stress drop was seen (Figure 10c)
   double sigma_f_M_Pa = 0;     // peak sigma_xx before the drop (when failed)
+  double peak_force_N = 0;     // the load at the sigma_xx peak: the peak x the cross-section Ly Lz there [N]
   double strain_at_peak = 0;
   std::size_t broken_bonds = 0;  // broken during the test
 };

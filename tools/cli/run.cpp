@@ -296,6 +296,7 @@ json tensile_json(const dem::TensileResult& r, const dem::TensileStage& t) {
             {"failed", r.failed},         {"broken_bonds", r.broken_bonds}};
   if (r.failed) {
     j["sigma_f_M_Pa"] = r.sigma_f_M_Pa;
+    j["peak_force_N"] = r.peak_force_N;
     j["strain_at_peak"] = r.strain_at_peak;
   }
   return j;
@@ -426,7 +427,7 @@ json run_stage(Run& run, Checkpointer& ck, std::size_t k, std::unique_ptr<dem::E
 // The summary's figures of the sample and its references, fixed at the start of a run (and
 // carried by its checkpoints, so that a resumed run reports them as the uninterrupted one).
 json sample_json(const dem::Scenario& sc, const dem::Engine& engine, const dem::SampleStats& stats,
-                 const std::optional<dem::InclusionReport>& inclusions) {
+                 const std::optional<dem::InclusionReport>& inclusions, const std::optional<dem::NotchReport>& notch) {
   json s;
   s["name"] = sc.name;
   s["seed"] = sc.seed;
@@ -443,6 +444,11 @@ json sample_json(const dem::Scenario& sc, const dem::Engine& engine, const dem::
     s["elements_per_inclusion"] = inclusions->elements_per_inclusion;
     s["inclusion_elements"] = inclusions->inclusion_elements;
   }
+  if (notch)  // sample.notch: the cut bonds, apart from broken_bonds and crack_area_density
+    s["notch"] = {{"precut_bonds", notch->cut_bonds},
+                  {"precut_facet_area_m2", notch->cut_facet_area_m2},
+                  {"precut_crack_area_density_per_m", notch->area_density_per_m()},
+                  {"nominal_area_m2", notch->nominal_area_m2}};
   return s;
 }
 
@@ -599,14 +605,15 @@ nlohmann::json fabric_json(const dem::SampleFabric& f) {
 }
 
 dem::SampleGeometry obtain_sample(const dem::Scenario& sc, dem::SampleStats& stats,
-                                  std::optional<dem::InclusionReport>* inclusions) {
-  if (sc.sample.load) return dem::make_sample(sc, stats, inclusions);
+                                  std::optional<dem::InclusionReport>* inclusions,
+                                  std::optional<dem::NotchReport>* notch) {
+  if (sc.sample.load) return dem::make_sample(sc, stats, inclusions, {}, notch);
   Progress progress;
   dem::SampleGeometry g = dem::make_sample(sc, stats, inclusions, [&](const std::string& phase, double fraction) {
     char status[64];
     std::snprintf(status, sizeof status, "%.0f %%", 100.0 * fraction);
     progress.note("pack: " + phase, status);
-  });
+  }, notch);
   progress.finish();
   return g;
 }
@@ -620,7 +627,8 @@ json run_scenario(const dem::Scenario& sc, const RunOptions& opt) {
   remove_dead_temporaries(opt.out_dir);
   dem::SampleStats stats;
   std::optional<dem::InclusionReport> inclusions;
-  const dem::SampleGeometry sample = obtain_sample(sc, stats, &inclusions);
+  std::optional<dem::NotchReport> notch;
+  const dem::SampleGeometry sample = obtain_sample(sc, stats, &inclusions, &notch);
 
   Start start;
   try {
@@ -637,7 +645,10 @@ json run_scenario(const dem::Scenario& sc, const RunOptions& opt) {
     std::printf("inclusions: %zu, volume fraction %.4f (target %.4f, elements %.4f), %zu inclusion elements, %.1f per inclusion\n",
                 inclusions->inclusions.size(), inclusions->geometric_fraction, inclusions->target_fraction,
                 inclusions->element_fraction, inclusions->inclusion_elements, inclusions->elements_per_inclusion);
-  start.results = {{"sample", sample_json(sc, engine, stats, inclusions)}, {"stages", json::array()}};
+  if (!opt.quiet && notch)
+    std::printf("notch: %zu bonds cut, precut crack area density %.6g 1/m\n", notch->cut_bonds,
+                notch->area_density_per_m());
+  start.results = {{"sample", sample_json(sc, engine, stats, inclusions, notch)}, {"stages", json::array()}};
   set_references(sc, sc.initial_temperature_K, start.results["sample"]);
   start.run_id = new_run_id();
   start.command = "run";

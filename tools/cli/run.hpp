@@ -53,10 +53,11 @@ struct RunOptions {
 };
 
 // Builds or loads the scenario's sample (with a progress line) and its statistics, then
-// places the scenario's inclusions (sample.inclusions) if any; their report goes to
-// `inclusions` when given (left empty without sample.inclusions).
+// places the scenario's inclusions (sample.inclusions) and cuts its notch (sample.notch) if
+// any; their reports go to `inclusions` and `notch` when given (left empty without them).
 dem::SampleGeometry obtain_sample(const dem::Scenario& scenario, dem::SampleStats& stats,
-                                  std::optional<dem::InclusionReport>* inclusions = nullptr);
+                                  std::optional<dem::InclusionReport>* inclusions = nullptr,
+                                  std::optional<dem::NotchReport>* notch = nullptr);
 
 // The fabric keys of `thermodem pack --json` and `thermodem bench --json`: fabric_eigenvalues,
 // fabric_spread, fabric_deviatoric_norm and their interior_* twins, interior_elements,

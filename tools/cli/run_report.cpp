@@ -107,8 +107,8 @@ void print_stage_result(const json& r, const json& timing) {
                   r["crack_area_density_per_m"].get<double>(), r["strain_end"]["x"].get<double>());
     if (r["type"] == "relax") std::printf("relax: %llu iterations\n", r["iterations"].get<unsigned long long>());
     if (r["type"] == "tensile" && r["failed"].get<bool>())
-      std::printf("  failure: sigma_f_M = %.4g MPa at eps_xx = %.3e, %zu bonds broken (S_c = %.4g 1/m)\n",
-                  r["sigma_f_M_Pa"].get<double>() / 1e6, r["strain_at_peak"].get<double>(),
+      std::printf("  failure: sigma_f_M = %.4g MPa (peak load %.4g N) at eps_xx = %.3e, %zu bonds broken (S_c = %.4g 1/m)\n",
+                  r["sigma_f_M_Pa"].get<double>() / 1e6, r.value("peak_force_N", 0.0), r["strain_at_peak"].get<double>(),
                   r["broken_bonds"].get<std::size_t>(), r["crack_area_density_per_m"].get<double>());
     if (!timing.is_null() && timing["checkpoints"].get<std::size_t>() > 0)
       std::printf("  %zu checkpoint%s (%.2f s writing, %.2f %% of the stage's %.1f s)\n",
