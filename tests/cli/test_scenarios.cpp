@@ -96,3 +96,22 @@ TEST_CASE("selsing: the inclusion's mean hydrostatic stress is -p of eq. (2) wit
   INFO("inclusion mean hydrostatic stress " << sigma_h << " Pa, -p = " << -p << " Pa");
   CHECK(sigma_h == Approx(-p).epsilon(0.10));
 }
+
+TEST_CASE("notched_bar, short: the notch is cut before loading and the sample fails from it", "[cli][scenario][notch][slow]") {
+  // At 2,000 elements the notch grows before the peak enough to bend sigma_xx(eps_xx) away from
+  // its fit by more than guards.modulus_fit_mismatch: a notched sample's E_M is no material
+  // modulus, so that guard is off here (it stays on in the scenario).
+  const json s = run_scenario("notched-bar", kValidation + "notched_bar.yaml --set sample.build.elements=2000 "
+                              "--set guards.modulus_fit_mismatch=inf");
+  const json& notch = s["notch"];
+  CHECK(notch["precut_bonds"].get<long>() > 0);
+  // The cut's facets tile its strip of the plane, up to the ragged edges.
+  CHECK(notch["precut_facet_area_m2"].get<double>() > 0.5 * notch["nominal_area_m2"].get<double>());
+  CHECK(notch["nominal_area_m2"].get<double>() == Approx(0.44e-3 * 2.2e-3).epsilon(1e-12));
+  const json& pull = s["stages"][0];
+  REQUIRE(pull["failed"] == true);
+  CHECK(pull["peak_force_N"].get<double>() > 0);
+  // The damage outputs count the growth alone: every broken bond broke in the test.
+  CHECK(s["broken_bonds"] == pull["broken_bonds"]);
+  CHECK(s["broken_bonds"].get<long>() > 0);
+}
