@@ -97,6 +97,7 @@ void check_same(const TensileResult& a, const TensileResult& b) {
   CHECK(same(a.stress_xx_Pa, b.stress_xx_Pa));
   CHECK(a.failed == b.failed);
   CHECK(same(a.sigma_f_M_Pa, b.sigma_f_M_Pa));
+  CHECK(same(a.peak_force_N, b.peak_force_N));
   CHECK(same(a.strain_at_peak, b.strain_at_peak));
   CHECK(a.iterations == b.iterations);
   CHECK(a.broken_bonds == b.broken_bonds);
