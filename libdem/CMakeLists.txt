@@ -9,7 +9,8 @@ file(GLOB_RECURSE DEM_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/builder/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/engine/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/virtual_tests/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/analysis/*.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/analysis/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/thermal/*.cpp)
 # The Delaunay step is the only CGAL user; compiled apart so that CGAL's flags
 # (-frounding-math) stay out of the rest of the engine.
 set(DELAUNAY_SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/builder/delaunay_bonds.cpp)

@@ -31,7 +31,7 @@ ENGINE_LAYERS = [
     ["analysis", "bonds"],
     ["builder", "failure", "integrator"],
     ["engine"],
-    ["probes"],
+    ["probes", "thermal"],
     ["stepper"],
     ["virtual_tests"],
     ["static"],

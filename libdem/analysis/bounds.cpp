@@ -46,6 +46,18 @@ double levin(double K, double t, double Kp, double am, double ap) { return am + 
 
 }  // namespace
 
+ConductivityBounds hashin_shtrikman_conductivity(double k_matrix, double k_inclusion, double inclusion_fraction) {
+  if (!(inclusion_fraction >= 0.0 && inclusion_fraction <= 1.0))
+    throw std::invalid_argument("inclusion volume fraction must lie in [0, 1], got " +
+                                std::to_string(inclusion_fraction));
+  if (!(k_matrix > 0 && k_inclusion > 0 && std::isfinite(k_matrix) && std::isfinite(k_inclusion)))
+    throw std::invalid_argument("conductivities must be finite and positive");
+  const double vp = inclusion_fraction, vm = 1.0 - vp;
+  const double around_matrix = hs_form(k_matrix, k_inclusion, vp, vm / (3.0 * k_matrix));
+  const double around_inclusion = hs_form(k_inclusion, k_matrix, vm, vp / (3.0 * k_inclusion));
+  return {std::min(around_matrix, around_inclusion), std::max(around_matrix, around_inclusion)};
+}
+
 HashinShtrikman hashin_shtrikman(const IsotropicPhase& matrix, const IsotropicPhase& inclusion,
                                  double inclusion_fraction) {
   check_phase(matrix, "matrix");

@@ -29,6 +29,16 @@ struct HashinShtrikman {
 HashinShtrikman hashin_shtrikman(const IsotropicPhase& matrix, const IsotropicPhase& inclusion,
                                  double inclusion_fraction);
 
+// Hashin–Shtrikman bounds on the effective heat conductivity of an isotropic two-phase
+// material (Hashin & Shtrikman, J. Appl. Phys. 33, 3125, 1962), the same form as eq. (4):
+//   k = k_1 + v_2 / (1 / (k_2 - k_1) + v_1 / (3 k_1)),
+// with phase 1 the less conductive for the lower bound and the more conductive for the upper.
+// Throws std::invalid_argument on a fraction outside [0, 1] or a conductivity <= 0.
+struct ConductivityBounds {
+  double lower_W_per_m_K, upper_W_per_m_K;
+};
+ConductivityBounds hashin_shtrikman_conductivity(double k_matrix, double k_inclusion, double inclusion_fraction);
+
 // Selsing's hydrostatic pressure at the interface of a single spherical inclusion, eq. (2):
 //   p = (alpha_m - alpha_p) dT ((1 + nu_m) / (2 E_m) + (1 - 2 nu_p) / E_p)^-1
 // with dT = delta_T_K the COOLING MAGNITUDE T_initial - T_final (T_hot - T_cold), positive on

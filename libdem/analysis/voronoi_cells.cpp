@@ -231,6 +231,15 @@ void compute_cell(const std::vector<Vec3>& c, const VoronoiTessellation::Search&
   }
 }
 
+// The box face (dem::Face) a face of the box's planes lies on, from its outward area vector: its
+// vertices keep the plane's coordinate exactly, so the vector lies along the plane's normal.
+int box_face_of(const Vec3& area_vector) {
+  int axis = 0;
+  for (int a = 1; a < 3; ++a)
+    if (std::fabs(area_vector[a]) > std::fabs(area_vector[axis])) axis = a;
+  return 2 * axis + (area_vector[axis] > 0 ? 1 : 0);
+}
+
 VoronoiCell to_cell(const Polyhedron& p) {
   VoronoiCell out;
   Vec3 centre = Vec3::Zero();
@@ -239,7 +248,7 @@ VoronoiCell to_cell(const Polyhedron& p) {
   for (std::size_t f = 0; f < p.faces(); ++f) {
     const Vec3 a2 = twice_area(p, f);
     const double area = 0.5 * a2.norm();
-    if (area > 0) out.faces.push_back({p.tag[f], area});
+    if (area > 0) out.faces.push_back({p.tag[f], area, p.tag[f] == kBoxFace ? box_face_of(a2) : -1});
     out.volume_m3 += a2.dot(p.vertex[p.start[f]] - centre) / 6.0;  // the cone over the face
   }
   return out;
@@ -253,16 +262,28 @@ VoronoiCell VoronoiTessellation::cell(Index e) const {
   return to_cell(s.cell);
 }
 
+namespace {
+
+std::vector<Vec3> centre_list(const Vec3Array& position) {
+  std::vector<Vec3> centres(position.size());
+  for (std::size_t e = 0; e < centres.size(); ++e) centres[e] = position.get(e);
+  return centres;
+}
+
+// The team members that compute n cells: at least 256 cells each.
+int cell_threads(std::size_t n, int threads) {
+  return std::max(1, std::min<int>(threads, static_cast<int>(std::max<std::size_t>(n / 256, 1))));
+}
+
+}  // namespace
+
 std::vector<double> bond_facet_areas(const Vec3Array& reference_position, const Vec3& lo, const Vec3& hi,
                                      const BondState& bonds, const Adjacency& adjacency, ThreadTeam& team,
                                      int threads) {
   const std::size_t n = reference_position.size();
-  std::vector<Vec3> centres(n);
-  for (std::size_t e = 0; e < n; ++e) centres[e] = reference_position.get(e);
-  const VoronoiTessellation tess(std::move(centres), lo, hi);
+  const VoronoiTessellation tess(centre_list(reference_position), lo, hi);
   std::vector<double> area(bonds.size(), 0.0);
-  const int nt = std::max(1, std::min<int>(threads, static_cast<int>(std::max<std::size_t>(n / 256, 1))));
-  team.run(nt, [&](int t, int count) {
+  team.run(cell_threads(n, threads), [&](int t, int count) {
     const std::size_t begin = n * t / count, end = n * (t + 1) / count;
     for (std::size_t e = begin; e < end; ++e) {
       // Only the bonds whose i end is e read this cell.
@@ -279,6 +300,25 @@ std::vector<double> bond_facet_areas(const Vec3Array& reference_position, const 
     }
   });
   return area;
+}
+
+std::array<std::vector<BoxFaceShare>, kFaceCount> box_face_shares(const Vec3Array& centres, const Vec3& lo,
+                                                                  const Vec3& hi, ThreadTeam& team, int threads) {
+  const std::size_t n = centres.size();
+  const VoronoiTessellation tess(centre_list(centres), lo, hi);
+  std::vector<std::array<double, kFaceCount>> area(n);  // per element, each written by one member
+  team.run(cell_threads(n, threads), [&](int t, int count) {
+    for (std::size_t e = n * t / count; e < n * (t + 1) / count; ++e) {
+      area[e].fill(0.0);
+      for (const VoronoiFace& f : tess.cell(static_cast<Index>(e)).faces)
+        if (f.box_face >= 0) area[e][f.box_face] += f.area_m2;
+    }
+  });
+  std::array<std::vector<BoxFaceShare>, kFaceCount> shares;
+  for (std::size_t e = 0; e < n; ++e)
+    for (int f = 0; f < kFaceCount; ++f)
+      if (area[e][f] > 0) shares[f].push_back({static_cast<Index>(e), area[e][f]});
+  return shares;
 }
 
 }  // namespace dem

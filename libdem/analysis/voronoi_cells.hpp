@@ -14,6 +14,7 @@
 #include "thermodem/core/thread_team.hpp"
 #include "thermodem/core/types.hpp"
 
+#include <array>
 #include <limits>
 #include <memory>
 #include <vector>
@@ -26,6 +27,7 @@ inline constexpr Index kBoxFace = std::numeric_limits<Index>::max();
 struct VoronoiFace {
   Index neighbour = kBoxFace;  // the element across the face, or kBoxFace
   double area_m2 = 0;
+  int box_face = -1;           // with kBoxFace: which box face it lies on (dem::Face), else -1
 };
 
 struct VoronoiCell {
@@ -60,5 +62,18 @@ class VoronoiTessellation {
 std::vector<double> bond_facet_areas(const Vec3Array& reference_position, const Vec3& lo, const Vec3& hi,
                                      const BondState& bonds, const Adjacency& adjacency, ThreadTeam& team,
                                      int threads);
+
+// One element's share of a box face: the face of its cell that lies on it.
+struct BoxFaceShare {
+  Index element = 0;
+  double area_m2 = 0;
+};
+
+// For each box face (dem::Face), the elements whose cell in the tessellation of the centres
+// clipped to [lo, hi] has a face on it and that face's area, by increasing element: the shares
+// tile the box face, so they add up to its area. Every cell is computed alone, so the result does
+// not depend on `threads` (members of `team`).
+std::array<std::vector<BoxFaceShare>, kFaceCount> box_face_shares(const Vec3Array& centres, const Vec3& lo,
+                                                                  const Vec3& hi, ThreadTeam& team, int threads);
 
 }  // namespace dem

@@ -14,6 +14,8 @@ struct Material {
   double alpha_mu_per_K = 0;       // linear thermal expansion of the beam free length
   double density_kg_per_m3 = 0;    // element density (mass = density * sphere volume)
   double sigma_f_mu_Pa = std::numeric_limits<double>::infinity();  // hydrostatic failure threshold
+  double conductivity_W_per_m_K = 0;    // heat conductivity k (thermal/conduction.hpp); 0: not given
+  double specific_heat_J_per_kg_K = 0;  // c_p: an element's heat capacity is density c_p Omega_i
 
   double shear_modulus() const { return E_mu_Pa / (2.0 * (1.0 + nu_mu)); }
 };

@@ -205,6 +205,11 @@ std::vector<ScenarioKey> build_table() {
         return k;
       }(),
 
+      number(phase, "conductivity_W_per_m_K", "W/(m K)", ge(0), opt, "0 (not given)",
+             "the heat conductivity k; the bonds conduct G = k A / L (docs/thermal.md)"),
+      number(phase, "specific_heat_J_per_kg_K", "J/(kg K)", ge(0), opt, "0 (not given)",
+             "the specific heat c_p; an element's heat capacity is density c_p Omega_i (docs/thermal.md)"),
+
       base("(material file)", "material", KeyKind::map, req, "", "the material: the keys of `materials.<phase>`"),
       base("(material file)", "calibration", KeyKind::map, opt, "",
            "the record `thermodem calibrate` wrote (targets, steps); only `targets.nu_M` is read: the physics "

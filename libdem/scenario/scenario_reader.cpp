@@ -78,6 +78,8 @@ Material read_material(const Context& ctx, const Field& f, const std::string& de
   number("alpha_mu_per_K", mat.alpha_mu_per_K);
   number("density_kg_per_m3", mat.density_kg_per_m3);
   if (auto x = m.optional("sigma_f_mu_Pa")) mat.sigma_f_mu_Pa = m.number_or_inf(*x);
+  if (auto x = m.optional("conductivity_W_per_m_K")) mat.conductivity_W_per_m_K = m.number(*x);
+  if (auto x = m.optional("specific_heat_J_per_kg_K")) mat.specific_heat_J_per_kg_K = m.number(*x);
   return mat;
 }
 

@@ -20,6 +20,8 @@ material:
   alpha_mu_per_K: 7.6e-6
   density_kg_per_m3: 3970
   sigma_f_mu_Pa: 273.886291e6
+  conductivity_W_per_m_K: 30     # heat conduction (docs/thermal.md: values and sources)
+  specific_heat_J_per_kg_K: 880
 calibration:
   targets: {E_M_Pa: 340.0e9, nu_M: 0.24, sigma_f_M_Pa: 380.0e6}
   search_elements: [10000]
