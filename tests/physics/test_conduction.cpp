@@ -61,20 +61,23 @@ TEST_CASE("conduction: the box faces' shares tile the faces and the capacities a
   CHECK_THAT(net.total_capacity(), WithinRel(m.density_kg_per_m3 * m.specific_heat_J_per_kg_K * kCubeSide_m * kCubeSide_m * kCubeSide_m, 1e-12));
 }
 
-TEST_CASE("conduction: a one-phase packed cube conducts with the material's conductivity", "[conduction]") {
-  // Exact where every Voronoi neighbour is bonded (the facets of a closed cell add up to 0); the
-  // gap rule's dropped boundary-layer edges leave a few facets without a bond.
-  const std::size_t elements = GENERATE(1500u, 4000u);
+namespace {
+
+// The steady conductivity of the one-phase packed cube over the material's.
+double one_phase_ratio(std::size_t elements) {
   const Engine engine = thermal_engine(packed_millimetre_cube(elements), {conducting_glass()});
-  const double k = steady_conductivity_x(ThermalNetwork(engine, held_along_x()), kCubeSide_m);
-  INFO(elements << " elements: k_eff " << k);
-  CHECK_THAT(k, WithinRel(conducting_glass().conductivity_W_per_m_K, 0.03));
+  return steady_conductivity_x(ThermalNetwork(engine, held_along_x()), kCubeSide_m) /
+         conducting_glass().conductivity_W_per_m_K;
 }
 
-TEST_CASE("conduction: the 30 % alumina in glass conducts inside the Hashin-Shtrikman bounds", "[conduction]") {
-  // Glass k 1, alumina k 30 W/(m K): the bounds at 30 % are 2.1 and 7.5 W/(m K). Inclusions of
-  // radius 0.15 mm, about 60 and 160 elements each at the two resolutions.
-  const std::size_t elements = GENERATE(2000u, 5000u);
+struct TwoPhase {
+  double vp, k, lower, upper;
+};
+
+// 30 % alumina (k 30 W/(m K)) in glass (k 1) in the packed cube: inclusions of radius 0.15 mm,
+// about 60, 160 and 310 elements each at 2,000, 5,000 and 10,000 elements. v_p is the inclusion
+// elements' share of the volume (their Omega_i), which the network conducts with.
+TwoPhase two_phase(std::size_t elements) {
   SampleGeometry g = packed_millimetre_cube(elements);
   InclusionSpec spec;
   spec.volume_fraction = 0.30;
@@ -83,17 +86,48 @@ TEST_CASE("conduction: the 30 % alumina in glass conducts inside the Hashin-Shtr
   add_inclusions(g, spec);
   const Material glass = conducting_glass(), alumina = conducting_alumina();
   const Engine engine = thermal_engine(g, {glass, alumina});
-  double inclusion_volume = 0;  // the elements' share: what the network conducts with
+  double inclusion_volume = 0;
   for (std::size_t e = 0; e < g.size(); ++e)
     if (g.phase[e] == Phase::inclusion) inclusion_volume += engine.element_volume(static_cast<Index>(e));
   const double vp = inclusion_volume / (kCubeSide_m * kCubeSide_m * kCubeSide_m);
   const ConductivityBounds hs =
       hashin_shtrikman_conductivity(glass.conductivity_W_per_m_K, alumina.conductivity_W_per_m_K, vp);
-  const double k = steady_conductivity_x(ThermalNetwork(engine, held_along_x()), kCubeSide_m);
-  INFO(elements << " elements, v_p " << vp << ": k_eff " << k << " in [" << hs.lower_W_per_m_K << ", "
-                << hs.upper_W_per_m_K << "]");
-  CHECK(k >= hs.lower_W_per_m_K);
-  CHECK(k <= hs.upper_W_per_m_K);
+  return {vp, steady_conductivity_x(ThermalNetwork(engine, held_along_x()), kCubeSide_m), hs.lower_W_per_m_K,
+          hs.upper_W_per_m_K};
+}
+
+}  // namespace
+
+TEST_CASE("conduction: a one-phase packed cube conducts with the material's conductivity", "[conduction]") {
+  // Exact where every Voronoi neighbour is bonded (the facets of a closed cell add up to 0); the
+  // gap rule's dropped boundary-layer edges leave a few facets without a bond, which only lowers
+  // it. 1 %: a conductance from the beam's section instead would be off by tens of percent.
+  const std::size_t elements = GENERATE(1500u, 4000u);
+  const double ratio = one_phase_ratio(elements);
+  INFO(elements << " elements: k_eff / k " << ratio);
+  CHECK(ratio <= 1 + 1e-9);  // CG: relative residual 1e-13
+  CHECK(ratio >= 0.99);
+}
+
+TEST_CASE("conduction: the 30 % alumina in glass conducts inside the Hashin-Shtrikman bounds", "[conduction]") {
+  // Glass k 1, alumina k 30 W/(m K): the bounds at 30 % are 2.1 and 7.5 W/(m K).
+  const std::size_t elements = GENERATE(2000u, 5000u);
+  const TwoPhase r = two_phase(elements);
+  INFO(elements << " elements, v_p " << r.vp << ": k_eff " << r.k << " in [" << r.lower << ", " << r.upper << "]");
+  CHECK(r.k >= r.lower);
+  CHECK(r.k <= r.upper);
+}
+
+TEST_CASE("conduction: the 10,000-element cubes conduct with k, and inside the bounds with 30 % alumina",
+          "[conduction][slow]") {
+  const double ratio = one_phase_ratio(10000);
+  const TwoPhase r = two_phase(10000);
+  INFO("10000 elements: k_eff / k " << ratio << "; v_p " << r.vp << ": k_eff " << r.k << " in [" << r.lower << ", "
+                                    << r.upper << "]");
+  CHECK(ratio <= 1 + 1e-9);  // CG: relative residual 1e-13
+  CHECK(ratio >= 0.99);
+  CHECK(r.k >= r.lower);
+  CHECK(r.k <= r.upper);
 }
 
 TEST_CASE("conduction: the Hashin-Shtrikman conductivity bounds", "[conduction][bounds]") {

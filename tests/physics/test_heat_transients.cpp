@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 
@@ -62,11 +63,9 @@ double mean_temperature(const ThermalNetwork& net, const std::vector<double>& T)
   return net.heat_content(T) / net.total_capacity();
 }
 
-}  // namespace
-
-TEST_CASE("conduction: the slab with x- held at a new temperature follows erf, then the finite-slab series",
-          "[conduction]") {
-  const std::size_t elements = GENERATE(1500u, 4000u);
+// The slab's worst slice errors, as shares of T1 - T0, at sqrt(a t) / L = 0.1, 0.15 and 0.2
+// against erf and at a t / L^2 = 0.5 against the series; x- held at T1 from T0, the rest adiabatic.
+std::array<double, 4> slab_errors(std::size_t elements) {
   const Material m = conducting_glass();
   const Engine engine = thermal_engine(packed_millimetre_cube(elements), {m});
   const double T0 = 300, T1 = 400, a = m.conductivity_W_per_m_K / (m.density_kg_per_m3 * m.specific_heat_J_per_kg_K);
@@ -74,28 +73,44 @@ TEST_CASE("conduction: the slab with x- held at a new temperature follows erf, t
   s.faces[0] = {FaceCondition::temperature, T1, 0, 0};
   const ThermalNetwork net(engine, s);
   std::vector<double> T(net.size(), T0);
-  // Backward Euler, 200 steps per interval: its first-order error is about dt / (2 t) of the
-  // change, under 0.25 % of T1 - T0 from the first interval on.
-  double t = 0;
-  const double L2a = kCubeSide_m * kCubeSide_m / a;
   // sqrt(a t) = 0.1, 0.15, 0.2 L: the far face's image term erfc((2L - x) / (2 sqrt(a t))) is
   // below erfc(2.5) = 4e-4 of T1 - T0 everywhere (x <= L), so erf is the solution there; then
-  // a t / L^2 = 0.5, where the far face has warmed by 60 % of T1 - T0: the series.
-  for (const double tau : {0.01, 0.0225, 0.04}) {
+  // a t / L^2 = 0.5, where the far face has warmed by about 60 % of T1 - T0: the series.
+  // Backward Euler, 200 steps per interval: its first-order error is about dt / (2 t) of the
+  // change, under 0.25 % of T1 - T0 from the first interval on.
+  const double L2a = kCubeSide_m * kCubeSide_m / a;
+  std::array<double, 4> errors{};
+  double t = 0;
+  int k = 0;
+  for (const double tau : {0.01, 0.0225, 0.04, 0.5}) {
     const double target = tau * L2a;
     advance(net, T, (target - t) / 200, 200);
     t = target;
     const double root = 2 * std::sqrt(a * t);
-    const double err = worst_slice_error(engine, net, T, [&](double x) { return T1 + (T0 - T1) * std::erf(x / root); });
-    INFO(elements << " elements, sqrt(a t) / L = " << std::sqrt(tau) << ": worst slice error " << err / (T1 - T0));
-    CHECK(err <= 0.02 * (T1 - T0));
+    const auto erf_solution = [&](double x) { return T1 + (T0 - T1) * std::erf(x / root); };
+    const auto series = [&](double x) { return T1 + (T0 - T1) * slab_series(x, t, kCubeSide_m, a); };
+    errors[k++] = (tau < 0.1 ? worst_slice_error(engine, net, T, erf_solution) : worst_slice_error(engine, net, T, series)) /
+                  (T1 - T0);
   }
-  const double target = 0.5 * L2a;
-  advance(net, T, (target - t) / 200, 200);
-  const double err =
-      worst_slice_error(engine, net, T, [&](double x) { return T1 + (T0 - T1) * slab_series(x, target, kCubeSide_m, a); });
-  INFO(elements << " elements, a t / L^2 = 0.5: worst slice error " << err / (T1 - T0));
-  CHECK(err <= 0.02 * (T1 - T0));
+  return errors;
+}
+
+}  // namespace
+
+TEST_CASE("conduction: the slab with x- held at a new temperature follows erf, then the finite-slab series",
+          "[conduction]") {
+  const std::size_t elements = GENERATE(1500u, 4000u);
+  const std::array<double, 4> e = slab_errors(elements);
+  INFO(elements << " elements: worst slice errors " << e[0] << ", " << e[1] << ", " << e[2] << " (erf), " << e[3]
+                << " (series)");
+  for (const double x : e) CHECK(x <= 0.02);
+}
+
+TEST_CASE("conduction: the 10,000-element slab follows erf and the series", "[conduction][slow]") {
+  const std::array<double, 4> e = slab_errors(10000);
+  INFO("10000 elements: worst slice errors " << e[0] << ", " << e[1] << ", " << e[2] << " (erf), " << e[3]
+                                             << " (series)");
+  for (const double x : e) CHECK(x <= 0.02);
 }
 
 TEST_CASE("conduction: with adiabatic faces the heat content stays constant", "[conduction]") {
