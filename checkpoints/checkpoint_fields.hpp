@@ -140,6 +140,19 @@ void visit_engine(V& v, C& s) {
   v.scalar("iteration", s.iteration, nullptr);
 }
 
+// Whether the data being visited holds the fields that checkpoint format `version` added:
+// always when writing and for a buffer (which holds this build's format only); for a file read
+// by the HDF5 reader, when the file's format is `version` or later (format 3 files lack the
+// rate controller's fields, which then keep their defaults: controller off, nothing ramped).
+template <class V>
+auto holds_fields_of(const V& v, std::uint32_t version, int) -> decltype(v.file_version(), bool()) {
+  return v.file_version() >= version;
+}
+template <class V>
+bool holds_fields_of(const V&, std::uint32_t, long) {
+  return true;
+}
+
 template <class V, class C>
 void visit_materials(V& v, C& s) {
   constexpr Extent M = Extent::materials;
@@ -152,6 +165,12 @@ void visit_materials(V& v, C& s) {
   member_column(v, "alpha_mu_per_K", m, [](auto& r) -> auto& { return r.alpha_mu_per_K; }, "1/K", M);
   member_column(v, "density_kg_per_m3", m, [](auto& r) -> auto& { return r.density_kg_per_m3; }, "kg/m^3", M);
   member_column(v, "sigma_f_mu_Pa", m, [](auto& r) -> auto& { return r.sigma_f_mu_Pa; }, "Pa", M);
+  if (holds_fields_of(v, 5, 0)) {  // format 4 files: 0, not given
+    member_column(v, "conductivity_W_per_m_K", m, [](auto& r) -> auto& { return r.conductivity_W_per_m_K; },
+                  "W/(m K)", M);
+    member_column(v, "specific_heat_J_per_kg_K", m, [](auto& r) -> auto& { return r.specific_heat_J_per_kg_K; },
+                  "J/(kg K)", M);
+  }
 }
 
 template <class V, class C>
@@ -168,19 +187,6 @@ void visit_failure(V& v, C& s) {
   member_column(v, "position_y", log, [](auto& r) -> auto& { return r.position.data()[1]; }, "m", B);
   member_column(v, "position_z", log, [](auto& r) -> auto& { return r.position.data()[2]; }, "m", B);
   member_column(v, "hydrostatic_Pa", log, [](auto& r) -> auto& { return r.hydrostatic_Pa; }, "Pa", B);
-}
-
-// Whether the data being visited holds the fields that checkpoint format `version` added:
-// always when writing and for a buffer (which holds this build's format only); for a file read
-// by the HDF5 reader, when the file's format is `version` or later (format 3 files lack the
-// rate controller's fields, which then keep their defaults: controller off, nothing ramped).
-template <class V>
-auto holds_fields_of(const V& v, std::uint32_t version, int) -> decltype(v.file_version(), bool()) {
-  return v.file_version() >= version;
-}
-template <class V>
-bool holds_fields_of(const V&, std::uint32_t, long) {
-  return true;
 }
 
 template <class V, class C>

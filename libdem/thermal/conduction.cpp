@@ -48,8 +48,8 @@ void check_face(const FaceBoundary& f, int face) {
 double face_conductance(const FaceBoundary& f, double area, double d, double k, double cell) {
   if (f.kind != FaceCondition::temperature && f.kind != FaceCondition::convection) return 0.0;
   const double half = std::max(d, 1e-6 * cell) / k;  // k > 0 checked by the caller
-  const double contact = f.kind == FaceCondition::convection ? 1.0 / f.h_W_per_m2_K : 0.0;
-  return f.kind == FaceCondition::convection && f.h_W_per_m2_K == 0 ? 0.0 : area / (contact + half);
+  if (f.kind == FaceCondition::temperature) return area / half;
+  return f.h_W_per_m2_K > 0 ? area / (1.0 / f.h_W_per_m2_K + half) : 0.0;
 }
 
 }  // namespace
@@ -64,6 +64,9 @@ ThermalNetwork::ThermalNetwork(const Engine& engine, const ThermalSettings& sett
   const double keep = settings.broken_conductance_fraction;
   if (!(keep >= 0 && keep <= 1))
     throw std::invalid_argument("thermal: broken_conductance_fraction must be in [0, 1], got " + std::to_string(keep));
+  if (!(settings.explicit_safety > 0 && settings.explicit_safety <= 1))
+    throw std::invalid_argument("thermal: explicit_safety must be in (0, 1], got " +
+                                std::to_string(settings.explicit_safety));
   const std::size_t n = el.size(), nb = B.size();
   auto k_of = [&](Index e) { return materials[el.phase[e]].conductivity_W_per_m_K; };
   capacity_.resize(n);

@@ -46,8 +46,8 @@ inline constexpr const char* kThermalSchemeNames[] = {"explicit", "implicit"};
 struct ThermalSettings {
   std::array<FaceBoundary, kFaceCount> faces{};  // by dem::Face; adiabatic by default
   double broken_conductance_fraction = 0;         // what a broken bond keeps of its conductance
+  double explicit_safety = 0.9;                   // explicit_time_step() over stable_time_step(), in (0, 1]
   ThermalScheme scheme = ThermalScheme::implicit_euler;
-  double explicit_safety = 0.9;                   // explicit step = safety x stable_time_step()
   double solver_tolerance = 1e-13;                // implicit: CG's relative residual
 };
 
@@ -82,6 +82,8 @@ class ThermalNetwork {
   // min_i C_i / (sum of element i's conductances): forward Euler is stable (and keeps every new
   // temperature a weighted mean of the old ones) at steps up to it [s].
   double stable_time_step() const;
+  // explicit_safety x stable_time_step() [s].
+  double explicit_time_step() const { return settings_.explicit_safety * stable_time_step(); }
   // One step of dt [s] with the settings' scheme. Explicit: throws std::invalid_argument for dt
   // above stable_time_step(). Implicit: backward Euler, (C/dt + L) dT = heat_inflow(T), by CG.
   void step(std::vector<double>& T, double dt) const;

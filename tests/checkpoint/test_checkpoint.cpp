@@ -70,6 +70,8 @@ void put_bytes(const fs::path& file, const std::vector<char>& bytes) {
 Engine make_engine() {
   Material glass = testing::glass();
   glass.sigma_f_mu_Pa = kSigmaF;
+  glass.conductivity_W_per_m_K = 1.0 / 3.0;
+  glass.specific_heat_J_per_kg_K = 840.0 / 7.0;
   Material unused = testing::glass();  // phase 1, no element: keeps an infinite sigma_f
   unused.name = "alumina (unused)";
   EngineSettings s;
@@ -226,7 +228,8 @@ void check_same(const Checkpoint& a, const Checkpoint& b) {
     CHECK(p.name == q.name);
     CHECK((same(p.E_mu_Pa, q.E_mu_Pa) && same(p.R_mu, q.R_mu) && same(p.nu_mu, q.nu_mu) &&
            same(p.alpha_mu_per_K, q.alpha_mu_per_K) && same(p.density_kg_per_m3, q.density_kg_per_m3) &&
-           same(p.sigma_f_mu_Pa, q.sigma_f_mu_Pa)));
+           same(p.sigma_f_mu_Pa, q.sigma_f_mu_Pa) && same(p.conductivity_W_per_m_K, q.conductivity_W_per_m_K) &&
+           same(p.specific_heat_J_per_kg_K, q.specific_heat_J_per_kg_K)));
   }
   for_each_element_array([&](const auto& f) {
     INFO("elements." << f.name);

@@ -123,8 +123,9 @@ TEST_CASE("conduction: with adiabatic faces the heat content stays constant", "[
     ThermalSettings s;
     s.scheme = ThermalScheme::explicit_euler;
     const ThermalNetwork net(engine, s);
-    const double H0 = net.heat_content(T), dt = 0.9 * net.stable_time_step();
+    const double H0 = net.heat_content(T), dt = net.explicit_time_step();
     advance(net, T, dt, 10000);
+    INFO(elements << " elements, explicit: relative change " << net.heat_content(T) / H0 - 1);
     CHECK_THAT(net.heat_content(T), WithinRel(H0, 1e-10));
     // and it has spread: the field is near its mean (the 10 K roughness has diffused away)
     const double mean = H0 / net.total_capacity();
@@ -135,6 +136,7 @@ TEST_CASE("conduction: with adiabatic faces the heat content stays constant", "[
     const ThermalNetwork net(engine, ThermalSettings{});
     const double H0 = net.heat_content(T), dt = 50 * net.stable_time_step();
     advance(net, T, dt, 100);
+    INFO(elements << " elements, implicit: relative change " << net.heat_content(T) / H0 - 1);
     CHECK_THAT(net.heat_content(T), WithinRel(H0, 1e-10));
   }
 }
@@ -148,10 +150,12 @@ TEST_CASE("conduction: a flux face adds q A t to the heat content", "[conduction
     s.scheme = scheme;
     const ThermalNetwork net(engine, s);
     std::vector<double> T(net.size(), 300);
-    const double H0 = net.heat_content(T), dt = 0.9 * net.stable_time_step();
+    const double H0 = net.heat_content(T), dt = net.explicit_time_step();
     advance(net, T, dt, 200);
     // The shares add up to L^2 (to 1e-12, tested); the rest is round-off and CG's residual.
-    CHECK_THAT(net.heat_content(T) - H0, WithinRel(q * kCubeSide_m * kCubeSide_m * 200 * dt, 1e-9));
+    const double added = q * kCubeSide_m * kCubeSide_m * 200 * dt;
+    INFO(kThermalSchemeNames[static_cast<int>(scheme)] << ": relative error " << (net.heat_content(T) - H0) / added - 1);
+    CHECK_THAT(net.heat_content(T) - H0, WithinRel(added, 1e-9));
   }
 }
 
@@ -172,14 +176,15 @@ TEST_CASE("conduction: a conductive cube under weak convection cools as the lump
   for (int k = 1; k <= 2; ++k) {
     advance(net, T, tau / 400, 400);
     const double exact = T_inf + (T0 - T_inf) * std::exp(-static_cast<double>(k));
-    INFO(elements << " elements at t = " << k << " tau: " << mean_temperature(net, T) << " K");
+    INFO(elements << " elements at t = " << k << " tau: relative error of T - T_inf "
+                  << (mean_temperature(net, T) - T_inf) / (exact - T_inf) - 1);
     CHECK_THAT(mean_temperature(net, T) - T_inf, WithinRel(exact - T_inf, 0.01));
   }
 }
 
 TEST_CASE("conduction: explicit lumped cooling of glass matches the exponential over a tenth of tau", "[conduction]") {
-  // Glass, h = 5 W/(m^2 K): Biot 8e-4. Forward Euler at 0.9 of the stable step, about 2,500
-  // steps to 0.1 tau: its error (dt / 2 tau per step, relative) is 1e-5 of the change.
+  // Glass, h = 5 W/(m^2 K): Biot 8e-4. Forward Euler at 0.9 of the stable step, about 3,900
+  // steps to 0.1 tau: its own error (dt / (2 tau) of the change) is 1e-5.
   const Material m = conducting_glass();
   const Engine engine = thermal_engine(packed_millimetre_cube(1500), {m});
   const double h = 5, T0 = 600, T_inf = 300;
@@ -188,12 +193,13 @@ TEST_CASE("conduction: explicit lumped cooling of glass matches the exponential 
   for (auto& f : s.faces) f = {FaceCondition::convection, T_inf, 0, h};
   const ThermalNetwork net(engine, s);
   const double C = m.density_kg_per_m3 * m.specific_heat_J_per_kg_K * kCubeSide_m * kCubeSide_m * kCubeSide_m;
-  const double tau = C / (h * 6 * kCubeSide_m * kCubeSide_m), dt = 0.9 * net.stable_time_step();
+  const double tau = C / (h * 6 * kCubeSide_m * kCubeSide_m), dt = net.explicit_time_step();
   const int n = static_cast<int>(std::ceil(0.1 * tau / dt));
   std::vector<double> T(net.size(), T0);
   advance(net, T, dt, n);
   const double exact = T_inf + (T0 - T_inf) * std::exp(-n * dt / tau);
   // The change over 0.1 tau is about 29 K; 1 % of it.
+  INFO(n << " explicit steps: relative error of the drop " << (T0 - mean_temperature(net, T)) / (T0 - exact) - 1);
   CHECK_THAT(T0 - mean_temperature(net, T), WithinRel(T0 - exact, 0.01));
 }
 
@@ -208,7 +214,7 @@ TEST_CASE("conduction: the temperatures are the same bits on 1 and 2 threads", "
     s.scheme = ThermalScheme::explicit_euler;
     const ThermalNetwork net(engine, s, threads);
     std::vector<double> T = rough_field(net.size(), 300);
-    advance(net, T, 0.9 * net.stable_time_step(), 50);
+    advance(net, T, net.explicit_time_step(), 50);
     s.scheme = ThermalScheme::implicit_euler;
     advance(ThermalNetwork(engine, s, threads), T, 1e-3, 5);
     result[threads - 1] = T;
