@@ -33,7 +33,7 @@ sample:
   inclusions: {volume_fraction: 0.2, mean_radius_m: 1.0e-4, radius_spread: 0.1, seed: 4, centred_single: false}
 materials:
   matrix: {name: glass, E_mu_Pa: 5.2e12, R_mu: 0.1, nu_mu: 0.25, alpha_mu_per_K: 11.6e-6,
-           density_kg_per_m3: 2570, sigma_f_mu_Pa: inf}
+           density_kg_per_m3: 2570, sigma_f_mu_Pa: inf, conductivity_W_per_m_K: 1.0, specific_heat_J_per_kg_K: 840}
   inclusion: {file: materials/alumina.yaml, sigma_f_mu_Pa: 1.0e9}
   interface_bonds: series
 integrator: {scheme: tchamwa_wielgosz, phi: 1.1, safety_factor_k: 7, time_step_s: 1.0e-9, local_damping: 0.3}
@@ -103,6 +103,9 @@ TEST_CASE("scenario keys: the reader reads every key of the table through it", "
   CHECK(s.integrator.scheme == dem::Scheme::tchamwa_wielgosz);
   CHECK(s.integrator.safety_factor_k == 7);
   CHECK(s.interface_bonds == dem::InterfaceBonds::series);
+  CHECK(s.matrix.conductivity_W_per_m_K == 1.0);
+  CHECK(s.matrix.specific_heat_J_per_kg_K == 840);
+  CHECK(s.inclusion->conductivity_W_per_m_K == 30);  // from materials/alumina.yaml
   CHECK(std::get<dem::ScheduleStage>(s.stages[3]).stepper.relaxation == dem::Relaxation::every_step);
   CHECK(s.output.snapshots_every_iterations == 100);
   REQUIRE_NOTHROW(s = dem::parse_scenario(kAlternatives, "alternatives.yaml", dir));
