@@ -79,7 +79,6 @@ ThermalNetwork::ThermalNetwork(const Engine& engine, const ThermalSettings& sett
   conductance_.resize(nb);
   for (std::size_t b = 0; b < nb; ++b)
     conductance_[b] = B.facet_area[b] / B.l0[b] * series_conductivity(k_of(B.i[b]), k_of(B.j[b]));
-  update_broken(B.broken);
   adjacency_ = Adjacency::build(n, i_, j_);
   face_diagonal_.assign(n, 0.0);
   face_source_.assign(n, 0.0);
@@ -99,6 +98,7 @@ ThermalNetwork::ThermalNetwork(const Engine& engine, const ThermalSettings& sett
       face_source_[s.element] += fb.kind == FaceCondition::flux ? fb.q_W_per_m2 * s.area_m2 : g * fb.T_K;
     }
   }
+  update_broken(B.broken);
 }
 
 double ThermalNetwork::total_capacity() const {
@@ -119,6 +119,12 @@ void ThermalNetwork::update_broken(const std::vector<std::uint8_t>& broken) {
   active_.resize(conductance_.size());
   for (std::size_t b = 0; b < conductance_.size(); ++b)
     active_[b] = broken[b] ? settings_.broken_conductance_fraction * conductance_[b] : conductance_[b];
+  stable_dt_ = std::numeric_limits<double>::infinity();
+  for (std::size_t e = 0; e < size(); ++e) {
+    double g = face_diagonal_[e];
+    for (std::uint32_t k = adjacency_.offset[e]; k < adjacency_.offset[e + 1]; ++k) g += active_[adjacency_.entry[k] >> 1];
+    if (g > 0) stable_dt_ = std::min(stable_dt_, capacity_[e] / g);
+  }
 }
 
 // Per element, its bonds in bond order (the CSR adjacency), then its faces: one fixed order, each
@@ -138,16 +144,6 @@ void ThermalNetwork::heat_inflow(const std::vector<double>& T, std::vector<doubl
       out[e] = q + (face_source_[e] - face_diagonal_[e] * T[e]);
     }
   });
-}
-
-double ThermalNetwork::stable_time_step() const {
-  double dt = std::numeric_limits<double>::infinity();
-  for (std::size_t e = 0; e < size(); ++e) {
-    double g = face_diagonal_[e];
-    for (std::uint32_t k = adjacency_.offset[e]; k < adjacency_.offset[e + 1]; ++k) g += active_[adjacency_.entry[k] >> 1];
-    if (g > 0) dt = std::min(dt, capacity_[e] / g);
-  }
-  return dt;
 }
 
 void ThermalNetwork::step(std::vector<double>& T, double dt) const {

@@ -75,13 +75,13 @@ class ThermalNetwork {
   double face_area(Face f) const;
 
   // Marks the bonds broken as `broken` says (the engine's BondState::broken); the next step
-  // conducts through them with broken_conductance_fraction.
+  // conducts through them with broken_conductance_fraction, under the new stable step.
   void update_broken(const std::vector<std::uint8_t>& broken);
   // The heat flowing into each element at temperatures T [W]: through its bonds and its faces.
   void heat_inflow(const std::vector<double>& T, std::vector<double>& out) const;
   // min_i C_i / (sum of element i's conductances): forward Euler is stable (and keeps every new
-  // temperature a weighted mean of the old ones) at steps up to it [s].
-  double stable_time_step() const;
+  // temperature a weighted mean of the old ones) at steps up to it [s]. Set with the broken flags.
+  double stable_time_step() const { return stable_dt_; }
   // explicit_safety x stable_time_step() [s].
   double explicit_time_step() const { return settings_.explicit_safety * stable_time_step(); }
   // One step of dt [s] with the settings' scheme. Explicit: throws std::invalid_argument for dt
@@ -106,6 +106,7 @@ class ThermalNetwork {
   std::vector<double> capacity_;
   std::vector<double> face_diagonal_;    // per element: the sum of its face conductances [W/K]
   std::vector<double> face_source_;      // per element: sum of G T_face + q a [W]
+  double stable_dt_ = 0;                  // stable_time_step()
   std::array<std::vector<FaceTerm>, kFaceCount> face_;
   Adjacency adjacency_;
   mutable ThreadTeam team_;
