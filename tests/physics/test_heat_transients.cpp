@@ -159,10 +159,13 @@ TEST_CASE("conduction: a flux face adds q A t to the heat content", "[conduction
   }
 }
 
-TEST_CASE("conduction: a conductive cube under weak convection cools as the lumped exponential", "[conduction]") {
-  // Alumina, h = 50 W/(m^2 K): Biot h (V / A) / k = 2.8e-4, so the cube stays uniform to that
-  // share and T_inf + (T0 - T_inf) exp(-h A t / C) holds to it (h A / C with the exact V and A).
-  const std::size_t elements = GENERATE(1500u, 4000u);
+namespace {
+
+// Alumina, h = 50 W/(m^2 K): Biot h (V / A) / k = 2.8e-4, so the cube stays uniform to that
+// share and T_inf + (T0 - T_inf) exp(-h A t / C) holds to it (h A / C with the exact V and A).
+// Backward Euler at dt = tau / 400: (1 + dt/tau)^-n against exp(-n dt / tau), 0.25 % at 2 tau.
+// Checks the mean temperature at t = tau and 2 tau within 1 % of T - T_inf.
+void check_lumped_cooling(std::size_t elements) {
   const Material m = conducting_alumina();
   const Engine engine = thermal_engine(packed_millimetre_cube(elements), {m});
   const double h = 50, T0 = 600, T_inf = 300;
@@ -172,7 +175,6 @@ TEST_CASE("conduction: a conductive cube under weak convection cools as the lump
   const double C = m.density_kg_per_m3 * m.specific_heat_J_per_kg_K * kCubeSide_m * kCubeSide_m * kCubeSide_m;
   const double tau = C / (h * 6 * kCubeSide_m * kCubeSide_m);
   std::vector<double> T(net.size(), T0);
-  // Backward Euler at dt = tau / 400: (1 + dt/tau)^-n against exp(-n dt / tau), 0.25 % at 2 tau.
   for (int k = 1; k <= 2; ++k) {
     advance(net, T, tau / 400, 400);
     const double exact = T_inf + (T0 - T_inf) * std::exp(-static_cast<double>(k));
@@ -180,6 +182,18 @@ TEST_CASE("conduction: a conductive cube under weak convection cools as the lump
                   << (mean_temperature(net, T) - T_inf) / (exact - T_inf) - 1);
     CHECK_THAT(mean_temperature(net, T) - T_inf, WithinRel(exact - T_inf, 0.01));
   }
+}
+
+}  // namespace
+
+TEST_CASE("conduction: a conductive cube under weak convection cools as the lumped exponential", "[conduction]") {
+  check_lumped_cooling(1500);
+}
+
+// CG needs many iterations per step here (the step is long against an element's diffusion time).
+TEST_CASE("conduction: the 4,000-element cube under weak convection cools as the lumped exponential",
+          "[conduction][slow]") {
+  check_lumped_cooling(4000);
 }
 
 TEST_CASE("conduction: explicit lumped cooling of glass matches the exponential over a tenth of tau", "[conduction]") {
