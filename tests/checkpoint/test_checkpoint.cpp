@@ -70,6 +70,8 @@ void put_bytes(const fs::path& file, const std::vector<char>& bytes) {
 Engine make_engine() {
   Material glass = testing::glass();
   glass.sigma_f_mu_Pa = kSigmaF;
+  glass.conductivity_W_per_m_K = 1.0 / 3.0;
+  glass.specific_heat_J_per_kg_K = 840.0 / 7.0;
   Material unused = testing::glass();  // phase 1, no element: keeps an infinite sigma_f
   unused.name = "alumina (unused)";
   EngineSettings s;
@@ -226,7 +228,8 @@ void check_same(const Checkpoint& a, const Checkpoint& b) {
     CHECK(p.name == q.name);
     CHECK((same(p.E_mu_Pa, q.E_mu_Pa) && same(p.R_mu, q.R_mu) && same(p.nu_mu, q.nu_mu) &&
            same(p.alpha_mu_per_K, q.alpha_mu_per_K) && same(p.density_kg_per_m3, q.density_kg_per_m3) &&
-           same(p.sigma_f_mu_Pa, q.sigma_f_mu_Pa)));
+           same(p.sigma_f_mu_Pa, q.sigma_f_mu_Pa) && same(p.conductivity_W_per_m_K, q.conductivity_W_per_m_K) &&
+           same(p.specific_heat_J_per_kg_K, q.specific_heat_J_per_kg_K)));
   }
   for_each_element_array([&](const auto& f) {
     INFO("elements." << f.name);
@@ -584,10 +587,13 @@ TEST_CASE("unreadable checkpoint files raise CheckpointError naming the fault", 
     detail::CheckpointDefects d;
     d.format_version = kCheckpointFormatVersion + 1;
     detail::write_checkpoint_for_test(c, bad, d);
-    CHECK_THROWS_WITH(read_checkpoint(bad), Contains("bad.h5") && Contains("version 5") && Contains("reads versions 3 to 4"));
+    const std::string readable = "reads versions 3 to " + std::to_string(kCheckpointFormatVersion);
+    CHECK_THROWS_WITH(read_checkpoint(bad), Contains("bad.h5") &&
+                                                Contains("version " + std::to_string(kCheckpointFormatVersion + 1)) &&
+                                                Contains(readable));
     d.format_version = 2;  // older than the oldest readable (format 3, tests/checkpoint/data/checkpoint_v3.h5)
     detail::write_checkpoint_for_test(c, bad, d);
-    CHECK_THROWS_WITH(read_checkpoint(bad), Contains("version 2") && Contains("reads versions 3 to 4"));
+    CHECK_THROWS_WITH(read_checkpoint(bad), Contains("version 2") && Contains(readable));
   }
   SECTION("format") {
     detail::CheckpointDefects d;
@@ -645,7 +651,7 @@ TEST_CASE("damaged checkpoint state buffers raise CheckpointError", "[checkpoint
   }
   SECTION("version") {
     b[8] = std::byte{3};  // a version-3 buffer (without the controlled ramp's state)
-    CHECK_THROWS_WITH(read(), Contains("version 3") && Contains("reads version 4"));
+    CHECK_THROWS_WITH(read(), Contains("version 3") && Contains("reads version " + std::to_string(kCheckpointFormatVersion)));
   }
   SECTION("truncated") {
     b.resize(b.size() / 2);
