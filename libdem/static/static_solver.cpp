@@ -1,8 +1,9 @@
 #include "thermodem/static/static_solver.hpp"
 
-#include "thermodem/integrator/integrator.hpp"
 #include "thermodem/static/beam_tangent.hpp"
 #include "thermodem/static/block_jacobi.hpp"
+#include "thermodem/static/aggregation.hpp"
+#include "thermodem/static/tangent_krylov.hpp"
 
 #include <Eigen/CholmodSupport>
 #include <Eigen/Dense>
@@ -11,6 +12,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -25,6 +27,11 @@ using SpMat = Eigen::SparseMatrix<double>;
 struct StaticSolver::Linear {
   // CG to a relative residual of 1e-4: the outer iterations correct the rest.
   static constexpr double kCgTolerance = 1e-4;
+  // tangent_cg: CG on the tangent to a relative residual of 1e-4, so each Newton step gains
+  // four digits.
+  static constexpr double kNewtonTolerance = 1e-4;
+  std::unique_ptr<ElementBlockJacobi> tangent;  // tangent_cg's smoother
+  std::unique_ptr<SmoothedAggregation> coarse;   // and its coarse level
   std::variant<std::monostate, Eigen::CholmodSupernodalLLT<SpMat, Eigen::Lower>,
                Eigen::CholmodSimplicialLLT<SpMat, Eigen::Lower>,
                Eigen::ConjugateGradient<SpMat, Eigen::Lower, Eigen::IncompleteCholesky<double, Eigen::Lower>>,
@@ -43,6 +50,20 @@ BondBlocks bond_blocks(const ElementStore& el, const BondStore& bonds, std::size
   return {K.block<6, 6>(0, 0), K.block<6, 6>(6, 6), K.block<6, 6>(6, 0)};
 }
 
+// K0's 6 x 6 diagonal blocks, one per element, summed in bond order.
+std::vector<Eigen::Matrix<double, 6, 6>> diagonal_blocks(const Engine& engine) {
+  const ElementStore& el = engine.elements();
+  const BondStore& bonds = engine.bonds();
+  std::vector<Eigen::Matrix<double, 6, 6>> diag(el.size(), Eigen::Matrix<double, 6, 6>::Zero());
+  for (std::size_t b = 0; b < bonds.size(); ++b) {
+    if (bonds.broken[b]) continue;
+    const BondBlocks k = bond_blocks(el, bonds, b);
+    diag[bonds.i[b]] += k.ii;
+    diag[bonds.j[b]] += k.jj;
+  }
+  return diag;
+}
+
 // K0's lower triangle, column by column (compressed sparse columns, built in place: no triplet
 // list): element e's columns hold its own block's lower part, then the blocks of the j ends of
 // its intact bonds (those with i = e, in bond order, so in ascending j).
@@ -50,13 +71,7 @@ SpMat assemble(const Engine& engine, const std::vector<std::int64_t>& index, std
   const ElementStore& el = engine.elements();
   const BondStore& bonds = engine.bonds();
   const std::size_t n = el.size();
-  std::vector<Eigen::Matrix<double, 6, 6>> diag(n, Eigen::Matrix<double, 6, 6>::Zero());
-  for (std::size_t b = 0; b < bonds.size(); ++b) {  // the diagonal blocks, summed in bond order
-    if (bonds.broken[b]) continue;
-    const BondBlocks k = bond_blocks(el, bonds, b);
-    diag[bonds.i[b]] += k.ii;
-    diag[bonds.j[b]] += k.jj;
-  }
+  const std::vector<Eigen::Matrix<double, 6, 6>> diag = diagonal_blocks(engine);
   // Bonds by their i end (the builder sorts them so; any order works, in bond order per end).
   std::vector<std::uint32_t> first(n + 1, 0), order(bonds.size());
   for (std::size_t b = 0; b < bonds.size(); ++b) ++first[bonds.i[b] + 1];
@@ -98,8 +113,9 @@ SpMat assemble(const Engine& engine, const std::vector<std::int64_t>& index, std
   return K;
 }
 
-// The six rigid modes at the reference positions (about `centre`, rotations scaled by 1 /
-// `scale` so both kinds are lengths), restricted to element e: 6 generalised displacements x 6.
+
+}  // namespace
+
 Eigen::Matrix<double, 6, 6> rigid_modes_at(const Vec3& x, const Vec3& centre, double scale) {
   Eigen::Matrix<double, 6, 6> M = Eigen::Matrix<double, 6, 6>::Zero();
   const Vec3 r = (x - centre) / scale;
@@ -109,22 +125,21 @@ Eigen::Matrix<double, 6, 6> rigid_modes_at(const Vec3& x, const Vec3& centre, do
   return M;
 }
 
-}  // namespace
-
 LinearMethod default_linear_method() {
   const char* name = std::getenv("THERMODEM_STATIC_SOLVER");
-  if (!name || !*name) return LinearMethod::cg_block_jacobi;
-  for (int m = 0; m < 4; ++m)
+  if (!name || !*name) return LinearMethod::tangent_cg;
+  for (int m = 0; m < kLinearMethods; ++m)
     if (std::string(name) == kLinearMethodNames[m]) return static_cast<LinearMethod>(m);
   throw std::invalid_argument(std::string("THERMODEM_STATIC_SOLVER=") + name +
-                              ": expected cholmod_supernodal, cholmod_simplicial, cg_incomplete_cholesky or "
-                              "cg_block_jacobi");
+                              ": expected cholmod_supernodal, cholmod_simplicial, cg_incomplete_cholesky, "
+                              "cg_block_jacobi or tangent_cg");
 }
 
 StaticSolver::StaticSolver(const Engine& engine, LinearMethod method, std::vector<std::uint8_t> held,
                            bool remove_rigid_modes)
     : method_(method), linear_(std::make_unique<Linear>()) {
   const auto t0 = std::chrono::steady_clock::now();
+  const std::clock_t c0 = std::clock();
   const ElementStore& el = engine.elements();
   const std::size_t n = el.size();
   if (held.empty()) {
@@ -176,14 +191,15 @@ StaticSolver::StaticSolver(const Engine& engine, LinearMethod method, std::vecto
     for (int d = 0; d < 6; ++d)
       if (!(held[e] & (1 << d))) index_[6 * e + d] = static_cast<std::int64_t>(free_++);
   K_ = assemble(engine, index_, free_);
-  factorise();
+  factorise(engine);
   if (std::getenv("THERMODEM_STATIC_DEBUG"))
-    std::fprintf(stderr, "static solver %s: %zu dofs, %ld non-zeros, set up in %.3f s, %zu bytes\n",
+    std::fprintf(stderr, "static solver %s: %zu dofs, %ld non-zeros, set up in %.3f s (CPU %.3f s), %zu bytes\n",
                  kLinearMethodNames[static_cast<int>(method)], free_, static_cast<long>(K_.nonZeros()),
-                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), memory_bytes());
+                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
+                 static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC, memory_bytes());
 }
 
-void StaticSolver::factorise() {
+void StaticSolver::factorise(const Engine& engine) {
   const std::size_t n = index_.size() / 6;
   const LinearMethod method = method_;
   auto check = [](Eigen::ComputationInfo info, const char* what) {
@@ -228,12 +244,17 @@ void StaticSolver::factorise() {
       check(s.info(), "the block-Jacobi preconditioner");
       break;
     }
+    case LinearMethod::tangent_cg:
+      linear_->tangent = std::make_unique<ElementBlockJacobi>(diagonal_blocks(engine), *this);
+      linear_->coarse = std::make_unique<SmoothedAggregation>(engine, *this, K_, *linear_->tangent);
+      break;
   }
 }
 
 StaticSolver::~StaticSolver() = default;
 
 Eigen::VectorXd StaticSolver::solve(const Eigen::VectorXd& f) const {
+  if (method_ == LinearMethod::tangent_cg) throw std::logic_error("static solver: solve() is K0 solves; tangent_cg only equilibrates");
   Eigen::VectorXd u;
   std::visit(
       [&](auto& s) {
@@ -252,24 +273,9 @@ std::size_t StaticSolver::memory_bytes() const {
                       (static_cast<std::size_t>(K_.cols()) + 1) * sizeof(int) + index_.size() * sizeof(std::int64_t);
   if (auto* s = std::get_if<1>(&linear_->s)) bytes += s->cholmod().memory_usage;
   if (auto* s = std::get_if<2>(&linear_->s)) bytes += s->cholmod().memory_usage;
+  if (linear_->tangent) bytes += linear_->tangent->memory_bytes() + linear_->coarse->memory_bytes();
   return bytes;
 }
-
-namespace {
-
-// The free generalised forces (force, torque) of the engine's last evaluation.
-Eigen::VectorXd residual(const Engine& engine, const StaticSolver& solver) {
-  const ElementStore& el = engine.elements();
-  Eigen::VectorXd r(static_cast<Eigen::Index>(solver.free_count()));
-  for (std::size_t e = 0; e < el.size(); ++e) {
-    const Vec3 f = el.force.get(e), t = el.torque.get(e);
-    for (int d = 0; d < 6; ++d)
-      if (const std::int64_t k = solver.free_index(e, d); k >= 0) r[k] = d < 3 ? f[d] : t[d - 3];
-  }
-  return r;
-}
-
-}  // namespace
 
 namespace {
 
@@ -330,31 +336,30 @@ StaticReport StaticSolver::equilibrate(Engine& engine) const {
   }
   StaticReport rep;
   engine.refresh_forces();
-  Eigen::VectorXd r = residual(engine, *this);
+  Eigen::VectorXd r = free_forces(engine, *this);
   rep.residual_start = r.size() ? r.lpNorm<Eigen::Infinity>() : 0.0;
   double last = rep.residual_start;
+  // The forces' scale: the start, or the thermal load now when larger (a start already near
+  // equilibrium, a predicted one); the force sums' round-off is about 1e-11 of it.
+  const double dT = engine.temperature() - engine.reference_temperature();
+  const double scale = std::max(rep.residual_start, dT != 0 ? thermal_load(engine, *this, dT).lpNorm<Eigen::Infinity>() : 0.0);
   Anderson anderson;
-  // Until the residual is round-off: below 1e-14 of the start, or no longer halving once
-  // below 1e-6 of it (the floor of the force sums; a start near equilibrium has it higher).
-  while (rep.iterations < kMaxIterations && last > 1e-14 * rep.residual_start) {
-    const Eigen::VectorXd du = anderson.step(solve(r));
-    for (std::size_t e = 0; e < n; ++e) {
-      Vec3 u = el.position.get(e), th = Vec3::Zero();
-      bool turned = false;
-      for (int d = 0; d < 6; ++d)
-        if (const std::int64_t k = free_index(e, d); k >= 0) {
-          if (d < 3) u[d] += du[k];
-          else th[d - 3] = du[k], turned = true;
-        }
-      el.position.set(e, u);
-      if (turned) el.orientation.set(e, rotate_by(el.orientation.get(e), th));
-    }
+  // Until the residual is round-off: below 1e-14 of the scale, or stalled once below 1e-6 of it.
+  while (rep.iterations < kMaxIterations && last > 1e-14 * scale) {
+    Eigen::VectorXd du;
+    const std::size_t inner_before = inner_;
+    if (linear_->tangent) inner_ += static_cast<std::size_t>(tangent_solve(engine, *this, *linear_->tangent, linear_->coarse.get(), r, Linear::kNewtonTolerance, du));
+    else du = anderson.step(solve(r));
+    displace(engine, *this, du);
     engine.refresh_forces();
-    r = residual(engine, *this);
+    r = free_forces(engine, *this);
     ++rep.iterations;
     const double now = r.lpNorm<Eigen::Infinity>();
-    if (std::getenv("THERMODEM_STATIC_DEBUG")) std::fprintf(stderr, "newton %d: %.3e -> %.3e (|du| %.3e)\n", rep.iterations, last, now, du.lpNorm<Eigen::Infinity>());
-    const bool stalled = now > 0.5 * last && now < 1e-6 * rep.residual_start;
+    if (std::getenv("THERMODEM_STATIC_DEBUG")) std::fprintf(stderr, "newton %d: %.3e -> %.3e (|du| %.3e, %zu CG iterations)\n", rep.iterations, last, now, du.lpNorm<Eigen::Infinity>(), inner_ - inner_before);
+    // Stalled: a step gaining less than it should (Newton: ten times the inner tolerance;
+    // Anderson: half) once at round-off's level.
+    const double gain = linear_->tangent ? 10 * Linear::kNewtonTolerance : 0.5;
+    const bool stalled = now > gain * last && now < 1e-6 * scale;
     if (now > 10 * last) anderson.reset();
     last = now;
     if (stalled) break;
@@ -362,7 +367,7 @@ StaticReport StaticSolver::equilibrate(Engine& engine) const {
   if (modes_.cols() > 0) {
     remove_rigid_motion(engine);
     engine.refresh_forces();
-    last = residual(engine, *this).lpNorm<Eigen::Infinity>();
+    last = free_forces(engine, *this).lpNorm<Eigen::Infinity>();
   }
   rep.residual_end = last;
   rep.inner_iterations = inner_;

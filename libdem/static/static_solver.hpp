@@ -26,15 +26,19 @@
 
 namespace dem {
 
-// How K0 u = r is solved: CHOLMOD's supernodal or simplicial Cholesky factorisation (once per
-// solver), or Eigen's conjugate gradients with an incomplete Cholesky or a block-Jacobi (each
-// element's 6 x 6 block) preconditioner.
+// How each iteration's correction is found. The first four solve K0 u = r (the Anderson-
+// accelerated iteration below): CHOLMOD's supernodal or simplicial Cholesky factorisation (once
+// per solver), or Eigen's conjugate gradients with an incomplete Cholesky or a block-Jacobi (each
+// element's 6 x 6 block) preconditioner. tangent_cg: Newton's method, CG on the tangent of the
+// engine's forces, matrix-free (tangent_krylov.hpp), preconditioned by a two-level smoothed
+// aggregation of K0 (aggregation.hpp).
 enum class LinearMethod : std::uint8_t { cholmod_supernodal = 0, cholmod_simplicial = 1, cg_incomplete_cholesky = 2,
-                                         cg_block_jacobi = 3 };
-inline constexpr const char* kLinearMethodNames[] = {"cholmod_supernodal", "cholmod_simplicial",
-                                                     "cg_incomplete_cholesky", "cg_block_jacobi"};
+                                         cg_block_jacobi = 3, tangent_cg = 4 };
+inline constexpr int kLinearMethods = 5;
+inline constexpr const char* kLinearMethodNames[kLinearMethods] = {
+    "cholmod_supernodal", "cholmod_simplicial", "cg_incomplete_cholesky", "cg_block_jacobi", "tangent_cg"};
 
-// The runners' method: THERMODEM_STATIC_SOLVER (a name above) when set, else cg_block_jacobi
+// The runners' method: THERMODEM_STATIC_SOLVER (a name above) when set, else tangent_cg
 // (the fastest measured: BENCHMARKS.md, "The static solver"). Throws std::invalid_argument
 // for another name.
 LinearMethod default_linear_method();
@@ -66,7 +70,8 @@ class StaticSolver {
   // velocities; removes the free rigid motion; refreshes the forces.
   StaticReport equilibrate(Engine& engine) const;
 
-  // The linear solve K0 u = f over the free degrees of freedom (free_index()).
+  // The linear solve K0 u = f over the free degrees of freedom (free_index()); throws
+  // std::logic_error for tangent_cg (which solves with the tangent, in equilibrate()).
   Eigen::VectorXd solve(const Eigen::VectorXd& f) const;
   // Degree of freedom d (0-5) of element e among the free ones, or -1 when held.
   std::int64_t free_index(std::size_t e, int d) const { return index_[6 * e + static_cast<std::size_t>(d)]; }
@@ -80,7 +85,7 @@ class StaticSolver {
 
  private:
   struct Linear;
-  void factorise();  // of K_ by method_ (CHOLMOD), or the preconditioner's set-up (CG)
+  void factorise(const Engine& engine);  // of K_ by method_ (CHOLMOD), or the preconditioner's set-up (CG)
   void remove_rigid_motion(Engine& engine) const;
   LinearMethod method_;
   std::vector<std::uint8_t> held_;   // as given (without the pins)
@@ -94,6 +99,11 @@ class StaticSolver {
   double scale_ = 1;  // length scale of the rotation modes [m]
   mutable std::size_t inner_ = 0;
 };
+
+// The six rigid modes at the reference position x (about `centre`, rotations scaled by 1 /
+// `scale` so both kinds are lengths), restricted to an element there: its 6 generalised
+// displacements (rows) x the 6 modes.
+Eigen::Matrix<double, 6, 6> rigid_modes_at(const Vec3& x, const Vec3& centre, double scale);
 
 // The equivalent nodal load of the bonds' thermal elongation at dT: each intact bond pushes
 // its ends apart along its chord at bonding by k_axial l0 alpha dT (the force the beam

@@ -202,12 +202,15 @@ TEST_CASE("every linear method reaches the same equilibrium of a tensile test", 
     return engine.state().elements;
   };
   const ElementStore ref = pulled(LinearMethod::cholmod_supernodal, 1);
-  // Bit for bit on two threads; the other methods to their residuals.
-  const ElementStore two = pulled(LinearMethod::cholmod_supernodal, 2);
-  CHECK(std::memcmp(ref.position.x.data(), two.position.x.data(), ref.position.x.size() * sizeof(double)) == 0);
-  CHECK(std::memcmp(ref.orientation.w.data(), two.orientation.w.data(), ref.orientation.w.size() * sizeof(double)) == 0);
+  // Bit for bit on two threads (CHOLMOD and the matrix-free Newton); the other methods to their
+  // residuals.
+  for (const LinearMethod m : {LinearMethod::cholmod_supernodal, LinearMethod::tangent_cg}) {
+    const ElementStore one = pulled(m, 1), two = pulled(m, 2);
+    CHECK(std::memcmp(one.position.x.data(), two.position.x.data(), one.position.x.size() * sizeof(double)) == 0);
+    CHECK(std::memcmp(one.orientation.w.data(), two.orientation.w.data(), one.orientation.w.size() * sizeof(double)) == 0);
+  }
   for (const LinearMethod m : {LinearMethod::cholmod_simplicial, LinearMethod::cg_incomplete_cholesky,
-                               LinearMethod::cg_block_jacobi}) {
+                               LinearMethod::cg_block_jacobi, LinearMethod::tangent_cg}) {
     const ElementStore other = pulled(m, 1);
     double worst = 0;
     for (std::size_t e = 0; e < ref.size(); ++e)
