@@ -125,6 +125,35 @@ Eigen::Matrix<double, 6, 6> rigid_modes_at(const Vec3& x, const Vec3& centre, do
   return M;
 }
 
+namespace {
+
+// The elements outside the largest piece of the intact-bond graph (a damaged sample's loose
+// elements and fragments): they carry no load, any place is their equilibrium, and free they
+// would make the stiffness singular. The solver holds them where they are, as at rest in an
+// explicit run.
+std::vector<bool> fragments(const Engine& engine, std::size_t n) {
+  const BondStore& bonds = engine.bonds();
+  std::vector<std::size_t> root(n);
+  for (std::size_t e = 0; e < root.size(); ++e) root[e] = e;
+  const auto find = [&](std::size_t e) {
+    while (root[e] != e) e = root[e] = root[root[e]];
+    return e;
+  };
+  for (std::size_t b = 0; b < bonds.size(); ++b)
+    if (!bonds.broken[b]) {
+      const std::size_t a = find(bonds.i[b]), c = find(bonds.j[b]);
+      root[std::max(a, c)] = std::min(a, c);
+    }
+  std::vector<std::size_t> size(root.size(), 0);
+  for (std::size_t e = 0; e < root.size(); ++e) ++size[find(e)];
+  const std::size_t largest = static_cast<std::size_t>(std::max_element(size.begin(), size.end()) - size.begin());
+  std::vector<bool> loose(n);
+  for (std::size_t e = 0; e < n; ++e) loose[e] = find(e) != largest;
+  return loose;
+}
+
+}  // namespace
+
 LinearMethod default_linear_method() {
   const char* name = std::getenv("THERMODEM_STATIC_SOLVER");
   if (!name || !*name) return LinearMethod::tangent_cg;
@@ -147,8 +176,11 @@ StaticSolver::StaticSolver(const Engine& engine, LinearMethod method, std::vecto
     for (std::size_t e = 0; e < n; ++e) held[e] = el.fixed[e] & (kFixX | kFixY | kFixZ);
   }
   if (held.size() != n) throw std::invalid_argument("static solver: held mask of the wrong size");
+  const std::vector<bool> loose = fragments(engine, n);
+  for (std::size_t e = 0; e < n; ++e)
+    if (loose[e]) held[e] = kHoldAll;
   held_ = held;
-  // The rigid modes the held degrees of freedom leave free: the null space of their rows.
+  // The rigid modes the held degrees of freedom leave the largest piece: the null space of their rows.
   double mass = 0;
   for (std::size_t e = 0; e < n; ++e) {
     centre_ += el.mass[e] * el.reference_position.get(e);
@@ -159,7 +191,7 @@ StaticSolver::StaticSolver(const Engine& engine, LinearMethod method, std::vecto
   if (remove_rigid_modes) {
     Eigen::Matrix<double, 6, 6> G = Eigen::Matrix<double, 6, 6>::Zero();
     for (std::size_t e = 0; e < n; ++e) {
-      if (!held[e]) continue;
+      if (!held[e] || loose[e]) continue;
       const Eigen::Matrix<double, 6, 6> M = rigid_modes_at(el.reference_position.get(e), centre_, scale_);
       for (int d = 0; d < 6; ++d)
         if (held[e] & (1 << d)) G += M.row(d).transpose() * M.row(d);
@@ -178,7 +210,7 @@ StaticSolver::StaticSolver(const Engine& engine, LinearMethod method, std::vecto
       double best = std::numeric_limits<double>::infinity();
       for (std::size_t e = 0; e < n; ++e) {
         const double d = (el.reference_position.get(e) - centre_).squaredNorm();
-        if (!held[e] && d < best) best = d, anchor = e;
+        if (!held[e] && !loose[e] && d < best) best = d, anchor = e;
       }
       if (anchor == n) throw std::invalid_argument("static solver: no free element to pin the rigid modes at");
       const Eigen::MatrixXd N = rigid_modes_at(el.reference_position.get(anchor), centre_, scale_) * modes_;

@@ -221,3 +221,21 @@ TEST_CASE("every linear method reaches the same equilibrium of a tensile test", 
     CHECK(worst < 1e-6 * 1e-8);
   }
 }
+
+TEST_CASE("a loose element of a damaged sample stays where it is and the rest reaches equilibrium", "[static]") {
+  EngineState st = Engine(two_phase_lattice(), two_materials(), EngineSettings{}).state();
+  for (std::size_t b = 0; b < st.bonds.size(); ++b)  // element 0 (a corner) loses all its bonds
+    if (st.bonds.i[b] == 0 || st.bonds.j[b] == 0) st.bonds.broken[b] = 1;
+  for (const LinearMethod m : {LinearMethod::cholmod_supernodal, LinearMethod::tangent_cg}) {
+    Engine engine(st);
+    engine.set_temperature(engine.reference_temperature() - 300);
+    const Vec3 corner = engine.elements().position.get(0);
+    const StaticSolver solver(engine, m);
+    for (int d = 0; d < 6; ++d) CHECK(solver.free_index(0, d) < 0);
+    const StaticReport rep = solver.equilibrate(engine);
+    INFO("method " << kLinearMethodNames[static_cast<int>(m)]);
+    CHECK(rep.residual_end < 1e-12 * rep.residual_start);
+    CHECK(max_element_force(engine) < 1e-12 * rep.residual_start);
+    CHECK(engine.elements().position.get(0) == corner);
+  }
+}
