@@ -126,8 +126,11 @@ void StaticDilatometryRun::prefix() {
     solve_at(ramp_);
     return;
   }
-  for (int it = 0; it < 8 && rb != ra; ++it) {  // secant on ratio(T) = 1 inside [Ta, Tb]
+  // Secant steps on ratio(T) = 1 inside [Ta, Tb] (the ratio is linear in T to O(strain)), to
+  // a change below 1e-3 of a ramp increment: the prediction picks an increment.
+  for (int it = 0; it < 8 && rb != ra; ++it) {
     const double T = Ta + (1.0 - ra) * (Tb - Ta) / (rb - ra);
+    if (it > 0 && std::fabs(T - predicted_K_) < 1e-3 * stage_.dT_per_iteration_K) break;
     engine_.set_temperature(T);
     solver_->equilibrate(engine_);
     const double r = threshold_ratio(engine_);
