@@ -149,12 +149,12 @@ void StaticDilatometryRun::prefix() {
 
 const char* StaticDilatometryRun::step() {
   if (explicit_) return explicit_->step();
-  if (breakable_) {
-    prefix();
-    return "dilatometry";
+  if (breakable_) prefix();
+  else {
+    const auto next = std::upper_bound(points_.begin(), points_.end(), s_.step);
+    solve_at(next == points_.end() ? ramp_ : *next);
   }
-  const auto next = std::upper_bound(points_.begin(), points_.end(), s_.step);
-  solve_at(next == points_.end() ? ramp_ : *next);
+  if (explicit_ || s_.step >= ramp_) solver_.reset();  // its last equilibrium: its memory freed
   return "dilatometry";
 }
 
@@ -200,7 +200,7 @@ const char* StaticTensileRun::step() {
   }
   s_.fits[0].add(s_.eps.x(), Vec3::Constant(p.stress.x()));
   s_.step = k;
-  if (k >= static_cast<std::uint64_t>(kPoints)) s_.holding = true;  // no hold: at rest already
+  if (k >= static_cast<std::uint64_t>(kPoints)) s_.holding = true, solver_.reset();  // no hold: at rest already
   return "tensile";
 }
 
