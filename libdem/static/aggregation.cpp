@@ -96,11 +96,10 @@ double spectral_radius(const SpMat& Dinv, const SpMat& K) {
 
 }  // namespace
 
-SmoothedAggregation::SmoothedAggregation(const Engine& engine, const StaticSolver& solver, SpMat K_lower,
+SmoothedAggregation::SmoothedAggregation(const Engine& engine, const StaticSolver& solver, const SpMat& K_lower,
                                          const ElementBlockJacobi& smoother)
     : coarse_(std::make_unique<Coarse>()) {
   const SpMat K = K_lower.selfadjointView<Eigen::Lower>();
-  K_lower = SpMat();
   const SpMat Dinv = smoother.as_matrix();
   const double rho = spectral_radius(Dinv, K);
   weight_ = 4.0 / (3.0 * rho);

@@ -19,9 +19,9 @@ class ElementBlockJacobi;
 class SmoothedAggregation {
  public:
   static constexpr double kPerAggregate = 64;
-  // K_lower: K0's lower triangle over `solver`'s free degrees of freedom (taken: freed once
-  // its full copy is made). Throws std::runtime_error when the coarse matrix cannot be factorised.
-  SmoothedAggregation(const Engine& engine, const StaticSolver& solver, Eigen::SparseMatrix<double> K_lower,
+  // K_lower: K0's lower triangle over `solver`'s free degrees of freedom. Throws
+  // std::runtime_error when the coarse matrix cannot be factorised.
+  SmoothedAggregation(const Engine& engine, const StaticSolver& solver, const Eigen::SparseMatrix<double>& K_lower,
                       const ElementBlockJacobi& smoother);
   ~SmoothedAggregation();
   // P Ac^-1 P^T r.

@@ -278,8 +278,7 @@ void StaticSolver::factorise(const Engine& engine) {
     }
     case LinearMethod::tangent_cg:
       linear_->tangent = std::make_unique<ElementBlockJacobi>(diagonal_blocks(engine), *this);
-      linear_->coarse = std::make_unique<SmoothedAggregation>(engine, *this, std::move(K_), *linear_->tangent);
-      K_ = SpMat(static_cast<Eigen::Index>(free_), static_cast<Eigen::Index>(free_));
+      linear_->coarse = std::make_unique<SmoothedAggregation>(engine, *this, K_, *linear_->tangent);
       break;
   }
 }

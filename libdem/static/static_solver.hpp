@@ -76,8 +76,7 @@ class StaticSolver {
   // Degree of freedom d (0-5) of element e among the free ones, or -1 when held.
   std::int64_t free_index(std::size_t e, int d) const { return index_[6 * e + static_cast<std::size_t>(d)]; }
   std::size_t free_count() const { return free_; }
-  // K0's lower triangle over the free degrees of freedom (empty for tangent_cg, whose
-  // preconditioner takes it).
+  // K0's lower triangle over the free degrees of freedom.
   const Eigen::SparseMatrix<double>& stiffness() const { return K_; }
   std::size_t inner_iterations() const { return inner_; }
 
