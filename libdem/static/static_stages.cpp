@@ -126,8 +126,11 @@ void StaticDilatometryRun::prefix() {
     solve_at(ramp_);
     return;
   }
-  for (int it = 0; it < 8 && rb != ra; ++it) {  // secant on ratio(T) = 1 inside [Ta, Tb]
+  // Secant steps on ratio(T) = 1 inside [Ta, Tb] (the ratio is linear in T to O(strain)), to
+  // a change below 1e-3 of a ramp increment: the prediction picks an increment.
+  for (int it = 0; it < 8 && rb != ra; ++it) {
     const double T = Ta + (1.0 - ra) * (Tb - Ta) / (rb - ra);
+    if (it > 0 && std::fabs(T - predicted_K_) < 1e-3 * stage_.dT_per_iteration_K) break;
     engine_.set_temperature(T);
     solver_->equilibrate(engine_);
     const double r = threshold_ratio(engine_);
@@ -146,12 +149,12 @@ void StaticDilatometryRun::prefix() {
 
 const char* StaticDilatometryRun::step() {
   if (explicit_) return explicit_->step();
-  if (breakable_) {
-    prefix();
-    return "dilatometry";
+  if (breakable_) prefix();
+  else {
+    const auto next = std::upper_bound(points_.begin(), points_.end(), s_.step);
+    solve_at(next == points_.end() ? ramp_ : *next);
   }
-  const auto next = std::upper_bound(points_.begin(), points_.end(), s_.step);
-  solve_at(next == points_.end() ? ramp_ : *next);
+  if (explicit_ || s_.step >= ramp_) solver_.reset();  // its last equilibrium: its memory freed
   return "dilatometry";
 }
 
@@ -197,7 +200,7 @@ const char* StaticTensileRun::step() {
   }
   s_.fits[0].add(s_.eps.x(), Vec3::Constant(p.stress.x()));
   s_.step = k;
-  if (k >= static_cast<std::uint64_t>(kPoints)) s_.holding = true;  // no hold: at rest already
+  if (k >= static_cast<std::uint64_t>(kPoints)) s_.holding = true, solver_.reset();  // no hold: at rest already
   return "tensile";
 }
 

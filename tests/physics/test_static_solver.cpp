@@ -202,12 +202,15 @@ TEST_CASE("every linear method reaches the same equilibrium of a tensile test", 
     return engine.state().elements;
   };
   const ElementStore ref = pulled(LinearMethod::cholmod_supernodal, 1);
-  // Bit for bit on two threads; the other methods to their residuals.
-  const ElementStore two = pulled(LinearMethod::cholmod_supernodal, 2);
-  CHECK(std::memcmp(ref.position.x.data(), two.position.x.data(), ref.position.x.size() * sizeof(double)) == 0);
-  CHECK(std::memcmp(ref.orientation.w.data(), two.orientation.w.data(), ref.orientation.w.size() * sizeof(double)) == 0);
+  // Bit for bit on two threads (CHOLMOD and the matrix-free Newton); the other methods to their
+  // residuals.
+  for (const LinearMethod m : {LinearMethod::cholmod_supernodal, LinearMethod::tangent_cg}) {
+    const ElementStore one = pulled(m, 1), two = pulled(m, 2);
+    CHECK(std::memcmp(one.position.x.data(), two.position.x.data(), one.position.x.size() * sizeof(double)) == 0);
+    CHECK(std::memcmp(one.orientation.w.data(), two.orientation.w.data(), one.orientation.w.size() * sizeof(double)) == 0);
+  }
   for (const LinearMethod m : {LinearMethod::cholmod_simplicial, LinearMethod::cg_incomplete_cholesky,
-                               LinearMethod::cg_block_jacobi}) {
+                               LinearMethod::cg_block_jacobi, LinearMethod::tangent_cg}) {
     const ElementStore other = pulled(m, 1);
     double worst = 0;
     for (std::size_t e = 0; e < ref.size(); ++e)
@@ -216,5 +219,23 @@ TEST_CASE("every linear method reaches the same equilibrium of a tensile test", 
     // Residuals of 1e-11 of the start times K0's condition number (below 1e5 here): 1e-6 of the
     // imposed displacement.
     CHECK(worst < 1e-6 * 1e-8);
+  }
+}
+
+TEST_CASE("a loose element of a damaged sample stays where it is and the rest reaches equilibrium", "[static]") {
+  EngineState st = Engine(two_phase_lattice(), two_materials(), EngineSettings{}).state();
+  for (std::size_t b = 0; b < st.bonds.size(); ++b)  // element 0 (a corner) loses all its bonds
+    if (st.bonds.i[b] == 0 || st.bonds.j[b] == 0) st.bonds.broken[b] = 1;
+  for (const LinearMethod m : {LinearMethod::cholmod_supernodal, LinearMethod::tangent_cg}) {
+    Engine engine(st);
+    engine.set_temperature(engine.reference_temperature() - 300);
+    const Vec3 corner = engine.elements().position.get(0);
+    const StaticSolver solver(engine, m);
+    for (int d = 0; d < 6; ++d) CHECK(solver.free_index(0, d) < 0);
+    const StaticReport rep = solver.equilibrate(engine);
+    INFO("method " << kLinearMethodNames[static_cast<int>(m)]);
+    CHECK(rep.residual_end < 1e-12 * rep.residual_start);
+    CHECK(max_element_force(engine) < 1e-12 * rep.residual_start);
+    CHECK(engine.elements().position.get(0) == corner);
   }
 }
