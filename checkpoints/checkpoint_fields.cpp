@@ -36,6 +36,13 @@ std::string find_inconsistency(const Checkpoint& c) {
   for (std::size_t k = 0; k < s.break_log.size(); ++k)
     if (s.break_log[k].element >= n || s.break_log[k].bond >= nb)
       return at("/failure/element", k) + " or " + at("/failure/bond", k) + " is out of range";
+  for (std::size_t k = 0; k < s.bonds.softening.size(); ++k) {
+    const SofteningBond& e = s.bonds.softening[k];
+    if (e.bond >= nb || s.bonds.broken[e.bond] || (k > 0 && s.bonds.softening[k - 1].bond >= e.bond))
+      return at("/failure/softening_bond", k) + " = " + std::to_string(e.bond) +
+             " is not an intact bond in ascending order";
+    if (e.element >= n) return at("/failure/softening_element", k) + " is out of range";
+  }
   return {};
 }
 

@@ -27,8 +27,8 @@
 namespace dem::checkpoint_fields {
 
 // What a column's length counts; columns of the same extent must agree.
-enum class Extent { free, elements, bonds, materials, breaks, fits };
-inline constexpr int kExtentCount = 6;
+enum class Extent { free, elements, bonds, materials, breaks, fits, softening };
+inline constexpr int kExtentCount = 7;
 
 // Remembers the first column of each extent and names both columns on a mismatch.
 class Extents {
@@ -108,6 +108,21 @@ void array_columns(V& v, const char* name, A& a, const char* unit, Extent e) {
   }
 }
 
+// Whether the data being visited holds the fields that checkpoint format `version` added:
+// always when writing and for a buffer (which holds this build's format only); for a file read
+// by the HDF5 reader, when the file's format is `version` or later (format 3 files lack the
+// rate controller's fields, which then keep their defaults: controller off, nothing ramped;
+// formats 3 and 4 lack the failure rule's, which then keep theirs: the paper's rule, no
+// fracture energy, no softening bond).
+template <class V>
+auto holds_fields_of(const V& v, std::uint32_t version, int) -> decltype(v.file_version(), bool()) {
+  return v.file_version() >= version;
+}
+template <class V>
+bool holds_fields_of(const V&, std::uint32_t, long) {
+  return true;
+}
+
 template <class V, class C>
 void visit_elements(V& v, C& el) {
   v.group("elements");
@@ -134,6 +149,7 @@ void visit_engine(V& v, C& s) {
   v.scalar("reference_temperature_K", s.settings.reference_temperature_K, "K");
   v.scalar("threads", s.settings.threads, nullptr);
   small_integer(v, "interface_bonds", s.settings.interface_bonds, 2);
+  if (holds_fields_of(v, 5, 0)) small_integer(v, "failure_rule", s.settings.failure_rule, kFailureRuleCount);
   v.array("box_min", s.box_min.data(), 3, "m");
   v.array("box_max", s.box_max.data(), 3, "m");
   v.scalar("temperature_K", s.temperature_K, "K");
@@ -152,6 +168,21 @@ void visit_materials(V& v, C& s) {
   member_column(v, "alpha_mu_per_K", m, [](auto& r) -> auto& { return r.alpha_mu_per_K; }, "1/K", M);
   member_column(v, "density_kg_per_m3", m, [](auto& r) -> auto& { return r.density_kg_per_m3; }, "kg/m^3", M);
   member_column(v, "sigma_f_mu_Pa", m, [](auto& r) -> auto& { return r.sigma_f_mu_Pa; }, "Pa", M);
+  if (holds_fields_of(v, 5, 0))
+    member_column(v, "fracture_energy_J_per_m2", m, [](auto& r) -> auto& { return r.fracture_energy_J_per_m2; },
+                  "J/m^2", M);
+}
+
+// The bonds in the softening law (core/bond_store.hpp's SofteningBond; `keep` is derived).
+template <class V, class C>
+void visit_softening(V& v, C& s) {
+  constexpr Extent S = Extent::softening;
+  auto& b = s.bonds.softening;
+  member_column(v, "softening_bond", b, [](auto& r) -> auto& { return r.bond; }, nullptr, S);
+  member_column(v, "softening_element", b, [](auto& r) -> auto& { return r.element; }, nullptr, S);
+  member_column(v, "softening_peak_opening_m", b, [](auto& r) -> auto& { return r.peak_opening_m; }, "m", S);
+  member_column(v, "softening_final_opening_m", b, [](auto& r) -> auto& { return r.final_opening_m; }, "m", S);
+  member_column(v, "softening_max_opening_m", b, [](auto& r) -> auto& { return r.max_opening_m; }, "m", S);
 }
 
 template <class V, class C>
@@ -168,19 +199,7 @@ void visit_failure(V& v, C& s) {
   member_column(v, "position_y", log, [](auto& r) -> auto& { return r.position.data()[1]; }, "m", B);
   member_column(v, "position_z", log, [](auto& r) -> auto& { return r.position.data()[2]; }, "m", B);
   member_column(v, "hydrostatic_Pa", log, [](auto& r) -> auto& { return r.hydrostatic_Pa; }, "Pa", B);
-}
-
-// Whether the data being visited holds the fields that checkpoint format `version` added:
-// always when writing and for a buffer (which holds this build's format only); for a file read
-// by the HDF5 reader, when the file's format is `version` or later (format 3 files lack the
-// rate controller's fields, which then keep their defaults: controller off, nothing ramped).
-template <class V>
-auto holds_fields_of(const V& v, std::uint32_t version, int) -> decltype(v.file_version(), bool()) {
-  return v.file_version() >= version;
-}
-template <class V>
-bool holds_fields_of(const V&, std::uint32_t, long) {
-  return true;
+  if (holds_fields_of(v, 5, 0)) visit_softening(v, s);
 }
 
 template <class V, class C>

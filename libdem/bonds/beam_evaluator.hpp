@@ -5,6 +5,7 @@
 #pragma once
 
 #include "thermodem/bonds/bond_evaluation.hpp"
+#include "thermodem/bonds/bond_loop.hpp"
 #include "thermodem/bonds/cohesive_beam.hpp"
 #include "thermodem/core/bond_store.hpp"
 #include "thermodem/core/element_store.hpp"
@@ -49,10 +50,6 @@ __attribute__((always_inline)) inline ClassConstants class_constants(const BondC
            bits_or(beam_law::series(a.k_bend, b.k_bend), s, a.k_bend, ~s),
            bits_or(beam_law::series(a.k_twist, b.k_twist), s, a.k_twist, ~s)}};
 }
-
-// One bond's scalar result, the reference every lane matches (cohesive_beam(), exact twist);
-// defined in bond_loop.cpp.
-BeamResult reference_result(const ElementStore& el, const BondStore& bonds, std::size_t b, double dT);
 
 struct BeamEvaluator {
   // An element's record: what the beam reads of it.

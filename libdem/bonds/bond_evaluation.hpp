@@ -19,6 +19,7 @@
 // contraction), so neither the split between threads nor the one between lanes shows.
 #pragma once
 
+#include "thermodem/core/bond_store.hpp"
 #include "thermodem/core/types.hpp"
 
 #include <algorithm>
@@ -61,7 +62,32 @@ struct BondRange {
   Params params;             // the evaluator's
   ResultPointers out;
   std::ptrdiff_t out_base;   // bond b's results at index b - out_base
+  const SofteningBond* softening;  // the bonds in the softening law, sorted by bond
+  std::ptrdiff_t softening_count;
 };
+
+// The softening bonds' results among [c0, c1), from entry s on (the first with bond >= c0),
+// scaled by their 1 - d; returns the first entry past c1. A bond in no entry keeps its bits.
+template <class Params>
+inline std::ptrdiff_t scale_softening(const BondRange<Params>& a, std::ptrdiff_t s, std::ptrdiff_t c1) {
+  const ResultPointers& o = a.out;
+  for (; s < a.softening_count && static_cast<std::ptrdiff_t>(a.softening[s].bond) < c1; ++s) {
+    const std::ptrdiff_t k = static_cast<std::ptrdiff_t>(a.softening[s].bond) - a.out_base;
+    const double keep = a.softening[s].keep;
+    for (double* v : {o.fx, o.fy, o.fz, o.tix, o.tiy, o.tiz, o.tjx, o.tjy, o.tjz, o.virial}) v[k] *= keep;
+  }
+  return s;
+}
+
+// The first softening entry with bond >= b.
+template <class Params>
+inline std::ptrdiff_t first_softening(const BondRange<Params>& a, std::ptrdiff_t b) {
+  const SofteningBond* it = std::lower_bound(a.softening, a.softening + a.softening_count, b,
+                                             [](const SofteningBond& x, std::ptrdiff_t v) {
+                                               return static_cast<std::ptrdiff_t>(x.bond) < v;
+                                             });
+  return it - a.softening;
+}
 
 // Bonds are evaluated in chunks of kBondChunk; before one chunk runs, the records of the next
 // chunk's j ends are prefetched, and the bond arrays two chunks ahead. The i ends are a stream,
@@ -87,7 +113,8 @@ __attribute__((always_inline)) inline void prefetch_bond_streams(const BondRange
   for (std::ptrdiff_t b = begin; b < end; b += kCacheLine) __builtin_prefetch(a.broken + b);
 }
 
-// Bonds [begin, end) of `a` through the evaluator's lanes L; broken bonds write exact +0. An intact
+// Bonds [begin, end) of `a` through the evaluator's lanes L; broken bonds write exact +0, softening
+// bonds are scaled by their 1 - d after their chunk. An intact
 // bond a lane could not finish is evaluated again, after its chunk, by Evaluator::fix_up: only
 // that bond (a damaged sample has such bonds in most blocks, near its cracks; redoing whole
 // ranges for one of them made a cracked 10,000-element run several times slower).
@@ -106,6 +133,7 @@ __attribute__((always_inline)) inline void evaluate_range(const BondRange<typena
   double* __restrict virial = a.out.virial;
   const L lanes(a.params);
   const std::ptrdiff_t base = a.out_base, bond_count = a.bond_count;
+  std::ptrdiff_t soft = a.softening_count > 0 ? first_softening(a, begin) : 0;
   // Each chunk's end indices, staged value and keep mask are first staged as 64-bit values, so
   // that every value in the vector loop is 64 bits wide and GCC picks 8 lanes, one zmm register
   // per value. Reading the 8-bit flags and 32-bit indices in the loop made it pick 64 lanes: a
@@ -154,6 +182,7 @@ __attribute__((always_inline)) inline void evaluate_range(const BondRange<typena
     if (redo_any)
       for (std::ptrdiff_t b = c0; b < c1; ++b)
         if (chunk_redo[b - c0]) Evaluator::fix_up(a.params, a.out, base, b);
+    if (soft < a.softening_count) soft = scale_softening(a, soft, c1);
   }
 }
 

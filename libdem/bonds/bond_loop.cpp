@@ -81,13 +81,20 @@ BeamResult reference_result(const ElementStore& el, const BondStore& bonds, std:
 
 BeamResult bond_result(const ElementStore& el, const BondStore& bonds, std::size_t b, double dT) {
   if (bonds.broken[b]) return BeamResult{Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), 0.0, 0.0};
-  return reference_result(el, bonds, b, dT);
+  BeamResult r = reference_result(el, bonds, b, dT);
+  if (bonds.softening.empty()) return r;
+  const double keep = bond_keep(bonds, b);  // the loop's scaling (bond_evaluation.hpp), component by component
+  for (Vec3* v : {&r.force_j, &r.torque_i, &r.torque_j})
+    for (int c = 0; c < 3; ++c) (*v)[c] *= keep;
+  r.virial *= keep;
+  r.energy *= keep;
+  return r;
 }
 
 double bond_energy(const ElementStore& el, const BondStore& bonds, double dT) {
   double u = 0;
   for (std::size_t b = 0; b < bonds.size(); ++b)
-    if (!bonds.broken[b]) u += reference_result(el, bonds, b, dT).energy;
+    if (!bonds.broken[b]) u += bond_result(el, bonds, b, dT).energy;
   return u;
 }
 

@@ -41,8 +41,13 @@ void evaluate_bonds(const ElementStore& el, const BondStore& bonds, BondResults&
 void evaluate_bonds(const ElementStore& el, const BondStore& bonds, BondResults& out, double dT, int threads,
                     Isa isa);
 
+// One bond's scalar result as an undamaged beam (cohesive_beam(), exact twist), broken or not: the
+// reference every lane of the loop matches, and the softening law's undamaged energy.
+BeamResult reference_result(const ElementStore& el, const BondStore& bonds, std::size_t b, double dT);
+
 // One bond's results at dT, one at a time, with the bits the bond loop gives it (zeros when
-// broken): for the few bonds whose force is needed after a pass (the failure check, probes).
+// broken, the undamaged beam's times 1 - d when softening, energy included): for the few bonds
+// whose force is needed after a pass (the failure check, probes).
 BeamResult bond_result(const ElementStore& el, const BondStore& bonds, std::size_t b, double dT);
 
 // Sums each element's bond forces and torques into el.force / el.torque, and its bonds'
@@ -95,7 +100,8 @@ class BondPass {
   BondResults fallback_;                         // the two passes' buffers (unsorted bonds only)
 };
 
-// Total elastic energy of the intact bonds at dT [J], summed in bond order.
+// Total elastic energy of the intact bonds at dT [J] (a softening bond's times 1 - d), summed in
+// bond order.
 double bond_energy(const ElementStore& el, const BondStore& bonds, double dT);
 
 }  // namespace dem

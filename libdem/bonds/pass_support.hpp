@@ -44,7 +44,8 @@ inline ResultPointers pointers_of(BondResults& r) {
 inline Range range_of(const ElementStore& el, const BondStore& b, const double* records, const ResultPointers& out,
                       std::ptrdiff_t out_base, double dT) {
   return {b.i.data(), b.j.data(), b.broken.data(), records, static_cast<std::ptrdiff_t>(b.size()),
-          Evaluator::params(el, b, dT), out, out_base};
+          Evaluator::params(el, b, dT), out, out_base, b.softening.data(),
+          static_cast<std::ptrdiff_t>(b.softening.size())};
 }
 
 // The loop reads the bonds' triads and lengths at bonding: refuse bonds without them.

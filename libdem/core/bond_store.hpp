@@ -5,6 +5,7 @@
 #include "thermodem/core/element_store.hpp"
 #include "thermodem/core/vec3_array.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -33,15 +34,38 @@ struct BondClasses {
   }
 };
 
+// A bond in the softening law of the `softening` failure rule (failure/softening.hpp): the law's
+// openings, fixed when it entered, its history, and the factor 1 - d they give. Its force,
+// moments, virial and energy are the undamaged beam's times `keep`. Openings are the energy-
+// equivalent opening sqrt(2 U / k_axial), U the undamaged beam's elastic energy.
+struct SofteningBond {
+  Index bond = 0;              // the bond
+  Index element = 0;           // the element whose criterion (eq. 14) put it in the law
+  double peak_opening_m = 0;   // kappa_0: where d starts to grow
+  double final_opening_m = 0;  // delta_f: where d reaches 1
+  double max_opening_m = 0;    // kappa: the largest opening since it entered
+  double keep = 1;             // 1 - d, derived from the three openings (softening_keep())
+};
+
 // A bond's state: what a checkpoint holds and an engine's future depends on.
 struct BondState {
   std::vector<Index> i, j;            // end elements, i < j
   std::vector<std::uint8_t> type;     // BondType
   std::vector<std::uint8_t> material; // index into the material table
   std::vector<std::uint8_t> broken;   // 1 once broken; broken bonds carry nothing
+  // The bonds in the softening law (none under the paper's rule), sorted by bond, none broken: a
+  // bond leaves the list when it breaks (d = 1).
+  std::vector<SofteningBond> softening;
 
   std::size_t size() const { return i.size(); }
 };
+
+// Bond b's factor 1 - d: its softening entry's `keep`, or 1.
+inline double bond_keep(const BondState& s, std::size_t b) {
+  const auto it = std::lower_bound(s.softening.begin(), s.softening.end(), b,
+                                   [](const SofteningBond& x, std::size_t v) { return x.bond < v; });
+  return it != s.softening.end() && it->bond == b ? it->keep : 1.0;
+}
 
 // What the engine derives from the bonds' state, its elements and its materials, once, when it
 // is built or restored (derive_bond_geometry(), bond_classes()): never in a checkpoint.

@@ -14,6 +14,9 @@ struct Material {
   double alpha_mu_per_K = 0;       // linear thermal expansion of the beam free length
   double density_kg_per_m3 = 0;    // element density (mass = density * sphere volume)
   double sigma_f_mu_Pa = std::numeric_limits<double>::infinity();  // hydrostatic failure threshold
+  // Fracture energy G_f per crack area [J/m^2], which the softening failure rule dissipates
+  // (failure/softening.hpp); 0: not given (the paper's rule does not use it).
+  double fracture_energy_J_per_m2 = 0;
 
   double shear_modulus() const { return E_mu_Pa / (2.0 * (1.0 + nu_mu)); }
 };

@@ -3,6 +3,7 @@
 #include "thermodem/analysis/voronoi_cells.hpp"
 #include "thermodem/bonds/bond_loop.hpp"
 #include "thermodem/bonds/cohesive_beam.hpp"
+#include "thermodem/failure/softening.hpp"
 
 #include <omp.h>
 
@@ -27,6 +28,7 @@ Engine::Engine(const SampleGeometry& sample, std::vector<Material> materials,
   set_threads(settings.threads);
   init_facets();
   init_failure();
+  check_failure_rule();
   critical_ = critical_time_step(el_, bonds_, settings.safety_factor_k);
   double& dt = settings_.integrator.time_step_s;
   if (dt <= 0) {
@@ -74,6 +76,15 @@ Engine::Engine(EngineState st, int threads)
   set_threads(settings_.threads);
   init_facets();
   init_failure();
+  check_failure_rule();
+  for (std::size_t k = 0; k < bonds_.softening.size(); ++k) {
+    const SofteningBond& sb = bonds_.softening[k];
+    if (sb.bond >= nb || bonds_.broken[sb.bond] || sb.element >= n ||
+        (k > 0 && bonds_.softening[k - 1].bond >= sb.bond))
+      throw std::invalid_argument("engine state: softening entry " + std::to_string(k) +
+                                  " names a missing, broken or repeated bond, or a missing element");
+  }
+  derive_softening_keep(bonds_);
   broken_count_ = static_cast<std::size_t>(std::count(bonds_.broken.begin(), bonds_.broken.end(), 1));
   sum_crack_area();
   critical_ = critical_time_step(el_, bonds_, settings_.safety_factor_k);
@@ -170,6 +181,16 @@ void Engine::init_failure() {
   directions_.reserve(n);
 }
 
+void Engine::check_failure_rule() const {
+  if (settings_.failure_rule != FailureRule::softening) return;
+  for (const Material& m : materials_)
+    if (std::isfinite(m.sigma_f_mu_Pa) && !(m.fracture_energy_J_per_m2 > 0 && std::isfinite(m.fracture_energy_J_per_m2)))
+      throw std::invalid_argument("engine: the softening failure rule needs a finite fracture energy > 0 for "
+                                  "material '" + m.name + "' (it can break: sigma_f_mu = " +
+                                  std::to_string(m.sigma_f_mu_Pa) + " Pa), got " +
+                                  std::to_string(m.fracture_energy_J_per_m2) + " J/m^2");
+}
+
 void Engine::init_facets() {
   bonds_.facet_area = bond_facet_areas(el_.reference_position, box_min_, box_max_, bonds_, adjacency_, team_, threads());
   double total = 0;
@@ -208,6 +229,7 @@ std::size_t Engine::memory_bytes() const {
   for_each_bond_state_array([&](const auto& a) { n += bytes(bonds_.*a.member); });
   for_each_bond_derived_array([&](const auto& a) { n += bytes(bonds_.*a.member); });
   n += bytes(adjacency_.offset) + bytes(adjacency_.entry) + bytes(adjacency_.first_bond);
+  n += bytes(bonds_.softening);
   n += bytes(volume_) + bytes(virial_limit_) + bytes(virial_sum_) + bytes(triggered_) + bytes(directions_) +
        bytes(break_log_);
   for (const auto& f : faces_) n += bytes(f);
@@ -223,13 +245,19 @@ void Engine::check_failure() {
   triggered_.clear();
   for (std::size_t e = 0; e < el_.size(); ++e)  // eq. (14): (1/3) tr sigma_i >= sigma_f
     if (virial_sum_[e] >= virial_limit_[e]) triggered_.push_back(static_cast<Index>(e));
-  if (triggered_.empty()) return;
+  const bool softening = settings_.failure_rule == FailureRule::softening;
+  if (triggered_.empty() && !(softening && !bonds_.softening.empty())) return;
   // Every triggered element's direction comes from the same, unbroken state, so the outcome
   // does not depend on the order in which they break.
   directions_.clear();
   for (Index e : triggered_) directions_.push_back(principal_direction(element_stress(e)));
   const std::size_t logged = break_log_.size();
-  for (std::size_t k = 0; k < triggered_.size(); ++k) {
+  if (softening) {
+    const SofteningStep step{triggered_,         directions_, materials_,  virial_sum_.data(),
+                             volume_.data(), evaluated_dT_, iteration_, temperature_K_};
+    broken_count_ += soften(el_, bonds_, adjacency_, step, break_log_);
+  }
+  for (std::size_t k = 0; k < triggered_.size() && !softening; ++k) {
     const Index e = triggered_[k];
     BreakEvent ev;
     ev.iteration = iteration_;

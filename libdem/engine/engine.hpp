@@ -10,6 +10,7 @@
 #include "thermodem/core/team_sizer.hpp"
 #include "thermodem/core/thread_team.hpp"
 #include "thermodem/failure/failure.hpp"
+#include "thermodem/failure/failure_rule.hpp"
 #include "thermodem/integrator/critical_time_step.hpp"
 #include "thermodem/integrator/integrator.hpp"
 
@@ -34,6 +35,7 @@ struct EngineSettings {
   double reference_temperature_K = 293.15;  // T0: temperature at bonding
   int threads = 0;                     // 0: up to all CPUs (omp_get_max_threads()), sized by measurement
   InterfaceBonds interface_bonds = InterfaceBonds::series;
+  FailureRule failure_rule = FailureRule::paper;  // failure/failure_rule.hpp
 };
 
 // Everything an engine's future depends on: an engine rebuilt from it continues bit for bit.
@@ -93,6 +95,10 @@ class Engine {
   void set_breaking(bool enabled) { breaking_ = enabled; }
   bool breaking() const { return breaking_; }
   std::size_t broken_bonds() const { return broken_count_; }
+  // Bonds in the softening law (failure/softening.hpp): entered, not yet broken (0 under the
+  // paper's rule).
+  std::size_t softening_bonds() const { return bonds_.softening.size(); }
+  FailureRule failure_rule() const { return settings_.failure_rule; }
   // The crack surface per volume S_c [1/m]: the broken bonds' facet areas (BondGeometry) over the
   // box's volume (0 for a box of no volume). The areas are summed exactly, as whole multiples of
   // a power of two 2^-62 of their total (crack_quantum()), so the sum does not depend on the
@@ -152,8 +158,11 @@ class Engine {
   void init_facets();
   // crack_quanta_ from the broken flags.
   void sum_crack_area();
-  // Applies the failure criterion to the last force evaluation; breaks bonds.
+  // Applies the failure criterion to the last force evaluation; breaks bonds (or, under the
+  // softening rule, puts them in the law and updates it).
   void check_failure();
+  // Throws std::invalid_argument where the failure rule lacks a material value.
+  void check_failure_rule() const;
 
   EngineSettings settings_;
   std::vector<Material> materials_;

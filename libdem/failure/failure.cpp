@@ -36,18 +36,12 @@ std::size_t break_tensile_half(const ElementStore& el, BondStore& bonds, const A
                                Index e, const Vec3& d, BreakEvent event,
                                std::vector<BreakEvent>& log) {
   std::size_t n = 0;
-  const Vec3 xe = el.position.get(e);
-  for (std::uint32_t k = adj.offset[e]; k < adj.offset[e + 1]; ++k) {
-    const std::uint32_t b = adj.entry[k] >> 1;
-    if (bonds.broken[b]) continue;
-    const Index other = (adj.entry[k] & 1u) ? bonds.i[b] : bonds.j[b];
-    if ((el.position.get(other) - xe).dot(d) > 0) {
-      bonds.broken[b] = 1;
-      event.bond = b;
-      log.push_back(event);
-      ++n;
-    }
-  }
+  for_each_tensile_bond(el, bonds, adj, e, d, [&](std::uint32_t b) {
+    bonds.broken[b] = 1;
+    event.bond = b;
+    log.push_back(event);
+    ++n;
+  });
   return n;
 }
 

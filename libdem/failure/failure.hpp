@@ -39,6 +39,19 @@ Mat3 equivalent_stress(const ElementStore& el, const BondStore& bonds, const Adj
 // Direction of the largest principal stress with the sign rule above.
 Vec3 principal_direction(const Mat3& sigma);
 
+// Calls f(bond) for each intact bond of element e with r_ij . d > 0 (eq. 15), in CSR order.
+template <class F>
+void for_each_tensile_bond(const ElementStore& el, const BondStore& bonds, const Adjacency& adj, Index e,
+                           const Vec3& d, F&& f) {
+  const Vec3 xe = el.position.get(e);
+  for (std::uint32_t k = adj.offset[e]; k < adj.offset[e + 1]; ++k) {
+    const std::uint32_t b = adj.entry[k] >> 1;
+    if (bonds.broken[b]) continue;
+    const Index other = (adj.entry[k] & 1u) ? bonds.i[b] : bonds.j[b];
+    if ((el.position.get(other) - xe).dot(d) > 0) f(b);
+  }
+}
+
 // Breaks, for one triggered element, its intact bonds with r_ij . d > 0 (eq. 15); appends
 // one event per broken bond. Returns the number broken.
 std::size_t break_tensile_half(const ElementStore& el, BondStore& bonds, const Adjacency& adj,

@@ -132,6 +132,7 @@ std::vector<ScenarioKey> build_table() {
       base("", "guards", KeyKind::map, opt, "",
            "the thresholds of the physics guards (docs/reliability.md, \"Physics guards\"), each > 0 or `inf` to turn "
            "that guard off"),
+      base("", "failure", KeyKind::map, opt, "", "the failure rule past eq. 14 (section `failure`)"),
       base("", "reference", KeyKind::map, opt, "",
            "the phases' macroscopic properties (paper Table 1): adds the Hashin-Shtrikman bounds on E_M and alpha_M "
            "and Selsing's pressure to the summary"),
@@ -204,6 +205,14 @@ std::vector<ScenarioKey> build_table() {
         k.unit = "Pa";
         return k;
       }(),
+
+      conditional(number(phase, "fracture_energy_J_per_m2", "J/m^2", gt(0), opt, "none",
+                         "the fracture energy G_f the softening rule dissipates per crack area (docs/softening.md). "
+                         "Glass: G_f = K_Ic^2 / E = (0.75 MPa m^0.5)^2 / 72 GPa = 7.8 J/m^2 (K_Ic of soda-lime glass "
+                         "0.7-0.8 MPa m^0.5: Wiederhorn, J. Am. Ceram. Soc. 52 (1969) 99-105, fracture surface "
+                         "energy 3.8-4.5 J/m^2 = G_f / 2). Alumina: (3.5 MPa m^0.5)^2 / 340 GPa = 36 J/m^2 (K_Ic of "
+                         "sintered alpha-alumina 3.5 MPa m^0.5: Munro, J. Am. Ceram. Soc. 80 (1997) 1919-1928)"),
+                  "required for a phase that can break under `failure.rule: softening`"),
 
       base("(material file)", "material", KeyKind::map, req, "", "the material: the keys of `materials.<phase>`"),
       base("(material file)", "calibration", KeyKind::map, opt, "",
@@ -304,6 +313,12 @@ std::vector<ScenarioKey> build_table() {
 
       base("(schedule file)", "schedule", KeyKind::map, req, "",
            "a thermal schedule for `thermodem branch`: the keys of `stages[].schedule`"),
+
+      choice("failure", "rule", {std::begin(kFailureRuleNames), std::end(kFailureRuleNames)},
+             kFailureRuleNames[static_cast<int>(sc.failure_rule)],
+             "once an element's hydrostatic stress reaches sigma_f_mu (eq. 14), the tensile half of its bonds "
+             "(eq. 15): `paper`, breaks at once (section 4.5); `softening`, enters a softening law that dissipates "
+             "the phase's `fracture_energy_J_per_m2` per facet area before it breaks (docs/softening.md)"),
 
       base("reference", "matrix", KeyKind::map, req, "", "the matrix phase (section `reference.<phase>`)"),
       base("reference", "inclusion", KeyKind::map, req, "", "the inclusion phase (section `reference.<phase>`)"),

@@ -645,7 +645,7 @@ TEST_CASE("damaged checkpoint state buffers raise CheckpointError", "[checkpoint
   }
   SECTION("version") {
     b[8] = std::byte{3};  // a version-3 buffer (without the controlled ramp's state)
-    CHECK_THROWS_WITH(read(), Contains("version 3") && Contains("reads version 4"));
+    CHECK_THROWS_WITH(read(), Contains("version 3") && Contains("reads version " + std::to_string(kCheckpointFormatVersion)));
   }
   SECTION("truncated") {
     b.resize(b.size() / 2);

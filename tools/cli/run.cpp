@@ -419,6 +419,7 @@ json run_stage(Run& run, Checkpointer& ck, std::size_t k, std::unique_ptr<dem::E
     engine = std::make_unique<dem::Engine>(std::move(stepper->engine()));
   }
   j["crack_area_density_per_m"] = engine->crack_area_density();  // the sample's, at the stage's end
+  j["softening_bonds"] = engine->softening_bonds();
   run.progress.finish();
   return j;
 }
@@ -551,6 +552,8 @@ json run_from(const dem::Scenario& sc, RunOptions opt, Start start, Clock::time_
   const std::size_t bond_count = engine->bonds().size();
   summary["broken_bonds"] = engine->broken_bonds();
   summary["crack_area_density_per_m"] = engine->crack_area_density();
+  summary["failure_rule"] = dem::kFailureRuleNames[static_cast<int>(engine->failure_rule())];
+  summary["softening_bonds"] = engine->softening_bonds();
   summary["iterations"] = engine->iteration();
   summary["time_step_s"] = engine->time_step();
   summary["critical_time_step_s"] = engine->critical().dt_s;
