@@ -584,10 +584,13 @@ TEST_CASE("unreadable checkpoint files raise CheckpointError naming the fault", 
     detail::CheckpointDefects d;
     d.format_version = kCheckpointFormatVersion + 1;
     detail::write_checkpoint_for_test(c, bad, d);
-    CHECK_THROWS_WITH(read_checkpoint(bad), Contains("bad.h5") && Contains("version 5") && Contains("reads versions 3 to 4"));
+    const std::string readable = "reads versions 3 to " + std::to_string(kCheckpointFormatVersion);
+    CHECK_THROWS_WITH(read_checkpoint(bad), Contains("bad.h5") &&
+                                                Contains("version " + std::to_string(kCheckpointFormatVersion + 1)) &&
+                                                Contains(readable));
     d.format_version = 2;  // older than the oldest readable (format 3, tests/checkpoint/data/checkpoint_v3.h5)
     detail::write_checkpoint_for_test(c, bad, d);
-    CHECK_THROWS_WITH(read_checkpoint(bad), Contains("version 2") && Contains("reads versions 3 to 4"));
+    CHECK_THROWS_WITH(read_checkpoint(bad), Contains("version 2") && Contains(readable));
   }
   SECTION("format") {
     detail::CheckpointDefects d;

@@ -478,5 +478,5 @@ TEST_CASE("inspect summarises a checkpoint and refuses bad files with exit code 
   dem::detail::CheckpointDefects d;
   d.format_version = dem::kCheckpointFormatVersion + 1;
   dem::detail::write_checkpoint_for_test(c, dir / "version.h5", d);
-  refused("version.h5", "versions 3 to 4");
+  refused("version.h5", "versions 3 to " + std::to_string(dem::kCheckpointFormatVersion));
 }
