@@ -16,6 +16,9 @@ struct Material {
   double sigma_f_mu_Pa = std::numeric_limits<double>::infinity();  // hydrostatic failure threshold
   double conductivity_W_per_m_K = 0;    // heat conductivity k (thermal/conduction.hpp); 0: not given
   double specific_heat_J_per_kg_K = 0;  // c_p: an element's heat capacity is density c_p Omega_i
+  // Fracture energy G_f per crack area [J/m^2], which the softening failure rule dissipates
+  // (failure/softening.hpp); 0: not given (the paper's rule does not use it).
+  double fracture_energy_J_per_m2 = 0;
 
   double shear_modulus() const { return E_mu_Pa / (2.0 * (1.0 + nu_mu)); }
 };
