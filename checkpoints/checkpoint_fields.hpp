@@ -108,6 +108,20 @@ void array_columns(V& v, const char* name, A& a, const char* unit, Extent e) {
   }
 }
 
+// Whether the data being visited holds the fields that checkpoint format `version` added:
+// always when writing and for a buffer (which holds this build's format only); for a file read
+// by the HDF5 reader, when the file's format is `version` or later (format 3 files lack the
+// rate controller's fields, which then keep their defaults: controller off, nothing ramped;
+// formats 3 and 4 lack the failure rule's, which then keep theirs: the paper's rule).
+template <class V>
+auto holds_fields_of(const V& v, std::uint32_t version, int) -> decltype(v.file_version(), bool()) {
+  return v.file_version() >= version;
+}
+template <class V>
+bool holds_fields_of(const V&, std::uint32_t, long) {
+  return true;
+}
+
 template <class V, class C>
 void visit_elements(V& v, C& el) {
   v.group("elements");
@@ -134,6 +148,10 @@ void visit_engine(V& v, C& s) {
   v.scalar("reference_temperature_K", s.settings.reference_temperature_K, "K");
   v.scalar("threads", s.settings.threads, nullptr);
   small_integer(v, "interface_bonds", s.settings.interface_bonds, 2);
+  if (holds_fields_of(v, 5, 0)) {
+    small_integer(v, "failure_rule", s.settings.failure_rule, kFailureRuleCount);
+    v.scalar("nonlocal_radius_m", s.settings.nonlocal_radius_m, "m");
+  }
   v.array("box_min", s.box_min.data(), 3, "m");
   v.array("box_max", s.box_max.data(), 3, "m");
   v.scalar("temperature_K", s.temperature_K, "K");
@@ -168,19 +186,6 @@ void visit_failure(V& v, C& s) {
   member_column(v, "position_y", log, [](auto& r) -> auto& { return r.position.data()[1]; }, "m", B);
   member_column(v, "position_z", log, [](auto& r) -> auto& { return r.position.data()[2]; }, "m", B);
   member_column(v, "hydrostatic_Pa", log, [](auto& r) -> auto& { return r.hydrostatic_Pa; }, "Pa", B);
-}
-
-// Whether the data being visited holds the fields that checkpoint format `version` added:
-// always when writing and for a buffer (which holds this build's format only); for a file read
-// by the HDF5 reader, when the file's format is `version` or later (format 3 files lack the
-// rate controller's fields, which then keep their defaults: controller off, nothing ramped).
-template <class V>
-auto holds_fields_of(const V& v, std::uint32_t version, int) -> decltype(v.file_version(), bool()) {
-  return v.file_version() >= version;
-}
-template <class V>
-bool holds_fields_of(const V&, std::uint32_t, long) {
-  return true;
 }
 
 template <class V, class C>

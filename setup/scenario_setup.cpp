@@ -14,6 +14,8 @@ EngineSettings engine_settings(const Scenario& sc, int threads) {
   s.reference_temperature_K = sc.initial_temperature_K;
   s.threads = threads >= 0 ? threads : sc.threads;
   s.interface_bonds = sc.interface_bonds;
+  s.failure_rule = sc.failure_rule;
+  s.nonlocal_radius_m = sc.nonlocal_radius_m;
   return s;
 }
 

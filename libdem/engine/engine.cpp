@@ -168,6 +168,8 @@ void Engine::init_failure() {
   virial_sum_.assign(n, 0.0);
   triggered_.reserve(n);
   directions_.reserve(n);
+  if (settings_.failure_rule == FailureRule::nonlocal)
+    nonlocal_ = NonlocalStress(el_, volume_, materials_, settings_.nonlocal_radius_m);
 }
 
 void Engine::init_facets() {
@@ -209,7 +211,7 @@ std::size_t Engine::memory_bytes() const {
   for_each_bond_derived_array([&](const auto& a) { n += bytes(bonds_.*a.member); });
   n += bytes(adjacency_.offset) + bytes(adjacency_.entry) + bytes(adjacency_.first_bond);
   n += bytes(volume_) + bytes(virial_limit_) + bytes(virial_sum_) + bytes(triggered_) + bytes(directions_) +
-       bytes(break_log_);
+       bytes(break_log_) + nonlocal_.memory_bytes();
   for (const auto& f : faces_) n += bytes(f);
   return n + pass_.memory_bytes();
 }
@@ -221,13 +223,19 @@ Mat3 Engine::element_stress(Index e) const {
 void Engine::check_failure() {
   if (!breaking_ || !any_breakable_) return;
   triggered_.clear();
-  for (std::size_t e = 0; e < el_.size(); ++e)  // eq. (14): (1/3) tr sigma_i >= sigma_f
-    if (virial_sum_[e] >= virial_limit_[e]) triggered_.push_back(static_cast<Index>(e));
+  const bool nonlocal = settings_.failure_rule == FailureRule::nonlocal;
+  if (nonlocal)
+    nonlocal_.trigger(virial_sum_.data(), virial_limit_, triggered_, team_, sizer_.size());
+  else
+    for (std::size_t e = 0; e < el_.size(); ++e)  // eq. (14): (1/3) tr sigma_i >= sigma_f
+      if (virial_sum_[e] >= virial_limit_[e]) triggered_.push_back(static_cast<Index>(e));
   if (triggered_.empty()) return;
   // Every triggered element's direction comes from the same, unbroken state, so the outcome
   // does not depend on the order in which they break.
   directions_.clear();
-  for (Index e : triggered_) directions_.push_back(principal_direction(element_stress(e)));
+  const auto stress = [this](Index j) { return element_stress(j); };
+  for (Index e : triggered_)
+    directions_.push_back(principal_direction(nonlocal ? nonlocal_.averaged_stress(e, stress) : element_stress(e)));
   const std::size_t logged = break_log_.size();
   for (std::size_t k = 0; k < triggered_.size(); ++k) {
     const Index e = triggered_[k];
@@ -236,7 +244,7 @@ void Engine::check_failure() {
     ev.temperature_K = temperature_K_;
     ev.element = e;
     ev.position = el_.position.get(e);
-    ev.hydrostatic_Pa = virial_sum_[e] / (6.0 * volume_[e]);
+    ev.hydrostatic_Pa = nonlocal ? nonlocal_.hydrostatic(e) : virial_sum_[e] / (6.0 * volume_[e]);
     broken_count_ += break_tensile_half(el_, bonds_, adjacency_, e, directions_[k], ev, break_log_);
   }
   for (std::size_t k = logged; k < break_log_.size(); ++k) crack_quanta_ += crack_quanta(break_log_[k].bond);

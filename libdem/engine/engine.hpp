@@ -10,6 +10,8 @@
 #include "thermodem/core/team_sizer.hpp"
 #include "thermodem/core/thread_team.hpp"
 #include "thermodem/failure/failure.hpp"
+#include "thermodem/failure/failure_rule.hpp"
+#include "thermodem/failure/nonlocal_stress.hpp"
 #include "thermodem/integrator/critical_time_step.hpp"
 #include "thermodem/integrator/integrator.hpp"
 
@@ -34,6 +36,8 @@ struct EngineSettings {
   double reference_temperature_K = 293.15;  // T0: temperature at bonding
   int threads = 0;                     // 0: up to all CPUs (omp_get_max_threads()), sized by measurement
   InterfaceBonds interface_bonds = InterfaceBonds::series;
+  FailureRule failure_rule = FailureRule::paper;  // failure/failure_rule.hpp
+  double nonlocal_radius_m = 0;  // l of the nonlocal rule (failure/nonlocal_stress.hpp), > 0 with it
 };
 
 // Everything an engine's future depends on: an engine rebuilt from it continues bit for bit.
@@ -92,6 +96,9 @@ class Engine {
   // sample (breaking off) behaves as if every sigma_f were infinite.
   void set_breaking(bool enabled) { breaking_ = enabled; }
   bool breaking() const { return breaking_; }
+  FailureRule failure_rule() const { return settings_.failure_rule; }
+  // The nonlocal rule's neighbour lists and counters (empty under another rule).
+  const NonlocalStress& nonlocal_stress() const { return nonlocal_; }
   std::size_t broken_bonds() const { return broken_count_; }
   // The crack surface per volume S_c [1/m]: the broken bonds' facet areas (BondGeometry) over the
   // box's volume (0 for a box of no volume). The areas are summed exactly, as whole multiples of
@@ -167,6 +174,7 @@ class Engine {
   std::vector<double> virial_sum_;      // per element, from the last gather [N m]
   std::vector<Index> triggered_;        // scratch, reserved once
   std::vector<Vec3> directions_;        // scratch, reserved once
+  NonlocalStress nonlocal_;             // not state: the nonlocal rule's lists (from the reference positions)
   std::vector<BreakEvent> break_log_;
   std::size_t broken_count_ = 0;
   double crack_quantum_m2_ = 1;         // derived: a power of two, at most 2^-62 of all facet areas

@@ -68,6 +68,8 @@ struct Scenario {
   Material matrix;                      // phase 0
   std::optional<Material> inclusion;    // phase 1
   InterfaceBonds interface_bonds = InterfaceBonds::series;  // materials.interface_bonds
+  FailureRule failure_rule = FailureRule::paper;            // failure.rule
+  double nonlocal_radius_m = 0;                             // failure.nonlocal_radius_m
   IntegratorSpec integrator;
   double initial_temperature_K = 293.15;
   std::vector<Stage> stages;

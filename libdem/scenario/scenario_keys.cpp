@@ -132,6 +132,7 @@ std::vector<ScenarioKey> build_table() {
       base("", "guards", KeyKind::map, opt, "",
            "the thresholds of the physics guards (docs/reliability.md, \"Physics guards\"), each > 0 or `inf` to turn "
            "that guard off"),
+      base("", "failure", KeyKind::map, opt, "", "the failure rule past eq. 14 (section `failure`)"),
       base("", "reference", KeyKind::map, opt, "",
            "the phases' macroscopic properties (paper Table 1): adds the Hashin-Shtrikman bounds on E_M and alpha_M "
            "and Selsing's pressure to the summary"),
@@ -304,6 +305,17 @@ std::vector<ScenarioKey> build_table() {
 
       base("(schedule file)", "schedule", KeyKind::map, req, "",
            "a thermal schedule for `thermodem branch`: the keys of `stages[].schedule`"),
+
+      choice("failure", "rule", {std::begin(kFailureRuleNames), std::end(kFailureRuleNames)},
+             kFailureRuleNames[static_cast<int>(sc.failure_rule)],
+             "which stress eq. 14 and eq. 15 read: `paper`, each element's own (section 4.5); `nonlocal`, each "
+             "element's averaged over the elements of its phase within `nonlocal_radius_m` (docs/nonlocal-failure.md)"),
+      conditional(number("failure", "nonlocal_radius_m", "m", gt(0), opt, "none",
+                         "the averaging radius l of `rule: nonlocal`: bell weights (1 - r^2/l^2)^2 times the element "
+                         "volumes (Bazant & Jirasek, J. Eng. Mech. 128 (2002) 1119-1149); of the order of the glass's "
+                         "cohesive length E G_f / sigma_f^2 = 0.2-0.3 mm (K_Ic 0.7-0.8 MPa m^0.5, E 72 GPa, sigma_f "
+                         "50 MPa); below the elements' nearest spacing the rule is the paper's"),
+                  "required with `rule: nonlocal`, refused with another rule"),
 
       base("reference", "matrix", KeyKind::map, req, "", "the matrix phase (section `reference.<phase>`)"),
       base("reference", "inclusion", KeyKind::map, req, "", "the inclusion phase (section `reference.<phase>`)"),

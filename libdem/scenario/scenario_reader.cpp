@@ -3,6 +3,7 @@
 // path, the value found and what was expected. Each map's keys, and each value's type, range
 // and choices, come from the key table (scenario_keys.cpp), which docs/scenarios.md lists.
 #include "thermodem/core/csv_text.hpp"
+#include "thermodem/scenario/failure_section.hpp"
 #include "thermodem/scenario/overrides.hpp"
 #include "thermodem/scenario/scenario.hpp"
 #include "thermodem/scenario/yaml_fields.hpp"
@@ -388,6 +389,7 @@ Scenario read_root(const Context& ctx, const YAML::Node& root, const fs::path& b
                                   : "volume_fraction " + shortest_text(inc->volume_fraction)) +
              ")");
 
+  read_failure_section(ctx, m, s);
   if (auto x = m.optional("integrator")) s.integrator = read_integrator(ctx, *x);
   if (auto x = m.optional("temperature")) {
     const Map t(ctx, *x, "temperature", /*null_is_empty=*/true);

@@ -220,6 +220,8 @@ void check_same(const Checkpoint& a, const Checkpoint& b) {
   CHECK_SAME(engine.settings.safety_factor_k);
   CHECK_SAME(engine.settings.reference_temperature_K);
   CHECK(a.engine.settings.threads == b.engine.settings.threads);
+  CHECK(a.engine.settings.failure_rule == b.engine.settings.failure_rule);
+  CHECK_SAME(engine.settings.nonlocal_radius_m);
   REQUIRE(a.engine.materials.size() == b.engine.materials.size());
   for (std::size_t k = 0; k < a.engine.materials.size(); ++k) {
     const Material &p = a.engine.materials[k], &q = b.engine.materials[k];
@@ -499,6 +501,8 @@ TEST_CASE("an empty checkpoint with zero-length datasets and set scalars round t
   e.settings.safety_factor_k = 7.5;
   e.settings.reference_temperature_K = 280.125;
   e.settings.threads = 3;
+  e.settings.failure_rule = FailureRule::nonlocal;
+  e.settings.nonlocal_radius_m = 2.5e-4;
   e.box_min = Vec3(-1.0 / 3.0, -0.0, 1e-300);
   e.box_max = Vec3(1, 2, std::numeric_limits<double>::max());
   e.temperature_K = 1234.5;
@@ -584,10 +588,13 @@ TEST_CASE("unreadable checkpoint files raise CheckpointError naming the fault", 
     detail::CheckpointDefects d;
     d.format_version = kCheckpointFormatVersion + 1;
     detail::write_checkpoint_for_test(c, bad, d);
-    CHECK_THROWS_WITH(read_checkpoint(bad), Contains("bad.h5") && Contains("version 5") && Contains("reads versions 3 to 4"));
+    const std::string readable = "reads versions 3 to " + std::to_string(kCheckpointFormatVersion);
+    CHECK_THROWS_WITH(read_checkpoint(bad), Contains("bad.h5") &&
+                                                Contains("version " + std::to_string(kCheckpointFormatVersion + 1)) &&
+                                                Contains(readable));
     d.format_version = 2;  // older than the oldest readable (format 3, tests/checkpoint/data/checkpoint_v3.h5)
     detail::write_checkpoint_for_test(c, bad, d);
-    CHECK_THROWS_WITH(read_checkpoint(bad), Contains("version 2") && Contains("reads versions 3 to 4"));
+    CHECK_THROWS_WITH(read_checkpoint(bad), Contains("version 2") && Contains(readable));
   }
   SECTION("format") {
     detail::CheckpointDefects d;
@@ -644,8 +651,9 @@ TEST_CASE("damaged checkpoint state buffers raise CheckpointError", "[checkpoint
     CHECK_THROWS_WITH(deserialize_checkpoint(b.data(), 3), Contains("not a thermodem state"));
   }
   SECTION("version") {
-    b[8] = std::byte{3};  // a version-3 buffer (without the controlled ramp's state)
-    CHECK_THROWS_WITH(read(), Contains("version 3") && Contains("reads version 4"));
+    b[8] = std::byte{4};  // a version-4 buffer (without the failure rule)
+    CHECK_THROWS_WITH(read(), Contains("version 4") &&
+                                  Contains("reads version " + std::to_string(kCheckpointFormatVersion)));
   }
   SECTION("truncated") {
     b.resize(b.size() / 2);

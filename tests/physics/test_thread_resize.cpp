@@ -1,5 +1,6 @@
 // The engine's team may change its size at any iteration (TeamSizer, Engine::set_threads):
 // a run resized along the way keeps every bit of the fixed-size run.
+#include "support/engine_compare.hpp"
 #include "support/lattice.hpp"
 #include "thermodem/engine/engine.hpp"
 
@@ -7,42 +8,12 @@
 
 #include <omp.h>
 
-#include <cstring>
 #include <random>
 
 using namespace dem;
+using dem::testing::check_same_state;
 
 namespace {
-
-bool same(const std::vector<double>& a, const std::vector<double>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
-}
-template <class T>
-bool same(const std::vector<T>& a, const std::vector<T>& b) {
-  return a == b;
-}
-bool same(const Vec3Array& a, const Vec3Array& b) { return same(a.x, b.x) && same(a.y, b.y) && same(a.z, b.z); }
-bool same(const QuatArray& a, const QuatArray& b) {
-  return same(a.w, b.w) && same(a.x, b.x) && same(a.y, b.y) && same(a.z, b.z);
-}
-
-// Every element and bond array, the break log and the iteration, bit for bit.
-void check_same_state(const Engine& a, const Engine& b) {
-  CHECK(a.iteration() == b.iteration());
-  for_each_element_array([&](const auto& arr) {
-    INFO("elements." << arr.name);
-    CHECK(same(a.elements().*arr.member, b.elements().*arr.member));
-  });
-  for_each_bond_state_array([&](const auto& arr) {
-    INFO("bonds." << arr.name);
-    CHECK(same(a.bonds().*arr.member, b.bonds().*arr.member));
-  });
-  REQUIRE(a.break_log().size() == b.break_log().size());
-  for (std::size_t k = 0; k < a.break_log().size(); ++k) {
-    CHECK(a.break_log()[k].bond == b.break_log()[k].bond);
-    CHECK(a.break_log()[k].iteration == b.break_log()[k].iteration);
-  }
-}
 
 // A 17^3 lattice (4913 elements, above kParallelMinimum, so every loop splits) of glass weak
 // enough that heating with random velocities breaks bonds: the failure check and the breaks

@@ -514,3 +514,17 @@ TEST_CASE("scenario: an override's list index that is malformed or beyond any li
   CHECK_THAT(refusal("stages[1].dilatometry.delta_T_K=-5"), Contains("no list element [1]"));
   CHECK_THAT(dem::apply_overrides(text, {"stages[0].dilatometry.delta_T_K=-5"}, kOrigin), Contains("-5"));
 }
+
+TEST_CASE("the failure section: rule and nonlocal_radius_m", "[scenario][failure]") {
+  using dem::FailureRule;
+  CHECK(parse(kMinimal).failure_rule == FailureRule::paper);
+  CHECK(parse(kMinimal + "failure: {rule: paper}\n").failure_rule == FailureRule::paper);
+  const dem::Scenario s = parse(kMinimal + "failure: {rule: nonlocal, nonlocal_radius_m: 2.5e-4}\n");
+  CHECK(s.failure_rule == FailureRule::nonlocal);
+  CHECK(s.nonlocal_radius_m == 2.5e-4);
+  CHECK_THROWS_WITH(parse(kMinimal + "failure: {rule: nonlocal}\n"), Contains("failure.nonlocal_radius_m is required"));
+  CHECK_THROWS_WITH(parse(kMinimal + "failure: {nonlocal_radius_m: 2.5e-4}\n"), Contains("rule: nonlocal"));
+  CHECK_THROWS_WITH(parse(kMinimal + "failure: {rule: nonlocal, nonlocal_radius_m: 0}\n"),
+                    Contains("failure.nonlocal_radius_m"));
+  CHECK_THROWS_WITH(parse(kMinimal + "failure: {rule: local}\n"), Contains("failure.rule"));
+}
