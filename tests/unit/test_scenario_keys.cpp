@@ -51,6 +51,7 @@ stages:
                relaxation: every_step, relax_sigma_tolerance_Pa: 100, relax_eps_tolerance: 1.0e-8,
                relax_max_iterations: 50}
 output: {every_iterations: 10, snapshots_every_iterations: 100}
+failure: {rule: nonlocal, nonlocal_radius_m: 2.5e-4}
 reference:
   matrix: {E_Pa: 72.0e9, nu: 0.23, alpha_per_K: 11.6e-6}
   inclusion: {E_Pa: 340.0e9, nu: 0.24, alpha_per_K: 7.6e-6}
@@ -105,6 +106,8 @@ TEST_CASE("scenario keys: the reader reads every key of the table through it", "
   CHECK(s.interface_bonds == dem::InterfaceBonds::series);
   CHECK(std::get<dem::ScheduleStage>(s.stages[3]).stepper.relaxation == dem::Relaxation::every_step);
   CHECK(s.output.snapshots_every_iterations == 100);
+  CHECK(s.failure_rule == dem::FailureRule::nonlocal);
+  CHECK(s.nonlocal_radius_m == 2.5e-4);
   REQUIRE_NOTHROW(s = dem::parse_scenario(kAlternatives, "alternatives.yaml", dir));
   CHECK(s.sample.load == dir / "default.yaml");
   CHECK(std::get<dem::ScheduleStage>(s.stages[0]).points.size() >= 2);
