@@ -451,7 +451,8 @@ TEST_CASE("inspect summarises a checkpoint and refuses bad files with exit code 
   CHECK(r.exit_code == 0);
   CHECK_THAT(r.out, Contains("elements:        400") && Contains("iteration:       2450") &&
                         Contains("history:         10 records") && Contains("scenario:        tiny") &&
-                        Contains("format version:  4") && Contains("temperature:") && Contains("broken:"));
+                        Contains("format version:  " + std::to_string(dem::kCheckpointFormatVersion)) &&
+                        Contains("temperature:") && Contains("broken:"));
 
   const std::string bytes = slurp(good);
   auto refused = [&](const std::string& file, const std::string& what) {
@@ -478,5 +479,5 @@ TEST_CASE("inspect summarises a checkpoint and refuses bad files with exit code 
   dem::detail::CheckpointDefects d;
   d.format_version = dem::kCheckpointFormatVersion + 1;
   dem::detail::write_checkpoint_for_test(c, dir / "version.h5", d);
-  refused("version.h5", "versions 3 to 4");
+  refused("version.h5", "versions 3 to " + std::to_string(dem::kCheckpointFormatVersion));
 }
