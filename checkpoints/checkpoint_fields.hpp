@@ -149,7 +149,10 @@ void visit_engine(V& v, C& s) {
   v.scalar("reference_temperature_K", s.settings.reference_temperature_K, "K");
   v.scalar("threads", s.settings.threads, nullptr);
   small_integer(v, "interface_bonds", s.settings.interface_bonds, 2);
-  if (holds_fields_of(v, 5, 0)) small_integer(v, "failure_rule", s.settings.failure_rule, kFailureRuleCount);
+  if (holds_fields_of(v, 5, 0)) {
+    small_integer(v, "failure_rule", s.settings.failure_rule, kFailureRuleCount);
+    v.scalar("nonlocal_radius_m", s.settings.nonlocal_radius_m, "m");
+  }
   v.array("box_min", s.box_min.data(), 3, "m");
   v.array("box_max", s.box_max.data(), 3, "m");
   v.scalar("temperature_K", s.temperature_K, "K");

@@ -15,6 +15,7 @@ EngineSettings engine_settings(const Scenario& sc, int threads) {
   s.threads = threads >= 0 ? threads : sc.threads;
   s.interface_bonds = sc.interface_bonds;
   s.failure_rule = sc.failure_rule;
+  s.nonlocal_radius_m = sc.nonlocal_radius_m;
   return s;
 }
 

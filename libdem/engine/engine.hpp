@@ -11,6 +11,7 @@
 #include "thermodem/core/thread_team.hpp"
 #include "thermodem/failure/failure.hpp"
 #include "thermodem/failure/failure_rule.hpp"
+#include "thermodem/failure/nonlocal_stress.hpp"
 #include "thermodem/integrator/critical_time_step.hpp"
 #include "thermodem/integrator/integrator.hpp"
 
@@ -36,6 +37,7 @@ struct EngineSettings {
   int threads = 0;                     // 0: up to all CPUs (omp_get_max_threads()), sized by measurement
   InterfaceBonds interface_bonds = InterfaceBonds::series;
   FailureRule failure_rule = FailureRule::paper;  // failure/failure_rule.hpp
+  double nonlocal_radius_m = 0;  // l of the nonlocal rule (failure/nonlocal_stress.hpp), > 0 with it
 };
 
 // Everything an engine's future depends on: an engine rebuilt from it continues bit for bit.
@@ -94,11 +96,13 @@ class Engine {
   // sample (breaking off) behaves as if every sigma_f were infinite.
   void set_breaking(bool enabled) { breaking_ = enabled; }
   bool breaking() const { return breaking_; }
+  FailureRule failure_rule() const { return settings_.failure_rule; }
+  // The nonlocal rule's neighbour lists and counters (empty under another rule).
+  const NonlocalStress& nonlocal_stress() const { return nonlocal_; }
   std::size_t broken_bonds() const { return broken_count_; }
   // Bonds in the softening law (failure/softening.hpp): entered, not yet broken (0 under the
   // paper's rule).
   std::size_t softening_bonds() const { return bonds_.softening.size(); }
-  FailureRule failure_rule() const { return settings_.failure_rule; }
   // The crack surface per volume S_c [1/m]: the broken bonds' facet areas (BondGeometry) over the
   // box's volume (0 for a box of no volume). The areas are summed exactly, as whole multiples of
   // a power of two 2^-62 of their total (crack_quantum()), so the sum does not depend on the
@@ -176,6 +180,7 @@ class Engine {
   std::vector<double> virial_sum_;      // per element, from the last gather [N m]
   std::vector<Index> triggered_;        // scratch, reserved once
   std::vector<Vec3> directions_;        // scratch, reserved once
+  NonlocalStress nonlocal_;             // not state: the nonlocal rule's lists (from the reference positions)
   std::vector<BreakEvent> break_log_;
   std::size_t broken_count_ = 0;
   double crack_quantum_m2_ = 1;         // derived: a power of two, at most 2^-62 of all facet areas

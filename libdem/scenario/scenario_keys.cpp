@@ -337,7 +337,14 @@ std::vector<ScenarioKey> build_table() {
              kFailureRuleNames[static_cast<int>(sc.failure_rule)],
              "once an element's hydrostatic stress reaches sigma_f_mu (eq. 14), the tensile half of its bonds "
              "(eq. 15): `paper`, breaks at once (section 4.5); `softening`, enters a softening law that dissipates "
-             "the phase's `fracture_energy_J_per_m2` per facet area before it breaks (docs/softening.md)"),
+             "the phase's `fracture_energy_J_per_m2` per facet area before it breaks (docs/softening.md); `nonlocal`, breaks at once, on each element's stress averaged over "
+             "the elements of its phase within `nonlocal_radius_m` (docs/nonlocal-failure.md)"),
+      conditional(number("failure", "nonlocal_radius_m", "m", gt(0), opt, "none",
+                         "the averaging radius l of `rule: nonlocal`: bell weights (1 - r^2/l^2)^2 times the element "
+                         "volumes (Bazant & Jirasek, J. Eng. Mech. 128 (2002) 1119-1149); of the order of the glass's "
+                         "cohesive length E G_f / sigma_f^2 = 0.2-0.3 mm (K_Ic 0.7-0.8 MPa m^0.5, E 72 GPa, sigma_f "
+                         "50 MPa); below the elements' nearest spacing the rule is the paper's"),
+                  "required with `rule: nonlocal`, refused with another rule"),
 
       base("reference", "matrix", KeyKind::map, req, "", "the matrix phase (section `reference.<phase>`)"),
       base("reference", "inclusion", KeyKind::map, req, "", "the inclusion phase (section `reference.<phase>`)"),
