@@ -2,6 +2,7 @@
 
 #include "thermodem/bonds/bond_loop.hpp"
 #include "thermodem/probes/probes.hpp"
+#include "thermodem/probes/vibration.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -196,6 +197,23 @@ double vibration_energy(const Engine& engine) {
   return std::max(0.0, engine.kinetic_energy() - fitted);
 }
 
+}  // namespace
+
+Vibration vibration(const Engine& engine) {
+  // Against the elastic energy, or a hundredth of the blocked thermal energy when the sample
+  // stores less: a single phase expands freely, a sample at rest at T0 stores nothing, and
+  // their elastic energy is round-off (a damped 300-element single phase ends a ramp with
+  // vibration 1.7e-4 of the blocked energy).
+  Vibration v;
+  v.kinetic_J = vibration_energy(engine);
+  v.elastic_J = engine.elastic_energy();
+  v.reference_J = std::max(v.elastic_J, 1e-2 * blocked_thermal_energy(engine));
+  v.ratio = v.reference_J > 0 ? v.kinetic_J / v.reference_J : 0.0;
+  return v;
+}
+
+namespace {
+
 void tensile_warnings(std::vector<GuardWarning>& out, const GuardSettings& g, const StageEnd& st,
                       const std::string& fix) {
   const StageEnd::Tensile& t = *st.tensile;
@@ -229,19 +247,18 @@ void tensile_warnings(std::vector<GuardWarning>& out, const GuardSettings& g, co
 }  // namespace
 
 std::vector<GuardWarning> stage_end_warnings(const Engine& engine, const GuardSettings& g, const StageEnd& st) {
+  return stage_end_warnings(engine, g, st, vibration(engine));
+}
+
+std::vector<GuardWarning> stage_end_warnings(const Engine& engine, const GuardSettings& g, const StageEnd& st,
+                                             const Vibration& v) {
   std::vector<GuardWarning> out;
   const std::string fix = remedy(engine, st);
-  // The vibration's kinetic energy against the elastic energy, or a hundredth of the blocked
-  // thermal energy when the sample stores less: a single phase expands freely, a sample at
-  // rest at T0 stores nothing, and their elastic energy is round-off (a damped 300-element
-  // single phase ends a ramp with vibration 1.7e-4 of the blocked energy).
-  const double U = engine.elastic_energy(), ke = vibration_energy(engine);
-  const double reference = std::max(U, 1e-2 * blocked_thermal_energy(engine));
-  if (std::isfinite(g.kinetic_strain_ratio) && reference > 0 && ke > g.kinetic_strain_ratio * reference)
-    out.push_back({"kinetic_strain_ratio", ke / reference, g.kinetic_strain_ratio,
-                   st.path + " ended with vibration kinetic energy " + number(ke) + " J (beyond the homogeneous "
-                       "expansion and stretch), " + number(ke / reference) + " of the bonds' elastic energy " +
-                       number(U) + " J (guards.kinetic_strain_ratio " + number(g.kinetic_strain_ratio) +
+  if (std::isfinite(g.kinetic_strain_ratio) && v.ratio > g.kinetic_strain_ratio)
+    out.push_back({"kinetic_strain_ratio", v.ratio, g.kinetic_strain_ratio,
+                   st.path + " ended with vibration kinetic energy " + number(v.kinetic_J) + " J (beyond the "
+                       "homogeneous expansion and stretch), " + number(v.ratio) + " of the bonds' elastic energy " +
+                       number(v.elastic_J) + " J (guards.kinetic_strain_ratio " + number(g.kinetic_strain_ratio) +
                        "): the sample is not at rest, its results are read off a vibrating state; " + fix});
   if (st.relaxed) {
     const double r = residual_force_ratio(engine);

@@ -123,6 +123,7 @@ std::uint64_t Stepper::ramp(double target_K) {
     s.ramp_increments = 0;
     s.ramp_direction = direction;
   }
+  last_advance_.ramp_increments_before = s.ramp_increments;
   std::uint64_t n = 0;  // the iterations of this ramp, counted first for the faces' velocity
   for (std::uint64_t k = s.ramp_increments + 1;; ++k) {
     ++n;
@@ -183,7 +184,8 @@ void Stepper::relax() {
   const StepperSettings& st = state_.settings;
   StepperOutputs before = outputs();
   unsigned calm = 0;
-  for (std::uint64_t k = 0; k < st.relax_max_iterations && calm < kRelaxCalmIterations; ++k) {
+  std::uint64_t k = 0;
+  for (; k < st.relax_max_iterations && calm < kRelaxCalmIterations; ++k) {
     engine_.iterate();
     const StepperOutputs now = outputs();
     bool still = true;
@@ -193,12 +195,16 @@ void Stepper::relax() {
     calm = still ? calm + 1 : 0;
     before = now;
   }
+  last_advance_.relax_iterations = k;
+  last_advance_.relaxed = calm >= kRelaxCalmIterations;
 }
 
 void Stepper::advance(double master_dt_s) {
   if (!std::isfinite(master_dt_s) || master_dt_s < 0)
     throw std::invalid_argument("stepper: the master step must be finite and >= 0, got " + std::to_string(master_dt_s));
+  last_advance_ = {};
   const std::uint64_t ramped = ramp(state_.input_T_K);
+  last_advance_.ramp_iterations = ramped;
   if (state_.settings.boundary == Boundary::imposed_strain)
     for (int a = 0; a < 3; ++a) {  // hold the faces where the ramp left them
       engine_.impose_face_velocity(static_cast<Face>(2 * a), a, 0.0);

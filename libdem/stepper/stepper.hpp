@@ -11,6 +11,15 @@
 
 namespace dem {
 
+// What one advance() did (the step guard reads it, stepper/step_guard.hpp): the iterations of
+// its ramp and of its relaxation, the whole increments its fixed ramp had done before it
+// (StepperState::ramp_increments, 0 for a ramp it started), and whether the relaxation stopped
+// at its criterion (calm) rather than at relax_max_iterations.
+struct AdvanceReport {
+  std::uint64_t ramp_iterations = 0, relax_iterations = 0, ramp_increments_before = 0;
+  bool relaxed = false;  // a relaxation ran and ended calm
+};
+
 class Stepper {
  public:
   // A new stepper: the engine's current box lengths become the strain reference, and the
@@ -28,6 +37,8 @@ class Stepper {
   StepperOutputs outputs() const;
   // The record of the last advance (zeros before the first advance of this object).
   const HistoryRecord& last_record() const { return last_record_; }
+  // The last advance's iterations (zeros before the first advance of this object).
+  const AdvanceReport& last_advance() const { return last_advance_; }
   const StepperState& state() const { return state_; }
   const Engine& engine() const { return engine_; }
   Engine& engine() { return engine_; }
@@ -36,11 +47,12 @@ class Stepper {
   void impose_boundary(std::uint64_t ramp_iterations);
   std::uint64_t ramp(double target_K);  // returns the ramp iterations
   std::uint64_t controlled_ramp(double target_K);
-  void relax();
+  void relax();  // fills last_advance_'s relaxation fields
 
   Engine engine_;
   StepperState state_;
   HistoryRecord last_record_;
+  AdvanceReport last_advance_;
 };
 
 }  // namespace dem

@@ -13,6 +13,7 @@ import tempfile
 import threading
 import time
 import unittest
+import warnings
 import xml.etree.ElementTree as ET
 import zipfile
 
@@ -400,6 +401,39 @@ class ModuleTest(unittest.TestCase):
         s = thermodem.Stepper(self.scenario, threads=1, relax_max_iterations=np.int64(77),
                               max_dT_per_iteration_K=np.float64(0.2))
         self.assertEqual((s.settings["relax_max_iterations"], s.settings["max_dT_per_iteration_K"]), (77, 0.2))
+
+    def test_physics_guards_warn_from_the_stepper_and_run(self):
+        """Undamped, a stepped cooling that cracks warns once (PhysicsWarning), naming the key; damped it is silent."""
+        undamped = os.path.join(self.dir, "undamped.yaml")
+        with open(undamped, "w") as f:
+            f.write(SCENARIO.replace("local_damping: 0.3", "local_damping: 0"))
+        # 393 -> 193 K at the paper's 0.05 K per iteration in 100 s steps of 10 K: the ramp
+        # outlasts the step guard's ring-down (Stepper.vibration()["ring_down_iterations"], 797).
+        steps = [(100.0 * k, 100.0 * (k + 1)) for k in range(20)]
+        for path, expected in ((self.scenario, 0), (undamped, 1)):
+            with warnings.catch_warnings(record=True) as caught:
+                warnings.simplefilter("always")
+                s = thermodem.Stepper(path, threads=1, max_dT_per_iteration_K=0.05)
+                self.assertLess(s.vibration()["ring_down_iterations"], 2000)
+                for t, n in steps:
+                    s.set_temperature(393.15 - 0.1 * n)
+                    s.advance(n - t)
+                self.assertGreater(s.broken_bonds, 0)
+            found = [w for w in caught if issubclass(w.category, thermodem.PhysicsWarning)]
+            self.assertEqual(len(found), expected, [str(w.message) for w in found])
+            if expected:
+                self.assertIn("raise integrator.local_damping (0 here", str(found[0].message))
+                self.assertIn("max_dT_per_iteration_K", str(found[0].message))
+        self.assertTrue(issubclass(thermodem.PhysicsWarning, RuntimeWarning))
+        # run(): the warnings of summary.json, one PhysicsWarning each.
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            summary = thermodem.run(undamped, os.path.join(self.dir, "run"), threads=1)
+        found = [str(w.message) for w in caught if issubclass(w.category, thermodem.PhysicsWarning)]
+        self.assertEqual(len(found), len(summary["warnings"]))
+        self.assertGreater(len(found), 0)
+        self.assertTrue(all("integrator.local_damping" in m for m in found), found)
+        self.assertTrue(found[0].startswith("stage 0 (schedule): "), found[0])
 
 
 if __name__ == "__main__":

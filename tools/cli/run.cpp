@@ -405,6 +405,7 @@ json run_stage(Run& run, Checkpointer& ck, std::size_t k, std::unique_ptr<dem::E
     while (!r.done()) {
       r.step();
       run.guards.check(stepper->engine());
+      run.guards.after_advance(*stepper);
       run.ts.write(stepper->engine(), name);
       run.history.add(k, stepper->last_record());
       const dem::StepperOutputs o = stepper->outputs();

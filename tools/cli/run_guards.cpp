@@ -34,6 +34,17 @@ void Guards::stage(std::size_t k, const char* name, const dem::Engine& engine) {
       for (const dem::SchedulePoint& p : st->points) reach(T = p.T_K);
   }
   energy_.emplace(engine, dT, strain);
+  step_.reset();
+}
+
+void Guards::after_advance(const dem::Stepper& stepper) {
+  if (!step_) {
+    const std::string stage = "stages[" + std::to_string(stage_) + "]." + name_ + ".";
+    step_.emplace(stepper.engine(), sc_.guards,
+                  [stage](const dem::StepperSettingSpec& spec) { return stage + spec.key; });
+  }
+  for (const dem::GuardWarning& w : step_->after_advance(stepper))
+    warn(stepper.engine().iteration(), w.quantity, w.value, w.threshold, w.message);
 }
 
 void Guards::check(const dem::Engine& engine) {

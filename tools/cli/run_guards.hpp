@@ -5,6 +5,7 @@
 #include "cli/progress.hpp"
 #include "thermodem/probes/guards.hpp"
 #include "thermodem/scenario/scenario.hpp"
+#include "thermodem/stepper/step_guard.hpp"
 #include "thermodem/virtual_tests/virtual_tests.hpp"
 
 #include <nlohmann/json.hpp>
@@ -36,6 +37,8 @@ class Guards {
   void after_iteration(const dem::Engine& engine) {
     if (engine.iteration() % every_ == 0) check(engine);
   }
+  // After an advance of a schedule stage's stepper: the step guard (stepper/step_guard.hpp).
+  void after_advance(const dem::Stepper& stepper);
   // Every check: the fatal ones, then the kinetic energy against its bound.
   void check(const dem::Engine& engine);
   // The fatal checks only (before a checkpoint is written); throws PhysicsFault naming the stage.
@@ -60,6 +63,7 @@ class Guards {
   std::size_t stage_ = 0;
   std::string name_ = "start";
   std::optional<dem::EnergyGuard> energy_;
+  std::optional<dem::StepGuard> step_;  // of the schedule stage running
   std::filesystem::path last_checkpoint_;
 };
 

@@ -2,6 +2,9 @@
 
 #include "cli/run.hpp"
 #include "fmu/variables.hpp"
+#include "thermodem/scenario/scenario.hpp"
+
+#include <pybind11/numpy.h>
 
 #include <cstring>
 #include <fstream>
@@ -30,6 +33,51 @@ py::object to_python(const nlohmann::json& j) {
       return std::move(dict);
     }
     default: return py::none();
+  }
+}
+
+py::dict to_python(const dem::Vibration& v) {
+  py::dict d;
+  d["kinetic_J"] = v.kinetic_J;
+  d["elastic_J"] = v.elastic_J;
+  d["reference_J"] = v.reference_J;
+  d["ratio"] = v.ratio;
+  return d;
+}
+
+py::dict break_record(const std::vector<dem::BreakEvent>& log) {
+  const auto n = static_cast<py::ssize_t>(log.size());
+  py::array_t<std::uint64_t> iteration(n);
+  py::array_t<double> T(n), x(n), y(n), z(n), hydrostatic(n);
+  py::array_t<std::uint32_t> element(n), bond(n);
+  for (py::ssize_t k = 0; k < n; ++k) {
+    const dem::BreakEvent& e = log[static_cast<std::size_t>(k)];
+    iteration.mutable_at(k) = e.iteration;
+    T.mutable_at(k) = e.temperature_K;
+    element.mutable_at(k) = e.element;
+    bond.mutable_at(k) = e.bond;
+    x.mutable_at(k) = e.position.x();
+    y.mutable_at(k) = e.position.y();
+    z.mutable_at(k) = e.position.z();
+    hydrostatic.mutable_at(k) = e.hydrostatic_Pa;
+  }
+  py::dict d;
+  d["iteration"] = iteration;
+  d["T_K"] = T;
+  d["element"] = element;
+  d["bond"] = bond;
+  d["x_m"] = x;
+  d["y_m"] = y;
+  d["z_m"] = z;
+  d["hydrostatic_stress_Pa"] = hydrostatic;
+  return d;
+}
+
+dem::GuardSettings guards_of(const std::string& text, const std::string& name, const fs::path& directory) {
+  try {
+    return dem::parse_scenario(text, name, directory).guards;
+  } catch (const std::exception&) {
+    return dem::GuardSettings{};
   }
 }
 
@@ -98,6 +146,32 @@ std::string stepper_settings_doc() {
     d += std::string("\n  ") + s.key + " [" + s.unit + "], " + dem::range_text(s) + ", default " +
          dem::default_text(s) + ": " + s.meaning;
   return d;
+}
+
+namespace {
+PyObject* physics_warning_type = nullptr;  // the module's, alive as long as the module
+}  // namespace
+
+void add_physics_warning(py::module_& m) {
+  physics_warning_type = PyErr_NewExceptionWithDoc(
+      "thermodem.PhysicsWarning",
+      "A physics guard's warning: a result read off a state that is not quasi-static (a vibrating or "
+      "unrelaxed sample), with the key to change in its message (docs/reliability.md, \"Physics guards\").",
+      PyExc_RuntimeWarning, nullptr);
+  if (!physics_warning_type) throw py::error_already_set();
+  m.add_object("PhysicsWarning", py::reinterpret_borrow<py::object>(physics_warning_type));
+}
+
+void physics_warning(const std::string& message) {
+  if (PyErr_WarnEx(physics_warning_type, message.c_str(), 1) < 0) throw py::error_already_set();
+}
+
+void warn_of_summary(const nlohmann::json& summary) {
+  const auto w = summary.find("warnings");
+  if (w == summary.end() || !w->is_array()) return;
+  for (const nlohmann::json& x : *w)
+    physics_warning("stage " + x.value("stage", nlohmann::json(0)).dump() + " (" + x.value("stage_type", "") +
+                    "): " + x.value("message", ""));
 }
 
 py::dict output_variables() {

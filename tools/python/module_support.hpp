@@ -4,6 +4,9 @@
 // table of the FMU's outputs.
 #pragma once
 
+#include "thermodem/failure/failure.hpp"
+#include "thermodem/probes/guards.hpp"
+#include "thermodem/probes/vibration.hpp"
 #include "thermodem/stepper/stepper_settings.hpp"
 #include "thermodem/stepper/stepper_state.hpp"
 
@@ -22,6 +25,14 @@ namespace py = pybind11;
 
 // summary.json and the bounds' records as Python objects.
 py::object to_python(const nlohmann::json& j);
+// Stepper.vibration(): the measure's fields by name.
+py::dict to_python(const dem::Vibration& v);
+// Stepper.breaks(): the break record as a dict of arrays (copies).
+py::dict break_record(const std::vector<dem::BreakEvent>& log);
+// The guards' thresholds of a scenario text (a checkpoint's): its `guards:`, or the defaults
+// when it does not read here (a material file it names is not on this machine; a checkpoint
+// holds the whole sample).
+dem::GuardSettings guards_of(const std::string& text, const std::string& name, const std::filesystem::path& directory);
 // True when `file` starts with the HDF5 signature (a checkpoint, for Stepper(path)).
 bool is_hdf5_file(const std::filesystem::path& file);
 // The boundary of a name; std::invalid_argument (InputError) naming the choices otherwise.
@@ -36,6 +47,13 @@ int threads_of(const std::optional<int>& threads);
 // TypeError; a value of the wrong kind or out of range std::invalid_argument (InputError).
 using SettingValues = std::vector<std::pair<const dem::StepperSettingSpec*, double>>;
 SettingValues setting_values(const py::kwargs& kwargs);
+// thermodem.PhysicsWarning, a RuntimeWarning: what the physics guards found (docs/python.md).
+// add_physics_warning() creates it in the module; physics_warning() is warnings.warn(message,
+// PhysicsWarning) (py::error_already_set when a filter makes it an error). Needs the GIL.
+void add_physics_warning(py::module_& m);
+void physics_warning(const std::string& message);
+// Warns of every entry of summary.json's `warnings` (run()): "stage K (TYPE): MESSAGE".
+void warn_of_summary(const nlohmann::json& summary);
 // thermodem.output_variables(): the FMU's output variables (unit, type, value reference, description).
 py::dict output_variables();
 // The Stepper constructor's docstring: its keywords, the numeric settings from the table.

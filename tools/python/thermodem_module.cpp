@@ -14,6 +14,7 @@
 #include "thermodem/checkpoints/sample_file.hpp"
 #include "thermodem/scenario/scenario.hpp"
 #include "thermodem/setup/scenario_setup.hpp"
+#include "thermodem/stepper/step_guard.hpp"
 #include "thermodem/stepper/stepper.hpp"
 
 #include <pybind11/numpy.h>
@@ -86,11 +87,25 @@ class Stepper {
     const double eps[3] = {xx, yy, zz};
     live().set_imposed_strain(eps);
   }
+  // Advances, then warns (thermodem.PhysicsWarning) of what the step guard found
+  // (stepper/step_guard.hpp), each quantity once.
   void advance(double master_dt_s) {
     Hold busy(mutex_);
     dem::Stepper& s = live();
-    py::gil_scoped_release release;
-    s.advance(master_dt_s);
+    std::vector<dem::GuardWarning> found;
+    {
+      py::gil_scoped_release release;
+      s.advance(master_dt_s);
+      found = guard_->after_advance(s);
+    }
+    for (const dem::GuardWarning& w : found) physics_warning(w.message);
+  }
+  // The vibration against the elastic energy now (probes/guards.hpp's vibration(): one pass).
+  py::dict vibration() {
+    Hold busy(mutex_);
+    py::dict d = to_python(dem::vibration(engine()));
+    d["ring_down_iterations"] = guard_->ring_down_iterations();
+    return d;
   }
 
   // Lets go of the engine (its memory stays while a view of it lives); every later call but
@@ -146,32 +161,7 @@ class Stepper {
   // The break record (copies: it grows): iteration, temperature [K], element, bond, position [m].
   py::dict breaks() {
     Hold busy(mutex_);
-    const auto& log = engine().break_log();
-    const auto n = static_cast<py::ssize_t>(log.size());
-    py::array_t<std::uint64_t> iteration(n);
-    py::array_t<double> T(n), x(n), y(n), z(n), hydrostatic(n);
-    py::array_t<std::uint32_t> element(n), bond(n);
-    for (py::ssize_t k = 0; k < n; ++k) {
-      const dem::BreakEvent& e = log[static_cast<std::size_t>(k)];
-      iteration.mutable_at(k) = e.iteration;
-      T.mutable_at(k) = e.temperature_K;
-      element.mutable_at(k) = e.element;
-      bond.mutable_at(k) = e.bond;
-      x.mutable_at(k) = e.position.x();
-      y.mutable_at(k) = e.position.y();
-      z.mutable_at(k) = e.position.z();
-      hydrostatic.mutable_at(k) = e.hydrostatic_Pa;
-    }
-    py::dict d;
-    d["iteration"] = iteration;
-    d["T_K"] = T;
-    d["element"] = element;
-    d["bond"] = bond;
-    d["x_m"] = x;
-    d["y_m"] = y;
-    d["z_m"] = z;
-    d["hydrostatic_stress_Pa"] = hydrostatic;
-    return d;
+    return break_record(engine().break_log());
   }
 
   void save(const fs::path& file) {
@@ -271,6 +261,7 @@ class Stepper {
       throw std::invalid_argument("relaxation must be " + dem::relaxation_choices() + ", got '" + *s.relaxation + "'");
     settings.boundary = boundary_of(s.boundary);
     stepper_ = std::make_shared<dem::Stepper>(std::move(*engine), settings);
+    arm_guard(sc.guards);
     scenario_text_ = sc.text;
     scenario_name_ = sc.name;
     std::error_code ec;
@@ -291,6 +282,12 @@ class Stepper {
     stage_index_ = c.run.stage_index;
     stepper_ = std::make_shared<dem::Stepper>(dem::Engine(std::move(c.engine), std::max(s.threads, 0)),
                                               std::move(c.stepper));
+    arm_guard(guards_of_text());
+  }
+
+  dem::GuardSettings guards_of_text() const { return guards_of(scenario_text_, scenario_name_, scenario_directory_); }
+  void arm_guard(const dem::GuardSettings& g) {
+    guard_.emplace(engine(), g, [](const dem::StepperSettingSpec& spec) { return std::string(spec.key); });
   }
 
   dem::Checkpoint checkpoint() const {
@@ -315,6 +312,7 @@ class Stepper {
     stage_index_ = c.run.stage_index;
     if (fresh.elements().size() != engine().elements().size() || fresh.bonds().size() != engine().bonds().size()) {
       stepper_ = std::make_shared<dem::Stepper>(std::move(fresh), std::move(c.stepper));
+      guard_->restart(engine(), guards_of_text());
       return;
     }
     dem::Engine kept = std::move(stepper_->engine());  // moves keep the storage
@@ -325,6 +323,7 @@ class Stepper {
       throw;
     }
     *stepper_ = dem::Stepper(std::move(kept), std::move(c.stepper));
+    guard_->restart(engine(), guards_of_text());
   }
 
   template <class T>
@@ -340,6 +339,7 @@ class Stepper {
   std::string scenario_text_, scenario_name_;
   fs::path scenario_directory_;
   std::uint64_t stage_index_ = 0;   // the stage of the checkpoint it was opened from (or restored)
+  std::optional<dem::StepGuard> guard_;  // after every advance (quantities warned once per Stepper)
   std::mutex mutex_;                // one call on the engine at a time
 };
 
@@ -364,6 +364,7 @@ py::dict run(const std::optional<fs::path>& scenario, const std::optional<fs::pa
     opt.checkpoints.at_master_times_s = checkpoint_at;
     summary = thermodem::run_scenario(sc, opt);
   }
+  warn_of_summary(summary);
   return to_python(summary);
 }
 
@@ -402,6 +403,7 @@ PYBIND11_MODULE(thermodem, m) {
   py::register_exception<dem::ScenarioError>(m, "ScenarioError", input_error.ptr());
   py::register_exception<dem::CheckpointError>(m, "CheckpointError", input_error.ptr());
   py::register_exception<dem::SampleFileError>(m, "SampleFileError", input_error.ptr());
+  add_physics_warning(m);
 
   using S = Stepper;
   py::class_<S>(m, "Stepper",
@@ -430,6 +432,9 @@ PYBIND11_MODULE(thermodem, m) {
       .def("__exit__", [](S& s, const py::args&) { s.close(); })
       .def("advance", &S::advance, py::arg("h"),
            "advance master time by h >= 0 [s]: ramp to the input temperature, relax (GIL released)")
+      .def("vibration", &S::vibration,
+           "the kinetic energy beyond a homogeneous motion against the elastic energy now [J] (ratio: the "
+           "measure of guards.kinetic_strain_ratio; ring_down_iterations: the step guard's)")
       .def("outputs", &S::outputs, "the FMU's outputs by name (units: thermodem.output_variables())")
       .def_property_readonly("positions", &S::positions, "(x, y, z) element centres [m], read-only views")
       .def_property_readonly("phases", &S::phases, "element phase (0 matrix, 1 inclusion), read-only view")

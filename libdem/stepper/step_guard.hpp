@@ -1,0 +1,77 @@
+// The quasi-static guard of a stepped run: the FMU, Python's Stepper and a schedule stage of
+// `thermodem run` check, after every advance of their Stepper, that what the master reads is
+// not read off a vibrating sample (docs/reliability.md, "Physics guards").
+//
+// A master steps a cooling mid-ramp, where the stage-end measure (probes/guards.hpp,
+// vibration()) does not apply at every step: when a ramp starts (from rest, after a hold that
+// relaxed, at a reversal) the sample has not yet taken up the ramp's strain field, and its
+// vibration against its still small elastic energy is large in any run (the bundled FMU's first
+// 10 s step ends at 0.09), falling as the ramp goes on. So the guard measures at quiet points:
+//  - the end of a relaxation that reached its criterion (relaxation `hold` or `every_step`);
+//  - a step of a ramp ring_down_iterations() or more increments long (StepperState::
+//    ramp_increments: a ramp starts afresh after a hold and at a reversal), by when a damped
+//    sample's start transient has died away, and what vibration is left is what the bonds'
+//    breaks put in and the damping did not take out (an undamped sample keeps it: the trap of a
+//    scenario with integrator.local_damping 0); then once each check_interval() increments.
+//    A controlled ramp (rate_control) has no increments count: it is checked where it relaxes.
+// Where it checks follows from the stepper's state, so a restored or resumed run is checked
+// where the uninterrupted one is.
+// There it applies stage_end_warnings() (vibration against elastic energy; after a relaxation
+// also the residual force), with guards.kinetic_strain_ratio and guards.residual_force_ratio.
+// Each quantity warns once per guard (a master stepping a cooling hears of it once, not at
+// every step). The guard reads the state only: a guarded advance gives the bits of an unguarded one.
+#pragma once
+
+#include "thermodem/probes/guards.hpp"
+#include "thermodem/probes/vibration.hpp"
+#include "thermodem/stepper/stepper.hpp"
+#include "thermodem/stepper/stepper_settings.hpp"
+
+#include <cstdint>
+#include <functional>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace dem {
+
+// A ramp's start transient has died away after this many times the time a wave takes to cross
+// the sample's longest side (ring_down_iterations()).
+inline constexpr double kRingDownCrossings = 20;
+
+class StepGuard {
+ public:
+  // How a front end spells a stepper setting in a message ("max_dT_per_iteration_K", "the
+  // parameter max_dT_per_iteration", "stages[0].schedule.max_dT_per_iteration_K").
+  using SettingName = std::function<std::string(const StepperSettingSpec&)>;
+
+  StepGuard(const Engine& engine, const GuardSettings& g, SettingName name);
+  // A state restored or replaced under the guard, with the thresholds of its scenario (its
+  // sample's ring-down measured again); the quantities warned of stay warned.
+  void restart(const Engine& engine, const GuardSettings& g);
+  // After an advance of `stepper`: the warnings of quantities not warned of before.
+  std::vector<GuardWarning> after_advance(const Stepper& stepper);
+
+  // kRingDownCrossings times L / (c dt): L the box's longest side, c = sqrt(sum_b k_axial l0^2 /
+  // sum_e m), the speed of a wave through the bond network, which for an affine strain stores
+  // sum_b k_axial l0^2 eps^2 / 2 (an upper estimate of the longitudinal wave speed, so the
+  // crossing time is, if anything, short).
+  std::uint64_t ring_down_iterations() const { return ring_down_; }
+  // A ramp is measured once per this many increments after its ring-down (a quarter of it:
+  // the measure costs about an iteration, a pass over the bonds).
+  std::uint64_t check_interval() const { return ring_down_ / 4; }
+  // The measure at the last quiet point measured (none yet: ratio 0), and whether the last
+  // advance ended at a quiet point.
+  const Vibration& last_vibration() const { return last_; }
+  bool last_quiet() const { return quiet_; }
+
+ private:
+  GuardSettings g_;
+  SettingName name_;
+  std::uint64_t ring_down_ = 0;
+  bool quiet_ = false;
+  Vibration last_;
+  std::set<std::string> warned_;
+};
+
+}  // namespace dem
