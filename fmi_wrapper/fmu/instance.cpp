@@ -173,11 +173,17 @@ Status Instance::check_guards(const char* fn) {
   const dem::Engine& engine = stepper_->engine();
   dem::check_state(engine, guards_.escape_fraction);
   energy_->reach(engine);  // the largest loads seen: see arm_guards()
-  const auto x = energy_->excess(engine, guards_.kinetic_energy_factor);
-  if (!x) return Status::ok;
-  log(Status::warning, "logStatusWarning",
-      std::string(fn) + ": iteration " + std::to_string(engine.iteration()) + ": " + x->message);
-  return Status::warning;
+  Status status = Status::ok;
+  if (const auto x = energy_->excess(engine, guards_.kinetic_energy_factor)) {
+    log(Status::warning, "logStatusWarning",
+        std::string(fn) + ": iteration " + std::to_string(engine.iteration()) + ": " + x->message);
+    status = Status::warning;
+  }
+  for (const dem::GuardWarning& w : step_guard_->after_advance(*stepper_)) {
+    log(Status::warning, "logStatusWarning", std::string(fn) + ": " + w.message);
+    status = Status::warning;
+  }
+  return status;
 }
 
 // The energy bound of the stepper's bonds, keeping the largest loads this instance has seen
@@ -190,6 +196,11 @@ void Instance::arm_guards() {
   if (!stepper_) return;
   energy_.emplace(stepper_->engine(), dT, strain);
   energy_->reach(stepper_->engine());
+  if (step_guard_)
+    step_guard_->restart(stepper_->engine(), guards_);
+  else
+    step_guard_.emplace(stepper_->engine(), guards_,
+                        [](const dem::StepperSettingSpec& spec) { return "the parameter " + std::string(spec.fmu_name); });
 }
 
 Status Instance::terminate(const char* fn) {
@@ -210,6 +221,7 @@ Status Instance::reset(const char* fn) {
   outputs_ = {};
   guards_ = {};
   energy_.reset();
+  step_guard_.reset();
   log(Status::ok, "logEvents", std::string(fn) + ": -> Instantiated");
   return Status::ok;
 }

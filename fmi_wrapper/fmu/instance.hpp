@@ -8,6 +8,7 @@
 #include "fmu/snapshot.hpp"
 #include "fmu/variables.hpp"
 #include "thermodem/probes/guards.hpp"
+#include "thermodem/stepper/step_guard.hpp"
 #include "thermodem/stepper/stepper.hpp"
 #include "thermodem/stepper/stepper_settings.hpp"
 
@@ -114,7 +115,8 @@ class Instance {
   // scenario text it was built from.
   void arm_guards();
   // The physics guards after a step (see do_step); throws dem::PhysicsFault for a fatal fault,
-  // returns Status::warning (logged) for kinetic energy above its bound.
+  // returns Status::warning (logged) for kinetic energy above its bound and for what the step
+  // guard finds (stepper/step_guard.hpp: each quantity once).
   Status check_guards(const char* fn);
   std::optional<double> real_value(std::uint32_t vr) const;
   std::optional<std::int32_t> integer_value(std::uint32_t vr) const;
@@ -151,6 +153,7 @@ class Instance {
   dem::StepperOutputs outputs_;
   dem::GuardSettings guards_;                // the scenario's `guards:`
   std::optional<dem::EnergyGuard> energy_;   // with the largest loads this instance has seen
+  std::optional<dem::StepGuard> step_guard_; // quasi-staticity at quiet points, since instantiated or reset
   std::vector<std::string> string_buffer_;
   // The FMU states this instance handed out and has not freed (freed with the instance).
   std::unordered_map<const void*, std::unique_ptr<StateHandle>> states_;

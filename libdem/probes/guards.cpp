@@ -153,11 +153,10 @@ std::string remedy(const Engine& engine, const StageEnd& st) {
   return st.fix.empty() ? "raise integrator.local_damping (" + number(lambda) + " here)" : st.fix;
 }
 
-// The energy the thermal load would store with every bond's free-length change blocked, a
-// strain of 1e-12 added as in EnergyGuard (a sample at rest at T0 stores round-off):
+// The energy a temperature offset dT would store with every bond's free-length change blocked,
+// a strain of 1e-12 added as in EnergyGuard (a sample at rest at T0 stores round-off):
 // sum_b k_axial l0^2 (|alpha dT| + 1e-12)^2 / 2 [J].
-double blocked_thermal_energy(const Engine& engine) {
-  const double dT = engine.temperature() - engine.reference_temperature();
+double blocked_thermal_energy(const Engine& engine, double dT) {
   const BondStore& b = engine.bonds();
   double s = 0;
   for (std::size_t k = 0; k < b.size(); ++k) {
@@ -199,7 +198,7 @@ double vibration_energy(const Engine& engine) {
 
 }  // namespace
 
-Vibration vibration(const Engine& engine) {
+Vibration vibration(const Engine& engine, double load_offset_K) {
   // Against the elastic energy, or a hundredth of the blocked thermal energy when the sample
   // stores less: a single phase expands freely, a sample at rest at T0 stores nothing, and
   // their elastic energy is round-off (a damped 300-element single phase ends a ramp with
@@ -207,7 +206,8 @@ Vibration vibration(const Engine& engine) {
   Vibration v;
   v.kinetic_J = vibration_energy(engine);
   v.elastic_J = engine.elastic_energy();
-  v.reference_J = std::max(v.elastic_J, 1e-2 * blocked_thermal_energy(engine));
+  const double dT = std::max(std::fabs(engine.temperature() - engine.reference_temperature()), std::fabs(load_offset_K));
+  v.reference_J = std::max(v.elastic_J, 1e-2 * blocked_thermal_energy(engine, dT));
   v.ratio = v.reference_J > 0 ? v.kinetic_J / v.reference_J : 0.0;
   return v;
 }

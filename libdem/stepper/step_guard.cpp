@@ -59,7 +59,8 @@ std::vector<GuardWarning> StepGuard::after_advance(const Stepper& stepper) {
                             check_number(a.ramp_increments_before, ring_down_, check_interval());
   quiet_ = a.relaxed || ramp_due;
   if (!quiet_) return {};
-  last_ = vibration(engine);
+  // Against the load the ramp came from, too: a ramp back toward T0 unloads the sample.
+  last_ = vibration(engine, st.ramp_direction != 0 ? st.ramp_anchor_K - engine.reference_temperature() : 0.0);
   const double T = engine.temperature();
 
   StageEnd end;

@@ -7,6 +7,8 @@
 #include "fmi/fmi_support.hpp"
 #include "fmu/snapshot.hpp"
 
+#include <fstream>
+#include <iterator>
 #include <limits>
 
 using namespace fmi_test;
@@ -117,7 +119,80 @@ void guarded_steps(const fs::path& file) {
   REQUIRE(in->free_state(&good) == kOK);
 }
 
+// The 450 -> 20 C cooling of the small scenario, its local damping replaced, stepped as a
+// master steps it (kStep), accepting Warning: the statuses and the warnings logged.
+struct Cooled {
+  int warning_steps = 0;
+  std::vector<std::string> quasi_static;  // the step guard's warnings (logStatusWarning)
+  std::int32_t broken = 0;
+};
+Cooled cool_with_damping(const fs::path& file, const std::string& damping, const std::string& relaxation,
+                         const fs::path& dir) {
+  std::ifstream in(kSmallScenario);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string from = "local_damping: 0.3";
+  REQUIRE(text.find(from) != std::string::npos);
+  text.replace(text.find(from), from.size(), "local_damping: " + damping);
+  fs::create_directories(dir);
+  const fs::path scenario = dir / ("damping_" + damping + ".yaml");
+  std::ofstream(scenario) << text;
+
+  auto fmu = Fmu::open(file);
+  Settings s;
+  s.scenario = scenario.string();
+  s.relaxation = relaxation;
+  auto inst = start(*fmu, "damping " + damping, s);
+  const std::uint32_t T = vr_of(*fmu, "T");
+  Cooled c;
+  for (double t = 0; t < 430.0 - 1e-9;) {
+    const double next = next_time(t, kStep);
+    REQUIRE(inst->set_real(T, cooling_T(next)) == kOK);
+    const auto status = inst->do_step(t, next - t);
+    INFO(last_logged(*inst, kWarning));
+    REQUIRE((status == kOK || status == kWarning));
+    c.warning_steps += status == kWarning;
+    t = next;
+  }
+  for (const auto& r : inst->log())
+    if (r.status == kWarning && r.category == "logStatusWarning" &&
+        r.message.find("guards.kinetic_strain_ratio") != std::string::npos)
+      c.quasi_static.push_back(r.message);
+  REQUIRE(inst->get_integer(vr_of(*fmu, "broken_bonds"), c.broken) == kOK);
+  return c;
+}
+
+// A stepped cooling that cracks the sample: undamped, the energy each break releases stays in
+// the sample as vibration (the trap of a scenario written from the key table alone), and the
+// step guard says so once, naming the key; damped as the bundled scenarios are, it is silent.
+void stepped_damage_guard(const fs::path& file) {
+  const fs::path dir = fs::temp_directory_path() / ("thermodem-fmi-guard-" + file.stem().string());
+  for (const char* relaxation : {"hold", "every_step"}) {
+    INFO("relaxation " << relaxation);
+    const Cooled undamped = cool_with_damping(file, "0", relaxation, dir);
+    REQUIRE(undamped.broken > 0);
+    REQUIRE(undamped.quasi_static.size() == 1);  // once, not at every step
+    CHECK(undamped.warning_steps == 1);
+    CHECK_THAT(undamped.quasi_static[0], Contains("raise integrator.local_damping (0 here") &&
+                                             Contains("the parameter max_dT_per_iteration") &&
+                                             Contains("iterations into its ramp"));
+    const Cooled damped = cool_with_damping(file, "0.3", relaxation, dir);
+    CHECK(damped.broken > 0);
+    CHECK(damped.warning_steps == 0);
+    CHECK(damped.quasi_static.empty());
+  }
+  fs::remove_all(dir);
+}
+
 }  // namespace
+
+TEST_CASE("FMI 2 a stepped cracking cooling without damping warns once, naming integrator.local_damping",
+          "[fmi][guards]") {
+  stepped_damage_guard(kFmu2);
+}
+TEST_CASE("FMI 3 a stepped cracking cooling without damping warns once, naming integrator.local_damping",
+          "[fmi][guards]") {
+  stepped_damage_guard(kFmu3);
+}
 
 TEST_CASE("FMI 2 doStep runs the physics guards: Error on a NaN or escaped state, set-state recovers",
           "[fmi][guards]") {
