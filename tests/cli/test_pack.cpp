@@ -5,6 +5,8 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include <fstream>
+
 using namespace dem::testing;
 namespace fs = std::filesystem;
 
@@ -40,6 +42,21 @@ TEST_CASE("pack --json writes the sample and its statistics, periodic by default
                                             << w["interior_solid_fraction"]);
   CHECK(p["interior_solid_fraction"].get<double>() == Approx(0.60).margin(0.025));
   CHECK(w["interior_solid_fraction"].get<double>() > p["interior_solid_fraction"].get<double>() + 0.02);
+}
+
+TEST_CASE("pack --out makes the folders it names, or refuses a folder it cannot make before packing",
+          "[cli][pack]") {
+  // README: `thermodem pack ... --out samples/s10k.h5` from the repository's root, where no
+  // samples/ folder is: the packing used to run, then the write failed (exit 1).
+  const fs::path dir = scratch_dir("pack_folders");
+  const CliResult made = run_cli("pack --elements 60 --side 0.4e-3 --seed 1 --out samples/new/s.h5", dir);
+  INFO(made.err);
+  CHECK(made.exit_code == 0);
+  CHECK(fs::file_size(dir / "samples" / "new" / "s.h5") > 0);
+  { std::ofstream(dir / "a_file") << "x"; }
+  const CliResult refused = run_cli("pack --elements 60 --side 0.4e-3 --seed 1 --out a_file/s.h5", dir);
+  CHECK(refused.exit_code == 2);
+  CHECK_THAT(refused.err, Catch::Matchers::Contains("--out a_file/s.h5: cannot create its folder a_file"));
 }
 
 TEST_CASE("pack refuses an unknown --boundary and names the choices", "[cli][pack]") {

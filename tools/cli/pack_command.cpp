@@ -7,6 +7,8 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
+#include <filesystem>
+#include <stdexcept>
 #include <iostream>
 #include <map>
 #include <string>
@@ -54,6 +56,14 @@ void add_pack_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--json", *json_out, "print the statistics as JSON");
   cmd->callback([&exit_code, spec, out, json_out] {
     exit_code = guarded([&] {
+      // The folder of --out is made first (as `export` makes its file's), so that a path that
+      // cannot be written fails before the packing, not after it.
+      const std::filesystem::path file(*out);
+      std::error_code ec;
+      if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path(), ec);
+      if (ec)
+        throw std::invalid_argument("--out " + *out + ": cannot create its folder " + file.parent_path().string() +
+                                    " (" + ec.message() + ")");
       dem::Scenario sc;
       sc.sample.build = *spec;
       dem::SampleStats stats;
