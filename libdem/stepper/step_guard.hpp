@@ -2,11 +2,13 @@
 // `thermodem run` check, after every advance of their Stepper, that what the master reads is
 // not read off a vibrating sample (docs/reliability.md, "Physics guards").
 //
-// A master steps a cooling mid-ramp, where the stage-end measure (probes/guards.hpp,
-// vibration()) does not apply at every step: when a ramp starts (from rest, after a hold that
-// relaxed, at a reversal) the sample has not yet taken up the ramp's strain field, and its
-// vibration against its still small elastic energy is large in any run (the bundled FMU's first
-// 10 s step ends at 0.09), falling as the ramp goes on. So the guard measures at quiet points:
+// A master steps a cooling mid-ramp, where the stage-end measure (probes/vibration.hpp: the
+// vibration against the elastic energy) does not apply at every step: when a ramp starts
+// (from rest, after a hold that relaxed, at a reversal) the sample has not yet taken up the
+// ramp's strain field, and the ratio is large in any run (on the default's
+// 2,000-element sample stepped at 0.05 K per iteration, damped: 0.04-0.09 over the first 100
+// iterations, 0.44 at iteration 150, 7.5e-3 by iteration 1,000). So the guard measures at
+// quiet points:
 //  - the end of a relaxation that reached its criterion (relaxation `hold` or `every_step`);
 //  - a step of a ramp ring_down_iterations() or more increments long (StepperState::
 //    ramp_increments: a ramp starts afresh after a hold and at a reversal), by when a damped
