@@ -100,7 +100,7 @@ class Stepper {
     }
     for (const dem::GuardWarning& w : found) physics_warning(w.message);
   }
-  // The vibration against the elastic energy now (probes/guards.hpp's vibration(): one pass).
+  // The vibration against the elastic energy now (probes/vibration.hpp: one pass).
   py::dict vibration() {
     Hold busy(mutex_);
     py::dict d = to_python(dem::vibration(engine()));
