@@ -113,7 +113,7 @@ void array_columns(V& v, const char* name, A& a, const char* unit, Extent e) {
 // by the HDF5 reader, when the file's format is `version` or later (format 3 files lack the
 // rate controller's fields, which then keep their defaults: controller off, nothing ramped;
 // formats 3 and 4 lack the failure rule's, which then keep theirs: the paper's rule, no
-// fracture energy, no softening bond).
+// fracture energy, no softening bond; and the materials' thermal properties, which read as 0).
 template <class V>
 auto holds_fields_of(const V& v, std::uint32_t version, int) -> decltype(v.file_version(), bool()) {
   return v.file_version() >= version;
@@ -157,19 +157,6 @@ void visit_engine(V& v, C& s) {
   v.array("box_max", s.box_max.data(), 3, "m");
   v.scalar("temperature_K", s.temperature_K, "K");
   v.scalar("iteration", s.iteration, nullptr);
-}
-
-// Whether the data being visited holds the fields that checkpoint format `version` added:
-// always when writing and for a buffer (which holds this build's format only); for a file read
-// by the HDF5 reader, when the file's format is `version` or later (format 3 files lack the
-// rate controller's fields, which then keep their defaults: controller off, nothing ramped).
-template <class V>
-auto holds_fields_of(const V& v, std::uint32_t version, int) -> decltype(v.file_version(), bool()) {
-  return v.file_version() >= version;
-}
-template <class V>
-bool holds_fields_of(const V&, std::uint32_t, long) {
-  return true;
 }
 
 template <class V, class C>
