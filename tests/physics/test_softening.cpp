@@ -54,25 +54,6 @@ void check_same_state(const Engine& a, const Engine& b) {
   CHECK(a.break_log().size() == b.break_log().size());
 }
 
-// A 17^3 lattice (4913 elements: above kParallelMinimum, so every loop splits between threads)
-// of weak glass heated with random velocities, as test_thread_resize.cpp's, under `rule`.
-std::unique_ptr<Engine> shaken_lattice(int threads, FailureRule rule, double G_f) {
-  static const SampleGeometry g = testing::cubic_lattice(17, 1e-4);
-  Material m = testing::glass();
-  m.sigma_f_mu_Pa = 2e6;
-  m.fracture_energy_J_per_m2 = G_f;
-  EngineSettings s;
-  s.threads = threads;
-  s.failure_rule = rule;
-  auto e = std::make_unique<Engine>(g, std::vector<Material>{m}, s);
-  std::mt19937_64 rng(17);
-  auto u = [&] { return (static_cast<double>(rng() >> 11) * 0x1.0p-53) * 2.0 - 1.0; };
-  ElementStore& el = e->mutable_elements();
-  for (std::size_t k = 0; k < el.size(); ++k) el.velocity.set(k, 2e-2 * Vec3(u(), u(), u()));
-  e->set_temperature(400.0);
-  return e;
-}
-
 // A G_f that makes the shaken lattice's bonds soften over many iterations: a few times the
 // energy its bonds store at sigma_f on their facet (the law's peak with the floor).
 constexpr double kLatticeG = 0.05;
@@ -140,8 +121,8 @@ TEST_CASE("a bond pulled through the whole softening law dissipates G_f times it
 TEST_CASE("the softening rule with a vanishing G_f breaks what the paper's rule breaks, bit for bit",
           "[failure][softening]") {
   // delta_f = 2 G_f A / (k kappa_0) falls below kappa_0: each bond entering the law breaks at once.
-  const auto paper = shaken_lattice(1, FailureRule::paper, 0);
-  const auto soft = shaken_lattice(1, FailureRule::softening, 1e-30);
+  const auto paper = testing::shaken_lattice(1, FailureRule::paper, 0);
+  const auto soft = testing::shaken_lattice(1, FailureRule::softening, 1e-30);
   paper->iterate(300);
   soft->iterate(300);
   REQUIRE(paper->broken_bonds() > 0);
@@ -153,8 +134,8 @@ TEST_CASE("the softening rule with a vanishing G_f breaks what the paper's rule 
 }
 
 TEST_CASE("softening bonds: the same bits on 1 and 2 threads", "[failure][softening][threads][determinism]") {
-  const auto one = shaken_lattice(1, FailureRule::softening, kLatticeG);
-  const auto two = shaken_lattice(2, FailureRule::softening, kLatticeG);
+  const auto one = testing::shaken_lattice(1, FailureRule::softening, kLatticeG);
+  const auto two = testing::shaken_lattice(2, FailureRule::softening, kLatticeG);
   one->iterate(300);
   two->iterate(300);
   REQUIRE(one->softening_bonds() > 0);  // the law is under way...
@@ -163,7 +144,7 @@ TEST_CASE("softening bonds: the same bits on 1 and 2 threads", "[failure][soften
 }
 
 TEST_CASE("a checkpoint mid-softening resumes bit for bit from both encodings", "[failure][softening][checkpoint]") {
-  const auto original = shaken_lattice(1, FailureRule::softening, kLatticeG);
+  const auto original = testing::shaken_lattice(1, FailureRule::softening, kLatticeG);
   original->iterate(200);
   REQUIRE(original->softening_bonds() > 0);
   REQUIRE(std::any_of(original->bonds().softening.begin(), original->bonds().softening.end(),

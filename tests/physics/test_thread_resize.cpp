@@ -13,37 +13,15 @@
 using namespace dem;
 using dem::testing::check_same_state;
 
-namespace {
-
-// A 17^3 lattice (4913 elements, above kParallelMinimum, so every loop splits) of glass weak
-// enough that heating with random velocities breaks bonds: the failure check and the breaks
-// run too.
-std::unique_ptr<Engine> breaking_engine(int threads) {
-  static const SampleGeometry g = testing::cubic_lattice(17, 1e-4);
-  Material m = testing::glass();
-  m.sigma_f_mu_Pa = 2e6;
-  EngineSettings s;
-  s.threads = threads;
-  auto e = std::make_unique<Engine>(g, std::vector<Material>{m}, s);
-  std::mt19937_64 rng(17);
-  auto u = [&] { return (static_cast<double>(rng() >> 11) * 0x1.0p-53) * 2.0 - 1.0; };
-  ElementStore& el = e->mutable_elements();
-  for (std::size_t k = 0; k < el.size(); ++k) el.velocity.set(k, 2e-2 * Vec3(u(), u(), u()));
-  e->set_temperature(400.0);
-  return e;
-}
-
-}  // namespace
-
 TEST_CASE("a team resized at a third and two thirds of the run leaves every bit of the fixed-size run",
           "[threads][determinism]") {
   constexpr std::size_t kIterations = 300;
-  const auto fixed = breaking_engine(1);
+  const auto fixed = testing::shaken_lattice(1);
   fixed->iterate(kIterations);
   REQUIRE(fixed->broken_bonds() > 0);  // the breaks are part of what must agree
   for (const auto& sizes : {std::vector<int>{2, 3, 1}, std::vector<int>{1, 2, 4}, std::vector<int>{3, 1, 2}}) {
     INFO("sizes " << sizes[0] << ", " << sizes[1] << ", " << sizes[2]);
-    const auto resized = breaking_engine(sizes[0]);
+    const auto resized = testing::shaken_lattice(sizes[0]);
     resized->iterate(kIterations / 3);
     resized->set_threads(sizes[1]);
     CHECK(resized->threads() == sizes[1]);
@@ -59,7 +37,7 @@ TEST_CASE("a team sized by measurement (threads 0) gives the fixed-size run's bi
   // ctest runs the tests with OMP_NUM_THREADS=1, which would leave the sizer one size: up to 2 here.
   const int omp_before = omp_get_max_threads();
   omp_set_num_threads(2);
-  const auto adaptive = breaking_engine(0);
+  const auto adaptive = testing::shaken_lattice(0);
   omp_set_num_threads(omp_before);
   REQUIRE(adaptive->team_sizer().adapts());
   // At least one round (both sizes tried, one kept) and a few hundred iterations; how many
@@ -67,7 +45,7 @@ TEST_CASE("a team sized by measurement (threads 0) gives the fixed-size run's bi
   adaptive->iterate(200);
   while (adaptive->team_sizer().rounds() < 2 && adaptive->iteration() < 20000) adaptive->iterate(20);
   CHECK(adaptive->team_sizer().rounds() >= 2);
-  const auto fixed = breaking_engine(2);
+  const auto fixed = testing::shaken_lattice(2);
   fixed->iterate(adaptive->iteration());
   check_same_state(*fixed, *adaptive);
 }

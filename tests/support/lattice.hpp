@@ -6,6 +6,9 @@
 #include "thermodem/engine/engine.hpp"
 
 #include <algorithm>
+#include <memory>
+#include <random>
+#include <vector>
 
 namespace dem::testing {
 
@@ -90,6 +93,26 @@ inline Engine cracking_inclusion_engine(double sigma_f_Pa) {
   s.reference_temperature_K = 723.15;
   Engine e(g, {matrix, inclusion}, s);
   e.set_temperature(723.15);
+  return e;
+}
+
+// A 17^3 lattice (4913 elements, above kParallelMinimum, so every loop splits between threads)
+// of glass weak enough (sigma_f 2 MPa) that heating it to 400 K with random velocities (a fixed
+// seed) breaks bonds, under `rule` with fracture energy G_f [J/m^2] (0: none).
+inline std::unique_ptr<Engine> shaken_lattice(int threads, FailureRule rule = FailureRule::paper, double G_f = 0) {
+  static const SampleGeometry g = cubic_lattice(17, 1e-4);
+  Material m = glass();
+  m.sigma_f_mu_Pa = 2e6;
+  m.fracture_energy_J_per_m2 = G_f;
+  EngineSettings s;
+  s.threads = threads;
+  s.failure_rule = rule;
+  auto e = std::make_unique<Engine>(g, std::vector<Material>{m}, s);
+  std::mt19937_64 rng(17);
+  auto u = [&] { return (static_cast<double>(rng() >> 11) * 0x1.0p-53) * 2.0 - 1.0; };
+  ElementStore& el = e->mutable_elements();
+  for (std::size_t k = 0; k < el.size(); ++k) el.velocity.set(k, 2e-2 * Vec3(u(), u(), u()));
+  e->set_temperature(400.0);
   return e;
 }
 
