@@ -22,13 +22,13 @@ Engine::Engine(const SampleGeometry& sample, std::vector<Material> materials,
       temperature_K_(settings.reference_temperature_K) {
   if (materials_.empty()) throw std::invalid_argument("engine: no material given");
   chosen_isa();  // a bad THERMODEM_ISA fails here, before any work
+  check_failure_rule();  // so does a rule without the material values it needs
   init_elements(sample);
   init_bonds(sample);
   adjacency_ = Adjacency::build(el_.size(), bonds_.i, bonds_.j);
   set_threads(settings.threads);
   init_facets();
   init_failure();
-  check_failure_rule();
   critical_ = critical_time_step(el_, bonds_, settings.safety_factor_k);
   double& dt = settings_.integrator.time_step_s;
   if (dt <= 0) {
@@ -49,6 +49,7 @@ Engine::Engine(EngineState st, int threads)
       faces_(std::move(st.faces)), box_min_(st.box_min), box_max_(st.box_max),
       temperature_K_(st.temperature_K), iteration_(st.iteration) {
   chosen_isa();  // a bad THERMODEM_ISA fails here, before any work
+  check_failure_rule();  // so does a rule without the material values it needs
   if (threads > 0) settings_.threads = threads;
   const std::size_t n = el_.size(), nb = bonds_.size();
   auto sized = [](std::size_t have, std::size_t want, const std::string& what) {
@@ -76,7 +77,6 @@ Engine::Engine(EngineState st, int threads)
   set_threads(settings_.threads);
   init_facets();
   init_failure();
-  check_failure_rule();
   for (std::size_t k = 0; k < bonds_.softening.size(); ++k) {
     const SofteningBond& sb = bonds_.softening[k];
     if (sb.bond >= nb || bonds_.broken[sb.bond] || sb.element >= n ||
