@@ -46,8 +46,8 @@ TEST_CASE("pack --json writes the sample and its statistics, periodic by default
 
 TEST_CASE("pack --out makes the folders it names, or refuses a folder it cannot make before packing",
           "[cli][pack]") {
-  // README: `thermodem pack ... --out samples/s10k.h5` from the repository's root, where no
-  // samples/ folder is: the packing used to run, then the write failed (exit 1).
+  // `thermodem pack ... --out samples/s10k.h5` from a folder without samples/: the folders are
+  // made before the packing runs, and one that cannot be made is bad input (exit 2).
   const fs::path dir = scratch_dir("pack_folders");
   const CliResult made = run_cli("pack --elements 60 --side 0.4e-3 --seed 1 --out samples/new/s.h5", dir);
   INFO(made.err);
