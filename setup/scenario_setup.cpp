@@ -28,7 +28,7 @@ std::vector<Material> materials_of(const Scenario& sc) {
 std::string origin_of(const Scenario& sc) { return sc.file.empty() ? sc.name : sc.file.string(); }
 
 SampleGeometry make_sample(const Scenario& sc, SampleStats& stats, std::optional<InclusionReport>* inclusions,
-                           const BuildProgress& progress, std::optional<NotchReport>* notch) {
+                           const BuildProgress& progress, std::optional<NotchReport>* notch, int threads) {
   SampleGeometry g;
   if (sc.sample.load) {
     g = read_sample(*sc.sample.load);
@@ -36,7 +36,7 @@ SampleGeometry make_sample(const Scenario& sc, SampleStats& stats, std::optional
   } else {
     g = build_sample(*sc.sample.build, &stats, [&](const std::string& phase, double fraction) {
       if (progress) progress(phase, fraction);
-    });
+    }, threads >= 0 ? threads : sc.threads);
   }
   if (inclusions) inclusions->reset();
   if (sc.sample.inclusions) {

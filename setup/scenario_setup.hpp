@@ -27,10 +27,12 @@ using BuildProgress = std::function<void(const std::string& phase, double fracti
 // Builds (with `progress`, may be empty) or loads the scenario's sample and its statistics,
 // then places the scenario's inclusions (sample.inclusions) if any, then cuts its notch
 // (sample.notch) if any; their reports go to `inclusions` and `notch` when given (`stats`
-// counts the bonds left). Throws SampleFileError, or ScenarioError for inclusions that do not
-// fit or a notch outside the box.
+// counts the bonds left). The packing runs on `threads` threads (< 0: the scenario's
+// `threads`; 0: the OpenMP default). Throws SampleFileError, or ScenarioError for inclusions
+// that do not fit or a notch outside the box.
 SampleGeometry make_sample(const Scenario& scenario, SampleStats& stats,
                            std::optional<InclusionReport>* inclusions = nullptr,
-                           const BuildProgress& progress = {}, std::optional<NotchReport>* notch = nullptr);
+                           const BuildProgress& progress = {}, std::optional<NotchReport>* notch = nullptr,
+                           int threads = -1);
 
 }  // namespace dem

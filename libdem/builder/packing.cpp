@@ -124,6 +124,7 @@ PackResult pack_spheres(const PackingSpec& spec, const PackingParams& params,
 
   // Step 2: forced insertions in batches (overlaps allowed), each followed by a relaxation.
   relax.periodic = box.periodic;
+  relax.threads = params.threads;
   relax.tolerance = params.overlap_tolerance;
   relax.max_iterations = params.batch_relax_iterations;
   const std::size_t batch =

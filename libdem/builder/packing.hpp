@@ -29,6 +29,8 @@ struct PackingParams {
   double overlap_tolerance = 0.01;        // relaxations stop below this max overlap / r_mean
   std::size_t batch_relax_iterations = 3000;
   std::size_t final_relax_iterations = 50000;
+  int threads = 0;                        // OpenMP threads of the relaxations (0: the OpenMP
+                                          // default); the result does not depend on it
 };
 
 // Packed spheres in SI units, all inside [0, side]^3.

@@ -3,6 +3,8 @@
 
 #include "thermodem/core/cell_grid.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -18,36 +20,71 @@ struct NeighbourList {
   std::vector<Vec3> built_at;  // positions when the list was built
 
   // Rebuilds the lists of the first n spheres with cut-off r_i + r_j + skin (one pass; the
-  // stride grows and the pass is redone if a list overflows).
+  // stride grows and the pass is redone if a list overflows). The spheres of one cell share
+  // the sequence of candidates of the cells around it, gathered once per cell.
   void build(const std::vector<Vec3>& pos, const std::vector<double>& rad, std::size_t n,
-             const PackBox& box, double skin, bool par) {
+             const PackBox& box, double skin, bool par, int threads) {
     const double rmax = *std::max_element(rad.begin(), rad.begin() + n);
     CellList cells;
     cells.build(box.grid(2 * rmax + skin), pos, n);
+    const std::size_t n_cells = cells.grid.size();
     count.assign(n, 0);
     for (;;) {
       items.resize(n * stride);
       Index longest = 0;
-#pragma omp parallel for schedule(static) reduction(max : longest) if (par)
-      for (std::size_t i = 0; i < n; ++i) {
-        Index c = 0;
-        Index* out = items.data() + i * stride;
-        const Vec3 xi = pos[i];
-        const double ri = rad[i] + skin;
-        cells.for_each_near(xi, [&](Index j) {
-          const double cut = ri + rad[j];
-          if (j != i && box.separation(xi, pos[j]).squaredNorm() < cut * cut) {
-            if (c < stride) out[c] = j;
-            ++c;
-          }
-        });
-        count[i] = c;
-        longest = std::max(longest, c);
+#pragma omp parallel reduction(max : longest) if (par) num_threads(threads)
+      {
+        std::vector<Vec3> cand_pos;
+        std::vector<double> cand_rad;
+        std::vector<Index> cand_id;
+#pragma omp for schedule(static)
+        for (std::size_t c = 0; c < n_cells; ++c) {
+          if (cells.start[c] == cells.start[c + 1]) continue;
+          gather(cells, pos, rad, pos[cells.items[cells.start[c]]], cand_pos, cand_rad, cand_id);
+          for (Index k = cells.start[c]; k < cells.start[c + 1]; ++k)
+            longest = std::max(longest, list_one(cells.items[k], pos, rad, box, skin, cand_pos,
+                                                 cand_rad, cand_id));
+        }
       }
       if (longest <= stride) break;
       stride = longest + 8;
     }
     built_at.assign(pos.begin(), pos.begin() + n);
+  }
+
+ private:
+  // The spheres of the cells around the cell of p, in the order CellList::for_each_near
+  // visits them.
+  static void gather(const CellList& cells, const std::vector<Vec3>& pos,
+                     const std::vector<double>& rad, const Vec3& p, std::vector<Vec3>& cand_pos,
+                     std::vector<double>& cand_rad, std::vector<Index>& cand_id) {
+    cand_pos.clear();
+    cand_rad.clear();
+    cand_id.clear();
+    cells.for_each_near(p, [&](Index j) {
+      cand_pos.push_back(pos[j]);
+      cand_rad.push_back(rad[j]);
+      cand_id.push_back(j);
+    });
+  }
+  // Writes the list of sphere i from the candidates; returns its length (all of it even when
+  // it overflows the stride).
+  Index list_one(Index i, const std::vector<Vec3>& pos, const std::vector<double>& rad,
+                 const PackBox& box, double skin, const std::vector<Vec3>& cand_pos,
+                 const std::vector<double>& cand_rad, const std::vector<Index>& cand_id) {
+    Index c = 0;
+    Index* out = items.data() + static_cast<std::size_t>(i) * stride;
+    const Vec3 xi = pos[i];
+    const double ri = rad[i] + skin;
+    for (std::size_t k = 0; k < cand_id.size(); ++k) {
+      const double cut = ri + cand_rad[k];
+      if (box.separation(xi, cand_pos[k]).squaredNorm() < cut * cut && cand_id[k] != i) {
+        if (c < stride) out[c] = cand_id[k];
+        ++c;
+      }
+    }
+    count[i] = c;
+    return c;
   }
 };
 
@@ -105,18 +142,19 @@ RelaxResult relax_overlaps(std::vector<Vec3>& pos, const std::vector<double>& ra
   if (n == 0) return res;
   constexpr double kFinc = 1.1, kFdec = 0.5, kAlpha0 = 0.1, kFalpha = 0.99;
   constexpr int kDelay = 5;
-  const bool par = n >= params.parallel_min_elements;
+  const int threads = params.threads > 0 ? params.threads : omp_get_max_threads();
+  const bool par = n >= params.parallel_min_elements && threads > 1;
   const std::size_t chunks = (n + kChunk - 1) / kChunk;
   const PackBox box{side, params.periodic};
   const auto chunk_end = [&](std::size_t c) { return std::min(n, (c + 1) * kChunk); };
   NeighbourList nl;
-  nl.build(pos, rad, n, box, params.skin, par);
+  nl.build(pos, rad, n, box, params.skin, par, threads);
   std::vector<Vec3> v(n, Vec3::Zero()), f(n);
   std::vector<double> part_p(chunks), part_fv(2 * chunks);
   // Forces and max overlap; the power F.v goes to power.
   const auto forces = [&](double& power) {
     double m = 0;
-#pragma omp parallel for schedule(static) reduction(max : m) if (par)
+#pragma omp parallel for schedule(static) reduction(max : m) if (par) num_threads(threads)
     for (std::size_t c = 0; c < chunks; ++c) {
       double p = 0;
       for (std::size_t i = c * kChunk; i < chunk_end(c); ++i) {
@@ -148,7 +186,7 @@ RelaxResult relax_overlaps(std::vector<Vec3>& pos, const std::vector<double>& ra
       alpha = kAlpha0;
     }
     // Uphill: step back half a step and stop. Then the velocity update and the norms.
-#pragma omp parallel for schedule(static) if (par)
+#pragma omp parallel for schedule(static) if (par) num_threads(threads)
     for (std::size_t c = 0; c < chunks; ++c) {
       double ff = 0, vv = 0;
       for (std::size_t i = c * kChunk; i < chunk_end(c); ++i) {
@@ -168,7 +206,7 @@ RelaxResult relax_overlaps(std::vector<Vec3>& pos, const std::vector<double>& ra
     // (or brought back into it through the periodic faces).
     const double mix = ff > 0 ? alpha * std::sqrt(vv / ff) : 0.0;
     double max_move2 = 0;
-#pragma omp parallel for schedule(static) reduction(max : max_move2) if (par)
+#pragma omp parallel for schedule(static) reduction(max : max_move2) if (par) num_threads(threads)
     for (std::size_t i = 0; i < n; ++i) {
       v[i] = (1 - alpha) * v[i] + mix * f[i];
       pos[i] += dt * v[i];
@@ -182,7 +220,7 @@ RelaxResult relax_overlaps(std::vector<Vec3>& pos, const std::vector<double>& ra
       }
       max_move2 = std::max(max_move2, box.separation(pos[i], nl.built_at[i]).squaredNorm());
     }
-    if (max_move2 > half_skin2) nl.build(pos, rad, n, box, params.skin, par);
+    if (max_move2 > half_skin2) nl.build(pos, rad, n, box, params.skin, par, threads);
     res.max_overlap = forces(power);
     // Jammed: the target density cannot be reached without overlap; stop when the max
     // overlap decreased by less than stall_ratio over the last stall_window iterations.
@@ -205,7 +243,7 @@ double max_overlap(const std::vector<Vec3>& pos, const std::vector<double>& rad,
   if (count == 0) return 0;
   const PackBox box{side, periodic};
   NeighbourList nl;
-  nl.build(pos, rad, count, box, 0.0, false);
+  nl.build(pos, rad, count, box, 0.0, false, 1);
   double m = 0;
   for (std::size_t i = 0; i < count; ++i) force_on(i, pos, rad, nl, box, m);
   return m;

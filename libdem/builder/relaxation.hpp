@@ -23,6 +23,7 @@ struct RelaxParams {
   double stall_ratio = 0.002;       // less than this fraction over a window of iterations
   std::size_t parallel_min_elements = 50000;  // OpenMP only above this size (below, the
                                               // per-iteration work is too small to share)
+  int threads = 0;                  // OpenMP threads of the parallel sweeps (0: the OpenMP default)
   bool periodic = false;            // periodic cube instead of walls
 };
 

@@ -60,9 +60,10 @@ const char* packing_boundary_name(PackingBoundary b) {
 
 // Packs, renumbers along a Hilbert curve, bonds by Delaunay and lists the faces.
 SampleGeometry build_sample(const PackingSpec& spec, SampleStats* stats,
-                            const BuildProgress& progress) {
+                            const BuildProgress& progress, int threads) {
   const auto t0 = std::chrono::steady_clock::now();
-  const builder::PackingParams params;
+  builder::PackingParams params;
+  params.threads = threads;
   builder::PackResult pk = builder::pack_spheres(spec, params, progress);
   const double pack_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -50,9 +50,10 @@ struct SampleStats {
 // Progress callback: phase name and fraction done in [0, 1]. May be empty.
 using BuildProgress = std::function<void(const std::string& phase, double fraction)>;
 
-// Packs, bonds and reorders a sample. Deterministic for a given spec (seed included).
+// Packs, bonds and reorders a sample on `threads` OpenMP threads (0: the OpenMP default).
+// Deterministic for a given spec (seed included), on any thread count.
 SampleGeometry build_sample(const PackingSpec& spec, SampleStats* stats = nullptr,
-                            const BuildProgress& progress = {});
+                            const BuildProgress& progress = {}, int threads = 0);
 
 // Statistics of an existing sample (coordination, fabric, solid fraction).
 SampleStats compute_stats(const SampleGeometry& sample);

@@ -332,6 +332,10 @@ TEST_CASE("FIRE relaxation: overlaps shrink and the result is independent of thr
   CHECK(ra.max_overlap == builder::max_overlap(a, rad, n, side));
   CHECK(ra.iterations == rb.iterations);
   CHECK(a == b);
+  params.threads = 3;  // an explicit team size, as `--threads` gives the packing
+  std::vector<Vec3> c = start;
+  CHECK(builder::relax_overlaps(c, rad, n, side, params).iterations == ra.iterations);
+  CHECK(a == c);
   for (std::size_t k = 0; k < n; ++k)
     for (int d = 0; d < 3; ++d) {
       REQUIRE(a[k][d] >= rad[k]);

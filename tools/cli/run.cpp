@@ -610,14 +610,14 @@ nlohmann::json fabric_json(const dem::SampleFabric& f) {
 
 dem::SampleGeometry obtain_sample(const dem::Scenario& sc, dem::SampleStats& stats,
                                   std::optional<dem::InclusionReport>* inclusions,
-                                  std::optional<dem::NotchReport>* notch) {
+                                  std::optional<dem::NotchReport>* notch, int threads) {
   if (sc.sample.load) return dem::make_sample(sc, stats, inclusions, {}, notch);
   Progress progress;
   dem::SampleGeometry g = dem::make_sample(sc, stats, inclusions, [&](const std::string& phase, double fraction) {
     char status[64];
     std::snprintf(status, sizeof status, "%.0f %%", 100.0 * fraction);
     progress.note("pack: " + phase, status);
-  }, notch);
+  }, notch, threads);
   progress.finish();
   return g;
 }
@@ -632,7 +632,7 @@ json run_scenario(const dem::Scenario& sc, const RunOptions& opt) {
   dem::SampleStats stats;
   std::optional<dem::InclusionReport> inclusions;
   std::optional<dem::NotchReport> notch;
-  const dem::SampleGeometry sample = obtain_sample(sc, stats, &inclusions, &notch);
+  const dem::SampleGeometry sample = obtain_sample(sc, stats, &inclusions, &notch, opt.threads);
 
   Start start;
   try {

@@ -55,9 +55,10 @@ struct RunOptions {
 // Builds or loads the scenario's sample (with a progress line) and its statistics, then
 // places the scenario's inclusions (sample.inclusions) and cuts its notch (sample.notch) if
 // any; their reports go to `inclusions` and `notch` when given (left empty without them).
+// Packs on `threads` threads (< 0: the scenario's `threads`).
 dem::SampleGeometry obtain_sample(const dem::Scenario& scenario, dem::SampleStats& stats,
                                   std::optional<dem::InclusionReport>* inclusions = nullptr,
-                                  std::optional<dem::NotchReport>* notch = nullptr);
+                                  std::optional<dem::NotchReport>* notch = nullptr, int threads = -1);
 
 // The fabric keys of `thermodem pack --json` and `thermodem bench --json`: fabric_eigenvalues,
 // fabric_spread, fabric_deviatoric_norm and their interior_* twins, interior_elements,
