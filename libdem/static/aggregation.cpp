@@ -81,17 +81,43 @@ SpMat tentative(const ElementStore& el, const StaticSolver& solver, const std::v
   return P;
 }
 
-// The spectral radius of D^-1 K by power iterations (an estimate from below: 5 % added).
-double spectral_radius(const SpMat& Dinv, const SpMat& K) {
-  Eigen::VectorXd v(K.rows());
+// The spectral radius of D^-1 K by power iterations (an estimate from below: 5 % added), K
+// given by its lower triangle L.
+double spectral_radius(const SpMat& Dinv, const SpMat& L) {
+  Eigen::VectorXd v(L.rows());
   for (Eigen::Index k = 0; k < v.size(); ++k) v[k] = 1.0 + 0.5 * std::sin(1.3 * static_cast<double>(k));
   double rho = 0;
   for (int it = 0; it < 30; ++it) {
-    const Eigen::VectorXd w = Dinv * (K * v);
+    const Eigen::VectorXd Kv = L.selfadjointView<Eigen::Lower>() * v;
+    const Eigen::VectorXd w = Dinv * Kv;
     rho = w.norm() / v.norm();
     v = w / w.norm();
   }
   return 1.05 * rho;
+}
+
+// K X for the symmetric K given by its lower triangle L (diagonal d): L X + (X^T L)^T - d X,
+// without forming K (twice L's memory) nor K X's whole product at once.
+SpMat symmetric_times(const SpMat& L, const Eigen::VectorXd& d, const SpMat& X) {
+  const SpMat lower = L * X;
+  const SpMat Xt = X.transpose();
+  const SpMat upper = SpMat(Xt * L).transpose();
+  return lower + upper - SpMat(d.asDiagonal() * X);
+}
+
+// Appends the columns of B (in order) to A, whose next column is `col`.
+void append_columns(SpMat& A, Eigen::Index& col, const SpMat& B) {
+  for (Eigen::Index c = 0; c < B.cols(); ++c, ++col) {
+    A.startVec(col);
+    for (SpMat::InnerIterator it(B, c); it; ++it) A.insertBack(it.row(), col) = it.value();
+  }
+}
+
+// f(first column, the block of X's columns) over blocks of kBlock columns of X, in order.
+constexpr Eigen::Index kBlock = 384;
+template <class F>
+void for_each_column_block(const SpMat& X, F&& f) {
+  for (Eigen::Index c0 = 0; c0 < X.cols(); c0 += kBlock) f(SpMat(X.middleCols(c0, std::min(kBlock, X.cols() - c0))));
 }
 
 }  // namespace
@@ -99,15 +125,24 @@ double spectral_radius(const SpMat& Dinv, const SpMat& K) {
 SmoothedAggregation::SmoothedAggregation(const Engine& engine, const StaticSolver& solver, const SpMat& K_lower,
                                          const ElementBlockJacobi& smoother)
     : coarse_(std::make_unique<Coarse>()) {
-  const SpMat K = K_lower.selfadjointView<Eigen::Lower>();
+  // P = T - w D^-1 K T and Ac = P^T K P, a block of columns at a time (the set-up's memory is
+  // then L, P and one block's products, not the full K and K P).
   const SpMat Dinv = smoother.as_matrix();
-  const double rho = spectral_radius(Dinv, K);
+  const double rho = spectral_radius(Dinv, K_lower);
   weight_ = 4.0 / (3.0 * rho);
+  const Eigen::VectorXd d = K_lower.diagonal();
   const SpMat T = tentative(engine.elements(), solver, aggregates(engine.elements(), kPerAggregate));
-  const SpMat KT = K * T;
-  P_ = T - weight_ * (Dinv * KT);
-  const SpMat KP = K * P_;
-  const SpMat Ac = SpMat(P_.transpose()) * KP;
+  P_.resize(T.rows(), T.cols());
+  Eigen::Index col = 0;
+  for_each_column_block(T, [&](const SpMat& Tb) {
+    append_columns(P_, col, SpMat(Tb - weight_ * (Dinv * symmetric_times(K_lower, d, Tb))));
+  });
+  P_.finalize();
+  const SpMat Pt = P_.transpose();
+  SpMat Ac(P_.cols(), P_.cols());
+  col = 0;
+  for_each_column_block(P_, [&](const SpMat& Pb) { append_columns(Ac, col, SpMat(Pt * symmetric_times(K_lower, d, Pb))); });
+  Ac.finalize();
   coarse_->llt.compute(Ac);
   if (coarse_->llt.info() != Eigen::Success)
     throw std::runtime_error("static solver: the coarse matrix of the aggregation preconditioner is singular");
