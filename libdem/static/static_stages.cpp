@@ -112,32 +112,35 @@ void StaticDilatometryRun::solve_at(std::uint64_t k) {
   s_.step = k;
 }
 
-// The first break's temperature from the static solutions (the threshold ratio is linear in
-// dT to O(strain); secant steps on it take the rest), then the equilibrium at the increment
-// before it, from which the explicit runner continues.
+// The first break's temperature from the static solutions, then the equilibrium at the
+// increment before it, from which the explicit runner continues. The threshold ratio is linear
+// in dT to O(strain): secant steps on ratio(T) = 1 from the start and a probe a tenth of the
+// stage in. (Not from the stage's end: there the unbroken sample is cooled far past its first
+// break, and its equilibrium took 14 Newton steps of 1,500 CG iterations at 10,000 elements.)
 void StaticDilatometryRun::prefix() {
+  constexpr double kProbe = 0.1;
   const double T0 = s_.T_start_K, T_end = T0 + stage_.delta_T_K;
-  const double r0 = threshold_ratio(engine_);
-  engine_.set_temperature(T_end);
+  double Ta = T0, ra = threshold_ratio(engine_), Tb = T0 + kProbe * stage_.delta_T_K;
+  engine_.set_temperature(Tb);
   solver_->equilibrate(engine_);
-  double Ta = T0, ra = r0, Tb = T_end, rb = threshold_ratio(engine_);
-  if (rb < 1.0) {  // no break in the stage: static to its end
-    predicted_K_ = 0;
-    solve_at(ramp_);
-    return;
-  }
-  // Secant steps on ratio(T) = 1 inside [Ta, Tb] (the ratio is linear in T to O(strain)), to
-  // a change below 1e-3 of a ramp increment: the prediction picks an increment.
-  for (int it = 0; it < 8 && rb != ra; ++it) {
-    const double T = Ta + (1.0 - ra) * (Tb - Ta) / (rb - ra);
-    if (it > 0 && std::fabs(T - predicted_K_) < 1e-3 * stage_.dT_per_iteration_K) break;
+  double rb = threshold_ratio(engine_);
+  predicted_K_ = Tb;
+  // To a change below 1e-3 of a ramp increment (the prediction picks an increment); a step past
+  // the stage's end goes to the end, and no break there means none in the stage.
+  for (int it = 0; it < 12 && rb != ra && std::fabs(rb - 1.0) >= 1e-12; ++it) {
+    double T = Tb + (1.0 - rb) * (Tb - Ta) / (rb - ra);
+    const bool past_end = (T - T_end) * stage_.delta_T_K >= 0;
+    if (past_end) T = T_end;
+    if (std::fabs(T - Tb) < 1e-3 * std::fabs(stage_.dT_per_iteration_K)) break;
     engine_.set_temperature(T);
     solver_->equilibrate(engine_);
-    const double r = threshold_ratio(engine_);
+    Ta = Tb, ra = rb, Tb = T, rb = threshold_ratio(engine_);
     predicted_K_ = T;
-    if (std::fabs(r - 1.0) < 1e-12) break;
-    if (r < 1.0) Ta = T, ra = r;
-    else Tb = T, rb = r;
+    if (past_end && rb < 1.0) {  // no break in the stage: static to its end
+      predicted_K_ = 0;
+      solve_at(ramp_);
+      return;
+    }
   }
   // The first increment at or past the prediction breaks; the one before is the last static one.
   std::uint64_t k = 0;
