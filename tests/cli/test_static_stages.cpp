@@ -10,6 +10,8 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <optional>
+#include <utility>
 
 using namespace dem::testing;
 namespace fs = std::filesystem;
@@ -48,6 +50,27 @@ nlohmann::json run(const fs::path& dir, const std::string& solver, const std::st
   return nlohmann::json::parse(slurp(dir / (solver == "static" ? "s" : "e") / "summary.json"));
 }
 
+
+// The tiny sample with a breakable glass, cooled statically by delta_T_K: the static prefix's
+// first-break prediction (timings.json; absent when nothing breaks in the stage) and the
+// broken bonds at the end.
+std::pair<std::optional<double>, long> breaking_cooling(const fs::path& dir, double delta_T_K) {
+  std::string text = scenario("static");
+  const std::string glass = "density_kg_per_m3: 2570}";
+  text.replace(text.find(glass), glass.size(), "density_kg_per_m3: 2570, sigma_f_mu_Pa: 10.0e6}");
+  text = text.substr(0, text.find("  - tensile:")) + "output: {every_iterations: 50}\n";
+  write_text(dir / "breaking.yaml", text);
+  const std::string out = "b" + std::to_string(static_cast<int>(-delta_T_K));
+  const CliResult r = run_cli("run breaking.yaml --threads 1 --out " + out + " --set stages[0].dilatometry.delta_T_K=" +
+                                  std::to_string(delta_T_K), dir);
+  INFO(r.out << r.err);
+  REQUIRE(r.exit_code == 0);
+  const nlohmann::json t = nlohmann::json::parse(slurp(dir / out / "timings.json"));
+  const nlohmann::json s = nlohmann::json::parse(slurp(dir / out / "summary.json"));
+  std::optional<double> first;
+  if (t["stages"][0].contains("first_break_T_K_static")) first = t["stages"][0]["first_break_T_K_static"].get<double>();
+  return {first, s["broken_bonds"].get<long>()};
+}
 }  // namespace
 
 TEST_CASE("static stages give the slow explicit run's E_M and alpha_M within 0.5 %", "[cli][static]") {
@@ -81,4 +104,24 @@ TEST_CASE("a run whose elastic stages were static resumes to the same bits, on t
   REQUIRE(two.exit_code == 0);
   CHECK(slurp(dir / "s" / "summary.json") == slurp(dir / "t" / "summary.json"));
   CHECK(slurp(dir / "s" / "timeseries.csv") == slurp(dir / "t" / "timeseries.csv"));
+}
+
+TEST_CASE("the static prefix's first break is the sample's, whatever the stage's length", "[cli][static]") {
+  const fs::path dir = scratch_dir("static_prefix");
+  // The first break's temperature is a property of the sample and the cooling's start: a
+  // stage twice as long finds it again, to the search's stop rule (1e-3 of a 0.01 K increment
+  // each); a stage ending before it breaks nothing and predicts nothing.
+  const auto [first40, broken40] = breaking_cooling(dir, -40);
+  const auto [first80, broken80] = breaking_cooling(dir, -80);
+  REQUIRE(first40);
+  REQUIRE(first80);
+  CHECK(*first40 < 333.15);
+  CHECK(*first40 > 333.15 - 40);
+  CHECK(std::fabs(*first40 - *first80) < 2e-5);
+  CHECK(broken40 > 0);
+  CHECK(broken80 > broken40);
+  const double margin = 333.15 - *first40;
+  const auto [first_short, broken_short] = breaking_cooling(dir, -0.5 * margin);
+  CHECK_FALSE(first_short);
+  CHECK(broken_short == 0);
 }
