@@ -6,7 +6,6 @@
 #                      from the one variable table, at build time
 #   thermodem_fmu_pack packs the bundled sample (resources/sample.h5) at build time
 #   fmu                ${CMAKE_BINARY_DIR}/fmu/thermodem.fmu and thermodem-fmi3.fmu
-#   thermodem_fmu_outputs  the output variables' values (the FMU and the Python module)
 #   fmi_master         loads any Co-Simulation FMU (unzip, modelDescription, dlopen); used by
 #                      `thermodem cosim` and the FMI tests
 add_library(thermodem_fmu_table STATIC fmu/variables.cpp)
@@ -14,11 +13,6 @@ target_include_directories(thermodem_fmu_table PUBLIC ${CMAKE_CURRENT_SOURCE_DIR
 # The engine's FNV-1a (the instantiation token) and the stepper settings' starts and ranges.
 target_link_libraries(thermodem_fmu_table PRIVATE dem)
 target_compile_definitions(thermodem_fmu_table PUBLIC THERMODEM_VERSION="${PROJECT_VERSION}")
-
-# The output variables' values from the stepper's outputs: the FMU's get functions and the
-# Python module's Stepper.outputs() share it.
-add_library(thermodem_fmu_outputs STATIC fmu/outputs.cpp)
-target_link_libraries(thermodem_fmu_outputs PUBLIC thermodem_fmu_table dem)
 
 # An FMU state as a value and its serialized form: the FMU's, and tools' that read a state.
 add_library(thermodem_fmu_state STATIC fmu/snapshot.cpp)
@@ -37,8 +31,8 @@ pkg_check_modules(PUGIXML REQUIRED IMPORTED_TARGET pugixml)
 add_executable(thermodem_fmu_gen generator/generate.cpp)
 target_link_libraries(thermodem_fmu_gen PRIVATE thermodem_fmu_table)
 
-add_library(thermodem_fmu SHARED fmu/instance.cpp fmu/instance_values.cpp fmu/instance_states.cpp fmu/resources.cpp fmu/fmi2_api.cpp fmu/fmi3_api.cpp)
-target_link_libraries(thermodem_fmu PRIVATE thermodem_fmu_state thermodem_fmu_outputs thermodem_fmu_table dem_setup
+add_library(thermodem_fmu SHARED fmu/instance.cpp fmu/instance_values.cpp fmu/instance_states.cpp fmu/outputs.cpp fmu/resources.cpp fmu/fmi2_api.cpp fmu/fmi3_api.cpp)
+target_link_libraries(thermodem_fmu PRIVATE thermodem_fmu_state thermodem_fmu_table dem_setup
                       dem_checkpoints dem_scenario dem)
 set_target_properties(thermodem_fmu PROPERTIES
   PREFIX "" OUTPUT_NAME thermodem

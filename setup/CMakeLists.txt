@@ -1,7 +1,8 @@
-# Scenario -> sample (built or loaded, inclusions placed), materials, engine and stepper
-# settings: the one setup both front ends use (the driver, tools/, and the FMU, fmi_wrapper/).
-# Above the checkpoints (it loads sample files), below both front ends; its headers are
-# included as "thermodem/setup/..." (the build tree's include/thermodem/setup links here).
-add_library(dem_setup STATIC scenario_setup.cpp)
+# Scenario -> sample (built or loaded, inclusions placed) and the one factory of engines and
+# steppers (stepper_factory.*) every front end uses: the driver (tools/), the FMU
+# (fmi_wrapper/), the Python module. Above the checkpoints (it loads sample files and restores
+# checkpoints), below the front ends; its headers are included as "thermodem/setup/..." (the
+# build tree's include/thermodem/setup links here).
+add_library(dem_setup STATIC scenario_setup.cpp stepper_factory.cpp)
 set_target_properties(dem_setup PROPERTIES EXPORT_NAME setup)
 target_link_libraries(dem_setup PUBLIC dem dem_scenario dem_checkpoints)

@@ -4,27 +4,6 @@
 
 namespace dem {
 
-EngineSettings engine_settings(const Scenario& sc, int threads) {
-  EngineSettings s;
-  s.integrator.scheme = sc.integrator.scheme;
-  s.integrator.phi = sc.integrator.phi;
-  s.integrator.local_damping = sc.integrator.local_damping;
-  s.integrator.time_step_s = sc.integrator.time_step_s.value_or(0.0);
-  s.safety_factor_k = sc.integrator.safety_factor_k;
-  s.reference_temperature_K = sc.initial_temperature_K;
-  s.threads = threads >= 0 ? threads : sc.threads;
-  s.interface_bonds = sc.interface_bonds;
-  s.failure_rule = sc.failure_rule;
-  s.nonlocal_radius_m = sc.nonlocal_radius_m;
-  return s;
-}
-
-std::vector<Material> materials_of(const Scenario& sc) {
-  std::vector<Material> m{sc.matrix};
-  if (sc.inclusion) m.push_back(*sc.inclusion);
-  return m;
-}
-
 std::string origin_of(const Scenario& sc) { return sc.file.empty() ? sc.name : sc.file.string(); }
 
 SampleGeometry make_sample(const Scenario& sc, SampleStats& stats, std::optional<InclusionReport>* inclusions,

@@ -1,5 +1,5 @@
-// From a validated scenario to an engine: the sample (built or loaded, inclusions placed),
-// the materials and the engine settings. Shared by the `thermodem` driver and the FMU.
+// From a validated scenario to its sample (built or loaded, inclusions placed, notch cut). The
+// engine over it comes from the one factory, setup/stepper_factory.hpp.
 #pragma once
 
 #include "thermodem/scenario/scenario.hpp"
@@ -11,12 +11,6 @@
 #include <vector>
 
 namespace dem {
-
-// Engine settings of a scenario; `threads` >= 0 overrides the scenario's thread count.
-EngineSettings engine_settings(const Scenario& scenario, int threads);
-
-// The materials by phase: matrix, then the inclusion if any.
-std::vector<Material> materials_of(const Scenario& scenario);
 
 // "file" of the scenario, or its name for a scenario from a string.
 std::string origin_of(const Scenario& scenario);

@@ -8,7 +8,7 @@
 // Usage: free_expansion SCENARIO [KEY=VALUE ...]   (the overrides of `thermodem run --set`)
 // Prints the stepper's outputs after each step as CSV, then the comparison.
 #include "thermodem/scenario/scenario.hpp"
-#include "thermodem/setup/scenario_setup.hpp"
+#include "thermodem/setup/stepper_factory.hpp"
 #include "thermodem/stepper/stepper.hpp"
 
 #include <cmath>
@@ -25,13 +25,9 @@ int main(int argc, char** argv) {
   try {
     const std::vector<std::string> overrides(argv + 2, argv + argc);
     const dem::Scenario scenario = dem::read_scenario(argv[1], overrides);
-    dem::SampleStats stats;
-    const dem::SampleGeometry sample = dem::make_sample(scenario, stats);
-    const std::vector<dem::Material> materials = dem::materials_of(scenario);
-    dem::Engine engine(sample, materials, dem::engine_settings(scenario, /*threads=*/1));
-
     dem::StepperSettings settings;  // 0.05 K per iteration; relaxes in a step that holds T
-    dem::Stepper stepper(std::move(engine), settings);
+    dem::Stepper stepper = dem::stepper_from_scenario(scenario, settings, /*threads=*/1).stepper;
+    const std::vector<dem::Material>& materials = stepper.engine().materials();
 
     const double T0 = stepper.outputs().T_K;
     const double cooling_K = 200.0;

@@ -19,7 +19,7 @@
 #include "master/fmu.hpp"
 #include "thermodem/core/master_time.hpp"
 #include "thermodem/probes/probes.hpp"
-#include "thermodem/setup/scenario_setup.hpp"
+#include "thermodem/setup/stepper_factory.hpp"
 #include "thermodem/stepper/stepper.hpp"
 #include "thermodem/virtual_tests/virtual_tests.hpp"
 
@@ -213,9 +213,8 @@ int main(int argc, char** argv) {
 
     if (direct) {
       // The direct run of the same scenario: the dilatometry ramp, probed at the same temperatures.
-      const dem::Scenario sc = dem::read_scenario(fmu->folder() / "resources" / "scenario.yaml");
-      dem::SampleStats stats;
-      dem::Engine e(dem::make_sample(sc, stats), dem::materials_of(sc), dem::engine_settings(sc, threads));
+      dem::Engine e =
+          dem::engine_from_scenario(dem::read_scenario(fmu->folder() / "resources" / "scenario.yaml"), threads).engine;
       dem::StepperSettings settings;
       settings.max_dT_per_iteration_K = dT;
       const dem::Stepper reference(dem::Engine(e.state()), settings);  // the strain reference lengths

@@ -6,7 +6,7 @@
 #include "thermodem/core/master_time.hpp"
 #include "thermodem/core/number_text.hpp"
 #include "thermodem/scenario/scenario.hpp"
-#include "thermodem/setup/scenario_setup.hpp"
+#include "thermodem/setup/stepper_factory.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -105,15 +105,11 @@ void Instance::build() {
   const fs::path file = scenario_file(parameters_.scenario);
   std::vector<std::string> overrides;
   if (parameters_.seed > 0) overrides.push_back("seed=" + std::to_string(parameters_.seed));
-  const dem::Scenario sc = dem::read_scenario(file, overrides);
-  dem::SampleStats stats;
-  const dem::SampleGeometry g = dem::make_sample(sc, stats);
-  dem::Engine engine(g, dem::materials_of(sc), dem::engine_settings(sc, parameters_.threads));
-  stepper_ = std::make_unique<dem::Stepper>(std::move(engine), parameters_.stepper);
-  scenario_text_ = sc.text;
-  scenario_name_ = sc.name;
-  scenario_directory_ = file.parent_path();
-  guards_ = sc.guards;
+  dem::ScenarioStepper opened =
+      dem::stepper_from_scenario(dem::read_scenario(file, overrides), parameters_.stepper, parameters_.threads);
+  stepper_ = std::make_unique<dem::Stepper>(std::move(opened.stepper));
+  scenario_ = std::move(opened.scenario);
+  guards_ = opened.guards;
   arm_guards();
   stale_ = false;
   refresh_outputs();

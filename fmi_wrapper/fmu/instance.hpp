@@ -8,6 +8,7 @@
 #include "fmu/snapshot.hpp"
 #include "fmu/variables.hpp"
 #include "thermodem/probes/guards.hpp"
+#include "thermodem/setup/stepper_factory.hpp"
 #include "thermodem/stepper/step_guard.hpp"
 #include "thermodem/stepper/stepper.hpp"
 #include "thermodem/stepper/stepper_settings.hpp"
@@ -146,8 +147,7 @@ class Instance {
   double stop_time_s_ = 0;
   bool experiment_set_ = false;
 
-  std::string scenario_text_, scenario_name_;
-  std::filesystem::path scenario_directory_;  // resolves the scenario's relative paths
+  dem::ScenarioRecord scenario_;              // what the stepper was built from (its checkpoints carry it)
   std::unique_ptr<dem::Stepper> stepper_;
   bool stale_ = true;  // a parameter changed since the stepper was built
   dem::StepperOutputs outputs_;

@@ -4,7 +4,7 @@
 #include "fmu/instance.hpp"
 
 #include "thermodem/core/number_text.hpp"
-#include "thermodem/scenario/scenario.hpp"
+#include "thermodem/setup/stepper_factory.hpp"
 
 #include <algorithm>
 #include <sstream>
@@ -21,42 +21,27 @@ Snapshot Instance::snapshot() const {
   s.start_time_s = start_time_s_;
   s.stop_defined = stop_defined_;
   s.stop_time_s = stop_time_s_;
-  if (stepper_ && !stale_) {
-    s.checkpoint = dem::make_checkpoint(stepper_->engine(), stepper_->state(), scenario_text_, scenario_name_);
-    s.checkpoint->meta.scenario_directory = scenario_directory_.string();
-  }
+  if (stepper_ && !stale_) s.checkpoint = dem::checkpoint_of(*stepper_, scenario_);
   return s;
 }
 
 void Instance::restore(const Snapshot& s) {
-  std::unique_ptr<dem::Stepper> stepper;
-  dem::GuardSettings guards = guards_;
-  // Where the state's scenario resolves its files: a scenario given relative to the resources
-  // folder is read from this instance's (a state serialized by another process, whose FMU was
-  // unzipped to another folder, finds its sample here); an absolute one where it was.
-  std::filesystem::path directory;
+  std::optional<dem::ScenarioStepper> opened;
   if (s.checkpoint) {
-    directory = s.checkpoint->meta.scenario_directory;
+    // Where the state's scenario resolves its files: a scenario given relative to the resources
+    // folder is read from this instance's (a state serialized by another process, whose FMU was
+    // unzipped to another folder, finds its sample here); an absolute one where it was.
+    dem::Checkpoint c = *s.checkpoint;
     if (fs::path(s.parameters.scenario).is_relative() && !resources_.empty())
-      directory = scenario_file(s.parameters.scenario).parent_path();
-  }
-  if (s.checkpoint) {
-    dem::Engine engine(s.checkpoint->engine, s.parameters.threads);
-    stepper = std::make_unique<dem::Stepper>(std::move(engine), s.checkpoint->stepper);
-    // The guards' thresholds of the scenario the state was built from, read again only when it
-    // is not this instance's (a deserialized state of another instance). A scenario that no
+      c.meta.scenario_directory = scenario_file(s.parameters.scenario).parent_path().string();
+    // The guards' thresholds of the scenario the state was built from. A scenario that no
     // longer reads here (a material file it names is not on this machine) does not stop the
     // restore: the state holds the whole sample; the default thresholds guard it then.
-    if (s.checkpoint->scenario_text != scenario_text_) {
-      try {
-        guards = dem::parse_scenario(s.checkpoint->scenario_text, s.checkpoint->scenario_name, directory).guards;
-      } catch (const std::exception& e) {
-        guards = dem::GuardSettings{};
-        log(Status::warning, "logStatusWarning",
-            "the restored state's scenario does not read here (" + std::string(e.what()) +
-                "); its physics guards use the default thresholds");
-      }
-    }
+    opened.emplace(dem::stepper_from_checkpoint(std::move(c), s.parameters.threads));
+    if (!opened->guards_note.empty())
+      log(Status::warning, "logStatusWarning",
+          "the restored state's scenario does not read here (" + opened->guards_note +
+              "); its physics guards use the default thresholds");
   }
   mode_ = s.mode;
   parameters_ = s.parameters;
@@ -64,14 +49,14 @@ void Instance::restore(const Snapshot& s) {
   start_time_s_ = s.start_time_s;
   stop_defined_ = s.stop_defined;
   stop_time_s_ = s.stop_time_s;
-  stepper_ = std::move(stepper);
-  stale_ = !stepper_;
-  if (s.checkpoint) {
-    scenario_text_ = s.checkpoint->scenario_text;
-    scenario_name_ = s.checkpoint->scenario_name;
-    scenario_directory_ = directory;
+  if (opened) {
+    stepper_ = std::make_unique<dem::Stepper>(std::move(opened->stepper));
+    scenario_ = std::move(opened->scenario);
+    guards_ = opened->guards;
+  } else {
+    stepper_.reset();
   }
-  guards_ = guards;
+  stale_ = !stepper_;
   arm_guards();
   refresh_outputs();
 }

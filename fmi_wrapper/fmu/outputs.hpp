@@ -1,6 +1,6 @@
-// The values of the FMU's output variables from a stepper's outputs: the one mapping from
-// dem::StepperOutputs onto the variable table's outputs, used by the FMU's get functions and by
-// the Python module's Stepper.outputs() (so both give the same names, units and values).
+// The values of the FMU's output variables from a stepper's outputs, through the stepper's
+// output table (libdem/stepper/stepper_outputs.hpp, which the Python module reads too): the
+// FMU's get functions.
 #pragma once
 
 #include "fmu/variables.hpp"
@@ -20,7 +20,7 @@ struct OutputValue {
 };
 
 // The value of output variable `vr` (causality output in variables()); nullopt for any other
-// value reference. Throws std::logic_error for an output of the table it has no value for.
+// value reference. Throws std::logic_error for an output variable that is not the stepper's.
 std::optional<OutputValue> output_value(std::uint32_t vr, const dem::StepperOutputs& o);
 
 }  // namespace thermodem::fmu

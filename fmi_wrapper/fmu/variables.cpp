@@ -2,10 +2,14 @@
 
 #include "thermodem/core/fnv1a.hpp"
 #include "thermodem/core/number_text.hpp"
+#include "thermodem/stepper/stepper_outputs.hpp"
 #include "thermodem/stepper/stepper_settings.hpp"
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <stdexcept>
+#include <utility>
 
 namespace thermodem::fmu {
 namespace {
@@ -21,6 +25,27 @@ Variable setting(std::uint32_t r, Type type, const char* fmu_name, const char* d
   return v;
 }
 
+// The value reference of each of the stepper's outputs (stepper/stepper_outputs.hpp), in vr::.
+std::uint32_t output_reference(const char* name) {
+  static const std::pair<const char*, std::uint32_t> refs[] = {
+      {"sigma_xx", vr::sigma_xx}, {"sigma_yy", vr::sigma_yy}, {"sigma_zz", vr::sigma_zz},
+      {"eps_xx", vr::eps_xx}, {"eps_yy", vr::eps_yy}, {"eps_zz", vr::eps_zz},
+      {"broken_bonds", vr::broken_bonds}, {"bonds", vr::bonds}, {"damage", vr::damage},
+      {"crack_area_density", vr::crack_area_density}, {"T_sample", vr::T_sample},
+      {"iterations", vr::iterations}, {"softening_bonds", vr::softening_bonds}};
+  for (const auto& [n, r] : refs)
+    if (std::strcmp(n, name) == 0) return r;
+  throw std::logic_error(std::string("the stepper's output ") + name + " has no value reference in fmu/variables.cpp");
+}
+
+// A stepper output's row: name, unit, kind and meaning from the stepper's table.
+Variable output(const dem::StepperOutputSpec& spec) {
+  const bool count = spec.kind == dem::OutputKind::count;
+  return {output_reference(spec.name), spec.name, Causality::output,
+          spec.discrete ? Variability::discrete : Variability::continuous, Initial::calculated,
+          count ? Type::integer : Type::real, spec.unit, "", spec.meaning};
+}
+
 }  // namespace
 
 const std::vector<Variable>& variables() {
@@ -28,61 +53,42 @@ const std::vector<Variable>& variables() {
   using V = Variability;
   using I = Initial;
   using Y = Type;
-  static const std::vector<Variable> table = {
-      {vr::T, "T", C::input, V::continuous, I::none, Y::real, "K", "723.15",
-       "Temperature the sample is ramped to during the next step (at most max_dT_per_iteration per DEM iteration)"},
-      {vr::eps_xx_imposed, "eps_xx_imposed", C::input, V::continuous, I::none, Y::real, "1", "0",
-       "Imposed macroscopic strain xx (boundary = imposed_strain), |eps| < 0.1"},
-      {vr::eps_yy_imposed, "eps_yy_imposed", C::input, V::continuous, I::none, Y::real, "1", "0",
-       "Imposed macroscopic strain yy (boundary = imposed_strain), |eps| < 0.1"},
-      {vr::eps_zz_imposed, "eps_zz_imposed", C::input, V::continuous, I::none, Y::real, "1", "0",
-       "Imposed macroscopic strain zz (boundary = imposed_strain), |eps| < 0.1"},
-      {vr::scenario, "scenario", C::parameter, V::fixed, I::exact, Y::string, "", "scenario.yaml",
-       "Scenario YAML (sample, materials, integrator); a relative path is resolved in the FMU's resources folder"},
-      {vr::boundary, "boundary", C::parameter, V::fixed, I::exact, Y::string, "", "free",
-       "Faces: free (traction-free) or imposed_strain (eps_*_imposed displace the face sets)"},
-      {vr::seed, "seed", C::parameter, V::fixed, I::exact, Y::integer, "", "0",
-       "Scenario seed (packing and inclusion placement); 0 keeps the scenario's own seed"},
-      setting(vr::max_dT_per_iteration, Y::real, "max_dT_per_iteration",
-       "Temperature increment per DEM iteration of the ramp to T; the ramp goes on across steps, so a schedule costs "
-       "|dT| / max_dT_per_iteration iterations whatever the step size"),
-      {vr::relaxation, "relaxation", C::parameter, V::fixed, I::exact, Y::string, "",
-       dem::relaxation_name(dem::StepperSettings{}.relaxation),
-       "When a step relaxes after its ramp: none (outputs along the ramp, the direct run's), hold (only in a step "
-       "that holds T: a dwell), every_step (after every ramp); until sigma and eps change per iteration by at most "
-       "relax_sigma_tolerance and relax_eps_tolerance in 30 iterations in a row, at most relax_max_iterations"},
-      setting(vr::relax_sigma_tolerance, Y::real, "relax_sigma_tolerance",
-       "Relaxation criterion: largest change of sigma_xx, sigma_yy, sigma_zz per DEM iteration"),
-      setting(vr::relax_eps_tolerance, Y::real, "relax_eps_tolerance",
-       "Relaxation criterion: largest change of eps_xx, eps_yy, eps_zz per DEM iteration"),
-      setting(vr::relax_max_iterations, Y::integer, "relax_max_iterations",
-       "Cap on the relaxation iterations of one step"),
-      {vr::threads, "threads", C::parameter, V::fixed, I::exact, Y::integer, "", "1",
-       "threads of this instance's engine (0: OMP_NUM_THREADS, else all cores); results do not depend on it"},
-      {vr::sigma_xx, "sigma_xx", C::output, V::continuous, I::calculated, Y::real, "Pa", "",
-       "Macroscopic stress xx from the face forces"},
-      {vr::sigma_yy, "sigma_yy", C::output, V::continuous, I::calculated, Y::real, "Pa", "",
-       "Macroscopic stress yy from the face forces"},
-      {vr::sigma_zz, "sigma_zz", C::output, V::continuous, I::calculated, Y::real, "Pa", "",
-       "Macroscopic stress zz from the face forces"},
-      {vr::eps_xx, "eps_xx", C::output, V::continuous, I::calculated, Y::real, "1", "",
-       "Macroscopic strain xx from the box lengths, against the state at initialization"},
-      {vr::eps_yy, "eps_yy", C::output, V::continuous, I::calculated, Y::real, "1", "",
-       "Macroscopic strain yy from the box lengths, against the state at initialization"},
-      {vr::eps_zz, "eps_zz", C::output, V::continuous, I::calculated, Y::real, "1", "",
-       "Macroscopic strain zz from the box lengths, against the state at initialization"},
-      {vr::broken_bonds, "broken_bonds", C::output, V::discrete, I::calculated, Y::integer, "", "",
-       "Number of broken bonds"},
-      {vr::bonds, "bonds", C::output, V::discrete, I::calculated, Y::integer, "", "", "Number of bonds"},
-      {vr::damage, "damage", C::output, V::continuous, I::calculated, Y::real, "1", "",
-       "Damage: broken bonds / bonds"},
-      {vr::crack_area_density, "crack_area_density", C::output, V::continuous, I::calculated, Y::real, "1/m", "",
-       "Crack surface per volume S_c: the broken bonds' Voronoi facet areas over the sample's volume"},
-      {vr::T_sample, "T_sample", C::output, V::continuous, I::calculated, Y::real, "K", "",
-       "Temperature of the sample at the end of the step"},
-      {vr::iterations, "iterations", C::output, V::discrete, I::calculated, Y::integer, "", "",
-       "DEM iterations run since the sample was built"},
-  };
+  static const std::vector<Variable> table = [] {
+    std::vector<Variable> table = {
+        {vr::T, "T", C::input, V::continuous, I::none, Y::real, "K", "723.15",
+         "Temperature the sample is ramped to during the next step (at most max_dT_per_iteration per DEM iteration)"},
+        {vr::eps_xx_imposed, "eps_xx_imposed", C::input, V::continuous, I::none, Y::real, "1", "0",
+         "Imposed macroscopic strain xx (boundary = imposed_strain), |eps| < 0.1"},
+        {vr::eps_yy_imposed, "eps_yy_imposed", C::input, V::continuous, I::none, Y::real, "1", "0",
+         "Imposed macroscopic strain yy (boundary = imposed_strain), |eps| < 0.1"},
+        {vr::eps_zz_imposed, "eps_zz_imposed", C::input, V::continuous, I::none, Y::real, "1", "0",
+         "Imposed macroscopic strain zz (boundary = imposed_strain), |eps| < 0.1"},
+        {vr::scenario, "scenario", C::parameter, V::fixed, I::exact, Y::string, "", "scenario.yaml",
+         "Scenario YAML (sample, materials, integrator); a relative path is resolved in the FMU's resources folder"},
+        {vr::boundary, "boundary", C::parameter, V::fixed, I::exact, Y::string, "", "free",
+         "Faces: free (traction-free) or imposed_strain (eps_*_imposed displace the face sets)"},
+        {vr::seed, "seed", C::parameter, V::fixed, I::exact, Y::integer, "", "0",
+         "Scenario seed (packing and inclusion placement); 0 keeps the scenario's own seed"},
+        setting(vr::max_dT_per_iteration, Y::real, "max_dT_per_iteration",
+         "Temperature increment per DEM iteration of the ramp to T; the ramp goes on across steps, so a schedule costs "
+         "|dT| / max_dT_per_iteration iterations whatever the step size"),
+        {vr::relaxation, "relaxation", C::parameter, V::fixed, I::exact, Y::string, "",
+         dem::relaxation_name(dem::StepperSettings{}.relaxation),
+         "When a step relaxes after its ramp: none (outputs along the ramp, the direct run's), hold (only in a step "
+         "that holds T: a dwell), every_step (after every ramp); until sigma and eps change per iteration by at most "
+         "relax_sigma_tolerance and relax_eps_tolerance in 30 iterations in a row, at most relax_max_iterations"},
+        setting(vr::relax_sigma_tolerance, Y::real, "relax_sigma_tolerance",
+         "Relaxation criterion: largest change of sigma_xx, sigma_yy, sigma_zz per DEM iteration"),
+        setting(vr::relax_eps_tolerance, Y::real, "relax_eps_tolerance",
+         "Relaxation criterion: largest change of eps_xx, eps_yy, eps_zz per DEM iteration"),
+        setting(vr::relax_max_iterations, Y::integer, "relax_max_iterations",
+         "Cap on the relaxation iterations of one step"),
+        {vr::threads, "threads", C::parameter, V::fixed, I::exact, Y::integer, "", "1",
+         "threads of this instance's engine (0: OMP_NUM_THREADS, else all cores); results do not depend on it"},
+    };
+  for (const dem::StepperOutputSpec& spec : dem::stepper_output_specs()) table.push_back(output(spec));
+    return table;
+  }();
   return table;
 }
 

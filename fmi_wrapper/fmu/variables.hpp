@@ -1,6 +1,8 @@
 // The FMU's one variable table: the FMI 2 and FMI 3 modelDescription.xml are generated from
 // it (generator/), and the FMU's get/set functions dispatch on it, so names, value
-// references, causality, variability, units and start values cannot drift apart.
+// references, causality, variability, units and start values cannot drift apart. Its outputs
+// are the stepper's output table (libdem/stepper/stepper_outputs.hpp) with a value reference
+// each.
 #pragma once
 
 #include <cstdint>
@@ -23,7 +25,7 @@ inline constexpr std::uint32_t scenario = 10, boundary = 11, seed = 12, max_dT_p
                                relax_sigma_tolerance = 18, relax_eps_tolerance = 19;
 inline constexpr std::uint32_t sigma_xx = 20, sigma_yy = 21, sigma_zz = 22, eps_xx = 23, eps_yy = 24, eps_zz = 25,
                                broken_bonds = 26, bonds = 27, damage = 28, T_sample = 29, iterations = 30,
-                               crack_area_density = 31;
+                               crack_area_density = 31, softening_bonds = 32;
 }  // namespace vr
 
 struct Variable {

@@ -59,7 +59,8 @@ struct StepperSettings {
 // Throws std::invalid_argument naming the setting for a value out of range.
 void validate(const StepperSettings& s);
 
-// Outputs of the stepper after an advance (units in the names).
+// Outputs of the stepper after an advance (units in the names); their table, as the FMU and
+// Python name them: stepper/stepper_outputs.hpp.
 struct StepperOutputs {
   double master_time_s = 0;
   std::uint64_t iteration = 0;
@@ -69,6 +70,7 @@ struct StepperOutputs {
   std::uint64_t broken_bonds = 0;
   double crack_area_density_per_m = 0;  // S_c: the broken bonds' facet areas per volume [1/m]
   std::uint64_t bonds = 0;
+  std::uint64_t softening_bonds = 0;    // bonds in the softening law (failure.rule softening)
 };
 
 // One advance() as recorded: the input it was given and the outputs after it.
@@ -85,7 +87,7 @@ struct HistoryRecord {
 // T_K, sigma_Pa[3], eps[3], broken_bonds, bonds) as 8-byte little-endian words. The records
 // themselves go to whoever keeps them (Stepper::last_record(); the CLI's history.csv), and
 // the digest tells whether a kept history is the one this state went through. The crack surface
-// is not folded in: it follows from broken flags the state holds.
+// and the softening bonds are not folded in: they follow from the bond state the state holds.
 struct HistoryDigest {
   std::uint64_t records = 0;
   std::uint64_t checksum = kFnvOffset;

@@ -3,6 +3,7 @@
 #include "fmi/fmi_support.hpp"
 #include "master/fmu_archive.hpp"
 #include "support/cli.hpp"
+#include "thermodem/stepper/stepper_outputs.hpp"
 #include "thermodem/stepper/stepper_settings.hpp"
 
 #include <pugixml.hpp>
@@ -393,10 +394,22 @@ TEST_CASE("modelDescription.xml of both FMUs follows the FMI rules and comes fro
                         "max_dT_per_iteration", "relaxation", "relax_sigma_tolerance", "relax_eps_tolerance",
                         "relax_max_iterations", "threads", "sigma_xx",
                         "sigma_yy", "sigma_zz", "eps_xx", "eps_yy", "eps_zz", "broken_bonds", "bonds", "damage",
-                        "crack_area_density"}) {
+                        "crack_area_density", "softening_bonds"}) {
     bool found = false;
     for (const Var& v : v2) found = found || v.name == n;
     CHECK(found);
+  }
+  // The outputs are the stepper's output table (stepper/stepper_outputs.hpp), in its order, with
+  // its units and kinds.
+  std::vector<const Var*> outputs;
+  for (const Var& v : v2)
+    if (v.causality == "output") outputs.push_back(&v);
+  REQUIRE(outputs.size() == dem::stepper_output_specs().size());
+  for (std::size_t k = 0; k < outputs.size(); ++k) {
+    const dem::StepperOutputSpec& spec = dem::stepper_output_specs()[k];
+    CHECK(outputs[k]->name == spec.name);
+    CHECK(outputs[k]->unit == spec.unit);
+    CHECK(outputs[k]->type == std::string(dem::output_kind_name(spec.kind)));
   }
   const auto it = std::find_if(v2.begin(), v2.end(), [](const Var& v) { return v.name == "T"; });
   CHECK(it->unit == "K");
@@ -540,7 +553,7 @@ TEST_CASE("thermodem cosim drives the FMU from a CSV and serializes its state be
     const std::string header = csv.substr(0, csv.find('\n'));
     CHECK(header ==
           "time [s],T [K],sigma_xx [Pa],sigma_yy [Pa],sigma_zz [Pa],eps_xx [1],eps_yy [1],eps_zz [1],"
-          "broken_bonds [1],bonds [1],damage [1],crack_area_density [1/m],T_sample [K],iterations [1]");
+          "broken_bonds [1],bonds [1],damage [1],crack_area_density [1/m],T_sample [K],iterations [1],softening_bonds [1]");
     std::vector<std::string> rows;
     std::stringstream s(csv);
     std::string line;

@@ -13,7 +13,7 @@
 #include "cli/timeseries.hpp"
 #include "thermodem/checkpoints/sample_file.hpp"
 #include "thermodem/probes/probes.hpp"
-#include "thermodem/setup/scenario_setup.hpp"
+#include "thermodem/setup/stepper_factory.hpp"
 #include "thermodem/static/static_stages.hpp"
 #include "thermodem/stepper/stepper.hpp"
 #include "thermodem/virtual_tests/virtual_tests.hpp"
@@ -35,8 +35,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-using dem::engine_settings;
-using dem::materials_of;
 using dem::origin_of;
 using Clock = std::chrono::steady_clock;
 
@@ -608,18 +606,31 @@ nlohmann::json fabric_json(const dem::SampleFabric& f) {
           {"interior_fabric_deviatoric_norm", f.interior.deviatoric_norm}};
 }
 
-dem::SampleGeometry obtain_sample(const dem::Scenario& sc, dem::SampleStats& stats,
-                                  std::optional<dem::InclusionReport>* inclusions,
-                                  std::optional<dem::NotchReport>* notch) {
-  if (sc.sample.load) return dem::make_sample(sc, stats, inclusions, {}, notch);
-  Progress progress;
-  dem::SampleGeometry g = dem::make_sample(sc, stats, inclusions, [&](const std::string& phase, double fraction) {
+namespace {
+
+// The sample build's progress line ("pack: PHASE  N %") on `progress`.
+dem::BuildProgress pack_progress(Progress& progress) {
+  return [&progress](const std::string& phase, double fraction) {
     char status[64];
     std::snprintf(status, sizeof status, "%.0f %%", 100.0 * fraction);
     progress.note("pack: " + phase, status);
-  }, notch);
+  };
+}
+
+}  // namespace
+
+dem::SampleGeometry obtain_sample(const dem::Scenario& sc, dem::SampleStats& stats) {
+  Progress progress;
+  dem::SampleGeometry g = dem::make_sample(sc, stats, nullptr, pack_progress(progress));
   progress.finish();
   return g;
+}
+
+dem::ScenarioEngine obtain_engine(const dem::Scenario& sc, int threads) {
+  Progress progress;
+  dem::ScenarioEngine built = dem::engine_from_scenario(sc, threads, pack_progress(progress));
+  progress.finish();
+  return built;
 }
 
 json run_scenario(const dem::Scenario& sc, const RunOptions& opt) {
@@ -629,17 +640,12 @@ json run_scenario(const dem::Scenario& sc, const RunOptions& opt) {
   const RunFolderLock lock(opt.out_dir);
   claim_run_folder(opt.out_dir, opt.force, {}, opt.names);
   remove_dead_temporaries(opt.out_dir);
-  dem::SampleStats stats;
-  std::optional<dem::InclusionReport> inclusions;
-  std::optional<dem::NotchReport> notch;
-  const dem::SampleGeometry sample = obtain_sample(sc, stats, &inclusions, &notch);
-
+  dem::ScenarioEngine built = obtain_engine(sc, opt.threads);
+  const dem::SampleStats& stats = built.stats;
+  const std::optional<dem::InclusionReport>& inclusions = built.inclusions;
+  const std::optional<dem::NotchReport>& notch = built.notch;
   Start start;
-  try {
-    start.engine = std::make_unique<dem::Engine>(sample, materials_of(sc), engine_settings(sc, opt.threads));
-  } catch (const std::invalid_argument& e) {
-    throw dem::ScenarioError(origin_of(sc) + ": integrator: " + e.what());
-  }
+  start.engine = std::make_unique<dem::Engine>(std::move(built.engine));
   const dem::Engine& engine = *start.engine;
   if (!opt.quiet)
     std::printf("%s: %zu elements, %zu bonds, coordination %.3f, solid fraction %.4f, dt = %.4g s (critical %.4g s, %s)\n",

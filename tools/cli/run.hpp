@@ -9,6 +9,7 @@
 #include "thermodem/checkpoints/checkpoint.hpp"
 #include "thermodem/core/thread_team.hpp"
 #include "thermodem/scenario/scenario.hpp"
+#include "thermodem/setup/stepper_factory.hpp"
 
 #include <filesystem>
 #include <optional>
@@ -52,12 +53,12 @@ struct RunOptions {
   bool restore_outputs = true;
 };
 
-// Builds or loads the scenario's sample (with a progress line) and its statistics, then
-// places the scenario's inclusions (sample.inclusions) and cuts its notch (sample.notch) if
-// any; their reports go to `inclusions` and `notch` when given (left empty without them).
-dem::SampleGeometry obtain_sample(const dem::Scenario& scenario, dem::SampleStats& stats,
-                                  std::optional<dem::InclusionReport>* inclusions = nullptr,
-                                  std::optional<dem::NotchReport>* notch = nullptr);
+// Builds (with a progress line) or loads the scenario's sample and its statistics, with its
+// inclusions and notch (setup/scenario_setup.hpp): a sample without an engine (pack, bench).
+dem::SampleGeometry obtain_sample(const dem::Scenario& scenario, dem::SampleStats& stats);
+// The scenario's engine from the one factory (setup/stepper_factory.hpp), its sample built with
+// a progress line.
+dem::ScenarioEngine obtain_engine(const dem::Scenario& scenario, int threads);
 
 // The fabric keys of `thermodem pack --json` and `thermodem bench --json`: fabric_eigenvalues,
 // fabric_spread, fabric_deviatoric_norm and their interior_* twins, interior_elements,

@@ -1,8 +1,7 @@
 #include "python/module_support.hpp"
 
-#include "cli/run.hpp"
-#include "fmu/variables.hpp"
-#include "thermodem/scenario/scenario.hpp"
+#include "thermodem/core/thread_team.hpp"
+#include "thermodem/stepper/stepper_outputs.hpp"
 
 #include <pybind11/numpy.h>
 
@@ -73,14 +72,6 @@ py::dict break_record(const std::vector<dem::BreakEvent>& log) {
   return d;
 }
 
-dem::GuardSettings guards_of(const std::string& text, const std::string& name, const fs::path& directory) {
-  try {
-    return dem::parse_scenario(text, name, directory).guards;
-  } catch (const std::exception&) {
-    return dem::GuardSettings{};
-  }
-}
-
 bool is_hdf5_file(const fs::path& file) {
   static const char kSignature[8] = {'\x89', 'H', 'D', 'F', '\r', '\n', '\x1a', '\n'};
   std::ifstream in(file, std::ios::binary);
@@ -96,9 +87,9 @@ dem::Boundary boundary_of(const std::string& name) {
 }
 
 int threads_of(const std::optional<int>& threads) {
-  if (threads && (*threads < 0 || *threads > thermodem::kMaxThreads))
+  if (threads && (*threads < 0 || *threads > dem::kMaxThreads))
     throw std::invalid_argument("threads must be None, 0 (all the CPUs) or a count up to " +
-                                std::to_string(thermodem::kMaxThreads) + ", got " + std::to_string(*threads));
+                                std::to_string(dem::kMaxThreads) + ", got " + std::to_string(*threads));
   return threads.value_or(-1);
 }
 
@@ -176,15 +167,23 @@ void warn_of_summary(const nlohmann::json& summary) {
 
 py::dict output_variables() {
   py::dict d;
-  for (const auto& v : thermodem::fmu::variables()) {
-    if (v.causality != thermodem::fmu::Causality::output) continue;
+  for (const dem::StepperOutputSpec& spec : dem::stepper_output_specs()) {
     py::dict entry;
-    entry["unit"] = v.unit;
-    entry["type"] = v.type == thermodem::fmu::Type::integer ? "Integer" : "Real";
-    entry["value_reference"] = v.vr;
-    entry["description"] = v.description;
-    d[v.name] = entry;
+    entry["unit"] = spec.unit;
+    entry["type"] = dem::output_kind_name(spec.kind);
+    entry["description"] = spec.meaning;
+    d[spec.name] = entry;
   }
+  return d;
+}
+
+py::dict outputs_of(const dem::StepperOutputs& o) {
+  py::dict d;
+  for (const dem::StepperOutputSpec& spec : dem::stepper_output_specs())
+    if (spec.count)
+      d[spec.name] = py::int_(spec.count(o));
+    else
+      d[spec.name] = py::float_(spec.real(o));
   return d;
 }
 

@@ -1,7 +1,7 @@
 // What the Python module's bindings (thermodem_module.cpp) take their arguments through: JSON
 // to Python, the kind of a path, the boundary's and threads' checks, the stepper settings given
 // as keywords, read by the one settings table (libdem/stepper/stepper_settings.hpp), and the
-// table of the FMU's outputs.
+// stepper's outputs by their table (libdem/stepper/stepper_outputs.hpp).
 #pragma once
 
 #include "thermodem/failure/failure.hpp"
@@ -29,10 +29,6 @@ py::object to_python(const nlohmann::json& j);
 py::dict to_python(const dem::Vibration& v);
 // Stepper.breaks(): the break record as a dict of arrays (copies).
 py::dict break_record(const std::vector<dem::BreakEvent>& log);
-// The guards' thresholds of a scenario text (a checkpoint's): its `guards:`, or the defaults
-// when it does not read here (a material file it names is not on this machine; a checkpoint
-// holds the whole sample).
-dem::GuardSettings guards_of(const std::string& text, const std::string& name, const std::filesystem::path& directory);
 // True when `file` starts with the HDF5 signature (a checkpoint, for Stepper(path)).
 bool is_hdf5_file(const std::filesystem::path& file);
 // The boundary of a name; std::invalid_argument (InputError) naming the choices otherwise.
@@ -54,8 +50,11 @@ void add_physics_warning(py::module_& m);
 void physics_warning(const std::string& message);
 // Warns of every entry of summary.json's `warnings` (run()): "stage K (TYPE): MESSAGE".
 void warn_of_summary(const nlohmann::json& summary);
-// thermodem.output_variables(): the FMU's output variables (unit, type, value reference, description).
+// thermodem.output_variables(): the stepper's outputs (unit, type, description), as the FMU
+// declares them (libdem/stepper/stepper_outputs.hpp).
 py::dict output_variables();
+// Stepper.outputs(): every output of that table by name.
+py::dict outputs_of(const dem::StepperOutputs& o);
 // The Stepper constructor's docstring: its keywords, the numeric settings from the table.
 std::string stepper_settings_doc();
 

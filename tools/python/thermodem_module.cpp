@@ -1,19 +1,18 @@
 // The Python module `thermodem` (docs/python.md): a thin pybind11 layer over dem::Stepper and
-// the driver's run() and bounds. The engine is built as `thermodem run` and the FMU build it
-// (setup/), outputs() takes its names, units and values from the FMU's variable table
-// (fmi_wrapper/fmu/outputs.hpp), and the arrays are numpy views of the engine's own memory.
+// the driver's run() and bounds. The engine comes from the one factory (setup/stepper_factory.hpp)
+// as the driver's and the FMU's do, outputs() takes its names, units and values from the
+// stepper's output table (stepper/stepper_outputs.hpp), and the arrays are numpy views of the
+// engine's own memory.
 #include "python/module_support.hpp"
 
 #include "cli/bounds_table.hpp"
 #include "cli/checkpoint_files.hpp"
 #include "cli/run.hpp"
 #include "cli/snapshots.hpp"
-#include "fmu/outputs.hpp"
-#include "fmu/variables.hpp"
 #include "thermodem/checkpoints/checkpoint.hpp"
 #include "thermodem/checkpoints/sample_file.hpp"
 #include "thermodem/scenario/scenario.hpp"
-#include "thermodem/setup/scenario_setup.hpp"
+#include "thermodem/setup/stepper_factory.hpp"
 #include "thermodem/stepper/step_guard.hpp"
 #include "thermodem/stepper/stepper.hpp"
 
@@ -119,20 +118,10 @@ class Stepper {
     return !stepper_;
   }
 
-  // The FMU's outputs: every output variable of its table, by name.
+  // The stepper's outputs by name (libdem/stepper/stepper_outputs.hpp: the FMU's output variables).
   py::dict outputs() {
     Hold busy(mutex_);
-    const dem::StepperOutputs o = live().outputs();
-    py::dict d;
-    for (const auto& v : thermodem::fmu::variables()) {
-      const auto value = thermodem::fmu::output_value(v.vr, o);
-      if (!value) continue;
-      if (value->type == thermodem::fmu::Type::integer)
-        d[v.name] = py::int_(value->integer);
-      else
-        d[v.name] = py::float_(value->real);
-    }
-    return d;
+    return outputs_of(live().outputs());
   }
 
   // Read-only numpy views of the engine's arrays; each keeps the engine it views alive.
@@ -223,11 +212,11 @@ class Stepper {
   }
   std::string scenario_name() {
     Hold busy(mutex_);
-    return scenario_name_;
+    return scenario_.name;
   }
   std::string scenario_text() {
     Hold busy(mutex_);
-    return scenario_text_;
+    return scenario_.text;
   }
 
  private:
@@ -240,32 +229,13 @@ class Stepper {
 
   void open_scenario(const std::string& file, const Settings& s) {
     const dem::Scenario sc = thermodem::scenario_to_run(file, s.overrides);
-    dem::SampleStats stats;
-    const dem::SampleGeometry g = dem::make_sample(sc, stats);
-    std::optional<dem::Engine> engine;
-    try {
-      engine.emplace(g, dem::materials_of(sc), dem::engine_settings(sc, s.threads));
-    } catch (const std::invalid_argument& e) {
-      throw dem::ScenarioError(dem::origin_of(sc) + ": integrator: " + e.what());
-    }
     // The settings of the scenario's first schedule stage, as `thermodem run` steps it.
-    dem::ScheduleStage stage;
-    for (const dem::Stage& st : sc.stages)
-      if (const auto* schedule = std::get_if<dem::ScheduleStage>(&st)) {
-        stage = *schedule;
-        break;
-      }
-    dem::StepperSettings settings = stage.stepper;
+    dem::StepperSettings settings = dem::schedule_settings(sc);
     for (const auto& [spec, value] : s.values) dem::assign(settings, *spec, value);
     if (s.relaxation && !dem::relaxation_from_name(*s.relaxation, settings.relaxation))
       throw std::invalid_argument("relaxation must be " + dem::relaxation_choices() + ", got '" + *s.relaxation + "'");
     settings.boundary = boundary_of(s.boundary);
-    stepper_ = std::make_shared<dem::Stepper>(std::move(*engine), settings);
-    arm_guard(sc.guards);
-    scenario_text_ = sc.text;
-    scenario_name_ = sc.name;
-    std::error_code ec;
-    scenario_directory_ = sc.file.empty() ? fs::current_path(ec) : fs::absolute(sc.file, ec).parent_path();
+    take(dem::stepper_from_scenario(sc, settings, s.threads));
   }
 
   void open_checkpoint(const fs::path& path, const Settings& s) {
@@ -274,56 +244,42 @@ class Stepper {
                                   ": a checkpoint carries its own scenario and stepper settings; only threads= "
                                   "can be given with it");
     thermodem::FoundCheckpoint found = thermodem::find_checkpoint(path);
-    dem::Checkpoint& c = found.checkpoint;
-    scenario_text_ = c.scenario_text;
-    scenario_name_ = c.scenario_name;
-    scenario_directory_ = c.meta.scenario_directory.empty() ? found.file.parent_path()
-                                                            : fs::path(c.meta.scenario_directory);
-    stage_index_ = c.run.stage_index;
-    stepper_ = std::make_shared<dem::Stepper>(dem::Engine(std::move(c.engine), std::max(s.threads, 0)),
-                                              std::move(c.stepper));
-    arm_guard(guards_of_text());
+    take(dem::stepper_from_checkpoint(std::move(found.checkpoint), std::max(s.threads, 0), found.file.parent_path()));
   }
 
-  dem::GuardSettings guards_of_text() const { return guards_of(scenario_text_, scenario_name_, scenario_directory_); }
-  void arm_guard(const dem::GuardSettings& g) {
-    guard_.emplace(engine(), g, [](const dem::StepperSettingSpec& spec) { return std::string(spec.key); });
+  void take(dem::ScenarioStepper opened) {
+    stepper_ = std::make_shared<dem::Stepper>(std::move(opened.stepper));
+    scenario_ = std::move(opened.scenario);
+    stage_index_ = opened.stage_index;
+    guard_.emplace(engine(), opened.guards, [](const dem::StepperSettingSpec& spec) { return std::string(spec.key); });
   }
 
-  dem::Checkpoint checkpoint() const {
-    dem::Checkpoint c = dem::make_checkpoint(engine(), live().state(), scenario_text_, scenario_name_);
-    // Between stages (no stage state): `thermodem resume` starts the stage it was opened at
-    // (stage 0 for a scenario) afresh from this state.
-    c.run.stage_index = stage_index_;
-    c.meta.scenario_directory = scenario_directory_.string();
-    return c;
-  }
+  dem::Checkpoint checkpoint() const { return dem::checkpoint_of(live(), scenario_, stage_index_); }
 
   // Takes a checkpoint's state. Views handed out so far must not dangle: with the same element
   // and bond counts the state is copied into the engine's arrays where they are (a vector's copy
   // assignment keeps its storage when the size fits), so the views show the restored state;
   // otherwise the stepper is a new one and old views keep the old engine alive.
   void replace(dem::Checkpoint c) {
-    dem::Engine fresh(std::move(c.engine));
-    fresh.set_threads(engine().requested_threads());
-    scenario_text_ = std::move(c.scenario_text);
-    scenario_name_ = std::move(c.scenario_name);
-    if (!c.meta.scenario_directory.empty()) scenario_directory_ = c.meta.scenario_directory;
-    stage_index_ = c.run.stage_index;
-    if (fresh.elements().size() != engine().elements().size() || fresh.bonds().size() != engine().bonds().size()) {
-      stepper_ = std::make_shared<dem::Stepper>(std::move(fresh), std::move(c.stepper));
-      guard_->restart(engine(), guards_of_text());
+    dem::ScenarioStepper fresh = dem::stepper_from_checkpoint(std::move(c), 0, scenario_.directory);
+    fresh.stepper.engine().set_threads(engine().requested_threads());
+    scenario_ = std::move(fresh.scenario);
+    stage_index_ = fresh.stage_index;
+    const dem::Engine& e = fresh.stepper.engine();
+    if (e.elements().size() != engine().elements().size() || e.bonds().size() != engine().bonds().size()) {
+      stepper_ = std::make_shared<dem::Stepper>(std::move(fresh.stepper));
+      guard_->restart(engine(), fresh.guards);
       return;
     }
     dem::Engine kept = std::move(stepper_->engine());  // moves keep the storage
     try {
-      kept = fresh;
+      kept = fresh.stepper.engine();
     } catch (...) {
       stepper_->engine() = std::move(kept);  // as it was
       throw;
     }
-    *stepper_ = dem::Stepper(std::move(kept), std::move(c.stepper));
-    guard_->restart(engine(), guards_of_text());
+    *stepper_ = dem::Stepper(std::move(kept), fresh.stepper.state());
+    guard_->restart(engine(), fresh.guards);
   }
 
   template <class T>
@@ -336,8 +292,7 @@ class Stepper {
   }
 
   std::shared_ptr<dem::Stepper> stepper_;
-  std::string scenario_text_, scenario_name_;
-  fs::path scenario_directory_;
+  dem::ScenarioRecord scenario_;    // what its checkpoints carry besides the state
   std::uint64_t stage_index_ = 0;   // the stage of the checkpoint it was opened from (or restored)
   std::optional<dem::StepGuard> guard_;  // after every advance (quantities warned once per Stepper)
   std::mutex mutex_;                // one call on the engine at a time

@@ -1,0 +1,56 @@
+#include "thermodem/stepper/stepper_outputs.hpp"
+
+namespace dem {
+namespace {
+
+using O = StepperOutputs;
+constexpr auto R = OutputKind::real;
+constexpr auto C = OutputKind::count;
+
+double damage(const O& o) {
+  return o.bonds ? static_cast<double>(o.broken_bonds) / static_cast<double>(o.bonds) : 0.0;
+}
+
+}  // namespace
+
+const std::array<StepperOutputSpec, kStepperOutputCount>& stepper_output_specs() {
+  static const std::array<StepperOutputSpec, kStepperOutputCount> table = {{
+      {"sigma_xx", "Pa", R, false, "Macroscopic stress xx from the face forces",
+       [](const O& o) { return o.sigma_Pa[0]; }, nullptr},
+      {"sigma_yy", "Pa", R, false, "Macroscopic stress yy from the face forces",
+       [](const O& o) { return o.sigma_Pa[1]; }, nullptr},
+      {"sigma_zz", "Pa", R, false, "Macroscopic stress zz from the face forces",
+       [](const O& o) { return o.sigma_Pa[2]; }, nullptr},
+      {"eps_xx", "1", R, false, "Macroscopic strain xx from the box lengths, against the state at initialization",
+       [](const O& o) { return o.eps[0]; }, nullptr},
+      {"eps_yy", "1", R, false, "Macroscopic strain yy from the box lengths, against the state at initialization",
+       [](const O& o) { return o.eps[1]; }, nullptr},
+      {"eps_zz", "1", R, false, "Macroscopic strain zz from the box lengths, against the state at initialization",
+       [](const O& o) { return o.eps[2]; }, nullptr},
+      {"broken_bonds", "", C, true, "Number of broken bonds", nullptr,
+       [](const O& o) { return o.broken_bonds; }},
+      {"bonds", "", C, true, "Number of bonds", nullptr, [](const O& o) { return o.bonds; }},
+      {"damage", "1", R, false, "Damage: broken bonds / bonds", damage, nullptr},
+      {"crack_area_density", "1/m", R, false,
+       "Crack surface per volume S_c: the broken bonds' Voronoi facet areas over the sample's volume",
+       [](const O& o) { return o.crack_area_density_per_m; }, nullptr},
+      {"T_sample", "K", R, false, "Temperature of the sample at the end of the step",
+       [](const O& o) { return o.T_K; }, nullptr},
+      {"iterations", "", C, true, "DEM iterations run since the sample was built", nullptr,
+       [](const O& o) { return o.iteration; }},
+      {"softening_bonds", "", C, true,
+       "Bonds in the softening law (failure.rule softening: past onset, not yet broken; 0 under the other rules)",
+       nullptr, [](const O& o) { return o.softening_bonds; }},
+  }};
+  return table;
+}
+
+const StepperOutputSpec* find_stepper_output(const std::string& name) {
+  for (const StepperOutputSpec& s : stepper_output_specs())
+    if (name == s.name) return &s;
+  return nullptr;
+}
+
+const char* output_kind_name(OutputKind kind) { return kind == OutputKind::count ? "Integer" : "Real"; }
+
+}  // namespace dem
