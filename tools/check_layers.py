@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """The include graph of the sources, between the top-level folders and between the engine's
-subfolders (libdem/<folder>), checked against the layer order below: the one place that order
+subfolders (libdem/<folder>) and between the tools' (tools/<folder>), checked against the layer order below: the one place that order
 is written (ARCHITECTURE.md, "Layers", draws it; a ctest test, layers.include_graph, runs this).
 
 Usage: check_layers.py [SOURCE_DIR]   (default: the folder above tools/)
@@ -37,6 +37,10 @@ ENGINE_LAYERS = [
     ["static"],
     ["scenario"],
 ]
+# Inside tools/: the driver (the library that runs scenarios, sweeps and calibrations into run
+# folders), then its front ends, the commands and the Python module (neither includes the
+# other), and the micro-benchmarks, which include nothing of ours.
+TOOLS_LAYERS = [["driver", "microbench"], ["cli", "python"]]
 # The folders whose sources are read (tests/ and examples/ may include any layer).
 SCANNED = ["libdem", "checkpoints", "setup", "fmi_wrapper", "tools"]
 # Where "thermodem/<folder>/x.hpp" lives (the build tree's include/thermodem/ links, CMakeLists.txt).
@@ -132,13 +136,15 @@ def check(title, edges, layers, folders, prefix=""):
 
 def main(argv):
     source_dir = argv[1] if len(argv) > 1 else os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
-    top, engine = collections.Counter(), collections.Counter()
-    top_folders, engine_folders = set(), set()
+    top, engine, tools = collections.Counter(), collections.Counter(), collections.Counter()
+    top_folders, engine_folders, tools_folders = set(), set(), set()
     problems = []
     for frm, to, name in includes(source_dir):
         a = frm.split("/")
         if a[0] == "libdem" and len(a) > 2:
             engine_folders.add(a[1])
+        if a[0] == "tools" and len(a) > 2:
+            tools_folders.add(a[1])
         top_folders.add(a[0])
         if "/" not in name and name not in GENERATED:
             problems.append(f'{frm}: #include "{name}" does not name its folder (write "<folder>/{name}")')
@@ -153,8 +159,11 @@ def main(argv):
             top[(a[0], b[0])] += 1
         elif a[0] == "libdem" and len(a) > 2 and len(b) > 2 and a[1] != b[1]:
             engine[(a[1], b[1])] += 1
+        elif a[0] == "tools" and len(a) > 2 and len(b) > 2 and a[1] != b[1]:
+            tools[(a[1], b[1])] += 1
     problems += check("Top-level folders", top, TOP_LAYERS, top_folders)
     problems += check("Engine folders (libdem/)", engine, ENGINE_LAYERS, engine_folders, "libdem/")
+    problems += check("Tools folders (tools/)", tools, TOOLS_LAYERS, tools_folders, "tools/")
     if problems:
         print("\nViolations:")
         for p in problems:

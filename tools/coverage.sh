@@ -22,7 +22,7 @@ regex=()
 ctest --test-dir "$dir" -j "$(nproc)" "${regex[@]}" --output-on-failure || echo "coverage: some tests failed (figures below still count what ran)" >&2
 # The project's sources only: not the build's generated files, the tests or the fuzz targets.
 filters=(--filter 'libdem/' --filter 'checkpoints/' --filter 'fmi_wrapper/' --filter 'tools/')
-files=${COVERAGE_FILES:-fmi_wrapper/fmu/fmi2_api.cpp fmi_wrapper/fmu/fmi3_api.cpp tools/cli/calibration.cpp tools/cli/calibrate_command.cpp}
+files=${COVERAGE_FILES:-fmi_wrapper/fmu/fmi2_api.cpp fmi_wrapper/fmu/fmi3_api.cpp tools/driver/calibration.cpp tools/cli/calibrate_command.cpp}
 gcovr -r . --object-directory "$dir" "${filters[@]}" --exclude-unreachable-branches --exclude-throw-branches \
   --print-summary -o "$dir/coverage.txt" | tail -n 3
 echo "coverage by file ($dir/coverage.txt has every file):"

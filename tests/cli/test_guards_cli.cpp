@@ -1,4 +1,4 @@
-// The physics guards in `thermodem run` / `resume` (tools/cli/run.cpp, libdem/probes/guards.hpp):
+// The physics guards in `thermodem run` / `resume` (tools/driver/run.cpp, libdem/probes/guards.hpp):
 // a fatal fault stops the run with exit 1, a message naming the stage, iteration, element and
 // quantity, and no checkpoint of the bad state; a doubtful result is a warning line and an
 // object in summary.json's "warnings".

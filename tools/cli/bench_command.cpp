@@ -2,7 +2,7 @@
 #include "cli/commands.hpp"
 
 #include "cli/bench_support.hpp"
-#include "cli/run.hpp"
+#include "driver/run.hpp"
 #include "thermodem/analysis/fabric.hpp"
 #include "thermodem/analysis/voronoi_cells.hpp"
 #include "thermodem/bonds/bond_loop.hpp"

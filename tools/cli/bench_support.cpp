@@ -1,6 +1,6 @@
 #include "cli/bench_support.hpp"
 
-#include "cli/run.hpp"
+#include "driver/run.hpp"
 #include "thermodem/checkpoints/sample_file.hpp"
 #include "thermodem/core/fnv1a.hpp"
 

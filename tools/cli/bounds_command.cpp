@@ -1,7 +1,7 @@
 // `thermodem bounds`: Hashin–Shtrikman bounds (E, K, G, CTE) and Selsing's interface pressure
 // for a two-phase material; defaults to Table 1 (glass matrix, alumina inclusions).
-#include "cli/bounds_table.hpp"
 #include "cli/commands.hpp"
+#include "driver/bounds_table.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -4,9 +4,10 @@
 // The branch's scenario is the checkpoint's with its stages replaced by that one schedule, so
 // the branch's own checkpoints resume and replay like a run's; the stepper history goes on
 // from the checkpoint's (a thermal-cycle history is a checkpoint chain).
-#include "cli/checkpoint_files.hpp"
 #include "cli/commands.hpp"
-#include "cli/run.hpp"
+#include "cli/run_options.hpp"
+#include "driver/checkpoint_files.hpp"
+#include "driver/run.hpp"
 
 #include <algorithm>
 

@@ -1,9 +1,10 @@
 // `thermodem calibrate`: micro parameters for macro targets, the Figure 11 table, and a
 // material file with its calibration record.
-#include "cli/atomic_file.hpp"
-#include "cli/calibration.hpp"
 #include "cli/commands.hpp"
-#include "cli/run.hpp"
+#include "cli/run_options.hpp"
+#include "driver/atomic_file.hpp"
+#include "driver/calibration.hpp"
+#include "driver/run.hpp"
 #include "thermodem/scenario/scenario.hpp"
 
 #include <chrono>

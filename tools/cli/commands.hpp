@@ -1,14 +1,11 @@
 // The thermodem subcommands; each returns the process exit code.
 #pragma once
 
+#include "driver/exit_codes.hpp"
+
 #include <CLI/CLI.hpp>
 
 namespace thermodem {
-
-// Exit codes (DESIGN §6).
-inline constexpr int kExitOk = 0;
-inline constexpr int kExitFailed = 1;
-inline constexpr int kExitBadInput = 2;
 
 void add_run_command(CLI::App& app, int& exit_code);
 void add_pack_command(CLI::App& app, int& exit_code);

@@ -1,8 +1,8 @@
 // `thermodem export CHECKPOINT|RUN_DIR --out FILE.vtu`: a checkpoint (given, or the newest
 // complete one of a run folder) as a ParaView snapshot, in the form of a run's snapshots.
-#include "cli/checkpoint_files.hpp"
 #include "cli/commands.hpp"
-#include "cli/snapshots.hpp"
+#include "driver/checkpoint_files.hpp"
+#include "driver/snapshots.hpp"
 
 #include <cstdio>
 #include <stdexcept>

@@ -4,9 +4,9 @@
 // and what inspect reads. Numbers are printed as a person reads them: 6 significant digits
 // and their unit.
 #include "cli/commands.hpp"
-#include "cli/run.hpp"
-#include "cli/sweep_tables.hpp"
-#include "cli/vtk_files.hpp"
+#include "driver/run.hpp"
+#include "driver/sweep_tables.hpp"
+#include "driver/vtk_files.hpp"
 #include "fmu/snapshot.hpp"
 #include "thermodem/checkpoints/checkpoint.hpp"
 #include "thermodem/checkpoints/file_kind.hpp"

@@ -13,7 +13,7 @@ int main(int argc, char** argv) {
   // Line-buffered stdout: redirected to a file (a batch log), each line is there when printed,
   // so that the log of a killed run holds what it printed.
   std::setvbuf(stdout, nullptr, _IOLBF, BUFSIZ);
-  // A run started by `thermodem sweep` (tools/cli/sweep_runs.cpp) dies with the sweep.
+  // A run started by `thermodem sweep` (tools/driver/sweep_runs.cpp) dies with the sweep.
   if (const char* parent = std::getenv("THERMODEM_PARENT_PID")) {
     ::prctl(PR_SET_PDEATHSIG, SIGKILL);
     if (::getppid() != static_cast<pid_t>(std::atol(parent))) return thermodem::kExitFailed;  // already gone

@@ -1,6 +1,6 @@
 // `thermodem pack`: build a sample and write it to a reusable sample file.
 #include "cli/commands.hpp"
-#include "cli/run.hpp"
+#include "driver/run.hpp"
 #include "thermodem/analysis/fabric.hpp"
 #include "thermodem/checkpoints/sample_file.hpp"
 

@@ -4,10 +4,11 @@
 // with the run's, and the final state with DIR/checkpoints/final.h5; the recorded files must
 // also be the ones the checkpoints describe (their lengths and checksums). Exit 0 only if all
 // match; 1 naming the first differing record and field; 2 for missing or unreadable files.
-#include "cli/checkpoint_files.hpp"
 #include "cli/commands.hpp"
-#include "cli/run.hpp"
-#include "cli/run_folder.hpp"
+#include "cli/run_options.hpp"
+#include "driver/checkpoint_files.hpp"
+#include "driver/run.hpp"
+#include "driver/run_folder.hpp"
 #include "thermodem/checkpoints/checkpoint.hpp"
 #include "thermodem/core/fnv1a.hpp"
 

@@ -2,9 +2,10 @@
 // checkpoint (given, or the newest complete one of a run folder's run) from where it was in
 // its stage, then runs the scenario's later stages; the outputs continue the run folder's (in
 // place when DIR is that folder).
-#include "cli/checkpoint_files.hpp"
 #include "cli/commands.hpp"
-#include "cli/run.hpp"
+#include "cli/run_options.hpp"
+#include "driver/checkpoint_files.hpp"
+#include "driver/run.hpp"
 
 #include <cstdio>
 

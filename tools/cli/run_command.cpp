@@ -1,8 +1,6 @@
 // `thermodem run [SCENARIO] [--out DIR] [--threads N]`.
 #include "cli/commands.hpp"
-#include "cli/run.hpp"
-#include "default_scenario.hpp"
-#include "thermodem/scenario/overrides.hpp"
+#include "cli/run_options.hpp"
 
 namespace thermodem {
 
@@ -61,16 +59,6 @@ void add_continue_options(CLI::App& cmd, ContinueArgs& a) {
   cmd.add_flag("--force", a.force, "clear another run's files from the --out folder first");
   add_checkpoint_options(cmd, a.checkpoints);
   add_output_options(cmd, a.output);
-}
-
-dem::Scenario scenario_to_run(const std::string& file, const std::vector<std::string>& sets) {
-  return file.empty() ? dem::parse_scenario(dem::apply_overrides(kDefaultScenario, sets, kDefaultScenarioName),
-                                            kDefaultScenarioName, ".", sets)
-                      : dem::read_scenario(file, sets);
-}
-
-std::filesystem::path default_out_dir(const dem::Scenario& scenario) {
-  return std::filesystem::path("out") / scenario.name;
 }
 
 void add_run_command(CLI::App& app, int& exit_code) {

@@ -2,12 +2,12 @@
 // its folder prepared (the finished runs kept), its runs N at a time as child processes
 // (sweep_runs.hpp, sweep_schedule.hpp), the same under `mpirun -np N` (sweep_comm.hpp), its
 // tables (sweep_tables.hpp) and its closing report.
-#include "cli/atomic_file.hpp"
 #include "cli/commands.hpp"
-#include "cli/run.hpp"
-#include "cli/run_folder.hpp"
-#include "cli/sweep_comm.hpp"
-#include "cli/sweep_schedule.hpp"
+#include "driver/atomic_file.hpp"
+#include "driver/run.hpp"
+#include "driver/run_folder.hpp"
+#include "driver/sweep_comm.hpp"
+#include "driver/sweep_schedule.hpp"
 #include "thermodem/checkpoints/atomic_write.hpp"
 #include "thermodem/scenario/input_files.hpp"
 #include "thermodem/scenario/sweep.hpp"

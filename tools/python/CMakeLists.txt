@@ -18,7 +18,7 @@ set_target_properties(thermodem_python PROPERTIES
   OUTPUT_NAME thermodem
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
-target_link_libraries(thermodem_python PRIVATE thermodem_cli dem_setup)
+target_link_libraries(thermodem_python PRIVATE thermodem_driver)
 
 # Installed where that Python looks: Debian's dist-packages under /usr/local or /usr, else
 # lib/pythonX.Y/site-packages under the prefix (put it on PYTHONPATH).

@@ -5,10 +5,10 @@
 // engine's own memory.
 #include "python/module_support.hpp"
 
-#include "cli/bounds_table.hpp"
-#include "cli/checkpoint_files.hpp"
-#include "cli/run.hpp"
-#include "cli/snapshots.hpp"
+#include "driver/bounds_table.hpp"
+#include "driver/checkpoint_files.hpp"
+#include "driver/run.hpp"
+#include "driver/snapshots.hpp"
 #include "thermodem/checkpoints/checkpoint.hpp"
 #include "thermodem/checkpoints/sample_file.hpp"
 #include "thermodem/scenario/scenario.hpp"

@@ -1,6 +1,6 @@
-#include "cli/run_folder.hpp"
+#include "driver/run_folder.hpp"
 
-#include "cli/atomic_file.hpp"
+#include "driver/atomic_file.hpp"
 
 #include <fcntl.h>
 #include <sys/file.h>

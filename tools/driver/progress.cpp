@@ -1,6 +1,6 @@
-#include "cli/progress.hpp"
+#include "driver/progress.hpp"
 
-#include "cli/sweep_progress.hpp"  // duration_text
+#include "driver/sweep_progress.hpp"  // duration_text
 
 #include <cmath>
 #include <cstdio>

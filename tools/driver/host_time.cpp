@@ -1,4 +1,4 @@
-#include "cli/host_time.hpp"
+#include "driver/host_time.hpp"
 
 #include <ctime>
 #include <unistd.h>

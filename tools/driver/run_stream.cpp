@@ -1,4 +1,4 @@
-#include "cli/run_stream.hpp"
+#include "driver/run_stream.hpp"
 
 #include "thermodem/checkpoints/atomic_write.hpp"
 

@@ -1,4 +1,4 @@
-#include "cli/run_guards.hpp"
+#include "driver/run_guards.hpp"
 
 #include <algorithm>
 #include <cmath>

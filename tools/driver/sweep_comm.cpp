@@ -1,4 +1,4 @@
-#include "cli/sweep_comm.hpp"
+#include "driver/sweep_comm.hpp"
 
 #include <algorithm>
 #include <cstdlib>

@@ -10,7 +10,7 @@
 // it (THERMODEM_PARENT_PID, main.cpp), so a killed sweep leaves no run behind.
 #pragma once
 
-#include "cli/host_time.hpp"
+#include "driver/host_time.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -4,8 +4,8 @@
 // alpha_M, E_M and nu_M are relative to the start of the current stage.
 #pragma once
 
-#include "cli/run_stream.hpp"
-#include "cli/snapshots.hpp"
+#include "driver/run_stream.hpp"
+#include "driver/snapshots.hpp"
 #include "thermodem/engine/engine.hpp"
 #include "thermodem/probes/probes.hpp"
 

@@ -1,6 +1,6 @@
-#include "cli/run_report.hpp"
+#include "driver/run_report.hpp"
 
-#include "cli/atomic_file.hpp"
+#include "driver/atomic_file.hpp"
 
 #include <algorithm>
 #include <cstdio>

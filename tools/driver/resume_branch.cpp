@@ -1,9 +1,9 @@
 // `thermodem resume` and `branch`: a run continued from a checkpoint, in its folder or
 // another, or a new run starting from one (run_start.hpp).
-#include "cli/checkpoint_files.hpp"
-#include "cli/run.hpp"
-#include "cli/run_folder.hpp"
-#include "cli/run_start.hpp"
+#include "driver/checkpoint_files.hpp"
+#include "driver/run.hpp"
+#include "driver/run_folder.hpp"
+#include "driver/run_start.hpp"
 #include "thermodem/checkpoints/checkpoint.hpp"
 
 #include <algorithm>

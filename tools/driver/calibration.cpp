@@ -1,4 +1,4 @@
-#include "cli/calibration.hpp"
+#include "driver/calibration.hpp"
 
 #include "thermodem/builder/sample_builder.hpp"
 #include "thermodem/engine/engine.hpp"

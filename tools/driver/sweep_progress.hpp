@@ -3,7 +3,7 @@
 // terminal a plain line after each run and every five minutes.
 #pragma once
 
-#include "cli/sweep_runs.hpp"
+#include "driver/sweep_runs.hpp"
 
 #include <chrono>
 #include <string>

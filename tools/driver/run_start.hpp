@@ -2,7 +2,7 @@
 // resumed one and a branch (resume_branch.cpp) differ only in their Start.
 #pragma once
 
-#include "cli/run.hpp"
+#include "driver/run.hpp"
 #include "thermodem/engine/engine.hpp"
 #include "thermodem/virtual_tests/stage_state.hpp"
 

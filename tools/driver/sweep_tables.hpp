@@ -13,7 +13,7 @@
 // none is a count or a ratio [1].
 #pragma once
 
-#include "cli/sweep_runs.hpp"
+#include "driver/sweep_runs.hpp"
 #include "thermodem/scenario/sweep.hpp"
 
 #include <nlohmann/json.hpp>

@@ -1,4 +1,4 @@
-#include "cli/sweep_progress.hpp"
+#include "driver/sweep_progress.hpp"
 
 #include <algorithm>
 #include <cstdio>

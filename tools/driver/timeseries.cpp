@@ -1,4 +1,4 @@
-#include "cli/timeseries.hpp"
+#include "driver/timeseries.hpp"
 
 #include "thermodem/virtual_tests/virtual_tests.hpp"
 

@@ -2,7 +2,7 @@
 // thresholds: the scenario's `guards:`).
 #pragma once
 
-#include "cli/progress.hpp"
+#include "driver/progress.hpp"
 #include "thermodem/probes/guards.hpp"
 #include "thermodem/scenario/scenario.hpp"
 #include "thermodem/stepper/step_guard.hpp"

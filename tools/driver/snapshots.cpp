@@ -1,7 +1,7 @@
-#include "cli/snapshots.hpp"
+#include "driver/snapshots.hpp"
 
-#include "cli/atomic_file.hpp"
-#include "cli/vtk_files.hpp"
+#include "driver/atomic_file.hpp"
+#include "driver/vtk_files.hpp"
 
 #include "thermodem/bonds/bond_loop.hpp"
 

@@ -1,4 +1,4 @@
-#include "cli/bounds_table.hpp"
+#include "driver/bounds_table.hpp"
 
 #include <cmath>
 #include <stdexcept>

@@ -1,6 +1,6 @@
-#include "cli/sweep_runs.hpp"
+#include "driver/sweep_runs.hpp"
 
-#include "cli/atomic_file.hpp"
+#include "driver/atomic_file.hpp"
 #include "thermodem/checkpoints/checkpoint_fields.hpp"
 
 #include <algorithm>

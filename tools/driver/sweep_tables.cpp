@@ -1,6 +1,6 @@
-#include "cli/sweep_tables.hpp"
+#include "driver/sweep_tables.hpp"
 
-#include "cli/atomic_file.hpp"
+#include "driver/atomic_file.hpp"
 #include "thermodem/checkpoints/table_file.hpp"
 
 #include <charconv>

@@ -1,4 +1,4 @@
-#include "cli/vtk_files.hpp"
+#include "driver/vtk_files.hpp"
 
 #include <cstdlib>
 #include <cstring>

@@ -1,4 +1,4 @@
-#include "cli/atomic_file.hpp"
+#include "driver/atomic_file.hpp"
 
 #include "thermodem/checkpoints/atomic_write.hpp"
 

@@ -1,7 +1,7 @@
-#include "cli/sweep_schedule.hpp"
+#include "driver/sweep_schedule.hpp"
 
-#include "cli/commands.hpp"
-#include "cli/sweep_tables.hpp"
+#include "driver/exit_codes.hpp"
+#include "driver/sweep_tables.hpp"
 
 #include <chrono>
 #include <cstdlib>

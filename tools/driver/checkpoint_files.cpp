@@ -1,6 +1,6 @@
-#include "cli/checkpoint_files.hpp"
+#include "driver/checkpoint_files.hpp"
 
-#include "cli/run_folder.hpp"
+#include "driver/run_folder.hpp"
 
 #include <cstdio>
 #include <optional>

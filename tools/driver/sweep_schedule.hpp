@@ -4,9 +4,9 @@
 // the other ranks.
 #pragma once
 
-#include "cli/sweep_comm.hpp"
-#include "cli/sweep_progress.hpp"
-#include "cli/sweep_runs.hpp"
+#include "driver/sweep_comm.hpp"
+#include "driver/sweep_progress.hpp"
+#include "driver/sweep_runs.hpp"
 #include "thermodem/scenario/sweep.hpp"
 
 #include <nlohmann/json.hpp>

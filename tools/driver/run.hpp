@@ -1,10 +1,11 @@
-// `thermodem run`, `resume` and `branch`: a scenario's sample, its stages as resumable runners,
+// The driver (tools/driver/, the library under the `thermodem` commands and the Python module's
+// run()): `thermodem run`, `resume` and `branch`: a scenario's sample, its stages as resumable runners,
 // checkpoints in every stage kind, and the run folder's outputs (summary.json, timings.json,
 // timeseries.csv/.h5, history.csv/.h5, breaks.csv, snapshots).
 #pragma once
 
-#include "cli/progress.hpp"
-#include "cli/run_folder.hpp"
+#include "driver/progress.hpp"
+#include "driver/run_folder.hpp"
 #include "thermodem/analysis/fabric.hpp"
 #include "thermodem/checkpoints/checkpoint.hpp"
 #include "thermodem/core/thread_team.hpp"
@@ -16,7 +17,6 @@
 #include <vector>
 
 #include <nlohmann/json.hpp>
-#include <CLI/CLI.hpp>
 
 namespace thermodem {
 
@@ -74,36 +74,7 @@ std::filesystem::path default_out_dir(const dem::Scenario& scenario);
 // Runs every stage into out_dir; returns the summary.
 nlohmann::json run_scenario(const dem::Scenario& scenario, const RunOptions& options);
 
-// --threads N on `cmd`: the engine's threads, 0 = all the CPUs (OMP_NUM_THREADS, else the
-// machine's), at most 4096 as in a scenario; `when_absent` says what not giving it means.
-// Any other value (a negative one included) is exit 2 naming the option.
 using dem::kMaxThreads;  // --threads, a scenario's `threads` and Python's threads=
-CLI::Option* add_threads_option(CLI::App& cmd, int& threads, const std::string& when_absent);
-
-// --checkpoint-every, --checkpoint-seconds, --keep, --checkpoint-at on `cmd`.
-void add_checkpoint_options(CLI::App& cmd, CheckpointOptions& ck);
-
-// What `resume` and `branch` share: the checkpoint (a file, or a run folder: its newest
-// complete checkpoint), --out, --threads, --force and the checkpoint options.
-// --quiet and --progress-every of run, resume and branch.
-struct OutputArgs {
-  bool quiet = false;
-  double progress_every_s = 10;
-  void apply(RunOptions& opt) const;
-};
-void add_output_options(CLI::App& cmd, OutputArgs& a);
-
-struct ContinueArgs {
-  std::string checkpoint;
-  std::string out;
-  int threads = -1;  // -1: the checkpoint's setting
-  bool force = false;
-  CheckpointOptions checkpoints;
-  OutputArgs output;
-  RunOptions run_options() const;
-};
-// Declares them on `cmd`, the checkpoint as its first positional argument.
-void add_continue_options(CLI::App& cmd, ContinueArgs& a);
 
 // Continues a run from its checkpoint `file` (read as `checkpoint`): the stage it was written
 // in from where it was, then the later stages; the outputs continue those of the checkpoint's
