@@ -100,39 +100,98 @@ double tensile_E_M(dem::Engine engine) {
   std::exit(1);
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  if (argc < 2) {
-    std::fprintf(stderr,
-                 "usage: thermodem_cosim_study FMU [--step-K K] [--relaxation none|hold|every_step] [--sigma-tol PA] "
-                 "[--eps-tol E] [--relax-max N] [--relaxed-every K] [--threads T] [--direct] [--trace]\n");
-    return 2;
-  }
+struct Options {
   double step_K = 1, relaxed_every_K = 50;
   std::string relaxation;
   double sigma_tol = 0, eps_tol = 0;
   int relax_max = -1, threads = 1;
   bool direct = false, trace = false, dwell = false;
+};
+
+Options parse_options(int argc, char** argv) {
+  Options o;
   for (int k = 2; k < argc; ++k) {
     const std::string a = argv[k];
     auto value = [&]() -> std::string {
       if (k + 1 >= argc) die(a + " needs a value");
       return argv[++k];
     };
-    if (a == "--step-K") step_K = std::atof(value().c_str());
-    else if (a == "--relaxation") relaxation = value();
-    else if (a == "--sigma-tol") sigma_tol = std::atof(value().c_str());
-    else if (a == "--eps-tol") eps_tol = std::atof(value().c_str());
-    else if (a == "--relax-max") relax_max = std::atoi(value().c_str());
-    else if (a == "--relaxed-every") relaxed_every_K = std::atof(value().c_str());
-    else if (a == "--threads") threads = std::atoi(value().c_str());
-    else if (a == "--direct") direct = true;
-    else if (a == "--trace") trace = true;
-    else if (a == "--dwell") dwell = true;
+    if (a == "--step-K") o.step_K = std::atof(value().c_str());
+    else if (a == "--o.relaxation") o.relaxation = value();
+    else if (a == "--sigma-tol") o.sigma_tol = std::atof(value().c_str());
+    else if (a == "--eps-tol") o.eps_tol = std::atof(value().c_str());
+    else if (a == "--relax-max") o.relax_max = std::atoi(value().c_str());
+    else if (a == "--relaxed-every") o.relaxed_every_K = std::atof(value().c_str());
+    else if (a == "--o.threads") o.threads = std::atoi(value().c_str());
+    else if (a == "--o.direct") o.direct = true;
+    else if (a == "--o.trace") o.trace = true;
+    else if (a == "--o.dwell") o.dwell = true;
     else die("unknown option " + a);
   }
-  if (!(step_K > 0) || !(relaxed_every_K > 0)) die("--step-K and --relaxed-every must be > 0");
+  if (!(o.step_K > 0) || !(o.relaxed_every_K > 0)) die("--step-K and --relaxed-every must be > 0");
+  return o;
+}
+
+// The direct run of the FMU's scenario (from `folder`, the unzipped FMU): the dilatometry ramp
+// at the FMU's max_dT_per_iteration `dT`, probed at the same temperatures, against the relaxed
+// outputs, and its final outputs against the FMU's.
+void direct_run(const std::filesystem::path& folder, const Options& o, double dT, const dem::StepperOutputs& fmu_out) {
+  const int threads = o.threads;
+  const double relaxed_every_K = o.relaxed_every_K;
+  // The direct run of the same scenario: the dilatometry ramp, probed at the same temperatures.
+  dem::Engine e =
+      dem::engine_from_scenario(dem::read_scenario(folder / "resources" / "scenario.yaml"), threads).engine;
+  dem::StepperSettings settings;
+  settings.max_dT_per_iteration_K = dT;
+  const dem::Stepper reference(dem::Engine(e.state()), settings);  // the strain reference lengths
+  dem::DilatometryStage st;
+  st.delta_T_K = kT1 - kT0;
+  st.dT_per_iteration_K = dT;
+  Distance dd;
+  double probe = kT0 - relaxed_every_K;
+  std::vector<dem::EngineState> probes;
+  const auto a = Clock::now();
+  const double c = cpu_seconds();
+  dem::run_dilatometry(e, st, [&](const char*) {
+    if (e.temperature() <= probe + 1e-9) {
+      probes.push_back(e.state());
+      probe -= relaxed_every_K;
+    }
+  });
+  const double direct_wall = seconds_since(a), direct_cpu = cpu_seconds() - c;
+  probes.push_back(e.state());  // and the end, as the FMU's
+  for (const dem::EngineState& p : probes) {
+    dem::StepperState s = reference.state();
+    s.input_T_K = p.temperature_K;
+    dem::Stepper here(dem::Engine(p), s);
+    dd.add(here.outputs(), fully_relaxed(p, s, false));
+  }
+  dem::StepperState s = reference.state();
+  s.input_T_K = e.temperature();
+  const dem::StepperOutputs direct_out = dem::Stepper(dem::Engine(e.state()), s).outputs();
+  const bool same = direct_out.iteration == fmu_out.iteration && direct_out.T_K == fmu_out.T_K &&
+                    std::memcmp(direct_out.sigma_Pa, fmu_out.sigma_Pa, sizeof fmu_out.sigma_Pa) == 0 &&
+                    std::memcmp(direct_out.eps, fmu_out.eps, sizeof fmu_out.eps) == 0 &&
+                    direct_out.broken_bonds == fmu_out.broken_bonds;
+  const auto iterations = static_cast<unsigned long long>(e.iteration());
+  const std::size_t direct_broken = e.broken_bonds();
+  const double direct_E_M = tensile_E_M(std::move(e));
+  std::printf("direct ramp:          %llu iterations, %.2f s (CPU %.2f s), %zu broken bonds, E_M %.2f GPa; from the relaxed "
+              "outputs: sigma %.3e Pa, eps %.3e (%.2e of it), %ld more broken; the FMU's final outputs %s\n",
+              iterations, direct_wall, direct_cpu, direct_broken, direct_E_M / 1e9, dd.sigma_Pa, dd.eps, dd.eps_relative,
+              dd.broken, same ? "are the same bits" : "differ");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fprintf(stderr,
+                 "usage: thermodem_cosim_study FMU [--step-K K] [--o.relaxation none|hold|every_step] [--sigma-tol PA] "
+                 "[--eps-tol E] [--relax-max N] [--relaxed-every K] [--o.threads T] [--direct] [--o.trace]\n");
+    return 2;
+  }
+  const Options o = parse_options(argc, argv);
   try {
     auto fmu = fmi_master::Fmu::open(argv[1]);
     auto in = fmu->instantiate("study");
@@ -140,11 +199,11 @@ int main(int argc, char** argv) {
     auto ok = [&](int s, const char* what) {
       if (s >= fmi_master::kError) die(std::string(what) + " failed: " + in->last_error());
     };
-    ok(in->set_integer(vr("threads"), threads), "threads");
-    if (!relaxation.empty()) ok(in->set_string(vr("relaxation"), relaxation), "relaxation");
-    if (sigma_tol > 0) ok(in->set_real(vr("relax_sigma_tolerance"), sigma_tol), "relax_sigma_tolerance");
-    if (eps_tol > 0) ok(in->set_real(vr("relax_eps_tolerance"), eps_tol), "relax_eps_tolerance");
-    if (relax_max >= 0) ok(in->set_integer(vr("relax_max_iterations"), relax_max), "relax_max_iterations");
+    ok(in->set_integer(vr("threads"), o.threads), "threads");
+    if (!o.relaxation.empty()) ok(in->set_string(vr("relaxation"), o.relaxation), "relaxation");
+    if (o.sigma_tol > 0) ok(in->set_real(vr("relax_sigma_tolerance"), o.sigma_tol), "relax_sigma_tolerance");
+    if (o.eps_tol > 0) ok(in->set_real(vr("relax_eps_tolerance"), o.eps_tol), "relax_eps_tolerance");
+    if (o.relax_max >= 0) ok(in->set_integer(vr("relax_max_iterations"), o.relax_max), "relax_max_iterations");
     const double t_end = kT0 - kT1;  // 1 K per second
     ok(in->enter_initialization(0, t_end), "enter initialization");
     ok(in->exit_initialization(), "exit initialization");
@@ -162,12 +221,12 @@ int main(int argc, char** argv) {
     };
 
     Distance d;
-    double wall = 0, cpu = 0, next_probe = kT0 - relaxed_every_K;
+    double wall = 0, cpu = 0, next_probe = kT0 - o.relaxed_every_K;
     bool traced = false;
     std::int32_t it0 = 0;
     ok(in->get_integer(vr("iterations"), it0), "iterations");
     for (double t = 0; t < t_end;) {
-      const double next = dem::next_master_time(t, step_K, t_end);
+      const double next = dem::next_master_time(t, o.step_K, t_end);
       ok(in->set_real(vr("T"), kT0 + (kT1 - kT0) * (next / t_end)), "T");
       const auto a = Clock::now();
       const double c = cpu_seconds();
@@ -178,12 +237,12 @@ int main(int argc, char** argv) {
       const double T = kT0 - t;
       if (T <= next_probe + 1e-9 || t == t_end) {
         const thermodem::fmu::Snapshot s = snapshot();
-        const bool do_trace = trace && !traced && T <= 573.15 + 1e-9;
+        const bool do_trace = o.trace && !traced && T <= 573.15 + 1e-9;
         traced = traced || do_trace;
         const dem::StepperOutputs relaxed = fully_relaxed(s.checkpoint->engine, s.checkpoint->stepper, do_trace);
         dem::Stepper here(dem::Engine(s.checkpoint->engine), s.checkpoint->stepper);
         d.add(here.outputs(), relaxed);
-        next_probe -= relaxed_every_K;
+        next_probe -= o.relaxed_every_K;
       }
     }
     std::int32_t it1 = 0, broken = 0;
@@ -191,14 +250,14 @@ int main(int argc, char** argv) {
     ok(in->get_integer(vr("broken_bonds"), broken), "broken_bonds");
     const thermodem::fmu::Snapshot last = snapshot();
     const dem::StepperOutputs fmu_out = dem::Stepper(dem::Engine(last.checkpoint->engine), last.checkpoint->stepper).outputs();
-    const double E_M = tensile_E_M(dem::Engine(last.checkpoint->engine, threads));
+    const double E_M = tensile_E_M(dem::Engine(last.checkpoint->engine, o.threads));
     std::printf("FMU  %-10s steps of %g K: %d iterations (%.3f x the ramp's %.0f), doStep %.2f s (CPU %.2f s), %d broken bonds, "
                 "E_M %.2f GPa; from the relaxed outputs: sigma %.3e Pa, eps %.3e (%.2e of it), %ld more broken\n",
-                mode.c_str(), step_K, it1 - it0, (it1 - it0) / std::ceil((kT0 - kT1) / dT - 1e-9),
+                mode.c_str(), o.step_K, it1 - it0, (it1 - it0) / std::ceil((kT0 - kT1) / dT - 1e-9),
                 std::ceil((kT0 - kT1) / dT - 1e-9), wall, cpu, broken, E_M / 1e9, d.sigma_Pa, d.eps, d.eps_relative,
                 d.broken);
-    if (dwell) {  // one more step at the same input: a hold
-      ok(in->do_step(t_end, 1.0), "doStep (dwell)");
+    if (o.dwell) {  // one more step at the same input: a hold
+      ok(in->do_step(t_end, 1.0), "doStep (o.dwell)");
       std::int32_t it2 = 0;
       ok(in->get_integer(vr("iterations"), it2), "iterations");
       const thermodem::fmu::Snapshot s = snapshot();
@@ -211,50 +270,7 @@ int main(int argc, char** argv) {
     }
     ok(in->terminate(), "terminate");
 
-    if (direct) {
-      // The direct run of the same scenario: the dilatometry ramp, probed at the same temperatures.
-      dem::Engine e =
-          dem::engine_from_scenario(dem::read_scenario(fmu->folder() / "resources" / "scenario.yaml"), threads).engine;
-      dem::StepperSettings settings;
-      settings.max_dT_per_iteration_K = dT;
-      const dem::Stepper reference(dem::Engine(e.state()), settings);  // the strain reference lengths
-      dem::DilatometryStage st;
-      st.delta_T_K = kT1 - kT0;
-      st.dT_per_iteration_K = dT;
-      Distance dd;
-      double probe = kT0 - relaxed_every_K;
-      std::vector<dem::EngineState> probes;
-      const auto a = Clock::now();
-      const double c = cpu_seconds();
-      dem::run_dilatometry(e, st, [&](const char*) {
-        if (e.temperature() <= probe + 1e-9) {
-          probes.push_back(e.state());
-          probe -= relaxed_every_K;
-        }
-      });
-      const double direct_wall = seconds_since(a), direct_cpu = cpu_seconds() - c;
-      probes.push_back(e.state());  // and the end, as the FMU's
-      for (const dem::EngineState& p : probes) {
-        dem::StepperState s = reference.state();
-        s.input_T_K = p.temperature_K;
-        dem::Stepper here(dem::Engine(p), s);
-        dd.add(here.outputs(), fully_relaxed(p, s, false));
-      }
-      dem::StepperState s = reference.state();
-      s.input_T_K = e.temperature();
-      const dem::StepperOutputs direct_out = dem::Stepper(dem::Engine(e.state()), s).outputs();
-      const bool same = direct_out.iteration == fmu_out.iteration && direct_out.T_K == fmu_out.T_K &&
-                        std::memcmp(direct_out.sigma_Pa, fmu_out.sigma_Pa, sizeof fmu_out.sigma_Pa) == 0 &&
-                        std::memcmp(direct_out.eps, fmu_out.eps, sizeof fmu_out.eps) == 0 &&
-                        direct_out.broken_bonds == fmu_out.broken_bonds;
-      const auto iterations = static_cast<unsigned long long>(e.iteration());
-      const std::size_t direct_broken = e.broken_bonds();
-      const double direct_E_M = tensile_E_M(std::move(e));
-      std::printf("direct ramp:          %llu iterations, %.2f s (CPU %.2f s), %zu broken bonds, E_M %.2f GPa; from the relaxed "
-                  "outputs: sigma %.3e Pa, eps %.3e (%.2e of it), %ld more broken; the FMU's final outputs %s\n",
-                  iterations, direct_wall, direct_cpu, direct_broken, direct_E_M / 1e9, dd.sigma_Pa, dd.eps, dd.eps_relative,
-                  dd.broken, same ? "are the same bits" : "differ");
-    }
+    if (o.direct) direct_run(fmu->folder(), o, dT, fmu_out);
   } catch (const std::exception& e) {
     die(e.what());
   }

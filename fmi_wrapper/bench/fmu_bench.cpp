@@ -14,29 +14,47 @@
 #include <string>
 #include <vector>
 
+namespace {
+
+struct Options {
+  std::string scenario;
+  double dT = 1.0;
+  int steps = 3, threads = 1;
+  std::vector<long> measure_at;
+};
+
+// The options after the FMU; an unknown one ends the program with exit code 2.
+Options parse_options(int argc, char** argv) {
+  Options o;
+  for (int k = 2; k + 1 < argc; k += 2) {
+    const std::string a = argv[k];
+    if (a == "--scenario") o.scenario = argv[k + 1];
+    else if (a == "--dT") o.dT = std::atof(argv[k + 1]);
+    else if (a == "--steps") o.steps = std::atoi(argv[k + 1]);
+    else if (a == "--threads") o.threads = std::atoi(argv[k + 1]);
+    else if (a == "--measure-at") {
+      std::stringstream list(argv[k + 1]);
+      for (std::string item; std::getline(list, item, ',');) o.measure_at.push_back(std::atol(item.c_str()));
+    } else {
+      std::fprintf(stderr, "thermodem_fmu_bench: unknown option %s\n", a.c_str());
+      std::exit(2);
+    }
+  }
+  return o;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   if (argc < 2) {
     std::fprintf(stderr, "usage: thermodem_fmu_bench FMU [--scenario FILE] [--dT K] [--steps N] [--threads T]\n");
     return 2;
   }
-  std::string scenario;
-  double dT = 1.0;
-  int steps = 3, threads = 1;
-  std::vector<long> measure_at;
-  for (int k = 2; k + 1 < argc; k += 2) {
-    const std::string a = argv[k];
-    if (a == "--scenario") scenario = argv[k + 1];
-    else if (a == "--dT") dT = std::atof(argv[k + 1]);
-    else if (a == "--steps") steps = std::atoi(argv[k + 1]);
-    else if (a == "--threads") threads = std::atoi(argv[k + 1]);
-    else if (a == "--measure-at") {
-      std::stringstream list(argv[k + 1]);
-      for (std::string item; std::getline(list, item, ',');) measure_at.push_back(std::atol(item.c_str()));
-    } else {
-      std::fprintf(stderr, "thermodem_fmu_bench: unknown option %s\n", a.c_str());
-      return 2;
-    }
-  }
+  const Options o = parse_options(argc, argv);
+  const std::string& scenario = o.scenario;
+  double dT = o.dT;
+  const int steps = o.steps, threads = o.threads;
+  const std::vector<long>& measure_at = o.measure_at;
   using Clock = std::chrono::steady_clock;
   auto seconds = [](Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); };
   try {

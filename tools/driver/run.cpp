@@ -2,10 +2,12 @@
 
 #include "driver/atomic_file.hpp"
 #include "driver/checkpoint_files.hpp"
+#include "driver/history_log.hpp"
 #include "driver/host_time.hpp"
 #include "driver/progress.hpp"
 #include "driver/run_folder.hpp"
 #include "driver/run_guards.hpp"
+#include "driver/stage_records.hpp"
 #include "driver/run_report.hpp"
 #include "driver/run_start.hpp"
 #include "driver/run_stream.hpp"
@@ -38,67 +40,7 @@ using nlohmann::json;
 using dem::origin_of;
 using Clock = std::chrono::steady_clock;
 
-json vec3_json(const dem::Vec3& v) {
-  return {{"x", v.x()}, {"y", v.y()}, {"z", v.z()}, {"mean", v.mean()}};
-}
-
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-// history.csv: the stepper's recorded inputs and outputs of every advance, in full precision
-// (17 digits: the text gives the bits back), one row per advance of every schedule stage.
-class HistoryLog {
- public:
-  explicit HistoryLog(const fs::path& file) : stream_(file) {}
-  RunStream& stream() { return stream_; }
-  void add(std::size_t stage, const dem::HistoryRecord& r) {
-    if (!stream_.started()) stream_.append(header());
-    const dem::StepperOutputs& o = r.outputs;
-    std::ostringstream s;
-    s << std::setprecision(17) << stage << ',' << r.master_dt_s << ',' << r.input_T_K << ',' << o.master_time_s << ','
-      << o.iteration << ',' << o.T_K << ',' << o.sigma_Pa[0] << ',' << o.sigma_Pa[1] << ',' << o.sigma_Pa[2] << ','
-      << o.eps[0] << ',' << o.eps[1] << ',' << o.eps[2] << ',' << o.broken_bonds << ','
-      << o.crack_area_density_per_m << ',' << o.bonds << ','
-      << r.input_eps[0] << ',' << r.input_eps[1] << ',' << r.input_eps[2] << '\n';
-    stream_.append(s.str());
-  }
-  // history.csv from history.csv.partial, and history.h5 with the same rows.
-  void commit() {
-    if (!stream_.started()) return;
-    stream_.commit();
-    write_csv_as_hdf5(stream_.target(), fs::path(stream_.target()).replace_extension(".h5"), "history",
-                      "thermodem stepper history (the rows of history.csv)", columns());
-  }
-  static std::string header() {
-    std::string h;
-    for (const CsvColumn& c : columns()) h += (h.empty() ? "" : ",") + c.csv_name;
-    return h + "\n";
-  }
-  static const std::vector<CsvColumn>& columns() {
-    static const std::vector<CsvColumn> c = {
-        {"stage", "stage", "1"},
-        {"master_dt [s]", "master_dt_s", "s"},
-        {"input_T [K]", "input_T_K", "K"},
-        {"master time [s]", "master_time_s", "s"},
-        {"iteration", "iteration", "1"},
-        {"T [K]", "T_K", "K"},
-        {"sigma_xx [Pa]", "sigma_xx_Pa", "Pa"},
-        {"sigma_yy [Pa]", "sigma_yy_Pa", "Pa"},
-        {"sigma_zz [Pa]", "sigma_zz_Pa", "Pa"},
-        {"eps_xx [1]", "eps_xx", "1"},
-        {"eps_yy [1]", "eps_yy", "1"},
-        {"eps_zz [1]", "eps_zz", "1"},
-        {"broken_bonds [1]", "broken_bonds", "1"},
-        {"crack_area_density [1/m]", "crack_area_density_per_m", "1/m"},
-        {"bonds [1]", "bonds", "1"},
-        {"input_eps_xx [1]", "input_eps_xx", "1"},
-        {"input_eps_yy [1]", "input_eps_yy", "1"},
-        {"input_eps_zz [1]", "input_eps_zz", "1"}};
-    return c;
-  }
-
- private:
-  RunStream stream_;
-};
 
 // What a run carries from stage to stage: options, outputs, checkpoints.
 struct Run {
@@ -263,56 +205,6 @@ double later_iterations(const dem::Scenario& sc, std::size_t k, const dem::Engin
   return n;
 }
 
-json dilatometry_json(const dem::DilatometryResult& r, const dem::DilatometryStage& d) {
-  json j = {{"type", "dilatometry"},   {"T_start_K", r.T_start_K},
-            {"T_end_K", r.T_end_K},    {"alpha_M_per_K", vec3_json(r.alpha_M)},
-            {"L_start_m", vec3_json(r.length_start)}, {"L_end_m", vec3_json(r.length_end)},
-            {"residual_force_ratio", r.residual_force_ratio}, {"iterations", r.iterations},
-            {"broken_bonds", r.broken_end - r.broken_start},
-            {"hydrostatic_stress_Pa", {{"matrix", r.hydrostatic_matrix_Pa}, {"inclusion", r.hydrostatic_inclusion_Pa},
-                                        {"inclusion_core", r.hydrostatic_inclusion_core_Pa}}}};
-  if (r.broken_end > r.broken_start) j["first_break_T_K"] = r.first_break_T_K;
-  json fits = json::array();
-  for (const dem::AlphaFitResult& f : r.fits)
-    fits.push_back({{"key", f.fit.key}, {"from_K", f.fit.from_K}, {"to_K", f.fit.to_K},
-                    {"alpha_M_per_K", vec3_json(f.alpha_M)}, {"points", f.points}});
-  j["fits"] = fits;
-  if (d.control.on())
-    j["rate_control"] = {{"ramp_iterations", r.ramp_iterations},
-                         {"slow_iterations", r.slow_iterations},
-                         {"kinetic_ratio_peak", r.kinetic_ratio_peak},
-                         {"kinetic_ratio_mean", r.kinetic_ratio_mean}};
-  return j;
-}
-
-json tensile_json(const dem::TensileResult& r, const dem::TensileStage& t) {
-  json j = {{"type", "tensile"},          {"E_M_Pa", r.E_M_Pa},
-            {"E_M_fit_Pa", r.E_M_fit_Pa}, {"nu_M", r.nu_M},
-            {"nu_M_y", r.nu_My},          {"nu_M_z", r.nu_Mz},
-            {"strain_xx", r.strain_xx},   {"stress_xx_Pa", r.stress_xx_Pa},
-            {"iterations", r.iterations}, {"frozen", t.frozen},
-            {"failed", r.failed},         {"broken_bonds", r.broken_bonds}};
-  if (r.failed) {
-    j["sigma_f_M_Pa"] = r.sigma_f_M_Pa;
-    j["peak_force_N"] = r.peak_force_N;
-    j["strain_at_peak"] = r.strain_at_peak;
-  }
-  return j;
-}
-
-json schedule_json(const dem::ScheduleResult& r) {
-  return {{"type", "schedule"},
-          {"T_start_K", r.T_start_K},
-          {"T_end_K", r.T_end_K},
-          {"T_min_K", r.T_min_K},
-          {"T_max_K", r.T_max_K},
-          {"master_time_s", r.master_time_s},
-          {"advances", r.advances},
-          {"iterations", r.iterations},
-          {"broken_bonds", r.broken_bonds},
-          {"strain_end", {{"x", r.strain_end[0]}, {"y", r.strain_end[1]}, {"z", r.strain_end[2]}}}};
-}
-
 // A virtual-test runner R (dilatometry, tensile, relax) to its end: a row and a checkpoint
 // when due after every iteration.
 // A step that left the iteration count (a static runner's equilibrium) writes a row.
@@ -424,55 +316,44 @@ json run_stage(Run& run, Checkpointer& ck, std::size_t k, std::unique_ptr<dem::E
   return j;
 }
 
-// The summary's figures of the sample and its references, fixed at the start of a run (and
-// carried by its checkpoints, so that a resumed run reports them as the uninterrupted one).
-json sample_json(const dem::Scenario& sc, const dem::Engine& engine, const dem::SampleStats& stats,
-                 const std::optional<dem::InclusionReport>& inclusions, const std::optional<dem::NotchReport>& notch) {
-  json s;
-  s["name"] = sc.name;
-  s["seed"] = sc.seed;
-  s["elements"] = engine.elements().size();
-  s["bonds"] = engine.bonds().size();
-  s["coordination"] = stats.coordination;
-  s["solid_fraction"] = stats.solid_fraction;
-  s["fabric_eigenvalues"] = stats.fabric_eigenvalues;
-  if (inclusions) {  // sample.inclusions (paper section 6)
-    s["volume_fraction"] = inclusions->geometric_fraction;
-    s["volume_fraction_target"] = inclusions->target_fraction;
-    s["volume_fraction_elements"] = inclusions->element_fraction;
-    s["inclusions"] = inclusions->inclusions.size();
-    s["elements_per_inclusion"] = inclusions->elements_per_inclusion;
-    s["inclusion_elements"] = inclusions->inclusion_elements;
+// summary.json: the sample's figures, each stage's and the end state's; returns it.
+json write_summary(const Run& run, const dem::Engine& engine) {
+  json summary = run.results["sample"];
+  for (const json& r : run.results["stages"]) summarise_stage(r, summary);
+  const std::size_t bond_count = engine.bonds().size();
+  summary["broken_bonds"] = engine.broken_bonds();
+  summary["crack_area_density_per_m"] = engine.crack_area_density();
+  summary["failure_rule"] = dem::kFailureRuleNames[static_cast<int>(engine.failure_rule())];
+  summary["softening_bonds"] = engine.softening_bonds();
+  summary["iterations"] = engine.iteration();
+  summary["time_step_s"] = engine.time_step();
+  summary["critical_time_step_s"] = engine.critical().dt_s;
+  summary["stages"] = run.results["stages"];
+  summary["damage"] = bond_count ? static_cast<double>(engine.broken_bonds()) / static_cast<double>(bond_count) : 0.0;
+  summary["warnings"] = run.results.value("warnings", json::array());  // the guards' (run_guards.hpp)
+  write_file_atomically(run.opt.out_dir / "summary.json", summary.dump(2) + "\n");
+  return summary;
+}
+
+// timings.json: what differs between two runs of the same physics (wall times, host, threads,
+// the checkpoint resumed or branched from, outputs that start at it).
+void write_timings(const Run& run, const Start& start, const dem::Engine& engine, double wall_s, double final_s,
+                   const json& incomplete) {
+  json timings = {{"run_id", start.run_id}, {"command", start.command}, {"host", host_name()},
+                  {"finished_utc", utc_now()}, {"threads", engine.threads()}, {"wall_s", wall_s},
+                  {"stages", run.timing_stages}, {"final_checkpoint_write_s", final_s}};
+  if (const dem::Checkpoint* from = start.from) {
+    json f = {{"checkpoint", fs::absolute(start.from_file).string()}, {"run_id", from->meta.run_id},
+              {"iteration", from->engine.iteration}, {"stage", from->run.stage_index},
+              {"stage_type", dem::stage_kind_name(from->stage.kind)}, {"previous_wall_s", from->meta.wall_seconds}};
+    if (from->stage.kind == dem::StageKind::schedule) f["master_time_s"] = from->stage.master_time_s;
+    timings[start.command == "branch" ? "branched_from" : "resumed_from"] = f;
   }
-  if (notch)  // sample.notch: the cut bonds, apart from broken_bonds and crack_area_density
-    s["notch"] = {{"precut_bonds", notch->cut_bonds},
-                  {"precut_facet_area_m2", notch->cut_facet_area_m2},
-                  {"precut_crack_area_density_per_m", notch->area_density_per_m()},
-                  {"nominal_area_m2", notch->nominal_area_m2}};
-  return s;
+  if (!incomplete.empty()) timings["incomplete_outputs"] = incomplete;
+  write_file_atomically(run.opt.out_dir / "timings.json", timings.dump(2) + "\n");
 }
 
 }  // namespace
-
-dem::StageKind kind_of(const dem::Stage& s) {
-  if (std::holds_alternative<dem::DilatometryStage>(s)) return dem::StageKind::dilatometry;
-  if (std::holds_alternative<dem::TensileStage>(s)) return dem::StageKind::tensile;
-  if (std::holds_alternative<dem::RelaxStage>(s)) return dem::StageKind::relax;
-  return dem::StageKind::schedule;
-}
-
-// --checkpoint-at counts master time, which only schedule stages have.
-void check_checkpoint_options(const dem::Scenario& sc, const CheckpointOptions& ck) {
-  if (ck.at_master_times_s.empty()) return;
-  std::string kinds;
-  for (const dem::Stage& s : sc.stages) {
-    if (kind_of(s) == dem::StageKind::schedule) return;
-    kinds += (kinds.empty() ? "" : ", ") + std::string(dem::stage_kind_name(kind_of(s)));
-  }
-  throw std::invalid_argument("--checkpoint-at: master times [s] exist only in schedule stages, and scenario " + origin_of(sc) +
-                              " has none (its stages: " + kinds +
-                              "); use --checkpoint-every N (iterations) or --checkpoint-seconds M (wall time)");
-}
 
 // The references of a run whose stages start at T_start_K (bounds at the sample's inclusion
 // fraction, Selsing's pressure for the cooling the stages do).
@@ -547,41 +428,14 @@ json run_from(const dem::Scenario& sc, RunOptions opt, Start start, Clock::time_
   }
   snapshots.maybe_write(*engine, true);  // the final state
   ck.final(*engine);
-  const auto [final_written, final_s] = ck.take_counts();
+  const double final_s = ck.take_counts().second;
   ts.commit();
   history.commit();
   write_breaks(*engine, out / "breaks.csv");
 
-  json summary = run.results["sample"];
-  for (const json& r : run.results["stages"]) summarise_stage(r, summary);
-  const std::size_t bond_count = engine->bonds().size();
-  summary["broken_bonds"] = engine->broken_bonds();
-  summary["crack_area_density_per_m"] = engine->crack_area_density();
-  summary["failure_rule"] = dem::kFailureRuleNames[static_cast<int>(engine->failure_rule())];
-  summary["softening_bonds"] = engine->softening_bonds();
-  summary["iterations"] = engine->iteration();
-  summary["time_step_s"] = engine->time_step();
-  summary["critical_time_step_s"] = engine->critical().dt_s;
-  summary["stages"] = run.results["stages"];
-  summary["damage"] = bond_count ? static_cast<double>(engine->broken_bonds()) / static_cast<double>(bond_count) : 0.0;
-  summary["warnings"] = run.results.value("warnings", json::array());  // the guards' (run_guards.hpp)
-  write_file_atomically(out / "summary.json", summary.dump(2) + "\n");
-
-  // What differs between two runs of the same physics: timings.json.
+  const json summary = write_summary(run, *engine);
   const double wall = seconds_since(wall0);
-  json timings = {{"run_id", start.run_id}, {"command", start.command}, {"host", host_name()},
-                  {"finished_utc", utc_now()}, {"threads", engine->threads()}, {"wall_s", wall},
-                  {"stages", run.timing_stages}, {"final_checkpoint_write_s", final_s}};
-  (void)final_written;
-  if (from) {
-    json f = {{"checkpoint", fs::absolute(start.from_file).string()}, {"run_id", from->meta.run_id},
-              {"iteration", from->engine.iteration}, {"stage", from->run.stage_index},
-              {"stage_type", dem::stage_kind_name(from->stage.kind)}, {"previous_wall_s", from->meta.wall_seconds}};
-    if (from->stage.kind == dem::StageKind::schedule) f["master_time_s"] = from->stage.master_time_s;
-    timings[start.command == "branch" ? "branched_from" : "resumed_from"] = f;
-  }
-  if (!incomplete.empty()) timings["incomplete_outputs"] = incomplete;
-  write_file_atomically(out / "timings.json", timings.dump(2) + "\n");
+  write_timings(run, start, *engine, wall, final_s, incomplete);
 
   if (!opt.quiet) {
     print_references(summary);
@@ -591,46 +445,6 @@ json run_from(const dem::Scenario& sc, RunOptions opt, Start start, Clock::time_
                 wall, out.string().c_str());
   }
   return summary;
-}
-
-nlohmann::json fabric_json(const dem::SampleFabric& f) {
-  return {{"fabric_eigenvalues", f.all.eigenvalues},
-          {"fabric_spread", f.all.eigenvalue_spread},
-          {"fabric_deviatoric_norm", f.all.deviatoric_norm},
-          {"interior_elements", f.interior_elements},
-          {"interior_coordination", f.interior_coordination},
-          {"interior_solid_fraction", f.interior_solid_fraction},
-          {"interior_bonds", f.interior.bonds},
-          {"interior_fabric_eigenvalues", f.interior.eigenvalues},
-          {"interior_fabric_spread", f.interior.eigenvalue_spread},
-          {"interior_fabric_deviatoric_norm", f.interior.deviatoric_norm}};
-}
-
-namespace {
-
-// The sample build's progress line ("pack: PHASE  N %") on `progress`.
-dem::BuildProgress pack_progress(Progress& progress) {
-  return [&progress](const std::string& phase, double fraction) {
-    char status[64];
-    std::snprintf(status, sizeof status, "%.0f %%", 100.0 * fraction);
-    progress.note("pack: " + phase, status);
-  };
-}
-
-}  // namespace
-
-dem::SampleGeometry obtain_sample(const dem::Scenario& sc, dem::SampleStats& stats) {
-  Progress progress;
-  dem::SampleGeometry g = dem::make_sample(sc, stats, nullptr, pack_progress(progress));
-  progress.finish();
-  return g;
-}
-
-dem::ScenarioEngine obtain_engine(const dem::Scenario& sc, int threads) {
-  Progress progress;
-  dem::ScenarioEngine built = dem::engine_from_scenario(sc, threads, pack_progress(progress));
-  progress.finish();
-  return built;
 }
 
 json run_scenario(const dem::Scenario& sc, const RunOptions& opt) {

@@ -338,28 +338,8 @@ py::object bounds(const std::optional<double>& fraction, double matrix_E, double
 
 struct InputErrorTag {};
 
-}  // namespace
-
-PYBIND11_MODULE(thermodem, m) {
-  m.doc() = "thermodem: discrete-element thermo-mechanical damage of two-phase brittle materials "
-            "(docs/python.md). SI units everywhere.";
-  m.attr("__version__") = THERMODEM_VERSION;
-
-  static py::exception<InputErrorTag> input_error(m, "InputError", PyExc_ValueError);
-  // Every bad input is an InputError (the driver's exit code 2), the engine's and the driver's
-  // std::invalid_argument too; the three below are its subclasses.
-  py::register_exception_translator([](std::exception_ptr p) {
-    try {
-      if (p) std::rethrow_exception(p);
-    } catch (const std::invalid_argument& e) {
-      PyErr_SetString(input_error.ptr(), e.what());
-    }
-  });
-  py::register_exception<dem::ScenarioError>(m, "ScenarioError", input_error.ptr());
-  py::register_exception<dem::CheckpointError>(m, "CheckpointError", input_error.ptr());
-  py::register_exception<dem::SampleFileError>(m, "SampleFileError", input_error.ptr());
-  add_physics_warning(m);
-
+// thermodem.Stepper: its constructor, methods and read-only properties.
+void bind_stepper(py::module_& m) {
   using S = Stepper;
   py::class_<S>(m, "Stepper",
                 "A sample and its co-simulation stepper (DESIGN §2), opened on a scenario, a checkpoint or a run "
@@ -433,6 +413,31 @@ PYBIND11_MODULE(thermodem, m) {
       .def_property_readonly("scenario_name", &S::scenario_name)
       .def_property_readonly("scenario_text", &S::scenario_text, "the scenario YAML")
       .def_property_readonly("settings", &S::settings, "the stepper settings (units in the keys)");
+}
+
+}  // namespace
+
+PYBIND11_MODULE(thermodem, m) {
+  m.doc() = "thermodem: discrete-element thermo-mechanical damage of two-phase brittle materials "
+            "(docs/python.md). SI units everywhere.";
+  m.attr("__version__") = THERMODEM_VERSION;
+
+  static py::exception<InputErrorTag> input_error(m, "InputError", PyExc_ValueError);
+  // Every bad input is an InputError (the driver's exit code 2), the engine's and the driver's
+  // std::invalid_argument too; the three below are its subclasses.
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const std::invalid_argument& e) {
+      PyErr_SetString(input_error.ptr(), e.what());
+    }
+  });
+  py::register_exception<dem::ScenarioError>(m, "ScenarioError", input_error.ptr());
+  py::register_exception<dem::CheckpointError>(m, "CheckpointError", input_error.ptr());
+  py::register_exception<dem::SampleFileError>(m, "SampleFileError", input_error.ptr());
+  add_physics_warning(m);
+
+  bind_stepper(m);
 
   m.def("run", &run, py::arg("scenario") = py::none(), py::arg("out") = py::none(), py::kw_only(),
         py::arg("threads") = py::none(), py::arg("overrides") = std::vector<std::string>{}, py::arg("quiet") = true,

@@ -1,0 +1,73 @@
+// Where a run starts (run.hpp, run_start.hpp): the scenario `thermodem run` and Python's run()
+// and Stepper() run when given a file or none, its output folder, its sample or engine built
+// with a progress line, its stage kinds and checkpoint options checked.
+#include "driver/run_start.hpp"
+
+#include "default_scenario.hpp"
+#include "driver/progress.hpp"
+#include "driver/run.hpp"
+#include "thermodem/scenario/overrides.hpp"
+
+#include <cstdio>
+#include <stdexcept>
+
+namespace thermodem {
+
+dem::Scenario scenario_to_run(const std::string& file, const std::vector<std::string>& sets) {
+  return file.empty() ? dem::parse_scenario(dem::apply_overrides(kDefaultScenario, sets, kDefaultScenarioName),
+                                            kDefaultScenarioName, ".", sets)
+                      : dem::read_scenario(file, sets);
+}
+
+std::filesystem::path default_out_dir(const dem::Scenario& scenario) {
+  return std::filesystem::path("out") / scenario.name;
+}
+
+namespace {
+
+// The sample build's progress line ("pack: PHASE  N %") on `progress`.
+dem::BuildProgress pack_progress(Progress& progress) {
+  return [&progress](const std::string& phase, double fraction) {
+    char status[64];
+    std::snprintf(status, sizeof status, "%.0f %%", 100.0 * fraction);
+    progress.note("pack: " + phase, status);
+  };
+}
+
+}  // namespace
+
+dem::SampleGeometry obtain_sample(const dem::Scenario& sc, dem::SampleStats& stats) {
+  Progress progress;
+  dem::SampleGeometry g = dem::make_sample(sc, stats, nullptr, pack_progress(progress));
+  progress.finish();
+  return g;
+}
+
+dem::ScenarioEngine obtain_engine(const dem::Scenario& sc, int threads) {
+  Progress progress;
+  dem::ScenarioEngine built = dem::engine_from_scenario(sc, threads, pack_progress(progress));
+  progress.finish();
+  return built;
+}
+
+dem::StageKind kind_of(const dem::Stage& s) {
+  if (std::holds_alternative<dem::DilatometryStage>(s)) return dem::StageKind::dilatometry;
+  if (std::holds_alternative<dem::TensileStage>(s)) return dem::StageKind::tensile;
+  if (std::holds_alternative<dem::RelaxStage>(s)) return dem::StageKind::relax;
+  return dem::StageKind::schedule;
+}
+
+// --checkpoint-at counts master time, which only schedule stages have.
+void check_checkpoint_options(const dem::Scenario& sc, const CheckpointOptions& ck) {
+  if (ck.at_master_times_s.empty()) return;
+  std::string kinds;
+  for (const dem::Stage& s : sc.stages) {
+    if (kind_of(s) == dem::StageKind::schedule) return;
+    kinds += (kinds.empty() ? "" : ", ") + std::string(dem::stage_kind_name(kind_of(s)));
+  }
+  throw std::invalid_argument("--checkpoint-at: master times [s] exist only in schedule stages, and scenario " + dem::origin_of(sc) +
+                              " has none (its stages: " + kinds +
+                              "); use --checkpoint-every N (iterations) or --checkpoint-seconds M (wall time)");
+}
+
+}  // namespace thermodem
