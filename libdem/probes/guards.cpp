@@ -267,6 +267,15 @@ std::vector<GuardWarning> stage_end_warnings(const Engine& engine, const GuardSe
                      st.path + " ended with residual force ratio " + number(r) + " above guards.residual_force_ratio " +
                          number(g.residual_force_ratio) + ": the sample is not at rest; " + fix});
   }
+  if (st.cracking_kinetic_ratio && std::isfinite(g.cracking_kinetic_ratio) &&
+      *st.cracking_kinetic_ratio > g.cracking_kinetic_ratio)
+    out.push_back({"cracking_kinetic_ratio", *st.cracking_kinetic_ratio, g.cracking_kinetic_ratio,
+                   st.path + " cracked the sample with kinetic energy " + number(*st.cracking_kinetic_ratio) +
+                       " of the bonds' elastic energy after its first break, above guards.cracking_kinetic_ratio " +
+                       number(g.cracking_kinetic_ratio) + ": the breaks' stress waves break more bonds, the damaged "
+                       "state is not quasi-static and depends on the loading rate (docs/paper-reproduction.md); " +
+                       (st.fix.empty() ? "lower the loading rate" : st.fix) +
+                       (st.rate_control.empty() ? "" : ", or set " + st.rate_control)});
   if (st.tensile) tensile_warnings(out, g, st, fix);
   return out;
 }

@@ -42,6 +42,13 @@ struct GuardSettings {
   // tensile test at 3.0e-6; undamped both at 0.31, their elastic energy ringing through the
   // sample, and so through what the probes read.
   double kinetic_strain_ratio = 0.05;
+  // A ramp that cracks the sample (bonds broke in it) with K / U, the kinetic energy over the
+  // bonds' elastic energy, averaging above this after its first break: a warning (its damaged
+  // state depends on the loading rate). Every damaged 10,000-element cooling of the rate study
+  // (docs/paper-reproduction.md) whose K / U averaged above 2e-3 is rate-biased by 3 % or more on
+  // E_M against its zero-rate limit; no rate measured there is within 1 % of it, so this is an
+  // upper bound of the quasi-static ratio, not a convergence certificate.
+  double cracking_kinetic_ratio = 2e-3;
   // A tensile test's secant E_M (eq. 31, at the end of loading) off the least-squares slope of
   // sigma_xx against eps_xx over the loading by more than this fraction: its stress-strain line
   // is not a line (quasi-static tests: within 3 %).
@@ -73,11 +80,17 @@ struct StageEnd {
   // The range of the phases' calibrated nu_M (Scenario::calibrated_nu_M), when known.
   std::optional<std::pair<double, double>> calibrated_nu;
   bool relaxed = false;   // the stage ends at rest under its thermal load: its residual force is checked
+  // A dilatometry that cracked the sample: the mean K / U over its ramp after the first break
+  // (DilatometryResult::kinetic_ratio_mean), and the key of its rate control
+  // ("stages[0].dilatometry.rate_control"). A stepper has no such mean: unset.
+  std::optional<double> cracking_kinetic_ratio;
+  std::string rate_control;
 };
 
 // The physics guards on what a stage reports, at its end (the state its results are read
 // from): kinetic against elastic energy, residual force (a relaxed end), and a tensile test's
-// secant against fitted E_M and its nu_M (in (-1, 0.5), near the calibration). Each warning
+// secant against fitted E_M and its nu_M (in (-1, 0.5), near the calibration), a cracking ramp's
+// K / U (guards.cracking_kinetic_ratio: not quasi-static, rate-biased). Each warning
 // names the key to change: integrator.local_damping while it is below the bundled scenarios'
 // 0.3, and the stage's own remedy (StageEnd::fix).
 std::vector<GuardWarning> stage_end_warnings(const Engine& engine, const GuardSettings& g, const StageEnd& stage);

@@ -364,6 +364,10 @@ std::vector<ScenarioKey> build_table() {
       number("guards", "kinetic_strain_ratio", "1", pos_or_inf, opt, text(guards.kinetic_strain_ratio),
              "a warning when a stage ends (where its results are read) with kinetic energy above this fraction of the "
              "bonds' elastic energy: not quasi-static"),
+      number("guards", "cracking_kinetic_ratio", "1", pos_or_inf, opt, text(guards.cracking_kinetic_ratio),
+             "a warning when a ramp that broke bonds has kinetic energy averaging above this fraction of the bonds' "
+             "elastic energy after its first break: its damaged state is not quasi-static and depends on the "
+             "loading rate (docs/paper-reproduction.md, the rate study)"),
       number("guards", "modulus_fit_mismatch", "1", pos_or_inf, opt, text(guards.modulus_fit_mismatch),
              "a warning when a tensile test's secant E_M is further than this fraction off its least-squares fit"),
       number("guards", "nu_calibration_offset", "1", pos_or_inf, opt, text(guards.nu_calibration_offset),

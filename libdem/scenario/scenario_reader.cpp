@@ -417,6 +417,7 @@ Scenario read_root(const Context& ctx, const YAML::Node& root, const fs::path& b
     if (auto y = g.optional("kinetic_energy_factor")) s.guards.kinetic_energy_factor = read_positive_or_inf(ctx, *y);
     if (auto y = g.optional("residual_force_ratio")) s.guards.residual_force_ratio = read_positive_or_inf(ctx, *y);
     if (auto y = g.optional("kinetic_strain_ratio")) s.guards.kinetic_strain_ratio = read_positive_or_inf(ctx, *y);
+    if (auto y = g.optional("cracking_kinetic_ratio")) s.guards.cracking_kinetic_ratio = read_positive_or_inf(ctx, *y);
     if (auto y = g.optional("modulus_fit_mismatch")) s.guards.modulus_fit_mismatch = read_positive_or_inf(ctx, *y);
     if (auto y = g.optional("nu_calibration_offset")) s.guards.nu_calibration_offset = read_positive_or_inf(ctx, *y);
   }

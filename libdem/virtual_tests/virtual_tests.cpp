@@ -69,6 +69,13 @@ void add_fit_samples(const DilatometryStage& stage, StageState& s, double T, con
   }
 }
 
+void add_kinetic_ratio(StageState& s, double kinetic_J, double elastic_J) {
+  const double ratio = elastic_J > 0 ? kinetic_J / elastic_J : 0.0;
+  s.kinetic_ratio_peak = std::max(s.kinetic_ratio_peak, ratio);
+  s.kinetic_ratio_sum += ratio;
+  ++s.kinetic_ratio_n;
+}
+
 DilatometryRun::DilatometryRun(Engine& engine, const DilatometryStage& stage, const StageState* from)
     : engine_(engine), stage_(stage) {
   if (stage.control.on() && !(stage.control.min_fraction > 0 && stage.control.min_fraction <= 1))
@@ -120,6 +127,9 @@ const char* DilatometryRun::step() {
   engine_.set_temperature(ramp_temperature(stage_, s_.T_start_K, k));
   engine_.iterate();
   record(true);
+  // K / U while the sample cracks, sampled (it reads the state only: the ramp's bits stay the same)
+  if (s_.first_break_T_K != 0 && engine_.iteration() % kRampEnergyEvery == 0)
+    add_kinetic_ratio(s_, engine_.kinetic_energy(), engine_.elastic_energy());
   ++s_.step;
   return "dilatometry";
 }
@@ -139,12 +149,7 @@ const char* DilatometryRun::controlled_step() {
   const double elastic = refreshed_elastic_energy(engine_, s_.ramp_energy_J);
   const bool cracked = engine_.broken_bonds() > s_.broken_start;
   const double dT = cracked ? controlled_increment(dT_max, stage_.control, kinetic, elastic) : dT_max;
-  if (s_.first_break_T_K != 0) {  // K / U while the sample cracks
-    const double ratio = elastic > 0 ? kinetic / elastic : 0.0;
-    s_.kinetic_ratio_peak = std::max(s_.kinetic_ratio_peak, ratio);
-    s_.kinetic_ratio_sum += ratio;
-    ++s_.kinetic_ratio_n;
-  }
+  if (s_.first_break_T_K != 0) add_kinetic_ratio(s_, kinetic, elastic);  // K / U while the sample cracks
   if (dT < dT_max) ++s_.slow_steps;
   const RampIncrement inc = ramp_step(engine_.temperature(), s_.T_start_K + stage_.delta_T_K, dT);
   engine_.set_temperature(inc.T_K);
@@ -190,6 +195,7 @@ DilatometryResult dilatometry_result(const Engine& engine, const DilatometryStag
   r.slow_iterations = s.slow_steps;
   r.kinetic_ratio_peak = s.kinetic_ratio_peak;
   r.kinetic_ratio_mean = s.kinetic_ratio_n ? s.kinetic_ratio_sum / static_cast<double>(s.kinetic_ratio_n) : 0.0;
+  r.kinetic_ratio_samples = s.kinetic_ratio_n;
   return r;
 }
 

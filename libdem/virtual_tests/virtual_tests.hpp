@@ -41,10 +41,16 @@ struct DilatometryResult {
   double hydrostatic_inclusion_Pa = 0;
   double hydrostatic_inclusion_core_Pa = 0;      // over inclusion elements with no interface bond
   std::vector<AlphaFitResult> fits;
-  // The ramp's iterations; with rate control also those below the largest increment and K / U
-  // over the ramp iterations after the first break (largest and mean; 0 without a break).
+  // The ramp's iterations; with rate control also those below the largest increment.
   std::size_t ramp_iterations = 0, slow_iterations = 0;
+  // K / U, the kinetic energy over the bonds' elastic energy, over the ramp after the stage's
+  // first break (largest, mean and the number of samples; 0 without a break): the measure of
+  // the rate study (docs/paper-reproduction.md) and of guards.cracking_kinetic_ratio. A
+  // controlled ramp samples it before every iteration (the U it reads is at most
+  // kRampEnergyEvery iterations old), a fixed ramp after every kRampEnergyEvery-th iteration
+  // of the engine.
   double kinetic_ratio_peak = 0, kinetic_ratio_mean = 0;
+  std::uint64_t kinetic_ratio_samples = 0;
 };
 
 // The ramp of a dilatometry from T0 (core/temperature_ramp.hpp, the Stepper's): its number of
@@ -54,6 +60,8 @@ double ramp_temperature(const DilatometryStage& stage, double T0, std::uint64_t 
 // A dilatometry's state at its start: fresh from the engine, or `from` checked against the
 // stage (its kind and fit count); the stage's ramp checked (delta_T_K != 0, dT_per_iteration_K > 0).
 StageState dilatometry_start(const Engine& engine, const DilatometryStage& stage, const StageState* from);
+// Adds the sample K / U (0 for U <= 0) to the stage's K / U statistics (largest, sum, count).
+void add_kinetic_ratio(StageState& s, double kinetic_J, double elastic_J);
 // Adds (T, eps) to each of the stage's fits whose window holds T.
 void add_fit_samples(const DilatometryStage& stage, StageState& s, double T, const Vec3& eps);
 

@@ -3,6 +3,7 @@
 // quantity, and no checkpoint of the bad state; a doubtful result is a warning line and an
 // object in summary.json's "warnings".
 #include "support/cli.hpp"
+#include "support/two_phase_500.hpp"
 
 #include "thermodem/checkpoints/checkpoint.hpp"
 
@@ -183,4 +184,39 @@ TEST_CASE("guards: a NaN or an escaped element stops the run with exit 1 and wri
     CHECK((*w)["iteration"] == 50);  // the first check after the edit (every 10 iterations)
     CHECK_THAT(r.err, Contains("kinetic energy") && Contains("energy is being created"));
   }
+}
+
+TEST_CASE("guards: a damaged cooling too fast to be quasi-static warns of its K / U; a 4 times slower one does not",
+          "[cli][guards]") {
+  // 500 elements, 30 % alumina in the calibrated glass (tests/cli/test_keys_alone.cpp's sample), cooled
+  // 450 -> 20 C as the paper does: at 0.05 K per iteration the cracks' kinetic energy averages
+  // 0.0074 of the elastic energy after the first break (above guards.cracking_kinetic_ratio), at
+  // 0.0125 K 0.0012 (below).
+  const auto dir = scratch_dir("guards-cracking");
+  write_text(dir / "crack.yaml", two_phase_500_scenario("crack_guard") +
+                                    "  - dilatometry: {delta_T_K: -430, dT_per_iteration_K: 0.05, relax_iterations: 500}\n");
+  const CliResult fast = run_cli("run crack.yaml --out fast --threads 1", dir);
+  INFO(fast.err);
+  REQUIRE(fast.exit_code == 0);
+  const json f = summary(dir / "fast");
+  REQUIRE(f["broken_bonds"].get<int>() > 0);
+  const double ratio_fast = f["stages"][0]["cracking_kinetic_ratio"]["mean"].get<double>();
+  const json* w = warning(f, "cracking_kinetic_ratio");
+  REQUIRE(w);
+  CHECK((*w)["value"].get<double>() == ratio_fast);
+  CHECK(ratio_fast > (*w)["threshold"].get<double>());
+  CHECK_THAT((*w)["message"].get<std::string>(), Contains("lower stages[0].dilatometry.dT_per_iteration_K") &&
+                                                     Contains("or set stages[0].dilatometry.rate_control"));
+  CHECK_THAT(fast.err, Contains("thermodem: warning: stage 0 (dilatometry)") && Contains("guards.cracking_kinetic_ratio"));
+
+  const CliResult slow = run_cli("run crack.yaml --out slow --threads 1 --set 'stages[0].dilatometry.dT_per_iteration_K=0.0125'", dir);
+  INFO(slow.err);
+  REQUIRE(slow.exit_code == 0);
+  const json s = summary(dir / "slow");
+  REQUIRE(s["broken_bonds"].get<int>() > 0);
+  CHECK_FALSE(warning(s, "cracking_kinetic_ratio"));
+  // The kinetic energy of a steady ramp grows as its rate squared, that of cracks released at a
+  // rate and damped in a fixed time as the rate: a 4 times slower cooling at least 4 times lower
+  // (3: one small sample's noise).
+  CHECK(s["stages"][0]["cracking_kinetic_ratio"]["mean"].get<double>() < ratio_fast / 3);
 }

@@ -2,6 +2,7 @@
 // physics (integrator.local_damping 0.3, as every bundled scenario), and the same scenario
 // undamped (the default before) is caught by the physics guards, whose warnings name the key.
 #include "support/cli.hpp"
+#include "support/two_phase_500.hpp"
 
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
@@ -17,16 +18,7 @@ namespace {
 // the cooling's cracks leave the sample ringing: vibration 0.27 of its elastic energy at the end
 // of the cooling, 0.22 at the end of the tensile test, whose secant E_M falls 23 % below its fit.
 // Damped (the default), 0.004 and 4e-6.
-const std::string kKeysAlone = R"(name: keys_alone
-sample:
-  build: {elements: 500, box_side_m: 8.1e-4}
-  inclusions: {volume_fraction: 0.30, mean_radius_m: 200.0e-6}
-materials:
-  matrix: {file: )" THERMODEM_SOURCE_DIR R"(/scenarios/materials/glass.yaml}
-  inclusion: {file: )" THERMODEM_SOURCE_DIR R"(/scenarios/materials/alumina.yaml, sigma_f_mu_Pa: inf}
-temperature: {initial_K: 723.15}
-stages:
-  - schedule: {points: [[0, 723.15], [4300, 293.15]]}
+const std::string kKeysAlone = two_phase_500_scenario("keys_alone") + R"(  - schedule: {points: [[0, 723.15], [4300, 293.15]]}
   - tensile: {displacement_per_iteration_m: 2.0e-11, max_strain: 1.0e-4, frozen: true}
 )";
 

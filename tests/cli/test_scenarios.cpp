@@ -5,13 +5,17 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include <string>
+#include <vector>
+
 using namespace dem::testing;
 using Catch::Contains;
 using nlohmann::json;
 
 namespace {
 
-json run_scenario(const std::string& name, const std::string& args) {
+// `warned`: the guard quantities the scenario is expected to warn of (each once), none by default.
+json run_scenario(const std::string& name, const std::string& args, const std::vector<std::string>& warned = {}) {
   const auto dir = scratch_dir(name);
   const CliResult r = run_cli("run " + args + " --out res", dir);
   INFO(r.out << r.err);
@@ -19,8 +23,10 @@ json run_scenario(const std::string& name, const std::string& args) {
   const std::string header = slurp(dir / "res" / "timeseries.csv").substr(0, 400);
   CHECK_THAT(header, Contains("T [K]") && Contains("sigma_xx [Pa]") && Contains("eps_xx [1]"));
   const json summary = json::parse(slurp(dir / "res" / "summary.json"));
-  // No physics guard doubts a bundled scenario (docs/reliability.md, "Physics guards").
-  CHECK(summary["warnings"] == json::array());
+  // No physics guard doubts a bundled scenario (docs/reliability.md, "Physics guards") but of `warned`.
+  std::vector<std::string> quantities;
+  for (const json& w : summary["warnings"]) quantities.push_back(w["quantity"].get<std::string>());
+  CHECK(quantities == warned);
   return summary;
 }
 
@@ -29,7 +35,9 @@ const std::string kValidation = THERMODEM_SOURCE_DIR "/scenarios/validation/";
 }  // namespace
 
 TEST_CASE("the bundled default cools a two-phase sample that cracks and softens", "[cli][scenario][slow]") {
-  const json s = run_scenario("default", "");
+  // Its cooling at the paper's 0.05 K per iteration cracks faster than the sample relaxes: the
+  // guard of a damaged ramp that is not quasi-static warns (docs/paper-reproduction.md, the rate study).
+  const json s = run_scenario("default", "", {"cracking_kinetic_ratio"});
   CHECK(s["name"] == "default");
   CHECK(s["elements"] == 2000);
   CHECK(s["volume_fraction"].get<double>() == Approx(0.30).margin(1e-6));
@@ -42,9 +50,12 @@ TEST_CASE("the bundled default cools a two-phase sample that cracks and softens"
   // The frozen damaged sample is softer than the lower Hashin-Shtrikman bound (Figure 15).
   CHECK(s["E_M_Pa"].get<double>() < s["E_lower_Pa"].get<double>());
   CHECK(s.contains("selsing_pressure_Pa"));
-  // No physics guard doubts it (docs/reliability.md): its windows lie inside the cooling, its
-  // relaxation ends at a residual force ratio far below 0.05, nothing flies off.
-  CHECK(s["warnings"] == json::array());
+  // No other physics guard doubts it (docs/reliability.md): its windows lie inside the cooling,
+  // its relaxation ends at a residual force ratio far below 0.05, nothing flies off. Its K / U
+  // after the first break averages above guards.cracking_kinetic_ratio, and the warning names the
+  // keys that make the cooling slower.
+  CHECK(cooling["cracking_kinetic_ratio"]["mean"].get<double>() > 2e-3);
+  CHECK_THAT(s["warnings"][0]["message"].get<std::string>(), Contains("stages[0].dilatometry.rate_control"));
 }
 
 TEST_CASE("free_expansion, short: alpha_M = alpha_mu within 1 percent on each axis", "[cli][scenario][slow]") {

@@ -274,6 +274,9 @@ json dilatometry_json(const dem::DilatometryResult& r, const dem::DilatometrySta
             {"hydrostatic_stress_Pa", {{"matrix", r.hydrostatic_matrix_Pa}, {"inclusion", r.hydrostatic_inclusion_Pa},
                                         {"inclusion_core", r.hydrostatic_inclusion_core_Pa}}}};
   if (r.broken_end > r.broken_start) j["first_break_T_K"] = r.first_break_T_K;
+  if (r.kinetic_ratio_samples > 0)  // K / U over the ramp after the first break (guards.cracking_kinetic_ratio)
+    j["cracking_kinetic_ratio"] = {{"mean", r.kinetic_ratio_mean}, {"peak", r.kinetic_ratio_peak},
+                                   {"samples", r.kinetic_ratio_samples}};
   json fits = json::array();
   for (const dem::AlphaFitResult& f : r.fits)
     fits.push_back({{"key", f.fit.key}, {"from_K", f.fit.from_K}, {"to_K", f.fit.to_K},
@@ -354,7 +357,7 @@ json run_stage(Run& run, Checkpointer& ck, std::size_t k, std::unique_ptr<dem::E
     run.guards.check(*engine);
     const dem::DilatometryResult result = r.result();
     run.guards.dilatometry_end(*engine, d, result);
-    run.guards.stage_end(*engine);
+    run.guards.stage_end(*engine, nullptr, &result);
     return dilatometry_json(result, d);
   };
   const auto tensile = [&](auto& r, const dem::TensileStage& t) {

@@ -97,7 +97,8 @@ void Guards::dilatometry_end(const dem::Engine& engine, const dem::DilatometrySt
              " relax_iterations): the sample is not at rest, its alpha_M is read off a moving state");
 }
 
-void Guards::stage_end(const dem::Engine& engine, const dem::TensileResult* tensile) {
+void Guards::stage_end(const dem::Engine& engine, const dem::TensileResult* tensile,
+                       const dem::DilatometryResult* dilatometry) {
   const dem::Stage& s = sc_.stages[stage_];
   dem::StageEnd end;
   end.path = "stages[" + std::to_string(stage_) + "]." + name_;
@@ -106,6 +107,10 @@ void Guards::stage_end(const dem::Engine& engine, const dem::TensileResult* tens
   if (std::holds_alternative<dem::TensileStage>(s)) end.fix = "lower " + key + "displacement_per_iteration_m";
   if (std::holds_alternative<dem::RelaxStage>(s)) end.fix = "raise " + key + "iterations", end.relaxed = true;
   if (std::holds_alternative<dem::ScheduleStage>(s)) end.fix = "lower " + key + "max_dT_per_iteration_K";
+  if (dilatometry && dilatometry->kinetic_ratio_samples > 0) {
+    end.cracking_kinetic_ratio = dilatometry->kinetic_ratio_mean;
+    end.rate_control = key + "rate_control";
+  }
   if (tensile) end.tensile = dem::StageEnd::Tensile{tensile->E_M_Pa, tensile->E_M_fit_Pa, tensile->nu_My, tensile->nu_Mz};
   for (const auto& nu : sc_.calibrated_nu_M)
     if (nu)

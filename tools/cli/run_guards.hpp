@@ -49,8 +49,10 @@ class Guards {
   // and its relaxation.
   void dilatometry_end(const dem::Engine& engine, const dem::DilatometryStage& d, const dem::DilatometryResult& r);
   // The end of stage k, where its results are read: dem::stage_end_warnings() (quasi-staticity,
-  // and for a tensile test, given, its moduli and Poisson ratios).
-  void stage_end(const dem::Engine& engine, const dem::TensileResult* tensile = nullptr);
+  // for a tensile test, given, its moduli and Poisson ratios; for a dilatometry, given, its K / U
+  // after the first break).
+  void stage_end(const dem::Engine& engine, const dem::TensileResult* tensile = nullptr,
+                 const dem::DilatometryResult* dilatometry = nullptr);
 
  private:
   void warn(std::uint64_t iteration, const std::string& quantity, double value, double threshold,
