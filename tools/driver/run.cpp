@@ -244,7 +244,7 @@ json run_stage(Run& run, Checkpointer& ck, std::size_t k, std::unique_ptr<dem::E
     run.guards.check(*engine);
     const dem::DilatometryResult result = r.result();
     run.guards.dilatometry_end(*engine, d, result);
-    run.guards.stage_end(*engine);
+    run.guards.stage_end(*engine, nullptr, &result);
     return dilatometry_json(result, d);
   };
   const auto tensile = [&](auto& r, const dem::TensileStage& t) {
