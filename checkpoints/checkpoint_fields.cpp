@@ -28,6 +28,9 @@ std::string find_inconsistency(const Checkpoint& c) {
       return at("/bonds/type", b) + " = " + std::to_string(B.type[b]) + " is not a bond type (0..2)";
     if (B.broken[b] > 1) return at("/bonds/broken", b) + " must be 0 or 1";
   }
+  if (!s.temperature_field_K.empty() && s.temperature_field_K.size() != n)
+    return "/engine/temperature_field_K has " + std::to_string(s.temperature_field_K.size()) +
+           " rows, expected 0 (uniform) or N = " + std::to_string(n);
   for (int f = 0; f < kFaceCount; ++f)
     for (Index e : s.faces[static_cast<std::size_t>(f)])
       if (e >= n)

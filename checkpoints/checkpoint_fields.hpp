@@ -113,7 +113,8 @@ void array_columns(V& v, const char* name, A& a, const char* unit, Extent e) {
 // by the HDF5 reader, when the file's format is `version` or later (format 3 files lack the
 // rate controller's fields, which then keep their defaults: controller off, nothing ramped;
 // formats 3 and 4 lack the failure rule's, which then keep theirs: the paper's rule, no
-// fracture energy, no softening bond; and the materials' thermal properties, which read as 0).
+// fracture energy, no softening bond; and the materials' thermal properties, which read as 0;
+// formats 3 to 5 lack the temperature field, which reads as empty: the uniform temperature).
 template <class V>
 auto holds_fields_of(const V& v, std::uint32_t version, int) -> decltype(v.file_version(), bool()) {
   return v.file_version() >= version;
@@ -157,6 +158,8 @@ void visit_engine(V& v, C& s) {
   v.array("box_max", s.box_max.data(), 3, "m");
   v.scalar("temperature_K", s.temperature_K, "K");
   v.scalar("iteration", s.iteration, nullptr);
+  // The temperature per element (empty: uniform); format 5 and older files read as uniform.
+  if (holds_fields_of(v, 6, 0)) v.column("temperature_field_K", s.temperature_field_K, "K", Extent::free);
 }
 
 template <class V, class C>
@@ -290,6 +293,7 @@ void visit_stage(V& v, C& s) {
   v.scalar("T_min_K", s.T_min_K, "K");
   v.scalar("T_max_K", s.T_max_K, "K");
   v.scalar("records_start", s.records_start, nullptr);
+  if (holds_fields_of(v, 6, 0)) v.scalar("first_break_time_s", s.first_break_time_s, "s");
 }
 
 // Every field of a checkpoint but format_version (the encodings' own header), in file order.

@@ -60,13 +60,15 @@ struct BeamEvaluator {
     const double* l0;                     // lengths at bonding
     const double *f0w, *f0x, *f0y, *f0z;  // triads at bonding
     const BondClasses* classes;
-    double dT;
+    double dT;               // the uniform offset, where free_dT is null
+    const double* free_dT;   // per bond under a temperature field (BondGeometry::free_dT), or null
     const ElementStore* el;  // for the scalar reference
     const BondStore* bonds;
   };
   static Params params(const ElementStore& el, const BondStore& b, double dT) {
     return {b.type.data(), b.material.data(), b.l0.data(), b.frame0.w.data(), b.frame0.x.data(),
-            b.frame0.y.data(), b.frame0.z.data(), &b.classes, dT, &el, &b};
+            b.frame0.y.data(), b.frame0.z.data(), &b.classes, dT,
+            b.free_dT.empty() ? nullptr : b.free_dT.data(), &el, &b};
   }
 
   // Elements [begin, end) into their records.
@@ -94,25 +96,37 @@ struct BeamEvaluator {
   __attribute__((always_inline)) static void prefetch(const Params& p, std::ptrdiff_t begin, std::ptrdiff_t end) {
     for (std::ptrdiff_t b = begin; b < end; b += kCacheLine / sizeof(double))
       for (const double* v : {p.f0w, p.f0x, p.f0y, p.f0z, p.l0}) __builtin_prefetch(v + b);
+    if (p.free_dT)
+      for (std::ptrdiff_t b = begin; b < end; b += kCacheLine / sizeof(double)) __builtin_prefetch(p.free_dT + b);
     for (std::ptrdiff_t b = begin; b < end; b += kCacheLine)
       for (const std::uint8_t* v : {p.type, p.material}) __builtin_prefetch(v + b);
   }
 
   // No series beam in the pass: the lanes without the second half-beam serve.
   static bool fast(const Params& p) { return p.classes->interface_offset == 0; }
+  // A temperature field: the lanes that read each bond's offset serve.
+  static bool field(const Params& p) { return p.free_dT != nullptr; }
 
-  // The law on one lane (Fast: no series beam).
-  template <bool Fast>
+  // The law on one lane (Fast: no series beam; Field: each bond's own dT, free_dT[b], else the
+  // one uniform dT, so the uniform pass reads no extra stream and keeps its code).
+  template <bool Fast, bool Field = false>
   struct Lanes {
     const double *__restrict L0, *__restrict f0w, *__restrict f0x, *__restrict f0y, *__restrict f0z;
+    const double* __restrict free_dT;
     BondClasses classes;
     double dT;
     explicit Lanes(const Params& p)
-        : L0(p.l0), f0w(p.f0w), f0x(p.f0x), f0y(p.f0y), f0z(p.f0z), classes(*p.classes), dT(p.dT) {}
+        : L0(p.l0), f0w(p.f0w), f0x(p.f0x), f0y(p.f0y), f0z(p.f0z), free_dT(p.free_dT), classes(*p.classes),
+          dT(p.dT) {}
 
     __attribute__((always_inline)) BondOut operator()(const double* __restrict rec, std::int64_t i, std::int64_t j,
                                                       std::ptrdiff_t b, std::int64_t cls) const {
       const double l0 = L0[b];
+      double offset;
+      if constexpr (Field)
+        offset = free_dT[b];
+      else
+        offset = dT;
       const ClassConstants k = class_constants<!Fast>(classes, cls, rec[i + kRadius] + rec[j + kRadius], l0);
       const beam_law::In in{rec[j + kPx] - rec[i + kPx],
                             rec[j + kPy] - rec[i + kPy],
@@ -120,7 +134,7 @@ struct BeamEvaluator {
                             {rec[i + kQw], rec[i + kQx], rec[i + kQy], rec[i + kQz]},
                             {rec[j + kQw], rec[j + kQx], rec[j + kQy], rec[j + kQz]},
                             {f0w[b], f0x[b], f0y[b], f0z[b]},
-                            l0 * (1.0 + k.alpha * dT),
+                            l0 * (1.0 + k.alpha * offset),
                             k.k.k_axial,
                             k.k.k_bend,
                             k.k.k_twist};

@@ -10,8 +10,9 @@
 //                              ends, one 64-byte row (kRow doubles) per element
 //   stage(params, b)           a 64-bit value per bond, staged with the chunk's ends
 //   prefetch(params, b0, b1)   its per-bond streams of bonds [b0, b1)
-//   fast(params)               whether Lanes<true> serves every bond of the pass
-//   Lanes<Fast>(params)        the law on one lane: operator()(rec, i, j, b, staged) -> BondOut,
+//   fast(params)               whether Lanes<true, .> serves every bond of the pass
+//   field(params)              whether the pass reads a per-bond field (Lanes<., true>)
+//   Lanes<Fast, Field>(params) the law on one lane: operator()(rec, i, j, b, staged) -> BondOut,
 //                              its `final` false where the lane cannot give the exact result
 //   fix_up(params, out, base, b)  intact bond b, which its lane did not finish, by the scalar
 //                              reference
@@ -187,15 +188,22 @@ __attribute__((always_inline)) inline void evaluate_range(const BondRange<typena
 }
 
 // evaluate_range as an IsaCopies kernel (core/isa.hpp): one copy per instruction set, each with
-// the evaluator's fast lanes and its general ones.
+// the evaluator's fast lanes and its general ones, each with and without a per-bond field.
 template <class Evaluator>
 struct EvaluationKernel {
   __attribute__((always_inline)) static void run(const BondRange<typename Evaluator::Params>& a, std::ptrdiff_t begin,
                                                  std::ptrdiff_t end) {
-    if (Evaluator::fast(a.params))
+    const bool fast = Evaluator::fast(a.params);
+    if (Evaluator::field(a.params)) {
+      if (fast)
+        evaluate_range<Evaluator, typename Evaluator::template Lanes<true, true>>(a, begin, end);
+      else
+        evaluate_range<Evaluator, typename Evaluator::template Lanes<false, true>>(a, begin, end);
+    } else if (fast) {
       evaluate_range<Evaluator, typename Evaluator::template Lanes<true>>(a, begin, end);
-    else
+    } else {
       evaluate_range<Evaluator, typename Evaluator::template Lanes<false>>(a, begin, end);
+    }
   }
 };
 

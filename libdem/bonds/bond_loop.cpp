@@ -21,7 +21,7 @@ ReferenceBeam reference_beam(const ElementStore& el, const BondStore& bonds, std
                              double dT) {
   const Index i = bonds.i[b], j = bonds.j[b];
   return {{el.position.get(i), el.position.get(j), el.orientation.get(i), el.orientation.get(j), k.frame0},
-          {k.l0 * (1.0 + k.alpha * dT), k.k_axial, k.k_bend, k.k_twist}};
+          {k.l0 * (1.0 + k.alpha * bond_offset(bonds, b, dT)), k.k_axial, k.k_bend, k.k_twist}};
 }
 
 }  // namespace

@@ -35,7 +35,8 @@ void derive_bond_geometry(const ElementStore& el, BondStore& bonds);
 
 // Evaluates all bonds at temperature offset dT = T - T0 (free lengths l0 (1 + alpha dT),
 // eq. 16-17) into `out` (resized to the bond count), vectorised across bonds. Broken bonds
-// write zeros. Parallel over bonds (on a team of its own: tests and references).
+// write zeros. Here and in every function below that takes dT, a bond store with a temperature
+// field (BondGeometry::free_dT not empty) gives each bond its own dT instead (bond_offset()). Parallel over bonds (on a team of its own: tests and references).
 void evaluate_bonds(const ElementStore& el, const BondStore& bonds, BondResults& out, double dT, int threads);
 // The same with a given instruction set (core/isa.hpp; for tests and benchmarks); throws if the CPU lacks it.
 void evaluate_bonds(const ElementStore& el, const BondStore& bonds, BondResults& out, double dT, int threads,

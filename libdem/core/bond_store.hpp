@@ -85,7 +85,16 @@ struct BondGeometry {
   QuatArray frame0;                   // lab axes -> beam triad at bonding
   std::vector<double> l0;             // length at bonding, |x0_j - x0_i| [m]
   std::vector<double> facet_area;     // Voronoi facet between the ends [m^2] (bond_facet_areas())
+  // Under a temperature field (Engine::set_temperature_field()): per bond, the mean of its two
+  // ends' temperatures minus T0 [K], the dT of its free length l0 (1 + alpha dT). Empty: every
+  // bond takes the one uniform dT its caller gives (bond_offset()).
+  std::vector<double> free_dT;
 };
+
+// Bond b's free-length offset: its field value, or the uniform `dT` where there is no field.
+inline double bond_offset(const BondGeometry& g, std::size_t b, double dT) {
+  return g.free_dT.empty() ? dT : g.free_dT[b];
+}
 
 // The engine's bonds: their state and what is derived from it. The bonds' forces are not
 // stored: the bond pass (bonds/bond_loop.hpp) keeps each block's results in a per-thread
@@ -114,6 +123,7 @@ void for_each_bond_derived_array(F&& f) {
   f(StoreArray<S, QuatArray>{"frame0", &S::frame0, nullptr});
   f(StoreArray<S, std::vector<double>>{"l0", &S::l0, "m"});
   f(StoreArray<S, std::vector<double>>{"facet_area", &S::facet_area, "m^2"});
+  f(StoreArray<S, std::vector<double>>{"free_dT", &S::free_dT, "K"});
 }
 
 // Every bond's results of one evaluation, for the two-pass form of the bond loop

@@ -47,7 +47,8 @@ Engine::Engine(EngineState st, int threads)
     : settings_(st.settings), materials_(std::move(st.materials)), el_(std::move(st.elements)),
       bonds_{std::move(st.bonds), BondGeometry{}}, break_log_(std::move(st.break_log)), breaking_(st.breaking),
       faces_(std::move(st.faces)), box_min_(st.box_min), box_max_(st.box_max),
-      temperature_K_(st.temperature_K), iteration_(st.iteration) {
+      temperature_K_(st.temperature_K), temperature_field_K_(std::move(st.temperature_field_K)),
+      iteration_(st.iteration) {
   chosen_isa();  // a bad THERMODEM_ISA fails here, before any work
   check_failure_rule();  // so does a rule without the material values it needs
   if (threads > 0) settings_.threads = threads;
@@ -71,12 +72,14 @@ Engine::Engine(EngineState st, int threads)
   for (const auto& f : faces_)
     for (Index e : f)
       if (e >= n) throw std::invalid_argument("engine state: a face set names a missing element");
+  if (!temperature_field_K_.empty()) sized(temperature_field_K_.size(), n, "temperature_field");
   bonds_.classes = bond_classes(materials_, settings_.interface_bonds == InterfaceBonds::series);
   derive_bond_geometry(el_, bonds_);
   adjacency_ = Adjacency::build(n, bonds_.i, bonds_.j);
   set_threads(settings_.threads);
   init_facets();
   init_failure();
+  derive_free_offsets();  // needs the element volumes
   for (std::size_t k = 0; k < bonds_.softening.size(); ++k) {
     const SofteningBond& sb = bonds_.softening[k];
     if (sb.bond >= nb || bonds_.broken[sb.bond] || sb.element >= n ||
@@ -105,10 +108,51 @@ EngineState Engine::state() const {
   s.box_min = box_min_;
   s.box_max = box_max_;
   s.temperature_K = temperature_K_;
+  s.temperature_field_K = temperature_field_K_;
   s.iteration = iteration_;
   s.breaking = breaking_;
   s.break_log = break_log_;
   return s;
+}
+
+void Engine::set_temperature(double kelvin) {
+  temperature_K_ = kelvin;
+  temperature_field_K_.clear();
+  bonds_.free_dT.clear();
+}
+
+void Engine::set_temperature_field(std::vector<double> kelvin) {
+  if (kelvin.size() != el_.size())
+    throw std::invalid_argument("engine: a temperature field of " + std::to_string(kelvin.size()) + " values for " +
+                                std::to_string(el_.size()) + " elements");
+  for (std::size_t e = 0; e < kelvin.size(); ++e)
+    if (!std::isfinite(kelvin[e]))
+      throw std::invalid_argument("engine: the temperature field is not finite at element " + std::to_string(e));
+  temperature_field_K_ = std::move(kelvin);
+  derive_free_offsets();
+}
+
+void Engine::derive_free_offsets() {
+  if (temperature_field_K_.empty()) return;
+  const std::vector<double>& T = temperature_field_K_;
+  const double T0 = settings_.reference_temperature_K;
+  bonds_.free_dT.resize(bonds_.size());
+  // (T + T) / 2 is T exactly, so a uniform field gives the uniform pass's T - T0.
+  for (std::size_t b = 0; b < bonds_.size(); ++b) bonds_.free_dT[b] = 0.5 * (T[bonds_.i[b]] + T[bonds_.j[b]]) - T0;
+  double heat = 0, volume = 0;
+  for (std::size_t e = 0; e < T.size(); ++e) {
+    heat += volume_[e] * T[e];
+    volume += volume_[e];
+  }
+  if (volume > 0) temperature_K_ = heat / volume;
+}
+
+double Engine::max_temperature_offset() const {
+  const double T0 = settings_.reference_temperature_K;
+  if (temperature_field_K_.empty()) return std::fabs(temperature_K_ - T0);
+  double m = 0;
+  for (double t : temperature_field_K_) m = std::max(m, std::fabs(t - T0));
+  return m;
 }
 
 void Engine::init_elements(const SampleGeometry& sample) {

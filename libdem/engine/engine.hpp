@@ -50,6 +50,9 @@ struct EngineState {
   std::array<std::vector<Index>, kFaceCount> faces;
   Vec3 box_min = Vec3::Zero(), box_max = Vec3::Zero();
   double temperature_K = 0;
+  // A temperature per element [K] (Engine::set_temperature_field()), or empty: the uniform
+  // temperature_K (under a field, its volume-weighted mean).
+  std::vector<double> temperature_field_K;
   std::uint64_t iteration = 0;
   bool breaking = true;
   std::vector<BreakEvent> break_log;
@@ -82,9 +85,21 @@ class Engine {
   // From now on, adds iterate()'s wall time per part to *phases (nullptr: no timing).
   void set_phase_timer(IterationPhases* phases) { phases_ = phases; }
 
-  // Homogeneous temperature [K]; beam free lengths follow on the next force evaluation.
-  void set_temperature(double kelvin) { temperature_K_ = kelvin; }
+  // Homogeneous temperature [K]; beam free lengths follow on the next force evaluation. Ends a
+  // temperature field.
+  void set_temperature(double kelvin);
   double temperature() const { return temperature_K_; }
+  // A temperature per element [K] (size: the elements): each bond's free length follows the
+  // mean of its two ends' temperatures, l0 (1 + alpha (T_i + T_j) / 2 - T0)), on the next force
+  // evaluation. temperature() becomes the field's mean weighted by the element volumes Omega_i
+  // (for one phase, the capacity-weighted mean: heat content / heat capacity). A field equal to T
+  // everywhere gives the forces of set_temperature(T) bit for bit. Throws std::invalid_argument
+  // for a wrong size or a temperature that is not finite.
+  void set_temperature_field(std::vector<double> kelvin);
+  // The field (empty in the uniform mode).
+  const std::vector<double>& temperature_field() const { return temperature_field_K_; }
+  // The largest |T - T0| over the elements (the uniform one's without a field) [K].
+  double max_temperature_offset() const;
   double reference_temperature() const { return settings_.reference_temperature_K; }
 
   // Imposes velocity v [m/s] on component `axis` of every element of `face`.
@@ -162,6 +177,8 @@ class Engine {
   void init_facets();
   // crack_quanta_ from the broken flags.
   void sum_crack_area();
+  // bonds_.free_dT and temperature_K_ from temperature_field_K_ (nothing without a field).
+  void derive_free_offsets();
   // Applies the failure criterion to the last force evaluation; breaks bonds (or, under the
   // softening rule, puts them in the law and updates it).
   void check_failure();
@@ -191,6 +208,7 @@ class Engine {
   Vec3 box_min_, box_max_;
   CriticalTimeStep critical_;
   double temperature_K_ = 0;
+  std::vector<double> temperature_field_K_;  // empty: uniform (bonds_.free_dT follows it)
   std::uint64_t iteration_ = 0;
   int requested_threads_ = 0;          // not state: set_threads()'s argument
   TeamSizer sizer_;                    // not state: the team's size

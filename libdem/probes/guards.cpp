@@ -119,7 +119,7 @@ double EnergyGuard::box_strain(const Engine& engine) const {
 }
 
 void EnergyGuard::reach(const Engine& engine) {
-  dT_max_ = std::max(dT_max_, std::fabs(engine.temperature() - engine.reference_temperature()));
+  dT_max_ = std::max(dT_max_, engine.max_temperature_offset());
   strain_max_ = std::max(strain_max_, box_strain(engine));
 }
 
@@ -135,7 +135,7 @@ std::optional<EnergyGuard::Excess> EnergyGuard::excess(const Engine& engine, dou
 }
 
 double EnergyGuard::bound(const Engine& engine) const {
-  const double dT = std::max(dT_max_, std::fabs(engine.temperature() - engine.reference_temperature()));
+  const double dT = std::max(dT_max_, engine.max_temperature_offset());
   const double strain = alpha_max_ * dT + std::max(strain_max_, box_strain(engine)) + 1e-12;
   return stiffness_sum_ * strain * strain;
 }
@@ -206,7 +206,7 @@ Vibration vibration(const Engine& engine, double load_offset_K) {
   Vibration v;
   v.kinetic_J = vibration_energy(engine);
   v.elastic_J = engine.elastic_energy();
-  const double dT = std::max(std::fabs(engine.temperature() - engine.reference_temperature()), std::fabs(load_offset_K));
+  const double dT = std::max(engine.max_temperature_offset(), std::fabs(load_offset_K));
   v.reference_J = std::max(v.elastic_J, 1e-2 * blocked_thermal_energy(engine, dT));
   v.ratio = v.reference_J > 0 ? v.kinetic_J / v.reference_J : 0.0;
   return v;

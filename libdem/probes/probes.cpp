@@ -58,7 +58,7 @@ double residual_force_ratio(const Engine& engine) {
   double s = 0;
   for (std::size_t k = 0; k < b.size(); ++k) {
     const BondConstants c = bond_constants(engine.elements(), b, k);
-    s += c.k_axial * c.l0 * std::fabs(c.alpha * dT);
+    s += c.k_axial * c.l0 * std::fabs(c.alpha * bond_offset(b, k, dT));
   }
   const double scale = b.size() ? s / static_cast<double>(b.size()) : 0.0;
   return scale > 0 ? max_element_force(engine) / scale : 0.0;

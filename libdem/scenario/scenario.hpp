@@ -48,7 +48,7 @@ struct SampleSpec {
   std::optional<NotchSpec> notch;
 };
 
-using Stage = std::variant<DilatometryStage, TensileStage, RelaxStage, ScheduleStage>;
+using Stage = std::variant<DilatometryStage, TensileStage, RelaxStage, ScheduleStage, ThermalStage>;
 
 // Macroscopic phase properties (Table 1) for the Hashin-Shtrikman bounds and Selsing's
 // pressure reported beside the results.

@@ -4,6 +4,7 @@
 // and choices, come from the key table (scenario_keys.cpp), which docs/scenarios.md lists.
 #include "thermodem/core/csv_text.hpp"
 #include "thermodem/scenario/notch_reader.hpp"
+#include "thermodem/scenario/thermal_reader.hpp"
 #include "thermodem/scenario/failure_section.hpp"
 #include "thermodem/scenario/overrides.hpp"
 #include "thermodem/scenario/scenario.hpp"
@@ -312,13 +313,13 @@ std::vector<Stage> read_stages(const Context& ctx, const Field& f, double temper
   if (!f.node.IsSequence())
     fail(ctx, f.node, f.path + " must be a list of stages, got " + describe(f.node));
   if (f.node.size() == 0)
-    fail(ctx, f.node, f.path + " must list at least one stage (dilatometry, tensile, relax, schedule)");
+    fail(ctx, f.node, f.path + " must list at least one stage (dilatometry, tensile, relax, schedule, thermal)");
   std::vector<Stage> stages;
   for (std::size_t k = 0; k < f.node.size(); ++k) {
     const Field item{f.node[k], f.path + "[" + std::to_string(k) + "]"};
     if (!item.node.IsMap() || item.node.size() != 1)
       fail(ctx, item.node,
-           item.path + " must be a map with one key (dilatometry, tensile, relax or schedule), got " +
+           item.path + " must be a map with one key (dilatometry, tensile, relax, schedule or thermal), got " +
                (item.node.IsMap() ? "a map with " + std::to_string(item.node.size()) + " keys"
                                   : describe(item.node)));
     const Map outer(ctx, item, "stages[]", /*null_is_empty=*/true);
@@ -359,6 +360,8 @@ std::vector<Stage> read_stages(const Context& ctx, const Field& f, double temper
       if (auto x = m.optional("stop_at_failure")) s.stop_at_failure = m.flag(*x);
       if (auto x = m.optional("solver")) s.solver = static_cast<StageSolver>(m.choice(*x));  // kStageSolverNames
       stages.emplace_back(s);
+    } else if (kind == "thermal") {
+      stages.emplace_back(read_thermal_stage(ctx, body));
     } else if (kind == "schedule") {
       ScheduleStage s = read_schedule(ctx, body, base_dir);
       temperature_K = s.points.back().T_K;

@@ -374,7 +374,7 @@ StaticReport StaticSolver::equilibrate(Engine& engine) const {
   // The forces' scale: the start, or the thermal load now when larger (a start already near
   // equilibrium, a predicted one); the force sums' round-off is about 1e-11 of it.
   const double dT = engine.temperature() - engine.reference_temperature();
-  const double scale = std::max(rep.residual_start, dT != 0 ? thermal_load(engine, *this, dT).lpNorm<Eigen::Infinity>() : 0.0);
+  const double scale = std::max(rep.residual_start, engine.max_temperature_offset() != 0 ? thermal_load(engine, *this, dT).lpNorm<Eigen::Infinity>() : 0.0);
   Anderson anderson;
   // Until the residual is round-off: below 1e-14 of the scale, or stalled once below 1e-6 of it.
   while (rep.iterations < kMaxIterations && last > 1e-14 * scale) {
@@ -450,7 +450,7 @@ Eigen::VectorXd thermal_load(const Engine& engine, const StaticSolver& solver, d
     if (bonds.broken[b]) continue;
     const BondConstants c = bond_constants(el, bonds, b);
     const Vec3 e0 = c.frame0 * Vec3::UnitX();
-    const Vec3 push = c.k_axial * c.l0 * c.alpha * dT * e0;  // on j; -push on i
+    const Vec3 push = c.k_axial * c.l0 * c.alpha * bond_offset(bonds, b, dT) * e0;  // on j; -push on i
     for (int d = 0; d < 3; ++d) {
       if (const std::int64_t k = solver.free_index(bonds.i[b], d); k >= 0) f[k] -= push[d];
       if (const std::int64_t k = solver.free_index(bonds.j[b], d); k >= 0) f[k] += push[d];

@@ -105,9 +105,9 @@ class StaticSolver {
 // displacements (rows) x the 6 modes.
 Eigen::Matrix<double, 6, 6> rigid_modes_at(const Vec3& x, const Vec3& centre, double scale);
 
-// The equivalent nodal load of the bonds' thermal elongation at dT: each intact bond pushes
-// its ends apart along its chord at bonding by k_axial l0 alpha dT (the force the beam
-// carries with its ends at their bonded places). Over the free degrees of freedom of `solver`.
+// The equivalent nodal load of the bonds' thermal elongation at dT (each bond's own under a
+// temperature field, bond_offset()): each intact bond pushes its ends apart along its chord at
+// bonding by k_axial l0 alpha dT (the force the beam carries with its ends at their bonded places). Over the free degrees of freedom of `solver`.
 Eigen::VectorXd thermal_load(const Engine& engine, const StaticSolver& solver, double dT);
 
 }  // namespace dem

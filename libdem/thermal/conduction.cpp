@@ -42,12 +42,17 @@ void check_face(const FaceBoundary& f, int face) {
   throw std::invalid_argument(where + "unknown condition");
 }
 
-// An element's conductance to face `f`'s temperature through its share `area` and the half cell
-// of length d (floored at 1e-6 of the cell's size, so that a centre on the plane takes the
-// face's temperature to 1e-6 instead of an infinite conductance).
-double face_conductance(const FaceBoundary& f, double area, double d, double k, double cell) {
+// The half cell's resistance times area between an element's centre and a box face: its
+// distance d (floored at 1e-6 of the cell's size, so that a centre on the plane takes the face's
+// temperature to 1e-6 instead of an infinite conductance) over its conductivity k (inf for k 0).
+double half_cell(double d, double k, double cell) {
+  return k > 0 ? std::max(d, 1e-6 * cell) / k : std::numeric_limits<double>::infinity();
+}
+
+// An element's conductance to face `f`'s temperature through its share `area` and its half cell.
+double face_conductance(const FaceBoundary& f, double area, double half) {
   if (f.kind != FaceCondition::temperature && f.kind != FaceCondition::convection) return 0.0;
-  const double half = std::max(d, 1e-6 * cell) / k;  // k > 0 checked by the caller
+  if (!std::isfinite(half)) return 0.0;
   if (f.kind == FaceCondition::temperature) return area / half;
   return f.h_W_per_m2_K > 0 ? area / (1.0 / f.h_W_per_m2_K + half) : 0.0;
 }
@@ -80,8 +85,6 @@ ThermalNetwork::ThermalNetwork(const Engine& engine, const ThermalSettings& sett
   for (std::size_t b = 0; b < nb; ++b)
     conductance_[b] = B.facet_area[b] / B.l0[b] * series_conductivity(k_of(B.i[b]), k_of(B.j[b]));
   adjacency_ = Adjacency::build(n, i_, j_);
-  face_diagonal_.assign(n, 0.0);
-  face_source_.assign(n, 0.0);
   const Vec3 lo = engine.box_min(), hi = engine.box_max();
   const auto shares = box_face_shares(el.reference_position, lo, hi, team_, threads_);
   for (int f = 0; f < kFaceCount; ++f) {
@@ -90,15 +93,39 @@ ThermalNetwork::ThermalNetwork(const Engine& engine, const ThermalSettings& sett
     const double plane = f % 2 ? hi[axis] : lo[axis];
     for (const BoxFaceShare& s : shares[f]) {
       const double d = std::fabs(el.reference_position.component(axis)[s.element] - plane);
-      const double k = k_of(s.element);
-      const double cell = std::cbrt(engine.element_volume(s.element));
-      const double g = k > 0 ? face_conductance(fb, s.area_m2, d, k, cell) : 0.0;
-      face_[f].push_back({s.element, s.area_m2, g});
-      face_diagonal_[s.element] += g;
-      face_source_[s.element] += fb.kind == FaceCondition::flux ? fb.q_W_per_m2 * s.area_m2 : g * fb.T_K;
+      const double half = half_cell(d, k_of(s.element), std::cbrt(engine.element_volume(s.element)));
+      face_[f].push_back({s.element, s.area_m2, face_conductance(fb, s.area_m2, half), half});
     }
   }
-  update_broken(B.broken);
+  update_broken(B.broken);  // the active conductances, then the faces' sums
+}
+
+void ThermalNetwork::set_face(Face f, const FaceBoundary& condition) {
+  const int k = static_cast<int>(f);
+  check_face(condition, k);
+  settings_.faces[k] = condition;
+  for (FaceTerm& t : face_[k]) t.conductance_W_per_K = face_conductance(condition, t.area_m2, t.half_cell_m2_K_per_W);
+  sum_faces();
+}
+
+// Face by face, in face order: the same sums whether built or set again.
+void ThermalNetwork::sum_faces() {
+  face_diagonal_.assign(capacity_.size(), 0.0);
+  face_source_.assign(capacity_.size(), 0.0);
+  for (int f = 0; f < kFaceCount; ++f) {
+    const FaceBoundary& fb = settings_.faces[f];
+    for (const FaceTerm& t : face_[f]) {
+      face_diagonal_[t.element] += t.conductance_W_per_K;
+      face_source_[t.element] +=
+          fb.kind == FaceCondition::flux ? fb.q_W_per_m2 * t.area_m2 : t.conductance_W_per_K * fb.T_K;
+    }
+  }
+  stable_dt_ = std::numeric_limits<double>::infinity();
+  for (std::size_t e = 0; e < size(); ++e) {
+    double g = face_diagonal_[e];
+    for (std::uint32_t k = adjacency_.offset[e]; k < adjacency_.offset[e + 1]; ++k) g += active_[adjacency_.entry[k] >> 1];
+    if (g > 0) stable_dt_ = std::min(stable_dt_, capacity_[e] / g);
+  }
 }
 
 double ThermalNetwork::total_capacity() const {
@@ -119,12 +146,7 @@ void ThermalNetwork::update_broken(const std::vector<std::uint8_t>& broken) {
   active_.resize(conductance_.size());
   for (std::size_t b = 0; b < conductance_.size(); ++b)
     active_[b] = broken[b] ? settings_.broken_conductance_fraction * conductance_[b] : conductance_[b];
-  stable_dt_ = std::numeric_limits<double>::infinity();
-  for (std::size_t e = 0; e < size(); ++e) {
-    double g = face_diagonal_[e];
-    for (std::uint32_t k = adjacency_.offset[e]; k < adjacency_.offset[e + 1]; ++k) g += active_[adjacency_.entry[k] >> 1];
-    if (g > 0) stable_dt_ = std::min(stable_dt_, capacity_[e] / g);
-  }
+  sum_faces();
 }
 
 // Per element, its bonds in bond order (the CSR adjacency), then its faces: one fixed order, each

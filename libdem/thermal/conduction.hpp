@@ -56,6 +56,7 @@ struct FaceTerm {
   Index element = 0;
   double area_m2 = 0;            // a_i, its cell's face on the box face
   double conductance_W_per_K = 0;  // to the face's temperature (0 for flux and adiabatic faces)
+  double half_cell_m2_K_per_W = 0; // the half cell's resistance times area, d_i / k_i (inf for k_i = 0)
 };
 
 class ThermalNetwork {
@@ -74,6 +75,9 @@ class ThermalNetwork {
   // The box face's area as its elements' shares add it up [m^2].
   double face_area(Face f) const;
 
+  // Face f's condition from now on (a schedule's h and T_inf): its elements' conductances, the
+  // sources and the stable step follow. Throws std::invalid_argument for a bad condition.
+  void set_face(Face f, const FaceBoundary& condition);
   // Marks the bonds broken as `broken` says (the engine's BondState::broken); the next step
   // conducts through them with broken_conductance_fraction, under the new stable step.
   void update_broken(const std::vector<std::uint8_t>& broken);
@@ -97,6 +101,8 @@ class ThermalNetwork {
 
  private:
   void explicit_step(std::vector<double>& T, double dt) const;
+  // face_diagonal_ and face_source_ from the faces' terms and conditions, then the stable step.
+  void sum_faces();
   void implicit_step(std::vector<double>& T, double dt) const;
 
   ThermalSettings settings_;

@@ -12,8 +12,8 @@
 namespace dem {
 
 // What runs: nothing (between stages: the next stage starts afresh), or a stage of a kind.
-enum class StageKind : std::uint8_t { none = 0, dilatometry = 1, tensile = 2, relax = 3, schedule = 4 };
-inline constexpr unsigned kStageKindCount = 5;
+enum class StageKind : std::uint8_t { none = 0, dilatometry = 1, tensile = 2, relax = 3, schedule = 4, thermal = 5 };
+inline constexpr unsigned kStageKindCount = 6;
 const char* stage_kind_name(StageKind k);
 
 // Running sums of a least-squares line of three series y against one x.
@@ -72,6 +72,10 @@ struct StageState {
   double master_time_s = 0;             // the schedule's master time reached
   double T_min_K = 0, T_max_K = 0;      // the temperature range reached in the stage (advance ends)
   std::uint64_t records_start = 0;      // the stepper's history records at the stage start
+
+  // thermal (step: thermal steps done; T_min_K, T_max_K: the field's range reached;
+  // breaking_before: the engine's breaking flag before a frozen stage)
+  double first_break_time_s = -1;       // the stage's time of its first break [s]; < 0: none yet
 };
 
 }  // namespace dem

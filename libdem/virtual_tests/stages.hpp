@@ -5,7 +5,9 @@
 #include "thermodem/stepper/stepper_state.hpp"
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace dem {
@@ -86,6 +88,51 @@ struct ScheduleStage {
 // Free relaxation at constant temperature.
 struct RelaxStage {
   std::size_t iterations = 1000;
+};
+
+// A value against the thermal stage's time t [s]: constant (one point), or linear between
+// points (t strictly increasing) and held constant outside them.
+struct TimeFunction {
+  std::vector<std::pair<double, double>> points;  // (t [s], value)
+  double at(double t) const {
+    if (points.size() == 1 || t <= points.front().first) return points.front().second;
+    for (std::size_t k = 1; k < points.size(); ++k)
+      if (t <= points[k].first) {
+        const auto& a = points[k - 1];
+        const auto& b = points[k];
+        return a.second + (b.second - a.second) * ((t - a.first) / (b.first - a.first));
+      }
+    return points.back().second;
+  }
+};
+
+// One box face's thermal condition in a thermal stage (thermal/conduction.hpp's FaceCondition):
+// adiabatic (the default); a held temperature `value` [K]; an inward flux `value` [W/m^2];
+// convection h (T - T_inf), `value` T_inf [K] and `h` [W/(m^2 K)]. Each may follow a schedule.
+struct ThermalFaceSpec {
+  std::uint8_t kind = 0;  // FaceCondition
+  TimeFunction value, h;
+};
+
+// Heat conduction through the bond network (thermal/conduction.hpp) for duration_s, in thermal
+// steps of time_step_s, staggered with the mechanics: after each thermal step every bond's free
+// length follows its ends' mean temperature (Engine::set_temperature_field()), and the mechanics
+// is brought to its quasi-static state by `iterations_per_step` damped explicit iterations, or
+// (mechanics static) by a static equilibrium first (libdem/static), the iterations then only
+// checking the failure criterion.
+struct ThermalStage {
+  double duration_s = 1;
+  double time_step_s = 0;           // 0: the explicit scheme's 0.9 of its stable step (implicit: required)
+  std::uint8_t scheme = 1;          // ThermalScheme: 0 explicit, 1 implicit (backward Euler)
+  double initial_T_K = 0;           // > 0: a uniform field at it to start; 0: the engine's (its field or T)
+  double broken_conductance_fraction = 0;
+  ThermalFaceSpec faces[6];         // by dem::Face
+  StageSolver mechanics = StageSolver::explicit_dynamics;
+  std::size_t iterations_per_step = 1000;
+  bool frozen = false;              // no bond breaks (a thermal-stress measurement)
+  // Box faces held as rollers during the stage (their elements' normal displacement component
+  // fixed, by dem::Face); freed at its end.
+  std::vector<int> held_faces;
 };
 
 }  // namespace dem

@@ -16,6 +16,7 @@ const char* stage_kind_name(StageKind k) {
     case StageKind::tensile: return "tensile";
     case StageKind::relax: return "relax";
     case StageKind::schedule: return "schedule";
+    case StageKind::thermal: return "thermal";
     case StageKind::none: break;
   }
   return "none";

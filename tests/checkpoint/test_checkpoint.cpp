@@ -67,7 +67,8 @@ void put_bytes(const fs::path& file, const std::vector<char>& bytes) {
 
 // A 6x6x6 glass lattice pulled apart along x, warmed, with random velocities: 200 iterations
 // in, some bonds are broken and every state array holds non-trivial values.
-Engine make_engine() {
+// With `field`, under a temperature field (a slope along x about 350 K) instead of 350 K.
+Engine make_engine(bool field = false) {
   Material glass = testing::glass();
   glass.sigma_f_mu_Pa = kSigmaF;
   glass.conductivity_W_per_m_K = 1.0 / 3.0;
@@ -88,6 +89,11 @@ Engine make_engine() {
   e.impose_face_velocity(Face::x_minus, 0, -kPull);
   e.impose_face_velocity(Face::x_plus, 0, kPull);
   e.set_temperature(350.0);
+  if (field) {
+    std::vector<double> T(el.size());
+    for (std::size_t k = 0; k < el.size(); ++k) T[k] = 350.0 + 1e5 / 3.0 * (el.position.get(k).x() - 3 * kA);
+    e.set_temperature_field(T);
+  }
   e.iterate(200);
   return e;
 }
@@ -166,6 +172,7 @@ StageState make_stage() {
   s.T_min_K = 293.15;
   s.T_max_K = 493.15;
   s.records_start = 3;
+  s.first_break_time_s = 0.125 / 3;
   return s;
 }
 
@@ -245,6 +252,7 @@ void check_same(const Checkpoint& a, const Checkpoint& b) {
   CHECK_SAME(engine.box_min);
   CHECK_SAME(engine.box_max);
   CHECK_SAME(engine.temperature_K);
+  CHECK_SAME(engine.temperature_field_K);
   CHECK(a.engine.iteration == b.engine.iteration);
   CHECK(a.engine.breaking == b.engine.breaking);
   REQUIRE(a.engine.break_log.size() == b.engine.break_log.size());
@@ -305,6 +313,7 @@ void check_same(const Checkpoint& a, const Checkpoint& b) {
   CHECK_SAME(stage.T_min_K);
   CHECK_SAME(stage.T_max_K);
   CHECK(a.stage.records_start == b.stage.records_start);
+  CHECK_SAME(stage.first_break_time_s);
 }
 
 // Iterates both engines n more steps and requires the same motion and damage, bit for bit.
@@ -411,7 +420,10 @@ TEST_CASE("a checkpoint's size does not grow with the number of advances", "[che
 
 TEST_CASE("HDF5 checkpoint round trip is bit-exact and a restart continues bit for bit", "[checkpoint]") {
   TempDir dir("hdf5");
-  Engine original = make_engine();
+  const bool field = GENERATE(false, true);  // uniform, and under a temperature field
+  INFO((field ? "temperature field" : "uniform"));
+  Engine original = make_engine(field);
+  REQUIRE(original.temperature_field().empty() != field);
   const Checkpoint c = make_checkpoint(original);
   const fs::path file = dir.path / "state.h5";
   write_checkpoint(c, file);
@@ -422,7 +434,10 @@ TEST_CASE("HDF5 checkpoint round trip is bit-exact and a restart continues bit f
 }
 
 TEST_CASE("Boost buffer checkpoint round trip is bit-exact and a restart continues bit for bit", "[checkpoint]") {
-  Engine original = make_engine();
+  const bool field = GENERATE(false, true);  // uniform, and under a temperature field
+  INFO((field ? "temperature field" : "uniform"));
+  Engine original = make_engine(field);
+  REQUIRE(original.temperature_field().empty() != field);
   const Checkpoint c = make_checkpoint(original);
   const std::vector<std::byte> buf = serialize_checkpoint(c);
   REQUIRE(buf.size() > 28);

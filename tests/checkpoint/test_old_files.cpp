@@ -103,6 +103,7 @@ TEST_CASE("a checkpoint written by an earlier build reads, and writes back the s
   CHECK(c.scenario_name == "fixture_tiny");
   CHECK(c.engine.elements.size() == 40);
   CHECK(c.engine.temperature_K == Approx(643.15).margin(1e-9));
+  CHECK(c.engine.temperature_field_K.empty());  // before format 6: the uniform temperature
   CHECK(c.stepper.history.records == 2);
   CHECK(c.run.stage_index == 1);
   // Every broken bond is in the break log once.

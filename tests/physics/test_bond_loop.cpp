@@ -1,6 +1,6 @@
 // The vectorised bond loop against the one-beam evaluator, bit for bit: every instruction set,
 // one and two threads, intact and broken bonds, small twists (polynomial) and large ones (the
-// exact fallback).
+// exact fallback), a uniform offset and a per-bond one (a temperature field).
 #include "support/bits.hpp"
 #include "support/lattice.hpp"
 #include "thermodem/bonds/bond_loop.hpp"
@@ -25,7 +25,7 @@ BeamResult expected(const ElementStore& el, const BondStore& bonds, std::size_t 
   const Index i = bonds.i[b], j = bonds.j[b];
   const BondConstants k = bond_constants(el, bonds, b);
   return cohesive_beam({el.position.get(i), el.position.get(j), el.orientation.get(i), el.orientation.get(j), k.frame0},
-                       {k.l0 * (1.0 + k.alpha * dT), k.k_axial, k.k_bend, k.k_twist});
+                       {k.l0 * (1.0 + k.alpha * bond_offset(bonds, b, dT)), k.k_axial, k.k_bend, k.k_twist});
 }
 
 // A result's ten numbers, for a bitwise comparison.
@@ -98,6 +98,14 @@ TEST_CASE("the vectorised bond loop gives the one-beam evaluator's bits on every
     el.orientation.set(e, rotate_by(Quat::Identity(), Vec3(0.3 * (1 + turned % 10), 0.2, -0.1)));
   for (std::size_t b = 3; b < bonds.size(); b += 11) bonds.broken[b] = 1;
   const double dT = -37.5;
+  // And under a temperature field: each bond its own offset (the field lanes), -100 to 100 K.
+  const bool field = GENERATE(false, true);
+  INFO((field ? "per-bond offsets" : "uniform offset"));
+  if (field) {
+    std::uniform_real_distribution<double> offset(-100.0, 100.0);
+    bonds.free_dT.resize(bonds.size());
+    for (double& v : bonds.free_dT) v = offset(rng);
+  }
 
   // The reference, and how many intact bonds lie outside the polynomial's range.
   BondResults ref;

@@ -12,42 +12,46 @@
 
 namespace dem::testing {
 
-// n x n x n simple cubic lattice of spacing a (radius a/2), bonded to its 6 nearest and
+// nx x ny x nz simple cubic lattice of spacing a (radius a/2), bonded to its 6 nearest and
 // 12 face-diagonal neighbours, with the six face sets.
-inline SampleGeometry cubic_lattice(int n, double a) {
+inline SampleGeometry box_lattice(int nx, int ny, int nz, double a) {
   SampleGeometry g;
-  auto id = [n](int x, int y, int z) { return static_cast<Index>((x * n + y) * n + z); };
-  for (int x = 0; x < n; ++x)
-    for (int y = 0; y < n; ++y)
-      for (int z = 0; z < n; ++z) {
+  const int n[3] = {nx, ny, nz};
+  auto id = [ny, nz](int x, int y, int z) { return static_cast<Index>((x * ny + y) * nz + z); };
+  for (int x = 0; x < nx; ++x)
+    for (int y = 0; y < ny; ++y)
+      for (int z = 0; z < nz; ++z) {
         g.position.emplace_back(a * (x + 0.5), a * (y + 0.5), a * (z + 0.5));
         g.radius.push_back(0.5 * a);
         g.phase.push_back(Phase::matrix);
         const int c[3] = {x, y, z};
         for (int f = 0; f < 3; ++f) {
           if (c[f] == 0) g.faces[2 * f].push_back(id(x, y, z));
-          if (c[f] == n - 1) g.faces[2 * f + 1].push_back(id(x, y, z));
+          if (c[f] == n[f] - 1) g.faces[2 * f + 1].push_back(id(x, y, z));
         }
       }
-  for (int x = 0; x < n; ++x)
-    for (int y = 0; y < n; ++y)
-      for (int z = 0; z < n; ++z)
+  for (int x = 0; x < nx; ++x)
+    for (int y = 0; y < ny; ++y)
+      for (int z = 0; z < nz; ++z)
         for (int dx = -1; dx <= 1; ++dx)
           for (int dy = -1; dy <= 1; ++dy)
             for (int dz = -1; dz <= 1; ++dz) {
-              const int nz = (dx != 0) + (dy != 0) + (dz != 0);
-              if (nz == 0 || nz == 3) continue;
+              const int nzero = (dx != 0) + (dy != 0) + (dz != 0);
+              if (nzero == 0 || nzero == 3) continue;
               const int X = x + dx, Y = y + dy, Z = z + dz;
-              if (X < 0 || Y < 0 || Z < 0 || X >= n || Y >= n || Z >= n) continue;
+              if (X < 0 || Y < 0 || Z < 0 || X >= nx || Y >= ny || Z >= nz) continue;
               const Index i = id(x, y, z), j = id(X, Y, Z);
               if (i < j) g.bonds.push_back({i, j});
             }
   std::sort(g.bonds.begin(), g.bonds.end(),
             [](const BondPair& p, const BondPair& q) { return p.i != q.i ? p.i < q.i : p.j < q.j; });
   g.box_min = Vec3::Zero();
-  g.box_max = Vec3::Constant(n * a);
+  g.box_max = Vec3(nx * a, ny * a, nz * a);
   return g;
 }
+
+// n x n x n: box_lattice(n, n, n, a).
+inline SampleGeometry cubic_lattice(int n, double a) { return box_lattice(n, n, n, a); }
 
 // Two elements of radius 5e-5 m, 1e-4 m apart along x, bonded; phases as given.
 inline SampleGeometry bonded_pair(Phase a = Phase::matrix, Phase b = Phase::matrix) {

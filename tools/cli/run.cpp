@@ -16,6 +16,7 @@
 #include "thermodem/setup/scenario_setup.hpp"
 #include "thermodem/static/static_stages.hpp"
 #include "thermodem/stepper/stepper.hpp"
+#include "thermodem/virtual_tests/thermal_stage.hpp"
 #include "thermodem/virtual_tests/virtual_tests.hpp"
 
 #include <algorithm>
@@ -329,6 +330,45 @@ void run_steps(Run& run, Checkpointer& ck, std::size_t k, dem::Engine& engine, R
   }
 }
 
+// A thermal stage to its end: a row, the progress line and a checkpoint when due after every
+// thermal step. Its static mechanics: a solver set up again whenever bonds broke.
+json run_thermal(Run& run, Checkpointer& ck, std::size_t k, dem::Engine& engine, const dem::ThermalStage& th,
+                 const dem::StageState* resume) {
+  std::unique_ptr<dem::StaticSolver> solver;
+  std::size_t solved_broken = 0;
+  const dem::Equilibrate equilibrate = [&](dem::Engine& e) {
+    if (!solver || e.broken_bonds() != solved_broken)
+      solver = std::make_unique<dem::StaticSolver>(e, dem::default_linear_method());
+    solved_broken = e.broken_bonds();
+    solver->equilibrate(e);
+  };
+  dem::ThermalRun r(engine, th, resume, equilibrate);
+  while (!r.done()) {
+    r.step();
+    run.guards.check(engine);
+    run.ts.set_thermal_time(r.time());
+    run.ts.write(engine, "thermal");
+    const std::vector<double>& T = engine.temperature_field();
+    char status[160];
+    std::snprintf(status, sizeof status, "t = %.4g s  T in [%.1f, %.1f] K", r.time(),
+                  *std::min_element(T.begin(), T.end()), *std::max_element(T.begin(), T.end()));
+    run.progress.update({"thermal", engine.iteration(), r.fraction(), engine.temperature(), engine.broken_bonds(), status});
+    ck.after_step(k, engine, nullptr, r.state(), r.done());
+  }
+  run.ts.set_thermal_time(std::numeric_limits<double>::quiet_NaN());
+  run.guards.stage_end(engine);
+  const dem::ThermalResult res = r.finish();
+  json j = {{"type", "thermal"},           {"duration_s", res.duration_s},
+            {"time_step_s", res.time_step_s}, {"steps", res.steps},
+            {"iterations", res.iterations}, {"broken_bonds", res.broken_bonds},
+            {"T_start_K", res.T_start_K},   {"T_end_K", res.T_end_K},
+            {"T_min_K", res.T_min_K},       {"T_max_K", res.T_max_K},
+            {"volume_m3", res.volume_m3},   {"outer_face_area_m2", res.outer_face_area_m2},
+            {"heat_capacity_J_per_K", res.heat_capacity_J_per_K}};
+  if (res.first_break_time_s >= 0) j["first_break_time_s"] = res.first_break_time_s;
+  return j;
+}
+
 // Stage k of the scenario on `engine`, afresh or continued from `resume` (its StageState). A
 // schedule stage continues run.stepper when resumed, and when it is the first stage and a
 // chain is carried in (a branch's schedule: its history goes on from the run it branched
@@ -383,6 +423,8 @@ json run_stage(Run& run, Checkpointer& ck, std::size_t k, std::unique_ptr<dem::E
       dem::TensileRun r(*engine, *t, resume);
       j = tensile(r, *t);
     }
+  } else if (const auto* th = std::get_if<dem::ThermalStage>(&stage)) {
+    j = run_thermal(run, ck, k, *engine, *th, resume);
   } else if (const auto* rs = std::get_if<dem::RelaxStage>(&stage)) {
     dem::RelaxRun r(*engine, *rs, resume);
     run_steps(run, ck, k, *engine, r);
@@ -460,6 +502,7 @@ dem::StageKind kind_of(const dem::Stage& s) {
   if (std::holds_alternative<dem::DilatometryStage>(s)) return dem::StageKind::dilatometry;
   if (std::holds_alternative<dem::TensileStage>(s)) return dem::StageKind::tensile;
   if (std::holds_alternative<dem::RelaxStage>(s)) return dem::StageKind::relax;
+  if (std::holds_alternative<dem::ThermalStage>(s)) return dem::StageKind::thermal;
   return dem::StageKind::schedule;
 }
 
@@ -498,7 +541,9 @@ json run_from(const dem::Scenario& sc, RunOptions opt, Start start, Clock::time_
     record["resumed_utc"] = utc_now();
   }
   write_run_record(out, record);
-  TimeSeries ts(out / "timeseries.csv", sc.output.every_iterations);
+  const bool thermal = std::any_of(sc.stages.begin(), sc.stages.end(),
+                                   [](const dem::Stage& s) { return std::holds_alternative<dem::ThermalStage>(s); });
+  TimeSeries ts(out / "timeseries.csv", sc.output.every_iterations, thermal);
   HistoryLog history(out / "history.csv");
   Snapshots snapshots(out, sc.output.snapshots_every_iterations);
   json incomplete = json::array();

@@ -1,5 +1,7 @@
 #include "cli/run_guards.hpp"
 
+#include "thermodem/thermal/conduction.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -32,6 +34,13 @@ void Guards::stage(std::size_t k, const char* name, const dem::Engine& engine) {
     if (const auto* t = std::get_if<dem::TensileStage>(&s)) strain = std::max(strain, t->max_strain);
     if (const auto* st = std::get_if<dem::ScheduleStage>(&s))
       for (const dem::SchedulePoint& p : st->points) reach(T = p.T_K);
+    if (const auto* th = std::get_if<dem::ThermalStage>(&s)) {  // its start and its faces' temperatures
+      if (th->initial_T_K > 0) reach(T = th->initial_T_K);
+      for (const dem::ThermalFaceSpec& f : th->faces)
+        if (const auto c = static_cast<dem::FaceCondition>(f.kind);
+            c == dem::FaceCondition::temperature || c == dem::FaceCondition::convection)
+          for (const auto& p : f.value.points) reach(p.second);
+    }
   }
   energy_.emplace(engine, dT, strain);
   step_.reset();
@@ -106,6 +115,7 @@ void Guards::stage_end(const dem::Engine& engine, const dem::TensileResult* tens
   if (std::holds_alternative<dem::TensileStage>(s)) end.fix = "lower " + key + "displacement_per_iteration_m";
   if (std::holds_alternative<dem::RelaxStage>(s)) end.fix = "raise " + key + "iterations", end.relaxed = true;
   if (std::holds_alternative<dem::ScheduleStage>(s)) end.fix = "lower " + key + "max_dT_per_iteration_K";
+  if (std::holds_alternative<dem::ThermalStage>(s)) end.fix = "raise " + key + "iterations_per_step";
   if (tensile) end.tensile = dem::StageEnd::Tensile{tensile->E_M_Pa, tensile->E_M_fit_Pa, tensile->nu_My, tensile->nu_Mz};
   for (const auto& nu : sc_.calibrated_nu_M)
     if (nu)

@@ -73,6 +73,8 @@ void summarise_stage(const json& r, json& summary) {
     summary["nu_M"] = r["nu_M"];
     if (r.contains("sigma_f_M_Pa")) summary["sigma_f_M_Pa"] = r["sigma_f_M_Pa"];
   }
+  if (r["type"] == "thermal")
+    for (const char* key : {"volume_m3", "outer_face_area_m2", "heat_capacity_J_per_K"}) summary[key] = r[key];
 }
 
 // One or two lines for a finished stage with its measured values.
@@ -105,6 +107,13 @@ void print_stage_result(const json& r, const json& timing) {
                   r["T_min_K"].get<double>(), r["T_max_K"].get<double>(), r["advances"].get<unsigned long long>(),
                   r["iterations"].get<unsigned long long>(), r["broken_bonds"].get<unsigned long long>(),
                   r["crack_area_density_per_m"].get<double>(), r["strain_end"]["x"].get<double>());
+    if (r["type"] == "thermal")
+      std::printf("thermal for %.6g s (%llu steps of %.4g s): T %.2f -> %.2f K (range %.2f .. %.2f K), %llu iterations, "
+                  "%llu bonds broke\n",
+                  r["duration_s"].get<double>(), r["steps"].get<unsigned long long>(), r["time_step_s"].get<double>(),
+                  r["T_start_K"].get<double>(), r["T_end_K"].get<double>(), r["T_min_K"].get<double>(),
+                  r["T_max_K"].get<double>(), r["iterations"].get<unsigned long long>(),
+                  r["broken_bonds"].get<unsigned long long>());
     if (r["type"] == "relax") std::printf("relax: %llu iterations\n", r["iterations"].get<unsigned long long>());
     if (r["type"] == "tensile" && r["failed"].get<bool>())
       std::printf("  failure: sigma_f_M = %.4g MPa (peak load %.4g N) at eps_xx = %.3e, %zu bonds broken (S_c = %.4g 1/m)\n",

@@ -145,6 +145,8 @@ void write_vtu(const dem::Engine& engine, const std::filesystem::path& file) {
   array_tag(head, "Float64", "displacement_m", 3, data.add(displacement));
   array_tag(head, "Float64", "velocity_m_per_s", 3, data.add(velocity));
   array_tag(head, "Int32", "broken_bonds", 1, data.add(broken_per_element));
+  if (!engine.temperature_field().empty())  // a thermal stage's field (Engine::set_temperature_field())
+    array_tag(head, "Float64", "temperature_K", 1, data.add(engine.temperature_field()));
   head << "      </PointData>\n      <CellData Scalars=\"broken\">\n";
   array_tag(head, "UInt8", "broken", 1, data.add(broken));
   array_tag(head, "UInt8", "type", 1, data.add(type));

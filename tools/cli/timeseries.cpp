@@ -2,6 +2,7 @@
 
 #include "thermodem/virtual_tests/virtual_tests.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -27,23 +28,28 @@ constexpr std::size_t kBrokenColumn = 16;  // written as an integer
 constexpr std::size_t kNumeric = sizeof kColumns / sizeof kColumns[0];
 static_assert(std::string_view(kColumns[kBrokenColumn].name) == "broken_bonds");
 
-// The file's columns as written: iteration, time, stage (text), then kColumns.
-std::vector<CsvColumn> csv_columns() {
+// A scenario with a thermal stage: after kColumns.
+constexpr Column kThermalColumns[] = {{"t", "s"}, {"T_mean", "K"}, {"T_min", "K"}, {"T_max", "K"}};
+
+// The file's columns as written: iteration, time, stage (text), then kColumns (and kThermalColumns).
+std::vector<CsvColumn> csv_columns(bool thermal) {
   std::vector<CsvColumn> c = {{"iteration", "iteration", "1"}, {"time [s]", "time", "s"}, {"stage", "stage", "", true}};
   for (const Column& k : kColumns)
     c.push_back({std::string(k.name) + " [" + k.unit + "]", k.name, k.unit});
+  if (thermal)
+    for (const Column& k : kThermalColumns) c.push_back({std::string(k.name) + " [" + k.unit + "]", k.name, k.unit});
   return c;
 }
 
 }  // namespace
 
-TimeSeries::TimeSeries(const std::filesystem::path& file, std::size_t every)
-    : stream_(file), every_(every ? every : 1) {}
+TimeSeries::TimeSeries(const std::filesystem::path& file, std::size_t every, bool thermal)
+    : stream_(file), every_(every ? every : 1), thermal_(thermal) {}
 
 void TimeSeries::start() {
   stream_.start();
   std::string header;
-  for (const CsvColumn& c : csv_columns()) header += (header.empty() ? "" : ",") + c.csv_name;
+  for (const CsvColumn& c : csv_columns(thermal_)) header += (header.empty() ? "" : ",") + c.csv_name;
   stream_.append(header + "\n");
 }
 
@@ -69,7 +75,7 @@ void TimeSeries::observe(const dem::Engine& engine, const char* stage) {
 void TimeSeries::commit() {
   stream_.commit();
   write_csv_as_hdf5(stream_.target(), std::filesystem::path(stream_.target()).replace_extension(".h5"), "timeseries",
-                    "thermodem time series (the rows of timeseries.csv)", csv_columns());
+                    "thermodem time series (the rows of timeseries.csv)", csv_columns(thermal_));
 }
 
 void TimeSeries::write_row(const dem::Engine& engine, const std::string& stage) {
@@ -107,6 +113,14 @@ void TimeSeries::write_row(const dem::Engine& engine, const std::string& stage) 
       if (c == kBrokenColumn) o << engine.broken_bonds();  // an integer, written as one
       else o << row[c];
     }
+  }
+  if (thermal_) {
+    const std::vector<double>& T = engine.temperature_field();
+    const auto [lo, hi] = T.empty() ? std::pair{engine.temperature(), engine.temperature()}
+                                    : std::pair{*std::min_element(T.begin(), T.end()), *std::max_element(T.begin(), T.end())};
+    o << ',';
+    if (!std::isnan(thermal_time_s_)) o << thermal_time_s_;
+    o << ',' << engine.temperature() << ',' << lo << ',' << hi;
   }
   o << '\n';
   stream_.append(o.str());

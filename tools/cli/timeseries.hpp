@@ -9,13 +9,16 @@
 #include "thermodem/engine/engine.hpp"
 #include "thermodem/probes/probes.hpp"
 
+#include <limits>
 #include <string>
 
 namespace thermodem {
 
 class TimeSeries {
  public:
-  TimeSeries(const std::filesystem::path& file, std::size_t every);
+  // `thermal`: the rows end with the thermal columns t [s] (a thermal stage's time, empty
+  // elsewhere), T_mean, T_min, T_max [K] (the temperature field's, or the uniform T).
+  TimeSeries(const std::filesystem::path& file, std::size_t every, bool thermal = false);
 
   // A new file with its header (else stream().restore() continues one).
   void start();
@@ -33,6 +36,8 @@ class TimeSeries {
   void commit();
   // Snapshots written along the rows: at each stage start, then as they fall due.
   void attach(Snapshots& s) { snapshots_ = &s; }
+  // The thermal stage's time for the next rows; NaN outside a thermal stage.
+  void set_thermal_time(double t_s) { thermal_time_s_ = t_s; }
 
   const dem::BoxProbe& last_probe() const { return probe_; }
   dem::Vec3 stage_strain() const { return strain_; }
@@ -48,6 +53,8 @@ class TimeSeries {
   dem::BoxProbe probe_{};
   dem::Vec3 strain_ = dem::Vec3::Zero();
   Snapshots* snapshots_ = nullptr;
+  bool thermal_ = false;
+  double thermal_time_s_ = std::numeric_limits<double>::quiet_NaN();
 };
 
 }  // namespace thermodem
