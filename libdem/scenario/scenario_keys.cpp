@@ -6,9 +6,9 @@
 #include "thermodem/core/thread_team.hpp"
 #include "thermodem/core/types.hpp"
 #include "thermodem/scenario/scenario.hpp"
+#include "thermodem/scenario/key_builders.hpp"
 #include "thermodem/scenario/yaml_fields.hpp"
 #include "thermodem/stepper/stepper_settings.hpp"
-#include "thermodem/thermal/conduction.hpp"
 
 #include <cmath>
 #include <iterator>
@@ -17,70 +17,10 @@
 
 namespace dem {
 
+using namespace key_builders;
+
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
-std::string text(double v) { return shortest_text(v); }
-std::string text(std::size_t v) { return std::to_string(v); }
-std::string text(std::uint64_t v, int) { return std::to_string(v); }
-std::string text(bool v, char) { return v ? "true" : "false"; }
-
-// An interval of numbers for the table.
-struct Interval {
-  double lo = -kInf, hi = kInf;
-  bool lo_open = false, hi_open = false;
-  std::string text;
-};
-Interval finite() { return {}; }
-Interval gt(double lo) { return {lo, kInf, true, false, ""}; }
-Interval ge(double lo) { return {lo, kInf, false, false, ""}; }
-Interval in(double lo, bool lo_open, double hi, bool hi_open) { return {lo, hi, lo_open, hi_open, ""}; }
-
-ScenarioKey base(std::string section, std::string key, KeyKind kind, KeyNeed need, std::string dflt,
-                 std::string meaning) {
-  ScenarioKey k;
-  k.section = std::move(section);
-  k.key = std::move(key);
-  k.kind = kind;
-  k.need = need;
-  k.default_text = std::move(dflt);
-  k.meaning = std::move(meaning);
-  return k;
-}
-ScenarioKey number(std::string section, std::string key, std::string unit, Interval iv, KeyNeed need,
-                   std::string dflt, std::string meaning) {
-  ScenarioKey k = base(std::move(section), std::move(key), KeyKind::number, need, std::move(dflt), std::move(meaning));
-  k.unit = std::move(unit);
-  k.lo = iv.lo;
-  k.hi = iv.hi;
-  k.lo_open = iv.lo_open;
-  k.hi_open = iv.hi_open;
-  k.range_text = iv.text;
-  return k;
-}
-ScenarioKey integer(std::string section, std::string key, long long min, long long max, KeyNeed need,
-                    std::string dflt, std::string meaning) {
-  ScenarioKey k = base(std::move(section), std::move(key), KeyKind::integer, need, std::move(dflt), std::move(meaning));
-  k.unit = "1";
-  k.min = min;
-  k.max = max;
-  return k;
-}
-ScenarioKey choice(std::string section, std::string key, std::vector<std::string> choices, std::string dflt,
-                   std::string meaning) {
-  ScenarioKey k = base(std::move(section), std::move(key), KeyKind::choice, KeyNeed::optional, std::move(dflt),
-                       std::move(meaning));
-  k.choices = std::move(choices);
-  return k;
-}
-ScenarioKey conditional(ScenarioKey k, std::string when) {
-  k.need = KeyNeed::conditional;
-  k.when = std::move(when);
-  return k;
-}
-
-constexpr long long kNoMax = std::numeric_limits<long long>::max();
 
 // A schedule stage's stepper setting, as stepper/stepper_settings.hpp describes it.
 ScenarioKey stepper_setting_key(const StepperSettingSpec& spec) {
@@ -89,58 +29,6 @@ ScenarioKey stepper_setting_key(const StepperSettingSpec& spec) {
                    KeyNeed::optional, default_text(spec), spec.meaning);
   return number("stages[].schedule", spec.key, spec.unit,
                 in(spec.lower, spec.lower_open, spec.upper, false), KeyNeed::optional, default_text(spec), spec.meaning);
-}
-constexpr KeyNeed req = KeyNeed::required;
-constexpr KeyNeed opt = KeyNeed::optional;
-
-// The thermal stage's keys (virtual_tests/thermal_stage.hpp, docs/thermal.md).
-std::vector<ScenarioKey> thermal_stage_keys() {
-  const ThermalStage th;
-  const std::string stage = "stages[].thermal", faces = stage + ".faces", face = faces + ".<face>";
-  const std::string schedule = "; a number, or a list of `[t_s, value]` points (t from the stage's start, increasing "
-                               "strictly), linear between them and held outside";
-  std::vector<ScenarioKey> t = {
-      number(stage, "duration_s", "s", gt(0), req, "", "the stage's thermal time"),
-      conditional(number(stage, "time_step_s", "s", gt(0), opt, "0.9 of the explicit scheme's stable step",
-                         "the thermal step (the last one shortened to land on `duration_s`)"),
-                  "required with `scheme: implicit`"),
-      choice(stage, "scheme", {std::begin(kThermalSchemeNames), std::end(kThermalSchemeNames)},
-             kThermalSchemeNames[th.scheme],
-             "`implicit`: backward Euler (unconditionally stable); `explicit`: forward Euler under its stable step"),
-      number(stage, "initial_T_K", "K", gt(0), opt, "the sample's temperature (its field, if it has one)",
-             "a uniform temperature the stage starts from (a quench's hot sample)"),
-      number(stage, "broken_conductance_fraction", "1", in(0, false, 1, false), opt,
-             text(th.broken_conductance_fraction), "what a broken bond keeps of its conductance (0: a crack insulates)"),
-      choice(stage, "mechanics", {std::begin(kStageSolverNames), std::end(kStageSolverNames)},
-             kStageSolverNames[static_cast<int>(th.mechanics)],
-             "after each thermal step: `explicit`, `iterations_per_step` damped iterations; `static`, a static "
-             "equilibrium (libdem/static) first, then the iterations (which check the failure criterion)"),
-      integer(stage, "iterations_per_step", 0, kNoMax, opt, text(th.iterations_per_step),
-              "explicit iterations after each thermal step"),
-      base(stage, "frozen", KeyKind::flag, opt, text(th.frozen, 'b'), "no bond breaks during the stage"),
-      base(stage, "held_faces", KeyKind::list, opt, "none",
-           "faces held as rollers during the stage (`x_minus` ... `z_plus`: their elements' normal displacement "
-           "fixed), freed at its end"),
-      base(stage, "faces", KeyKind::map, opt, "all adiabatic",
-           "the box faces' conditions: `all`, then `x_minus` ... `z_plus` (each overrides `all`)"),
-      base(faces, "all", KeyKind::map, opt, "", "every face's condition (section `" + face + "`)")};
-  for (const char* name : kFaceNames)
-    t.push_back(base(faces, name, KeyKind::map, opt, "adiabatic", "this face's condition (section `" + face + "`)"));
-  ScenarioKey condition = choice(face, "condition", {std::begin(kFaceConditionNames), std::end(kFaceConditionNames)},
-                                "", "`adiabatic`, `temperature` (held at `T_K`), `flux` (`q_W_per_m2` in), "
-                                "`convection` (h (T - T_inf): `h_W_per_m2_K`, `T_inf_K`)");
-  condition.need = req;
-  t.push_back(condition);
-  t.push_back(conditional(number(face, "T_K", "K", gt(0), opt, "", "the held temperature" + schedule),
-                          "with `condition: temperature`"));
-  t.push_back(conditional(number(face, "q_W_per_m2", "W/m^2", finite(), opt, "", "the heat flux into the sample" + schedule),
-                          "with `condition: flux`"));
-  t.push_back(conditional(number(face, "T_inf_K", "K", gt(0), opt, "", "the surroundings' temperature" + schedule),
-                          "with `condition: convection`"));
-  t.push_back(conditional(number(face, "h_W_per_m2_K", "W/(m^2 K)", ge(0), opt, "",
-                                 "the heat transfer coefficient" + schedule),
-                          "with `condition: convection`"));
-  return t;
 }
 
 std::vector<ScenarioKey> build_table() {
