@@ -6,6 +6,7 @@
 #include "thermodem/core/thread_team.hpp"
 #include "thermodem/core/types.hpp"
 #include "thermodem/scenario/scenario.hpp"
+#include "thermodem/scenario/key_builders.hpp"
 #include "thermodem/scenario/yaml_fields.hpp"
 #include "thermodem/stepper/stepper_settings.hpp"
 
@@ -16,70 +17,10 @@
 
 namespace dem {
 
+using namespace key_builders;
+
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
-std::string text(double v) { return shortest_text(v); }
-std::string text(std::size_t v) { return std::to_string(v); }
-std::string text(std::uint64_t v, int) { return std::to_string(v); }
-std::string text(bool v, char) { return v ? "true" : "false"; }
-
-// An interval of numbers for the table.
-struct Interval {
-  double lo = -kInf, hi = kInf;
-  bool lo_open = false, hi_open = false;
-  std::string text;
-};
-Interval finite() { return {}; }
-Interval gt(double lo) { return {lo, kInf, true, false, ""}; }
-Interval ge(double lo) { return {lo, kInf, false, false, ""}; }
-Interval in(double lo, bool lo_open, double hi, bool hi_open) { return {lo, hi, lo_open, hi_open, ""}; }
-
-ScenarioKey base(std::string section, std::string key, KeyKind kind, KeyNeed need, std::string dflt,
-                 std::string meaning) {
-  ScenarioKey k;
-  k.section = std::move(section);
-  k.key = std::move(key);
-  k.kind = kind;
-  k.need = need;
-  k.default_text = std::move(dflt);
-  k.meaning = std::move(meaning);
-  return k;
-}
-ScenarioKey number(std::string section, std::string key, std::string unit, Interval iv, KeyNeed need,
-                   std::string dflt, std::string meaning) {
-  ScenarioKey k = base(std::move(section), std::move(key), KeyKind::number, need, std::move(dflt), std::move(meaning));
-  k.unit = std::move(unit);
-  k.lo = iv.lo;
-  k.hi = iv.hi;
-  k.lo_open = iv.lo_open;
-  k.hi_open = iv.hi_open;
-  k.range_text = iv.text;
-  return k;
-}
-ScenarioKey integer(std::string section, std::string key, long long min, long long max, KeyNeed need,
-                    std::string dflt, std::string meaning) {
-  ScenarioKey k = base(std::move(section), std::move(key), KeyKind::integer, need, std::move(dflt), std::move(meaning));
-  k.unit = "1";
-  k.min = min;
-  k.max = max;
-  return k;
-}
-ScenarioKey choice(std::string section, std::string key, std::vector<std::string> choices, std::string dflt,
-                   std::string meaning) {
-  ScenarioKey k = base(std::move(section), std::move(key), KeyKind::choice, KeyNeed::optional, std::move(dflt),
-                       std::move(meaning));
-  k.choices = std::move(choices);
-  return k;
-}
-ScenarioKey conditional(ScenarioKey k, std::string when) {
-  k.need = KeyNeed::conditional;
-  k.when = std::move(when);
-  return k;
-}
-
-constexpr long long kNoMax = std::numeric_limits<long long>::max();
 
 // A schedule stage's stepper setting, as stepper/stepper_settings.hpp describes it.
 ScenarioKey stepper_setting_key(const StepperSettingSpec& spec) {
@@ -89,8 +30,6 @@ ScenarioKey stepper_setting_key(const StepperSettingSpec& spec) {
   return number("stages[].schedule", spec.key, spec.unit,
                 in(spec.lower, spec.lower_open, spec.upper, false), KeyNeed::optional, default_text(spec), spec.meaning);
 }
-constexpr KeyNeed req = KeyNeed::required;
-constexpr KeyNeed opt = KeyNeed::optional;
 
 std::vector<ScenarioKey> build_table() {
   const Scenario sc;
@@ -127,8 +66,8 @@ std::vector<ScenarioKey> build_table() {
       base("", "integrator", KeyKind::map, opt, "", "the time integration"),
       base("", "temperature", KeyKind::map, opt, "", "the initial temperature"),
       base("", "stages", KeyKind::list, req, "",
-           "the virtual tests run in order, each a map with one key: `dilatometry`, `tensile`, `relax` or `schedule` "
-           "(section `stages[]`)"),
+           "the virtual tests run in order, each a map with one key: `dilatometry`, `tensile`, `relax`, `schedule` "
+           "or `thermal` (section `stages[]`)"),
       base("", "output", KeyKind::map, opt, "", "the time series' and snapshots' sampling"),
       base("", "guards", KeyKind::map, opt, "",
            "the thresholds of the physics guards (docs/reliability.md, \"Physics guards\"), each > 0 or `inf` to turn "
@@ -258,6 +197,9 @@ std::vector<ScenarioKey> build_table() {
       base("stages[]", "relax", KeyKind::map, opt, "", "iterations at constant temperature and load"),
       base("stages[]", "schedule", KeyKind::map, opt, "",
            "a piecewise-linear T(t) against master time through the Stepper (as an FMI master drives the FMU)"),
+      base("stages[]", "thermal", KeyKind::map, opt, "",
+           "heat conduction through the bond network with face conditions, staggered with the quasi-static "
+           "mechanics: each bond's free length follows its ends' mean temperature (docs/thermal.md)"),
 
       number("stages[].dilatometry", "delta_T_K", "K", finite(), req, "",
              "the temperature change, non-zero, negative for a cooling; the temperature must stay > 0 K"),
@@ -387,6 +329,8 @@ std::vector<ScenarioKey> build_table() {
       k.range_text = std::isfinite(k.hi) ? scenario_detail::interval(k.lo, k.lo_open, k.hi, k.hi_open).text
                      : k.lo_open         ? scenario_detail::greater_than(k.lo).text
                                          : scenario_detail::at_least(k.lo).text;
+  const std::vector<ScenarioKey> thermal = thermal_stage_keys();
+  t.insert(t.end(), thermal.begin(), thermal.end());
   return t;
 }
 

@@ -54,6 +54,7 @@ dem::StageKind kind_of(const dem::Stage& s) {
   if (std::holds_alternative<dem::DilatometryStage>(s)) return dem::StageKind::dilatometry;
   if (std::holds_alternative<dem::TensileStage>(s)) return dem::StageKind::tensile;
   if (std::holds_alternative<dem::RelaxStage>(s)) return dem::StageKind::relax;
+  if (std::holds_alternative<dem::ThermalStage>(s)) return dem::StageKind::thermal;
   return dem::StageKind::schedule;
 }
 
