@@ -709,14 +709,28 @@ TEST_CASE("damaged checkpoint state buffers raise CheckpointError", "[checkpoint
     rechecksum();
     CHECK_THROWS_WITH(read(), Contains("buffer: /bonds/i announces 1152921504606846976 items") &&
                                   Contains("bytes left of the state can hold"));
+    // The materials' names (the one vector of strings): its count, 12 bytes before the first
+    // name's length and text (the count, then Boost's 4-byte item version).
+    b = good;
+    const std::string& first = c.engine.materials.at(0).name;
+    const std::uint64_t first_length = first.size();
+    std::vector<std::byte> name_pattern(8 + first.size());
+    std::memcpy(name_pattern.data(), &first_length, 8);
+    std::memcpy(name_pattern.data() + 8, first.data(), first.size());
+    const auto name_at = std::search(b.begin(), b.end(), name_pattern.begin(), name_pattern.end());
+    REQUIRE(name_at - b.begin() >= 12);
+    std::memcpy(&*(name_at - 12), &huge, 8);
+    rechecksum();
+    CHECK_THROWS_WITH(read(), Contains("buffer: /materials/name announces 1152921504606846976 strings"));
     // The fuzzer's own inputs, their length and checksum made right as the target does: a
-    // vector's count, the archive signature's length, the materials' names' count (each fails
-    // in /elements, /bonds or /materials, before any field a later format version added). They
-    // were found at format version 3: the version is this build's, so they reach the archive.
+    // vector's count, the archive signature's length, the materials' names' count. They were
+    // found at format version 3: the version is this build's, so they reach the archive, and
+    // each is refused at the first field its bytes land on in this version's layout (the third
+    // at /engine/temperature_field_K, a format-6 count before /materials).
     const std::pair<const char*, const char*> found_inputs[] = {
         {"huge-vector-count.bin", "announces"},
         {"huge-string-length.bin", "does not start with Boost's signature"},
-        {"huge-string-vector-count.bin", "/materials/name"}};  // its class information or its count
+        {"huge-string-vector-count.bin", "bytes left of the state can hold"}};
     for (const auto& [file, why] : found_inputs) {
       INFO(file);
       std::ifstream in(fs::path(THERMODEM_SOURCE_DIR) / "tests/fuzz/regressions/state_buffer" / file, std::ios::binary);
