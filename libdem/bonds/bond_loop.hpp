@@ -63,8 +63,8 @@ void gather_bond_forces(ElementStore& el, const BondResults& results, const Adja
 // elements and without per-bond arrays: each block's bonds (those whose i end is in the block)
 // are evaluated into a per-thread scratch that stays in cache, and each result is at once added
 // to its j end's sums (in bond order, so the sums are gather_bond_forces()'s) and continued
-// into its i end's. The few elements with a bond evaluated by another thread have their bonds'
-// results set aside and are summed after a barrier, in the same order. The plan of that split
+// into its i end's. The few elements with a bond evaluated in another member's range have their
+// bonds' results set aside and are summed once every range is done, in the same order. The plan of that split
 // (which elements, where each result goes) and the scratch are built on the first pass and
 // again when the team size changes. The beam loop reads the elements through one 64-byte record
 // each (position, orientation, radius), packed at the start of the pass, and the j ends' sums go
@@ -79,19 +79,22 @@ class BondPass {
   std::size_t memory_bytes() const;
 
  private:
+  struct Pass;
   void plan(const BondStore& bonds, const Adjacency& adj, std::size_t elements, int team);
+  void gather_range(const Pass& p, std::size_t c, int member);
+  void sum_late(const Pass& p, std::size_t c);
 
   int team_ = 0;  // the plan's team size; 0: no plan yet
   std::size_t elements_ = 0, bond_count_ = 0;
-  std::vector<std::uint8_t> late_;               // per element: 1 if its sums wait for the barrier
+  std::vector<std::uint8_t> late_;               // per element: 1 if its sums wait for every range
   std::vector<Index> late_elements_;             // those elements, ascending
   std::vector<std::uint32_t> late_offset_;       // each late element's first entry in consume_slot_
-  std::vector<std::size_t> late_begin_;          // per thread: its first late element (team + 1)
+  std::vector<std::size_t> late_begin_;          // per range: its first late element (team + 1)
   std::vector<std::uint32_t> consume_slot_;      // per late element, its bonds' slots in CSR order
-  std::vector<std::size_t> production_begin_;    // per thread: the first slot of its run
+  std::vector<std::size_t> production_begin_;    // per range: the first slot of its run
   std::vector<double> set_aside_;                // 7 values per slot: f_j, the end's torque, virial
-  std::size_t scratch_stride_ = 0;               // bonds per component of a thread's scratch
-  std::vector<std::vector<double>> scratch_;     // per thread: 10 components of scratch_stride_
+  std::size_t scratch_stride_ = 0;               // bonds per component of a member's scratch
+  std::vector<std::vector<double>> scratch_;     // per member: 10 components of scratch_stride_
   std::vector<double> record_storage_;           // the elements' records the beam loop reads
   // The elements' sum rows the pass adds into. Every row is zero between passes: zero when
   // allocated, and an element's row is zeroed again at its turn, once read (a late element's is

@@ -47,14 +47,29 @@ struct SumPointers {
 
 }  // namespace
 
-// The split of the elements into thread ranges is OpenMP's static one, [n t / nt, n (t + 1) / nt).
+// One pass's inputs and outputs.
+struct BondPass::Pass {
+  const ElementStore& el;
+  const BondStore& bonds;
+  const Adjacency& adj;
+  Copies::Range range;  // the beam loop in the chosen instruction set
+  double* records;      // the elements' records the beam loop reads
+  double* rows;         // the elements' sum rows
+  SumPointers sum;
+  double dT;
+};
+
+// The elements are split into one range per member, OpenMP's static split [n t / nt, n (t + 1) / nt),
+// and each range is a chunk of the team's chunk jobs (ThreadTeam::for_chunks): member 0 starts
+// from the first range, the workers from the last, and a member the OS has descheduled leaves its
+// range to the others (a range carries its own slots; the scratch is the member's).
 // (A split with the same number of bonds per thread, by their i end, was tried: at 2k, 10k and
 // 100k elements the second thread then took 18-60 % longer than the first, against 8-14 % one
 // way or the other with this split.)
-// Element e of thread t is late when one of its bonds has its i end before the range (it was
-// evaluated by an earlier thread); a bond whose j end is beyond the range has a late j end.
-// Each end of a bond at a late element gets a slot. Each thread fills its own run of slots in
-// the order it meets them (bonds ascending, the j end before the i end), so that two threads
+// Element e of range t is late when one of its bonds has its i end before the range (it was
+// evaluated in an earlier range); a bond whose j end is beyond the range has a late j end.
+// Each end of a bond at a late element gets a slot. Each range fills its own run of slots in
+// the order it meets them (bonds ascending, the j end before the i end), so that two members
 // never write one cache line (runs start on a multiple of 8 slots, 448 bytes); the sums read
 // each late element's slots in CSR order through consume_slot_.
 void BondPass::plan(const BondStore& bonds, const Adjacency& adj, std::size_t elements, int team) {
@@ -115,104 +130,122 @@ void BondPass::evaluate_and_gather(ElementStore& el, const BondStore& bonds, con
     return;
   }
   require_geometry(bonds);
-  const Copies::Range range = Copies::pick(chosen_isa());
   const int team = static_cast<std::ptrdiff_t>(bonds.size()) >= kParallelMinimum ? threads : 1;
   // Planned outside the parallel region, where an exception (memory) reaches the caller.
   if (team_ != team || elements_ != el.size() || bond_count_ != bonds.size()) plan(bonds, adj, el.size(), team);
-  double* records = rows_in(record_storage_, el.size());
-  double* rows = rows_in(sum_storage_, el.size());
-  const SumPointers sum{el.force.x.data(),  el.force.y.data(),  el.force.z.data(), el.torque.x.data(),
-                        el.torque.y.data(), el.torque.z.data(), virial_sum};
-  threads_team.run(team, [&](std::ptrdiff_t t, int nt) {
-    const auto [first, last] = thread_range(el.size(), static_cast<std::size_t>(t), static_cast<std::size_t>(nt));
-    const auto e_begin = static_cast<std::ptrdiff_t>(first), e_end = static_cast<std::ptrdiff_t>(last);
-    double* scratch = scratch_[static_cast<std::size_t>(t)].data();
-    const std::size_t S = scratch_stride_;
-    const ResultPointers out{scratch,         scratch + S,     scratch + 2 * S, scratch + 3 * S, scratch + 4 * S,
-                             scratch + 5 * S, scratch + 6 * S, scratch + 7 * S, scratch + 8 * S, scratch + 9 * S};
-    const Index* __restrict J = bonds.j.data();
-    const std::uint8_t* __restrict late = late_.data();
-    const std::uint32_t* __restrict first_bond = adj.first_bond.data();
-    const auto bond_count = static_cast<std::ptrdiff_t>(bonds.size());  // how far the prefetches reach
-    std::size_t slot = production_begin_[static_cast<std::size_t>(t)];
-    double* __restrict aside = set_aside_.data();
-    Evaluator::pack(el, records, e_begin, e_end);
-    threads_team.barrier();  // every record is packed before any bond reads its ends'
-    // Block by block: the bonds whose i end is in the block, into the scratch; then, element by
-    // element, each of its bonds' results added to the bond's j end (whose sums so far hold its
-    // bonds of lower index: they all have their i end before this element) and continued into
-    // the element's own sums, which by then hold all its j-end bonds.
-    for (std::ptrdiff_t e0 = e_begin; e0 < e_end; e0 += kGatherBlock) {
-      const std::ptrdiff_t e1 = std::min<std::ptrdiff_t>(e0 + kGatherBlock, e_end);
-      const std::ptrdiff_t b0 = first_bond[e0], b1 = first_bond[e1];
-      range(range_of(el, bonds, records, out, b0, dT), b0, b1);
-      for (std::ptrdiff_t e = e0; e < e1; ++e) {
-        const bool e_late = late[e];
-        double* own = rows + kRow * e;
-        double sx = own[kSx], sy = own[kSy], sz = own[kSz], tx = own[kTx], ty = own[kTy], tz = own[kTz],
-               w = own[kW];
-        std::fill(own, own + kRow, 0.0);  // for the next pass (see sum_storage_)
-        for (std::ptrdiff_t b = first_bond[e]; b < first_bond[e + 1]; ++b) {
-          const std::ptrdiff_t k = b - b0;
-          if (b + kScatterAhead < bond_count) {
-            const Index ahead = J[b + kScatterAhead];
-            __builtin_prefetch(rows + kRow * ahead, 1);
-          }
-          const double fx = out.fx[k], fy = out.fy[k], fz = out.fz[k], v = out.virial[k];
-          const Index j = J[b];
-          if (late[j]) {
-            set_aside(aside + kSlotValues * slot++, fx, fy, fz, out.tjx[k], out.tjy[k], out.tjz[k], v);
-          } else {
-            double* __restrict r = rows + kRow * j;
-            r[kSx] += fx;
-            r[kSy] += fy;
-            r[kSz] += fz;
-            r[kTx] += out.tjx[k];
-            r[kTy] += out.tjy[k];
-            r[kTz] += out.tjz[k];
-            r[kW] += v;
-          }
-          if (e_late) {
-            set_aside(aside + kSlotValues * slot++, fx, fy, fz, out.tix[k], out.tiy[k], out.tiz[k], v);
-          } else {
-            sx -= fx;
-            sy -= fy;
-            sz -= fz;
-            tx += out.tix[k];
-            ty += out.tiy[k];
-            tz += out.tiz[k];
-            w += v;
-          }
-        }
-        if (!e_late) sum.set(e, sx, sy, sz, tx, ty, tz, w);
-      }
-    }
-    threads_team.barrier();
-    // The late elements: their set-aside results, in CSR order.
-    for (std::size_t l = late_begin_[static_cast<std::size_t>(t)]; l < late_begin_[static_cast<std::size_t>(t) + 1];
-         ++l) {
-      const Index e = late_elements_[l];
-      double sx = 0, sy = 0, sz = 0, tx = 0, ty = 0, tz = 0, w = 0;
-      const std::uint32_t* entry_slot = consume_slot_.data() + late_offset_[l];
-      for (std::uint32_t k = adj.offset[e]; k < adj.offset[e + 1]; ++k) {
-        const double* s = aside + kSlotValues * entry_slot[k - adj.offset[e]];
-        if (adj.entry[k] & 1u) {  // e is the bond's j end
-          sx += s[0];
-          sy += s[1];
-          sz += s[2];
-        } else {
-          sx -= s[0];
-          sy -= s[1];
-          sz -= s[2];
-        }
-        tx += s[3];
-        ty += s[4];
-        tz += s[5];
-        w += s[6];
-      }
-      sum.set(e, sx, sy, sz, tx, ty, tz, w);
-    }
+  const Pass p{el,
+               bonds,
+               adj,
+               Copies::pick(chosen_isa()),
+               rows_in(record_storage_, el.size()),
+               rows_in(sum_storage_, el.size()),
+               {el.force.x.data(), el.force.y.data(), el.force.z.data(), el.torque.x.data(), el.torque.y.data(),
+                el.torque.z.data(), virial_sum},
+               dT};
+  // Each of the plan's ranges is a chunk: its records packed, then (every record packed
+  // before any bond reads its ends') its bonds, then its late elements' sums.
+  const auto K = static_cast<std::size_t>(team);
+  threads_team.for_chunks(team, K, [&](std::size_t c, int) {
+    const auto [first, last] = thread_range(el.size(), c, K);
+    Evaluator::pack(el, p.records, static_cast<std::ptrdiff_t>(first), static_cast<std::ptrdiff_t>(last));
   });
+  threads_team.for_chunks(team, K, [&](std::size_t c, int member) { gather_range(p, c, member); });
+  threads_team.for_chunks(team, K, [&](std::size_t c, int) { sum_late(p, c); });
+}
+
+// Range c of the plan on member `member`'s scratch. Block by block: the bonds whose i end is in
+// the block, into the scratch; then, element by element, each of its bonds' results added to the
+// bond's j end (whose sums so far hold its bonds of lower index: they all have their i end before
+// this element) and continued into the element's own sums, which by then hold all its j-end bonds.
+void BondPass::gather_range(const Pass& p, std::size_t c, int member) {
+  const ElementStore& el = p.el;
+  const BondStore& bonds = p.bonds;
+  double* rows = p.rows;
+  const auto [first, last] = thread_range(el.size(), c, static_cast<std::size_t>(team_));
+  const auto e_begin = static_cast<std::ptrdiff_t>(first), e_end = static_cast<std::ptrdiff_t>(last);
+  double* scratch = scratch_[static_cast<std::size_t>(member)].data();
+  const std::size_t S = scratch_stride_;
+  const ResultPointers out{scratch,         scratch + S,     scratch + 2 * S, scratch + 3 * S, scratch + 4 * S,
+                           scratch + 5 * S, scratch + 6 * S, scratch + 7 * S, scratch + 8 * S, scratch + 9 * S};
+  const std::uint32_t* __restrict first_bond = p.adj.first_bond.data();
+  std::size_t slot = production_begin_[c];
+  const Index* __restrict J = bonds.j.data();
+  const std::uint8_t* __restrict late = late_.data();
+  const auto bond_count = static_cast<std::ptrdiff_t>(bonds.size());  // how far the prefetches reach
+  double* __restrict aside = set_aside_.data();
+  for (std::ptrdiff_t e0 = e_begin; e0 < e_end; e0 += kGatherBlock) {
+    const std::ptrdiff_t e1 = std::min<std::ptrdiff_t>(e0 + kGatherBlock, e_end);
+    const std::ptrdiff_t b0 = first_bond[e0], b1 = first_bond[e1];
+    p.range(range_of(el, bonds, p.records, out, b0, p.dT), b0, b1);
+    for (std::ptrdiff_t e = e0; e < e1; ++e) {
+      const bool e_late = late[e];
+      double* own = rows + kRow * e;
+      double sx = own[kSx], sy = own[kSy], sz = own[kSz], tx = own[kTx], ty = own[kTy], tz = own[kTz],
+             w = own[kW];
+      std::fill(own, own + kRow, 0.0);  // for the next pass (see sum_storage_)
+      for (std::ptrdiff_t b = first_bond[e]; b < first_bond[e + 1]; ++b) {
+        const std::ptrdiff_t k = b - b0;
+        if (b + kScatterAhead < bond_count) {
+          const Index ahead = J[b + kScatterAhead];
+          __builtin_prefetch(rows + kRow * ahead, 1);
+        }
+        const double fx = out.fx[k], fy = out.fy[k], fz = out.fz[k], v = out.virial[k];
+        const Index j = J[b];
+        if (late[j]) {
+          set_aside(aside + kSlotValues * slot++, fx, fy, fz, out.tjx[k], out.tjy[k], out.tjz[k], v);
+        } else {
+          double* __restrict r = rows + kRow * j;
+          r[kSx] += fx;
+          r[kSy] += fy;
+          r[kSz] += fz;
+          r[kTx] += out.tjx[k];
+          r[kTy] += out.tjy[k];
+          r[kTz] += out.tjz[k];
+          r[kW] += v;
+        }
+        if (e_late) {
+          set_aside(aside + kSlotValues * slot++, fx, fy, fz, out.tix[k], out.tiy[k], out.tiz[k], v);
+        } else {
+          sx -= fx;
+          sy -= fy;
+          sz -= fz;
+          tx += out.tix[k];
+          ty += out.tiy[k];
+          tz += out.tiz[k];
+          w += v;
+        }
+      }
+      if (!e_late) p.sum.set(e, sx, sy, sz, tx, ty, tz, w);
+    }
+  }
+}
+
+// The late elements of range c: their set-aside results, in CSR order.
+void BondPass::sum_late(const Pass& p, std::size_t c) {
+  const Adjacency& adj = p.adj;
+  const double* aside = set_aside_.data();
+  for (std::size_t l = late_begin_[c]; l < late_begin_[c + 1]; ++l) {
+    const Index e = late_elements_[l];
+    double sx = 0, sy = 0, sz = 0, tx = 0, ty = 0, tz = 0, w = 0;
+    const std::uint32_t* entry_slot = consume_slot_.data() + late_offset_[l];
+    for (std::uint32_t k = adj.offset[e]; k < adj.offset[e + 1]; ++k) {
+      const double* s = aside + kSlotValues * entry_slot[k - adj.offset[e]];
+      if (adj.entry[k] & 1u) {  // e is the bond's j end
+        sx += s[0];
+        sy += s[1];
+        sz += s[2];
+      } else {
+        sx -= s[0];
+        sy -= s[1];
+        sz -= s[2];
+      }
+      tx += s[3];
+      ty += s[4];
+      tz += s[5];
+      w += s[6];
+    }
+    p.sum.set(e, sx, sy, sz, tx, ty, tz, w);
+  }
 }
 
 std::size_t BondPass::memory_bytes() const {

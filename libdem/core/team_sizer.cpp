@@ -23,6 +23,7 @@ TeamSizer TeamSizer::adaptive(int max_size, const Policy& policy) {
   for (int c = 1; c < max_size; c *= 2) s.candidates_.push_back(c);
   s.candidates_.push_back(max_size);
   s.score_.assign(s.candidates_.size(), 0.0);
+  s.slice_means_.assign(s.candidates_.size(), {});
   s.current_ = s.candidates_.size() - 1;
   s.best_ = s.current_;
   s.exploit_factor_ = policy.exploit_factor_min;
@@ -36,17 +37,24 @@ void TeamSizer::clear_window() {
   window_n_ = 0;
 }
 
-bool TeamSizer::window_full() const {
-  return window_n_ >= policy_.trial_iterations && window_s_ >= policy_.trial_s;
+// Whether the window holds 1 / part of a trial (a slice: part = slices; an exploit window: 1).
+bool TeamSizer::window_full(int part) const {
+  return window_n_ * part >= policy_.trial_iterations && window_s_ * part >= policy_.trial_s;
 }
 
-// The current size first (it needs no settling), then the others, ascending.
+// The slices: the current size first (it needs no settling), then the others ascending, and
+// back again, `slices` passes (a size that ends one pass and starts the next settles once).
 void TeamSizer::start_round() {
   mode_ = Mode::trial;
-  order_.clear();
-  order_.push_back(current_);
+  std::vector<std::size_t> pass{current_};
   for (std::size_t c = 0; c < candidates_.size(); ++c)
-    if (c != current_) order_.push_back(c);
+    if (c != current_) pass.push_back(c);
+  order_.clear();
+  for (int p = 0; p < std::max(1, policy_.slices); ++p) {
+    if (p % 2 == 0) order_.insert(order_.end(), pass.begin(), pass.end());
+    else order_.insert(order_.end(), pass.rbegin(), pass.rend());
+  }
+  for (auto& m : slice_means_) m.clear();
   trial_ = 0;
   settle_left_ = 0;
   round_s_ = 0;
@@ -55,19 +63,25 @@ void TeamSizer::start_round() {
 }
 
 void TeamSizer::next_trial() {
-  score_[current_] = window_s_ / window_n_;
+  slice_means_[current_].push_back(window_s_ / window_n_);
   clear_window();
   if (++trial_ == order_.size()) {
     finish_round();
     return;
   }
+  if (order_[trial_] != current_) settle_left_ = policy_.settle_iterations;
   current_ = order_[trial_];
-  settle_left_ = policy_.settle_iterations;
 }
 
-// Keeps the fastest size (a larger one only when it beats the smaller by switch_margin) and
-// sets the length of its run.
+// Scores each size (the median of its slices), keeps the fastest (a larger one only when it
+// beats the smaller by switch_margin) and sets the length of its run.
 void TeamSizer::finish_round() {
+  for (std::size_t c = 0; c < candidates_.size(); ++c) {
+    std::vector<double>& m = slice_means_[c];
+    std::sort(m.begin(), m.end());
+    const std::size_t h = m.size() / 2;
+    score_[c] = m.size() % 2 ? m[h] : 0.5 * (m[h - 1] + m[h]);
+  }
   std::size_t best = 0;
   for (std::size_t c = 1; c < candidates_.size(); ++c)
     if (score_[c] < score_[best] * (1.0 - policy_.switch_margin)) best = c;
@@ -94,10 +108,10 @@ void TeamSizer::record(double seconds) {
   window_s_ += seconds;
   ++window_n_;
   if (mode_ == Mode::trial) {
-    if (window_full()) next_trial();
+    if (window_full(std::max(1, policy_.slices))) next_trial();
     return;
   }
-  if (window_full()) {
+  if (window_full(1)) {
     const bool drifted = best_ > 0 && window_s_ / window_n_ > score_[best_] * (1.0 + policy_.drift);
     drifted_windows_ = drifted ? drifted_windows_ + 1 : 0;
     clear_window();

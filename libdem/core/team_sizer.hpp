@@ -2,17 +2,21 @@
 // by measurement: a result is bit-identical on any team size (the split changes who computes,
 // never the order of a sum), so the size may change at any iteration.
 //
-// A round tries each candidate size (1, 2, 4, ... and the maximum) for a trial of at least
-// trial_s seconds and trial_iterations iterations, after settle_iterations that are not
-// measured (a new size rebuilds the bond pass's plan and wakes workers), and keeps the size of
-// least mean time per iteration; a larger size must beat a smaller one by switch_margin (so a
-// tie goes to fewer threads, which leaves the cores to others). The kept size then runs for
-// `factor` times the round's length (at most exploit_max_s), the factor doubling from
-// exploit_factor_min to exploit_factor_max each time a round keeps the same size and falling
-// back to the minimum when it changes, so that a steady machine pays for fewer trials of the
-// losing sizes. Two measurement windows in a row of the kept size that are `drift` slower than
-// its trial (another process took a core) start the next round at once, unless the kept size
-// is the smallest (fewer threads are then not to be had; the periodic round still comes).
+// A round tries each candidate size (1, 2, 4, ... and the maximum) for at least trial_s seconds
+// and trial_iterations iterations, cut into `slices` slices that alternate between the sizes,
+// forth and back (with two sizes: A B, B A, A B), so that a burst of another process, or a drift
+// of the machine's speed, falls on every size alike; the first iterations after a change of size
+// (settle_iterations) are not measured (a new size rebuilds the bond pass's plan and wakes
+// workers). A size's score is the median of its slices' mean times per iteration (one disturbed
+// slice does not decide), and the round keeps the size of least score; a larger size must beat
+// a smaller one by switch_margin (so a tie goes to fewer threads, which leaves the cores to
+// others). The kept size then runs for `factor` times the round's length (at most
+// exploit_max_s), the factor doubling from exploit_factor_min to exploit_factor_max each time a
+// round keeps the same size and falling back to the minimum when it changes, so that a steady
+// machine pays for fewer trials of the losing sizes. Two measurement windows (trial_s,
+// trial_iterations) in a row of the kept size that are `drift` slower than its score (another
+// process took a core) start the next round at once, unless the kept size is the smallest
+// (fewer threads are then not to be had; the periodic round still comes).
 //
 // The sizer holds no clock: the engine gives it each iteration's wall time, and a test gives
 // it synthetic times.
@@ -28,6 +32,7 @@ class TeamSizer {
   struct Policy {
     double trial_s = 0.05;
     int trial_iterations = 5;
+    int slices = 3;
     int settle_iterations = 1;
     double switch_margin = 0.03;
     double exploit_factor_min = 10;
@@ -63,12 +68,13 @@ class TeamSizer {
   void next_trial();
   void finish_round();
   void clear_window();
-  bool window_full() const;
+  bool window_full(int part) const;
 
   Policy policy_;
   std::vector<int> candidates_{1};
-  std::vector<double> score_;         // per candidate: mean seconds per iteration in its last trial
-  std::vector<std::size_t> order_;    // the round's candidates in the order they are tried
+  std::vector<double> score_;         // per candidate: its score in the last round [s per iteration]
+  std::vector<std::vector<double>> slice_means_;  // per candidate: the round's slices so far
+  std::vector<std::size_t> order_;    // the round's slices: the candidate of each, in turn
   std::size_t current_ = 0;           // index into candidates_
   std::size_t trial_ = 0;             // index into order_
   std::size_t best_ = 0;              // the size kept by the last round

@@ -13,6 +13,11 @@
 // to kSpinLimit (about 30 to 60 microseconds). So on a busy machine a member whose partner is
 // descheduled soon gives its core up at once, and on a quiet one the short waits stay spins.
 //
+// Two kinds of job: a run (every member runs the body once, with barriers inside if it likes) and
+// a chunk job (for_chunks: the members claim chunks as they come, and the job ends when the
+// chunks are done, whoever did them), which the engine's per-iteration loops use, so that a
+// member the OS has descheduled between chunks costs nothing.
+//
 // Each engine owns one team (no globals: several engines, or FMU instances, step
 // concurrently from different threads, each with its own team). The calling thread is member
 // 0; workers start on the first run that needs them and end with the team. A copy of a team
@@ -49,6 +54,21 @@ class ThreadTeam {
   // Inside a run's body: returns when every member of the run has called it.
   void barrier();
 
+  // Runs body(c, t) for each chunk c = 0 .. chunks - 1 (at most kMaxChunks) on up to nt members,
+  // t < nt being the member that runs it (0: the calling thread), and returns when every chunk
+  // is done. Members claim chunks as they come, member 0 ascending from the first, the workers
+  // descending from the last: on a quiet machine each keeps to its end (its data stays in its
+  // cache), and the chunks of a member the OS has descheduled go to the others. The return waits
+  // for the chunks, not for the members: a worker that claimed none (it slept, or was not given
+  // the core) is not waited for, so a busy core costs at most the chunk its member was inside.
+  // `body` must not throw. nt <= 1 or chunks <= 1 runs every chunk on the caller, in order.
+  template <class F>
+  void for_chunks(int nt, std::size_t chunks, F&& body) {
+    auto call = [](void* f, std::size_t c, int t) { (*static_cast<std::remove_reference_t<F>*>(f))(c, t); };
+    chunks_erased(nt, chunks, call, &body);
+  }
+  static constexpr std::size_t kMaxChunks = 0xffff;
+
   // The most and the fewest pauses a waiting member spins before it sleeps.
   static constexpr std::uint32_t kSpinLimit = 2000;
   static constexpr std::uint32_t kSpinFloor = 32;
@@ -63,6 +83,7 @@ class ThreadTeam {
  private:
   struct Impl;
   void run_erased(int nt, void (*call)(void*, int, int), void* body);
+  void chunks_erased(int nt, std::size_t chunks, void (*call)(void*, std::size_t, int), void* body);
   std::unique_ptr<Impl> impl_;
 };
 

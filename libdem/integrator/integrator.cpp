@@ -173,8 +173,12 @@ struct RangeKernel {
   }
 };
 
-// Runs the loop over all elements, split evenly over the threads (each element's update is its
-// own, so the split changes no bit).
+// Chunks of elements per member of the team: the members take them as they come (ThreadTeam::
+// for_chunks), so that one the OS has descheduled leaves its share to the others.
+constexpr std::ptrdiff_t kChunksPerMember = 8;
+
+// Runs the loop over all elements in chunks shared among the threads (each element's update is
+// its own, so the split changes no bit).
 template <bool Correct>
 void run(ElementStore& el, const IntegratorSettings& s, double kick, double drift_a, ThreadTeam& team, int threads) {
   const PredictArrays a{el.position.x.data(),         el.position.y.data(),         el.position.z.data(),
@@ -188,8 +192,11 @@ void run(ElementStore& el, const IntegratorSettings& s, double kick, double drif
                         drift_a,                      s.local_damping};
   const auto range = IsaCopies<RangeKernel<Correct>, PredictArrays>::pick(chosen_isa());
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(el.size());
-  team.run(n >= kParallelMinimum ? threads : 1, [&](std::ptrdiff_t t, std::ptrdiff_t nt) {
-    range(a, n * t / nt, n * (t + 1) / nt);
+  const int nt = n >= kParallelMinimum ? threads : 1;
+  const std::ptrdiff_t chunks = kChunksPerMember * nt;
+  team.for_chunks(nt, static_cast<std::size_t>(chunks), [&](std::size_t c, int) {
+    const auto k = static_cast<std::ptrdiff_t>(c);
+    range(a, n * k / chunks, n * (k + 1) / chunks);
   });
 }
 

@@ -96,6 +96,30 @@ TEST_CASE("the team sizer keeps the faster size, quiet or with a core busy, with
   }
 }
 
+TEST_CASE("a burst of another process during a round does not decide it: the slices alternate, their median counts",
+          "[threads]") {
+  // 2 threads faster (0.6 ms against 1 ms), but the machine 3 times slower for the first 40 ms
+  // of the round: most of one size's share of a 100 ms round. Cut into slices of 50 / 3 ms (2 1,
+  // 1 2, 2 1), the burst holds 2's first slice, 1's first and part of its second: 2's median
+  // slice is clean (0.6 ms), 1's about 1.1 ms. (One 50 ms window per size, 2's first, would score
+  // 2 at about 1.2 ms against 1's clean 1 ms, and keep 1 for the next ten round lengths.)
+  const TeamSizer::Policy policy;
+  TeamSizer sizer = TeamSizer::adaptive(2, policy);
+  const Machine burst = [](int size, double now) { return (size == 1 ? 1e-3 : 0.6e-3) * (now < 0.04 ? 3.0 : 1.0); };
+  double now = 0;
+  while (sizer.rounds() == 0) {
+    const double t = burst(sizer.size(), now);
+    sizer.record(t);
+    now += t;
+  }
+  CHECK(sizer.kept() == 2);
+  // A burst that outlasts the round's slices of a size does decide it: 2 three times slower
+  // throughout, 1 clean.
+  TeamSizer loaded = TeamSizer::adaptive(2, policy);
+  drive(loaded, two_cores(1e-3, 1.8e-3), 1.0);
+  CHECK(loaded.kept() == 1);
+}
+
 TEST_CASE("the team sizer prefers fewer threads when the sizes tie", "[threads]") {
   TeamSizer sizer = TeamSizer::adaptive(4);
   // 2 and 4 threads 1 % faster than 1: within the switch margin (3 %), so 1 is kept.
@@ -120,9 +144,11 @@ TEST_CASE("the team sizer leaves a size when a core gets busy, and comes back wh
   drive(sizer, machine, 10.0);
   REQUIRE(sizer.size() == 2);
   // The windows of the busy machine at 2 threads are drift slower than its trial: after two of
-  // them (and the one the load arrived in) a round, of two trials; each of these five lasts
-  // trial_s and at most one iteration (2.7 ms) more.
-  const double react_s = 5 * (policy.trial_s + 2.7e-3);
+  // them (and the one the load arrived in) a round, of 2 x slices slices of trial_s / slices.
+  // Each window and slice lasts at most one iteration (2.7 ms) more, and the round settles at
+  // most 2 x slices times, one iteration each.
+  const double it = 2.7e-3;
+  const double react_s = 3 * (policy.trial_s + it) + 2 * policy.trial_s + 4 * policy.slices * it;
   drive(sizer, machine, 10.0 + react_s, 0, 10.0);
   CHECK(sizer.size() == 1);
   drive(sizer, machine, 30.0, 0, 10.0 + react_s);

@@ -56,3 +56,30 @@ TEST_CASE("a team's runs and barriers give each member its part on every size, t
     if (round % 7 == 0) std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
 }
+
+TEST_CASE("a team's chunk jobs run every chunk once, on a member of the job, through spins and sleeps",
+          "[threads]") {
+  ThreadTeam team;
+  std::vector<int> runs(64), member(64);
+  for (int round = 0; round < 60; ++round) {
+    const int nt = 1 + round % 4;
+    const std::size_t chunks = static_cast<std::size_t>(round % 9);  // 0 and 1 too
+    std::fill(runs.begin(), runs.end(), 0);
+    std::fill(member.begin(), member.end(), -1);
+    team.for_chunks(nt, chunks, [&](std::size_t c, int t) {  // (no Catch macros: runs on workers)
+      ++runs[c];
+      member[c] = t;
+    });
+    // Every write of the job is seen once it has returned.
+    for (std::size_t c = 0; c < runs.size(); ++c) {
+      INFO("round " << round << ", chunk " << c);
+      CHECK(runs[c] == (c < chunks ? 1 : 0));
+      if (c < chunks) CHECK((member[c] >= 0 && member[c] < nt));
+    }
+    // Runs and chunk jobs share the workers.
+    if (round % 5 == 0) team.run(nt, [&](int t, int) { runs[static_cast<std::size_t>(t)] = 7; });
+    if (round % 7 == 0) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  CHECK_THROWS_WITH(team.for_chunks(2, ThreadTeam::kMaxChunks + 1, [](std::size_t, int) {}),
+                    "ThreadTeam::for_chunks: 65536 chunks, at most 65535");
+}
