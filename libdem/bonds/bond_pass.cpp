@@ -17,6 +17,13 @@ namespace {
 // within the noise on both development machines; 128 keeps a small sample's memory per element
 // low (2,000 elements on two threads: 943 bytes per element, 1,164 with 512).
 constexpr std::size_t kGatherBlock = 128;
+// Ranges of the plan per member of the team (one member: one range). Each range boundary makes
+// the elements just after it late (their bonds' results set aside: 9.5 % of the elements at 2k
+// with 2 ranges, 18 % with 4; 5.7 and 11 % at 10k), but a member descheduled inside a range
+// holds up the pass only for that range. On the quiet 2-core VM with a core kept busy, 2
+// threads against 1 were 1.02 at 2k and 1.21 at 10k with 2 ranges per member, 0.96 and 1.12
+// with 1 (bench-threads --seconds 2; quiet, 2 threads ran the same within the noise).
+constexpr std::size_t kRangesPerMember = 2;
 // Values set aside per slot: the force on j, the end's moment, the virial.
 constexpr std::size_t kSlotValues = 7;
 // The sums of the j end of the bond this many bonds ahead are prefetched for writing, into the
@@ -59,10 +66,10 @@ struct BondPass::Pass {
   double dT;
 };
 
-// The elements are split into one range per member, OpenMP's static split [n t / nt, n (t + 1) / nt),
-// and each range is a chunk of the team's chunk jobs (ThreadTeam::for_chunks): member 0 starts
-// from the first range, the workers from the last, and a member the OS has descheduled leaves its
-// range to the others (a range carries its own slots; the scratch is the member's).
+// The elements are split into kRangesPerMember ranges per member, [n t / nt, n (t + 1) / nt) for
+// nt ranges, and each range is a chunk of the team's chunk jobs (ThreadTeam::for_chunks): member
+// 0 starts from the first range, the workers from the last, and a member the OS has descheduled
+// leaves its ranges to the others (a range carries its own slots; the scratch is the member's).
 // (A split with the same number of bonds per thread, by their i end, was tried: at 2k, 10k and
 // 100k elements the second thread then took 18-60 % longer than the first, against 8-14 % one
 // way or the other with this split.)
@@ -74,7 +81,7 @@ struct BondPass::Pass {
 // each late element's slots in CSR order through consume_slot_.
 void BondPass::plan(const BondStore& bonds, const Adjacency& adj, std::size_t elements, int team) {
   const std::size_t n = elements;
-  const auto nt = static_cast<std::size_t>(team);
+  const std::size_t nt = team > 1 ? static_cast<std::size_t>(team) * kRangesPerMember : 1;  // ranges
   late_.assign(n, 0);
   late_elements_.clear();
   late_offset_.assign(1, 0);
@@ -116,7 +123,7 @@ void BondPass::plan(const BondStore& bonds, const Adjacency& adj, std::size_t el
   production_begin_[nt] = slot;
   set_aside_.assign(kSlotValues * slot, 0.0);
   scratch_stride_ = (max_block + 7) / 8 * 8;
-  scratch_.assign(nt, std::vector<double>(10 * scratch_stride_));
+  scratch_.assign(static_cast<std::size_t>(team), std::vector<double>(10 * scratch_stride_));
   team_ = team;
   elements_ = n;
   bond_count_ = bonds.size();
@@ -144,7 +151,7 @@ void BondPass::evaluate_and_gather(ElementStore& el, const BondStore& bonds, con
                dT};
   // Each of the plan's ranges is a chunk: its records packed, then (every record packed
   // before any bond reads its ends') its bonds, then its late elements' sums.
-  const auto K = static_cast<std::size_t>(team);
+  const std::size_t K = late_begin_.size() - 1;
   threads_team.for_chunks(team, K, [&](std::size_t c, int) {
     const auto [first, last] = thread_range(el.size(), c, K);
     Evaluator::pack(el, p.records, static_cast<std::ptrdiff_t>(first), static_cast<std::ptrdiff_t>(last));
@@ -161,7 +168,7 @@ void BondPass::gather_range(const Pass& p, std::size_t c, int member) {
   const ElementStore& el = p.el;
   const BondStore& bonds = p.bonds;
   double* rows = p.rows;
-  const auto [first, last] = thread_range(el.size(), c, static_cast<std::size_t>(team_));
+  const auto [first, last] = thread_range(el.size(), c, late_begin_.size() - 1);
   const auto e_begin = static_cast<std::ptrdiff_t>(first), e_end = static_cast<std::ptrdiff_t>(last);
   double* scratch = scratch_[static_cast<std::size_t>(member)].data();
   const std::size_t S = scratch_stride_;
