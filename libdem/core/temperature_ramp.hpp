@@ -13,6 +13,10 @@ namespace dem {
 // iteration, and the sample lands on the direct ramp's grid.
 inline constexpr double kRampSnap = 1e-6;
 
+// The default ramp rate of a cooling stage and of the Stepper: the paper's 1/20 K per
+// iteration (section 4.6.1, Figure 9).
+inline constexpr double kDefaultRamp_K_per_iteration = 0.05;
+
 struct RampIncrement {
   double T_K = 0;     // temperature of the increment's iteration [K]
   bool last = false;  // the ramp reaches its target with this increment

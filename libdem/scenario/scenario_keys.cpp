@@ -31,29 +31,13 @@ ScenarioKey stepper_setting_key(const StepperSettingSpec& spec) {
                 in(spec.lower, spec.lower_open, spec.upper, false), KeyNeed::optional, default_text(spec), spec.meaning);
 }
 
-std::vector<ScenarioKey> build_table() {
+// The top level and `sample`.
+std::vector<ScenarioKey> top_and_sample_keys() {
   const Scenario sc;
   const PackingSpec pack;
   const InclusionSpec inc;
   const NotchSpec notch;
-  const Material mat;
-  const IntegratorSpec integ;
-  const DilatometryStage dil;
-  const TensileStage ten;
-  const ScheduleStage sch;
-  const StepperSettings st;
-  const OutputSpec out;
-  std::vector<std::string> relaxations;
-  for (unsigned k = 0; k < kRelaxationCount; ++k) relaxations.emplace_back(relaxation_name(static_cast<Relaxation>(k)));
-  const GuardSettings guards;
-  Interval pos_or_inf = gt(0);
-  pos_or_inf.text = "> 0, or inf (the guard off)";
-  Interval two_pi = ge(2.0 * kPi);
-  two_pi.text = ">= 2*pi = " + text(two_pi.lo) + " (eq. 10 of the paper)";
-  const std::string phase = "materials.<phase>";
-  const std::string refp = "reference.<phase>";
-
-  std::vector<ScenarioKey> t = {
+  return {
       base("", "name", KeyKind::string, req, "", "the run's name (the default output folder is `out/<name>`)"),
       base("", "seed", KeyKind::unsigned_integer, opt, text(sc.seed, 0),
            "the seed of every random choice (packing, inclusions) unless a section gives its own"),
@@ -125,8 +109,16 @@ std::vector<ScenarioKey> build_table() {
              "the face the notch is cut from; its axis must differ from `normal`"),
       number("sample.notch", "depth_m", "m", gt(0), req, "",
              "how far the notch reaches from `face` into the sample (less than the box's extent along that axis); a "
-             "bond is cut when the segment between its centres crosses the plane less than this far from the face"),
+             "bond is cut when the segment between its centres crosses the plane less than this far from the face")
+  };
+}
 
+// `materials`, `materials.<phase>` and a material file.
+std::vector<ScenarioKey> material_keys() {
+  const Scenario sc;
+  const Material mat;
+  const std::string phase = "materials.<phase>";
+  return {
       base("materials", "matrix", KeyKind::map, req, "", "the matrix material, phase 0 (section `materials.<phase>`)"),
       conditional(base("materials", "inclusion", KeyKind::map, opt, "",
                        "the inclusion material, phase 1 (section `materials.<phase>`)"),
@@ -175,8 +167,23 @@ std::vector<ScenarioKey> build_table() {
       base("(material file)", "material", KeyKind::map, req, "", "the material: the keys of `materials.<phase>`"),
       base("(material file)", "calibration", KeyKind::map, opt, "",
            "the record `thermodem calibrate` wrote (targets, steps); only `targets.nu_M` is read: the physics "
-           "guards' reference for a tensile test's nu_M (unless the scenario overrides E_mu_Pa, R_mu or nu_mu)"),
+           "guards' reference for a tensile test's nu_M (unless the scenario overrides E_mu_Pa, R_mu or nu_mu)")
+  };
+}
 
+// `integrator`, `temperature`, `stages[]` and their sections, `rate_control`, a schedule file.
+std::vector<ScenarioKey> stage_keys() {
+  const Scenario sc;
+  const IntegratorSpec integ;
+  const DilatometryStage dil;
+  const TensileStage ten;
+  const ScheduleStage sch;
+  const StepperSettings st;
+  std::vector<std::string> relaxations;
+  for (unsigned k = 0; k < kRelaxationCount; ++k) relaxations.emplace_back(relaxation_name(static_cast<Relaxation>(k)));
+  Interval two_pi = ge(2.0 * kPi);
+  two_pi.text = ">= 2*pi = " + text(two_pi.lo) + " (eq. 10 of the paper)";
+  return {
       choice("integrator", "scheme", {"velocity_verlet", "tchamwa_wielgosz"},
              integ.scheme == Scheme::velocity_verlet ? "velocity_verlet" : "tchamwa_wielgosz",
              "the explicit scheme: velocity Verlet, or Tchamwa-Wielgosz (numerical damping by `phi`)"),
@@ -273,8 +280,19 @@ std::vector<ScenarioKey> build_table() {
              "the slowest increment over the largest"),
 
       base("(schedule file)", "schedule", KeyKind::map, req, "",
-           "a thermal schedule for `thermodem branch`: the keys of `stages[].schedule`"),
+           "a thermal schedule for `thermodem branch`: the keys of `stages[].schedule`")
+  };
+}
 
+// `failure`, `reference`, `guards` and `output`.
+std::vector<ScenarioKey> failure_reference_guard_output_keys() {
+  const Scenario sc;
+  const OutputSpec out;
+  const GuardSettings guards;
+  Interval pos_or_inf = gt(0);
+  pos_or_inf.text = "> 0, or inf (the guard off)";
+  const std::string refp = "reference.<phase>";
+  return {
       choice("failure", "rule", {std::begin(kFailureRuleNames), std::end(kFailureRuleNames)},
              kFailureRuleNames[static_cast<int>(sc.failure_rule)],
              "once an element's hydrostatic stress reaches sigma_f_mu (eq. 14), the tensile half of its bonds "
@@ -321,16 +339,23 @@ std::vector<ScenarioKey> build_table() {
       integer("output", "snapshots_every_iterations", 0, kNoMax, opt,
               text(out.snapshots_every_iterations) + " (none)",
               "ParaView snapshots (`snapshots/*.vtu`, listed in `snapshots/*.pvd`) every this many iterations, at "
-              "each stage start and at the end; 0: none"),
+              "each stage start and at the end; 0: none")
   };
+}
+
+std::vector<ScenarioKey> build_table() {
+  std::vector<ScenarioKey> t;
+  for (std::vector<ScenarioKey> (*section)() : {top_and_sample_keys, material_keys, stage_keys,
+                                                failure_reference_guard_output_keys, thermal_stage_keys}) {
+    std::vector<ScenarioKey> keys = section();
+    t.insert(t.end(), keys.begin(), keys.end());
+  }
   // How the reader's messages state each interval (yaml_fields' Range texts).
   for (ScenarioKey& k : t)
     if (k.kind == KeyKind::number && k.range_text.empty() && std::isfinite(k.lo))
       k.range_text = std::isfinite(k.hi) ? scenario_detail::interval(k.lo, k.lo_open, k.hi, k.hi_open).text
                      : k.lo_open         ? scenario_detail::greater_than(k.lo).text
                                          : scenario_detail::at_least(k.lo).text;
-  const std::vector<ScenarioKey> thermal = thermal_stage_keys();
-  t.insert(t.end(), thermal.begin(), thermal.end());
   return t;
 }
 

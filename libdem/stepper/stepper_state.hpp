@@ -45,7 +45,7 @@ std::string relaxation_choices();
 std::string boundary_choices();
 
 struct StepperSettings {
-  double max_dT_per_iteration_K = 0.05;        // ramp limit (the paper's 1/20 K per iteration)
+  double max_dT_per_iteration_K = kDefaultRamp_K_per_iteration;  // ramp limit
   Relaxation relaxation = Relaxation::hold;
   double relax_sigma_tolerance_Pa = 1e3;       // per iteration, on each of sigma_xx, _yy, _zz
   double relax_eps_tolerance = 1e-9;           // per iteration, on each of eps_xx, _yy, _zz

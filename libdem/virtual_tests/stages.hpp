@@ -31,7 +31,7 @@ struct AlphaFit {
 // then relax; optional regressions of the strain-temperature curve.
 struct DilatometryStage {
   double delta_T_K = 500;
-  double dT_per_iteration_K = 0.05;
+  double dT_per_iteration_K = kDefaultRamp_K_per_iteration;
   std::size_t relax_iterations = 0;
   std::vector<AlphaFit> fits;
   StageSolver solver = StageSolver::explicit_dynamics;

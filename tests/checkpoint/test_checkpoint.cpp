@@ -526,7 +526,7 @@ TEST_CASE("an empty checkpoint with zero-length datasets and set scalars round t
   e.temperature_K = 1234.5;
   e.iteration = (std::uint64_t{1} << 40) + 1;
   e.breaking = false;
-  c.stepper.settings = {0.125, Relaxation::none, 1e-3, 1e-9, 77, Boundary::imposed_strain};
+  c.stepper.settings = {0.125, Relaxation::none, 1e-3, 1e-9, 77, Boundary::imposed_strain, RampControl{}};
   c.stepper.master_time_s = 1.0 / 7.0;
   c.stepper.input_T_K = 310;
   c.stepper.input_eps[1] = 1e-5;

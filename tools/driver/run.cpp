@@ -6,6 +6,7 @@
 #include "driver/host_time.hpp"
 #include "driver/progress.hpp"
 #include "driver/run_folder.hpp"
+#include "driver/run_checkpointer.hpp"
 #include "driver/run_guards.hpp"
 #include "driver/stage_records.hpp"
 #include "driver/run_report.hpp"
@@ -39,141 +40,9 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 using dem::origin_of;
-using Clock = std::chrono::steady_clock;
+using Clock = RunClock;
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-// What a run carries from stage to stage: options, outputs, checkpoints.
-struct Run {
-  const dem::Scenario& sc;
-  const RunOptions& opt;
-  Clock::time_point wall0;
-  std::string run_id;
-  json results;  // {"sample": ..., "stages": [...]}
-  json timing_stages = json::array();
-  // The stepper of the running schedule stage, or of the last one (defaults when none ran):
-  // carried by every checkpoint, so that a branch from any of them continues its chain.
-  dem::StepperState stepper;
-  TimeSeries& ts;
-  HistoryLog& history;
-  Progress& progress;
-  Guards& guards;
-  double static_first_break_K = 0;  // the running stage's static first-break prediction (timings.json)
-};
-
-// Writes a run's checkpoints and prunes the numbered ones to the newest K.
-class Checkpointer {
- public:
-  Checkpointer(Run& run, std::uint64_t iteration)
-      : run_(run), last_write_(Clock::now()), dir_(run.opt.out_dir / "checkpoints") {
-    fs::create_directories(dir_);
-    const std::uint64_t n = run.opt.checkpoints.every_iterations;
-    if (n > 0) next_iteration_ = (iteration / n + 1) * n;
-  }
-  bool enabled() const { return run_.opt.checkpoints.enabled(); }
-
-  // At the start of stage k, before anything of it ran.
-  void stage_start(std::size_t k, const dem::Engine& e, double master_time_s) {
-    pending_times_.clear();
-    for (double at : run_.opt.checkpoints.at_master_times_s)
-      if (at > master_time_s) pending_times_.push_back(at);  // a resumed stage is past the others
-    if (!enabled() && !(run_.opt.checkpoints.at_start && !started_)) return;
-    started_ = true;
-    numbered(k, e, nullptr, dem::StageState{});
-  }
-  // A resumed stage k at master time t: only the at-times after t are still to come.
-  void stage_resumed(double master_time_s) {
-    pending_times_.clear();
-    for (double at : run_.opt.checkpoints.at_master_times_s)
-      if (at > master_time_s) pending_times_.push_back(at);
-  }
-
-  // After an iteration (a schedule stage: an advance) of stage k whose state is now `s`;
-  // `last`: the stage's last one (the next stage's start or final.h5 follows at the same
-  // iteration, so no numbered checkpoint here).
-  void after_step(std::size_t k, const dem::Engine& e, const dem::StepperState* st, const dem::StageState& s,
-                  bool last) {
-    const CheckpointOptions& o = run_.opt.checkpoints;
-    if (!o.enabled()) return;
-    const std::uint64_t it = e.iteration();
-    bool due = false;
-    if (o.every_iterations > 0 && it >= next_iteration_) due = true;
-    if (o.every_seconds > 0 && seconds_since(last_write_) >= o.every_seconds) due = true;
-    if (due && !last) numbered(k, e, st, s);
-    if (s.kind == dem::StageKind::schedule)
-      for (double& at : pending_times_)
-        if (s.master_time_s >= at) {
-          char name[48];
-          std::snprintf(name, sizeof name, "t%.10g.h5", s.master_time_s);
-          write(k, e, st, s, dir_ / name);
-          at = std::numeric_limits<double>::infinity();  // written
-        }
-  }
-
-  // The end of the run: final.h5.
-  void final(const dem::Engine& e) {
-    write(run_.sc.stages.size(), e, nullptr, dem::StageState{}, dir_ / "final.h5");
-  }
-  // Checkpoints written and seconds spent writing them since the last call.
-  std::pair<std::size_t, double> take_counts() {
-    const auto out = std::make_pair(written_, write_seconds_);
-    written_ = 0;
-    write_seconds_ = 0;
-    return out;
-  }
-
- private:
-  void numbered(std::size_t k, const dem::Engine& e, const dem::StepperState* st, const dem::StageState& s) {
-    write(k, e, st, s, dir_ / (std::to_string(e.iteration()) + ".h5"));
-    const std::uint64_t n = run_.opt.checkpoints.every_iterations;
-    if (n > 0) next_iteration_ = (e.iteration() / n + 1) * n;
-    prune();
-  }
-
-  void write(std::size_t k, const dem::Engine& e, const dem::StepperState* st, const dem::StageState& s,
-             const fs::path& file) {
-    run_.guards.check_fatal(e);  // no checkpoint of a state that fails the guards
-    const auto t0 = Clock::now();
-    dem::Checkpoint c = dem::make_checkpoint(e, st ? *st : run_.stepper, run_.sc.text, run_.sc.name);
-    c.stage = s;
-    c.run.stage_index = k;
-    c.run.results = run_.results.dump();
-    // The outputs on the disk as far as they go now, so that a resume continues exactly them.
-    c.run.timeseries = run_.ts.stream().sync();
-    c.run.history = run_.history.stream().sync();
-    c.meta.created_utc = utc_now();
-    c.meta.host = host_name();
-    std::error_code ec;
-    c.meta.run_directory = fs::absolute(run_.opt.out_dir, ec).string();
-    c.meta.wall_seconds = seconds_since(run_.wall0);
-    c.meta.scenario_directory = run_.opt.scenario_directory.string();
-    c.meta.run_id = run_.run_id;
-    dem::write_checkpoint(c, file);
-    run_.guards.checkpoint_written(file);
-    last_write_ = Clock::now();
-    write_seconds_ += std::chrono::duration<double>(last_write_ - t0).count();
-    ++written_;
-  }
-
-  // Removes the oldest numbered checkpoints beyond `keep`. The folder holds this run's only
-  // (claim_run_folder; a resume in place removed those past its checkpoint).
-  void prune() {
-    auto numbered = numbered_checkpoints(dir_);
-    while (numbered.size() > std::max<std::size_t>(run_.opt.checkpoints.keep, 1)) {
-      std::filesystem::remove(numbered.begin()->second);
-      numbered.erase(numbered.begin());
-    }
-  }
-
-  Run& run_;
-  Clock::time_point last_write_;
-  fs::path dir_;
-  std::uint64_t next_iteration_ = std::numeric_limits<std::uint64_t>::max();
-  std::size_t written_ = 0;
-  double write_seconds_ = 0;
-  std::vector<double> pending_times_;  // of --checkpoint-at, +inf once written
-  bool started_ = false;               // a stage started (CheckpointOptions::at_start)
-};
 
 // The time-series row and the progress line after an iteration of a virtual-test stage whose
 // fraction done is now `fraction`.
