@@ -171,16 +171,10 @@ std::vector<ScenarioKey> material_keys() {
   };
 }
 
-// `integrator`, `temperature`, `stages[]` and their sections, `rate_control`, a schedule file.
-std::vector<ScenarioKey> stage_keys() {
+// `integrator` and `temperature`.
+std::vector<ScenarioKey> integrator_temperature_keys() {
   const Scenario sc;
   const IntegratorSpec integ;
-  const DilatometryStage dil;
-  const TensileStage ten;
-  const ScheduleStage sch;
-  const StepperSettings st;
-  std::vector<std::string> relaxations;
-  for (unsigned k = 0; k < kRelaxationCount; ++k) relaxations.emplace_back(relaxation_name(static_cast<Relaxation>(k)));
   Interval two_pi = ge(2.0 * kPi);
   two_pi.text = ">= 2*pi = " + text(two_pi.lo) + " (eq. 10 of the paper)";
   return {
@@ -197,8 +191,19 @@ std::vector<ScenarioKey> stage_keys() {
              "sample rings and its E_M and nu_M are wrong: the physics guards warn)"),
 
       number("temperature", "initial_K", "K", gt(0), opt, text(sc.initial_temperature_K),
-             "the temperature of the sample at bonding (the beams' free length reference) and at the start"),
+             "the temperature of the sample at bonding (the beams' free length reference) and at the start")
+  };
+}
 
+// `stages[]` and their sections, `rate_control`, a schedule file.
+std::vector<ScenarioKey> stage_keys() {
+  const DilatometryStage dil;
+  const TensileStage ten;
+  const ScheduleStage sch;
+  const StepperSettings st;
+  std::vector<std::string> relaxations;
+  for (unsigned k = 0; k < kRelaxationCount; ++k) relaxations.emplace_back(relaxation_name(static_cast<Relaxation>(k)));
+  return {
       base("stages[]", "dilatometry", KeyKind::map, opt, "", "a temperature ramp (virtual dilatometry)"),
       base("stages[]", "tensile", KeyKind::map, opt, "", "a virtual tensile test along x"),
       base("stages[]", "relax", KeyKind::map, opt, "", "iterations at constant temperature and load"),
@@ -345,7 +350,7 @@ std::vector<ScenarioKey> failure_reference_guard_output_keys() {
 
 std::vector<ScenarioKey> build_table() {
   std::vector<ScenarioKey> t;
-  for (std::vector<ScenarioKey> (*section)() : {top_and_sample_keys, material_keys, stage_keys,
+  for (std::vector<ScenarioKey> (*section)() : {top_and_sample_keys, material_keys, integrator_temperature_keys, stage_keys,
                                                 failure_reference_guard_output_keys, thermal_stage_keys}) {
     std::vector<ScenarioKey> keys = section();
     t.insert(t.end(), keys.begin(), keys.end());
