@@ -6,8 +6,8 @@ sample:
   build: {elements: 10000, box_side_m: 2.2e-3}
   inclusions: {volume_fraction: 0.25, mean_radius_m: 250.0e-6, radius_spread: 0.10}
 materials:
-  matrix: {file: ../../inputs/glass-775f0f9a00844fd9.yaml}
-  inclusion: {file: ../../inputs/alumina-0a1bdb69b28ec902.yaml, sigma_f_mu_Pa: inf}
+  matrix: {file: ../../inputs/glass-e04eb5eed0925449.yaml}
+  inclusion: {file: ../../inputs/alumina-b96d1b608c556fb0.yaml, sigma_f_mu_Pa: inf}
   interface_bonds: series
 reference:
   matrix: {E_Pa: 72.0e9, nu: 0.23, alpha_per_K: 11.6e-6}

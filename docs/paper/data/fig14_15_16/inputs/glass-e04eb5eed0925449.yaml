@@ -28,6 +28,10 @@ material:
   alpha_mu_per_K: 11.6e-6
   density_kg_per_m3: 2570
   sigma_f_mu_Pa: 34.3628872e6
+  conductivity_W_per_m_K: 1.0     # heat conduction (docs/thermal.md: values and sources)
+  specific_heat_J_per_kg_K: 840
+  # G_f = K_Ic^2 / E = (0.75 MPa m^0.5)^2 / 72 GPa, for failure.rule: softening (docs/softening.md)
+  fracture_energy_J_per_m2: 7.8
 calibration:
   targets: {E_M_Pa: 72.0e9, nu_M: 0.23, sigma_f_M_Pa: 50.0e6}
   search_elements: [10000]

@@ -20,6 +20,10 @@ material:
   alpha_mu_per_K: 7.6e-6
   density_kg_per_m3: 3970
   sigma_f_mu_Pa: 273.886291e6
+  conductivity_W_per_m_K: 30     # heat conduction (docs/thermal.md: values and sources)
+  specific_heat_J_per_kg_K: 880
+  # G_f = K_Ic^2 / E = (3.5 MPa m^0.5)^2 / 340 GPa, for failure.rule: softening (docs/softening.md)
+  fracture_energy_J_per_m2: 36
 calibration:
   targets: {E_M_Pa: 340.0e9, nu_M: 0.24, sigma_f_M_Pa: 380.0e6}
   search_elements: [10000]
