@@ -100,21 +100,8 @@ ScheduleStage read_schedule(const Context& ctx, const Field& body, const fs::pat
     fail(ctx, body.node, body.path + " must have exactly one of points, file; got " + (points ? "both" : "neither"));
   ScheduleStage s;
   if (points) {
-    if (!points->node.IsSequence() || points->node.size() < 2)
-      fail(ctx, points->node, points->path + " must be a list of at least two [t_s, T_K] pairs, got " + describe(points->node));
-    for (std::size_t k = 0; k < points->node.size(); ++k) {
-      const Field item{points->node[k], points->path + "[" + std::to_string(k) + "]"};
-      if (!item.node.IsSequence() || item.node.size() != 2)
-        fail(ctx, item.node, item.path + " must be a pair [t_s, T_K], got " + describe(item.node));
-      SchedulePoint p;
-      p.t_s = read_number(ctx, Field{item.node[0], item.path + "[0]"}, any_finite());
-      p.T_K = read_number(ctx, Field{item.node[1], item.path + "[1]"}, greater_than(0));
-      if (!s.points.empty() && !(p.t_s > s.points.back().t_s))
-        fail(ctx, item.node, item.path + "[0] must be greater than the previous time " +
-                                 shortest_text(s.points.back().t_s) + " s (times increase strictly), got " +
-                                 shortest_text(p.t_s));
-      s.points.push_back(p);
-    }
+    for (const auto& [t, T] : read_time_points(ctx, *points, 2, any_finite(), greater_than(0), "T_K"))
+      s.points.push_back(SchedulePoint{t, T});
   } else {
     const fs::path given = m.string(*file);
     const fs::path path = given.is_absolute() ? given : base_dir / given;

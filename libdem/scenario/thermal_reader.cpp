@@ -17,18 +17,7 @@ TimeFunction read_function(const Context& ctx, const Map& m, const Field& f, con
     fn.points.emplace_back(0.0, m.number(f));
     return fn;
   }
-  if (f.node.size() == 0) fail(ctx, f.node, f.path + " must be a number or a list of [t_s, value] points, got an empty list");
-  for (std::size_t k = 0; k < f.node.size(); ++k) {
-    const Field item{f.node[k], f.path + "[" + std::to_string(k) + "]"};
-    if (!item.node.IsSequence() || item.node.size() != 2)
-      fail(ctx, item.node, item.path + " must be a [t_s, value] pair, got " + describe(item.node));
-    const double t = read_number(ctx, Field{item.node[0], item.path + "[0]"}, at_least(0));
-    const double v = read_number(ctx, Field{item.node[1], item.path + "[1]"}, range);
-    if (!fn.points.empty() && !(t > fn.points.back().first))
-      fail(ctx, item.node, item.path + ": the times must increase strictly, got " + shortest_text(t) + " s after " +
-                               shortest_text(fn.points.back().first) + " s");
-    fn.points.emplace_back(t, v);
-  }
+  fn.points = read_time_points(ctx, f, 1, at_least(0), range, "value");
   return fn;
 }
 

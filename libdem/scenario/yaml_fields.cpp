@@ -247,6 +247,28 @@ double read_number(const Context& ctx, const Field& f, const Range& range) {
   return *v;
 }
 
+std::vector<std::pair<double, double>> read_time_points(const Context& ctx, const Field& f, std::size_t min_points,
+                                                        const Range& t_range, const Range& value_range,
+                                                        const std::string& value_name) {
+  const std::string pair = "[t_s, " + value_name + "]";
+  if (!f.node.IsSequence() || f.node.size() < min_points)
+    fail(ctx, f.node, f.path + " must be a list of at least " + std::to_string(min_points) + " " + pair +
+                          " pair(s), got " + describe(f.node));
+  std::vector<std::pair<double, double>> points;
+  for (std::size_t k = 0; k < f.node.size(); ++k) {
+    const Field item{f.node[k], f.path + "[" + std::to_string(k) + "]"};
+    if (!item.node.IsSequence() || item.node.size() != 2)
+      fail(ctx, item.node, item.path + " must be a pair " + pair + ", got " + describe(item.node));
+    const double t = read_number(ctx, Field{item.node[0], item.path + "[0]"}, t_range);
+    const double v = read_number(ctx, Field{item.node[1], item.path + "[1]"}, value_range);
+    if (!points.empty() && !(t > points.back().first))
+      fail(ctx, item.node, item.path + "[0] must be greater than the previous time " + shortest_text(points.back().first) +
+                               " s (times increase strictly), got " + shortest_text(t));
+    points.emplace_back(t, v);
+  }
+  return points;
+}
+
 double read_positive_or_inf(const Context& ctx, const Field& f) {
   const std::string expected = "a number > 0 or \"inf\"";
   if (f.node.IsScalar()) {

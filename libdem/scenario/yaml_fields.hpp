@@ -107,6 +107,11 @@ long long read_integer(const Context& ctx, const Field& f, long long min,
                        long long max = std::numeric_limits<long long>::max());
 std::uint64_t read_uint64(const Context& ctx, const Field& f);
 std::string read_string(const Context& ctx, const Field& f, bool allow_empty = false);
+// A list of at least `min_points` pairs [t_s, value], t in `t_range` and increasing strictly,
+// each value in `value_range`. `value_name` names the value in messages (e.g. "T_K").
+std::vector<std::pair<double, double>> read_time_points(const Context& ctx, const Field& f, std::size_t min_points,
+                                                        const Range& t_range, const Range& value_range,
+                                                        const std::string& value_name);
 // One of `choices`; returns its index.
 std::size_t read_choice(const Context& ctx, const Field& f, const std::vector<std::string>& choices);
 

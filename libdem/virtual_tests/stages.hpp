@@ -2,6 +2,7 @@
 #pragma once
 
 #include "thermodem/core/master_time.hpp"
+#include "thermodem/core/piecewise_linear.hpp"
 #include "thermodem/stepper/stepper_state.hpp"
 
 #include <cstddef>
@@ -70,16 +71,7 @@ struct ScheduleStage {
   double t_begin() const { return points.front().t_s; }
   double t_end() const { return points.back().t_s; }
   // T(t), linear between points, held constant outside [t_begin, t_end].
-  double temperature_at(double t) const {
-    if (t <= points.front().t_s) return points.front().T_K;
-    for (std::size_t k = 1; k < points.size(); ++k)
-      if (t <= points[k].t_s) {
-        const SchedulePoint& a = points[k - 1];
-        const SchedulePoint& b = points[k];
-        return a.T_K + (b.T_K - a.T_K) * ((t - a.t_s) / (b.t_s - a.t_s));
-      }
-    return points.back().T_K;
-  }
+  double temperature_at(double t) const { return piecewise_linear(points, t, &SchedulePoint::t_s, &SchedulePoint::T_K); }
   // The master time after a step from t: t + master_step_s, or t_end when that reaches it
   // (core/master_time.hpp's tolerance).
   double next_time(double t) const { return next_master_time(t, master_step_s, t_end()); }
@@ -95,14 +87,7 @@ struct RelaxStage {
 struct TimeFunction {
   std::vector<std::pair<double, double>> points;  // (t [s], value)
   double at(double t) const {
-    if (points.size() == 1 || t <= points.front().first) return points.front().second;
-    for (std::size_t k = 1; k < points.size(); ++k)
-      if (t <= points[k].first) {
-        const auto& a = points[k - 1];
-        const auto& b = points[k];
-        return a.second + (b.second - a.second) * ((t - a.first) / (b.first - a.first));
-      }
-    return points.back().second;
+    return piecewise_linear(points, t, &std::pair<double, double>::first, &std::pair<double, double>::second);
   }
 };
 
