@@ -48,3 +48,25 @@ TEST_CASE("table.csv: a column with the same value in every run of a group has a
   const std::size_t E_lower = column(rows, "E_lower_Pa [Pa]");
   CHECK(rows[1][E_lower] == rows[3][E_lower]);
 }
+
+TEST_CASE("results.csv: a guard's warning is a column per stage and quantity holding the doubted value, "
+          "the same column in every run that warns",
+          "[cli][sweep][slow]") {
+  const fs::path dir = scratch_dir("sweep-warnings");
+  // A threshold of 1e-12 on the tensile fit's mismatch warns in any run; inf never does.
+  write_tiny_study(dir, "vary: {guards.modulus_fit_mismatch: [1.0e-12, .inf]}\n");
+  run_ok("sweep sweep.yaml --out out --jobs 2", dir);
+  const auto rows = read_csv(dir / "out" / "results.csv");
+  REQUIRE(rows.size() == 3);
+  for (const std::string& header : rows[0]) CHECK(header.rfind("warnings.0", 0) != 0);
+  const std::size_t c = column(rows, "warnings.stages.1.E_M_fit_mismatch [1]");
+  std::size_t g = rows[0].size();  // the varied threshold's column, whatever its unit text
+  for (std::size_t k = 0; k < rows[0].size(); ++k)
+    if (rows[0][k].rfind("guards.modulus_fit_mismatch", 0) == 0) g = k;
+  REQUIRE(g < rows[0].size());
+  for (std::size_t r = 1; r < rows.size(); ++r) {
+    INFO("run " << r << ": threshold " << rows[r][g]);
+    if (rows[r][g].find("e-12") != std::string::npos) CHECK(number(rows[r][c]) > 1.0e-12);
+    else CHECK(rows[r][c].empty());
+  }
+}

@@ -77,8 +77,18 @@ Cell yaml_cell(const std::string& text) {
   return c;
 }
 
-// Every scalar of a summary, keyed by its dotted path, in the summary's order.
+// Every scalar of a summary, keyed by its dotted path, in the summary's order. The guards'
+// warnings (a list in the order they fired) become one column per stage and quantity,
+// `warnings.stages.<k>.<quantity>`, holding the value that was doubted, so a column means the
+// same in every run; their messages stay in each run's summary.json.
 void flatten(const ordered_json& j, const std::string& path, std::vector<std::pair<std::string, Cell>>& out) {
+  if (path == "warnings" && j.is_array()) {
+    for (const ordered_json& w : j)
+      if (w.is_object() && w.contains("stage") && w.contains("quantity") && w.contains("value"))
+        out.push_back({"warnings.stages." + w["stage"].dump() + "." + w["quantity"].get<std::string>(),
+                       json_cell(w["value"])});
+    return;
+  }
   if (j.is_object()) {
     for (auto it = j.begin(); it != j.end(); ++it) flatten(*it, path.empty() ? it.key() : path + "." + it.key(), out);
   } else if (j.is_array()) {
