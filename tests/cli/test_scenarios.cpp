@@ -108,6 +108,28 @@ TEST_CASE("selsing: the inclusion's mean hydrostatic stress is -p of eq. (2) wit
   CHECK(sigma_h == Approx(-p).epsilon(0.10));
 }
 
+TEST_CASE("damaged_objective_vf30, short: the softening rule cracks a controlled cooling without a rate warning", "[cli][scenario][slow]") {
+  // 2,000 elements, cooled to 200 C: past the first breaks (near 360 C at 10,000 elements), with
+  // the fits' windows moved inside the shorter cooling.
+  const json s = run_scenario("damaged-objective", kValidation + "damaged_objective_vf30.yaml "
+                              "--set sample.build.elements=2000 --set sample.build.box_side_m=1.2866e-3 "
+                              "--set 'stages[0].dilatometry.delta_T_K=-250' "
+                              "--set 'stages[0].dilatometry.fits[0].to_K=473.15' "
+                              "--set 'stages[0].dilatometry.fits[2].to_K=473.15'");
+  CHECK(s["failure_rule"] == "softening");
+  CHECK(s["volume_fraction"].get<double>() == Approx(0.30).margin(0.01));
+  // Bonds entered the law, some of them all the way to d = 1; only broken ones count in S_c.
+  CHECK(s["softening_bonds"].get<long>() > 0);
+  REQUIRE(s["broken_bonds"].get<long>() > 0);
+  CHECK(s["crack_area_density_per_m"].get<double>() > 0);
+  // The rate controller keeps K / U after the first break below the guard's threshold (no
+  // warning above), and the cracks bend the strain-temperature curve: the damaged-range CTE is
+  // the lower one.
+  const json& cooling = s["stages"][0];
+  CHECK(cooling["cracking_kinetic_ratio"]["mean"].get<double>() < 2e-3);
+  CHECK(s["alpha_M_damaged_per_K"]["mean"].get<double>() < s["alpha_M_undamaged_per_K"]["mean"].get<double>());
+}
+
 TEST_CASE("notched_bar, short: the notch is cut before loading and the sample fails from it", "[cli][scenario][notch][slow]") {
   // At 2,000 elements the notch grows before the peak enough to bend sigma_xx(eps_xx) away from
   // its fit by more than guards.modulus_fit_mismatch: a notched sample's E_M is no material
