@@ -1,6 +1,8 @@
-# Damaged two-phase sample under the softening failure rule (docs/softening.md), at the loading
-# rate the rate study found nearest converged for that rule at 10,000 elements
-# (docs/paper-reproduction.md, "The softening rule against the rate"): 30 % alumina inclusions in
+# Damaged two-phase sample under the softening failure rule (docs/softening.md), with the rate
+# controller the rate study found nearest converged for that rule at 10,000 elements
+# (docs/paper-reproduction.md, "The softening rule against the rate": E_M 1.1 % below the 1/8
+# rate's at 0.30 times its iterations; no rate there is within 1 % of its limit on E_M, and the
+# cracking guard does not warn at this one): 30 % alumina inclusions in
 # glass, 10,000 elements, series interface bonds, cooled 450 -> 20 C with the ramp's rate control
 # (at most 0.05 K per iteration, slowed to dT sqrt(1e-4 U / K) while the kinetic energy K exceeds
 # 1e-4 of the bonds' elastic energy U, down to 1/16 of 0.05 K), then a frozen tensile test.
