@@ -5,7 +5,8 @@
 # 5 ms, then the cool-down to within 0.5 K of the water (1.5 s more, steps of 50 ms). Each
 # thermal step (backward Euler) is followed by a static equilibrium of the mechanics and 20
 # damped iterations, which check the failure criterion. Then the quenched sample's frozen
-# tensile test: its retained E_M.
+# tensile test, its retained E_M (stages[3]), then a tensile test to failure, its retained
+# strength sigma_f_M (stages[4]; the faces at 1e-10 m per iteration, as `thermodem calibrate` pulls).
 # `--set temperature.initial_K=...` chooses another dT; critical_dT.yaml sweeps it.
 name: quench_glass
 seed: 1
@@ -31,4 +32,8 @@ stages:
         all: {condition: convection, h_W_per_m2_K: 3.0e4, T_inf_K: 293.15}
   - relax: {iterations: 2000}
   - tensile: {displacement_per_iteration_m: 2.0e-11, max_strain: 1.0e-4, frozen: true}
+  - tensile: {displacement_per_iteration_m: 1.0e-10, max_strain: 0.02, stop_at_failure: true}
+# stages[4] starts from stages[3]'s strain (1e-4, held), so its secant E_M is no modulus: the
+# guard on the secant against the fit is off (stages[3] is elastic: its secant is its fit).
+guards: {modulus_fit_mismatch: inf}
 output: {every_iterations: 1000}
