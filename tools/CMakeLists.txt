@@ -40,3 +40,9 @@ target_link_libraries(thermodem PRIVATE thermodem_cli)
 # One core's bandwidth against the number of streamed arrays (BENCHMARKS.md); not run by CI.
 add_executable(stream_bench microbench/streams.cpp)
 target_compile_options(stream_bench PRIVATE -march=native)
+# The element stresses' scatter under a uniform equibiaxial stress (docs/thermal.md); not run by CI.
+add_executable(shock_scatter microbench/shock_scatter.cpp)
+target_link_libraries(shock_scatter PRIVATE dem_setup dem_static)
+# The conduction's cost against the mechanics' (docs/thermal.md); not run by CI.
+add_executable(conduction_cost microbench/conduction_cost.cpp)
+target_link_libraries(conduction_cost PRIVATE dem_setup dem_static)

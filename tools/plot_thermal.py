@@ -71,13 +71,13 @@ def profiles(png, runs, a):
         x, T = final_snapshot(run_dir)
         L = summary["volume_m3"] ** (1 / 3)
         colour = "C%d" % k
-        ax.plot(x * 1e3, T, ".", ms=2, color=colour, alpha=0.5)
         u = np.linspace(0, L, 300)
-        ax.plot(u * 1e3, T0 + (T1 - T0) * slab_theta(u, t, a, L), "-", color=colour,
-                label="t = %.3g s (sqrt(a t) / L = %.2f)" % (t, math.sqrt(a * t) / L))
+        ax.plot(x * 1e3, T, ".", ms=2, color=colour, alpha=0.5, label="elements, t = %.3g s" % t)
+        ax.plot(u * 1e3, T0 + (T1 - T0) * slab_theta(u, t, a, L), "k--", lw=0.9,
+                label="series, sqrt(a t) / L = %.2f" % (math.sqrt(a * t) / L))
     ax.set_xlabel("x [mm]")
     ax.set_ylabel("T [K]")
-    ax.set_title("1 mm glass slab, x = 0 held 100 K above: elements (dots) against the series (lines)")
+    ax.set_title("1 mm glass slab, 4,000 elements, x = 0 held 100 K above")
     ax.legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(png, dpi=130)
