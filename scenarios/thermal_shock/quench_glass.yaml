@@ -33,7 +33,9 @@ stages:
   - relax: {iterations: 2000}
   - tensile: {displacement_per_iteration_m: 2.0e-11, max_strain: 1.0e-4, frozen: true}
   - tensile: {displacement_per_iteration_m: 1.0e-10, max_strain: 0.02, stop_at_failure: true}
-# stages[4] starts from stages[3]'s strain (1e-4, held), so its secant E_M is no modulus: the
-# guard on the secant against the fit is off (stages[3] is elastic: its secant is its fit).
-guards: {modulus_fit_mismatch: inf}
+# stages[4] starts from stages[3]'s strain (1e-4, held), so its secant E_M and its nu_M are no
+# material constants (and a cracked sample's nu_M is not the intact glass's): the guards on the
+# secant against the fit and on nu_M against the calibration are off (stages[3] is elastic: its
+# secant is its fit).
+guards: {modulus_fit_mismatch: inf, nu_calibration_offset: inf}
 output: {every_iterations: 1000}

@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -125,4 +126,53 @@ TEST_CASE("notched_bar, short: the notch is cut before loading and the sample fa
   // The damage outputs count the growth alone: every broken bond broke in the test.
   CHECK(s["broken_bonds"] == pull["broken_bonds"]);
   CHECK(s["broken_bonds"].get<long>() > 0);
+}
+
+namespace {
+
+const std::string kThermalShock = THERMODEM_SOURCE_DIR "/scenarios/thermal_shock/";
+// critical_dT.yaml, a sweep file, is checked by ctest's sweep_file.critical_dT (`sweep --dry-run`).
+// The quenches shortened: 2,000 elements, the shock for 0.1 s (the first break comes within
+// 0.05 s at Biot 33, docs/thermal.md) and the cool-down in two steps.
+const std::string kShortQuench = " --set sample.build.elements=2000 --set 'stages[0].thermal.duration_s=0.1' "
+                                 "--set 'stages[1].thermal.duration_s=0.1'";
+
+// The sample's volume and heat capacity: the box's, and rho c_p of each phase over its elements' share.
+void check_thermal_totals(const json& s, double rho_c_inclusion) {
+  const double V = std::pow(2.2e-3, 3), v = s.value("volume_fraction_elements", 0.0);
+  CHECK(s["volume_m3"].get<double>() == Approx(V).epsilon(1e-9));
+  CHECK(s["outer_face_area_m2"].get<double>() == Approx(6 * 2.2e-3 * 2.2e-3).epsilon(1e-9));
+  CHECK(s["heat_capacity_J_per_K"].get<double>() == Approx(V * ((1 - v) * 2570 * 840 + v * rho_c_inclusion)).epsilon(1e-9));
+}
+
+}  // namespace
+
+TEST_CASE("quench_glass, short: a 200 K water quench cracks the glass and leaves it softer and weaker", "[cli][scenario][thermal][slow]") {
+  // dT = 200 K is four times the critical dT of this sample (docs/thermal.md, "Thermal shock").
+  const json s = run_scenario("quench-glass", kThermalShock + "quench_glass.yaml" + kShortQuench);
+  const json& shock = s["stages"][0];
+  CHECK(shock["type"] == "thermal");
+  REQUIRE(shock["broken_bonds"].get<long>() > 0);
+  CHECK(shock["first_break_time_s"].get<double>() > 0);
+  CHECK(shock["first_break_time_s"].get<double>() <= 0.1);
+  CHECK(shock["T_min_K"].get<double>() >= 293.15 - 1e-9);  // nothing cools below the water
+  check_thermal_totals(s, 0);
+  // The frozen test breaks nothing; the intact glass has E_M 73.7 GPa, sigma_M_f 54.1 MPa at this
+  // resolution (scenarios/materials/glass.yaml): the quench takes more than 10 % of both.
+  const json& frozen = s["stages"][3];
+  CHECK(frozen["broken_bonds"] == 0);
+  CHECK(frozen["E_M_Pa"].get<double>() < 0.9 * 73.7e9);
+  const json& pull = s["stages"][4];
+  REQUIRE(pull["failed"] == true);
+  CHECK(pull["sigma_f_M_Pa"].get<double>() < 0.9 * 54.1e6);
+}
+
+TEST_CASE("quench_two_phase, short: the quenched composite is cracked below its undamaged bounds", "[cli][scenario][thermal][slow]") {
+  const json s = run_scenario("quench-two-phase", kThermalShock + "quench_two_phase.yaml" + kShortQuench);
+  CHECK(s["volume_fraction"].get<double>() == Approx(0.30).margin(0.01));
+  CHECK(s["stages"][0]["broken_bonds"].get<long>() > 0);
+  check_thermal_totals(s, 3970 * 880);
+  // Cracked glass: softer than the lower Hashin-Shtrikman bound of the intact phases (Figure 15).
+  CHECK(s["E_M_Pa"].get<double>() < s["E_lower_Pa"].get<double>());
+  CHECK(s["stages"][3]["broken_bonds"] == 0);
 }
