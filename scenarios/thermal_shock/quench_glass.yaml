@@ -2,7 +2,7 @@
 # ASTM C1525: the 2.2 mm cube bonded and held at 293.15 K + dT (dT = 200 K here: above the
 # critical dT of docs/thermal.md, "Thermal shock"), dropped into water at 293.15 K: every face
 # cooled by h = 3e4 W/(m^2 K) (Biot h (L/2) / k = 33): the shock for 0.5 s in thermal steps of
-# 5 ms, then the cool-down to within 0.5 K of the water (1.5 s more, steps of 50 ms). Each
+# 5 ms, then the cool-down to within 1 % of dT of the water (1.5 s more, steps of 50 ms). Each
 # thermal step (backward Euler) is followed by a static equilibrium of the mechanics and 20
 # damped iterations, which check the failure criterion. Then the quenched sample's frozen
 # tensile test, its retained E_M (stages[3]), then a tensile test to failure, its retained
