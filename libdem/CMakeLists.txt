@@ -43,6 +43,7 @@ target_link_libraries(dem_scenario PUBLIC dem PRIVATE yaml-cpp)
 # -DTHERMODEM_VECTOR_REPORT=ON.
 set(VECTOR_LOOP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/bonds/bond_pass.cpp ${CMAKE_CURRENT_SOURCE_DIR}/bonds/two_pass.cpp
                         ${CMAKE_CURRENT_SOURCE_DIR}/bonds/bond_loop.cpp
+                        ${CMAKE_CURRENT_SOURCE_DIR}/failure/softening_openings.cpp
                         ${CMAKE_CURRENT_SOURCE_DIR}/integrator/integrator.cpp)
 set_source_files_properties(${VECTOR_LOOP_SOURCES} PROPERTIES COMPILE_OPTIONS "-fno-math-errno")
 option(THERMODEM_VECTOR_REPORT "print the vectoriser's report for the bond and predict loops" OFF)

@@ -48,20 +48,35 @@ BondClasses bond_classes(const std::vector<Material>& materials, bool series_int
   return c;
 }
 
-BondConstants bond_constants(const ElementStore& el, const BondStore& bonds, std::size_t b) {
-  const Index i = bonds.i[b], j = bonds.j[b];
-  const Vec3 xi = el.reference_position.get(i), xj = el.reference_position.get(j);
-  const Vec3 d0 = xj - xi;
+namespace {
+
+// Bond b's constants for its length and triad at bonding l0 and frame0: the stiffness from its
+// class and its ends' radii.
+BondConstants constants_at(const ElementStore& el, const BondStore& bonds, std::size_t b, double l0,
+                           const Quat& frame0) {
   BondConstants k;
-  k.l0 = beam_law::length(d0.x(), d0.y(), d0.z());
+  k.l0 = l0;
   const ClassConstants c = class_constants(bonds.classes, bonds.classes.class_of(bonds.type[b], bonds.material[b]),
-                                           el.radius[i] + el.radius[j], k.l0);
+                                           el.radius[bonds.i[b]] + el.radius[bonds.j[b]], l0);
   k.alpha = c.alpha;
   k.k_axial = c.k.k_axial;
   k.k_bend = c.k.k_bend;
   k.k_twist = c.k.k_twist;
-  k.frame0 = beam_frame0(xi, xj);
+  k.frame0 = frame0;
   return k;
+}
+
+}  // namespace
+
+BondConstants bond_constants(const ElementStore& el, const BondStore& bonds, std::size_t b) {
+  const Vec3 xi = el.reference_position.get(bonds.i[b]), xj = el.reference_position.get(bonds.j[b]);
+  const Vec3 d0 = xj - xi;
+  return constants_at(el, bonds, b, beam_law::length(d0.x(), d0.y(), d0.z()), beam_frame0(xi, xj));
+}
+
+BondConstants kept_bond_constants(const ElementStore& el, const BondStore& bonds, std::size_t b) {
+  if (bonds.l0.size() != bonds.size() || bonds.frame0.size() != bonds.size()) return bond_constants(el, bonds, b);
+  return constants_at(el, bonds, b, bonds.l0[b], bonds.frame0.get(b));
 }
 
 void derive_bond_geometry(const ElementStore& el, BondStore& bonds) {
@@ -74,9 +89,14 @@ void derive_bond_geometry(const ElementStore& el, BondStore& bonds) {
   }
 }
 
-BeamResult reference_result(const ElementStore& el, const BondStore& bonds, std::size_t b, double dT) {
-  const ReferenceBeam r = reference_beam(el, bonds, b, bond_constants(el, bonds, b), dT);
+BeamResult reference_result(const ElementStore& el, const BondStore& bonds, std::size_t b, const BondConstants& k,
+                            double dT) {
+  const ReferenceBeam r = reference_beam(el, bonds, b, k, dT);
   return cohesive_beam(r.kinematics, r.stiffness);
+}
+
+BeamResult reference_result(const ElementStore& el, const BondStore& bonds, std::size_t b, double dT) {
+  return reference_result(el, bonds, b, kept_bond_constants(el, bonds, b), dT);
 }
 
 BeamResult bond_result(const ElementStore& el, const BondStore& bonds, std::size_t b, double dT) {

@@ -29,6 +29,10 @@ struct BondConstants {
   Quat frame0 = Quat::Identity();  // lab axes -> beam triad at bonding
 };
 BondConstants bond_constants(const ElementStore& el, const BondStore& bonds, std::size_t b);
+// bond_constants() with the length and the triad at bonding read from what derive_bond_geometry()
+// keeps (bonds.l0, bonds.frame0: bond_constants()' own bits), where it was called; derived
+// again (a square root and a rotation between two vectors) where it was not.
+BondConstants kept_bond_constants(const ElementStore& el, const BondStore& bonds, std::size_t b);
 // Fills bonds.frame0 and bonds.l0 (the triads and lengths at bonding the bond loop reads) with
 // bond_constants()'s (needs bonds.classes); the loop refuses bonds without them.
 void derive_bond_geometry(const ElementStore& el, BondStore& bonds);
@@ -45,6 +49,9 @@ void evaluate_bonds(const ElementStore& el, const BondStore& bonds, BondResults&
 // One bond's scalar result as an undamaged beam (cohesive_beam(), exact twist), broken or not: the
 // reference every lane of the loop matches, and the softening law's undamaged energy.
 BeamResult reference_result(const ElementStore& el, const BondStore& bonds, std::size_t b, double dT);
+// The same with the bond's constants given (kept_bond_constants()'s or bond_constants()').
+BeamResult reference_result(const ElementStore& el, const BondStore& bonds, std::size_t b, const BondConstants& k,
+                            double dT);
 
 // One bond's results at dT, one at a time, with the bits the bond loop gives it (zeros when
 // broken, the undamaged beam's times 1 - d when softening, energy included): for the few bonds

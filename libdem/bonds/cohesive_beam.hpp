@@ -178,6 +178,15 @@ __attribute__((always_inline)) inline Out forces(const In in, const Kinematics k
   return o;
 }
 
+// The elastic energy (tension, bending, torsion) from the kinematics, the elongation delta and
+// the twist angle psi, in the order of Eigen's squaredNorm() and dot() of 3-vectors.
+__attribute__((always_inline)) inline double energy(const In in, const Kinematics k, double delta, double psi) {
+  const double ii = (k.pix * k.pix + k.piy * k.piy) + k.piz * k.piz;
+  const double ij = (k.pix * k.pjx + k.piy * k.pjy) + k.piz * k.pjz;
+  const double jj = (k.pjx * k.pjx + k.pjy * k.pjy) + k.pjz * k.pjz;
+  return (0.5 * in.k_axial * delta * delta + 2.0 * in.k_bend * (ii + ij + jj)) + 0.5 * in.k_twist * psi * psi;
+}
+
 }  // namespace beam_law
 
 // Force and moments of one beam. Moment balance M_i + M_j + L e x F_j = 0 holds to round-off
@@ -199,10 +208,7 @@ __attribute__((always_inline)) inline BeamResult cohesive_beam(const BeamKinemat
   r.torque_i = Vec3(o.tix, o.tiy, o.tiz);
   r.torque_j = Vec3(o.tjx, o.tjy, o.tjz);
   r.virial = o.virial;
-  const Vec3 phi_i(kin.pix, kin.piy, kin.piz), phi_j(kin.pjx, kin.pjy, kin.pjz);
-  r.energy = 0.5 * s.k_axial * o.delta * o.delta +
-             2.0 * s.k_bend * (phi_i.squaredNorm() + phi_i.dot(phi_j) + phi_j.squaredNorm()) +
-             0.5 * s.k_twist * o.psi * o.psi;
+  r.energy = beam_law::energy(in, kin, o.delta, o.psi);
   return r;
 }
 

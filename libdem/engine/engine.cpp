@@ -277,7 +277,7 @@ std::size_t Engine::memory_bytes() const {
   n += bytes(adjacency_.offset) + bytes(adjacency_.entry) + bytes(adjacency_.first_bond);
   n += bytes(bonds_.softening);
   n += bytes(volume_) + bytes(virial_limit_) + bytes(virial_sum_) + bytes(triggered_) + bytes(directions_) +
-       bytes(break_log_) + nonlocal_.memory_bytes();
+       bytes(break_log_) + nonlocal_.memory_bytes() + softening_scratch_.memory_bytes();
   for (const auto& f : faces_) n += bytes(f);
   return n + pass_.memory_bytes();
 }
@@ -305,8 +305,8 @@ void Engine::check_failure() {
     directions_.push_back(principal_direction(nonlocal ? nonlocal_.averaged_stress(e, stress) : element_stress(e)));
   const std::size_t logged = break_log_.size();
   if (softening) {
-    const SofteningStep step{triggered_,         directions_, materials_,  virial_sum_.data(),
-                             volume_.data(), evaluated_dT_, iteration_, temperature_K_};
+    const SofteningStep step{triggered_,    directions_,   materials_, virial_sum_.data(),     volume_.data(),
+                             evaluated_dT_, iteration_, temperature_K_, softening_scratch_};
     broken_count_ += soften(el_, bonds_, adjacency_, step, break_log_);
   }
   for (std::size_t k = 0; k < triggered_.size() && !softening; ++k) {

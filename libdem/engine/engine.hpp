@@ -12,6 +12,7 @@
 #include "thermodem/failure/failure.hpp"
 #include "thermodem/failure/failure_rule.hpp"
 #include "thermodem/failure/nonlocal_stress.hpp"
+#include "thermodem/failure/softening.hpp"
 #include "thermodem/integrator/critical_time_step.hpp"
 #include "thermodem/integrator/integrator.hpp"
 
@@ -198,6 +199,7 @@ class Engine {
   std::vector<Index> triggered_;        // scratch, reserved once
   std::vector<Vec3> directions_;        // scratch, reserved once
   NonlocalStress nonlocal_;             // not state: the nonlocal rule's lists (from the reference positions)
+  SofteningScratch softening_scratch_;  // not state: the softening rule's per-bond scratch
   std::vector<BreakEvent> break_log_;
   std::size_t broken_count_ = 0;
   double crack_quantum_m2_ = 1;         // derived: a power of two, at most 2^-62 of all facet areas

@@ -14,9 +14,14 @@ double softening_keep(double peak_opening, double final_opening, double max_open
   return peak_opening * (final_opening - max_opening) / (max_opening * (final_opening - peak_opening));
 }
 
+double equivalent_opening(const ElementStore& el, const BondStore& bonds, std::size_t b, const BondConstants& k,
+                          double dT) {
+  const double u = reference_result(el, bonds, b, k, dT).energy;
+  return std::sqrt(2.0 * std::max(u, 0.0) / k.k_axial);
+}
+
 double equivalent_opening(const ElementStore& el, const BondStore& bonds, std::size_t b, double dT) {
-  const double u = reference_result(el, bonds, b, dT).energy;
-  return std::sqrt(2.0 * std::max(u, 0.0) / bond_constants(el, bonds, b).k_axial);
+  return equivalent_opening(el, bonds, b, kept_bond_constants(el, bonds, b), dT);
 }
 
 namespace {
@@ -24,9 +29,10 @@ namespace {
 // Bond b entering the law through element e's criterion, at its current opening.
 SofteningBond entering(const ElementStore& el, const BondStore& bonds, std::size_t b, Index e,
                        const Material& m, double dT) {
-  const double k = bond_constants(el, bonds, b).k_axial;
+  const BondConstants c = kept_bond_constants(el, bonds, b);
+  const double k = c.k_axial;
   const double area = bonds.facet_area[b];
-  const double w = equivalent_opening(el, bonds, b, dT);
+  const double w = equivalent_opening(el, bonds, b, c, dT);
   SofteningBond s;
   s.bond = static_cast<Index>(b);
   s.element = e;
@@ -68,9 +74,11 @@ void enter(const ElementStore& el, BondStore& bonds, const Adjacency& adj, const
 std::size_t soften(const ElementStore& el, BondStore& bonds, const Adjacency& adj, const SofteningStep& step,
                    std::vector<BreakEvent>& log) {
   enter(el, bonds, adj, step);
+  softening_openings(el, bonds, step.dT, step.scratch);
   std::size_t broken = 0;
-  for (SofteningBond& s : bonds.softening) {
-    s.max_opening_m = std::max(s.max_opening_m, equivalent_opening(el, bonds, s.bond, step.dT));
+  for (std::size_t k = 0; k < bonds.softening.size(); ++k) {
+    SofteningBond& s = bonds.softening[k];
+    s.max_opening_m = std::max(s.max_opening_m, step.scratch.opening[k]);
     s.keep = softening_keep(s.peak_opening_m, s.final_opening_m, s.max_opening_m);
     if (s.keep > 0) continue;
     bonds.broken[s.bond] = 1;

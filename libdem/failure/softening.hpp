@@ -27,6 +27,7 @@
 // next one on (as a break does). A frozen sample (breaking off) keeps its bonds' d.
 #pragma once
 
+#include "thermodem/bonds/bond_loop.hpp"
 #include "thermodem/core/bond_store.hpp"
 #include "thermodem/core/element_store.hpp"
 #include "thermodem/core/material.hpp"
@@ -42,6 +43,28 @@ double softening_keep(double peak_opening, double final_opening, double max_open
 
 // Bond b's energy-equivalent opening sqrt(2 U / k_axial) at dT [m], U its undamaged energy.
 double equivalent_opening(const ElementStore& el, const BondStore& bonds, std::size_t b, double dT);
+// The same with the bond's constants given (kept_bond_constants()'s).
+double equivalent_opening(const ElementStore& el, const BondStore& bonds, std::size_t b, const BondConstants& k,
+                          double dT);
+
+// Per bond in the law, in the list's order: what softening_openings() stages and returns
+// (kept between calls, so that a step allocates nothing once the list stops growing).
+struct SofteningScratch {
+  std::vector<std::int64_t> i, j, b, cls;
+  std::vector<double> offset;
+  std::vector<double> opening;      // the bond's equivalent_opening() at dT
+  std::vector<std::uint64_t> redo;  // the kernel's: all ones where equivalent_opening() itself did it
+
+  std::size_t memory_bytes() const {
+    return (i.capacity() + j.capacity() + b.capacity() + cls.capacity() + redo.capacity()) * 8 +
+           (offset.capacity() + opening.capacity()) * sizeof(double);
+  }
+};
+
+// Every bond in the law's equivalent_opening() at dT into s.opening, with the same bits, vectorised
+// across the bonds (failure/softening_openings.cpp): the beam's kinematics and energy alone on
+// each lane, with the twist polynomial; the rare bond beyond its range by equivalent_opening().
+void softening_openings(const ElementStore& el, const BondStore& bonds, double dT, SofteningScratch& s);
 
 // The softening rule's part of a failure check, after a force evaluation at dT: the tensile
 // halves of the triggered elements (with their principal directions) enter the law, every bond
@@ -58,6 +81,7 @@ struct SofteningStep {
   double dT;
   std::uint64_t iteration;
   double temperature_K;
+  SofteningScratch& scratch;
 };
 std::size_t soften(const ElementStore& el, BondStore& bonds, const Adjacency& adj, const SofteningStep& step,
                    std::vector<BreakEvent>& log);

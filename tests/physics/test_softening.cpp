@@ -171,6 +171,38 @@ TEST_CASE("a checkpoint mid-softening resumes bit for bit from both encodings", 
   check_same_state(*original, b);
 }
 
+TEST_CASE("the softening bonds' openings, vectorised, are equivalent_opening()'s bits", "[failure][softening]") {
+  const auto e = testing::shaken_lattice(1, FailureRule::softening, kLatticeG);
+  e->iterate(200);
+  REQUIRE(e->softening_bonds() > 8);
+  // Each element turned by up to 0.3 rad about a random axis: relative twists both within the
+  // lanes' polynomial (|tan(psi / 2)| <= 0.05, 5.7 degrees) and beyond it (equivalent_opening()).
+  ElementStore& el = e->mutable_elements();
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (std::size_t k = 0; k < el.size(); ++k) {
+    const Vec3 axis = Vec3(u(rng), u(rng), u(rng)).normalized();
+    const Quat turn(Eigen::AngleAxisd(0.3 * std::fabs(u(rng)), axis));
+    el.orientation.set(k, (turn * el.orientation.get(k)).normalized());
+  }
+  const BondStore& bonds = e->bonds();
+  for (const double dT : {0.0, -250.0}) {
+    SofteningScratch s;
+    softening_openings(el, bonds, dT, s);
+    REQUIRE(s.opening.size() == bonds.softening.size());
+    std::size_t beyond = 0, differ = 0;
+    for (std::size_t k = 0; k < bonds.softening.size(); ++k) {
+      const double w = equivalent_opening(el, bonds, bonds.softening[k].bond, dT);
+      differ += std::memcmp(&w, &s.opening[k], sizeof w) != 0;
+      beyond += s.redo[k] != 0;
+    }
+    INFO("dT " << dT << ": " << bonds.softening.size() << " bonds, " << beyond << " beyond the polynomial");
+    CHECK(differ == 0);
+    CHECK(beyond > 0);
+    CHECK(beyond < bonds.softening.size());
+  }
+}
+
 TEST_CASE("the softening rule refuses a breakable material without a fracture energy", "[failure][softening]") {
   Material m = testing::glass();
   m.sigma_f_mu_Pa = 1e6;
