@@ -114,7 +114,8 @@ void array_columns(V& v, const char* name, A& a, const char* unit, Extent e) {
 // rate controller's fields, which then keep their defaults: controller off, nothing ramped;
 // formats 3 and 4 lack the failure rule's, which then keep theirs: the paper's rule, no
 // fracture energy, no softening bond; and the materials' thermal properties, which read as 0;
-// formats 3 to 5 lack the temperature field, which reads as empty: the uniform temperature).
+// formats 3 to 5 lack the temperature field, which reads as empty: the uniform temperature;
+// formats 3 to 6 lack the stepper's cracking measure, which reads as none yet).
 template <class V>
 auto holds_fields_of(const V& v, std::uint32_t version, int) -> decltype(v.file_version(), bool()) {
   return v.file_version() >= version;
@@ -214,6 +215,29 @@ void visit_failure(V& v, C& s) {
   if (holds_fields_of(v, 5, 0)) visit_softening(v, s);
 }
 
+// K / U after a ramp's first break (core/temperature_ramp.hpp), in the current group.
+template <class V, class K>
+void visit_kinetic_ratio(V& v, K& k) {
+  v.scalar("kinetic_ratio_peak", k.peak, nullptr);
+  v.scalar("kinetic_ratio_sum", k.sum, nullptr);
+  v.scalar("kinetic_ratio_n", k.n, nullptr);
+}
+
+// The stepper's thermal mode (stepper_state.hpp's ThermalStepping) and its inputs.
+template <class V, class C>
+void visit_thermal_stepping(V& v, C& s) {
+  auto& th = s.settings.thermal;
+  small_integer(v, "thermal", th.on, 2);
+  v.scalar("thermal_time_step_s", th.time_step_s, "s");
+  small_integer(v, "thermal_scheme", th.scheme, 2);
+  v.scalar("thermal_iterations_per_step", th.iterations_per_step, nullptr);
+  v.scalar("thermal_broken_conductance_fraction", th.broken_conductance_fraction, nullptr);
+  small_integer(v, "thermal_faces", th.faces, 64);
+  v.scalar("thermal_initial_T_K", th.initial_T_K, "K");
+  v.scalar("input_T_inf_K", s.input_T_inf_K, "K");
+  v.scalar("input_h_W_per_m2_K", s.input_h_W_per_m2_K, "W/(m^2 K)");
+}
+
 template <class V, class C>
 void visit_stepper(V& v, C& s) {
   v.group("stepper");
@@ -244,6 +268,13 @@ void visit_stepper(V& v, C& s) {
     v.scalar("ramp_direction", d, nullptr);
   }
   if (holds_fields_of(v, 4, 0)) v.scalar("ramp_energy_J", s.ramp_energy_J, "J");
+  if (holds_fields_of(v, 7, 0)) {  // the cracking measure; format 6 and older: none yet
+    v.scalar("broken_start", s.broken_start, nullptr);
+    small_integer(v, "cracked", s.cracked, 2);
+    visit_kinetic_ratio(v, s.kinetic_ratio);
+    v.scalar("cracking_iterations", s.cracking_iterations, nullptr);
+    visit_thermal_stepping(v, s);
+  }
 
   // The history itself is not here (its cost would grow with the run): its digest is.
   v.scalar("history_records", s.history.records, nullptr);
@@ -276,9 +307,7 @@ void visit_stage(V& v, C& s) {
     v.scalar("ramp_grid", s.ramp_grid, nullptr);
     v.scalar("ramp_energy_J", s.ramp_energy_J, "J");
     v.scalar("slow_steps", s.slow_steps, nullptr);
-    v.scalar("kinetic_ratio_peak", s.kinetic_ratio_peak, nullptr);
-    v.scalar("kinetic_ratio_sum", s.kinetic_ratio_sum, nullptr);
-    v.scalar("kinetic_ratio_n", s.kinetic_ratio_n, nullptr);
+    visit_kinetic_ratio(v, s.kinetic_ratio);
   }
   small_integer(v, "holding", s.holding, 2);
   v.scalar("hold_step", s.hold_step, nullptr);

@@ -23,7 +23,7 @@ install(EXPORT thermodemTargets NAMESPACE thermodem:: DESTINATION ${THERMODEM_CM
 set(THERMODEM_INTERNAL_HEADERS
     bonds/beam_evaluator.hpp bonds/bond_evaluation.hpp bonds/pass_support.hpp scenario/yaml_fields.hpp
     scenario/failure_section.hpp scenario/notch_reader.hpp scenario/schedule_reader.hpp
-    scenario/thermal_reader.hpp scenario/key_builders.hpp
+    scenario/thermal_reader.hpp scenario/stepper_reader.hpp scenario/key_builders.hpp
     checkpoints/hdf5_support.hpp checkpoints/hdf5_objects.hpp checkpoints/checkpoint_testing.hpp)
 set(internal_patterns)
 foreach(header ${THERMODEM_INTERNAL_HEADERS})

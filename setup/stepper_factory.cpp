@@ -70,7 +70,13 @@ StepperSettings schedule_settings(const Scenario& sc) {
 
 ScenarioStepper stepper_from_scenario(const Scenario& sc, const StepperSettings& settings, int threads) {
   ScenarioEngine built = engine_from_scenario(sc, threads);
-  return {Stepper(std::move(built.engine), settings), record_of(sc), sc.guards, 0, {}};
+  StepperSettings s = settings;
+  s.thermal = sc.stepper_thermal;
+  try {
+    return {Stepper(std::move(built.engine), s), record_of(sc), sc.guards, 0, {}};
+  } catch (const std::invalid_argument& e) {
+    throw ScenarioError(origin_of(sc) + ": " + e.what());
+  }
 }
 
 ScenarioStepper stepper_from_checkpoint(Checkpoint c, int threads, const std::filesystem::path& fallback) {

@@ -65,7 +65,8 @@ struct ScenarioStepper {
 StepperSettings schedule_settings(const Scenario& scenario);
 
 // A new stepper over engine_from_scenario(scenario, threads) with `settings` (the strain
-// reference: the sample as built).
+// reference: the sample as built) in the scenario's mode (`stepper.thermal`, which replaces
+// settings.thermal). Throws ScenarioError naming the scenario for a mode the stepper refuses.
 ScenarioStepper stepper_from_scenario(const Scenario& scenario, const StepperSettings& settings, int threads);
 
 // A stepper restored from a checkpoint (read from a file or from bytes); `threads` > 0

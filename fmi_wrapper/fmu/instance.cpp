@@ -145,6 +145,7 @@ Status Instance::do_step(const char* fn, double t, double h) {
   try {
     stepper_->set_temperature(inputs_.T_K);
     stepper_->set_imposed_strain(inputs_.eps);
+    stepper_->set_surroundings(inputs_.T_inf_K, inputs_.h_W_per_m2_K);
     stepper_->advance(h);
     refresh_outputs();
     status = check_guards(fn);

@@ -18,6 +18,8 @@ std::optional<double> Instance::real_value(std::uint32_t r) const {
     case vr::eps_xx_imposed: return inputs_.eps[0];
     case vr::eps_yy_imposed: return inputs_.eps[1];
     case vr::eps_zz_imposed: return inputs_.eps[2];
+    case vr::T_inf: return inputs_.T_inf_K;
+    case vr::h: return inputs_.h_W_per_m2_K;
     default:
       if (const dem::StepperSettingSpec* spec = stepper_setting(r)) return dem::value_of(parameters_.stepper, *spec);
       if (const auto v = output_value(r, outputs_); v && v->type == Type::real) return v->real;
@@ -150,6 +152,14 @@ Status Instance::set_real(const char* fn, const std::uint32_t vrs[], std::size_t
       case vr::eps_zz_imposed:
         if (!(std::fabs(x) < 0.1)) return error(fn, name + " must be below 0.1 in magnitude, got " + dem::shortest_text(x));
         inputs_.eps[r - vr::eps_xx_imposed] = x;
+        break;
+      case vr::T_inf:
+        if (!(x > 0)) return error(fn, "T_inf must be > 0 K, got " + dem::shortest_text(x));
+        inputs_.T_inf_K = x;
+        break;
+      case vr::h:
+        if (!(x >= 0)) return error(fn, "h must be >= 0 W/(m2.K), got " + dem::shortest_text(x));
+        inputs_.h_W_per_m2_K = x;
         break;
       default:
         if (const Status s = set_stepper_setting(fn, r, x); s != Status::ok) return s;

@@ -143,6 +143,8 @@ void visit_fields(V& v, S& s) {
   v.value(p.threads);
   v.value(s.inputs.T_K);
   for (auto& e : s.inputs.eps) v.value(e);
+  v.value(s.inputs.T_inf_K);
+  v.value(s.inputs.h_W_per_m2_K);
   v.value(s.start_time_s);
   v.flag(s.stop_defined);
   v.value(s.stop_time_s);

@@ -32,7 +32,9 @@ std::uint32_t output_reference(const char* name) {
       {"eps_xx", vr::eps_xx}, {"eps_yy", vr::eps_yy}, {"eps_zz", vr::eps_zz},
       {"broken_bonds", vr::broken_bonds}, {"bonds", vr::bonds}, {"damage", vr::damage},
       {"crack_area_density", vr::crack_area_density}, {"T_sample", vr::T_sample},
-      {"iterations", vr::iterations}, {"softening_bonds", vr::softening_bonds}};
+      {"iterations", vr::iterations}, {"softening_bonds", vr::softening_bonds},
+      {"cracking_kinetic_ratio", vr::cracking_kinetic_ratio}, {"T_mean", vr::T_mean}, {"T_min", vr::T_min},
+      {"T_max", vr::T_max}, {"T_face_mean", vr::T_face_mean}};
   for (const auto& [n, r] : refs)
     if (std::strcmp(n, name) == 0) return r;
   throw std::logic_error(std::string("the stepper's output ") + name + " has no value reference in fmu/variables.cpp");
@@ -57,6 +59,10 @@ const std::vector<Variable>& variables() {
     std::vector<Variable> table = {
         {vr::T, "T", C::input, V::continuous, I::none, Y::real, "K", "723.15",
          "Temperature the sample is ramped to during the next step (at most max_dT_per_iteration per DEM iteration)"},
+        {vr::T_inf, "T_inf", C::input, V::continuous, I::none, Y::real, "K", "293.15",
+         "Thermal mode (the scenario's stepper.thermal): the surroundings' temperature of the faces in convection"},
+        {vr::h, "h", C::input, V::continuous, I::none, Y::real, "W/(m2.K)", "0",
+         "Thermal mode: the heat transfer coefficient of the faces in convection (0: adiabatic), >= 0"},
         {vr::eps_xx_imposed, "eps_xx_imposed", C::input, V::continuous, I::none, Y::real, "1", "0",
          "Imposed macroscopic strain xx (boundary = imposed_strain), |eps| < 0.1"},
         {vr::eps_yy_imposed, "eps_yy_imposed", C::input, V::continuous, I::none, Y::real, "1", "0",
@@ -99,7 +105,7 @@ const Variable* find_variable(std::uint32_t r) {
 }
 
 const std::vector<UnitDefinition>& units() {
-  static const std::vector<UnitDefinition> u = {{"K", 0, 0, 0, 1}, {"Pa", 1, -1, -2, 0}, {"1", 0, 0, 0, 0}, {"1/m", 0, -1, 0, 0}};
+  static const std::vector<UnitDefinition> u = {{"K", 0, 0, 0, 1}, {"Pa", 1, -1, -2, 0}, {"1", 0, 0, 0, 0}, {"1/m", 0, -1, 0, 0}, {"W/(m2.K)", 1, 0, -3, -1}};
   return u;
 }
 

@@ -18,14 +18,15 @@ enum class Initial { none, exact, calculated };  // none: the attribute is omitt
 
 // Value references (stable: a serialized state or a master's configuration refers to them).
 namespace vr {
-inline constexpr std::uint32_t T = 1, eps_xx_imposed = 2, eps_yy_imposed = 3, eps_zz_imposed = 4;
+inline constexpr std::uint32_t T = 1, eps_xx_imposed = 2, eps_yy_imposed = 3, eps_zz_imposed = 4, T_inf = 5, h = 6;
 // 14 is not used (it named relax_kinetic_ratio, a parameter the FMU does not have): never reuse it.
 inline constexpr std::uint32_t scenario = 10, boundary = 11, seed = 12, max_dT_per_iteration = 13,
                                relax_max_iterations = 15, threads = 16, relaxation = 17,
                                relax_sigma_tolerance = 18, relax_eps_tolerance = 19;
 inline constexpr std::uint32_t sigma_xx = 20, sigma_yy = 21, sigma_zz = 22, eps_xx = 23, eps_yy = 24, eps_zz = 25,
                                broken_bonds = 26, bonds = 27, damage = 28, T_sample = 29, iterations = 30,
-                               crack_area_density = 31, softening_bonds = 32;
+                               crack_area_density = 31, softening_bonds = 32, cracking_kinetic_ratio = 33,
+                               T_mean = 34, T_min = 35, T_max = 36, T_face_mean = 37;
 }  // namespace vr
 
 struct Variable {

@@ -54,6 +54,24 @@ struct RampControl {
 // ramp's start; K (a pass over the elements) every iteration.
 inline constexpr std::uint64_t kRampEnergyEvery = 20;
 
+// K / U, the kinetic energy over the bonds' elastic energy, over a ramp after its first break:
+// the measure of guards.cracking_kinetic_ratio (probes/guards.hpp), kept by a dilatometry
+// (StageState) and a Stepper (StepperState) alike. A fixed ramp samples it after every
+// kRampEnergyEvery-th iteration of the engine, a controlled one before every iteration (with the
+// U it steers by). The sum is the exact double accumulated in sampling order, never recomputed.
+struct KineticRatioStats {
+  double peak = 0, sum = 0;
+  std::uint64_t n = 0;
+  // Adds the sample K / U (0 for U <= 0).
+  void add(double kinetic_J, double elastic_J) {
+    const double ratio = elastic_J > 0 ? kinetic_J / elastic_J : 0.0;
+    peak = std::max(peak, ratio);
+    sum += ratio;
+    ++n;
+  }
+  double mean() const { return n ? sum / static_cast<double>(n) : 0.0; }
+};
+
 // The increment of a controlled ramp: dT_max while K <= r U (r = kinetic_ratio), else
 // dT_max sqrt(r U / K), at least min_fraction dT_max. In a steady ramp K grows as the rate
 // squared, so the square root brings K / U back to r in one step of the rate.

@@ -246,6 +246,17 @@ void tensile_warnings(std::vector<GuardWarning>& out, const GuardSettings& g, co
 
 }  // namespace
 
+std::optional<GuardWarning> cracking_warning(const GuardSettings& g, const StageEnd& st, double mean) {
+  if (!std::isfinite(g.cracking_kinetic_ratio) || !(mean > g.cracking_kinetic_ratio)) return std::nullopt;
+  return GuardWarning{"cracking_kinetic_ratio", mean, g.cracking_kinetic_ratio,
+                      st.path + " cracked the sample with kinetic energy " + number(mean) +
+                          " of the bonds' elastic energy after its first break, above guards.cracking_kinetic_ratio " +
+                          number(g.cracking_kinetic_ratio) + ": the breaks' stress waves break more bonds, the damaged "
+                          "state is not quasi-static and depends on the loading rate (docs/paper-reproduction.md); " +
+                          (st.fix.empty() ? "lower the loading rate" : st.fix) +
+                          (st.rate_control.empty() ? "" : ", or set " + st.rate_control)};
+}
+
 std::vector<GuardWarning> stage_end_warnings(const Engine& engine, const GuardSettings& g, const StageEnd& st) {
   return stage_end_warnings(engine, g, st, vibration(engine));
 }
@@ -267,15 +278,8 @@ std::vector<GuardWarning> stage_end_warnings(const Engine& engine, const GuardSe
                      st.path + " ended with residual force ratio " + number(r) + " above guards.residual_force_ratio " +
                          number(g.residual_force_ratio) + ": the sample is not at rest; " + fix});
   }
-  if (st.cracking_kinetic_ratio && std::isfinite(g.cracking_kinetic_ratio) &&
-      *st.cracking_kinetic_ratio > g.cracking_kinetic_ratio)
-    out.push_back({"cracking_kinetic_ratio", *st.cracking_kinetic_ratio, g.cracking_kinetic_ratio,
-                   st.path + " cracked the sample with kinetic energy " + number(*st.cracking_kinetic_ratio) +
-                       " of the bonds' elastic energy after its first break, above guards.cracking_kinetic_ratio " +
-                       number(g.cracking_kinetic_ratio) + ": the breaks' stress waves break more bonds, the damaged "
-                       "state is not quasi-static and depends on the loading rate (docs/paper-reproduction.md); " +
-                       (st.fix.empty() ? "lower the loading rate" : st.fix) +
-                       (st.rate_control.empty() ? "" : ", or set " + st.rate_control)});
+  if (st.cracking_kinetic_ratio)
+    if (auto w = cracking_warning(g, st, *st.cracking_kinetic_ratio)) out.push_back(std::move(*w));
   if (st.tensile) tensile_warnings(out, g, st, fix);
   return out;
 }

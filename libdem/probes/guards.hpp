@@ -82,10 +82,16 @@ struct StageEnd {
   bool relaxed = false;   // the stage ends at rest under its thermal load: its residual force is checked
   // A dilatometry that cracked the sample: the mean K / U over its ramp after the first break
   // (DilatometryResult::kinetic_ratio_mean), and the key of its rate control
-  // ("stages[0].dilatometry.rate_control"). A stepper has no such mean: unset.
+  // ("stages[0].dilatometry.rate_control", empty: none to name).
   std::optional<double> cracking_kinetic_ratio;
   std::string rate_control;
 };
+
+// The warning of a ramp that cracked the sample with K / U averaging `mean` after its first
+// break above guards.cracking_kinetic_ratio (none at or below it, or with the guard off), naming
+// st.path, st.fix and st.rate_control: stage_end_warnings()'s for a dilatometry, the step
+// guard's for a Stepper (stepper/step_guard.hpp).
+std::optional<GuardWarning> cracking_warning(const GuardSettings& g, const StageEnd& st, double mean);
 
 // The physics guards on what a stage reports, at its end (the state its results are read
 // from): kinetic against elastic energy, residual force (a relaxed end), and a tensile test's

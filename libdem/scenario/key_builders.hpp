@@ -79,5 +79,7 @@ constexpr KeyNeed opt = KeyNeed::optional;
 
 // The thermal stage's keys (thermal_keys.cpp).
 std::vector<ScenarioKey> thermal_stage_keys();
+// The stepper's mode's keys (stepper_keys.cpp).
+std::vector<ScenarioKey> stepper_mode_keys();
 
 }  // namespace dem::key_builders

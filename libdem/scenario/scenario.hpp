@@ -78,6 +78,7 @@ struct Scenario {
   std::vector<Stage> stages;
   OutputSpec output;
   GuardSettings guards;                 // `guards:` (probes/guards.hpp)
+  ThermalStepping stepper_thermal;      // `stepper.thermal`: the FMU's and Python's stepper's mode
   // The phases' calibrated nu_M (matrix, inclusion: the `calibration.targets.nu_M` of the
   // material file each reads, unless the scenario overrides a key that sets it): the physics
   // guards' reference for a tensile test's nu_M.

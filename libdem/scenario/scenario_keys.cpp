@@ -57,6 +57,9 @@ std::vector<ScenarioKey> top_and_sample_keys() {
            "the thresholds of the physics guards (docs/reliability.md, \"Physics guards\"), each > 0 or `inf` to turn "
            "that guard off"),
       base("", "failure", KeyKind::map, opt, "", "the failure rule past eq. 14 (section `failure`)"),
+      base("", "stepper", KeyKind::map, opt, "",
+           "the mode of the FMU's and Python's stepper (section `stepper.thermal`); a `schedule` stage steps in "
+           "uniform mode"),
       base("", "reference", KeyKind::map, opt, "",
            "the phases' macroscopic properties (paper Table 1): adds the Hashin-Shtrikman bounds on E_M and alpha_M "
            "and Selsing's pressure to the summary"),
@@ -351,7 +354,7 @@ std::vector<ScenarioKey> failure_reference_guard_output_keys() {
 std::vector<ScenarioKey> build_table() {
   std::vector<ScenarioKey> t;
   for (std::vector<ScenarioKey> (*section)() : {top_and_sample_keys, material_keys, integrator_temperature_keys, stage_keys,
-                                                failure_reference_guard_output_keys, thermal_stage_keys}) {
+                                                failure_reference_guard_output_keys, thermal_stage_keys, stepper_mode_keys}) {
     std::vector<ScenarioKey> keys = section();
     t.insert(t.end(), keys.begin(), keys.end());
   }

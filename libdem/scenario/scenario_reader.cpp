@@ -3,6 +3,7 @@
 // path, the value found and what was expected. Each map's keys, and each value's type, range
 // and choices, come from the key table (scenario_keys.cpp), which docs/scenarios.md lists.
 #include "thermodem/scenario/notch_reader.hpp"
+#include "thermodem/scenario/stepper_reader.hpp"
 #include "thermodem/scenario/thermal_reader.hpp"
 #include "thermodem/scenario/failure_section.hpp"
 #include "thermodem/scenario/overrides.hpp"
@@ -297,6 +298,7 @@ Scenario read_root(const Context& ctx, const YAML::Node& root, const fs::path& b
     if (auto y = o.optional("every_iterations")) s.output.every_iterations = read_count(o, *y);
     if (auto y = o.optional("snapshots_every_iterations")) s.output.snapshots_every_iterations = read_count(o, *y);
   }
+  if (auto x = m.optional("stepper")) s.stepper_thermal = read_stepper_section(ctx, *x);
   if (auto x = m.optional("guards")) {  // thresholds > 0, or inf: that guard off
     const Map g(ctx, *x, "guards", /*null_is_empty=*/true);
     if (auto y = g.optional("escape_fraction")) s.guards.escape_fraction = read_positive_or_inf(ctx, *y);

@@ -29,7 +29,8 @@ const StepperSettingSpec& setting(const char* key) { return *find_stepper_settin
 
 }  // namespace
 
-StepGuard::StepGuard(const Engine& engine, const GuardSettings& g, SettingName name) : name_(std::move(name)) {
+StepGuard::StepGuard(const Engine& engine, const GuardSettings& g, SettingName name, std::string rate_control)
+    : name_(std::move(name)), rate_control_(std::move(rate_control)) {
   restart(engine, g);
 }
 
@@ -47,7 +48,26 @@ std::int64_t check_number(std::uint64_t n, std::uint64_t ring_down, std::uint64_
 }
 }  // namespace
 
+void StepGuard::check_cracking(const Stepper& stepper, std::vector<GuardWarning>& out) {
+  const StepperState& st = stepper.state();
+  if (!st.cracked || st.kinetic_ratio.n == 0 || st.cracking_iterations < ring_down_ ||
+      warned_.count("cracking_kinetic_ratio"))
+    return;
+  StageEnd end;
+  end.path = "the stepper's ramps to master time " + shortest_text(st.master_time_s) + " s (iteration " +
+             std::to_string(stepper.engine().iteration()) + ", " + std::to_string(st.cracking_iterations) +
+             " ramp iterations since its first break)";
+  end.fix = "lower " + name_(setting("max_dT_per_iteration_K"));
+  end.rate_control = rate_control_;
+  if (auto w = cracking_warning(g_, end, st.kinetic_ratio.mean())) {
+    warned_.insert(w->quantity);
+    out.push_back(std::move(*w));
+  }
+}
+
 std::vector<GuardWarning> StepGuard::after_advance(const Stepper& stepper) {
+  std::vector<GuardWarning> out;
+  check_cracking(stepper, out);
   const AdvanceReport& a = stepper.last_advance();
   const Engine& engine = stepper.engine();
   const StepperState& st = stepper.state();
@@ -58,7 +78,7 @@ std::vector<GuardWarning> StepGuard::after_advance(const Stepper& stepper) {
                         check_number(n, ring_down_, check_interval()) >
                             check_number(a.ramp_increments_before, ring_down_, check_interval());
   quiet_ = a.relaxed || ramp_due;
-  if (!quiet_) return {};
+  if (!quiet_) return out;
   // Against the load the ramp came from, too: a ramp back toward T0 unloads the sample.
   last_ = vibration(engine, st.ramp_direction != 0 ? st.ramp_anchor_K - engine.reference_temperature() : 0.0);
   const double T = engine.temperature();
@@ -72,7 +92,6 @@ std::vector<GuardWarning> StepGuard::after_advance(const Stepper& stepper) {
   end.fix = a.relaxed ? "lower " + name_(setting("relax_sigma_tolerance_Pa")) + " and " +
                             name_(setting("relax_eps_tolerance"))
                       : "lower " + name_(setting("max_dT_per_iteration_K"));
-  std::vector<GuardWarning> out;
   for (GuardWarning& w : stage_end_warnings(engine, g_, end, last_))
     if (warned_.insert(w.quantity).second) out.push_back(std::move(w));
   return out;

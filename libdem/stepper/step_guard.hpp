@@ -20,6 +20,12 @@
 // where the uninterrupted one is.
 // There it applies stage_end_warnings() (vibration against elastic energy; after a relaxation
 // also the residual force), with guards.kinetic_strain_ratio and guards.residual_force_ratio.
+// Apart from the quiet points, after every advance once the ramps since the stepper's first break
+// have run ring_down_iterations() iterations: the mean K / U over them (StepperState::
+// kinetic_ratio, sampled as a dilatometry samples it) against guards.cracking_kinetic_ratio, the
+// dilatometry's measure and threshold (probes/guards.hpp's cracking_warning). The dilatometry
+// judges its mean once, at its end; a stepper has no end, so the mean so far is judged, after a
+// ring-down's worth of ramp so that the first break's burst alone does not decide it.
 // Each quantity warns once per guard (a master stepping a cooling hears of it once, not at
 // every step). The guard reads the state only: a guarded advance gives the bits of an unguarded one.
 #pragma once
@@ -47,7 +53,9 @@ class StepGuard {
   // parameter max_dT_per_iteration", "stages[0].schedule.max_dT_per_iteration_K").
   using SettingName = std::function<std::string(const StepperSettingSpec&)>;
 
-  StepGuard(const Engine& engine, const GuardSettings& g, SettingName name);
+  // `rate_control`: how the front end names the stepper's rate control, for the cracking
+  // warning's remedy ("stages[0].schedule.rate_control"; empty: it has none to set).
+  StepGuard(const Engine& engine, const GuardSettings& g, SettingName name, std::string rate_control = {});
   // A state restored or replaced under the guard, with the thresholds of its scenario (its
   // sample's ring-down measured again); the quantities warned of stay warned.
   void restart(const Engine& engine, const GuardSettings& g);
@@ -68,8 +76,11 @@ class StepGuard {
   bool last_quiet() const { return quiet_; }
 
  private:
+  // The cracking warning, once the ramps since the first break span the ring-down.
+  void check_cracking(const Stepper& stepper, std::vector<GuardWarning>& out);
   GuardSettings g_;
   SettingName name_;
+  std::string rate_control_;
   std::uint64_t ring_down_ = 0;
   bool quiet_ = false;
   Vibration last_;

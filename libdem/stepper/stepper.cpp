@@ -73,6 +73,7 @@ void validate(const StepperSettings& s) {
   if (!(c.min_fraction > 0 && c.min_fraction <= 1))
     throw std::invalid_argument("stepper: rate_control.min_fraction must be in (0, 1], got " +
                                 std::to_string(c.min_fraction));
+  validate(s.thermal, s.boundary);
   if (c.on() && s.boundary != Boundary::free)
     throw std::invalid_argument("stepper: rate control needs the free boundary (an imposed strain moves the faces "
                                 "over the ramp's iterations, which a controlled ramp does not know in advance)");
@@ -83,10 +84,13 @@ Stepper::Stepper(Engine engine, const StepperSettings& settings) : engine_(std::
   state_.settings = settings;
   state_.input_T_K = engine_.temperature();
   state_.reference_length = probe_box(engine_).length;
+  state_.broken_start = engine_.broken_bonds();
+  start_thermal(true);
 }
 
 Stepper::Stepper(Engine engine, StepperState state) : engine_(std::move(engine)), state_(std::move(state)) {
   validate(state_.settings);
+  start_thermal(false);
 }
 
 void Stepper::set_temperature(double kelvin) {
@@ -134,6 +138,7 @@ std::uint64_t Stepper::ramp(double target_K) {
     const RampIncrement step = ramp_increment(s.ramp_anchor_K, target_K, dT, k);
     engine_.set_temperature(step.T_K);
     engine_.iterate();
+    note_cracking(true);
     if (step.whole) s.ramp_increments = k;
     if (step.last) break;
   }
@@ -150,15 +155,30 @@ std::uint64_t Stepper::controlled_ramp(double target_K) {
   std::uint64_t n = 0;
   for (bool last = false; !last; ++n) {
     const double elastic = refreshed_elastic_energy(engine_, state_.ramp_energy_J);
-    const double dT = engine_.broken_bonds() == 0
-                          ? st.max_dT_per_iteration_K
-                          : controlled_increment(st.max_dT_per_iteration_K, st.ramp_control, engine_.kinetic_energy(), elastic);
+    const bool intact = engine_.broken_bonds() == 0;
+    const double kinetic = intact && !state_.cracked ? 0.0 : engine_.kinetic_energy();
+    if (state_.cracked) state_.kinetic_ratio.add(kinetic, elastic);  // as a controlled dilatometry: before the iteration
+    const double dT = intact ? st.max_dT_per_iteration_K
+                             : controlled_increment(st.max_dT_per_iteration_K, st.ramp_control, kinetic, elastic);
     const RampIncrement step = ramp_step(engine_.temperature(), target_K, dT);
     engine_.set_temperature(step.T_K);
     engine_.iterate();
+    note_cracking(false);
     last = step.last;
   }
   return n;
+}
+
+// After a ramp iteration: whether a bond has broken since the stepper was made, and from then
+// on the ramp iterations and (`sample`: a fixed ramp) K / U after every kRampEnergyEvery-th
+// iteration of the engine, as a fixed dilatometry samples it. It reads the state only.
+void Stepper::note_cracking(bool sample) {
+  StepperState& s = state_;
+  s.cracked = s.cracked || engine_.broken_bonds() > s.broken_start;
+  if (!s.cracked) return;
+  ++s.cracking_iterations;
+  if (sample && engine_.iteration() % kRampEnergyEvery == 0)
+    s.kinetic_ratio.add(engine_.kinetic_energy(), engine_.elastic_energy());
 }
 
 // In imposed-strain mode, moves S_a- and S_a+ (component a) so that the box lengths reach
@@ -203,6 +223,11 @@ void Stepper::advance(double master_dt_s) {
   if (!std::isfinite(master_dt_s) || master_dt_s < 0)
     throw std::invalid_argument("stepper: the master step must be finite and >= 0, got " + std::to_string(master_dt_s));
   last_advance_ = {};
+  if (state_.settings.thermal.on) {
+    thermal_advance(master_dt_s);
+    record(master_dt_s);
+    return;
+  }
   const std::uint64_t ramped = ramp(state_.input_T_K);
   last_advance_.ramp_iterations = ramped;
   if (state_.settings.boundary == Boundary::imposed_strain)
@@ -212,11 +237,19 @@ void Stepper::advance(double master_dt_s) {
     }
   const Relaxation mode = state_.settings.relaxation;
   if (mode == Relaxation::every_step || (mode == Relaxation::hold && ramped == 0)) relax();
+  record(master_dt_s);
+}
+
+// The advance's end: master time, and its record in the history.
+void Stepper::record(double master_dt_s) {
   state_.master_time_s += master_dt_s;
   HistoryRecord r;
   r.master_dt_s = master_dt_s;
   r.input_T_K = state_.input_T_K;
   std::copy(state_.input_eps, state_.input_eps + 3, r.input_eps);
+  r.thermal = state_.settings.thermal.on;
+  r.input_T_inf_K = state_.input_T_inf_K;
+  r.input_h_W_per_m2_K = state_.input_h_W_per_m2_K;
   r.outputs = outputs();
   state_.history = extended(state_.history, r);
   last_record_ = r;
@@ -233,6 +266,10 @@ HistoryDigest extended(const HistoryDigest& d, const HistoryRecord& r) {
   h = fnv1a(&o.iteration, sizeof o.iteration, h);
   h = fnv1a(after, sizeof after, h);
   h = fnv1a(counts, sizeof counts, h);
+  if (r.thermal) {
+    const double field[4] = {r.input_T_inf_K, r.input_h_W_per_m2_K, o.T_min_K, o.T_max_K};
+    h = fnv1a(field, sizeof field, h);
+  }
   return {d.records + 1, h};
 }
 
@@ -250,6 +287,8 @@ StepperOutputs Stepper::outputs() const {
   o.crack_area_density_per_m = engine_.crack_area_density();
   o.bonds = engine_.bonds().size();
   o.softening_bonds = engine_.softening_bonds();
+  o.cracking_kinetic_ratio = state_.kinetic_ratio.mean();
+  thermal_outputs(o);
   return o;
 }
 

@@ -8,6 +8,9 @@
 
 #include "thermodem/engine/engine.hpp"
 #include "thermodem/stepper/stepper_state.hpp"
+#include "thermodem/thermal/conduction.hpp"
+
+#include <memory>
 
 namespace dem {
 
@@ -18,6 +21,7 @@ namespace dem {
 struct AdvanceReport {
   std::uint64_t ramp_iterations = 0, relax_iterations = 0, ramp_increments_before = 0;
   bool relaxed = false;  // a relaxation ran and ended calm
+  std::uint64_t thermal_steps = 0;  // thermal mode: the thermal steps of the advance
 };
 
 class Stepper {
@@ -30,6 +34,10 @@ class Stepper {
 
   void set_temperature(double kelvin);            // input [K]; throws for a non-finite or <= 0 value
   void set_imposed_strain(const double eps[3]);   // input [1]; used when boundary = imposed_strain
+  // Inputs of the thermal mode: the surroundings' temperature T_inf [K] (> 0) and the heat
+  // transfer coefficient h [W/(m^2 K)] (>= 0) of the faces in convection; throws for others. In
+  // uniform mode they are kept and not used.
+  void set_surroundings(double T_inf_K, double h_W_per_m2_K);
   // Advances master time by dt >= 0 [s]; records the inputs and the outputs in the history
   // (last_record(), folded into state().history).
   void advance(double master_dt_s);
@@ -42,17 +50,27 @@ class Stepper {
   const StepperState& state() const { return state_; }
   const Engine& engine() const { return engine_; }
   Engine& engine() { return engine_; }
+  // The conduction network of the thermal mode (null in uniform mode).
+  const ThermalNetwork* network() const { return net_.get(); }
 
  private:
   void impose_boundary(std::uint64_t ramp_iterations);
   std::uint64_t ramp(double target_K);  // returns the ramp iterations
   std::uint64_t controlled_ramp(double target_K);
   void relax();  // fills last_advance_'s relaxation fields
+  void note_cracking(bool sample);
+  void record(double master_dt_s);
+  // stepper_thermal.cpp: the field and network at the start (fresh) or of a restored state.
+  void start_thermal(bool fresh);
+  void thermal_advance(double master_dt_s);
+  void thermal_step(double dt_s);
+  void thermal_outputs(StepperOutputs& o) const;
 
   Engine engine_;
   StepperState state_;
   HistoryRecord last_record_;
   AdvanceReport last_advance_;
+  std::unique_ptr<ThermalNetwork> net_;  // thermal mode
 };
 
 }  // namespace dem

@@ -41,6 +41,21 @@ const std::array<StepperOutputSpec, kStepperOutputCount>& stepper_output_specs()
       {"softening_bonds", "", C, true,
        "Bonds in the softening law (failure.rule softening: past onset, not yet broken; 0 under the other rules)",
        nullptr, [](const O& o) { return o.softening_bonds; }},
+      {"cracking_kinetic_ratio", "1", R, false,
+       "Mean K/U (kinetic over the bonds' elastic energy) over the ramps since the first break, sampled as a "
+       "dilatometry samples it (guards.cracking_kinetic_ratio); 0 before a break",
+       [](const O& o) { return o.cracking_kinetic_ratio; }, nullptr},
+      {"T_mean", "K", R, false,
+       "Mean temperature of the sample (thermal mode: of its field, weighted by the element volumes; else T_sample)",
+       [](const O& o) { return o.T_K; }, nullptr},
+      {"T_min", "K", R, false, "Lowest element temperature (thermal mode; else T_sample)",
+       [](const O& o) { return o.T_min_K; }, nullptr},
+      {"T_max", "K", R, false, "Highest element temperature (thermal mode; else T_sample)",
+       [](const O& o) { return o.T_max_K; }, nullptr},
+      {"T_face_mean", "K", R, false,
+       "Mean temperature of the elements on the six box faces, each weighted by its cell's share of them (thermal "
+       "mode; else T_sample)",
+       [](const O& o) { return o.T_face_K; }, nullptr},
   }};
   return table;
 }

@@ -44,6 +44,25 @@ bool relaxation_from_name(const std::string& name, Relaxation& out);
 std::string relaxation_choices();
 std::string boundary_choices();
 
+// The stepper's thermal mode (scenario `stepper.thermal`, docs/thermal.md "The stepper in thermal
+// mode"; stepper/stepper_thermal.cpp): a temperature per element conducted through the bond
+// network (thermal/conduction.hpp) in thermal steps of time_step_s on a fixed grid of master time,
+// the box faces in `faces` in convection with the surroundings at the inputs T_inf and h
+// (Stepper::set_surroundings), the others adiabatic; after each thermal step iterations_per_step
+// explicit iterations, as the thermal stage staggers them. The input T is not used. Off: the
+// uniform mode, whose bits do not depend on these fields.
+struct ThermalStepping {
+  bool on = false;
+  double time_step_s = 0;                   // the thermal step [s], > 0 when on
+  std::uint8_t scheme = 1;                  // ThermalScheme: 0 explicit, 1 implicit (backward Euler)
+  std::uint64_t iterations_per_step = 1000;
+  double broken_conductance_fraction = 0;
+  std::uint8_t faces = 0x3f;                // bit f: box face f (dem::Face) exchanges with the surroundings
+  double initial_T_K = 0;                   // > 0: a uniform field to start from; 0: the engine's
+};
+// Throws std::invalid_argument naming the key (thermal.<key>) for a mode that cannot run.
+void validate(const ThermalStepping& th, Boundary boundary);
+
 struct StepperSettings {
   double max_dT_per_iteration_K = kDefaultRamp_K_per_iteration;  // ramp limit
   Relaxation relaxation = Relaxation::hold;
@@ -55,6 +74,7 @@ struct StepperSettings {
   // (core/temperature_ramp.hpp; off by default); with it a ramp moves in increments of at most
   // max_dT_per_iteration_K, off the fixed ramp's grid. Only with Boundary::free.
   RampControl ramp_control;
+  ThermalStepping thermal;
 };
 // Throws std::invalid_argument naming the setting for a value out of range.
 void validate(const StepperSettings& s);
@@ -71,6 +91,12 @@ struct StepperOutputs {
   double crack_area_density_per_m = 0;  // S_c: the broken bonds' facet areas per volume [1/m]
   std::uint64_t bonds = 0;
   std::uint64_t softening_bonds = 0;    // bonds in the softening law (failure.rule softening)
+  // The mean K / U over the ramps since the stepper's first break (StepperState::kinetic_ratio;
+  // 0 before it): guards.cracking_kinetic_ratio's measure.
+  double cracking_kinetic_ratio = 0;
+  // The temperature field's smallest and largest values and its mean over the box faces (each
+  // element weighted by its cell's share of the faces), in thermal mode; else T_K [K].
+  double T_min_K = 0, T_max_K = 0, T_face_K = 0;
 };
 
 // One advance() as recorded: the input it was given and the outputs after it.
@@ -78,6 +104,8 @@ struct HistoryRecord {
   double master_dt_s = 0;
   double input_T_K = 0;
   double input_eps[3] = {0, 0, 0};
+  bool thermal = false;  // thermal mode: its inputs below, and the field's range, are folded in too
+  double input_T_inf_K = 0, input_h_W_per_m2_K = 0;
   StepperOutputs outputs;
 };
 
@@ -87,7 +115,9 @@ struct HistoryRecord {
 // T_K, sigma_Pa[3], eps[3], broken_bonds, bonds) as 8-byte little-endian words. The records
 // themselves go to whoever keeps them (Stepper::last_record(); the CLI's history.csv), and
 // the digest tells whether a kept history is the one this state went through. The crack surface
-// and the softening bonds are not folded in: they follow from the bond state the state holds.
+// and the softening bonds are not folded in: they follow from the bond state the state holds;
+// nor is the cracking K / U, which the state holds (StepperState::kinetic_ratio). In thermal mode
+// four words follow: input_T_inf_K, input_h_W_per_m2_K, then the outputs' T_min_K and T_max_K.
 struct HistoryDigest {
   std::uint64_t records = 0;
   std::uint64_t checksum = kFnvOffset;
@@ -100,6 +130,8 @@ struct StepperState {
   double master_time_s = 0;
   double input_T_K = 0;
   double input_eps[3] = {0, 0, 0};  // imposed strains (Boundary::imposed_strain)
+  // The surroundings (thermal mode): T_inf [K] and the heat transfer coefficient h [W/(m^2 K)].
+  double input_T_inf_K = 0, input_h_W_per_m2_K = 0;
   Vec3 reference_length = Vec3::Zero();  // box lengths of the reference state [m]
   // The ramp under way (it continues across advances): the temperature it started from, the
   // whole increments done since, and its direction (+1 heating, -1 cooling, 0 none: the next
@@ -110,6 +142,14 @@ struct StepperState {
   // A controlled ramp's elastic energy U as last evaluated [J] (< 0: not yet), every
   // kRampEnergyEvery iterations of the engine.
   double ramp_energy_J = -1;
+  // The cracking measure (guards.cracking_kinetic_ratio, stepper/step_guard.hpp): the broken
+  // bonds when the stepper was made, whether one has broken since (checked after every ramp
+  // iteration), then K / U over the ramps as a dilatometry samples it (core/temperature_ramp.hpp)
+  // and the ramp iterations run since.
+  std::uint64_t broken_start = 0;
+  bool cracked = false;
+  KineticRatioStats kinetic_ratio;
+  std::uint64_t cracking_iterations = 0;
   HistoryDigest history;
 };
 

@@ -4,6 +4,7 @@
 // recomputed. Fields a stage kind does not use keep their defaults.
 #pragma once
 
+#include "thermodem/core/temperature_ramp.hpp"
 #include "thermodem/core/types.hpp"
 
 #include <cstdint>
@@ -54,10 +55,8 @@ struct StageState {
   std::uint64_t ramp_grid = 0;      // multiples of dT_per_iteration_K passed (one fit point each)
   double ramp_energy_J = -1;        // the elastic energy U as last evaluated [J]; < 0: not yet
   std::uint64_t slow_steps = 0;     // ramp iterations below dT_per_iteration_K
-  // K / U over the ramp after the first break (a controlled ramp: before each iteration; a fixed
-  // one: after each kRampEnergyEvery-th iteration of the engine): the largest, the sum and the count.
-  double kinetic_ratio_peak = 0, kinetic_ratio_sum = 0;
-  std::uint64_t kinetic_ratio_n = 0;
+  // K / U over the ramp after the first break (core/temperature_ramp.hpp).
+  KineticRatioStats kinetic_ratio;
 
   // tensile
   bool holding = false;          // the loading is over, the hold runs

@@ -70,13 +70,6 @@ void add_fit_samples(const DilatometryStage& stage, StageState& s, double T, con
   }
 }
 
-void add_kinetic_ratio(StageState& s, double kinetic_J, double elastic_J) {
-  const double ratio = elastic_J > 0 ? kinetic_J / elastic_J : 0.0;
-  s.kinetic_ratio_peak = std::max(s.kinetic_ratio_peak, ratio);
-  s.kinetic_ratio_sum += ratio;
-  ++s.kinetic_ratio_n;
-}
-
 DilatometryRun::DilatometryRun(Engine& engine, const DilatometryStage& stage, const StageState* from)
     : engine_(engine), stage_(stage) {
   if (stage.control.on() && !(stage.control.min_fraction > 0 && stage.control.min_fraction <= 1))
@@ -130,7 +123,7 @@ const char* DilatometryRun::step() {
   record(true);
   // K / U while the sample cracks, sampled (it reads the state only: the ramp's bits stay the same)
   if (s_.first_break_T_K != 0 && engine_.iteration() % kRampEnergyEvery == 0)
-    add_kinetic_ratio(s_, engine_.kinetic_energy(), engine_.elastic_energy());
+    s_.kinetic_ratio.add(engine_.kinetic_energy(), engine_.elastic_energy());
   ++s_.step;
   return "dilatometry";
 }
@@ -150,7 +143,7 @@ const char* DilatometryRun::controlled_step() {
   const double elastic = refreshed_elastic_energy(engine_, s_.ramp_energy_J);
   const bool cracked = engine_.broken_bonds() > s_.broken_start;
   const double dT = cracked ? controlled_increment(dT_max, stage_.control, kinetic, elastic) : dT_max;
-  if (s_.first_break_T_K != 0) add_kinetic_ratio(s_, kinetic, elastic);  // K / U while the sample cracks
+  if (s_.first_break_T_K != 0) s_.kinetic_ratio.add(kinetic, elastic);  // K / U while the sample cracks
   if (dT < dT_max) ++s_.slow_steps;
   const RampIncrement inc = ramp_step(engine_.temperature(), s_.T_start_K + stage_.delta_T_K, dT);
   engine_.set_temperature(inc.T_K);
@@ -194,9 +187,9 @@ DilatometryResult dilatometry_result(const Engine& engine, const DilatometryStag
     r.fits.push_back({stage.fits[f], s.fits[f].slope(), s.fits[f].n});
   r.ramp_iterations = stage.control.on() ? s.ramp_end_step : ramp_increments(stage, s.T_start_K);
   r.slow_iterations = s.slow_steps;
-  r.kinetic_ratio_peak = s.kinetic_ratio_peak;
-  r.kinetic_ratio_mean = s.kinetic_ratio_n ? s.kinetic_ratio_sum / static_cast<double>(s.kinetic_ratio_n) : 0.0;
-  r.kinetic_ratio_samples = s.kinetic_ratio_n;
+  r.kinetic_ratio_peak = s.kinetic_ratio.peak;
+  r.kinetic_ratio_mean = s.kinetic_ratio.mean();
+  r.kinetic_ratio_samples = s.kinetic_ratio.n;
   return r;
 }
 

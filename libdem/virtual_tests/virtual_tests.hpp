@@ -60,8 +60,6 @@ double ramp_temperature(const DilatometryStage& stage, double T0, std::uint64_t 
 // A dilatometry's state at its start: fresh from the engine, or `from` checked against the
 // stage (its kind and fit count); the stage's ramp checked (delta_T_K != 0, dT_per_iteration_K > 0).
 StageState dilatometry_start(const Engine& engine, const DilatometryStage& stage, const StageState* from);
-// Adds the sample K / U (0 for U <= 0) to the stage's K / U statistics (largest, sum, count).
-void add_kinetic_ratio(StageState& s, double kinetic_J, double elastic_J);
 // Adds (T, eps) to each of the stage's fits whose window holds T.
 void add_fit_samples(const DilatometryStage& stage, StageState& s, double T, const Vec3& eps);
 

@@ -6,7 +6,9 @@
 // state whose sample is edited (fmu/snapshot.hpp), then deserialized and set.
 #include "fmi/fmi_support.hpp"
 #include "fmu/snapshot.hpp"
+#include "thermodem/core/number_text.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <iterator>
 #include <limits>
@@ -183,7 +185,72 @@ void stepped_damage_guard(const fs::path& file) {
   fs::remove_all(dir);
 }
 
+// The small scenario's cooling with guards.cracking_kinetic_ratio set to `threshold` (text, as
+// the scenario writes it): the cracking warnings logged and the largest cracking_kinetic_ratio
+// output after any step.
+struct Cracking {
+  std::vector<std::string> warnings;
+  double largest = 0;
+};
+Cracking cool_guarded(const fs::path& file, const std::string& threshold, const fs::path& dir) {
+  std::ifstream in(kSmallScenario);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  fs::create_directories(dir);
+  const fs::path scenario = dir / "cracking_guard.yaml";
+  std::ofstream(scenario) << text << "guards: {cracking_kinetic_ratio: " << threshold << "}\n";
+  auto fmu = Fmu::open(file);
+  Settings s;
+  s.scenario = scenario.string();
+  auto inst = start(*fmu, "cracking " + threshold, s);
+  const std::uint32_t T = vr_of(*fmu, "T"), ratio = vr_of(*fmu, "cracking_kinetic_ratio");
+  Cracking c;
+  for (double t = 0; t < 430.0 - 1e-9;) {
+    const double next = next_time(t, kStep);
+    REQUIRE(inst->set_real(T, cooling_T(next)) == kOK);
+    const auto status = inst->do_step(t, next - t);
+    INFO(last_logged(*inst, kWarning));
+    REQUIRE((status == kOK || status == kWarning));
+    double x = 0;
+    REQUIRE(inst->get_real(ratio, x) == kOK);
+    c.largest = std::max(c.largest, x);
+    t = next;
+  }
+  for (const auto& r : inst->log())
+    if (r.status == kWarning && r.category == "logStatusWarning" &&
+        r.message.find("guards.cracking_kinetic_ratio") != std::string::npos)
+      c.warnings.push_back(r.message);
+  return c;
+}
+
+// The mean K / U after the first break (the output cracking_kinetic_ratio) judged against
+// guards.cracking_kinetic_ratio: at the largest mean the cooling reached, silent; far below it,
+// one warning in the log, naming the FMU's parameter; the guard reads the state only.
+void cracking_guard(const fs::path& file) {
+  const fs::path dir = fs::temp_directory_path() / ("thermodem-fmi-cracking-" + file.stem().string());
+  const Cracking off = cool_guarded(file, "inf", dir);
+  REQUIRE(off.largest > 0);  // the cooling cracks the sample
+  CHECK(off.warnings.empty());
+  const Cracking at = cool_guarded(file, dem::shortest_text(off.largest), dir);
+  CHECK(at.warnings.empty());
+  CHECK(at.largest == off.largest);
+  const Cracking below = cool_guarded(file, "1e-12", dir);
+  REQUIRE(below.warnings.size() == 1);  // once, not at every step
+  CHECK_THAT(below.warnings[0], Contains("lower the parameter max_dT_per_iteration") &&
+                                    Contains("since its first break"));
+  CHECK(below.largest == off.largest);
+  fs::remove_all(dir);
+}
+
 }  // namespace
+
+TEST_CASE("FMI 2 a stepped cooling whose K / U after its first break exceeds guards.cracking_kinetic_ratio warns once",
+          "[fmi][guards]") {
+  cracking_guard(kFmu2);
+}
+TEST_CASE("FMI 3 a stepped cooling whose K / U after its first break exceeds guards.cracking_kinetic_ratio warns once",
+          "[fmi][guards]") {
+  cracking_guard(kFmu3);
+}
 
 TEST_CASE("FMI 2 a stepped cracking cooling without damping warns once, naming integrator.local_damping",
           "[fmi][guards]") {

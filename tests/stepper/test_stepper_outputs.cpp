@@ -26,11 +26,17 @@ TEST_CASE("the stepper's output table reads each output from its own field", "[s
   o.T_K = 573.15;
   o.iteration = 4242;
   o.softening_bonds = 5;
+  o.cracking_kinetic_ratio = 2.5e-3;
+  o.T_min_K = 560.5;
+  o.T_max_K = 580.25;
+  o.T_face_K = 565.75;
   o.master_time_s = 99;  // not an output: the FMU's time
   const std::map<std::string, double> expected = {
       {"sigma_xx", 1.5e6}, {"sigma_yy", -2.5e6}, {"sigma_zz", 3.5e6}, {"eps_xx", 1e-4}, {"eps_yy", -2e-4},
       {"eps_zz", 3e-4}, {"broken_bonds", 7}, {"bonds", 28}, {"damage", 0.25}, {"crack_area_density", 123.25},
-      {"T_sample", 573.15}, {"iterations", 4242}, {"softening_bonds", 5}};
+      {"T_sample", 573.15}, {"iterations", 4242}, {"softening_bonds", 5},
+      {"cracking_kinetic_ratio", 2.5e-3}, {"T_mean", 573.15}, {"T_min", 560.5}, {"T_max", 580.25},
+      {"T_face_mean", 565.75}};
   std::set<std::string> names;
   for (const StepperOutputSpec& spec : stepper_output_specs()) {
     INFO(spec.name);

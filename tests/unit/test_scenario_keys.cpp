@@ -52,6 +52,9 @@ stages:
                relax_max_iterations: 50}
 output: {every_iterations: 10, snapshots_every_iterations: 100}
 failure: {rule: nonlocal, nonlocal_radius_m: 2.5e-4}
+stepper:
+  thermal: {time_step_s: 1.0e-3, scheme: explicit, iterations_per_step: 20, broken_conductance_fraction: 0.1,
+            initial_T_K: 700, faces: [x_minus, z_plus]}
 reference:
   matrix: {E_Pa: 72.0e9, nu: 0.23, alpha_per_K: 11.6e-6}
   inclusion: {E_Pa: 340.0e9, nu: 0.24, alpha_per_K: 7.6e-6}
@@ -111,6 +114,13 @@ TEST_CASE("scenario keys: the reader reads every key of the table through it", "
   CHECK(s.output.snapshots_every_iterations == 100);
   CHECK(s.failure_rule == dem::FailureRule::nonlocal);
   CHECK(s.nonlocal_radius_m == 2.5e-4);
+  CHECK(s.stepper_thermal.on);
+  CHECK(s.stepper_thermal.time_step_s == 1.0e-3);
+  CHECK(s.stepper_thermal.scheme == 0);
+  CHECK(s.stepper_thermal.iterations_per_step == 20);
+  CHECK(s.stepper_thermal.broken_conductance_fraction == 0.1);
+  CHECK(s.stepper_thermal.initial_T_K == 700);
+  CHECK(s.stepper_thermal.faces == ((1u << 0) | (1u << 5)));
   REQUIRE_NOTHROW(s = dem::parse_scenario(kAlternatives, "alternatives.yaml", dir));
   CHECK(s.sample.load == dir / "default.yaml");
   CHECK(std::get<dem::ScheduleStage>(s.stages[0]).points.size() >= 2);
@@ -135,4 +145,20 @@ TEST_CASE("scenario keys: a section's unknown key is refused with the table's ke
   CHECK_THROWS_WITH(dem::parse_scenario(text, "x.yaml", dir),
                     Contains("stages[3].schedule.master_step: unknown key") && Contains(allowed));
   CHECK_THROWS_AS(dem::scenario_key("sample.build", "no_such_key"), std::logic_error);
+}
+
+TEST_CASE("scenario keys: a bad stepper.thermal is refused naming the key and what was expected", "[scenario]") {
+  const fs::path dir = fs::path(THERMODEM_SOURCE_DIR) / "scenarios";
+  const std::string head = "name: t\nsample: {build: {elements: 50, box_side_m: 3.0e-4}}\n"
+                           "materials: {matrix: {file: materials/glass.yaml}}\nstages: [{relax: {iterations: 1}}]\n";
+  CHECK_THROWS_WITH(dem::parse_scenario(head + "stepper: {thermal: {time_step_s: 0}}\n", "t.yaml", dir),
+                    Contains("t.yaml") && Contains("stepper.thermal.time_step_s") && Contains("> 0"));
+  CHECK_THROWS_WITH(dem::parse_scenario(head + "stepper: {thermal: {iterations_per_step: 5}}\n", "t.yaml", dir),
+                    Contains("stepper.thermal.time_step_s"));
+  CHECK_THROWS_WITH(dem::parse_scenario(head + "stepper: {thermal: {time_step_s: 1.0e-3, faces: [top]}}\n", "t.yaml", dir),
+                    Contains("stepper.thermal.faces[0]") && Contains("x_minus"));
+  CHECK_THROWS_WITH(dem::parse_scenario(head + "stepper: {thermal: {time_step_s: 1.0e-3, h: 5}}\n", "t.yaml", dir),
+                    Contains("stepper.thermal") && Contains("h"));
+  const dem::Scenario uniform = dem::parse_scenario(head, "t.yaml", dir);
+  CHECK_FALSE(uniform.stepper_thermal.on);
 }

@@ -50,7 +50,7 @@ void Guards::after_advance(const dem::Stepper& stepper) {
   if (!step_) {
     const std::string stage = "stages[" + std::to_string(stage_) + "]." + name_ + ".";
     step_.emplace(stepper.engine(), sc_.guards,
-                  [stage](const dem::StepperSettingSpec& spec) { return stage + spec.key; });
+                  [stage](const dem::StepperSettingSpec& spec) { return stage + spec.key; }, stage + "rate_control");
   }
   for (const dem::GuardWarning& w : step_->after_advance(stepper))
     warn(stepper.engine().iteration(), w.quantity, w.value, w.threshold, w.message);

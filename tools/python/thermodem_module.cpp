@@ -75,6 +75,10 @@ class Stepper {
     Hold busy(mutex_);
     live().set_temperature(kelvin);
   }
+  void set_surroundings(double T_inf_K, double h_W_per_m2_K) {
+    Hold busy(mutex_);
+    live().set_surroundings(T_inf_K, h_W_per_m2_K);
+  }
   // Refused on free faces (they take no strain: the input would be ignored).
   void set_imposed_strain(double xx, double yy, double zz) {
     Hold busy(mutex_);
@@ -251,7 +255,8 @@ class Stepper {
     stepper_ = std::make_shared<dem::Stepper>(std::move(opened.stepper));
     scenario_ = std::move(opened.scenario);
     stage_index_ = opened.stage_index;
-    guard_.emplace(engine(), opened.guards, [](const dem::StepperSettingSpec& spec) { return std::string(spec.key); });
+    guard_.emplace(engine(), opened.guards, [](const dem::StepperSettingSpec& spec) { return std::string(spec.key); },
+                   "rate_control in the scenario's schedule stage");
   }
 
   dem::Checkpoint checkpoint() const { return dem::checkpoint_of(live(), scenario_, stage_index_); }
@@ -359,6 +364,9 @@ void bind_stepper(py::module_& m) {
            py::arg("overrides") = std::vector<std::string>{}, py::arg("boundary") = "free",
            py::arg("relaxation") = py::none(), stepper_settings_doc().c_str())
       .def("set_temperature", &S::set_temperature, py::arg("kelvin"), "input temperature [K] for the next advance")
+      .def("set_surroundings", &S::set_surroundings, py::arg("T_inf"), py::arg("h"),
+           "thermal mode (the scenario's stepper.thermal): the surroundings' temperature T_inf [K] > 0 and the heat "
+           "transfer coefficient h [W/(m2 K)] >= 0 of the faces in convection, for the next advance")
       .def("set_imposed_strain", &S::set_imposed_strain, py::arg("eps_xx"), py::arg("eps_yy"), py::arg("eps_zz"),
            "imposed macroscopic strains [1], |eps| < 0.1; only with boundary='imposed_strain' (else InputError)")
       .def("close", &S::close, "let go of the engine; later calls raise ValueError")
