@@ -137,7 +137,7 @@ Cooled cool_with_damping(const fs::path& file, const std::string& damping, const
   text.replace(text.find(from), from.size(), "local_damping: " + damping);
   fs::create_directories(dir);
   const fs::path scenario = dir / ("damping_" + damping + ".yaml");
-  std::ofstream(scenario) << text;
+  std::ofstream(scenario) << text;  // the cracking guard off (small.yaml): the vibration guard alone
 
   auto fmu = Fmu::open(file);
   Settings s;
@@ -197,7 +197,11 @@ Cracking cool_guarded(const fs::path& file, const std::string& threshold, const 
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   fs::create_directories(dir);
   const fs::path scenario = dir / "cracking_guard.yaml";
-  std::ofstream(scenario) << text << "guards: {cracking_kinetic_ratio: " << threshold << "}\n";
+  const std::string off = "cracking_kinetic_ratio: inf";  // small.yaml's
+  REQUIRE(text.find(off) != std::string::npos);
+  std::string guarded = text;
+  guarded.replace(guarded.find(off), off.size(), "cracking_kinetic_ratio: " + threshold);
+  std::ofstream(scenario) << guarded;
   auto fmu = Fmu::open(file);
   Settings s;
   s.scenario = scenario.string();

@@ -447,13 +447,19 @@ class ModuleTest(unittest.TestCase):
 
     def test_physics_guards_warn_from_the_stepper_and_run(self):
         """Undamped, a stepped cooling that cracks warns once (PhysicsWarning), naming the key; damped it is silent."""
+        # The vibration guard alone: at 0.05 K per iteration the cracks' K / U may also average above
+        # guards.cracking_kinetic_ratio, whose warning the C++ and FMU tests check.
+        quiet = "guards: {cracking_kinetic_ratio: inf}\n"
+        damped = os.path.join(self.dir, "damped.yaml")
+        with open(damped, "w") as f:
+            f.write(SCENARIO + quiet)
         undamped = os.path.join(self.dir, "undamped.yaml")
         with open(undamped, "w") as f:
-            f.write(SCENARIO.replace("local_damping: 0.3", "local_damping: 0"))
+            f.write(SCENARIO.replace("local_damping: 0.3", "local_damping: 0") + quiet)
         # 393 -> 193 K at the paper's 0.05 K per iteration in 100 s steps of 10 K: the ramp
         # outlasts the step guard's ring-down (Stepper.vibration()["ring_down_iterations"], 797).
         steps = [(100.0 * k, 100.0 * (k + 1)) for k in range(20)]
-        for path, expected in ((self.scenario, 0), (undamped, 1)):
+        for path, expected in ((damped, 0), (undamped, 1)):
             with warnings.catch_warnings(record=True) as caught:
                 warnings.simplefilter("always")
                 s = thermodem.Stepper(path, threads=1, max_dT_per_iteration_K=0.05)
