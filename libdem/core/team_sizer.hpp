@@ -1,6 +1,12 @@
-// The size of the engine's thread team when the user asks for all CPUs (threads: 0), chosen
-// by measurement: a result is bit-identical on any team size (the split changes who computes,
-// never the order of a sum), so the size may change at any iteration.
+// The size of the engine's thread team, at most the count asked (threads: N; 0: all CPUs),
+// chosen by measurement: a result is bit-identical on any team size (the split changes who
+// computes, never the order of a sum), so the size may change at any iteration. Why a count
+// asked is only an upper bound: on a machine where another process holds a core, a member the
+// OS deschedules inside a chunk of a job stalls the job's end for the other process's time
+// slice (milliseconds; chunks of work are tens to hundreds of microseconds), however fine the
+// chunks and whoever takes the chunks not yet claimed, and the member contributes about a slice
+// of work between such stalls: two threads then run about as fast as one, often slower, and
+// only a measurement tells which (BENCHMARKS.md, "Threads sized by measurement").
 //
 // A round tries each candidate size (1, 2, 4, ... and the maximum) for at least trial_s seconds
 // and trial_iterations iterations, cut into `slices` slices that alternate between the sizes,

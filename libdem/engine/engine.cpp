@@ -327,9 +327,15 @@ void Engine::check_failure() {
 void Engine::set_threads(int threads) {
   if (threads < 0) throw std::invalid_argument("engine: threads must be >= 0, got " + std::to_string(threads));
   const bool parallel = static_cast<std::ptrdiff_t>(el_.size()) >= kParallelMinimum;
+  const int most = threads > 0 ? threads : std::max(1, omp_get_max_threads());
   requested_threads_ = threads;
-  sizer_ = threads > 0 ? TeamSizer::fixed(threads)
-                       : TeamSizer::adaptive(parallel ? std::max(1, omp_get_max_threads()) : 1);
+  sizer_ = parallel ? TeamSizer::adaptive(most) : TeamSizer::fixed(threads > 0 ? threads : 1);
+}
+
+void Engine::pin_threads(int threads) {
+  if (threads < 1) throw std::invalid_argument("engine: pinned threads must be >= 1, got " + std::to_string(threads));
+  requested_threads_ = threads;
+  sizer_ = TeamSizer::fixed(threads);
 }
 
 void Engine::refresh_forces() {

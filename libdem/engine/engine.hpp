@@ -34,7 +34,7 @@ struct EngineSettings {
   IntegratorSettings integrator;       // time_step_s <= 0: use the critical time step
   double safety_factor_k = 2.0 * kPi; // eq. (10)
   double reference_temperature_K = 293.15;  // T0: temperature at bonding
-  int threads = 0;                     // 0: up to all CPUs (omp_get_max_threads()), sized by measurement
+  int threads = 0;                     // at most this many (0: all CPUs), sized by measurement (Engine::set_threads)
   InterfaceBonds interface_bonds = InterfaceBonds::series;
   FailureRule failure_rule = FailureRule::paper;  // failure/failure_rule.hpp
   double nonlocal_radius_m = 0;  // l of the nonlocal rule (failure/nonlocal_stress.hpp), > 0 with it
@@ -141,13 +141,19 @@ class Engine {
   double time_step() const { return settings_.integrator.time_step_s; }
   double local_damping() const { return settings_.integrator.local_damping; }
   const CriticalTimeStep& critical() const { return critical_; }
-  // The threads the next iteration runs on: the fixed count, or with threads 0 the size the
-  // team's TeamSizer chose (it changes no result).
+  // The threads the next iteration runs on: the size the team's TeamSizer chose, or the
+  // pinned one (it changes no result).
   int threads() const { return sizer_.size(); }
-  // Fixes the team's size (> 0), or lets it be chosen by measurement up to all CPUs (0).
+  // At most `threads` threads (> 0), or at most all CPUs (0: omp_get_max_threads()); within
+  // that bound, as many as measure fastest (TeamSizer: 1, 2, 4, ... and the bound), so that
+  // where other processes hold the cores fewer threads run than asked. 1: one thread.
+  // This is what a scenario's `threads`, `--threads`, the FMU's and Python's `threads` mean.
   // Changes no result.
   void set_threads(int threads);
-  // The count last given to set_threads() (0: chosen by measurement).
+  // Exactly `threads` (> 0) threads, not measured (benchmarks of a given team size, tests).
+  // Changes no result.
+  void pin_threads(int threads);
+  // The count last given to set_threads() or pin_threads() (0: all CPUs).
   int requested_threads() const { return requested_threads_; }
   const TeamSizer& team_sizer() const { return sizer_; }
   // Bytes the engine's arrays hold (capacities: elements, bonds, adjacency, the bond pass's
@@ -210,7 +216,7 @@ class Engine {
   double temperature_K_ = 0;
   std::vector<double> temperature_field_K_;  // empty: uniform (bonds_.free_dT follows it)
   std::uint64_t iteration_ = 0;
-  int requested_threads_ = 0;          // not state: set_threads()'s argument
+  int requested_threads_ = 0;          // not state: set_threads()'s or pin_threads()'s argument
   TeamSizer sizer_;                    // not state: the team's size
   ThreadTeam team_;                    // not state: the threads of the parallel loops
   IterationPhases* phases_ = nullptr;  // not state: a measurement's accumulator

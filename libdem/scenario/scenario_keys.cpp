@@ -42,9 +42,9 @@ std::vector<ScenarioKey> top_and_sample_keys() {
       base("", "seed", KeyKind::unsigned_integer, opt, text(sc.seed, 0),
            "the seed of every random choice (packing, inclusions) unless a section gives its own"),
       integer("", "threads", 0, kMaxThreads, opt, std::to_string(sc.threads),
-              "the engine's threads: 0 = up to all the CPUs (`OMP_NUM_THREADS`, else the machine's), as many as "
-              "measure fastest, measured again as the run goes; `--threads` overrides it; the results do not depend "
-              "on it"),
+              "the engine's threads: at most this many (0: all the CPUs, `OMP_NUM_THREADS`, else the machine's), as "
+              "many as measure fastest, measured again as the run goes (fewer where other processes hold the cores; "
+              "1: one thread); `--threads` overrides it; the results do not depend on it"),
       base("", "sample", KeyKind::map, req, "", "the sample: `build` a packed cube or `load` a sample file"),
       base("", "materials", KeyKind::map, req, "", "the micro parameters of the phases' bonds"),
       base("", "integrator", KeyKind::map, opt, "", "the time integration"),

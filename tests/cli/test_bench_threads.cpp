@@ -17,7 +17,9 @@ TEST_CASE("bench-threads prints each thread count quiet and busy, the same state
   INFO(r.out << r.err);
   REQUIRE(r.exit_code == 0);
   for (const char* line : {"  quiet (load average", "  busy (load average", "    threads 0: ", "    threads 1: ",
-                           "    threads 2: ", "final states bit-identical across thread counts and loads: yes"})
+                           "    threads 2: ", "    exactly 2: ", "    threads 2 against 1 with a core busy: ",
+                           "    exactly 2 against 1 with a core busy: ",
+                           "final states bit-identical across thread counts and loads: yes"})
     CHECK(r.out.find(line) != std::string::npos);
   const std::regex stopped("busy process\\(es\\) ([0-9]+) stopped and reaped");
   std::smatch m;
@@ -25,4 +27,5 @@ TEST_CASE("bench-threads prints each thread count quiet and busy, the same state
   CHECK_FALSE(fs::exists("/proc/" + m[1].str()));  // killed and reaped, not left spinning
   CHECK(run_cli("bench-threads --seconds 0", dir).exit_code == 2);
   CHECK(run_cli("bench-threads --busy 0", dir).exit_code == 2);
+  CHECK(run_cli("bench-threads --exact 0", dir).exit_code == 2);
 }

@@ -1,5 +1,5 @@
-// The engine's team may change its size at any iteration (TeamSizer, Engine::set_threads):
-// a run resized along the way keeps every bit of the fixed-size run.
+// The engine's team may change its size at any iteration (TeamSizer, Engine::set_threads and
+// pin_threads): a run resized along the way keeps every bit of the fixed-size run.
 #include "support/engine_compare.hpp"
 #include "support/lattice.hpp"
 #include "thermodem/engine/engine.hpp"
@@ -21,12 +21,13 @@ TEST_CASE("a team resized at a third and two thirds of the run leaves every bit 
   REQUIRE(fixed->broken_bonds() > 0);  // the breaks are part of what must agree
   for (const auto& sizes : {std::vector<int>{2, 3, 1}, std::vector<int>{1, 2, 4}, std::vector<int>{3, 1, 2}}) {
     INFO("sizes " << sizes[0] << ", " << sizes[1] << ", " << sizes[2]);
-    const auto resized = testing::shaken_lattice(sizes[0]);
+    const auto resized = testing::shaken_lattice(1);
+    resized->pin_threads(sizes[0]);
     resized->iterate(kIterations / 3);
-    resized->set_threads(sizes[1]);
+    resized->pin_threads(sizes[1]);
     CHECK(resized->threads() == sizes[1]);
     resized->iterate(kIterations / 3);
-    resized->set_threads(sizes[2]);
+    resized->pin_threads(sizes[2]);
     resized->iterate(kIterations - 2 * (kIterations / 3));
     check_same_state(*fixed, *resized);
   }
@@ -48,4 +49,21 @@ TEST_CASE("a team sized by measurement (threads 0) gives the fixed-size run's bi
   const auto fixed = testing::shaken_lattice(2);
   fixed->iterate(adaptive->iteration());
   check_same_state(*fixed, *adaptive);
+}
+
+TEST_CASE("threads N means at most N, as many as measure fastest; 1 is one thread; pinned is exactly N",
+          "[threads]") {
+  const auto e = testing::shaken_lattice(3);
+  CHECK(e->team_sizer().candidates() == std::vector<int>{1, 2, 3});
+  CHECK(e->threads() == 3);  // it starts on the bound
+  CHECK(e->requested_threads() == 3);
+  e->set_threads(1);
+  CHECK_FALSE(e->team_sizer().adapts());
+  CHECK(e->threads() == 1);
+  e->pin_threads(3);
+  CHECK_FALSE(e->team_sizer().adapts());
+  e->iterate(50);
+  CHECK(e->threads() == 3);
+  CHECK_THROWS_AS(e->pin_threads(0), std::invalid_argument);
+  CHECK_THROWS_AS(e->set_threads(-1), std::invalid_argument);
 }

@@ -52,7 +52,7 @@ double median(std::vector<double> v) {
 // bytes of the engine's arrays.
 BenchResult bench_engine(const dem::SampleGeometry& g, int threads, bool breaking, std::size_t iterations,
                          int repeats, long* engine_bytes = nullptr) {
-  const std::unique_ptr<dem::Engine> owned = bench_engine_for(g, threads, breaking);
+  const std::unique_ptr<dem::Engine> owned = bench_engine_for(g, threads, breaking, true);
   dem::Engine& engine = *owned;
   engine.iterate(std::max<std::size_t>(iterations / 5, 10));
   if (engine_bytes) *engine_bytes = static_cast<long>(engine.memory_bytes());
@@ -205,7 +205,7 @@ ScalingResult bench_scaling(const std::vector<dem::SampleGeometry>& samples, int
   std::vector<std::unique_ptr<dem::Engine>> engines;
   std::vector<std::size_t> block;
   for (const dem::SampleGeometry& g : samples) {
-    engines.push_back(bench_engine_for(g, threads, true));
+    engines.push_back(bench_engine_for(g, threads, true, true));
     const double n = static_cast<double>(g.size());
     block.push_back(static_cast<std::size_t>(std::max(3.0, std::round(kScalingWork / n))));
     engines.back()->iterate(block.back());  // warm-up
@@ -417,7 +417,9 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<BenchOptions>();
   cmd->add_option("--elements", o->sizes, "sample sizes (glass cubes of the 10,000-in-2.2-mm element size)")
       ->capture_default_str();
-  cmd->add_option("--threads", o->threads, "thread counts")->capture_default_str();
+  cmd->add_option("--threads", o->threads, "thread counts, each exactly (0: as many as measure fastest, up to all "
+                                          "the CPUs)")
+      ->capture_default_str();
   cmd->add_option("--iterations", o->iterations, "iterations per timed block")->capture_default_str();
   cmd->add_option("--repeats", o->repeats, "timed blocks after a warm-up (median quoted)")
       ->capture_default_str()

@@ -35,10 +35,11 @@ dem::Material bench_glass() {
   return m;
 }
 
-std::unique_ptr<dem::Engine> bench_engine_for(const dem::SampleGeometry& g, int threads, bool breaking) {
+std::unique_ptr<dem::Engine> bench_engine_for(const dem::SampleGeometry& g, int threads, bool breaking, bool pinned) {
   dem::EngineSettings s;
   s.threads = threads;
   auto engine = std::make_unique<dem::Engine>(g, std::vector<dem::Material>{bench_glass()}, s);
+  if (pinned && threads > 0) engine->pin_threads(threads);
   engine->set_breaking(breaking);
   engine->set_temperature(s.reference_temperature_K + 10.0);
   return engine;

@@ -21,10 +21,12 @@ std::uint64_t state_hash(const dem::ElementStore& el);
 // 10 K heating of a free single-phase cube loads every bond but breaks none.
 dem::Material bench_glass();
 
-// The bench's engine on `threads` threads (0: sized by measurement): paper Table 3's glass,
-// heated 10 K above the reference temperature so that every bond carries load. Breaking: its
-// finite sigma_f, so the failure check runs on every element each iteration; frozen: no check.
-std::unique_ptr<dem::Engine> bench_engine_for(const dem::SampleGeometry& g, int threads, bool breaking);
+// The bench's engine: paper Table 3's glass, heated 10 K above the reference temperature so
+// that every bond carries load. Breaking: its finite sigma_f, so the failure check runs on every
+// element each iteration; frozen: no check. Its team: `pinned` and `threads` > 0, exactly
+// `threads` threads (Engine::pin_threads); else as a scenario's `threads` (Engine::set_threads:
+// at most that many, 0 all CPUs, as many as measure fastest).
+std::unique_ptr<dem::Engine> bench_engine_for(const dem::SampleGeometry& g, int threads, bool breaking, bool pinned);
 
 // The bench cube of `elements` elements (the 10,000-in-2.2-mm element size), packed, or loaded
 // from `sample_dir`/bench_<N>.h5 when that exists (and written there when it does not; empty:

@@ -1,5 +1,8 @@
 // `thermodem bench-threads`: iterations/s on each thread count, on the machine as it is and with
-// a core kept busy by a process the command starts and stops itself.
+// a core kept busy by a process the command starts and stops itself. A count is measured as a
+// scenario's `threads` means it (Engine::set_threads: at most that many, as many as measure
+// fastest), and the `--exact` counts on exactly that many threads (Engine::pin_threads), the
+// fixed counts the sized ones are compared against.
 #include "cli/bench_support.hpp"
 #include "cli/commands.hpp"
 
@@ -80,6 +83,15 @@ std::string load_average() {
   return buf;
 }
 
+// One cell's team: `threads` as a scenario's `threads`, or exactly that many (`pinned`).
+struct Team {
+  int threads = 1;
+  bool pinned = false;
+  // A fixed count: pinned, or 1 (which set_threads does not size either).
+  bool fixed() const { return pinned || threads == 1; }
+  std::string name() const { return (pinned ? "exactly " : "threads ") + std::to_string(threads); }
+};
+
 struct Cell {
   double iterations_per_s = 0;
   std::uint64_t hash = 0;
@@ -90,14 +102,14 @@ struct Cell {
 // One engine per thread count, each `warmup` iterations, then `rounds` rounds that run every
 // engine in turn for its share of `timed` iterations, so that a drift of the machine's speed
 // hits them alike; per engine the median rate over the rounds, and the state hash after all.
-std::vector<Cell> run_cells(const dem::SampleGeometry& g, const std::vector<int>& threads, std::size_t warmup,
+std::vector<Cell> run_cells(const dem::SampleGeometry& g, const std::vector<Team>& teams, std::size_t warmup,
                             std::size_t timed, int rounds) {
   std::vector<std::unique_ptr<dem::Engine>> engines;
-  for (int t : threads) {
-    engines.push_back(bench_engine_for(g, t, true));
+  for (const Team& t : teams) {
+    engines.push_back(bench_engine_for(g, t.threads, true, t.pinned));
     engines.back()->iterate(warmup);
   }
-  std::vector<std::vector<double>> rates(threads.size());
+  std::vector<std::vector<double>> rates(teams.size());
   for (int r = 0; r < rounds; ++r) {
     const std::size_t block = timed * static_cast<std::size_t>(r + 1) / static_cast<std::size_t>(rounds) -
                               timed * static_cast<std::size_t>(r) / static_cast<std::size_t>(rounds);
@@ -125,31 +137,73 @@ std::vector<Cell> run_cells(const dem::SampleGeometry& g, const std::vector<int>
 struct Options {
   std::vector<std::size_t> sizes{2000, 10000, 100000};
   std::vector<int> threads{0, 1, 2};
+  std::vector<int> exact{2};
   double seconds = 4.0;
   int rounds = 5;
   int busy = 1;
   std::string sample_dir;
 };
 
+// The teams of the cells: the `--threads` counts as a scenario's `threads`, then the `--exact`
+// counts pinned.
+std::vector<Team> teams_of(const Options& o) {
+  std::vector<Team> teams;
+  for (int t : o.threads) teams.push_back({t, false});
+  for (int t : o.exact) teams.push_back({t, true});
+  return teams;
+}
+
+// What one load's cells say against the targets.
+struct Verdict {
+  bool within = true;     // threads 0 within 10 % of the best fixed count (or not measured)
+  bool not_slower = true;  // busy: threads 2 not below threads 1 (or not measured)
+};
+
+// Prints the load's ratios: threads 0 against the best fixed count, and with a core busy the
+// sized and the pinned 2 threads against 1.
+Verdict print_ratios(const std::vector<Team>& teams, const std::vector<Cell>& cells, bool loaded) {
+  double best_fixed = 0, adaptive = 0, on_one = 0, on_two = 0, exactly_two = 0;
+  for (std::size_t k = 0; k < teams.size(); ++k) {
+    const Team& t = teams[k];
+    const double r = cells[k].iterations_per_s;
+    if (t.fixed()) best_fixed = std::max(best_fixed, r);
+    if (t.threads == 0 && !t.pinned) adaptive = r;
+    if (t.threads == 1) on_one = std::max(on_one, r);
+    if (t.threads == 2) (t.pinned ? exactly_two : on_two) = r;
+  }
+  Verdict v;
+  if (adaptive > 0 && best_fixed > 0) {
+    v.within = adaptive >= 0.9 * best_fixed;
+    std::printf("    threads 0 against the best fixed count: %.3f (target >= 0.90: %s)\n", adaptive / best_fixed,
+                v.within ? "yes" : "NO");
+  }
+  if (loaded && on_one > 0 && on_two > 0) {
+    v.not_slower = on_two >= on_one;
+    std::printf("    threads 2 against 1 with a core busy: %.3f\n", on_two / on_one);
+  }
+  if (loaded && on_one > 0 && exactly_two > 0)
+    std::printf("    exactly 2 against 1 with a core busy: %.3f\n", exactly_two / on_one);
+  return v;
+}
+
 // For each size: the iteration count that takes about `seconds` on one thread (from a short
-// one-thread run), then every thread count quiet and loaded on that count (so that all the final
+// one-thread run), then every team quiet and loaded on that count (so that all the final
 // states must agree), a quarter of it as warm-up, the timed part in rounds (run_cells).
 void bench_threads(const Options& o) {
-  std::printf("bench-threads: iterations/s (breaking, the bench glass) on threads %s; \"busy\": %d process(es) "
-              "spinning, started and stopped here\n",
-              [&] {
-                std::string t;
-                for (int n : o.threads) t += (t.empty() ? "" : ", ") + std::to_string(n);
-                return t;
-              }().c_str(),
-              o.busy);
+  const std::vector<Team> teams = teams_of(o);
+  std::string names;
+  for (const Team& t : teams) names += (names.empty() ? "" : ", ") + t.name();
+  std::printf("bench-threads: iterations/s (breaking, the bench glass) on %s (\"threads N\": at most N, as many as "
+              "measure fastest, as --threads runs; \"exactly N\": pinned); \"busy\": %d process(es) spinning, "
+              "started and stopped here\n",
+              names.c_str(), o.busy);
   bool all_identical = true, all_within = true, all_not_slower = true;
   for (std::size_t n : o.sizes) {
     const BenchSample sample = bench_sample(n, o.sample_dir);
     const dem::SampleGeometry& g = sample.geometry;
     const double bonds = static_cast<double>(sample.stats.bonds);
     const Cell probe =
-        run_cells(g, {1}, 3, std::max<std::size_t>(5, 2000000 / std::max<std::size_t>(n, 1)), 1).front();
+        run_cells(g, {Team{1, true}}, 3, std::max<std::size_t>(5, 2000000 / std::max<std::size_t>(n, 1)), 1).front();
     const auto timed = static_cast<std::size_t>(std::ceil(o.seconds * probe.iterations_per_s));
     const std::size_t warmup = std::max<std::size_t>(timed / 4, 10);
     std::printf("elements %zu: bonds %zu; %zu warm-up and %zu timed iterations per cell\n", n, sample.stats.bonds,
@@ -164,37 +218,20 @@ void bench_threads(const Options& o) {
         usleep(500000);  // the scheduler places the busy process
       }
       std::printf("  %s (%s):\n", loaded ? "busy" : "quiet", load_average().c_str());
-      const std::vector<Cell> cells = run_cells(g, o.threads, warmup, timed, o.rounds);
+      const std::vector<Cell> cells = run_cells(g, teams, warmup, timed, o.rounds);
       for (std::size_t k = 0; k < cells.size(); ++k) {
         const Cell& c = cells[k];
-        const int t = o.threads[k];
         if (!have_hash) first_hash = c.hash, have_hash = true;
         all_identical = all_identical && c.hash == first_hash;
-        std::printf("    threads %d: %10.1f iterations/s, %.3e bond-updates/s, state hash %016llx", t,
+        std::printf("    %s: %10.1f iterations/s, %.3e bond-updates/s, state hash %016llx", teams[k].name().c_str(),
                     c.iterations_per_s, c.iterations_per_s * bonds, static_cast<unsigned long long>(c.hash));
         if (c.kept > 0) std::printf(" (kept %d threads after %zu rounds)", c.kept, c.rounds);
         std::printf("\n");
         std::fflush(stdout);
       }
-      double best_fixed = 0, on_one = 0, on_two = 0, adaptive = 0;
-      for (std::size_t k = 0; k < o.threads.size(); ++k) {
-        const int t = o.threads[k];
-        const double r = cells[k].iterations_per_s;
-        if (t == 0) adaptive = r;
-        else best_fixed = std::max(best_fixed, r);
-        if (t == 1) on_one = r;
-        if (t == 2) on_two = r;
-      }
-      if (adaptive > 0 && best_fixed > 0) {
-        const bool within = adaptive >= 0.9 * best_fixed;
-        all_within = all_within && within;
-        std::printf("    threads 0 against the best fixed count: %.3f (target >= 0.90: %s)\n", adaptive / best_fixed,
-                    within ? "yes" : "NO");
-      }
-      if (loaded && on_one > 0 && on_two > 0) {
-        all_not_slower = all_not_slower && on_two >= on_one;
-        std::printf("    2 threads against 1 with a core busy: %.3f\n", on_two / on_one);
-      }
+      const Verdict v = print_ratios(teams, cells, loaded);
+      all_within = all_within && v.within;
+      all_not_slower = all_not_slower && v.not_slower;
       if (busy) {
         std::string ids;
         for (pid_t p : busy->pids()) ids += " " + std::to_string(p);
@@ -205,7 +242,7 @@ void bench_threads(const Options& o) {
   }
   std::printf("final states bit-identical across thread counts and loads: %s\n", all_identical ? "yes" : "NO");
   std::printf("threads 0 within 10 %% of the best fixed count everywhere: %s\n", all_within ? "yes" : "NO");
-  std::printf("2 threads never below 1 with a core busy: %s\n", all_not_slower ? "yes" : "no");
+  std::printf("threads 2 never below 1 with a core busy: %s\n", all_not_slower ? "yes" : "no");
   if (!all_identical) throw std::runtime_error("thread counts gave different states");
 }
 
@@ -213,13 +250,19 @@ void bench_threads(const Options& o) {
 
 void add_bench_threads_command(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand(
-      "bench-threads", "iterations/s on each thread count (0: sized by measurement), quiet and with cores kept busy "
-                       "by processes it starts and stops; state hashes compared across all of them");
+      "bench-threads", "iterations/s on each thread count (as --threads: at most N, sized by measurement) and "
+                       "exact count, quiet and with cores kept busy by processes it starts and stops; state hashes "
+                       "compared across all of them");
   auto o = std::make_shared<Options>();
   cmd->add_option("--elements", o->sizes, "sample sizes (the bench cubes of `thermodem bench`)")->capture_default_str();
-  cmd->add_option("--threads", o->threads, "thread counts (0: sized by measurement)")
+  cmd->add_option("--threads", o->threads, "thread counts as `thermodem run --threads` takes them: at most N, as "
+                                          "many as measure fastest (0: up to all the CPUs)")
       ->capture_default_str()
       ->check(CLI::Range(0, dem::kMaxThreads));
+  cmd->add_option("--exact", o->exact, "thread counts run on exactly that many threads, not sized (the fixed "
+                                        "counts threads 0 is compared against, with threads 1)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, dem::kMaxThreads));
   cmd->add_option("--seconds", o->seconds, "timed length of each cell, as one thread runs it quiet [s]")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);

@@ -5,7 +5,8 @@
 namespace thermodem {
 
 CLI::Option* add_threads_option(CLI::App& cmd, int& threads, const std::string& when_absent) {
-  return cmd.add_option("--threads", threads, "engine threads, 0: up to all the CPUs, as many as measure fastest (default: " + when_absent + ")")
+  return cmd.add_option("--threads", threads, "engine threads: at most N, as many as measure fastest (fewer where other processes hold the "
+                        "cores; 1: one thread), 0: up to all the CPUs (default: " + when_absent + ")")
       ->check(CLI::Range(0, kMaxThreads));
 }
 

@@ -327,7 +327,7 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--jobs", o->jobs,
                   "runs at a time (per MPI rank; default: the CPUs available / --threads-per-run, 1 under MPI)")
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--threads-per-run", o->threads, "OpenMP threads of each run (default 1)")->check(CLI::Range(1, kMaxThreads));
+  cmd->add_option("--threads-per-run", o->threads, "threads of each run: at most N, as `run --threads` (default 1)")->check(CLI::Range(1, kMaxThreads));
   cmd->add_option("--checkpoint-seconds", o->checkpoint_seconds,
                   "each run writes a checkpoint after every M seconds of wall time, to continue from after a kill "
                   "(default 60; 0: none)")
