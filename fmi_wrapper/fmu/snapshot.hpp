@@ -26,7 +26,7 @@ struct Parameters {
   std::string scenario = "scenario.yaml";
   std::int32_t seed = 0;
   dem::StepperSettings stepper;
-  std::int32_t threads = 1;
+  std::int32_t threads = 0;  // as the engine's and the CLI's default (Engine::set_threads)
 };
 
 struct Inputs {

@@ -83,8 +83,9 @@ const std::vector<Variable>& variables() {
          "Relaxation criterion: largest change of eps_xx, eps_yy, eps_zz per DEM iteration"),
         setting(vr::relax_max_iterations, Y::integer, "relax_max_iterations",
          "Cap on the relaxation iterations of one step"),
-        {vr::threads, "threads", C::parameter, V::fixed, I::exact, Y::integer, "", "1",
-         "threads of this instance's engine (0: OMP_NUM_THREADS, else all cores); results do not depend on it"},
+        {vr::threads, "threads", C::parameter, V::fixed, I::exact, Y::integer, "", "0",
+         "threads of this instance's engine: at most N, as many as measure fastest (0: up to OMP_NUM_THREADS, "
+         "else all cores), as the CLI's --threads; results do not depend on it"},
     };
   for (const dem::StepperOutputSpec& spec : dem::stepper_output_specs()) table.push_back(output(spec));
     return table;

@@ -3,6 +3,7 @@
 #include "fmi/fmi_support.hpp"
 #include "master/fmu_archive.hpp"
 #include "support/cli.hpp"
+#include "thermodem/engine/engine.hpp"
 #include "thermodem/stepper/stepper_outputs.hpp"
 #include "thermodem/stepper/stepper_settings.hpp"
 
@@ -426,6 +427,7 @@ TEST_CASE("modelDescription.xml of both FMUs follows the FMI rules and comes fro
   CHECK(std::stod(start_of("relax_sigma_tolerance")) == defaults.relax_sigma_tolerance_Pa);
   CHECK(std::stod(start_of("relax_eps_tolerance")) == defaults.relax_eps_tolerance);
   CHECK(std::stoull(start_of("relax_max_iterations")) == defaults.relax_max_iterations);
+  CHECK(std::stoi(start_of("threads")) == dem::EngineSettings{}.threads);  // the engine's, the CLI's and Python's
   CHECK(std::find_if(v2.begin(), v2.end(), [](const Var& v) { return v.vr == 14; }) == v2.end());  // retired
   // Their declared ranges are the stepper's (stepper/stepper_settings.hpp), and the FMU keeps
   // them: the declared min is accepted, the value below it refused with the reason logged.
