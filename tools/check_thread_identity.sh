@@ -46,13 +46,13 @@ command -v h5diff >/dev/null || die "h5diff not found (Debian package hdf5-tools
 command -v python3 >/dev/null || die "python3 not found (Debian package python3)"
 [ -n "$outdir" ] || outdir=out/thread_identity/$(basename "${scenario%.*}")
 
-# run THREADS: `thermodem run` into $outdir/threadsTHREADS, log in run.log; sets wall_T.
+# run THREADS: `thermodem run` on exactly THREADS threads (--exact-threads) into $outdir/threadsTHREADS, log in run.log; sets wall_T.
 run() {
   local t=$1 dir=$outdir/threads$1
   rm -rf "$dir"
   mkdir -p "$dir"
   local t0=$EPOCHREALTIME
-  if ! nice "$thermodem" run "$scenario" --out "$dir" --threads "$t" "${extra[@]}" >"$dir/run.log" 2>&1; then
+  if ! nice "$thermodem" run "$scenario" --out "$dir" --threads "$t" --exact-threads "${extra[@]}" >"$dir/run.log" 2>&1; then
     echo "check_thread_identity: the run on $t thread(s) failed; the end of $dir/run.log:" >&2
     tail -n 20 "$dir/run.log" >&2
     exit 1

@@ -72,11 +72,13 @@ TEST_CASE("bad scenarios exit with code 2 and name the file and the key", "[cli]
 }
 
 // (A test name must not start with "--" nor hold ';': Catch2 and catch_discover_tests read them.)
-TEST_CASE("thread counts: --threads takes 0 (all the CPUs) to 4096, a negative or larger count is exit 2 naming the option",
+TEST_CASE("thread counts: --threads takes 0 (all the CPUs) to 4096, a negative or larger count, or an exact count "
+          "without one, is exit 2 naming the option",
           "[cli]") {
   const auto dir = scratch_dir("cli-threads");
   for (const char* cmd : {"run --threads -1 --out a", "run --threads 5000 --out a", "resume x --out b --threads -2",
-                          "replay x --threads -1", "calibrate --threads -1"}) {
+                          "replay x --threads -1", "calibrate --threads -1", "run --exact-threads --out a",
+                          "run --threads 0 --exact-threads --out a"}) {
     INFO(cmd);
     const CliResult r = run_cli(cmd, dir);
     CHECK(r.exit_code == 2);

@@ -50,6 +50,8 @@ TEST_CASE("keys alone undamped: the guards warn, naming integrator.local_damping
   REQUIRE_FALSE(s["warnings"].empty());
   bool cooling = false, tensile = false;
   for (const json& w : s["warnings"]) {
+    // The undamped cooling's cracking is not quasi-static either; that guard names the rate's keys.
+    if (w["quantity"] == "cracking_kinetic_ratio") continue;
     CHECK_THAT(w["message"].get<std::string>(), Contains("raise integrator.local_damping (0 here"));
     cooling = cooling || (w["stage_type"] == "schedule" && w["quantity"] == "kinetic_strain_ratio");
     tensile = tensile || (w["stage_type"] == "tensile" && w["quantity"] == "E_M_fit_mismatch");

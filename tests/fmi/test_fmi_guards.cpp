@@ -121,6 +121,21 @@ void guarded_steps(const fs::path& file) {
   REQUIRE(in->free_state(&good) == kOK);
 }
 
+// The 450 -> 20 C cooling (cooling_T) stepped as a master steps it, kStep per step, accepting
+// Warning; `after(status)` sees each step's status.
+template <class After>
+void cool_in_steps(Instance& inst, std::uint32_t T, After after) {
+  for (double t = 0; t < 430.0 - 1e-9;) {
+    const double next = next_time(t, kStep);
+    REQUIRE(inst.set_real(T, cooling_T(next)) == kOK);
+    const auto status = inst.do_step(t, next - t);
+    INFO(last_logged(inst, kWarning));
+    REQUIRE((status == kOK || status == kWarning));
+    after(status);
+    t = next;
+  }
+}
+
 // The 450 -> 20 C cooling of the small scenario, its local damping replaced, stepped as a
 // master steps it (kStep), accepting Warning: the statuses and the warnings logged.
 struct Cooled {
@@ -144,17 +159,8 @@ Cooled cool_with_damping(const fs::path& file, const std::string& damping, const
   s.scenario = scenario.string();
   s.relaxation = relaxation;
   auto inst = start(*fmu, "damping " + damping, s);
-  const std::uint32_t T = vr_of(*fmu, "T");
   Cooled c;
-  for (double t = 0; t < 430.0 - 1e-9;) {
-    const double next = next_time(t, kStep);
-    REQUIRE(inst->set_real(T, cooling_T(next)) == kOK);
-    const auto status = inst->do_step(t, next - t);
-    INFO(last_logged(*inst, kWarning));
-    REQUIRE((status == kOK || status == kWarning));
-    c.warning_steps += status == kWarning;
-    t = next;
-  }
+  cool_in_steps(*inst, vr_of(*fmu, "T"), [&](auto status) { c.warning_steps += status == kWarning; });
   for (const auto& r : inst->log())
     if (r.status == kWarning && r.category == "logStatusWarning" &&
         r.message.find("guards.kinetic_strain_ratio") != std::string::npos)
@@ -206,19 +212,13 @@ Cracking cool_guarded(const fs::path& file, const std::string& threshold, const 
   Settings s;
   s.scenario = scenario.string();
   auto inst = start(*fmu, "cracking " + threshold, s);
-  const std::uint32_t T = vr_of(*fmu, "T"), ratio = vr_of(*fmu, "cracking_kinetic_ratio");
+  const std::uint32_t ratio = vr_of(*fmu, "cracking_kinetic_ratio");
   Cracking c;
-  for (double t = 0; t < 430.0 - 1e-9;) {
-    const double next = next_time(t, kStep);
-    REQUIRE(inst->set_real(T, cooling_T(next)) == kOK);
-    const auto status = inst->do_step(t, next - t);
-    INFO(last_logged(*inst, kWarning));
-    REQUIRE((status == kOK || status == kWarning));
+  cool_in_steps(*inst, vr_of(*fmu, "T"), [&](auto) {
     double x = 0;
     REQUIRE(inst->get_real(ratio, x) == kOK);
     c.largest = std::max(c.largest, x);
-    t = next;
-  }
+  });
   for (const auto& r : inst->log())
     if (r.status == kWarning && r.category == "logStatusWarning" &&
         r.message.find("guards.cracking_kinetic_ratio") != std::string::npos)

@@ -424,7 +424,9 @@ class ModuleTest(unittest.TestCase):
 
         a = thermodem.Stepper(path, threads=1)
         start = a.outputs()
-        self.assertEqual((start["T_min"], start["T_max"], start["T_face_mean"]), (393.15, 393.15, 393.15))
+        self.assertEqual((start["T_min"], start["T_max"]), (393.15, 393.15))
+        # The face mean is an area-weighted sum over the face elements: equal to round-off.
+        self.assertAlmostEqual(start["T_face_mean"], 393.15, delta=393.15 * 1e-13)
         quench(a, 2)
         middle = a.state_bytes()
         rest = quench(a, 2)

@@ -70,6 +70,11 @@ void add_run_command(CLI::App& app, int& exit_code) {
   cmd->add_option("scenario", *scenario, "scenario YAML file");
   cmd->add_option("--out", *out, "output folder (default: out/<scenario name>)");
   add_threads_option(*cmd, *threads, "the scenario's, else all");
+  auto exact = std::make_shared<bool>(false);
+  cmd->add_flag("--exact-threads", *exact,
+                "run on exactly --threads N threads (N >= 1), not as many as measure fastest: for checks and "
+                "benchmarks of one team size; the results are the same")
+      ->needs("--threads");
   auto sets = std::make_shared<std::vector<std::string>>();
   cmd->add_option("--set", *sets, "override a scenario value, e.g. --set sample.build.elements=2000");
   auto force = std::make_shared<bool>(false);
@@ -79,12 +84,15 @@ void add_run_command(CLI::App& app, int& exit_code) {
   add_checkpoint_options(*cmd, *ck);
   auto output = std::make_shared<OutputArgs>();
   add_output_options(*cmd, *output);
-  cmd->callback([&exit_code, scenario, out, threads, sets, ck, force, output] {
+  cmd->callback([&exit_code, scenario, out, threads, exact, sets, ck, force, output] {
     exit_code = guarded([&] {
       const dem::Scenario sc = scenario_to_run(*scenario, *sets);
       RunOptions opt;
       opt.out_dir = out->empty() ? default_out_dir(sc) : std::filesystem::path(*out);
       opt.threads = *threads;
+      if (*exact && *threads < 1)
+        throw std::invalid_argument("--exact-threads needs --threads N with N >= 1, got --threads " + std::to_string(*threads));
+      opt.exact_threads = *exact;
       opt.force = *force;
       opt.checkpoints = *ck;
       output->apply(opt);

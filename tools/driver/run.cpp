@@ -373,6 +373,7 @@ json run_scenario(const dem::Scenario& sc, const RunOptions& opt) {
   const std::optional<dem::NotchReport>& notch = built.notch;
   Start start;
   start.engine = std::make_unique<dem::Engine>(std::move(built.engine));
+  if (opt.exact_threads) start.engine->pin_threads(opt.threads);
   const dem::Engine& engine = *start.engine;
   if (!opt.quiet)
     std::printf("%s: %zu elements, %zu bonds, coordination %.3f, solid fraction %.4f, dt = %.4g s (critical %.4g s, %s)\n",

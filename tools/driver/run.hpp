@@ -40,6 +40,7 @@ struct CheckpointOptions {
 struct RunOptions {
   std::filesystem::path out_dir;  // created if missing; must not hold another run's files
   int threads = -1;               // -1: the scenario's setting (resume: the checkpoint's)
+  bool exact_threads = false;     // exactly `threads` (> 0) threads, not sized (Engine::pin_threads)
   bool quiet = false;             // no result lines on stdout
   ProgressSettings progress;      // the progress lines on stderr (--quiet: none)
   bool force = false;             // clear another run's files from out_dir first
