@@ -78,7 +78,9 @@ TEST_CASE("thread counts: --threads takes 0 (all the CPUs) to 4096, a negative o
   const auto dir = scratch_dir("cli-threads");
   for (const char* cmd : {"run --threads -1 --out a", "run --threads 5000 --out a", "resume x --out b --threads -2",
                           "replay x --threads -1", "calibrate --threads -1", "run --exact-threads --out a",
-                          "run --threads 0 --exact-threads --out a"}) {
+                          "run --threads 0 --exact-threads --out a", "resume x --out b --exact-threads",
+                          "resume x --out b --threads 0 --exact-threads", "branch x s.csv --out b --threads 0 --exact-threads",
+                          "sweep s.yaml --out c --exact-threads --threads-per-run 0"}) {
     INFO(cmd);
     const CliResult r = run_cli(cmd, dir);
     CHECK(r.exit_code == 2);
@@ -87,6 +89,7 @@ TEST_CASE("thread counts: --threads takes 0 (all the CPUs) to 4096, a negative o
   // Nothing was run or written for the refused counts.
   CHECK_FALSE(std::filesystem::exists(dir / "a"));
   CHECK_FALSE(std::filesystem::exists(dir / "b"));
+  CHECK_FALSE(std::filesystem::exists(dir / "c"));
 }
 
 TEST_CASE("an error about an overridden key quotes the override, not a line of the re-emitted scenario", "[cli][scenario]") {

@@ -118,11 +118,11 @@ TEST_CASE("run with checkpoints then resume from a middle checkpoint ends with t
   CHECK(same_state(ck / "2160.h5", dir / "b" / "checkpoints" / "2160.h5"));
   check_same_outputs(dir / "a", dir / "b");
 
-  // Two threads on the resumed half: the same physics (only /engine/threads differs), the same
+  // Exactly two threads on the resumed half: the same physics (only /engine/threads differs), the same
   // outputs; a resume from the relax stage's start and from the end too.
   for (const char* from : {"720.h5", "2400.h5", "final.h5"}) {
     INFO(from);
-    r = run_cli(std::string("resume a/checkpoints/") + from + " --out c --force --threads 2", dir);
+    r = run_cli(std::string("resume a/checkpoints/") + from + " --out c --force --threads 2 --exact-threads", dir);
     REQUIRE(r.exit_code == 0);
     CHECK(same_state(ck / "final.h5", dir / "c" / "checkpoints" / "final.h5"));
     check_same_outputs(dir / "a", dir / "c");

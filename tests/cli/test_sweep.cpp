@@ -153,12 +153,15 @@ TEST_CASE("a ~ in a vary list is the base scenario's value, and --set narrows a 
   CHECK(base_only.runs[1].scenario_text == all.runs[1].scenario_text);
 }
 
-TEST_CASE("a sweep's runs, rows and groups: the tables are the same for any job count", "[cli][sweep][slow]") {
+TEST_CASE("a sweep's runs, rows and groups: the tables are the same for any job count and thread count",
+          "[cli][sweep][slow]") {
   const fs::path dir = scratch_dir("sweep-jobs");
   write_tiny_study(dir, kTinyVary);
   run_ok("sweep sweep.yaml --out one --jobs 1", dir);
-  run_ok("sweep sweep.yaml --out two --jobs 2", dir);
+  run_ok("sweep sweep.yaml --out two --jobs 2 --threads-per-run 2 --exact-threads", dir);
   check_same_tables(dir / "one", dir / "two");
+  CHECK_THAT(slurp(dir / "two" / "runs" / "volume_fraction=0.10_seed=1" / "run.log"),
+             Contains("--threads 2 --exact-threads"));
 
   // results.csv: a row per run in the sweep's order, its varied values, then its summary's scalars.
   const auto rows = read_csv(dir / "two" / "results.csv");

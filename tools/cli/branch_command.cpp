@@ -46,13 +46,14 @@ void add_branch_command(CLI::App& app, int& exit_code) {
   cmd->add_option("schedule", *schedule, "schedule: CSV (time [s],T [K]) or YAML with a schedule: map")->required();
   cmd->callback([&exit_code, a, schedule] {
     exit_code = guarded([&] {
+      const RunOptions opt = a->run_options();  // a bad option refused before any reading
       FoundCheckpoint found = find_checkpoint(a->checkpoint);
       dem::Checkpoint& c = found.checkpoint;
       dem::ScheduleStage st = dem::read_schedule_file(*schedule);
       if (is_csv(*schedule)) inherit_stepping(st, c, found.file);
       c.scenario_text = dem::scenario_with_schedule(c.scenario_text, st, found.file);
       const dem::Scenario sc = scenario_of(c, found.file);
-      branch_scenario(sc, c, found.file, a->run_options());
+      branch_scenario(sc, c, found.file, opt);
     });
   });
 }

@@ -21,6 +21,7 @@ void add_resume_command(CLI::App& app, int& exit_code) {
                 "resuming: a check that both encodings carry the same state");
   cmd->callback([&exit_code, a, via_buffer] {
     exit_code = guarded([&] {
+      const RunOptions opt = a->run_options();  // a bad option refused before any reading
       FoundCheckpoint found = find_checkpoint(a->checkpoint);
       if (*via_buffer) {
         const std::vector<std::byte> buffer = dem::serialize_checkpoint(found.checkpoint);
@@ -28,7 +29,7 @@ void add_resume_command(CLI::App& app, int& exit_code) {
         std::printf("state passed through a %zu-byte Boost.Serialization buffer\n", buffer.size());
       }
       if (found.file != a->checkpoint) std::printf("resuming from %s\n", found.file.c_str());
-      resume_scenario(scenario_of(found.checkpoint, found.file), found.checkpoint, found.file, a->run_options());
+      resume_scenario(scenario_of(found.checkpoint, found.file), found.checkpoint, found.file, opt);
     });
   });
 }

@@ -10,6 +10,21 @@ CLI::Option* add_threads_option(CLI::App& cmd, int& threads, const std::string& 
       ->check(CLI::Range(0, kMaxThreads));
 }
 
+void add_thread_options(CLI::App& cmd, ThreadArgs& a, const std::string& when_absent) {
+  add_threads_option(cmd, a.threads, when_absent);
+  cmd.add_flag("--exact-threads", a.exact,
+               "run on exactly --threads N threads (N >= 1), not as many as measure fastest: for checks and "
+               "benchmarks of one team size; the results are the same")
+      ->needs("--threads");
+}
+
+void ThreadArgs::apply(RunOptions& opt) const {
+  if (exact && threads < 1)
+    throw std::invalid_argument("--exact-threads needs --threads N with N >= 1, got --threads " + std::to_string(threads));
+  opt.threads = threads;
+  opt.exact_threads = exact;
+}
+
 void add_checkpoint_options(CLI::App& cmd, CheckpointOptions& ck) {
   cmd.add_option("--checkpoint-every", ck.every_iterations,
                  "a checkpoint <iteration>.h5 at the start of each stage and at the first iteration boundary (a "
@@ -43,7 +58,7 @@ void add_output_options(CLI::App& cmd, OutputArgs& a) {
 RunOptions ContinueArgs::run_options() const {
   RunOptions opt;
   opt.out_dir = out;
-  opt.threads = threads;
+  team.apply(opt);
   opt.force = force;
   opt.checkpoints = checkpoints;
   output.apply(opt);
@@ -56,7 +71,7 @@ void add_continue_options(CLI::App& cmd, ContinueArgs& a) {
                  "checkpoint")
       ->required();
   cmd.add_option("--out", a.out, "output folder")->required();
-  add_threads_option(cmd, a.threads, "the checkpoint's setting");
+  add_thread_options(cmd, a.team, "the checkpoint's setting");
   cmd.add_flag("--force", a.force, "clear another run's files from the --out folder first");
   add_checkpoint_options(cmd, a.checkpoints);
   add_output_options(cmd, a.output);
@@ -66,15 +81,10 @@ void add_run_command(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand("run", "run a scenario (the bundled default when none is given)");
   auto scenario = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>();
-  auto threads = std::make_shared<int>(-1);
+  auto team = std::make_shared<ThreadArgs>();
   cmd->add_option("scenario", *scenario, "scenario YAML file");
   cmd->add_option("--out", *out, "output folder (default: out/<scenario name>)");
-  add_threads_option(*cmd, *threads, "the scenario's, else all");
-  auto exact = std::make_shared<bool>(false);
-  cmd->add_flag("--exact-threads", *exact,
-                "run on exactly --threads N threads (N >= 1), not as many as measure fastest: for checks and "
-                "benchmarks of one team size; the results are the same")
-      ->needs("--threads");
+  add_thread_options(*cmd, *team, "the scenario's, else all");
   auto sets = std::make_shared<std::vector<std::string>>();
   cmd->add_option("--set", *sets, "override a scenario value, e.g. --set sample.build.elements=2000");
   auto force = std::make_shared<bool>(false);
@@ -84,15 +94,12 @@ void add_run_command(CLI::App& app, int& exit_code) {
   add_checkpoint_options(*cmd, *ck);
   auto output = std::make_shared<OutputArgs>();
   add_output_options(*cmd, *output);
-  cmd->callback([&exit_code, scenario, out, threads, exact, sets, ck, force, output] {
+  cmd->callback([&exit_code, scenario, out, team, sets, ck, force, output] {
     exit_code = guarded([&] {
       const dem::Scenario sc = scenario_to_run(*scenario, *sets);
       RunOptions opt;
       opt.out_dir = out->empty() ? default_out_dir(sc) : std::filesystem::path(*out);
-      opt.threads = *threads;
-      if (*exact && *threads < 1)
-        throw std::invalid_argument("--exact-threads needs --threads N with N >= 1, got --threads " + std::to_string(*threads));
-      opt.exact_threads = *exact;
+      team->apply(opt);
       opt.force = *force;
       opt.checkpoints = *ck;
       output->apply(opt);

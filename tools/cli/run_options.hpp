@@ -15,6 +15,15 @@ namespace thermodem {
 // Any other value (a negative one included) is exit 2 naming the option.
 CLI::Option* add_threads_option(CLI::App& cmd, int& threads, const std::string& when_absent);
 
+// --threads N and --exact-threads (exactly N >= 1 threads, not sized by measurement) of `run`,
+// `resume` and `branch`; apply() refuses --exact-threads without an N >= 1 (exit 2).
+struct ThreadArgs {
+  int threads = -1;  // -1: the scenario's or the checkpoint's setting
+  bool exact = false;
+  void apply(RunOptions& opt) const;
+};
+void add_thread_options(CLI::App& cmd, ThreadArgs& a, const std::string& when_absent);
+
 // --checkpoint-every, --checkpoint-seconds, --keep, --checkpoint-at on `cmd`.
 void add_checkpoint_options(CLI::App& cmd, CheckpointOptions& ck);
 
@@ -27,11 +36,11 @@ struct OutputArgs {
 void add_output_options(CLI::App& cmd, OutputArgs& a);
 
 // What `resume` and `branch` share: the checkpoint (a file, or a run folder: its newest
-// complete checkpoint), --out, --threads, --force and the checkpoint options.
+// complete checkpoint), --out, --threads, --exact-threads, --force and the checkpoint options.
 struct ContinueArgs {
   std::string checkpoint;
   std::string out;
-  int threads = -1;  // -1: the checkpoint's setting
+  ThreadArgs team;
   bool force = false;
   CheckpointOptions checkpoints;
   OutputArgs output;

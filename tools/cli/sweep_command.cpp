@@ -38,6 +38,7 @@ struct SweepOptions {
   std::string file, out;
   int jobs = 0;  // 0: the CPUs this process may use / threads per run (1 per rank under MPI)
   int threads = 1;
+  bool exact_threads = false;
   double checkpoint_seconds = 60;
   bool force = false, dry_run = false;
   std::vector<std::string> sets;  // --set KEY=VALUE, after the file's set:
@@ -242,6 +243,7 @@ int run_sweep(const SweepOptions& o) {
                  "thread(s) at a time; start it with mpirun --bind-to none\n",
                  comm.rank(), available_cpus(), jobs, o.threads);
   settings.threads = o.threads;
+  settings.exact_threads = o.exact_threads;
   settings.checkpoint_seconds = o.checkpoint_seconds;
   settings.rank = comm.rank();
 
@@ -328,6 +330,8 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
                   "runs at a time (per MPI rank; default: the CPUs available / --threads-per-run, 1 under MPI)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--threads-per-run", o->threads, "threads of each run: at most N, as `run --threads` (default 1)")->check(CLI::Range(1, kMaxThreads));
+  cmd->add_flag("--exact-threads", o->exact_threads,
+                "each run on exactly --threads-per-run threads, as `run --exact-threads` (the results are the same)");
   cmd->add_option("--checkpoint-seconds", o->checkpoint_seconds,
                   "each run writes a checkpoint after every M seconds of wall time, to continue from after a kill "
                   "(default 60; 0: none)")

@@ -276,6 +276,7 @@ void set_references(const dem::Scenario& sc, double T_start_K, json& sample) {
 }
 
 json run_from(const dem::Scenario& sc, RunOptions opt, Start start, Clock::time_point wall0) {
+  if (opt.exact_threads) start.engine->pin_threads(opt.threads);
   if (opt.scenario_directory.empty()) {
     std::error_code ec;
     opt.scenario_directory = sc.file.empty() ? fs::current_path(ec) : fs::absolute(sc.file, ec).parent_path();
@@ -373,7 +374,6 @@ json run_scenario(const dem::Scenario& sc, const RunOptions& opt) {
   const std::optional<dem::NotchReport>& notch = built.notch;
   Start start;
   start.engine = std::make_unique<dem::Engine>(std::move(built.engine));
-  if (opt.exact_threads) start.engine->pin_threads(opt.threads);
   const dem::Engine& engine = *start.engine;
   if (!opt.quiet)
     std::printf("%s: %zu elements, %zu bonds, coordination %.3f, solid fraction %.4f, dt = %.4g s (critical %.4g s, %s)\n",

@@ -145,6 +145,7 @@ RunProcess start_run(const RunSettings& s, std::size_t index, const std::string&
     args.insert(args.end(), {"run", (folder / "scenario.yaml").string(), "--out", folder.string()});
   }
   args.insert(args.end(), {"--threads", std::to_string(s.threads)});
+  if (s.exact_threads) args.emplace_back("--exact-threads");
   if (s.checkpoint_seconds > 0)
     args.insert(args.end(), {"--checkpoint-seconds", std::to_string(s.checkpoint_seconds), "--keep", "2"});
 

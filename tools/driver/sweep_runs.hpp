@@ -47,6 +47,7 @@ std::string read_file(const std::filesystem::path& file);  // "" when missing
 struct RunSettings {
   std::filesystem::path dir;       // the sweep folder (absolute)
   int threads = 1;                 // --threads of each run
+  bool exact_threads = false;      // and --exact-threads
   double checkpoint_seconds = 60;  // --checkpoint-seconds of each run (0: none)
   int rank = 0;
 };
