@@ -15,7 +15,7 @@
 
 namespace dem {
 
-inline constexpr std::uint32_t kCheckpointFormatVersion = 7;
+inline constexpr std::uint32_t kCheckpointFormatVersion = 8;
 // The oldest format a checkpoint file may have and still read (checkpoint_fields.hpp, holds_fields_of).
 inline constexpr std::uint32_t kOldestReadableCheckpointVersion = 3;
 

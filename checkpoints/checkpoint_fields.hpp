@@ -115,7 +115,8 @@ void array_columns(V& v, const char* name, A& a, const char* unit, Extent e) {
 // formats 3 and 4 lack the failure rule's, which then keep theirs: the paper's rule, no
 // fracture energy, no softening bond; and the materials' thermal properties, which read as 0;
 // formats 3 to 5 lack the temperature field, which reads as empty: the uniform temperature;
-// formats 3 to 6 lack the stepper's cracking measure, which reads as none yet).
+// formats 3 to 6 lack the stepper's cracking measure, which reads as none yet; formats 3 to 7
+// the faces' own surroundings inputs, which read as none: every face follows T_inf and h).
 template <class V>
 auto holds_fields_of(const V& v, std::uint32_t version, int) -> decltype(v.file_version(), bool()) {
   return v.file_version() >= version;
@@ -274,6 +275,10 @@ void visit_stepper(V& v, C& s) {
     visit_kinetic_ratio(v, s.kinetic_ratio);
     v.scalar("cracking_iterations", s.cracking_iterations, nullptr);
     visit_thermal_stepping(v, s);
+  }
+  if (holds_fields_of(v, 8, 0)) {  // each face's own surroundings; format 7 and older: none (follow)
+    v.array("input_face_T_inf_K", s.input_faces.T_inf_K, kFaceCount, "K");
+    v.array("input_face_h_W_per_m2_K", s.input_faces.h_W_per_m2_K, kFaceCount, "W/(m^2 K)");
   }
 
   // The history itself is not here (its cost would grow with the run): its digest is.

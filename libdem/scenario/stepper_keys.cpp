@@ -30,7 +30,9 @@ std::vector<ScenarioKey> stepper_mode_keys() {
       number(section, "initial_T_K", "K", gt(0), opt, "the sample's temperature",
              "a uniform temperature the field starts from"),
       base(section, "faces", KeyKind::list, opt, "all six",
-           "the box faces in convection with the surroundings (`x_minus` ... `z_plus`); the others adiabatic")};
+           "the box faces in convection with the surroundings (`x_minus` ... `z_plus`); the others adiabatic. Each "
+           "listed face may have inputs of its own over `T_inf` and `h` (the FMU's `T_inf_<face>`, `h_<face>`; "
+           "Python's `set_face_surroundings`), refused on a face not listed")};
 }
 
 }  // namespace dem::key_builders

@@ -90,6 +90,8 @@ Stepper::Stepper(Engine engine, const StepperSettings& settings) : engine_(std::
 
 Stepper::Stepper(Engine engine, StepperState state) : engine_(std::move(engine)), state_(std::move(state)) {
   validate(state_.settings);
+  for (int f = 0; f < kFaceCount; ++f)  // the restored faces' own inputs, checked
+    set_face_surroundings(static_cast<Face>(f), state_.input_faces.T_inf_K[f], state_.input_faces.h_W_per_m2_K[f]);
   start_thermal(false);
 }
 
@@ -250,6 +252,7 @@ void Stepper::record(double master_dt_s) {
   r.thermal = state_.settings.thermal.on;
   r.input_T_inf_K = state_.input_T_inf_K;
   r.input_h_W_per_m2_K = state_.input_h_W_per_m2_K;
+  r.input_faces = state_.input_faces;
   r.outputs = outputs();
   state_.history = extended(state_.history, r);
   last_record_ = r;
@@ -269,6 +272,10 @@ HistoryDigest extended(const HistoryDigest& d, const HistoryRecord& r) {
   if (r.thermal) {
     const double field[4] = {r.input_T_inf_K, r.input_h_W_per_m2_K, o.T_min_K, o.T_max_K};
     h = fnv1a(field, sizeof field, h);
+    if (r.input_faces.any()) {
+      h = fnv1a(r.input_faces.T_inf_K, sizeof r.input_faces.T_inf_K, h);
+      h = fnv1a(r.input_faces.h_W_per_m2_K, sizeof r.input_faces.h_W_per_m2_K, h);
+    }
   }
   return {d.records + 1, h};
 }

@@ -38,6 +38,11 @@ class Stepper {
   // transfer coefficient h [W/(m^2 K)] (>= 0) of the faces in convection; throws for others. In
   // uniform mode they are kept and not used.
   void set_surroundings(double T_inf_K, double h_W_per_m2_K);
+  // Face f's own surroundings over those (FaceInputs, stepper_state.hpp): T_inf_K > 0 and
+  // h >= 0 replace the all-faces inputs on f, kFollowT_inf_K (0) and kFollowH (-1) follow them;
+  // throws (face_input_error's reason) for other values, and for a value of its own on a face
+  // not in convection or in uniform mode.
+  void set_face_surroundings(Face f, double T_inf_K, double h_W_per_m2_K);
   // Advances master time by dt >= 0 [s]; records the inputs and the outputs in the history
   // (last_record(), folded into state().history).
   void advance(double master_dt_s);

@@ -63,6 +63,30 @@ struct ThermalStepping {
 // Throws std::invalid_argument naming the key (thermal.<key>) for a mode that cannot run.
 void validate(const ThermalStepping& th, Boundary boundary);
 
+// Each face's own surroundings in thermal mode, over the all-faces inputs T_inf and h
+// (Stepper::set_face_surroundings; the FMU's T_inf_<face> and h_<face>, Python's
+// set_face_surroundings): on face f, T_inf_K[f] > 0 replaces T_inf and h_W_per_m2_K[f] >= 0
+// replaces h, each on its own; the follow values kFollowT_inf_K (0) and kFollowH (-1), the
+// start, leave the all-faces input in force there. So a master that sets only T_inf and h
+// runs as if the faces had no inputs of their own, bit for bit. A face's own value other than
+// the follow value is refused for a face the scenario's stepper.thermal.faces does not list
+// (it would act on nothing), and in uniform mode.
+inline constexpr double kFollowT_inf_K = 0, kFollowH = -1;
+struct FaceInputs {
+  double T_inf_K[kFaceCount] = {kFollowT_inf_K, kFollowT_inf_K, kFollowT_inf_K,
+                                kFollowT_inf_K, kFollowT_inf_K, kFollowT_inf_K};
+  double h_W_per_m2_K[kFaceCount] = {kFollowH, kFollowH, kFollowH, kFollowH, kFollowH, kFollowH};
+  bool any() const;  // a face has a value of its own
+  // Face f's surroundings with the all-faces inputs T_inf and h.
+  double T_inf_on(int f, double T_inf_all_K) const { return T_inf_K[f] > 0 ? T_inf_K[f] : T_inf_all_K; }
+  double h_on(int f, double h_all) const { return h_W_per_m2_K[f] >= 0 ? h_W_per_m2_K[f] : h_all; }
+};
+// The name of face f's own input: "T_inf_x_minus", "h_z_plus" (the FMU's variable).
+std::string face_input_name(int f, bool h);
+// Empty when `value` may be face f's own T_inf (h: false) or h (true) under `th`, else why not,
+// naming the input: not finite, out of range, or not the follow value on a face not in convection.
+std::string face_input_error(const ThermalStepping& th, int f, bool h, double value);
+
 struct StepperSettings {
   double max_dT_per_iteration_K = kDefaultRamp_K_per_iteration;  // ramp limit
   Relaxation relaxation = Relaxation::hold;
@@ -106,6 +130,7 @@ struct HistoryRecord {
   double input_eps[3] = {0, 0, 0};
   bool thermal = false;  // thermal mode: its inputs below, and the field's range, are folded in too
   double input_T_inf_K = 0, input_h_W_per_m2_K = 0;
+  FaceInputs input_faces;
   StepperOutputs outputs;
 };
 
@@ -117,7 +142,9 @@ struct HistoryRecord {
 // the digest tells whether a kept history is the one this state went through. The crack surface
 // and the softening bonds are not folded in: they follow from the bond state the state holds;
 // nor is the cracking K / U, which the state holds (StepperState::kinetic_ratio). In thermal mode
-// four words follow: input_T_inf_K, input_h_W_per_m2_K, then the outputs' T_min_K and T_max_K.
+// four words follow: input_T_inf_K, input_h_W_per_m2_K, then the outputs' T_min_K and T_max_K;
+// and when a face has an input of its own (FaceInputs::any), twelve more: input_faces' T_inf_K[6]
+// then h_W_per_m2_K[6] (a record without them has the digest it had before faces had inputs).
 struct HistoryDigest {
   std::uint64_t records = 0;
   std::uint64_t checksum = kFnvOffset;
@@ -132,6 +159,7 @@ struct StepperState {
   double input_eps[3] = {0, 0, 0};  // imposed strains (Boundary::imposed_strain)
   // The surroundings (thermal mode): T_inf [K] and the heat transfer coefficient h [W/(m^2 K)].
   double input_T_inf_K = 0, input_h_W_per_m2_K = 0;
+  FaceInputs input_faces;  // each face's own surroundings over those
   Vec3 reference_length = Vec3::Zero();  // box lengths of the reference state [m]
   // The ramp under way (it continues across advances): the temperature it started from, the
   // whole increments done since, and its direction (+1 heating, -1 cooling, 0 none: the next

@@ -1,9 +1,12 @@
 // The Stepper's thermal mode (StepperSettings::thermal, docs/thermal.md "The stepper in thermal
 // mode"): conduction through the bond network in thermal steps on a fixed grid of master time,
-// the faces the settings name in convection with the surroundings (the inputs T_inf and h), and
+// the faces the settings name in convection with the surroundings (the inputs T_inf and h, and
+// each face's own over them: FaceInputs), and
 // the mechanics brought to its quasi-static state after each thermal step, as the thermal stage
 // does it (virtual_tests/thermal_stage.hpp).
 #include "thermodem/stepper/stepper.hpp"
+
+#include "thermodem/core/number_text.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -24,15 +27,47 @@ double on_grid(double t, double dt) {
   return std::fabs(t - g) <= kThermalGridSnap * dt ? g : t;
 }
 
-FaceBoundary surroundings(const StepperState& s) {
+// Face f's surroundings: its own inputs where it has them, else the all-faces ones.
+FaceBoundary surroundings(const StepperState& s, int f) {
   FaceBoundary b;
   b.kind = FaceCondition::convection;
-  b.T_K = s.input_T_inf_K;
-  b.h_W_per_m2_K = s.input_h_W_per_m2_K;
+  b.T_K = s.input_faces.T_inf_on(f, s.input_T_inf_K);
+  b.h_W_per_m2_K = s.input_faces.h_on(f, s.input_h_W_per_m2_K);
   return b;
 }
 
+std::string listed_faces(std::uint8_t faces) {
+  std::string t;
+  for (int f = 0; f < kFaceCount; ++f)
+    if (faces >> f & 1u) t += (t.empty() ? "" : ", ") + std::string(kFaceNames[f]);
+  return t;
+}
+
 }  // namespace
+
+bool FaceInputs::any() const {
+  for (int f = 0; f < kFaceCount; ++f)
+    if (T_inf_K[f] != kFollowT_inf_K || h_W_per_m2_K[f] != kFollowH) return true;
+  return false;
+}
+
+std::string face_input_name(int f, bool h) { return (h ? "h_" : "T_inf_") + std::string(kFaceNames[f]); }
+
+std::string face_input_error(const ThermalStepping& th, int f, bool h, double value) {
+  const std::string name = face_input_name(f, h);
+  const std::string got = ", got " + shortest_text(value);
+  if (!std::isfinite(value)) return name + " must be finite" + got;
+  if (h ? value == kFollowH : value == kFollowT_inf_K) return "";
+  if (h ? !(value >= 0) : !(value > 0))
+    return name + (h ? " must be >= 0 W/(m2.K), or -1 to follow h" : " must be > 0 K, or 0 to follow T_inf") + got;
+  if (!th.on)
+    return name + ": the stepper is in uniform mode (the scenario has no stepper.thermal), so face " + kFaceNames[f] +
+           " exchanges no heat; only the follow value " + (h ? "-1" : "0") + " is taken" + got;
+  if (!(th.faces >> f & 1u))
+    return name + ": face " + kFaceNames[f] + " is not in convection (the scenario's stepper.thermal.faces lists " +
+           listed_faces(th.faces) + "); only the follow value " + (h ? "-1" : "0") + " is taken" + got;
+  return "";
+}
 
 void validate(const ThermalStepping& th, Boundary boundary) {
   if (!th.on) return;
@@ -57,7 +92,7 @@ ThermalSettings network_settings(const StepperState& s) {
   t.scheme = static_cast<ThermalScheme>(th.scheme);
   t.broken_conductance_fraction = th.broken_conductance_fraction;
   for (int f = 0; f < kFaceCount; ++f)
-    if (th.faces >> f & 1u) t.faces[f] = surroundings(s);
+    if (th.faces >> f & 1u) t.faces[f] = surroundings(s, f);
   return t;
 }
 }  // namespace
@@ -88,12 +123,22 @@ void Stepper::set_surroundings(double T_inf_K, double h_W_per_m2_K) {
   state_.input_h_W_per_m2_K = h_W_per_m2_K;
 }
 
+void Stepper::set_face_surroundings(Face face, double T_inf_K, double h_W_per_m2_K) {
+  const int f = static_cast<int>(face);
+  if (f < 0 || f >= kFaceCount) throw std::invalid_argument("stepper: no box face " + std::to_string(f));
+  for (const bool h : {false, true})
+    if (const std::string why = face_input_error(state_.settings.thermal, f, h, h ? h_W_per_m2_K : T_inf_K); !why.empty())
+      throw std::invalid_argument("stepper: " + why);
+  state_.input_faces.T_inf_K[f] = T_inf_K;
+  state_.input_faces.h_W_per_m2_K[f] = h_W_per_m2_K;
+}
+
 // From master time t0 to t0 + h: the thermal steps between the grid points k dt inside, the
 // first from t0 and the last to t0 + h (each snapped to a grid point within kThermalGridSnap dt).
 void Stepper::thermal_advance(double master_dt_s) {
   const ThermalStepping& th = state_.settings.thermal;
-  const FaceBoundary b = surroundings(state_);
   for (int f = 0; f < kFaceCount; ++f) {
+    const FaceBoundary b = surroundings(state_, f);
     const FaceBoundary& now = net_->settings().faces[f];
     if ((th.faces >> f & 1u) && (now.T_K != b.T_K || now.h_W_per_m2_K != b.h_W_per_m2_K))
       net_->set_face(static_cast<Face>(f), b);

@@ -13,6 +13,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <tuple>
 
 using namespace dem;
 using namespace dem::testing;
@@ -129,4 +130,76 @@ TEST_CASE("in uniform mode the field outputs are the one temperature", "[stepper
   CHECK(o.T_max_K == o.T_K);
   CHECK(o.T_face_K == o.T_K);
   CHECK(o.T_K == 700);
+}
+
+// The faces' own inputs (FaceInputs): x_minus quenched by its own T_inf and h while x_plus
+// follows the all-faces inputs is the thermal stage with those two faces' conditions, to the
+// bit; saved with them (both encodings), the stepper continues bit for bit; a value of its own on
+// a face not in convection, a negative h and a non-finite T_inf are refused, naming the input.
+TEST_CASE("a thermal-mode Stepper's per-face inputs are the thermal stage's per-face conditions", "[stepper][thermal]") {
+  constexpr double kWarmT = 500, kWarmH = 1e4;  // x_plus: warm air-like surroundings
+  ThermalStage stage;
+  stage.duration_s = kSteps * kDt;
+  stage.time_step_s = kDt;
+  stage.iterations_per_step = 5;
+  for (const auto& [face, T, h] : {std::tuple{Face::x_minus, kTinf, kH}, std::tuple{Face::x_plus, kWarmT, kWarmH}}) {
+    ThermalFaceSpec& f = stage.faces[static_cast<int>(face)];
+    f.kind = static_cast<std::uint8_t>(FaceCondition::convection);
+    f.value.points = {{0.0, T}};
+    f.h.points = {{0.0, h}};
+  }
+  Engine staged = alumina_at(kT0);
+  ThermalRun run(staged, stage);
+  while (!run.done()) run.step();
+
+  StepperSettings mode = quench_mode();
+  mode.thermal.faces |= 1u << static_cast<int>(Face::x_plus);
+  const auto step = [](Stepper& s) {
+    s.set_surroundings(kWarmT, kWarmH);
+    s.set_face_surroundings(Face::x_minus, kTinf, kH);
+    s.set_face_surroundings(Face::x_plus, kFollowT_inf_K, kFollowH);
+    s.advance(kPerMaster * kDt);
+  };
+  Stepper s(alumina_at(kT0), mode), first(alumina_at(kT0), mode);
+  for (int k = 0; k < kSteps / kPerMaster; ++k) step(s);
+  CHECK(same_bits(s.engine().temperature_field(), staged.temperature_field()));
+  CHECK(same_bits(s.engine().elements().position.x, staged.elements().position.x));
+
+  step(first);
+  step(first);
+  const Checkpoint c = make_checkpoint(first.engine(), first.state());
+  const std::vector<std::byte> bytes = serialize_checkpoint(c);
+  const std::filesystem::path file = std::filesystem::temp_directory_path() / "thermodem-stepper-faces.h5";
+  write_checkpoint(c, file);
+  for (const Checkpoint& back : {deserialize_checkpoint(bytes.data(), bytes.size()), read_checkpoint(file)}) {
+    Stepper resumed(Engine(back.engine, 1), back.stepper);
+    CHECK(resumed.state().input_faces.T_inf_K[0] == kTinf);
+    CHECK(resumed.state().input_faces.h_W_per_m2_K[0] == kH);
+    CHECK(resumed.state().input_faces.h_W_per_m2_K[1] == kFollowH);
+    resumed.set_surroundings(kWarmT, kWarmH);  // x_minus keeps its own inputs from the state
+    resumed.advance(kPerMaster * kDt);
+    step(resumed);
+    CHECK(same_bits(resumed.engine().temperature_field(), s.engine().temperature_field()));
+    CHECK(resumed.state().history.checksum == s.state().history.checksum);
+  }
+  std::filesystem::remove(file);
+  // A face given the all-faces values is the same quench, to the bit; the digest still tells the
+  // two histories apart (it folds the faces' own inputs once one is set).
+  Stepper alone(alumina_at(kT0), quench_mode()), own(alumina_at(kT0), quench_mode());
+  master_step(alone);
+  own.set_face_surroundings(Face::x_minus, kTinf, kH);
+  master_step(own);
+  CHECK(same_bits(own.engine().temperature_field(), alone.engine().temperature_field()));
+  CHECK(own.state().history.checksum != alone.state().history.checksum);
+
+  using Catch::Contains;
+  CHECK_THROWS_WITH(s.set_face_surroundings(Face::y_plus, 300, kFollowH),
+                    Contains("T_inf_y_plus: face y_plus is not in convection (the scenario's stepper.thermal.faces "
+                             "lists x_minus, x_plus)"));
+  CHECK_NOTHROW(s.set_face_surroundings(Face::y_plus, kFollowT_inf_K, kFollowH));
+  CHECK_THROWS_WITH(s.set_face_surroundings(Face::x_plus, kFollowT_inf_K, -3),
+                    Contains("h_x_plus must be >= 0 W/(m2.K), or -1 to follow h, got -3"));
+  CHECK_THROWS_WITH(s.set_face_surroundings(Face::x_plus, std::nan(""), kFollowH), Contains("T_inf_x_plus must be finite"));
+  Stepper uniform(cracking_inclusion_engine(3e7), StepperSettings{});
+  CHECK_THROWS_WITH(uniform.set_face_surroundings(Face::x_minus, 300, kFollowH), Contains("uniform mode"));
 }
