@@ -126,13 +126,16 @@ if(TARGET thermodem_python)
   set(PYTHON_TEST_ENV "PYTHONPATH=${CMAKE_BINARY_DIR}/python" "THERMODEM_BINARY=$<TARGET_FILE:thermodem>"
       "THERMODEM_BUILD_DIR=${CMAKE_BINARY_DIR}" "OMP_NUM_THREADS=1" "OMP_WAIT_POLICY=passive" "MPLBACKEND=Agg"
       ${SANITIZER_PYTHON_ENV})
-  file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_thermodem.py PYTHON_TESTS REGEX "^    def test_")
-  foreach(line IN LISTS PYTHON_TESTS)
-    string(REGEX REPLACE "^    def (test_[a-z0-9_]+).*" "\\1" name "${line}")
-    add_test(NAME python.${name}
-             COMMAND ${THERMODEM_PYTHON_EXECUTABLE} -m unittest -v test_thermodem.ModuleTest.${name}
-             WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
-    set_tests_properties(python.${name} PROPERTIES ENVIRONMENT "${PYTHON_TEST_ENV}" TIMEOUT 600)
+  foreach(suite IN ITEMS "test_thermodem.ModuleTest" "test_thermal.ThermalTest")
+    string(REGEX REPLACE "\\..*" "" module "${suite}")
+    file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/python/${module}.py PYTHON_TESTS REGEX "^    def test_")
+    foreach(line IN LISTS PYTHON_TESTS)
+      string(REGEX REPLACE "^    def (test_[a-z0-9_]+).*" "\\1" name "${line}")
+      add_test(NAME python.${name}
+               COMMAND ${THERMODEM_PYTHON_EXECUTABLE} -m unittest -v ${suite}.${name}
+               WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+      set_tests_properties(python.${name} PROPERTIES ENVIRONMENT "${PYTHON_TEST_ENV}" TIMEOUT 600)
+    endforeach()
   endforeach()
   # `cmake --install` into a fresh prefix, then the module imported from there, away from the tree.
   add_test(NAME python.installed_module_imports

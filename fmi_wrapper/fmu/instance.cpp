@@ -129,6 +129,7 @@ Status Instance::exit_initialization(const char* fn) {
     stale_ = true;
     return error(fn, std::string("cannot build the sample: ") + e.what());
   }
+  if (check_face_inputs(fn) != Status::ok) return Status::error;  // stays in initialization mode
   mode_ = Mode::step;
   log(Status::ok, "logEvents", std::string(fn) + ": -> StepMode at t = " + dem::shortest_text(time()) + " s");
   return Status::ok;
@@ -146,6 +147,8 @@ Status Instance::do_step(const char* fn, double t, double h) {
     stepper_->set_temperature(inputs_.T_K);
     stepper_->set_imposed_strain(inputs_.eps);
     stepper_->set_surroundings(inputs_.T_inf_K, inputs_.h_W_per_m2_K);
+    for (int f = 0; f < dem::kFaceCount; ++f)
+      stepper_->set_face_surroundings(static_cast<dem::Face>(f), inputs_.faces.T_inf_K[f], inputs_.faces.h_W_per_m2_K[f]);
     stepper_->advance(h);
     refresh_outputs();
     status = check_guards(fn);

@@ -100,6 +100,11 @@ class Instance {
   // fmi2SetupExperiment, FMI 3's fmi3EnterInitializationMode).
   Status set_experiment(const char* fn, double start_s, bool stop_defined, double stop_s);
   Status check_set(const char* fn, const Variable& v);
+  // Empty when x may be face f's own T_inf (h: false) or h, else why not (dem::face_input_error:
+  // against the faces in convection once the stepper is built, else the range alone).
+  std::string face_input_error(int f, bool h, double x) const;
+  // The face inputs against the stepper just built: an error naming the first refused.
+  Status check_face_inputs(const char* fn);
   // The stepper setting (stepper/stepper_settings.hpp) a parameter's value reference is, or null.
   static const dem::StepperSettingSpec* stepper_setting(std::uint32_t vr);
   // Sets stepper setting vr to x after its range check (an error naming it otherwise).

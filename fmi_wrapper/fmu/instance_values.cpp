@@ -21,6 +21,7 @@ std::optional<double> Instance::real_value(std::uint32_t r) const {
     case vr::T_inf: return inputs_.T_inf_K;
     case vr::h: return inputs_.h_W_per_m2_K;
     default:
+      if (const auto fi = face_input(r)) return (fi->h ? inputs_.faces.h_W_per_m2_K : inputs_.faces.T_inf_K)[fi->face];
       if (const dem::StepperSettingSpec* spec = stepper_setting(r)) return dem::value_of(parameters_.stepper, *spec);
       if (const auto v = output_value(r, outputs_); v && v->type == Type::real) return v->real;
       return std::nullopt;
@@ -162,9 +163,33 @@ Status Instance::set_real(const char* fn, const std::uint32_t vrs[], std::size_t
         inputs_.h_W_per_m2_K = x;
         break;
       default:
-        if (const Status s = set_stepper_setting(fn, r, x); s != Status::ok) return s;
+        if (const auto fi = face_input(r)) {
+          if (const std::string why = face_input_error(fi->face, fi->h, x); !why.empty()) return error(fn, why);
+          (fi->h ? inputs_.faces.h_W_per_m2_K : inputs_.faces.T_inf_K)[fi->face] = x;
+        } else if (const Status s = set_stepper_setting(fn, r, x); s != Status::ok) {
+          return s;
+        }
     }
   }
+  return Status::ok;
+}
+
+// A face's own input checked against the stepper's faces in convection once the stepper is
+// built; before, its range only (the check against the faces comes at ExitInitializationMode).
+std::string Instance::face_input_error(int f, bool h, double x) const {
+  dem::ThermalStepping any;  // thermal, every face in convection: the range alone
+  any.on = true;
+  any.faces = 0x3f;
+  const bool built = stepper_ && !stale_;
+  return dem::face_input_error(built ? stepper_->state().settings.thermal : any, f, h, x);
+}
+
+Status Instance::check_face_inputs(const char* fn) {
+  for (const bool h : {false, true})
+    for (int f = 0; f < dem::kFaceCount; ++f)
+      if (const std::string why = face_input_error(f, h, (h ? inputs_.faces.h_W_per_m2_K : inputs_.faces.T_inf_K)[f]);
+          !why.empty())
+        return error(fn, why);
   return Status::ok;
 }
 

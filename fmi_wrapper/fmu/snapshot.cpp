@@ -145,6 +145,8 @@ void visit_fields(V& v, S& s) {
   for (auto& e : s.inputs.eps) v.value(e);
   v.value(s.inputs.T_inf_K);
   v.value(s.inputs.h_W_per_m2_K);
+  for (auto& x : s.inputs.faces.T_inf_K) v.value(x);
+  for (auto& x : s.inputs.faces.h_W_per_m2_K) v.value(x);
   v.value(s.start_time_s);
   v.flag(s.stop_defined);
   v.value(s.stop_time_s);

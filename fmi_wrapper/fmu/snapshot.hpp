@@ -33,6 +33,7 @@ struct Inputs {
   double T_K = 723.15;
   double eps[3] = {0, 0, 0};
   double T_inf_K = 293.15, h_W_per_m2_K = 0;  // thermal mode
+  dem::FaceInputs faces;                      // thermal mode: each face's own over those
 };
 
 // Everything an FMU state holds: lifecycle, parameters, inputs, experiment times, and (once
@@ -50,7 +51,7 @@ struct Snapshot {
 
 // Serialized FMU state: magic tag, format version, the snapshot's own fields, the checkpoint
 // as serialize_checkpoint() encodes it, and a checksum of everything before it.
-inline constexpr std::uint32_t kStateFormatVersion = 3;  // a reader accepts this version only
+inline constexpr std::uint32_t kStateFormatVersion = 4;  // a reader accepts this version only
 std::vector<std::byte> serialize_snapshot(const Snapshot& s);
 // Throws std::runtime_error naming what is wrong for foreign, truncated or damaged bytes (a
 // state cut short is told from a damaged one: its fields or checkpoint run past the end).

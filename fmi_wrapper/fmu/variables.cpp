@@ -48,7 +48,38 @@ Variable output(const dem::StepperOutputSpec& spec) {
           count ? Type::integer : Type::real, spec.unit, "", spec.meaning};
 }
 
+// The twelve face inputs' rows (vr::T_inf_face, vr::h_face): start at the follow values.
+void add_face_inputs(std::vector<Variable>& table) {
+  static const auto text = [] {
+    std::vector<std::string> t;  // name, description; T_inf's six, then h's
+    for (const bool h : {false, true})
+      for (int f = 0; f < dem::kFaceCount; ++f) {
+        t.push_back(dem::face_input_name(f, h));
+        t.push_back(std::string("Thermal mode: face ") + dem::kFaceNames[f] + "'s own " +
+                    (h ? "heat transfer coefficient, >= 0, replacing h there; -1 (the start): the face follows h"
+                       : "surroundings' temperature, > 0, replacing T_inf there; 0 (the start): the face follows T_inf") +
+                    ". Only for a face the scenario's stepper.thermal.faces lists; else only the start value is taken");
+      }
+    return t;
+  }();
+  for (const bool h : {false, true})
+    for (int f = 0; f < dem::kFaceCount; ++f) {
+      const std::size_t k = 2 * (static_cast<std::size_t>(h) * dem::kFaceCount + f);
+      Variable v{(h ? vr::h_face : vr::T_inf_face) + static_cast<std::uint32_t>(f), text[k].c_str(), Causality::input,
+                 Variability::continuous, Initial::none, Type::real, h ? "W/(m2.K)" : "K",
+                 dem::shortest_text(h ? dem::kFollowH : dem::kFollowT_inf_K), text[k + 1].c_str()};
+      v.min = v.start;
+      table.push_back(v);
+    }
+}
+
 }  // namespace
+
+std::optional<FaceInputRef> face_input(std::uint32_t r) {
+  if (r < vr::T_inf_face || r >= vr::h_face + dem::kFaceCount) return std::nullopt;
+  const bool h = r >= vr::h_face;
+  return FaceInputRef{static_cast<int>(r - (h ? vr::h_face : vr::T_inf_face)), h};
+}
 
 const std::vector<Variable>& variables() {
   using C = Causality;
@@ -93,7 +124,8 @@ const std::vector<Variable>& variables() {
          "threads of this instance's engine: at most N, as many as measure fastest (0: up to OMP_NUM_THREADS, "
          "else all cores), as the CLI's --threads; results do not depend on it"},
     };
-  for (const dem::StepperOutputSpec& spec : dem::stepper_output_specs()) table.push_back(output(spec));
+    add_face_inputs(table);
+    for (const dem::StepperOutputSpec& spec : dem::stepper_output_specs()) table.push_back(output(spec));
     return table;
   }();
   return table;

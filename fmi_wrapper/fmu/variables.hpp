@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,7 +28,17 @@ inline constexpr std::uint32_t sigma_xx = 20, sigma_yy = 21, sigma_zz = 22, eps_
                                broken_bonds = 26, bonds = 27, damage = 28, T_sample = 29, iterations = 30,
                                crack_area_density = 31, softening_bonds = 32, cracking_kinetic_ratio = 33,
                                T_mean = 34, T_min = 35, T_max = 36, T_face_mean = 37;
+// Each face's own surroundings (thermal mode, dem::FaceInputs): T_inf_<face> is T_inf_face + f,
+// h_<face> is h_face + f, f the face in dem::Face's order (x_minus 0, x_plus, y_minus, y_plus,
+// z_minus, z_plus 5): T_inf_x_minus 40 ... T_inf_z_plus 45, h_x_minus 46 ... h_z_plus 51.
+inline constexpr std::uint32_t T_inf_face = 40, h_face = 46;
 }  // namespace vr
+// A face's own input: its face (dem::Face's order) and whether it is the face's h (else T_inf).
+struct FaceInputRef {
+  int face;
+  bool h;
+};
+std::optional<FaceInputRef> face_input(std::uint32_t vr);  // nullopt for another reference
 
 struct Variable {
   std::uint32_t vr;

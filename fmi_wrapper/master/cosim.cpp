@@ -284,13 +284,19 @@ CosimResult run_cosim(const CosimOptions& o, std::ostream& log) {
 
   double t = schedule.t_s.front();
   const double stop = o.stop_s.value_or(schedule.t_s.back());
+  // A schedule value the FMU refuses is bad input (exit 2), as is an initialization that fails:
+  // a scenario that cannot be built, or inputs the scenario refuses (a face not in convection).
+  auto input_check = [&](Status s, const std::string& what) {
+    if (s >= kError) throw MasterInputError(what + " refused by " + md.model_name + ": " + in.last_error());
+  };
   auto set_inputs = [&](double at) {
     for (std::size_t k = 0; k < inputs.size(); ++k)
-      check(in, in.set_from_text(*inputs[k], num(schedule.value(k, at))), "setting input " + inputs[k]->name);
+      input_check(in.set_from_text(*inputs[k], num(schedule.value(k, at))),
+                  o.schedule.string() + ": input " + inputs[k]->name + " = " + num(schedule.value(k, at)) + " at t = " + num(at) + " s");
   };
   set_inputs(t);
   check(in, in.enter_initialization(t, stop), "entering initialization");
-  check(in, in.exit_initialization(), "exiting initialization");
+  input_check(in.exit_initialization(), "initialization (the scenario, the inputs at t = " + num(t) + " s)");
   if (o.restore_from) t = restore_from_file(in, *o.restore_from, log);
 
   fs::create_directories(o.out_dir);

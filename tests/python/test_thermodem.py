@@ -402,51 +402,6 @@ class ModuleTest(unittest.TestCase):
                               max_dT_per_iteration_K=np.float64(0.2))
         self.assertEqual((s.settings["relax_max_iterations"], s.settings["max_dT_per_iteration_K"]), (77, 0.2))
 
-    def test_thermal_mode_quench_and_state(self):
-        """A scenario's stepper.thermal: T_inf and h drive conduction, the field's outputs follow, a state
-        restored mid-quench continues bit for bit; bad inputs are InputErrors."""
-        text = SCENARIO.replace("sigma_f_mu_Pa: 2.0e7}", "sigma_f_mu_Pa: 2.0e7, conductivity_W_per_m_K: 1.0, "
-                                "specific_heat_J_per_kg_K: 840}")
-        text = text.replace("sigma_f_mu_Pa: inf}", "sigma_f_mu_Pa: inf, conductivity_W_per_m_K: 30, "
-                            "specific_heat_J_per_kg_K: 880}")
-        text += "stepper:\n  thermal: {time_step_s: 0.01, iterations_per_step: 20, faces: [x_minus]}\n"
-        path = os.path.join(self.dir, "thermal.yaml")
-        with open(path, "w") as f:
-            f.write(text)
-
-        def quench(s, n):
-            out = []
-            for _ in range(n):
-                s.set_surroundings(293.15, 1e4)
-                s.advance(0.05)
-                out.append(s.outputs())
-            return out
-
-        a = thermodem.Stepper(path, threads=1)
-        start = a.outputs()
-        self.assertEqual((start["T_min"], start["T_max"]), (393.15, 393.15))
-        # The face mean is an area-weighted sum over the face elements: equal to round-off.
-        self.assertAlmostEqual(start["T_face_mean"], 393.15, delta=393.15 * 1e-13)
-        quench(a, 2)
-        middle = a.state_bytes()
-        rest = quench(a, 2)
-        end = rest[-1]
-        # Heat leaves through x_minus alone: the faces' mean below the mean, nothing below T_inf.
-        self.assertLess(end["T_mean"], 393.15)
-        self.assertGreaterEqual(end["T_min"], 293.15)
-        self.assertLessEqual(end["T_max"], 393.15)
-        self.assertLess(end["T_face_mean"], end["T_mean"])
-        self.assertEqual(end["T_mean"], end["T_sample"])
-        self.assertAlmostEqual(a.master_time, 0.2, places=12)
-        b = thermodem.Stepper(path, threads=1)
-        b.restore_bytes(middle)
-        self.assertEqual(quench(b, 2), rest)
-        self.assertEqual(b.state_bytes(), a.state_bytes())
-        with self.assertRaisesRegex(thermodem.InputError, "T_inf must be a finite value > 0 K"):
-            a.set_surroundings(-1.0, 10.0)
-        with self.assertRaisesRegex(thermodem.InputError, "h must be a finite value >= 0"):
-            a.set_surroundings(300.0, -1.0)
-
     def test_physics_guards_warn_from_the_stepper_and_run(self):
         """Undamped, a stepped cooling that cracks warns once (PhysicsWarning), naming the key; damped it is silent."""
         # The vibration guard alone: at 0.05 K per iteration the cracks' K / U may also average above

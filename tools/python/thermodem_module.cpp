@@ -21,6 +21,8 @@
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
+#include <algorithm>
+#include <iterator>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -78,6 +80,16 @@ class Stepper {
   void set_surroundings(double T_inf_K, double h_W_per_m2_K) {
     Hold busy(mutex_);
     live().set_surroundings(T_inf_K, h_W_per_m2_K);
+  }
+  // Face `face`'s own surroundings (dem::FaceInputs): None follows the all-faces input.
+  void set_face_surroundings(const std::string& face, std::optional<double> T_inf_K, std::optional<double> h) {
+    Hold busy(mutex_);
+    const auto* it = std::find(std::begin(dem::kFaceNames), std::end(dem::kFaceNames), face);
+    if (it == std::end(dem::kFaceNames))
+      throw std::invalid_argument("set_face_surroundings: no face '" + face + "' (x_minus, x_plus, y_minus, y_plus, "
+                                  "z_minus or z_plus)");
+    live().set_face_surroundings(static_cast<dem::Face>(it - std::begin(dem::kFaceNames)),
+                                 T_inf_K.value_or(dem::kFollowT_inf_K), h.value_or(dem::kFollowH));
   }
   // Refused on free faces (they take no strain: the input would be ignored).
   void set_imposed_strain(double xx, double yy, double zz) {
@@ -367,6 +379,11 @@ void bind_stepper(py::module_& m) {
       .def("set_surroundings", &S::set_surroundings, py::arg("T_inf"), py::arg("h"),
            "thermal mode (the scenario's stepper.thermal): the surroundings' temperature T_inf [K] > 0 and the heat "
            "transfer coefficient h [W/(m2 K)] >= 0 of the faces in convection, for the next advance")
+      .def("set_face_surroundings", &S::set_face_surroundings, py::arg("face"), py::arg("T_inf") = py::none(),
+           py::arg("h") = py::none(),
+           "thermal mode: face's ('x_minus' ... 'z_plus') own surroundings over set_surroundings' for the next "
+           "advances, T_inf [K] > 0 and h [W/(m2 K)] >= 0; None (or T_inf 0, h -1): the face follows "
+           "set_surroundings'. InputError for a face the scenario's stepper.thermal.faces does not list")
       .def("set_imposed_strain", &S::set_imposed_strain, py::arg("eps_xx"), py::arg("eps_yy"), py::arg("eps_zz"),
            "imposed macroscopic strains [1], |eps| < 0.1; only with boundary='imposed_strain' (else InputError)")
       .def("close", &S::close, "let go of the engine; later calls raise ValueError")
