@@ -13,7 +13,7 @@
 
 #include <cmath>
 #include <filesystem>
-#include <tuple>
+#include <initializer_list>
 
 using namespace dem;
 using namespace dem::testing;
@@ -45,21 +45,36 @@ void master_step(Stepper& s) {
   s.advance(kPerMaster * kDt);
 }
 
-}  // namespace
-
-TEST_CASE("a Stepper in thermal mode quenched through its T_inf and h inputs is the thermal stage's quench",
-          "[stepper][thermal]") {
+// The thermal stage's quench of kSteps thermal steps, the faces given in convection at their
+// T_inf and h, the others adiabatic.
+struct Convection {
+  Face face;
+  double T_inf_K, h_W_per_m2_K;
+};
+Engine staged_quench(std::initializer_list<Convection> faces) {
   ThermalStage stage;
   stage.duration_s = kSteps * kDt;
   stage.time_step_s = kDt;
   stage.iterations_per_step = 5;
-  ThermalFaceSpec& f = stage.faces[static_cast<int>(Face::x_minus)];
-  f.kind = static_cast<std::uint8_t>(FaceCondition::convection);
-  f.value.points = {{0.0, kTinf}};
-  f.h.points = {{0.0, kH}};
+  for (const Convection& c : faces) {
+    ThermalFaceSpec& f = stage.faces[static_cast<int>(c.face)];
+    f.kind = static_cast<std::uint8_t>(FaceCondition::convection);
+    f.value.points = {{0.0, c.T_inf_K}};
+    f.h.points = {{0.0, c.h_W_per_m2_K}};
+  }
   Engine staged = alumina_at(kT0);
-  ThermalRun run(staged, stage);
-  while (!run.done()) run.step();
+  {
+    ThermalRun run(staged, stage);
+    while (!run.done()) run.step();
+  }
+  return staged;
+}
+
+}  // namespace
+
+TEST_CASE("a Stepper in thermal mode quenched through its T_inf and h inputs is the thermal stage's quench",
+          "[stepper][thermal]") {
+  const Engine staged = staged_quench({{Face::x_minus, kTinf, kH}});
 
   Stepper s(alumina_at(kT0), quench_mode());
   const StepperOutputs before = s.outputs();
@@ -138,19 +153,7 @@ TEST_CASE("in uniform mode the field outputs are the one temperature", "[stepper
 // a face not in convection, a negative h and a non-finite T_inf are refused, naming the input.
 TEST_CASE("a thermal-mode Stepper's per-face inputs are the thermal stage's per-face conditions", "[stepper][thermal]") {
   constexpr double kWarmT = 500, kWarmH = 1e4;  // x_plus: warm air-like surroundings
-  ThermalStage stage;
-  stage.duration_s = kSteps * kDt;
-  stage.time_step_s = kDt;
-  stage.iterations_per_step = 5;
-  for (const auto& [face, T, h] : {std::tuple{Face::x_minus, kTinf, kH}, std::tuple{Face::x_plus, kWarmT, kWarmH}}) {
-    ThermalFaceSpec& f = stage.faces[static_cast<int>(face)];
-    f.kind = static_cast<std::uint8_t>(FaceCondition::convection);
-    f.value.points = {{0.0, T}};
-    f.h.points = {{0.0, h}};
-  }
-  Engine staged = alumina_at(kT0);
-  ThermalRun run(staged, stage);
-  while (!run.done()) run.step();
+  const Engine staged = staged_quench({{Face::x_minus, kTinf, kH}, {Face::x_plus, kWarmT, kWarmH}});
 
   StepperSettings mode = quench_mode();
   mode.thermal.faces |= 1u << static_cast<int>(Face::x_plus);
