@@ -70,6 +70,20 @@ Engine staged_quench(std::initializer_list<Convection> faces) {
   return staged;
 }
 
+// The stepper's checkpoint read back from both encodings: the buffer and the HDF5 file `name`
+// (one per test: ctest runs tests in parallel processes).
+std::vector<Checkpoint> saved_both_ways(const Stepper& s, const char* name) {
+  const Checkpoint c = make_checkpoint(s.engine(), s.state());
+  const std::vector<std::byte> bytes = serialize_checkpoint(c);
+  const std::filesystem::path file = std::filesystem::temp_directory_path() / name;
+  write_checkpoint(c, file);
+  std::vector<Checkpoint> back;
+  back.push_back(deserialize_checkpoint(bytes.data(), bytes.size()));
+  back.push_back(read_checkpoint(file));
+  std::filesystem::remove(file);
+  return back;
+}
+
 }  // namespace
 
 TEST_CASE("a Stepper in thermal mode quenched through its T_inf and h inputs is the thermal stage's quench",
@@ -104,11 +118,7 @@ TEST_CASE("a thermal-mode Stepper saved mid-quench continues bit for bit, both e
   for (int k = 0; k < kSteps / kPerMaster; ++k) master_step(whole);
   master_step(first);
   master_step(first);
-  const Checkpoint c = make_checkpoint(first.engine(), first.state());
-  const std::vector<std::byte> bytes = serialize_checkpoint(c);
-  const std::filesystem::path file = std::filesystem::temp_directory_path() / "thermodem-stepper-thermal.h5";
-  write_checkpoint(c, file);
-  for (const Checkpoint& back : {deserialize_checkpoint(bytes.data(), bytes.size()), read_checkpoint(file)}) {
+  for (const Checkpoint& back : saved_both_ways(first, "thermodem-stepper-thermal.h5")) {
     for (int threads : {1, 2}) {
       INFO(threads << " thread(s) after the restart");
       Stepper resumed(Engine(back.engine, threads), back.stepper);
@@ -121,7 +131,6 @@ TEST_CASE("a thermal-mode Stepper saved mid-quench continues bit for bit, both e
       CHECK(resumed.state().history.checksum == whole.state().history.checksum);
     }
   }
-  std::filesystem::remove(file);
 }
 
 TEST_CASE("the thermal mode's settings are checked, naming the key", "[stepper][thermal]") {
@@ -170,11 +179,7 @@ TEST_CASE("a thermal-mode Stepper's per-face inputs are the thermal stage's per-
 
   step(first);
   step(first);
-  const Checkpoint c = make_checkpoint(first.engine(), first.state());
-  const std::vector<std::byte> bytes = serialize_checkpoint(c);
-  const std::filesystem::path file = std::filesystem::temp_directory_path() / "thermodem-stepper-faces.h5";
-  write_checkpoint(c, file);
-  for (const Checkpoint& back : {deserialize_checkpoint(bytes.data(), bytes.size()), read_checkpoint(file)}) {
+  for (const Checkpoint& back : saved_both_ways(first, "thermodem-stepper-faces.h5")) {
     Stepper resumed(Engine(back.engine, 1), back.stepper);
     CHECK(resumed.state().input_faces.T_inf_K[0] == kTinf);
     CHECK(resumed.state().input_faces.h_W_per_m2_K[0] == kH);
@@ -185,7 +190,6 @@ TEST_CASE("a thermal-mode Stepper's per-face inputs are the thermal stage's per-
     CHECK(same_bits(resumed.engine().temperature_field(), s.engine().temperature_field()));
     CHECK(resumed.state().history.checksum == s.state().history.checksum);
   }
-  std::filesystem::remove(file);
   // A face given the all-faces values is the same quench, to the bit; the digest still tells the
   // two histories apart (it folds the faces' own inputs once one is set).
   Stepper alone(alumina_at(kT0), quench_mode()), own(alumina_at(kT0), quench_mode());
