@@ -6,6 +6,7 @@
 #include "support/lattice.hpp"
 #include "support/thermal_samples.hpp"
 #include "thermodem/checkpoints/checkpoint.hpp"
+#include "thermodem/checkpoints/checkpoint_testing.hpp"
 #include "thermodem/stepper/stepper.hpp"
 #include "thermodem/virtual_tests/thermal_stage.hpp"
 
@@ -189,6 +190,19 @@ TEST_CASE("a thermal-mode Stepper's per-face inputs are the thermal stage's per-
     step(resumed);
     CHECK(same_bits(resumed.engine().temperature_field(), s.engine().temperature_field()));
     CHECK(resumed.state().history.checksum == s.state().history.checksum);
+  }
+  // A format 7 file has no face inputs (a reader of format 7 does not look for them): every face
+  // follows the all-faces inputs.
+  {
+    const std::filesystem::path old = std::filesystem::temp_directory_path() / "thermodem-stepper-faces-7.h5";
+    detail::CheckpointDefects seven;
+    seven.format_version = 7;
+    detail::write_checkpoint_for_test(make_checkpoint(first.engine(), first.state()), old, seven);
+    const Checkpoint back = read_checkpoint(old);
+    std::filesystem::remove(old);
+    CHECK(back.format_version == 7);
+    CHECK(!back.stepper.input_faces.any());
+    CHECK(back.stepper.input_h_W_per_m2_K == kWarmH);
   }
   // A face given the all-faces values is the same quench, to the bit; the digest still tells the
   // two histories apart (it folds the faces' own inputs once one is set).
