@@ -6,6 +6,7 @@
 #include "support/lattice.hpp"
 #include "support/thermal_samples.hpp"
 #include "thermodem/checkpoints/checkpoint.hpp"
+#include "thermodem/checkpoints/checkpoint_testing.hpp"
 #include "thermodem/stepper/stepper.hpp"
 #include "thermodem/virtual_tests/thermal_stage.hpp"
 
@@ -13,6 +14,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <initializer_list>
 
 using namespace dem;
 using namespace dem::testing;
@@ -44,21 +46,50 @@ void master_step(Stepper& s) {
   s.advance(kPerMaster * kDt);
 }
 
-}  // namespace
-
-TEST_CASE("a Stepper in thermal mode quenched through its T_inf and h inputs is the thermal stage's quench",
-          "[stepper][thermal]") {
+// The thermal stage's quench of kSteps thermal steps, the faces given in convection at their
+// T_inf and h, the others adiabatic.
+struct Convection {
+  Face face;
+  double T_inf_K, h_W_per_m2_K;
+};
+Engine staged_quench(std::initializer_list<Convection> faces) {
   ThermalStage stage;
   stage.duration_s = kSteps * kDt;
   stage.time_step_s = kDt;
   stage.iterations_per_step = 5;
-  ThermalFaceSpec& f = stage.faces[static_cast<int>(Face::x_minus)];
-  f.kind = static_cast<std::uint8_t>(FaceCondition::convection);
-  f.value.points = {{0.0, kTinf}};
-  f.h.points = {{0.0, kH}};
+  for (const Convection& c : faces) {
+    ThermalFaceSpec& f = stage.faces[static_cast<int>(c.face)];
+    f.kind = static_cast<std::uint8_t>(FaceCondition::convection);
+    f.value.points = {{0.0, c.T_inf_K}};
+    f.h.points = {{0.0, c.h_W_per_m2_K}};
+  }
   Engine staged = alumina_at(kT0);
-  ThermalRun run(staged, stage);
-  while (!run.done()) run.step();
+  {
+    ThermalRun run(staged, stage);
+    while (!run.done()) run.step();
+  }
+  return staged;
+}
+
+// The stepper's checkpoint read back from both encodings: the buffer and the HDF5 file `name`
+// (one per test: ctest runs tests in parallel processes).
+std::vector<Checkpoint> saved_both_ways(const Stepper& s, const char* name) {
+  const Checkpoint c = make_checkpoint(s.engine(), s.state());
+  const std::vector<std::byte> bytes = serialize_checkpoint(c);
+  const std::filesystem::path file = std::filesystem::temp_directory_path() / name;
+  write_checkpoint(c, file);
+  std::vector<Checkpoint> back;
+  back.push_back(deserialize_checkpoint(bytes.data(), bytes.size()));
+  back.push_back(read_checkpoint(file));
+  std::filesystem::remove(file);
+  return back;
+}
+
+}  // namespace
+
+TEST_CASE("a Stepper in thermal mode quenched through its T_inf and h inputs is the thermal stage's quench",
+          "[stepper][thermal]") {
+  const Engine staged = staged_quench({{Face::x_minus, kTinf, kH}});
 
   Stepper s(alumina_at(kT0), quench_mode());
   const StepperOutputs before = s.outputs();
@@ -88,11 +119,7 @@ TEST_CASE("a thermal-mode Stepper saved mid-quench continues bit for bit, both e
   for (int k = 0; k < kSteps / kPerMaster; ++k) master_step(whole);
   master_step(first);
   master_step(first);
-  const Checkpoint c = make_checkpoint(first.engine(), first.state());
-  const std::vector<std::byte> bytes = serialize_checkpoint(c);
-  const std::filesystem::path file = std::filesystem::temp_directory_path() / "thermodem-stepper-thermal.h5";
-  write_checkpoint(c, file);
-  for (const Checkpoint& back : {deserialize_checkpoint(bytes.data(), bytes.size()), read_checkpoint(file)}) {
+  for (const Checkpoint& back : saved_both_ways(first, "thermodem-stepper-thermal.h5")) {
     for (int threads : {1, 2}) {
       INFO(threads << " thread(s) after the restart");
       Stepper resumed(Engine(back.engine, threads), back.stepper);
@@ -105,7 +132,6 @@ TEST_CASE("a thermal-mode Stepper saved mid-quench continues bit for bit, both e
       CHECK(resumed.state().history.checksum == whole.state().history.checksum);
     }
   }
-  std::filesystem::remove(file);
 }
 
 TEST_CASE("the thermal mode's settings are checked, naming the key", "[stepper][thermal]") {
@@ -129,4 +155,72 @@ TEST_CASE("in uniform mode the field outputs are the one temperature", "[stepper
   CHECK(o.T_max_K == o.T_K);
   CHECK(o.T_face_K == o.T_K);
   CHECK(o.T_K == 700);
+}
+
+// The faces' own inputs (FaceInputs): x_minus quenched by its own T_inf and h while x_plus
+// follows the all-faces inputs is the thermal stage with those two faces' conditions, to the
+// bit; saved with them (both encodings), the stepper continues bit for bit; a value of its own on
+// a face not in convection, a negative h and a non-finite T_inf are refused, naming the input.
+TEST_CASE("a thermal-mode Stepper's per-face inputs are the thermal stage's per-face conditions", "[stepper][thermal]") {
+  constexpr double kWarmT = 500, kWarmH = 1e4;  // x_plus: warm air-like surroundings
+  const Engine staged = staged_quench({{Face::x_minus, kTinf, kH}, {Face::x_plus, kWarmT, kWarmH}});
+
+  StepperSettings mode = quench_mode();
+  mode.thermal.faces |= 1u << static_cast<int>(Face::x_plus);
+  const auto step = [](Stepper& s) {
+    s.set_surroundings(kWarmT, kWarmH);
+    s.set_face_surroundings(Face::x_minus, kTinf, kH);
+    s.set_face_surroundings(Face::x_plus, kFollowT_inf_K, kFollowH);
+    s.advance(kPerMaster * kDt);
+  };
+  Stepper s(alumina_at(kT0), mode), first(alumina_at(kT0), mode);
+  for (int k = 0; k < kSteps / kPerMaster; ++k) step(s);
+  CHECK(same_bits(s.engine().temperature_field(), staged.temperature_field()));
+  CHECK(same_bits(s.engine().elements().position.x, staged.elements().position.x));
+
+  step(first);
+  step(first);
+  for (const Checkpoint& back : saved_both_ways(first, "thermodem-stepper-faces.h5")) {
+    Stepper resumed(Engine(back.engine, 1), back.stepper);
+    CHECK(resumed.state().input_faces.T_inf_K[0] == kTinf);
+    CHECK(resumed.state().input_faces.h_W_per_m2_K[0] == kH);
+    CHECK(resumed.state().input_faces.h_W_per_m2_K[1] == kFollowH);
+    resumed.set_surroundings(kWarmT, kWarmH);  // x_minus keeps its own inputs from the state
+    resumed.advance(kPerMaster * kDt);
+    step(resumed);
+    CHECK(same_bits(resumed.engine().temperature_field(), s.engine().temperature_field()));
+    CHECK(resumed.state().history.checksum == s.state().history.checksum);
+  }
+  // A format 7 file has no face inputs (a reader of format 7 does not look for them): every face
+  // follows the all-faces inputs.
+  {
+    const std::filesystem::path old = std::filesystem::temp_directory_path() / "thermodem-stepper-faces-7.h5";
+    detail::CheckpointDefects seven;
+    seven.format_version = 7;
+    detail::write_checkpoint_for_test(make_checkpoint(first.engine(), first.state()), old, seven);
+    const Checkpoint back = read_checkpoint(old);
+    std::filesystem::remove(old);
+    CHECK(back.format_version == 7);
+    CHECK(!back.stepper.input_faces.any());
+    CHECK(back.stepper.input_h_W_per_m2_K == kWarmH);
+  }
+  // A face given the all-faces values is the same quench, to the bit; the digest still tells the
+  // two histories apart (it folds the faces' own inputs once one is set).
+  Stepper alone(alumina_at(kT0), quench_mode()), own(alumina_at(kT0), quench_mode());
+  master_step(alone);
+  own.set_face_surroundings(Face::x_minus, kTinf, kH);
+  master_step(own);
+  CHECK(same_bits(own.engine().temperature_field(), alone.engine().temperature_field()));
+  CHECK(own.state().history.checksum != alone.state().history.checksum);
+
+  using Catch::Contains;
+  CHECK_THROWS_WITH(s.set_face_surroundings(Face::y_plus, 300, kFollowH),
+                    Contains("T_inf_y_plus: face y_plus is not in convection (the scenario's stepper.thermal.faces "
+                             "lists x_minus, x_plus)"));
+  CHECK_NOTHROW(s.set_face_surroundings(Face::y_plus, kFollowT_inf_K, kFollowH));
+  CHECK_THROWS_WITH(s.set_face_surroundings(Face::x_plus, kFollowT_inf_K, -3),
+                    Contains("h_x_plus must be >= 0 W/(m2.K), or -1 to follow h, got -3"));
+  CHECK_THROWS_WITH(s.set_face_surroundings(Face::x_plus, std::nan(""), kFollowH), Contains("T_inf_x_plus must be finite"));
+  Stepper uniform(cracking_inclusion_engine(3e7), StepperSettings{});
+  CHECK_THROWS_WITH(uniform.set_face_surroundings(Face::x_minus, 300, kFollowH), Contains("uniform mode"));
 }
