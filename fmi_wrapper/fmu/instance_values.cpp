@@ -128,6 +128,20 @@ Status Instance::check_set(const char* fn, const Variable& v) {
   return Status::ok;
 }
 
+namespace {
+// A set call changes every value it names, or none: when one is refused, the parameters, inputs
+// and staleness before the call come back (FMI: an erroneous call leaves the instance as it was).
+template <class Set>
+Status all_or_nothing(Parameters& parameters, Inputs& inputs, bool& stale, Set&& set) {
+  const Parameters p = parameters;
+  const Inputs i = inputs;
+  const bool s = stale;
+  const Status status = set();
+  if (status != Status::ok) parameters = p, inputs = i, stale = s;
+  return status;
+}
+}  // namespace
+
 #define THERMODEM_CHECK_SET(TYPE)                                                                       \
   if (n > 0 && (!vrs || !in)) return error(fn, "null value reference or value array");                 \
   for (std::size_t k = 0; k < n; ++k) {                                                                 \
@@ -138,40 +152,42 @@ Status Instance::check_set(const char* fn, const Variable& v) {
 
 Status Instance::set_real(const char* fn, const std::uint32_t vrs[], std::size_t n, const double in[]) {
   THERMODEM_CHECK_SET(Type::real)
-  for (std::size_t k = 0; k < n; ++k) {
-    const double x = in[k];
-    const std::uint32_t r = vrs[k];
-    const std::string name = find_variable(r)->name;
-    if (!std::isfinite(x)) return error(fn, name + " must be finite, got " + dem::shortest_text(x));
-    switch (r) {
-      case vr::T:
-        if (!(x > 0)) return error(fn, "T must be > 0 K, got " + dem::shortest_text(x));
-        inputs_.T_K = x;
-        break;
-      case vr::eps_xx_imposed:
-      case vr::eps_yy_imposed:
-      case vr::eps_zz_imposed:
-        if (!(std::fabs(x) < 0.1)) return error(fn, name + " must be below 0.1 in magnitude, got " + dem::shortest_text(x));
-        inputs_.eps[r - vr::eps_xx_imposed] = x;
-        break;
-      case vr::T_inf:
-        if (!(x > 0)) return error(fn, "T_inf must be > 0 K, got " + dem::shortest_text(x));
-        inputs_.T_inf_K = x;
-        break;
-      case vr::h:
-        if (!(x >= 0)) return error(fn, "h must be >= 0 W/(m2.K), got " + dem::shortest_text(x));
-        inputs_.h_W_per_m2_K = x;
-        break;
-      default:
-        if (const auto fi = face_input(r)) {
-          if (const std::string why = face_input_error(fi->face, fi->h, x); !why.empty()) return error(fn, why);
-          (fi->h ? inputs_.faces.h_W_per_m2_K : inputs_.faces.T_inf_K)[fi->face] = x;
-        } else if (const Status s = set_stepper_setting(fn, r, x); s != Status::ok) {
-          return s;
-        }
+  return all_or_nothing(parameters_, inputs_, stale_, [&] {
+    for (std::size_t k = 0; k < n; ++k) {
+      const double x = in[k];
+      const std::uint32_t r = vrs[k];
+      const std::string name = find_variable(r)->name;
+      if (!std::isfinite(x)) return error(fn, name + " must be finite, got " + dem::shortest_text(x));
+      switch (r) {
+        case vr::T:
+          if (!(x > 0)) return error(fn, "T must be > 0 K, got " + dem::shortest_text(x));
+          inputs_.T_K = x;
+          break;
+        case vr::eps_xx_imposed:
+        case vr::eps_yy_imposed:
+        case vr::eps_zz_imposed:
+          if (!(std::fabs(x) < 0.1)) return error(fn, name + " must be below 0.1 in magnitude, got " + dem::shortest_text(x));
+          inputs_.eps[r - vr::eps_xx_imposed] = x;
+          break;
+        case vr::T_inf:
+          if (!(x > 0)) return error(fn, "T_inf must be > 0 K, got " + dem::shortest_text(x));
+          inputs_.T_inf_K = x;
+          break;
+        case vr::h:
+          if (!(x >= 0)) return error(fn, "h must be >= 0 W/(m2.K), got " + dem::shortest_text(x));
+          inputs_.h_W_per_m2_K = x;
+          break;
+        default:
+          if (const auto fi = face_input(r)) {
+            if (const std::string why = face_input_error(fi->face, fi->h, x); !why.empty()) return error(fn, why);
+            (fi->h ? inputs_.faces.h_W_per_m2_K : inputs_.faces.T_inf_K)[fi->face] = x;
+          } else if (const Status s = set_stepper_setting(fn, r, x); s != Status::ok) {
+            return s;
+          }
+      }
     }
-  }
-  return Status::ok;
+    return Status::ok;
+  });
 }
 
 // A face's own input checked against the stepper's faces in convection once the stepper is
@@ -195,44 +211,48 @@ Status Instance::check_face_inputs(const char* fn) {
 
 Status Instance::set_integer(const char* fn, const std::uint32_t vrs[], std::size_t n, const std::int32_t in[]) {
   THERMODEM_CHECK_SET(Type::integer)
-  for (std::size_t k = 0; k < n; ++k) {
-    const std::int32_t x = in[k];
-    switch (vrs[k]) {
-      case vr::seed:
-        if (x < 0) return error(fn, "seed must be >= 0, got " + std::to_string(x));
-        parameters_.seed = x;
-        break;
-      case vr::threads:
-        if (x < 0 || x > dem::kMaxThreads)
-          return error(fn, "threads must be in [0, " + std::to_string(dem::kMaxThreads) + "], got " + std::to_string(x));
-        parameters_.threads = x;
-        break;
-      default:
-        if (const Status s = set_stepper_setting(fn, vrs[k], x); s != Status::ok) return s;
+  return all_or_nothing(parameters_, inputs_, stale_, [&] {
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::int32_t x = in[k];
+      switch (vrs[k]) {
+        case vr::seed:
+          if (x < 0) return error(fn, "seed must be >= 0, got " + std::to_string(x));
+          parameters_.seed = x;
+          break;
+        case vr::threads:
+          if (x < 0 || x > dem::kMaxThreads)
+            return error(fn, "threads must be in [0, " + std::to_string(dem::kMaxThreads) + "], got " + std::to_string(x));
+          parameters_.threads = x;
+          break;
+        default:
+          if (const Status s = set_stepper_setting(fn, vrs[k], x); s != Status::ok) return s;
+      }
+      stale_ = true;
     }
-    stale_ = true;
-  }
-  return Status::ok;
+    return Status::ok;
+  });
 }
 
 Status Instance::set_string(const char* fn, const std::uint32_t vrs[], std::size_t n, const char* const in[]) {
   THERMODEM_CHECK_SET(Type::string)
-  for (std::size_t k = 0; k < n; ++k) {
-    if (!in[k]) return error(fn, std::string("null string for ") + find_variable(vrs[k])->name);
-    const std::string x = in[k];
-    if (vrs[k] == vr::boundary) {
-      if (!dem::boundary_from_name(x, parameters_.stepper.boundary))
-        return error(fn, "boundary must be " + dem::boundary_choices() + ", got '" + x + "'");
-    } else if (vrs[k] == vr::relaxation) {
-      if (!dem::relaxation_from_name(x, parameters_.stepper.relaxation))
-        return error(fn, "relaxation must be " + dem::relaxation_choices() + ", got '" + x + "'");
-    } else {
-      if (x.empty()) return error(fn, "scenario must not be empty");
-      parameters_.scenario = x;
+  return all_or_nothing(parameters_, inputs_, stale_, [&] {
+    for (std::size_t k = 0; k < n; ++k) {
+      if (!in[k]) return error(fn, std::string("null string for ") + find_variable(vrs[k])->name);
+      const std::string x = in[k];
+      if (vrs[k] == vr::boundary) {
+        if (!dem::boundary_from_name(x, parameters_.stepper.boundary))
+          return error(fn, "boundary must be " + dem::boundary_choices() + ", got '" + x + "'");
+      } else if (vrs[k] == vr::relaxation) {
+        if (!dem::relaxation_from_name(x, parameters_.stepper.relaxation))
+          return error(fn, "relaxation must be " + dem::relaxation_choices() + ", got '" + x + "'");
+      } else {
+        if (x.empty()) return error(fn, "scenario must not be empty");
+        parameters_.scenario = x;
+      }
+      stale_ = true;
     }
-    stale_ = true;
-  }
-  return Status::ok;
+    return Status::ok;
+  });
 }
 #undef THERMODEM_CHECK_SET
 

@@ -143,6 +143,16 @@ void misuse(const fs::path& file) {
   CHECK(in->do_step(5.0, 1.0) == kError);
   CHECK(logged(*in, "is not the FMU's time"));
   CHECK(in->set_real(T, nan) == kError);
+  // A call refused on its second value leaves its first unset too: an erroneous call changes nothing.
+  double T_before = 0;
+  REQUIRE(in->get_real(T, T_before) == kOK);
+  const std::uint32_t two[2] = {T, T};
+  const double values[2] = {T_before - 1.0, -1.0};
+  if (fmu->version() == 2) CHECK(fmu->fmi2().fmi2SetReal(in->handle(), two, 2, values) == fmi2Error);
+  else CHECK(fmu->fmi3().fmi3SetFloat64(in->handle(), two, 2, values, 2) == fmi3Error);
+  CHECK(logged(*in, "T must be > 0 K, got -1"));
+  REQUIRE(in->get_real(T, x) == kOK);
+  CHECK(x == T_before);
   std::int32_t i = 0;
   const std::uint32_t unknown = 4242;
   if (fmu->version() == 2) {
