@@ -1,5 +1,7 @@
 #include "thermodem/thermal/conduction.hpp"
 
+#include "thermodem/core/isa.hpp"
+
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCore>
 
@@ -57,6 +59,41 @@ double face_conductance(const FaceBoundary& f, double area, double half) {
   return f.h_W_per_m2_K > 0 ? area / (1.0 / f.h_W_per_m2_K + half) : 0.0;
 }
 
+constexpr std::uint32_t kPadding = 0xffffffffu;
+
+// The inflow loop over chunks [begin, end) of the sliced ELLPACK slots (conduction.hpp): lane l
+// of a chunk sums its element's slots in order, so each vector lane gives the scalar sum's bits.
+template <std::size_t L>
+struct InflowArrays {
+  const std::uint32_t* __restrict slot_start;
+  const Index* __restrict neighbour;
+  const double *__restrict g, *__restrict T, *__restrict source, *__restrict diagonal, *__restrict capacity;
+  double* __restrict out;
+  std::size_t n;
+  double dt;  // > 0: out is T + dt inflow / C
+};
+
+template <std::size_t L>
+struct InflowKernel {
+  __attribute__((always_inline)) static void run(const InflowArrays<L>& a, std::ptrdiff_t begin, std::ptrdiff_t end) {
+    for (std::ptrdiff_t c = begin; c < end; ++c) {
+      const std::size_t e0 = L * static_cast<std::size_t>(c);
+      double te[L], q[L];
+      for (std::size_t l = 0; l < L; ++l) {
+        te[l] = a.T[std::min(e0 + l, a.n - 1)];
+        q[l] = 0;
+      }
+      for (std::uint32_t s = a.slot_start[c]; s < a.slot_start[c + 1]; s += L)
+        for (std::size_t l = 0; l < L; ++l) q[l] += a.g[s + l] * (a.T[a.neighbour[s + l]] - te[l]);
+      const std::size_t m = std::min(L, a.n - e0);
+      for (std::size_t l = 0; l < m; ++l) {
+        const double in = q[l] + (a.source[e0 + l] - a.diagonal[e0 + l] * te[l]);
+        a.out[e0 + l] = a.dt > 0 ? te[l] + a.dt * in / a.capacity[e0 + l] : in;
+      }
+    }
+  }
+};
+
 }  // namespace
 
 ThermalNetwork::ThermalNetwork(const Engine& engine, const ThermalSettings& settings, int threads)
@@ -84,7 +121,25 @@ ThermalNetwork::ThermalNetwork(const Engine& engine, const ThermalSettings& sett
   conductance_.resize(nb);
   for (std::size_t b = 0; b < nb; ++b)
     conductance_[b] = B.facet_area[b] / B.l0[b] * series_conductivity(k_of(B.i[b]), k_of(B.j[b]));
-  adjacency_ = Adjacency::build(n, i_, j_);
+  // The slots: chunk by chunk, row k of a chunk each element's k-th bond in CSR order.
+  const Adjacency adjacency = Adjacency::build(n, i_, j_);
+  const std::size_t chunks = (n + kLanes - 1) / kLanes;
+  slot_start_.assign(chunks + 1, 0);
+  for (std::size_t c = 0; c < chunks; ++c) {
+    std::uint32_t width = 0;
+    for (std::size_t e = kLanes * c; e < std::min(n, kLanes * (c + 1)); ++e)
+      width = std::max(width, adjacency.offset[e + 1] - adjacency.offset[e]);
+    slot_start_[c + 1] = slot_start_[c] + width * static_cast<std::uint32_t>(kLanes);
+    for (std::uint32_t k = 0; k < width; ++k)
+      for (std::size_t l = 0; l < kLanes; ++l) {
+        const std::size_t e = std::min(kLanes * c + l, n - 1);
+        const bool real = kLanes * c + l < n && k < adjacency.offset[e + 1] - adjacency.offset[e];
+        const std::uint32_t entry = real ? adjacency.entry[adjacency.offset[e] + k] : 0;
+        const std::uint32_t b = entry >> 1;
+        slot_bond_.push_back(real ? b : kPadding);
+        slot_neighbour_.push_back(real ? (entry & 1u ? i_[b] : j_[b]) : static_cast<Index>(e));
+      }
+  }
   const Vec3 lo = engine.box_min(), hi = engine.box_max();
   const auto shares = box_face_shares(el.reference_position, lo, hi, team_, threads_);
   for (int f = 0; f < kFaceCount; ++f) {
@@ -99,6 +154,10 @@ ThermalNetwork::ThermalNetwork(const Engine& engine, const ThermalSettings& sett
   }
   update_broken(B.broken);  // the active conductances, then the faces' sums
 }
+
+ThermalNetwork::~ThermalNetwork() = default;
+ThermalNetwork::ThermalNetwork(ThermalNetwork&&) noexcept = default;
+ThermalNetwork& ThermalNetwork::operator=(ThermalNetwork&&) noexcept = default;
 
 void ThermalNetwork::set_face(Face f, const FaceBoundary& condition) {
   const int k = static_cast<int>(f);
@@ -122,10 +181,12 @@ void ThermalNetwork::sum_faces() {
   }
   stable_dt_ = std::numeric_limits<double>::infinity();
   for (std::size_t e = 0; e < size(); ++e) {
+    const std::size_t c = e / kLanes, l = e % kLanes;
     double g = face_diagonal_[e];
-    for (std::uint32_t k = adjacency_.offset[e]; k < adjacency_.offset[e + 1]; ++k) g += active_[adjacency_.entry[k] >> 1];
+    for (std::uint32_t s = slot_start_[c]; s < slot_start_[c + 1]; s += kLanes) g += slot_g_[s + l];
     if (g > 0) stable_dt_ = std::min(stable_dt_, capacity_[e] / g);
   }
+  implicit_.reset();  // its matrix holds the old conductances
 }
 
 double ThermalNetwork::total_capacity() const {
@@ -146,27 +207,28 @@ void ThermalNetwork::update_broken(const std::vector<std::uint8_t>& broken) {
   active_.resize(conductance_.size());
   for (std::size_t b = 0; b < conductance_.size(); ++b)
     active_[b] = broken[b] ? settings_.broken_conductance_fraction * conductance_[b] : conductance_[b];
+  slot_g_.resize(slot_bond_.size());
+  for (std::size_t s = 0; s < slot_bond_.size(); ++s) slot_g_[s] = slot_bond_[s] == kPadding ? 0.0 : active_[slot_bond_[s]];
   sum_faces();
 }
 
 // Per element, its bonds in bond order (the CSR adjacency), then its faces: one fixed order, each
 // element written by one member, so the result does not depend on the thread count.
-void ThermalNetwork::heat_inflow(const std::vector<double>& T, std::vector<double>& out) const {
+void ThermalNetwork::inflow(const std::vector<double>& T, double dt, std::vector<double>& out) const {
   const std::size_t n = size();
   out.resize(n);
+  if (n == 0) return;
+  const InflowArrays<kLanes> a{slot_start_.data(), slot_neighbour_.data(), slot_g_.data(),   T.data(),
+                               face_source_.data(), face_diagonal_.data(), capacity_.data(), out.data(), n, dt};
+  const auto kernel = IsaCopies<InflowKernel<kLanes>, InflowArrays<kLanes>>::pick(chosen_isa());
+  const std::size_t chunks = slot_start_.size() - 1;
   const int nt = static_cast<std::ptrdiff_t>(n) >= kParallelMinimum ? threads_ : 1;
   team_.run(nt, [&](int t, int count) {
-    for (std::size_t e = n * t / count; e < n * (t + 1) / count; ++e) {
-      double q = 0;
-      for (std::uint32_t k = adjacency_.offset[e]; k < adjacency_.offset[e + 1]; ++k) {
-        const std::uint32_t b = adjacency_.entry[k] >> 1;
-        const Index other = adjacency_.entry[k] & 1u ? i_[b] : j_[b];
-        q += active_[b] * (T[other] - T[e]);
-      }
-      out[e] = q + (face_source_[e] - face_diagonal_[e] * T[e]);
-    }
+    kernel(a, static_cast<std::ptrdiff_t>(chunks * t / count), static_cast<std::ptrdiff_t>(chunks * (t + 1) / count));
   });
 }
+
+void ThermalNetwork::heat_inflow(const std::vector<double>& T, std::vector<double>& out) const { inflow(T, 0.0, out); }
 
 void ThermalNetwork::step(std::vector<double>& T, double dt) const {
   if (T.size() != size())
@@ -182,9 +244,8 @@ void ThermalNetwork::explicit_step(std::vector<double>& T, double dt) const {
   if (dt > limit)
     throw std::invalid_argument("thermal: explicit step " + std::to_string(dt) + " s exceeds the stable step " +
                                 std::to_string(limit) + " s (min C_i / sum G_ij)");
-  std::vector<double> q;
-  heat_inflow(T, q);
-  for (std::size_t e = 0; e < size(); ++e) T[e] += dt * q[e] / capacity_[e];
+  inflow(T, dt, scratch_);
+  T.swap(scratch_);
 }
 
 namespace {
@@ -212,35 +273,82 @@ SparseMatrix system_matrix(const std::vector<Index>& i, const std::vector<Index>
   return a;
 }
 
-// Solves a x = rhs by Jacobi-preconditioned CG from x = 0; adds x to T.
-void solve_into(const SparseMatrix& a, const std::vector<double>& rhs, double tolerance, std::vector<double>& T) {
-  Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper> cg;
-  cg.setTolerance(tolerance);
-  cg.setMaxIterations(std::max<Eigen::Index>(1000, 10 * a.rows()));
-  cg.compute(a);
-  const Eigen::Map<const Eigen::VectorXd> b(rhs.data(), static_cast<Eigen::Index>(rhs.size()));
-  const Eigen::VectorXd x = cg.solve(b);
-  if (cg.info() != Eigen::Success)
-    throw std::runtime_error("thermal: CG did not converge (" + std::to_string(cg.iterations()) +
-                             " iterations, relative residual " + std::to_string(cg.error()) + ")");
-  for (std::size_t e = 0; e < T.size(); ++e) T[e] += x[static_cast<Eigen::Index>(e)];
-}
+}  // namespace
+
+namespace {
+
+// The product with a symmetric matrix stored by compressed columns: entry i sums column i (row
+// i) in stored order, as Eigen's row-major sparse product does in ConjugateGradient<Lower |
+// Upper> (the same bits), split by rows over a team of the engine's kind instead of Eigen's
+// OpenMP threads (which spin in wait: docs/thermal.md, "Cost").
+struct SymmetricProduct {
+  const SparseMatrix& a;
+  ThreadTeam& team;
+  int threads;
+  Eigen::Index rows() const { return a.rows(); }
+  Eigen::Index cols() const { return a.cols(); }
+  template <class V>
+  Eigen::VectorXd operator*(const Eigen::MatrixBase<V>& p) const {
+    const Eigen::Index n = a.cols();
+    Eigen::VectorXd out(n);
+    const int* outer = a.outerIndexPtr();
+    const int* inner = a.innerIndexPtr();
+    const double* value = a.valuePtr();
+    const int nt = n >= kParallelMinimum ? threads : 1;
+    team.run(nt, [&](int t, int count) {
+      for (Eigen::Index i = n * t / count; i < n * (t + 1) / count; ++i) {
+        double sum = 0;
+        for (int k = outer[i]; k < outer[i + 1]; ++k) sum += value[k] * p.coeff(inner[k]);
+        out[i] = 0.0 + 1.0 * sum;  // Eigen's res += alpha * tmp into a zeroed result
+      }
+    });
+    return out;
+  }
+};
 
 }  // namespace
 
-void ThermalNetwork::implicit_step(std::vector<double>& T, double dt) const {
+struct ThermalNetwork::Implicit {
+  double inv_dt = -1;  // the matrix's 1 / dt (0: the steady one)
+  SparseMatrix a;
+  Eigen::DiagonalPreconditioner<double> jacobi;
+};
+
+// Solves (C inv_dt + L) dT = heat_inflow(T) by CG from dT = 0; the matrix is kept for the next
+// call with the same inv_dt (sum_faces() drops it).
+void ThermalNetwork::solve(const std::vector<double>& T, double inv_dt, std::vector<double>& dT) const {
+  if (!implicit_ || implicit_->inv_dt != inv_dt) {
+    implicit_ = std::make_unique<Implicit>();
+    implicit_->inv_dt = inv_dt;
+    implicit_->a = system_matrix(i_, j_, active_, capacity_, face_diagonal_, inv_dt);
+    implicit_->jacobi.compute(implicit_->a);
+  }
   std::vector<double> q;
   heat_inflow(T, q);
-  solve_into(system_matrix(i_, j_, active_, capacity_, face_diagonal_, 1.0 / dt), q, settings_.solver_tolerance, T);
+  const Eigen::Map<const Eigen::VectorXd> b(q.data(), static_cast<Eigen::Index>(q.size()));
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(b.size());
+  Eigen::Index iterations = std::max<Eigen::Index>(1000, 10 * b.size());
+  double error = settings_.solver_tolerance;
+  Eigen::internal::conjugate_gradient(SymmetricProduct{implicit_->a, team_, threads_}, b, x, implicit_->jacobi, iterations, error);
+  if (!(error <= settings_.solver_tolerance))
+    throw std::runtime_error("thermal: CG did not converge (" + std::to_string(iterations) +
+                             " iterations, relative residual " + std::to_string(error) + ")");
+  std::copy(x.data(), x.data() + x.size(), dT.begin());
+}
+
+void ThermalNetwork::implicit_step(std::vector<double>& T, double dt) const {
+  scratch_.resize(T.size());
+  solve(T, 1.0 / dt, scratch_);
+  for (std::size_t e = 0; e < T.size(); ++e) T[e] += scratch_[e];
 }
 
 void ThermalNetwork::solve_steady(std::vector<double>& T) const {
   if (T.size() != size()) throw std::invalid_argument("thermal: temperatures do not match the network");
   if (std::none_of(face_diagonal_.begin(), face_diagonal_.end(), [](double g) { return g > 0; }))
     throw std::invalid_argument("thermal: a steady field needs a face with a temperature or convection condition");
-  std::vector<double> q;
-  heat_inflow(T, q);
-  solve_into(system_matrix(i_, j_, active_, capacity_, face_diagonal_, 0.0), q, settings_.solver_tolerance, T);
+  scratch_.resize(T.size());
+  solve(T, 0.0, scratch_);
+  for (std::size_t e = 0; e < T.size(); ++e) T[e] += scratch_[e];
 }
 
 double ThermalNetwork::heat_content(const std::vector<double>& T) const {

@@ -26,6 +26,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace dem {
@@ -65,6 +66,9 @@ class ThermalNetwork {
   // now), its elements' phases and volumes and its materials. Throws std::invalid_argument for a
   // material without a positive density x c_p, a negative conductivity or a bad face condition.
   ThermalNetwork(const Engine& engine, const ThermalSettings& settings, int threads = 1);
+  ~ThermalNetwork();
+  ThermalNetwork(ThermalNetwork&&) noexcept;
+  ThermalNetwork& operator=(ThermalNetwork&&) noexcept;
 
   std::size_t size() const { return capacity_.size(); }
   const ThermalSettings& settings() const { return settings_; }
@@ -89,7 +93,9 @@ class ThermalNetwork {
   // explicit_safety x stable_time_step() [s].
   double explicit_time_step() const { return settings_.explicit_safety * stable_time_step(); }
   // One step of dt [s] with the settings' scheme. Explicit: throws std::invalid_argument for dt
-  // above stable_time_step(). Implicit: backward Euler, (C/dt + L) dT = heat_inflow(T), by CG.
+  // above stable_time_step(). Implicit: backward Euler, (C/dt + L) dT = heat_inflow(T), by CG
+  // (the matrix kept while dt, the broken flags and the faces stay). Not for concurrent calls
+  // on one network (it keeps its scratch and that matrix).
   void step(std::vector<double>& T, double dt) const;
   // The steady field (heat_inflow(T) = 0) by CG, from T as the first guess. Needs a face with a
   // temperature or convection condition (otherwise the steady field is not unique).
@@ -100,10 +106,15 @@ class ThermalNetwork {
   double face_heat_rate(Face f, const std::vector<double>& T) const;
 
  private:
+  struct Implicit;  // the implicit step's matrix and CG, kept for its dt (conduction.cpp)
+  // Per element the sum of its bonds' G (T_other - T_e), in CSR (bond) order, plus its faces'
+  // source - diagonal T_e; with dt > 0, T_e + dt inflow / C_e instead (the explicit step).
+  void inflow(const std::vector<double>& T, double dt, std::vector<double>& out) const;
   void explicit_step(std::vector<double>& T, double dt) const;
   // face_diagonal_ and face_source_ from the faces' terms and conditions, then the stable step.
   void sum_faces();
   void implicit_step(std::vector<double>& T, double dt) const;
+  void solve(const std::vector<double>& T, double inv_dt, std::vector<double>& dT) const;
 
   ThermalSettings settings_;
   std::vector<Index> i_, j_;
@@ -114,7 +125,18 @@ class ThermalNetwork {
   std::vector<double> face_source_;      // per element: sum of G T_face + q a [W]
   double stable_dt_ = 0;                  // stable_time_step()
   std::array<std::vector<FaceTerm>, kFaceCount> face_;
-  Adjacency adjacency_;
+  // The bonds' conductances by element in sliced ELLPACK order: chunks of kLanes consecutive
+  // elements, chunk c's slots [slot_start_[c], slot_start_[c + 1]) as rows of kLanes (as many
+  // as its elements' most bonds), row k holding each element's k-th bond in CSR order (a padding
+  // slot: the element itself, G 0), so that a vector lane sums one element's bonds in their
+  // order: the bits of the element-by-element loop.
+  static constexpr std::size_t kLanes = 8;
+  std::vector<std::uint32_t> slot_start_;
+  std::vector<Index> slot_neighbour_;
+  std::vector<std::uint32_t> slot_bond_;  // the bond of a slot (kPadding: none)
+  std::vector<double> slot_g_;            // active_ by slot
+  mutable std::vector<double> scratch_;   // the explicit step's new field
+  mutable std::unique_ptr<Implicit> implicit_;
   mutable ThreadTeam team_;
   int threads_ = 1;
 };
