@@ -2,11 +2,13 @@
 //
 //   conduction_cost SCENARIO [KEY=VALUE ...]
 //
-// On the scenario's engine, one thread, CPU time (CLOCK_PROCESS_CPUTIME_ID) of: a mechanical
-// iteration in the uniform mode, the same under a temperature field (each bond's free length
-// from its ends' mean temperature), the network's build, an explicit and an implicit thermal
-// step (the scenario's first thermal stage's faces and time step), and the static equilibrium
-// a `mechanics: static` thermal step solves (set-up and one solve). Each is the best of three.
+// On the scenario's engine, one thread, CPU time (CLOCK_PROCESS_CPUTIME_ID), each the best of
+// nine, side by side: a mechanical iteration in the uniform mode; the same under a temperature
+// field (each bond's free length from its ends' mean temperature); an iteration coupled to an
+// explicit conduction step (the iteration, the step, the new field handed to the engine); and
+// one step of the scenario's first thermal stage as it runs (an implicit step, the field handed
+// over, the static equilibrium by the runners' linear method and the stage's iterations) against
+// the same mechanics in the uniform mode. Also the network's build and the static solver's set-up.
 #include "thermodem/scenario/scenario.hpp"
 #include "thermodem/setup/stepper_factory.hpp"
 #include "thermodem/static/static_solver.hpp"
@@ -28,10 +30,12 @@ double cpu_now() {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
-// The best of three timings of `job`, divided by `count` [s].
-double best_of_three(const std::function<void()>& job, double count) {
+// The best of kRepeats timings of `job`, divided by `count` [s]: the least disturbed by the
+// other processes on a shared machine.
+constexpr int kRepeats = 9;
+double best_of(const std::function<void()>& job, double count) {
   double best = 1e300;
-  for (int k = 0; k < 3; ++k) {
+  for (int k = 0; k < kRepeats; ++k) {
     const double t0 = cpu_now();
     job();
     best = std::min(best, cpu_now() - t0);
@@ -56,8 +60,10 @@ int main(int argc, char** argv) {
   }
   dem::Engine engine = dem::engine_from_scenario(scenario, 1).engine;
   const std::size_t N = engine.elements().size();
-  const int n = 200;
-  const double uniform = best_of_three([&] { engine.iterate(n); }, n);
+  const int n = 100;
+  const double uniform = best_of([&] { engine.iterate(n); }, n);
+  std::unique_ptr<dem::StaticSolver> solver;
+  const double setup = best_of([&] { solver = std::make_unique<dem::StaticSolver>(engine, dem::default_linear_method()); }, 1);
   // A field 20 K below the bonding temperature at the faces, as a quench's early state.
   std::vector<double> field(N);
   const double T0 = engine.reference_temperature(), side = (engine.box_max() - engine.box_min()).x();
@@ -67,30 +73,47 @@ int main(int argc, char** argv) {
     field[i] = T0 - 20.0 * std::max(0.0, 1 - 10 * edge);
   }
   engine.set_temperature_field(field);
-  const double with_field = best_of_three([&] { engine.iterate(n); }, n);
+  const double with_field = best_of([&] { engine.iterate(n); }, n);
   const dem::ThermalSettings settings = dem::thermal_settings_at(*stage, 0.0);
   std::unique_ptr<dem::ThermalNetwork> net;
-  const double build = best_of_three([&] { net = std::make_unique<dem::ThermalNetwork>(engine, settings); }, 1);
-  std::vector<double> T = field;
-  const double dt_explicit = net->explicit_time_step();
+  const double build = best_of([&] { net = std::make_unique<dem::ThermalNetwork>(engine, settings); }, 1);
   dem::ThermalSettings explicit_settings = settings;
   explicit_settings.scheme = dem::ThermalScheme::explicit_euler;
   const dem::ThermalNetwork explicit_net(engine, explicit_settings);
-  const double explicit_step = best_of_three([&] { for (int k = 0; k < n; ++k) explicit_net.step(T, dt_explicit); }, n);
-  const double implicit_step = best_of_three([&] { net->step(T, stage->time_step_s); }, 1);
-  std::unique_ptr<dem::StaticSolver> solver;
-  const double setup = best_of_three([&] { solver = std::make_unique<dem::StaticSolver>(engine); }, 1);
-  const double solve = best_of_three([&] { solver->equilibrate(engine); }, 1);
-  std::printf("%zu elements, %zu bonds, 1 thread, CPU time\n", N, engine.bonds().size());
+  const double dt_explicit = explicit_net.explicit_time_step();
+  std::vector<double> T = field;
+  const double explicit_step = best_of([&] { for (int k = 0; k < n; ++k) explicit_net.step(T, dt_explicit); }, n);
+  const double hand_over = best_of([&] { for (int k = 0; k < n; ++k) engine.set_temperature_field(T); }, n);
+  const double coupled = best_of([&] {
+    for (int k = 0; k < n; ++k) {
+      engine.iterate(1);
+      explicit_net.step(T, dt_explicit);
+      engine.set_temperature_field(T);
+    }
+  }, n);
+  T = field;
+  const double implicit_step = best_of([&] { net->step(T, stage->time_step_s); }, 1);
+  engine.set_temperature_field(T);
+  const double solve = best_of([&] { solver->equilibrate(engine); }, 1);
+  const double m = static_cast<double>(stage->iterations_per_step);
+  std::printf("%zu elements, %zu bonds, 1 thread, CPU time, best of %d\n", N, engine.bonds().size(), kRepeats);
   std::printf("mechanical iteration: uniform %.4g ms, under a field %.4g ms (%+.1f %%)\n", 1e3 * uniform,
               1e3 * with_field, 100 * (with_field / uniform - 1));
-  std::printf("explicit thermal step (dt %.3g s): %.4g ms, %.1f %% of a mechanical iteration under the field\n",
-              dt_explicit, 1e3 * explicit_step, 100 * explicit_step / with_field);
+  std::printf("explicit thermal step (dt %.3g s) %.4g ms, the field handed to the engine %.4g ms\n", dt_explicit,
+              1e3 * explicit_step, 1e3 * hand_over);
+  std::printf("per iteration: an iteration + explicit step + hand-over %.4g ms: conduction adds %.1f %% to the uniform "
+              "iteration (%.1f %% to the one under the field)\n",
+              1e3 * coupled, 100 * (coupled / uniform - 1), 100 * (coupled / with_field - 1));
   std::printf("implicit thermal step (dt %.3g s): %.4g ms = %.2f mechanical iterations\n", stage->time_step_s,
               1e3 * implicit_step, implicit_step / with_field);
-  std::printf("network build %.4g s; static solver set-up %.4g s, equilibrium %.4g s\n", build, setup, solve);
-  const double stage_step = implicit_step + solve + static_cast<double>(stage->iterations_per_step) * with_field;
-  std::printf("a thermal step of the stage (implicit step, static equilibrium, %zu iterations): %.4g ms, the "
-              "conduction %.1f %% of it\n", stage->iterations_per_step, 1e3 * stage_step, 100 * implicit_step / stage_step);
+  std::printf("network build %.4g s; static solver (%s) set-up %.4g s, equilibrium %.4g ms\n", build,
+              dem::kLinearMethodNames[static_cast<int>(dem::default_linear_method())], setup, 1e3 * solve);
+  const double stage_step = implicit_step + hand_over + solve + m * with_field;
+  const double mechanics = solve + m * uniform;
+  std::printf("amortised: a step of the stage (implicit step, hand-over, equilibrium, %zu iterations) %.4g ms; "
+              "the conduction (step and hand-over) %.1f %% of it; the same equilibrium and uniform iterations %.4g ms: "
+              "conduction and field add %.1f %%\n",
+              stage->iterations_per_step, 1e3 * stage_step, 100 * (implicit_step + hand_over) / stage_step,
+              1e3 * mechanics, 100 * (stage_step / mechanics - 1));
   return 0;
 }
