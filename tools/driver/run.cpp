@@ -90,7 +90,11 @@ void run_steps(Run& run, Checkpointer& ck, std::size_t k, dem::Engine& engine, R
 }
 
 // A thermal stage to its end: a row, the progress line and a checkpoint when due after every
-// thermal step. Its static mechanics: a solver set up again whenever bonds broke.
+// thermal step. Its static mechanics: a solver set up again whenever bonds broke, so that it is
+// always the one of the engine's broken flags (a resumed stage sets up the solver the
+// uninterrupted one has). A solver kept across breaks (its K0 a step or more stale; tangent_cg
+// still converges on the engine's forces) took 2.3 times the CG iterations at 10,000 elements,
+// more than the set-ups it saved (docs/thermal.md, "Cost").
 json run_thermal(Run& run, Checkpointer& ck, std::size_t k, dem::Engine& engine, const dem::ThermalStage& th,
                  const dem::StageState* resume) {
   std::unique_ptr<dem::StaticSolver> solver;
