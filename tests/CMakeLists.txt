@@ -239,6 +239,12 @@ if(PLOT_PAPER_PYTHON)
                    ${PLOT_PAPER_PYTHON} ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/plot_sweep)
   set_tests_properties(plot_sweep.two_seeds PROPERTIES TIMEOUT 300
                        ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive;MPLBACKEND=Agg")
+  # tools/plot_thermal.py on two small slab runs and a 2-run quench sweep made in the test.
+  add_test(NAME plot_thermal.profiles_and_critical
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/python/plot_thermal_test.sh $<TARGET_FILE:thermodem>
+                   ${PLOT_PAPER_PYTHON} ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/plot_thermal)
+  set_tests_properties(plot_thermal.profiles_and_critical PROPERTIES TIMEOUT 600
+                       ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive;MPLBACKEND=Agg")
 else()
   message(WARNING "/usr/bin/python3 not found (tools/install-deps.sh installs Debian's python3-matplotlib): "
                   "the plot_paper.py and plot_run.py tests are not registered")
@@ -260,7 +266,7 @@ endif()
 
 # The tiers of the tests registered here (the Catch2 tests have theirs from their tags, above).
 set(SLOW_SCRIPT_TESTS python.example_cooling python.example_sweep python.pip_install readme.commands faults.disk_full plot_paper.reduced_sweep
-    plot_sweep.two_seeds
+    plot_sweep.two_seeds plot_thermal.profiles_and_critical
     plot_run.default_and_cycle paraview.crack_network embedding.outside_project portable.aarch64_engine_compiles)
 get_property(script_tests DIRECTORY PROPERTY TESTS)
 foreach(t IN LISTS script_tests)

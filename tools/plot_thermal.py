@@ -10,7 +10,8 @@
                             retained E_M and sigma_f_M over the unquenched run's against dT.
 
 The diffusivity a = k / (rho c_p) is the glass's (scenarios/materials/glass.yaml) unless
---diffusivity gives another. Prints each PNG's path; exit 2 for a missing input."""
+--diffusivity gives another. Prints each PNG's path; exit 2, naming the file, for a missing or
+unreadable input."""
 import argparse
 import csv
 import json
@@ -33,6 +34,13 @@ def fail(message):
     sys.exit(2)
 
 
+def need(path):
+    """path, or exit 2 naming it when it does not exist."""
+    if not os.path.exists(path):
+        fail("no %s" % path)
+    return path
+
+
 def slab_theta(x, t, a, L, terms=200):
     """(T - T0) / (T1 - T0) of a slab 0 < x < L at T0, x = 0 held at T1 from t = 0, x = L adiabatic
     (Carslaw & Jaeger, Conduction of Heat in Solids, section 3.3)."""
@@ -52,21 +60,28 @@ def final_snapshot(run_dir):
         fail("%s has no snapshots/ (run with --set output.snapshots_every_iterations=1)" % run_dir)
     files = sorted((f for f in os.listdir(folder) if f.endswith(".vtu")),
                    key=lambda f: int("".join(c for c in f if c.isdigit()) or 0))
+    if not files:
+        fail("%s has no .vtu snapshot" % folder)
     reader = vtk.vtkXMLUnstructuredGridReader()
     reader.SetFileName(os.path.join(folder, files[-1]))
     reader.Update()
     data = reader.GetOutput()
     x = vtk_to_numpy(data.GetPoints().GetData())[:, 0]
-    T = vtk_to_numpy(data.GetPointData().GetArray("temperature_K"))
-    return x, T
+    field = data.GetPointData().GetArray("temperature_K")
+    if field is None:
+        fail("%s has no temperature_K (not a thermal run)" % os.path.join(folder, files[-1]))
+    return x, vtk_to_numpy(field)
 
 
 def profiles(png, runs, a):
     fig, ax = plt.subplots(figsize=(7, 4.5))
     for k, run_dir in enumerate(runs):
-        with open(os.path.join(run_dir, "summary.json")) as f:
+        path = need(os.path.join(run_dir, "summary.json"))
+        with open(path) as f:
             summary = json.load(f)
         stage = summary["stages"][0]
+        if stage.get("type") != "thermal":
+            fail("%s: stages[0] is no thermal stage" % path)
         t, T0, T1 = stage["duration_s"], stage["T_start_K"], stage["T_max_K"]
         x, T = final_snapshot(run_dir)
         L = summary["volume_m3"] ** (1 / 3)
@@ -90,14 +105,14 @@ def number(row, key):
 
 
 def critical(png, sweep_dir):
-    path = os.path.join(sweep_dir, "results.csv")
-    if not os.path.exists(path):
-        fail("no %s" % path)
+    path = need(os.path.join(sweep_dir, "results.csv"))
     with open(path) as f:
         rows = [r for r in csv.DictReader(f) if r.get("status") == "done"]
     if not rows:
         fail("%s has no finished run" % path)
-    key = next(k for k in rows[0] if k.startswith("temperature.initial_K"))
+    key = next((k for k in rows[0] if k.startswith("temperature.initial_K")), None)
+    if key is None:
+        fail("%s has no temperature.initial_K column (not a critical_dT sweep)" % path)
     rows.sort(key=lambda r: float(r[key]))
     dT = np.array([float(r[key]) - WATER_K for r in rows])
     col = lambda name: np.array([number(r, next((k for k in r if k.startswith(name)), name)) for r in rows])
