@@ -61,7 +61,11 @@ int main(int argc, char** argv) {
   dem::Engine engine = dem::engine_from_scenario(scenario, 1).engine;
   const std::size_t N = engine.elements().size();
   const int n = 100;
-  const double uniform = best_of([&] { engine.iterate(n); }, n);
+  // Every figure per iterate(1) call, as the coupled loop below steps.
+  const auto iterations = [&] {
+    for (int k = 0; k < n; ++k) engine.iterate(1);
+  };
+  const double uniform = best_of(iterations, n);
   std::unique_ptr<dem::StaticSolver> solver;
   const double setup = best_of([&] { solver = std::make_unique<dem::StaticSolver>(engine, dem::default_linear_method()); }, 1);
   // A field 20 K below the bonding temperature at the faces, as a quench's early state.
@@ -73,7 +77,7 @@ int main(int argc, char** argv) {
     field[i] = T0 - 20.0 * std::max(0.0, 1 - 10 * edge);
   }
   engine.set_temperature_field(field);
-  const double with_field = best_of([&] { engine.iterate(n); }, n);
+  const double with_field = best_of(iterations, n);
   const dem::ThermalSettings settings = dem::thermal_settings_at(*stage, 0.0);
   std::unique_ptr<dem::ThermalNetwork> net;
   const double build = best_of([&] { net = std::make_unique<dem::ThermalNetwork>(engine, settings); }, 1);
