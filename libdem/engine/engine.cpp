@@ -322,6 +322,12 @@ void Engine::check_failure() {
   for (std::size_t k = logged; k < break_log_.size(); ++k) crack_quanta_ += crack_quanta(break_log_[k].bond);
 }
 
+std::size_t Engine::apply_failure() {
+  const std::size_t before = broken_count_;
+  check_failure();
+  return broken_count_ - before;
+}
+
 // A sample below kParallelMinimum elements runs its loops on one thread whatever the size: its
 // team is not measured.
 void Engine::set_threads(int threads) {

@@ -131,6 +131,14 @@ class Engine {
   const std::vector<BreakEvent>& break_log() const { return break_log_; }
   // Omega_i of eq. (13): sphere volume / solid fraction [m^3].
   double element_volume(Index e) const { return volume_[e]; }
+  // Element e's hydrostatic stress over its phase's sigma_f_mu in the last force evaluation:
+  // the quantity eq. (14) tests (it breaks at >= 1; 0 where the phase cannot break).
+  double threshold_ratio(Index e) const { return virial_sum_[e] / virial_limit_[e]; }
+  // Applies the failure rule to the last force evaluation, as iterate() does after its bond
+  // pass (every element at or over its threshold, directions from the same state), without
+  // advancing: for a static solver that brings the sample to its thresholds. Returns the
+  // bonds broken.
+  std::size_t apply_failure();
   // Equivalent Cauchy stress of element e (eq. 13) [Pa]: its intact bonds at the current
   // positions and the temperature of the last force evaluation.
   Mat3 element_stress(Index e) const;

@@ -227,7 +227,10 @@ std::vector<ScenarioKey> stage_keys() {
              "`explicit`: damped dynamics along the ramp; `static`: static equilibria (libdem/static, the zero-rate "
              "limit) at the fits' ends and the ramp's end, the fits' strains between them linear in T, no relaxation; "
              "a sample that can break is solved statically to just before its first break (the ramp's increment "
-             "before the predicted temperature) and explicitly from there"),
+             "before the predicted temperature) and explicitly from there; `sequential`: a sample that can break, "
+             "the paper's failure rule, as a sequence of static equilibria through its break events (each event at "
+             "the temperature where the next element reaches its threshold, its cascade re-solved at that "
+             "temperature), no loading rate at all (docs/static-damage.md)"),
       base("stages[].dilatometry", "rate_control", KeyKind::map, opt, "off (every increment dT_per_iteration_K)",
            "increments of at most `dT_per_iteration_K` adapted to the kinetic against the elastic energy (section "
            "`rate_control`); the fits then take one point per `dT_per_iteration_K` of the ramp"),
@@ -252,7 +255,7 @@ std::vector<ScenarioKey> stage_keys() {
              "failure: sigma_xx falls below (1 - failure_drop) x its peak"),
       base("stages[].tensile", "stop_at_failure", KeyKind::flag, opt, text(ten.stop_at_failure, 'b'),
            "end the loading once failure is detected"),
-      choice("stages[].tensile", "solver", {std::begin(kStageSolverNames), std::end(kStageSolverNames)},
+      choice("stages[].tensile", "solver", {std::begin(kStageSolverNames), std::begin(kStageSolverNames) + kElasticStageSolvers},
              kStageSolverNames[static_cast<int>(ten.solver)],
              "`explicit`: damped dynamics at the imposed rate; `static`: static equilibria (libdem/static, the "
              "zero-rate limit) at two equal strain steps to `max_strain`, no hold; needs `frozen: true` or a sample "

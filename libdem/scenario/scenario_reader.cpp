@@ -223,9 +223,9 @@ std::vector<Stage> read_stages(const Context& ctx, const Field& f, double temper
       if (auto x = m.optional("solver")) s.solver = static_cast<StageSolver>(m.choice(*x));  // kStageSolverNames
       if (auto x = m.optional("rate_control")) {
         s.control = read_ramp_control(ctx, *x);
-        if (s.solver == StageSolver::static_equilibrium && s.control.on())
-          fail(ctx, x->node, x->path + " takes an explicit ramp; this stage's solver is static (solver: explicit, or no " +
-                                 "rate_control)");
+        if (s.solver != StageSolver::explicit_dynamics && s.control.on())
+          fail(ctx, x->node, x->path + " takes an explicit ramp; this stage's solver is " +
+                                 kStageSolverNames[static_cast<int>(s.solver)] + " (solver: explicit, or no rate_control)");
       }
       temperature_K += s.delta_T_K;
       if (!(temperature_K > 0))

@@ -26,7 +26,7 @@ std::vector<ScenarioKey> thermal_stage_keys() {
              "a uniform temperature the stage starts from (a quench's hot sample)"),
       number(stage, "broken_conductance_fraction", "1", in(0, false, 1, false), opt,
              text(th.broken_conductance_fraction), "what a broken bond keeps of its conductance (0: a crack insulates)"),
-      choice(stage, "mechanics", {std::begin(kStageSolverNames), std::end(kStageSolverNames)},
+      choice(stage, "mechanics", {std::begin(kStageSolverNames), std::begin(kStageSolverNames) + kElasticStageSolvers},
              kStageSolverNames[static_cast<int>(th.mechanics)],
              "after each thermal step: `explicit`, `iterations_per_step` damped iterations; `static`, a static "
              "equilibrium (libdem/static) first, then the iterations (which check the failure criterion)"),

@@ -51,12 +51,12 @@ BondBlocks bond_blocks(const ElementStore& el, const BondStore& bonds, std::size
 }
 
 // K0's 6 x 6 diagonal blocks, one per element, summed in bond order.
-std::vector<Eigen::Matrix<double, 6, 6>> diagonal_blocks(const Engine& engine) {
+std::vector<Eigen::Matrix<double, 6, 6>> diagonal_blocks(const Engine& engine, bool all_bonds) {
   const ElementStore& el = engine.elements();
   const BondStore& bonds = engine.bonds();
   std::vector<Eigen::Matrix<double, 6, 6>> diag(el.size(), Eigen::Matrix<double, 6, 6>::Zero());
   for (std::size_t b = 0; b < bonds.size(); ++b) {
-    if (bonds.broken[b]) continue;
+    if (bonds.broken[b] && !all_bonds) continue;
     const BondBlocks k = bond_blocks(el, bonds, b);
     diag[bonds.i[b]] += k.ii;
     diag[bonds.j[b]] += k.jj;
@@ -67,11 +67,11 @@ std::vector<Eigen::Matrix<double, 6, 6>> diagonal_blocks(const Engine& engine) {
 // K0's lower triangle, column by column (compressed sparse columns, built in place: no triplet
 // list): element e's columns hold its own block's lower part, then the blocks of the j ends of
 // its intact bonds (those with i = e, in bond order, so in ascending j).
-SpMat assemble(const Engine& engine, const std::vector<std::int64_t>& index, std::size_t free) {
+SpMat assemble(const Engine& engine, const std::vector<std::int64_t>& index, std::size_t free, bool all_bonds) {
   const ElementStore& el = engine.elements();
   const BondStore& bonds = engine.bonds();
   const std::size_t n = el.size();
-  const std::vector<Eigen::Matrix<double, 6, 6>> diag = diagonal_blocks(engine);
+  const std::vector<Eigen::Matrix<double, 6, 6>> diag = diagonal_blocks(engine, all_bonds);
   // Bonds by their i end (the builder sorts them so; any order works, in bond order per end).
   std::vector<std::uint32_t> first(n + 1, 0), order(bonds.size());
   for (std::size_t b = 0; b < bonds.size(); ++b) ++first[bonds.i[b] + 1];
@@ -92,7 +92,7 @@ SpMat assemble(const Engine& engine, const std::vector<std::int64_t>& index, std
     std::vector<std::pair<std::size_t, Eigen::Matrix<double, 6, 6>>> off;  // (j, block (j, e))
     for (std::uint32_t k = first[e]; k < first[e + 1]; ++k) {
       const std::size_t b = order[k];
-      if (!bonds.broken[b]) off.emplace_back(bonds.j[b], bond_blocks(el, bonds, b).ji);
+      if (!bonds.broken[b] || all_bonds) off.emplace_back(bonds.j[b], bond_blocks(el, bonds, b).ji);
     }
     for (int c = 0; c < 6; ++c) {
       const std::int64_t col = index[6 * e + c];
@@ -165,8 +165,8 @@ LinearMethod default_linear_method() {
 }
 
 StaticSolver::StaticSolver(const Engine& engine, LinearMethod method, std::vector<std::uint8_t> held,
-                           bool remove_rigid_modes)
-    : method_(method), linear_(std::make_unique<Linear>()) {
+                           bool remove_rigid_modes, bool all_bonds)
+    : method_(method), all_bonds_(all_bonds), linear_(std::make_unique<Linear>()) {
   const auto t0 = std::chrono::steady_clock::now();
   const std::clock_t c0 = std::clock();
   const ElementStore& el = engine.elements();
@@ -176,7 +176,7 @@ StaticSolver::StaticSolver(const Engine& engine, LinearMethod method, std::vecto
     for (std::size_t e = 0; e < n; ++e) held[e] = el.fixed[e] & (kFixX | kFixY | kFixZ);
   }
   if (held.size() != n) throw std::invalid_argument("static solver: held mask of the wrong size");
-  const std::vector<bool> loose = fragments(engine, n);
+  const std::vector<bool> loose = all_bonds ? std::vector<bool>(n, false) : fragments(engine, n);
   for (std::size_t e = 0; e < n; ++e)
     if (loose[e]) held[e] = kHoldAll;
   held_ = held;
@@ -222,7 +222,7 @@ StaticSolver::StaticSolver(const Engine& engine, LinearMethod method, std::vecto
   for (std::size_t e = 0; e < n; ++e)
     for (int d = 0; d < 6; ++d)
       if (!(held[e] & (1 << d))) index_[6 * e + d] = static_cast<std::int64_t>(free_++);
-  K_ = assemble(engine, index_, free_);
+  K_ = assemble(engine, index_, free_, all_bonds);
   factorise(engine);
   if (std::getenv("THERMODEM_STATIC_DEBUG"))
     std::fprintf(stderr, "static solver %s: %zu dofs, %ld non-zeros, set up in %.3f s (CPU %.3f s), %zu bytes\n",
@@ -277,13 +277,18 @@ void StaticSolver::factorise(const Engine& engine) {
       break;
     }
     case LinearMethod::tangent_cg:
-      linear_->tangent = std::make_unique<ElementBlockJacobi>(diagonal_blocks(engine), *this);
+      linear_->tangent = std::make_unique<ElementBlockJacobi>(diagonal_blocks(engine, all_bonds_), *this);
       linear_->coarse = std::make_unique<SmoothedAggregation>(engine, *this, K_, *linear_->tangent);
       break;
   }
 }
 
 StaticSolver::~StaticSolver() = default;
+
+void StaticSolver::hold_fragments(const Engine& engine) {
+  loose_ = fragments(engine, engine.elements().size());
+  if (std::find(loose_.begin(), loose_.end(), true) == loose_.end()) loose_.clear();
+}
 
 Eigen::VectorXd StaticSolver::solve(const Eigen::VectorXd& f) const {
   if (method_ == LinearMethod::tangent_cg) throw std::logic_error("static solver: solve() is K0 solves; tangent_cg only equilibrates");

@@ -60,8 +60,10 @@ class StaticSolver {
   // above) leaves free; empty `held`: the engine's imposed components. Pins the rigid modes
   // left free when `remove_rigid_modes`, then factorises (CHOLMOD) or sets up the
   // preconditioner. Throws std::runtime_error when the factorisation fails (a sample in pieces).
+  // `all_bonds`: K0 of every bond, broken or not (the sample as bonded: the same solver whatever
+  // has broken since), and no piece held at set-up; hold_fragments() then holds the loose ones.
   StaticSolver(const Engine& engine, LinearMethod method = LinearMethod::cholmod_supernodal,
-               std::vector<std::uint8_t> held = {}, bool remove_rigid_modes = true);
+               std::vector<std::uint8_t> held = {}, bool remove_rigid_modes = true, bool all_bonds = false);
   ~StaticSolver();
   StaticSolver(const StaticSolver&) = delete;
   StaticSolver& operator=(const StaticSolver&) = delete;
@@ -73,6 +75,13 @@ class StaticSolver {
   // The linear solve K0 u = f over the free degrees of freedom (free_index()); throws
   // std::logic_error for tangent_cg (which solves with the tangent, in equilibrate()).
   Eigen::VectorXd solve(const Eigen::VectorXd& f) const;
+  // Holds the elements outside the largest piece of `engine`'s intact bonds where they are (a
+  // function of the broken set alone): equilibrate() leaves them, their forces out of its
+  // residual, as a solver set up now would hold them; its preconditioner stays as set up
+  // (restricted to the other elements, still positive definite).
+  void hold_fragments(const Engine& engine);
+  // Whether element e is held by hold_fragments() (its free degrees of freedom neither move nor count).
+  bool loose(std::size_t e) const { return !loose_.empty() && loose_[e]; }
   // Degree of freedom d (0-5) of element e among the free ones, or -1 when held.
   std::int64_t free_index(std::size_t e, int d) const { return index_[6 * e + static_cast<std::size_t>(d)]; }
   std::size_t free_count() const { return free_; }
@@ -88,7 +97,9 @@ class StaticSolver {
   void factorise(const Engine& engine);  // of K_ by method_ (CHOLMOD), or the preconditioner's set-up (CG)
   void remove_rigid_motion(Engine& engine) const;
   LinearMethod method_;
+  bool all_bonds_ = false;
   std::vector<std::uint8_t> held_;   // as given (without the pins)
+  std::vector<bool> loose_;          // hold_fragments()'s (empty: none)
   std::vector<std::int64_t> index_;  // 6 per element
   std::size_t free_ = 0;
   Eigen::SparseMatrix<double> K_;

@@ -16,9 +16,19 @@ bool can_break(const Engine& engine) {
   return false;
 }
 
-namespace {
-
 Vec3 strain_now(const Engine& engine, const StageState& s) { return strain_from(probe_box(engine), s.length_start); }
+
+void scale_motion(Engine& engine, double ratio) {
+  ElementStore& el = engine.mutable_elements();
+  for (std::size_t e = 0; e < el.size(); ++e) {
+    const Vec3 x0 = el.reference_position.get(e);
+    el.position.set(e, x0 + ratio * (el.position.get(e) - x0));
+    const Eigen::AngleAxisd turn(el.orientation.get(e));
+    el.orientation.set(e, Quat(Eigen::AngleAxisd(ratio * turn.angle(), turn.axis())));
+  }
+}
+
+namespace {
 
 // The ramp's increment nearest temperature T, within [1, ramp].
 std::uint64_t increment_near(const DilatometryStage& stage, double T0, double T, std::uint64_t ramp) {
@@ -36,18 +46,6 @@ double threshold_ratio(const Engine& engine) {
     if (std::isfinite(sigma_f)) worst = std::max(worst, engine.element_stress(static_cast<Index>(e)).trace() / 3.0 / sigma_f);
   }
   return worst;
-}
-
-// The first guess of an equilibrium at a temperature offset `ratio` times the present one:
-// the motion since bonding scaled by it (the thermal response is linear in T - T0).
-void predict(Engine& engine, double ratio) {
-  ElementStore& el = engine.mutable_elements();
-  for (std::size_t e = 0; e < el.size(); ++e) {
-    const Vec3 x0 = el.reference_position.get(e);
-    el.position.set(e, x0 + ratio * (el.position.get(e) - x0));
-    const Eigen::AngleAxisd turn(el.orientation.get(e));
-    el.orientation.set(e, Quat(Eigen::AngleAxisd(ratio * turn.angle(), turn.axis())));
-  }
 }
 
 }  // namespace
@@ -99,7 +97,7 @@ void StaticDilatometryRun::solve_at(std::uint64_t k) {
   const Vec3 eps_before = s_.step == 0 ? Vec3::Zero() : strain_now(engine_, s_);  // 0 at the start by definition
   const double T_k = ramp_temperature(stage_, s_.T_start_K, k);
   const double offset = T_before - engine_.reference_temperature();
-  if (s_.step > 0 && offset != 0) predict(engine_, (T_k - engine_.reference_temperature()) / offset);
+  if (s_.step > 0 && offset != 0) scale_motion(engine_, (T_k - engine_.reference_temperature()) / offset);
   engine_.set_temperature(T_k);
   report_ = solver_->equilibrate(engine_);
   const Vec3 eps_k = strain_now(engine_, s_);

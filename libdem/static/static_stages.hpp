@@ -14,6 +14,14 @@ namespace dem {
 // Whether `engine` can break a bond now: breaking on, and a material with a finite sigma_f.
 bool can_break(const Engine& engine);
 
+// The box strain now against the stage's start lengths.
+Vec3 strain_now(const Engine& engine, const StageState& s);
+
+// The first guess of an equilibrium at a temperature offset `ratio` times the present one:
+// the motion since bonding (positions and rotations) scaled by it (the thermal response of a
+// sample stress-free at bonding is linear in T - T0, whatever bonds are broken).
+void scale_motion(Engine& engine, double ratio);
+
 // A cooling (or heating) solved at a few of its ramp's increments: each fit's first and last
 // increment inside its window, and the ramp's end; a fit's strains at the increments between
 // two solved ones are linear in T between them (the elastic response is linear in dT to

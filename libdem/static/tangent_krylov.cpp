@@ -13,7 +13,8 @@ Eigen::VectorXd free_forces(const Engine& engine, const StaticSolver& solver) {
   const ElementStore& el = engine.elements();
   Eigen::VectorXd r(static_cast<Eigen::Index>(solver.free_count()));
   for (std::size_t e = 0; e < el.size(); ++e) {
-    const Vec3 f = el.force.get(e), t = el.torque.get(e);
+    const bool loose = solver.loose(e);  // held by hold_fragments(): no force of the solve's
+    const Vec3 f = loose ? Vec3::Zero() : el.force.get(e), t = loose ? Vec3::Zero() : el.torque.get(e);
     for (int d = 0; d < 6; ++d)
       if (const std::int64_t k = solver.free_index(e, d); k >= 0) r[k] = d < 3 ? f[d] : t[d - 3];
   }
@@ -23,6 +24,7 @@ Eigen::VectorXd free_forces(const Engine& engine, const StaticSolver& solver) {
 void displace(Engine& engine, const StaticSolver& solver, const Eigen::VectorXd& du) {
   ElementStore& el = engine.mutable_elements();
   for (std::size_t e = 0; e < el.size(); ++e) {
+    if (solver.loose(e)) continue;
     Vec3 u = el.position.get(e), th = Vec3::Zero();
     bool turned = false;
     for (int d = 0; d < 6; ++d)
@@ -97,7 +99,7 @@ class TangentProduct {
     const std::size_t n = engine_.elements().size();
     for (std::size_t e = 0; e < n; ++e)
       for (int d = 0; d < 6; ++d)
-        if (const std::int64_t k = solver_.free_index(e, d); k >= 0)
+        if (const std::int64_t k = solver_.free_index(e, d); k >= 0 && !solver_.loose(e))
           largest = std::max(largest, std::fabs(v[k]) * (d < 3 ? 1.0 : length_));
     if (!(largest > 0)) return Eigen::VectorXd::Zero(v.size());
     const double h = kRelativeStep * length_ / largest;

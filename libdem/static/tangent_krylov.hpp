@@ -20,11 +20,12 @@ class StaticSolver;
 class SmoothedAggregation;
 
 // The free generalised forces (force, torque) of the engine's last evaluation, over `solver`'s
-// free degrees of freedom.
+// free degrees of freedom (0 at the elements it holds loose: StaticSolver::hold_fragments()).
 Eigen::VectorXd free_forces(const Engine& engine, const StaticSolver& solver);
 
 // Moves the free degrees of freedom by du: translations added, orientations turned by the
-// rotation vector (rotate_by).
+// rotation vector (rotate_by); the loose elements' entries are ignored. With free_forces() so
+// masked, CG with a preconditioner M is CG on the other elements with their restriction of M.
 void displace(Engine& engine, const StaticSolver& solver, const Eigen::VectorXd& du);
 
 // Per element, the inverse of its block of K0 over its free degrees of freedom (identity rows

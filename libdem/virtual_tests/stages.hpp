@@ -16,9 +16,11 @@ namespace dem {
 // How a dilatometry or tensile stage is solved: explicit damped dynamics (the paper's), or
 // static equilibrium (libdem/static: the zero-rate limit of an elastic stage, one solve per
 // point; a breakable cooling is solved statically up to just before its first break and
-// explicitly from there).
-enum class StageSolver : std::uint8_t { explicit_dynamics = 0, static_equilibrium = 1 };
-inline constexpr const char* kStageSolverNames[] = {"explicit", "static"};  // by value, as in scenarios
+// explicitly from there), or, for a cooling only, a sequence of static equilibria through its
+// break events (libdem/static/sequential_cooling.hpp: the zero-rate limit of a damaged cooling).
+enum class StageSolver : std::uint8_t { explicit_dynamics = 0, static_equilibrium = 1, sequential = 2 };
+inline constexpr const char* kStageSolverNames[] = {"explicit", "static", "sequential"};  // by value, as in scenarios
+inline constexpr int kElasticStageSolvers = 2;  // the first two: a tensile or thermal stage's choices
 
 // A linear regression of the thermal strain against temperature over [from_K, to_K] (in
 // either order), reported under `key` in the summary (section 7: damaged and undamaged CTE).

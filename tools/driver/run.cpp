@@ -17,6 +17,7 @@
 #include "thermodem/checkpoints/sample_file.hpp"
 #include "thermodem/probes/probes.hpp"
 #include "thermodem/setup/stepper_factory.hpp"
+#include "thermodem/static/sequential_cooling.hpp"
 #include "thermodem/static/static_stages.hpp"
 #include "thermodem/stepper/stepper.hpp"
 #include "thermodem/virtual_tests/thermal_stage.hpp"
@@ -169,6 +170,10 @@ json run_stage(Run& run, Checkpointer& ck, std::size_t k, std::unique_ptr<dem::E
       j = dilatometry(r, *d);
       j["solver"] = "static";
       if (r.first_break_prediction() > 0) run.static_first_break_K = r.first_break_prediction();
+    } else if (d->solver == dem::StageSolver::sequential) {
+      dem::SequentialDilatometryRun r(*engine, *d, resume);
+      j = dilatometry(r, *d);
+      j["solver"] = "sequential";
     } else {
       dem::DilatometryRun r(*engine, *d, resume);
       j = dilatometry(r, *d);
