@@ -1,4 +1,4 @@
-# the sweep file /work/wt/soft/scenarios/paper/damage_rate_softening_33k.yaml as last run into this folder
+# the sweep file /work/main/scenarios/paper/damage_rate_softening_33k.yaml as last run into this folder
 # damage_rate_softening_10k.yaml at 33,000 elements (the sample of resolution_33k.yaml, whose
 # rates are 10,000's divided by (33,000 / 10,000)^(1/3) = 1.49, the ratio of the time steps):
 # 30 % inclusions, the series interface rule, seed 1, failure.rule softening with the glass's
