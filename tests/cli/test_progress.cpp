@@ -108,6 +108,27 @@ TEST_CASE("off a terminal, run prints a progress line every --progress-every sec
   }
 }
 
+TEST_CASE("the run's time left is not told from a pace that is not the later stages'", "[cli][progress][slow]") {
+  // A relaxation then a static dilatometry: the relaxation's iterations per second say nothing
+  // of a static solve's time, so the relaxation's lines give the stage's time left only.
+  const auto dir = scratch_dir("progress-static");
+  std::string scenario = kScenario;
+  const std::string ramp = "dT_per_iteration_K: 0.1, relax_iterations: 300}";
+  scenario.replace(scenario.find(ramp), ramp.size(), "dT_per_iteration_K: 0.1, relax_iterations: 300, solver: static}");
+  write_text(dir / "p.yaml", scenario);
+  const CliResult r = run_cli("run p.yaml --out res --progress-every 0.02", dir);
+  REQUIRE(r.exit_code == 0);
+  INFO(r.err);
+  std::size_t relax_lines = 0;
+  for (const Line& l : progress_lines(r.err)) {
+    if (l.stage != 1) continue;
+    ++relax_lines;
+    CHECK(l.stage_left);
+    CHECK_FALSE(l.run_left);
+  }
+  CHECK(relax_lines >= 2);
+}
+
 TEST_CASE("a negative --progress-every is exit 2 naming the option", "[cli][progress]") {
   const auto dir = scratch_dir("progress-bad");
   write_text(dir / "p.yaml", kScenario);

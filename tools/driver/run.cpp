@@ -56,22 +56,34 @@ void observe(Run& run, const dem::Engine& engine, const char* part, double fract
   run.progress.update({part, engine.iteration(), fraction, engine.temperature(), engine.broken_bonds(), status});
 }
 
-// The iterations the stages after k will take, estimated for the time left (a dilatometry's
-// ramp to within one increment, a tensile test from the current box length up to max_strain);
-// Progress::kUnknown when a schedule stage follows (its iterations depend on its relaxation).
+// Whether a stage's work is explicit iterations, so that its pace in iterations per second
+// times another explicit stage's (a relaxation, an explicit dilatometry or tensile test; not
+// a thermal stage, whose iterations are the few between its static equilibria, nor a static
+// or schedule stage).
+bool explicit_iterations(const dem::Stage& st) {
+  if (const auto* d = std::get_if<dem::DilatometryStage>(&st)) return d->solver == dem::StageSolver::explicit_dynamics;
+  if (const auto* t = std::get_if<dem::TensileStage>(&st)) return t->solver == dem::StageSolver::explicit_dynamics;
+  return std::holds_alternative<dem::RelaxStage>(st);
+}
+
+// The explicit iterations the stages after k will take, estimated for the run's time left at
+// stage k's pace (a dilatometry's ramp to within one increment, a tensile test from the current
+// box length up to max_strain); Progress::kUnknown when stage k or a later one is not explicit
+// iterations: their time does not follow from an iteration count and stage k's pace. The last
+// stage: 0, the run's time left is the stage's.
 double later_iterations(const dem::Scenario& sc, std::size_t k, const dem::Engine& engine) {
+  if (k + 1 < sc.stages.size() && !explicit_iterations(sc.stages[k])) return Progress::kUnknown;
   double n = 0;
   for (std::size_t j = k + 1; j < sc.stages.size(); ++j) {
     const dem::Stage& st = sc.stages[j];
+    if (!explicit_iterations(st)) return Progress::kUnknown;
     if (const auto* d = std::get_if<dem::DilatometryStage>(&st))
       n += std::ceil(std::fabs(d->delta_T_K) / d->dT_per_iteration_K) + static_cast<double>(d->relax_iterations);
     else if (const auto* t = std::get_if<dem::TensileStage>(&st))
       n += t->max_strain * dem::probe_box(engine).length.x() / (2.0 * t->displacement_per_iteration_m) +
            static_cast<double>(t->hold_iterations);
-    else if (const auto* r = std::get_if<dem::RelaxStage>(&st))
-      n += static_cast<double>(r->iterations);
     else
-      return Progress::kUnknown;
+      n += static_cast<double>(std::get<dem::RelaxStage>(st).iterations);
   }
   return n;
 }
