@@ -10,6 +10,7 @@
 #include <Eigen/IterativeLinearSolvers>
 #include <algorithm>
 #include <chrono>
+#include <limits>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
@@ -223,6 +224,12 @@ StaticSolver::StaticSolver(const Engine& engine, LinearMethod method, std::vecto
     for (int d = 0; d < 6; ++d)
       if (!(held[e] & (1 << d))) index_[6 * e + d] = static_cast<std::int64_t>(free_++);
   K_ = assemble(engine, index_, free_, all_bonds);
+  double k_max = 0;
+  for (std::size_t e = 0; e < n; ++e)
+    for (int d = 0; d < 3; ++d)
+      if (const std::int64_t i = index_[6 * e + static_cast<std::size_t>(d)]; i >= 0) k_max = std::max(k_max, K_.coeff(i, i));
+  const double x_max = std::max(engine.box_max().cwiseAbs().maxCoeff(), engine.box_min().cwiseAbs().maxCoeff());
+  force_noise_ = 8 * std::numeric_limits<double>::epsilon() * x_max * k_max;
   factorise(engine);
   if (std::getenv("THERMODEM_STATIC_DEBUG"))
     std::fprintf(stderr, "static solver %s: %zu dofs, %ld non-zeros, set up in %.3f s (CPU %.3f s), %zu bytes\n",
@@ -394,9 +401,10 @@ StaticReport StaticSolver::equilibrate(Engine& engine) const {
     const double now = r.lpNorm<Eigen::Infinity>();
     if (std::getenv("THERMODEM_STATIC_DEBUG")) std::fprintf(stderr, "newton %d: %.3e -> %.3e (|du| %.3e, %zu CG iterations)\n", rep.iterations, last, now, du.lpNorm<Eigen::Infinity>(), inner_ - inner_before);
     // Stalled: a step gaining less than it should (Newton: ten times the inner tolerance;
-    // Anderson: half) once at round-off's level.
+    // Anderson: half) once at round-off's level: 1e-6 of the scale, or the positions' round-off
+    // (a sample at rest, whose residual is that round-off: no step lowers it).
     const double gain = linear_->tangent ? 10 * Linear::kNewtonTolerance : 0.5;
-    const bool stalled = now > gain * last && now < 1e-6 * scale;
+    const bool stalled = now > gain * last && now < std::max(1e-6 * scale, force_noise_);
     if (now > 10 * last) anderson.reset();
     last = now;
     if (stalled) break;

@@ -108,6 +108,10 @@ class StaticSolver {
   Eigen::MatrixXd modes_;
   Vec3 centre_ = Vec3::Zero();
   double scale_ = 1;  // length scale of the rotation modes [m]
+  // The free forces' floor of round-off [N]: the largest translational stiffness of K0's
+  // diagonal times eight ulps of the largest coordinate (a residual from the positions'
+  // round-off alone, which no displacement can lower).
+  double force_noise_ = 0;
   mutable std::size_t inner_ = 0;
 };
 

@@ -186,6 +186,27 @@ TEST_CASE("a static two-phase cooling leaves the engine's forces at round-off", 
   CHECK(rep.iterations < 12);
 }
 
+TEST_CASE("a sample off its equilibrium by the positions' round-off alone stops at once", "[static]") {
+  // At its bonding temperature, each element moved by one ulp: a residual that no displacement
+  // lowers (a step's du is itself at the ulp). The solve stops within two Newton steps instead of
+  // spending its iteration budget on round-off; the state stays at round-off.
+  Engine engine(two_phase_lattice(), two_materials(), EngineSettings{});
+  ElementStore& el = engine.mutable_elements();
+  for (std::size_t e = 0; e < el.size(); ++e) {
+    Vec3 x = el.position.get(e);
+    x[e % 3] = std::nextafter(x[e % 3], e % 2 ? 1.0 : -1.0);
+    el.position.set(e, x);
+  }
+  engine.refresh_forces();
+  const StaticSolver solver(engine);
+  const StaticReport rep = solver.equilibrate(engine);
+  INFO("iterations " << rep.iterations << ", residual " << rep.residual_start << " -> " << rep.residual_end);
+  REQUIRE(rep.residual_start > 0);
+  CHECK(rep.iterations <= 2);
+  // Round-off stays round-off: within a decade of where it started.
+  CHECK(rep.residual_end < 10 * rep.residual_start);
+}
+
 TEST_CASE("every linear method reaches the same equilibrium of a tensile test", "[static]") {
   auto pulled = [](LinearMethod m, int threads) {
     EngineSettings s;
