@@ -100,6 +100,10 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& origin,
 // its `calibration:` record), validated as a scenario's `file:` material is. Throws
 // ScenarioError naming the file and the key.
 Material read_material_file(const std::filesystem::path& file);
+// The failure rule a material file's sigma_f_mu_Pa is calibrated for: its
+// `calibration.failure_rule`, the paper's where the file does not name one. Throws
+// ScenarioError naming the file and the key for a value that is not a rule.
+FailureRule read_calibrated_failure_rule(const std::filesystem::path& file);
 
 // A thermal schedule on its own (thermodem branch): a CSV file (`time [s],T [K]` header) or a
 // YAML file with a `schedule:` map (the keys of a scenario's schedule stage). Throws

@@ -169,8 +169,15 @@ std::vector<ScenarioKey> material_keys() {
 
       base("(material file)", "material", KeyKind::map, req, "", "the material: the keys of `materials.<phase>`"),
       base("(material file)", "calibration", KeyKind::map, opt, "",
-           "the record `thermodem calibrate` wrote (targets, steps); only `targets.nu_M` is read: the physics "
-           "guards' reference for a tensile test's nu_M (unless the scenario overrides E_mu_Pa, R_mu or nu_mu)")
+           "the record `thermodem calibrate` wrote (targets, steps); only `targets.nu_M` and `failure_rule` are "
+           "read; `targets.nu_M`: the physics guards' reference for a tensile test's nu_M (unless the scenario "
+           "overrides E_mu_Pa, R_mu or nu_mu)"),
+
+      choice("(material file).calibration", "failure_rule",
+             {std::begin(kFailureRuleNames), std::end(kFailureRuleNames)}, kFailureRuleNames[0],
+             "the failure rule of the destructive tests `thermodem calibrate --failure-rule` ran, so the "
+             "`failure.rule` the file's `sigma_f_mu_Pa` gives sigma_M_f for (docs/softening.md, \"Calibration\"); "
+             "`thermodem calibrate --check` tests under it")
   };
 }
 

@@ -378,16 +378,34 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& origin,
   return s;
 }
 
-Material read_material_file(const fs::path& file) {
+namespace {
+
+YAML::Node load_material_file(const fs::path& file) {
   std::error_code ec;
   if (!fs::is_regular_file(file, ec)) throw ScenarioError(file.string() + ": material file not found");
-  YAML::Node root;
   try {
-    root = YAML::LoadFile(file.string());
+    return YAML::LoadFile(file.string());
   } catch (const YAML::Exception& e) {
     throw ScenarioError(file.string() + ": cannot read the material file: " + e.what());
   }
-  return read_material_document(file, root, file.stem().string());
+}
+
+}  // namespace
+
+Material read_material_file(const fs::path& file) {
+  return read_material_document(file, load_material_file(file), file.stem().string());
+}
+
+FailureRule read_calibrated_failure_rule(const fs::path& file) {
+  const YAML::Node root = load_material_file(file);
+  const Context ctx{file.string(), {}};
+  const Map top(ctx, Field{root, ""}, "(material file)", false);
+  const auto record = top.optional("calibration");
+  if (!record || !record->node.IsMap()) return FailureRule::paper;
+  const YAML::Node rule = record->node["failure_rule"];
+  if (!rule) return FailureRule::paper;
+  const ScenarioKey& key = scenario_key("(material file).calibration", "failure_rule");
+  return static_cast<FailureRule>(read_choice(ctx, Field{rule, "calibration.failure_rule"}, key.choices));
 }
 
 Scenario read_scenario(const fs::path& file, const std::vector<std::string>& overrides) {

@@ -7,9 +7,11 @@
 #include "driver/run.hpp"
 #include "thermodem/scenario/scenario.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <stdexcept>
 #include <cstdio>
 #include <ctime>
 #include <sstream>
@@ -24,8 +26,13 @@ struct CalibrateArgs {
   CalibrationSettings settings;
   std::vector<std::size_t> table_elements{2000, 10000, 20000};
   std::string out;
-  std::string check;  // a material file: only its table, no search
+  std::string check;         // a material file: only its table, no search
+  std::string elastic_from;  // a material file: its E_mu, R_mu kept, only sigma_f_mu searched
+  double fracture_energy = 0;  // --fracture-energy [J/m^2]; 0: the material's
+  std::string rule = dem::kFailureRuleNames[0];  // --failure-rule, into settings.failure_rule
 };
+
+const char* rule_name(dem::FailureRule r) { return dem::kFailureRuleNames[static_cast<int>(r)]; }
 
 std::string number(double v) {
   char b[32];
@@ -39,10 +46,17 @@ std::string material_yaml(const CalibrateArgs& a, const dem::Material& m, const 
   const std::time_t now = std::time(nullptr);
   char date[32];
   std::strftime(date, sizeof date, "%Y-%m-%d", std::gmtime(&now));
-  y << "# " << a.name << ": micro parameters from `thermodem calibrate` (" << date << ").\n"
-    << "# Procedure (paper section 5.3): R_mu for nu_M, then E_mu for E_M (frozen tensile tests to\n"
-    << "# eps_xx = " << number(a.settings.elastic_strain) << "), then sigma_f_mu for sigma_M_f (destructive tests),\n"
-    << "# averaged over seeds on refined samples of one " << number(a.settings.box_side_m) << " m cube.\n"
+  const char* rule = rule_name(a.settings.failure_rule);
+  y << "# " << a.name << ": micro parameters from `thermodem calibrate` (" << date << ").\n";
+  if (a.elastic_from.empty())
+    y << "# Procedure (paper section 5.3): R_mu for nu_M, then E_mu for E_M (frozen tensile tests to\n"
+      << "# eps_xx = " << number(a.settings.elastic_strain) << "), then sigma_f_mu for sigma_M_f (destructive tests,\n";
+  else
+    y << "# E_mu, R_mu (and the other values) of " << a.elastic_from << ", not searched; sigma_f_mu for\n"
+      << "# sigma_M_f (the last step of paper section 5.3: destructive tests,\n";
+  y << "# failure rule " << rule << "), averaged over seeds on samples of one " << number(a.settings.box_side_m)
+    << " m cube.\n"
+    << "# sigma_f_mu holds for `failure.rule: " << rule << "` (calibration.failure_rule).\n"
     << "material:\n"
     << "  name: " << a.name << "\n"
     << "  E_mu_Pa: " << number(m.E_mu_Pa) << "\n"
@@ -50,11 +64,16 @@ std::string material_yaml(const CalibrateArgs& a, const dem::Material& m, const 
     << "  nu_mu: " << number(m.nu_mu) << "\n"
     << "  alpha_mu_per_K: " << number(m.alpha_mu_per_K) << "\n"
     << "  density_kg_per_m3: " << number(m.density_kg_per_m3) << "\n"
-    << "  sigma_f_mu_Pa: " << number(m.sigma_f_mu_Pa) << "\n"
-    << "calibration:\n"
+    << "  sigma_f_mu_Pa: " << number(m.sigma_f_mu_Pa) << "\n";
+  if (m.conductivity_W_per_m_K > 0) y << "  conductivity_W_per_m_K: " << number(m.conductivity_W_per_m_K) << "\n";
+  if (m.specific_heat_J_per_kg_K > 0) y << "  specific_heat_J_per_kg_K: " << number(m.specific_heat_J_per_kg_K) << "\n";
+  if (m.fracture_energy_J_per_m2 > 0) y << "  fracture_energy_J_per_m2: " << number(m.fracture_energy_J_per_m2) << "\n";
+  y << "calibration:\n"
+    << "  failure_rule: " << rule << "\n"
     << "  targets: {E_M_Pa: " << number(a.targets.E_M_Pa) << ", nu_M: " << number(a.targets.nu_M)
-    << ", sigma_f_M_Pa: " << number(a.targets.sigma_f_M_Pa) << "}\n"
-    << "  search_elements: [";
+    << ", sigma_f_M_Pa: " << number(a.targets.sigma_f_M_Pa) << "}\n";
+  if (!a.elastic_from.empty()) y << "  elastic_from: " << a.elastic_from << "\n";
+  y << "  search_elements: [";
   for (std::size_t k = 0; k < a.settings.search_elements.size(); ++k) y << (k ? ", " : "") << a.settings.search_elements[k];
   y << "]\n  seeds: [";
   for (std::size_t k = 0; k < a.settings.seeds.size(); ++k) y << (k ? ", " : "") << a.settings.seeds[k];
@@ -99,16 +118,26 @@ void print_means(const std::vector<MacroResponse>& table, const CalibrationTarge
   }
 }
 
-// The table of `m` on every size and seed, printed row by row as it is computed.
-std::vector<MacroResponse> convergence_table(const CalibrateArgs& a, const dem::Material& m) {
+// The table of `m` on every size and seed, printed row by row as it is computed. A destructive
+// test `known` has (the search's last step, on the same sample) is not run again, and the
+// search's samples (`search`, on its last size) are not packed again.
+std::vector<MacroResponse> convergence_table(const CalibrateArgs& a, const dem::Material& m,
+                                             const std::vector<MacroResponse>& known = {},
+                                             SampleCache* search = nullptr) {
   std::vector<MacroResponse> table;
   print_header();
   for (std::size_t n : a.table_elements) {
-    SampleCache cache(a.settings.box_side_m);  // one size at a time in memory
+    SampleCache own(a.settings.box_side_m);  // one size at a time in memory
+    SampleCache& cache = search && n == a.settings.search_elements.back() ? *search : own;
     for (std::uint64_t seed : a.settings.seeds) {
       CalibrationSettings one = a.settings;
       one.seeds = {seed};
-      mean_response(cache, m, n, one, std::isfinite(m.sigma_f_mu_Pa), &table);
+      const std::size_t size = cache.get(n, seed).size();
+      const auto k = std::find_if(known.begin(), known.end(),
+                                  [&](const MacroResponse& r) { return r.elements == size && r.seed == seed; });
+      const bool strength = std::isfinite(m.sigma_f_mu_Pa) && k == known.end();
+      mean_response(cache, m, n, one, strength ? Tests::both : Tests::elastic, &table);
+      if (k != known.end()) table.back().sigma_f_M_Pa = k->sigma_f_M_Pa;
       print_row(table.back());
     }
   }
@@ -116,6 +145,26 @@ std::vector<MacroResponse> convergence_table(const CalibrateArgs& a, const dem::
   return table;
 }
 
+// The material a search starts from or a check reads, with --fracture-energy applied, checked
+// to have what --failure-rule needs (exit 2 naming the options).
+void check_rule_inputs(const CalibrateArgs& a, dem::Material& m, const std::string& file) {
+  if (a.fracture_energy > 0) m.fracture_energy_J_per_m2 = a.fracture_energy;
+  if (a.settings.failure_rule == dem::FailureRule::nonlocal)
+    throw std::invalid_argument("--failure-rule nonlocal: calibrate does not take the nonlocal rule's radius; "
+                                "expected paper or softening");
+  if (a.settings.failure_rule == dem::FailureRule::softening && !(m.fracture_energy_J_per_m2 > 0))
+    throw std::invalid_argument(
+        "--failure-rule softening needs the fracture energy G_f: give --fracture-energy [J/m^2, > 0]" +
+        (file.empty() ? std::string() : " (" + file + " has no material.fracture_energy_J_per_m2)"));
+}
+
+void print_material(const dem::Material& m, const std::string& file, dem::FailureRule rule) {
+  std::printf("%s (%s): E_mu = %.5g Pa, R_mu = %.5f, sigma_f_mu = %.5g Pa\n", m.name.c_str(), file.c_str(), m.E_mu_Pa,
+              m.R_mu, m.sigma_f_mu_Pa);
+  std::printf("failure rule %s", rule_name(rule));
+  if (rule == dem::FailureRule::softening) std::printf(" (G_f = %.5g J/m^2)", m.fracture_energy_J_per_m2);
+  std::printf("\n");
+}
 
 }  // namespace
 
@@ -141,32 +190,71 @@ void add_calibrate_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--table-elements", a->table_elements, "sizes of the final convergence table (Figure 11)")->capture_default_str();
   add_threads_option(*cmd, a->settings.threads, std::to_string(a->settings.threads))->capture_default_str();
   cmd->add_option("--out", a->out, "material file to write (YAML)");
-  cmd->add_option("--check", a->check,
-                  "a material file: no search, only its Figure 11 table on --table-elements x --seeds "
-                  "against the targets")->check(CLI::ExistingFile);
-  cmd->callback([&exit_code, a] {
+  const std::vector<std::string> rules(std::begin(dem::kFailureRuleNames), std::end(dem::kFailureRuleNames));
+  auto* rule = cmd->add_option("--failure-rule", a->rule,
+                               "the failure rule of the destructive tests, which sigma_f_mu is calibrated for "
+                               "(`failure.rule`: paper or softening; written as the file's calibration.failure_rule). "
+                               "With --check: the file's calibration.failure_rule unless given")
+                   ->check(CLI::IsMember(rules))
+                   ->capture_default_str();
+  cmd->add_option("--fracture-energy", a->fracture_energy,
+                  "G_f [J/m^2] of the softening rule (material.fracture_energy_J_per_m2); default: the material "
+                  "file's (--check, --elastic-from)")
+      ->check(CLI::PositiveNumber);
+  auto* check = cmd->add_option("--check", a->check,
+                                "a material file: no search, only its Figure 11 table on --table-elements x --seeds "
+                                "against the targets")->check(CLI::ExistingFile);
+  cmd->add_option("--elastic-from", a->elastic_from,
+                  "a material file whose E_mu, R_mu (and the values not calibrated) are kept: only sigma_f_mu is "
+                  "searched, from --start-sigma-f-mu or the file's, on the last --search-elements (E_M and nu_M "
+                  "do not depend on the failure rule)")
+      ->check(CLI::ExistingFile)
+      ->excludes(check)
+      ->excludes("--start-E-mu")
+      ->excludes("--start-R-mu")
+      ->excludes("--alpha")
+      ->excludes("--density");
+  cmd->callback([&exit_code, a, cmd, rule] {
     exit_code = guarded([&] {
+      const auto name = std::find(std::begin(dem::kFailureRuleNames), std::end(dem::kFailureRuleNames), a->rule);
+      a->settings.failure_rule = static_cast<dem::FailureRule>(name - std::begin(dem::kFailureRuleNames));
       const auto t0 = std::chrono::steady_clock::now();
+      auto took = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
       if (!a->check.empty()) {
-        const dem::Material m = dem::read_material_file(a->check);
-        std::printf("%s (%s): E_mu = %.5g Pa, R_mu = %.5f, sigma_f_mu = %.5g Pa\n", m.name.c_str(), a->check.c_str(),
-                    m.E_mu_Pa, m.R_mu, m.sigma_f_mu_Pa);
+        dem::Material m = dem::read_material_file(a->check);
+        if (rule->count() == 0) a->settings.failure_rule = dem::read_calibrated_failure_rule(a->check);
+        check_rule_inputs(*a, m, a->check);
+        print_material(m, a->check, a->settings.failure_rule);
         convergence_table(*a, m);
-        std::printf("table took %.0f s\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+        std::printf("table took %.0f s\n", took());
         return;
       }
-      a->start.name = a->name;
-      SampleCache cache(a->settings.box_side_m);
-      const dem::Material m = calibrate(cache, a->start, a->targets, a->settings, [](const std::string& line) {
+      const auto log = [](const std::string& line) {
         std::printf("%s\n", line.c_str());
         std::fflush(stdout);
-      });
-      std::printf("calibrated %s: E_mu = %.5g Pa, R_mu = %.5f, sigma_f_mu = %.5g Pa\n", a->name.c_str(), m.E_mu_Pa,
-                  m.R_mu, m.sigma_f_mu_Pa);
-      const std::vector<MacroResponse> table = convergence_table(*a, m);
+      };
+      SampleCache cache(a->settings.box_side_m);
+      std::vector<MacroResponse> strength_rows;
+      dem::Material m;
+      if (!a->elastic_from.empty()) {
+        m = dem::read_material_file(a->elastic_from);
+        if (cmd->count("--name") > 0) m.name = a->name;
+        a->name = m.name;
+        if (cmd->count("--start-sigma-f-mu") > 0 || !std::isfinite(m.sigma_f_mu_Pa))
+          m.sigma_f_mu_Pa = a->start.sigma_f_mu_Pa;
+        check_rule_inputs(*a, m, a->elastic_from);
+        print_material(m, a->elastic_from, a->settings.failure_rule);
+        m = calibrate_strength(cache, m, a->targets, a->settings, log, &strength_rows);
+      } else {
+        a->start.name = a->name;
+        check_rule_inputs(*a, a->start, "");
+        m = calibrate(cache, a->start, a->targets, a->settings, log, &strength_rows);
+      }
+      std::printf("calibrated %s: E_mu = %.5g Pa, R_mu = %.5f, sigma_f_mu = %.9g Pa (failure rule %s)\n",
+                  a->name.c_str(), m.E_mu_Pa, m.R_mu, m.sigma_f_mu_Pa, rule_name(a->settings.failure_rule));
+      const std::vector<MacroResponse> table = convergence_table(*a, m, strength_rows, &cache);
       if (!a->out.empty()) write_file_atomically(a->out, material_yaml(*a, m, table));
-      std::printf("calibration took %.0f s\n",
-                  std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      std::printf("calibration took %.0f s\n", took());
     });
   });
 }

@@ -4,6 +4,7 @@
 
 #include "thermodem/core/material.hpp"
 #include "thermodem/core/sample_geometry.hpp"
+#include "thermodem/failure/failure_rule.hpp"
 
 #include <cstdint>
 #include <functional>
@@ -28,11 +29,15 @@ struct CalibrationSettings {
   double failure_rate_m = 1e-10;       // destructive tensile test for sigma_M_f
   double nu_tolerance = 0.002;
   double sigma_tolerance = 0.01;       // relative
+  // The failure rule of the destructive tests, so the rule sigma_f_mu is calibrated for (the
+  // frozen tests do not break: E_M and nu_M do not depend on it). softening needs the
+  // material's fracture_energy_J_per_m2.
+  dem::FailureRule failure_rule = dem::FailureRule::paper;
   int threads = 0;
 };
 
 // Macro response of one material on one sample (E_M, nu_M from a frozen test; sigma_M_f
-// from a destructive one when the material has a finite sigma_f_mu).
+// from a destructive one); 0 for a test not run.
 struct MacroResponse {
   std::size_t elements = 0;
   std::uint64_t seed = 0;
@@ -52,13 +57,28 @@ class SampleCache {
 
 using CalibrationLog = std::function<void(const std::string&)>;
 
-// Elastic (and, when want_failure, failure) response averaged over the seeds.
+// Which virtual tests a response runs: the frozen one (E_M, nu_M), the destructive one
+// (sigma_M_f, under s.failure_rule), or both.
+enum class Tests { elastic, strength, both };
+
+// The response to `tests` averaged over the seeds; `each` gets one row per seed.
 MacroResponse mean_response(SampleCache& cache, const dem::Material& m, std::size_t elements,
-                            const CalibrationSettings& s, bool want_failure,
+                            const CalibrationSettings& s, Tests tests,
                             std::vector<MacroResponse>* each = nullptr);
 
-// The paper's procedure; returns the calibrated material (name, alpha, density kept from `start`).
+// The paper's procedure; returns the calibrated material (name, alpha, density and the other
+// values kept from `start`). `strength_rows`: as calibrate_strength's.
 dem::Material calibrate(SampleCache& cache, const dem::Material& start, const CalibrationTargets& t,
-                        const CalibrationSettings& s, const CalibrationLog& log);
+                        const CalibrationSettings& s, const CalibrationLog& log,
+                        std::vector<MacroResponse>* strength_rows = nullptr);
+
+// Its last step alone: sigma_f_mu for sigma_M_f (under s.failure_rule), E_mu and R_mu kept
+// from `m`, starting from m.sigma_f_mu_Pa (finite, > 0), on s.search_elements.back(). Scales
+// sigma_f_mu by target / response until the mean over the seeds is within s.sigma_tolerance
+// (at most 5 scalings; then throws std::runtime_error). `strength_rows` gets the per-seed
+// destructive tests of the returned material (elements, seed, sigma_f_M_Pa; E_M and nu_M 0).
+dem::Material calibrate_strength(SampleCache& cache, dem::Material m, const CalibrationTargets& t,
+                                 const CalibrationSettings& s, const CalibrationLog& log,
+                                 std::vector<MacroResponse>* strength_rows = nullptr);
 
 }  // namespace thermodem
