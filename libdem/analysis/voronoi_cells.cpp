@@ -277,48 +277,35 @@ int cell_threads(std::size_t n, int threads) {
 
 }  // namespace
 
-std::vector<double> bond_facet_areas(const Vec3Array& reference_position, const Vec3& lo, const Vec3& hi,
-                                     const BondState& bonds, const Adjacency& adjacency, ThreadTeam& team,
-                                     int threads) {
+VoronoiMeasures voronoi_measures(const Vec3Array& reference_position, const Vec3& lo, const Vec3& hi,
+                                 const BondState& bonds, const Adjacency& adjacency, ThreadTeam& team, int threads) {
   const std::size_t n = reference_position.size();
   const VoronoiTessellation tess(centre_list(reference_position), lo, hi);
-  std::vector<double> area(bonds.size(), 0.0);
-  team.run(cell_threads(n, threads), [&](int t, int count) {
-    const std::size_t begin = n * t / count, end = n * (t + 1) / count;
-    for (std::size_t e = begin; e < end; ++e) {
-      // Only the bonds whose i end is e read this cell.
-      bool any = false;
-      for (std::uint32_t k = adjacency.offset[e]; k < adjacency.offset[e + 1] && !any; ++k) any = !(adjacency.entry[k] & 1u);
-      if (!any) continue;
+  VoronoiMeasures out;
+  out.facet_area.assign(bonds.size(), 0.0);
+  const int members = cell_threads(n, threads);
+  // Each member's box-face shares for its range of elements, joined in member order below.
+  std::vector<std::array<std::vector<BoxFaceShare>, kFaceCount>> shares(static_cast<std::size_t>(members));
+  team.run(members, [&](int t, int count) {
+    for (std::size_t e = n * t / count; e < n * (t + 1) / count; ++e) {
       const VoronoiCell cell = tess.cell(static_cast<Index>(e));
+      // The bonds whose i end is e read their facets from this cell.
       for (std::uint32_t k = adjacency.offset[e]; k < adjacency.offset[e + 1]; ++k) {
         if (adjacency.entry[k] & 1u) continue;
         const std::size_t b = adjacency.entry[k] >> 1;
         for (const VoronoiFace& f : cell.faces)
-          if (f.neighbour == bonds.j[b]) area[b] = f.area_m2;
+          if (f.neighbour == bonds.j[b]) out.facet_area[b] = f.area_m2;
       }
+      std::array<double, kFaceCount> area{};
+      for (const VoronoiFace& f : cell.faces)
+        if (f.box_face >= 0) area[f.box_face] += f.area_m2;
+      for (int f = 0; f < kFaceCount; ++f)
+        if (area[f] > 0) shares[t][f].push_back({static_cast<Index>(e), area[f]});
     }
   });
-  return area;
-}
-
-std::array<std::vector<BoxFaceShare>, kFaceCount> box_face_shares(const Vec3Array& centres, const Vec3& lo,
-                                                                  const Vec3& hi, ThreadTeam& team, int threads) {
-  const std::size_t n = centres.size();
-  const VoronoiTessellation tess(centre_list(centres), lo, hi);
-  std::vector<std::array<double, kFaceCount>> area(n);  // per element, each written by one member
-  team.run(cell_threads(n, threads), [&](int t, int count) {
-    for (std::size_t e = n * t / count; e < n * (t + 1) / count; ++e) {
-      area[e].fill(0.0);
-      for (const VoronoiFace& f : tess.cell(static_cast<Index>(e)).faces)
-        if (f.box_face >= 0) area[e][f.box_face] += f.area_m2;
-    }
-  });
-  std::array<std::vector<BoxFaceShare>, kFaceCount> shares;
-  for (std::size_t e = 0; e < n; ++e)
-    for (int f = 0; f < kFaceCount; ++f)
-      if (area[e][f] > 0) shares[f].push_back({static_cast<Index>(e), area[e][f]});
-  return shares;
+  for (const auto& member : shares)
+    for (int f = 0; f < kFaceCount; ++f) out.box_face[f].insert(out.box_face[f].end(), member[f].begin(), member[f].end());
+  return out;
 }
 
 }  // namespace dem

@@ -55,25 +55,26 @@ class VoronoiTessellation {
   std::unique_ptr<Search> search_;
 };
 
-// Each bond's facet area [m^2]: the area of the face between its ends' cells in the
-// tessellation of the reference positions (the centres at bonding) clipped to [lo, hi], read
-// from the cell of its i end; 0 where the cells do not touch inside the box. Every cell is
-// computed alone, so the result does not depend on `threads` (members of `team`).
-std::vector<double> bond_facet_areas(const Vec3Array& reference_position, const Vec3& lo, const Vec3& hi,
-                                     const BondState& bonds, const Adjacency& adjacency, ThreadTeam& team,
-                                     int threads);
-
 // One element's share of a box face: the face of its cell that lies on it.
 struct BoxFaceShare {
   Index element = 0;
   double area_m2 = 0;
 };
 
-// For each box face (dem::Face), the elements whose cell in the tessellation of the centres
-// clipped to [lo, hi] has a face on it and that face's area, by increasing element: the shares
-// tile the box face, so they add up to its area. Every cell is computed alone, so the result does
-// not depend on `threads` (members of `team`).
-std::array<std::vector<BoxFaceShare>, kFaceCount> box_face_shares(const Vec3Array& centres, const Vec3& lo,
-                                                                  const Vec3& hi, ThreadTeam& team, int threads);
+// What the cells of the tessellation of the reference positions (the centres at bonding),
+// clipped to [lo, hi], give the engine and the conduction, from one computation of each cell:
+struct VoronoiMeasures {
+  // each bond's facet area [m^2]: the face between its ends' cells, read from the cell of its i
+  // end; 0 where the cells do not touch inside the box (BondGeometry::facet_area);
+  std::vector<double> facet_area;
+  // for each box face (dem::Face), the elements whose cell has a face on it and that face's
+  // area, by increasing element: the shares tile the box face, so they add up to its area.
+  std::array<std::vector<BoxFaceShare>, kFaceCount> box_face;
+};
+
+// Every cell is computed once and alone, so the result does not depend on `threads` (members of
+// `team`).
+VoronoiMeasures voronoi_measures(const Vec3Array& reference_position, const Vec3& lo, const Vec3& hi,
+                                 const BondState& bonds, const Adjacency& adjacency, ThreadTeam& team, int threads);
 
 }  // namespace dem

@@ -3,6 +3,7 @@
 #include "thermodem/analysis/voronoi_cells.hpp"
 #include "thermodem/bonds/bond_loop.hpp"
 #include "thermodem/bonds/cohesive_beam.hpp"
+#include "thermodem/core/isa.hpp"
 #include "thermodem/failure/softening.hpp"
 
 #include <omp.h>
@@ -10,6 +11,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -121,30 +123,70 @@ void Engine::set_temperature(double kelvin) {
   bonds_.free_dT.clear();
 }
 
+namespace {
+
+// The first element whose temperature is not finite (T.size(): none), by one pass that
+// vectorises, then a search where it found one.
+std::size_t first_not_finite(const std::vector<double>& T) {
+  bool finite = true;
+  for (const double t : T) finite &= std::fabs(t) <= std::numeric_limits<double>::max();
+  if (finite) return T.size();
+  return static_cast<std::size_t>(std::find_if(T.begin(), T.end(), [](double t) { return !std::isfinite(t); }) - T.begin());
+}
+
+// Per bond, its free length's offset: the mean of its ends' temperatures minus T0.
+struct OffsetArrays {
+  const Index *__restrict i, *__restrict j;
+  const double* __restrict T;
+  double T0;
+  double* __restrict out;
+};
+struct OffsetKernel {
+  __attribute__((always_inline)) static void run(const OffsetArrays& a, std::ptrdiff_t begin, std::ptrdiff_t end) {
+    // (T + T) / 2 is T exactly, so a uniform field gives the uniform pass's T - T0.
+    for (std::ptrdiff_t b = begin; b < end; ++b) a.out[b] = 0.5 * (a.T[a.i[b]] + a.T[a.j[b]]) - a.T0;
+  }
+};
+
+}  // namespace
+
 void Engine::set_temperature_field(std::vector<double> kelvin) {
   if (kelvin.size() != el_.size())
     throw std::invalid_argument("engine: a temperature field of " + std::to_string(kelvin.size()) + " values for " +
                                 std::to_string(el_.size()) + " elements");
-  for (std::size_t e = 0; e < kelvin.size(); ++e)
-    if (!std::isfinite(kelvin[e]))
-      throw std::invalid_argument("engine: the temperature field is not finite at element " + std::to_string(e));
+  if (const std::size_t e = first_not_finite(kelvin); e < kelvin.size())
+    throw std::invalid_argument("engine: the temperature field is not finite at element " + std::to_string(e));
   temperature_field_K_ = std::move(kelvin);
   derive_free_offsets();
+}
+
+void Engine::field_updated() {
+  const std::vector<double>& T = temperature_field_K_;
+  std::string why;
+  if (T.size() != el_.size())
+    why = "the updated temperature field has " + std::to_string(T.size()) + " values for " +
+          std::to_string(el_.size()) + " elements";
+  else if (const std::size_t e = first_not_finite(T); e < T.size())
+    why = "the updated temperature field is not finite at element " + std::to_string(e);
+  if (why.empty()) return derive_free_offsets();
+  set_temperature(temperature_K_);
+  throw std::invalid_argument("engine: " + why + "; the field is ended (uniform at its last mean, " +
+                              std::to_string(temperature_K_) + " K)");
 }
 
 void Engine::derive_free_offsets() {
   if (temperature_field_K_.empty()) return;
   const std::vector<double>& T = temperature_field_K_;
-  const double T0 = settings_.reference_temperature_K;
-  bonds_.free_dT.resize(bonds_.size());
-  // (T + T) / 2 is T exactly, so a uniform field gives the uniform pass's T - T0.
-  for (std::size_t b = 0; b < bonds_.size(); ++b) bonds_.free_dT[b] = 0.5 * (T[bonds_.i[b]] + T[bonds_.j[b]]) - T0;
-  double heat = 0, volume = 0;
-  for (std::size_t e = 0; e < T.size(); ++e) {
-    heat += volume_[e] * T[e];
-    volume += volume_[e];
-  }
-  if (volume > 0) temperature_K_ = heat / volume;
+  const std::size_t nb = bonds_.size();
+  bonds_.free_dT.resize(nb);
+  const OffsetArrays a{bonds_.i.data(), bonds_.j.data(), T.data(), settings_.reference_temperature_K,
+                       bonds_.free_dT.data()};
+  const auto kernel = IsaCopies<OffsetKernel, OffsetArrays>::pick(chosen_isa());
+  const auto bonds = static_cast<std::ptrdiff_t>(nb);
+  team_.run(sizer_.size(), [&](int t, int count) { kernel(a, bonds * t / count, bonds * (t + 1) / count); });
+  double heat = 0;
+  for (std::size_t e = 0; e < T.size(); ++e) heat += volume_[e] * T[e];
+  if (total_volume_ > 0) temperature_K_ = heat / total_volume_;
 }
 
 double Engine::max_temperature_offset() const {
@@ -220,6 +262,8 @@ void Engine::init_failure() {
     virial_limit_[e] = 6.0 * volume_[e] * sigma_f;  // infinite when unbreakable
     any_breakable_ = any_breakable_ || std::isfinite(sigma_f);
   }
+  total_volume_ = 0;
+  for (std::size_t e = 0; e < n; ++e) total_volume_ += volume_[e];
   virial_sum_.assign(n, 0.0);
   triggered_.reserve(n);
   directions_.reserve(n);
@@ -238,7 +282,9 @@ void Engine::check_failure_rule() const {
 }
 
 void Engine::init_facets() {
-  bonds_.facet_area = bond_facet_areas(el_.reference_position, box_min_, box_max_, bonds_, adjacency_, team_, threads());
+  VoronoiMeasures cells = voronoi_measures(el_.reference_position, box_min_, box_max_, bonds_, adjacency_, team_, threads());
+  bonds_.facet_area = std::move(cells.facet_area);
+  box_face_shares_ = std::move(cells.box_face);
   double total = 0;
   for (const double a : bonds_.facet_area) total += a;
   // total < 2^(ilogb(total) + 1), so all the bonds' quanta together stay below 2^62 + bonds / 2.
@@ -279,6 +325,7 @@ std::size_t Engine::memory_bytes() const {
   n += bytes(volume_) + bytes(virial_limit_) + bytes(virial_sum_) + bytes(triggered_) + bytes(directions_) +
        bytes(break_log_) + nonlocal_.memory_bytes() + softening_scratch_.memory_bytes();
   for (const auto& f : faces_) n += bytes(f);
+  for (const auto& f : box_face_shares_) n += bytes(f);
   return n + pass_.memory_bytes();
 }
 

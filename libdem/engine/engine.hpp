@@ -2,6 +2,7 @@
 // It knows nothing of files, YAML or FMI.
 #pragma once
 
+#include "thermodem/analysis/voronoi_cells.hpp"
 #include "thermodem/bonds/bond_loop.hpp"
 #include "thermodem/core/bond_store.hpp"
 #include "thermodem/core/element_store.hpp"
@@ -18,6 +19,7 @@
 
 #include <array>
 #include <cstdint>
+#include <stdexcept>
 #include <vector>
 
 namespace dem {
@@ -97,6 +99,17 @@ class Engine {
   // everywhere gives the forces of set_temperature(T) bit for bit. Throws std::invalid_argument
   // for a wrong size or a temperature that is not finite.
   void set_temperature_field(std::vector<double> kelvin);
+  // Lets `update` set the field's values in place, on the engine's own array (the conduction's
+  // step, ThermalNetwork::step(Engine&, dt): no copy); the bonds' free lengths and temperature()
+  // follow as with set_temperature_field(), from the new values alone. Throws std::logic_error
+  // in the uniform mode, and std::invalid_argument where `update` changed the field's size or
+  // left a value that is not finite, after ending the field (the uniform temperature() it had).
+  template <class Update>
+  void update_temperature_field(Update&& update) {
+    if (temperature_field_K_.empty()) throw std::logic_error("engine: no temperature field to update");
+    update(temperature_field_K_);
+    field_updated();
+  }
   // The field (empty in the uniform mode).
   const std::vector<double>& temperature_field() const { return temperature_field_K_; }
   // The largest |T - T0| over the elements (the uniform one's without a field) [K].
@@ -172,6 +185,9 @@ class Engine {
   const ElementStore& elements() const { return el_; }
   const BondStore& bonds() const { return bonds_; }
   const std::array<std::vector<Index>, kFaceCount>& faces() const { return faces_; }
+  // Each box face's shares among the elements' Voronoi cells (VoronoiMeasures::box_face), from
+  // the cells that give the bonds' facet areas: derived once, when the engine is built or restored.
+  const std::array<std::vector<BoxFaceShare>, kFaceCount>& box_face_shares() const { return box_face_shares_; }
   const std::vector<Material>& materials() const { return materials_; }
   Vec3 box_min() const { return box_min_; }
   Vec3 box_max() const { return box_max_; }
@@ -188,12 +204,15 @@ class Engine {
   void init_elements(const SampleGeometry& sample);
   void init_bonds(const SampleGeometry& sample);
   void init_failure();
-  // The bonds' facet areas (derived, like the rest of BondGeometry; needs the adjacency).
+  // The bonds' facet areas (derived, like the rest of BondGeometry; needs the adjacency) and
+  // the box faces' shares, from one computation of the cells (voronoi_measures()).
   void init_facets();
   // crack_quanta_ from the broken flags.
   void sum_crack_area();
   // bonds_.free_dT and temperature_K_ from temperature_field_K_ (nothing without a field).
   void derive_free_offsets();
+  // After update_temperature_field()'s update: checks the field, then derive_free_offsets().
+  void field_updated();
   // Applies the failure criterion to the last force evaluation; breaks bonds (or, under the
   // softening rule, puts them in the law and updates it).
   void check_failure();
@@ -208,6 +227,7 @@ class Engine {
   BondPass pass_;                       // not state: the bond pass's plan and scratch
   double evaluated_dT_ = 0;             // T - T0 of the last force evaluation [K]
   std::vector<double> volume_;          // Omega_i [m^3]
+  double total_volume_ = 0;             // sum Omega_i in element order [m^3]
   std::vector<double> virial_limit_;    // 6 Omega_i sigma_f_i: eq. (14) as sum r.f >= limit [N m]
   std::vector<double> virial_sum_;      // per element, from the last gather [N m]
   std::vector<Index> triggered_;        // scratch, reserved once
@@ -221,6 +241,7 @@ class Engine {
   bool breaking_ = true;
   bool any_breakable_ = false;
   std::array<std::vector<Index>, kFaceCount> faces_;
+  std::array<std::vector<BoxFaceShare>, kFaceCount> box_face_shares_;  // derived (init_facets())
   Vec3 box_min_, box_max_;
   CriticalTimeStep critical_;
   double temperature_K_ = 0;

@@ -156,9 +156,7 @@ void Stepper::thermal_advance(double master_dt_s) {
 
 // One thermal step of dt, then the explicit iterations (thermal_stage.cpp's step()).
 void Stepper::thermal_step(double dt) {
-  std::vector<double> T = engine_.temperature_field();
-  net_->step(T, dt);
-  engine_.set_temperature_field(std::move(T));
+  net_->step(engine_, dt);
   const std::size_t broken = engine_.broken_bonds();
   engine_.iterate(state_.settings.thermal.iterations_per_step);
   if (engine_.broken_bonds() != broken) net_->update_broken(engine_.bonds().broken);

@@ -66,6 +66,7 @@ constexpr std::uint32_t kPadding = 0xffffffffu;
 template <std::size_t L>
 struct InflowArrays {
   const std::uint32_t* __restrict slot_start;
+  const Index* __restrict lane;  // the element of each lane
   const Index* __restrict neighbour;
   const double *__restrict g, *__restrict T, *__restrict source, *__restrict diagonal, *__restrict capacity;
   double* __restrict out;
@@ -77,18 +78,19 @@ template <std::size_t L>
 struct InflowKernel {
   __attribute__((always_inline)) static void run(const InflowArrays<L>& a, std::ptrdiff_t begin, std::ptrdiff_t end) {
     for (std::ptrdiff_t c = begin; c < end; ++c) {
-      const std::size_t e0 = L * static_cast<std::size_t>(c);
+      const std::size_t p0 = L * static_cast<std::size_t>(c);
       double te[L], q[L];
       for (std::size_t l = 0; l < L; ++l) {
-        te[l] = a.T[std::min(e0 + l, a.n - 1)];
+        te[l] = a.T[a.lane[p0 + l]];
         q[l] = 0;
       }
       for (std::uint32_t s = a.slot_start[c]; s < a.slot_start[c + 1]; s += L)
         for (std::size_t l = 0; l < L; ++l) q[l] += a.g[s + l] * (a.T[a.neighbour[s + l]] - te[l]);
-      const std::size_t m = std::min(L, a.n - e0);
+      const std::size_t m = std::min(L, a.n - p0);
       for (std::size_t l = 0; l < m; ++l) {
-        const double in = q[l] + (a.source[e0 + l] - a.diagonal[e0 + l] * te[l]);
-        a.out[e0 + l] = a.dt > 0 ? te[l] + a.dt * in / a.capacity[e0 + l] : in;
+        const Index e = a.lane[p0 + l];
+        const double in = q[l] + (a.source[e] - a.diagonal[e] * te[l]);
+        a.out[e] = a.dt > 0 ? te[l] + a.dt * in / a.capacity[e] : in;
       }
     }
   }
@@ -121,27 +123,36 @@ ThermalNetwork::ThermalNetwork(const Engine& engine, const ThermalSettings& sett
   conductance_.resize(nb);
   for (std::size_t b = 0; b < nb; ++b)
     conductance_[b] = B.facet_area[b] / B.l0[b] * series_conductivity(k_of(B.i[b]), k_of(B.j[b]));
-  // The slots: chunk by chunk, row k of a chunk each element's k-th bond in CSR order.
+  // The lanes: the elements by decreasing bond count within each window of kWindow (stable),
+  // so that a chunk's elements have about as many bonds each and its rows little padding.
   const Adjacency adjacency = Adjacency::build(n, i_, j_);
+  const auto degree = [&](Index e) { return adjacency.offset[e + 1] - adjacency.offset[e]; };
   const std::size_t chunks = (n + kLanes - 1) / kLanes;
+  lane_.resize(chunks * kLanes);
+  for (std::size_t p = 0; p < lane_.size(); ++p) lane_[p] = static_cast<Index>(std::min(p, n - 1));
+  for (std::size_t w = 0; w < n; w += kWindow)
+    std::stable_sort(lane_.begin() + static_cast<std::ptrdiff_t>(w),
+                     lane_.begin() + static_cast<std::ptrdiff_t>(std::min(n, w + kWindow)),
+                     [&](Index a, Index b) { return degree(a) > degree(b); });
+  for (std::size_t p = n; p < lane_.size(); ++p) lane_[p] = lane_[n - 1];  // padding lanes: a real element
+  // The slots: chunk by chunk, row k of a chunk each lane's element's k-th bond in CSR order.
   slot_start_.assign(chunks + 1, 0);
   for (std::size_t c = 0; c < chunks; ++c) {
     std::uint32_t width = 0;
-    for (std::size_t e = kLanes * c; e < std::min(n, kLanes * (c + 1)); ++e)
-      width = std::max(width, adjacency.offset[e + 1] - adjacency.offset[e]);
+    for (std::size_t p = kLanes * c; p < std::min(n, kLanes * (c + 1)); ++p) width = std::max(width, degree(lane_[p]));
     slot_start_[c + 1] = slot_start_[c] + width * static_cast<std::uint32_t>(kLanes);
     for (std::uint32_t k = 0; k < width; ++k)
       for (std::size_t l = 0; l < kLanes; ++l) {
-        const std::size_t e = std::min(kLanes * c + l, n - 1);
-        const bool real = kLanes * c + l < n && k < adjacency.offset[e + 1] - adjacency.offset[e];
+        const Index e = lane_[kLanes * c + l];
+        const bool real = kLanes * c + l < n && k < degree(e);
         const std::uint32_t entry = real ? adjacency.entry[adjacency.offset[e] + k] : 0;
         const std::uint32_t b = entry >> 1;
         slot_bond_.push_back(real ? b : kPadding);
-        slot_neighbour_.push_back(real ? (entry & 1u ? i_[b] : j_[b]) : static_cast<Index>(e));
+        slot_neighbour_.push_back(real ? (entry & 1u ? i_[b] : j_[b]) : e);
       }
   }
   const Vec3 lo = engine.box_min(), hi = engine.box_max();
-  const auto shares = box_face_shares(el.reference_position, lo, hi, team_, threads_);
+  const auto& shares = engine.box_face_shares();
   for (int f = 0; f < kFaceCount; ++f) {
     const FaceBoundary& fb = settings.faces[f];
     const int axis = f / 2;
@@ -180,8 +191,8 @@ void ThermalNetwork::sum_faces() {
     }
   }
   stable_dt_ = std::numeric_limits<double>::infinity();
-  for (std::size_t e = 0; e < size(); ++e) {
-    const std::size_t c = e / kLanes, l = e % kLanes;
+  for (std::size_t p = 0; p < size(); ++p) {
+    const std::size_t c = p / kLanes, l = p % kLanes, e = lane_[p];
     double g = face_diagonal_[e];
     for (std::uint32_t s = slot_start_[c]; s < slot_start_[c + 1]; s += kLanes) g += slot_g_[s + l];
     if (g > 0) stable_dt_ = std::min(stable_dt_, capacity_[e] / g);
@@ -218,8 +229,9 @@ void ThermalNetwork::inflow(const std::vector<double>& T, double dt, std::vector
   const std::size_t n = size();
   out.resize(n);
   if (n == 0) return;
-  const InflowArrays<kLanes> a{slot_start_.data(), slot_neighbour_.data(), slot_g_.data(),   T.data(),
-                               face_source_.data(), face_diagonal_.data(), capacity_.data(), out.data(), n, dt};
+  const InflowArrays<kLanes> a{slot_start_.data(),  lane_.data(),          slot_neighbour_.data(),
+                               slot_g_.data(),      T.data(),              face_source_.data(),
+                               face_diagonal_.data(), capacity_.data(),    out.data(), n, dt};
   const auto kernel = IsaCopies<InflowKernel<kLanes>, InflowArrays<kLanes>>::pick(chosen_isa());
   const std::size_t chunks = slot_start_.size() - 1;
   const int nt = static_cast<std::ptrdiff_t>(n) >= kParallelMinimum ? threads_ : 1;
@@ -237,6 +249,10 @@ void ThermalNetwork::step(std::vector<double>& T, double dt) const {
   if (!(dt > 0) || !std::isfinite(dt)) throw std::invalid_argument("thermal: the step must be finite and > 0");
   if (settings_.scheme == ThermalScheme::explicit_euler) explicit_step(T, dt);
   else implicit_step(T, dt);
+}
+
+void ThermalNetwork::step(Engine& engine, double dt) const {
+  engine.update_temperature_field([&](std::vector<double>& T) { step(T, dt); });
 }
 
 void ThermalNetwork::explicit_step(std::vector<double>& T, double dt) const {

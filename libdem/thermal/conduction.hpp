@@ -15,9 +15,10 @@
 // solid fraction), so the capacities add up to rho c_p V for one phase.
 //
 // A box face exchanges heat with an element through its cell's face on that box face (area a_i,
-// analysis/voronoi_cells.hpp: the shares tile the box face) and the half cell between its centre
-// and the plane (distance d_i): conductance a_i / (1/h + d_i / k_i) towards T_inf (convection),
-// a_i k_i / d_i towards the imposed temperature (h infinite), or an imposed inflow q a_i (flux).
+// Engine::box_face_shares(), from the same cells as the facet areas: the shares tile the box
+// face) and the half cell between its centre and the plane (distance d_i): conductance
+// a_i / (1/h + d_i / k_i) towards T_inf (convection), a_i k_i / d_i towards the imposed
+// temperature (h infinite), or an imposed inflow q a_i (flux).
 #pragma once
 
 #include "thermodem/analysis/voronoi_cells.hpp"
@@ -97,6 +98,9 @@ class ThermalNetwork {
   // (the matrix kept while dt, the broken flags and the faces stay). Not for concurrent calls
   // on one network (it keeps its scratch and that matrix).
   void step(std::vector<double>& T, double dt) const;
+  // step() on the engine's own temperature field, in place (Engine::update_temperature_field():
+  // no copy); the bonds' free lengths follow. Throws std::logic_error in the uniform mode.
+  void step(Engine& engine, double dt) const;
   // The steady field (heat_inflow(T) = 0) by CG, from T as the first guess. Needs a face with a
   // temperature or convection condition (otherwise the steady field is not unique).
   void solve_steady(std::vector<double>& T) const;
@@ -125,12 +129,15 @@ class ThermalNetwork {
   std::vector<double> face_source_;      // per element: sum of G T_face + q a [W]
   double stable_dt_ = 0;                  // stable_time_step()
   std::array<std::vector<FaceTerm>, kFaceCount> face_;
-  // The bonds' conductances by element in sliced ELLPACK order: chunks of kLanes consecutive
-  // elements, chunk c's slots [slot_start_[c], slot_start_[c + 1]) as rows of kLanes (as many
-  // as its elements' most bonds), row k holding each element's k-th bond in CSR order (a padding
-  // slot: the element itself, G 0), so that a vector lane sums one element's bonds in their
-  // order: the bits of the element-by-element loop.
-  static constexpr std::size_t kLanes = 8;
+  // The bonds' conductances by element in sliced ELLPACK order: the elements in lanes (lane_),
+  // by decreasing bond count within each window of kWindow elements; chunks of kLanes
+  // consecutive lanes, chunk c's slots [slot_start_[c], slot_start_[c + 1]) as rows of kLanes (as
+  // many as its elements' most bonds), row k holding each lane's element's k-th bond in CSR
+  // order (a padding slot: the element itself, G 0), so that a vector lane sums one element's
+  // bonds in their order: the bits of the element-by-element loop. The sort leaves few padding
+  // slots, which the loop would stream for nothing.
+  static constexpr std::size_t kLanes = 8, kWindow = 256;
+  std::vector<Index> lane_;               // the element of each lane (size: chunks x kLanes)
   std::vector<std::uint32_t> slot_start_;
   std::vector<Index> slot_neighbour_;
   std::vector<std::uint32_t> slot_bond_;  // the bond of a slot (kPadding: none)

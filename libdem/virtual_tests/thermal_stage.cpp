@@ -111,9 +111,7 @@ const char* ThermalRun::step() {
   for (int f = 0; f < kFaceCount; ++f)
     if (stage_.faces[f].value.points.size() > 1 || stage_.faces[f].h.points.size() > 1)
       net_->set_face(static_cast<Face>(f), at.faces[f]);
-  std::vector<double> T = engine_.temperature_field();
-  net_->step(T, t1 - t0);
-  engine_.set_temperature_field(std::move(T));
+  net_->step(engine_, t1 - t0);
   const auto [lo, hi] = range_of(engine_.temperature_field());
   s_.T_min_K = std::min(s_.T_min_K, lo);
   s_.T_max_K = std::max(s_.T_max_K, hi);

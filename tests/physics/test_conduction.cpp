@@ -2,6 +2,7 @@
 // cubic lattice's exact column resistances, the slab's erf and series solutions, the lumped
 // cube's exponential, the heat balance of adiabatic and flux faces, and the Hashin-Shtrikman
 // conductivity bounds of the two-phase sample, at two resolutions where the sample is packed.
+#include "support/bits.hpp"
 #include "support/thermal_samples.hpp"
 #include "thermodem/analysis/bounds.hpp"
 
@@ -9,9 +10,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <stdexcept>
 
 using namespace dem;
 using namespace dem::testing;
+using dem::testing::same_bits;
 using Catch::Matchers::WithinRel;
 
 TEST_CASE("conduction: a cubic lattice conducts as the continuum, in series across phases and through broken bonds",
@@ -142,4 +146,68 @@ TEST_CASE("conduction: the Hashin-Shtrikman conductivity bounds", "[conduction][
   CHECK_THAT(hashin_shtrikman_conductivity(30, 1, 0.7).lower_W_per_m_K, WithinRel(hs.lower_W_per_m_K, 1e-14));
   CHECK_THROWS(hashin_shtrikman_conductivity(0, 1, 0.3));
   CHECK_THROWS(hashin_shtrikman_conductivity(1, 2, 1.5));
+}
+
+TEST_CASE("conduction: a step on the engine's own field gives the bits of a step on a copy handed to the engine",
+          "[conduction][coupling][threads]") {
+  // ThermalNetwork::step(Engine&, dt) steps the engine's array in place; the free lengths and the
+  // mean follow from the new values alone, so the field, each bond's offset, temperature() and
+  // the forces after an iteration must be those of step(T, dt) on a copy and
+  // set_temperature_field(T), bit for bit.
+  const ThermalScheme scheme = GENERATE(ThermalScheme::explicit_euler, ThermalScheme::implicit_euler);
+  const int threads = GENERATE(1, 2);
+  const SampleGeometry& g = packed_millimetre_cube(1500);
+  Engine own = thermal_engine(g, {conducting_glass()}, threads), copied = thermal_engine(g, {conducting_glass()}, threads);
+  ThermalSettings settings;
+  settings.scheme = scheme;
+  settings.faces[0] = {FaceCondition::convection, 293.15, 0, 1e5};
+  const ThermalNetwork net(own, settings, threads);
+  std::vector<double> T(g.size());
+  for (std::size_t e = 0; e < g.size(); ++e) T[e] = 393.15 - 0.25 * static_cast<double>(e % 7);
+  own.set_temperature_field(T);
+  copied.set_temperature_field(T);
+  const double dt = scheme == ThermalScheme::explicit_euler ? net.explicit_time_step() : 1e-3;
+  for (int k = 0; k < 5; ++k) {
+    net.step(own, dt);
+    std::vector<double> Tc = copied.temperature_field();
+    net.step(Tc, dt);
+    copied.set_temperature_field(std::move(Tc));
+    own.iterate(1);
+    copied.iterate(1);
+  }
+  CHECK(same_bits(own.temperature_field(), copied.temperature_field()));
+  // The offsets and the mean as the scalar loops in bond and element order give them.
+  const std::vector<double>& field = own.temperature_field();
+  std::vector<double> offset(own.bonds().size());
+  for (std::size_t b = 0; b < offset.size(); ++b)
+    offset[b] = 0.5 * (field[own.bonds().i[b]] + field[own.bonds().j[b]]) - own.reference_temperature();
+  double heat = 0, volume = 0;
+  for (std::size_t e = 0; e < field.size(); ++e) {
+    heat += own.element_volume(static_cast<Index>(e)) * field[e];
+    volume += own.element_volume(static_cast<Index>(e));
+  }
+  CHECK(same_bits(own.bonds().free_dT, offset));
+  CHECK(same_bits(copied.bonds().free_dT, offset));
+  const std::vector<double> means{own.temperature(), copied.temperature()};
+  CHECK(same_bits(means, {heat / volume, heat / volume}));
+  CHECK(same_bits(own.elements().force.x, copied.elements().force.x));
+  CHECK(same_bits(own.elements().torque.z, copied.elements().torque.z));
+  CHECK(own.temperature_field() != T);  // the steps moved the field
+}
+
+TEST_CASE("conduction: an in-place update refuses the uniform mode, a new size and a value that is not finite",
+          "[conduction][coupling]") {
+  Engine engine = thermal_engine(packed_millimetre_cube(1500), {conducting_glass()});
+  const ThermalNetwork net(engine, ThermalSettings{});
+  CHECK_THROWS_AS(net.step(engine, 1e-3), std::logic_error);  // no field to step
+  engine.set_temperature_field(std::vector<double>(engine.elements().size(), 350.0));
+  CHECK_THROWS_WITH(engine.update_temperature_field([](std::vector<double>& T) { T.pop_back(); }),
+                    Catch::Contains("has 1499 values for 1500 elements") && Catch::Contains("the field is ended"));
+  CHECK(engine.temperature_field().empty());
+  CHECK(engine.bonds().free_dT.empty());
+  CHECK_THAT(engine.temperature(), WithinRel(350.0, 1e-14));  // the last mean, a volume-weighted mean of 350 K
+  engine.set_temperature_field(std::vector<double>(engine.elements().size(), 350.0));
+  CHECK_THROWS_WITH(engine.update_temperature_field([](std::vector<double>& T) { T[7] = std::nan(""); }),
+                    Catch::Contains("not finite at element 7"));
+  CHECK(engine.temperature_field().empty());
 }

@@ -12,7 +12,9 @@
 #include "thermodem/engine/engine.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstring>
 #include <set>
 #include <utility>
 #include <vector>
@@ -144,5 +146,46 @@ TEST_CASE("facet areas are bit-identical on any thread count", "[voronoi][thread
   for (int threads : {2, 3}) {
     const Engine more = engine_of(g, threads);
     CHECK(testing::same_bits(more.bonds().facet_area, one.bonds().facet_area));
+  }
+}
+
+TEST_CASE("the engine's one computation of the cells gives each cell's own facet areas and box-face shares",
+          "[voronoi][conduction][threads]") {
+  // The reference: every cell computed alone, as the facet areas and the conduction's box faces
+  // each computed them before sharing one computation. Both read the same polyhedra, so the
+  // shared cells must give the same bits.
+  const SampleGeometry& g = packed_sample();
+  std::vector<Vec3> centres(g.position.begin(), g.position.end());
+  const VoronoiTessellation tess(centres, g.box_min, g.box_max);
+  std::vector<double> area(g.bonds.size(), 0.0);
+  std::array<std::vector<BoxFaceShare>, kFaceCount> shares;
+  for (std::size_t e = 0; e < g.size(); ++e) {
+    const VoronoiCell cell = tess.cell(static_cast<Index>(e));
+    std::array<double, kFaceCount> on_box{};
+    for (const VoronoiFace& f : cell.faces)
+      if (f.box_face >= 0) on_box[f.box_face] += f.area_m2;
+    for (int f = 0; f < kFaceCount; ++f)
+      if (on_box[f] > 0) shares[f].push_back({static_cast<Index>(e), on_box[f]});
+    for (std::size_t b = 0; b < g.bonds.size(); ++b)
+      if (g.bonds[b].i == e)
+        for (const VoronoiFace& f : cell.faces)
+          if (f.neighbour == g.bonds[b].j) area[b] = f.area_m2;
+  }
+  for (int threads : {1, 2, 3}) {
+    const Engine engine = engine_of(g, threads);
+    CHECK(testing::same_bits(engine.bonds().facet_area, area));
+    for (int f = 0; f < kFaceCount; ++f) {
+      const std::vector<BoxFaceShare>& got = engine.box_face_shares()[f];
+      REQUIRE(got.size() == shares[f].size());
+      CHECK(!got.empty());  // every face of a packed box has shares
+      for (std::size_t k = 0; k < got.size(); ++k) {
+        CHECK(got[k].element == shares[f][k].element);
+        CHECK(std::memcmp(&got[k].area_m2, &shares[f][k].area_m2, sizeof(double)) == 0);
+      }
+    }
+    // A restored engine derives the same cells again.
+    const Engine restored(engine.state());
+    CHECK(testing::same_bits(restored.bonds().facet_area, area));
+    for (int f = 0; f < kFaceCount; ++f) CHECK(restored.box_face_shares()[f].size() == shares[f].size());
   }
 }

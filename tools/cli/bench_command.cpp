@@ -66,9 +66,9 @@ BenchResult bench_engine(const dem::SampleGeometry& g, int threads, bool breakin
   return {median(rates), state_hash(engine.elements()), engine.broken_bonds()};
 }
 
-// Wall and CPU time (the process's, all threads) [s] of the bonds' facet areas (the Voronoi
-// cells clipped to the box) on `threads`: the part of an engine's construction, or restore, that
-// the crack surface costs. The CPU time is the figure on a machine whose cores are shared.
+// Wall and CPU time (the process's, all threads) [s] of the bonds' facet areas and the box
+// faces' shares (the Voronoi cells clipped to the box, voronoi_measures()) on `threads`: the part
+// of an engine's construction, or restore, that the crack surface and the conduction's faces cost. The CPU time is the figure on a machine whose cores are shared.
 struct FacetTime {
   double wall_s = 0, cpu_s = 0;
 };
@@ -85,7 +85,7 @@ FacetTime facet_seconds(const dem::SampleGeometry& g, int threads) {
   dem::ThreadTeam team;
   const auto t0 = Clock::now();
   const std::clock_t c0 = std::clock();
-  const std::vector<double> area = dem::bond_facet_areas(x, g.box_min, g.box_max, b, adj, team, threads);
+  const std::vector<double> area = dem::voronoi_measures(x, g.box_min, g.box_max, b, adj, team, threads).facet_area;
   const FacetTime t{std::chrono::duration<double>(Clock::now() - t0).count(),
                     static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC};
   if (area.size() != g.bonds.size()) throw std::logic_error("bench: facet areas of the wrong size");
