@@ -3,11 +3,12 @@
 //   conduction_cost SCENARIO [KEY=VALUE ...]
 //
 // On the scenario's engine, one thread, CPU time (CLOCK_PROCESS_CPUTIME_ID), each the best of
-// nine, side by side: a mechanical iteration in the uniform mode; the same under a temperature
-// field (each bond's free length from its ends' mean temperature); an iteration coupled to an
-// explicit conduction step (the iteration, the step, the new field handed to the engine); and
-// one step of the scenario's first thermal stage as it runs (an implicit step, the field handed
-// over, the static equilibrium by the runners' linear method and the stage's iterations) against
+// nine: side by side (in turn, on two engines of the sample) a mechanical iteration in the
+// uniform mode, the same under a temperature field (each bond's free length from its ends' mean
+// temperature) and an iteration coupled to an explicit conduction step on the engine's own field
+// (ThermalNetwork::step(Engine&, dt)); then
+// one step of the scenario's first thermal stage as it runs (an implicit step on the engine's
+// field, the static equilibrium by the runners' linear method and the stage's iterations) against
 // the same mechanics in the uniform mode. Also the network's build and the static solver's set-up.
 #include "thermodem/scenario/scenario.hpp"
 #include "thermodem/setup/stepper_factory.hpp"
@@ -43,6 +44,20 @@ double best_of(const std::function<void()>& job, double count) {
   return best / count;
 }
 
+// The same for several jobs taken in turn (job 0, 1, ..., 0, 1, ...): side by side, so that a
+// change in the machine's load falls on all of them alike.
+std::vector<double> best_of_each(const std::vector<std::function<void()>>& jobs, double count) {
+  std::vector<double> best(jobs.size(), 1e300);
+  for (int k = 0; k < kRepeats; ++k)
+    for (std::size_t j = 0; j < jobs.size(); ++j) {
+      const double t0 = cpu_now();
+      jobs[j]();
+      best[j] = std::min(best[j], cpu_now() - t0);
+    }
+  for (double& b : best) b /= count;
+  return best;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -58,14 +73,15 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "conduction_cost: %s has no thermal stage\n", argv[1]);
     return 2;
   }
+  // Two engines of the sample: one in the uniform mode, one under a temperature field.
+  dem::Engine uniform_engine = dem::engine_from_scenario(scenario, 1).engine;
   dem::Engine engine = dem::engine_from_scenario(scenario, 1).engine;
   const std::size_t N = engine.elements().size();
   const int n = 100;
   // Every figure per iterate(1) call, as the coupled loop below steps.
-  const auto iterations = [&] {
-    for (int k = 0; k < n; ++k) engine.iterate(1);
+  const auto iterations = [&](dem::Engine& e) {
+    for (int k = 0; k < n; ++k) e.iterate(1);
   };
-  const double uniform = best_of(iterations, n);
   std::unique_ptr<dem::StaticSolver> solver;
   const double setup = best_of([&] { solver = std::make_unique<dem::StaticSolver>(engine, dem::default_linear_method()); }, 1);
   // A field 20 K below the bonding temperature at the faces, as a quench's early state.
@@ -77,7 +93,6 @@ int main(int argc, char** argv) {
     field[i] = T0 - 20.0 * std::max(0.0, 1 - 10 * edge);
   }
   engine.set_temperature_field(field);
-  const double with_field = best_of(iterations, n);
   const dem::ThermalSettings settings = dem::thermal_settings_at(*stage, 0.0);
   std::unique_ptr<dem::ThermalNetwork> net;
   const double build = best_of([&] { net = std::make_unique<dem::ThermalNetwork>(engine, settings); }, 1);
@@ -87,37 +102,39 @@ int main(int argc, char** argv) {
   const double dt_explicit = explicit_net.explicit_time_step();
   std::vector<double> T = field;
   const double explicit_step = best_of([&] { for (int k = 0; k < n; ++k) explicit_net.step(T, dt_explicit); }, n);
-  const double hand_over = best_of([&] { for (int k = 0; k < n; ++k) engine.set_temperature_field(T); }, n);
-  const double coupled = best_of([&] {
-    for (int k = 0; k < n; ++k) {
-      engine.iterate(1);
-      explicit_net.step(T, dt_explicit);
-      engine.set_temperature_field(T);
-    }
-  }, n);
-  T = field;
-  const double implicit_step = best_of([&] { net->step(T, stage->time_step_s); }, 1);
-  engine.set_temperature_field(T);
+  // What follows the field's new values in the engine: the bonds' free lengths and its mean.
+  const double derive = best_of([&] { for (int k = 0; k < n; ++k) engine.update_temperature_field([](std::vector<double>&) {}); }, n);
+  // The uniform iteration, the one under the field and the coupled one, in turn.
+  const std::vector<double> side_by_side = best_of_each({[&] { iterations(uniform_engine); }, [&] { iterations(engine); },
+                                                         [&] {
+                                                           for (int k = 0; k < n; ++k) {
+                                                             engine.iterate(1);
+                                                             explicit_net.step(engine, dt_explicit);
+                                                           }
+                                                         }},
+                                                        n);
+  const double uniform = side_by_side[0], with_field = side_by_side[1], coupled = side_by_side[2];
+  engine.set_temperature_field(field);
+  const double implicit_step = best_of([&] { net->step(engine, stage->time_step_s); }, 1);
   const double solve = best_of([&] { solver->equilibrate(engine); }, 1);
   const double m = static_cast<double>(stage->iterations_per_step);
   std::printf("%zu elements, %zu bonds, 1 thread, CPU time, best of %d\n", N, engine.bonds().size(), kRepeats);
   std::printf("mechanical iteration: uniform %.4g ms, under a field %.4g ms (%+.1f %%)\n", 1e3 * uniform,
               1e3 * with_field, 100 * (with_field / uniform - 1));
-  std::printf("explicit thermal step (dt %.3g s) %.4g ms, the field handed to the engine %.4g ms\n", dt_explicit,
-              1e3 * explicit_step, 1e3 * hand_over);
-  std::printf("per iteration: an iteration + explicit step + hand-over %.4g ms: conduction adds %.1f %% to the uniform "
-              "iteration (%.1f %% to the one under the field)\n",
+  std::printf("explicit thermal step (dt %.3g s) %.4g ms; the engine's free lengths and mean from the new field %.4g ms\n",
+              dt_explicit, 1e3 * explicit_step, 1e3 * derive);
+  std::printf("per iteration: an iteration + explicit step on the engine's field %.4g ms: conduction adds %.1f %% to the "
+              "uniform iteration (%.1f %% to the one under the field)\n",
               1e3 * coupled, 100 * (coupled / uniform - 1), 100 * (coupled / with_field - 1));
-  std::printf("implicit thermal step (dt %.3g s): %.4g ms = %.2f mechanical iterations\n", stage->time_step_s,
-              1e3 * implicit_step, implicit_step / with_field);
+  std::printf("implicit thermal step on the engine's field (dt %.3g s): %.4g ms = %.2f mechanical iterations\n",
+              stage->time_step_s, 1e3 * implicit_step, implicit_step / with_field);
   std::printf("network build %.4g s; static solver (%s) set-up %.4g s, equilibrium %.4g ms\n", build,
               dem::kLinearMethodNames[static_cast<int>(dem::default_linear_method())], setup, 1e3 * solve);
-  const double stage_step = implicit_step + hand_over + solve + m * with_field;
+  const double stage_step = implicit_step + solve + m * with_field;
   const double mechanics = solve + m * uniform;
-  std::printf("amortised: a step of the stage (implicit step, hand-over, equilibrium, %zu iterations) %.4g ms; "
-              "the conduction (step and hand-over) %.1f %% of it; the same equilibrium and uniform iterations %.4g ms: "
-              "conduction and field add %.1f %%\n",
-              stage->iterations_per_step, 1e3 * stage_step, 100 * (implicit_step + hand_over) / stage_step,
-              1e3 * mechanics, 100 * (stage_step / mechanics - 1));
+  std::printf("amortised: a step of the stage (implicit step, equilibrium, %zu iterations) %.4g ms; the conduction "
+              "%.1f %% of it; the same equilibrium and uniform iterations %.4g ms: conduction and field add %.1f %%\n",
+              stage->iterations_per_step, 1e3 * stage_step, 100 * implicit_step / stage_step, 1e3 * mechanics,
+              100 * (stage_step / mechanics - 1));
   return 0;
 }
