@@ -65,6 +65,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: conduction_cost SCENARIO [KEY=VALUE ...]\n");
     return 2;
   }
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // each figure as it is measured
   const dem::Scenario scenario = dem::read_scenario(argv[1], std::vector<std::string>(argv + 2, argv + argc));
   const dem::ThermalStage* stage = nullptr;
   for (const dem::Stage& st : scenario.stages)
@@ -114,10 +115,6 @@ int main(int argc, char** argv) {
                                                          }},
                                                         n);
   const double uniform = side_by_side[0], with_field = side_by_side[1], coupled = side_by_side[2];
-  engine.set_temperature_field(field);
-  const double implicit_step = best_of([&] { net->step(engine, stage->time_step_s); }, 1);
-  const double solve = best_of([&] { solver->equilibrate(engine); }, 1);
-  const double m = static_cast<double>(stage->iterations_per_step);
   std::printf("%zu elements, %zu bonds, 1 thread, CPU time, best of %d\n", N, engine.bonds().size(), kRepeats);
   std::printf("mechanical iteration: uniform %.4g ms, under a field %.4g ms (%+.1f %%)\n", 1e3 * uniform,
               1e3 * with_field, 100 * (with_field / uniform - 1));
@@ -126,9 +123,14 @@ int main(int argc, char** argv) {
   std::printf("per iteration: an iteration + explicit step on the engine's field %.4g ms: conduction adds %.1f %% to the "
               "uniform iteration (%.1f %% to the one under the field)\n",
               1e3 * coupled, 100 * (coupled / uniform - 1), 100 * (coupled / with_field - 1));
+  std::printf("network build %.4g s\n", build);
+  engine.set_temperature_field(field);
+  const double implicit_step = best_of([&] { net->step(engine, stage->time_step_s); }, 1);
+  const double solve = best_of([&] { solver->equilibrate(engine); }, 1);
+  const double m = static_cast<double>(stage->iterations_per_step);
   std::printf("implicit thermal step on the engine's field (dt %.3g s): %.4g ms = %.2f mechanical iterations\n",
               stage->time_step_s, 1e3 * implicit_step, implicit_step / with_field);
-  std::printf("network build %.4g s; static solver (%s) set-up %.4g s, equilibrium %.4g ms\n", build,
+  std::printf("static solver (%s) set-up %.4g s, equilibrium %.4g ms\n",
               dem::kLinearMethodNames[static_cast<int>(dem::default_linear_method())], setup, 1e3 * solve);
   const double stage_step = implicit_step + solve + m * with_field;
   const double mechanics = solve + m * uniform;
