@@ -6,8 +6,8 @@
 # is stages.0.first_break_time_s; the bonds it broke stages.0.broken_bonds. docs/thermal.md,
 # "Thermal shock", gives the table against Hasselman's R with Manson's Biot correction.
 #   thermodem sweep scenarios/thermal_shock/critical_dT.yaml --out out/critical_dT --jobs 2
-# At 10,000 elements: --set sample.build.elements=10000 (another --out; not run here: the static
-# solver's set-up alone is 57 s of CPU time there, redone after each step in which bonds break).
+# At 10,000 elements: --set sample.build.elements=10000 (another --out; 1.3-4.2 min a run on one
+# thread; docs/thermal.md has its table, dT_c in (35, 40] K).
 scenario: quench_glass.yaml
 set:
   sample.build.elements: 2000
