@@ -129,7 +129,7 @@ ThermalNetwork::ThermalNetwork(const Engine& engine, const ThermalSettings& sett
   const auto degree = [&](Index e) { return adjacency.offset[e + 1] - adjacency.offset[e]; };
   const std::size_t chunks = (n + kLanes - 1) / kLanes;
   lane_.resize(chunks * kLanes);
-  for (std::size_t p = 0; p < lane_.size(); ++p) lane_[p] = static_cast<Index>(std::min(p, n - 1));
+  for (std::size_t p = 0; p < n; ++p) lane_[p] = static_cast<Index>(p);
   for (std::size_t w = 0; w < n; w += kWindow)
     std::stable_sort(lane_.begin() + static_cast<std::ptrdiff_t>(w),
                      lane_.begin() + static_cast<std::ptrdiff_t>(std::min(n, w + kWindow)),

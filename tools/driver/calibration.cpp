@@ -138,7 +138,7 @@ dem::Material calibrate(SampleCache& cache, const dem::Material& start, const Ca
   m.E_mu_Pa *= t.E_M_Pa / e.E_M_Pa;
   e = mean_response(cache, m, n, s, Tests::elastic);
   log(describe("E_mu", m, e));
-  // Step 3.
+  // Step 3: sigma_f_mu to reach sigma_M_f (calibrate_strength).
   m.sigma_f_mu_Pa = std::isfinite(start.sigma_f_mu_Pa) ? start.sigma_f_mu_Pa : t.sigma_f_M_Pa;
   return calibrate_strength(cache, m, t, s, log, strength_rows);
 }
