@@ -3,10 +3,13 @@
 //   conduction_cost SCENARIO [KEY=VALUE ...]
 //
 // On the scenario's engine, one thread, CPU time (CLOCK_PROCESS_CPUTIME_ID), each the best of
-// nine: side by side (in turn, on two engines of the sample) a mechanical iteration in the
+// nine: side by side (in turn, on three engines of the sample) a mechanical iteration in the
 // uniform mode, the same under a temperature field (each bond's free length from its ends' mean
 // temperature) and an iteration coupled to an explicit conduction step on the engine's own field
-// (ThermalNetwork::step(Engine&, dt)); then
+// (ThermalNetwork::step(Engine&, dt), the stage's faces with T_inf at the bonding temperature, so
+// that the field relaxes towards it). The field is 10 K below the bonding temperature at the
+// faces, under the sample's crack onset: the three engines do the same mechanical work, no bond
+// breaking while they are timed (checked: a bond broken on any of them fails the benchmark); then
 // one step of the scenario's first thermal stage as it runs (an implicit step on the engine's
 // field, the static equilibrium by the runners' linear method and the stage's iterations) against
 // the same mechanics in the uniform mode. Also the network's build and the static solver's set-up.
@@ -74,9 +77,11 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "conduction_cost: %s has no thermal stage\n", argv[1]);
     return 2;
   }
-  // Two engines of the sample: one in the uniform mode, one under a temperature field.
+  // Three engines of the sample: one in the uniform mode, one under a temperature field, one
+  // coupled to the conduction.
   dem::Engine uniform_engine = dem::engine_from_scenario(scenario, 1).engine;
   dem::Engine engine = dem::engine_from_scenario(scenario, 1).engine;
+  dem::Engine coupled_engine = dem::engine_from_scenario(scenario, 1).engine;
   const std::size_t N = engine.elements().size();
   const int n = 100;
   // Every figure per iterate(1) call, as the coupled loop below steps.
@@ -85,20 +90,23 @@ int main(int argc, char** argv) {
   };
   std::unique_ptr<dem::StaticSolver> solver;
   const double setup = best_of([&] { solver = std::make_unique<dem::StaticSolver>(engine, dem::default_linear_method()); }, 1);
-  // A field 20 K below the bonding temperature at the faces, as a quench's early state.
+  // A field 10 K below the bonding temperature at the faces, as a quench's early state.
   std::vector<double> field(N);
   const double T0 = engine.reference_temperature(), side = (engine.box_max() - engine.box_min()).x();
   for (std::size_t i = 0; i < N; ++i) {
     const dem::Vec3 u = (engine.elements().reference_position.get(i) - engine.box_min()) / side;
     const double edge = std::min({u.x(), 1 - u.x(), u.y(), 1 - u.y(), u.z(), 1 - u.z()});
-    field[i] = T0 - 20.0 * std::max(0.0, 1 - 10 * edge);
+    field[i] = T0 - 10.0 * std::max(0.0, 1 - 10 * edge);
   }
   engine.set_temperature_field(field);
+  coupled_engine.set_temperature_field(field);
   const dem::ThermalSettings settings = dem::thermal_settings_at(*stage, 0.0);
   std::unique_ptr<dem::ThermalNetwork> net;
   const double build = best_of([&] { net = std::make_unique<dem::ThermalNetwork>(engine, settings); }, 1);
   dem::ThermalSettings explicit_settings = settings;
   explicit_settings.scheme = dem::ThermalScheme::explicit_euler;
+  for (dem::FaceBoundary& face : explicit_settings.faces)
+    if (face.kind == dem::FaceCondition::convection || face.kind == dem::FaceCondition::temperature) face.T_K = T0;
   const dem::ThermalNetwork explicit_net(engine, explicit_settings);
   const double dt_explicit = explicit_net.explicit_time_step();
   std::vector<double> T = field;
@@ -109,13 +117,20 @@ int main(int argc, char** argv) {
   const std::vector<double> side_by_side = best_of_each({[&] { iterations(uniform_engine); }, [&] { iterations(engine); },
                                                          [&] {
                                                            for (int k = 0; k < n; ++k) {
-                                                             engine.iterate(1);
-                                                             explicit_net.step(engine, dt_explicit);
+                                                             coupled_engine.iterate(1);
+                                                             explicit_net.step(coupled_engine, dt_explicit);
                                                            }
                                                          }},
                                                         n);
   const double uniform = side_by_side[0], with_field = side_by_side[1], coupled = side_by_side[2];
   std::printf("%zu elements, %zu bonds, 1 thread, CPU time, best of %d\n", N, engine.bonds().size(), kRepeats);
+  std::printf("bonds broken while timed: uniform %zu, under a field %zu, coupled %zu\n", uniform_engine.broken_bonds(),
+              engine.broken_bonds(), coupled_engine.broken_bonds());
+  if (uniform_engine.broken_bonds() + engine.broken_bonds() + coupled_engine.broken_bonds() != 0) {
+    std::fprintf(stderr, "conduction_cost: bonds broke while timed: the engines' mechanical work differs, so the "
+                         "figures below do not isolate the conduction\n");
+    return 1;
+  }
   std::printf("mechanical iteration: uniform %.4g ms, under a field %.4g ms (%+.1f %%)\n", 1e3 * uniform,
               1e3 * with_field, 100 * (with_field / uniform - 1));
   std::printf("explicit thermal step (dt %.3g s) %.4g ms; the engine's free lengths and mean from the new field %.4g ms\n",
