@@ -128,6 +128,9 @@ void visit_sample(V& v, S& s) {
   v.values("max", s.box_max.data(), 3, "m");
 }
 
+// The optional build counts, after the fields of visit_sample: both attributes, or neither.
+constexpr const char* kCountNames[2] = {"delaunay_edges", "dropped_edges"};
+
 // --- writing ------------------------------------------------------------------------------
 
 class Writer {
@@ -198,13 +201,17 @@ class Writer {
 // Writes `s` to `file` (created or truncated) claiming `version`, without the object at `omit`;
 // `target` is the name used in messages.
 void write_file(const SampleGeometry& s, const fs::path& file, const fs::path& target, int version,
-                const std::string& omit) {
+                const std::string& omit, const std::optional<SampleBuildCounts>& counts = std::nullopt) {
   Writer w(target, omit);
   Hid f = create_file(w, file.string());
   w.begin(f.get());
   w.header(version);
   visit_sample(w, s);
   w.close();
+  if (counts) {
+    w.attribute(kCountNames[0], counts->delaunay_edges);
+    w.attribute(kCountNames[1], counts->dropped_edges);
+  }
   close_file(w, f);
 }
 
@@ -234,6 +241,18 @@ class Reader {
     value = read_string_attribute(*this, f_, std::string("/") + name, name, OneValue::any_shape);
   }
   void attribute(const char* name, std::uint64_t& value) const { integer_attribute(name, value); }
+
+  // The build counts: nullopt when the file has neither attribute; both must be there otherwise.
+  std::optional<SampleBuildCounts> counts() const {
+    const bool a = H5Aexists(f_, kCountNames[0]) > 0, b = H5Aexists(f_, kCountNames[1]) > 0;
+    if (!a && !b) return std::nullopt;
+    if (!a || !b)
+      bad(std::string("attribute /") + kCountNames[a ? 0 : 1] + " is there without /" + kCountNames[a ? 1 : 0]);
+    SampleBuildCounts c;
+    attribute(kCountNames[0], c.delaunay_edges);
+    attribute(kCountNames[1], c.dropped_edges);
+    return c;
+  }
 
   void group(const char* name) { group_path_ = std::string("/") + name; }
 
@@ -316,13 +335,13 @@ class Reader {
 
 }  // namespace
 
-void write_sample(const SampleGeometry& s, const fs::path& file) {
+void write_sample(const SampleGeometry& s, const fs::path& file, const std::optional<SampleBuildCounts>& counts) {
   validate(s, file, "cannot write: ");
   const Hdf5Use hdf5_use;
-  write_atomically(file, [&](const fs::path& tmp) { write_file(s, tmp, file, kSampleFormatVersion, {}); });
+  write_atomically(file, [&](const fs::path& tmp) { write_file(s, tmp, file, kSampleFormatVersion, {}, counts); });
 }
 
-SampleGeometry read_sample(const fs::path& file) {
+SampleGeometry read_sample(const fs::path& file, std::optional<SampleBuildCounts>* counts) {
   std::error_code ec;
   if (!fs::exists(file, ec)) fail(file, "sample file not found");
   if (!fs::is_regular_file(file, ec)) fail(file, "not a regular file");
@@ -336,6 +355,7 @@ SampleGeometry read_sample(const fs::path& file) {
     Reader r(file, f.get());
     r.header();
     visit_sample(r, s);
+    if (counts) *counts = r.counts();
   }
   if (f.close() < 0) fail(file, "error closing the file" + hdf5_reason());
   validate(s, file, "");

@@ -3,7 +3,9 @@
 
 #include "thermodem/core/sample_geometry.hpp"
 
+#include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -18,14 +20,26 @@ struct SampleFileError : std::runtime_error {
 
 inline constexpr int kSampleFormatVersion = 1;
 
+// What the build of a sample counted that its geometry does not hold (SampleStats'
+// delaunay_edges and dropped_edges): the optional root attributes /delaunay_edges and
+// /dropped_edges of a sample file, both or neither.
+struct SampleBuildCounts {
+  std::uint64_t delaunay_edges = 0;
+  std::uint64_t dropped_edges = 0;
+};
+
 // Writes atomically: to "<file>.tmp-<pid>" in the same folder, flushed and closed, then
-// renamed over `file`. Validates `s` first (see read_sample). Throws SampleFileError.
-void write_sample(const SampleGeometry& s, const std::filesystem::path& file);
+// renamed over `file`. Validates `s` first (see read_sample). With `counts`, the file holds
+// them too. Throws SampleFileError.
+void write_sample(const SampleGeometry& s, const std::filesystem::path& file,
+                  const std::optional<SampleBuildCounts>& counts = std::nullopt);
 
 // Reads and validates: sizes consistent, phases known, radii > 0, positions finite, bonds
-// with i < j < N sorted without duplicates, face ids < N sorted without duplicates.
+// with i < j < N sorted without duplicates, face ids < N sorted without duplicates. With
+// `counts`, it gets the file's build counts, or nullopt for a file without them.
 // Throws SampleFileError.
-SampleGeometry read_sample(const std::filesystem::path& file);
+SampleGeometry read_sample(const std::filesystem::path& file,
+                           std::optional<SampleBuildCounts>* counts = nullptr);
 
 namespace detail {
 // For tests only: writes a file claiming `format_version`, without the object at

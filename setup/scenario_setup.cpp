@@ -7,15 +7,19 @@ namespace dem {
 std::string origin_of(const Scenario& sc) { return sc.file.empty() ? sc.name : sc.file.string(); }
 
 SampleGeometry make_sample(const Scenario& sc, SampleStats& stats, std::optional<InclusionReport>* inclusions,
-                           const BuildProgress& progress, std::optional<NotchReport>* notch, int threads) {
+                           const BuildProgress& progress, std::optional<NotchReport>* notch, int threads,
+                           SampleCache* cache) {
   SampleGeometry g;
   if (sc.sample.load) {
     g = read_sample(*sc.sample.load);
     stats = compute_stats(g);
   } else {
-    g = build_sample(*sc.sample.build, &stats, [&](const std::string& phase, double fraction) {
+    const BuildProgress report = [&](const std::string& phase, double fraction) {
       if (progress) progress(phase, fraction);
-    }, threads >= 0 ? threads : sc.threads);
+    };
+    const int team = threads >= 0 ? threads : sc.threads;
+    g = cache && !cache->dir.empty() ? cached_build(*sc.sample.build, *cache, stats, report, team)
+                                     : build_sample(*sc.sample.build, &stats, report, team);
   }
   if (inclusions) inclusions->reset();
   if (sc.sample.inclusions) {

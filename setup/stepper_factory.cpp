@@ -39,11 +39,12 @@ Engine make_engine(const Scenario& sc, const SampleGeometry& g, int threads) {
 
 }  // namespace
 
-ScenarioEngine engine_from_scenario(const Scenario& sc, int threads, const BuildProgress& progress) {
+ScenarioEngine engine_from_scenario(const Scenario& sc, int threads, const BuildProgress& progress,
+                                    SampleCache* cache) {
   SampleStats stats;
   std::optional<InclusionReport> inclusions;
   std::optional<NotchReport> notch;
-  const SampleGeometry g = make_sample(sc, stats, &inclusions, progress, &notch, threads);
+  const SampleGeometry g = make_sample(sc, stats, &inclusions, progress, &notch, threads, cache);
   return {make_engine(sc, g, threads), stats, std::move(inclusions), notch};
 }
 

@@ -33,9 +33,11 @@ struct ScenarioEngine {
 
 // The scenario's sample built (with `progress`, may be empty) or loaded, its inclusions placed
 // and notch cut (make_sample), and the engine over it with the scenario's materials and engine
-// settings; `threads` >= 0 overrides the scenario's thread count, the packing's and the engine's. Throws SampleFileError, or
+// settings; `threads` >= 0 overrides the scenario's thread count, the packing's and the engine's;
+// a `cache` of a folder: the sample built through it (make_sample). Throws SampleFileError, or
 // ScenarioError naming the scenario for a sample or integrator setting the engine refuses.
-ScenarioEngine engine_from_scenario(const Scenario& scenario, int threads, const BuildProgress& progress = {});
+ScenarioEngine engine_from_scenario(const Scenario& scenario, int threads, const BuildProgress& progress = {},
+                                    SampleCache* cache = nullptr);
 
 // What a stepper's checkpoints carry besides its state: the scenario it was built from.
 struct ScenarioRecord {

@@ -26,8 +26,9 @@ find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(thermodem_tests PRIVATE dem_static dem dem_scenario dem_checkpoints Catch2::Catch2 nlohmann_json::nlohmann_json)
 if(THERMODEM_TEST_SCOPE STREQUAL "all")
   # The FMI tests load the built archives through the master library (unzip + dlopen); the guard
-  # tests edit serialized FMU states with its codec (thermodem_fmu_state).
-  target_link_libraries(thermodem_tests PRIVATE fmi_master thermodem_fmu_state)
+  # tests edit serialized FMU states with its codec (thermodem_fmu_state); the sample cache's
+  # tests call setup/ (dem_setup).
+  target_link_libraries(thermodem_tests PRIVATE fmi_master thermodem_fmu_state dem_setup)
   add_dependencies(thermodem_tests fmu)
 endif()
 target_compile_definitions(thermodem_tests PRIVATE

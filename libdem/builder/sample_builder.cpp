@@ -5,6 +5,8 @@
 #include "thermodem/core/cell_grid.hpp"
 #include "thermodem/builder/delaunay_bonds.hpp"
 #include "thermodem/builder/packing.hpp"
+#include "thermodem/builder/relaxation.hpp"
+#include "thermodem/core/fnv1a.hpp"
 #include "thermodem/builder/space_filling_curve.hpp"
 #include "thermodem/core/types.hpp"
 
@@ -12,6 +14,7 @@
 #include <chrono>
 #include <cmath>
 #include <sstream>
+#include <type_traits>
 
 namespace dem {
 namespace {
@@ -46,6 +49,24 @@ double max_pair_overlap(const SampleGeometry& s) {
     });
   return worst;
 }
+
+// Continues the key `h` over the bytes of one value (a double's bits, an integer widened to 64).
+template <class T>
+void mix(std::uint64_t& h, T value) {
+  if constexpr (std::is_floating_point_v<T>) {
+    const double v = value;
+    h = fnv1a(&v, sizeof v, h);
+  } else {
+    const auto v = static_cast<std::uint64_t>(value);
+    h = fnv1a(&v, sizeof v, h);
+  }
+}
+
+// A field added to one of these structs must join build_key: these sizes say when one was.
+static_assert(sizeof(PackingSpec) == 56, "a new PackingSpec field: add it to build_key");
+static_assert(sizeof(builder::PackingParams) == 56, "a new PackingParams field: add it to build_key");
+static_assert(sizeof(builder::RelaxParams) == 72, "a new RelaxParams field: add it to build_key");
+static_assert(sizeof(builder::BondRule) == 16, "a new BondRule field: add it to build_key");
 
 // Call the progress callback if there is one.
 void report(const BuildProgress& progress, const char* phase, double fraction) {
@@ -118,6 +139,37 @@ SampleGeometry build_sample(const PackingSpec& spec, SampleStats* stats,
     stats->packing_seconds = pack_seconds;
   }
   return s;
+}
+
+std::uint64_t build_key(const PackingSpec& spec) {
+  std::uint64_t h = kFnvOffset;
+  mix(h, kSampleBuilderVersion);
+  mix(h, spec.elements);
+  mix(h, spec.box_side_m);
+  mix(h, spec.radius_range);
+  mix(h, spec.solid_fraction);
+  mix(h, spec.seed);
+  mix(h, spec.face_tolerance);
+  mix(h, static_cast<int>(spec.boundary));
+  const builder::PackingParams p;  // threads: the result does not depend on them
+  mix(h, p.fill_max_failures);
+  mix(h, p.batch_fraction);
+  mix(h, p.insert_candidates);
+  mix(h, p.overlap_tolerance);
+  mix(h, p.batch_relax_iterations);
+  mix(h, p.final_relax_iterations);
+  const builder::RelaxParams r;  // tolerance and max_iterations set from PackingParams, periodic
+                                 // from the spec, threads without effect; the rest as they are
+  mix(h, r.skin);
+  mix(h, r.dt_start);
+  mix(h, r.dt_max);
+  mix(h, r.stall_window);
+  mix(h, r.stall_ratio);
+  mix(h, r.parallel_min_elements);
+  const builder::BondRule b;
+  mix(h, b.max_gap_ratio);
+  mix(h, b.min_bonds);
+  return h;
 }
 
 // Coordination, solid fraction, mean radius, bond fabric, overlap and weakest element.

@@ -55,6 +55,16 @@ using BuildProgress = std::function<void(const std::string& phase, double fracti
 SampleGeometry build_sample(const PackingSpec& spec, SampleStats* stats = nullptr,
                             const BuildProgress& progress = {}, int threads = 0);
 
+// The key of what build_sample(spec) builds: FNV-1a 64 (core/fnv1a.hpp) of kSampleBuilderVersion,
+// every field of `spec` and the builder's fixed parameters (the defaults of PackingParams but
+// its thread count, of RelaxParams but its threads and periodic, which the spec sets, and of
+// BondRule). Two specs of the same key build the same sample, bit for bit, on any thread count.
+std::uint64_t build_key(const PackingSpec& spec);
+
+// The version of the builder's method: raised whenever build_sample gives other bits for a spec
+// for a reason build_key does not see (a change of code rather than of a parameter).
+inline constexpr std::uint32_t kSampleBuilderVersion = 1;
+
 // Statistics of an existing sample (coordination, fabric, solid fraction).
 SampleStats compute_stats(const SampleGeometry& sample);
 

@@ -1,4 +1,4 @@
-// `thermodem run [SCENARIO] [--out DIR] [--threads N]`.
+// `thermodem run [SCENARIO] [--out DIR] [--threads N] [--sample-cache DIR]`.
 #include "cli/commands.hpp"
 #include "cli/run_options.hpp"
 
@@ -94,7 +94,12 @@ void add_run_command(CLI::App& app, int& exit_code) {
   add_checkpoint_options(*cmd, *ck);
   auto output = std::make_shared<OutputArgs>();
   add_output_options(*cmd, *output);
-  cmd->callback([&exit_code, scenario, out, team, sets, ck, force, output] {
+  auto sample_cache = std::make_shared<std::string>();
+  cmd->add_option("--sample-cache", *sample_cache,
+                  "a folder of built samples (created when missing): a sample.build read from it when this spec was "
+                  "built before, else built and written to it; the results are the same bits either way (docs/runs.md, "
+                  "\"Sample cache\")");
+  cmd->callback([&exit_code, scenario, out, team, sets, ck, force, output, sample_cache] {
     exit_code = guarded([&] {
       const dem::Scenario sc = scenario_to_run(*scenario, *sets);
       RunOptions opt;
@@ -103,6 +108,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
       opt.force = *force;
       opt.checkpoints = *ck;
       output->apply(opt);
+      opt.sample_cache = *sample_cache;
       run_scenario(sc, opt);
     });
   });

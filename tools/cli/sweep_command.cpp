@@ -41,6 +41,7 @@ struct SweepOptions {
   bool exact_threads = false;
   double checkpoint_seconds = 60;
   bool force = false, dry_run = false;
+  bool no_sample_cache = false;  // the runs build their samples without DIR/samples/
   std::vector<std::string> sets;  // --set KEY=VALUE, after the file's set:
 };
 
@@ -131,7 +132,7 @@ std::deque<std::size_t> prepare(const dem::Sweep& sweep, const SweepOptions& o, 
   const fs::path& dir = ledger.dir;
   fs::create_directories(dir / "runs");
   // What an interrupted write of a sweep before this one left (the lock says none is running).
-  for (const fs::path& folder : {dir, dir / "inputs"}) {
+  for (const fs::path& folder : {dir, dir / "inputs", dir / "samples"}) {
     std::error_code ec;
     for (const auto& e : fs::directory_iterator(folder, ec))
       if (e.path().filename().string().find(".tmp-") != std::string::npos) fs::remove(e.path(), ec);
@@ -245,6 +246,7 @@ int run_sweep(const SweepOptions& o) {
   settings.threads = o.threads;
   settings.exact_threads = o.exact_threads;
   settings.checkpoint_seconds = o.checkpoint_seconds;
+  if (!o.no_sample_cache && !settings.dir.empty()) settings.sample_cache = settings.dir / "samples";
   settings.rank = comm.rank();
 
   if (comm.rank() > 0) {
@@ -339,6 +341,9 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--set", o->sets,
                   "a fixed override after the sweep file's set: (KEY=VALUE, e.g. --set sample.build.elements=2000 "
                   "for a reduced study; the runs then have other scenarios: use another --out)");
+  cmd->add_flag("--no-sample-cache", o->no_sample_cache,
+                "every run packs and bonds its own sample; by default the runs share DIR/samples/ (`run "
+                "--sample-cache`), where each distinct sample.build is built once (the results are the same bits)");
   cmd->add_flag("--force", o->force, "run again the run folders that hold another scenario than this sweep's");
   cmd->add_flag("--dry-run", o->dry_run, "check the sweep file and list its runs; run nothing");
   cmd->callback([&exit_code, o] {

@@ -281,6 +281,7 @@ void write_timings(const Run& run, const Start& start, const dem::Engine& engine
     if (from->stage.kind == dem::StageKind::schedule) f["master_time_s"] = from->stage.master_time_s;
     timings[start.command == "branch" ? "branched_from" : "resumed_from"] = f;
   }
+  if (!start.sample_timing.is_null()) timings["sample"] = start.sample_timing;
   if (!incomplete.empty()) timings["incomplete_outputs"] = incomplete;
   write_file_atomically(run.opt.out_dir / "timings.json", timings.dump(2) + "\n");
 }
@@ -389,8 +390,11 @@ json run_scenario(const dem::Scenario& sc, const RunOptions& opt) {
   const RunFolderLock lock(opt.out_dir);
   claim_run_folder(opt.out_dir, opt.force, {}, opt.names);
   remove_dead_temporaries(opt.out_dir);
-  dem::ScenarioEngine built = obtain_engine(sc, opt.threads);
+  dem::SampleCache cache{opt.sample_cache};
+  const auto setup0 = Clock::now();
+  dem::ScenarioEngine built = obtain_engine(sc, opt.threads, &cache);
   const dem::SampleStats& stats = built.stats;
+  const json sample_timing = sample_source(sc, cache, stats, seconds_since(setup0), opt.quiet);
   const std::optional<dem::InclusionReport>& inclusions = built.inclusions;
   const std::optional<dem::NotchReport>& notch = built.notch;
   Start start;
@@ -409,6 +413,7 @@ json run_scenario(const dem::Scenario& sc, const RunOptions& opt) {
                 notch->area_density_per_m());
   start.results = {{"sample", sample_json(sc, engine, stats, inclusions, notch)}, {"stages", json::array()}};
   set_references(sc, sc.initial_temperature_K, start.results["sample"]);
+  start.sample_timing = sample_timing;
   start.run_id = new_run_id();
   start.command = "run";
   return run_from(sc, opt, std::move(start), wall0);

@@ -52,14 +52,16 @@ struct RunOptions {
   // resume: continue the outputs written up to the checkpoint (false: the outputs start at the
   // checkpoint, as replay compares them)
   bool restore_outputs = true;
+  // run: a sample.build goes through this sample cache folder (setup/sample_cache.hpp); empty: none
+  std::filesystem::path sample_cache;
 };
 
 // Builds (with a progress line) or loads the scenario's sample and its statistics, with its
 // inclusions and notch (setup/scenario_setup.hpp): a sample without an engine (pack, bench).
 dem::SampleGeometry obtain_sample(const dem::Scenario& scenario, dem::SampleStats& stats);
 // The scenario's engine from the one factory (setup/stepper_factory.hpp), its sample built with
-// a progress line.
-dem::ScenarioEngine obtain_engine(const dem::Scenario& scenario, int threads);
+// a progress line (through `cache` when given: make_sample).
+dem::ScenarioEngine obtain_engine(const dem::Scenario& scenario, int threads, dem::SampleCache* cache = nullptr);
 
 // The fabric keys of `thermodem pack --json` and `thermodem bench --json`: fabric_eigenvalues,
 // fabric_spread, fabric_deviatoric_norm and their interior_* twins, interior_elements,

@@ -43,11 +43,38 @@ dem::SampleGeometry obtain_sample(const dem::Scenario& sc, dem::SampleStats& sta
   return g;
 }
 
-dem::ScenarioEngine obtain_engine(const dem::Scenario& sc, int threads) {
+dem::ScenarioEngine obtain_engine(const dem::Scenario& sc, int threads, dem::SampleCache* cache) {
   Progress progress;
-  dem::ScenarioEngine built = dem::engine_from_scenario(sc, threads, pack_progress(progress));
+  dem::ScenarioEngine built = dem::engine_from_scenario(sc, threads, pack_progress(progress), cache);
   progress.finish();
   return built;
+}
+
+nlohmann::json sample_source(const dem::Scenario& sc, const dem::SampleCache& cache, const dem::SampleStats& stats,
+                             double setup_s, bool quiet) {
+  nlohmann::json t = {{"setup_s", setup_s}};
+  if (sc.sample.load) {
+    t["source"] = "file";
+    return t;
+  }
+  const bool cached = !cache.dir.empty();
+  t["source"] = cached && cache.hit ? "cache" : "built";
+  if (cached) t["cache_file"] = std::filesystem::absolute(cache.file).string();
+  if (cached && cache.hit) {
+    t["read_s"] = cache.seconds;
+  } else {
+    t["packing_s"] = stats.packing_seconds;
+    if (cached) t["build_s"] = cache.seconds;  // packing, bonds and the cache file's write
+  }
+  if (!quiet && cached) {
+    if (cache.hit)
+      std::printf("sample: from the cache %s (read in %.3f s; no packing)\n", cache.file.string().c_str(), cache.seconds);
+    else
+      std::printf("sample: built in %.2f s (packing %.2f s), written to the cache %s\n", cache.seconds,
+                  stats.packing_seconds, cache.file.string().c_str());
+  }
+  if (!cache.warning.empty()) std::fprintf(stderr, "thermodem: warning: %s\n", cache.warning.c_str());
+  return t;
 }
 
 dem::StageKind kind_of(const dem::Stage& s) {

@@ -22,6 +22,7 @@ struct Start {
   dem::StageState stage;                    // kind none: stage_index starts afresh
   dem::StepperState stepper;                 // the last schedule stage's stepper (none ran: defaults)
   nlohmann::json results;                              // {"sample": {...}, "stages": [...]}
+  nlohmann::json sample_timing;              // run: where its sample came from, in how long (timings.json "sample")
   std::string run_id;
   std::string command;                       // run, resume, branch
   const dem::Checkpoint* from = nullptr;     // the checkpoint continued or branched from
@@ -34,6 +35,13 @@ struct Start {
 // wall0: when the command started (the summary's wall time).
 nlohmann::json run_from(const dem::Scenario& sc, RunOptions opt, Start start,
                         std::chrono::steady_clock::time_point wall0);
+
+// Where a fresh run's sample came from (timings.json "sample"): source (built, cache or file),
+// setup_s (sample and engine), and with a `cache` folder its file and read_s (a hit) or build_s
+// (a miss: packing, bonds and the write), packing_s of a build. Unless `quiet`, a cache's line on
+// stdout; its warning, if any, on stderr.
+nlohmann::json sample_source(const dem::Scenario& sc, const dem::SampleCache& cache, const dem::SampleStats& stats,
+                             double setup_s, bool quiet);
 
 // The kind of a scenario stage.
 dem::StageKind kind_of(const dem::Stage& s);

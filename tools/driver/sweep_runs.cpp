@@ -143,6 +143,7 @@ RunProcess start_run(const RunSettings& s, std::size_t index, const std::string&
     args.insert(args.end(), {"resume", folder.string(), "--out", folder.string()});
   } else {
     args.insert(args.end(), {"run", (folder / "scenario.yaml").string(), "--out", folder.string()});
+    if (!s.sample_cache.empty()) args.insert(args.end(), {"--sample-cache", s.sample_cache.string()});
   }
   args.insert(args.end(), {"--threads", std::to_string(s.threads)});
   if (s.exact_threads) args.emplace_back("--exact-threads");

@@ -49,6 +49,7 @@ struct RunSettings {
   int threads = 1;                 // --threads of each run
   bool exact_threads = false;      // and --exact-threads
   double checkpoint_seconds = 60;  // --checkpoint-seconds of each run (0: none)
+  std::filesystem::path sample_cache;  // --sample-cache of each fresh run (empty: none)
   int rank = 0;
 };
 
