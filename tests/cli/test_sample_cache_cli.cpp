@@ -8,6 +8,8 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include <sys/wait.h>
+
 using namespace dem::testing;
 using Catch::Contains;
 namespace fs = std::filesystem;
@@ -69,6 +71,34 @@ TEST_CASE("run --sample-cache: a cold and a warm cache give the uncached run's b
   const CliResult healed = run_ok(run + "e --sample-cache c", dir);
   CHECK_THAT(healed.out, Contains("sample: from the cache"));
   CHECK(healed.err.find("warning") == std::string::npos);
+}
+
+TEST_CASE("two runs that miss the same key at once both build it, and the cache holds one whole file",
+          "[cli][sample_cache]") {
+  const fs::path dir = scratch_dir("sample-cache-race");
+  write_tiny_study(dir, "vary: {seed: [1]}\n");
+  run_ok("run scen/base.yaml --threads 1 --progress-every 0 --out u", dir);
+  std::vector<pid_t> pids;
+  for (const char* out : {"a", "b"})
+    pids.push_back(spawn_cli({"run", "scen/base.yaml", "--threads", "1", "--progress-every", "0", "--out", out,
+                              "--sample-cache", "c"},
+                             dir, out));
+  for (const pid_t pid : pids) {
+    REQUIRE(pid > 0);
+    int status = 0;
+    REQUIRE(::waitpid(pid, &status, 0) == pid);
+    CHECK((WIFEXITED(status) && WEXITSTATUS(status) == 0));
+  }
+  const std::vector<fs::path> cached = files_in(dir / "c");  // no temporary left beside it
+  REQUIRE(cached.size() == 1);
+  CHECK(cached[0].extension() == ".h5");
+  for (const char* out : {"a", "b"}) {
+    INFO("run " << out << ": " << slurp(dir / (std::string(out) + ".stderr")));
+    CHECK(slurp(dir / (std::string(out) + ".stderr")).find("warning") == std::string::npos);
+    CHECK(slurp(dir / out / "summary.json") == slurp(dir / "u" / "summary.json"));
+  }
+  const CliResult later = run_ok("run scen/base.yaml --threads 1 --progress-every 0 --out d --sample-cache c", dir);
+  CHECK_THAT(later.out, Contains("sample: from the cache"));
 }
 
 TEST_CASE("a sweep writes one sample per distinct build into DIR/samples/, with the tables of a sweep without",
