@@ -34,7 +34,8 @@ std::uint32_t output_reference(const char* name) {
       {"crack_area_density", vr::crack_area_density}, {"T_sample", vr::T_sample},
       {"iterations", vr::iterations}, {"softening_bonds", vr::softening_bonds},
       {"cracking_kinetic_ratio", vr::cracking_kinetic_ratio}, {"T_mean", vr::T_mean}, {"T_min", vr::T_min},
-      {"T_max", vr::T_max}, {"T_face_mean", vr::T_face_mean}};
+      {"T_max", vr::T_max}, {"T_face_mean", vr::T_face_mean},
+      {"dissipated_crack_area_density", vr::dissipated_crack_area_density}};
   for (const auto& [n, r] : refs)
     if (std::strcmp(n, name) == 0) return r;
   throw std::logic_error(std::string("the stepper's output ") + name + " has no value reference in fmu/variables.cpp");

@@ -27,7 +27,8 @@ inline constexpr std::uint32_t scenario = 10, boundary = 11, seed = 12, max_dT_p
 inline constexpr std::uint32_t sigma_xx = 20, sigma_yy = 21, sigma_zz = 22, eps_xx = 23, eps_yy = 24, eps_zz = 25,
                                broken_bonds = 26, bonds = 27, damage = 28, T_sample = 29, iterations = 30,
                                crack_area_density = 31, softening_bonds = 32, cracking_kinetic_ratio = 33,
-                               T_mean = 34, T_min = 35, T_max = 36, T_face_mean = 37;
+                               T_mean = 34, T_min = 35, T_max = 36, T_face_mean = 37,
+                               dissipated_crack_area_density = 38;
 // Each face's own surroundings (thermal mode, dem::FaceInputs): T_inf_<face> is T_inf_face + f,
 // h_<face> is h_face + f, f the face in dem::Face's order (x_minus 0, x_plus, y_minus, y_plus,
 // z_minus, z_plus 5): T_inf_x_minus 40 ... T_inf_z_plus 45, h_x_minus 46 ... h_z_plus 51.

@@ -306,6 +306,16 @@ double Engine::crack_area_density() const {
   return volume > 0 ? static_cast<double>(crack_quanta_) * crack_quantum_m2_ / volume : 0.0;
 }
 
+double Engine::dissipated_crack_area_density() const {
+  const double volume = (box_max_ - box_min_).prod();
+  if (!(volume > 0)) return 0.0;
+  double partial = 0;  // m^2
+  for (const SofteningBond& s : bonds_.softening)
+    partial += bonds_.facet_area[s.bond] *
+               softening_dissipated_share(s.peak_opening_m, s.final_opening_m, s.max_opening_m);
+  return crack_area_density() + partial / volume;
+}
+
 namespace {
 template <class T>
 std::size_t bytes(const std::vector<T>& v) {

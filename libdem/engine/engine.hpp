@@ -138,6 +138,13 @@ class Engine {
   // order the bonds broke in: a restored engine, which sums its broken bonds in bond order, has
   // the same bits as the one that broke them, and each break adds one integer.
   double crack_area_density() const;
+  // The crack surface per volume the dissipated fracture energy stands for, S_G [1/m]: S_c plus,
+  // for each bond in the softening law, its facet area times the share of its G_f A dissipated
+  // so far (softening_dissipated_share()), over the box's volume. It is the energy the law has
+  // dissipated, each bond's over its own G_f, as an area: a crack band's crack. Equal to S_c
+  // where no bond softens (the paper's and the nonlocal rules). Summed in the list's (bond)
+  // order, so its bits do not depend on the threads or on a restart.
+  double dissipated_crack_area_density() const;
   // The quantum [m^2] and a bond's area in quanta (its facet area rounded to the nearest).
   double crack_quantum() const { return crack_quantum_m2_; }
   std::int64_t crack_quanta(std::size_t bond) const;

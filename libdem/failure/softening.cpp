@@ -14,6 +14,11 @@ double softening_keep(double peak_opening, double final_opening, double max_open
   return peak_opening * (final_opening - max_opening) / (max_opening * (final_opening - peak_opening));
 }
 
+double softening_dissipated_share(double peak_opening, double final_opening, double max_opening) {
+  if (final_opening <= peak_opening) return 1.0;
+  return std::clamp((max_opening - peak_opening) / (final_opening - peak_opening), 0.0, 1.0);
+}
+
 double equivalent_opening(const ElementStore& el, const BondStore& bonds, std::size_t b, const BondConstants& k,
                           double dT) {
   const double u = reference_result(el, bonds, b, k, dT).energy;

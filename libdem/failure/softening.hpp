@@ -40,6 +40,13 @@ namespace dem {
 // 1 - d of the law above, for openings kappa_0 (peak), delta_f (final) and kappa (largest);
 // 0 whatever kappa where delta_f <= kappa_0.
 double softening_keep(double peak_opening, double final_opening, double max_opening);
+// The share of the bond's fracture energy G_f A the law has dissipated at kappa (largest):
+// the integral of U dd from kappa_0 to kappa over its value to d = 1, k_axial kappa_0 delta_f / 2.
+// With U = k_axial kappa^2 / 2 on the loading path and dd/dkappa = kappa_0 delta_f / (kappa^2
+// (delta_f - kappa_0)) the integrand is constant, so the share is linear in the opening:
+//   (kappa - kappa_0) / (delta_f - kappa_0), clamped to [0, 1];
+// 1 where delta_f <= kappa_0 (the bond breaks at once).
+double softening_dissipated_share(double peak_opening, double final_opening, double max_opening);
 
 // Bond b's energy-equivalent opening sqrt(2 U / k_axial) at dT [m], U its undamaged energy.
 double equivalent_opening(const ElementStore& el, const BondStore& bonds, std::size_t b, double dT);

@@ -292,6 +292,7 @@ StepperOutputs Stepper::outputs() const {
   }
   o.broken_bonds = engine_.broken_bonds();
   o.crack_area_density_per_m = engine_.crack_area_density();
+  o.dissipated_crack_area_density_per_m = engine_.dissipated_crack_area_density();
   o.bonds = engine_.bonds().size();
   o.softening_bonds = engine_.softening_bonds();
   o.cracking_kinetic_ratio = state_.kinetic_ratio.mean();

@@ -56,6 +56,11 @@ const std::array<StepperOutputSpec, kStepperOutputCount>& stepper_output_specs()
        "Mean temperature of the elements on the six box faces, each weighted by its cell's share of them (thermal "
        "mode; else T_sample)",
        [](const O& o) { return o.T_face_K; }, nullptr},
+      {"dissipated_crack_area_density", "1/m", R, false,
+       "Crack surface per volume S_G that the dissipated fracture energy stands for: S_c plus each softening "
+       "bond's facet area times the share of its G_f A dissipated (equals S_c under the paper's and the "
+       "nonlocal rules)",
+       [](const O& o) { return o.dissipated_crack_area_density_per_m; }, nullptr},
   }};
   return table;
 }

@@ -26,7 +26,7 @@ struct StepperOutputSpec {
   std::uint64_t (*count)(const StepperOutputs&);  // the value of a count, else null
 };
 
-inline constexpr std::size_t kStepperOutputCount = 18;
+inline constexpr std::size_t kStepperOutputCount = 19;
 const std::array<StepperOutputSpec, kStepperOutputCount>& stepper_output_specs();
 // The spec of an output name; null for another name.
 const StepperOutputSpec* find_stepper_output(const std::string& name);

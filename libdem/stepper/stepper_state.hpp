@@ -113,6 +113,9 @@ struct StepperOutputs {
   double eps[3] = {0, 0, 0};        // eps_xx, eps_yy, eps_zz from the box lengths, vs reference
   std::uint64_t broken_bonds = 0;
   double crack_area_density_per_m = 0;  // S_c: the broken bonds' facet areas per volume [1/m]
+  // S_G: the crack surface the dissipated fracture energy stands for, per volume [1/m]
+  // (Engine::dissipated_crack_area_density(); S_c where no bond softens)
+  double dissipated_crack_area_density_per_m = 0;
   std::uint64_t bonds = 0;
   std::uint64_t softening_bonds = 0;    // bonds in the softening law (failure.rule softening)
   // The mean K / U over the ramps since the stepper's first break (StepperState::kinetic_ratio;

@@ -164,7 +164,7 @@ TEST_CASE("modelDescription.xml of both FMUs follows the FMI rules and comes fro
                         "max_dT_per_iteration", "relaxation", "relax_sigma_tolerance", "relax_eps_tolerance",
                         "relax_max_iterations", "threads", "sigma_xx",
                         "sigma_yy", "sigma_zz", "eps_xx", "eps_yy", "eps_zz", "broken_bonds", "bonds", "damage",
-                        "crack_area_density", "softening_bonds"}) {
+                        "crack_area_density", "softening_bonds", "dissipated_crack_area_density"}) {
     bool found = false;
     for (const Var& v : v2) found = found || v.name == n;
     CHECK(found);

@@ -11,6 +11,8 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <random>
@@ -51,6 +53,7 @@ void check_same_state(const Engine& a, const Engine& b) {
   CHECK(same(a.bonds().softening, b.bonds().softening));
   CHECK(a.broken_bonds() == b.broken_bonds());
   CHECK(a.crack_area_density() == b.crack_area_density());
+  CHECK(a.dissipated_crack_area_density() == b.dissipated_crack_area_density());
   CHECK(a.break_log().size() == b.break_log().size());
 }
 
@@ -70,6 +73,23 @@ TEST_CASE("the softening law: 1 - d linear in the force, 0 past delta_f", "[fail
   CHECK(softening_keep(k0, kf, kf) == 0.0);
   CHECK(softening_keep(k0, kf, 2 * kf) == 0.0);
   for (double w : {0.1 * k0, k0, 2 * k0}) CHECK(softening_keep(k0, 0.5 * k0, w) == 0.0);  // delta_f <= kappa_0: at once
+}
+
+TEST_CASE("the dissipated share is the integral of U dd over G_f A", "[failure][softening]") {
+  // Midpoint quadrature of U dd = (k w^2 / 2) d(1 - keep(w)) on a monotonic opening, k = 1, over
+  // the energy to d = 1, kappa_0 delta_f / 2: 2e5 steps, the quadrature error below 1e-9.
+  const double k0 = 1e-8, kf = 5e-8;
+  const int n = 200000;
+  double dissipated = 0;
+  for (int s = 0; s < n; ++s) {
+    const double a = k0 + (kf - k0) * s / n, b = k0 + (kf - k0) * (s + 1) / n, w = 0.5 * (a + b);
+    dissipated += 0.5 * w * w * (softening_keep(k0, kf, a) - softening_keep(k0, kf, b));
+    if ((s + 1) % (n / 8) == 0)
+      CHECK(softening_dissipated_share(k0, kf, b) == Approx(dissipated / (0.5 * k0 * kf)).epsilon(1e-9));
+  }
+  CHECK(softening_dissipated_share(k0, kf, 0.5 * k0) == 0.0);  // elastic below kappa_0
+  CHECK(softening_dissipated_share(k0, kf, 2 * kf) == 1.0);
+  CHECK(softening_dissipated_share(k0, 0.5 * k0, k0) == 1.0);  // breaks at once
 }
 
 TEST_CASE("a bond pulled through the whole softening law dissipates G_f times its facet area",
@@ -98,6 +118,8 @@ TEST_CASE("a bond pulled through the whole softening law dissipates G_f times it
   const double x0 = el.position.x[1];
   double work = 0, previous_force = 0, previous_opening = 0;
   bool saw_softening = false;
+  const double volume = 2e-4 * 1e-4 * 1e-4;
+  double worst_S_G = 0;  // S_G against the energy balance while the bond softens: relative
   for (int n = 1; e.broken_bonds() == 0 && n < 40000; ++n) {
     const double opening = n * step;
     el.position.x[1] = x0 + opening;
@@ -107,7 +129,15 @@ TEST_CASE("a bond pulled through the whole softening law dissipates G_f times it
     previous_force = force;
     previous_opening = opening;
     saw_softening = saw_softening || (e.softening_bonds() == 1 && e.bonds().softening[0].keep < 1);
+    // Dissipated = work done - the energy the bond holds, F w / 2 on its secant. The force is
+    // this step's, with the d of the step before: the balance lags by one step (1/20000 of
+    // delta_f), so it is compared once a tenth of G_f A is spent, where that lag is < 0.1 %.
+    const double dissipated = work - 0.5 * std::abs(force) * opening;
+    if (e.softening_bonds() == 1 && dissipated > 0.1 * kGlassG * area)
+      worst_S_G = std::max(worst_S_G, std::abs(e.dissipated_crack_area_density() * volume * kGlassG / dissipated - 1));
   }
+  CHECK(worst_S_G < 0.01);
+  CHECK(e.dissipated_crack_area_density() == e.crack_area_density());  // broken: the whole facet
   REQUIRE(saw_softening);
   REQUIRE(e.broken_bonds() == 1);
   CHECK(e.softening_bonds() == 0);
@@ -131,6 +161,8 @@ TEST_CASE("the softening rule with a vanishing G_f breaks what the paper's rule 
   CHECK(same(paper->elements().position, soft->elements().position));
   CHECK(same(paper->elements().velocity, soft->elements().velocity));
   CHECK(paper->bonds().broken == soft->bonds().broken);
+  CHECK(paper->dissipated_crack_area_density() == paper->crack_area_density());  // no bond softens
+  CHECK(soft->dissipated_crack_area_density() == soft->crack_area_density());
 }
 
 TEST_CASE("softening bonds: the same bits on 1 and 2 threads", "[failure][softening][threads][determinism]") {

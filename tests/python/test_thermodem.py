@@ -216,6 +216,7 @@ class ModuleTest(unittest.TestCase):
             self.assertEqual(o["crack_area_density"], float(row["crack_area_density [1/m]"]))
         self.assertEqual(s.broken_bonds, summary["broken_bonds"])
         self.assertEqual(s.outputs()["crack_area_density"], summary["crack_area_density_per_m"])
+        self.assertEqual(s.outputs()["dissipated_crack_area_density"], summary["dissipated_crack_area_density_per_m"])
         r = self.cli("run", "s.yaml", "--out", "cli", "--threads", "1")
         self.assertEqual(r.returncode, 0, r.stderr)
         for name in ("timeseries.csv", "breaks.csv", "history.csv"):

@@ -23,6 +23,7 @@ TEST_CASE("the stepper's output table reads each output from its own field", "[s
   o.broken_bonds = 7;
   o.bonds = 28;
   o.crack_area_density_per_m = 123.25;
+  o.dissipated_crack_area_density_per_m = 456.5;
   o.T_K = 573.15;
   o.iteration = 4242;
   o.softening_bonds = 5;
@@ -36,7 +37,7 @@ TEST_CASE("the stepper's output table reads each output from its own field", "[s
       {"eps_zz", 3e-4}, {"broken_bonds", 7}, {"bonds", 28}, {"damage", 0.25}, {"crack_area_density", 123.25},
       {"T_sample", 573.15}, {"iterations", 4242}, {"softening_bonds", 5},
       {"cracking_kinetic_ratio", 2.5e-3}, {"T_mean", 573.15}, {"T_min", 560.5}, {"T_max", 580.25},
-      {"T_face_mean", 565.75}};
+      {"T_face_mean", 565.75}, {"dissipated_crack_area_density", 456.5}};
   std::set<std::string> names;
   for (const StepperOutputSpec& spec : stepper_output_specs()) {
     INFO(spec.name);

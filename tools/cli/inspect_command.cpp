@@ -11,6 +11,7 @@
 #include "thermodem/checkpoints/checkpoint.hpp"
 #include "thermodem/checkpoints/file_kind.hpp"
 #include "thermodem/checkpoints/sample_file.hpp"
+#include "thermodem/engine/engine.hpp"
 #include "thermodem/stepper/stepper_settings.hpp"
 
 #include <nlohmann/json.hpp>
@@ -59,6 +60,12 @@ void print_checkpoint(const dem::Checkpoint& c, const std::string& file, const c
   std::printf("elements:        %zu\n", c.engine.elements.size());
   std::printf("bonds:           %zu\n", c.engine.bonds.size());
   std::printf("broken:          %zu\n", broken);
+  if (!c.engine.bonds.softening.empty()) line("softening", std::to_string(c.engine.bonds.softening.size()) + " bonds in the law");
+  {
+    const dem::Engine engine(c.engine, 1);  // the facet areas are derived: the crack measures need them
+    line("crack surface", "S_c " + quantity(engine.crack_area_density(), "1/m") + " (broken bonds), S_G " +
+                              quantity(engine.dissipated_crack_area_density(), "1/m") + " (dissipated energy over G_f)");
+  }
   if (!c.engine.break_log.empty()) {
     const dem::BreakEvent& e = c.engine.break_log.front();
     line("first break", "at T = " + temperature_text(e.temperature_K) + ", iteration " + std::to_string(e.iteration));

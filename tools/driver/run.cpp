@@ -243,6 +243,7 @@ json run_stage(Run& run, Checkpointer& ck, std::size_t k, std::unique_ptr<dem::E
     engine = std::make_unique<dem::Engine>(std::move(stepper->engine()));
   }
   j["crack_area_density_per_m"] = engine->crack_area_density();  // the sample's, at the stage's end
+  j["dissipated_crack_area_density_per_m"] = engine->dissipated_crack_area_density();
   j["softening_bonds"] = engine->softening_bonds();
   run.progress.finish();
   return j;
@@ -255,6 +256,7 @@ json write_summary(const Run& run, const dem::Engine& engine) {
   const std::size_t bond_count = engine.bonds().size();
   summary["broken_bonds"] = engine.broken_bonds();
   summary["crack_area_density_per_m"] = engine.crack_area_density();
+  summary["dissipated_crack_area_density_per_m"] = engine.dissipated_crack_area_density();
   summary["failure_rule"] = dem::kFailureRuleNames[static_cast<int>(engine.failure_rule())];
   summary["softening_bonds"] = engine.softening_bonds();
   summary["iterations"] = engine.iteration();

@@ -42,6 +42,9 @@ void print_references(const json& s) {
   std::printf("broken bonds %llu of %llu (damage %.4f, crack surface S_c = %.4g 1/m)",
               s["broken_bonds"].get<unsigned long long>(), s["bonds"].get<unsigned long long>(),
               s["damage"].get<double>(), s["crack_area_density_per_m"].get<double>());
+  if (s.value("softening_bonds", 0) > 0)
+    std::printf("; %llu bonds softening, dissipated crack surface S_G = %.4g 1/m",
+                s["softening_bonds"].get<unsigned long long>(), s["dissipated_crack_area_density_per_m"].get<double>());
   if (s.contains("selsing_pressure_Pa"))
     std::printf("; Selsing pressure for the %.1f K cooling %.2f MPa", s["selsing_cooling_K"].get<double>(),
                 s["selsing_pressure_Pa"].get<double>() / 1e6);

@@ -23,7 +23,7 @@ constexpr Column kColumns[] = {
     {"eps_xx", "1"},     {"eps_yy", "1"},       {"eps_zz", "1"},       {"sigma_xx", "Pa"},
     {"sigma_yy", "Pa"},  {"sigma_zz", "Pa"},    {"alpha_Mx", "1/K"},   {"alpha_My", "1/K"},
     {"alpha_Mz", "1/K"}, {"E_M", "Pa"},         {"nu_M", "1"},         {"kinetic_energy", "J"},
-    {"broken_bonds", "1"},   {"crack_area_density", "1/m"}};
+    {"broken_bonds", "1"},   {"crack_area_density", "1/m"}, {"dissipated_crack_area_density", "1/m"}};
 constexpr std::size_t kBrokenColumn = 16;  // written as an integer
 constexpr std::size_t kNumeric = sizeof kColumns / sizeof kColumns[0];
 static_assert(std::string_view(kColumns[kBrokenColumn].name) == "broken_bonds");
@@ -102,7 +102,8 @@ void TimeSeries::write_row(const dem::Engine& engine, const std::string& stage) 
                                 tensile ? -0.5 * (strain_.y() + strain_.z()) / strain_.x() : none,
                                 engine.kinetic_energy(),
                                 static_cast<double>(engine.broken_bonds()),
-                                engine.crack_area_density()};
+                                engine.crack_area_density(),
+                                engine.dissipated_crack_area_density()};
   const double time_s = engine.iteration() * engine.time_step();
   std::ostringstream o;
   o.precision(17);
