@@ -77,7 +77,7 @@ struct StageEnd {
     double E_secant_Pa = 0, E_fit_Pa = 0, nu_y = 0, nu_z = 0;
   };
   std::optional<Tensile> tensile;
-  // The range of the phases' calibrated nu_M (Scenario::calibrated_nu_M), when known.
+  // The range of the phases' calibrated nu_M (Scenario::calibration, MaterialCalibration::nu_M), when known.
   std::optional<std::pair<double, double>> calibrated_nu;
   bool relaxed = false;   // the stage ends at rest under its thermal load: its residual force is checked
   // A dilatometry that cracked the sample: the mean K / U over its ramp after the first break

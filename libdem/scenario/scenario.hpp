@@ -61,6 +61,19 @@ struct OutputSpec {
   std::size_t snapshots_every_iterations = 0;  // ParaView snapshots (0: none)
 };
 
+// What a phase's material file (`materials.<phase>.file`) records of its calibration (its
+// `calibration:` map): the physics guards' references. All empty for a phase given by its own
+// keys, or a file without a `calibration:` map (hand-set values).
+struct MaterialCalibration {
+  std::filesystem::path file;  // the material file read (empty: none)
+  // `calibration.targets.nu_M`, unless the scenario overrides a key that sets nu_M (E_mu_Pa,
+  // R_mu, nu_mu).
+  std::optional<double> nu_M;
+  // The failure rule the file's sigma_f_mu_Pa is calibrated under: `calibration.failure_rule`,
+  // the paper's where the record names none; none where the scenario overrides sigma_f_mu_Pa.
+  std::optional<FailureRule> failure_rule;
+};
+
 struct Scenario {
   std::string name;
   std::filesystem::path file;           // where it was read from (empty for a string)
@@ -79,10 +92,9 @@ struct Scenario {
   OutputSpec output;
   GuardSettings guards;                 // `guards:` (probes/guards.hpp)
   ThermalStepping stepper_thermal;      // `stepper.thermal`: the FMU's and Python's stepper's mode
-  // The phases' calibrated nu_M (matrix, inclusion: the `calibration.targets.nu_M` of the
-  // material file each reads, unless the scenario overrides a key that sets it): the physics
-  // guards' reference for a tensile test's nu_M.
-  std::optional<double> calibrated_nu_M[2];
+  // The phases' calibration records (matrix, inclusion): the physics guards' references for a
+  // tensile test's nu_M and for the failure rule (calibration_warnings()).
+  MaterialCalibration calibration[2];
   std::optional<ReferencePhases> reference;
 };
 
@@ -104,6 +116,15 @@ Material read_material_file(const std::filesystem::path& file);
 // `calibration.failure_rule`, the paper's where the file does not name one. Throws
 // ScenarioError naming the file and the key for a value that is not a rule.
 FailureRule read_calibrated_failure_rule(const std::filesystem::path& file);
+
+// The physics guards' warnings of the scenario itself, before it runs: each phase that can
+// break (finite sigma_f_mu_Pa) whose material file's sigma_f_mu_Pa is calibrated under another
+// failure rule than failure.rule (MaterialCalibration::failure_rule), whose sigma_M_f then
+// misses the file's target. Quantity "materials.<phase>.calibration.failure_rule"; value and
+// threshold: the file's rule and the scenario's, as FailureRule values. The message names the
+// file, the key, both rules and the remedies, with the material files beside it calibrated
+// under the scenario's rule for the same material and search_elements.
+std::vector<GuardWarning> calibration_warnings(const Scenario& scenario);
 
 // A thermal schedule on its own (thermodem branch): a CSV file (`time [s],T [K]` header) or a
 // YAML file with a `schedule:` map (the keys of a scenario's schedule stage). Throws

@@ -28,19 +28,34 @@ using namespace scenario_detail;
 namespace fs = std::filesystem;
 
 Material read_material(const Context& ctx, const Field& f, const std::string& default_name,
-                       const fs::path& base_dir, std::optional<double>* calibrated_nu_M = nullptr);
+                       const fs::path& base_dir, MaterialCalibration* calibration = nullptr);
 
-// The `material:` map of a material file's document. Its `calibration:` record is not
-// validated; its `targets.nu_M`, when a finite number, goes to *calibrated_nu_M.
+// The failure rule a material file's sigma_f_mu_Pa is calibrated under: its
+// `calibration.failure_rule`, the paper's where the record names none (the rule calibrate used
+// before it recorded one); none for a file without a `calibration:` map. Throws ScenarioError
+// naming the file and the key for a value that is not a rule.
+std::optional<FailureRule> calibrated_failure_rule(const Context& ctx, const YAML::Node& root) {
+  const Map top(ctx, Field{root, ""}, "(material file)", false);
+  const auto record = top.optional("calibration");
+  if (!record || !record->node.IsMap()) return std::nullopt;
+  const YAML::Node rule = record->node["failure_rule"];
+  if (!rule) return FailureRule::paper;
+  const ScenarioKey& key = scenario_key("(material file).calibration", "failure_rule");
+  return static_cast<FailureRule>(read_choice(ctx, Field{rule, "calibration.failure_rule"}, key.choices));
+}
+
+// The `material:` map of a material file's document. Of its `calibration:` record only the
+// failure rule is validated; the file, the rule and `targets.nu_M` (when a finite number) go
+// to *calibration.
 Material read_material_document(const fs::path& path, const YAML::Node& root, const std::string& default_name,
-                                std::optional<double>* calibrated_nu_M = nullptr) {
+                                MaterialCalibration* calibration = nullptr) {
   const Context inner{path.string(), {}};
   const Map top(inner, Field{root, ""}, "(material file)", false);
-  if (calibrated_nu_M) {
-    calibrated_nu_M->reset();
+  if (calibration) {
+    *calibration = MaterialCalibration{path.lexically_normal(), std::nullopt, calibrated_failure_rule(inner, root)};
     try {
       const YAML::Node nu = root["calibration"]["targets"]["nu_M"];
-      if (nu && nu.IsScalar() && std::isfinite(nu.as<double>())) *calibrated_nu_M = nu.as<double>();
+      if (nu && nu.IsScalar() && std::isfinite(nu.as<double>())) calibration->nu_M = nu.as<double>();
     } catch (const YAML::Exception&) {  // a record of another shape: no reference
     }
   }
@@ -49,10 +64,10 @@ Material read_material_document(const fs::path& path, const YAML::Node& root, co
 
 // A material: its keys, or `file:` naming a calibrated material file (its `material:` map,
 // see scenarios/materials/) whose values the other keys given here override. The file's
-// calibrated nu_M goes to *calibrated_nu_M while no key that sets nu_M (E_mu_Pa, R_mu, nu_mu)
-// overrides the file's.
+// calibration goes to *calibration, its nu_M while no key that sets nu_M (E_mu_Pa, R_mu, nu_mu)
+// overrides the file's, its failure rule while sigma_f_mu_Pa does not.
 Material read_material(const Context& ctx, const Field& f, const std::string& default_name,
-                       const fs::path& base_dir, std::optional<double>* calibrated_nu_M) {
+                       const fs::path& base_dir, MaterialCalibration* calibration) {
   const Map m(ctx, f, "materials.<phase>", /*null_is_empty=*/false);
   Material mat;
   mat.name = default_name;
@@ -68,8 +83,9 @@ Material read_material(const Context& ctx, const Field& f, const std::string& de
     } catch (const YAML::Exception& e) {
       fail(ctx, file->node, file->path + ": cannot read " + path.string() + ": " + e.what());
     }
-    mat = read_material_document(path, root, default_name, calibrated_nu_M);
-    if (calibrated_nu_M && (m.optional("E_mu_Pa") || m.optional("R_mu") || m.optional("nu_mu"))) calibrated_nu_M->reset();
+    mat = read_material_document(path, root, default_name, calibration);
+    if (calibration && (m.optional("E_mu_Pa") || m.optional("R_mu") || m.optional("nu_mu"))) calibration->nu_M.reset();
+    if (calibration && m.optional("sigma_f_mu_Pa")) calibration->failure_rule.reset();
   }
   // Required unless a file gave them.
   auto number = [&](const char* key, double& out) {
@@ -271,9 +287,9 @@ Scenario read_root(const Context& ctx, const YAML::Node& root, const fs::path& b
   const Map materials(ctx, m.required("materials"), "materials", false);
   if (auto x = materials.optional("interface_bonds"))  // the table's choices: kInterfaceBondsNames
     s.interface_bonds = static_cast<InterfaceBonds>(materials.choice(*x));
-  s.matrix = read_material(ctx, materials.required("matrix"), "matrix", base_dir, &s.calibrated_nu_M[0]);
+  s.matrix = read_material(ctx, materials.required("matrix"), "matrix", base_dir, &s.calibration[0]);
   if (auto x = materials.optional("inclusion"))
-    s.inclusion = read_material(ctx, *x, "inclusion", base_dir, &s.calibrated_nu_M[1]);
+    s.inclusion = read_material(ctx, *x, "inclusion", base_dir, &s.calibration[1]);
   if (const auto& inc = s.sample.inclusions;
       inc && (inc->centred_single || inc->volume_fraction > 0) && !s.inclusion)
     fail(ctx, materials.field().node,
@@ -397,15 +413,7 @@ Material read_material_file(const fs::path& file) {
 }
 
 FailureRule read_calibrated_failure_rule(const fs::path& file) {
-  const YAML::Node root = load_material_file(file);
-  const Context ctx{file.string(), {}};
-  const Map top(ctx, Field{root, ""}, "(material file)", false);
-  const auto record = top.optional("calibration");
-  if (!record || !record->node.IsMap()) return FailureRule::paper;
-  const YAML::Node rule = record->node["failure_rule"];
-  if (!rule) return FailureRule::paper;
-  const ScenarioKey& key = scenario_key("(material file).calibration", "failure_rule");
-  return static_cast<FailureRule>(read_choice(ctx, Field{rule, "calibration.failure_rule"}, key.choices));
+  return calibrated_failure_rule(Context{file.string(), {}}, load_material_file(file)).value_or(FailureRule::paper);
 }
 
 Scenario read_scenario(const fs::path& file, const std::vector<std::string>& overrides) {

@@ -117,14 +117,52 @@ TEST_CASE("scenario defaults give the quasi-static physics: local damping 0.3 as
       "materials/glass.yaml}\n  inclusion: {file: materials/alumina.yaml, sigma_f_mu_Pa: inf}\nstages:\n"
       "  - relax: {iterations: 1}\n",
       "x.yaml", THERMODEM_SOURCE_DIR "/scenarios");
-  REQUIRE(g.calibrated_nu_M[0]);
-  CHECK(*g.calibrated_nu_M[0] == 0.23);
-  REQUIRE(g.calibrated_nu_M[1]);
-  CHECK(*g.calibrated_nu_M[1] == 0.24);
+  REQUIRE(g.calibration[0].nu_M);
+  CHECK(*g.calibration[0].nu_M == 0.23);
+  REQUIRE(g.calibration[1].nu_M);
+  CHECK(*g.calibration[1].nu_M == 0.24);
   // A key that sets nu_M overrides the calibration: no reference then.
   const dem::Scenario o = dem::parse_scenario(
       "name: x\nsample:\n  build: {elements: 8, box_side_m: 1e-3}\nmaterials:\n  matrix: {file: "
       "materials/glass.yaml, R_mu: 0.2}\nstages:\n  - relax: {iterations: 1}\n",
       "x.yaml", THERMODEM_SOURCE_DIR "/scenarios");
-  CHECK_FALSE(o.calibrated_nu_M[0]);
+  CHECK_FALSE(o.calibration[0].nu_M);
+}
+
+TEST_CASE("a material file's calibration record gives the rule its sigma_f_mu_Pa is calibrated under", "[scenario]") {
+  const auto read = [](const std::string& matrix, const std::string& rule = "paper") {
+    return dem::parse_scenario("name: x\nsample:\n  build: {elements: 8, box_side_m: 1e-3}\nmaterials:\n  matrix: " +
+                                   matrix + "\nfailure: {rule: " + rule + "}\nstages:\n  - relax: {iterations: 1}\n",
+                               "x.yaml", THERMODEM_SOURCE_DIR "/scenarios");
+  };
+  const dem::Scenario paper = read("{file: materials/glass.yaml}");  // a record that names no rule
+  CHECK(paper.calibration[0].file == std::filesystem::path(THERMODEM_SOURCE_DIR "/scenarios/materials/glass.yaml"));
+  REQUIRE(paper.calibration[0].failure_rule);
+  CHECK(*paper.calibration[0].failure_rule == dem::FailureRule::paper);
+  CHECK(dem::calibration_warnings(paper).empty());
+  const dem::Scenario soft = read("{file: materials/glass_softening.yaml}", "softening");
+  REQUIRE(soft.calibration[0].failure_rule);
+  CHECK(*soft.calibration[0].failure_rule == dem::FailureRule::softening);
+  CHECK(dem::calibration_warnings(soft).empty());
+  // Under another rule: one warning, the rules as FailureRule values.
+  const std::vector<dem::GuardWarning> w = dem::calibration_warnings(read("{file: materials/glass_softening.yaml}"));
+  REQUIRE(w.size() == 1);
+  CHECK(w[0].quantity == "materials.matrix.calibration.failure_rule");
+  CHECK(w[0].value == static_cast<double>(dem::FailureRule::softening));
+  CHECK(w[0].threshold == static_cast<double>(dem::FailureRule::paper));
+  // The scenario's own sigma_f_mu_Pa, and a material of keys alone, have no calibrated rule.
+  CHECK_FALSE(read("{file: materials/glass_softening.yaml, sigma_f_mu_Pa: 3e7}").calibration[0].failure_rule);
+  const dem::Scenario keys = read("{E_mu_Pa: 1e9, R_mu: 2, alpha_mu_per_K: 0, density_kg_per_m3: 1000, "
+                                  "sigma_f_mu_Pa: 1e6, fracture_energy_J_per_m2: 1}", "softening");
+  CHECK(keys.calibration[0].file.empty());
+  CHECK_FALSE(keys.calibration[0].failure_rule);
+  CHECK(dem::calibration_warnings(keys).empty());
+  // A rule the table does not know: refused, naming the material file and the key.
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("thermodem-rule-" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "m.yaml") << "material: {E_mu_Pa: 1e9, R_mu: 2, alpha_mu_per_K: 0, density_kg_per_m3: 1000}\n"
+                                   "calibration: {failure_rule: cohesive}\n";
+  CHECK_THAT(refusal([&] { read("{file: " + (dir / "m.yaml").string() + "}"); }),
+             Contains("m.yaml") && Contains("calibration.failure_rule") && Contains("cohesive"));
+  std::filesystem::remove_all(dir);
 }

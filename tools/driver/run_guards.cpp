@@ -1,5 +1,7 @@
 #include "driver/run_guards.hpp"
 
+#include "driver/run_start.hpp"
+
 #include "thermodem/thermal/conduction.hpp"
 
 #include <algorithm>
@@ -22,6 +24,13 @@ Guards::Guards(const dem::Scenario& sc, Progress& progress)
     : sc_(sc), progress_(progress), every_(std::max<std::size_t>(sc.output.every_iterations, 1)) {}
 
 void Guards::stage(std::size_t k, const char* name, const dem::Engine& engine) {
+  if (!scenario_checked_ && !sc_.stages.empty()) {  // the scenario's own, recorded as stage 0's
+    scenario_checked_ = true;
+    stage_ = 0;
+    name_ = dem::stage_kind_name(kind_of(sc_.stages[0]));
+    for (const dem::GuardWarning& w : dem::calibration_warnings(sc_))
+      warn(engine.iteration(), w.quantity, w.value, w.threshold, w.message);
+  }
   stage_ = k;
   name_ = name;
   // The loads' largest values over the scenario's stages (EnergyGuard): the temperatures they
@@ -122,8 +131,8 @@ void Guards::stage_end(const dem::Engine& engine, const dem::TensileResult* tens
   }
   if (std::holds_alternative<dem::ThermalStage>(s)) end.fix = "raise " + key + "iterations_per_step";
   if (tensile) end.tensile = dem::StageEnd::Tensile{tensile->E_M_Pa, tensile->E_M_fit_Pa, tensile->nu_My, tensile->nu_Mz};
-  for (const auto& nu : sc_.calibrated_nu_M)
-    if (nu)
+  for (const dem::MaterialCalibration& c : sc_.calibration)
+    if (const auto& nu = c.nu_M)
       end.calibrated_nu = end.calibrated_nu ? std::pair{std::min(end.calibrated_nu->first, *nu),
                                                         std::max(end.calibrated_nu->second, *nu)}
                                             : std::pair{*nu, *nu};

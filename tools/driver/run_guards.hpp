@@ -31,7 +31,9 @@ class Guards {
   // The run's record, where the warnings go (its "warnings", created with the first).
   void record_in(nlohmann::json& results) { results_ = &results; }
 
-  // Stage k (of kind `name`) starts or resumes on `engine`.
+  // Stage k (of kind `name`) starts or resumes on `engine`. The first call also records the
+  // warnings of the scenario itself (dem::calibration_warnings), as stage 0's, so that a resumed
+  // run holds them once.
   void stage(std::size_t k, const char* name, const dem::Engine& engine);
   // After an iteration of a virtual-test stage: the checks at the time-series interval.
   void after_iteration(const dem::Engine& engine) {
@@ -67,6 +69,7 @@ class Guards {
   std::optional<dem::EnergyGuard> energy_;
   std::optional<dem::StepGuard> step_;  // of the schedule stage running
   std::filesystem::path last_checkpoint_;
+  bool scenario_checked_ = false;
 };
 
 }  // namespace thermodem
