@@ -74,7 +74,7 @@ ScenarioStepper stepper_from_scenario(const Scenario& sc, const StepperSettings&
   StepperSettings s = settings;
   s.thermal = sc.stepper_thermal;
   try {
-    return {Stepper(std::move(built.engine), s), record_of(sc), sc.guards, 0, {}};
+    return {Stepper(std::move(built.engine), s), record_of(sc), sc.guards, 0, {}, calibration_warnings(sc)};
   } catch (const std::invalid_argument& e) {
     throw ScenarioError(origin_of(sc) + ": " + e.what());
   }

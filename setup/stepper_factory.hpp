@@ -20,6 +20,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace dem {
 
@@ -60,6 +61,9 @@ struct ScenarioStepper {
   GuardSettings guards;
   std::uint64_t stage_index = 0;
   std::string guards_note;  // from a checkpoint whose scenario does not read here: why (guards_of)
+  // The scenario's own physics warnings (calibration_warnings), for the front end to report as
+  // its guards' warnings; none from a checkpoint (they were reported where it was built).
+  std::vector<GuardWarning> warnings;
 };
 
 // The stepper settings a scenario steps with: those of its first schedule stage, else the

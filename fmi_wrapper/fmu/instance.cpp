@@ -116,6 +116,11 @@ void Instance::build() {
   log(Status::ok, "logEvents",
       "built '" + file.string() + "': " + std::to_string(outputs_.bonds) + " bonds, " +
           std::to_string(stepper_->engine().elements().size()) + " elements, T = " + dem::shortest_text(outputs_.T_K) + " K");
+  // The scenario's own physics warnings, logged as the step guards' are. The call that built
+  // returns OK: the state is usable, and masters that stop at any status above OK (fmusim
+  // 0.0.39) would not start at all.
+  for (const dem::GuardWarning& w : opened.warnings)
+    log(Status::warning, "logStatusWarning", "scenario '" + file.string() + "': " + w.message);
 }
 
 void Instance::refresh_outputs() { outputs_ = stepper_ ? stepper_->outputs() : dem::StepperOutputs{}; }

@@ -245,7 +245,53 @@ void cracking_guard(const fs::path& file) {
   fs::remove_all(dir);
 }
 
+// The small scenario with its glass read from `material` (a file of scenarios/materials/) under
+// failure.rule softening: the scenario's own guard (dem::calibration_warnings) logs a Warning at
+// the build, naming the file and the key, when the file's sigma_f_mu_Pa was calibrated under
+// another rule; the initialization answers OK (the state is usable).
+std::vector<std::string> rule_warnings(const fs::path& file, const std::string& material, const fs::path& dir) {
+  std::ifstream in(kSmallScenario);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t from = text.find("  matrix: {name: glass"), to = text.find("  inclusion:");
+  REQUIRE(from != std::string::npos);
+  REQUIRE(to > from);
+  text.replace(from, to - from, "  matrix: {file: " + material + "}\n");
+  fs::create_directories(dir);
+  const fs::path scenario = dir / "rule.yaml";
+  std::ofstream(scenario) << text << "failure: {rule: softening}\n";
+  auto fmu = Fmu::open(file);
+  Settings s;
+  s.scenario = scenario.string();
+  auto inst = start(*fmu, "rule", s);
+  std::vector<std::string> found;
+  for (const auto& r : inst->log())
+    if (r.status == kWarning && r.category == "logStatusWarning") found.push_back(r.message);
+  return found;
+}
+
+void rule_guard(const fs::path& file) {
+  const fs::path dir = fs::temp_directory_path() / ("thermodem-fmi-rule-" + file.stem().string());
+  const std::string materials = THERMODEM_SOURCE_DIR "/scenarios/materials/";
+  const std::vector<std::string> paper = rule_warnings(file, materials + "glass.yaml", dir);
+  REQUIRE(paper.size() == 1);
+  CHECK_THAT(paper[0], Contains("materials.matrix: " + materials + "glass.yaml") &&
+                           Contains("calibration.failure_rule") && Contains("under failure rule 'paper'") &&
+                           Contains("failure.rule is 'softening'") &&
+                           Contains("(" + materials + "glass_softening.yaml)"));
+  CHECK(rule_warnings(file, materials + "glass_softening.yaml", dir).empty());
+  fs::remove_all(dir);
+}
+
 }  // namespace
+
+TEST_CASE("FMI 2 a glass calibrated under the paper's rule run under the softening rule warns at the build",
+          "[fmi][guards]") {
+  rule_guard(kFmu2);
+}
+TEST_CASE("FMI 3 a glass calibrated under the paper's rule run under the softening rule warns at the build",
+          "[fmi][guards]") {
+  rule_guard(kFmu3);
+}
 
 TEST_CASE("FMI 2 a stepped cooling whose K / U after its first break exceeds guards.cracking_kinetic_ratio warns once",
           "[fmi][guards]") {

@@ -441,6 +441,39 @@ class ModuleTest(unittest.TestCase):
         self.assertTrue(all("integrator.local_damping" in m for m in found), found)
         self.assertTrue(found[0].startswith("stage 0 (schedule): "), found[0])
 
+    def test_a_material_calibrated_under_another_failure_rule_warns(self):
+        """glass.yaml (calibrated under the paper's rule) under failure.rule softening: one PhysicsWarning
+        from the Stepper and from run(), naming the file, the key and the matching file; the matching file
+        is silent."""
+        materials = os.path.join(SOURCE, "scenarios", "materials")
+        glass = os.path.join(materials, "glass.yaml")
+        softening = os.path.join(materials, "glass_softening.yaml")
+
+        def scenario(name, material):
+            path = os.path.join(self.dir, name + ".yaml")
+            with open(path, "w") as f:
+                f.write("name: rule\nsample:\n  build: {elements: 300, box_side_m: 6.0e-4}\nmaterials:\n"
+                        "  matrix: {file: %s}\nfailure: {rule: softening}\nstages:\n"
+                        "  - relax: {iterations: 20}\n" % material)
+            return path
+
+        def physics_warnings(make):
+            with warnings.catch_warnings(record=True) as caught:
+                warnings.simplefilter("always")
+                make()
+            return [str(w.message) for w in caught if issubclass(w.category, thermodem.PhysicsWarning)]
+
+        mismatched = scenario("mismatched", glass)
+        found = physics_warnings(lambda: thermodem.Stepper(mismatched, threads=1))
+        self.assertEqual(len(found), 1, found)
+        for part in ("materials.matrix: " + glass, "calibration.failure_rule", "under failure rule 'paper'",
+                     "failure.rule is 'softening'", "(" + softening + ")", "thermodem calibrate"):
+            self.assertIn(part, found[0])
+        ran = physics_warnings(lambda: thermodem.run(mismatched, os.path.join(self.dir, "mismatched"), threads=1))
+        self.assertEqual(ran, ["stage 0 (relax): " + found[0]])
+        matching = scenario("matching", softening)
+        self.assertEqual(physics_warnings(lambda: thermodem.Stepper(matching, threads=1)), [])
+
 
 if __name__ == "__main__":
     unittest.main()

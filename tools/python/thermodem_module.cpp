@@ -64,13 +64,19 @@ class Stepper {
     bool any_stepper_setting() const { return relaxation || !values.empty(); }
   };
 
+  // Warns (thermodem.PhysicsWarning) of what the scenario's own guards find
+  // (dem::calibration_warnings).
   Stepper(const std::optional<fs::path>& path, const Settings& s) {
-    py::gil_scoped_release release;
-    std::error_code ec;
-    if (path && (fs::is_directory(*path, ec) || is_hdf5_file(*path)))
-      open_checkpoint(*path, s);
-    else
-      open_scenario(path ? path->string() : std::string(), s);
+    std::vector<dem::GuardWarning> warnings;
+    {
+      py::gil_scoped_release release;
+      std::error_code ec;
+      if (path && (fs::is_directory(*path, ec) || is_hdf5_file(*path)))
+        open_checkpoint(*path, s);
+      else
+        warnings = open_scenario(path ? path->string() : std::string(), s);
+    }
+    for (const dem::GuardWarning& w : warnings) physics_warning(w.message);
   }
 
   void set_temperature(double kelvin) {
@@ -243,7 +249,8 @@ class Stepper {
   }
   const dem::Engine& engine() const { return live().engine(); }
 
-  void open_scenario(const std::string& file, const Settings& s) {
+  // Returns the scenario's own warnings (ScenarioStepper::warnings).
+  std::vector<dem::GuardWarning> open_scenario(const std::string& file, const Settings& s) {
     const dem::Scenario sc = thermodem::scenario_to_run(file, s.overrides);
     // The settings of the scenario's first schedule stage, as `thermodem run` steps it.
     dem::StepperSettings settings = dem::schedule_settings(sc);
@@ -251,7 +258,10 @@ class Stepper {
     if (s.relaxation && !dem::relaxation_from_name(*s.relaxation, settings.relaxation))
       throw std::invalid_argument("relaxation must be " + dem::relaxation_choices() + ", got '" + *s.relaxation + "'");
     settings.boundary = boundary_of(s.boundary);
-    take(dem::stepper_from_scenario(sc, settings, s.threads));
+    dem::ScenarioStepper opened = dem::stepper_from_scenario(sc, settings, s.threads);
+    std::vector<dem::GuardWarning> warnings = std::move(opened.warnings);
+    take(std::move(opened));
+    return warnings;
   }
 
   void open_checkpoint(const fs::path& path, const Settings& s) {
