@@ -177,7 +177,8 @@ std::vector<ScenarioKey> material_keys() {
              {std::begin(kFailureRuleNames), std::end(kFailureRuleNames)}, kFailureRuleNames[0],
              "the failure rule of the destructive tests `thermodem calibrate --failure-rule` ran, so the "
              "`failure.rule` the file's `sigma_f_mu_Pa` gives sigma_M_f for (docs/softening.md, \"Calibration\"); "
-             "`thermodem calibrate --check` tests under it")
+             "`thermodem calibrate --check` tests under it; a scenario that runs the file under another "
+             "`failure.rule` (and does not set `sigma_f_mu_Pa` itself) is a physics warning")
   };
 }
 
