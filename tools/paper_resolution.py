@@ -5,16 +5,20 @@ import math
 import matplotlib.pyplot as plt
 import numpy as np
 
-from paper_sweep import ELEMENTS, FRACTION, GPA, PPM, RULE, SIGMA_F, is_undamaged, legend_below, series_label
+from paper_sweep import (ELEMENTS, FRACTION, GPA, PPM, RULE, RULE_LABELS, SIGMA_F, StudyError, is_undamaged,
+                         legend_below, series_label)
 
 
 def resolution_rows(sweep, figure):
     """The table.csv rows of one resolution folder as arrays: fraction, elements, elements per
-    inclusion, undamaged?, done?, series label, E_M and alpha_M (mean, sd) and the four bounds."""
+    inclusion, undamaged?, done (the finished runs), interface rule, series label, E_M, alpha_M, the
+    broken share and S_c (mean, sd; S_c nan in records older than it) and the four bounds."""
     t, n = sweep.table, sweep.n_groups
     # The fraction: the varied key, else the scenario's (a `set:` value) from the summary.
     frac = sweep.number("table", FRACTION if FRACTION in sweep.varied else "volume_fraction_target.mean", figure)
-    und = is_undamaged(t[SIGMA_F]) if SIGMA_F in sweep.varied else np.ones(n, bool)
+    c = sweep.conditions(figure)  # the scenario's glass and interface rule where the sweep does not vary them
+    und = is_undamaged(t[SIGMA_F]) if SIGMA_F in sweep.varied else np.full(n, bool(np.all(np.isinf(c["sigma_f"]))))
+    interface = np.array(t[RULE] if RULE in sweep.varied else [", ".join(c["interface"])] * n, dtype=object)
     other = [k for k in sweep.varied if k not in (ELEMENTS, FRACTION) and k.split(".")[-1] != "seed"]
     E, E_sd = sweep.stat("E_M_Pa", figure)
     a, a_sd = sweep.stat("alpha_M_fit_per_K.mean", figure)
@@ -22,10 +26,11 @@ def resolution_rows(sweep, figure):
         a_dam, a_dam_sd = sweep.stat("alpha_M_damaged_per_K.mean", figure)
         a, a_sd = np.where(und, a, a_dam), np.where(und, a_sd, a_dam_sd)
     dmg, dmg_sd = sweep.stat("damage", figure)
+    Sc, Sc_sd = sweep.stat("crack_area_density_per_m", figure, optional=True)
     return dict(
-        dmg=dmg, dmg_sd=dmg_sd, fraction=np.round(frac, 9), elements=sweep.stat("elements", figure)[0],
-        epi=sweep.stat("elements_per_inclusion", figure)[0], und=und,
-        done=sweep.number("table", "done", figure) > 0,
+        dmg=dmg, dmg_sd=dmg_sd, Sc=Sc, Sc_sd=Sc_sd, fraction=np.round(frac, 9),
+        elements=sweep.stat("elements", figure)[0], epi=sweep.stat("elements_per_inclusion", figure)[0], und=und,
+        done=sweep.number("table", "done", figure) > 0, runs=sweep.number("table", "done", figure), interface=interface,
         label=np.array([", ".join(series_label(k, t[k][j]) for k in other) for j in range(n)], dtype=object),
         E=E, E_sd=E_sd, a=a, a_sd=a_sd,
         **{k: sweep.number("table", k + ".mean", figure)
@@ -95,6 +100,95 @@ def plot_resolution(sweeps, writer):
              f"runs); x: {' or '.join(sorted(x_names))}; from {', '.join(str(s.dir) for s in sweeps)}",
              ha="center", va="top", fontsize=8, wrap=True)
     writer.save(fig, "resolution.png", sweeps[0])
+
+
+DAMAGED_QUANTITIES = (("E", GPA, "E_M [GPa]", "damaged Young's modulus"),
+                      ("a", PPM, "α_M 300 → 20 °C [10⁻⁶ 1/K]", "damaged thermal expansion"),
+                      ("dmg", 100, "broken bonds / bonds [%]", "broken share"),
+                      ("Sc", 1, "S_c [1/m]", "crack surface per volume"))
+
+
+def damaged_points(sweeps, completing, figure):
+    """{(failure rule, sigma_f_mu text): {(fraction, elements): {quantity: (mean, sd, seeds, dT)}}} of the
+    damaged series-interface rows of `sweeps` (a quantity taken from the first folder that has a value);
+    `completing` folders (fig14_15_16's, the same 10,000-element runs as res10k's) only fill in quantities
+    that a point of `sweeps` lacks (S_c, which the res* records predate). Also the folders that gave a value."""
+    points, used = {}, []
+    for sweep in list(sweeps) + list(completing):
+        d, c = resolution_rows(sweep, figure), sweep.conditions(figure)
+        sigma = [v for v in c["sigma_f"] if not np.isinf(v)]
+        if not sigma:
+            if sweep in sweeps and RULE not in sweep.varied:
+                raise StudyError(f"{sweep.dir}: unbreakable glass (sigma_f_mu = inf) in every run: not a damaged "
+                                 f"resolution study (needed for {figure})")
+            continue
+        key = (sweep.failure_rule(figure), " / ".join(f"{v * 1e-6:.2f}" for v in sigma))
+        if sweep in completing and key not in points:
+            continue
+        series = points.setdefault(key, {})
+        dT = " / ".join(f"{v:g}" for v in c["dT"])
+        for j in np.flatnonzero(d["done"] & ~d["und"] & (d["interface"] == "series")):
+            key = (d["fraction"][j], int(round(d["elements"][j])))
+            if sweep in completing and key not in series:
+                continue
+            point = series.setdefault(key, {})
+            for q, _, _, _ in DAMAGED_QUANTITIES:
+                if q not in point and not np.isnan(d[q][j]):
+                    point[q] = (d[q][j], d[q + "_sd"][j], int(d["runs"][j]), dT)
+                    used += [] if sweep in used else [sweep]
+    return points, used
+
+
+def plot_resolution_damaged(sweeps, writer, completing=()):
+    """The damaged state against the sample's elements, a line per failure rule (and sigma_f_mu): E_M,
+    alpha_M (300 -> 20 C), the broken share and S_c, a row per inclusion fraction, mean ± sd over the
+    seeds, each point's seed count written beside it; the caption gives each point's cooling rate.
+    sweeps: resolution folders (their damaged series-interface runs) and damage-resolution folders."""
+    figure = "the damaged resolution study"
+    points, used = damaged_points(sweeps, completing, figure)
+    elements = [n for series in points.values() for _, n in series]
+    rows = sorted({f for series in points.values() for f, _ in series})
+    fig, axes = plt.subplots(len(rows), 4, figsize=(20, 3.9 * len(rows)), squeeze=False)
+    caption = []
+    for s, ((rule, sigma), series) in enumerate(points.items()):
+        name = f"{RULE_LABELS.get(rule, rule)}, σ_fµ {sigma} MPa"
+        style = dict(color=f"C{[3, 4, 2, 5][s % 4]}", marker="sDo^"[s % 4], capsize=3, lw=1.3, label=name)
+        for row, f in enumerate(rows):
+            for col, (q, scale, _, _) in enumerate(DAMAGED_QUANTITIES):
+                xs = sorted(n for (g, n), p in series.items() if g == f and q in p)
+                if not xs:
+                    continue
+                m, sd, seeds, _ = (np.array(v) for v in zip(*(series[(f, n)][q] for n in xs)))
+                ax = axes[row][col]
+                ax.errorbar(xs, m.astype(float) * scale, yerr=sd.astype(float) * scale, **style)
+                for x, y, k in zip(xs, m.astype(float) * scale, seeds):
+                    ax.annotate(f"{k}", (x, y), xytext=(5, 4), textcoords="offset points", fontsize=7,
+                                color=style["color"])
+        per_n = {}
+        for (f, n), p in series.items():
+            for q, (_, _, seeds, dT) in p.items():
+                per_n.setdefault(n, set()).add((seeds, dT))
+        no_sc = sorted({n for (f, n), p in series.items() if "Sc" not in p})
+        caption.append(f"{name}: " + "; ".join(
+            f"{n:,} elements: " + ", ".join(f"{k} seed{'s' if k != 1 else ''} at {dT} K/iteration"
+                                           for k, dT in sorted(per_n[n])) for n in sorted(per_n))
+            + (f"; no S_c at {', '.join(f'{n:,}' for n in no_sc)} elements (records older than S_c)" if no_sc else ""))
+    for row, f in enumerate(rows):
+        for col, (_, _, ylabel, title) in enumerate(DAMAGED_QUANTITIES):
+            ax = axes[row][col]
+            ax.set_xscale("log")
+            ax.set_xlim(min(elements) / 1.3, max(elements) * 1.3)
+            ax.set_xlabel("sample elements [1]")
+            ax.set_ylabel(ylabel)
+            ax.set_title(f"{f * 100:.0f} % inclusions: {title}", fontsize=10)
+            ax.grid(alpha=0.3, which="both")
+    fig.suptitle("Damaged two-phase samples against the resolution, by failure rule (series interface bonds; "
+                 "mean ± sd over the seeds, the number beside a point its seeds)")
+    fig.tight_layout()
+    legend_below(fig, axes, ncol=3)
+    caption.append("S_c: crack_area_density_per_m. From " + ", ".join(str(s.dir) for s in used))
+    fig.text(0.5, -0.06, "\n".join(caption), ha="center", va="top", fontsize=8, wrap=True)
+    writer.save(fig, "resolution_damaged.png", sweeps[0])
 
 
 def plot_selsing(sweep, writer):

@@ -9,6 +9,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+import yaml  # noqa: E402
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 from plot_run import num, read_csv  # noqa: E402,F401
@@ -19,6 +20,7 @@ ELEMENTS = "sample.build.elements"
 RULE = "materials.interface_bonds"
 GPA, PPM = 1e-9, 1e6  # Pa -> GPa, 1/K -> 1e-6/K
 REPO = pathlib.Path(__file__).resolve().parent.parent
+RULE_LABELS = {"paper": "paper's rule (eq. 14)", "softening": "softening rule"}  # failure.rule
 
 
 class StudyError(Exception):
@@ -62,16 +64,54 @@ class Sweep:
     def number(self, source, key, figure, optional=False):
         return num(self.column(source, key, figure, optional))
 
-    def stat(self, key, figure):
-        """Mean and sample standard deviation over the seeds per table row (sd 0 where one value)."""
-        mean = self.number("table", key + ".mean", figure)
-        sd = self.number("table", key + ".sd", figure)
+    def failure_rule(self, figure):
+        """The failure rule of the finished runs (summary.json's failure_rule; 'paper' where results.csv
+        has no such column: those records predate the key, when the paper's rule was the only one).
+        One rule per folder: the figures draw a folder as one rule's series."""
+        if "failure_rule" not in self.results:
+            return "paper"
+        done = self.column("results", "status", figure)
+        rules = sorted({r for r, s in zip(self.results["failure_rule"], done) if s == "done"})
+        if len(rules) > 1:
+            raise StudyError(f"{self.dir}/results.csv: runs of several failure rules ({', '.join(rules)}) in one "
+                             f"folder (needed for {figure}: one rule per folder)")
+        return rules[0] if rules else "paper"
+
+    def conditions(self, figure):
+        """What the finished runs ran with, from their runs/<id>/scenario.yaml: the sorted distinct
+        values of the matrix's sigma_f_mu [Pa] (the scenario's override, else its material file's;
+        inf: unbreakable), the first dilatometry's dT per iteration [K], the sample's elements and the
+        interface rule (materials.interface_bonds)."""
+        sigma, dT, elements, interface = set(), set(), set(), set()
+        for run, status in zip(self.column("results", "run", figure), self.column("results", "status", figure)):
+            if status != "done":
+                continue
+            path = self.dir / "runs" / run / "scenario.yaml"
+            if not path.is_file():
+                raise StudyError(f"{self.dir}: run {run} has no scenario.yaml (needed for {figure})")
+            scn = yaml.safe_load(path.read_text())
+            matrix = scn["materials"]["matrix"]
+            value = matrix.get("sigma_f_mu_Pa")
+            if value is None:
+                value = yaml.safe_load((path.parent / matrix["file"]).read_text())["material"]["sigma_f_mu_Pa"]
+            sigma.add(float(str(value)))
+            dT.update(float(str(s["dilatometry"]["dT_per_iteration_K"])) for s in scn["stages"] if "dilatometry" in s)
+            elements.add(int(scn["sample"]["build"]["elements"]))
+            interface.add(scn["materials"].get("interface_bonds", "series"))  # the engine's default
+        return dict(sigma_f=sorted(sigma), dT=sorted(dT), elements=sorted(elements), interface=sorted(interface))
+
+    def stat(self, key, figure, optional=False):
+        """Mean and sample standard deviation over the seeds per table row (sd 0 where one value);
+        optional: nan where table.csv has no such column (a record older than the key)."""
+        mean = self.number("table", key + ".mean", figure, optional)
+        sd = self.number("table", key + ".sd", figure, optional)
         return mean, np.where(np.isnan(sd), 0.0, sd)
 
 
 def recognise(sweep):
-    """The study of a sweep folder: 'selsing', 'resolution', 'calibration', 'two_phase' or
-    'free_expansion'."""
+    """The study of a sweep folder: 'selsing', 'resolution', 'calibration', 'two_phase',
+    'damage_resolution' (the inclusion fraction and seeds varied at one resolution, the glass
+    breakable: scenarios/paper/damage_resolution_softening_*.yaml) or 'free_expansion'."""
     varied = set(sweep.varied)
     if RULE in varied and "E_M_Pa" not in sweep.results and "selsing_pressure_Pa" in sweep.results:
         return "selsing"
@@ -79,6 +119,9 @@ def recognise(sweep):
         return "resolution"
     if ELEMENTS in varied:
         return "calibration"
+    seeds_only = all(k.split(".")[-1] == "seed" for k in varied - {FRACTION})
+    if FRACTION in varied and SIGMA_F not in varied and seeds_only:
+        return "damage_resolution"
     if FRACTION in varied or SIGMA_F in varied:
         if FRACTION not in varied or SIGMA_F not in varied:
             missing = FRACTION if FRACTION not in varied else SIGMA_F
@@ -94,8 +137,27 @@ def recognise(sweep):
         return "free_expansion"
     raise StudyError(f"{sweep.dir}: study not recognised (sweep file '{sweep.sweep_file or '?'}', varied "
                      f"columns: {', '.join(sweep.varied) or 'none'}); expected one of scenarios/paper/: "
-                     f"{ELEMENTS} (+ {RULE}: the resolution study), {FRACTION} + {SIGMA_F}, "
+                     f"{ELEMENTS} (+ {RULE}: the resolution study), {FRACTION} + {SIGMA_F}, {FRACTION} alone "
+                     "(+ seeds: one resolution of a damaged resolution study), "
                      "or seeds only on the free-expansion scenario")
+
+
+def seeds_text(counts):
+    """'4 seeds' where every point has the same count of finished runs, else '1-4 seeds per point'."""
+    counts = sorted({int(c) for c in counts})
+    if len(counts) == 1:
+        return f"{counts[0]} seed{'s' if counts[0] != 1 else ''}"
+    return f"{counts[0]}-{counts[-1]} seeds per point"
+
+
+def conditions_text(sweep, figure, rule=True):
+    """'softening rule, σ_fµ 30.10 MPa, cooling 0.05 K per iteration' of a folder's breakable-glass
+    runs (without the rule's name: rule=False)."""
+    c = sweep.conditions(figure)
+    sigma = [f"{v * 1e-6:.2f}" for v in c["sigma_f"] if not np.isinf(v)]
+    dT = [f"{v:g}" for v in c["dT"]]
+    name = RULE_LABELS.get(sweep.failure_rule(figure), sweep.failure_rule(figure)) + ", " if rule else ""
+    return f"{name}σ_fµ {' / '.join(sigma) or '∞'} MPa, cooling {' / '.join(dT)} K per iteration"
 
 
 def is_undamaged(values):

@@ -10,7 +10,9 @@ sample standard deviations over the seeds (table.csv), the counts of finished ru
 them: "in", or "below"/"above" by how much of the bound. Nothing is typed in by hand: every
 number comes from the tables, so the report can be regenerated when a sweep grows. Exit 2 as
 plot_paper.py's (a DIR that is not a sweep folder, an unknown study, a missing column).
-`--rate-check BASE HALF` adds the quasi-static check: two resolution sweeps, the second run with
+With folders of a damaged resolution study (damage_resolution_softening_*), the damaged state per
+failure rule against the elements (resolution_damaged.png's points). `--rate-check BASE HALF` adds
+the quasi-static check: two resolution sweeps, the second run with
 the cooling's and the tensile test's rates per iteration halved, their common cases side by side.
 """
 import argparse
@@ -21,8 +23,9 @@ import sys
 import numpy as np
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from paper_sweep import (ELEMENTS, FRACTION, GPA, PPM, RULE, SIGMA_F, StudyError, Sweep,  # noqa: E402
-                        is_undamaged, recognise)
+from paper_resolution import damaged_points  # noqa: E402
+from paper_sweep import (ELEMENTS, FRACTION, GPA, PPM, RULE, RULE_LABELS, SIGMA_F, StudyError, Sweep,  # noqa: E402
+                         conditions_text, is_undamaged, recognise)
 from plot_run import C0  # noqa: E402
 
 
@@ -60,6 +63,9 @@ class Rows:
     def sd(self, key):
         return self.s.number("table", key + ".sd", self.figure)
 
+    def sd_optional(self, key):
+        return self.s.number("table", key + ".sd", self.figure, optional=True)
+
     def col(self, key):
         return self.s.number("table", key, self.figure)
 
@@ -80,6 +86,7 @@ def done_of(t):
 def tables_two_phase(sweep, fraction16=0.45):
     out = []
     t = Rows(sweep, "Figures 14-16")
+    rule = conditions_text(sweep, "Figures 14-16")
     und = is_undamaged(t.text(SIGMA_F))
     frac = t.col(FRACTION)
     done = t.col("done") > 0
@@ -104,14 +111,15 @@ def tables_two_phase(sweep, fraction16=0.45):
         if not und[i] and done[i]:
             a, asd = t.mean("alpha_M_damaged_per_K.mean")[i], t.sd("alpha_M_damaged_per_K.mean")[i]
             d, dsd = t.mean("damage")[i], t.sd("damage")[i]
+            sc, scsd = t.mean("crack_area_density_per_m", optional=True)[i], t.sd_optional("crack_area_density_per_m")[i]
             rows.append([f"{frac[i] * 100:.0f}", runs[i], pm(E[i], Esd[i], GPA, 1),
                          against(E[i], Elo[i], Ehi[i], Esd[i]), pm(a, asd, PPM, 3), against(a, alo[i], ahi[i], asd),
-                         pm(d, dsd, 100, 2)])
+                         pm(d, dsd, 100, 2), pm(sc, scsd, 1, 0)])
     if rows:
-        out.append("**Figure 15** (breakable glass; α_M: the regression over 300 → 20 °C, as the paper's; "
+        out.append(f"**Figure 15** ({rule}; breakable glass; α_M: the regression over 300 → 20 °C, as the paper's; "
                    "bounds as in Figure 14)\n\n" + markdown(
                        ["inclusions [%]", "runs", "damaged E_M [GPa]", "E_M against HS", "damaged α_M [10⁻⁶/K]",
-                        "α_M against Levin", "broken bonds [%]"], rows))
+                        "α_M against Levin", "broken bonds [%]", "S_c [1/m]"], rows))
     rows = []
     for i in order:
         if not und[i] and done[i] and abs(frac[i] - fraction16) < 1e-9:
@@ -122,7 +130,7 @@ def tables_two_phase(sweep, fraction16=0.45):
                          against(au, alo[i], ahi[i], ausd), pm(ad, adsd, PPM, 3), against(ad, alo[i], ahi[i], adsd),
                          f"[{alo[i] * PPM:.3f}, {ahi[i] * PPM:.3f}]"])
     if rows:
-        out.append("**Figure 16** (breakable glass; the two regimes of the strain against T)\n\n" + markdown(
+        out.append(f"**Figure 16** ({rule}; breakable glass; the two regimes of the strain against T)\n\n" + markdown(
             ["inclusions [%]", "runs", "first break [°C]", "α_M 450 → 300 °C [10⁻⁶/K]", "against Levin",
              "α_M 300 → 20 °C [10⁻⁶/K]", "against Levin", "Levin bounds [10⁻⁶/K]"], rows))
     return out
@@ -176,6 +184,27 @@ def tables_resolution(sweeps):
                 ["elements", "elements per inclusion", "inclusions [%]", "interface rule", "state", "runs",
                  "E_M [GPa]", "E_M against HS", "α_M [10⁻⁶/K]", "α_M against Levin", "broken bonds [%]"],
                 [r[4] for r in rows])]
+
+
+def tables_resolution_damaged(sweeps, completing):
+    """The damaged state against the resolution per failure rule, the points of resolution_damaged.png."""
+    figure = "the damaged resolution study"
+    points, _ = damaged_points(sweeps, completing, figure)
+    rows = []
+    for (rule, sigma), series in points.items():
+        for (f, n) in sorted(series, key=lambda k: (k[0], k[1])):
+            p = series[(f, n)]
+            cell = {q: (pm(p[q][0], p[q][1] if p[q][2] > 1 else math.nan, scale, digits) if q in p else "—")
+                    for q, scale, digits in (("E", GPA, 2), ("a", PPM, 3), ("dmg", 100, 2), ("Sc", 1, 0))}
+            seeds = "/".join(dict.fromkeys(str(v[2]) for v in p.values()))
+            dT = "/".join(dict.fromkeys(v[3] for v in p.values()))
+            rows.append((f, rule, sigma, n, [f"{f * 100:.0f}", RULE_LABELS.get(rule, rule), sigma, f"{n:,}", seeds, dT,
+                                             cell["E"], cell["a"], cell["dmg"], cell["Sc"]]))
+    rows.sort(key=lambda r: r[:4])
+    return ["**Damaged resolution study** (series interface bonds; mean ± sd over the seeds; α_M: 300 → 20 °C; "
+            "— : not in the records)\n\n" + markdown(
+                ["inclusions [%]", "failure rule", "σ_fµ [MPa]", "elements", "seeds", "dT [K/it]", "E_M [GPa]",
+                 "α_M [10⁻⁶/K]", "broken bonds [%]", "S_c [1/m]"], [r[4] for r in rows])]
 
 
 def case_key(elements, fraction, rule, undamaged):
@@ -294,6 +323,10 @@ def main(argv):
         resolution = [s for s, study in zip(sweeps, studies) if study == "resolution"]
         if resolution:
             parts += tables_resolution(resolution)
+        damage_resolution = [s for s, study in zip(sweeps, studies) if study == "damage_resolution"]
+        if damage_resolution:
+            parts += tables_resolution_damaged(resolution + damage_resolution,
+                                               [s for s, study in zip(sweeps, studies) if study == "two_phase"])
         for base, half in args.rate_check:
             pair = [Sweep(base), Sweep(half)]
             for s in pair:

@@ -19,7 +19,16 @@ study is recognised from the keys it varies (the columns of results.csv between 
     run at 10,000 elements whose timeseries.csv is kept, fig10_tensile.png (its tensile curves);
   - sample.inclusions.volume_fraction and materials.matrix.sigma_f_mu_Pa (scenarios/paper/
     fig14_15_16.yaml): fig14_undamaged.png (sigma_f_mu = inf), fig15_damaged.png (breakable
-    glass, with the undamaged runs), fig16_thermal_strain.png (the damaged runs at 45 %);
+    glass, with the undamaged runs), fig16_thermal_strain.png (the damaged runs at 45 %: strain,
+    broken bonds and crack surface per volume against T); one such DIR per failure rule
+    (fig15_16_softening.yaml: the damaged runs under failure.rule softening), drawn together,
+    each rule its own series;
+  - sample.inclusions.volume_fraction and seeds alone, the glass breakable (scenarios/paper/
+    damage_resolution_softening_*.yaml, one folder per resolution): with the resolution study's
+    folders, resolution_damaged.png (the damaged E_M, alpha_M and S_c against the sample's
+    elements, one line per failure rule: the resolution folders' damaged series-interface runs and
+    these folders; each point's seed count beside it; a two-phase DIR fills in what a point of its
+    rule and glass lacks: fig14_15_16's S_c at 10,000 elements, which the res* records predate);
   - only seeds, on the free-expansion scenario (fig09_free_expansion.yaml): fig09_free_expansion.png.
 Means and standard deviations over the seeds come from table.csv, the single runs (drawn as small
 points) from results.csv, the bounds from the summary keys E_lower_Pa, E_upper_Pa (Hashin-
@@ -33,7 +42,7 @@ import sys
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 from paper_glass import plot_calibration, plot_free_expansion  # noqa: E402
-from paper_resolution import plot_resolution, plot_selsing  # noqa: E402
+from paper_resolution import plot_resolution, plot_resolution_damaged, plot_selsing  # noqa: E402
 from paper_sweep import REPO, StudyError, Sweep, Writer, recognise  # noqa: E402
 from paper_two_phase import plot_two_phase  # noqa: E402
 
@@ -55,19 +64,25 @@ def main(argv):
         for s in sweeps:
             if "done" not in s.column("results", "status", "any figure"):
                 raise StudyError(f"{s.dir}: no finished run yet (results.csv: no status 'done')")
+        # one figure per study from all its folders, one folder per failure rule for two_phase
+        keys = [(st, s.failure_rule(st)) if st == "two_phase" else st for s, st in zip(sweeps, studies)]
         for k, study in enumerate(studies):
-            if study in studies[:k] and study != "resolution":
-                first = sweeps[studies.index(study)].dir
+            if keys[k] in keys[:k] and study not in ("resolution", "damage_resolution"):
+                first = sweeps[keys.index(keys[k])].dir
                 raise StudyError(f"{sweeps[k].dir}: the same study ({study}) as {first}, whose figures "
                                  "it would overwrite; draw it with its own --out")
-        for sweep, study in zip(sweeps, studies):
-            if study == "two_phase":
-                plot_two_phase(sweep, writer, args.fig16_fraction)
-            elif study != "resolution":
-                PLOTS[study](sweep, writer)
-        resolution = [s for s, study in zip(sweeps, studies) if study == "resolution"]
-        if resolution:  # every folder of the resolution study in one figure
-            plot_resolution(resolution, writer)
+        of = {study: [s for s, st in zip(sweeps, studies) if st == study] for study in dict.fromkeys(studies)}
+        for study, folders in of.items():
+            if study in PLOTS:
+                for sweep in folders:
+                    PLOTS[study](sweep, writer)
+        if "two_phase" in of:
+            plot_two_phase(of["two_phase"], writer, args.fig16_fraction)
+        if "resolution" in of:  # every folder of the resolution study in one figure
+            plot_resolution(of["resolution"], writer)
+        if "damage_resolution" in of:
+            plot_resolution_damaged(of.get("resolution", []) + of["damage_resolution"], writer,
+                                    completing=of.get("two_phase", []))
     except StudyError as e:
         writer.discard()
         print(f"plot_paper.py: {e}", file=sys.stderr)
