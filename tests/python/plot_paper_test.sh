@@ -2,7 +2,8 @@
 # ctest plot_paper.reduced_sweep: tools/plot_paper.py on a 4-run reduced Figures 14-16 sweep (the
 # paper's two_phase.yaml at 200 elements in a cube of side 2.2 mm * (200/10000)^(1/3), the element
 # size of its 10,000-element sample; 30 % and 45 % inclusions, unbreakable and breakable glass, one seed).
-# It must write Figures 14, 15 and 16 as PNGs and print each path; folders it cannot draw (no
+# It must write Figures 14, 15 and 16 as PNGs and print each path, also with the softening rule's
+# damaged runs beside them, and the damaged resolution figure from one damaged resolution folder; folders it cannot draw (no
 # sweep tables, an unrecognised study, a missing column) must give exit 2, a message naming the
 # folder and the column, and no PNG.
 # Usage: plot_paper_test.sh THERMODEM PYTHON SOURCE_DIR WORK_DIR
@@ -75,6 +76,59 @@ rc=$?
 set -e
 [ "$rc" -eq 2 ] || fail "exit $rc (expected 2) for the same study twice"
 [ ! -e "$work/png_bad" ] || fail "PNGs written for the same study twice"
+
+# The softening rule's damaged runs beside the paper's (scenarios/paper/fig15_16_softening.yaml's study,
+# reduced as above): the two folders drawn together give the same three figures, one series per rule;
+# paper_tables.py titles each folder's Figure 15 table with its rule and the glass's sigma_f_mu.
+cat > "$work/softening.yaml" <<EOF
+scenario: $src/scenarios/paper/two_phase.yaml
+set: {sample.build.elements: 200, sample.build.box_side_m: 5.972e-4, failure.rule: softening,
+      materials.matrix.file: $src/scenarios/materials/glass_softening.yaml}
+vary:
+  materials.matrix.sigma_f_mu_Pa: [~]
+  sample.inclusions.volume_fraction: [0.30, 0.45]
+  seed: [1]
+EOF
+"$bin" sweep "$work/softening.yaml" --out "$work/softening" --jobs 2 --checkpoint-seconds 0 > "$work/softening.log" 2>&1 ||
+  { cat "$work/softening.log"; fail "the softening sweep failed"; }
+"$py" "$plot" "$work/study" "$work/softening" --out "$work/png_rules" > "$work/plot_rules.out" 2>&1 ||
+  { cat "$work/plot_rules.out"; fail "plot_paper.py failed on the two rules' folders"; }
+for name in fig14_undamaged fig15_damaged fig16_thermal_strain; do
+  grep -qx "$work/png_rules/$name.png" "$work/plot_rules.out" || fail "$name.png not printed: $(cat "$work/plot_rules.out")"
+done
+"$py" "$src/tools/paper_tables.py" "$work/study" "$work/softening" > "$work/rules.md" 2>&1 ||
+  { cat "$work/rules.md"; fail "paper_tables.py failed on the two rules' folders"; }
+for title in "**Figure 15** (paper's rule (eq. 14), σ_fµ 34.36 MPa" "**Figure 15** (softening rule, σ_fµ 30.10 MPa" \
+             "**Figure 16** (softening rule"; do
+  grep -qF -- "$title" "$work/rules.md" || fail "paper_tables.py printed no table '$title': $(cat "$work/rules.md")"
+done
+# One resolution of a damaged resolution study (damage_resolution_softening_*.yaml: the fraction and the
+# seed varied, the glass breakable): resolution_damaged.png, and its table row holds the run's E_M; the
+# same study with unbreakable glass is refused.
+cat > "$work/damage_res.yaml" <<EOF
+scenario: $src/scenarios/paper/two_phase.yaml
+set: {sample.build.elements: 200, sample.build.box_side_m: 5.972e-4, failure.rule: softening}
+vary:
+  sample.inclusions.volume_fraction: [0.30]
+  seed: [1]
+EOF
+"$bin" sweep "$work/damage_res.yaml" --out "$work/damage_res" --checkpoint-seconds 0 > "$work/damage_res.log" 2>&1 ||
+  { cat "$work/damage_res.log"; fail "the damaged resolution sweep failed"; }
+"$py" "$plot" "$work/damage_res" --out "$work/png_damage_res" > "$work/plot_damage_res.out" 2>&1 ||
+  { cat "$work/plot_damage_res.out"; fail "plot_paper.py failed on the damaged resolution sweep"; }
+[ "$(ls "$work/png_damage_res")" = resolution_damaged.png ] || fail "$(ls "$work/png_damage_res") in $work/png_damage_res"
+"$py" "$src/tools/paper_tables.py" "$work/damage_res" > "$work/damage_res.md" 2>&1 ||
+  { cat "$work/damage_res.md"; fail "paper_tables.py failed on the damaged resolution sweep"; }
+want=$("$py" -c "
+import csv, sys
+r = list(csv.DictReader(open(sys.argv[1], newline='')))[0]
+print(f\"| 30 | softening rule | 34.36 | 200 | 1 | 0.05 | {float(r['E_M_Pa [Pa]']) * 1e-9:.2f} |\")
+" "$work/damage_res/results.csv")
+grep -qF -- "$want" "$work/damage_res.md" || fail "paper_tables.py: no row '$want' in $(cat "$work/damage_res.md")"
+"$bin" sweep "$work/damage_res.yaml" --out "$work/undamaged_res" --checkpoint-seconds 0 \
+  --set materials.matrix.sigma_f_mu_Pa=inf > "$work/undamaged_res.log" 2>&1 ||
+  { cat "$work/undamaged_res.log"; fail "the unbreakable sweep failed"; }
+refuse "$work/undamaged_res" "unbreakable glass"
 
 # The single inclusion against Selsing (scenarios/paper/selsing_resolution.yaml's study) on two
 # 400-element runs, one per interface rule: selsing_resolution.png, and no E_M_Pa needed.
@@ -151,4 +205,4 @@ E = [float([r for r in csv.DictReader(open(f, newline='')) if r['seed [1]'] == '
 print(f'| series | undamaged | 1 | {E[0] * 1e-9:.2f} / {E[1] * 1e-9:.2f} | {(E[1] / E[0] - 1) * 100:+.2f} % |')
 " "$work/res/results.csv" "$work/res_half/results.csv")
 grep -qF -- "$want" "$work/rate.md" || fail "paper_tables.py --rate-check: no row with '$want' in $(cat "$work/rate.md")"
-echo "plot_paper.py: 3 figures from the 4-run sweep, the Selsing figure from 2 runs, Figures 10 and 11 from 2 runs; 4 bad inputs refused with exit 2; the rate check pairs the halved run with its seed"
+echo "plot_paper.py: 3 figures from the 4-run sweep and with the softening rule's 2 runs beside it, resolution_damaged.png from one run, the Selsing figure from 2 runs, Figures 10 and 11 from 2 runs; 4 bad inputs refused with exit 2; the rate check pairs the halved run with its seed"
