@@ -8,7 +8,7 @@
 # sigma_M_f 50.19 MPa). The single `~` of materials.matrix.sigma_f_mu_Pa (the material file's
 # value) keeps the run ids and the study's columns those of fig14_15_16.yaml's damaged runs.
 #   nice -n 10 build/bin/thermodem sweep scenarios/paper/fig15_16_softening.yaml --out out/paper/fig15_16_softening --jobs 1 --threads-per-run 1
-#   /usr/bin/python3 tools/plot_paper.py out/paper/fig14_15_16 --softening out/paper/fig15_16_softening
+#   /usr/bin/python3 tools/plot_paper.py out/paper/fig14_15_16 out/paper/fig15_16_softening   (both rules in Figures 15-16)
 scenario: two_phase.yaml
 set:
   materials.matrix.file: ../materials/glass_softening.yaml
