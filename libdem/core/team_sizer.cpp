@@ -24,6 +24,7 @@ TeamSizer TeamSizer::adaptive(int max_size, const Policy& policy) {
   s.candidates_.push_back(max_size);
   s.score_.assign(s.candidates_.size(), 0.0);
   s.slice_means_.assign(s.candidates_.size(), {});
+  s.round_n_.assign(s.candidates_.size(), 0);
   s.current_ = s.candidates_.size() - 1;
   s.best_ = s.current_;
   s.exploit_factor_ = policy.exploit_factor_min;
@@ -55,9 +56,9 @@ void TeamSizer::start_round() {
     else order_.insert(order_.end(), pass.rbegin(), pass.rend());
   }
   for (auto& m : slice_means_) m.clear();
+  std::fill(round_n_.begin(), round_n_.end(), 0);
   trial_ = 0;
   settle_left_ = 0;
-  round_s_ = 0;
   drifted_windows_ = 0;
   clear_window();
 }
@@ -74,13 +75,16 @@ void TeamSizer::next_trial() {
 }
 
 // Scores each size (the median of its slices), keeps the fastest (a larger one only when it
-// beats the smaller by switch_margin) and sets the length of its run.
+// beats the smaller by switch_margin) and sets the length of its run: `factor` times the round's
+// iterations at their sizes' scores (a burst inside the round does not stretch the run).
 void TeamSizer::finish_round() {
+  double round_s = 0;
   for (std::size_t c = 0; c < candidates_.size(); ++c) {
     std::vector<double>& m = slice_means_[c];
     std::sort(m.begin(), m.end());
     const std::size_t h = m.size() / 2;
     score_[c] = m.size() % 2 ? m[h] : 0.5 * (m[h - 1] + m[h]);
+    round_s += static_cast<double>(round_n_[c]) * score_[c];
   }
   std::size_t best = 0;
   for (std::size_t c = 1; c < candidates_.size(); ++c)
@@ -93,13 +97,13 @@ void TeamSizer::finish_round() {
   const bool switched = current_ != best;
   current_ = best;
   mode_ = Mode::exploit;
-  exploit_left_s_ = std::min(exploit_factor_ * round_s_, policy_.exploit_max_s);
+  exploit_left_s_ = exploit_factor_ * round_s;
   settle_left_ = switched ? policy_.settle_iterations : 0;
 }
 
 void TeamSizer::record(double seconds) {
   if (!adapts()) return;
-  if (mode_ == Mode::trial) round_s_ += seconds;
+  if (mode_ == Mode::trial) ++round_n_[current_];
   else exploit_left_s_ -= seconds;
   if (settle_left_ > 0) {
     --settle_left_;

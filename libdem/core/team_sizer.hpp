@@ -16,13 +16,36 @@
 // workers). A size's score is the median of its slices' mean times per iteration (one disturbed
 // slice does not decide), and the round keeps the size of least score; a larger size must beat
 // a smaller one by switch_margin (so a tie goes to fewer threads, which leaves the cores to
-// others). The kept size then runs for `factor` times the round's length (at most
-// exploit_max_s), the factor doubling from exploit_factor_min to exploit_factor_max each time a
-// round keeps the same size and falling back to the minimum when it changes, so that a steady
-// machine pays for fewer trials of the losing sizes. Two measurement windows (trial_s,
+// others). The kept size then runs for `factor` times the round's length (its iterations at
+// their sizes' scores, so that a burst inside the round does not stretch the run), the factor
+// doubling from exploit_factor_min to exploit_factor_max each time a round keeps the same size
+// and falling back to the minimum when it changes. Two measurement windows (trial_s,
 // trial_iterations) in a row of the kept size that are `drift` slower than its score (another
 // process took a core) start the next round at once, unless the kept size is the smallest
 // (fewer threads are then not to be had; the periodic round still comes).
+//
+// What the trials cost a steady machine, two sizes, the kept one at t s per iteration, the
+// losing one at 2 t (half speed). A slice measures n(x) = max(ceil(trial_iterations / slices),
+// ceil(trial_s / (slices x))) iterations of x s; the round's order (k l l k k l) settles the
+// losing size twice and the kept size once, so a round runs 3 n(2t) + 2 iterations of the losing
+// size and 3 n(t) + 1 of the kept, R = (3 n(t) + 1) t + (3 n(2t) + 2) 2t, and the run between
+// rounds lasts F R, F = exploit_factor_max once grown. Against the kept size alone, each losing
+// iteration costs one kept iteration's time, so the cost is the losing iterations' share of
+// all. The losing size's share of the wall time is below 1 / (1 + F) at any t (it is part of
+// R), its cost at half speed below half that. With F = 160, the iteration times of the issue's
+// table with a core busy (2k: 0.151 ms, 10k: 0.797 ms) and BENCHMARKS.md's 100k (14.1 ms):
+//   2k:   n = 111, 56: 334 + 170 iterations, R = 102 ms: cost 0.16 % (with rounds at most 4 s
+//         apart instead: 0.63 %);
+//   10k:  n = 21, 11: 64 + 35 iterations, R = 107 ms: cost 0.16 % (0.68 %);
+//   100k: n = 2, 2 (the iteration count bounds the slices): 7 + 8 iterations, R = 324 ms: cost
+//         0.22 % (2.7 %); 1M at 150 ms: the same 0.22 % (19 %).
+// The price: a freed core (kept the smallest size, the larger now faster) shows only in the
+// next round, at most F R + R' after it (R' the round then): 16 s at 2k and 10k, 52 s at 100k,
+// 9 min at 1M, in each about 3,700 iterations of a large sample (R is then 23 kept-iteration
+// times). A run of that size lasts tens of thousands of iterations (34,456 for a 100k undamaged
+// run, 8 to 30 minutes here), so a load change costs at most a few percent of such a run,
+// once, while a fixed cap in seconds would cost every large run its trials all the time. A kept
+// size that slows (a core taken) is left at once by the drift rule, however long the run.
 //
 // The sizer holds no clock: the engine gives it each iteration's wall time, and a test gives
 // it synthetic times.
@@ -42,8 +65,7 @@ class TeamSizer {
     int settle_iterations = 1;
     double switch_margin = 0.03;
     double exploit_factor_min = 10;
-    double exploit_factor_max = 80;
-    double exploit_max_s = 4.0;
+    double exploit_factor_max = 160;
     double drift = 0.25;
   };
 
@@ -89,7 +111,7 @@ class TeamSizer {
   double window_s_ = 0;
   int window_n_ = 0;
   int drifted_windows_ = 0;           // windows in a row of the kept size drift slower than its trial
-  double round_s_ = 0;                // wall time of the round so far
+  std::vector<int> round_n_;          // per candidate: its iterations in the round so far
   double exploit_left_s_ = 0;
   double exploit_factor_ = 0;
   std::size_t rounds_ = 0;

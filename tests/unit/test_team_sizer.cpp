@@ -4,6 +4,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -132,48 +134,98 @@ TEST_CASE("the team sizer prefers fewer threads when the sizes tie", "[threads]"
   CHECK(wide.kept() == 4);
 }
 
+namespace {
+
+// The policy's arithmetic (team_sizer.hpp): the iterations a slice measures of a size that takes
+// `x` s per iteration.
+int slice_iterations(const TeamSizer::Policy& p, double x) {
+  const int by_count = (p.trial_iterations + p.slices - 1) / p.slices;
+  return std::max(by_count, static_cast<int>(std::ceil(p.trial_s / (p.slices * x))));
+}
+
+// A round of two sizes on a steady machine, from the kept size (at `kept_s` per iteration) to
+// the other (`other_s`): the slices alternate k o, o k, ..., so the other size settles
+// ceil(slices / 2) times and the kept one floor(slices / 2) times, one iteration each.
+struct RoundOfTwo {
+  double other_s;  // the other size's time in the round
+  double total_s;
+};
+RoundOfTwo round_of_two(const TeamSizer::Policy& p, double kept_s, double other_s) {
+  const double other = (p.slices * slice_iterations(p, other_s) + (p.slices + 1) / 2) * other_s;
+  const double kept = (p.slices * slice_iterations(p, kept_s) + p.slices / 2) * kept_s;
+  return {other, other + kept};
+}
+
+// The rounds whose factor is below exploit_factor_max: it doubles from the minimum.
+int ramp_rounds(const TeamSizer::Policy& p) {
+  return static_cast<int>(std::ceil(std::log2(p.exploit_factor_max / p.exploit_factor_min)));
+}
+
+}  // namespace
+
 TEST_CASE("the team sizer leaves a size when a core gets busy, and comes back when it is free again", "[threads]") {
   const TeamSizer::Policy policy;
-  // Quiet until 10 s, a core busy from 10 s to 30 s, quiet again.
-  const Machine machine = [](int size, double now) {
-    const bool busy = now >= 10.0 && now < 30.0;
-    if (size == 1) return 1e-3;
-    return busy ? 2.7e-3 : 0.6e-3;
+  // Quiet for 600 s (long enough for the run between rounds to grow to its longest), then a core
+  // busy for 600 s, then quiet again.
+  constexpr double kBusyFrom = 600, kBusyTo = 1200;
+  const double one = 1e-3, two_quiet = 0.6e-3, two_busy = 2.7e-3;
+  const Machine machine = [=](int size, double now) {
+    const bool busy = now >= kBusyFrom && now < kBusyTo;
+    if (size == 1) return one;
+    return busy ? two_busy : two_quiet;
   };
   TeamSizer sizer = TeamSizer::adaptive(2, policy);
-  drive(sizer, machine, 10.0);
+  drive(sizer, machine, kBusyFrom);
   REQUIRE(sizer.size() == 2);
   // The windows of the busy machine at 2 threads are drift slower than its trial: after two of
   // them (and the one the load arrived in) a round, of 2 x slices slices of trial_s / slices.
   // Each window and slice lasts at most one iteration (2.7 ms) more, and the round settles at
-  // most 2 x slices times, one iteration each.
-  const double it = 2.7e-3;
+  // most 2 x slices times, one iteration each. However long the kept size's run had grown.
+  const double it = two_busy;
   const double react_s = 3 * (policy.trial_s + it) + 2 * policy.trial_s + 4 * policy.slices * it;
-  drive(sizer, machine, 10.0 + react_s, 0, 10.0);
+  drive(sizer, machine, kBusyFrom + react_s, 0, kBusyFrom);
   CHECK(sizer.size() == 1);
-  drive(sizer, machine, 30.0, 0, 10.0 + react_s);
-  CHECK(sizer.size() == 1);
-  // Free again: nothing drifts at 1 thread, so the next periodic round (at most exploit_max_s
-  // away, then the round itself) finds 2 threads faster.
-  drive(sizer, machine, 30.0 + policy.exploit_max_s + 0.2, 0, 30.0);
+  drive(sizer, machine, kBusyTo, 0, kBusyFrom + react_s);
+  REQUIRE(sizer.size() == 1);
+  // Free again: nothing drifts at 1 thread, so the next periodic round finds 2 threads faster: at
+  // most the longest run (exploit_factor_max busy rounds, one iteration more) and the round then
+  // away (team_sizer.hpp).
+  const double notice_s = policy.exploit_factor_max * round_of_two(policy, one, two_busy).total_s + one +
+                          round_of_two(policy, one, two_quiet).total_s;
+  drive(sizer, machine, kBusyTo + notice_s, 0, kBusyTo);
   CHECK(sizer.size() == 2);
 }
 
-TEST_CASE("the team sizer tries the losing size less often while the machine stays the same", "[threads]") {
-  TeamSizer::Policy policy;
-  TeamSizer sizer = TeamSizer::adaptive(2, policy);
-  const Machine machine = two_cores(1e-3, 0.6e-3);
-  // The gaps between rounds grow (the factor doubles each time a round keeps the size) up to
-  // exploit_max_s; count the rounds in a minute once grown.
-  drive(sizer, machine, 60.0);
-  const std::size_t before = sizer.rounds();
-  drive(sizer, machine, 120.0, 0, 60.0);
-  const double rounds_per_minute = static_cast<double>(sizer.rounds() - before);
-  // A round lasts about 2 x trial_s = 0.1 s; every exploit_max_s (4 s) plus that.
-  CHECK(rounds_per_minute >= 60.0 / (policy.exploit_max_s + 0.2));
-  CHECK(rounds_per_minute <= 60.0 / policy.exploit_max_s + 1);
-  // The first rounds came faster: 10 round lengths after the first.
-  CHECK(before > static_cast<std::size_t>(rounds_per_minute));
+TEST_CASE("a steady machine pays for the losing size's trials less than 1 / (1 + exploit_factor_max) of its time",
+          "[threads]") {
+  // The kept size at t s per iteration, the losing one at half speed; t as team_sizer.hpp's
+  // figures (2k, 10k with a core busy, 100k, 1M), the kept size 1 (a core busy) or 2 (quiet).
+  const TeamSizer::Policy policy;
+  const double f = policy.exploit_factor_max;
+  for (const double t : {1 / 6606.0, 1 / 1255.0, 1 / 71.0, 0.15}) {
+    for (const int kept : {1, 2}) {
+      INFO("t = " << t << " s, kept " << kept);
+      const double losing_t = 2 * t;
+      const RoundOfTwo round = round_of_two(policy, t, losing_t);
+      // Once the factor has grown, each round of R is followed by at least f R on the kept size;
+      // before, ramp_rounds rounds come sooner, and the run may end inside one more: the losing
+      // size's share of a run of D is at most L / ((1 + f) R) + (ramp + 1) L / D.
+      const double d = 20 * (1 + f) * round.total_s;
+      const double steady = round.other_s / ((1 + f) * round.total_s);
+      const double bound = steady + (ramp_rounds(policy) + 1) * round.other_s / d;
+      CHECK(steady < 1 / (1 + f));
+      TeamSizer sizer = TeamSizer::adaptive(2, policy);
+      const Run r = drive(sizer, kept == 1 ? two_cores(t, losing_t) : two_cores(losing_t, t), d);
+      REQUIRE(sizer.kept() == kept);
+      const auto losing_n = r.by_size.count(3 - kept) ? r.by_size.at(3 - kept) : 0;
+      const double share = static_cast<double>(losing_n) * losing_t / r.wall_s;
+      CHECK(share <= bound);
+      // Each losing iteration costs one kept iteration more: the run against the kept size alone
+      // is 1 / (1 - share / 2) as long. The policy's aim: under 0.5 % once grown.
+      CHECK(cost_against_best(r, t) <= 1 / (1 - bound / 2) * (1 + 1e-12));
+      CHECK(steady / 2 < 0.005);
+    }
+  }
 }
 
 namespace {
