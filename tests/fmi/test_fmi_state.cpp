@@ -262,7 +262,7 @@ TEST_CASE("thermodem cosim drives the FMU from a CSV and serializes its state be
     CHECK(header ==
           "time [s],T [K],sigma_xx [Pa],sigma_yy [Pa],sigma_zz [Pa],eps_xx [1],eps_yy [1],eps_zz [1],"
           "broken_bonds [1],bonds [1],damage [1],crack_area_density [1/m],T_sample [K],iterations [1],softening_bonds [1],"
-          "cracking_kinetic_ratio [1],T_mean [K],T_min [K],T_max [K],T_face_mean [K]");
+          "cracking_kinetic_ratio [1],T_mean [K],T_min [K],T_max [K],T_face_mean [K],dissipated_crack_area_density [1/m]");
     std::vector<std::string> rows;
     std::stringstream s(csv);
     std::string line;
