@@ -75,7 +75,8 @@ std::optional<CalibratedFile> calibrated_file(const fs::path& file) {
     if (const YAML::Node m = root["material"]; m.IsMap() && m["name"].IsScalar()) c.name = m["name"].Scalar();
     if (const YAML::Node e = root["calibration"]["search_elements"]; e.IsSequence())
       for (const YAML::Node& n : e) c.search_elements.push_back(n.IsScalar() ? n.Scalar() : std::string());
-    c.rule = read_calibrated_failure_rule(file);
+    c.rule = scenario_detail::calibrated_failure_rule(scenario_detail::Context{file.string(), {}}, root)
+                 .value_or(FailureRule::paper);  // the document read once
     return c;
   } catch (const std::exception&) {  // not a material file: no counterpart
     return std::nullopt;

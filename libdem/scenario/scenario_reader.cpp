@@ -22,19 +22,7 @@
 
 namespace dem {
 
-namespace {
-
-using namespace scenario_detail;
-namespace fs = std::filesystem;
-
-Material read_material(const Context& ctx, const Field& f, const std::string& default_name,
-                       const fs::path& base_dir, MaterialCalibration* calibration = nullptr);
-
-// The failure rule a material file's sigma_f_mu_Pa is calibrated under: its
-// `calibration.failure_rule`, the paper's where the record names none (the rule calibrate used
-// before it recorded one); none for a file without a `calibration:` map. Throws ScenarioError
-// naming the file and the key for a value that is not a rule.
-std::optional<FailureRule> calibrated_failure_rule(const Context& ctx, const YAML::Node& root) {
+std::optional<FailureRule> scenario_detail::calibrated_failure_rule(const Context& ctx, const YAML::Node& root) {
   const Map top(ctx, Field{root, ""}, "(material file)", false);
   const auto record = top.optional("calibration");
   if (!record || !record->node.IsMap()) return std::nullopt;
@@ -43,6 +31,14 @@ std::optional<FailureRule> calibrated_failure_rule(const Context& ctx, const YAM
   const ScenarioKey& key = scenario_key("(material file).calibration", "failure_rule");
   return static_cast<FailureRule>(read_choice(ctx, Field{rule, "calibration.failure_rule"}, key.choices));
 }
+
+namespace {
+
+using namespace scenario_detail;
+namespace fs = std::filesystem;
+
+Material read_material(const Context& ctx, const Field& f, const std::string& default_name,
+                       const fs::path& base_dir, MaterialCalibration* calibration = nullptr);
 
 // The `material:` map of a material file's document. Of its `calibration:` record only the
 // failure rule is validated; the file, the rule and `targets.nu_M` (when a finite number) go
