@@ -45,7 +45,7 @@ ScenarioEngine engine_from_scenario(const Scenario& sc, int threads, const Build
   std::optional<InclusionReport> inclusions;
   std::optional<NotchReport> notch;
   const SampleGeometry g = make_sample(sc, stats, &inclusions, progress, &notch, threads, cache);
-  return {make_engine(sc, g, threads), stats, std::move(inclusions), notch};
+  return {make_engine(sc, g, threads), stats, std::move(inclusions), notch, calibration_warnings(sc)};
 }
 
 ScenarioRecord record_of(const Scenario& sc) {
@@ -74,7 +74,7 @@ ScenarioStepper stepper_from_scenario(const Scenario& sc, const StepperSettings&
   StepperSettings s = settings;
   s.thermal = sc.stepper_thermal;
   try {
-    return {Stepper(std::move(built.engine), s), record_of(sc), sc.guards, 0, {}, calibration_warnings(sc)};
+    return {Stepper(std::move(built.engine), s), record_of(sc), sc.guards, 0, {}, std::move(built.warnings)};
   } catch (const std::invalid_argument& e) {
     throw ScenarioError(origin_of(sc) + ": " + e.what());
   }

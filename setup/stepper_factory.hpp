@@ -24,12 +24,14 @@
 
 namespace dem {
 
-// An engine built from a scenario, and what building its sample reported.
+// An engine built from a scenario, what building its sample reported, and the scenario's own
+// physics warnings (calibration_warnings), for the front end to report as its guards' warnings.
 struct ScenarioEngine {
   Engine engine;
   SampleStats stats;
   std::optional<InclusionReport> inclusions;  // sample.inclusions, if any
   std::optional<NotchReport> notch;           // sample.notch, if any
+  std::vector<GuardWarning> warnings;
 };
 
 // The scenario's sample built (with `progress`, may be empty) or loaded, its inclusions placed
@@ -61,8 +63,8 @@ struct ScenarioStepper {
   GuardSettings guards;
   std::uint64_t stage_index = 0;
   std::string guards_note;  // from a checkpoint whose scenario does not read here: why (guards_of)
-  // The scenario's own physics warnings (calibration_warnings), for the front end to report as
-  // its guards' warnings; none from a checkpoint (they were reported where it was built).
+  // The scenario's own physics warnings (ScenarioEngine::warnings); none from a checkpoint
+  // (they were reported where it was built).
   std::vector<GuardWarning> warnings;
 };
 

@@ -2,11 +2,16 @@
 // whose material file's sigma_f_mu_Pa was calibrated under another rule than the scenario's
 // failure.rule, is a warning line on stderr and an object in summary.json's "warnings", naming
 // the file, the key calibration.failure_rule, both rules and the file calibrated under the
-// scenario's rule; the matching file, and values set by hand, are silent.
+// scenario's rule; the matching file, and values set by hand, are silent. The warning is worked
+// out once per run: each material file beside the named one is read once.
 #include "support/cli.hpp"
+#include "support/file_opens.hpp"
 
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
+
+#include <map>
+#include <string>
 
 using namespace dem::testing;
 using Catch::Contains;
@@ -76,5 +81,26 @@ TEST_CASE("guards: a material calibrated under another failure rule than the sce
   const std::string back = softening_file.warnings[0]["message"];
   CHECK_THAT(back, Contains(softening) && Contains("under failure rule 'softening'") &&
                        Contains("failure.rule is 'paper'") && Contains("(" + glass + ")"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("guards: a run works out the failure-rule warning once, reading each material file beside once",
+          "[cli][guards]") {
+  const fs::path dir = scratch_dir("rule-warning-once");
+  fs::create_directories(dir / "materials");
+  std::size_t files = 0;
+  for (const auto& e : fs::directory_iterator(kMaterials))
+    if (e.path().extension() == ".yaml") fs::copy_file(e.path(), dir / "materials" / e.path().filename()), ++files;
+  write_text(dir / "once.yaml", scenario("{file: materials/glass_softening.yaml}", "paper"));
+  Ran ran;
+  const std::map<std::string, int> opened =
+      opens_during(dir / "materials", [&] { ran = run(dir, "once", slurp(dir / "once.yaml")); });
+  REQUIRE(ran.warnings.size() == 1);
+  CHECK_THAT(ran.warnings[0]["message"].get<std::string>(), Contains("materials/glass.yaml)"));
+  CHECK(opened.size() == files);
+  for (const auto& [name, count] : opened) {
+    INFO(name);
+    if (name != "glass_softening.yaml") CHECK(count == 1);  // the warning's search, once (the named file: the reader's too)
+  }
   fs::remove_all(dir);
 }

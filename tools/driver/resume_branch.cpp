@@ -119,6 +119,7 @@ json resume_scenario(const dem::Scenario& sc, const dem::Checkpoint& c, const fs
   start.from_file = file;
   start.source_dir = source;
   start.restore_timeseries = start.restore_history = start.restore_snapshots = opt.restore_outputs;
+  start.scenario_warnings = dem::calibration_warnings(sc);
   if (!opt.quiet) {
     std::printf("%s: resumed from %s (run %s), iteration %llu, ", sc.name.c_str(), file.string().c_str(),
                 start.run_id.c_str(), static_cast<unsigned long long>(c.engine.iteration));
@@ -161,6 +162,7 @@ json branch_scenario(const dem::Scenario& sc, const dem::Checkpoint& c, const fs
   start.from_file = file;
   start.source_dir = source;
   start.restore_history = true;  // the chain's records before the branch
+  start.scenario_warnings = dem::calibration_warnings(sc);
   opt.checkpoints.at_start = true;  // its start, from which `thermodem replay` re-runs it
   if (!opt.quiet) {
     const auto& st = std::get<dem::ScheduleStage>(sc.stages.front());

@@ -340,7 +340,7 @@ json run_from(const dem::Scenario& sc, RunOptions opt, Start start, Clock::time_
   }
 
   Progress progress(opt.progress);
-  Guards guards(sc, progress);
+  Guards guards(sc, progress, std::move(start.scenario_warnings));
   Run run{sc, opt, wall0, start.run_id, start.results, json::array(), start.stepper, ts, history, progress, guards};
   guards.record_in(run.results);
   Checkpointer ck(run, start.engine->iteration());
@@ -401,6 +401,7 @@ json run_scenario(const dem::Scenario& sc, const RunOptions& opt) {
   const std::optional<dem::NotchReport>& notch = built.notch;
   Start start;
   start.engine = std::make_unique<dem::Engine>(std::move(built.engine));
+  start.scenario_warnings = std::move(built.warnings);
   const dem::Engine& engine = *start.engine;
   if (!opt.quiet)
     std::printf("%s: %zu elements, %zu bonds, coordination %.3f, solid fraction %.4f, dt = %.4g s (critical %.4g s, %s)\n",

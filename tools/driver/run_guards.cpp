@@ -20,15 +20,18 @@ std::string num(double v) {
 
 }  // namespace
 
-Guards::Guards(const dem::Scenario& sc, Progress& progress)
-    : sc_(sc), progress_(progress), every_(std::max<std::size_t>(sc.output.every_iterations, 1)) {}
+Guards::Guards(const dem::Scenario& sc, Progress& progress, std::vector<dem::GuardWarning> scenario_warnings)
+    : sc_(sc),
+      progress_(progress),
+      every_(std::max<std::size_t>(sc.output.every_iterations, 1)),
+      scenario_warnings_(std::move(scenario_warnings)) {}
 
 void Guards::stage(std::size_t k, const char* name, const dem::Engine& engine) {
   if (!scenario_checked_ && !sc_.stages.empty()) {  // the scenario's own, recorded as stage 0's
     scenario_checked_ = true;
     stage_ = 0;
     name_ = dem::stage_kind_name(kind_of(sc_.stages[0]));
-    for (const dem::GuardWarning& w : dem::calibration_warnings(sc_))
+    for (const dem::GuardWarning& w : scenario_warnings_)
       warn(engine.iteration(), w.quantity, w.value, w.threshold, w.message);
   }
   stage_ = k;

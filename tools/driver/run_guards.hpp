@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace thermodem {
 
@@ -27,13 +28,14 @@ namespace thermodem {
 // reports what the uninterrupted one does.
 class Guards {
  public:
-  Guards(const dem::Scenario& sc, Progress& progress);
+  // `scenario_warnings`: the scenario's own (dem::calibration_warnings, as the engine's factory
+  // gives them, dem::ScenarioEngine::warnings).
+  Guards(const dem::Scenario& sc, Progress& progress, std::vector<dem::GuardWarning> scenario_warnings);
   // The run's record, where the warnings go (its "warnings", created with the first).
   void record_in(nlohmann::json& results) { results_ = &results; }
 
   // Stage k (of kind `name`) starts or resumes on `engine`. The first call also records the
-  // warnings of the scenario itself (dem::calibration_warnings), as stage 0's, so that a resumed
-  // run holds them once.
+  // warnings of the scenario itself, as stage 0's, so that a resumed run holds them once.
   void stage(std::size_t k, const char* name, const dem::Engine& engine);
   // After an iteration of a virtual-test stage: the checks at the time-series interval.
   void after_iteration(const dem::Engine& engine) {
@@ -69,6 +71,7 @@ class Guards {
   std::optional<dem::EnergyGuard> energy_;
   std::optional<dem::StepGuard> step_;  // of the schedule stage running
   std::filesystem::path last_checkpoint_;
+  std::vector<dem::GuardWarning> scenario_warnings_;
   bool scenario_checked_ = false;
 };
 

@@ -4,6 +4,7 @@
 
 #include "driver/run.hpp"
 #include "thermodem/engine/engine.hpp"
+#include "thermodem/probes/guards.hpp"
 #include "thermodem/virtual_tests/stage_state.hpp"
 
 #include <nlohmann/json.hpp>
@@ -12,6 +13,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace thermodem {
 
@@ -29,6 +31,9 @@ struct Start {
   std::filesystem::path from_file;
   std::filesystem::path source_dir;                       // the run folder of `from` (outputs to continue), if known
   bool restore_timeseries = false, restore_history = false, restore_snapshots = false;
+  // The scenario's own physics warnings: a fresh run's from its engine's factory
+  // (dem::ScenarioEngine::warnings), a resumed or branched one's dem::calibration_warnings.
+  std::vector<dem::GuardWarning> scenario_warnings;
 };
 
 // Runs the scenario's stages from `start` into opt.out_dir (its outputs, checkpoints, summary);
