@@ -4,6 +4,7 @@
 // tables (sweep_tables.hpp) and its closing report.
 #include "cli/commands.hpp"
 #include "driver/atomic_file.hpp"
+#include "driver/continued_outputs.hpp"
 #include "driver/run.hpp"
 #include "driver/run_folder.hpp"
 #include "driver/sweep_comm.hpp"
@@ -18,6 +19,7 @@
 #include <cstdio>
 #include <deque>
 #include <fcntl.h>
+#include <fstream>
 #include <map>
 #include <sched.h>
 #include <sys/file.h>
@@ -124,9 +126,23 @@ class Inputs {
   std::map<fs::path, std::string> names_;
 };
 
+// An unfinished run whose outputs another version of thermodem wrote (foreign_outputs): failed
+// at once, exit 2, its folder as it was (`why` also appended to its run.log).
+void refuse_to_resume(RunRecord& r, const fs::path& folder, const std::string& why) {
+  r.status = "failed";
+  r.exit_code = kExitBadInput;
+  r.message = why + "; not resumed. Continue the sweep with the version of thermodem that started it, or give "
+                    "--force to run it again from scratch";
+  r.host = host_name();
+  r.finished_utc = utc_now();
+  std::ofstream(folder / "run.log", std::ios::app | std::ios::binary)
+      << "=== " << r.finished_utc << " " << r.host << ": thermodem: error: " << r.message << "\n";
+}
+
 // Rank 0: the run folders made or checked, the finished runs kept; returns the runs to do.
 // Throws std::invalid_argument (exit 2) for a folder that holds other scenarios than this
-// sweep's, unless `force`.
+// sweep's, unless `force`. An unfinished run whose outputs another version wrote is failed
+// (refuse_to_resume), unless `force`: then it runs again from scratch.
 std::deque<std::size_t> prepare(const dem::Sweep& sweep, const SweepOptions& o, SweepLedger& ledger, std::size_t& kept,
                                 std::size_t& from_checkpoint) {
   const fs::path& dir = ledger.dir;
@@ -172,17 +188,26 @@ std::deque<std::size_t> prepare(const dem::Sweep& sweep, const SweepOptions& o, 
     fs::create_directories(folder);
     if (read_file(folder / "scenario.yaml") != texts[i]) write_file_atomically(folder / "scenario.yaml", texts[i]);
     // The scenario as the run will read it: from its folder, the inputs beside.
-    dem::parse_scenario(texts[i], (folder / "scenario.yaml").string(), folder);
+    const dem::Scenario sc = dem::parse_scenario(texts[i], (folder / "scenario.yaml").string(), folder);
     const std::string hash = content_hash(texts[i]);
     ledger.records[i].id = r.id;
     ledger.records[i].scenario_hash = hash;
     if (std::optional<FinishedRun> f = finished_run(dir, r.id, hash)) {
       ledger.set(i, *f);
       ++kept;
-    } else {
-      std::error_code ec;
-      if (!fs::is_empty(folder / "checkpoints", ec) && !ec) ++from_checkpoint;
+      continue;
+    }
+    std::error_code ec;
+    if (fs::is_empty(folder / "checkpoints", ec) || ec) {
       todo.push_back(i);
+    } else if (const std::string why = foreign_outputs(folder, sc, true, true); why.empty()) {
+      ++from_checkpoint;
+      todo.push_back(i);
+    } else if (o.force) {  // from scratch: without a checkpoint, start_run empties its folder
+      fs::remove_all(folder / "checkpoints");
+      todo.push_back(i);
+    } else {
+      refuse_to_resume(ledger.records[i], folder, why);
     }
   }
   // Folders of runs this sweep does not have: reported, left alone, not in the tables.
@@ -344,7 +369,9 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--no-sample-cache", o->no_sample_cache,
                 "every run packs and bonds its own sample; by default the runs share DIR/samples/ (`run "
                 "--sample-cache`), where each distinct sample.build is built once (the results are the same bits)");
-  cmd->add_flag("--force", o->force, "run again the run folders that hold another scenario than this sweep's");
+  cmd->add_flag("--force", o->force,
+                "run again the run folders that hold another scenario than this sweep's, and from scratch the "
+                "unfinished runs whose outputs another version of thermodem wrote");
   cmd->add_flag("--dry-run", o->dry_run, "check the sweep file and list its runs; run nothing");
   cmd->callback([&exit_code, o] {
     if (o->out.empty() && !o->dry_run) {

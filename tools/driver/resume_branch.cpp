@@ -1,6 +1,7 @@
 // `thermodem resume` and `branch`: a run continued from a checkpoint, in its folder or
 // another, or a new run starting from one (run_start.hpp).
 #include "driver/checkpoint_files.hpp"
+#include "driver/continued_outputs.hpp"
 #include "driver/run.hpp"
 #include "driver/run_folder.hpp"
 #include "driver/run_start.hpp"
@@ -86,6 +87,16 @@ void claim_for(const dem::Checkpoint& c, const fs::path& source, const RunOption
   if (!source.empty() && !in_place && opt.restore_outputs) remove_dead_temporaries(source);
 }
 
+// Before anything is written: std::invalid_argument (exit 2) when the outputs in `source` that
+// the run would continue are another version's (foreign_outputs).
+void refuse_foreign_outputs(const fs::path& source, const dem::Scenario& sc, bool timeseries, bool history) {
+  const std::string why = foreign_outputs(source, sc, timeseries, history);
+  if (!why.empty())
+    throw std::invalid_argument(why + "; nothing was changed. Continue it with the version of thermodem that "
+                                "started it, or run its scenario again from scratch (thermodem run SCENARIO --out " +
+                                source.string() + " --force)");
+}
+
 }  // namespace
 
 json resume_scenario(const dem::Scenario& sc, const dem::Checkpoint& c, const fs::path& file, const RunOptions& opt_in) {
@@ -102,6 +113,8 @@ json resume_scenario(const dem::Scenario& sc, const dem::Checkpoint& c, const fs
                                " but stage " + std::to_string(c.run.stage_index) + " of its scenario is a " +
                                dem::stage_kind_name(kind_of(sc.stages[c.run.stage_index])) + " stage");
   const fs::path source = run_folder_of(c, file);
+  if (opt.restore_outputs && !source.empty())
+    refuse_foreign_outputs(source, sc, true, c.run.history.bytes > 0);
   create_run_folder(opt.out_dir);
   const bool in_place = same_folder(source, opt.out_dir);
   const RunFolderLock lock(opt.out_dir);
@@ -140,6 +153,7 @@ json branch_scenario(const dem::Scenario& sc, const dem::Checkpoint& c, const fs
   if (opt.scenario_directory.empty()) opt.scenario_directory = c.meta.scenario_directory;
   check_checkpoint_options(sc, opt.checkpoints);
   const fs::path source = run_folder_of(c, file);
+  if (!source.empty()) refuse_foreign_outputs(source, sc, false, c.run.history.bytes > 0);
   create_run_folder(opt.out_dir);
   if (same_folder(source, opt.out_dir))
     throw std::invalid_argument("--out " + opt.out_dir.string() + " is the folder of the run branched from; a branch "

@@ -313,9 +313,7 @@ json run_from(const dem::Scenario& sc, RunOptions opt, Start start, Clock::time_
     record["resumed_utc"] = utc_now();
   }
   write_run_record(out, record);
-  const bool thermal = std::any_of(sc.stages.begin(), sc.stages.end(),
-                                   [](const dem::Stage& s) { return std::holds_alternative<dem::ThermalStage>(s); });
-  TimeSeries ts(out / "timeseries.csv", sc.output.every_iterations, thermal);
+  TimeSeries ts(out / "timeseries.csv", sc.output.every_iterations, has_thermal_stage(sc));
   HistoryLog history(out / "history.csv");
   Snapshots snapshots(out, sc.output.snapshots_every_iterations);
   json incomplete = json::array();

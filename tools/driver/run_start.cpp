@@ -8,6 +8,7 @@
 #include "driver/run.hpp"
 #include "thermodem/scenario/overrides.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <stdexcept>
 
@@ -83,6 +84,11 @@ dem::StageKind kind_of(const dem::Stage& s) {
   if (std::holds_alternative<dem::RelaxStage>(s)) return dem::StageKind::relax;
   if (std::holds_alternative<dem::ThermalStage>(s)) return dem::StageKind::thermal;
   return dem::StageKind::schedule;
+}
+
+bool has_thermal_stage(const dem::Scenario& sc) {
+  return std::any_of(sc.stages.begin(), sc.stages.end(),
+                     [](const dem::Stage& s) { return std::holds_alternative<dem::ThermalStage>(s); });
 }
 
 // --checkpoint-at counts master time, which only schedule stages have.

@@ -50,6 +50,8 @@ nlohmann::json sample_source(const dem::Scenario& sc, const dem::SampleCache& ca
 
 // The kind of a scenario stage.
 dem::StageKind kind_of(const dem::Stage& s);
+// Whether the scenario has a thermal stage (its time series then has the thermal columns).
+bool has_thermal_stage(const dem::Scenario& sc);
 // --checkpoint-at counts master time, which only schedule stages have: throws
 // std::invalid_argument when it is given to a scenario without one.
 void check_checkpoint_options(const dem::Scenario& sc, const CheckpointOptions& ck);

@@ -46,11 +46,15 @@ std::vector<CsvColumn> csv_columns(bool thermal) {
 TimeSeries::TimeSeries(const std::filesystem::path& file, std::size_t every, bool thermal)
     : stream_(file), every_(every ? every : 1), thermal_(thermal) {}
 
+std::string TimeSeries::header(bool thermal) {
+  std::string header;
+  for (const CsvColumn& c : csv_columns(thermal)) header += (header.empty() ? "" : ",") + c.csv_name;
+  return header;
+}
+
 void TimeSeries::start() {
   stream_.start();
-  std::string header;
-  for (const CsvColumn& c : csv_columns(thermal_)) header += (header.empty() ? "" : ",") + c.csv_name;
-  stream_.append(header + "\n");
+  stream_.append(header(thermal_) + "\n");
 }
 
 void TimeSeries::begin_stage(const dem::Engine& engine, const std::string& stage) {

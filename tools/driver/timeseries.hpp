@@ -22,6 +22,8 @@ class TimeSeries {
 
   // A new file with its header (else stream().restore() continues one).
   void start();
+  // The header line (no newline) of a run's file, with the thermal columns or without.
+  static std::string header(bool thermal);
   RunStream& stream() { return stream_; }
 
   // Records the reference state of a new stage and writes its first row.
