@@ -1,6 +1,7 @@
 #include "thermodem/scenario/failure_section.hpp"
 
 #include "thermodem/core/number_text.hpp"
+#include "thermodem/scenario/input_files.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -100,17 +101,25 @@ std::vector<fs::path> counterparts(const fs::path& file, FailureRule rule) {
 }
 
 // The warning of `phase` ("matrix"), whose file `c.file` is calibrated under c.failure_rule,
-// run under `rule`.
+// run under `rule`. A sweep's copy of a file is named as the file it copies, where that is on
+// this machine (input_origin); the counterparts are those beside that file.
 GuardWarning rule_warning(const char* phase, const MaterialCalibration& c, FailureRule rule) {
-  const std::string file = c.file.string(), ran = kFailureRuleNames[static_cast<int>(rule)];
+  const fs::path origin = input_origin(c.file);
+  std::error_code ec;
+  const bool original = !origin.empty() && fs::is_regular_file(origin, ec);
+  const fs::path named = original ? origin : c.file;
+  const std::string file = named.string(), ran = kFailureRuleNames[static_cast<int>(rule)];
   const std::string key = std::string("materials.") + phase;
-  std::string m = key + ": " + file + " has sigma_f_mu_Pa calibrated under failure rule '" +
+  const std::string copy = original ? " (copied to " + c.file.string() + ")"
+                           : origin.empty() ? std::string()
+                                            : " (a copy of " + origin.string() + ")";
+  std::string m = key + ": " + file + copy + " has sigma_f_mu_Pa calibrated under failure rule '" +
                   kFailureRuleNames[static_cast<int>(*c.failure_rule)] + "' (its calibration.failure_rule" +
                   (*c.failure_rule == FailureRule::paper ? "; a record that names none is the paper's" : "") +
                   "), but failure.rule is '" + ran + "': under '" + ran +
                   "' this phase's strength sigma_M_f misses the file's calibrated target. Use a material file "
                   "calibrated under '" + ran + "'";
-  const std::vector<fs::path> found = counterparts(c.file, rule);
+  const std::vector<fs::path> found = counterparts(named, rule);
   for (std::size_t k = 0; k < found.size(); ++k) m += (k == 0 ? " (" : ", ") + found[k].string();
   if (!found.empty()) m += ")";
   if (rule == FailureRule::nonlocal)

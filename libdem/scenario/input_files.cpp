@@ -4,6 +4,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <fstream>
+
 namespace dem {
 
 std::string relocate_input_files(
@@ -43,6 +45,15 @@ std::string relocate_input_files(
   YAML::Emitter out;
   out << root;
   return header + out.c_str() + "\n";
+}
+
+std::filesystem::path input_origin_file(const std::filesystem::path& copy) { return copy.string() + ".origin"; }
+
+std::filesystem::path input_origin(const std::filesystem::path& file) {
+  std::ifstream in(input_origin_file(file), std::ios::binary);
+  std::string line;
+  if (!in || !std::getline(in, line)) return {};
+  return line;
 }
 
 }  // namespace dem

@@ -2,10 +2,12 @@
 // whose material file's sigma_f_mu_Pa was calibrated under another rule than the scenario's
 // failure.rule, is a warning line on stderr and an object in summary.json's "warnings", naming
 // the file, the key calibration.failure_rule, both rules and the file calibrated under the
-// scenario's rule; the matching file, and values set by hand, are silent. The warning is worked
-// out once per run: each material file beside the named one is read once.
+// scenario's rule; the matching file, and values set by hand, are silent. A sweep's run names the
+// file the sweep was given, not the sweep folder's copy of it. The warning is worked out once per
+// run: each material file beside the named one is read once.
 #include "support/cli.hpp"
 #include "support/file_opens.hpp"
+#include "support/sweep.hpp"
 
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
@@ -81,6 +83,28 @@ TEST_CASE("guards: a material calibrated under another failure rule than the sce
   const std::string back = softening_file.warnings[0]["message"];
   CHECK_THAT(back, Contains(softening) && Contains("under failure rule 'softening'") &&
                        Contains("failure.rule is 'paper'") && Contains("(" + glass + ")"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("guards: a sweep's run names the material file the sweep was given, with its counterparts there",
+          "[cli][guards][sweep]") {
+  const fs::path dir = scratch_dir("rule-warning-sweep");
+  std::string base = kTinyScenario;
+  const std::string glass = "{file: ../materials/glass.yaml}";
+  REQUIRE(base.find(glass) != std::string::npos);
+  base.replace(base.find(glass), glass.size(), "{file: ../materials/glass_softening.yaml}");
+  write_tiny_study(dir, "vary: {seed: [1]}\n", base);  // under the paper's rule
+  fs::copy_file(kMaterials + "glass_softening.yaml", dir / "materials" / "glass_softening.yaml");
+  run_ok("sweep sweep.yaml --out out --jobs 1", dir);
+
+  const json w = json::parse(slurp(dir / "out" / "runs" / "seed=1" / "summary.json"))["warnings"];
+  REQUIRE(w.size() == 1);
+  const std::string m = w[0]["message"];
+  const fs::path materials = fs::weakly_canonical(dir / "materials");
+  const std::string given = (materials / "glass_softening.yaml").string();
+  CHECK_THAT(m, Contains("materials.matrix: " + given + " (copied to ") && Contains("/out/inputs/glass_softening-"));
+  CHECK_THAT(m, Contains("(" + (materials / "glass.yaml").string() + ")"));  // its counterpart, beside it
+  CHECK_THAT(m, Contains("--elastic-from " + given + " "));
   fs::remove_all(dir);
 }
 

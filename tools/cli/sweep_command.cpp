@@ -102,7 +102,8 @@ int available_cpus() {
 }
 
 // The files the base scenario names, copied once into DIR/inputs/<stem>-<content hash><ext>,
-// so that every run's scenario names them as ../../inputs/... from its folder.
+// so that every run's scenario names them as ../../inputs/... from its folder; beside each, the
+// original's absolute path (dem::input_origin_file), which the runs' messages name.
 class Inputs {
  public:
   explicit Inputs(const fs::path& dir) : dir_(dir / "inputs") {}
@@ -117,6 +118,9 @@ class Inputs {
         fs::copy_file(file, tmp, fs::copy_options::overwrite_existing);
       });
     }
+    const fs::path origin_file = dem::input_origin_file(dir_ / name);
+    const std::string origin = fs::absolute(file).lexically_normal().string() + "\n";
+    if (read_file(origin_file) != origin) write_file_atomically(origin_file, origin);
     names_[file] = name;
     return "../../inputs/" + name;
   }
