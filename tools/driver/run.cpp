@@ -313,9 +313,7 @@ json run_from(const dem::Scenario& sc, RunOptions opt, Start start, Clock::time_
     record["resumed_utc"] = utc_now();
   }
   write_run_record(out, record);
-  const bool thermal = std::any_of(sc.stages.begin(), sc.stages.end(),
-                                   [](const dem::Stage& s) { return std::holds_alternative<dem::ThermalStage>(s); });
-  TimeSeries ts(out / "timeseries.csv", sc.output.every_iterations, thermal);
+  TimeSeries ts(out / "timeseries.csv", sc.output.every_iterations, has_thermal_stage(sc));
   HistoryLog history(out / "history.csv");
   Snapshots snapshots(out, sc.output.snapshots_every_iterations);
   json incomplete = json::array();
@@ -340,7 +338,7 @@ json run_from(const dem::Scenario& sc, RunOptions opt, Start start, Clock::time_
   }
 
   Progress progress(opt.progress);
-  Guards guards(sc, progress);
+  Guards guards(sc, progress, std::move(start.scenario_warnings));
   Run run{sc, opt, wall0, start.run_id, start.results, json::array(), start.stepper, ts, history, progress, guards};
   guards.record_in(run.results);
   Checkpointer ck(run, start.engine->iteration());
@@ -401,6 +399,7 @@ json run_scenario(const dem::Scenario& sc, const RunOptions& opt) {
   const std::optional<dem::NotchReport>& notch = built.notch;
   Start start;
   start.engine = std::make_unique<dem::Engine>(std::move(built.engine));
+  start.scenario_warnings = std::move(built.warnings);
   const dem::Engine& engine = *start.engine;
   if (!opt.quiet)
     std::printf("%s: %zu elements, %zu bonds, coordination %.3f, solid fraction %.4f, dt = %.4g s (critical %.4g s, %s)\n",

@@ -4,6 +4,7 @@
 
 #include "driver/run.hpp"
 #include "thermodem/engine/engine.hpp"
+#include "thermodem/probes/guards.hpp"
 #include "thermodem/virtual_tests/stage_state.hpp"
 
 #include <nlohmann/json.hpp>
@@ -12,6 +13,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace thermodem {
 
@@ -29,6 +31,9 @@ struct Start {
   std::filesystem::path from_file;
   std::filesystem::path source_dir;                       // the run folder of `from` (outputs to continue), if known
   bool restore_timeseries = false, restore_history = false, restore_snapshots = false;
+  // The scenario's own physics warnings: a fresh run's from its engine's factory
+  // (dem::ScenarioEngine::warnings), a resumed or branched one's dem::calibration_warnings.
+  std::vector<dem::GuardWarning> scenario_warnings;
 };
 
 // Runs the scenario's stages from `start` into opt.out_dir (its outputs, checkpoints, summary);
@@ -45,6 +50,8 @@ nlohmann::json sample_source(const dem::Scenario& sc, const dem::SampleCache& ca
 
 // The kind of a scenario stage.
 dem::StageKind kind_of(const dem::Stage& s);
+// Whether the scenario has a thermal stage (its time series then has the thermal columns).
+bool has_thermal_stage(const dem::Scenario& sc);
 // --checkpoint-at counts master time, which only schedule stages have: throws
 // std::invalid_argument when it is given to a scenario without one.
 void check_checkpoint_options(const dem::Scenario& sc, const CheckpointOptions& ck);
