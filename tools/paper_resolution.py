@@ -12,7 +12,7 @@ from paper_sweep import (ELEMENTS, FRACTION, GPA, PPM, RULE, RULE_LABELS, SIGMA_
 def resolution_rows(sweep, figure):
     """The table.csv rows of one resolution folder as arrays: fraction, elements, elements per
     inclusion, undamaged?, done (the finished runs), interface rule, series label, E_M, alpha_M, the
-    broken share and S_c (mean, sd; S_c nan in records older than it) and the four bounds."""
+    broken share, S_c and S_G (mean, sd; S_c, S_G nan in records older than them) and the four bounds."""
     t, n = sweep.table, sweep.n_groups
     # The fraction: the varied key, else the scenario's (a `set:` value) from the summary.
     frac = sweep.number("table", FRACTION if FRACTION in sweep.varied else "volume_fraction_target.mean", figure)
@@ -27,8 +27,9 @@ def resolution_rows(sweep, figure):
         a, a_sd = np.where(und, a, a_dam), np.where(und, a_sd, a_dam_sd)
     dmg, dmg_sd = sweep.stat("damage", figure)
     Sc, Sc_sd = sweep.stat("crack_area_density_per_m", figure, optional=True)
+    SG, SG_sd = sweep.stat("dissipated_crack_area_density_per_m", figure, optional=True)
     return dict(
-        dmg=dmg, dmg_sd=dmg_sd, Sc=Sc, Sc_sd=Sc_sd, fraction=np.round(frac, 9),
+        dmg=dmg, dmg_sd=dmg_sd, Sc=Sc, Sc_sd=Sc_sd, SG=SG, SG_sd=SG_sd, fraction=np.round(frac, 9),
         elements=sweep.stat("elements", figure)[0], epi=sweep.stat("elements_per_inclusion", figure)[0], und=und,
         done=sweep.number("table", "done", figure) > 0, runs=sweep.number("table", "done", figure), interface=interface,
         label=np.array([", ".join(series_label(k, t[k][j]) for k in other) for j in range(n)], dtype=object),
@@ -105,74 +106,110 @@ def plot_resolution(sweeps, writer):
 DAMAGED_QUANTITIES = (("E", GPA, "E_M [GPa]", "damaged Young's modulus"),
                       ("a", PPM, "α_M 300 → 20 °C [10⁻⁶ 1/K]", "damaged thermal expansion"),
                       ("dmg", 100, "broken bonds / bonds [%]", "broken share"),
-                      ("Sc", 1, "S_c [1/m]", "crack surface per volume"))
+                      ("Sc", 1, "S_c [1/m]", "crack surface per volume"),
+                      ("SG", 1, "S_G [1/m]", "crack surface by the energy dissipated"))
+NEWER = {"Sc": "S_c", "SG": "S_G"}  # the quantities records can predate, by their names
+CALIBRATED = "calibrated per resolution"  # the glass of a series whose sigma_f_mu is calibrated at each size
+
+
+def glass_keys(folders, figure):
+    """{folder: (failure rule, glass)} of the folders with breakable glass: glass is CALIBRATED where
+    the folder's every breakable run has its glass calibrated at its resolution (Sweep.conditions'
+    calibrated: the matrix's material file, not overridden, has a `calibration:` block for the run's
+    elements and failure rule) and no folder of that rule runs the same sigma_f_mu at another
+    resolution (res10k's glass.yaml, calibrated at 10,000 elements, is the fixed glass that res33k and
+    res100k run too); else the sigma_f_mu text ('31.06', '30.10 / 34.36'): one fixed-glass series."""
+    found = {}
+    for sweep in folders:
+        c = sweep.conditions(figure)
+        sigma = [v for v in c["sigma_f"] if not np.isinf(v)]
+        if sigma:
+            found[sweep] = (sweep.failure_rule(figure), " / ".join(f"{v * 1e-6:.2f}" for v in sigma),
+                            c["calibrated"] == [True], tuple(c["elements"]))
+    sizes = {}
+    for rule, text, _, elements in found.values():
+        sizes.setdefault((rule, text), set()).update(elements)
+    return {sweep: (rule, CALIBRATED if here and len(sizes[(rule, text)]) == 1 else text)
+            for sweep, (rule, text, here, _) in found.items()}
 
 
 def damaged_points(sweeps, completing, figure):
-    """{(failure rule, sigma_f_mu text): {(fraction, elements): {quantity: (mean, sd, seeds, dT)}}} of the
-    damaged series-interface rows of `sweeps` (a quantity taken from the first folder that has a value);
-    `completing` folders (fig14_15_16's, the same 10,000-element runs as res10k's) only fill in quantities
-    that a point of `sweeps` lacks (S_c, which the res* records predate). Also the folders that gave a value."""
-    points, used = {}, []
+    """The damaged series-interface rows of `sweeps` by series: {(failure rule, glass): {"name": legend
+    label, "sigma": {elements: sigma_f_mu text}, "points": {(fraction, elements): {quantity: (mean, sd,
+    seeds, dT)}}}}, glass as glass_keys() gives it; a quantity taken from the first folder that has a
+    value. `completing` folders (fig14_15_16's, the same 10,000-element runs as res10k's) only fill in
+    quantities that a point of `sweeps` lacks (S_c, which the res* records predate), at the point's
+    dT. Also the folders that gave a value."""
+    keys = glass_keys(list(sweeps) + list(completing), figure)
+    series, used = {}, []
     for sweep in list(sweeps) + list(completing):
-        d, c = resolution_rows(sweep, figure), sweep.conditions(figure)
-        sigma = [v for v in c["sigma_f"] if not np.isinf(v)]
-        if not sigma:
+        if sweep not in keys:
             if sweep in sweeps and RULE not in sweep.varied:
                 raise StudyError(f"{sweep.dir}: unbreakable glass (sigma_f_mu = inf) in every run: not a damaged "
                                  f"resolution study (needed for {figure})")
             continue
-        key = (sweep.failure_rule(figure), " / ".join(f"{v * 1e-6:.2f}" for v in sigma))
-        if sweep in completing and key not in points:
+        key = keys[sweep]
+        if sweep in completing and key not in series:
             continue
-        series = points.setdefault(key, {})
+        d, c = resolution_rows(sweep, figure), sweep.conditions(figure)
+        entry = series.setdefault(key, {"sigma": {}, "points": {}})
         dT = " / ".join(f"{v:g}" for v in c["dT"])
         for j in np.flatnonzero(d["done"] & ~d["und"] & (d["interface"] == "series")):
-            key = (d["fraction"][j], int(round(d["elements"][j])))
-            if sweep in completing and key not in series:
+            at = (d["fraction"][j], int(round(d["elements"][j])))
+            if sweep in completing and (at not in entry["points"] or
+                                        any(v[3] != dT for v in entry["points"][at].values())):
                 continue
-            point = series.setdefault(key, {})
+            point = entry["points"].setdefault(at, {})
+            entry["sigma"].setdefault(at[1], " / ".join(f"{v * 1e-6:.2f}" for v in c["sigma_f"] if not np.isinf(v)))
             for q, _, _, _ in DAMAGED_QUANTITIES:
                 if q not in point and not np.isnan(d[q][j]):
                     point[q] = (d[q][j], d[q + "_sd"][j], int(d["runs"][j]), dT)
                     used += [] if sweep in used else [sweep]
-    return points, used
+    for (rule, glass), entry in series.items():
+        sigma = " / ".join(entry["sigma"][n] for n in sorted(entry["sigma"]))
+        entry["name"] = RULE_LABELS.get(rule, rule) + (f", σ_fµ {CALIBRATED} ({sigma} MPa)" if glass == CALIBRATED
+                                                       else f", σ_fµ {glass} MPa")
+    return series, used
 
 
 def plot_resolution_damaged(sweeps, writer, completing=()):
-    """The damaged state against the sample's elements, a line per failure rule (and sigma_f_mu): E_M,
-    alpha_M (300 -> 20 C), the broken share and S_c, a row per inclusion fraction, mean ± sd over the
-    seeds, each point's seed count written beside it; the caption gives each point's cooling rate.
+    """The damaged state against the sample's elements, a line per failure rule and glass (a fixed
+    sigma_f_mu, or the glass calibrated per resolution: glass_keys()): E_M, alpha_M (300 -> 20 C), the
+    broken share, S_c and S_G, a row per inclusion fraction, mean ± sd over the seeds (the calibrated
+    glass's series dashed), each point's seed count written beside it; the caption gives each point's
+    cooling rate.
     sweeps: resolution folders (their damaged series-interface runs) and damage-resolution folders."""
     figure = "the damaged resolution study"
-    points, used = damaged_points(sweeps, completing, figure)
-    elements = [n for series in points.values() for _, n in series]
-    rows = sorted({f for series in points.values() for f, _ in series})
-    fig, axes = plt.subplots(len(rows), 4, figsize=(20, 3.9 * len(rows)), squeeze=False)
+    series, used = damaged_points(sweeps, completing, figure)
+    elements = [n for entry in series.values() for _, n in entry["points"]]
+    rows = sorted({f for entry in series.values() for f, _ in entry["points"]})
+    fig, axes = plt.subplots(len(rows), len(DAMAGED_QUANTITIES), figsize=(25, 3.9 * len(rows)), squeeze=False)
     caption = []
-    for s, ((rule, sigma), series) in enumerate(points.items()):
-        name = f"{RULE_LABELS.get(rule, rule)}, σ_fµ {sigma} MPa"
-        style = dict(color=f"C{[3, 4, 2, 5][s % 4]}", marker="sDo^"[s % 4], capsize=3, lw=1.3, label=name)
+    for s, ((_, glass), entry) in enumerate(series.items()):
+        name, points = entry["name"], entry["points"]
+        style = dict(color=f"C{[3, 4, 2, 5][s % 4]}", marker="sDo^"[s % 4], capsize=3, lw=1.3, label=name,
+                     ls="--" if glass == CALIBRATED else "-")
         for row, f in enumerate(rows):
             for col, (q, scale, _, _) in enumerate(DAMAGED_QUANTITIES):
-                xs = sorted(n for (g, n), p in series.items() if g == f and q in p)
+                xs = sorted(n for (g, n), p in points.items() if g == f and q in p)
                 if not xs:
                     continue
-                m, sd, seeds, _ = (np.array(v) for v in zip(*(series[(f, n)][q] for n in xs)))
+                m, sd, seeds, _ = (np.array(v) for v in zip(*(points[(f, n)][q] for n in xs)))
                 ax = axes[row][col]
                 ax.errorbar(xs, m.astype(float) * scale, yerr=sd.astype(float) * scale, **style)
                 for x, y, k in zip(xs, m.astype(float) * scale, seeds):
                     ax.annotate(f"{k}", (x, y), xytext=(5, 4), textcoords="offset points", fontsize=7,
                                 color=style["color"])
         per_n = {}
-        for (f, n), p in series.items():
+        for (f, n), p in points.items():
             for q, (_, _, seeds, dT) in p.items():
                 per_n.setdefault(n, set()).add((seeds, dT))
-        no_sc = sorted({n for (f, n), p in series.items() if "Sc" not in p})
+        missing = [f"no {what} at {', '.join(f'{n:,}' for n in ns)} elements (records older than {what})"
+                   for q, what in NEWER.items() if (ns := sorted({n for (f, n), p in points.items() if q not in p}))]
         caption.append(f"{name}: " + "; ".join(
             f"{n:,} elements: " + ", ".join(f"{k} seed{'s' if k != 1 else ''} at {dT} K/iteration"
                                            for k, dT in sorted(per_n[n])) for n in sorted(per_n))
-            + (f"; no S_c at {', '.join(f'{n:,}' for n in no_sc)} elements (records older than S_c)" if no_sc else ""))
+            + "".join(f"; {m}" for m in missing))
     for row, f in enumerate(rows):
         for col, (_, _, ylabel, title) in enumerate(DAMAGED_QUANTITIES):
             ax = axes[row][col]
@@ -182,11 +219,12 @@ def plot_resolution_damaged(sweeps, writer, completing=()):
             ax.set_ylabel(ylabel)
             ax.set_title(f"{f * 100:.0f} % inclusions: {title}", fontsize=10)
             ax.grid(alpha=0.3, which="both")
-    fig.suptitle("Damaged two-phase samples against the resolution, by failure rule (series interface bonds; "
-                 "mean ± sd over the seeds, the number beside a point its seeds)")
+    fig.suptitle("Damaged two-phase samples against the resolution, by failure rule and glass (series interface "
+                 "bonds; mean ± sd over the seeds, the number beside a point its seeds)")
     fig.tight_layout()
     legend_below(fig, axes, ncol=3)
-    caption.append("S_c: crack_area_density_per_m. From " + ", ".join(str(s.dir) for s in used))
+    caption.append("S_c: crack_area_density_per_m (the broken bonds' facets); S_G: dissipated_crack_area_density_per_m "
+                   "(the crack counted by the fracture energy dissipated). From " + ", ".join(str(s.dir) for s in used))
     fig.text(0.5, -0.06, "\n".join(caption), ha="center", va="top", fontsize=8, wrap=True)
     writer.save(fig, "resolution_damaged.png", sweeps[0])
 

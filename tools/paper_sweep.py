@@ -1,5 +1,6 @@
 """The sweep folders tools/plot_paper.py and tools/paper_tables.py read (results.csv, table.csv,
 sweep.yaml), the study each holds, and the drawing helpers the paper's figures share."""
+import math
 import pathlib
 import re
 import sys
@@ -80,9 +81,13 @@ class Sweep:
     def conditions(self, figure):
         """What the finished runs ran with, from their runs/<id>/scenario.yaml: the sorted distinct
         values of the matrix's sigma_f_mu [Pa] (the scenario's override, else its material file's;
-        inf: unbreakable), the first dilatometry's dT per iteration [K], the sample's elements and the
-        interface rule (materials.interface_bonds)."""
-        sigma, dT, elements, interface = set(), set(), set(), set()
+        inf: unbreakable), the first dilatometry's dT per iteration [K], the sample's elements, the
+        interface rule (materials.interface_bonds) and, over the breakable-glass runs, whether the
+        glass is calibrated at the run's resolution (calibrated_here()).
+        runs/<id>/scenario.yaml is what each run read: the sweep's set, its --set and the base
+        scenario applied, the material file named as the copy in inputs/ that the sweep made (and
+        a record keeps), so it tells the glass however the sweep file chose it."""
+        sigma, dT, elements, interface, calibrated = set(), set(), set(), set(), set()
         for run, status in zip(self.column("results", "run", figure), self.column("results", "status", figure)):
             if status != "done":
                 continue
@@ -91,14 +96,21 @@ class Sweep:
                 raise StudyError(f"{self.dir}: run {run} has no scenario.yaml (needed for {figure})")
             scn = yaml.safe_load(path.read_text())
             matrix = scn["materials"]["matrix"]
-            value = matrix.get("sigma_f_mu_Pa")
+            value, material = matrix.get("sigma_f_mu_Pa"), {}
             if value is None:
-                value = yaml.safe_load((path.parent / matrix["file"]).read_text())["material"]["sigma_f_mu_Pa"]
+                if not (path.parent / matrix.get("file", "")).is_file():
+                    raise StudyError(f"{self.dir}: run {run}: no materials.matrix.file '{matrix.get('file', '')}' "
+                                     f"beside its scenario.yaml (the glass's sigma_f_mu_Pa, needed for {figure})")
+                material = yaml.safe_load((path.parent / matrix["file"]).read_text())
+                value = material["material"]["sigma_f_mu_Pa"]
             sigma.add(float(str(value)))
             dT.update(float(str(s["dilatometry"]["dT_per_iteration_K"])) for s in scn["stages"] if "dilatometry" in s)
             elements.add(int(scn["sample"]["build"]["elements"]))
             interface.add(scn["materials"].get("interface_bonds", "series"))  # the engine's default
-        return dict(sigma_f=sorted(sigma), dT=sorted(dT), elements=sorted(elements), interface=sorted(interface))
+            if not math.isinf(float(str(value))):
+                calibrated.add(calibrated_here(scn, material))
+        return dict(sigma_f=sorted(sigma), dT=sorted(dT), elements=sorted(elements), interface=sorted(interface),
+                    calibrated=sorted(calibrated))
 
     def stat(self, key, figure, optional=False):
         """Mean and sample standard deviation over the seeds per table row (sd 0 where one value);
@@ -106,6 +118,20 @@ class Sweep:
         mean = self.number("table", key + ".mean", figure, optional)
         sd = self.number("table", key + ".sd", figure, optional)
         return mean, np.where(np.isnan(sd), 0.0, sd)
+
+
+def calibrated_here(scn, material):
+    """True where a run's matrix glass is calibrated at the run's resolution under its failure rule:
+    its sigma_f_mu comes from its material file (scn's materials.matrix names a file and no
+    sigma_f_mu_Pa), whose `calibration:` block lists the run's sample.build.elements in
+    search_elements and names the run's failure.rule as its failure_rule (none: the paper's, as
+    the engine reads it). material: that file's content ({} where the scenario overrides it)."""
+    if "sigma_f_mu_Pa" in scn["materials"]["matrix"] or not isinstance(material.get("calibration"), dict):
+        return False
+    cal = material["calibration"]
+    rule = (scn.get("failure") or {}).get("rule", "paper")
+    sizes = [int(float(str(n))) for n in cal.get("search_elements") or []]
+    return int(scn["sample"]["build"]["elements"]) in sizes and cal.get("failure_rule", "paper") == rule
 
 
 def recognise(sweep):

@@ -10,8 +10,12 @@ sample standard deviations over the seeds (table.csv), the counts of finished ru
 them: "in", or "below"/"above" by how much of the bound. Nothing is typed in by hand: every
 number comes from the tables, so the report can be regenerated when a sweep grows. Exit 2 as
 plot_paper.py's (a DIR that is not a sweep folder, an unknown study, a missing column).
-With folders of a damaged resolution study (damage_resolution_softening_*), the damaged state per
-failure rule against the elements (resolution_damaged.png's points). `--rate-check BASE HALF` adds
+With folders of a damaged resolution study (damage_resolution_softening_*, _calibrated_*), the
+damaged state per failure rule and glass against the elements (resolution_damaged.png's points:
+E_M, alpha_M, the broken share, S_c and S_G, "—" where a record predates a key; the glass is a
+fixed sigma_f_mu or "calibrated per resolution", as plot_paper.py tells them), then per series and
+inclusion fraction the relative change of E_M, alpha_M, S_c and S_G from each resolution to every
+larger one ("10k → 33k"), with its standard error. `--rate-check BASE HALF` adds
 the quasi-static check: two resolution sweeps, the second run with
 the cooling's and the tensile test's rates per iteration halved, their common cases side by side.
 """
@@ -23,7 +27,7 @@ import sys
 import numpy as np
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from paper_resolution import damaged_points  # noqa: E402
+from paper_resolution import CALIBRATED, damaged_points  # noqa: E402
 from paper_sweep import (ELEMENTS, FRACTION, GPA, PPM, RULE, RULE_LABELS, SIGMA_F, StudyError, Sweep,  # noqa: E402
                          conditions_text, is_undamaged, recognise)
 from plot_run import C0  # noqa: E402
@@ -186,25 +190,73 @@ def tables_resolution(sweeps):
                 [r[4] for r in rows])]
 
 
+DAMAGED_CELLS = (("E", GPA, 2), ("a", PPM, 3), ("dmg", 100, 2), ("Sc", 1, 0), ("SG", 1, 0))  # quantity, scale, digits
+DRIFT = (("E", "E_M"), ("a", "α_M"), ("Sc", "S_c"), ("SG", "S_G"))
+
+
 def tables_resolution_damaged(sweeps, completing):
-    """The damaged state against the resolution per failure rule, the points of resolution_damaged.png."""
+    """The damaged state against the resolution per failure rule and glass (resolution_damaged.png's
+    points), then the drift: per series and fraction, each quantity's relative change between every
+    two resolutions, the smaller first."""
     figure = "the damaged resolution study"
-    points, _ = damaged_points(sweeps, completing, figure)
+    series, _ = damaged_points(sweeps, completing, figure)
     rows = []
-    for (rule, sigma), series in points.items():
-        for (f, n) in sorted(series, key=lambda k: (k[0], k[1])):
-            p = series[(f, n)]
+    for (rule, glass), entry in series.items():
+        for (f, n), p in entry["points"].items():
             cell = {q: (pm(p[q][0], p[q][1] if p[q][2] > 1 else math.nan, scale, digits) if q in p else "—")
-                    for q, scale, digits in (("E", GPA, 2), ("a", PPM, 3), ("dmg", 100, 2), ("Sc", 1, 0))}
+                    for q, scale, digits in DAMAGED_CELLS}
             seeds = "/".join(dict.fromkeys(str(v[2]) for v in p.values()))
             dT = "/".join(dict.fromkeys(v[3] for v in p.values()))
-            rows.append((f, rule, sigma, n, [f"{f * 100:.0f}", RULE_LABELS.get(rule, rule), sigma, f"{n:,}", seeds, dT,
-                                             cell["E"], cell["a"], cell["dmg"], cell["Sc"]]))
+            sigma = entry["sigma"][n] + (f" ({CALIBRATED})" if glass == CALIBRATED else "")
+            rows.append((f, rule, glass, n, [f"{f * 100:.0f}", RULE_LABELS.get(rule, rule), sigma, f"{n:,}", seeds, dT]
+                         + [cell[q] for q, _, _ in DAMAGED_CELLS]))
     rows.sort(key=lambda r: r[:4])
     return ["**Damaged resolution study** (series interface bonds; mean ± sd over the seeds; α_M: 300 → 20 °C; "
+            "S_c: the broken bonds' facets, S_G: the crack counted by the fracture energy dissipated; "
             "— : not in the records)\n\n" + markdown(
                 ["inclusions [%]", "failure rule", "σ_fµ [MPa]", "elements", "seeds", "dT [K/it]", "E_M [GPa]",
-                 "α_M [10⁻⁶/K]", "broken bonds [%]", "S_c [1/m]"], [r[4] for r in rows])]
+                 "α_M [10⁻⁶/K]", "broken bonds [%]", "S_c [1/m]", "S_G [1/m]"], [r[4] for r in rows]),
+            tables_drift(series)]
+
+
+def size_text(n):
+    """10000 -> '10k', 33000 -> '33k', 200 -> '200'."""
+    return f"{n // 1000}k" if n >= 1000 and n % 1000 == 0 else f"{n:,}"
+
+
+def drift(p, q, quantity):
+    """The relative change of a quantity's mean from point p to point q, '+1.43 ± 0.90 %' with the
+    standard error of that change from the two means' (sd / sqrt(seeds)); without it where a point
+    has one seed; '—' where a point lacks the quantity."""
+    if quantity not in p or quantity not in q:
+        return "—"
+    (m1, sd1, k1, _), (m2, sd2, k2, _) = p[quantity], q[quantity]
+    change = f"{(m2 / m1 - 1) * 100:+.2f}"
+    if min(k1, k2) < 2:
+        return change + " %"
+    se = m2 / m1 * math.hypot(sd1 / (m1 * math.sqrt(k1)), sd2 / (m2 * math.sqrt(k2)))
+    return f"{change} ± {se * 100:.2f} %"
+
+
+def tables_drift(series):
+    """Per series and inclusion fraction, from each resolution to every larger one: the relative
+    change of E_M, alpha_M, S_c and S_G (drift())."""
+    rows = []
+    for entry in series.values():
+        points = entry["points"]
+        for f in sorted({f for f, _ in points}):
+            sizes = sorted(n for g, n in points if g == f)
+            for i, n1 in enumerate(sizes):
+                for n2 in sizes[i + 1:]:
+                    p, q = points[(f, n1)], points[(f, n2)]
+                    rows.append([entry["name"], f"{f * 100:.0f}", f"{size_text(n1)} → {size_text(n2)}"]
+                                + [drift(p, q, k) for k, _ in DRIFT])
+    title = "**Damaged resolution study: the change with the resolution**"
+    if not rows:
+        return title + ": none (no series has two resolutions at one inclusion fraction)"
+    return (title + " (the seed means' relative change from the smaller to the larger sample, ± its standard "
+            "error from the two means' sd / √seeds)\n\n"
+            + markdown(["series", "inclusions [%]", "elements"] + [name for _, name in DRIFT], rows))
 
 
 def case_key(elements, fraction, rule, undamaged):

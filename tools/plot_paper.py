@@ -25,10 +25,16 @@ study is recognised from the keys it varies (the columns of results.csv between 
     each rule its own series;
   - sample.inclusions.volume_fraction and seeds alone, the glass breakable (scenarios/paper/
     damage_resolution_softening_*.yaml, one folder per resolution): with the resolution study's
-    folders, resolution_damaged.png (the damaged E_M, alpha_M and S_c against the sample's
-    elements, one line per failure rule: the resolution folders' damaged series-interface runs and
-    these folders; each point's seed count beside it; a two-phase DIR fills in what a point of its
-    rule and glass lacks: fig14_15_16's S_c at 10,000 elements, which the res* records predate);
+    folders, resolution_damaged.png (the damaged E_M, alpha_M, the broken share, S_c and S_G
+    against the sample's elements, one line per failure rule and glass: the resolution folders'
+    damaged series-interface runs and these folders; a fixed sigma_f_mu is one line, and the
+    folders whose glass is calibrated at their own resolution (damage_resolution_softening_
+    calibrated_*.yaml: the matrix's material file, not overridden, with a `calibration:` block for
+    the run's elements and failure rule, read from runs/<id>/scenario.yaml and its inputs/ copy)
+    are one dashed line per rule, "σ_fµ calibrated per resolution (30.10 / 27.86 MPa)"; each
+    point's seed count beside it; a two-phase DIR fills in what a point of its rule and glass
+    lacks at the point's cooling rate: fig14_15_16's S_c at 10,000 elements, which the res*
+    records predate);
   - only seeds, on the free-expansion scenario (fig09_free_expansion.yaml): fig09_free_expansion.png.
 Means and standard deviations over the seeds come from table.csv, the single runs (drawn as small
 points) from results.csv, the bounds from the summary keys E_lower_Pa, E_upper_Pa (Hashin-

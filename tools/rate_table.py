@@ -4,8 +4,9 @@
 it takes at their rate; tools/study_record.sh): per sample size, interface rule, failure rule
 (`failure.rule`: paper, softening, nonlocal) and seed, the cooling rate dT_per_iteration_K as a
 fraction of the largest of that group, E_M, the damaged alpha_M (300 -> 20 C), the broken share,
-the crack surface per volume S_c (summary.json's crack_area_density_per_m; '-' in records that
-predate it), the broken share over the element spacing h = (box volume / elements)^(1/3) and the
+the crack surface per volume S_c (summary.json's crack_area_density_per_m) and the crack counted by
+the fracture energy dissipated, S_G (dissipated_crack_area_density_per_m; docs/softening.md,
+"Counting"; each '-' in records that predate it), the broken share over the element spacing h = (box volume / elements)^(1/3) and the
 wall time; then, per quantity, Richardson's zero-rate limit from the two slowest rates,
 f0 = f(r) + (f(r) - f(2r)) / (2^p - 1) with the order p assumed 1 (the bias proportional to
 the rate), the order the three slowest rates show, p_obs = log2((f(4r) - f(2r)) / (f(2r) - f(r))),
@@ -19,7 +20,7 @@ import pathlib
 import re
 import sys
 
-QUANTITIES = (("E_M", "E"), ("alpha_M", "alpha"), ("broken share", "broken"), ("S_c", "S_c"))
+QUANTITIES = (("E_M", "E"), ("alpha_M", "alpha"), ("broken share", "broken"), ("S_c", "S_c"), ("S_G", "S_G"))
 
 
 def failure_rule(scenario):
@@ -51,6 +52,7 @@ def runs(folder):
             "alpha": s["alpha_M_damaged_per_K"]["mean"] * 1e6,
             "broken": s["broken_bonds"] / s["bonds"],
             "S_c": s.get("crack_area_density_per_m", float("nan")),
+            "S_G": s.get("dissipated_crack_area_density_per_m", float("nan")),
             "softening": s.get("softening_bonds", 0),
             "h": (2.2e-3 ** 3 / s["elements"]) ** (1 / 3),
             "wall": timings.get(run.parent.name, float("nan")),
@@ -58,6 +60,11 @@ def runs(folder):
             "KU": dil.get("cracking_kinetic_ratio", dil.get("rate_control", {})).get(
                 "mean", dil.get("rate_control", {}).get("kinetic_ratio_mean", float("nan"))),
         }
+
+
+def per_m(value):
+    """A crack surface per volume [1/m] as a table cell: '-' where the record has none."""
+    return "-" if math.isnan(value) else f"{value:.0f}"
 
 
 def limit(values):
@@ -105,10 +112,10 @@ def main(folders):
         top = sweep_rate(key[0])
         print(f"\n{key[0]} elements, {key[1]} interface rule, failure rule {key[2]}, seed {key[3]}")
         print(f"{'rate':>6} {'dT [K/it]':>10} {'E_M [GPa]':>10} {'alpha_M [1e-6/K]':>17} {'broken':>8} "
-              f"{'S_c [1/m]':>10} {'broken/h [1/mm]':>16} {'softening':>10} {'K/U mean':>9} {'iterations':>10} {'wall [s]':>9}")
+              f"{'S_c [1/m]':>10} {'S_G [1/m]':>10} {'broken/h [1/mm]':>16} {'softening':>10} {'K/U mean':>9} {'iterations':>10} {'wall [s]':>9}")
         for r in sorted(fixed, key=lambda r: -r["dT"]):
             print(f"{fraction(r['dT'] / top):>6} {r['dT']:>10.5g} {r['E']:>10.2f} {r['alpha']:>17.4f} {r['broken']:>8.4f} "
-                  f"{'-' if math.isnan(r['S_c']) else format(r['S_c'], '.0f'):>10} {r['broken'] / r['h'] / 1e3:>16.3f} {r['softening']:>10} "
+                  f"{per_m(r['S_c']):>10} {per_m(r['S_G']):>10} {r['broken'] / r['h'] / 1e3:>16.3f} {r['softening']:>10} "
                   f"{r['KU']:>9.2g} {r['iterations']:>10} "
                   f"{r['wall']:>9.0f}")
         for name, get in QUANTITIES:

@@ -3,7 +3,9 @@
 # paper's two_phase.yaml at 200 elements in a cube of side 2.2 mm * (200/10000)^(1/3), the element
 # size of its 10,000-element sample; 30 % and 45 % inclusions, unbreakable and breakable glass, one seed).
 # It must write Figures 14, 15 and 16 as PNGs and print each path, also with the softening rule's
-# damaged runs beside them, and the damaged resolution figure from one damaged resolution folder; folders it cannot draw (no
+# damaged runs beside them, and the damaged resolution figure from one damaged resolution folder and with
+# a folder of a glass calibrated at its resolution beside it (paper_tables.py: their rows, S_G, and on
+# the recorded folders the fixed glass's series and the change with the resolution); folders it cannot draw (no
 # sweep tables, an unrecognised study, a missing column) must give exit 2, a message naming the
 # folder and the column, and no PNG.
 # Usage: plot_paper_test.sh THERMODEM PYTHON SOURCE_DIR WORK_DIR
@@ -129,6 +131,53 @@ grep -qF -- "$want" "$work/damage_res.md" || fail "paper_tables.py: no row '$wan
   --set materials.matrix.sigma_f_mu_Pa=inf > "$work/undamaged_res.log" 2>&1 ||
   { cat "$work/undamaged_res.log"; fail "the unbreakable sweep failed"; }
 refuse "$work/undamaged_res" "unbreakable glass"
+# The same resolution with the glass calibrated at it (damage_resolution_softening_calibrated_*.yaml's
+# study: glass_softening.yaml's calibration block said to be for 200 elements): its own series, the
+# row's sigma_f_mu that file's, S_G the run's dissipated_crack_area_density_per_m; the fixed glass's row
+# as before. Its material copy in inputs/ gone: exit 2 naming the folder and the key.
+sed 's/^  search_elements: \[10000\]$/  search_elements: [200]/' "$src/scenarios/materials/glass_softening.yaml" \
+  > "$work/glass_softening_200.yaml"
+grep -qx '  search_elements: \[200\]' "$work/glass_softening_200.yaml" || fail "no search_elements in glass_softening.yaml"
+sed "s|failure.rule: softening}|failure.rule: softening, materials.matrix.file: $work/glass_softening_200.yaml}|" \
+  "$work/damage_res.yaml" > "$work/damage_res_cal.yaml"
+"$bin" sweep "$work/damage_res_cal.yaml" --out "$work/damage_res_cal" --checkpoint-seconds 0 > "$work/damage_res_cal.log" 2>&1 ||
+  { cat "$work/damage_res_cal.log"; fail "the calibrated damaged resolution sweep failed"; }
+"$py" "$plot" "$work/damage_res" "$work/damage_res_cal" --out "$work/png_damage_cal" > "$work/plot_damage_cal.out" 2>&1 ||
+  { cat "$work/plot_damage_cal.out"; fail "plot_paper.py failed on the fixed and the calibrated glass"; }
+"$py" "$src/tools/paper_tables.py" "$work/damage_res" "$work/damage_res_cal" > "$work/damage_cal.md" 2>&1 ||
+  { cat "$work/damage_cal.md"; fail "paper_tables.py failed on the fixed and the calibrated glass"; }
+row() {  # row FOLDER SIGMA_TEXT: the table row of the folder's one run, from its results.csv
+  "$py" -c "
+import csv, sys
+r = list(csv.DictReader(open(sys.argv[1], newline='')))[0]
+cells = [float(r['E_M_Pa [Pa]']) * 1e-9, float(r['alpha_M_damaged_per_K.mean [1/K]']) * 1e6, float(r['damage [1]']) * 100]
+sg = r.get('dissipated_crack_area_density_per_m [1/m]')
+print(f'| 30 | softening rule | {sys.argv[2]} | 200 | 1 | 0.05 | {cells[0]:.2f} | {cells[1]:.3f} | {cells[2]:.2f} | '
+      f\"{float(r['crack_area_density_per_m [1/m]']):.0f} | {float(sg):.0f} |\" if sg else 'no S_G column')
+" "$1/results.csv" "$2"
+}
+for want in "$(row "$work/damage_res" 34.36)" "$(row "$work/damage_res_cal" "30.10 (calibrated per resolution)")"; do
+  grep -qxF -- "$want" "$work/damage_cal.md" || fail "paper_tables.py: no row '$want' in $(cat "$work/damage_cal.md")"
+done
+rm -r "$work/damage_res_cal/inputs"
+refuse "$work/damage_res_cal" "materials.matrix.file"
+# The records: res10k's glass.yaml is calibrated at 10,000 elements but runs at 33,000 in res33k too,
+# so the paper's rule keeps its one fixed-glass series; the records predate S_G; the change of E_M
+# from 10k to 33k at 30 % is that of the two folders' seed means.
+rec="$src/docs/paper/data"
+"$py" "$src/tools/paper_tables.py" "$rec/res10k" "$rec/res33k" "$rec/damage_resolution_softening_10k" \
+  "$rec/damage_resolution_softening_33k" > "$work/records.md" 2>&1 || { cat "$work/records.md"; fail "paper_tables.py failed on the records"; }
+grep -qF "| 30 | paper's rule (eq. 14) | 34.36 | 33,000 | 2 | 0.0335 |" "$work/records.md" || fail "no res33k row in $(cat "$work/records.md")"
+! grep -qF "calibrated per resolution" "$work/records.md" || fail "a fixed glass drawn as calibrated: $(cat "$work/records.md")"
+want=$("$py" -c "
+import csv, sys
+E = [float(next(r for r in csv.DictReader(open(f, newline='')) if r['sample.inclusions.volume_fraction [1]'] == '0.30')['E_M_Pa.mean [Pa]'])
+     for f in sys.argv[1:]]
+print(f'| softening rule, σ_fµ 31.06 MPa | 30 | 10k → 33k | {(E[1] / E[0] - 1) * 100:+.2f} ± ')
+" "$rec/damage_resolution_softening_10k/table.csv" "$rec/damage_resolution_softening_33k/table.csv")
+grep -qF -- "$want" "$work/records.md" || fail "paper_tables.py: no drift row '$want' in $(cat "$work/records.md")"
+line=$(grep -F "| 30 | softening rule | 31.06 | 10,000 | 2 | 0.00625 |" "$work/records.md") || fail "no 10k softening row in the records"
+case $line in *" | — |") ;; *) fail "S_G not '—' in the records' row $line" ;; esac
 
 # The single inclusion against Selsing (scenarios/paper/selsing_resolution.yaml's study) on two
 # 400-element runs, one per interface rule: selsing_resolution.png, and no E_M_Pa needed.
@@ -205,4 +254,4 @@ E = [float([r for r in csv.DictReader(open(f, newline='')) if r['seed [1]'] == '
 print(f'| series | undamaged | 1 | {E[0] * 1e-9:.2f} / {E[1] * 1e-9:.2f} | {(E[1] / E[0] - 1) * 100:+.2f} % |')
 " "$work/res/results.csv" "$work/res_half/results.csv")
 grep -qF -- "$want" "$work/rate.md" || fail "paper_tables.py --rate-check: no row with '$want' in $(cat "$work/rate.md")"
-echo "plot_paper.py: 3 figures from the 4-run sweep and with the softening rule's 2 runs beside it, resolution_damaged.png from one run, the Selsing figure from 2 runs, Figures 10 and 11 from 2 runs; 4 bad inputs refused with exit 2; the rate check pairs the halved run with its seed"
+echo "plot_paper.py: 3 figures from the 4-run sweep and with the softening rule's 2 runs beside it, resolution_damaged.png from one run and with a calibrated glass's run beside it, the Selsing figure from 2 runs, Figures 10 and 11 from 2 runs; the bad inputs refused with exit 2; the rate check pairs the halved run with its seed"
