@@ -110,6 +110,7 @@ DAMAGED_QUANTITIES = (("E", GPA, "E_M [GPa]", "damaged Young's modulus"),
                       ("SG", 1, "S_G [1/m]", "crack surface by the energy dissipated"))
 NEWER = {"Sc": "S_c", "SG": "S_G"}  # the quantities records can predate, by their names
 CALIBRATED = "calibrated per resolution"  # the glass of a series whose sigma_f_mu is calibrated at each size
+DODGE = 1.05  # the calibrated series drawn at 1.05 x its elements, off the fixed glass's points
 
 
 def glass_keys(folders, figure):
@@ -144,6 +145,9 @@ def damaged_points(sweeps, completing, figure):
     series, used = {}, []
     for sweep in list(sweeps) + list(completing):
         if sweep not in keys:
+            if sweep in sweeps and not sweep.conditions(figure)["sigma_f"]:
+                raise StudyError(f"{sweep.dir}: no finished run yet (results.csv: no status 'done'; needed for "
+                                 f"{figure})")
             if sweep in sweeps and RULE not in sweep.varied:
                 raise StudyError(f"{sweep.dir}: unbreakable glass (sigma_f_mu = inf) in every run: not a damaged "
                                  f"resolution study (needed for {figure})")
@@ -176,7 +180,7 @@ def plot_resolution_damaged(sweeps, writer, completing=()):
     """The damaged state against the sample's elements, a line per failure rule and glass (a fixed
     sigma_f_mu, or the glass calibrated per resolution: glass_keys()): E_M, alpha_M (300 -> 20 C), the
     broken share, S_c and S_G, a row per inclusion fraction, mean ± sd over the seeds (the calibrated
-    glass's series dashed), each point's seed count written beside it; the caption gives each point's
+    glass's series dashed, at DODGE x its elements), each point's seed count written beside it; the caption gives each point's
     cooling rate.
     sweeps: resolution folders (their damaged series-interface runs) and damage-resolution folders."""
     figure = "the damaged resolution study"
@@ -196,6 +200,7 @@ def plot_resolution_damaged(sweeps, writer, completing=()):
                     continue
                 m, sd, seeds, _ = (np.array(v) for v in zip(*(points[(f, n)][q] for n in xs)))
                 ax = axes[row][col]
+                xs = [n * (DODGE if glass == CALIBRATED else 1) for n in xs]
                 ax.errorbar(xs, m.astype(float) * scale, yerr=sd.astype(float) * scale, **style)
                 for x, y, k in zip(xs, m.astype(float) * scale, seeds):
                     ax.annotate(f"{k}", (x, y), xytext=(5, 4), textcoords="offset points", fontsize=7,
@@ -224,7 +229,10 @@ def plot_resolution_damaged(sweeps, writer, completing=()):
     fig.tight_layout()
     legend_below(fig, axes, ncol=3)
     caption.append("S_c: crack_area_density_per_m (the broken bonds' facets); S_G: dissipated_crack_area_density_per_m "
-                   "(the crack counted by the fracture energy dissipated). From " + ", ".join(str(s.dir) for s in used))
+                   "(the crack counted by the fracture energy dissipated)"
+                   + (f"; the glass {CALIBRATED} drawn at {DODGE:g} × its elements" if any(
+                       glass == CALIBRATED for _, glass in series) else "")
+                   + ". From " + ", ".join(str(s.dir) for s in used))
     fig.text(0.5, -0.06, "\n".join(caption), ha="center", va="top", fontsize=8, wrap=True)
     writer.save(fig, "resolution_damaged.png", sweeps[0])
 
