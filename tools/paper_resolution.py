@@ -113,6 +113,11 @@ CALIBRATED = "calibrated per resolution"  # the glass of a series whose sigma_f_
 DODGE = 1.05  # the calibrated series drawn at 1.05 x its elements, off the fixed glass's points
 
 
+def sigma_text(conditions):
+    """The breakable glass's sigma_f_mu of Sweep.conditions() in MPa: '31.06', '30.10 / 34.36'."""
+    return " / ".join(f"{v * 1e-6:.2f}" for v in conditions["sigma_f"] if not np.isinf(v))
+
+
 def glass_keys(folders, figure):
     """{folder: (failure rule, glass)} of the folders with breakable glass: glass is CALIBRATED where
     the folder's every breakable run has its glass calibrated at its resolution (Sweep.conditions'
@@ -123,10 +128,8 @@ def glass_keys(folders, figure):
     found = {}
     for sweep in folders:
         c = sweep.conditions(figure)
-        sigma = [v for v in c["sigma_f"] if not np.isinf(v)]
-        if sigma:
-            found[sweep] = (sweep.failure_rule(figure), " / ".join(f"{v * 1e-6:.2f}" for v in sigma),
-                            c["calibrated"] == [True], tuple(c["elements"]))
+        if sigma_text(c):
+            found[sweep] = (sweep.failure_rule(figure), sigma_text(c), c["calibrated"] == [True], tuple(c["elements"]))
     sizes = {}
     for rule, text, _, elements in found.values():
         sizes.setdefault((rule, text), set()).update(elements)
@@ -164,7 +167,7 @@ def damaged_points(sweeps, completing, figure):
                                         any(v[3] != dT for v in entry["points"][at].values())):
                 continue
             point = entry["points"].setdefault(at, {})
-            entry["sigma"].setdefault(at[1], " / ".join(f"{v * 1e-6:.2f}" for v in c["sigma_f"] if not np.isinf(v)))
+            entry["sigma"].setdefault(at[1], sigma_text(c))
             for q, _, _, _ in DAMAGED_QUANTITIES:
                 if q not in point and not np.isnan(d[q][j]):
                     point[q] = (d[q][j], d[q + "_sd"][j], int(d["runs"][j]), dT)
@@ -180,8 +183,8 @@ def plot_resolution_damaged(sweeps, writer, completing=()):
     """The damaged state against the sample's elements, a line per failure rule and glass (a fixed
     sigma_f_mu, or the glass calibrated per resolution: glass_keys()): E_M, alpha_M (300 -> 20 C), the
     broken share, S_c and S_G, a row per inclusion fraction, mean ± sd over the seeds (the calibrated
-    glass's series dashed, at DODGE x its elements), each point's seed count written beside it; the caption gives each point's
-    cooling rate.
+    glass's series dashed, at DODGE x its elements), each point's seed count written beside it; the
+    caption gives each point's cooling rate.
     sweeps: resolution folders (their damaged series-interface runs) and damage-resolution folders."""
     figure = "the damaged resolution study"
     series, used = damaged_points(sweeps, completing, figure)

@@ -6,8 +6,8 @@ it takes at their rate; tools/study_record.sh): per sample size, interface rule,
 fraction of the largest of that group, E_M, the damaged alpha_M (300 -> 20 C), the broken share,
 the crack surface per volume S_c (summary.json's crack_area_density_per_m) and the crack counted by
 the fracture energy dissipated, S_G (dissipated_crack_area_density_per_m; docs/softening.md,
-"Counting"; each '-' in records that predate it), the broken share over the element spacing h = (box volume / elements)^(1/3) and the
-wall time; then, per quantity, Richardson's zero-rate limit from the two slowest rates,
+"Counting"; each '-' in records that predate it), the broken share over the element spacing
+h = (box volume / elements)^(1/3) and the wall time; then, per quantity, Richardson's zero-rate limit from the two slowest rates,
 f0 = f(r) + (f(r) - f(2r)) / (2^p - 1) with the order p assumed 1 (the bias proportional to
 the rate), the order the three slowest rates show, p_obs = log2((f(4r) - f(2r)) / (f(2r) - f(r))),
 and the fastest rate within 1 % of f0. A run with `rate_control` in its dilatometry is listed
@@ -112,10 +112,12 @@ def main(folders):
         top = sweep_rate(key[0])
         print(f"\n{key[0]} elements, {key[1]} interface rule, failure rule {key[2]}, seed {key[3]}")
         print(f"{'rate':>6} {'dT [K/it]':>10} {'E_M [GPa]':>10} {'alpha_M [1e-6/K]':>17} {'broken':>8} "
-              f"{'S_c [1/m]':>10} {'S_G [1/m]':>10} {'broken/h [1/mm]':>16} {'softening':>10} {'K/U mean':>9} {'iterations':>10} {'wall [s]':>9}")
+              f"{'S_c [1/m]':>10} {'S_G [1/m]':>10} {'broken/h [1/mm]':>16} {'softening':>10} {'K/U mean':>9} "
+              f"{'iterations':>10} {'wall [s]':>9}")
         for r in sorted(fixed, key=lambda r: -r["dT"]):
             print(f"{fraction(r['dT'] / top):>6} {r['dT']:>10.5g} {r['E']:>10.2f} {r['alpha']:>17.4f} {r['broken']:>8.4f} "
-                  f"{per_m(r['S_c']):>10} {per_m(r['S_G']):>10} {r['broken'] / r['h'] / 1e3:>16.3f} {r['softening']:>10} "
+                  f"{per_m(r['S_c']):>10} {per_m(r['S_G']):>10} {r['broken'] / r['h'] / 1e3:>16.3f} "
+                  f"{r['softening']:>10} "
                   f"{r['KU']:>9.2g} {r['iterations']:>10} "
                   f"{r['wall']:>9.0f}")
         for name, get in QUANTITIES:
