@@ -6,30 +6,47 @@ set -eu
 thermodem=$1 pvbatch=$2 xvfb_run=$3 script=$4 out=$5
 rm -rf "$out"
 "$thermodem" run --set output.snapshots_every_iterations=2000 --out "$out/default" --threads 1
-# Debian's ParaView renders through X (GLX); an Xvfb gives it a display. The server is started
-# here, not by xvfb-run (XVFB_RUN names the package's folder): xvfb-run picks a display by its
-# lock files and adds an xauth cookie, and under load pvbatch can find no server it may open on
-# that display ("bad X server connection. DISPLAY=:99"), again on each retry. Xvfb -displayfd
-# picks a free display itself and writes its number only once it accepts clients; -ac (no access
-# control, for a local server that lives for this test) needs no cookie; its log is kept for a
-# failure.
+# Debian's ParaView renders through X (GLX); an Xvfb gives it a display, started here, not by
+# xvfb-run (XVFB_RUN names the package's folder): -displayfd picks a free display and writes its
+# number only once the server accepts clients, and -ac (no access control, for a local server
+# that lives for this test) needs no xauth cookie. At the end of a fresh CI run's suite pvbatch
+# has now and then found no server it could open ("bad X server connection"), under xvfb-run
+# too and again on each retry within 10 s, while the same test passes alone and under load: that
+# failure, and only that, is tried again on a new server after 5 s and then 20 s, with what
+# the X socket folder and the server's state were.
 xvfb=$(dirname "$xvfb_run")/Xvfb
 [ -x "$xvfb" ] || xvfb=$(command -v Xvfb) || { echo "crack_network_test: no Xvfb beside $xvfb_run" >&2; exit 1; }
-display="$out/xvfb.display" xlog="$out/xvfb.log"
-: >"$display"
-"$xvfb" -displayfd 3 -screen 0 1280x1024x24 +extension GLX -nolisten tcp -ac 3>"$display" 2>"$xlog" &
-xpid=$!
-trap 'kill "$xpid" 2>/dev/null && wait "$xpid" 2>/dev/null; :' EXIT
-waited=0
-until [ -s "$display" ]; do
-  kill -0 "$xpid" 2>/dev/null || { echo "crack_network_test: Xvfb exited:" >&2; cat "$xlog" >&2; exit 1; }
-  [ "$waited" -lt 600 ] || { echo "crack_network_test: Xvfb not ready after 60 s:" >&2; cat "$xlog" >&2; exit 1; }
-  sleep 0.1
-  waited=$((waited + 1))
-done
-if ! DISPLAY=":$(head -n 1 "$display")" "$pvbatch" "$script" "$out/default" --check --png "$out/crack_network.png"; then
-  echo "crack_network_test: pvbatch failed on DISPLAY=:$(head -n 1 "$display"); the Xvfb log:" >&2
+display="$out/xvfb.display" xlog="$out/xvfb.log" log="$out/pvbatch.log"
+xpid=
+trap '[ -z "$xpid" ] || { kill "$xpid" 2>/dev/null && wait "$xpid" 2>/dev/null; }; :' EXIT
+start_xvfb() {
+  : >"$display"
+  "$xvfb" -displayfd 3 -screen 0 1280x1024x24 +extension GLX -nolisten tcp -ac 3>"$display" 2>"$xlog" &
+  xpid=$!
+  waited=0
+  until [ -s "$display" ]; do
+    kill -0 "$xpid" 2>/dev/null || { echo "crack_network_test: Xvfb exited:" >&2; cat "$xlog" >&2; exit 1; }
+    [ "$waited" -lt 600 ] || { echo "crack_network_test: Xvfb not ready after 60 s:" >&2; cat "$xlog" >&2; exit 1; }
+    sleep 0.1
+    waited=$((waited + 1))
+  done
+}
+stop_xvfb() { kill "$xpid" 2>/dev/null && wait "$xpid" 2>/dev/null; xpid=; }
+for pause in 5 20 none; do
+  start_xvfb
+  n=$(head -n 1 "$display")
+  if DISPLAY=":$n" "$pvbatch" "$script" "$out/default" --check --png "$out/crack_network.png" >"$log" 2>&1; then
+    cat "$log"
+    break
+  fi
+  cat "$log"
+  echo "crack_network_test: pvbatch failed on DISPLAY=:$n (Xvfb $(kill -0 "$xpid" 2>/dev/null && echo running ||
+    echo gone)); its log:" >&2
   cat "$xlog" >&2
-  exit 1
-fi
+  ls -la /tmp/.X11-unix >&2 || :
+  grep -q "bad X server connection" "$log" && [ "$pause" != none ] || exit 1
+  stop_xvfb
+  echo "crack_network_test: no X server pvbatch could open, trying again on a new server in $pause s" >&2
+  sleep "$pause"
+done
 test -s "$out/crack_network.png"
