@@ -1,5 +1,5 @@
-# The damaged resolution study of the softening rule at per-resolution calibrated materials (issue 32
-# items 2 and 4), 33,000 elements: 30 % and 45 % inclusions, the series interface rule, seeds 1
+# The damaged resolution study of the softening rule at per-resolution calibrated materials,
+# 33,000 elements: 30 % and 45 % inclusions, the series interface rule, seeds 1
 # and 2, failure.rule softening with the glass calibrated under that rule on 33,000-element samples
 # (glass_softening_33k.yaml: sigma_f_mu 27.857 MPa for sigma_M_f = 50 MPa; its elastic set for E_M = 72 GPa,
 # nu_M = 0.23). damage_resolution_softening_33k.yaml is the same study at one sigma_f_mu (31.06 MPa)
