@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # Copies the record of a `thermodem sweep` folder into RECORD, small enough to keep under
 # version control (docs/paper/data/): its tables (results.csv, table.csv, timings.csv,
-# failures.csv), its sweep file and material inputs, and for every finished run the three
-# files by which a sweep knows it finished (scenario.yaml, summary.json, sweep_run.json); with
-# --timeseries also each run's timeseries.csv (the figures drawn against the iterations or the
-# temperature need them), with --timeseries=PATTERN only those of the runs whose id matches the
-# shell pattern (Figure 16 draws the damaged 45 % runs only: '*=base_volume_fraction=0.45_*'). Checkpoints, break logs (megabytes for a damaged run), HDF5 copies
-# and logs are left out.
+# failures.csv), its sweep file and material inputs (without their .origin files, which hold
+# this machine's paths), and for every finished run the three files by which a sweep knows it
+# finished (scenario.yaml, summary.json, sweep_run.json); with --timeseries also each run's
+# timeseries.csv (the figures drawn against the iterations or the temperature need them), with
+# --timeseries=PATTERN only those of the runs whose id matches the shell pattern (Figure 16
+# draws the damaged 45 % runs only: '*=base_volume_fraction=0.45_*'). Checkpoints, break logs
+# (megabytes for a damaged run), HDF5 copies and logs are left out.
 # A record is itself a sweep folder: copied to a machine and given to the same sweep command
 # as --out, it keeps every recorded run (its summary is checked against its scenario's hash)
 # and runs the others, so a study continues where any machine left it:
@@ -34,7 +35,10 @@ trap 'rm -rf "$tmp"' EXIT
 for f in sweep.yaml results.csv table.csv timings.csv failures.csv; do
   [ ! -f "$src/$f" ] || cp "$src/$f" "$tmp/"
 done
-[ ! -d "$src/inputs" ] || cp -r "$src/inputs" "$tmp/"
+if [ -d "$src/inputs" ]; then
+  cp -r "$src/inputs" "$tmp/"
+  rm -f "$tmp"/inputs/*.origin  # the absolute paths of the files copied, true on this machine only
+fi
 kept=0 total=0
 for run in "$src"/runs/*/; do
   [ -d "$run" ] || continue
