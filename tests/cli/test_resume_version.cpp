@@ -157,6 +157,7 @@ TEST_CASE("a sweep fails at once an unfinished run whose outputs another version
   CHECK_THAT(r.err, Contains("seed=1: exit 2: " + (run / "timeseries.csv").string() + " has the header") &&
                         Contains(std::string("(without ") + kColumn + ")") && Contains("not resumed") &&
                         Contains("--force"));
+  CHECK_THAT(r.err, Contains("those that exited 2 fail again until what their message names is fixed"));
   CHECK(slurp(run / "timeseries.csv") == old_series);
   CHECK_FALSE(fs::exists(run / "summary.json"));
   CHECK_THAT(slurp(run / "run.log"), Contains("not resumed"));

@@ -234,6 +234,8 @@ TEST_CASE("a sweep's failed run is recorded with its exit code and message, the 
   CHECK(r.exit_code == 1);
   CHECK_THAT(r.err, Contains("2 run(s) failed") && Contains("time_step_s=1.0_seed=1") &&
                         Contains("time_step_s=1.0_seed=2") && Contains("critical time step"));
+  // Bad input fails again on a retry: the closing line says so rather than promising one.
+  CHECK_THAT(r.err, Contains("those that exited 2 fail again until what their message names is fixed"));
   const auto rows = read_csv(dir / "out" / "results.csv");
   REQUIRE(rows.size() == 5);
   const std::size_t status = column(rows, "status"), code = column(rows, "exit_code [1]");

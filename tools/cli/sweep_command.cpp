@@ -253,10 +253,15 @@ int report(const SweepLedger& ledger, const std::deque<std::size_t>& ran, std::s
                 rated);
   std::printf("\nsweep: tables in %s (results.csv, results.h5, table.csv, timings.csv)\n", ledger.dir.string().c_str());
   if (failed.empty()) return kExitOk;
-  std::fprintf(stderr, "thermodem: sweep: %zu run(s) failed (run the same command again to retry them):\n", failed.size());
-  for (std::size_t i : failed)
+  std::fprintf(stderr, "thermodem: sweep: %zu run(s) failed:\n", failed.size());
+  bool bad_input = false;  // exit 2: the same command fails it again until its message's cause is fixed
+  for (std::size_t i : failed) {
     std::fprintf(stderr, "  %s: exit %d: %s (runs/%s/run.log)\n", ledger.records[i].id.c_str(), ledger.records[i].exit_code,
                  ledger.records[i].message.c_str(), ledger.records[i].id.c_str());
+    bad_input = bad_input || ledger.records[i].exit_code == kExitBadInput;
+  }
+  std::fprintf(stderr, "thermodem: sweep: the same command runs the failed runs again%s\n",
+               bad_input ? "; those that exited 2 fail again until what their message names is fixed" : "");
   return kExitFailed;
 }
 
