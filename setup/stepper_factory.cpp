@@ -86,7 +86,7 @@ ScenarioStepper stepper_from_checkpoint(Checkpoint c, int threads, const std::fi
   std::string why;
   const GuardSettings guards = guards_of(record, &why);
   return {Stepper(Engine(std::move(c.engine), threads), std::move(c.stepper)), std::move(record), guards,
-          c.run.stage_index, why};
+          c.run.stage_index, why, {}};
 }
 
 Checkpoint checkpoint_of(const Stepper& stepper, const ScenarioRecord& r, std::uint64_t stage_index) {

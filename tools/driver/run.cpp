@@ -390,7 +390,8 @@ json run_scenario(const dem::Scenario& sc, const RunOptions& opt) {
   const RunFolderLock lock(opt.out_dir);
   claim_run_folder(opt.out_dir, opt.force, {}, opt.names);
   remove_dead_temporaries(opt.out_dir);
-  dem::SampleCache cache{opt.sample_cache};
+  dem::SampleCache cache;
+  cache.dir = opt.sample_cache;
   const auto setup0 = Clock::now();
   dem::ScenarioEngine built = obtain_engine(sc, opt.threads, &cache);
   const dem::SampleStats& stats = built.stats;
