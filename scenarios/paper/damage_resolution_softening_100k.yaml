@@ -1,4 +1,4 @@
-# The damaged resolution study of the softening rule (issue 32 item 4), 100000 elements: 30 % and 45 %
+# The damaged resolution study of the softening rule, 100000 elements: 30 % and 45 %
 # inclusions, the series interface rule, seeds 1 and 2, failure.rule softening with the glass's
 # 10,000-element sigma_f_mu under that rule (31.06 MPa, docs/softening.md), kept at every
 # resolution as the resolution sweeps keep 10,000's calibration. The rates: 1/4 of resolution_100k.yaml's rates (0.0232 K and 0.93e-11 m per iteration), the rate converged at 33,000 elements in rates scaled by the time step (not measured at 100,000).

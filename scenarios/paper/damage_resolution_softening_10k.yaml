@@ -1,4 +1,4 @@
-# The damaged resolution study of the softening rule (issue 32 item 4), 10000 elements: 30 % and 45 %
+# The damaged resolution study of the softening rule, 10000 elements: 30 % and 45 %
 # inclusions, the series interface rule, seeds 1 and 2, failure.rule softening with the glass's
 # 10,000-element sigma_f_mu under that rule (31.06 MPa, docs/softening.md), kept at every
 # resolution as the resolution sweeps keep 10,000's calibration. The rates: 1/8 of two_phase.yaml's rates (0.05 K and 2e-11 m per iteration): at 10,000 elements the rate series (damage_rate_softening_10k) is not converged at 1/8 (its 1/4 -> 1/8 step moves E_M by +1.8 %), the slowest rate measured.

@@ -1,4 +1,4 @@
-# The damaged resolution study of the softening rule (issue 32 item 4), 33000 elements: 30 % and 45 %
+# The damaged resolution study of the softening rule, 33000 elements: 30 % and 45 %
 # inclusions, the series interface rule, seeds 1 and 2, failure.rule softening with the glass's
 # 10,000-element sigma_f_mu under that rule (31.06 MPa, docs/softening.md), kept at every
 # resolution as the resolution sweeps keep 10,000's calibration. The rates: 1/4 of resolution_33k.yaml's rates (0.0335 K and 1.34e-11 m per iteration): at 33,000 elements the rate series (damage_rate_softening_33k) is converged from 1/4 on (1/4 and 1/8 agree to 0.2 % on E_M, 0.07 % on alpha_M, 0.2 % on S_c).
