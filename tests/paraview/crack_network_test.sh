@@ -10,15 +10,17 @@ rm -rf "$out"
 # xvfb-run (XVFB_RUN names the package's folder): -displayfd picks a free display and writes its
 # number only once the server accepts clients, and -ac (no access control, for a local server
 # that lives for this test) needs no xauth cookie. At the end of a fresh CI run's suite pvbatch
-# has now and then found no server it could open ("bad X server connection"), under xvfb-run
-# too and again on each retry within 10 s, while the same test passes alone and under load: that
-# failure, and only that, is tried again on a new server after 5 s and then 20 s, with what
-# the X socket folder and the server's state were.
+# can find no server it may open ("bad X server connection"), under xvfb-run too and on retries
+# within 10 s, while the same test passes alone and under load: that failure, and only that, is
+# tried again on a new server after 5 s and then 20 s, printing the X socket folder and the
+# server's state.
 xvfb=$(dirname "$xvfb_run")/Xvfb
 [ -x "$xvfb" ] || xvfb=$(command -v Xvfb) || { echo "crack_network_test: no Xvfb beside $xvfb_run" >&2; exit 1; }
 display="$out/xvfb.display" xlog="$out/xvfb.log" log="$out/pvbatch.log"
 xpid=
-trap '[ -z "$xpid" ] || { kill "$xpid" 2>/dev/null && wait "$xpid" 2>/dev/null; }; :' EXIT
+# Stops the server, if one runs (wait gives its SIGTERM status, 143: not a failure here).
+stop_xvfb() { [ -z "$xpid" ] || { kill "$xpid" 2>/dev/null || :; wait "$xpid" 2>/dev/null || :; }; xpid=; }
+trap 'stop_xvfb; :' EXIT
 start_xvfb() {
   : >"$display"
   "$xvfb" -displayfd 3 -screen 0 1280x1024x24 +extension GLX -nolisten tcp -ac 3>"$display" 2>"$xlog" &
@@ -31,7 +33,6 @@ start_xvfb() {
     waited=$((waited + 1))
   done
 }
-stop_xvfb() { kill "$xpid" 2>/dev/null && wait "$xpid" 2>/dev/null; xpid=; }
 for pause in 5 20 none; do
   start_xvfb
   n=$(head -n 1 "$display")
